@@ -1,0 +1,41 @@
+cmake_minimum_required(VERSION 3.22)
+# C is enabled because Debian's VTK package refers to MPI::MPI_C (see shared QT6-VTK notes).
+project(SparseDG VERSION 0.1.0 LANGUAGES C CXX
+        DESCRIPTION "Sparse localized decomposition of deformation gradients")
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(SPARSEDG_BUILD_STUDIO "Build the Qt6/VTK desktop application" ON)
+option(SPARSEDG_BUILD_TESTS "Build the Catch2 test suite" ON)
+option(SPARSEDG_WERROR "Treat warnings as errors" OFF)
+option(SPARSEDG_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_C_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
+add_library(sparsedg_warnings INTERFACE)
+target_compile_options(sparsedg_warnings INTERFACE -Wall -Wextra $<$<BOOL:${SPARSEDG_WERROR}>:-Werror>)
+if(SPARSEDG_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+include(GNUInstallDirs)
+enable_testing()
+
+add_subdirectory(lib)
+add_subdirectory(app)
+if(SPARSEDG_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()
+
+message(STATUS "SparseDG ${PROJECT_VERSION}: build type ${CMAKE_BUILD_TYPE}, studio ${SPARSEDG_BUILD_STUDIO}, "
+               "tests ${SPARSEDG_BUILD_TESTS}, sanitizers ${SPARSEDG_SANITIZE}, ccache ${CCACHE_PROGRAM}")

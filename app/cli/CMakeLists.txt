@@ -1,0 +1,5 @@
+file(GLOB CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_executable(sparsedg_cli ${CLI_SOURCES})
+set_target_properties(sparsedg_cli PROPERTIES OUTPUT_NAME sparsedg RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+target_link_libraries(sparsedg_cli PRIVATE sparsedg sparsedg_warnings)
+install(TARGETS sparsedg_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,0 +1,21 @@
+# The core library: Eigen, OpenMesh and (serial) HDF5 only. No Qt, no VTK.
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+set(HDF5_PREFER_PARALLEL OFF)
+find_package(HDF5 REQUIRED COMPONENTS C)
+find_path(OPENMESH_INCLUDE_DIR OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh REQUIRED)
+find_library(OPENMESH_CORE_LIBRARY NAMES OpenMeshCore REQUIRED)
+
+file(GLOB SPARSEDG_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+add_library(sparsedg STATIC ${SPARSEDG_SOURCES})
+add_library(SparseDG::sparsedg ALIAS sparsedg)
+set_target_properties(sparsedg PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_include_directories(sparsedg PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+# Third-party headers are SYSTEM so that their warnings do not count as ours.
+target_include_directories(sparsedg SYSTEM PRIVATE ${OPENMESH_INCLUDE_DIR} ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})
+target_compile_definitions(sparsedg PRIVATE _USE_MATH_DEFINES ${HDF5_C_DEFINITIONS})
+target_link_libraries(sparsedg
+  PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX
+  PRIVATE ${OPENMESH_CORE_LIBRARY} ${HDF5_C_LIBRARIES} $<BUILD_INTERFACE:sparsedg_warnings>)

@@ -1,0 +1,49 @@
+#pragma once
+// Per-triangle deformation gradients and their 9-number features q = [u; p] (METHOD.md section 4).
+#include <Eigen/Core>
+#include <Eigen/StdVector>
+#include <vector>
+
+#include "sparsedg/mesh.h"
+
+namespace sdg {
+
+// One row per triangle: q = [u1 u2 u3 p1..p6], p = (a-1, b-1, c-1, d, e, f) for
+// P = [[a,d,e],[d,b,f],[e,f,c]].
+using Features = Eigen::Matrix<double, Eigen::Dynamic, 9, Eigen::RowMajor>;
+using Matrix3dList = std::vector<Eigen::Matrix3d, Eigen::aligned_allocator<Eigen::Matrix3d>>;
+
+struct PolarDecomposition {
+    Eigen::Matrix3d rotation;  // U, always a proper rotation
+    Eigen::Matrix3d stretch;   // P = S + n n^T (symmetric)
+};
+
+// J = U S by SVD with the determinant fix; P = S + n n^T for the reference unit normal n.
+PolarDecomposition polarDecomposition(const Eigen::Matrix3d& gradient, const Eigen::Vector3d& normal);
+
+Eigen::Matrix<double, 6, 1> stretchVector(const Eigen::Matrix3d& stretch);
+Eigen::Matrix3d stretchMatrix(const Eigen::Matrix<double, 6, 1>& p);
+
+// Precomputes, for the reference mesh, the map from deformed edges to the minimum-norm
+// gradient J = V' R^-1 Q2^T, and the reference normals.
+class DeformationGradients {
+public:
+    DeformationGradients(const Positions& reference, const Triangles& faces);
+
+    int triangleCount() const { return static_cast<int>(normals_.size()); }
+    const Eigen::Vector3d& normal(int triangle) const { return normals_[triangle]; }
+
+    Eigen::Matrix3d gradient(int triangle, const Positions& frame) const;
+    Matrix3dList gradients(const Positions& frame) const;
+    // Features of a frame w.r.t. the reference (parallel over triangles).
+    Features features(const Positions& frame) const;
+    // The inverse map q -> J = exp(u) P(p) (parallel over triangles).
+    Matrix3dList gradientsFromFeatures(const Features& q) const;
+
+private:
+    Triangles faces_;
+    std::vector<Eigen::Matrix<double, 2, 3>, Eigen::aligned_allocator<Eigen::Matrix<double, 2, 3>>> pseudoInverse_;  // R^-1 Q2^T
+    std::vector<Eigen::Vector3d, Eigen::aligned_allocator<Eigen::Vector3d>> normals_;
+};
+
+}  // namespace sdg

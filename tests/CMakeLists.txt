@@ -1,0 +1,22 @@
+# One Catch2 executable per test file (tests/test_<concept>.cpp), registered with CTest.
+find_package(Catch2 2.13 REQUIRED)
+include(Catch)
+
+set(SPARSEDG_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "The shared data and reference folder")
+
+# Catch2's main and the helpers in support.h, compiled once for all test executables.
+add_library(sparsedg_test_support STATIC catch_main.cpp support.cpp)
+target_link_libraries(sparsedg_test_support PUBLIC sparsedg Catch2::Catch2 PRIVATE sparsedg_warnings)
+target_compile_definitions(sparsedg_test_support PRIVATE
+  SPARSEDG_SHARED_DIR="${SPARSEDG_SHARED_DIR}"
+  SPARSEDG_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  SPARSEDG_CLI="$<TARGET_FILE:sparsedg_cli>")
+add_dependencies(sparsedg_test_support sparsedg_cli)
+
+file(GLOB TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+foreach(src ${TEST_SOURCES})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE sparsedg_test_support sparsedg_warnings)
+  catch_discover_tests(${name} TEST_PREFIX "${name}: " PROPERTIES TIMEOUT 600)
+endforeach()

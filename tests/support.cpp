@@ -1,0 +1,165 @@
+#include "support.h"
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <random>
+#include <sstream>
+#include <stdexcept>
+#include <sys/wait.h>
+
+namespace fs = std::filesystem;
+
+namespace sdg::test {
+
+std::string sharedPath(const std::string& relative) { return std::string(SPARSEDG_SHARED_DIR) + "/" + relative; }
+std::string sourcePath(const std::string& relative) { return std::string(SPARSEDG_SOURCE_DIR) + "/" + relative; }
+
+TempDir::TempDir() {
+    static std::mt19937_64 rng(std::random_device{}());
+    for (int attempt = 0; attempt < 100; ++attempt) {
+        fs::path p = fs::temp_directory_path() / ("sparsedg-test-" + std::to_string(rng()));
+        if (fs::create_directory(p)) {
+            path_ = p.string();
+            return;
+        }
+    }
+    throw std::runtime_error("cannot create a temporary folder");
+}
+
+TempDir::~TempDir() {
+    std::error_code ec;
+    fs::remove_all(path_, ec);
+}
+
+void writeText(const std::string& path, const std::string& text) {
+    std::ofstream out(path, std::ios::binary);
+    out << text;
+    if (!out) throw std::runtime_error("cannot write " + path);
+}
+
+std::string readText(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw std::runtime_error("cannot read " + path);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+}
+
+TriangleMesh icosphere(int subdivisions) {
+    const double t = (1.0 + std::sqrt(5.0)) / 2.0;
+    std::vector<Eigen::Vector3d> v = {{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0}, {0, -1, t}, {0, 1, t},
+                                      {0, -1, -t}, {0, 1, -t}, {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
+    std::vector<std::array<int, 3>> f = {{0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11},
+                                         {1, 5, 9},  {5, 11, 4}, {11, 10, 2}, {10, 7, 6}, {7, 1, 8},
+                                         {3, 9, 4},  {3, 4, 2},  {3, 2, 6},   {3, 6, 8},  {3, 8, 9},
+                                         {4, 9, 5},  {2, 4, 11}, {6, 2, 10},  {8, 6, 7},  {9, 8, 1}};
+    for (auto& p : v) p.normalize();
+    for (int s = 0; s < subdivisions; ++s) {
+        std::map<std::pair<int, int>, int> midpoint;
+        auto mid = [&](int a, int b) {
+            auto key = std::minmax(a, b);
+            auto it = midpoint.find(key);
+            if (it != midpoint.end()) return it->second;
+            v.push_back((v[a] + v[b]).normalized());
+            midpoint[key] = static_cast<int>(v.size()) - 1;
+            return static_cast<int>(v.size()) - 1;
+        };
+        std::vector<std::array<int, 3>> next;
+        for (auto& tri : f) {
+            int a = mid(tri[0], tri[1]), b = mid(tri[1], tri[2]), c = mid(tri[2], tri[0]);
+            next.push_back({tri[0], a, c});
+            next.push_back({tri[1], b, a});
+            next.push_back({tri[2], c, b});
+            next.push_back({a, b, c});
+        }
+        f = std::move(next);
+    }
+    TriangleMesh mesh;
+    mesh.vertices.resize(static_cast<int>(v.size()), 3);
+    for (size_t i = 0; i < v.size(); ++i) mesh.vertices.row(static_cast<int>(i)) = v[i].transpose();
+    mesh.faces.resize(static_cast<int>(f.size()), 3);
+    for (size_t i = 0; i < f.size(); ++i)
+        for (int k = 0; k < 3; ++k) mesh.faces(static_cast<int>(i), k) = f[i][k];
+    return mesh;
+}
+
+TriangleMesh grid(double sx, double sy, int nx, int ny) {
+    TriangleMesh mesh;
+    mesh.vertices.resize((nx + 1) * (ny + 1), 3);
+    for (int j = 0; j <= ny; ++j)
+        for (int i = 0; i <= nx; ++i) mesh.vertices.row(j * (nx + 1) + i) << sx * i / nx, sy * j / ny, 0.0;
+    mesh.faces.resize(2 * nx * ny, 3);
+    int k = 0;
+    for (int j = 0; j < ny; ++j)
+        for (int i = 0; i < nx; ++i) {
+            int a = j * (nx + 1) + i, b = a + 1, c = a + nx + 1, d = c + 1;
+            mesh.faces.row(k++) << a, b, d;
+            mesh.faces.row(k++) << a, d, c;
+        }
+    return mesh;
+}
+
+TriangleMesh box(double sx, double sy, double sz, int nx, int ny, int nz) {
+    // Vertices on the surface of the lattice, deduplicated by integer coordinates.
+    std::map<std::array<int, 3>, int> index;
+    std::vector<Eigen::Vector3d> v;
+    std::vector<std::array<int, 3>> f;
+    auto vertex = [&](int i, int j, int k) {
+        std::array<int, 3> key{i, j, k};
+        auto it = index.find(key);
+        if (it != index.end()) return it->second;
+        v.emplace_back(sx * i / nx, sy * j / ny, sz * k / nz);
+        return index[key] = static_cast<int>(v.size()) - 1;
+    };
+    const int n[3] = {nx, ny, nz};
+    // For each axis a and side s, a grid over the two other axes (b, c) with outward normal.
+    for (int a = 0; a < 3; ++a) {
+        int b = (a + 1) % 3, c = (a + 2) % 3;
+        for (int side = 0; side < 2; ++side) {
+            for (int ib = 0; ib < n[b]; ++ib)
+                for (int ic = 0; ic < n[c]; ++ic) {
+                    auto at = [&](int db, int dc) {
+                        int p[3];
+                        p[a] = side * n[a];
+                        p[b] = ib + db;
+                        p[c] = ic + dc;
+                        return vertex(p[0], p[1], p[2]);
+                    };
+                    int v00 = at(0, 0), v10 = at(1, 0), v01 = at(0, 1), v11 = at(1, 1);
+                    // (b, c, a) is right-handed, so b x c = +a: counter-clockwise in (b, c) faces +a.
+                    if (side == 1) {
+                        f.push_back({v00, v10, v11});
+                        f.push_back({v00, v11, v01});
+                    } else {
+                        f.push_back({v00, v11, v10});
+                        f.push_back({v00, v01, v11});
+                    }
+                }
+        }
+    }
+    TriangleMesh mesh;
+    mesh.vertices.resize(static_cast<int>(v.size()), 3);
+    for (size_t i = 0; i < v.size(); ++i) mesh.vertices.row(static_cast<int>(i)) = v[i].transpose();
+    mesh.faces.resize(static_cast<int>(f.size()), 3);
+    for (size_t i = 0; i < f.size(); ++i)
+        for (int k = 0; k < 3; ++k) mesh.faces(static_cast<int>(i), k) = f[i][k];
+    return mesh;
+}
+
+int runCli(const std::string& arguments, std::string* output) {
+    std::string command = std::string("\"") + SPARSEDG_CLI + "\" " + arguments + " 2>&1";
+    FILE* pipe = popen(command.c_str(), "r");
+    if (!pipe) throw std::runtime_error("cannot run " + command);
+    std::string text;
+    std::array<char, 4096> buffer;
+    size_t n;
+    while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) text.append(buffer.data(), n);
+    int status = pclose(pipe);
+    if (output) *output = text;
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+}  // namespace sdg::test

@@ -20,3 +20,7 @@ foreach(src ${TEST_SOURCES})
   target_link_libraries(${name} PRIVATE sparsedg_test_support sparsedg_warnings)
   catch_discover_tests(${name} TEST_PREFIX "${name}: " PROPERTIES TIMEOUT 600)
 endforeach()
+
+if(SPARSEDG_BUILD_STUDIO)
+  add_subdirectory(gui)
+endif()

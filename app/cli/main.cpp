@@ -1,1 +1,51 @@
-int main() { return 0; }
+// sparsedg: the command-line front end of the core library.
+#include <cstdio>
+#include <cstring>
+#include <exception>
+#include <string>
+
+#include "commands.h"
+#include "progress_printer.h"
+#include "sparsedg/errors.h"
+
+namespace {
+
+const char* kUsage =
+    "sparsedg - sparse localized decomposition of mesh animations\n"
+    "\n"
+    "usage:\n"
+    "  sparsedg decompose FOLDER -o RESULT.h5 [options]   decompose a sequence (folder of OBJ/OFF/PLY frames)\n"
+    "  sparsedg reconstruct RESULT.h5 -o POSE.obj [--weights 0=0.8,3=-0.5] [--frame F]\n"
+    "  sparsedg evaluate FOLDER [--train-every 10] [-K 5,10,20,50] [--method dg,vertex] [--csv OUT.csv]\n"
+    "  sparsedg export RESULT.h5 -o FOLDER (--animation | --components [--weight 1] | --splocs FILE.h5)\n"
+    "  sparsedg info RESULT.h5\n"
+    "  sparsedg COMMAND --help                           options of one command\n";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h")) {
+        std::fputs(kUsage, argc < 2 ? stderr : stdout);
+        return argc < 2 ? 2 : 0;
+    }
+    sdg::cli::installInterruptHandler();
+    const std::string command = argv[1];
+    try {
+        if (command == "decompose") return sdg::cli::runDecompose(argc, argv);
+        if (command == "reconstruct") return sdg::cli::runReconstruct(argc, argv);
+        if (command == "evaluate") return sdg::cli::runEvaluate(argc, argv);
+        if (command == "info") return sdg::cli::runInfo(argc, argv);
+        if (command == "export") return sdg::cli::runExport(argc, argv);
+        std::fprintf(stderr, "sparsedg: unknown command '%s'\n\n%s", command.c_str(), kUsage);
+        return 2;
+    } catch (const sdg::Cancelled&) {
+        std::fprintf(stderr, "\nsparsedg: interrupted; nothing was written\n");
+        return 130;
+    } catch (const sdg::ParameterError& e) {
+        std::fprintf(stderr, "\nsparsedg %s: %s\n", command.c_str(), e.what());
+        return 2;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "\nsparsedg %s: error: %s\n", command.c_str(), e.what());
+        return 1;
+    }
+}

@@ -47,6 +47,24 @@ struct Decomposition {
     double supportShare(int k) const;
 };
 
+// A sequence after pre-processing (section 3): aligned (optional) and normalised frames.
+struct PreparedSequence {
+    Triangles faces;
+    std::vector<Positions> frames;          // decomposition space
+    std::vector<std::string> frameNames;
+    Normalization normalization;            // decomposition space -> input units
+    std::vector<RigidMotion> frameMotions;  // input frame -> aligned placement (empty: none)
+};
+
+// Alignment and normalisation as `settings` ask (none in compat mode).
+PreparedSequence prepareSequence(const MeshSequence& sequence, const DecompositionSettings& settings);
+// The same frames, subset (keeps the normalisation and the matching motions).
+PreparedSequence selectFrames(const PreparedSequence& prepared, const std::vector<int>& frames);
+
+// Geodesics, features and SPLOCS on prepared frames.
+Decomposition decomposePrepared(const PreparedSequence& prepared, const DecompositionSettings& settings,
+                                const ProgressCallback& progress = {});
+
 // Runs the pipeline on a loaded sequence. Progress stages: "preprocess", "geodesics",
 // "features", "init", "iteration". Throws ParameterError, InputError or Cancelled.
 Decomposition decompose(const MeshSequence& sequence, const DecompositionSettings& settings,

@@ -1,5 +1,6 @@
 #pragma once
-// Poses from a decomposition: weights -> mesh in input units. Factors the reconstruction once.
+// Poses from a decomposition: weights -> mesh. Factors the reconstruction once; a pose after a
+// change of a few weights costs only those components (the weight sliders of the studio).
 #include <Eigen/Core>
 #include <memory>
 
@@ -9,18 +10,26 @@ namespace sdg {
 
 class PoseModel {
 public:
-    explicit PoseModel(const Decomposition& decomposition);
+    explicit PoseModel(const Decomposition& decomposition);  // keeps a reference: keep it alive
     ~PoseModel();
     PoseModel(PoseModel&&) noexcept;
     PoseModel& operator=(PoseModel&&) noexcept;
 
-    // Pose for K weights, in input units and the reference placement (centroid of frame 0).
+    // Pose for K weights in input units, reference placement (centroid of frame 0).
     Positions pose(const Eigen::VectorXd& weights) const;
-    // Frame f reproduced from its own weights, in input units (centroid of the original frame 0
-    // for deformation gradients, which carry no translation; see frameCentroidTarget).
-    Positions frame(int f, const Positions* centroidTarget = nullptr) const;
-    // Weights of an unseen frame (input units) by ridge least squares in feature space.
-    Eigen::VectorXd fitWeights(const Positions& frameInInputUnits, double ridge = 1e-5) const;
+    // The same in the decomposition's (normalised, aligned) space. With a centroid target (same
+    // space), each connected component is translated to the target's centroid (METHOD.md 7, 8).
+    Positions poseNormalised(const Eigen::VectorXd& weights, const Positions* centroidTarget = nullptr) const;
+    // Frame f from its own weights, input units.
+    Positions frame(int f) const;
+
+    // Per-element features (F = 1 row of X, unscaled) of a pose from weights.
+    Eigen::RowVectorXd features(const Eigen::VectorXd& weights) const;
+    // Features of a frame given in the decomposition's space (vertex displacement or q).
+    Eigen::RowVectorXd featuresOfFrame(const Positions& frameNormalised) const;
+    // Weights of an unseen frame (decomposition space): unconstrained ridge least squares in the
+    // solver's scaled feature space (METHOD.md 8).
+    Eigen::VectorXd fitWeights(const Positions& frameNormalised, double ridge = 1e-5) const;
 
     const Decomposition& decomposition() const;
 

@@ -1,0 +1,79 @@
+#include <chrono>
+#include <cstdio>
+
+#include "commands.h"
+#include "progress_printer.h"
+#include "sparsedg/errors.h"
+#include "sparsedg/result_file.h"
+
+namespace sdg::cli {
+
+namespace {
+
+const char* kHelp =
+    "usage: sparsedg decompose FOLDER -o RESULT.h5 [options]\n"
+    "\n"
+    "Decomposes a mesh animation (a folder of OBJ/OFF/PLY frames with one connectivity, sorted in\n"
+    "natural order, frame 0 = reference; or a reference SPLOCS animation .h5) into K sparse, localized\n"
+    "components and saves them (HDF5, written atomically).\n"
+    "\n"
+    "  -o, --output FILE        result file (required)\n"
+    "  --method dg|vertex       deformation gradients (default) or vertex displacements (SPLOCS)\n"
+    "  -K, --components N       number of components (default 50)\n"
+    "  --dmin D, --dmax D       support radii in normalised units (longest bounding-box side = 1;\n"
+    "                           default 0.1 and 0.7)\n"
+    "  --lambda L               sparsity weight (default 2)\n"
+    "  --iterations N           outer iterations (default 10)\n"
+    "  --admm-iterations N      ADMM steps per component update (default 10)\n"
+    "  --rho R                  ADMM penalty (default 10)\n"
+    "  --tolerance T            stop when the objective falls by less than T (relative); 0 = never\n"
+    "  --signed-weights         weights in [-1, 1] instead of [0, 1]\n"
+    "  --heat-m M               heat-method time factor (default 1; 10 with --compat)\n"
+    "  --align                  remove each frame's rigid motion (Kabsch onto frame 0) first\n"
+    "  --compat                 reproduce the reference SPLOCS implementation exactly (no\n"
+    "                           normalisation or alignment, its geodesics and its solver defects)\n"
+    "  --threads N              threads (default: all cores)\n"
+    "  -q, --quiet              no progress output\n";
+
+}  // namespace
+
+int runDecompose(int argc, char** argv) {
+    auto flags = settingsFlags();
+    flags.insert({"--help", "--quiet"});
+    auto options = settingsOptions();
+    options.insert({"--output", "--method", "--components"});
+    const Arguments args(argc, argv, 2, flags, options,
+                         {{"-o", "--output"}, {"-K", "--components"}, {"-h", "--help"}, {"-q", "--quiet"}});
+    if (args.has("--help")) {
+        std::fputs(kHelp, stdout);
+        return 0;
+    }
+    if (args.positional().size() != 1) throw ParameterError("expected one input FOLDER (see --help)");
+    if (!args.has("--output")) throw ParameterError("the result file is missing: -o RESULT.h5");
+    DecompositionSettings settings = parseSettings(args);
+    if (args.has("--method")) settings.method = parseMethod(args.text("--method"));
+    settings.solver.components = args.integer("--components", settings.solver.components);
+    const std::string output = args.text("--output");
+
+    ProgressPrinter printer(args.has("--quiet"));
+    const auto start = std::chrono::steady_clock::now();
+    const MeshSequence sequence = loadInput(args.positional()[0], printer.callback());
+    printer.finishLine();
+    std::fprintf(stderr, "loaded %d frames, %d vertices, %d triangles from %s\n", sequence.frameCount(),
+                 sequence.vertexCount(), sequence.triangleCount(), args.positional()[0].c_str());
+    const Decomposition d = decompose(sequence, settings, printer.callback());
+    printer.finishLine();
+    saveDecomposition(output, d);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+    double support = 0;
+    for (int k = 0; k < d.componentCount(); ++k) support += d.supportShare(k);
+    std::printf("method %s, K = %d, d = %g..%g, lambda %g, %d iterations: objective %.6f\n", methodName(d.method()),
+                d.componentCount(), settings.solver.dMin, settings.solver.dMax, settings.solver.lambda,
+                d.solver.iterationsRun, d.solver.objective.empty() ? 0.0 : d.solver.objective.back());
+    std::printf("mean support %.1f%% of the %s, %.2f s in all; saved %s\n", 100.0 * support / d.componentCount(),
+                d.method() == Method::Vertex ? "vertices" : "triangles", seconds, output.c_str());
+    return 0;
+}
+
+}  // namespace sdg::cli

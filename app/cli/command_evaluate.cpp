@@ -1,0 +1,85 @@
+#include <cstdio>
+#include <sstream>
+
+#include "commands.h"
+#include "progress_printer.h"
+#include "sparsedg/errors.h"
+#include "sparsedg/evaluation.h"
+#include "sparsedg/mesh_io.h"
+
+namespace sdg::cli {
+
+namespace {
+
+const char* kHelp =
+    "usage: sparsedg evaluate FOLDER [options]\n"
+    "\n"
+    "The paper's held-out experiment (section 4.4): trains on frames 0, n, 2n, ..., fits the other\n"
+    "frames by least squares and reports, per method and K, E_rms (x1000, normalised units), KG,\n"
+    "STED (with STED_s and STED_t), the mean support (share of mesh elements a component touches)\n"
+    "and the decomposition time. Alignment and normalisation are computed on the whole sequence.\n"
+    "  --train-every N          n (default 10)\n"
+    "  -K, --components LIST    component counts (default 5,10,20,50)\n"
+    "  --method LIST            dg, vertex or both (default dg,vertex)\n"
+    "  --csv FILE               also write the table as CSV (written atomically)\n"
+    "  and the solver options of `sparsedg decompose` (--dmin, --dmax, --lambda, --iterations, --align, ...)\n";
+
+}  // namespace
+
+int runEvaluate(int argc, char** argv) {
+    auto flags = settingsFlags();
+    flags.insert({"--help", "--quiet"});
+    auto options = settingsOptions();
+    options.insert({"--train-every", "--method", "--components", "--csv"});
+    const Arguments args(argc, argv, 2, flags, options,
+                         {{"-K", "--components"}, {"-h", "--help"}, {"-q", "--quiet"}});
+    if (args.has("--help")) {
+        std::fputs(kHelp, stdout);
+        return 0;
+    }
+    if (args.positional().size() != 1) throw ParameterError("expected one input FOLDER (see --help)");
+    EvaluationSettings settings;
+    settings.trainEvery = args.integer("--train-every", settings.trainEvery);
+    settings.componentCounts = args.integers("--components", settings.componentCounts);
+    settings.methods.clear();
+    for (const std::string& m : args.list("--method", {"dg", "vertex"})) settings.methods.push_back(parseMethod(m));
+    settings.base = parseSettings(args);  // K and method are set per row
+    const DecompositionSettings& base = settings.base;
+    for (int K : settings.componentCounts) {
+        SplocsParams check = base.solver;
+        check.components = K;
+        validate(check, 1 << 30);  // element count is checked per method later
+    }
+
+    ProgressPrinter printer(args.has("--quiet"));
+    const MeshSequence sequence = loadInput(args.positional()[0], printer.callback());
+    printer.finishLine();
+    const int trainCount = (sequence.frameCount() + settings.trainEvery - 1) / settings.trainEvery;
+    std::printf("%s: %d frames (%d train: every %dth from 0; %d test), %d vertices, %d triangles%s\n",
+                args.positional()[0].c_str(), sequence.frameCount(), trainCount, settings.trainEvery,
+                sequence.frameCount() - trainCount, sequence.vertexCount(), sequence.triangleCount(),
+                base.align ? ", rigidly aligned" : "");
+    std::printf("errors on the test frames, normalised units (longest bounding-box side = 1)\n");
+    std::printf("%-7s %4s %9s %9s %9s %9s %9s %8s %8s\n", "method", "K", "E_rms", "KG", "STED", "STED_s", "STED_t",
+                "support", "seconds");
+    std::fflush(stdout);
+    std::ostringstream csv;
+    csv << "method,K,E_rms,KG,STED,STED_s,STED_t,support,seconds\n";
+    const auto rows = evaluateHeldOut(sequence, settings, printer.callback(), [&](const EvaluationRow& r) {
+        printer.finishLine();
+        std::printf("%-7s %4d %9.4f %9.4f %9.6f %9.6f %9.4f %7.1f%% %8.2f\n", methodName(r.method), r.components, r.erms,
+                    r.kg, r.sted, r.stedSpatial, r.stedTemporal, 100 * r.support, r.seconds);
+        std::fflush(stdout);
+        char line[512];
+        std::snprintf(line, sizeof line, "%s,%d,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.4f\n", methodName(r.method),
+                      r.components, r.erms, r.kg, r.sted, r.stedSpatial, r.stedTemporal, r.support, r.seconds);
+        csv << line;
+    });
+    if (args.has("--csv")) {
+        writeFileAtomically(args.text("--csv"), csv.str());
+        std::printf("wrote %s\n", args.text("--csv").c_str());
+    }
+    return rows.empty() ? 1 : 0;
+}
+
+}  // namespace sdg::cli

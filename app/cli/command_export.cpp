@@ -1,0 +1,69 @@
+#include <cstdio>
+#include <filesystem>
+
+#include "commands.h"
+#include "sparsedg/errors.h"
+#include "sparsedg/mesh_io.h"
+#include "sparsedg/pose_model.h"
+#include "sparsedg/result_file.h"
+
+namespace sdg::cli {
+
+namespace {
+
+const char* kHelp =
+    "usage: sparsedg export RESULT.h5 -o OUT (--animation | --components [--weight W] | --splocs)\n"
+    "\n"
+    "  --animation      the reconstructed animation, one OBJ per frame: OUT/frame_0000.obj, ...\n"
+    "  --components     each component applied at weight W (default 1) to the reference:\n"
+    "                   OUT/component_000.obj, ...\n"
+    "  --splocs         a components file in the reference SPLOCS tool's layout (OUT is a .h5 file;\n"
+    "                   vertex-method results only)\n"
+    "All meshes are in the input's units.\n";
+
+std::string numbered(const std::string& folder, const char* stem, int i, int count) {
+    char name[64];
+    std::snprintf(name, sizeof name, "%s_%0*d.obj", stem, count > 9999 ? 6 : (count > 999 ? 4 : (count > 99 ? 3 : 4)), i);
+    return (std::filesystem::u8path(folder) / name).string();
+}
+
+}  // namespace
+
+int runExport(int argc, char** argv) {
+    const Arguments args(argc, argv, 2, {"--help", "--animation", "--components", "--splocs"}, {"--output", "--weight"},
+                         {{"-o", "--output"}, {"-h", "--help"}});
+    if (args.has("--help")) {
+        std::fputs(kHelp, stdout);
+        return 0;
+    }
+    if (args.positional().size() != 1) throw ParameterError("expected one RESULT.h5 (see --help)");
+    if (!args.has("--output")) throw ParameterError("the output is missing: -o OUT");
+    const int modes = args.has("--animation") + args.has("--components") + args.has("--splocs");
+    if (modes != 1) throw ParameterError("choose exactly one of --animation, --components, --splocs");
+    const Decomposition d = loadDecomposition(args.positional()[0]);
+    const std::string out = args.text("--output");
+    if (args.has("--splocs")) {
+        saveSplocsComponents(out, d);
+        std::printf("wrote %s (%d components)\n", out.c_str(), d.componentCount());
+        return 0;
+    }
+    std::filesystem::create_directories(std::filesystem::u8path(out));
+    const PoseModel model(d);
+    if (args.has("--animation")) {
+        for (int f = 0; f < d.frameCount(); ++f)
+            writeObj(numbered(out, "frame", f, d.frameCount()), model.frame(f), d.faces, "frame " + std::to_string(f));
+        std::printf("wrote %d frames to %s\n", d.frameCount(), out.c_str());
+    } else {
+        const double weight = args.number("--weight", 1.0);
+        for (int k = 0; k < d.componentCount(); ++k) {
+            Eigen::VectorXd w = Eigen::VectorXd::Zero(d.componentCount());
+            w(k) = weight;
+            writeObj(numbered(out, "component", k, d.componentCount()), model.pose(w), d.faces,
+                     "component " + std::to_string(k) + " at weight " + std::to_string(weight));
+        }
+        std::printf("wrote %d components to %s\n", d.componentCount(), out.c_str());
+    }
+    return 0;
+}
+
+}  // namespace sdg::cli

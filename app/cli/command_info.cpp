@@ -1,0 +1,42 @@
+#include <cstdio>
+
+#include "commands.h"
+#include "sparsedg/errors.h"
+#include "sparsedg/result_file.h"
+
+namespace sdg::cli {
+
+int runInfo(int argc, char** argv) {
+    const Arguments args(argc, argv, 2, {"--help"}, {}, {{"-h", "--help"}});
+    if (args.has("--help") || args.positional().size() != 1) {
+        std::fputs("usage: sparsedg info RESULT.h5\n\nPrints the parameters and components of a saved decomposition.\n",
+                   args.has("--help") ? stdout : stderr);
+        return args.has("--help") ? 0 : 2;
+    }
+    const Decomposition d = loadDecomposition(args.positional()[0]);
+    const SplocsParams& p = d.settings.solver;
+    std::printf("%s\n", args.positional()[0].c_str());
+    std::printf("  method        %s\n", d.method() == Method::Vertex ? "vertex (SPLOCS on vertex displacements)"
+                                                                     : "dg (deformation gradients)");
+    std::printf("  mesh          %d vertices, %d triangles; %d frames\n", static_cast<int>(d.reference.rows()),
+                static_cast<int>(d.faces.rows()), d.frameCount());
+    std::printf("  components    K = %d, d_min %g, d_max %g, lambda %g, rho %g\n", d.componentCount(), p.dMin, p.dMax,
+                p.lambda, p.rho);
+    std::printf("  iterations    %d run of %d (ADMM %d, tolerance %g)%s\n", d.solver.iterationsRun, p.iterations,
+                p.admmIterations, p.tolerance, d.settings.compat ? ", compat mode" : "");
+    std::printf("  weights       %s\n", p.constraint == WeightConstraint::Signed ? "signed, max |w| = 1" : "0 <= w <= 1");
+    std::printf("  preprocessing %s; normalisation scale %g, offset (%g, %g, %g)\n",
+                d.frameMotions.empty() ? "no alignment" : "rigidly aligned", d.normalization.scale,
+                d.normalization.offset(0), d.normalization.offset(1), d.normalization.offset(2));
+    if (!d.solver.objective.empty())
+        std::printf("  objective     %.6f (first iteration %.6f)\n", d.solver.objective.back(), d.solver.objective.front());
+    std::printf("\n  %4s %8s %10s %8s %10s\n", "k", "centre", "support", "peak", "max weight");
+    for (int k = 0; k < d.componentCount(); ++k) {
+        const Eigen::VectorXd m = d.componentMagnitude(k);
+        std::printf("  %4d %8d %9.1f%% %8.4f %10.4f\n", k, d.solver.centres.empty() ? -1 : d.solver.centres[k],
+                    100 * d.supportShare(k), m.size() ? m.maxCoeff() : 0.0, d.solver.weights.col(k).cwiseAbs().maxCoeff());
+    }
+    return 0;
+}
+
+}  // namespace sdg::cli

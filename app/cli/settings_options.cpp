@@ -1,0 +1,48 @@
+#include <filesystem>
+
+#include "commands.h"
+#include "sparsedg/errors.h"
+#include "sparsedg/result_file.h"
+#include "sparsedg/sequence_loader.h"
+
+namespace sdg::cli {
+
+std::set<std::string> settingsFlags() { return {"--signed-weights", "--align", "--compat"}; }
+
+std::set<std::string> settingsOptions() {
+    return {"--dmin", "--dmax", "--lambda", "--iterations", "--admm-iterations",
+            "--rho", "--tolerance", "--heat-m", "--threads"};
+}
+
+DecompositionSettings parseSettings(const Arguments& args) {
+    DecompositionSettings s;
+    SplocsParams& p = s.solver;
+    p.dMin = args.number("--dmin", p.dMin);
+    p.dMax = args.number("--dmax", p.dMax);
+    p.lambda = args.number("--lambda", p.lambda);
+    p.iterations = args.integer("--iterations", p.iterations);
+    p.admmIterations = args.integer("--admm-iterations", p.admmIterations);
+    p.rho = args.number("--rho", p.rho);
+    p.tolerance = args.number("--tolerance", p.tolerance);
+    if (args.has("--signed-weights")) p.constraint = WeightConstraint::Signed;
+    s.align = args.has("--align");
+    s.compat = args.has("--compat");
+    p.compat = s.compat;
+    s.heatTimeFactor = args.number("--heat-m", s.compat ? 10.0 : 1.0);
+    s.threads = args.integer("--threads", 0);
+    if (s.threads < 0) throw ParameterError("--threads must be 0 (all cores) or more, got " + std::to_string(s.threads));
+    if (s.compat && s.align) throw ParameterError("--compat and --align exclude each other: compat mode expects aligned data");
+    return s;
+}
+
+MeshSequence loadInput(const std::string& path, const ProgressCallback& progress) {
+    namespace fs = std::filesystem;
+    if (fs::is_regular_file(fs::u8path(path))) {
+        const std::string ext = fs::u8path(path).extension().string();
+        if (ext == ".h5" || ext == ".hdf5") return loadSplocsAnimation(path);
+        throw InputError(path, 0, "expected a folder of frames or an HDF5 animation file (.h5)");
+    }
+    return loadSequenceFolder(path, progress);
+}
+
+}  // namespace sdg::cli

@@ -1,0 +1,1 @@
+# GUI tests (Qt6 + VTK), run under xvfb-run; see app/studio.

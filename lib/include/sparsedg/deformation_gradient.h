@@ -32,6 +32,9 @@ public:
 
     int triangleCount() const { return static_cast<int>(normals_.size()); }
     const Eigen::Vector3d& normal(int triangle) const { return normals_[triangle]; }
+    // R^-1 Q2^T of the reference edges: J = V' * pseudoInverse for deformed edges V'.
+    const Eigen::Matrix<double, 2, 3>& pseudoInverse(int triangle) const { return pseudoInverse_[triangle]; }
+    const Triangles& faces() const { return faces_; }
 
     Eigen::Matrix3d gradient(int triangle, const Positions& frame) const;
     Matrix3dList gradients(const Positions& frame) const;
@@ -42,8 +45,11 @@ public:
 
 private:
     Triangles faces_;
+    int vertexCount_ = 0;
     std::vector<Eigen::Matrix<double, 2, 3>, Eigen::aligned_allocator<Eigen::Matrix<double, 2, 3>>> pseudoInverse_;  // R^-1 Q2^T
     std::vector<Eigen::Vector3d, Eigen::aligned_allocator<Eigen::Vector3d>> normals_;
+    // Orthonormal reference tangent basis [t1 t2] with t1 x t2 = n (closed-form polar in features()).
+    std::vector<Eigen::Matrix<double, 3, 2>, Eigen::aligned_allocator<Eigen::Matrix<double, 3, 2>>> tangents_;
 };
 
 }  // namespace sdg

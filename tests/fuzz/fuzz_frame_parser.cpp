@@ -1,0 +1,49 @@
+// libFuzzer target for the strict frame readers: every input must either parse into a mesh that
+// satisfies the reader's contract or throw sdg::Error. Any other exception, a sanitizer report
+// or a broken invariant is a bug. Build and run with tests/fuzz/run_fuzz.sh.
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <string>
+#include <string_view>
+
+#include "sparsedg/errors.h"
+#include "sparsedg/mesh_io.h"
+
+namespace {
+
+// What callers rely on: finite positions, polygons of >= 3 distinct in-range indices.
+void checkContract(const sdg::PolygonMesh& mesh) {
+    if (mesh.vertices.rows() == 0 || mesh.polygons.empty()) std::abort();
+    if (!mesh.vertices.allFinite()) std::abort();
+    size_t triangles = 0;
+    for (const auto& polygon : mesh.polygons) {
+        if (polygon.size() < 3) std::abort();
+        for (size_t i = 0; i < polygon.size(); ++i) {
+            if (polygon[i] < 0 || polygon[i] >= mesh.vertices.rows()) std::abort();
+            for (size_t j = 0; j < i; ++j)
+                if (polygon[i] == polygon[j]) std::abort();
+        }
+        triangles += polygon.size() - 2;
+    }
+    if (static_cast<size_t>(sdg::triangulate(mesh.polygons).rows()) != triangles) std::abort();
+}
+
+template <typename Parser>
+void run(Parser parse, std::string_view text, const char* name) {
+    try {
+        checkContract(parse(text, name));
+    } catch (const sdg::Error&) {
+        // Rejected input: the expected outcome for most fuzz data.
+    }
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+    const std::string_view text(reinterpret_cast<const char*>(data), size);
+    run(sdg::parseObj, text, "fuzz.obj");
+    run(sdg::parseOff, text, "fuzz.off");
+    run(sdg::parsePly, text, "fuzz.ply");
+    return 0;
+}

@@ -1,0 +1,24 @@
+#!/usr/bin/env bash
+# Builds the frame-parser fuzzer with clang (libFuzzer + ASan + UBSan) into a temporary folder and
+# runs it on a copy of the seed corpus, so the checked-in corpus never changes.
+# Usage: tests/fuzz/run_fuzz.sh [seconds=600]   (FUZZ_OUT overrides the work folder)
+set -euo pipefail
+
+seconds="${1:-600}"
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
+out="${FUZZ_OUT:-/tmp/sparsedg-fuzz}"
+mkdir -p "$out"
+
+clang++ -std=c++17 -g -O1 -fno-omit-frame-pointer \
+  -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined \
+  -I"$root/lib/include" -I/usr/include/eigen3 \
+  "$root/tests/fuzz/fuzz_frame_parser.cpp" "$root/lib/src/mesh_io.cpp" "$root/lib/src/progress.cpp" \
+  -o "$out/fuzz_frame_parser"
+
+rm -rf "$out/corpus"
+cp -r "$root/tests/fuzz/corpus" "$out/corpus"
+
+# Crashing inputs are written to $out/crash-*; reproduce with: $out/fuzz_frame_parser <file>
+cd "$out"
+exec "$out/fuzz_frame_parser" -max_total_time="$seconds" -max_len=8192 -timeout=10 -rss_limit_mb=2048 \
+  -dict="$root/tests/fuzz/frame_parser.dict" -print_final_stats=1 -artifact_prefix="$out/" "$out/corpus"

@@ -96,7 +96,7 @@ TEST_CASE("cli: decompose, info, reconstruct and export on a small sequence", "[
             REQUIRE(test::runCli("decompose " + quoted(dir.file("my frames")) + " -o " + quoted(result) + " -K 4 --method " +
                                      method + " --iterations 3",
                                  &out) == 0);
-            CHECK_THAT(out, Catch::Contains("iteration 003, E="));
+            CHECK_THAT(out, Catch::Contains("iteration 002, E="));
             REQUIRE(fs::exists(result));
             REQUIRE(test::runCli("info " + quoted(result), &out) == 0);
             CHECK_THAT(out, Catch::Contains("K = 4"));

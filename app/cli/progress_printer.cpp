@@ -32,7 +32,8 @@ bool ProgressPrinter::onProgress(const ProgressInfo& info) {
     if (quiet_) return true;
     if (info.stage == "iteration") {
         finishLine();
-        std::fprintf(stderr, "iteration %03d, E=%f\n", info.step, info.objective);
+        // 0-based and formatted as the reference SPLOCS tool prints it, so traces can be diffed.
+        std::fprintf(stderr, "iteration %03d, E=%f\n", info.step - 1, info.objective);
         return true;
     }
     const auto now = std::chrono::steady_clock::now();

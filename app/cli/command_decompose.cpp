@@ -33,6 +33,15 @@ const char* kHelp =
     "  --compat                 reproduce the reference SPLOCS implementation exactly (no\n"
     "                           normalisation or alignment, its geodesics and its solver defects)\n"
     "  --threads N              threads (default: all cores)\n"
+    "\n"
+    "Beyond the paper (see README):\n"
+    "  --global-motion on|off|auto  remove each frame's rigid motion, keep it and re-apply it to\n"
+    "                           frames (auto: on for dg, off for vertex); precedence over --align\n"
+    "  --rotation-lifting on|off|auto  consistent rotation vectors past pi (auto: when a rotation\n"
+    "                           exceeds 0.9 pi)\n"
+    "  --stretch linear|log     stretch features P - I (paper) or log P\n"
+    "  --lambda-scaling none|block  sparsity weight per block: lambda, or lambda sqrt(b/3)\n"
+    "  --paper                  the paper's exact behaviour for all of the above\n"
     "  -q, --quiet              no progress output\n";
 
 }  // namespace

@@ -4,6 +4,7 @@
 #include <omp.h>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <cmath>
 #include <memory>
 #include <sstream>
@@ -12,6 +13,7 @@
 #include "sparsedg/errors.h"
 #include "sparsedg/heat_geodesics.h"
 #include "sparsedg/memory_estimate.h"
+#include "sparsedg/rotation_lifting.h"
 
 namespace sdg {
 
@@ -21,6 +23,36 @@ Method parseMethod(const std::string& name) {
     if (name == "dg" || name == "deformation-gradient" || name == "deformation-gradients") return Method::DeformationGradient;
     if (name == "vertex" || name == "splocs") return Method::Vertex;
     throw ParameterError("unknown method '" + name + "' (expected dg or vertex)");
+}
+
+const char* toggleName(Toggle toggle) {
+    return toggle == Toggle::On ? "on" : toggle == Toggle::Off ? "off" : "auto";
+}
+
+Toggle parseToggle(const std::string& name, const std::string& option) {
+    if (name == "on") return Toggle::On;
+    if (name == "off") return Toggle::Off;
+    if (name == "auto") return Toggle::Auto;
+    throw ParameterError(option + " expects on, off or auto, got '" + name + "'");
+}
+
+bool DecompositionSettings::usesGlobalMotion() const {
+    if (compat) return false;
+    return globalMotion == Toggle::On || (globalMotion == Toggle::Auto && method == Method::DeformationGradient);
+}
+
+void DecompositionSettings::setPaperMode() {
+    globalMotion = Toggle::Off;
+    rotationLifting = Toggle::Off;
+    stretch = StretchRepresentation::Linear;
+    blockScaledLambda = false;
+    solver.tolerance = 0;
+    solver.iterations = 10;
+}
+
+Positions PreparedSequence::toInputPlacement(int f, const Positions& x) const {
+    if (!globalMotion || frameMotions.empty()) return x;  // --align alone: the aligned placement
+    return normalization.toNormalised(frameMotions.at(f).applyInverse(normalization.toInput(x)));
 }
 
 int Decomposition::elementCount() const {
@@ -44,6 +76,23 @@ double Decomposition::supportShare(int k) const {
 }
 
 namespace {
+
+// Principal log angles this close to pi suggest that some rotation wrapped around.
+constexpr double kAutoLiftingAngle = 0.9 * M_PI;
+
+// Rigid motion worth removing: a rotation above 5 degrees or a translation above 5% of the
+// reference's bounding-box diagonal in some frame.
+bool significantMotion(const std::vector<RigidMotion>& motions, const Positions& reference) {
+    const double diagonal = (reference.colwise().maxCoeff() - reference.colwise().minCoeff()).norm();
+    const Eigen::RowVector3d centroid = reference.colwise().mean();
+    for (const RigidMotion& m : motions) {
+        const double angle = Eigen::AngleAxisd(m.rotation).angle();
+        // How far the motion moves the reference centroid: rotation about the origin included.
+        const double shift = (centroid * m.rotation.transpose() + m.translation - centroid).norm();
+        if (angle > 5.0 * M_PI / 180.0 || shift > 0.05 * diagonal) return true;
+    }
+    return false;
+}
 
 // Sets the thread count for OpenMP loops and Eigen's products for the lifetime of the object.
 class ThreadScope {
@@ -74,11 +123,19 @@ PreparedSequence prepareSequence(const MeshSequence& sequence, const Decompositi
     prepared.frameNames = sequence.frameNames;
     prepared.frames = sequence.frames;
     if (settings.compat) return prepared;  // the reference solver receives aligned, normalised data
-    if (settings.align) {
+    const bool motionWanted = settings.usesGlobalMotion();
+    if (settings.align || motionWanted) {
         prepared.frameMotions.resize(F);
-        for (int f = 0; f < F; ++f) {
-            prepared.frameMotions[f] = kabsch(sequence.frames[f], sequence.frames[0]);
-            prepared.frames[f] = prepared.frameMotions[f].apply(sequence.frames[f]);
+        for (int f = 0; f < F; ++f) prepared.frameMotions[f] = kabsch(sequence.frames[f], sequence.frames[0]);
+        // Auto: only real rigid motion is removed. On local deformations (a face, a waving hand)
+        // the best-fit motion is a small artefact of the deformation itself, and removing it
+        // would put a little rotation into every triangle and spread the components.
+        prepared.globalMotion = settings.globalMotion == Toggle::On ||
+                                (motionWanted && significantMotion(prepared.frameMotions, sequence.frames[0]));
+        if (!settings.align && !prepared.globalMotion) {
+            prepared.frameMotions.clear();
+        } else {
+            for (int f = 0; f < F; ++f) prepared.frames[f] = prepared.frameMotions[f].apply(sequence.frames[f]);
         }
     }
     prepared.normalization = computeNormalization(prepared.frames);
@@ -90,6 +147,7 @@ PreparedSequence selectFrames(const PreparedSequence& prepared, const std::vecto
     PreparedSequence subset;
     subset.faces = prepared.faces;
     subset.normalization = prepared.normalization;
+    subset.globalMotion = prepared.globalMotion;
     for (int f : frames) {
         subset.frames.push_back(prepared.frames.at(f));
         if (f < static_cast<int>(prepared.frameNames.size())) subset.frameNames.push_back(prepared.frameNames[f]);
@@ -111,6 +169,7 @@ Decomposition decomposePrepared(const PreparedSequence& prepared, const Decompos
     result.frameNames = prepared.frameNames;
     result.normalization = prepared.normalization;
     result.frameMotions = prepared.frameMotions;
+    result.globalMotion = prepared.globalMotion;
     result.reference = prepared.frames[0];
     const bool vertexMode = settings.method == Method::Vertex;
     const int b = vertexMode ? 3 : 9;
@@ -144,12 +203,23 @@ Decomposition decomposePrepared(const PreparedSequence& prepared, const Decompos
         const DeformationGradients gradients(result.reference, result.faces);
         for (int f = 0; f < F; ++f) {
             reportProgress(progress, {"features", f + 1, F, 0.0, {}});
-            setRow(X, f, gradients.features(prepared.frames[f]));
+            setRow(X, f, gradients.features(prepared.frames[f], settings.stretch));
+        }
+        const bool lift = settings.rotationLifting == Toggle::On ||
+                          (settings.rotationLifting == Toggle::Auto && !settings.compat &&
+                           maxRotationAngle(X) > kAutoLiftingAngle);
+        if (lift) {
+            reportProgress(progress, {"features", F, F, 0.0, "making rotation vectors consistent"});
+            RotationLifting(result.faces).liftSequence(X);
+            result.rotationsLifted = true;
         }
     }
+    // The settings keep the user's lambda; the solver gets the per-block one.
+    SplocsParams params = result.settings.solver;
+    if (!vertexMode && settings.blockScaledLambda) params.lambda *= std::sqrt(b / 3.0);
     if (!X.allFinite()) throw InputError("the features contain NaN or infinite values (a degenerate frame?)");
 
-    result.solver = solveSplocs(X, b, distances, result.settings.solver, progress);
+    result.solver = solveSplocs(X, b, distances, params, progress);
     return result;
 }
 

@@ -1,5 +1,6 @@
 #include "sparsedg/deformation_gradient.h"
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 #include <Eigen/QR>
 #include <Eigen/SVD>
@@ -77,6 +78,23 @@ Eigen::Matrix3d stretchMatrix(const Eigen::Matrix<double, 6, 1>& v) {
     return p;
 }
 
+Eigen::Matrix<double, 6, 1> encodeStretch(const Eigen::Matrix3d& stretch, StretchRepresentation representation) {
+    if (representation == StretchRepresentation::Linear) return stretchVector(stretch);
+    // P is symmetric positive definite (eigenvalues s1, s2 and 1 along n); a collapsed triangle
+    // has s2 = 0, whose log is clamped so that the features stay finite.
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(stretch);
+    const Eigen::Vector3d logs = eig.eigenvalues().cwiseMax(1e-12).array().log();
+    const Eigen::Matrix3d l = eig.eigenvectors() * logs.asDiagonal() * eig.eigenvectors().transpose();
+    return stretchVector(l + Eigen::Matrix3d::Identity());
+}
+
+Eigen::Matrix3d decodeStretch(const Eigen::Matrix<double, 6, 1>& p, StretchRepresentation representation) {
+    if (representation == StretchRepresentation::Linear) return stretchMatrix(p);
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(stretchMatrix(p) - Eigen::Matrix3d::Identity());
+    const Eigen::Vector3d exps = eig.eigenvalues().array().exp();
+    return eig.eigenvectors() * exps.asDiagonal() * eig.eigenvectors().transpose();
+}
+
 DeformationGradients::DeformationGradients(const Positions& reference, const Triangles& faces)
     : faces_(faces), vertexCount_(static_cast<int>(reference.rows())) {
     const int m = static_cast<int>(faces.rows());
@@ -115,7 +133,7 @@ Matrix3dList DeformationGradients::gradients(const Positions& frame) const {
     return result;
 }
 
-Features DeformationGradients::features(const Positions& frame) const {
+Features DeformationGradients::features(const Positions& frame, StretchRepresentation stretch) const {
     if (frame.rows() != vertexCount_)
         throw InputError("deformation gradients: the frame has " + std::to_string(frame.rows()) +
                          " vertices, the reference " + std::to_string(vertexCount_));
@@ -127,12 +145,12 @@ Features DeformationGradients::features(const Positions& frame) const {
         PolarDecomposition polar;
         if (!tangentPolar(j, tangents_[f], normals_[f], polar)) polar = polarDecomposition(j, normals_[f]);
         q.row(f).head<3>() = rotationLog(polar.rotation).transpose();
-        q.row(f).tail<6>() = stretchVector(polar.stretch).transpose();
+        q.row(f).tail<6>() = encodeStretch(polar.stretch, stretch).transpose();
     }
     return q;
 }
 
-Matrix3dList DeformationGradients::gradientsFromFeatures(const Features& q) const {
+Matrix3dList DeformationGradients::gradientsFromFeatures(const Features& q, StretchRepresentation stretch) const {
     const int m = triangleCount();
     if (q.rows() != m)
         throw InputError("deformation gradients: " + std::to_string(q.rows()) + " feature rows for " +
@@ -142,7 +160,7 @@ Matrix3dList DeformationGradients::gradientsFromFeatures(const Features& q) cons
     for (int f = 0; f < m; ++f) {
         const Eigen::Vector3d u = q.row(f).head<3>().transpose();
         const Eigen::Matrix<double, 6, 1> p = q.row(f).tail<6>().transpose();
-        result[f] = rotationExp(u) * stretchMatrix(p);
+        result[f] = rotationExp(u) * decodeStretch(p, stretch);
     }
     return result;
 }

@@ -7,12 +7,14 @@
 #include "sparsedg/deformation_gradient.h"
 #include "sparsedg/errors.h"
 #include "sparsedg/pose_reconstructor.h"
+#include "sparsedg/rotation_lifting.h"
 
 namespace sdg {
 
 struct PoseModel::Impl {
     const Decomposition& d;
     std::optional<PoseReconstructor> reconstructor;  // deformation gradients only
+    std::optional<RotationLifting> lifting;          // for unseen frames, when the training was lifted
     // Incremental evaluation: the last weights and their features.
     mutable std::mutex mutex;
     mutable Eigen::VectorXd lastWeights;
@@ -21,6 +23,7 @@ struct PoseModel::Impl {
     explicit Impl(const Decomposition& decomposition) : d(decomposition) {
         if (d.method() == Method::DeformationGradient) {
             reconstructor.emplace(d.reference, d.faces);
+            if (d.rotationsLifted) lifting.emplace(d.faces);
         }
     }
 
@@ -67,7 +70,7 @@ Positions PoseModel::poseNormalised(const Eigen::VectorXd& weights, const Positi
         return p;
     }
     const Features f = Eigen::Map<const Features>(q.data(), d.faces.rows(), 9);
-    return impl_->reconstructor->fromFeatures(f, target ? *target : d.reference);
+    return impl_->reconstructor->fromFeatures(f, target ? *target : d.reference, d.settings.stretch);
 }
 
 Positions PoseModel::pose(const Eigen::VectorXd& weights) const {
@@ -78,7 +81,9 @@ Positions PoseModel::frame(int f) const {
     const Decomposition& d = impl_->d;
     if (f < 0 || f >= d.frameCount())
         throw ParameterError("frame " + std::to_string(f) + " is out of range (0.." + std::to_string(d.frameCount() - 1) + ")");
-    return pose(d.solver.weights.row(f).transpose());
+    const Positions aligned = d.normalization.toInput(poseNormalised(d.solver.weights.row(f).transpose()));
+    // With global motion the frame goes back to where it was in the input.
+    return d.globalMotion && !d.frameMotions.empty() ? d.frameMotions.at(f).applyInverse(aligned) : aligned;
 }
 
 Eigen::RowVectorXd PoseModel::featuresOfFrame(const Positions& frame) const {
@@ -90,8 +95,10 @@ Eigen::RowVectorXd PoseModel::featuresOfFrame(const Positions& frame) const {
         const Positions disp = frame - d.reference;
         return Eigen::Map<const Eigen::RowVectorXd>(disp.data(), disp.size());
     }
-    const Features q = impl_->reconstructor->gradientOperator().features(frame);
-    return Eigen::Map<const Eigen::RowVectorXd>(q.data(), q.size());
+    const Features q = impl_->reconstructor->gradientOperator().features(frame, d.settings.stretch);
+    Eigen::RowVectorXd row = Eigen::Map<const Eigen::RowVectorXd>(q.data(), q.size());
+    if (impl_->lifting) impl_->lifting->liftFrame(row, nullptr);
+    return row;
 }
 
 Eigen::VectorXd PoseModel::fitWeights(const Positions& frame, double ridge) const {

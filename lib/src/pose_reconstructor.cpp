@@ -205,8 +205,9 @@ Positions PoseReconstructor::fromGradients(const Matrix3dList& gradients, const 
     return impl_->solve(gradients, centroidTarget);
 }
 
-Positions PoseReconstructor::fromFeatures(const Features& q, const Positions& centroidTarget) const {
-    return impl_->solve(impl_->gradients.gradientsFromFeatures(q), centroidTarget);
+Positions PoseReconstructor::fromFeatures(const Features& q, const Positions& centroidTarget,
+                                          StretchRepresentation stretch) const {
+    return impl_->solve(impl_->gradients.gradientsFromFeatures(q, stretch), centroidTarget);
 }
 
 const DeformationGradients& PoseReconstructor::gradientOperator() const { return impl_->gradients; }

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "sparsedg/deformation_gradient.h"
 #include "sparsedg/mesh.h"
 #include "sparsedg/preprocess.h"
 #include "sparsedg/progress.h"
@@ -18,13 +19,32 @@ enum class Method {
 const char* methodName(Method method);  // "dg" / "vertex"
 Method parseMethod(const std::string& name);  // throws ParameterError
 
+enum class Toggle { Auto, On, Off };
+const char* toggleName(Toggle toggle);       // "auto" / "on" / "off"
+Toggle parseToggle(const std::string& name, const std::string& option);  // throws ParameterError
+
 struct DecompositionSettings {
     Method method = Method::DeformationGradient;
     SplocsParams solver;
     double heatTimeFactor = 1.0;  // m of the heat method (compat mode uses 10)
-    bool align = false;           // rigid alignment of every frame onto frame 0 before normalising
+    bool align = false;           // rigid alignment of every frame onto frame 0, motion discarded
     bool compat = false;          // reference behaviour: no normalisation/alignment, reference geodesics
     int threads = 0;              // 0 = all cores
+    // Beyond the paper (METHOD.md section 9; the paper's behaviour is Off / Off / Linear / false):
+    // remove each frame's rigid motion before the features, keep it, re-apply it to frames.
+    // Auto = on for deformation gradients when some frame moves rigidly by more than 5 degrees or
+    // 5% of the diagonal, off for vertices. Takes precedence over `align`.
+    Toggle globalMotion = Toggle::Auto;
+    // Consistent rotation vectors over triangles and time. Auto = when a rotation exceeds 0.9 pi.
+    Toggle rotationLifting = Toggle::Auto;
+    StretchRepresentation stretch = StretchRepresentation::Linear;
+    // Sparsity weight per block of b numbers = lambda sqrt(b / 3): the same meaning for the
+    // 9-number gradient blocks as for 3-number vertex blocks (group lasso's sqrt(group size)).
+    bool blockScaledLambda = false;
+
+    bool usesGlobalMotion() const;
+    // The paper's (and reference's) exact choices for every option above.
+    void setPaperMode();
 };
 
 struct Decomposition {
@@ -34,6 +54,8 @@ struct Decomposition {
     Positions reference;                  // frame 0 in the decomposition's (normalised, aligned) space
     Normalization normalization;          // maps that space back to input units
     std::vector<RigidMotion> frameMotions;  // per frame, when alignment was applied (else empty)
+    bool globalMotion = false;            // frames are reproduced with their motion re-applied
+    bool rotationsLifted = false;         // rotation vectors were made consistent (RotationLifting)
     SplocsResult solver;                  // W, C (in feature units: normalised displacement or q), ...
 
     Method method() const { return settings.method; }
@@ -54,6 +76,11 @@ struct PreparedSequence {
     std::vector<std::string> frameNames;
     Normalization normalization;            // decomposition space -> input units
     std::vector<RigidMotion> frameMotions;  // input frame -> aligned placement (empty: none)
+    bool globalMotion = false;              // the motions are to be re-applied (not discarded)
+
+    // Frame f's positions (decomposition space) moved back to the input placement, still in
+    // normalised units: what errors are measured on when global motion is re-applied.
+    Positions toInputPlacement(int f, const Positions& x) const;
 };
 
 // Alignment and normalisation as `settings` ask (none in compat mode).

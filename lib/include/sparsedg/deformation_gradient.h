@@ -13,6 +13,11 @@ namespace sdg {
 using Features = Eigen::Matrix<double, Eigen::Dynamic, 9, Eigen::RowMajor>;
 using Matrix3dList = std::vector<Eigen::Matrix3d, Eigen::aligned_allocator<Eigen::Matrix3d>>;
 
+// How the stretch P enters the features: the paper's p = g(P - I), or g(log P). The log keeps a
+// few extremely stretched triangles from dominating X (a 22x stretch is 21 linearly, 3.1 as a log)
+// and makes blending multiplicative; both map the reference (P = I) to 0.
+enum class StretchRepresentation { Linear, Log };
+
 struct PolarDecomposition {
     Eigen::Matrix3d rotation;  // U, always a proper rotation
     Eigen::Matrix3d stretch;   // P = S + n n^T (symmetric)
@@ -23,6 +28,9 @@ PolarDecomposition polarDecomposition(const Eigen::Matrix3d& gradient, const Eig
 
 Eigen::Matrix<double, 6, 1> stretchVector(const Eigen::Matrix3d& stretch);
 Eigen::Matrix3d stretchMatrix(const Eigen::Matrix<double, 6, 1>& p);
+// The 6 stretch features of P in the chosen representation, and back.
+Eigen::Matrix<double, 6, 1> encodeStretch(const Eigen::Matrix3d& stretch, StretchRepresentation representation);
+Eigen::Matrix3d decodeStretch(const Eigen::Matrix<double, 6, 1>& p, StretchRepresentation representation);
 
 // Precomputes, for the reference mesh, the map from deformed edges to the minimum-norm
 // gradient J = V' R^-1 Q2^T, and the reference normals.
@@ -39,9 +47,10 @@ public:
     Eigen::Matrix3d gradient(int triangle, const Positions& frame) const;
     Matrix3dList gradients(const Positions& frame) const;
     // Features of a frame w.r.t. the reference (parallel over triangles).
-    Features features(const Positions& frame) const;
+    Features features(const Positions& frame, StretchRepresentation stretch = StretchRepresentation::Linear) const;
     // The inverse map q -> J = exp(u) P(p) (parallel over triangles).
-    Matrix3dList gradientsFromFeatures(const Features& q) const;
+    Matrix3dList gradientsFromFeatures(const Features& q,
+                                       StretchRepresentation stretch = StretchRepresentation::Linear) const;
 
 private:
     Triangles faces_;

@@ -21,7 +21,8 @@ public:
     // so that its centroid equals that of `centroidTarget`'s same component (pass the reference
     // for new poses, the original frame when reproducing a frame).
     Positions fromGradients(const Matrix3dList& gradients, const Positions& centroidTarget) const;
-    Positions fromFeatures(const Features& q, const Positions& centroidTarget) const;
+    Positions fromFeatures(const Features& q, const Positions& centroidTarget,
+                           StretchRepresentation stretch = StretchRepresentation::Linear) const;
 
     const DeformationGradients& gradientOperator() const;
 

@@ -14,6 +14,13 @@ enum class WeightConstraint {
     Signed,       // max_t |W_tk| = 1
 };
 
+// How the component (C) sub-problem is solved each outer iteration.
+enum class ComponentSolver {
+    Automatic,  // Admm in compat mode, Fast otherwise
+    Admm,       // the reference schedule: admmIterations dense ADMM steps (penalty rho)
+    Fast,       // active-set block coordinate descent on the same sub-problem, per element, to tolerance
+};
+
 struct SplocsParams {
     int components = 50;           // K
     double dMin = 0.1;             // support radius below which there is no penalty (normalised units)
@@ -25,6 +32,7 @@ struct SplocsParams {
     double tolerance = 0.0;        // stop when the objective falls by less than this, relative; 0 = never
     WeightConstraint constraint = WeightConstraint::NonNegative;
     bool compat = false;           // reproduce the reference implementation step by step (its defects included)
+    ComponentSolver componentSolver = ComponentSolver::Automatic;
 };
 
 // Throws ParameterError naming the parameter when a value is invalid for `elementCount` elements.

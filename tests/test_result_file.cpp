@@ -51,7 +51,7 @@ Decomposition handBuilt(Method method, bool motions) {
     d.settings.globalMotion = Toggle::Off;
     d.settings.rotationLifting = Toggle::On;
     d.settings.stretch = StretchRepresentation::Log;
-    d.settings.blockScaledLambda = true;
+    d.settings.lambdaScaling = LambdaScaling::Sqrt;
     d.globalMotion = motions;
     d.rotationsLifted = true;
     d.faces = mesh.faces;
@@ -106,7 +106,7 @@ void requireEqual(const Decomposition& a, const Decomposition& b) {
     CHECK(a.settings.globalMotion == b.settings.globalMotion);
     CHECK(a.settings.rotationLifting == b.settings.rotationLifting);
     CHECK(a.settings.stretch == b.settings.stretch);
-    CHECK(a.settings.blockScaledLambda == b.settings.blockScaledLambda);
+    CHECK(a.settings.lambdaScaling == b.settings.lambdaScaling);
     CHECK(a.globalMotion == b.globalMotion);
     CHECK(a.rotationsLifted == b.rotationsLifted);
     CHECK(a.faces == b.faces);

@@ -46,6 +46,7 @@ TEST_CASE("compat vertex mode reproduces the reference objective trace on splocs
     for (int K : {10, 50}) {
         DYNAMIC_SECTION("K = " << K) {
             DecompositionSettings s;
+            s.setPaperMode();  // the reference's schedule: 10 iterations, no tolerance
             s.method = Method::Vertex;
             s.compat = true;
             s.solver.components = K;
@@ -264,6 +265,7 @@ TEST_CASE("progress reports every iteration and cancellation stops the run", "[s
     s.method = Method::Vertex;
     s.solver.components = 3;
     s.solver.iterations = 5;
+    s.solver.tolerance = 0;  // all 5 iterations
     int iterations = 0;
     decompose(p.sequence, s, [&](const ProgressInfo& info) {
         iterations += info.stage == "iteration";

@@ -23,10 +23,11 @@ const char* kHelp =
     "  --dmin D, --dmax D       support radii in normalised units (longest bounding-box side = 1;\n"
     "                           default 0.1 and 0.7)\n"
     "  --lambda L               sparsity weight (default 2)\n"
-    "  --iterations N           outer iterations (default 10)\n"
+    "  --iterations N           outer iterations at most (default 100)\n"
     "  --admm-iterations N      ADMM steps per component update (default 10)\n"
     "  --rho R                  ADMM penalty (default 10)\n"
-    "  --tolerance T            stop when the objective falls by less than T (relative); 0 = never\n"
+    "  --tolerance T            stop when the objective falls by less than T (relative; default\n"
+    "                           1e-3); 0 = run all iterations\n"
     "  --signed-weights         weights in [-1, 1] instead of [0, 1]\n"
     "  --heat-m M               heat-method time factor (default 1; 10 with --compat)\n"
     "  --align                  remove each frame's rigid motion (Kabsch onto frame 0) first\n"
@@ -39,9 +40,11 @@ const char* kHelp =
     "                           frames (auto: on for dg, off for vertex); precedence over --align\n"
     "  --rotation-lifting on|off|auto  consistent rotation vectors past pi (auto: when a rotation\n"
     "                           exceeds 0.9 pi)\n"
-    "  --stretch linear|log     stretch features P - I (paper) or log P\n"
-    "  --lambda-scaling none|block  sparsity weight per block: lambda, or lambda sqrt(b/3)\n"
-    "  --paper                  the paper's exact behaviour for all of the above\n"
+    "  --stretch linear|log     stretch features P - I (paper) or log P (default log)\n"
+    "  --lambda-scaling none|sqrt|linear  sparsity weight per block of b numbers: lambda,\n"
+    "                           lambda sqrt(b/3) or lambda b/3 (default linear)\n"
+    "  --paper                  the paper's exact behaviour for all of the above, and its schedule\n"
+    "                           (10 iterations, no tolerance); implied by --compat\n"
     "  -q, --quiet              no progress output\n";
 
 }  // namespace

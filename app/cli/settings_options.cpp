@@ -47,9 +47,7 @@ DecompositionSettings parseSettings(const Arguments& args) {
         s.stretch = v == "log" ? StretchRepresentation::Log : StretchRepresentation::Linear;
     }
     if (args.has("--lambda-scaling")) {
-        const std::string v = args.text("--lambda-scaling");
-        if (v != "none" && v != "block") throw ParameterError("--lambda-scaling expects none or block, got '" + v + "'");
-        s.blockScaledLambda = v == "block";
+        s.lambdaScaling = parseLambdaScaling(args.text("--lambda-scaling"));
     }
     if (s.threads < 0) throw ParameterError("--threads must be 0 (all cores) or more, got " + std::to_string(s.threads));
     if (s.compat && s.align) throw ParameterError("--compat and --align exclude each other: compat mode expects aligned data");

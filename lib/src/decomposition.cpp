@@ -36,6 +36,24 @@ Toggle parseToggle(const std::string& name, const std::string& option) {
     throw ParameterError(option + " expects on, off or auto, got '" + name + "'");
 }
 
+const char* lambdaScalingName(LambdaScaling scaling) {
+    return scaling == LambdaScaling::Sqrt ? "sqrt" : scaling == LambdaScaling::Linear ? "linear" : "none";
+}
+
+LambdaScaling parseLambdaScaling(const std::string& name) {
+    if (name == "none") return LambdaScaling::None;
+    if (name == "sqrt") return LambdaScaling::Sqrt;
+    if (name == "linear") return LambdaScaling::Linear;
+    throw ParameterError("--lambda-scaling expects none, sqrt or linear, got '" + name + "'");
+}
+
+SplocsParams defaultSolverParams() {
+    SplocsParams p;
+    p.iterations = 100;
+    p.tolerance = 1e-3;
+    return p;
+}
+
 bool DecompositionSettings::usesGlobalMotion() const {
     if (compat) return false;
     return globalMotion == Toggle::On || (globalMotion == Toggle::Auto && method == Method::DeformationGradient);
@@ -45,7 +63,7 @@ void DecompositionSettings::setPaperMode() {
     globalMotion = Toggle::Off;
     rotationLifting = Toggle::Off;
     stretch = StretchRepresentation::Linear;
-    blockScaledLambda = false;
+    lambdaScaling = LambdaScaling::None;
     solver.tolerance = 0;
     solver.iterations = 10;
 }
@@ -216,7 +234,8 @@ Decomposition decomposePrepared(const PreparedSequence& prepared, const Decompos
     }
     // The settings keep the user's lambda; the solver gets the per-block one.
     SplocsParams params = result.settings.solver;
-    if (!vertexMode && settings.blockScaledLambda) params.lambda *= std::sqrt(b / 3.0);
+    if (settings.lambdaScaling == LambdaScaling::Sqrt) params.lambda *= std::sqrt(b / 3.0);
+    if (settings.lambdaScaling == LambdaScaling::Linear) params.lambda *= b / 3.0;
     if (!X.allFinite()) throw InputError("the features contain NaN or infinite values (a degenerate frame?)");
 
     result.solver = solveSplocs(X, b, distances, params, progress);

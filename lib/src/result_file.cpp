@@ -23,7 +23,7 @@
 //     global_motion     string   "auto" | "on" | "off", the setting (METHOD.md section 9)
 //     rotation_lifting  string   "auto" | "on" | "off", the setting
 //     stretch           string   "linear" | "log", stretch representation of the features
-//     block_scaled_lambda    int32  0/1, lambda scaled by sqrt(b / 3) per block
+//     lambda_scaling         string "none", "sqrt" or "linear": lambda per block of b numbers
 //     global_motion_applied  int32  0/1, frames are reproduced with their motion re-applied
 //     rotations_lifted       int32  0/1, rotation vectors were made consistent
 //     data_scale        float64  the 1/std(X) factor the solver applied
@@ -355,6 +355,9 @@ const Named<WeightConstraint> kConstraints[] = {{WeightConstraint::NonNegative, 
 const Named<ComponentSolver> kComponentSolvers[] = {
     {ComponentSolver::Automatic, "automatic"}, {ComponentSolver::Admm, "admm"}, {ComponentSolver::Fast, "fast"}};
 const Named<Toggle> kToggles[] = {{Toggle::Auto, "auto"}, {Toggle::On, "on"}, {Toggle::Off, "off"}};
+const Named<LambdaScaling> kLambdaScalings[] = {{LambdaScaling::None, "none"},
+                                                 {LambdaScaling::Sqrt, "sqrt"},
+                                                 {LambdaScaling::Linear, "linear"}};
 const Named<StretchRepresentation> kStretches[] = {{StretchRepresentation::Linear, "linear"},
                                                    {StretchRepresentation::Log, "log"}};
 
@@ -590,7 +593,7 @@ Decomposition readDecomposition(const std::string& path) {
     s.globalMotion = in.named("global_motion", kToggles);
     s.rotationLifting = in.named("rotation_lifting", kToggles);
     s.stretch = in.named("stretch", kStretches);
-    s.blockScaledLambda = in.intAttribute("block_scaled_lambda") != 0;
+    s.lambdaScaling = in.named("lambda_scaling", kLambdaScalings);
     d.globalMotion = in.intAttribute("global_motion_applied") != 0;
     d.rotationsLifted = in.intAttribute("rotations_lifted") != 0;
     d.solver.dataScale = in.doubleAttribute("data_scale");
@@ -700,7 +703,7 @@ void saveDecomposition(const std::string& path, const Decomposition& d) {
         out.attribute("global_motion", nameOf(kToggles, s.globalMotion));
         out.attribute("rotation_lifting", nameOf(kToggles, s.rotationLifting));
         out.attribute("stretch", nameOf(kStretches, s.stretch));
-        out.attribute("block_scaled_lambda", s.blockScaledLambda ? 1 : 0);
+        out.attribute("lambda_scaling", nameOf(kLambdaScalings, s.lambdaScaling));
         out.attribute("global_motion_applied", d.globalMotion ? 1 : 0);
         out.attribute("rotations_lifted", d.rotationsLifted ? 1 : 0);
         out.attribute("data_scale", d.solver.dataScale);

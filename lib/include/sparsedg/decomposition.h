@@ -20,30 +20,42 @@ const char* methodName(Method method);  // "dg" / "vertex"
 Method parseMethod(const std::string& name);  // throws ParameterError
 
 enum class Toggle { Auto, On, Off };
+
+// The sparsity weight applied to a block of b numbers: lambda (the paper), lambda sqrt(b/3)
+// (group lasso's sqrt of the group size, relative to vertex blocks) or lambda b/3.
+enum class LambdaScaling { None, Sqrt, Linear };
+const char* lambdaScalingName(LambdaScaling scaling);  // "none" / "sqrt" / "linear"
+LambdaScaling parseLambdaScaling(const std::string& name);  // throws ParameterError
+
+// The solver schedule of this project's default mode: iterate to a relative objective tolerance
+// (the reference's 10 iterations stop while the objective still falls by up to 12% per
+// iteration); SplocsParams' own defaults are the reference's (10 iterations, no tolerance).
+SplocsParams defaultSolverParams();
 const char* toggleName(Toggle toggle);       // "auto" / "on" / "off"
 Toggle parseToggle(const std::string& name, const std::string& option);  // throws ParameterError
 
 struct DecompositionSettings {
     Method method = Method::DeformationGradient;
-    SplocsParams solver;
+    SplocsParams solver = defaultSolverParams();
     double heatTimeFactor = 1.0;  // m of the heat method (compat mode uses 10)
     bool align = false;           // rigid alignment of every frame onto frame 0, motion discarded
     bool compat = false;          // reference behaviour: no normalisation/alignment, reference geodesics
     int threads = 0;              // 0 = all cores
-    // Beyond the paper (METHOD.md section 9; the paper's behaviour is Off / Off / Linear / false):
+    // Beyond the paper (METHOD.md section 9; setPaperMode() restores the paper's behaviour).
+    // Defaults chosen from measurements on dembones-bone and ict-facehead (README).
     // remove each frame's rigid motion before the features, keep it, re-apply it to frames.
     // Auto = on for deformation gradients when some frame moves rigidly by more than 5 degrees or
     // 5% of the diagonal, off for vertices. Takes precedence over `align`.
     Toggle globalMotion = Toggle::Auto;
     // Consistent rotation vectors over triangles and time. Auto = when a rotation exceeds 0.9 pi.
     Toggle rotationLifting = Toggle::Auto;
-    StretchRepresentation stretch = StretchRepresentation::Linear;
-    // Sparsity weight per block of b numbers = lambda sqrt(b / 3): the same meaning for the
-    // 9-number gradient blocks as for 3-number vertex blocks (group lasso's sqrt(group size)).
-    bool blockScaledLambda = false;
+    StretchRepresentation stretch = StretchRepresentation::Log;
+    // One lambda penalises a 9-number gradient block relatively less than a 3-number vertex block.
+    LambdaScaling lambdaScaling = LambdaScaling::Linear;
 
     bool usesGlobalMotion() const;
-    // The paper's (and reference's) exact choices for every option above.
+    // The paper's (and reference's) exact choices for every option above, and its schedule
+    // (10 outer iterations, no tolerance).
     void setPaperMode();
 };
 

@@ -33,6 +33,7 @@ enable_testing()
 
 add_subdirectory(lib)
 add_subdirectory(app)
+add_subdirectory(packaging)
 if(SPARSEDG_BUILD_TESTS)
   add_subdirectory(tests)
 endif()

@@ -19,3 +19,8 @@ target_compile_definitions(sparsedg PRIVATE _USE_MATH_DEFINES ${HDF5_C_DEFINITIO
 target_link_libraries(sparsedg
   PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX
   PRIVATE ${OPENMESH_CORE_LIBRARY} ${HDF5_C_LIBRARIES} $<BUILD_INTERFACE:sparsedg_warnings>)
+
+install(TARGETS sparsedg EXPORT SparseDGTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY include/sparsedg DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

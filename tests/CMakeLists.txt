@@ -18,9 +18,21 @@ foreach(src ${TEST_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE sparsedg_test_support sparsedg_warnings)
+  target_compile_definitions(${name} PRIVATE SPARSEDG_CLI_PATH="$<TARGET_FILE:sparsedg_cli>")
   catch_discover_tests(${name} TEST_PREFIX "${name}: " PROPERTIES TIMEOUT 600)
 endforeach()
 
 if(SPARSEDG_BUILD_STUDIO)
   add_subdirectory(gui)
 endif()
+
+# Packaging: validators, install + find_package consumer, the .deb (scripts in tests/packaging).
+add_test(NAME "packaging: desktop file, metainfo and icons validate"
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/packaging/check_desktop_files.sh ${PROJECT_SOURCE_DIR})
+add_test(NAME "packaging: install and find_package(SparseDG) from a consumer"
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/packaging/check_install.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+add_test(NAME "packaging: the .deb has its control fields and files"
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/packaging/check_deb.sh ${CMAKE_BINARY_DIR}
+                 $<$<BOOL:${SPARSEDG_BUILD_STUDIO}>:studio>)
+set_tests_properties("packaging: install and find_package(SparseDG) from a consumer"
+                     "packaging: the .deb has its control fields and files" PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE)

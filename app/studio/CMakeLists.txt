@@ -1,1 +1,58 @@
-# SparseDG Studio is added in its own issue; this file keeps the layout in place.
+# SparseDG Studio: the desktop front end (core + Qt6 + VTK 9.1 without VTK's Qt module, see
+# shared/docs/QT6-VTK.md). The application's logic is a static library so that the GUI tests in
+# tests/gui drive exactly the code the executable runs.
+find_package(Qt6 6.2 REQUIRED COMPONENTS Core Gui Widgets OpenGL OpenGLWidgets Charts)
+# Components listed explicitly and none of VTK's Qt ones: without components VTK looks for Qt5.
+find_package(VTK REQUIRED COMPONENTS
+  CommonCore CommonDataModel RenderingCore RenderingOpenGL2 InteractionStyle
+  RenderingFreeType RenderingAnnotation)
+
+set(STUDIO_LIB_SOURCES
+  background_job.cpp
+  component_dock.cpp
+  component_model.cpp
+  compare_window.cpp
+  decomposition_job.cpp
+  document.cpp
+  evaluation_window.cpp
+  example_locator.cpp
+  job_progress_widget.cpp
+  main_window.cpp
+  opengl_setup.cpp
+  result_bundle.cpp
+  scene_controller.cpp
+  screenshot_runner.cpp
+  settings_dock.cpp
+  slider_benchmark.cpp
+  startup_options.cpp
+  timeline_dock.cpp
+  vtk_view_widget.cpp
+)
+add_library(sparsedg_studio_lib STATIC ${STUDIO_LIB_SOURCES})
+set_target_properties(sparsedg_studio_lib PROPERTIES AUTOMOC ON)
+target_include_directories(sparsedg_studio_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# Qt and VTK are imported targets: their headers are SYSTEM includes, their warnings do not count.
+target_link_libraries(sparsedg_studio_lib
+  PUBLIC sparsedg Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets Qt6::Charts ${VTK_LIBRARIES}
+  PRIVATE sparsedg_warnings)
+# The bundled example is found in the source tree when running from the build tree and in
+# ${CMAKE_INSTALL_DATADIR}/sparsedg/example once installed.
+target_compile_definitions(sparsedg_studio_lib PRIVATE
+  SPARSEDG_EXAMPLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}/resources/example"
+  SPARSEDG_EXAMPLE_INSTALL_DIR="${CMAKE_INSTALL_FULL_DATADIR}/sparsedg/example"
+  SPARSEDG_BUILD_BIN_DIR="${CMAKE_BINARY_DIR}/bin"
+  SPARSEDG_INSTALL_BIN_TO_DATA="../${CMAKE_INSTALL_DATADIR}/sparsedg/example"
+  SPARSEDG_VERSION="${PROJECT_VERSION}")
+# Without this the OpenGL factory overrides are missing and nothing renders.
+vtk_module_autoinit(TARGETS sparsedg_studio_lib MODULES ${VTK_LIBRARIES})
+
+add_executable(sparsedg_studio main.cpp)
+set_target_properties(sparsedg_studio PROPERTIES
+  OUTPUT_NAME sparsedg-studio
+  RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+target_link_libraries(sparsedg_studio PRIVATE sparsedg_studio_lib sparsedg_warnings)
+vtk_module_autoinit(TARGETS sparsedg_studio MODULES ${VTK_LIBRARIES})
+
+install(TARGETS sparsedg_studio RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/resources/example/
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/sparsedg/example)

@@ -1,1 +1,38 @@
-# GUI tests (Qt6 + VTK), run under xvfb-run; see app/studio.
+# GUI tests (Qt6 + VTK): Qt Test drives the real application (sparsedg_studio_lib, the code the
+# executable runs). Each test function is its own CTest test named "gui: <function>". They run on
+# the current X display when DISPLAY is set (e.g. ctest inside xvfb-run) and under their own
+# `xvfb-run -a -s "-screen 0 1280x1024x24"` otherwise (run_with_display.sh); QT_QPA_PLATFORM=xcb
+# because the offscreen platform has no OpenGL for VTK.
+find_package(Qt6 6.2 REQUIRED COMPONENTS Test)
+
+add_executable(test_studio_gui test_studio_gui.cpp)
+set_target_properties(test_studio_gui PROPERTIES AUTOMOC ON)
+target_link_libraries(test_studio_gui PRIVATE sparsedg_studio_lib Qt6::Test sparsedg_warnings)
+target_compile_definitions(test_studio_gui PRIVATE
+  SPARSEDG_EXAMPLE_DIR="${PROJECT_SOURCE_DIR}/resources/example"
+  SPARSEDG_SHARED_DIR="${SPARSEDG_SHARED_DIR}")
+
+set(GUI_TESTS
+  openSequenceAndDecompose
+  selectComponentSetWeightsExportPose
+  viewShowsMeshAndChangesWithWeight
+  cancelKeepsPreviousResult
+  parameterChangeMarksOutOfDate
+  errorsNameTheFile
+  errorDialogIsNotModal
+  saveAndOpenResult
+  exportAnimation
+  timelineClickMovesFrame
+  playbackAdvancesFrames
+  dragAndDropFolder
+  settingsAndRecentFilesPersist
+  compareRunsBothMethods
+  evaluationPlotsBothMethods
+  sliderUpdateRateExample
+  sliderUpdateRateIctFacehead
+)
+foreach(fn ${GUI_TESTS})
+  add_test(NAME "gui: ${fn}"
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/run_with_display.sh $<TARGET_FILE:test_studio_gui> ${fn})
+  set_tests_properties("gui: ${fn}" PROPERTIES TIMEOUT 900 LABELS gui ENVIRONMENT "QT_QPA_PLATFORM=xcb")
+endforeach()

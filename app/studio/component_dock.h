@@ -1,0 +1,55 @@
+#pragma once
+// The list of components (ComponentModel in a table) and the weight editor of the current
+// component: a slider and a spin box that edit the Document's weights while dragging, plus
+// "Reset weights" and "Weights from frame".
+#include <QDockWidget>
+#include <QList>
+
+class QDoubleSpinBox;
+class QLabel;
+class QPushButton;
+class QSlider;
+class QTableView;
+
+namespace studio {
+
+class ComponentModel;
+class Document;
+
+class ComponentDock : public QDockWidget {
+    Q_OBJECT
+public:
+    ComponentDock(Document* document, ComponentModel* model, QWidget* parent = nullptr);
+
+    int currentComponent() const;  // -1: none
+    QList<int> selectedComponents() const;
+    void selectComponent(int component);
+
+    QTableView* table() const { return table_; }
+    QSlider* weightSlider() const { return slider_; }
+    QDoubleSpinBox* weightSpin() const { return spin_; }
+    QPushButton* resetButton() const { return reset_; }
+    QPushButton* fromFrameButton() const { return fromFrame_; }
+    // Slider units per weight unit.
+    static constexpr int kSliderScale = 100;
+
+signals:
+    void currentComponentChanged(int component);
+    void selectionChanged(const QList<int>& components);
+    void weightsFromFrameRequested();
+
+private:
+    void onCurrentChanged();
+    void showWeight();
+
+    Document* document_;
+    ComponentModel* model_;
+    QTableView* table_;
+    QLabel* current_;
+    QSlider* slider_;
+    QDoubleSpinBox* spin_;
+    QPushButton* reset_;
+    QPushButton* fromFrame_;
+};
+
+}  // namespace studio

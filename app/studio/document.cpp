@@ -1,0 +1,81 @@
+#include "document.h"
+
+namespace studio {
+
+bool sameParameters(const sdg::DecompositionSettings& a, const sdg::DecompositionSettings& b) {
+    const sdg::SplocsParams& p = a.solver;
+    const sdg::SplocsParams& q = b.solver;
+    return a.method == b.method && a.align == b.align && a.compat == b.compat && a.heatTimeFactor == b.heatTimeFactor &&
+           a.globalMotion == b.globalMotion && a.rotationLifting == b.rotationLifting && a.stretch == b.stretch &&
+           a.lambdaScaling == b.lambdaScaling &&
+           p.components == q.components && p.dMin == q.dMin && p.dMax == q.dMax && p.lambda == q.lambda &&
+           p.rho == q.rho && p.iterations == q.iterations && p.admmIterations == q.admmIterations &&
+           p.tolerance == q.tolerance && p.constraint == q.constraint && p.compat == q.compat &&
+           p.componentSolver == q.componentSolver;
+}
+
+Document::Document(QObject* parent) : QObject(parent) {}
+
+void Document::setSequence(std::shared_ptr<const sdg::MeshSequence> sequence, const QString& folder) {
+    sequence_ = std::move(sequence);
+    sequenceFolder_ = folder;
+    if (result_ && !(sequence_ && matchesSequence(*result_->decomposition, *sequence_))) {
+        result_.reset();
+        resultPath_.clear();
+        unsaved_ = false;
+        weights_.resize(0);
+        emit sequenceChanged();
+        emit resultChanged();
+        emit weightsChanged(-1);
+    } else {
+        emit sequenceChanged();
+    }
+    emit stateChanged();
+}
+
+void Document::setResult(std::shared_ptr<const ResultBundle> result, const QString& path, bool saved) {
+    result_ = std::move(result);
+    resultPath_ = path;
+    unsaved_ = result_ && !saved;
+    weights_ = Eigen::VectorXd::Zero(result_ ? result_->componentCount() : 0);
+    emit resultChanged();
+    emit weightsChanged(-1);
+    emit stateChanged();
+}
+
+void Document::markSaved(const QString& path) {
+    resultPath_ = path;
+    unsaved_ = false;
+    emit stateChanged();
+}
+
+void Document::setCurrentSettings(const sdg::DecompositionSettings& settings) {
+    const bool before = isOutOfDate();
+    currentSettings_ = settings;
+    if (before != isOutOfDate()) emit stateChanged();
+}
+
+bool Document::isOutOfDate() const {
+    return result_ && !sameParameters(result_->decomposition->settings, currentSettings_);
+}
+
+void Document::setWeight(int component, double weight) {
+    if (component < 0 || component >= weights_.size() || weights_[component] == weight) return;
+    weights_[component] = weight;
+    emit weightsChanged(component);
+}
+
+void Document::setWeights(const Eigen::VectorXd& weights) {
+    if (weights.size() != weights_.size()) return;
+    weights_ = weights;
+    emit weightsChanged(-1);
+}
+
+void Document::resetWeights() { setWeights(Eigen::VectorXd::Zero(weights_.size())); }
+
+void Document::setWeightsFromFrame(int frame) {
+    if (!result_ || frame < 0 || frame >= result_->frameCount()) return;
+    setWeights(result_->decomposition->solver.weights.row(frame).transpose());
+}
+
+}  // namespace studio

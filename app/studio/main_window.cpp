@@ -1,0 +1,747 @@
+#include "main_window.h"
+
+#include <QAction>
+#include <algorithm>
+#include <QApplication>
+#include <QCloseEvent>
+#include <QComboBox>
+#include <QDir>
+#include <QDragEnterEvent>
+#include <QDropEvent>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QMenu>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QMimeData>
+#include <QSettings>
+#include <QSignalBlocker>
+#include <QSlider>
+#include <QStandardItemModel>
+#include <QStatusBar>
+#include <QTimer>
+#include <QToolButton>
+#include <QUrl>
+#include <QVBoxLayout>
+
+#include "background_job.h"
+#include "compare_window.h"
+#include "component_dock.h"
+#include "component_model.h"
+#include "decomposition_job.h"
+#include "document.h"
+#include "evaluation_window.h"
+#include "example_locator.h"
+#include "job_progress_widget.h"
+#include "settings_dock.h"
+#include "sparsedg/errors.h"
+#include "sparsedg/mesh_io.h"
+#include "sparsedg/result_file.h"
+#include "sparsedg/sequence_loader.h"
+#include "timeline_dock.h"
+#include "vtk_view_widget.h"
+
+namespace studio {
+
+namespace {
+
+constexpr int kMaxRecentFiles = 8;
+constexpr int kPlaybackFps = 25;
+
+bool isResultFile(const QString& path) {
+    const QString suffix = QFileInfo(path).suffix().toLower();
+    return suffix == QLatin1String("h5") || suffix == QLatin1String("hdf5");
+}
+
+bool isMeshFile(const QString& path) {
+    const QString suffix = QFileInfo(path).suffix().toLower();
+    return suffix == QLatin1String("obj") || suffix == QLatin1String("off") || suffix == QLatin1String("ply");
+}
+
+QString displayName(const QString& path) { return QDir::toNativeSeparators(path); }
+
+// The folder a loaded result's frames came from, when its frame names say so.
+QString sequenceFolderOf(const sdg::Decomposition& decomposition) {
+    if (decomposition.frameNames.empty()) return {};
+    const QFileInfo first(QString::fromStdString(decomposition.frameNames.front()));
+    if (!first.isAbsolute() || !first.exists()) return {};
+    return first.absolutePath();
+}
+
+}  // namespace
+
+MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
+    setObjectName(QStringLiteral("mainWindow"));
+    setWindowTitle(tr("SparseDG Studio"));
+    setAcceptDrops(true);
+    setDockOptions(QMainWindow::AnimatedDocks | QMainWindow::AllowTabbedDocks);
+
+    document_ = new Document(this);
+    componentModel_ = new ComponentModel(document_, this);
+    decompositionJob_ = new DecompositionJob(this);
+    fileJob_ = new BackgroundJob(this);
+
+    setCentralWidget(createCentralArea());
+    scene_ = new SceneController(view_, this);
+
+    settingsDock_ = new SettingsDock(this);
+    componentDock_ = new ComponentDock(document_, componentModel_, this);
+    timelineDock_ = new TimelineDock(this);
+    addDockWidget(Qt::LeftDockWidgetArea, settingsDock_);
+    addDockWidget(Qt::RightDockWidgetArea, componentDock_);
+    addDockWidget(Qt::BottomDockWidgetArea, timelineDock_);
+    settingsDock_->progress()->follow(decompositionJob_);
+
+    fileProgress_ = new JobProgressWidget(this);
+    fileProgress_->follow(fileJob_);
+    fileProgress_->setMaximumWidth(460);
+    statusLabel_ = new QLabel(this);
+    statusBar()->addWidget(statusLabel_, 1);
+    statusBar()->addPermanentWidget(fileProgress_);
+
+    createActions();
+    createMenus();
+    connectDocument();
+    restoreSettings();
+    document_->setCurrentSettings(settingsDock_->settings());
+    updateActions();
+    updateStatus();
+    updateModeBox();
+    updateFrameControls();
+}
+
+CompareWindow* MainWindow::compareWindow() const { return compareWindow_.data(); }
+EvaluationWindow* MainWindow::evaluationWindow() const { return evaluationWindow_.data(); }
+
+MainWindow::~MainWindow() {
+    decompositionJob_->cancel();
+    fileJob_->cancel();
+}
+
+QWidget* MainWindow::createCentralArea() {
+    auto* area = new QWidget(this);
+    view_ = new VtkViewWidget(area);
+    view_->setObjectName(QStringLiteral("meshView"));
+
+    modeBox_ = new QComboBox(area);
+    modeBox_->setObjectName(QStringLiteral("viewModeBox"));
+    for (int m = 0; m < kViewModeCount; ++m) modeBox_->addItem(viewModeLabel(static_cast<ViewMode>(m)), m);
+    modeBox_->setToolTip(tr("What the view shows (Ctrl+1 to Ctrl+4)"));
+
+    playButton_ = new QToolButton(area);
+    playButton_->setObjectName(QStringLiteral("playButton"));
+    playButton_->setCheckable(true);
+    playButton_->setIcon(style()->standardIcon(QStyle::SP_MediaPlay));
+    playButton_->setToolTip(tr("Play / pause (Space)"));
+    frameSlider_ = new QSlider(Qt::Horizontal, area);
+    frameSlider_->setObjectName(QStringLiteral("frameSlider"));
+    frameSlider_->setRange(0, 0);
+    frameLabel_ = new QLabel(area);
+    frameLabel_->setMinimumWidth(90);
+    playTimer_ = new QTimer(this);
+    playTimer_->setInterval(1000 / kPlaybackFps);
+
+    auto* bar = new QHBoxLayout;
+    bar->addWidget(new QLabel(tr("Show"), area));
+    bar->addWidget(modeBox_);
+    bar->addSpacing(12);
+    bar->addWidget(playButton_);
+    bar->addWidget(frameSlider_, 1);
+    bar->addWidget(frameLabel_);
+    auto* layout = new QVBoxLayout(area);
+    layout->setContentsMargins(4, 4, 4, 4);
+    layout->addWidget(view_, 1);
+    layout->addLayout(bar);
+
+    connect(modeBox_, &QComboBox::activated, this,
+            [this](int index) { setViewMode(static_cast<ViewMode>(modeBox_->itemData(index).toInt())); });
+    connect(frameSlider_, &QSlider::valueChanged, this, &MainWindow::setFrame);
+    connect(playButton_, &QToolButton::toggled, this, &MainWindow::setPlaying);
+    connect(playTimer_, &QTimer::timeout, this, [this]() {
+        const int frames = scene_->frameCount();
+        if (frames > 1) setFrame((scene_->frame() + 1) % frames);
+    });
+    return area;
+}
+
+void MainWindow::createActions() {
+    openSequenceAction_ = new QAction(tr("Open &Sequence Folder..."), this);
+    openSequenceAction_->setShortcut(QKeySequence::Open);
+    connect(openSequenceAction_, &QAction::triggered, this, [this]() {
+        const QString folder = QFileDialog::getExistingDirectory(this, tr("Open a folder of frames (.obj, .off, .ply)"),
+                                                                 document_->sequenceFolder());
+        if (!folder.isEmpty()) openSequenceFolder(folder);
+    });
+    openExampleAction_ = new QAction(tr("Open &Example"), this);
+    openExampleAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_X));
+    connect(openExampleAction_, &QAction::triggered, this, &MainWindow::openExample);
+    openResultAction_ = new QAction(tr("Open &Result..."), this);
+    openResultAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_O));
+    connect(openResultAction_, &QAction::triggered, this, [this]() {
+        const QString path = QFileDialog::getOpenFileName(this, tr("Open a decomposition"), QString(),
+                                                          tr("SparseDG results (*.h5 *.hdf5);;All files (*)"));
+        if (!path.isEmpty()) openResultFile(path);
+    });
+    saveResultAction_ = new QAction(tr("Sa&ve Result..."), this);
+    saveResultAction_->setShortcut(QKeySequence::Save);
+    connect(saveResultAction_, &QAction::triggered, this, [this]() {
+        QString path = QFileDialog::getSaveFileName(this, tr("Save the decomposition"),
+                                                    document_->resultPath().isEmpty() ? QStringLiteral("result.h5") : document_->resultPath(),
+                                                    tr("SparseDG results (*.h5)"));
+        if (path.isEmpty()) return;
+        if (QFileInfo(path).suffix().isEmpty()) path += QStringLiteral(".h5");
+        saveResultFile(path);
+    });
+    exportPoseAction_ = new QAction(tr("&Export Pose as OBJ..."), this);
+    exportPoseAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_E));
+    connect(exportPoseAction_, &QAction::triggered, this, [this]() {
+        QString path = QFileDialog::getSaveFileName(this, tr("Export the edited pose"), QStringLiteral("pose.obj"), tr("OBJ (*.obj)"));
+        if (path.isEmpty()) return;
+        if (QFileInfo(path).suffix().isEmpty()) path += QStringLiteral(".obj");
+        exportPoseObj(path);
+    });
+    exportAnimationAction_ = new QAction(tr("Export &Animation as OBJ sequence..."), this);
+    exportAnimationAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_E));
+    connect(exportAnimationAction_, &QAction::triggered, this, [this]() {
+        const QString folder = QFileDialog::getExistingDirectory(this, tr("Export the reconstructed frames to a folder"));
+        if (!folder.isEmpty()) exportAnimationObj(folder);
+    });
+    quitAction_ = new QAction(tr("&Quit"), this);
+    quitAction_->setShortcut(QKeySequence::Quit);
+    quitAction_->setMenuRole(QAction::QuitRole);
+    connect(quitAction_, &QAction::triggered, this, &QWidget::close);
+
+    resetWeightsAction_ = new QAction(tr("&Reset Weights"), this);
+    resetWeightsAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_R));
+    connect(resetWeightsAction_, &QAction::triggered, document_, &Document::resetWeights);
+    weightsFromFrameAction_ = new QAction(tr("Weights from Current &Frame"), this);
+    weightsFromFrameAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_F));
+    connect(weightsFromFrameAction_, &QAction::triggered, this, [this]() { document_->setWeightsFromFrame(scene_->frame()); });
+
+    compareAction_ = new QAction(tr("&Compare Methods..."), this);
+    compareAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_M));
+    connect(compareAction_, &QAction::triggered, this, &MainWindow::showCompareWindow);
+    evaluateAction_ = new QAction(tr("E&valuate (held-out frames)..."), this);
+    evaluateAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_V));
+    connect(evaluateAction_, &QAction::triggered, this, &MainWindow::showEvaluationWindow);
+
+    resetCameraAction_ = new QAction(tr("Reset &Camera"), this);
+    resetCameraAction_->setShortcut(QKeySequence(Qt::Key_Home));
+    connect(resetCameraAction_, &QAction::triggered, view_, &VtkViewWidget::resetCamera);
+    playAction_ = new QAction(tr("&Play / Pause"), this);
+    playAction_->setShortcut(QKeySequence(Qt::Key_Space));
+    connect(playAction_, &QAction::triggered, this, [this]() { setPlaying(!isPlaying()); });
+    for (int m = 0; m < kViewModeCount; ++m) {
+        auto* action = new QAction(viewModeLabel(static_cast<ViewMode>(m)), this);
+        action->setCheckable(true);
+        action->setShortcut(QKeySequence(Qt::CTRL | static_cast<Qt::Key>(Qt::Key_1 + m)));
+        connect(action, &QAction::triggered, this, [this, m]() { setViewMode(static_cast<ViewMode>(m)); });
+        modeActions_[m] = action;
+    }
+}
+
+void MainWindow::createMenus() {
+    QMenu* file = menuBar()->addMenu(tr("&File"));
+    file->addAction(openSequenceAction_);
+    file->addAction(openExampleAction_);
+    file->addAction(openResultAction_);
+    recentMenu_ = file->addMenu(tr("Open &Recent"));
+    connect(recentMenu_, &QMenu::aboutToShow, this, &MainWindow::rebuildRecentMenu);
+    file->addSeparator();
+    file->addAction(saveResultAction_);
+    file->addAction(exportPoseAction_);
+    file->addAction(exportAnimationAction_);
+    file->addSeparator();
+    file->addAction(quitAction_);
+
+    QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+    edit->addAction(resetWeightsAction_);
+    edit->addAction(weightsFromFrameAction_);
+
+    QMenu* viewMenu = menuBar()->addMenu(tr("&View"));
+    for (QAction* action : modeActions_) viewMenu->addAction(action);
+    viewMenu->addSeparator();
+    viewMenu->addAction(playAction_);
+    viewMenu->addAction(resetCameraAction_);
+    viewMenu->addSeparator();
+    viewMenu->addAction(settingsDock_->toggleViewAction());
+    viewMenu->addAction(componentDock_->toggleViewAction());
+    viewMenu->addAction(timelineDock_->toggleViewAction());
+
+    QMenu* compare = menuBar()->addMenu(tr("&Compare"));
+    compare->addAction(compareAction_);
+    compare->addAction(evaluateAction_);
+    rebuildRecentMenu();
+}
+
+void MainWindow::connectDocument() {
+    connect(document_, &Document::sequenceChanged, this, [this]() {
+        scene_->setSequence(document_->sequence());
+        updateFrameControls();
+        updateActions();
+        updateStatus();
+    });
+    connect(document_, &Document::resultChanged, this, [this]() {
+        scene_->setResult(document_->result());
+        scene_->setWeights(document_->weights());
+        timelineDock_->setResult(document_->result());
+        updateFrameControls();
+        updateActions();
+        updateStatus();
+    });
+    connect(document_, &Document::weightsChanged, this, [this](int) { scene_->setWeights(document_->weights()); });
+    connect(document_, &Document::stateChanged, this, [this]() {
+        updateStatus();
+        updateActions();
+    });
+    connect(scene_, &SceneController::availabilityChanged, this, &MainWindow::updateModeBox);
+    connect(scene_, &SceneController::modeChanged, this, [this]() {
+        updateModeBox();
+        updateFrameControls();
+    });
+    connect(scene_, &SceneController::frameChanged, this, [this](int frame) {
+        const QSignalBlocker block(frameSlider_);
+        frameSlider_->setValue(frame);
+        timelineDock_->setCurrentFrame(frame);
+        updateFrameControls();
+    });
+
+    connect(settingsDock_, &SettingsDock::settingsChanged, this, [this]() {
+        document_->setCurrentSettings(settingsDock_->settings());
+        QSettings store;
+        settingsDock_->save(store);
+    });
+    connect(settingsDock_, &SettingsDock::decomposeRequested, this, &MainWindow::startDecomposition);
+    connect(decompositionJob_, &DecompositionJob::resultReady, this, [this](std::shared_ptr<const ResultBundle> result) {
+        document_->setResult(std::move(result), QString(), false);
+        if (scene_->mode() == ViewMode::Original) setViewMode(ViewMode::Reconstruction);
+        statusBar()->showMessage(tr("Decomposition finished"), 5000);
+    });
+    connect(decompositionJob_, &BackgroundJob::cancelled, this,
+            [this]() { statusBar()->showMessage(tr("Decomposition cancelled; the previous result is kept"), 8000); });
+    connect(decompositionJob_, &BackgroundJob::failed, this, [this](const QString& message) {
+        reportError(tr("Decomposition failed"), tr("The decomposition of %1 failed:\n%2\n\nThe previous result is kept.")
+                                                    .arg(displayName(document_->sequenceFolder()), message));
+    });
+    connect(decompositionJob_, &BackgroundJob::started, this, [this]() { updateActions(); });
+    connect(decompositionJob_, &BackgroundJob::finished, this, [this]() { updateActions(); });
+    connect(fileJob_, &BackgroundJob::started, this, [this]() { updateActions(); });
+    connect(fileJob_, &BackgroundJob::failed, this,
+            [this](const QString& message) { reportError(fileJobErrorTitle_, fileJobErrorText_ + QLatin1Char('\n') + message); });
+    connect(fileJob_, &BackgroundJob::finished, this, [this]() { updateActions(); });
+
+    connect(componentDock_, &ComponentDock::currentComponentChanged, this, [this](int k) {
+        scene_->setSelectedComponent(k);
+        if (k >= 0 && scene_->mode() != ViewMode::EditedPose) setViewMode(ViewMode::Component);
+    });
+    connect(componentDock_, &ComponentDock::selectionChanged, timelineDock_, &TimelineDock::setSelectedComponents);
+    connect(componentDock_, &ComponentDock::weightsFromFrameRequested, this,
+            [this]() { document_->setWeightsFromFrame(scene_->frame()); });
+    connect(timelineDock_, &TimelineDock::frameRequested, this, &MainWindow::setFrame);
+}
+
+void MainWindow::restoreSettings() {
+    QSettings store;
+    settingsDock_->restore(store);
+    if (!restoreGeometry(store.value(QStringLiteral("window/geometry")).toByteArray())) resize(1280, 860);
+    restoreState(store.value(QStringLiteral("window/state")).toByteArray());
+}
+
+void MainWindow::saveSettings() const {
+    QSettings store;
+    settingsDock_->save(store);
+    store.setValue(QStringLiteral("window/geometry"), saveGeometry());
+    store.setValue(QStringLiteral("window/state"), saveState());
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+    saveSettings();
+    setPlaying(false);
+    decompositionJob_->cancel();
+    fileJob_->cancel();
+    if (compareWindow_) compareWindow_->close();
+    if (evaluationWindow_) evaluationWindow_->close();
+    event->accept();
+}
+
+void MainWindow::reportError(const QString& title, const QString& message) {
+    lastError_ = message;
+    emit errorReported(title, message);
+    statusBar()->showMessage(title, 8000);
+    if (!errorDialogs_) return;
+    // Non-modal: nothing waits for it (tests find and close it like any other window).
+    auto* box = new QMessageBox(QMessageBox::Warning, title, message, QMessageBox::Ok, this);
+    box->setObjectName(QStringLiteral("errorBox"));
+    box->setAttribute(Qt::WA_DeleteOnClose);
+    box->setModal(false);
+    box->show();
+}
+
+QStringList MainWindow::recentFiles() const { return QSettings().value(QStringLiteral("recentFiles")).toStringList(); }
+
+void MainWindow::addRecentFile(const QString& path) {
+    QSettings store;
+    QStringList files = store.value(QStringLiteral("recentFiles")).toStringList();
+    const QString clean = QDir::cleanPath(QFileInfo(path).absoluteFilePath());
+    files.removeAll(clean);
+    files.prepend(clean);
+    while (files.size() > kMaxRecentFiles) files.removeLast();
+    store.setValue(QStringLiteral("recentFiles"), files);
+    rebuildRecentMenu();
+}
+
+void MainWindow::rebuildRecentMenu() {
+    recentMenu_->clear();
+    const QStringList files = recentFiles();
+    for (int i = 0; i < files.size(); ++i) {
+        const QString path = files[i];
+        QAction* action = recentMenu_->addAction(QStringLiteral("&%1 %2").arg(i + 1).arg(displayName(path)));
+        if (i < 9) action->setShortcut(QKeySequence(Qt::ALT | Qt::SHIFT | static_cast<Qt::Key>(Qt::Key_1 + i)));
+        connect(action, &QAction::triggered, this, [this, path]() { openPath(path); });
+    }
+    if (files.isEmpty()) recentMenu_->addAction(tr("(none)"))->setEnabled(false);
+    recentMenu_->addSeparator();
+    connect(recentMenu_->addAction(tr("Clear")), &QAction::triggered, this, [this]() {
+        QSettings().remove(QStringLiteral("recentFiles"));
+        rebuildRecentMenu();
+    });
+}
+
+void MainWindow::openPath(const QString& path) {
+    const QFileInfo info(path);
+    if (info.isDir()) {
+        openSequenceFolder(path);
+    } else if (isResultFile(path)) {
+        openResultFile(path);
+    } else if (isMeshFile(path)) {
+        openSequenceFolder(info.absolutePath());
+    } else if (!info.exists()) {
+        reportError(tr("Cannot open"), tr("%1 does not exist.").arg(displayName(path)));
+    } else {
+        reportError(tr("Cannot open"), tr("%1 is neither a folder of frames nor a result file (.h5).").arg(displayName(path)));
+    }
+}
+
+void MainWindow::openExample() {
+    const QString folder = findExampleFolder();
+    if (folder.isEmpty()) {
+        reportError(tr("Example not found"),
+                    tr("The bundled example was not found (looked in %1 and %2).")
+                        .arg(QStringLiteral(SPARSEDG_EXAMPLE_INSTALL_DIR), QStringLiteral(SPARSEDG_EXAMPLE_SOURCE_DIR)));
+        return;
+    }
+    openSequenceFolder(folder);
+}
+
+void MainWindow::openSequenceFolder(const QString& folder) {
+    const QString absolute = QDir::cleanPath(QFileInfo(folder).absoluteFilePath());
+    decompositionJob_->cancel();  // its result would belong to the previous sequence
+    setPlaying(false);
+    std::shared_ptr<const ResultBundle> current = document_->result();
+    const QString resultPath = document_->resultPath();
+    const bool saved = !document_->isUnsaved();
+    fileJobErrorTitle_ = tr("Could not open the sequence");
+    fileJobErrorText_ = tr("Could not open the sequence folder %1:").arg(displayName(absolute));
+    fileJob_->start(tr("Loading %1").arg(displayName(absolute)), [this, absolute, current, resultPath, saved](const sdg::ProgressCallback& progress) -> BackgroundJob::Continuation {
+        auto sequence = std::make_shared<const sdg::MeshSequence>(sdg::loadSequenceFolder(absolute.toStdString(), progress));
+        // A result open for this very mesh stays, with its errors against the new sequence.
+        std::shared_ptr<const ResultBundle> reanalysed;
+        if (current && matchesSequence(*current->decomposition, *sequence)) {
+            reanalysed = analyseResult(current->decomposition, sequence.get(), progress);
+        }
+        return [this, absolute, sequence, reanalysed, resultPath, saved]() {
+            document_->setSequence(sequence, absolute);
+            if (reanalysed) document_->setResult(reanalysed, resultPath, saved);
+            if (!document_->hasResult() || scene_->mode() == ViewMode::Original) setViewMode(ViewMode::Original);
+            view_->resetCamera();
+            addRecentFile(absolute);
+            emit sequenceOpened(absolute);
+        };
+    });
+}
+
+void MainWindow::openResultFile(const QString& path) {
+    const QString absolute = QDir::cleanPath(QFileInfo(path).absoluteFilePath());
+    decompositionJob_->cancel();
+    setPlaying(false);
+    std::shared_ptr<const sdg::MeshSequence> currentSequence = document_->sequence();
+    fileJob_->start(tr("Opening %1").arg(displayName(absolute)), [this, absolute, currentSequence](const sdg::ProgressCallback& progress) -> BackgroundJob::Continuation {
+        auto decomposition = std::make_shared<const sdg::Decomposition>(sdg::loadDecomposition(absolute.toStdString()));
+        std::shared_ptr<const sdg::MeshSequence> sequence;
+        QString folder;
+        if (currentSequence && matchesSequence(*decomposition, *currentSequence)) {
+            sequence = currentSequence;
+        } else {
+            // The frames the result was computed from, when they are still where they were.
+            folder = sequenceFolderOf(*decomposition);
+            if (!folder.isEmpty()) {
+                try {
+                    auto loaded = std::make_shared<const sdg::MeshSequence>(sdg::loadSequenceFolder(folder.toStdString(), progress));
+                    if (matchesSequence(*decomposition, *loaded)) sequence = loaded;
+                } catch (const sdg::Cancelled&) {
+                    throw;
+                } catch (const std::exception&) {
+                    // Not fatal: the result is shown without its original frames.
+                }
+            }
+        }
+        auto bundle = analyseResult(decomposition, sequence.get(), progress);
+        const bool newSequence = sequence && sequence != currentSequence;
+        return [this, absolute, bundle, sequence, folder, newSequence]() {
+            if (newSequence) {
+                document_->setSequence(sequence, folder);
+            } else if (!sequence && document_->hasSequence()) {
+                document_->setSequence(nullptr, QString());  // the open sequence is another mesh
+            }
+            settingsDock_->setSettings(bundle->decomposition->settings);
+            document_->setResult(bundle, absolute, true);
+            setViewMode(ViewMode::Reconstruction);
+            view_->resetCamera();
+            addRecentFile(absolute);
+            emit resultOpened(absolute);
+        };
+    });
+    fileJobErrorTitle_ = tr("Could not open the result");
+    fileJobErrorText_ = tr("Could not open the result file %1:").arg(displayName(absolute));
+}
+
+void MainWindow::saveResultFile(const QString& path) {
+    if (!document_->hasResult()) {
+        reportError(tr("Nothing to save"), tr("There is no result to save yet: decompose a sequence first."));
+        return;
+    }
+    const QString absolute = QDir::cleanPath(QFileInfo(path).absoluteFilePath());
+    std::shared_ptr<const ResultBundle> result = document_->result();
+    fileJob_->start(tr("Saving %1").arg(displayName(absolute)), [this, absolute, result](const sdg::ProgressCallback&) -> BackgroundJob::Continuation {
+        sdg::saveDecomposition(absolute.toStdString(), *result->decomposition);
+        return [this, absolute, result]() {
+            if (document_->result() == result) document_->markSaved(absolute);
+            addRecentFile(absolute);
+            statusBar()->showMessage(tr("Saved %1").arg(displayName(absolute)), 5000);
+            emit resultSaved(absolute);
+        };
+    });
+    fileJobErrorTitle_ = tr("Could not save the result");
+    fileJobErrorText_ = tr("Could not save the result to %1:").arg(displayName(absolute));
+}
+
+bool MainWindow::exportPoseObj(const QString& path) {
+    if (!document_->hasResult()) {
+        reportError(tr("Nothing to export"), tr("There is no result yet: decompose a sequence first."));
+        return false;
+    }
+    const ResultBundle& result = *document_->result();
+    try {
+        const sdg::Positions pose = result.poses->pose(document_->weights());
+        QStringList weights;
+        for (Eigen::Index k = 0; k < document_->weights().size(); ++k) weights << QString::number(document_->weights()[k], 'g', 17);
+        const std::string comment = "SparseDG Studio edited pose (" + std::string(sdg::methodName(result.decomposition->method())) +
+                                    ", input units), weights: " + weights.join(QLatin1Char(' ')).toStdString();
+        sdg::writeObj(path.toStdString(), pose, result.decomposition->faces, comment);
+    } catch (const std::exception& e) {
+        reportError(tr("Could not export the pose"), tr("Could not write %1:\n%2").arg(displayName(path), QString::fromStdString(e.what())));
+        return false;
+    }
+    statusBar()->showMessage(tr("Exported the pose to %1").arg(displayName(path)), 5000);
+    return true;
+}
+
+void MainWindow::exportAnimationObj(const QString& folder) {
+    if (!document_->hasResult()) {
+        reportError(tr("Nothing to export"), tr("There is no result yet: decompose a sequence first."));
+        return;
+    }
+    const QString absolute = QDir::cleanPath(QFileInfo(folder).absoluteFilePath());
+    std::shared_ptr<const ResultBundle> result = document_->result();
+    fileJob_->start(tr("Exporting to %1").arg(displayName(absolute)), [this, absolute, result](const sdg::ProgressCallback& progress) -> BackgroundJob::Continuation {
+        if (!QDir().mkpath(absolute)) throw sdg::InputError(absolute.toStdString(), 0, "cannot create the folder");
+        const int frames = result->frameCount();
+        const int digits = std::max(3, static_cast<int>(QString::number(frames - 1).size()));
+        for (int f = 0; f < frames; ++f) {
+            const QString name = QStringLiteral("frame_%1.obj").arg(f, digits, 10, QLatin1Char('0'));
+            sdg::writeObj(QDir(absolute).filePath(name).toStdString(), result->reconstruction[static_cast<size_t>(f)],
+                          result->decomposition->faces, "SparseDG Studio reconstruction of frame " + std::to_string(f));
+            sdg::reportProgress(progress, {"export", f + 1, frames, 0.0, {}});
+        }
+        return [this, absolute, frames]() {
+            statusBar()->showMessage(tr("Exported %1 frames to %2").arg(frames).arg(displayName(absolute)), 5000);
+            emit animationExported(absolute, frames);
+        };
+    });
+    fileJobErrorTitle_ = tr("Could not export the animation");
+    fileJobErrorText_ = tr("Could not export the frames to %1:").arg(displayName(absolute));
+}
+
+void MainWindow::startDecomposition() {
+    if (!document_->hasSequence()) {
+        reportError(tr("No sequence"), tr("Open a sequence folder before decomposing."));
+        return;
+    }
+    if (decompositionJob_->isRunning()) return;
+    const sdg::DecompositionSettings settings = settingsDock_->settings();
+    document_->setCurrentSettings(settings);
+    decompositionJob_->start(document_->sequence(), settings);
+}
+
+void MainWindow::cancelDecomposition() { decompositionJob_->cancel(); }
+
+void MainWindow::setViewMode(ViewMode mode) {
+    scene_->setMode(mode);
+    updateModeBox();
+    updateFrameControls();
+}
+
+void MainWindow::setFrame(int frame) {
+    scene_->setFrame(frame);
+    timelineDock_->setCurrentFrame(scene_->frame());
+    updateFrameControls();
+}
+
+bool MainWindow::isPlaying() const { return playTimer_->isActive(); }
+
+void MainWindow::setPlaying(bool playing) {
+    if (playing && scene_->frameCount() > 1) {
+        if (scene_->mode() != ViewMode::Original && scene_->mode() != ViewMode::Reconstruction) {
+            setViewMode(scene_->isAvailable(ViewMode::Reconstruction) ? ViewMode::Reconstruction : ViewMode::Original);
+        }
+        playTimer_->start();
+    } else {
+        playTimer_->stop();
+    }
+    const QSignalBlocker block(playButton_);
+    playButton_->setChecked(playTimer_->isActive());
+    playButton_->setIcon(style()->standardIcon(playTimer_->isActive() ? QStyle::SP_MediaPause : QStyle::SP_MediaPlay));
+}
+
+void MainWindow::showCompareWindow() {
+    if (!document_->hasSequence()) {
+        reportError(tr("No sequence"), tr("Open a sequence folder before comparing the methods."));
+        return;
+    }
+    if (!compareWindow_) {
+        compareWindow_ = new CompareWindow(this);
+        compareWindow_->setAttribute(Qt::WA_DeleteOnClose);
+        connect(compareWindow_, &CompareWindow::errorReported, this, &MainWindow::reportError);
+    }
+    compareWindow_->show();
+    compareWindow_->raise();
+    compareWindow_->start(document_->sequence(), document_->sequenceFolder(), settingsDock_->settings());
+}
+
+void MainWindow::showEvaluationWindow() {
+    if (!document_->hasSequence()) {
+        reportError(tr("No sequence"), tr("Open a sequence folder before evaluating."));
+        return;
+    }
+    if (!evaluationWindow_) {
+        evaluationWindow_ = new EvaluationWindow(this);
+        evaluationWindow_->setAttribute(Qt::WA_DeleteOnClose);
+        connect(evaluationWindow_, &EvaluationWindow::errorReported, this, &MainWindow::reportError);
+    }
+    evaluationWindow_->setInput(document_->sequence(), document_->sequenceFolder(), settingsDock_->settings());
+    evaluationWindow_->show();
+    evaluationWindow_->raise();
+}
+
+void MainWindow::updateActions() {
+    const bool result = document_->hasResult();
+    const bool sequence = document_->hasSequence();
+    saveResultAction_->setEnabled(result);
+    exportPoseAction_->setEnabled(result);
+    exportAnimationAction_->setEnabled(result);
+    resetWeightsAction_->setEnabled(result);
+    weightsFromFrameAction_->setEnabled(result);
+    compareAction_->setEnabled(sequence);
+    evaluateAction_->setEnabled(sequence);
+    settingsDock_->setDecomposeEnabled(sequence && !decompositionJob_->isRunning() && !fileJob_->isRunning());
+}
+
+void MainWindow::updateStatus() {
+    QString title = tr("SparseDG Studio");
+    if (document_->hasSequence()) {
+        const sdg::MeshSequence& s = *document_->sequence();
+        title = QStringLiteral("%1 - %2").arg(QFileInfo(document_->sequenceFolder()).fileName(), title);
+        statusLabel_->setText(tr("%1: %2 frames, %3 vertices, %4 triangles")
+                                  .arg(displayName(document_->sequenceFolder()))
+                                  .arg(s.frameCount())
+                                  .arg(s.vertexCount())
+                                  .arg(s.triangleCount()));
+    } else if (document_->hasResult()) {
+        title = QStringLiteral("%1 - %2").arg(QFileInfo(document_->resultPath()).fileName(), title);
+        statusLabel_->setText(tr("%1 (its frames are not open)").arg(displayName(document_->resultPath())));
+    } else {
+        statusLabel_->setText(tr("Open a sequence folder (Ctrl+O) or drop one on the window"));
+    }
+    if (document_->isUnsaved()) title = QStringLiteral("*") + title;
+    setWindowTitle(title);
+
+    if (!document_->hasSequence() && !document_->hasResult()) {
+        settingsDock_->setStatus(tr("No sequence open."), false);
+    } else if (!document_->hasResult()) {
+        settingsDock_->setStatus(tr("No result yet: press Decompose."), false);
+    } else {
+        const sdg::Decomposition& d = *document_->result()->decomposition;
+        const QString summary = tr("%1, K = %2, %3 iterations")
+                                    .arg(d.method() == sdg::Method::Vertex ? tr("vertex SPLOCS") : tr("deformation gradients"))
+                                    .arg(d.componentCount())
+                                    .arg(d.solver.iterationsRun);
+        if (document_->isOutOfDate()) {
+            settingsDock_->setStatus(tr("Out of date: the parameters differ from those of the result (%1). Decompose again to update it.").arg(summary), true);
+        } else {
+            settingsDock_->setStatus(tr("Result up to date (%1).").arg(summary), false);
+        }
+    }
+}
+
+void MainWindow::updateModeBox() {
+    auto* model = qobject_cast<QStandardItemModel*>(modeBox_->model());
+    for (int m = 0; m < kViewModeCount; ++m) {
+        const bool available = scene_->isAvailable(static_cast<ViewMode>(m)) ||
+                               (static_cast<ViewMode>(m) == ViewMode::Component && document_->hasResult());
+        if (model) model->item(m)->setEnabled(available);
+        modeActions_[m]->setEnabled(available);
+        modeActions_[m]->setChecked(static_cast<int>(scene_->mode()) == m);
+    }
+    const QSignalBlocker block(modeBox_);
+    modeBox_->setCurrentIndex(static_cast<int>(scene_->mode()));
+}
+
+void MainWindow::updateFrameControls() {
+    const int frames = scene_->frameCount();
+    const bool framed = scene_->mode() == ViewMode::Original || scene_->mode() == ViewMode::Reconstruction;
+    {
+        const QSignalBlocker block(frameSlider_);
+        frameSlider_->setRange(0, std::max(0, frames - 1));
+        frameSlider_->setValue(scene_->frame());
+    }
+    frameSlider_->setEnabled(frames > 1);
+    playButton_->setEnabled(frames > 1);
+    frameLabel_->setText(frames > 0 ? tr("frame %1 / %2").arg(scene_->frame()).arg(frames - 1) : QString());
+    frameLabel_->setEnabled(framed);
+    timelineDock_->setFrameCount(frames);
+    timelineDock_->setCurrentFrame(scene_->frame());
+}
+
+QString MainWindow::localPathOf(const QMimeData* mime) {
+    if (!mime || !mime->hasUrls() || mime->urls().isEmpty()) return {};
+    const QUrl url = mime->urls().first();
+    return url.isLocalFile() ? url.toLocalFile() : QString();
+}
+
+void MainWindow::dragEnterEvent(QDragEnterEvent* event) {
+    const QString path = localPathOf(event->mimeData());
+    if (!path.isEmpty() && (QFileInfo(path).isDir() || isResultFile(path) || isMeshFile(path))) {
+        event->acceptProposedAction();
+    }
+}
+
+void MainWindow::dropEvent(QDropEvent* event) {
+    const QString path = localPathOf(event->mimeData());
+    if (path.isEmpty()) return;
+    event->acceptProposedAction();
+    openPath(path);
+}
+
+}  // namespace studio

@@ -1,0 +1,148 @@
+#pragma once
+// The main window of SparseDG Studio: the 3D view with its view-mode switch and frame scrubber,
+// the settings, component and timeline docks, the File/View/Edit/Compare menus, recent files,
+// drag and drop, and the persistence of settings and layout. Every core operation runs on the
+// thread pool (BackgroundJob); errors are reported through errorReported and a non-modal box.
+// The public slots are what the menus call after their file dialogs, and what tests call.
+#include <QMainWindow>
+#include <QPointer>
+#include <QString>
+
+#include "scene_controller.h"
+
+class QAction;
+class QComboBox;
+class QLabel;
+class QMenu;
+class QMimeData;
+class QSlider;
+class QTimer;
+class QToolButton;
+
+namespace studio {
+
+class BackgroundJob;
+class CompareWindow;
+class ComponentDock;
+class ComponentModel;
+class DecompositionJob;
+class Document;
+class EvaluationWindow;
+class JobProgressWidget;
+class SettingsDock;
+class TimelineDock;
+class VtkViewWidget;
+
+class MainWindow : public QMainWindow {
+    Q_OBJECT
+public:
+    explicit MainWindow(QWidget* parent = nullptr);
+    ~MainWindow() override;
+
+    Document* document() const { return document_; }
+    ComponentModel* componentModel() const { return componentModel_; }
+    VtkViewWidget* view() const { return view_; }
+    SceneController* scene() const { return scene_; }
+    SettingsDock* settingsDock() const { return settingsDock_; }
+    ComponentDock* componentDock() const { return componentDock_; }
+    TimelineDock* timelineDock() const { return timelineDock_; }
+    DecompositionJob* decompositionJob() const { return decompositionJob_; }
+    BackgroundJob* fileJob() const { return fileJob_; }
+    CompareWindow* compareWindow() const;
+    EvaluationWindow* evaluationWindow() const;
+    QSlider* frameSlider() const { return frameSlider_; }
+    QComboBox* modeBox() const { return modeBox_; }
+    QStringList recentFiles() const;
+    bool isPlaying() const;
+
+    // Errors also appear as a non-modal message box unless disabled (tests).
+    void setErrorDialogsEnabled(bool enabled) { errorDialogs_ = enabled; }
+    QString lastError() const { return lastError_; }
+
+public slots:
+    void openPath(const QString& path);  // folder, result file or a mesh file (its folder)
+    void openSequenceFolder(const QString& folder);
+    void openExample();
+    void openResultFile(const QString& path);
+    void saveResultFile(const QString& path);
+    bool exportPoseObj(const QString& path);         // synchronous: one pose
+    void exportAnimationObj(const QString& folder);  // the reconstructed frames, in the background
+    void startDecomposition();
+    void cancelDecomposition();
+    void setViewMode(studio::ViewMode mode);
+    void setFrame(int frame);
+    void setPlaying(bool playing);
+    void showCompareWindow();
+    void showEvaluationWindow();
+
+signals:
+    void errorReported(const QString& title, const QString& message);
+    void sequenceOpened(const QString& folder);
+    void resultOpened(const QString& path);
+    void resultSaved(const QString& path);
+    void animationExported(const QString& folder, int frames);
+
+protected:
+    void closeEvent(QCloseEvent* event) override;
+    void dragEnterEvent(QDragEnterEvent* event) override;
+    void dropEvent(QDropEvent* event) override;
+
+private:
+    void createActions();
+    void createMenus();
+    QWidget* createCentralArea();
+    void connectDocument();
+    void restoreSettings();
+    void saveSettings() const;
+    void reportError(const QString& title, const QString& message);
+    void addRecentFile(const QString& path);
+    void rebuildRecentMenu();
+    void updateActions();
+    void updateStatus();
+    void updateModeBox();
+    void updateFrameControls();
+    static QString localPathOf(const QMimeData* mime);
+
+    Document* document_;
+    ComponentModel* componentModel_;
+    VtkViewWidget* view_;
+    SceneController* scene_;
+    SettingsDock* settingsDock_;
+    ComponentDock* componentDock_;
+    TimelineDock* timelineDock_;
+    DecompositionJob* decompositionJob_;
+    BackgroundJob* fileJob_;
+    JobProgressWidget* fileProgress_;
+    QPointer<CompareWindow> compareWindow_;
+    QPointer<EvaluationWindow> evaluationWindow_;
+
+    QComboBox* modeBox_ = nullptr;
+    QSlider* frameSlider_ = nullptr;
+    QLabel* frameLabel_ = nullptr;
+    QToolButton* playButton_ = nullptr;
+    QTimer* playTimer_ = nullptr;
+    QLabel* statusLabel_ = nullptr;
+
+    QAction* openSequenceAction_ = nullptr;
+    QAction* openExampleAction_ = nullptr;
+    QAction* openResultAction_ = nullptr;
+    QAction* saveResultAction_ = nullptr;
+    QAction* exportPoseAction_ = nullptr;
+    QAction* exportAnimationAction_ = nullptr;
+    QAction* quitAction_ = nullptr;
+    QAction* resetWeightsAction_ = nullptr;
+    QAction* weightsFromFrameAction_ = nullptr;
+    QAction* compareAction_ = nullptr;
+    QAction* evaluateAction_ = nullptr;
+    QAction* resetCameraAction_ = nullptr;
+    QAction* playAction_ = nullptr;
+    QAction* modeActions_[kViewModeCount] = {};
+    QMenu* recentMenu_ = nullptr;
+
+    QString fileJobErrorTitle_;  // how a failure of the current file job is reported
+    QString fileJobErrorText_;
+    bool errorDialogs_ = true;
+    QString lastError_;
+};
+
+}  // namespace studio

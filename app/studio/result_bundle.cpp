@@ -1,0 +1,60 @@
+#include "result_bundle.h"
+
+#include "sparsedg/metrics.h"
+
+namespace studio {
+
+bool matchesSequence(const sdg::Decomposition& decomposition, const sdg::MeshSequence& sequence) {
+    return sequence.frameCount() == decomposition.frameCount() &&
+           sequence.vertexCount() == decomposition.reference.rows() &&
+           sequence.faces.rows() == decomposition.faces.rows() && sequence.faces == decomposition.faces;
+}
+
+std::shared_ptr<const ResultBundle> analyseResult(std::shared_ptr<const sdg::Decomposition> decomposition,
+                                                  const sdg::MeshSequence* sequence,
+                                                  const sdg::ProgressCallback& progress) {
+    auto bundle = std::make_shared<ResultBundle>();
+    bundle->decomposition = decomposition;
+    bundle->poses = std::make_shared<const sdg::PoseModel>(*decomposition);
+    const sdg::Decomposition& d = *decomposition;
+
+    const int components = d.componentCount();
+    for (int k = 0; k < components; ++k) {
+        Eigen::VectorXd magnitude = d.componentMagnitude(k);
+        bundle->peakMagnitude.push_back(magnitude.size() ? magnitude.maxCoeff() : 0.0);
+        bundle->supportShare.push_back(d.supportShare(k));
+        bundle->magnitudes.push_back(std::move(magnitude));
+    }
+
+    const int frames = d.frameCount();
+    const bool compare = sequence && matchesSequence(d, *sequence);
+    // Frames in the decomposition's space (normalised, aligned as it was), to compare against.
+    sdg::PreparedSequence prepared;
+    if (compare) prepared = sdg::prepareSequence(*sequence, d.settings);
+    const bool motions = d.frameMotions.size() == static_cast<size_t>(frames);
+
+    std::vector<sdg::Positions> reconstructedNormalised;
+    bundle->reconstruction.reserve(static_cast<size_t>(frames));
+    for (int f = 0; f < frames; ++f) {
+        const Eigen::VectorXd w = d.solver.weights.row(f).transpose();
+        // At the centroid of the frame it reproduces (deformation gradients carry no translation),
+        // as the held-out protocol does; without the sequence, at the reference's centroid.
+        sdg::Positions normalised =
+            bundle->poses->poseNormalised(w, compare ? &prepared.frames[static_cast<size_t>(f)] : nullptr);
+        // Shown in the input's placement: the rigid motion removed by the alignment is put back.
+        sdg::Positions input = d.normalization.toInput(normalised);
+        if (motions) input = d.frameMotions[static_cast<size_t>(f)].applyInverse(input);
+        bundle->reconstruction.push_back(std::move(input));
+        if (compare) reconstructedNormalised.push_back(std::move(normalised));
+        sdg::reportProgress(progress, {"analysis", f + 1, frames, 0.0, "reproducing frames"});
+    }
+
+    if (compare) {
+        // Metrics in the space the decomposition worked in (METHOD.md section 8).
+        bundle->ermsPerFrame = sdg::ermsPerFrame(prepared.frames, reconstructedNormalised);
+        bundle->stedSpatialPerFrame = sdg::stedSpatialPerFrame(prepared.frames, reconstructedNormalised, d.faces);
+    }
+    return bundle;
+}
+
+}  // namespace studio

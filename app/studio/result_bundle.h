@@ -1,0 +1,43 @@
+#pragma once
+// A decomposition together with everything the studio derives from it once, in a worker thread:
+// the pose model (its reconstruction factored once), every frame reproduced from its weights,
+// per-frame errors against the loaded sequence, and per-component magnitudes, supports and peaks.
+#include <Eigen/Core>
+#include <memory>
+#include <vector>
+
+#include "sparsedg/decomposition.h"
+#include "sparsedg/mesh.h"
+#include "sparsedg/pose_model.h"
+#include "sparsedg/progress.h"
+
+namespace studio {
+
+struct ResultBundle {
+    std::shared_ptr<const sdg::Decomposition> decomposition;
+    std::shared_ptr<const sdg::PoseModel> poses;
+    std::vector<sdg::Positions> reconstruction;  // per frame, input units
+    // Per frame, against the loaded sequence (empty without a matching sequence). E_rms per
+    // frame = 1000 ||A_f - A~_f|| / sqrt(3V) and STED_s per frame, both on data normalised as
+    // the decomposition normalised it (METHOD.md section 8).
+    std::vector<double> ermsPerFrame;
+    std::vector<double> stedSpatialPerFrame;
+    std::vector<Eigen::VectorXd> magnitudes;  // per component: ||c_i^(k)|| per element
+    std::vector<double> supportShare;         // per component, 0..1
+    std::vector<double> peakMagnitude;        // per component
+
+    int componentCount() const { return decomposition ? decomposition->componentCount() : 0; }
+    int frameCount() const { return decomposition ? decomposition->frameCount() : 0; }
+    bool perTriangle() const { return decomposition && decomposition->method() == sdg::Method::DeformationGradient; }
+    bool hasErrors() const { return !ermsPerFrame.empty(); }
+};
+
+// True when `sequence` has the decomposition's connectivity and frame count.
+bool matchesSequence(const sdg::Decomposition& decomposition, const sdg::MeshSequence& sequence);
+
+// Builds the bundle (stage "analysis", one step per frame). `sequence` may be null.
+std::shared_ptr<const ResultBundle> analyseResult(std::shared_ptr<const sdg::Decomposition> decomposition,
+                                                  const sdg::MeshSequence* sequence,
+                                                  const sdg::ProgressCallback& progress = {});
+
+}  // namespace studio

@@ -1,0 +1,68 @@
+#pragma once
+// Decides what a VtkViewWidget shows: the original sequence, its reconstruction, one component
+// (at its weight) or the edited pose (all components at the user's weights), at the current
+// frame; in the last two, coloured by the selected component's magnitude. Mesh positions are updated in
+// place; the pipeline is built once per connectivity.
+#include <Eigen/Core>
+#include <QObject>
+#include <QString>
+#include <memory>
+
+#include "result_bundle.h"
+#include "sparsedg/mesh.h"
+
+namespace studio {
+
+class VtkViewWidget;
+
+enum class ViewMode { Original, Reconstruction, Component, EditedPose };
+constexpr int kViewModeCount = 4;
+QString viewModeLabel(ViewMode mode);  // "Original", ...
+QString viewModeKey(ViewMode mode);    // "original", "reconstruction", "component", "edited-pose"
+
+class SceneController : public QObject {
+    Q_OBJECT
+public:
+    explicit SceneController(VtkViewWidget* view, QObject* parent = nullptr);
+
+    void setSequence(std::shared_ptr<const sdg::MeshSequence> sequence);
+    void setResult(std::shared_ptr<const ResultBundle> result);
+    void setWeights(const Eigen::VectorXd& weights);
+    void setMode(ViewMode mode);
+    void setFrame(int frame);
+    void setSelectedComponent(int component);  // -1: none
+
+    ViewMode mode() const { return mode_; }
+    int frame() const { return frame_; }
+    int frameCount() const;
+    int selectedComponent() const { return component_; }
+    bool isAvailable(ViewMode mode) const;
+    VtkViewWidget* view() const { return view_; }
+    // Time of the last pose evaluation (PoseModel::pose), milliseconds.
+    double lastPoseMilliseconds() const { return lastPoseMs_; }
+    // The positions shown now (input units).
+    const sdg::Positions& shownPositions() const { return shown_; }
+
+signals:
+    void availabilityChanged();
+    void modeChanged(ViewMode mode);
+    void frameChanged(int frame);
+
+private:
+    void refresh(bool geometryOnly);
+    void chooseAvailableMode();
+    bool posesUsed() const { return mode_ == ViewMode::Component || mode_ == ViewMode::EditedPose; }
+
+    VtkViewWidget* view_;
+    std::shared_ptr<const sdg::MeshSequence> sequence_;
+    std::shared_ptr<const ResultBundle> result_;
+    Eigen::VectorXd weights_;
+    ViewMode mode_ = ViewMode::Original;
+    int frame_ = 0;
+    int component_ = -1;
+    double lastPoseMs_ = 0;
+    bool coloured_ = false;  // the view shows the selected component's magnitude
+    sdg::Positions shown_;
+};
+
+}  // namespace studio

@@ -1,0 +1,43 @@
+#pragma once
+// --screenshot-dir DIR: drives the real main window through a session: opens a sequence (the
+// bundled example by default), decomposes it with a small K, selects the component with the
+// largest support, sets a few weights, renders every view mode and grabs the main window to
+// DIR/<mode>.png; then the compare window (DIR/compare.png) and the evaluation (DIR/evaluate.png).
+#include <QObject>
+#include <QString>
+#include <QStringList>
+
+namespace studio {
+
+class MainWindow;
+
+class ScreenshotRunner : public QObject {
+    Q_OBJECT
+public:
+    ScreenshotRunner(MainWindow* window, const QString& directory, int components, int iterations, const QString& method,
+                     QObject* parent = nullptr);
+    // Starts with `folder` (empty: the example). Quits the application when done (exit code 0,
+    // or 1 on any failure).
+    void start(const QString& folder);
+    QStringList written() const { return written_; }
+
+private:
+    void onSequenceOpened();
+    void onResult();
+    void shootModes(int index);
+    void shootCompare();
+    void shootEvaluation();
+    bool save(QWidget* widget, const QString& name);
+    void fail(const QString& message);
+    void finish();
+
+    MainWindow* window_;
+    QString directory_;
+    int components_;
+    int iterations_;
+    QString method_;
+    QStringList written_;
+    bool failed_ = false;
+};
+
+}  // namespace studio

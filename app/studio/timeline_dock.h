@@ -1,0 +1,59 @@
+#pragma once
+// Plots over frames (Qt Charts): the weights of the selected components, and the per-frame
+// reconstruction error (E_rms and STED_s), with the current frame marked. Clicking a plot asks
+// for that frame.
+#include <QDockWidget>
+#include <QList>
+#include <memory>
+
+#include "result_bundle.h"
+
+class QChart;
+class QChartView;
+class QLineSeries;
+class QValueAxis;
+
+namespace studio {
+
+class TimelineDock : public QDockWidget {
+    Q_OBJECT
+public:
+    explicit TimelineDock(QWidget* parent = nullptr);
+
+    void setResult(std::shared_ptr<const ResultBundle> result);
+    void setSelectedComponents(const QList<int>& components);
+    void setFrameCount(int frames);
+    void setCurrentFrame(int frame);
+
+    QChartView* weightsView() const { return weightsView_; }
+    QChartView* errorsView() const { return errorsView_; }
+    int plottedComponentCount() const { return static_cast<int>(components_.size()); }
+    // The frame a click at `position` (view coordinates) on either chart would choose.
+    int frameAt(QChartView* view, const QPointF& position) const;
+
+signals:
+    void frameRequested(int frame);
+
+private:
+    void rebuildWeights();
+    void rebuildErrors();
+    void moveMarkers();
+
+    std::shared_ptr<const ResultBundle> result_;
+    QList<int> components_;
+    int frames_ = 0;
+    int current_ = 0;
+    QChartView* weightsView_;
+    QChartView* errorsView_;
+    QChart* weightsChart_;
+    QChart* errorsChart_;
+    QValueAxis* weightsX_;
+    QValueAxis* weightsY_;
+    QValueAxis* errorsX_;
+    QValueAxis* ermsY_;
+    QValueAxis* stedY_;
+    QLineSeries* weightsMarker_;
+    QLineSeries* errorsMarker_;
+};
+
+}  // namespace studio

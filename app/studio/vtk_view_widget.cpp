@@ -1,0 +1,473 @@
+#include "vtk_view_widget.h"
+
+#include <QElapsedTimer>
+#include <QEnterEvent>
+#include <QKeyEvent>
+#include <QMouseEvent>
+#include <QOpenGLContext>
+#include <QWheelEvent>
+#include <qopengl.h>
+#include <vtkActor.h>
+#include <vtkCallbackCommand.h>
+#include <vtkCamera.h>
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkFloatArray.h>
+#include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkGenericRenderWindowInteractor.h>
+#include <vtkIdTypeArray.h>
+#include <vtkInteractorStyleTrackballCamera.h>
+#include <vtkLightKit.h>
+#include <vtkLookupTable.h>
+#include <vtkOpenGLFramebufferObject.h>
+#include <vtkOpenGLState.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkProperty.h>
+#include <vtkRenderer.h>
+#include <vtkScalarBarActor.h>
+#include <vtkTextActor.h>
+#include <vtkTextProperty.h>
+
+namespace studio {
+
+namespace {
+
+constexpr double kMeshGrey = 0.74;
+const double kBlue[3] = {0.05, 0.25, 0.85};
+
+void fillGreyToBlue(vtkLookupTable& table) {
+    const int n = 256;
+    table.SetNumberOfTableValues(n);
+    table.Build();
+    for (int i = 0; i < n; ++i) {
+        const double t = static_cast<double>(i) / (n - 1);
+        table.SetTableValue(i, kMeshGrey + t * (kBlue[0] - kMeshGrey), kMeshGrey + t * (kBlue[1] - kMeshGrey),
+                            kMeshGrey + t * (kBlue[2] - kMeshGrey), 1.0);
+    }
+}
+
+}  // namespace
+
+VtkViewWidget::VtkViewWidget(QWidget* parent) : QOpenGLWidget(parent) {
+    setFocusPolicy(Qt::StrongFocus);
+    setMouseTracking(false);
+    setMinimumSize(160, 120);
+
+    renderWindow_ = vtkSmartPointer<vtkGenericOpenGLRenderWindow>::New();
+    renderWindow_->SetFrameBlitModeToNoBlit();
+    renderWindow_->SetMultiSamples(0);
+    renderWindow_->SetReadyForRendering(false);
+
+    renderer_ = vtkSmartPointer<vtkRenderer>::New();
+    renderer_->SetBackground(background_.redF(), background_.greenF(), background_.blueF());
+    renderWindow_->AddRenderer(renderer_);
+    // Key, fill and back lights that follow the camera: shapes read better than with a headlight.
+    auto lights = vtkSmartPointer<vtkLightKit>::New();
+    lights->AddLightsToRenderer(renderer_);
+
+    interactor_ = vtkSmartPointer<vtkGenericRenderWindowInteractor>::New();
+    interactor_->SetRenderWindow(renderWindow_);
+    auto style = vtkSmartPointer<vtkInteractorStyleTrackballCamera>::New();
+    interactor_->SetInteractorStyle(style);
+    // Rendering happens in paintGL only: the style's Render() calls are replaced by update().
+    interactor_->EnableRenderOff();
+    interactor_->Initialize();
+
+    windowObserver_ = vtkSmartPointer<vtkCallbackCommand>::New();
+    windowObserver_->SetClientData(this);
+    windowObserver_->SetCallback(&VtkViewWidget::onRenderWindowEvent);
+    renderWindow_->AddObserver(vtkCommand::WindowMakeCurrentEvent, windowObserver_);
+    renderWindow_->AddObserver(vtkCommand::WindowIsCurrentEvent, windowObserver_);
+    renderWindow_->AddObserver(vtkCommand::WindowFrameEvent, windowObserver_);
+
+    styleObserver_ = vtkSmartPointer<vtkCallbackCommand>::New();
+    styleObserver_->SetClientData(this);
+    styleObserver_->SetCallback(&VtkViewWidget::onStyleEvent);
+    style->AddObserver(vtkCommand::StartInteractionEvent, styleObserver_);
+    style->AddObserver(vtkCommand::InteractionEvent, styleObserver_);
+    style->AddObserver(vtkCommand::EndInteractionEvent, styleObserver_);
+
+    points_ = vtkSmartPointer<vtkPoints>::New();
+    points_->SetDataTypeToFloat();
+    normals_ = vtkSmartPointer<vtkFloatArray>::New();
+    normals_->SetNumberOfComponents(3);
+    normals_->SetName("Normals");
+    polyData_ = vtkSmartPointer<vtkPolyData>::New();
+    polyData_->SetPoints(points_);
+    polyData_->GetPointData()->SetNormals(normals_);
+
+    lookupTable_ = vtkSmartPointer<vtkLookupTable>::New();
+    fillGreyToBlue(*lookupTable_);
+
+    mapper_ = vtkSmartPointer<vtkPolyDataMapper>::New();
+    mapper_->SetInputData(polyData_);
+    mapper_->SetLookupTable(lookupTable_);
+    mapper_->ScalarVisibilityOff();
+    mapper_->SetColorModeToMapScalars();
+
+    actor_ = vtkSmartPointer<vtkActor>::New();
+    actor_->SetMapper(mapper_);
+    actor_->GetProperty()->SetColor(kMeshGrey, kMeshGrey, kMeshGrey);
+    actor_->GetProperty()->SetSpecular(0.15);
+    actor_->GetProperty()->SetSpecularPower(20.0);
+    actor_->SetVisibility(false);
+    renderer_->AddActor(actor_);
+
+    scalarBar_ = vtkSmartPointer<vtkScalarBarActor>::New();
+    scalarBar_->SetLookupTable(lookupTable_);
+    scalarBar_->SetNumberOfLabels(5);
+    scalarBar_->SetLabelFormat("%.3g");
+    scalarBar_->SetOrientationToVertical();
+    scalarBar_->SetPosition(0.88, 0.1);
+    scalarBar_->SetWidth(0.09);
+    scalarBar_->SetHeight(0.8);
+    scalarBar_->UnconstrainedFontSizeOn();
+    for (vtkTextProperty* text : {scalarBar_->GetTitleTextProperty(), scalarBar_->GetLabelTextProperty()}) {
+        text->SetColor(0.15, 0.15, 0.2);
+        text->ShadowOff();
+        text->ItalicOff();
+        text->SetFontSize(13);
+    }
+    scalarBar_->SetVisibility(false);
+    renderer_->AddActor2D(scalarBar_);
+
+    caption_ = vtkSmartPointer<vtkTextActor>::New();
+    caption_->GetTextProperty()->SetColor(0.15, 0.15, 0.2);
+    caption_->GetTextProperty()->SetFontSize(15);
+    caption_->GetTextProperty()->SetVerticalJustificationToTop();
+    caption_->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
+    caption_->GetPositionCoordinate()->SetValue(0.02, 0.97);
+    caption_->SetVisibility(false);
+    renderer_->AddActor2D(caption_);
+}
+
+VtkViewWidget::~VtkViewWidget() {
+    makeCurrent();
+    finalizeVtk();
+    doneCurrent();
+    renderWindow_->RemoveObserver(windowObserver_);
+    if (auto* style = interactor_->GetInteractorStyle()) style->RemoveObserver(styleObserver_);
+}
+
+vtkRenderer* VtkViewWidget::renderer() const { return renderer_; }
+vtkGenericOpenGLRenderWindow* VtkViewWidget::renderWindow() const { return renderWindow_; }
+
+void VtkViewWidget::onRenderWindowEvent(vtkObject*, unsigned long eventId, void* clientData, void* callData) {
+    auto* self = static_cast<VtkViewWidget*>(clientData);
+    QOpenGLContext* context = self->context();
+    switch (eventId) {
+        case vtkCommand::WindowMakeCurrentEvent:
+            // Not QOpenGLWidget::makeCurrent(): that would also bind the widget's framebuffer
+            // behind VTK's back (QT6-VTK.md, point 3).
+            if (context && context->surface()) context->makeCurrent(context->surface());
+            break;
+        case vtkCommand::WindowIsCurrentEvent:
+            *static_cast<bool*>(callData) = context && QOpenGLContext::currentContext() == context;
+            break;
+        case vtkCommand::WindowFrameEvent:
+            if (!self->inPaint_) self->update();
+            break;
+        default:
+            break;
+    }
+}
+
+void VtkViewWidget::onStyleEvent(vtkObject*, unsigned long, void* clientData, void*) {
+    auto* self = static_cast<VtkViewWidget*>(clientData);
+    self->update();
+    emit self->cameraInteracted();
+}
+
+void VtkViewWidget::initializeGL() {
+    if (!context()) return;
+    connect(context(), &QOpenGLContext::aboutToBeDestroyed, this, &VtkViewWidget::onContextAboutToBeDestroyed,
+            Qt::UniqueConnection);
+    const double dpr = devicePixelRatioF();
+    renderWindow_->SetSize(static_cast<int>(width() * dpr), static_cast<int>(height() * dpr));
+    vtkOpenGLState* state = renderWindow_->GetState();
+    state->Reset();
+    state->vtkglDepthFunc(GL_LEQUAL);  // Qt leaves GL_LESS
+    renderWindow_->SetReadyForRendering(true);
+    renderWindow_->SetOwnContext(0);
+    renderWindow_->OpenGLInitContext();
+    glReady_ = true;
+}
+
+void VtkViewWidget::onContextAboutToBeDestroyed() {
+    makeCurrent();
+    finalizeVtk();
+    doneCurrent();
+}
+
+void VtkViewWidget::finalizeVtk() {
+    if (!glReady_) return;
+    renderWindow_->Finalize();
+    renderWindow_->SetReadyForRendering(false);
+    glReady_ = false;
+}
+
+void VtkViewWidget::resizeGL(int, int) {
+    const double dpr = devicePixelRatioF();
+    interactor_->UpdateSize(static_cast<int>(width() * dpr), static_cast<int>(height() * dpr));
+}
+
+void VtkViewWidget::paintGL() {
+    if (!glReady_) return;
+    QElapsedTimer timer;
+    timer.start();
+    inPaint_ = true;
+    const double dpr = devicePixelRatioF();
+    const int w = static_cast<int>(width() * dpr), h = static_cast<int>(height() * dpr);
+    if (renderWindow_->GetSize()[0] != w || renderWindow_->GetSize()[1] != h) interactor_->UpdateSize(w, h);
+
+    vtkOpenGLState* state = renderWindow_->GetState();
+    state->Reset();
+    state->Push();
+    state->vtkglDepthFunc(GL_LEQUAL);
+    if (hasMesh()) renderer_->ResetCameraClippingRange();
+    renderWindow_->Render();
+
+    // Blit VTK's display framebuffer into the widget's framebuffer.
+    makeCurrent();
+    int last[2] = {w, h};
+    if (vtkOpenGLFramebufferObject* fbo = renderWindow_->GetRenderFramebuffer()) fbo->GetLastSize(last);
+    state->vtkglBindFramebuffer(GL_DRAW_FRAMEBUFFER, defaultFramebufferObject());
+    state->vtkglDrawBuffer(GL_COLOR_ATTACHMENT0);
+    state->vtkglViewport(0, 0, w, h);
+    state->vtkglScissor(0, 0, w, h);
+    renderWindow_->BlitDisplayFramebuffer(0, 0, 0, last[0], last[1], 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_LINEAR);
+    // Opaque alpha, or Mesa blends the widget with what is behind it.
+    state->vtkglColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_TRUE);
+    state->vtkglClearColor(0.0f, 0.0f, 0.0f, 1.0f);
+    state->vtkglClear(GL_COLOR_BUFFER_BIT);
+    state->vtkglColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    state->Pop();
+    inPaint_ = false;
+    lastPaintMs_ = static_cast<double>(timer.nsecsElapsed()) * 1e-6;
+    ++paintCount_;
+    emit painted();
+}
+
+void VtkViewWidget::setMesh(const sdg::Positions& vertices, const sdg::Triangles& faces) {
+    if (vertices.rows() == vertexCount_ && faces.rows() == faces_.rows() && faces == faces_) {
+        setPositions(vertices);
+        return;
+    }
+    faces_ = faces;
+    vertexCount_ = static_cast<int>(vertices.rows());
+    auto offsets = vtkSmartPointer<vtkIdTypeArray>::New();
+    auto connectivity = vtkSmartPointer<vtkIdTypeArray>::New();
+    offsets->SetNumberOfValues(faces.rows() + 1);
+    connectivity->SetNumberOfValues(faces.rows() * 3);
+    for (Eigen::Index i = 0; i < faces.rows(); ++i) {
+        offsets->SetValue(i, 3 * i);
+        for (int c = 0; c < 3; ++c) connectivity->SetValue(3 * i + c, faces(i, c));
+    }
+    offsets->SetValue(faces.rows(), 3 * faces.rows());
+    auto cells = vtkSmartPointer<vtkCellArray>::New();
+    cells->SetData(offsets, connectivity);
+    polyData_->SetPolys(cells);
+    points_->SetNumberOfPoints(vertexCount_);
+    normals_->SetNumberOfTuples(vertexCount_);
+    clearScalars();
+    actor_->SetVisibility(vertexCount_ > 0);
+    setPositions(vertices);
+    resetCamera();
+}
+
+void VtkViewWidget::clearMesh() {
+    faces_.resize(0, 3);
+    vertexCount_ = 0;
+    polyData_->SetPolys(vtkSmartPointer<vtkCellArray>::New());
+    points_->SetNumberOfPoints(0);
+    normals_->SetNumberOfTuples(0);
+    clearScalars();
+    actor_->SetVisibility(false);
+    polyData_->Modified();
+    update();
+}
+
+void VtkViewWidget::setPositions(const sdg::Positions& vertices) {
+    if (vertices.rows() != vertexCount_ || vertexCount_ == 0) return;
+    float* p = static_cast<vtkFloatArray*>(points_->GetData())->GetPointer(0);
+    for (int v = 0; v < vertexCount_; ++v) {
+        p[3 * v + 0] = static_cast<float>(vertices(v, 0));
+        p[3 * v + 1] = static_cast<float>(vertices(v, 1));
+        p[3 * v + 2] = static_cast<float>(vertices(v, 2));
+    }
+    points_->GetData()->Modified();
+    points_->Modified();
+    updateNormals();
+    update();
+}
+
+void VtkViewWidget::updateNormals() {
+    const float* p = static_cast<vtkFloatArray*>(points_->GetData())->GetPointer(0);
+    float* n = normals_->GetPointer(0);
+    std::fill(n, n + 3 * vertexCount_, 0.0f);
+    for (Eigen::Index i = 0; i < faces_.rows(); ++i) {
+        const int a = faces_(i, 0), b = faces_(i, 1), c = faces_(i, 2);
+        const float e1[3] = {p[3 * b] - p[3 * a], p[3 * b + 1] - p[3 * a + 1], p[3 * b + 2] - p[3 * a + 2]};
+        const float e2[3] = {p[3 * c] - p[3 * a], p[3 * c + 1] - p[3 * a + 1], p[3 * c + 2] - p[3 * a + 2]};
+        const float cross[3] = {e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2], e1[0] * e2[1] - e1[1] * e2[0]};
+        for (int v : {a, b, c}) {
+            n[3 * v] += cross[0];
+            n[3 * v + 1] += cross[1];
+            n[3 * v + 2] += cross[2];
+        }
+    }
+    for (int v = 0; v < vertexCount_; ++v) {
+        float* m = n + 3 * v;
+        const float length = std::sqrt(m[0] * m[0] + m[1] * m[1] + m[2] * m[2]);
+        if (length > 0) {
+            m[0] /= length;
+            m[1] /= length;
+            m[2] /= length;
+        }
+    }
+    normals_->Modified();
+}
+
+void VtkViewWidget::setScalars(const Eigen::VectorXd& values, ScalarLocation location, double maximum,
+                               const QString& title) {
+    const bool perTriangle = location == ScalarLocation::PerTriangle;
+    const Eigen::Index expected = perTriangle ? faces_.rows() : vertexCount_;
+    if (values.size() != expected || expected == 0) {
+        clearScalars();
+        return;
+    }
+    auto array = vtkSmartPointer<vtkFloatArray>::New();
+    array->SetName("magnitude");
+    array->SetNumberOfValues(values.size());
+    for (Eigen::Index i = 0; i < values.size(); ++i) array->SetValue(i, static_cast<float>(values[i]));
+    polyData_->GetCellData()->SetScalars(perTriangle ? array.Get() : nullptr);
+    polyData_->GetPointData()->SetScalars(perTriangle ? nullptr : array.Get());
+    const double top = maximum > 0 ? maximum : 1.0;
+    lookupTable_->SetTableRange(0.0, top);
+    mapper_->SetScalarRange(0.0, top);
+    if (perTriangle) {
+        mapper_->SetScalarModeToUseCellData();
+    } else {
+        mapper_->SetScalarModeToUsePointData();
+    }
+    mapper_->ScalarVisibilityOn();
+    scalarBar_->SetTitle(title.toUtf8().constData());
+    scalarBar_->SetVisibility(true);
+    update();
+}
+
+void VtkViewWidget::clearScalars() {
+    polyData_->GetCellData()->SetScalars(nullptr);
+    polyData_->GetPointData()->SetScalars(nullptr);
+    mapper_->ScalarVisibilityOff();
+    scalarBar_->SetVisibility(false);
+    update();
+}
+
+void VtkViewWidget::setCaption(const QString& text) {
+    if (text == caption_->GetInput() || (text.isEmpty() && !caption_->GetVisibility())) return;
+    caption_->SetInput(text.toUtf8().constData());
+    caption_->SetVisibility(!text.isEmpty());
+    update();
+}
+
+void VtkViewWidget::resetCamera() {
+    vtkCamera* camera = renderer_->GetActiveCamera();
+    // Look along the axis in which the mesh is thinnest (the view with the largest silhouette),
+    // from its positive side, with y up unless y is that axis (then z).
+    int viewAxis = 2;
+    if (vertexCount_ > 0) {
+        double bounds[6];
+        points_->GetBounds(bounds);
+        const double extent[3] = {bounds[1] - bounds[0], bounds[3] - bounds[2], bounds[5] - bounds[4]};
+        viewAxis = extent[0] < extent[1] ? (extent[0] < extent[2] ? 0 : 2) : (extent[1] < extent[2] ? 1 : 2);
+    }
+    double position[3] = {0, 0, 0}, up[3] = {0, 0, 0};
+    position[viewAxis] = 1.0;
+    up[viewAxis == 1 ? 2 : 1] = 1.0;
+    camera->SetFocalPoint(0, 0, 0);
+    camera->SetPosition(position);
+    camera->SetViewUp(up);
+    renderer_->ResetCamera();
+    update();
+    emit cameraInteracted();
+}
+
+void VtkViewWidget::shareCameraWith(VtkViewWidget& other) {
+    renderer_->SetActiveCamera(other.renderer_->GetActiveCamera());
+    connect(&other, &VtkViewWidget::cameraInteracted, this, [this]() { update(); });
+    connect(this, &VtkViewWidget::cameraInteracted, &other, [&other]() { other.update(); });
+    update();
+}
+
+void VtkViewWidget::forwardMouse(QMouseEvent* event, unsigned long vtkEvent) {
+    const double dpr = devicePixelRatioF();
+    const QPointF position = event->position();
+    interactor_->SetEventInformationFlipY(static_cast<int>(position.x() * dpr + 0.5),
+                                          static_cast<int>(position.y() * dpr + 0.5),
+                                          (event->modifiers() & Qt::ControlModifier) ? 1 : 0,
+                                          (event->modifiers() & Qt::ShiftModifier) ? 1 : 0, 0,
+                                          event->type() == QEvent::MouseButtonDblClick ? 1 : 0);
+    interactor_->InvokeEvent(vtkEvent, event);
+}
+
+void VtkViewWidget::mousePressEvent(QMouseEvent* event) {
+    switch (event->button()) {
+        case Qt::LeftButton: forwardMouse(event, vtkCommand::LeftButtonPressEvent); break;
+        case Qt::MiddleButton: forwardMouse(event, vtkCommand::MiddleButtonPressEvent); break;
+        case Qt::RightButton: forwardMouse(event, vtkCommand::RightButtonPressEvent); break;
+        default: break;
+    }
+}
+
+void VtkViewWidget::mouseReleaseEvent(QMouseEvent* event) {
+    switch (event->button()) {
+        case Qt::LeftButton: forwardMouse(event, vtkCommand::LeftButtonReleaseEvent); break;
+        case Qt::MiddleButton: forwardMouse(event, vtkCommand::MiddleButtonReleaseEvent); break;
+        case Qt::RightButton: forwardMouse(event, vtkCommand::RightButtonReleaseEvent); break;
+        default: break;
+    }
+}
+
+void VtkViewWidget::mouseMoveEvent(QMouseEvent* event) { forwardMouse(event, vtkCommand::MouseMoveEvent); }
+
+void VtkViewWidget::mouseDoubleClickEvent(QMouseEvent* event) {
+    if (event->button() == Qt::LeftButton) resetCamera();
+}
+
+void VtkViewWidget::wheelEvent(QWheelEvent* event) {
+    const double dpr = devicePixelRatioF();
+    const QPointF position = event->position();
+    interactor_->SetEventInformationFlipY(static_cast<int>(position.x() * dpr + 0.5),
+                                          static_cast<int>(position.y() * dpr + 0.5),
+                                          (event->modifiers() & Qt::ControlModifier) ? 1 : 0,
+                                          (event->modifiers() & Qt::ShiftModifier) ? 1 : 0);
+    const int delta = event->angleDelta().y();
+    if (delta > 0) interactor_->InvokeEvent(vtkCommand::MouseWheelForwardEvent, event);
+    if (delta < 0) interactor_->InvokeEvent(vtkCommand::MouseWheelBackwardEvent, event);
+    event->accept();
+}
+
+void VtkViewWidget::keyPressEvent(QKeyEvent* event) {
+    // VTK's character shortcuts (e/q quit, 3 stereo, w wireframe, ...) are not forwarded.
+    if (event->key() == Qt::Key_R && event->modifiers() == Qt::NoModifier) {
+        resetCamera();
+        return;
+    }
+    QOpenGLWidget::keyPressEvent(event);
+}
+
+void VtkViewWidget::enterEvent(QEnterEvent* event) {
+    interactor_->InvokeEvent(vtkCommand::EnterEvent, event);
+    QOpenGLWidget::enterEvent(event);
+}
+
+void VtkViewWidget::leaveEvent(QEvent* event) {
+    interactor_->InvokeEvent(vtkCommand::LeaveEvent, event);
+    QOpenGLWidget::leaveEvent(event);
+}
+
+}  // namespace studio

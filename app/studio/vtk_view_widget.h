@@ -1,0 +1,114 @@
+#pragma once
+// A VTK 9.1 render window inside a Qt6 QOpenGLWidget through vtkGenericOpenGLRenderWindow,
+// exactly as shared/docs/QT6-VTK.md describes (VTK's own Qt widget is Qt5-only on Debian 12).
+// It shows one triangle mesh whose connectivity is set once and whose positions are updated in
+// place (vtkPoints::Modified, no new pipeline), optionally coloured by per-triangle or per-vertex
+// scalars through a grey-to-blue lookup table with a scalar bar.
+#include <Eigen/Core>
+#include <QColor>
+#include <QImage>
+#include <QOpenGLWidget>
+#include <QString>
+#include <vtkSmartPointer.h>
+
+#include "sparsedg/mesh.h"
+
+class vtkActor;
+class vtkCallbackCommand;
+class vtkFloatArray;
+class vtkGenericOpenGLRenderWindow;
+class vtkGenericRenderWindowInteractor;
+class vtkLookupTable;
+class vtkObject;
+class vtkPoints;
+class vtkPolyData;
+class vtkPolyDataMapper;
+class vtkRenderer;
+class vtkScalarBarActor;
+class vtkTextActor;
+
+namespace studio {
+
+class VtkViewWidget : public QOpenGLWidget {
+    Q_OBJECT
+public:
+    enum class ScalarLocation { PerTriangle, PerVertex };
+
+    explicit VtkViewWidget(QWidget* parent = nullptr);
+    ~VtkViewWidget() override;
+
+    // Sets the mesh. When the connectivity differs from the current one, the cells are rebuilt
+    // and the camera is reset; otherwise this is setPositions.
+    void setMesh(const sdg::Positions& vertices, const sdg::Triangles& faces);
+    // Moves the vertices of the current mesh (same vertex count) and schedules a repaint.
+    void setPositions(const sdg::Positions& vertices);
+    void clearMesh();
+    bool hasMesh() const { return vertexCount_ > 0; }
+
+    // Colours the mesh by `values` (one per triangle or per vertex) from grey (0) to blue (maximum).
+    void setScalars(const Eigen::VectorXd& values, ScalarLocation location, double maximum, const QString& title);
+    void clearScalars();
+    // A line of text in the top left corner ("" hides it).
+    void setCaption(const QString& text);
+
+    void resetCamera();
+    // Makes this view use `other`'s camera; both repaint when either is interacted with.
+    void shareCameraWith(VtkViewWidget& other);
+
+    QColor backgroundColor() const { return background_; }
+    int paintCount() const { return paintCount_; }
+    // Duration of the last paintGL (VTK render and blit), milliseconds.
+    double lastPaintMilliseconds() const { return lastPaintMs_; }
+    vtkRenderer* renderer() const;
+    vtkGenericOpenGLRenderWindow* renderWindow() const;
+
+signals:
+    void cameraInteracted();  // the user rotated, panned or zoomed
+    void painted();
+
+protected:
+    void initializeGL() override;
+    void resizeGL(int w, int h) override;
+    void paintGL() override;
+    void mousePressEvent(QMouseEvent* event) override;
+    void mouseReleaseEvent(QMouseEvent* event) override;
+    void mouseMoveEvent(QMouseEvent* event) override;
+    void mouseDoubleClickEvent(QMouseEvent* event) override;
+    void wheelEvent(QWheelEvent* event) override;
+    void keyPressEvent(QKeyEvent* event) override;
+    void enterEvent(QEnterEvent* event) override;
+    void leaveEvent(QEvent* event) override;
+
+private slots:
+    void onContextAboutToBeDestroyed();
+
+private:
+    static void onRenderWindowEvent(vtkObject* caller, unsigned long eventId, void* clientData, void* callData);
+    static void onStyleEvent(vtkObject* caller, unsigned long eventId, void* clientData, void* callData);
+    void finalizeVtk();
+    void forwardMouse(QMouseEvent* event, unsigned long vtkEvent);
+    void updateNormals();
+
+    vtkSmartPointer<vtkGenericOpenGLRenderWindow> renderWindow_;
+    vtkSmartPointer<vtkGenericRenderWindowInteractor> interactor_;
+    vtkSmartPointer<vtkRenderer> renderer_;
+    vtkSmartPointer<vtkPolyData> polyData_;
+    vtkSmartPointer<vtkPoints> points_;
+    vtkSmartPointer<vtkFloatArray> normals_;
+    vtkSmartPointer<vtkPolyDataMapper> mapper_;
+    vtkSmartPointer<vtkActor> actor_;
+    vtkSmartPointer<vtkLookupTable> lookupTable_;
+    vtkSmartPointer<vtkScalarBarActor> scalarBar_;
+    vtkSmartPointer<vtkTextActor> caption_;
+    vtkSmartPointer<vtkCallbackCommand> windowObserver_;
+    vtkSmartPointer<vtkCallbackCommand> styleObserver_;
+    sdg::Triangles faces_;
+    int vertexCount_ = 0;
+    bool glReady_ = false;
+    bool inPaint_ = false;
+    int paintCount_ = 0;
+    double lastPaintMs_ = 0;
+    QColor background_{QColor(250, 250, 252)};
+};
+
+}  // namespace studio

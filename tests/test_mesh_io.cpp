@@ -377,3 +377,12 @@ TEST_CASE("writeObj refuses non-finite positions and bad indices", "[mesh_io]") 
     REQUIRE_THROWS_AS(writeObj(dir.file("index.obj"), m.vertices, m.faces), Error);
     REQUIRE(fs::is_empty(dir.path()));
 }
+
+TEST_CASE("a PLY header that ends the file without a newline is an input error (fuzzer find)", "[mesh_io][ply]") {
+    const std::string text =
+        "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+        "element face 1\nproperty list int16 int vertex_indices\nend_header";
+    CHECK_THROWS_AS(sdg::parsePly(text, "cut.ply"), sdg::InputError);
+    // A last line without a newline is fine where the file is complete.
+    CHECK(sdg::parseObj("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3", "last-line.obj").polygons.size() == 1);
+}

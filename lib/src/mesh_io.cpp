@@ -51,7 +51,7 @@ public:
         size_t end = text_.find('\n', pos_);
         if (end == std::string_view::npos) end = text_.size();
         line = text_.substr(pos_, end - pos_);
-        pos_ = end + 1;
+        pos_ = end < text_.size() ? end + 1 : end;  // a last line without a newline ends the text
         ++number_;
         return true;
     }

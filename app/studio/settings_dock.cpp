@@ -124,6 +124,11 @@ SettingsDock::SettingsDock(QWidget* parent) : QDockWidget(tr("Decomposition"), p
     paperMode_->setObjectName(QStringLiteral("paperModeButton"));
     paperMode_->setToolTip(tr("The paper's exact behaviour: all of the above off, 10 iterations, no tolerance"));
     advancedForm->addRow(QString(), paperMode_);
+    globalMotion_->setCurrentIndex(globalMotion_->findData(static_cast<int>(defaults.globalMotion)));
+    rotationLifting_->setCurrentIndex(rotationLifting_->findData(static_cast<int>(defaults.rotationLifting)));
+    stretch_->setCurrentIndex(stretch_->findData(static_cast<int>(defaults.stretch)));
+    lambdaScaling_->setCurrentIndex(lambdaScaling_->findData(static_cast<int>(defaults.lambdaScaling)));
+    tolerance_->setValue(defaults.solver.tolerance);
 
     decompose_ = new QPushButton(tr("Decompose"), body);
     decompose_->setObjectName(QStringLiteral("decomposeButton"));

@@ -8,6 +8,10 @@
 #include "progress_printer.h"
 #include "sparsedg/errors.h"
 
+namespace sdg::cli {
+int runBench(int argc, char** argv);  // command_bench.cpp
+}  // namespace sdg::cli
+
 namespace {
 
 const char* kUsage =
@@ -19,6 +23,7 @@ const char* kUsage =
     "  sparsedg evaluate FOLDER [--train-every 10] [-K 5,10,20,50] [--method dg,vertex] [--csv OUT.csv]\n"
     "  sparsedg export RESULT.h5 -o FOLDER (--animation | --components [--weight 1] | --splocs FILE.h5)\n"
     "  sparsedg info RESULT.h5\n"
+    "  sparsedg bench [--suite quick|full] [--data NAME|FOLDER] [--synthetic T,F]   time the stages\n"
     "  sparsedg COMMAND --help                           options of one command\n";
 
 }  // namespace
@@ -36,6 +41,7 @@ int main(int argc, char** argv) {
         if (command == "evaluate") return sdg::cli::runEvaluate(argc, argv);
         if (command == "info") return sdg::cli::runInfo(argc, argv);
         if (command == "export") return sdg::cli::runExport(argc, argv);
+        if (command == "bench") return sdg::cli::runBench(argc, argv);
         std::fprintf(stderr, "sparsedg: unknown command '%s'\n\n%s", command.c_str(), kUsage);
         return 2;
     } catch (const sdg::Cancelled&) {

@@ -28,15 +28,23 @@ namespace {
 
 bool isSpace(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v'; }
 
+// Fills `tokens` (cleared first) with the whitespace-separated tokens of `line`. The caller keeps
+// the vector across lines, so the hot loops do not allocate once its capacity suffices.
+void splitTokens(std::string_view line, std::vector<std::string_view>& tokens) {
+    tokens.clear();
+    const char* p = line.data();
+    const char* const end = p + line.size();
+    while (p < end) {
+        while (p < end && isSpace(*p)) ++p;
+        const char* start = p;
+        while (p < end && !isSpace(*p)) ++p;
+        if (p > start) tokens.emplace_back(start, static_cast<size_t>(p - start));
+    }
+}
+
 std::vector<std::string_view> splitTokens(std::string_view line) {
     std::vector<std::string_view> tokens;
-    size_t i = 0;
-    while (i < line.size()) {
-        while (i < line.size() && isSpace(line[i])) ++i;
-        size_t start = i;
-        while (i < line.size() && !isSpace(line[i])) ++i;
-        if (i > start) tokens.push_back(line.substr(start, i - start));
-    }
+    splitTokens(line, tokens);
     return tokens;
 }
 
@@ -99,6 +107,17 @@ double coordinate(std::string_view token, const std::string& name, long line) {
 void checkPolygon(const std::vector<int>& polygon, const std::string& name, long line, const std::string& what, int base = 0) {
     if (polygon.size() < 3)
         throw InputError(name, line, what + " has " + std::to_string(polygon.size()) + " vertices (at least 3 needed)");
+    if (polygon.size() <= 16) {
+        // Small polygons (all of them in practice): pairwise, without allocating. The message names
+        // the smallest repeated index, as the sorted scan below does.
+        bool repeated = false;
+        int smallest = 0;
+        for (size_t a = 0; a < polygon.size(); ++a)
+            for (size_t b = a + 1; b < polygon.size(); ++b)
+                if (polygon[a] == polygon[b] && (!repeated || polygon[a] < smallest)) repeated = true, smallest = polygon[a];
+        if (repeated) throw InputError(name, line, what + " uses vertex " + std::to_string(smallest + base) + " twice");
+        return;
+    }
     std::vector<int> sorted = polygon;
     std::sort(sorted.begin(), sorted.end());
     auto dup = std::adjacent_find(sorted.begin(), sorted.end());
@@ -128,6 +147,49 @@ bool objCornerIndex(std::string_view corner, long& v) {
     std::string_view vn = rest.substr(slash2 + 1);
     if (!vt.empty() && !parseInt(vt, dummy)) return false;  // v//vn has an empty vt
     return parseInt(vn, dummy);
+}
+
+// Fast paths for the two lines that make up almost every OBJ file, "v x y z" and "f a b c" with
+// plain positive indices: the numbers are parsed straight from the line. They return false, having
+// changed nothing, whenever anything is unusual (other token counts, '+' or '/' forms, relative or
+// zero indices, NaN, junk); the general path then parses the line and reports any error, so the
+// accepted language and the messages are exactly the general path's.
+bool fastObjVertex(std::string_view line, std::vector<double>& xyz) {
+    const char* p = line.data() + 1;  // after the 'v'
+    const char* const end = line.data() + line.size();
+    double values[6];
+    int n = 0;
+    for (;;) {
+        while (p < end && isSpace(*p)) ++p;
+        if (p == end) break;
+        if (n == 6 || *p == '+') return false;
+        auto [q, ec] = std::from_chars(p, end, values[n]);
+        if (ec != std::errc() || (q < end && !isSpace(*q)) || !std::isfinite(values[n])) return false;
+        ++n;
+        p = q;
+    }
+    if (n != 3 && n != 4 && n != 6) return false;
+    xyz.insert(xyz.end(), values, values + 3);
+    return true;
+}
+
+bool fastObjFace(std::string_view line, std::vector<long>& corners) {
+    const char* p = line.data() + 1;  // after the 'f'
+    const char* const end = line.data() + line.size();
+    long values[16];
+    int n = 0;
+    for (;;) {
+        while (p < end && isSpace(*p)) ++p;
+        if (p == end) break;
+        if (n == 16 || *p < '0' || *p > '9') return false;
+        auto [q, ec] = std::from_chars(p, end, values[n]);
+        if (ec != std::errc() || (q < end && !isSpace(*q)) || values[n] <= 0) return false;
+        ++n;
+        p = q;
+    }
+    if (n < 3) return false;
+    corners.insert(corners.end(), values, values + n);
+    return true;
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -241,13 +303,13 @@ public:
             return;
         }
         std::string_view line;
-        std::vector<std::string_view> tokens;
+        std::vector<std::string_view>& tokens = tokens_;
         do {
             if (!lines_.next(line))
                 throw InputError(name_, line_, "truncated: " + where + " of " + std::to_string(element.count) +
                                                    " declared in the header is missing");
             ++line_;
-            tokens = splitTokens(line);
+            splitTokens(line, tokens);
         } while (tokens.empty());  // tolerate blank lines
         size_t t = 0;
         auto take = [&](PlyType type, const std::string& prop) {
@@ -290,7 +352,8 @@ public:
         std::string_view line;
         while (lines_.next(line)) {
             ++line_;
-            if (!splitTokens(line).empty()) throw InputError(name_, line_, "extra data after the last element");
+            splitTokens(line, tokens_);
+            if (!tokens_.empty()) throw InputError(name_, line_, "extra data after the last element");
         }
     }
 
@@ -323,6 +386,7 @@ private:
     long line_;
     const std::string& name_;
     LineReader lines_{std::string_view()};
+    std::vector<std::string_view> tokens_;  // reused for every ASCII line
 };
 
 }  // namespace
@@ -331,16 +395,40 @@ private:
 
 PolygonMesh parseObj(std::string_view text, const std::string& name) {
     std::vector<double> xyz;
+    // Faces are kept flat (no allocation per face): corners[begin, end) of `corners`.
     struct PendingFace {
-        std::vector<long> corners;  // as written (positive) or already resolved (negative)
+        size_t begin, end;
         long line;
     };
+    std::vector<long> corners;  // as written (positive) or already resolved (negative)
     std::vector<PendingFace> faces;
+    {
+        // A rough guess from the size (a vertex line has at least 6 bytes; typical frames about 30
+        // bytes per vertex line and 20 per face line); only a capacity, the file decides the sizes.
+        const size_t guess = text.size() / 48;
+        xyz.reserve(guess * 3);
+        faces.reserve(guess);
+        corners.reserve(guess * 3);
+    }
+    std::vector<std::string_view> tok;
+    tok.reserve(16);
     LineReader lines(text);
     std::string_view line;
     while (lines.next(line)) {
         const long ln = lines.number();
-        std::vector<std::string_view> tok = splitTokens(line.substr(0, line.find('#')));
+        const size_t hash = line.find('#');
+        const std::string_view content = hash == std::string_view::npos ? line : line.substr(0, hash);
+        if (content.size() > 1 && isSpace(content[1])) {
+            if (content[0] == 'v' && fastObjVertex(content, xyz)) continue;
+            if (content[0] == 'f') {
+                const size_t begin = corners.size();
+                if (fastObjFace(content, corners)) {
+                    faces.push_back({begin, corners.size(), ln});
+                    continue;
+                }
+            }
+        }
+        splitTokens(content, tok);
         if (tok.empty()) continue;
         const std::string_view key = tok[0];
         if (key == "v") {
@@ -352,7 +440,7 @@ PolygonMesh parseObj(std::string_view text, const std::string& name) {
                 if (i <= 3) xyz.push_back(value);
             }
         } else if (key == "f") {
-            PendingFace face{{}, ln};
+            PendingFace face{corners.size(), corners.size(), ln};
             const long count = static_cast<long>(xyz.size() / 3);
             for (size_t i = 1; i < tok.size(); ++i) {
                 long v = 0;
@@ -365,11 +453,12 @@ PolygonMesh parseObj(std::string_view text, const std::string& name) {
                                                        std::to_string(count) + " defined so far)");
                     v = count + v + 1;
                 }
-                face.corners.push_back(v);
+                corners.push_back(v);
             }
-            if (face.corners.size() < 3)
-                throw InputError(name, ln, "face has " + std::to_string(face.corners.size()) + " vertices (at least 3 needed)");
-            faces.push_back(std::move(face));
+            face.end = corners.size();
+            if (face.end - face.begin < 3)
+                throw InputError(name, ln, "face has " + std::to_string(face.end - face.begin) + " vertices (at least 3 needed)");
+            faces.push_back(face);
         } else if (key == "vt" || key == "vn" || key == "vp" || key == "g" || key == "o" || key == "s" ||
                    key == "usemtl" || key == "mtllib") {
             continue;  // texture, normals, grouping and materials do not affect geometry
@@ -385,8 +474,9 @@ PolygonMesh parseObj(std::string_view text, const std::string& name) {
     mesh.polygons.reserve(faces.size());
     for (const PendingFace& face : faces) {
         std::vector<int> polygon;
-        polygon.reserve(face.corners.size());
-        for (long v : face.corners) {
+        polygon.reserve(face.end - face.begin);
+        for (size_t c = face.begin; c < face.end; ++c) {
+            const long v = corners[c];
             // Positive indices may refer to vertices defined later in the file, so check at the end.
             if (v > count)
                 throw InputError(name, face.line, "vertex index " + std::to_string(v) + " out of range (" +
@@ -407,8 +497,8 @@ PolygonMesh parseOff(std::string_view text, const std::string& name) {
     auto nextTokens = [&](std::vector<std::string_view>& tokens) {
         while (lines.next(raw)) {
             ln = lines.number();
-            std::string_view line = raw.substr(0, raw.find('#'));
-            tokens = splitTokens(line);
+            const size_t hash = raw.find('#');
+            splitTokens(hash == std::string_view::npos ? raw : raw.substr(0, hash), tokens);
             if (!tokens.empty()) return true;
         }
         return false;
@@ -620,10 +710,23 @@ PolygonMesh readMeshFile(const std::string& path) {
     if (fs::is_directory(path, ec)) throw InputError(path, 0, "is a folder, not a mesh file");
     std::ifstream in(path, std::ios::binary);
     if (!in) throw InputError(path, 0, std::string("cannot open file: ") + std::strerror(errno));
-    std::ostringstream buffer;
-    buffer << in.rdbuf();
+    // Read straight into the string (the size is only a hint: whatever follows is appended).
+    std::string text;
+    std::error_code sizeError;
+    const std::uintmax_t size = fs::is_regular_file(path, sizeError) ? fs::file_size(path, sizeError) : 0;
+    if (!sizeError && size > 0) {
+        text.resize(static_cast<size_t>(size));
+        in.read(text.data(), static_cast<std::streamsize>(size));
+        text.resize(static_cast<size_t>(in.gcount()));
+        if (in.bad()) throw InputError(path, 0, "read error");
+        in.clear(in.rdstate() & ~std::ios::failbit & ~std::ios::eofbit);
+    }
+    if (in.peek() != std::char_traits<char>::eof()) {
+        std::ostringstream buffer;
+        buffer << in.rdbuf();
+        text += buffer.str();
+    }
     if (in.bad()) throw InputError(path, 0, "read error");
-    const std::string text = buffer.str();
     if (text.empty()) throw InputError(path, 0, "empty file");
     if (ext == ".ply") return parsePly(text, path);
     // Text formats: a NUL byte means binary junk (or a mis-named file); say so instead of

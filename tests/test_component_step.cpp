@@ -1,0 +1,243 @@
+// The component (C) step of SPLOCS: the fused ADMM kernel against the plain reference loop, the
+// Fast solver against a long ADMM on the same sub-problem, the AVX2 kernels against the baseline
+// ones, and the rule for any faster schedule: a final objective no higher than the reference
+// schedule's (10 ADMM steps per outer iteration) with the same outer iteration count.
+#include <catch2/catch.hpp>
+
+#include <Eigen/Cholesky>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <random>
+
+#include "sparsedg/decomposition.h"
+#include "sparsedg/sequence_loader.h"
+#include "support.h"
+// Private to the library.
+#include "../lib/src/splocs_component_step.h"
+#include "../lib/src/splocs_kernels.h"
+
+using namespace sdg;
+
+namespace {
+
+// A small sub-problem: X = W_true C_true + noise with local C_true, W >= 0, Lambda growing with
+// the distance from each component's centre on a line of elements.
+struct SubProblem {
+    Eigen::MatrixXd X, W, Lambda;
+    int b = 3;
+};
+
+SubProblem subProblem(int F, int K, int N, int b, unsigned seed) {
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    std::normal_distribution<double> g(0.0, 1.0);
+    SubProblem p;
+    p.b = b;
+    p.W = Eigen::MatrixXd::NullaryExpr(F, K, [&]() { return u(rng); });
+    Eigen::MatrixXd C = Eigen::MatrixXd::Zero(K, static_cast<Eigen::Index>(b) * N);
+    p.Lambda.resize(K, N);
+    for (int k = 0; k < K; ++k) {
+        const double centre = (k + 0.5) * N / K;
+        for (int i = 0; i < N; ++i) {
+            const double d = std::abs(i - centre) / N;
+            p.Lambda(k, i) = 2.0 * std::clamp((d - 0.02) / 0.1, 0.0, 1.0);
+            if (d < 0.04)
+                for (int j = 0; j < b; ++j) C(k, b * i + j) = g(rng) * (1 - d / 0.04);
+        }
+    }
+    p.X = p.W * C + 0.05 * Eigen::MatrixXd::NullaryExpr(F, static_cast<Eigen::Index>(b) * N, [&]() { return g(rng); });
+    return p;
+}
+
+double subObjective(const SubProblem& p, double scale, const Eigen::MatrixXd& C) {
+    double penalty = 0;
+    for (int i = 0; i < p.Lambda.cols(); ++i)
+        for (int k = 0; k < p.Lambda.rows(); ++k) penalty += p.Lambda(k, i) * C.row(k).segment(p.b * i, p.b).norm();
+    return 0.5 * (scale * p.X - p.W * C).squaredNorm() + penalty;
+}
+
+// The reference's ADMM loop, unfused, as the solver had it before the kernels.
+void referenceAdmm(const SubProblem& p, double scale, double rho, int steps, bool compat, Eigen::MatrixXd& C,
+                   Eigen::MatrixXd& U) {
+    const int K = static_cast<int>(p.W.cols());
+    Eigen::MatrixXd G = p.W.transpose() * p.W;
+    G.diagonal().array() += rho;
+    const Eigen::MatrixXd inverse = G.llt().solve(Eigen::MatrixXd::Identity(K, K));
+    const Eigen::MatrixXd base = inverse * (p.W.transpose() * (scale * p.X));
+    Eigen::MatrixXd Z = C, V;
+    for (int it = 0; it < steps; ++it) {
+        V = Z - U;
+        C = base + rho * inverse * V;
+        V = C + U;
+        shrinkBlocks(V, p.Lambda, 1.0 / rho, p.b, compat, Z);
+        U += C - Z;
+    }
+    C = Z;
+}
+
+SplocsParams params(ComponentSolver solver, int admmIterations = 10) {
+    SplocsParams q;
+    q.componentSolver = solver;
+    q.admmIterations = admmIterations;
+    return q;
+}
+
+double relativeDifference(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
+    return (a - b).norm() / std::max(1e-300, b.norm());
+}
+
+}  // namespace
+
+TEST_CASE("the fused ADMM kernel is the reference's loop", "[component]") {
+    for (int b : {3, 9}) {
+        DYNAMIC_SECTION("block size " << b) {
+            const SubProblem p = subProblem(12, 7, 300, b, 3);
+            const double scale = 1.7;
+            Eigen::MatrixXd C0 = Eigen::MatrixXd::Zero(7, 300 * b), U0 = C0;
+            // A few outer calls, as the solver makes them (U carried over).
+            Eigen::MatrixXd Cr = C0, Ur = U0, Cf = C0, Uf = U0;
+            ComponentStep step(params(ComponentSolver::Admm));
+            for (int call = 0; call < 3; ++call) {
+                referenceAdmm(p, scale, 10.0, 10, false, Cr, Ur);
+                step.run(p.X, scale, p.W, p.Lambda, b, Cf, Uf);
+            }
+            CHECK(relativeDifference(Cf, Cr) < 1e-12);
+            CHECK(relativeDifference(Uf, Ur) < 1e-12);
+        }
+    }
+}
+
+TEST_CASE("Fast solves the ADMM sub-problem: same optimum as a long ADMM run", "[component]") {
+    for (int b : {3, 9, 2}) {
+        DYNAMIC_SECTION("block size " << b) {
+            const SubProblem p = subProblem(20, 8, 400, b, 11);
+            const double scale = 1.3;
+            Eigen::MatrixXd Ca = Eigen::MatrixXd::Zero(8, 400 * b), Ua = Ca;
+            ComponentStep admm(params(ComponentSolver::Admm, 20000));
+            admm.run(p.X, scale, p.W, p.Lambda, b, Ca, Ua);
+            Eigen::MatrixXd Cf = Eigen::MatrixXd::Zero(8, 400 * b), none;
+            ComponentStep fast(params(ComponentSolver::Fast));
+            fast.tolerance = 1e-13;
+            fast.maxSweeps = 100000;
+            fast.run(p.X, scale, p.W, p.Lambda, b, Cf, none);
+            const double ea = subObjective(p, scale, Ca), ef = subObjective(p, scale, Cf);
+            INFO("ADMM " << ea << ", Fast " << ef);
+            CHECK(ef <= ea * (1 + 1e-9));
+            CHECK(ef == Approx(ea).epsilon(1e-7));
+            // Outside the supports the solution is exactly zero and the screening skipped it.
+            CHECK(fast.stats().activeElements < 400);
+            CHECK(fast.stats().activeElements > 0);
+        }
+    }
+}
+
+TEST_CASE("Fast with a few sweeps lowers the sub-problem objective from a warm start", "[component]") {
+    const SubProblem p = subProblem(16, 6, 500, 9, 5);
+    Eigen::MatrixXd C = Eigen::MatrixXd::Zero(6, 500 * 9), U;
+    ComponentStep fast(params(ComponentSolver::Fast, 3));
+    double previous = subObjective(p, 1.0, C);
+    for (int call = 0; call < 5; ++call) {
+        fast.run(p.X, 1.0, p.W, p.Lambda, 9, C, U);
+        const double e = subObjective(p, 1.0, C);
+        CHECK(e <= previous * (1 + 1e-12));
+        previous = e;
+    }
+    CHECK(fast.stats().innerIterations <= 3);
+}
+
+TEST_CASE("Fast keeps data that never moves at zero (no 0/0)", "[component]") {
+    SubProblem p = subProblem(10, 4, 200, 3, 9);
+    p.X.middleCols(0, 60).setZero();       // 20 elements without data
+    p.Lambda.middleCols(0, 20).setZero();  // and no penalty there: the reference's 0/0 case
+    Eigen::MatrixXd C = Eigen::MatrixXd::Zero(4, 600), U;
+    ComponentStep fast(params(ComponentSolver::Fast));
+    fast.run(p.X, 1.0, p.W, p.Lambda, 3, C, U);
+    CHECK(C.allFinite());
+    CHECK(C.middleCols(0, 60).isZero(0));
+}
+
+TEST_CASE("AVX2 and baseline kernels agree", "[component][simd]") {
+    const bool simd = kernels::simdEnabled();
+    if (!simd) {
+        WARN("no AVX2 + FMA on this CPU (or not compiled): only the baseline kernels are tested");
+        return;
+    }
+    const SubProblem p = subProblem(30, 12, 700, 9, 21);
+    auto runBoth = [&](ComponentSolver solver, Eigen::MatrixXd& C, Eigen::MatrixXd& U) {
+        ComponentStep step(params(solver));
+        step.run(p.X, 0.8, p.W, p.Lambda, 9, C, U);
+    };
+    for (ComponentSolver solver : {ComponentSolver::Admm, ComponentSolver::Fast}) {
+        Eigen::MatrixXd Cv = Eigen::MatrixXd::Zero(12, 6300), Uv = Cv, Cb = Cv, Ub = Cv;
+        kernels::setSimd(true);
+        runBoth(solver, Cv, Uv);
+        kernels::setSimd(false);
+        runBoth(solver, Cb, Ub);
+        kernels::setSimd(true);
+        CHECK(relativeDifference(Cv, Cb) < 1e-10);
+    }
+    Eigen::MatrixXd A = Eigen::MatrixXd::Random(37, 53), B = Eigen::MatrixXd::Random(53, 101), Ov(37, 101), Ob(37, 101);
+    kernels::avx2::gemm(false, false, 37, 101, 53, 1.5, A.data(), 37, B.data(), 53, 0.0, Ov.data(), 37);
+    kernels::baseline::gemm(false, false, 37, 101, 53, 1.5, A.data(), 37, B.data(), 53, 0.0, Ob.data(), 37);
+    CHECK(relativeDifference(Ov, 1.5 * A * B) < 1e-14);
+    CHECK(relativeDifference(Ob, 1.5 * A * B) < 1e-14);
+}
+
+TEST_CASE("compat trace on splocs-cyl5k with the baseline kernels too", "[component][reference]") {
+    const MeshSequence seq = loadSequenceFolder(test::sharedPath("reference/splocs-cyl5k/frames"));
+    DecompositionSettings s;
+    s.setPaperMode();
+    s.method = Method::Vertex;
+    s.compat = true;
+    s.solver.components = 10;
+    const bool simd = kernels::simdEnabled();
+    kernels::setSimd(false);
+    const Decomposition d = decompose(seq, s);
+    kernels::setSimd(simd);
+    // expected.json, K10
+    const double expected[10] = {7225.507689, 5880.542379, 5378.812726, 5044.317095, 4731.39194,
+                                 4516.58133,  4362.776024, 4289.656895, 4261.537425, 4332.092991};
+    REQUIRE(d.solver.objective.size() == 10);
+    for (int i = 0; i < 10; ++i) CHECK(std::abs(d.solver.objective[i] - expected[i]) <= 1e-5 * expected[i]);
+}
+
+namespace {
+
+// The final objective of the same decomposition with both component solvers.
+std::pair<double, double> bothSolvers(const MeshSequence& seq, DecompositionSettings s) {
+    s.solver.tolerance = 0;  // the same outer iteration count for both
+    s.solver.componentSolver = ComponentSolver::Admm;
+    const Decomposition reference = decompose(seq, s);
+    s.solver.componentSolver = ComponentSolver::Fast;
+    const Decomposition fast = decompose(seq, s);
+    REQUIRE(reference.solver.iterationsRun == fast.solver.iterationsRun);
+    return {reference.solver.objective.back(), fast.solver.objective.back()};
+}
+
+}  // namespace
+
+TEST_CASE("the fast schedule ends no higher than the reference schedule", "[component][schedule]") {
+    SECTION("bundled example, deformation gradients, K = 10, 10 iterations") {
+        const MeshSequence seq = loadSequenceFolder(test::sourcePath("resources/example"));
+        DecompositionSettings s;
+        s.method = Method::DeformationGradient;
+        s.solver.components = 10;
+        s.solver.iterations = 10;
+        const auto [reference, fast] = bothSolvers(seq, s);
+        std::printf("example dg K=10, 10 iterations: reference schedule %.6f, fast %.6f (ratio %.4f)\n", reference, fast,
+                    fast / reference);
+        CHECK(fast <= reference);
+    }
+    SECTION("splocs-cyl5k, vertex displacements, default mode, K = 20, 10 iterations") {
+        const MeshSequence seq = loadSequenceFolder(test::sharedPath("reference/splocs-cyl5k/frames"));
+        DecompositionSettings s;
+        s.method = Method::Vertex;
+        s.solver.components = 20;
+        s.solver.iterations = 10;
+        const auto [reference, fast] = bothSolvers(seq, s);
+        std::printf("splocs-cyl5k vertex K=20, 10 iterations: reference schedule %.6f, fast %.6f (ratio %.4f)\n", reference,
+                    fast, fast / reference);
+        CHECK(fast <= reference);
+    }
+}

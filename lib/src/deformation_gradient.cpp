@@ -82,7 +82,9 @@ Eigen::Matrix<double, 6, 1> encodeStretch(const Eigen::Matrix3d& stretch, Stretc
     if (representation == StretchRepresentation::Linear) return stretchVector(stretch);
     // P is symmetric positive definite (eigenvalues s1, s2 and 1 along n); a collapsed triangle
     // has s2 = 0, whose log is clamped so that the features stay finite.
-    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(stretch);
+    // The closed-form 3x3 solver: the iterative one costs ~1 us a triangle, too slow for poses.
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig;
+    eig.computeDirect(stretch);
     const Eigen::Vector3d logs = eig.eigenvalues().cwiseMax(1e-12).array().log();
     const Eigen::Matrix3d l = eig.eigenvectors() * logs.asDiagonal() * eig.eigenvectors().transpose();
     return stretchVector(l + Eigen::Matrix3d::Identity());
@@ -90,7 +92,8 @@ Eigen::Matrix<double, 6, 1> encodeStretch(const Eigen::Matrix3d& stretch, Stretc
 
 Eigen::Matrix3d decodeStretch(const Eigen::Matrix<double, 6, 1>& p, StretchRepresentation representation) {
     if (representation == StretchRepresentation::Linear) return stretchMatrix(p);
-    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(stretchMatrix(p) - Eigen::Matrix3d::Identity());
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig;
+    eig.computeDirect(stretchMatrix(p) - Eigen::Matrix3d::Identity());
     const Eigen::Vector3d exps = eig.eigenvalues().array().exp();
     return eig.eigenvectors() * exps.asDiagonal() * eig.eigenvectors().transpose();
 }

@@ -108,53 +108,54 @@ TEST_CASE("the fused ADMM kernel is the reference's loop", "[component]") {
     }
 }
 
-TEST_CASE("Fast solves the ADMM sub-problem: same optimum as a long ADMM run", "[component]") {
+TEST_CASE("Fast (over-relaxed, single precision) has the reference ADMM's fixed point", "[component]") {
     for (int b : {3, 9, 2}) {
         DYNAMIC_SECTION("block size " << b) {
             const SubProblem p = subProblem(20, 8, 400, b, 11);
             const double scale = 1.3;
-            Eigen::MatrixXd Ca = Eigen::MatrixXd::Zero(8, 400 * b), Ua = Ca;
-            ComponentStep admm(params(ComponentSolver::Admm, 20000));
-            admm.run(p.X, scale, p.W, p.Lambda, b, Ca, Ua);
-            Eigen::MatrixXd Cf = Eigen::MatrixXd::Zero(8, 400 * b), none;
-            ComponentStep fast(params(ComponentSolver::Fast));
-            fast.tolerance = 1e-13;
-            fast.maxSweeps = 100000;
-            fast.run(p.X, scale, p.W, p.Lambda, b, Cf, none);
+            Eigen::MatrixXd Ca = Eigen::MatrixXd::Zero(8, 400 * b), Ua = Ca, Cf = Ca, Uf = Ca;
+            ComponentStep reference(params(ComponentSolver::Admm, 4000));
+            reference.run(p.X, scale, p.W, p.Lambda, b, Ca, Ua);
+            ComponentStep fast(params(ComponentSolver::Fast, 4000));
+            CHECK(fast.steps() == 2000);
+            fast.run(p.X, scale, p.W, p.Lambda, b, Cf, Uf);
             const double ea = subObjective(p, scale, Ca), ef = subObjective(p, scale, Cf);
-            INFO("ADMM " << ea << ", Fast " << ef);
-            CHECK(ef <= ea * (1 + 1e-9));
-            CHECK(ef == Approx(ea).epsilon(1e-7));
-            // Outside the supports the solution is exactly zero and the screening skipped it.
-            CHECK(fast.stats().activeElements < 400);
-            CHECK(fast.stats().activeElements > 0);
+            INFO("reference ADMM " << ea << ", fast " << ef);
+            CHECK(ef == Approx(ea).epsilon(1e-6));
+            CHECK(relativeDifference(Cf, Ca) < 1e-4);
+            // The same supports: the blocks the reference zeroes are zero.
+            for (int i = 0; i < 400; ++i)
+                for (int k = 0; k < 8; ++k)
+                    if (Ca.row(k).segment(b * i, b).isZero(0) && !Cf.row(k).segment(b * i, b).isZero(0))
+                        CHECK(Cf.row(k).segment(b * i, b).norm() < 1e-5 * Cf.norm());
         }
     }
 }
 
-TEST_CASE("Fast with a few sweeps lowers the sub-problem objective from a warm start", "[component]") {
+TEST_CASE("Fast steps lower the sub-problem objective from a warm start as the reference does", "[component]") {
     const SubProblem p = subProblem(16, 6, 500, 9, 5);
-    Eigen::MatrixXd C = Eigen::MatrixXd::Zero(6, 500 * 9), U;
-    ComponentStep fast(params(ComponentSolver::Fast, 3));
-    double previous = subObjective(p, 1.0, C);
-    for (int call = 0; call < 5; ++call) {
-        fast.run(p.X, 1.0, p.W, p.Lambda, 9, C, U);
-        const double e = subObjective(p, 1.0, C);
-        CHECK(e <= previous * (1 + 1e-12));
-        previous = e;
+    Eigen::MatrixXd Cr = Eigen::MatrixXd::Zero(6, 500 * 9), Ur = Cr, Cf = Cr, Uf = Cr;
+    ComponentStep reference(params(ComponentSolver::Admm)), fast(params(ComponentSolver::Fast));
+    CHECK(fast.steps() == 5);
+    for (int call = 0; call < 8; ++call) {
+        reference.run(p.X, 1.0, p.W, p.Lambda, 9, Cr, Ur);
+        fast.run(p.X, 1.0, p.W, p.Lambda, 9, Cf, Uf);
     }
-    CHECK(fast.stats().innerIterations <= 3);
+    // Half the steps, over-relaxed: at least as far after the same number of calls.
+    CHECK(subObjective(p, 1.0, Cf) <= subObjective(p, 1.0, Cr) * (1 + 1e-6));
 }
 
-TEST_CASE("Fast keeps data that never moves at zero (no 0/0)", "[component]") {
+TEST_CASE("default-mode ADMM keeps data that never moves at zero (no 0/0)", "[component]") {
     SubProblem p = subProblem(10, 4, 200, 3, 9);
     p.X.middleCols(0, 60).setZero();       // 20 elements without data
     p.Lambda.middleCols(0, 20).setZero();  // and no penalty there: the reference's 0/0 case
-    Eigen::MatrixXd C = Eigen::MatrixXd::Zero(4, 600), U;
-    ComponentStep fast(params(ComponentSolver::Fast));
-    fast.run(p.X, 1.0, p.W, p.Lambda, 3, C, U);
-    CHECK(C.allFinite());
-    CHECK(C.middleCols(0, 60).isZero(0));
+    for (ComponentSolver solver : {ComponentSolver::Admm, ComponentSolver::Fast}) {
+        Eigen::MatrixXd C = Eigen::MatrixXd::Zero(4, 600), U = C;
+        ComponentStep step(params(solver));
+        step.run(p.X, 1.0, p.W, p.Lambda, 3, C, U);
+        CHECK(C.allFinite());
+        CHECK(C.middleCols(0, 60).isZero(0));
+    }
 }
 
 TEST_CASE("AVX2 and baseline kernels agree", "[component][simd]") {
@@ -175,8 +176,24 @@ TEST_CASE("AVX2 and baseline kernels agree", "[component][simd]") {
         kernels::setSimd(false);
         runBoth(solver, Cb, Ub);
         kernels::setSimd(true);
-        CHECK(relativeDifference(Cv, Cb) < 1e-10);
+        // Double precision: round-off; the fast schedule's single-precision products: ~1e-7.
+        CHECK(relativeDifference(Cv, Cb) < (solver == ComponentSolver::Admm ? 1e-12 : 1e-5));
     }
+    kernels::ProductsArgs pa;
+    Eigen::MatrixXd C = Eigen::MatrixXd::Zero(12, 6300);
+    C.middleCols(900, 1800).setRandom();
+    C.row(3).setZero();
+    Eigen::MatrixXd XCtV(30, 12), gramV(12, 12), XCtB(30, 12), gramB(12, 12);
+    pa.F = 30, pa.K = 12, pa.b = 9, pa.N = 700, pa.scale = 0.8, pa.X = p.X.data(), pa.C = C.data();
+    pa.XCt = XCtV.data(), pa.gram = gramV.data();
+    kernels::avx2::products(pa);
+    pa.XCt = XCtB.data(), pa.gram = gramB.data();
+    kernels::baseline::products(pa);
+    const Eigen::MatrixXd XCt = 0.8 * p.X * C.transpose(), gram = C * C.transpose();
+    CHECK(relativeDifference(XCtV, XCt) < 1e-13);
+    CHECK(relativeDifference(XCtB, XCt) < 1e-13);
+    CHECK(relativeDifference(gramV, gram) < 1e-13);
+    CHECK(relativeDifference(gramB, gram) < 1e-13);
     Eigen::MatrixXd A = Eigen::MatrixXd::Random(37, 53), B = Eigen::MatrixXd::Random(53, 101), Ov(37, 101), Ob(37, 101);
     kernels::avx2::gemm(false, false, 37, 101, 53, 1.5, A.data(), 37, B.data(), 53, 0.0, Ov.data(), 37);
     kernels::baseline::gemm(false, false, 37, 101, 53, 1.5, A.data(), 37, B.data(), 53, 0.0, Ob.data(), 37);

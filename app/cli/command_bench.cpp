@@ -449,14 +449,13 @@ void runCase(const Case& c, int repeats, int decomposeRepeats) {
         for (ComponentSolver solver : {ComponentSolver::Admm, ComponentSolver::Fast}) {
             if (s.compat && solver == ComponentSolver::Fast) continue;
             double inner = 0, useful = 0, product = 0, stepSeconds = 0;
-            std::int64_t active = 0;
             std::vector<double> stepTimes;
             const Timing t = measure(
                 repeats,
                 [&](int) {
                     work->updateComponents();
                     const ComponentStepStats& st = work->componentStep().stats();
-                    inner = st.innerIterations, useful = st.usefulFlops, product = st.productFlops, active = st.activeElements;
+                    inner = st.innerIterations, useful = st.usefulFlops, product = st.productFlops;
                     stepTimes.push_back(st.seconds);
                 },
                 [&](int) {
@@ -466,18 +465,18 @@ void runCase(const Case& c, int repeats, int decomposeRepeats) {
             std::sort(stepTimes.begin(), stepTimes.end());
             stepSeconds = stepTimes[stepTimes.size() / 2];
             // Dense-equivalent: 2 K^2 bN per inner iteration of the reference schedule (its
-            // admmIterations steps), whatever the code does; useful: what it does.
+            // admmIterations steps) plus the right-hand side product, whatever the code does;
+            // useful: the flops the code performs (single-precision ones counted the same).
             const double cols = static_cast<double>(b) * N;
             const double dense = 2.0 * K * K * cols * params.admmIterations + product;
             RowInfo r = info;
             r.iterations = 1;
             r.stage = std::string("component step (") + solverName(solver) + ")";
-            r.notes = format("step %.3f s: dense-eq %.1f GFLOP/s, useful %.1f GFLOP/s (", stepSeconds, dense / stepSeconds / 1e9,
+            r.notes = format("step %.3f s: dense-eq %.1f GFLOP/s, useful %.1f GFLOP/s = ", stepSeconds, dense / stepSeconds / 1e9,
                              (useful + product) / stepSeconds / 1e9) +
-                      format("%.1f%% of the kernel GEMM); inner %.1f", 100.0 * (useful + product) / stepSeconds / 1e9 / kernelGemm,
+                      format("%.0f%% of the plain GEMM (kernel); %.0f ADMM steps", 100.0 * (useful + product) / stepSeconds / 1e9 / kernelGemm,
                              inner) +
-                      (solver == ComponentSolver::Fast ? format(" sweeps/element, %.0f%% elements active", 100.0 * active / N) : "") +
-                      "; wall includes the products";
+                      (solver == ComponentSolver::Fast ? " (float, over-relaxed)" : " (double)") + "; wall incl. products";
             printRow(r, t);
         }
         {

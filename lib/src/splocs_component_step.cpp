@@ -5,8 +5,6 @@
 #include <Eigen/Cholesky>
 #include <algorithm>
 #include <chrono>
-#include <cstdlib>
-#include <string>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -41,28 +39,14 @@ void shrinkBlocks(const Eigen::MatrixXd& V, const Eigen::MatrixXd& lambda, doubl
 
 ComponentStep::ComponentStep(const SplocsParams& params)
     : params_(params),
-      admm_(params.componentSolver == ComponentSolver::Admm ||
-            (params.componentSolver == ComponentSolver::Automatic && params.compat)) {}
+      reference_(params.componentSolver == ComponentSolver::Admm ||
+                 (params.componentSolver == ComponentSolver::Automatic && params.compat)) {}
+
+int ComponentStep::steps() const { return reference_ ? params_.admmIterations : (params_.admmIterations + 1) / 2; }
 
 void ComponentStep::run(const Eigen::MatrixXd& X, double scale, const Eigen::MatrixXd& W, const Eigen::MatrixXd& lambda,
                         int b, Eigen::MatrixXd& C, Eigen::MatrixXd& U) {
     const auto start = std::chrono::steady_clock::now();
-    stats_ = ComponentStepStats();
-    stats_.elements = C.cols() / b;
-    stats_.productFlops = 2.0 * static_cast<double>(W.cols()) * static_cast<double>(X.rows()) * static_cast<double>(X.cols());
-    static const bool admmF = std::getenv("SDG_FASTMODE") && std::string(std::getenv("SDG_FASTMODE")) == "admmf";  // TEMP
-    if (admm_ || admmF)
-        runAdmm(X, scale, W, lambda, b, C, U, !admm_);
-    else
-        runFast(X, scale, W, lambda, b, C);
-    stats_.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
-// ---------------------------------------------------------------------------------------------
-// ADMM, the reference schedule
-
-void ComponentStep::runAdmm(const Eigen::MatrixXd& X, double scale, const Eigen::MatrixXd& W,
-                            const Eigen::MatrixXd& lambda, int b, Eigen::MatrixXd& C, Eigen::MatrixXd& U, bool single) {
     const int K = static_cast<int>(W.cols());
     const int N = static_cast<int>(C.cols() / b);
     const double rho = params_.rho;
@@ -76,36 +60,18 @@ void ComponentStep::runAdmm(const Eigen::MatrixXd& X, double scale, const Eigen:
     kernels::gemm(false, false, K, C.cols(), X.rows(), 1.0, left.data(), K, X.data(), X.rows(), 0.0, base_.data(), K);
     const Eigen::MatrixXd scaledInverse = rho * inverse;
     kernels::AdmmArgs a;
-    a.K = K, a.b = b, a.N = N, a.steps = params_.admmIterations, a.compat = params_.compat;
+    a.K = K, a.b = b, a.N = N, a.steps = steps(), a.compat = params_.compat;
     a.scaledInverse = scaledInverse.data(), a.base = base_.data(), a.lambda = lambda.data(), a.shrinkScale = 1.0 / rho;
     a.C = C.data(), a.U = U.data();
-    a.singlePrecision = single && !params_.compat;
+    a.singlePrecision = !reference_ && !params_.compat;
+    a.relaxation = relaxation();
     kernels::admm(a);
+    stats_ = ComponentStepStats();
+    stats_.elements = N;
     stats_.innerIterations = a.steps;
-    stats_.maxInnerIterations = a.steps;
-    stats_.activeElements = N;
+    stats_.productFlops = 2.0 * K * static_cast<double>(X.rows()) * static_cast<double>(X.cols());
     stats_.usefulFlops = static_cast<double>(a.steps) * (2.0 * K * K + 8.0 * K) * static_cast<double>(C.cols());
-}
-
-// ---------------------------------------------------------------------------------------------
-// Fast: active-set block coordinate descent per element (splocs_kernels.inl)
-
-void ComponentStep::runFast(const Eigen::MatrixXd& X, double scale, const Eigen::MatrixXd& W,
-                            const Eigen::MatrixXd& lambda, int b, Eigen::MatrixXd& C) {
-    const int K = static_cast<int>(W.cols());
-    const Eigen::MatrixXd G = W.transpose() * W;
-    base_.resize(K, C.cols());
-    kernels::gemm(true, false, K, C.cols(), X.rows(), scale, W.data(), W.rows(), X.data(), X.rows(), 0.0, base_.data(), K);
-    kernels::FastArgs a;
-    a.K = K, a.b = b, a.N = static_cast<int>(C.cols() / b);
-    a.G = G.data(), a.B = base_.data(), a.lambda = lambda.data(), a.C = C.data();
-    a.tolerance = tolerance, a.maxSweeps = maxSweeps > 0 ? maxSweeps : params_.admmIterations;
-    if (const char* e = std::getenv("SDG_FAST_SWEEPS")) a.maxSweeps = std::atoi(e);  // TEMP
-    const kernels::FastTotals t = kernels::fast(a);
-    stats_.activeElements = t.active;
-    stats_.innerIterations = t.active > 0 ? t.sweeps / static_cast<double>(t.active) : 0.0;
-    stats_.maxInnerIterations = t.maxSweeps;
-    stats_.usefulFlops = t.flops;
+    stats_.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
 }  // namespace sdg

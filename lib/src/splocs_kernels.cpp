@@ -57,8 +57,6 @@ void admm(const AdmmArgs& args) {
         baseline::admm(args);
 }
 
-FastTotals fast(const FastArgs& args) { return simdEnabled() ? avx2::fast(args) : baseline::fast(args); }
-
 void products(const ProductsArgs& args) {
     if (simdEnabled())
         avx2::products(args);

@@ -23,22 +23,8 @@ struct AdmmArgs {
     // The K x K by K x chunk product in single precision (twice the throughput; its relative
     // error, about 1e-7, is far below the ADMM's own progress per step). Never in compat mode.
     bool singlePrecision = false;
-};
-
-// The Fast component solver (active-set block coordinate descent per element), see
-// splocs_component_step.h.
-struct FastArgs {
-    int K = 0, b = 0, N = 0;
-    const double* G = nullptr;       // K x K, W^T W
-    const double* B = nullptr;       // K x bN, W^T (scale X)
-    const double* lambda = nullptr;  // K x N
-    double* C = nullptr;             // K x bN, warm start in, result out
-    double tolerance = 0;            // stop an element's sweeps when its largest row change <= tolerance * its largest row
-    int maxSweeps = 0;               // sweeps per element at most
-};
-struct FastTotals {
-    double sweeps = 0, maxSweeps = 0, flops = 0;
-    std::int64_t active = 0;
+    // Over-relaxation: the Z and U updates use alpha C + (1 - alpha) Z_old (1 = the reference).
+    double relaxation = 1.0;
 };
 
 // The products the weight step and the objective need after C changes: XCt = scale X C^T (F x K)
@@ -56,7 +42,6 @@ struct ProductsArgs {
 void gemm(bool transposeA, bool transposeB, std::int64_t m, std::int64_t n, std::int64_t k, double alpha,
           const double* A, std::int64_t lda, const double* B, std::int64_t ldb, double beta, double* out, std::int64_t ldc);
 void admm(const AdmmArgs& args);
-FastTotals fast(const FastArgs& args);
 void products(const ProductsArgs& args);
 
 // Whether the AVX2 + FMA versions run (CPU support, unless switched off). setSimd(false) forces
@@ -70,7 +55,6 @@ namespace baseline {
 void gemm(bool, bool, std::int64_t, std::int64_t, std::int64_t, double, const double*, std::int64_t, const double*,
           std::int64_t, double, double*, std::int64_t);
 void admm(const AdmmArgs& args);
-FastTotals fast(const FastArgs& args);
 void products(const ProductsArgs& args);
 }  // namespace baseline
 namespace avx2 {
@@ -78,7 +62,6 @@ bool compiled();  // false if this compiler could not build the AVX2 versions
 void gemm(bool, bool, std::int64_t, std::int64_t, std::int64_t, double, const double*, std::int64_t, const double*,
           std::int64_t, double, double*, std::int64_t);
 void admm(const AdmmArgs& args);
-FastTotals fast(const FastArgs& args);
 void products(const ProductsArgs& args);
 }  // namespace avx2
 

@@ -27,10 +27,9 @@ void gemm(bool transposeA, bool transposeB, std::int64_t m, std::int64_t n, std:
 
 // One element of the ADMM step: z = v max(0, 1 - lambda scale / |v|) per row of the K x b
 // block v = c + u; then u += c - z.
-static void shrinkElement(int K, int b, bool compat, double scale,
-                                                                     const double* __restrict lam, const double* __restrict c,
-                                                                     double* __restrict z, double* __restrict u,
-                                                                     double* __restrict norm, double* __restrict factor) {
+static void shrinkElement(int K, int b, bool compat, double scale, const double* __restrict lam,
+                          const double* __restrict c, double* __restrict z, double* __restrict u, double* __restrict norm,
+                          double* __restrict factor) {
     for (int k = 0; k < K; ++k) norm[k] = 0.0;
     for (int j = 0; j < b; ++j) {
         const double* cj = c + static_cast<std::int64_t>(j) * K;
@@ -88,15 +87,14 @@ static void shrinkElement(int K, int b, bool compat, double scale,
 }
 
 void admm(const AdmmArgs& args) {
-    static const int chunkDoubles = std::getenv("SDG_CHUNK") ? std::atoi(std::getenv("SDG_CHUNK")) : 4096;  // TEMP
     const int K = args.K, b = args.b, N = args.N, steps = args.steps;
     const bool compat = args.compat;
     const double shrinkScale = args.shrinkScale;
     const ConstMap scaledInverse(args.scaledInverse, K, K, Stride(K));
     // Every ADMM step is column-local: run all steps on one chunk of elements (a K x chunk
-    // matrix of about 32 KB, so the chunk's Z, U, base and work matrices stay in cache), then
-    // the next chunk.
-    const int perChunk = std::max(1, chunkDoubles / std::max(1, K * b));
+    // matrix of about 128 KB, so the chunk's Z, U, base and work matrices stay in the L2 cache),
+    // then the next chunk.
+    const int perChunk = std::max(1, 16384 / std::max(1, K * b));
     const int chunks = (N + perChunk - 1) / perChunk;
     const std::int64_t cols = static_cast<std::int64_t>(b) * N;
 #pragma omp parallel
@@ -124,16 +122,21 @@ void admm(const AdmmArgs& args) {
             double* const uData = args.U + c0 * K;
             const double* const cData = Cw.data();
             for (int it = 0; it < steps; ++it) {
+                const double alpha = args.relaxation;
                 if (args.singlePrecision) {
                     auto Tfc = Tf.leftCols(w);
                     auto Cfc = Cf.leftCols(w);
                     Tfc = (Z - Uc).template cast<float>();
                     Cfc.noalias() = inverseF * Tfc;
-                    Cc = Bc + Cfc.template cast<double>();
+                    if (alpha != 1.0)  // one pass: C, then alpha C + (1 - alpha) Z_old
+                        Cc = alpha * (Bc + Cfc.template cast<double>()) + (1.0 - alpha) * Z;
+                    else
+                        Cc = Bc + Cfc.template cast<double>();
                 } else {
                     Tc = Z - Uc;
                     Cc = Bc;
                     Cc.noalias() += scaledInverse * Tc;
+                    if (alpha != 1.0) Cc = alpha * Cc + (1.0 - alpha) * Z;
                 }
                 // Z = blockwise shrink(C + U, lambda / rho); U += C - Z.
                 for (int e = 0; e < e1 - e0; ++e) {
@@ -144,203 +147,6 @@ void admm(const AdmmArgs& args) {
             }
         }
     }
-}
-
-// BS: the block size at compile time (0: args.b at run time).
-template <int BS>
-FastTotals fastBlocks(const FastArgs& args) {
-    const int b = BS > 0 ? BS : args.b;
-    const int K = args.K, N = args.N;
-    const double* G = args.G;
-    std::vector<double> diag(K);
-    for (int k = 0; k < K; ++k) diag[k] = G[static_cast<std::int64_t>(k) * K + k];
-    const double tol2 = args.tolerance * args.tolerance;
-    const int maxSweeps = args.maxSweeps;
-    double sweepsSum = 0, sweepsMax = 0, flops = 0;
-    std::int64_t active = 0;
-#pragma omp parallel reduction(+ : sweepsSum, flops, active) reduction(max : sweepsMax)
-    {
-        // Per element: the active rows A (m of them) in compact arrays with leading dimension K:
-        // cA, gA (m x b: the rows of C_i and of the gradient B_i - G C_i), GA (m x m: G[A, A]).
-        const size_t Kb = static_cast<size_t>(K) * b;
-        std::vector<double> cA(Kb), gA(Kb), gFull(Kb), GA(static_cast<size_t>(K) * K);
-        std::vector<int> A;
-        A.reserve(K);
-        std::vector<char> inA(K, 0);
-        double r[BS > 0 ? BS : 64], delta[4 * (BS > 0 ? BS : 64)];  // delta: the changes of a group of 4 rows
-        std::vector<double> rDyn, deltaDyn;
-        double* rp = r;
-        double* dp = delta;
-        if (BS == 0 && b > 64) {
-            rDyn.resize(b), deltaDyn.resize(4 * static_cast<size_t>(b));
-            rp = rDyn.data(), dp = deltaDyn.data();
-        }
-#pragma omp for schedule(dynamic, 32)
-        for (int i = 0; i < N; ++i) {
-            double* Ci = args.C + static_cast<std::int64_t>(i) * b * K;  // K x b
-            const double* Bi = args.B + static_cast<std::int64_t>(i) * b * K;
-            const double* lam = args.lambda + static_cast<std::int64_t>(i) * K;
-            A.clear();
-            for (int k = 0; k < K; ++k) {
-                bool nonzero = false;
-                for (int j = 0; j < b; ++j) nonzero |= Ci[j * K + k] != 0.0;
-                if (nonzero) {
-                    const int q = static_cast<int>(A.size());
-                    for (int j = 0; j < b; ++j) cA[j * K + q] = Ci[j * K + k];
-                    A.push_back(k);
-                    inA[k] = 1;
-                }
-            }
-            if (A.empty()) {
-                // C_i = 0 is optimal iff ||(W^T X)_k|| <= Lambda_k for every live row.
-                bool zeroOptimal = true;
-                for (int k = 0; k < K && zeroOptimal; ++k) {
-                    if (!(diag[k] > 0)) continue;
-                    double n2 = 0;
-                    for (int j = 0; j < b; ++j) n2 += Bi[j * K + k] * Bi[j * K + k];
-                    zeroOptimal = n2 <= lam[k] * lam[k];
-                }
-                flops += 2.0 * K * b;
-                if (zeroOptimal) continue;
-            }
-            ++active;
-            int sweeps = 0;
-            for (int pass = 0;; ++pass) {
-                int m = static_cast<int>(A.size());
-                // The gradient of every row: gFull = B_i - G[:, A] C_A.
-                std::copy(Bi, Bi + Kb, gFull.begin());
-                for (int q = 0; q < m; ++q) {
-                    const double* Gq = G + static_cast<std::int64_t>(A[q]) * K;
-                    for (int j = 0; j < b; ++j) {
-                        const double v = cA[j * K + q];
-                        if (v == 0.0) continue;
-                        double* gj = &gFull[static_cast<size_t>(j) * K];
-                        for (int k = 0; k < K; ++k) gj[k] -= Gq[k] * v;
-                    }
-                }
-                flops += 2.0 * K * b * m;
-                // Rows at zero that violate optimality join the active set.
-                bool added = false;
-                for (int k = 0; k < K; ++k) {
-                    if (inA[k] || !(diag[k] > 0)) continue;
-                    double n2 = 0;
-                    for (int j = 0; j < b; ++j) n2 += gFull[j * K + k] * gFull[j * K + k];
-                    if (n2 > lam[k] * lam[k]) {
-                        for (int j = 0; j < b; ++j) cA[j * K + m] = 0.0;
-                        A.push_back(k);
-                        inA[k] = 1;
-                        ++m;
-                        added = true;
-                    }
-                }
-                if ((pass > 0 && !added) || m == 0 || sweeps >= maxSweeps) break;
-                // G[A, A] with leading dimension m, so that it stays in the L1 cache.
-                for (int q2 = 0; q2 < m; ++q2) {
-                    const double* Gq = G + static_cast<std::int64_t>(A[q2]) * K;
-                    double* GAq = &GA[static_cast<size_t>(q2) * m];
-                    for (int q = 0; q < m; ++q) GAq[q] = Gq[A[q]];
-                }
-                for (int j = 0; j < b; ++j)
-                    for (int q = 0; q < m; ++q) gA[j * K + q] = gFull[j * K + A[q]];
-                // Sweeps over the active rows, each row set to its exact minimiser (Gauss-Seidel).
-                // Rows go in groups of up to 4: a row first takes the changes of the earlier rows
-                // of its group into its own gradient (a few numbers), and the group's changes then
-                // reach all gradients in one rank-4 update, 4 multiply-adds per gradient entry
-                // loaded instead of 1. The same arithmetic as one row at a time, up to round-off.
-                while (sweeps < maxSweeps) {
-                    ++sweeps;
-                    double change = 0, size = 0;
-                    for (int p0 = 0; p0 < m; p0 += 4) {
-                        const int group = std::min(4, m - p0);
-                        for (int t = 0; t < group; ++t) {
-                            const int p = p0 + t, k = A[p];
-                            const double gkk = diag[k];
-                            double* dt = dp + t * b;
-                            double d2 = 0, n2 = 0;
-                            if (gkk > 0) {
-                                double r2 = 0;
-                                for (int j = 0; j < b; ++j) {
-                                    double gj = gA[j * K + p];
-                                    for (int s = 0; s < t; ++s) gj -= GA[static_cast<size_t>(p0 + s) * m + p] * dp[s * b + j];
-                                    rp[j] = gj + gkk * cA[j * K + p];
-                                    r2 += rp[j] * rp[j];
-                                }
-                                const double len = std::sqrt(r2);
-                                const double f = len > lam[k] ? (1.0 - lam[k] / len) / gkk : 0.0;
-                                for (int j = 0; j < b; ++j) {
-                                    const double v = rp[j] * f;
-                                    dt[j] = v - cA[j * K + p];
-                                    d2 += dt[j] * dt[j];
-                                    n2 += v * v;
-                                }
-                            } else {
-                                // A dead component (W_k = 0): only the penalty depends on c_k.
-                                for (int j = 0; j < b; ++j) {
-                                    dt[j] = -cA[j * K + p];
-                                    d2 += dt[j] * dt[j];
-                                }
-                            }
-                            for (int j = 0; j < b; ++j) cA[j * K + p] += dt[j];
-                            change = std::max(change, d2);
-                            size = std::max(size, n2);
-                        }
-                        const double* G0 = &GA[static_cast<size_t>(p0) * m];
-                        for (int j = 0; j < b; ++j) {
-                            double* gj = &gA[static_cast<size_t>(j) * K];
-                            if (group == 4) {
-                                const double d0 = dp[j], d1 = dp[b + j], d2 = dp[2 * b + j], d3 = dp[3 * b + j];
-                                if (d0 == 0.0 && d1 == 0.0 && d2 == 0.0 && d3 == 0.0) continue;
-                                const double *G1 = G0 + m, *G2 = G1 + m, *G3 = G2 + m;
-                                for (int q = 0; q < m; ++q) gj[q] -= G0[q] * d0 + G1[q] * d1 + G2[q] * d2 + G3[q] * d3;
-                            } else {
-                                for (int t = 0; t < group; ++t) {
-                                    const double dj = dp[t * b + j];
-                                    if (dj == 0.0) continue;
-                                    const double* Gt = G0 + static_cast<size_t>(t) * m;
-                                    for (int q = 0; q < m; ++q) gj[q] -= Gt[q] * dj;
-                                }
-                            }
-                        }
-                    }
-                    flops += static_cast<double>(m) * (2.0 * b * m + 10.0 * b);
-                    if (change <= tol2 * size) break;
-                }
-                // Rows that went to zero leave the active set (the next check may bring them back).
-                int kept = 0;
-                for (int q = 0; q < m; ++q) {
-                    bool nonzero = false;
-                    for (int j = 0; j < b; ++j) nonzero |= cA[j * K + q] != 0.0;
-                    if (!nonzero) {
-                        inA[A[q]] = 0;
-                        continue;
-                    }
-                    if (kept != q)
-                        for (int j = 0; j < b; ++j) cA[j * K + kept] = cA[j * K + q];
-                    A[kept++] = A[q];
-                }
-                A.resize(kept);
-            }
-            for (size_t t = 0; t < Kb; ++t) Ci[t] = 0.0;
-            for (size_t q = 0; q < A.size(); ++q) {
-                inA[A[q]] = 0;
-                for (int j = 0; j < b; ++j) Ci[j * K + A[q]] = cA[j * K + q];
-            }
-            sweepsSum += sweeps;
-            sweepsMax = std::max(sweepsMax, static_cast<double>(sweeps));
-        }
-    }
-    FastTotals t;
-    t.sweeps = sweepsSum;
-    t.maxSweeps = sweepsMax;
-    t.flops = flops;
-    t.active = active;
-    return t;
-}
-
-FastTotals fast(const FastArgs& args) {
-    if (args.b == 3) return fastBlocks<3>(args);
-    if (args.b == 9) return fastBlocks<9>(args);
-    return fastBlocks<0>(args);
 }
 
 void products(const ProductsArgs& args) {

@@ -71,7 +71,6 @@ bool compiled() { return false; }
 void gemm(bool, bool, std::int64_t, std::int64_t, std::int64_t, double, const double*, std::int64_t, const double*,
           std::int64_t, double, double*, std::int64_t) {}
 void admm(const AdmmArgs&) {}
-FastTotals fast(const FastArgs&) { return {}; }
 void products(const ProductsArgs&) {}
 }  // namespace sdg::kernels::avx2
 

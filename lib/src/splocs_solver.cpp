@@ -10,7 +10,6 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 #include <exception>
 #include <limits>
 #include <string>
@@ -130,8 +129,8 @@ SplocsResult SplocsSolver::result() const {
 
 // Greedy initialisation: one component per round at the element with the most residual energy.
 // The residual R = sX - W C is never formed: per element, its energy sum_t ||R_t,i||^2 is kept
-// up to date (R_i -> R_i - w c_i changes it by -2 c_i.(R_i^T w) + |w|^2 |c_i|^2), and R_i^T w =
-// s X_i^T w - C_i^T (W^T w) is only needed inside the new component's support.
+// up to date (R_i -> R_i - w c_i changes it by -2 c_i.(R_i^T w) + |w|^2 |c_i|^2), with
+// w^T R = s w^T X - (W^T w)^T C from two vector-matrix products per component.
 void SplocsSolver::initialise() {
     W_.setZero();
     C_.setZero();
@@ -236,12 +235,12 @@ void SplocsSolver::updateWeights() {
 }
 
 // Lambda_k grows with the distance from the element where component k is largest.
-// With the Fast component solver (default mode) a component's centre moves to that element only
-// if that does not raise the component's penalty sum_i Lambda_ki |c_i^(k)|, so this step never
-// raises the objective: the C-steps of the Fast solver are (nearly) exact, and following the
-// maximum unconditionally lets the supports drift and the objective climb (splocs-cyl5k, K = 20:
-// the objective rises from iteration 4 on). The reference schedule (Admm) keeps the reference's
-// rule.
+// With the Fast schedule (default mode) a component's centre moves to that element only if that
+// does not raise the component's penalty sum_i Lambda_ki |c_i^(k)|, so this step never raises the
+// objective. Following the maximum unconditionally lets the supports drift and the objective climb
+// (splocs-cyl5k, default mode, K = 20: from iteration 6 on, with either component solver); the
+// guard lowers the final objective on every case measured. The reference schedule (Admm) keeps the
+// reference's rule.
 void SplocsSolver::updateLambda() {
     const int K = k_, b = b_;
     // Block norms |c_i^(k)| (K x N) and, per component, the first element where it is largest
@@ -261,8 +260,7 @@ void SplocsSolver::updateLambda() {
     for (int i = 0; i < n_; ++i)
         for (int k = 0; k < K; ++k)
             if (blockNorm(k, i) > best[k]) best[k] = blockNorm(k, i), idx[k] = i;
-    static const int guardEnv = std::getenv("SDG_GUARD") ? std::atoi(std::getenv("SDG_GUARD")) : -1;  // TEMP
-    const bool guarded = guardEnv >= 0 ? (guardEnv > 0 && !p_.compat) : (!p_.compat && !step_.usesAdmm());
+    const bool guarded = !p_.compat && !step_.isReference();
     // The distance fields of all candidate centres, in parallel (cached; centres rarely move).
     std::vector<const Eigen::VectorXd*> fields(K), current(K, nullptr);
     parallelFor(K, [&](int k) {

@@ -17,8 +17,9 @@ enum class WeightConstraint {
 // How the component (C) sub-problem is solved each outer iteration.
 enum class ComponentSolver {
     Automatic,  // Admm in compat mode, Fast otherwise
-    Admm,       // the reference schedule: admmIterations dense ADMM steps (penalty rho)
-    Fast,       // active-set block coordinate descent on the same sub-problem, per element, to tolerance
+    Admm,       // the reference schedule: admmIterations ADMM steps (penalty rho), double precision
+    Fast,       // half the ADMM steps, over-relaxed, single-precision products, and a centre update
+                // that never raises the objective; ends lower than Admm on every case measured
 };
 
 struct SplocsParams {

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "sparsedg/errors.h"
+#include "sparsedg/mesh_validation.h"
 
 namespace sdg {
 
@@ -27,29 +28,6 @@ using SparseMatrix = Eigen::SparseMatrix<double>;
 // LLT (not LDLT): it fails loudly if a matrix is not positive definite. AMD keeps fill-in low.
 using Cholesky = Eigen::SimplicialLLT<SparseMatrix, Eigen::Lower, Eigen::AMDOrdering<int>>;
 
-// Connected components over shared vertices; unreferenced vertices are components of their own.
-std::vector<int> components(const Triangles& faces, int vertexCount) {
-    std::vector<int> parent(static_cast<size_t>(vertexCount));
-    std::iota(parent.begin(), parent.end(), 0);
-    auto find = [&](int v) {
-        while (parent[v] != v) v = parent[v] = parent[parent[v]];
-        return v;
-    };
-    for (int f = 0; f < faces.rows(); ++f)
-        for (int k = 1; k < 3; ++k) {
-            int a = find(faces(f, 0)), b = find(faces(f, k));
-            if (a != b) parent[std::max(a, b)] = std::min(a, b);
-        }
-    // Ids in order of each component's first vertex, so the id's first vertex is the root.
-    std::vector<int> id(static_cast<size_t>(vertexCount), -1), result(static_cast<size_t>(vertexCount));
-    int count = 0;
-    for (int v = 0; v < vertexCount; ++v) {
-        int r = find(v);
-        if (id[r] < 0) id[r] = count++;
-        result[v] = id[r];
-    }
-    return result;
-}
 
 // Everything that does not depend on the source: geometry per face and the three factorizations.
 class HeatSolver {
@@ -64,7 +42,7 @@ public:
                     throw ParameterError("heat geodesics: face " + std::to_string(f) + " refers to vertex " +
                                          std::to_string(faces(f, k)) + ", mesh has " + std::to_string(V));
 
-        component_ = components(faces, V);
+        component_ = vertexComponents(faces, V);  // ids in order of each component's first vertex
         const int componentCount = V == 0 ? 0 : *std::max_element(component_.begin(), component_.end()) + 1;
         pinned_.assign(static_cast<size_t>(componentCount), -1);
         for (int v = 0; v < V; ++v)

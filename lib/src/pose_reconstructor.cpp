@@ -8,36 +8,9 @@
 #include <vector>
 
 #include "sparsedg/errors.h"
+#include "sparsedg/mesh_validation.h"
 
 namespace sdg {
-
-namespace {
-
-// Component id per vertex (0..count-1, numbered by lowest vertex), by union-find over face edges.
-std::vector<int> components(const Triangles& faces, int vertexCount, int* count) {
-    std::vector<int> parent(vertexCount);
-    std::iota(parent.begin(), parent.end(), 0);
-    auto find = [&](int v) {
-        while (parent[v] != v) v = parent[v] = parent[parent[v]];
-        return v;
-    };
-    for (int f = 0; f < faces.rows(); ++f)
-        for (int k = 1; k < 3; ++k) {
-            const int a = find(faces(f, 0)), b = find(faces(f, k));
-            if (a != b) parent[std::max(a, b)] = std::min(a, b);
-        }
-    std::vector<int> id(vertexCount, -1);
-    int n = 0;
-    for (int v = 0; v < vertexCount; ++v) {
-        const int root = find(v);
-        if (id[root] < 0) id[root] = n++;
-        id[v] = id[root];
-    }
-    *count = n;
-    return id;
-}
-
-}  // namespace
 
 struct PoseReconstructor::Impl {
     DeformationGradients gradients;
@@ -84,7 +57,7 @@ struct PoseReconstructor::Impl {
         for (int f = 0; f < m; ++f)
             for (int k = 0; k < 3; ++k) corners[fill[faces(f, k)]++] = 3 * f + k;
 
-        component = components(faces, vertexCount, &componentCount);
+        component = vertexComponents(faces, vertexCount, &componentCount);
         componentSize.assign(componentCount, 0);
         fixed.assign(vertexCount, 0);
         std::vector<char> seen(componentCount, 0);

@@ -98,6 +98,12 @@ Eigen::Matrix3d decodeStretch(const Eigen::Matrix<double, 6, 1>& p, StretchRepre
     return eig.eigenvectors() * exps.asDiagonal() * eig.eigenvectors().transpose();
 }
 
+Eigen::Matrix3d gradientFromFeature(const Eigen::Matrix<double, 1, 9>& q, StretchRepresentation representation) {
+    const Eigen::Vector3d u = q.head<3>().transpose();
+    const Eigen::Matrix<double, 6, 1> p = q.tail<6>().transpose();
+    return rotationExp(u) * decodeStretch(p, representation);
+}
+
 DeformationGradients::DeformationGradients(const Positions& reference, const Triangles& faces)
     : faces_(faces), vertexCount_(static_cast<int>(reference.rows())) {
     const int m = static_cast<int>(faces.rows());
@@ -160,12 +166,19 @@ Matrix3dList DeformationGradients::gradientsFromFeatures(const Features& q, Stre
                          std::to_string(m) + " triangles");
     Matrix3dList result(m);
 #pragma omp parallel for schedule(static)
-    for (int f = 0; f < m; ++f) {
-        const Eigen::Vector3d u = q.row(f).head<3>().transpose();
-        const Eigen::Matrix<double, 6, 1> p = q.row(f).tail<6>().transpose();
-        result[f] = rotationExp(u) * decodeStretch(p, stretch);
-    }
+    for (int f = 0; f < m; ++f) result[f] = gradientFromFeature(q.row(f), stretch);
     return result;
+}
+
+void DeformationGradients::updateGradientsFromFeatures(const Eigen::Map<const Features>& q,
+                                                       const std::vector<int>& triangles,
+                                                       StretchRepresentation stretch, Matrix3dList& gradients) const {
+    if (q.rows() != triangleCount() || static_cast<int>(gradients.size()) != triangleCount())
+        throw InputError("deformation gradients: features or gradients do not match the " +
+                         std::to_string(triangleCount()) + " triangles");
+    const int n = static_cast<int>(triangles.size());
+#pragma omp parallel for schedule(static) if (n > 2000)
+    for (int i = 0; i < n; ++i) gradients[triangles[i]] = gradientFromFeature(q.row(triangles[i]), stretch);
 }
 
 }  // namespace sdg

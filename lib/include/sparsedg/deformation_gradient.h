@@ -31,6 +31,8 @@ Eigen::Matrix3d stretchMatrix(const Eigen::Matrix<double, 6, 1>& p);
 // The 6 stretch features of P in the chosen representation, and back.
 Eigen::Matrix<double, 6, 1> encodeStretch(const Eigen::Matrix3d& stretch, StretchRepresentation representation);
 Eigen::Matrix3d decodeStretch(const Eigen::Matrix<double, 6, 1>& p, StretchRepresentation representation);
+// J = exp(u) P(p) of one triangle's 9 features q = [u; p].
+Eigen::Matrix3d gradientFromFeature(const Eigen::Matrix<double, 1, 9>& q, StretchRepresentation representation);
 
 // Precomputes, for the reference mesh, the map from deformed edges to the minimum-norm
 // gradient J = V' R^-1 Q2^T, and the reference normals.
@@ -51,6 +53,9 @@ public:
     // The inverse map q -> J = exp(u) P(p) (parallel over triangles).
     Matrix3dList gradientsFromFeatures(const Features& q,
                                        StretchRepresentation stretch = StretchRepresentation::Linear) const;
+    // The same for the listed triangles only, into `gradients` (parallel over the list).
+    void updateGradientsFromFeatures(const Eigen::Map<const Features>& q, const std::vector<int>& triangles,
+                                     StretchRepresentation stretch, Matrix3dList& gradients) const;
 
 private:
     Triangles faces_;

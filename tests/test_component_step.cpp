@@ -11,6 +11,7 @@
 #include <random>
 
 #include "sparsedg/decomposition.h"
+#include "sparsedg/errors.h"
 #include "sparsedg/sequence_loader.h"
 #include "support.h"
 // Private to the library.
@@ -105,6 +106,25 @@ TEST_CASE("the fused ADMM kernel is the reference's loop", "[component]") {
             CHECK(relativeDifference(Cf, Cr) < 1e-12);
             CHECK(relativeDifference(Uf, Ur) < 1e-12);
         }
+    }
+}
+
+TEST_CASE("a polled component step is sliced into whole chunks and gives the same C and U", "[component][progress]") {
+    // Many chunks (K b = 7 x 9 -> 260 elements per chunk), and a tail slice shorter than the others.
+    const SubProblem p = subProblem(10, 7, 5000, 9, 5);
+    for (ComponentSolver solver : {ComponentSolver::Admm, ComponentSolver::Fast}) {
+        Eigen::MatrixXd C1 = Eigen::MatrixXd::Zero(7, 5000 * 9), U1 = C1, C2 = C1, U2 = C1;
+        ComponentStep plain(params(solver)), polled(params(solver));
+        int polls = 0;
+        for (int call = 0; call < 2; ++call) {
+            plain.run(p.X, 1.3, p.W, p.Lambda, 9, C1, U1);
+            polled.run(p.X, 1.3, p.W, p.Lambda, 9, C2, U2, [&] { ++polls; });
+        }
+        CHECK(polls > 2 * 8);  // several checks per step
+        CHECK(C1 == C2);
+        CHECK(U1 == U2);
+        // A poll that throws stops the step (the solver's cancellation).
+        CHECK_THROWS_AS(polled.run(p.X, 1.3, p.W, p.Lambda, 9, C2, U2, [] { throw Cancelled(); }), Cancelled);
     }
 }
 

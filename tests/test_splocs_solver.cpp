@@ -277,4 +277,16 @@ TEST_CASE("progress reports every iteration and cancellation stops the run", "[s
                               [&](const ProgressInfo& info) { return !(info.stage == "iteration" && ++calls == 2); }),
                     Cancelled);
     CHECK(calls == 2);
+    // Inside an iteration the component step polls: cancelling there stops the run before the
+    // iteration's report.
+    int iterationReports = 0, pollsBeforeFirst = 0;
+    CHECK_THROWS_AS(decompose(p.sequence, s,
+                              [&](const ProgressInfo& info) {
+                                  iterationReports += info.stage == "iteration";
+                                  if (info.pollOnly && iterationReports == 0) ++pollsBeforeFirst;
+                                  return !(info.pollOnly && iterationReports == 1);  // cancel in iteration 2
+                              }),
+                    Cancelled);
+    CHECK(pollsBeforeFirst >= 1);
+    CHECK(iterationReports == 1);
 }

@@ -29,7 +29,7 @@ void ProgressPrinter::finishLine() {
 
 bool ProgressPrinter::onProgress(const ProgressInfo& info) {
     if (interrupted) return false;
-    if (quiet_) return true;
+    if (quiet_ || info.pollOnly) return true;
     if (info.stage == "iteration") {
         finishLine();
         // 0-based and formatted as the reference SPLOCS tool prints it, so traces can be diffed.

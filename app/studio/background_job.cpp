@@ -103,6 +103,7 @@ void BackgroundJob::start(const QString& title, Work work) {
     QThreadPool::globalInstance()->start([shared, work = std::move(work), finish]() {
         sdg::ProgressCallback callback = [shared](const sdg::ProgressInfo& info) {
             if (shared->cancel) return false;
+            if (info.pollOnly) return true;
             const auto now = std::chrono::steady_clock::now();
             const bool stageChanged = info.stage != shared->lastStage;
             const bool last = info.total > 0 && info.step >= info.total;

@@ -11,6 +11,11 @@
 
 namespace sdg {
 
+namespace {
+// Cancellation checks per component step: about 0.05 s apart on ict-facehead at K = 100.
+constexpr int kPollSlices = 16;
+}  // namespace
+
 void shrinkBlocks(const Eigen::MatrixXd& V, const Eigen::MatrixXd& lambda, double scale, int b, bool compat,
                   Eigen::MatrixXd& Z) {
     const int K = static_cast<int>(V.rows());
@@ -45,7 +50,7 @@ ComponentStep::ComponentStep(const SplocsParams& params)
 int ComponentStep::steps() const { return reference_ ? params_.admmIterations : (params_.admmIterations + 1) / 2; }
 
 void ComponentStep::run(const Eigen::MatrixXd& X, double scale, const Eigen::MatrixXd& W, const Eigen::MatrixXd& lambda,
-                        int b, Eigen::MatrixXd& C, Eigen::MatrixXd& U) {
+                        int b, Eigen::MatrixXd& C, Eigen::MatrixXd& U, const std::function<void()>& poll) {
     const auto start = std::chrono::steady_clock::now();
     const int K = static_cast<int>(W.cols());
     const int N = static_cast<int>(C.cols() / b);
@@ -65,7 +70,19 @@ void ComponentStep::run(const Eigen::MatrixXd& X, double scale, const Eigen::Mat
     a.C = C.data(), a.U = U.data();
     a.singlePrecision = !reference_ && !params_.compat;
     a.relaxation = relaxation();
-    kernels::admm(a);
+    // Slices of whole chunks (the chunks of one call over all elements), polled in between.
+    const int perChunk = kernels::admmChunkElements(K, b);
+    const int chunks = (N + perChunk - 1) / perChunk;
+    const int perSlice = perChunk * ((chunks + kPollSlices - 1) / kPollSlices);
+    for (int e0 = 0; e0 < N; e0 += poll ? perSlice : N) {
+        kernels::AdmmArgs slice = a;
+        const std::int64_t first = static_cast<std::int64_t>(K) * b * e0;
+        slice.N = poll ? std::min(perSlice, N - e0) : N;
+        slice.base = a.base + first, slice.C = a.C + first, slice.U = a.U + first;
+        slice.lambda = a.lambda + static_cast<std::int64_t>(K) * e0;
+        kernels::admm(slice);
+        if (poll) poll();
+    }
     stats_ = ComponentStepStats();
     stats_.elements = N;
     stats_.innerIterations = a.steps;

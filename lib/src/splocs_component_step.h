@@ -17,6 +17,7 @@
 //   reference schedule on every case measured (tests/test_component_step.cpp, README of issue 4).
 #include <Eigen/Core>
 #include <cstdint>
+#include <functional>
 
 #include "sparsedg/splocs_solver.h"
 
@@ -35,8 +36,10 @@ public:
     explicit ComponentStep(const SplocsParams& params);
     // X: the unscaled data (F x bN); the sub-problem uses scale * X. Updates C in place; U (the
     // scaled dual) is kept across calls, as in the reference.
+    // `poll`, when given, is called a few times per call between slices of elements (whole
+    // chunks, so the result is the same); it may throw to cancel.
     void run(const Eigen::MatrixXd& X, double scale, const Eigen::MatrixXd& W, const Eigen::MatrixXd& lambda,
-             int blockSize, Eigen::MatrixXd& C, Eigen::MatrixXd& U);
+             int blockSize, Eigen::MatrixXd& C, Eigen::MatrixXd& U, const std::function<void()>& poll = {});
     const ComponentStepStats& stats() const { return stats_; }
     bool isReference() const { return reference_; }  // the reference schedule (Admm)
     int steps() const;

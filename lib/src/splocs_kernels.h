@@ -27,6 +27,13 @@ struct AdmmArgs {
     double relaxation = 1.0;
 };
 
+// Elements per chunk of admm(): a K x chunk matrix of about 128 KB, so that the chunk's Z, U,
+// base and work matrices stay in the L2 cache while all steps run on it.
+inline int admmChunkElements(int K, int b) {
+    const int block = K * b > 1 ? K * b : 1;
+    return 16384 / block > 1 ? 16384 / block : 1;
+}
+
 // The products the weight step and the objective need after C changes: XCt = scale X C^T (F x K)
 // and gram = C C^T (K x K), summed over the non-zero K-row blocks of C only.
 struct ProductsArgs {

@@ -91,10 +91,8 @@ void admm(const AdmmArgs& args) {
     const bool compat = args.compat;
     const double shrinkScale = args.shrinkScale;
     const ConstMap scaledInverse(args.scaledInverse, K, K, Stride(K));
-    // Every ADMM step is column-local: run all steps on one chunk of elements (a K x chunk
-    // matrix of about 128 KB, so the chunk's Z, U, base and work matrices stay in the L2 cache),
-    // then the next chunk.
-    const int perChunk = std::max(1, 16384 / std::max(1, K * b));
+    // Every ADMM step is column-local: run all steps on one chunk of elements, then the next.
+    const int perChunk = admmChunkElements(K, b);
     const int chunks = (N + perChunk - 1) / perChunk;
     const std::int64_t cols = static_cast<std::int64_t>(b) * N;
 #pragma omp parallel

@@ -289,7 +289,12 @@ void SplocsSolver::updateLambda() {
 }
 
 void SplocsSolver::updateComponents() {
-    step_.run(X_, scale_, W_, Lambda_, b_, C_, U_);
+    const auto poll = [this] {
+        ProgressInfo info{"component step", iterationsRun_ + 1, p_.iterations, 0.0, {}};
+        info.pollOnly = true;
+        reportProgress(progress_, info);
+    };
+    step_.run(X_, scale_, W_, Lambda_, b_, C_, U_, progress_ ? std::function<void()>(poll) : std::function<void()>());
     updateProducts();
 }
 

@@ -274,9 +274,12 @@ private slots:
         QCOMPARE(succeeded.count(), 0);
         QVERIFY(!window->decompositionJob()->isRunning());
         QVERIFY(settings->decomposeButton()->isEnabled());
-        // The core's computation itself ends at its next progress report (one solver iteration).
+        // The core's computation itself ends at its next progress report or cancellation poll
+        // (a sixteenth of a component step at most).
         QTRY_VERIFY_WITH_TIMEOUT(BackgroundJob::activeWorkers() == 0, kLong);
-        qInfo("the worker stopped %lld ms after the click", static_cast<long long>(timer.elapsed()));
+        const qint64 stopped = timer.elapsed();
+        qInfo("the worker stopped %lld ms after the click", static_cast<long long>(stopped));
+        QVERIFY(stopped < 1000);
         QTest::qWait(200);  // anything it might still post arrives now, and must be dropped
 
         // The previous result and the edit are intact.

@@ -1,15 +1,18 @@
 #include "settings_dock.h"
 
 #include <QCheckBox>
+#include <algorithm>
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
 #include <QGroupBox>
 #include <QLabel>
 #include <QPushButton>
+#include <QScrollArea>
 #include <QSettings>
 #include <QSignalBlocker>
 #include <QSpinBox>
+#include <QThread>
 #include <QVBoxLayout>
 
 #include "job_progress_widget.h"
@@ -79,6 +82,14 @@ SettingsDock::SettingsDock(QWidget* parent) : QDockWidget(tr("Decomposition"), p
     align_->setChecked(defaults.align);
     form->addRow(QString(), align_);
 
+    threads_ = new QSpinBox(body);
+    threads_->setObjectName(QStringLiteral("threadsBox"));
+    threads_->setRange(0, 256);
+    threads_->setSpecialValueText(tr("All cores (%1)").arg(QThread::idealThreadCount()));
+    threads_->setValue(defaults.threads);
+    threads_->setToolTip(tr("Threads of the decomposition; fewer leave cores for other work. The result does not depend on it."));
+    form->addRow(tr("Threads"), threads_);
+
     // Beyond the paper: each option's item data is the enum value it stands for.
     auto* advanced = new QGroupBox(tr("Beyond the paper"), body);
     auto* advancedForm = new QFormLayout(advanced);
@@ -145,7 +156,13 @@ SettingsDock::SettingsDock(QWidget* parent) : QDockWidget(tr("Decomposition"), p
     layout->addWidget(progress_);
     layout->addWidget(status_);
     layout->addStretch(1);
-    setWidget(body);
+    // Scrollable, so that the dock never forces the window taller than the screen allows.
+    auto* scroll = new QScrollArea(this);
+    scroll->setWidget(body);
+    scroll->setWidgetResizable(true);
+    scroll->setFrameShape(QFrame::NoFrame);
+    scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    setWidget(scroll);
 
     connect(method_, &QComboBox::currentIndexChanged, this, &SettingsDock::settingsChanged);
     connect(components_, &QSpinBox::valueChanged, this, &SettingsDock::settingsChanged);
@@ -157,6 +174,7 @@ SettingsDock::SettingsDock(QWidget* parent) : QDockWidget(tr("Decomposition"), p
     for (QComboBox* box : {globalMotion_, rotationLifting_, stretch_, lambdaScaling_})
         connect(box, &QComboBox::currentIndexChanged, this, &SettingsDock::settingsChanged);
     connect(tolerance_, &QDoubleSpinBox::valueChanged, this, &SettingsDock::settingsChanged);
+    connect(threads_, &QSpinBox::valueChanged, this, &SettingsDock::settingsChanged);
     connect(paperMode_, &QPushButton::clicked, this, [this] {
         sdg::DecompositionSettings s = settings();
         s.setPaperMode();
@@ -179,6 +197,7 @@ sdg::DecompositionSettings SettingsDock::settings() const {
     s.stretch = static_cast<sdg::StretchRepresentation>(stretch_->currentData().toInt());
     s.lambdaScaling = static_cast<sdg::LambdaScaling>(lambdaScaling_->currentData().toInt());
     s.solver.tolerance = tolerance_->value();
+    s.threads = threads_->value();
     return s;
 }
 
@@ -186,7 +205,7 @@ void SettingsDock::setSettings(const sdg::DecompositionSettings& s) {
     hidden_ = s;
     {
         const QSignalBlocker b1(method_), b2(components_), b3(dMin_), b4(dMax_), b5(lambda_), b6(iterations_), b7(align_),
-            b8(globalMotion_), b9(rotationLifting_), b10(stretch_), b11(lambdaScaling_), b12(tolerance_);
+            b8(globalMotion_), b9(rotationLifting_), b10(stretch_), b11(lambdaScaling_), b12(tolerance_), b13(threads_);
         method_->setCurrentIndex(method_->findData(static_cast<int>(s.method)));
         components_->setValue(s.solver.components);
         dMin_->setValue(s.solver.dMin);
@@ -199,6 +218,7 @@ void SettingsDock::setSettings(const sdg::DecompositionSettings& s) {
         stretch_->setCurrentIndex(stretch_->findData(static_cast<int>(s.stretch)));
         lambdaScaling_->setCurrentIndex(lambdaScaling_->findData(static_cast<int>(s.lambdaScaling)));
         tolerance_->setValue(s.solver.tolerance);
+        threads_->setValue(s.threads);
     }
     emit settingsChanged();
 }
@@ -229,6 +249,7 @@ void SettingsDock::restore(const QSettings& store) {
                     ? sdg::StretchRepresentation::Linear
                     : sdg::StretchRepresentation::Log;
     s.solver.tolerance = store.value(QStringLiteral("decomposition/tolerance"), s.solver.tolerance).toDouble();
+    s.threads = std::max(0, store.value(QStringLiteral("decomposition/threads"), s.threads).toInt());
     setSettings(s);
 }
 
@@ -247,6 +268,7 @@ void SettingsDock::save(QSettings& store) const {
                    s.stretch == sdg::StretchRepresentation::Log ? QStringLiteral("log") : QStringLiteral("linear"));
     store.setValue(QStringLiteral("decomposition/lambdaScaling"), QString::fromLatin1(sdg::lambdaScalingName(s.lambdaScaling)));
     store.setValue(QStringLiteral("decomposition/tolerance"), s.solver.tolerance);
+    store.setValue(QStringLiteral("decomposition/threads"), s.threads);
 }
 
 void SettingsDock::setDecomposeEnabled(bool enabled) { decompose_->setEnabled(enabled); }

@@ -58,6 +58,7 @@ private:
     QComboBox* stretch_;
     QComboBox* lambdaScaling_;
     QDoubleSpinBox* tolerance_;
+    QSpinBox* threads_;
     QPushButton* paperMode_;
     QPushButton* decompose_;
     QLabel* status_;

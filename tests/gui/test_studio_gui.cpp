@@ -450,12 +450,17 @@ private slots:
             QVERIFY(openFolder(*window, kExample));
             window->settingsDock()->componentsBox()->setValue(7);
             window->settingsDock()->methodBox()->setCurrentIndex(1);
+            auto* threads = window->settingsDock()->findChild<QSpinBox*>(QStringLiteral("threadsBox"));
+            QVERIFY(threads);
+            threads->setValue(1);
+            QCOMPARE(window->settingsDock()->settings().threads, 1);
             window->resize(1111, 777);
             window->close();
         }
         auto window = std::make_unique<MainWindow>();
         QCOMPARE(window->settingsDock()->settings().solver.components, 7);
         QCOMPARE(window->settingsDock()->settings().method, sdg::Method::Vertex);
+        QCOMPARE(window->settingsDock()->settings().threads, 1);
         QCOMPARE(window->size(), QSize(1111, 777));
         QVERIFY(window->recentFiles().value(0) == QDir::cleanPath(kExample));
     }

@@ -5,6 +5,7 @@
 #include <catch2/catch.hpp>
 
 #include <Eigen/Cholesky>
+#include <omp.h>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -110,22 +111,26 @@ TEST_CASE("the fused ADMM kernel is the reference's loop", "[component]") {
 }
 
 TEST_CASE("a polled component step is sliced into whole chunks and gives the same C and U", "[component][progress]") {
-    // Many chunks (K b = 7 x 9 -> 260 elements per chunk), and a tail slice shorter than the others.
-    const SubProblem p = subProblem(10, 7, 5000, 9, 5);
+    // K b = 7 x 9: 260 elements per chunk, 77 chunks; on one thread a slice has at least 16
+    // chunks, so 5 slices, the last one shorter.
+    const int previousThreads = omp_get_max_threads();
+    omp_set_num_threads(1);
+    const SubProblem p = subProblem(10, 7, 20000, 9, 5);
     for (ComponentSolver solver : {ComponentSolver::Admm, ComponentSolver::Fast}) {
-        Eigen::MatrixXd C1 = Eigen::MatrixXd::Zero(7, 5000 * 9), U1 = C1, C2 = C1, U2 = C1;
+        Eigen::MatrixXd C1 = Eigen::MatrixXd::Zero(7, 20000 * 9), U1 = C1, C2 = C1, U2 = C1;
         ComponentStep plain(params(solver)), polled(params(solver));
         int polls = 0;
         for (int call = 0; call < 2; ++call) {
             plain.run(p.X, 1.3, p.W, p.Lambda, 9, C1, U1);
             polled.run(p.X, 1.3, p.W, p.Lambda, 9, C2, U2, [&] { ++polls; });
         }
-        CHECK(polls > 2 * 8);  // several checks per step
+        CHECK(polls == 2 * 5);
         CHECK(C1 == C2);
         CHECK(U1 == U2);
         // A poll that throws stops the step (the solver's cancellation).
         CHECK_THROWS_AS(polled.run(p.X, 1.3, p.W, p.Lambda, 9, C2, U2, [] { throw Cancelled(); }), Cancelled);
     }
+    omp_set_num_threads(previousThreads);
 }
 
 TEST_CASE("Fast (over-relaxed, single precision) has the reference ADMM's fixed point", "[component]") {

@@ -3,6 +3,7 @@
 #include "splocs_kernels.h"
 
 #include <Eigen/Cholesky>
+#include <omp.h>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -14,6 +15,7 @@ namespace sdg {
 namespace {
 // Cancellation checks per component step: about 0.05 s apart on ict-facehead at K = 100.
 constexpr int kPollSlices = 16;
+constexpr int kChunksPerThread = 16;
 }  // namespace
 
 void shrinkBlocks(const Eigen::MatrixXd& V, const Eigen::MatrixXd& lambda, double scale, int b, bool compat,
@@ -73,7 +75,9 @@ void ComponentStep::run(const Eigen::MatrixXd& X, double scale, const Eigen::Mat
     // Slices of whole chunks (the chunks of one call over all elements), polled in between.
     const int perChunk = kernels::admmChunkElements(K, b);
     const int chunks = (N + perChunk - 1) / perChunk;
-    const int perSlice = perChunk * ((chunks + kPollSlices - 1) / kPollSlices);
+    // At least kChunksPerThread chunks per thread in a slice: the threads' shares stay balanced.
+    const int minChunks = kChunksPerThread * omp_get_max_threads();
+    const int perSlice = perChunk * std::max(minChunks, (chunks + kPollSlices - 1) / kPollSlices);
     for (int e0 = 0; e0 < N; e0 += poll ? perSlice : N) {
         kernels::AdmmArgs slice = a;
         const std::int64_t first = static_cast<std::int64_t>(K) * b * e0;

@@ -11,8 +11,11 @@ namespace sdg {
 
 std::uint64_t estimateDecompositionBytes(int frames, int elements, int b, int components, int vertices) {
     const std::uint64_t F = frames, N = elements, K = components, V = vertices;
-    const std::uint64_t data = 3 * F * b * N;        // X, its scaled copy, the residual
-    const std::uint64_t admm = 7 * K * b * N;        // C, Z, U, two work matrices, base, result
+    // Checked against the peaks `sparsedg bench` prints (a little above both): ict-facehead
+    // K = 100, 832 MB measured, 1.1 GB estimated; the Face-size synthetic sequence K = 50, 2.5 GB
+    // measured, 2.6 GB estimated.
+    const std::uint64_t data = F * b * N;            // X (the residual is never formed)
+    const std::uint64_t admm = 6 * K * b * N;        // C (= Z), U, base, work chunks, the result and its copy
     const std::uint64_t lambda = K * N;              // per-element penalties
     const std::uint64_t geodesics = 2 * K * N + 60 * (N + V);  // cached distance fields, factors
     return 8 * (data + admm + lambda + geodesics) + F * V * 3 * 8;

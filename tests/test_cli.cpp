@@ -33,6 +33,7 @@ TEST_CASE("cli: help and unknown input", "[cli]") {
     CHECK_THAT(out, Catch::Contains("decompose"));
     CHECK(test::runCli("decompose --help", &out) == 0);
     CHECK_THAT(out, Catch::Contains("--dmin"));
+    CHECK_THAT(out, Catch::Contains("--component-solver"));  // every option of settingsOptions() is explained
     CHECK(test::runCli("frobnicate", &out) != 0);
     CHECK_THAT(out, Catch::Contains("unknown command"));
     CHECK(test::runCli("decompose", &out) != 0);

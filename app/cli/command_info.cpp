@@ -22,8 +22,12 @@ int runInfo(int argc, char** argv) {
                 static_cast<int>(d.faces.rows()), d.frameCount());
     std::printf("  components    K = %d, d_min %g, d_max %g, lambda %g, rho %g\n", d.componentCount(), p.dMin, p.dMax,
                 p.lambda, p.rho);
-    std::printf("  iterations    %d run of %d (ADMM %d, tolerance %g)%s\n", d.solver.iterationsRun, p.iterations,
-                p.admmIterations, p.tolerance, d.settings.compat ? ", compat mode" : "");
+    // Automatic is the reference schedule in compat mode and the fast one otherwise.
+    const bool referenceSchedule = p.componentSolver == ComponentSolver::Admm ||
+                                   (p.componentSolver == ComponentSolver::Automatic && d.settings.compat);
+    std::printf("  iterations    %d run of %d (component step %s, ADMM %d, tolerance %g)%s\n", d.solver.iterationsRun,
+                p.iterations, referenceSchedule ? "admm (reference schedule)" : "fast", p.admmIterations, p.tolerance,
+                d.settings.compat ? ", compat mode" : "");
     std::printf("  weights       %s\n", p.constraint == WeightConstraint::Signed ? "signed, max |w| = 1" : "0 <= w <= 1");
     std::printf("  preprocessing %s; normalisation scale %g, offset (%g, %g, %g)\n",
                 d.frameMotions.empty() ? "no alignment" : "rigidly aligned", d.normalization.scale,

@@ -8,10 +8,6 @@
 #include "progress_printer.h"
 #include "sparsedg/errors.h"
 
-namespace sdg::cli {
-int runBench(int argc, char** argv);  // command_bench.cpp
-}  // namespace sdg::cli
-
 namespace {
 
 const char* kUsage =

@@ -1,7 +1,9 @@
 #pragma once
 // Helpers shared by the tests: paths to the shared data, temporary folders, small meshes.
+#include <catch2/catch.hpp>
 #include <string>
 
+#include "sparsedg/errors.h"
 #include "sparsedg/mesh.h"
 
 namespace sdg::test {
@@ -33,6 +35,18 @@ TriangleMesh icosphere(int subdivisions);
 TriangleMesh box(double sx, double sy, double sz, int nx, int ny, int nz);
 // Open grid in the z = 0 plane, [0,sx] x [0,sy], nx x ny cells.
 TriangleMesh grid(double sx, double sy, int nx, int ny);
+
+// The message of the InputError thrown by f (fails the test if none is thrown).
+template <typename F>
+std::string inputErrorOf(F&& f) {
+    try {
+        f();
+    } catch (const InputError& e) {
+        return e.what();
+    }
+    FAIL("no InputError thrown");
+    return {};
+}
 
 // Runs the built CLI with arguments (shell-quoted by the caller); returns the exit code and
 // fills `output` with stdout+stderr.

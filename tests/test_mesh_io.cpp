@@ -17,18 +17,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// The message of the InputError thrown by f (fails the test if none is thrown).
-template <typename F>
-std::string inputErrorOf(F&& f) {
-    try {
-        f();
-    } catch (const InputError& e) {
-        return e.what();
-    }
-    FAIL("no InputError thrown");
-    return {};
-}
-
 // Positions with awkward values: irrational, tiny, huge, negative, subnormal.
 Positions awkwardPositions(const Positions& base) {
     Positions p = base;
@@ -203,13 +191,13 @@ TEST_CASE("malformed OBJ lines are InputErrors naming file and line", "[mesh_io]
     };
     for (const Case& c : cases) {
         INFO(c.text);
-        const std::string msg = inputErrorOf([&] { parseObj(c.text, "bad.obj"); });
+        const std::string msg = test::inputErrorOf([&] { parseObj(c.text, "bad.obj"); });
         INFO(msg);
         REQUIRE(msg.rfind("bad.obj:" + std::to_string(c.line) + ": ", 0) == 0);
         REQUIRE(msg.find(c.what) != std::string::npos);
     }
-    REQUIRE(inputErrorOf([] { parseObj("", "empty.obj"); }).find("no vertices") != std::string::npos);
-    REQUIRE(inputErrorOf([] { parseObj(kTriangle, "points.obj"); }).find("no faces") != std::string::npos);
+    REQUIRE(test::inputErrorOf([] { parseObj("", "empty.obj"); }).find("no vertices") != std::string::npos);
+    REQUIRE(test::inputErrorOf([] { parseObj(kTriangle, "points.obj"); }).find("no faces") != std::string::npos);
 }
 
 TEST_CASE("OFF: valid forms", "[mesh_io]") {
@@ -252,7 +240,7 @@ TEST_CASE("malformed OFF files are InputErrors naming file and line", "[mesh_io]
     };
     for (const Case& c : cases) {
         INFO(c.text);
-        const std::string msg = inputErrorOf([&] { parseOff(c.text, "bad.off"); });
+        const std::string msg = test::inputErrorOf([&] { parseOff(c.text, "bad.off"); });
         INFO(msg);
         REQUIRE(msg.rfind("bad.off:" + std::to_string(c.line) + ": ", 0) == 0);
         REQUIRE(msg.find(c.what) != std::string::npos);
@@ -290,7 +278,7 @@ TEST_CASE("malformed PLY files are InputErrors naming file and element", "[mesh_
     };
     for (const Case& c : cases) {
         INFO(c.text);
-        const std::string msg = inputErrorOf([&] { parsePly(c.text, "bad.ply"); });
+        const std::string msg = test::inputErrorOf([&] { parsePly(c.text, "bad.ply"); });
         INFO(msg);
         REQUIRE(msg.rfind(c.where, 0) == 0);
         REQUIRE(msg.find(c.what) != std::string::npos);
@@ -298,9 +286,9 @@ TEST_CASE("malformed PLY files are InputErrors naming file and element", "[mesh_
     // Binary: a file cut short and a file with trailing bytes.
     const std::string good = plyBinaryText(test::icosphere(0), false);
     REQUIRE(parsePly(good, "good.ply").polygons.size() == 20);
-    REQUIRE(inputErrorOf([&] { parsePly(good.substr(0, good.size() - 3), "cut.ply"); }).find("cut.ply: truncated binary data in face 19 (list of 3 values)") == 0);
-    REQUIRE(inputErrorOf([&] { parsePly(good.substr(0, good.size() - 13), "cut.ply"); }) == "cut.ply: truncated binary data in face 19");
-    REQUIRE(inputErrorOf([&] { parsePly(good + "xy", "long.ply"); }).find("long.ply: 2 bytes of extra data") == 0);
+    REQUIRE(test::inputErrorOf([&] { parsePly(good.substr(0, good.size() - 3), "cut.ply"); }).find("cut.ply: truncated binary data in face 19 (list of 3 values)") == 0);
+    REQUIRE(test::inputErrorOf([&] { parsePly(good.substr(0, good.size() - 13), "cut.ply"); }) == "cut.ply: truncated binary data in face 19");
+    REQUIRE(test::inputErrorOf([&] { parsePly(good + "xy", "long.ply"); }).find("long.ply: 2 bytes of extra data") == 0);
 }
 
 TEST_CASE("readMeshFile: extensions, unreadable, empty and binary files", "[mesh_io]") {
@@ -311,26 +299,26 @@ TEST_CASE("readMeshFile: extensions, unreadable, empty and binary files", "[mesh
     test::writeText(dir.file("mixed.Off"), "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
     REQUIRE(readMeshFile(dir.file("mixed.Off")).vertices.rows() == 3);
 
-    auto msg = inputErrorOf([&] { readMeshFile(dir.file("missing.obj")); });
+    auto msg = test::inputErrorOf([&] { readMeshFile(dir.file("missing.obj")); });
     REQUIRE(msg.find("missing.obj") != std::string::npos);
     REQUIRE(msg.find("cannot open") != std::string::npos);
 
     test::writeText(dir.file("empty.obj"), "");
-    REQUIRE(inputErrorOf([&] { readMeshFile(dir.file("empty.obj")); }).find("empty.obj: empty file") != std::string::npos);
+    REQUIRE(test::inputErrorOf([&] { readMeshFile(dir.file("empty.obj")); }).find("empty.obj: empty file") != std::string::npos);
 
     std::string junk = "v 0 0 0\nv 1 0 0\n";
     for (int i = 0; i < 256; ++i) junk += static_cast<char>((i * 37) & 0xff);
     test::writeText(dir.file("junk.obj"), junk);
-    msg = inputErrorOf([&] { readMeshFile(dir.file("junk.obj")); });
+    msg = test::inputErrorOf([&] { readMeshFile(dir.file("junk.obj")); });
     REQUIRE(msg.find("junk.obj:3: binary data") != std::string::npos);
     test::writeText(dir.file("junk.ply"), junk);
-    REQUIRE(inputErrorOf([&] { readMeshFile(dir.file("junk.ply")); }).find("junk.ply:1: not a PLY") != std::string::npos);
+    REQUIRE(test::inputErrorOf([&] { readMeshFile(dir.file("junk.ply")); }).find("junk.ply:1: not a PLY") != std::string::npos);
 
     test::writeText(dir.file("mesh.stl"), tri);
-    REQUIRE(inputErrorOf([&] { readMeshFile(dir.file("mesh.stl")); }).find("unsupported file type '.stl'") != std::string::npos);
+    REQUIRE(test::inputErrorOf([&] { readMeshFile(dir.file("mesh.stl")); }).find("unsupported file type '.stl'") != std::string::npos);
 
     fs::create_directory(dir.file("folder.obj"));
-    REQUIRE(inputErrorOf([&] { readMeshFile(dir.file("folder.obj")); }).find("folder") != std::string::npos);
+    REQUIRE(test::inputErrorOf([&] { readMeshFile(dir.file("folder.obj")); }).find("folder") != std::string::npos);
 }
 
 TEST_CASE("shared OFF reference frame", "[mesh_io]") {

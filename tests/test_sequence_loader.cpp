@@ -15,17 +15,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-template <typename F>
-std::string inputErrorOf(F&& f) {
-    try {
-        f();
-    } catch (const InputError& e) {
-        return e.what();
-    }
-    FAIL("no InputError thrown");
-    return {};
-}
-
 // Writes `count` frames of a slightly moving icosphere as OBJ files frame<i>.obj.
 TriangleMesh writeFrames(const test::TempDir& dir, int count, const std::string& prefix = "frame") {
     TriangleMesh mesh = test::icosphere(1);
@@ -72,11 +61,11 @@ TEST_CASE("listFrameFiles keeps mesh files in natural order and ignores the rest
 
 TEST_CASE("listFrameFiles: missing, not a folder, no mesh files", "[sequence_loader]") {
     test::TempDir dir;
-    REQUIRE(inputErrorOf([&] { listFrameFiles(dir.path()); }).find("no mesh files") != std::string::npos);
+    REQUIRE(test::inputErrorOf([&] { listFrameFiles(dir.path()); }).find("no mesh files") != std::string::npos);
     test::writeText(dir.file("readme.txt"), "x");
-    REQUIRE(inputErrorOf([&] { listFrameFiles(dir.path()); }).find(dir.path() + ": no mesh files") == 0);
-    REQUIRE(inputErrorOf([&] { listFrameFiles(dir.file("gone")); }).find("gone: folder does not exist") != std::string::npos);
-    REQUIRE(inputErrorOf([&] { listFrameFiles(dir.file("readme.txt")); }).find("readme.txt: is not a folder") != std::string::npos);
+    REQUIRE(test::inputErrorOf([&] { listFrameFiles(dir.path()); }).find(dir.path() + ": no mesh files") == 0);
+    REQUIRE(test::inputErrorOf([&] { listFrameFiles(dir.file("gone")); }).find("gone: folder does not exist") != std::string::npos);
+    REQUIRE(test::inputErrorOf([&] { listFrameFiles(dir.file("readme.txt")); }).find("readme.txt: is not a folder") != std::string::npos);
     REQUIRE_THROWS_AS(loadSequenceFolder(dir.path()), InputError);
 }
 
@@ -144,7 +133,7 @@ TEST_CASE("mixed vertex counts name the second file", "[sequence_loader]") {
     Positions more(mesh.vertices.rows() + 1, 3);
     more << mesh.vertices, Eigen::RowVector3d(9, 9, 9);
     writeObj(dir.file("frame1.obj"), more, mesh.faces);
-    const std::string msg = inputErrorOf([&] { loadSequenceFolder(dir.path()); });
+    const std::string msg = test::inputErrorOf([&] { loadSequenceFolder(dir.path()); });
     INFO(msg);
     REQUIRE(msg.find(dir.file("frame1.obj") + ": has 43 vertices but frame0.obj has 42") == 0);
 }
@@ -155,14 +144,14 @@ TEST_CASE("a changed face list names the file and the face", "[sequence_loader]"
     Triangles changed = mesh.faces;
     std::swap(changed(7, 1), changed(7, 2));
     writeObj(dir.file("frame2.obj"), mesh.vertices, changed);
-    std::string msg = inputErrorOf([&] { loadSequenceFolder(dir.path()); });
+    std::string msg = test::inputErrorOf([&] { loadSequenceFolder(dir.path()); });
     INFO(msg);
     REQUIRE(msg.find(dir.file("frame2.obj") + ": face 7 is (") == 0);
     REQUIRE(msg.find("in frame0.obj it is") != std::string::npos);
 
     // Fewer faces: the first missing face is named.
     writeObj(dir.file("frame2.obj"), mesh.vertices, mesh.faces.topRows(70));
-    msg = inputErrorOf([&] { loadSequenceFolder(dir.path()); });
+    msg = test::inputErrorOf([&] { loadSequenceFolder(dir.path()); });
     INFO(msg);
     REQUIRE(msg.find(dir.file("frame2.obj") + ": has 70 faces but frame0.obj has 80 (first extra or missing face: 70)") == 0);
 }
@@ -178,13 +167,13 @@ TEST_CASE("NaN and truncated frames name file and line", "[sequence_loader]") {
     }();
     text.replace(line5, text.find(' ', line5 + 2) - line5, "v nan");
     test::writeText(dir.file("frame1.obj"), text);
-    REQUIRE(inputErrorOf([&] { loadSequenceFolder(dir.path()); }).find(dir.file("frame1.obj") + ":5: ") == 0);
+    REQUIRE(test::inputErrorOf([&] { loadSequenceFolder(dir.path()); }).find(dir.file("frame1.obj") + ":5: ") == 0);
 
     writeFrames(dir, 3);
     std::string off = "OFF\n42 80 0\n";
     for (int i = 0; i < 10; ++i) off += "0 0 0\n";
     test::writeText(dir.file("frame3.off"), off);
-    REQUIRE(inputErrorOf([&] { loadSequenceFolder(dir.path()); }).find(dir.file("frame3.off") + ":12: truncated: found 10 of 42") == 0);
+    REQUIRE(test::inputErrorOf([&] { loadSequenceFolder(dir.path()); }).find(dir.file("frame3.off") + ":12: truncated: found 10 of 42") == 0);
 }
 
 TEST_CASE("the reference mesh is validated", "[sequence_loader]") {
@@ -193,7 +182,7 @@ TEST_CASE("the reference mesh is validated", "[sequence_loader]") {
     Positions bad = mesh.vertices;
     bad.row(mesh.faces(0, 2)) = 0.5 * (bad.row(mesh.faces(0, 0)) + bad.row(mesh.faces(0, 1)));
     writeObj(dir.file("frame0.obj"), bad, mesh.faces);
-    REQUIRE(inputErrorOf([&] { loadSequenceFolder(dir.path()); }).find(dir.file("frame0.obj") + ": face 0 ") == 0);
+    REQUIRE(test::inputErrorOf([&] { loadSequenceFolder(dir.path()); }).find(dir.file("frame0.obj") + ": face 0 ") == 0);
 }
 
 TEST_CASE("makeSequence applies the same checks to in-memory data", "[sequence_loader]") {
@@ -205,13 +194,13 @@ TEST_CASE("makeSequence applies the same checks to in-memory data", "[sequence_l
 
     Positions nan = mesh.vertices;
     nan(3, 0) = std::numeric_limits<double>::quiet_NaN();
-    REQUIRE(inputErrorOf([&] { makeSequence(mesh.faces, {mesh.vertices, nan}, {"a", "b"}); }) ==
+    REQUIRE(test::inputErrorOf([&] { makeSequence(mesh.faces, {mesh.vertices, nan}, {"a", "b"}); }) ==
             "b: vertex 3 has a NaN or infinite coordinate");
-    REQUIRE(inputErrorOf([&] { makeSequence(mesh.faces, {mesh.vertices, mesh.vertices.topRows(11)}, {"a", "b"}); })
+    REQUIRE(test::inputErrorOf([&] { makeSequence(mesh.faces, {mesh.vertices, mesh.vertices.topRows(11)}, {"a", "b"}); })
                 .find("b: has 11 vertices but a has 12") == 0);
     REQUIRE_THROWS_AS(makeSequence(mesh.faces, {}, {}), InputError);
     REQUIRE_THROWS_AS(makeSequence(mesh.faces, {mesh.vertices}, {"a", "b"}), InputError);
     Triangles outOfRange = mesh.faces;
     outOfRange(0, 0) = 12;
-    REQUIRE(inputErrorOf([&] { makeSequence(outOfRange, {mesh.vertices}, {"a"}); }).find("a: face 0 ") == 0);
+    REQUIRE(test::inputErrorOf([&] { makeSequence(outOfRange, {mesh.vertices}, {"a"}); }).find("a: face 0 ") == 0);
 }

@@ -140,5 +140,8 @@ TEST_CASE("cli: bad parameters are refused before any work", "[cli][parameters]"
     CHECK(test::runCli(base + "-K five", &out) == 2);
     CHECK_THAT(out, Catch::Contains("five"));
     CHECK(test::runCli(base + "--method nope", &out) == 2);
+    // Compat mode is the reference's exact schedule: the fast component step would break it.
+    CHECK(test::runCli(base + "--method vertex --compat -K 3 --component-solver fast", &out) == 2);
+    CHECK_THAT(out, Catch::Contains("compat"));
     CHECK_FALSE(fs::exists(dir.file("r.h5")));
 }

@@ -26,7 +26,7 @@ const char* kHelp =
     "  --iterations N           outer iterations at most (default 100)\n"
     "  --admm-iterations N      ADMM steps per component update (default 10)\n"
     "  --component-solver admm|fast  the component step: the reference schedule (admm: all ADMM\n"
-    "                           steps in double precision; always with --compat) or fast (the\n"
+    "                           steps in double precision; what --compat uses) or fast (the\n"
     "                           default: half the steps, over-relaxed, single-precision products;\n"
     "                           ends no higher than the reference schedule, see README)\n"
     "  --rho R                  ADMM penalty (default 10)\n"
@@ -41,7 +41,9 @@ const char* kHelp =
     "\n"
     "Beyond the paper (see README):\n"
     "  --global-motion on|off|auto  remove each frame's rigid motion, keep it and re-apply it to\n"
-    "                           frames (auto: on for dg, off for vertex); precedence over --align\n"
+    "                           frames (auto: on for dg when a frame moves rigidly by more than\n"
+    "                           5 degrees or 5% of the diagonal, off for vertex); precedence over\n"
+    "                           --align\n"
     "  --rotation-lifting on|off|auto  consistent rotation vectors past pi (auto: when a rotation\n"
     "                           exceeds 0.9 pi)\n"
     "  --stretch linear|log     stretch features P - I (paper) or log P (default log)\n"
@@ -75,8 +77,9 @@ int runDecompose(int argc, char** argv) {
     const auto start = std::chrono::steady_clock::now();
     const MeshSequence sequence = loadInput(args.positional()[0], printer.callback());
     printer.finishLine();
-    std::fprintf(stderr, "loaded %d frames, %d vertices, %d triangles from %s\n", sequence.frameCount(),
-                 sequence.vertexCount(), sequence.triangleCount(), args.positional()[0].c_str());
+    if (!args.has("--quiet"))
+        std::fprintf(stderr, "loaded %d frames, %d vertices, %d triangles from %s\n", sequence.frameCount(),
+                     sequence.vertexCount(), sequence.triangleCount(), args.positional()[0].c_str());
     const Decomposition d = decompose(sequence, settings, printer.callback());
     printer.finishLine();
     saveDecomposition(output, d);

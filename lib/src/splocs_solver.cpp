@@ -36,6 +36,8 @@ void validate(const SplocsParams& p, int elementCount) {
     if (p.admmIterations < 1) fail("ADMM iterations must be at least 1, got " + std::to_string(p.admmIterations));
     if (!(p.tolerance >= 0) || !std::isfinite(p.tolerance))
         fail("tolerance must be a finite number >= 0, got " + std::to_string(p.tolerance));
+    if (p.compat && p.componentSolver == ComponentSolver::Fast)
+        fail("compat mode runs the reference's exact schedule: the fast component solver cannot be combined with it");
 }
 
 namespace {

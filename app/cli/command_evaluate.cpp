@@ -55,11 +55,13 @@ int runEvaluate(int argc, char** argv) {
     const MeshSequence sequence = loadInput(args.positional()[0], printer.callback());
     printer.finishLine();
     const int trainCount = (sequence.frameCount() + settings.trainEvery - 1) / settings.trainEvery;
-    std::printf("%s: %d frames (%d train: every %dth from 0; %d test), %d vertices, %d triangles%s\n",
+    std::printf("%s: %d frames (%d train: frames 0, n, 2n, ... for n = %d; %d test), %d vertices, %d triangles%s\n",
                 args.positional()[0].c_str(), sequence.frameCount(), trainCount, settings.trainEvery,
                 sequence.frameCount() - trainCount, sequence.vertexCount(), sequence.triangleCount(),
                 base.align ? ", rigidly aligned" : "");
-    std::printf("errors on the test frames, normalised units (longest bounding-box side = 1)\n");
+    // With every frame in training there is nothing held out: the errors are training errors.
+    std::printf("errors on the %s frames, normalised units (longest bounding-box side = 1)\n",
+                trainCount == sequence.frameCount() ? "training" : "test");
     std::printf("%-7s %4s %9s %9s %9s %9s %9s %8s %8s\n", "method", "K", "E_rms", "KG", "STED", "STED_s", "STED_t",
                 "support", "seconds");
     std::fflush(stdout);

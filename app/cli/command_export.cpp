@@ -1,5 +1,7 @@
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <string>
 
 #include "commands.h"
 #include "sparsedg/errors.h"
@@ -16,15 +18,17 @@ const char* kHelp =
     "\n"
     "  --animation      the reconstructed animation, one OBJ per frame: OUT/frame_0000.obj, ...\n"
     "  --components     each component applied at weight W (default 1) to the reference:\n"
-    "                   OUT/component_000.obj, ...\n"
+    "                   OUT/component_0000.obj, ...\n"
     "  --splocs         a components file in the reference SPLOCS tool's layout (OUT is a .h5 file;\n"
     "                   vertex-method results only)\n"
     "All meshes are in the input's units.\n";
 
 std::string numbered(const std::string& folder, const char* stem, int i, int count) {
-    char name[64];
-    std::snprintf(name, sizeof name, "%s_%0*d.obj", stem, count > 9999 ? 6 : (count > 999 ? 4 : (count > 99 ? 3 : 4)), i);
-    return (std::filesystem::u8path(folder) / name).string();
+    // At least 4 digits, more when needed, so that names sort in order.
+    const size_t digits = std::max<size_t>(4, std::to_string(std::max(0, count - 1)).size());
+    std::string number = std::to_string(i);
+    number.insert(0, digits - std::min(digits, number.size()), '0');
+    return (std::filesystem::u8path(folder) / (std::string(stem) + "_" + number + ".obj")).string();
 }
 
 }  // namespace

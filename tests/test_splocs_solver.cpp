@@ -184,8 +184,13 @@ TEST_CASE("deformation-gradient SPLOCS on planted local rotations (IoU printed)"
     s.solver.iterations = 30;
     const Decomposition d = decompose(p.sequence, s);
     const double iou = worstMatchedIou(d, p.triangleRegions);
-    std::printf("planted components, deformation-gradient mode: worst matched IoU %.3f\n", iou);
-    CHECK(iou > 0.3);  // printed for the record; the DG supports are looser (issue 7)
+    // For the record (README, global motion): the same with global motion forced on.
+    s.globalMotion = Toggle::On;
+    const double iouMotion = worstMatchedIou(decompose(p.sequence, s), p.triangleRegions);
+    std::printf("planted components, deformation-gradient mode: worst matched IoU %.3f (global motion on: %.3f)\n", iou,
+                iouMotion);
+    CHECK(iou > 0.6);
+    CHECK(iouMotion > 0.3);
 }
 
 TEST_CASE("default mode survives vertices that never move (reference: NaN)", "[splocs]") {

@@ -558,7 +558,7 @@ void MainWindow::exportAnimationObj(const QString& folder) {
     fileJob_->start(tr("Exporting to %1").arg(displayName(absolute)), [this, absolute, result](const sdg::ProgressCallback& progress) -> BackgroundJob::Continuation {
         if (!QDir().mkpath(absolute)) throw sdg::InputError(absolute.toStdString(), 0, "cannot create the folder");
         const int frames = result->frameCount();
-        const int digits = std::max(3, static_cast<int>(QString::number(frames - 1).size()));
+        const int digits = std::max(4, static_cast<int>(QString::number(frames - 1).size()));  // as the CLI
         for (int f = 0; f < frames; ++f) {
             const QString name = QStringLiteral("frame_%1.obj").arg(f, digits, 10, QLatin1Char('0'));
             sdg::writeObj(QDir(absolute).filePath(name).toStdString(), result->reconstruction[static_cast<size_t>(f)],

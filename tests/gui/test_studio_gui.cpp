@@ -384,7 +384,7 @@ private slots:
         window->exportAnimationObj(dir.filePath(QStringLiteral("frames")));
         QVERIFY(exported.wait(kLong));
         QCOMPARE(exported.last().value(1).toInt(), 40);
-        const sdg::PolygonMesh frame = sdg::readMeshFile(dir.filePath(QStringLiteral("frames/frame_017.obj")).toStdString());
+        const sdg::PolygonMesh frame = sdg::readMeshFile(dir.filePath(QStringLiteral("frames/frame_0017.obj")).toStdString());
         const sdg::Positions& expected = window->document()->result()->reconstruction[17];
         QVERIFY((frame.vertices - expected).cwiseAbs().maxCoeff() < 1e-9);
     }

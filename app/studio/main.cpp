@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "gui_thread_setup.h"
 #include "main_window.h"
 #include "opengl_setup.h"
 #include "screenshot_runner.h"
@@ -30,6 +31,7 @@ int leave(int code) {
 
 int main(int argc, char** argv) {
     studio::configureOpenGLBeforeApplication();
+    studio::configureGuiThreadCompute();
     QApplication app(argc, argv);
     studio::setApplicationIdentity();
 

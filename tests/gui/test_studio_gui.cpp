@@ -37,6 +37,7 @@
 #include "evaluation_window.h"
 #include "job_progress_widget.h"
 #include "main_window.h"
+#include "gui_thread_setup.h"
 #include "opengl_setup.h"
 #include "settings_dock.h"
 #include "slider_benchmark.h"
@@ -544,6 +545,7 @@ private slots:
 
 int main(int argc, char** argv) {
     configureOpenGLBeforeApplication();
+    configureGuiThreadCompute();
     QApplication app(argc, argv);
     setApplicationIdentity();
     QStandardPaths::setTestModeEnabled(true);  // QSettings go to a test location

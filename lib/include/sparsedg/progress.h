@@ -12,8 +12,8 @@ struct ProgressInfo {
     int total = 0;           // number of steps in the stage (0 = unknown)
     double objective = 0.0;  // current objective, for solver iterations (0 otherwise)
     std::string message;     // optional human-readable detail
-    // Only a cancellation check from inside a long step (a few per second): nothing new to
-    // display; the fields above repeat the last report's stage.
+    // Only a cancellation check from inside a long step (several per second): nothing new to
+    // display; `stage` names the step that polls ("component step").
     bool pollOnly = false;
 };
 

@@ -532,6 +532,12 @@ void runCase(const Case& c, int repeats, int decomposeRepeats) {
         r.stage = "pose, one weight changed";
         r.notes = "PoseModel::pose after a slider move";
         printRow(r, measure(repeats, [&](int) { model->pose(w); }, [&](int rep) { w(rep % w.size()) += 0.05; }));
+        // The studio computes poses on its GUI thread without an OpenMP team (gui_thread_setup.h).
+        const int threads = omp_get_max_threads();
+        omp_set_num_threads(1);
+        r.notes = "the same on one thread, as the studio's GUI thread";
+        printRow(r, measure(repeats, [&](int) { model->pose(w); }, [&](int rep) { w(rep % w.size()) -= 0.05; }));
+        omp_set_num_threads(threads);
     }
 }
 

@@ -22,9 +22,7 @@ int runInfo(int argc, char** argv) {
                 static_cast<int>(d.faces.rows()), d.frameCount());
     std::printf("  components    K = %d, d_min %g, d_max %g, lambda %g, rho %g\n", d.componentCount(), p.dMin, p.dMax,
                 p.lambda, p.rho);
-    // Automatic is the reference schedule in compat mode and the fast one otherwise.
-    const bool referenceSchedule = p.componentSolver == ComponentSolver::Admm ||
-                                   (p.componentSolver == ComponentSolver::Automatic && d.settings.compat);
+    const bool referenceSchedule = usesReferenceSchedule(p);
     std::printf("  iterations    %d run of %d (component step %s, ADMM %d, tolerance %g)%s\n", d.solver.iterationsRun,
                 p.iterations, referenceSchedule ? "admm (reference schedule)" : "fast", p.admmIterations, p.tolerance,
                 d.settings.compat ? ", compat mode" : "");

@@ -45,9 +45,7 @@ void shrinkBlocks(const Eigen::MatrixXd& V, const Eigen::MatrixXd& lambda, doubl
 }
 
 ComponentStep::ComponentStep(const SplocsParams& params)
-    : params_(params),
-      reference_(params.componentSolver == ComponentSolver::Admm ||
-                 (params.componentSolver == ComponentSolver::Automatic && params.compat)) {}
+    : params_(params), reference_(usesReferenceSchedule(params)) {}
 
 int ComponentStep::steps() const { return reference_ ? params_.admmIterations : (params_.admmIterations + 1) / 2; }
 
@@ -72,16 +70,18 @@ void ComponentStep::run(const Eigen::MatrixXd& X, double scale, const Eigen::Mat
     a.C = C.data(), a.U = U.data();
     a.singlePrecision = !reference_ && !params_.compat;
     a.relaxation = relaxation();
-    // Slices of whole chunks (the chunks of one call over all elements), polled in between.
-    const int perChunk = kernels::admmChunkElements(K, b);
-    const int chunks = (N + perChunk - 1) / perChunk;
-    // At least kChunksPerThread chunks per thread in a slice: the threads' shares stay balanced.
-    const int minChunks = kChunksPerThread * omp_get_max_threads();
-    const int perSlice = perChunk * std::max(minChunks, (chunks + kPollSlices - 1) / kPollSlices);
-    for (int e0 = 0; e0 < N; e0 += poll ? perSlice : N) {
+    // With a poll: slices of whole chunks (the chunks of one call over all elements), at least
+    // kChunksPerThread chunks per thread each so that the threads' shares stay balanced.
+    int perSlice = N;
+    if (poll) {
+        const int perChunk = kernels::admmChunkElements(K, b);
+        const int chunks = (N + perChunk - 1) / perChunk;
+        perSlice = perChunk * std::max(kChunksPerThread * omp_get_max_threads(), (chunks + kPollSlices - 1) / kPollSlices);
+    }
+    for (int e0 = 0; e0 < N; e0 += perSlice) {
         kernels::AdmmArgs slice = a;
         const std::int64_t first = static_cast<std::int64_t>(K) * b * e0;
-        slice.N = poll ? std::min(perSlice, N - e0) : N;
+        slice.N = std::min(perSlice, N - e0);
         slice.base = a.base + first, slice.C = a.C + first, slice.U = a.U + first;
         slice.lambda = a.lambda + static_cast<std::int64_t>(K) * e0;
         kernels::admm(slice);

@@ -20,6 +20,10 @@
 
 namespace sdg {
 
+bool usesReferenceSchedule(const SplocsParams& p) {
+    return p.componentSolver == ComponentSolver::Admm || (p.componentSolver == ComponentSolver::Automatic && p.compat);
+}
+
 void validate(const SplocsParams& p, int elementCount) {
     auto fail = [](const std::string& what) { throw ParameterError(what); };
     if (p.components < 1) fail("K (number of components) must be at least 1, got " + std::to_string(p.components));

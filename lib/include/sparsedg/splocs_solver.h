@@ -36,6 +36,9 @@ struct SplocsParams {
     ComponentSolver componentSolver = ComponentSolver::Automatic;
 };
 
+// True when the component step runs the reference schedule (Admm, or Automatic in compat mode).
+bool usesReferenceSchedule(const SplocsParams& params);
+
 // Throws ParameterError naming the parameter when a value is invalid for `elementCount` elements.
 void validate(const SplocsParams& params, int elementCount);
 

@@ -159,7 +159,8 @@ Features DeformationGradients::features(const Positions& frame, StretchRepresent
     return q;
 }
 
-Matrix3dList DeformationGradients::gradientsFromFeatures(const Features& q, StretchRepresentation stretch) const {
+Matrix3dList DeformationGradients::gradientsFromFeatures(const Eigen::Ref<const Features>& q,
+                                                         StretchRepresentation stretch) const {
     const int m = triangleCount();
     if (q.rows() != m)
         throw InputError("deformation gradients: " + std::to_string(q.rows()) + " feature rows for " +
@@ -170,7 +171,7 @@ Matrix3dList DeformationGradients::gradientsFromFeatures(const Features& q, Stre
     return result;
 }
 
-void DeformationGradients::updateGradientsFromFeatures(const Eigen::Map<const Features>& q,
+void DeformationGradients::updateGradientsFromFeatures(const Eigen::Ref<const Features>& q,
                                                        const std::vector<int>& triangles,
                                                        StretchRepresentation stretch, Matrix3dList& gradients) const {
     if (q.rows() != triangleCount() || static_cast<int>(gradients.size()) != triangleCount())

@@ -110,18 +110,21 @@ struct PoseModel::Impl {
     Positions reconstruct(const Eigen::VectorXd& w, const Positions& centroidTarget) const {
         std::lock_guard<std::mutex> lock(mutex);
         const bool incremental = updateFeatures(w);
-        if (incremental && !lastGradients.empty()) {
+        if (incremental && !lastGradients.empty())
             decodeChanged();
-        } else {
-            const Features q = Eigen::Map<const Features>(lastFeatures.data(), d.faces.rows(), 9);
-            lastGradients = reconstructor->gradientOperator().gradientsFromFeatures(q, d.settings.stretch);
-        }
+        else
+            lastGradients = reconstructor->gradientOperator().gradientsFromFeatures(lastFeaturesPerTriangle(), d.settings.stretch);
         return reconstructor->fromGradients(lastGradients, centroidTarget);
     }
 
     void decodeChanged() const {
-        const Eigen::Map<const Features> q(lastFeatures.data(), d.faces.rows(), 9);
-        reconstructor->gradientOperator().updateGradientsFromFeatures(q, changedElements, d.settings.stretch, lastGradients);
+        reconstructor->gradientOperator().updateGradientsFromFeatures(lastFeaturesPerTriangle(), changedElements,
+                                                                      d.settings.stretch, lastGradients);
+    }
+
+    // lastFeatures as one row of 9 per triangle (no copy).
+    Eigen::Map<const Features> lastFeaturesPerTriangle() const {
+        return Eigen::Map<const Features>(lastFeatures.data(), d.faces.rows(), 9);
     }
 };
 

@@ -51,10 +51,11 @@ public:
     // Features of a frame w.r.t. the reference (parallel over triangles).
     Features features(const Positions& frame, StretchRepresentation stretch = StretchRepresentation::Linear) const;
     // The inverse map q -> J = exp(u) P(p) (parallel over triangles).
-    Matrix3dList gradientsFromFeatures(const Features& q,
+    // (Ref: a Features matrix, or a map over contiguous rows of 9, without a copy.)
+    Matrix3dList gradientsFromFeatures(const Eigen::Ref<const Features>& q,
                                        StretchRepresentation stretch = StretchRepresentation::Linear) const;
     // The same for the listed triangles only, into `gradients` (parallel over the list).
-    void updateGradientsFromFeatures(const Eigen::Map<const Features>& q, const std::vector<int>& triangles,
+    void updateGradientsFromFeatures(const Eigen::Ref<const Features>& q, const std::vector<int>& triangles,
                                      StretchRepresentation stretch, Matrix3dList& gradients) const;
 
 private:

@@ -374,3 +374,10 @@ TEST_CASE("a PLY header that ends the file without a newline is an input error (
     // A last line without a newline is fine where the file is complete.
     CHECK(sdg::parseObj("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3", "last-line.obj").polygons.size() == 1);
 }
+
+TEST_CASE("exported sequences are numbered with at least 4 digits, more when the count needs them", "[mesh_io]") {
+    CHECK(numberedObjName("frame", 0, 1) == "frame_0000.obj");
+    CHECK(numberedObjName("frame", 17, 400) == "frame_0017.obj");
+    CHECK(numberedObjName("component", 9999, 10000) == "component_9999.obj");
+    CHECK(numberedObjName("frame", 123, 12345) == "frame_00123.obj");
+}

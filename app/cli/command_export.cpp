@@ -1,4 +1,3 @@
-#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <string>
@@ -24,11 +23,7 @@ const char* kHelp =
     "All meshes are in the input's units.\n";
 
 std::string numbered(const std::string& folder, const char* stem, int i, int count) {
-    // At least 4 digits, more when needed, so that names sort in order.
-    const size_t digits = std::max<size_t>(4, std::to_string(std::max(0, count - 1)).size());
-    std::string number = std::to_string(i);
-    number.insert(0, digits - std::min(digits, number.size()), '0');
-    return (std::filesystem::u8path(folder) / (std::string(stem) + "_" + number + ".obj")).string();
+    return (std::filesystem::u8path(folder) / numberedObjName(stem, i, count)).string();
 }
 
 }  // namespace

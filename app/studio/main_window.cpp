@@ -558,9 +558,8 @@ void MainWindow::exportAnimationObj(const QString& folder) {
     fileJob_->start(tr("Exporting to %1").arg(displayName(absolute)), [this, absolute, result](const sdg::ProgressCallback& progress) -> BackgroundJob::Continuation {
         if (!QDir().mkpath(absolute)) throw sdg::InputError(absolute.toStdString(), 0, "cannot create the folder");
         const int frames = result->frameCount();
-        const int digits = std::max(4, static_cast<int>(QString::number(frames - 1).size()));  // as the CLI
         for (int f = 0; f < frames; ++f) {
-            const QString name = QStringLiteral("frame_%1.obj").arg(f, digits, 10, QLatin1Char('0'));
+            const QString name = QString::fromStdString(sdg::numberedObjName("frame", f, frames));
             sdg::writeObj(QDir(absolute).filePath(name).toStdString(), result->reconstruction[static_cast<size_t>(f)],
                           result->decomposition->faces, "SparseDG Studio reconstruction of frame " + std::to_string(f));
             sdg::reportProgress(progress, {"export", f + 1, frames, 0.0, {}});

@@ -752,6 +752,13 @@ Triangles triangulate(const std::vector<std::vector<int>>& polygons) {
     return t;
 }
 
+std::string numberedObjName(const std::string& stem, int index, int count) {
+    const size_t digits = std::max<size_t>(4, std::to_string(std::max(0, count - 1)).size());
+    std::string number = std::to_string(index);
+    number.insert(0, digits - std::min(digits, number.size()), '0');
+    return stem + "_" + number + ".obj";
+}
+
 void writeObj(const std::string& path, const Positions& vertices, const Triangles& faces, const std::string& comment) {
     std::string out;
     out.reserve(static_cast<size_t>(vertices.rows()) * 64 + static_cast<size_t>(faces.rows()) * 24);

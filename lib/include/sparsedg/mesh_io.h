@@ -31,6 +31,10 @@ Triangles triangulate(const std::vector<std::vector<int>>& polygons);
 void writeObj(const std::string& path, const Positions& vertices, const Triangles& faces,
               const std::string& comment = {});
 
+// "stem_0007.obj": item `index` of `count`, numbered with at least 4 digits (more when `count`
+// needs them) so that the names of an exported sequence sort in order.
+std::string numberedObjName(const std::string& stem, int index, int count);
+
 // Writes `contents` to `path` atomically (write to a temporary sibling, fsync, rename).
 void writeFileAtomically(const std::string& path, const std::string& contents);
 

@@ -6,7 +6,8 @@ find_package(HDF5 REQUIRED COMPONENTS C)
 find_path(OPENMESH_INCLUDE_DIR OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh REQUIRED)
 find_library(OPENMESH_CORE_LIBRARY NAMES OpenMeshCore REQUIRED)
 
-file(GLOB SPARSEDG_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+# Sources by layer (src/core, io, geometry, solver, model, evaluation), public headers mirror them.
+file(GLOB_RECURSE SPARSEDG_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(sparsedg STATIC ${SPARSEDG_SOURCES})
 add_library(SparseDG::sparsedg ALIAS sparsedg)
 set_target_properties(sparsedg PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -1,4 +1,5 @@
-# One Catch2 executable per test file (tests/test_<concept>.cpp), registered with CTest.
+# One Catch2 executable per test file, in folders that mirror lib/src's layers
+# (tests/<layer>/test_<concept>.cpp; tests/cli for the command-line tool), registered with CTest.
 find_package(Catch2 2.13 REQUIRED)
 include(Catch)
 
@@ -18,7 +19,11 @@ target_compile_definitions(sparsedg_test_support PRIVATE
   SPARSEDG_CLI="$<TARGET_FILE:sparsedg_cli>")
 add_dependencies(sparsedg_test_support sparsedg_cli)
 
-file(GLOB TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+set(TEST_SOURCES)
+foreach(layer core io geometry solver model evaluation cli)
+  file(GLOB layer_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/test_*.cpp)
+  list(APPEND TEST_SOURCES ${layer_sources})
+endforeach()
 foreach(src ${TEST_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})

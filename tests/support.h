@@ -3,8 +3,8 @@
 #include <catch2/catch.hpp>
 #include <string>
 
-#include "sparsedg/errors.h"
-#include "sparsedg/mesh.h"
+#include "sparsedg/core/errors.h"
+#include "sparsedg/core/mesh.h"
 
 namespace sdg::test {
 

@@ -5,7 +5,7 @@
 #include <cstdlib>
 #include <sstream>
 
-#include "sparsedg/errors.h"
+#include "sparsedg/core/errors.h"
 
 namespace sdg::cli {
 

@@ -19,15 +19,15 @@
 #include <vector>
 
 #include "commands.h"
-#include "sparsedg/decomposition.h"
-#include "sparsedg/deformation_gradient.h"
-#include "sparsedg/errors.h"
-#include "sparsedg/heat_geodesics.h"
-#include "sparsedg/pose_model.h"
-#include "sparsedg/sequence_loader.h"
-// The solver's stages and kernels are private to the library; the benchmark times them directly.
-#include "../../lib/src/splocs_kernels.h"
-#include "../../lib/src/splocs_solver_impl.h"
+#include "sparsedg/model/decomposition.h"
+#include "sparsedg/geometry/deformation_gradient.h"
+#include "sparsedg/core/errors.h"
+#include "sparsedg/geometry/heat_geodesics.h"
+#include "sparsedg/model/pose_model.h"
+#include "sparsedg/io/sequence_loader.h"
+// The solver's stages and kernels (public staged API); the benchmark times them one by one.
+#include "sparsedg/solver/kernels.h"
+#include "sparsedg/solver/splocs_stages.h"
 
 namespace sdg::cli {
 
@@ -277,7 +277,6 @@ DecompositionSettings makeSettings(Method method, int K, double dMin, double dMa
     DecompositionSettings s;
     if (compat) s.setPaperMode();
     s.method = method;
-    s.compat = compat;
     s.solver.compat = compat;
     s.heatTimeFactor = compat ? 10.0 : 1.0;
     s.solver.components = K;
@@ -297,12 +296,7 @@ std::string describe(const Case& c) {
 
 // The solver's parameters as decomposePrepared gives them (per-block lambda scaling).
 SplocsParams solverParams(const DecompositionSettings& s) {
-    SplocsParams p = s.solver;
-    if (s.compat) p.compat = true;
-    const int b = s.method == Method::Vertex ? 3 : 9;
-    if (s.lambdaScaling == LambdaScaling::Sqrt) p.lambda *= std::sqrt(b / 3.0);
-    if (s.lambdaScaling == LambdaScaling::Linear) p.lambda *= b / 3.0;
-    return p;
+    return s.solverParams();
 }
 
 void runCase(const Case& c, int repeats, int decomposeRepeats) {
@@ -337,7 +331,7 @@ void runCase(const Case& c, int repeats, int decomposeRepeats) {
         {
             RowInfo r = info;
             r.stage = "preprocess";
-            r.notes = s.compat ? "compat: none" : "normalise" + std::string(s.usesGlobalMotion() ? ", remove rigid motion" : "");
+            r.notes = s.solver.compat ? "compat: none" : "normalise" + std::string(s.usesGlobalMotion() ? ", remove rigid motion" : "");
             printRow(r, measure(repeats, [&](int) { prepared = prepareSequence(sequence, s); }));
         }
         const Positions& reference = prepared.frames[0];
@@ -362,8 +356,8 @@ void runCase(const Case& c, int repeats, int decomposeRepeats) {
                      }));
         }
         HeatGeodesicsOptions geo;
-        geo.timeFactor = s.compat ? 10.0 : s.heatTimeFactor;
-        geo.compat = s.compat;
+        geo.timeFactor = s.solver.compat ? 10.0 : s.heatTimeFactor;
+        geo.compat = s.solver.compat;
         std::unique_ptr<HeatGeodesics> vg;
         std::unique_ptr<TriangleGeodesics> tg;
         {
@@ -395,35 +389,35 @@ void runCase(const Case& c, int repeats, int decomposeRepeats) {
             return vertexMode ? vg->distancesFrom(i) : tg->distancesFrom(i);
         };
         const SplocsParams params = solverParams(s);
-        std::unique_ptr<detail::SplocsSolver> state;
+        std::unique_ptr<SplocsSolver> state;
         {
             RowInfo r = info;
             r.stage = "init";
             r.notes = "greedy, K components (first repeat also solves the geodesics)";
             printRow(r, measure(repeats, [&](int) {
-                         state = std::make_unique<detail::SplocsSolver>(X, b, distances, params);
+                         state = std::make_unique<SplocsSolver>(X, b, distances, params);
                          state->initialise();
                      }));
         }
-        std::unique_ptr<detail::SplocsSolver> work;
+        std::unique_ptr<SplocsSolver> work;
         {
             RowInfo r = info;
             r.stage = "weight step";
             r.notes = "Gauss-Seidel on F x K and K x K";
             printRow(r, measure(
                             repeats, [&](int) { work->updateWeights(); },
-                            [&](int) { work = std::make_unique<detail::SplocsSolver>(*state); }));
+                            [&](int) { work = std::make_unique<SplocsSolver>(*state); }));
         }
-        const detail::SplocsSolver afterWeights = *work;
+        const SplocsSolver afterWeights = *work;
         {
             RowInfo r = info;
             r.stage = "Lambda step";
             r.notes = "centres, penalties (distance fields cached after the first repeat)";
             printRow(r, measure(
                             repeats, [&](int) { work->updateLambda(); },
-                            [&](int) { work = std::make_unique<detail::SplocsSolver>(afterWeights); }));
+                            [&](int) { work = std::make_unique<SplocsSolver>(afterWeights); }));
         }
-        const detail::SplocsSolver afterLambda = *work;
+        const SplocsSolver afterLambda = *work;
         // The plain GEMM of the component step's shape, in this run: Eigen in the build's own
         // instruction set, and the kernel the solver uses (AVX2 + FMA when the CPU has them).
         double eigenGemm = 0, kernelGemm = 0;
@@ -447,7 +441,7 @@ void runCase(const Case& c, int repeats, int decomposeRepeats) {
             printRow(r, tk);
         }
         for (ComponentSolver solver : {ComponentSolver::Admm, ComponentSolver::Fast}) {
-            if (s.compat && solver == ComponentSolver::Fast) continue;
+            if (s.solver.compat && solver == ComponentSolver::Fast) continue;
             double inner = 0, useful = 0, product = 0, stepSeconds = 0;
             std::vector<double> stepTimes;
             const Timing t = measure(
@@ -459,7 +453,7 @@ void runCase(const Case& c, int repeats, int decomposeRepeats) {
                     stepTimes.push_back(st.seconds);
                 },
                 [&](int) {
-                    work = std::make_unique<detail::SplocsSolver>(afterLambda);
+                    work = std::make_unique<SplocsSolver>(afterLambda);
                     work->setComponentSolver(solver);
                 });
             std::sort(stepTimes.begin(), stepTimes.end());
@@ -498,17 +492,17 @@ void runCase(const Case& c, int repeats, int decomposeRepeats) {
     std::vector<std::pair<ComponentSolver, double>> finals;
     for (ComponentSolver solver : c.solvers) {
         DecompositionSettings ds = s;
-        ds.solver.componentSolver = s.compat ? ComponentSolver::Admm : solver;
+        ds.solver.componentSolver = s.solver.compat ? ComponentSolver::Admm : solver;
         RowInfo r = info;
         r.stage = std::string("decompose (") + solverName(ds.solver.componentSolver) + ")";
         r.iterations = ds.solver.iterations;
         const Timing t = measure(decomposeRepeats, [&](int) { last = std::make_unique<Decomposition>(decompose(sequence, ds)); });
-        const double e = last->solver.objective.empty() ? 0.0 : last->solver.objective.back();
+        const double e = last->solution.objective.empty() ? 0.0 : last->solution.objective.back();
         finals.push_back({ds.solver.componentSolver, e});
         r.objective = format("%.6f", e);
         double support = 0;
         for (int k = 0; k < last->componentCount(); ++k) support += last->supportShare(k);
-        r.notes = std::to_string(last->solver.iterationsRun) +
+        r.notes = std::to_string(last->solution.iterationsRun) +
                   format(" iterations run, mean support %.1f%%", 100.0 * support / std::max(1, last->componentCount()));
         if (finals.size() == 2)
             r.notes += std::string("; objective ") + solverName(finals[1].first) + " / " + solverName(finals[0].first) +
@@ -516,7 +510,7 @@ void runCase(const Case& c, int repeats, int decomposeRepeats) {
         printRow(r, t);
     }
     if (last) {
-        const Eigen::VectorXd w0 = last->solver.weights.row(last->frameCount() - 1).transpose();
+        const Eigen::VectorXd w0 = last->solution.weights.row(last->frameCount() - 1).transpose();
         std::unique_ptr<PoseModel> model;
         RowInfo r = info;
         r.stage = "pose model (factor)";
@@ -591,8 +585,8 @@ int runBench(int argc, char** argv) {
             if (c.label == "frames") c.label = fs::path(args.text("--data")).parent_path().filename().string();
             c.solvers = chosen.empty() ? std::vector<ComponentSolver>{ComponentSolver::Admm, ComponentSolver::Fast} : chosen;
         }
-        c.label += std::string(" ") + methodName(method) + (c.settings.compat ? " compat" : "");
-        if (c.settings.compat) c.solvers = {ComponentSolver::Admm};
+        c.label += std::string(" ") + methodName(method) + (c.settings.solver.compat ? " compat" : "");
+        if (c.settings.solver.compat) c.solvers = {ComponentSolver::Admm};
         c.stages = !args.has("--no-stages");
         cases.push_back(c);
     } else {

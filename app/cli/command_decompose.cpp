@@ -3,8 +3,8 @@
 
 #include "commands.h"
 #include "progress_printer.h"
-#include "sparsedg/errors.h"
-#include "sparsedg/result_file.h"
+#include "sparsedg/core/errors.h"
+#include "sparsedg/io/result_file.h"
 
 namespace sdg::cli {
 
@@ -89,7 +89,7 @@ int runDecompose(int argc, char** argv) {
     for (int k = 0; k < d.componentCount(); ++k) support += d.supportShare(k);
     std::printf("method %s, K = %d, d = %g..%g, lambda %g, %d iterations: objective %.6f\n", methodName(d.method()),
                 d.componentCount(), settings.solver.dMin, settings.solver.dMax, settings.solver.lambda,
-                d.solver.iterationsRun, d.solver.objective.empty() ? 0.0 : d.solver.objective.back());
+                d.solution.iterationsRun, d.solution.objective.empty() ? 0.0 : d.solution.objective.back());
     std::printf("mean support %.1f%% of the %s, %.2f s in all; saved %s\n", 100.0 * support / d.componentCount(),
                 d.method() == Method::Vertex ? "vertices" : "triangles", seconds, output.c_str());
     return 0;

@@ -3,9 +3,9 @@
 
 #include "commands.h"
 #include "progress_printer.h"
-#include "sparsedg/errors.h"
-#include "sparsedg/evaluation.h"
-#include "sparsedg/mesh_io.h"
+#include "sparsedg/core/errors.h"
+#include "sparsedg/evaluation/evaluation.h"
+#include "sparsedg/io/mesh_io.h"
 
 namespace sdg::cli {
 

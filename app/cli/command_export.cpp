@@ -3,10 +3,10 @@
 #include <string>
 
 #include "commands.h"
-#include "sparsedg/errors.h"
-#include "sparsedg/mesh_io.h"
-#include "sparsedg/pose_model.h"
-#include "sparsedg/result_file.h"
+#include "sparsedg/core/errors.h"
+#include "sparsedg/io/mesh_io.h"
+#include "sparsedg/model/pose_model.h"
+#include "sparsedg/io/result_file.h"
 
 namespace sdg::cli {
 

@@ -1,8 +1,8 @@
 #include <cstdio>
 
 #include "commands.h"
-#include "sparsedg/errors.h"
-#include "sparsedg/result_file.h"
+#include "sparsedg/core/errors.h"
+#include "sparsedg/io/result_file.h"
 
 namespace sdg::cli {
 
@@ -23,20 +23,20 @@ int runInfo(int argc, char** argv) {
     std::printf("  components    K = %d, d_min %g, d_max %g, lambda %g, rho %g\n", d.componentCount(), p.dMin, p.dMax,
                 p.lambda, p.rho);
     const bool referenceSchedule = usesReferenceSchedule(p);
-    std::printf("  iterations    %d run of %d (component step %s, ADMM %d, tolerance %g)%s\n", d.solver.iterationsRun,
+    std::printf("  iterations    %d run of %d (component step %s, ADMM %d, tolerance %g)%s\n", d.solution.iterationsRun,
                 p.iterations, referenceSchedule ? "admm (reference schedule)" : "fast", p.admmIterations, p.tolerance,
-                d.settings.compat ? ", compat mode" : "");
+                d.settings.solver.compat ? ", compat mode" : "");
     std::printf("  weights       %s\n", p.constraint == WeightConstraint::Signed ? "signed, max |w| = 1" : "0 <= w <= 1");
     std::printf("  preprocessing %s; normalisation scale %g, offset (%g, %g, %g)\n",
                 d.frameMotions.empty() ? "no alignment" : "rigidly aligned", d.normalization.scale,
                 d.normalization.offset(0), d.normalization.offset(1), d.normalization.offset(2));
-    if (!d.solver.objective.empty())
-        std::printf("  objective     %.6f (first iteration %.6f)\n", d.solver.objective.back(), d.solver.objective.front());
+    if (!d.solution.objective.empty())
+        std::printf("  objective     %.6f (first iteration %.6f)\n", d.solution.objective.back(), d.solution.objective.front());
     std::printf("\n  %4s %8s %10s %8s %10s\n", "k", "centre", "support", "peak", "max weight");
     for (int k = 0; k < d.componentCount(); ++k) {
         const Eigen::VectorXd m = d.componentMagnitude(k);
-        std::printf("  %4d %8d %9.1f%% %8.4f %10.4f\n", k, d.solver.centres.empty() ? -1 : d.solver.centres[k],
-                    100 * d.supportShare(k), m.size() ? m.maxCoeff() : 0.0, d.solver.weights.col(k).cwiseAbs().maxCoeff());
+        std::printf("  %4d %8d %9.1f%% %8.4f %10.4f\n", k, d.solution.centres.empty() ? -1 : d.solution.centres[k],
+                    100 * d.supportShare(k), m.size() ? m.maxCoeff() : 0.0, d.solution.weights.col(k).cwiseAbs().maxCoeff());
     }
     return 0;
 }

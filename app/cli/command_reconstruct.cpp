@@ -2,10 +2,10 @@
 #include <sstream>
 
 #include "commands.h"
-#include "sparsedg/errors.h"
-#include "sparsedg/mesh_io.h"
-#include "sparsedg/pose_model.h"
-#include "sparsedg/result_file.h"
+#include "sparsedg/core/errors.h"
+#include "sparsedg/io/mesh_io.h"
+#include "sparsedg/model/pose_model.h"
+#include "sparsedg/io/result_file.h"
 
 namespace sdg::cli {
 
@@ -52,7 +52,7 @@ int runReconstruct(int argc, char** argv) {
         const int f = args.integer("--frame", 0);
         if (f < 0 || f >= d.frameCount())
             throw ParameterError("--frame " + std::to_string(f) + " is out of range (0.." + std::to_string(d.frameCount() - 1) + ")");
-        w = d.solver.weights.row(f).transpose();
+        w = d.solution.weights.row(f).transpose();
     }
     if (args.has("--weights")) applyWeights(args.text("--weights"), w);
     const PoseModel model(d);

@@ -4,9 +4,9 @@
 #include <string>
 
 #include "arguments.h"
-#include "sparsedg/decomposition.h"
-#include "sparsedg/mesh.h"
-#include "sparsedg/progress.h"
+#include "sparsedg/model/decomposition.h"
+#include "sparsedg/core/mesh.h"
+#include "sparsedg/core/progress.h"
 
 namespace sdg::cli {
 

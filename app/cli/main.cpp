@@ -6,7 +6,7 @@
 
 #include "commands.h"
 #include "progress_printer.h"
-#include "sparsedg/errors.h"
+#include "sparsedg/core/errors.h"
 
 namespace {
 

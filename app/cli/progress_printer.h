@@ -5,7 +5,7 @@
 #include <chrono>
 #include <string>
 
-#include "sparsedg/progress.h"
+#include "sparsedg/core/progress.h"
 
 namespace sdg::cli {
 

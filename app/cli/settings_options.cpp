@@ -1,9 +1,9 @@
 #include <filesystem>
 
 #include "commands.h"
-#include "sparsedg/errors.h"
-#include "sparsedg/result_file.h"
-#include "sparsedg/sequence_loader.h"
+#include "sparsedg/core/errors.h"
+#include "sparsedg/io/result_file.h"
+#include "sparsedg/io/sequence_loader.h"
 
 namespace sdg::cli {
 
@@ -29,14 +29,13 @@ DecompositionSettings parseSettings(const Arguments& args) {
     p.tolerance = args.number("--tolerance", p.tolerance);
     if (args.has("--signed-weights")) p.constraint = WeightConstraint::Signed;
     s.align = args.has("--align");
-    s.compat = args.has("--compat");
-    p.compat = s.compat;
+    s.solver.compat = args.has("--compat");
     if (args.has("--component-solver")) {
         const std::string v = args.text("--component-solver");
         if (v != "admm" && v != "fast") throw ParameterError("--component-solver expects admm or fast, got '" + v + "'");
         p.componentSolver = v == "admm" ? ComponentSolver::Admm : ComponentSolver::Fast;
     }
-    s.heatTimeFactor = args.number("--heat-m", s.compat ? 10.0 : 1.0);
+    s.heatTimeFactor = args.number("--heat-m", s.solver.compat ? 10.0 : 1.0);
     s.threads = args.integer("--threads", 0);
     if (args.has("--global-motion")) s.globalMotion = parseToggle(args.text("--global-motion"), "--global-motion");
     if (args.has("--rotation-lifting"))
@@ -50,7 +49,7 @@ DecompositionSettings parseSettings(const Arguments& args) {
         s.lambdaScaling = parseLambdaScaling(args.text("--lambda-scaling"));
     }
     if (s.threads < 0) throw ParameterError("--threads must be 0 (all cores) or more, got " + std::to_string(s.threads));
-    if (s.compat && s.align) throw ParameterError("--compat and --align exclude each other: compat mode expects aligned data");
+    if (s.solver.compat && s.align) throw ParameterError("--compat and --align exclude each other: compat mode expects aligned data");
     return s;
 }
 

@@ -7,7 +7,7 @@
 #include <exception>
 #include <mutex>
 
-#include "sparsedg/errors.h"
+#include "sparsedg/core/errors.h"
 
 namespace studio {
 

@@ -11,7 +11,7 @@
 #include <functional>
 #include <memory>
 
-#include "sparsedg/progress.h"
+#include "sparsedg/core/progress.h"
 
 namespace studio {
 

@@ -7,7 +7,7 @@
 #include <memory>
 
 #include "result_bundle.h"
-#include "sparsedg/decomposition.h"
+#include "sparsedg/model/decomposition.h"
 
 class QComboBox;
 class QDoubleSpinBox;

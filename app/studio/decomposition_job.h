@@ -6,8 +6,8 @@
 
 #include "background_job.h"
 #include "result_bundle.h"
-#include "sparsedg/decomposition.h"
-#include "sparsedg/mesh.h"
+#include "sparsedg/model/decomposition.h"
+#include "sparsedg/core/mesh.h"
 
 namespace studio {
 

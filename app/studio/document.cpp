@@ -5,7 +5,7 @@ namespace studio {
 bool sameParameters(const sdg::DecompositionSettings& a, const sdg::DecompositionSettings& b) {
     const sdg::SplocsParams& p = a.solver;
     const sdg::SplocsParams& q = b.solver;
-    return a.method == b.method && a.align == b.align && a.compat == b.compat && a.heatTimeFactor == b.heatTimeFactor &&
+    return a.method == b.method && a.align == b.align && a.heatTimeFactor == b.heatTimeFactor &&
            a.globalMotion == b.globalMotion && a.rotationLifting == b.rotationLifting && a.stretch == b.stretch &&
            a.lambdaScaling == b.lambdaScaling &&
            p.components == q.components && p.dMin == q.dMin && p.dMax == q.dMax && p.lambda == q.lambda &&
@@ -75,7 +75,7 @@ void Document::resetWeights() { setWeights(Eigen::VectorXd::Zero(weights_.size()
 
 void Document::setWeightsFromFrame(int frame) {
     if (!result_ || frame < 0 || frame >= result_->frameCount()) return;
-    setWeights(result_->decomposition->solver.weights.row(frame).transpose());
+    setWeights(result_->decomposition->solution.weights.row(frame).transpose());
 }
 
 }  // namespace studio

@@ -8,8 +8,8 @@
 #include <memory>
 
 #include "result_bundle.h"
-#include "sparsedg/decomposition.h"
-#include "sparsedg/mesh.h"
+#include "sparsedg/model/decomposition.h"
+#include "sparsedg/core/mesh.h"
 
 namespace studio {
 

@@ -6,9 +6,9 @@
 #include <memory>
 #include <vector>
 
-#include "sparsedg/decomposition.h"
-#include "sparsedg/evaluation.h"
-#include "sparsedg/mesh.h"
+#include "sparsedg/model/decomposition.h"
+#include "sparsedg/evaluation/evaluation.h"
+#include "sparsedg/core/mesh.h"
 
 class QChart;
 class QChartView;

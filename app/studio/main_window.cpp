@@ -36,10 +36,10 @@
 #include "example_locator.h"
 #include "job_progress_widget.h"
 #include "settings_dock.h"
-#include "sparsedg/errors.h"
-#include "sparsedg/mesh_io.h"
-#include "sparsedg/result_file.h"
-#include "sparsedg/sequence_loader.h"
+#include "sparsedg/core/errors.h"
+#include "sparsedg/io/mesh_io.h"
+#include "sparsedg/io/result_file.h"
+#include "sparsedg/io/sequence_loader.h"
 #include "timeline_dock.h"
 #include "vtk_view_widget.h"
 
@@ -685,7 +685,7 @@ void MainWindow::updateStatus() {
         const QString summary = tr("%1, K = %2, %3 iterations")
                                     .arg(d.method() == sdg::Method::Vertex ? tr("vertex SPLOCS") : tr("deformation gradients"))
                                     .arg(d.componentCount())
-                                    .arg(d.solver.iterationsRun);
+                                    .arg(d.solution.iterationsRun);
         if (document_->isOutOfDate()) {
             settingsDock_->setStatus(tr("Out of date: the parameters differ from those of the result (%1). Decompose again to update it.").arg(summary), true);
         } else {

@@ -1,6 +1,6 @@
 #include "result_bundle.h"
 
-#include "sparsedg/metrics.h"
+#include "sparsedg/evaluation/metrics.h"
 
 namespace studio {
 
@@ -36,7 +36,7 @@ std::shared_ptr<const ResultBundle> analyseResult(std::shared_ptr<const sdg::Dec
     std::vector<sdg::Positions> reconstructedNormalised;
     bundle->reconstruction.reserve(static_cast<size_t>(frames));
     for (int f = 0; f < frames; ++f) {
-        const Eigen::VectorXd w = d.solver.weights.row(f).transpose();
+        const Eigen::VectorXd w = d.solution.weights.row(f).transpose();
         // At the centroid of the frame it reproduces (deformation gradients carry no translation),
         // as the held-out protocol does; without the sequence, at the reference's centroid.
         sdg::Positions normalised =

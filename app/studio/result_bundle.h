@@ -6,10 +6,10 @@
 #include <memory>
 #include <vector>
 
-#include "sparsedg/decomposition.h"
-#include "sparsedg/mesh.h"
-#include "sparsedg/pose_model.h"
-#include "sparsedg/progress.h"
+#include "sparsedg/model/decomposition.h"
+#include "sparsedg/core/mesh.h"
+#include "sparsedg/model/pose_model.h"
+#include "sparsedg/core/progress.h"
 
 namespace studio {
 

@@ -9,7 +9,7 @@
 #include <memory>
 
 #include "result_bundle.h"
-#include "sparsedg/mesh.h"
+#include "sparsedg/core/mesh.h"
 
 namespace studio {
 

@@ -16,7 +16,7 @@
 #include <QVBoxLayout>
 
 #include "job_progress_widget.h"
-#include "sparsedg/errors.h"
+#include "sparsedg/core/errors.h"
 
 namespace studio {
 

@@ -4,7 +4,7 @@
 // whether the current result is up to date.
 #include <QDockWidget>
 
-#include "sparsedg/decomposition.h"
+#include "sparsedg/model/decomposition.h"
 
 class QCheckBox;
 class QComboBox;

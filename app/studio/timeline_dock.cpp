@@ -180,7 +180,7 @@ void TimelineDock::rebuildWeights() {
     setFrameTicks(weightsX_, frames_);
     double low = 0.0, high = 1.0;
     if (result_) {
-        const Eigen::MatrixXd& W = result_->decomposition->solver.weights;
+        const Eigen::MatrixXd& W = result_->decomposition->solution.weights;
         // At most 12 curves: more are unreadable.
         const int shown = std::min<int>(static_cast<int>(components_.size()), 12);
         for (int i = 0; i < shown; ++i) {

@@ -11,7 +11,7 @@
 #include <QString>
 #include <vtkSmartPointer.h>
 
-#include "sparsedg/mesh.h"
+#include "sparsedg/core/mesh.h"
 
 class vtkActor;
 class vtkCallbackCommand;

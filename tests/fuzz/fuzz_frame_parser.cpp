@@ -7,8 +7,8 @@
 #include <string>
 #include <string_view>
 
-#include "sparsedg/errors.h"
-#include "sparsedg/mesh_io.h"
+#include "sparsedg/core/errors.h"
+#include "sparsedg/io/mesh_io.h"
 
 namespace {
 

@@ -41,8 +41,8 @@
 #include "opengl_setup.h"
 #include "settings_dock.h"
 #include "slider_benchmark.h"
-#include "sparsedg/mesh_io.h"
-#include "sparsedg/pose_model.h"
+#include "sparsedg/io/mesh_io.h"
+#include "sparsedg/model/pose_model.h"
 #include "startup_options.h"
 #include "timeline_dock.h"
 #include "vtk_view_widget.h"
@@ -135,7 +135,7 @@ private slots:
         QVERIFY(decompose(*window, 5, 3));
         QCOMPARE(window->componentModel()->rowCount(), 5);
         QCOMPARE(window->document()->result()->componentCount(), 5);
-        QCOMPARE(window->document()->result()->decomposition->solver.iterationsRun, 3);
+        QCOMPARE(window->document()->result()->decomposition->solution.iterationsRun, 3);
         QVERIFY(!window->document()->isOutOfDate());
         QVERIFY(window->settingsDock()->status().contains(QStringLiteral("up to date")));
         QCOMPARE(window->scene()->mode(), ViewMode::Reconstruction);
@@ -202,7 +202,7 @@ private slots:
         QVERIFY(window->document()->weights().isZero());
         window->setFrame(17);
         QTest::mouseClick(dock->fromFrameButton(), Qt::LeftButton);
-        QVERIFY(window->document()->weights().isApprox(decomposition.solver.weights.row(17).transpose()));
+        QVERIFY(window->document()->weights().isApprox(decomposition.solution.weights.row(17).transpose()));
     }
 
     void viewShowsMeshAndChangesWithWeight() {
@@ -363,14 +363,14 @@ private slots:
         QVERIFY(saved.wait(kLong));
         QVERIFY(QFileInfo::exists(path));
         QVERIFY(!window->document()->isUnsaved());
-        const Eigen::MatrixXd weights = window->document()->result()->decomposition->solver.weights;
+        const Eigen::MatrixXd weights = window->document()->result()->decomposition->solution.weights;
 
         auto other = newWindow();
         QSignalSpy opened(other.get(), &MainWindow::resultOpened);
         other->openResultFile(path);
         QVERIFY(opened.wait(kLong));
         QCOMPARE(other->componentModel()->rowCount(), 4);
-        QVERIFY(other->document()->result()->decomposition->solver.weights.isApprox(weights));
+        QVERIFY(other->document()->result()->decomposition->solution.weights.isApprox(weights));
         QCOMPARE(other->settingsDock()->settings().solver.components, 4);
         QVERIFY(!other->document()->isOutOfDate());
         QCOMPARE(other->scene()->mode(), ViewMode::Reconstruction);

@@ -1,6 +1,6 @@
 // Decomposes a tiny two-frame grid through the installed library and prints the component count.
-#include <sparsedg/decomposition.h>
-#include <sparsedg/sequence_loader.h>
+#include <sparsedg/model/decomposition.h>
+#include <sparsedg/io/sequence_loader.h>
 
 #include <cstdio>
 

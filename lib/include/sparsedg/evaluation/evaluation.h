@@ -1,0 +1,32 @@
+#pragma once
+// The paper's held-out protocol (section 4.4, METHOD.md section 8): train on frames 0, n, 2n, ...,
+// fit the other frames, report E_rms, KG and STED per method and K.
+#include <functional>
+#include <vector>
+
+#include "sparsedg/model/decomposition.h"
+#include "sparsedg/core/mesh.h"
+
+namespace sdg {
+
+struct EvaluationSettings {
+    int trainEvery = 10;                 // n; frame 0 always trains
+    std::vector<int> componentCounts = {5, 10, 20, 50};
+    std::vector<Method> methods = {Method::DeformationGradient, Method::Vertex};
+    DecompositionSettings base;          // everything but method and K
+};
+
+struct EvaluationRow {
+    Method method = Method::DeformationGradient;
+    int components = 0;
+    double erms = 0, kg = 0, sted = 0, stedSpatial = 0, stedTemporal = 0;
+    double support = 0;   // mean share of elements where a component is non-zero
+    double seconds = 0;   // decomposition time
+};
+
+// Calls `onRow` after each row (for progressive output); progress as in decompose().
+std::vector<EvaluationRow> evaluateHeldOut(const MeshSequence& sequence, const EvaluationSettings& settings,
+                                           const ProgressCallback& progress = {},
+                                           const std::function<void(const EvaluationRow&)>& onRow = {});
+
+}  // namespace sdg

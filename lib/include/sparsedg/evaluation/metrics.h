@@ -1,0 +1,36 @@
+#pragma once
+// Reconstruction error metrics (METHOD.md section 8).
+#include <vector>
+
+#include "sparsedg/core/mesh.h"
+
+namespace sdg {
+
+// E_rms = 1000 ||A - A~||_F / sqrt(3 V F).
+double ermsError(const std::vector<Positions>& original, const std::vector<Positions>& reconstructed);
+// KG = 100 ||A - A~||_F / ||A - E(A)||_F, E(A) = per-frame centroid of the original.
+double kgError(const std::vector<Positions>& original, const std::vector<Positions>& reconstructed);
+
+struct StedOptions {
+    double dt = 0.0003;      // temporal edge length, in units of the original frame 0 diameter
+    double c = 9.144e-5;     // weight of the temporal part
+    int halfWindow = 5;      // speed averaging window [f-4, f+5]
+};
+
+struct StedResult {
+    double sted = 0;      // sqrt(spatial^2 + c^2 temporal^2)
+    double spatial = 0;   // STED_s
+    double temporal = 0;  // STED_t (0 for a single frame)
+    double combined(double c) const;  // sqrt(spatial^2 + c^2 temporal^2) for another c
+};
+
+// STED (Vasa & Skala 2011) exactly as the authors' tool computes it.
+StedResult sted(const std::vector<Positions>& original, const std::vector<Positions>& reconstructed,
+                const Triangles& faces, const StedOptions& options = {});
+// STED_s of every frame separately (for the per-frame timeline).
+std::vector<double> stedSpatialPerFrame(const std::vector<Positions>& original,
+                                        const std::vector<Positions>& reconstructed, const Triangles& faces);
+// Per-frame E_rms contribution: 1000 ||A_f - A~_f|| / sqrt(3 V).
+std::vector<double> ermsPerFrame(const std::vector<Positions>& original, const std::vector<Positions>& reconstructed);
+
+}  // namespace sdg

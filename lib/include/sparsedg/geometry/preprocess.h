@@ -1,0 +1,33 @@
+#pragma once
+// Pre-processing (METHOD.md section 3): rigid alignment and unit-box normalisation.
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <vector>
+
+#include "sparsedg/core/mesh.h"
+
+namespace sdg {
+
+// normalised = (input - offset) / scale; input = normalised * scale + offset.
+struct Normalization {
+    Eigen::RowVector3d offset = Eigen::RowVector3d::Zero();
+    double scale = 1.0;
+    Positions toNormalised(const Positions& input) const;
+    Positions toInput(const Positions& normalised) const;
+};
+
+// x_aligned = x * R^T + t (row vectors): the least-squares rigid motion of a frame onto frame 0.
+struct RigidMotion {
+    Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
+    Eigen::RowVector3d translation = Eigen::RowVector3d::Zero();
+    Positions apply(const Positions& x) const;
+    Positions applyInverse(const Positions& x) const;
+};
+
+// Kabsch with the reflection fix on the smallest singular value.
+RigidMotion kabsch(const Positions& from, const Positions& to);
+
+// Mean over all frames and vertices; scale = longest side of the bounding box of the animation.
+Normalization computeNormalization(const std::vector<Positions>& frames);
+
+}  // namespace sdg

@@ -1,0 +1,115 @@
+#pragma once
+// The whole decomposition pipeline (METHOD.md section 1) and its result.
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "sparsedg/geometry/deformation_gradient.h"
+#include "sparsedg/core/mesh.h"
+#include "sparsedg/geometry/preprocess.h"
+#include "sparsedg/core/progress.h"
+#include "sparsedg/solver/splocs_solver.h"
+
+namespace sdg {
+
+enum class Method {
+    DeformationGradient,  // Huang et al. 2014: per-triangle q = [log U; P - I], block size 9
+    Vertex,               // Neumann et al. 2013: vertex displacements, block size 3
+};
+const char* methodName(Method method);  // "dg" / "vertex"
+Method parseMethod(const std::string& name);  // throws ParameterError
+
+enum class Toggle { Auto, On, Off };
+
+// The sparsity weight applied to a block of b numbers: lambda (the paper), lambda sqrt(b/3)
+// (group lasso's sqrt of the group size, relative to vertex blocks) or lambda b/3.
+enum class LambdaScaling { None, Sqrt, Linear };
+const char* lambdaScalingName(LambdaScaling scaling);  // "none" / "sqrt" / "linear"
+LambdaScaling parseLambdaScaling(const std::string& name);  // throws ParameterError
+
+// The solver schedule of this project's default mode: iterate to a relative objective tolerance
+// (the reference's 10 iterations stop while the objective still falls by up to 12% per
+// iteration); SplocsParams' own defaults are the reference's (10 iterations, no tolerance).
+SplocsParams defaultSolverParams();
+const char* toggleName(Toggle toggle);       // "auto" / "on" / "off"
+Toggle parseToggle(const std::string& name, const std::string& option);  // throws ParameterError
+
+struct DecompositionSettings {
+    Method method = Method::DeformationGradient;
+    // solver.compat is the reference mode of the whole pipeline: no normalisation or alignment,
+    // the reference's geodesics and solver steps (its defects included).
+    SplocsParams solver = defaultSolverParams();
+    double heatTimeFactor = 1.0;  // m of the heat method (compat mode uses 10)
+    bool align = false;           // rigid alignment of every frame onto frame 0, motion discarded
+    int threads = 0;              // 0 = all cores
+    // Beyond the paper (METHOD.md section 9; setPaperMode() restores the paper's behaviour).
+    // Defaults chosen from measurements on dembones-bone and ict-facehead (README).
+    // remove each frame's rigid motion before the features, keep it, re-apply it to frames.
+    // Auto = on for deformation gradients when some frame moves rigidly by more than 5 degrees or
+    // 5% of the diagonal, off for vertices. Takes precedence over `align`.
+    Toggle globalMotion = Toggle::Auto;
+    // Consistent rotation vectors over triangles and time. Auto = when a rotation exceeds 0.9 pi.
+    Toggle rotationLifting = Toggle::Auto;
+    StretchRepresentation stretch = StretchRepresentation::Log;
+    // One lambda penalises a 9-number gradient block relatively less than a 3-number vertex block.
+    LambdaScaling lambdaScaling = LambdaScaling::Linear;
+
+    bool usesGlobalMotion() const;
+    // What the solver receives: `solver` with lambda scaled per block (lambdaScaling).
+    SplocsParams solverParams() const;
+    // The paper's (and reference's) exact choices for every option above, and its schedule
+    // (10 outer iterations, no tolerance).
+    void setPaperMode();
+};
+
+struct Decomposition {
+    DecompositionSettings settings;
+    Triangles faces;
+    std::vector<std::string> frameNames;
+    Positions reference;                  // frame 0 in the decomposition's (normalised, aligned) space
+    Normalization normalization;          // maps that space back to input units
+    std::vector<RigidMotion> frameMotions;  // per frame, when alignment was applied (else empty)
+    bool globalMotionApplied = false;     // frames are reproduced with their motion re-applied
+    bool rotationsLifted = false;         // rotation vectors were made consistent (RotationLifting)
+    SplocsResult solution;                // W, C (in feature units: normalised displacement or q), ...
+
+    Method method() const { return settings.method; }
+    int blockSize() const { return settings.method == Method::Vertex ? 3 : 9; }
+    int componentCount() const { return static_cast<int>(solution.weights.cols()); }
+    int frameCount() const { return static_cast<int>(solution.weights.rows()); }
+    int elementCount() const;  // vertices or triangles
+    // ||c_i^(k)|| per element for component k (|q| for deformation gradients).
+    Eigen::VectorXd componentMagnitude(int k) const;
+    // Share of elements where component k is non-zero (the "support").
+    double supportShare(int k) const;
+};
+
+// A sequence after pre-processing (section 3): aligned (optional) and normalised frames.
+struct PreparedSequence {
+    Triangles faces;
+    std::vector<Positions> frames;          // decomposition space
+    std::vector<std::string> frameNames;
+    Normalization normalization;            // decomposition space -> input units
+    std::vector<RigidMotion> frameMotions;  // input frame -> aligned placement (empty: none)
+    bool globalMotionApplied = false;       // the motions are to be re-applied (not discarded)
+
+    // Frame f's positions (decomposition space) moved back to the input placement, still in
+    // normalised units: what errors are measured on when global motion is re-applied.
+    Positions toInputPlacement(int f, const Positions& x) const;
+};
+
+// Alignment and normalisation as `settings` ask (none in compat mode).
+PreparedSequence prepareSequence(const MeshSequence& sequence, const DecompositionSettings& settings);
+// The same frames, subset (keeps the normalisation and the matching motions).
+PreparedSequence selectFrames(const PreparedSequence& prepared, const std::vector<int>& frames);
+
+// Geodesics, features and SPLOCS on prepared frames.
+Decomposition decomposePrepared(const PreparedSequence& prepared, const DecompositionSettings& settings,
+                                const ProgressCallback& progress = {});
+
+// Runs the pipeline on a loaded sequence. Progress stages: "preprocess", "geodesics",
+// "features", "init", "iteration". Throws ParameterError, InputError or Cancelled.
+Decomposition decompose(const MeshSequence& sequence, const DecompositionSettings& settings,
+                        const ProgressCallback& progress = {});
+
+}  // namespace sdg

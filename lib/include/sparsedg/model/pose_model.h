@@ -1,0 +1,41 @@
+#pragma once
+// Poses from a decomposition: weights -> mesh. Factors the reconstruction once; a pose after a
+// change of a few weights costs only those components (the weight sliders of the studio).
+#include <Eigen/Core>
+#include <memory>
+
+#include "sparsedg/model/decomposition.h"
+
+namespace sdg {
+
+class PoseModel {
+public:
+    explicit PoseModel(const Decomposition& decomposition);  // keeps a reference: keep it alive
+    ~PoseModel();
+    PoseModel(PoseModel&&) noexcept;
+    PoseModel& operator=(PoseModel&&) noexcept;
+
+    // Pose for K weights in input units, reference placement (centroid of frame 0).
+    Positions pose(const Eigen::VectorXd& weights) const;
+    // The same in the decomposition's (normalised, aligned) space. With a centroid target (same
+    // space), each connected component is translated to the target's centroid (METHOD.md 7, 8).
+    Positions poseNormalised(const Eigen::VectorXd& weights, const Positions* centroidTarget = nullptr) const;
+    // Frame f from its own weights, input units; with global motion in the input placement.
+    Positions frame(int f) const;
+
+    // Per-element features (F = 1 row of X, unscaled) of a pose from weights.
+    Eigen::RowVectorXd features(const Eigen::VectorXd& weights) const;
+    // Features of a frame given in the decomposition's space (vertex displacement or q).
+    Eigen::RowVectorXd featuresOfFrame(const Positions& frameNormalised) const;
+    // Weights of an unseen frame (decomposition space): unconstrained ridge least squares in the
+    // solver's scaled feature space (METHOD.md 8).
+    Eigen::VectorXd fitWeights(const Positions& frameNormalised, double ridge = 1e-5) const;
+
+    const Decomposition& decomposition() const;
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace sdg

@@ -1,0 +1,66 @@
+// The held-out protocol of the paper (section 4.4) as METHOD.md section 8 fixes it.
+#include "sparsedg/evaluation/evaluation.h"
+
+#include <chrono>
+
+#include "sparsedg/core/errors.h"
+#include "sparsedg/evaluation/metrics.h"
+#include "sparsedg/model/pose_model.h"
+
+namespace sdg {
+
+std::vector<EvaluationRow> evaluateHeldOut(const MeshSequence& sequence, const EvaluationSettings& settings,
+                                           const ProgressCallback& progress,
+                                           const std::function<void(const EvaluationRow&)>& onRow) {
+    if (settings.trainEvery < 1) throw ParameterError("--train-every must be at least 1 (1: all frames train and are measured)");
+    // Alignment and normalisation once on the whole sequence, before the split.
+    const PreparedSequence all = prepareSequence(sequence, settings.base);
+    std::vector<int> train, test;
+    const int frameCount = static_cast<int>(all.frames.size());
+    for (int f = 0; f < frameCount; ++f) (f % settings.trainEvery == 0 ? train : test).push_back(f);
+    if (settings.trainEvery == 1) test = train;  // training error of a set of poses
+    if (train.size() < 2) throw InputError("too few frames to train on: every " + std::to_string(settings.trainEvery) +
+                                           "th frame of " + std::to_string(all.frames.size()) + " gives " +
+                                           std::to_string(train.size()));
+    if (test.empty()) throw InputError("no frames left to test on");
+    const PreparedSequence training = selectFrames(all, train);
+    // Errors are measured where the decomposition's frames live: aligned with --align, in the
+    // input placement (normalised units) when global motion is re-applied.
+    std::vector<Positions> originals;
+    for (int f : test) originals.push_back(all.toInputPlacement(f, all.frames[f]));
+
+    std::vector<EvaluationRow> rows;
+    for (Method method : settings.methods) {
+        for (int K : settings.componentCounts) {
+            DecompositionSettings s = settings.base;
+            s.method = method;
+            s.solver.components = K;
+            const auto start = std::chrono::steady_clock::now();
+            const Decomposition d = decomposePrepared(training, s, progress);
+            EvaluationRow row;
+            row.method = method;
+            row.components = K;
+            row.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+            const PoseModel model(d);
+            std::vector<Positions> reconstructed;
+            for (int f : test) {
+                // Both methods are translated to the centroid of the frame they reproduce.
+                const Positions& frame = all.frames[f];
+                reconstructed.push_back(all.toInputPlacement(f, model.poseNormalised(model.fitWeights(frame), &frame)));
+            }
+            row.erms = ermsError(originals, reconstructed);
+            row.kg = kgError(originals, reconstructed);
+            const StedResult st = sted(originals, reconstructed, all.faces);
+            row.sted = st.sted;
+            row.stedSpatial = st.spatial;
+            row.stedTemporal = st.temporal;
+            for (int k = 0; k < d.componentCount(); ++k) row.support += d.supportShare(k);
+            row.support /= d.componentCount();
+            rows.push_back(row);
+            if (onRow) onRow(row);
+        }
+    }
+    return rows;
+}
+
+}  // namespace sdg

@@ -1,0 +1,829 @@
+// Decomposition results as one HDF5 file, and the reference SPLOCS tool's HDF5 files.
+//
+// Result file layout, format "sparsedg-result" version 1. Arrays are row-major (C order), so h5py
+// returns exactly these shapes. b = 3 numbers per element for method "vertex" (elements E = V
+// vertices), b = 9 for "dg" (elements E = M triangles).
+//
+//   / (root) attributes
+//     format            string   "sparsedg-result"
+//     version           int32    1
+//     method            string   "dg" | "vertex"
+//     K                 int32    number of components
+//     d_min, d_max      float64  support radii (normalised units)
+//     lambda, rho       float64  sparsity weight, ADMM penalty
+//     iterations        int32    outer iterations asked for
+//     admm_iterations   int32    ADMM steps per outer iteration
+//     tolerance         float64  relative convergence tolerance (0 = fixed iteration count)
+//     constraint        string   "nonnegative" | "signed"
+//     component_solver  string   "automatic" | "admm" | "fast"
+//     compat            int32    0/1, reference-compatibility pipeline
+//     solver_compat     int32    0/1, reference-compatibility solver steps
+//     align             int32    0/1, rigid alignment before normalising
+//     heat_time_factor  float64  m of the heat method
+//     global_motion     string   "auto" | "on" | "off", the setting (METHOD.md section 9)
+//     rotation_lifting  string   "auto" | "on" | "off", the setting
+//     stretch           string   "linear" | "log", stretch representation of the features
+//     lambda_scaling         string "none", "sqrt" or "linear": lambda per block of b numbers
+//     global_motion_applied  int32  0/1, frames are reproduced with their motion re-applied
+//     rotations_lifted       int32  0/1, rotation vectors were made consistent
+//     data_scale        float64  the 1/std(X) factor the solver applied
+//     iterations_run    int32    outer iterations actually run
+//   /mesh/faces                  int32    M x 3      0-based vertex indices
+//   /mesh/reference              float64  V x 3      frame 0 in the decomposition's space
+//   /normalization/offset        float64  3          input = normalised * scale + offset
+//   /normalization/scale         float64  scalar
+//   /frames/names                string   F          where each frame came from
+//   /frames/motions/rotation     float64  F x 3 x 3  only if frame motions were kept: R of
+//   /frames/motions/translation  float64  F x 3      x_aligned = x R^T + t (row vectors)
+//   /weights                     float64  F x K
+//   /components                  float64  K x (b E)  element i in columns b i .. b i + b - 1, in
+//                                                    feature units (normalised displacement or q)
+//   /lambda                      float64  K x E      final per-element penalties (scaled space)
+//   /centres                     int32    K          support centre (element index) per component
+//   /objective                   float64  n          objective after each outer iteration
+// Strings are fixed-length, null-padded UTF-8 (h5py: bytes; use .decode() or .asstr()). Every
+// non-empty array is chunked with a Fletcher-32 checksum (scalars are compact), /components and /lambda (mostly zeros)
+// also shuffle + deflate; h5py reads all of that transparently. The file format is HDF5 1.10
+// (checksummed metadata; readers need HDF5 >= 1.10). Values are stored bit for bit (IEEE 754 LE).
+//
+// Files are written to a temporary sibling "<path>.tmp-XXXXXX", synced and renamed over the
+// target, so a failed save never damages an existing file.
+#include "sparsedg/io/result_file.h"
+
+#include <fcntl.h>
+#include <hdf5.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <mutex>
+#include <new>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "sparsedg/core/errors.h"
+#include "sparsedg/io/sequence_loader.h"
+
+namespace sdg {
+
+namespace {
+
+constexpr const char* kFormat = "sparsedg-result";
+constexpr int kVersion = 1;
+
+// HDF5 may not be thread-safe in every build; all our calls into it go through one lock.
+std::mutex& hdf5Mutex() {
+    static std::mutex m;
+    return m;
+}
+
+// Errors become exceptions with our own messages; HDF5's stack dump on stderr is only noise.
+void silenceHdf5() { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
+
+// Owns one HDF5 identifier.
+class Id {
+public:
+    using Closer = herr_t (*)(hid_t);
+    Id() = default;
+    Id(hid_t id, Closer closer) : id_(id), closer_(closer) {}
+    Id(const Id&) = delete;
+    Id& operator=(const Id&) = delete;
+    Id(Id&& other) noexcept : id_(other.id_), closer_(other.closer_) { other.id_ = H5I_INVALID_HID; }
+    Id& operator=(Id&& other) noexcept {
+        if (this != &other) {
+            close();
+            id_ = other.id_;
+            closer_ = other.closer_;
+            other.id_ = H5I_INVALID_HID;
+        }
+        return *this;
+    }
+    ~Id() { close(); }
+    hid_t get() const { return id_; }
+    bool valid() const { return id_ >= 0; }
+    // Returns false if closing failed (for files: data may not have reached the disk).
+    bool close() {
+        bool ok = true;
+        if (id_ >= 0 && closer_) ok = closer_(id_) >= 0;
+        id_ = H5I_INVALID_HID;
+        return ok;
+    }
+
+private:
+    hid_t id_ = H5I_INVALID_HID;
+    Closer closer_ = nullptr;
+};
+
+std::string fileName(const std::string& path) { return std::filesystem::path(path).filename().string(); }
+
+std::string shapeText(const std::vector<hsize_t>& dims) {
+    if (dims.empty()) return "scalar";
+    std::string s;
+    for (size_t i = 0; i < dims.size(); ++i) s += (i ? " x " : "") + std::to_string(dims[i]);
+    return s;
+}
+
+using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
+// ---------------------------------------------------------------------------------------------
+// Writing
+
+class Writer {
+public:
+    Writer(hid_t file, std::string path) : file_(file), path_(std::move(path)) {}
+
+    Id group(const std::string& name) {
+        Id g(H5Gcreate2(file_, name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
+        if (!g.valid()) fail("group " + name);
+        return g;
+    }
+
+    void attribute(const std::string& name, const std::string& value) {
+        Id type = stringType(value.size());
+        std::vector<char> text(std::max<size_t>(value.size(), 1), '\0');
+        std::copy(value.begin(), value.end(), text.begin());
+        writeAttribute(name, type.get(), type.get(), text.data());
+    }
+    void attribute(const std::string& name, int value) {
+        const int32_t v = value;
+        writeAttribute(name, H5T_STD_I32LE, H5T_NATIVE_INT32, &v);
+    }
+    void attribute(const std::string& name, double value) {
+        writeAttribute(name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, &value);
+    }
+
+    void doubles(const std::string& name, const std::vector<hsize_t>& dims, const double* data, bool compress = false) {
+        dataset(name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, dims, data, compress);
+    }
+    void int32s(const std::string& name, const std::vector<hsize_t>& dims, const int32_t* data) {
+        dataset(name, H5T_STD_I32LE, H5T_NATIVE_INT32, dims, data, false);
+    }
+    void int64s(const std::string& name, const std::vector<hsize_t>& dims, const int64_t* data) {
+        dataset(name, H5T_STD_I64LE, H5T_NATIVE_INT64, dims, data, false);
+    }
+    void strings(const std::string& name, const std::vector<std::string>& values) {
+        size_t width = 1;
+        for (const auto& v : values) width = std::max(width, v.size());
+        std::vector<char> packed(values.size() * width, '\0');
+        for (size_t i = 0; i < values.size(); ++i) std::copy(values[i].begin(), values[i].end(), packed.begin() + i * width);
+        Id type = stringType(width);
+        dataset(name, type.get(), type.get(), {values.size()}, packed.data(), false);
+    }
+
+    [[noreturn]] void fail(const std::string& what) const {
+        throw Error("cannot save " + path_ + ": writing " + what + " failed");
+    }
+
+private:
+    // Fixed-length, null-padded UTF-8 (numpy "S" in h5py). Not variable-length: those live in
+    // HDF5's global heap, and libhdf5 1.10 crashes on a damaged global heap instead of failing.
+    static Id stringType(size_t width) {
+        Id t(H5Tcopy(H5T_C_S1), H5Tclose);
+        H5Tset_size(t.get(), std::max<size_t>(width, 1));
+        H5Tset_strpad(t.get(), H5T_STR_NULLPAD);
+        H5Tset_cset(t.get(), H5T_CSET_UTF8);
+        return t;
+    }
+
+    void writeAttribute(const std::string& name, hid_t fileType, hid_t memType, const void* value) {
+        Id space(H5Screate(H5S_SCALAR), H5Sclose);
+        Id a(H5Acreate2(file_, name.c_str(), fileType, space.get(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
+        if (!a.valid() || H5Awrite(a.get(), memType, value) < 0) fail("attribute " + name);
+    }
+
+    static bool filterAvailable(H5Z_filter_t filter) {
+        unsigned config = 0;
+        return H5Zfilter_avail(filter) > 0 && H5Zget_filter_info(filter, &config) >= 0 &&
+               (config & H5Z_FILTER_CONFIG_ENCODE_ENABLED);
+    }
+
+    void dataset(const std::string& name, hid_t fileType, hid_t memType, const std::vector<hsize_t>& dims,
+                 const void* data, bool compress) {
+        hsize_t count = 1;
+        for (hsize_t d : dims) count *= d;
+        Id space(dims.empty() ? H5Screate(H5S_SCALAR)
+                              : H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr),
+                 H5Sclose);
+        Id create(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
+        if (!space.valid() || !create.valid()) fail("dataset " + name);
+        // Chunked (about 1 MiB per chunk) so that every non-empty array carries a Fletcher-32
+        // checksum: a damaged file fails to load instead of loading wrong numbers. Zero-sized
+        // and scalar datasets cannot be chunked.
+        if (!dims.empty() && count > 0 && filterAvailable(H5Z_FILTER_FLETCHER32)) {
+            const hsize_t limit = 131072;
+            std::vector<hsize_t> chunk = dims;
+            hsize_t tail = 1;
+            for (size_t i = 1; i < dims.size(); ++i) tail *= dims[i];
+            if (dims.size() == 2 && tail > limit) {
+                chunk[0] = 1;
+                chunk[1] = limit;
+            } else {
+                chunk[0] = std::max<hsize_t>(1, std::min<hsize_t>(dims[0], limit / std::max<hsize_t>(tail, 1)));
+            }
+            const bool deflate = compress && count >= 4096 && filterAvailable(H5Z_FILTER_DEFLATE);
+            if (H5Pset_chunk(create.get(), static_cast<int>(chunk.size()), chunk.data()) < 0 ||
+                (deflate && (H5Pset_shuffle(create.get()) < 0 || H5Pset_deflate(create.get(), 1) < 0)) ||
+                H5Pset_fletcher32(create.get()) < 0)
+                fail("dataset " + name + " (filters)");
+        } else if (dims.empty() && H5Pset_layout(create.get(), H5D_COMPACT) < 0) {
+            // A scalar lives inside the (checksummed) object header.
+            fail("dataset " + name);
+        }
+        Id ds(H5Dcreate2(file_, name.c_str(), fileType, space.get(), H5P_DEFAULT, create.get(), H5P_DEFAULT),
+              H5Dclose);
+        if (!ds.valid()) fail("dataset " + name);
+        if (count > 0 && H5Dwrite(ds.get(), memType, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0)
+            fail("dataset " + name);
+        if (!ds.close()) fail("dataset " + name);
+    }
+
+    hid_t file_;
+    std::string path_;
+};
+
+// Creates "<path>.tmp-XXXXXX" next to the target (O_EXCL, permissions from the umask).
+std::string createTemporarySibling(const std::string& path) {
+    static std::mt19937_64 rng(std::random_device{}());
+    static const char alphabet[] = "abcdefghijklmnopqrstuvwxyz0123456789";
+    for (int attempt = 0; attempt < 100; ++attempt) {
+        std::string candidate = path + ".tmp-";
+        for (int i = 0; i < 6; ++i) candidate += alphabet[rng() % (sizeof(alphabet) - 1)];
+        const int fd = ::open(candidate.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+        if (fd >= 0) {
+            ::close(fd);
+            return candidate;
+        }
+        if (errno != EEXIST)
+            throw Error("cannot save " + path + ": cannot create a temporary file next to it: " + std::strerror(errno));
+    }
+    throw Error("cannot save " + path + ": no free temporary file name next to it");
+}
+
+void syncFile(const std::string& path, bool directory) {
+    const int fd = ::open(path.c_str(), (directory ? O_RDONLY | O_DIRECTORY : O_RDONLY) | O_CLOEXEC);
+    if (fd < 0) {
+        if (directory) return;  // best effort: some file systems do not open directories
+        throw Error("cannot save " + path + ": " + std::strerror(errno));
+    }
+    const int rc = ::fsync(fd);
+    const int err = errno;
+    ::close(fd);
+    if (rc != 0 && !directory) throw Error("cannot save " + path + ": fsync failed: " + std::strerror(err));
+}
+
+// Runs `write` on a fresh HDF5 file at a temporary sibling, then renames it over `path`.
+template <typename WriteFn>
+void writeHdf5Atomically(const std::string& path, WriteFn write) {
+    const std::string temporary = createTemporarySibling(path);
+    try {
+        {
+            Id fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
+            // The 1.10 file format: superblock, object headers and chunk indexes carry checksums,
+            // so a damaged file is reported instead of misread (readable by HDF5 >= 1.10, h5py).
+            H5Pset_libver_bounds(fapl.get(), H5F_LIBVER_V110, H5F_LIBVER_LATEST);
+            Id file(H5Fcreate(temporary.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.get()), H5Fclose);
+            if (!file.valid()) throw Error("cannot save " + path + ": HDF5 cannot create " + temporary);
+            Writer writer(file.get(), path);
+            write(writer);
+            if (H5Fflush(file.get(), H5F_SCOPE_LOCAL) < 0 || !file.close())
+                throw Error("cannot save " + path + ": closing the HDF5 file failed (disk full?)");
+        }
+        syncFile(temporary, false);
+        if (std::rename(temporary.c_str(), path.c_str()) != 0)
+            throw Error("cannot save " + path + ": cannot replace it: " + std::strerror(errno));
+    } catch (...) {
+        std::remove(temporary.c_str());
+        throw;
+    }
+    const std::string folder = std::filesystem::path(path).parent_path().string();
+    syncFile(folder.empty() ? "." : folder, true);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Consistency of a Decomposition (shared by save and load so both enforce the same contract)
+
+// Returns an empty string if consistent, else what is wrong, naming the dataset.
+std::string inconsistency(const Decomposition& d) {
+    const Eigen::Index V = d.reference.rows(), M = d.faces.rows();
+    const Eigen::Index E = d.elementCount(), b = d.blockSize();
+    const Eigen::Index F = d.solution.weights.rows(), K = d.solution.weights.cols();
+    for (Eigen::Index t = 0; t < M; ++t)
+        for (int j = 0; j < 3; ++j)
+            if (d.faces(t, j) < 0 || d.faces(t, j) >= V)
+                return "/mesh/faces: triangle " + std::to_string(t) + " refers to vertex " + std::to_string(d.faces(t, j)) +
+                       " of " + std::to_string(V);
+    if (d.settings.solver.components != K)
+        return "attribute K = " + std::to_string(d.settings.solver.components) + " but /weights has " +
+               std::to_string(K) + " columns";
+    if (d.solution.components.rows() != K || d.solution.components.cols() != b * E)
+        return "/components is " + std::to_string(d.solution.components.rows()) + " x " +
+               std::to_string(d.solution.components.cols()) + ", expected K x (b * elements) = " + std::to_string(K) +
+               " x " + std::to_string(b * E);
+    if (d.solution.penalties.rows() != K || d.solution.penalties.cols() != E)
+        return "/lambda is " + std::to_string(d.solution.penalties.rows()) + " x " + std::to_string(d.solution.penalties.cols()) +
+               ", expected K x elements = " + std::to_string(K) + " x " + std::to_string(E);
+    if (static_cast<Eigen::Index>(d.solution.centres.size()) != K)
+        return "/centres has " + std::to_string(d.solution.centres.size()) + " entries, expected K = " + std::to_string(K);
+    for (size_t k = 0; k < d.solution.centres.size(); ++k)
+        if (d.solution.centres[k] < 0 || d.solution.centres[k] >= E)
+            return "/centres: centre " + std::to_string(d.solution.centres[k]) + " of component " + std::to_string(k) +
+                   " is not one of the " + std::to_string(E) + " elements";
+    if (!d.frameNames.empty() && static_cast<Eigen::Index>(d.frameNames.size()) != F)
+        return "/frames/names has " + std::to_string(d.frameNames.size()) + " entries, expected F = " + std::to_string(F);
+    if (!d.frameMotions.empty() && static_cast<Eigen::Index>(d.frameMotions.size()) != F)
+        return "/frames/motions has " + std::to_string(d.frameMotions.size()) + " frames, expected F = " +
+               std::to_string(F);
+    return {};
+}
+
+// The names under which enumerations are stored (attributes are strings, not numbers, so that a
+// reordered enum cannot change the meaning of old files).
+template <typename Enum>
+struct Named {
+    Enum value;
+    const char* name;
+};
+const Named<Method> kMethods[] = {{Method::DeformationGradient, "dg"}, {Method::Vertex, "vertex"}};
+const Named<WeightConstraint> kConstraints[] = {{WeightConstraint::NonNegative, "nonnegative"},
+                                                {WeightConstraint::Signed, "signed"}};
+const Named<ComponentSolver> kComponentSolvers[] = {
+    {ComponentSolver::Automatic, "automatic"}, {ComponentSolver::Admm, "admm"}, {ComponentSolver::Fast, "fast"}};
+const Named<Toggle> kToggles[] = {{Toggle::Auto, "auto"}, {Toggle::On, "on"}, {Toggle::Off, "off"}};
+const Named<LambdaScaling> kLambdaScalings[] = {{LambdaScaling::None, "none"},
+                                                 {LambdaScaling::Sqrt, "sqrt"},
+                                                 {LambdaScaling::Linear, "linear"}};
+const Named<StretchRepresentation> kStretches[] = {{StretchRepresentation::Linear, "linear"},
+                                                   {StretchRepresentation::Log, "log"}};
+
+template <typename Enum, size_t N>
+std::string nameOf(const Named<Enum> (&table)[N], Enum value) {
+    for (const auto& entry : table)
+        if (entry.value == value) return entry.name;
+    throw Error("result file: an enumeration value has no stored name");  // a table above is incomplete
+}
+
+// ---------------------------------------------------------------------------------------------
+// Reading
+
+class Reader {
+public:
+    Reader(hid_t file, std::string path) : file_(file), path_(std::move(path)) {}
+
+    [[noreturn]] void fail(const std::string& message) const { throw InputError(path_, 0, message); }
+
+    // True if every component of the absolute `name` exists.
+    bool exists(const std::string& name) const {
+        size_t pos = 0;
+        while ((pos = name.find('/', pos + 1)) != std::string::npos)
+            if (H5Lexists(file_, name.substr(0, pos).c_str(), H5P_DEFAULT) <= 0) return false;
+        return H5Lexists(file_, name.c_str(), H5P_DEFAULT) > 0;
+    }
+
+    // Opens a dataset and checks its element class; `dims` receives its shape.
+    Id open(const std::string& name, H5T_class_t expectedClass, std::vector<hsize_t>* dims) const {
+        if (!exists(name)) fail("dataset " + name + " is missing");
+        Id ds(H5Dopen2(file_, name.c_str(), H5P_DEFAULT), H5Dclose);
+        if (!ds.valid()) fail(name + " is not a readable dataset");
+        Id type(H5Dget_type(ds.get()), H5Tclose);
+        const H5T_class_t cls = H5Tget_class(type.get());
+        if (cls != expectedClass) fail("dataset " + name + " has the wrong element type (" + className(expectedClass) + " expected)");
+        Id space(H5Dget_space(ds.get()), H5Sclose);
+        const int rank = H5Sget_simple_extent_ndims(space.get());
+        if (rank < 0) fail("dataset " + name + " has an unreadable shape");
+        dims->assign(static_cast<size_t>(rank), 0);
+        if (rank > 0) H5Sget_simple_extent_dims(space.get(), dims->data(), nullptr);
+        return ds;
+    }
+
+    std::vector<hsize_t> shape(const std::string& name, H5T_class_t cls) const {
+        std::vector<hsize_t> dims;
+        open(name, cls, &dims);
+        return dims;
+    }
+
+    void expectShape(const std::string& name, const std::vector<hsize_t>& actual, const std::vector<hsize_t>& expected,
+                     const std::string& meaning) const {
+        if (actual != expected)
+            fail("dataset " + name + " has shape " + shapeText(actual) + ", expected " + meaning + " = " +
+                 shapeText(expected));
+    }
+
+    // Whole dataset converted to double (float32 or float64 on disk).
+    std::vector<double> doubles(const std::string& name, std::vector<hsize_t>* dims) const {
+        Id ds = open(name, H5T_FLOAT, dims);
+        std::vector<double> values(count(*dims));
+        read(name, ds.get(), H5T_NATIVE_DOUBLE, values.data(), values.size());
+        return values;
+    }
+    std::vector<int64_t> integers(const std::string& name, std::vector<hsize_t>* dims) const {
+        Id ds = open(name, H5T_INTEGER, dims);
+        std::vector<int64_t> values(count(*dims));
+        read(name, ds.get(), H5T_NATIVE_INT64, values.data(), values.size());
+        return values;
+    }
+
+    std::vector<std::string> strings(const std::string& name, std::vector<hsize_t>* dims) const {
+        Id ds = open(name, H5T_STRING, dims);
+        if (dims->size() != 1) fail("dataset " + name + " must be one-dimensional");
+        const size_t n = static_cast<size_t>((*dims)[0]);
+        std::vector<std::string> out;
+        if (n == 0) return out;
+        Id fileType(H5Dget_type(ds.get()), H5Tclose);
+        Id memType(H5Tcopy(H5T_C_S1), H5Tclose);
+        H5Tset_cset(memType.get(), H5Tget_cset(fileType.get()));
+        if (H5Tis_variable_str(fileType.get()) > 0) {
+            H5Tset_size(memType.get(), H5T_VARIABLE);
+            std::vector<char*> buffer(n, nullptr);
+            if (H5Dread(ds.get(), memType.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, buffer.data()) < 0)
+                fail("cannot read dataset " + name + " (truncated or damaged file)");
+            for (char* s : buffer) out.emplace_back(s ? s : "");
+            Id space(H5Dget_space(ds.get()), H5Sclose);
+#if H5_VERSION_GE(1, 12, 0)
+            H5Treclaim(memType.get(), space.get(), H5P_DEFAULT, buffer.data());
+#else
+            H5Dvlen_reclaim(memType.get(), space.get(), H5P_DEFAULT, buffer.data());
+#endif
+        } else {
+            const size_t size = H5Tget_size(fileType.get());
+            // The file's own padding: a null-terminated memory type would drop the last character.
+            H5Tset_size(memType.get(), size);
+            H5Tset_strpad(memType.get(), H5T_STR_NULLPAD);
+            std::vector<char> buffer(n * size);
+            if (H5Dread(ds.get(), memType.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, buffer.data()) < 0)
+                fail("cannot read dataset " + name + " (truncated or damaged file)");
+            for (size_t i = 0; i < n; ++i) out.emplace_back(&buffer[i * size], strnlen(&buffer[i * size], size));
+        }
+        return out;
+    }
+
+    bool hasAttribute(const std::string& name) const { return H5Aexists(file_, name.c_str()) > 0; }
+
+    std::string stringAttribute(const std::string& name) const {
+        Id a = openAttribute(name, H5T_STRING);
+        Id fileType(H5Aget_type(a.get()), H5Tclose);
+        Id memType(H5Tcopy(H5T_C_S1), H5Tclose);
+        H5Tset_cset(memType.get(), H5Tget_cset(fileType.get()));
+        if (H5Tis_variable_str(fileType.get()) > 0) {
+            H5Tset_size(memType.get(), H5T_VARIABLE);
+            char* text = nullptr;
+            if (H5Aread(a.get(), memType.get(), &text) < 0 || !text) fail("cannot read attribute " + name);
+            std::string value(text);
+            H5free_memory(text);
+            return value;
+        }
+        const size_t size = H5Tget_size(fileType.get());
+        H5Tset_size(memType.get(), size);
+        H5Tset_strpad(memType.get(), H5T_STR_NULLPAD);
+        std::vector<char> buffer(size + 1, '\0');
+        if (H5Aread(a.get(), memType.get(), buffer.data()) < 0) fail("cannot read attribute " + name);
+        return std::string(buffer.data(), strnlen(buffer.data(), size));
+    }
+    template <typename Enum, size_t N>
+    Enum named(const std::string& name, const Named<Enum> (&table)[N]) const {
+        const std::string value = stringAttribute(name);
+        std::string known;
+        for (const auto& entry : table) {
+            if (value == entry.name) return entry.value;
+            known += std::string(known.empty() ? "" : ", ") + entry.name;
+        }
+        fail("attribute " + name + " is \"" + value + "\", expected one of " + known);
+    }
+    int intAttribute(const std::string& name) const {
+        Id a = openAttribute(name, H5T_INTEGER);
+        int64_t v = 0;
+        if (H5Aread(a.get(), H5T_NATIVE_INT64, &v) < 0) fail("cannot read attribute " + name);
+        if (v < INT32_MIN || v > INT32_MAX) fail("attribute " + name + " is out of range");
+        return static_cast<int>(v);
+    }
+    double doubleAttribute(const std::string& name) const {
+        Id a = openAttribute(name, H5T_FLOAT);
+        double v = 0;
+        if (H5Aread(a.get(), H5T_NATIVE_DOUBLE, &v) < 0) fail("cannot read attribute " + name);
+        return v;
+    }
+
+private:
+    static std::string className(H5T_class_t cls) {
+        switch (cls) {
+            case H5T_FLOAT: return "floating point";
+            case H5T_INTEGER: return "integer";
+            case H5T_STRING: return "string";
+            default: return "other";
+        }
+    }
+    static size_t count(const std::vector<hsize_t>& dims) {
+        hsize_t n = 1;
+        for (hsize_t d : dims) n *= d;
+        return static_cast<size_t>(n);
+    }
+    void read(const std::string& name, hid_t ds, hid_t memType, void* buffer, size_t n) const {
+        if (n > 0 && H5Dread(ds, memType, H5S_ALL, H5S_ALL, H5P_DEFAULT, buffer) < 0)
+            fail("cannot read dataset " + name + " (truncated or damaged file)");
+    }
+    Id openAttribute(const std::string& name, H5T_class_t cls) const {
+        if (!hasAttribute(name)) fail("attribute " + name + " is missing");
+        Id a(H5Aopen(file_, name.c_str(), H5P_DEFAULT), H5Aclose);
+        if (!a.valid()) fail("cannot open attribute " + name);
+        Id type(H5Aget_type(a.get()), H5Tclose);
+        if (H5Tget_class(type.get()) != cls) fail("attribute " + name + " has the wrong type (" + className(cls) + " expected)");
+        Id space(H5Aget_space(a.get()), H5Sclose);
+        if (H5Sget_simple_extent_npoints(space.get()) != 1) fail("attribute " + name + " must be a single value");
+        return a;
+    }
+
+    hid_t file_;
+    std::string path_;
+};
+
+// Opens an existing file read-only, with the checks every loader needs.
+Id openForReading(const std::string& path) {
+    silenceHdf5();
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(path, ec)) throw InputError(path, 0, "no such file");
+    if (H5Fis_hdf5(path.c_str()) <= 0) throw InputError(path, 0, "not an HDF5 file");
+    Id fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
+#if H5_VERSION_GE(1, 10, 7)
+    // Read-only opens need no lock; file systems without locking must still work.
+    H5Pset_file_locking(fapl.get(), false, true);
+#endif
+    Id file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, fapl.get()), H5Fclose);
+    if (!file.valid()) throw InputError(path, 0, "cannot open the HDF5 file (truncated or damaged)");
+    return file;
+}
+
+RowMatrix toMatrix(const std::vector<double>& values, hsize_t rows, hsize_t cols) {
+    RowMatrix m(static_cast<Eigen::Index>(rows), static_cast<Eigen::Index>(cols));
+    if (!values.empty()) std::copy(values.begin(), values.end(), m.data());
+    return m;
+}
+
+Decomposition readDecomposition(const std::string& path) {
+    Id file = openForReading(path);
+    Reader in(file.get(), path);
+    if (!in.hasAttribute("format") || in.stringAttribute("format") != kFormat)
+        in.fail(std::string("not a SparseDG result file (root attribute format is not \"") + kFormat + "\")");
+    const int version = in.intAttribute("version");
+    if (version != kVersion)
+        in.fail("result file version " + std::to_string(version) + " is not supported (this build reads version " +
+                std::to_string(kVersion) + ")");
+
+    Decomposition d;
+    DecompositionSettings& s = d.settings;
+    s.method = in.named("method", kMethods);
+    s.solver.components = in.intAttribute("K");
+    s.solver.dMin = in.doubleAttribute("d_min");
+    s.solver.dMax = in.doubleAttribute("d_max");
+    s.solver.lambda = in.doubleAttribute("lambda");
+    s.solver.rho = in.doubleAttribute("rho");
+    s.solver.iterations = in.intAttribute("iterations");
+    s.solver.admmIterations = in.intAttribute("admm_iterations");
+    s.solver.tolerance = in.doubleAttribute("tolerance");
+    s.solver.constraint = in.named("constraint", kConstraints);
+    s.solver.componentSolver = in.named("component_solver", kComponentSolvers);
+    s.solver.compat = in.intAttribute("compat") != 0;  // solver_compat: the same flag, written for older readers
+    s.align = in.intAttribute("align") != 0;
+    s.heatTimeFactor = in.doubleAttribute("heat_time_factor");
+    s.globalMotion = in.named("global_motion", kToggles);
+    s.rotationLifting = in.named("rotation_lifting", kToggles);
+    s.stretch = in.named("stretch", kStretches);
+    s.lambdaScaling = in.named("lambda_scaling", kLambdaScalings);
+    d.globalMotionApplied = in.intAttribute("global_motion_applied") != 0;
+    d.rotationsLifted = in.intAttribute("rotations_lifted") != 0;
+    d.solution.dataScale = in.doubleAttribute("data_scale");
+    d.solution.iterationsRun = in.intAttribute("iterations_run");
+
+    // Shapes first, so that a mismatch is reported before anything large is read.
+    const auto faceDims = in.shape("/mesh/faces", H5T_INTEGER);
+    const auto refDims = in.shape("/mesh/reference", H5T_FLOAT);
+    const auto weightDims = in.shape("/weights", H5T_FLOAT);
+    if (faceDims.size() != 2 || faceDims[1] != 3) in.fail("dataset /mesh/faces has shape " + shapeText(faceDims) + ", expected M x 3");
+    if (refDims.size() != 2 || refDims[1] != 3) in.fail("dataset /mesh/reference has shape " + shapeText(refDims) + ", expected V x 3");
+    if (weightDims.size() != 2) in.fail("dataset /weights has shape " + shapeText(weightDims) + ", expected F x K");
+    const hsize_t M = faceDims[0], V = refDims[0], F = weightDims[0], K = weightDims[1];
+    if (K != static_cast<hsize_t>(s.solver.components))
+        in.fail("dataset /weights has " + std::to_string(K) + " columns but attribute K is " +
+                std::to_string(s.solver.components));
+    const hsize_t E = s.method == Method::Vertex ? V : M, b = s.method == Method::Vertex ? 3 : 9;
+    const std::string elements = s.method == Method::Vertex ? "V" : "M";
+    in.expectShape("/components", in.shape("/components", H5T_FLOAT), {K, b * E},
+                   "K x (" + std::to_string(b) + " " + elements + ")");
+    in.expectShape("/lambda", in.shape("/lambda", H5T_FLOAT), {K, E}, "K x " + elements);
+    in.expectShape("/centres", in.shape("/centres", H5T_INTEGER), {K}, "K");
+    const auto objectiveDims = in.shape("/objective", H5T_FLOAT);
+    if (objectiveDims.size() != 1) in.fail("dataset /objective has shape " + shapeText(objectiveDims) + ", expected one dimension");
+    const auto nameDims = in.shape("/frames/names", H5T_STRING);
+    if (nameDims != std::vector<hsize_t>{F} && nameDims != std::vector<hsize_t>{0})
+        in.fail("dataset /frames/names has shape " + shapeText(nameDims) + ", expected F = " + std::to_string(F));
+    in.expectShape("/normalization/offset", in.shape("/normalization/offset", H5T_FLOAT), {3}, "3");
+    const auto scaleDims = in.shape("/normalization/scale", H5T_FLOAT);
+    if (!scaleDims.empty() && scaleDims != std::vector<hsize_t>{1})
+        in.fail("dataset /normalization/scale has shape " + shapeText(scaleDims) + ", expected a scalar");
+    const bool motions = in.exists("/frames/motions");
+    if (motions) {
+        in.expectShape("/frames/motions/rotation", in.shape("/frames/motions/rotation", H5T_FLOAT), {F, 3, 3}, "F x 3 x 3");
+        in.expectShape("/frames/motions/translation", in.shape("/frames/motions/translation", H5T_FLOAT), {F, 3}, "F x 3");
+    }
+
+    std::vector<hsize_t> dims;
+    const std::vector<int64_t> faces = in.integers("/mesh/faces", &dims);
+    d.faces.resize(static_cast<Eigen::Index>(M), 3);
+    for (size_t i = 0; i < faces.size(); ++i) {
+        if (faces[i] < 0 || static_cast<hsize_t>(faces[i]) >= V)
+            in.fail("dataset /mesh/faces: triangle " + std::to_string(i / 3) + " refers to vertex " +
+                    std::to_string(faces[i]) + " but there are " + std::to_string(V) + " vertices");
+        d.faces.data()[i] = static_cast<int>(faces[i]);
+    }
+    d.reference = toMatrix(in.doubles("/mesh/reference", &dims), V, 3);
+    const std::vector<double> offset = in.doubles("/normalization/offset", &dims);
+    d.normalization.offset = Eigen::RowVector3d(offset[0], offset[1], offset[2]);
+    d.normalization.scale = in.doubles("/normalization/scale", &dims).at(0);
+    d.frameNames = in.strings("/frames/names", &dims);
+    if (motions) {
+        const std::vector<double> rotation = in.doubles("/frames/motions/rotation", &dims);
+        const std::vector<double> translation = in.doubles("/frames/motions/translation", &dims);
+        d.frameMotions.resize(static_cast<size_t>(F));
+        for (size_t f = 0; f < d.frameMotions.size(); ++f) {
+            for (int i = 0; i < 3; ++i) {
+                for (int j = 0; j < 3; ++j) d.frameMotions[f].rotation(i, j) = rotation[9 * f + 3 * i + j];
+                d.frameMotions[f].translation(i) = translation[3 * f + i];
+            }
+        }
+    }
+    d.solution.weights = toMatrix(in.doubles("/weights", &dims), F, K);
+    d.solution.components = toMatrix(in.doubles("/components", &dims), K, b * E);
+    d.solution.penalties = toMatrix(in.doubles("/lambda", &dims), K, E);
+    for (int64_t c : in.integers("/centres", &dims)) {
+        if (c < 0 || static_cast<hsize_t>(c) >= E)
+            in.fail("dataset /centres: centre " + std::to_string(c) + " is not one of the " + std::to_string(E) + " elements");
+        d.solution.centres.push_back(static_cast<int>(c));
+    }
+    d.solution.objective = in.doubles("/objective", &dims);
+    const std::string problem = inconsistency(d);
+    if (!problem.empty()) in.fail(problem);
+    return d;
+}
+
+}  // namespace
+
+void saveDecomposition(const std::string& path, const Decomposition& d) {
+    const std::string problem = inconsistency(d);
+    if (!problem.empty()) throw ParameterError("cannot save " + path + ": inconsistent decomposition: " + problem);
+    const hsize_t V = static_cast<hsize_t>(d.reference.rows()), M = static_cast<hsize_t>(d.faces.rows());
+    const hsize_t F = static_cast<hsize_t>(d.solution.weights.rows()), K = static_cast<hsize_t>(d.solution.weights.cols());
+    const hsize_t E = static_cast<hsize_t>(d.elementCount());
+
+    std::lock_guard<std::mutex> lock(hdf5Mutex());
+    silenceHdf5();
+    writeHdf5Atomically(path, [&](Writer& out) {
+        const DecompositionSettings& s = d.settings;
+        out.attribute("format", std::string(kFormat));
+        out.attribute("version", kVersion);
+        out.attribute("method", nameOf(kMethods, s.method));
+        out.attribute("K", s.solver.components);
+        out.attribute("d_min", s.solver.dMin);
+        out.attribute("d_max", s.solver.dMax);
+        out.attribute("lambda", s.solver.lambda);
+        out.attribute("rho", s.solver.rho);
+        out.attribute("iterations", s.solver.iterations);
+        out.attribute("admm_iterations", s.solver.admmIterations);
+        out.attribute("tolerance", s.solver.tolerance);
+        out.attribute("constraint", nameOf(kConstraints, s.solver.constraint));
+        out.attribute("component_solver", nameOf(kComponentSolvers, s.solver.componentSolver));
+        out.attribute("compat", s.solver.compat ? 1 : 0);
+        out.attribute("solver_compat", s.solver.compat ? 1 : 0);  // = compat (one flag since 0.2)
+        out.attribute("align", s.align ? 1 : 0);
+        out.attribute("heat_time_factor", s.heatTimeFactor);
+        out.attribute("global_motion", nameOf(kToggles, s.globalMotion));
+        out.attribute("rotation_lifting", nameOf(kToggles, s.rotationLifting));
+        out.attribute("stretch", nameOf(kStretches, s.stretch));
+        out.attribute("lambda_scaling", nameOf(kLambdaScalings, s.lambdaScaling));
+        out.attribute("global_motion_applied", d.globalMotionApplied ? 1 : 0);
+        out.attribute("rotations_lifted", d.rotationsLifted ? 1 : 0);
+        out.attribute("data_scale", d.solution.dataScale);
+        out.attribute("iterations_run", d.solution.iterationsRun);
+
+        out.group("/mesh");
+        static_assert(sizeof(int) == sizeof(int32_t), "faces are stored as int32");
+        out.int32s("/mesh/faces", {M, 3}, d.faces.data());
+        out.doubles("/mesh/reference", {V, 3}, d.reference.data());
+
+        out.group("/normalization");
+        out.doubles("/normalization/offset", {3}, d.normalization.offset.data());
+        out.doubles("/normalization/scale", {}, &d.normalization.scale);
+
+        out.group("/frames");
+        out.strings("/frames/names", d.frameNames);
+        if (!d.frameMotions.empty()) {
+            out.group("/frames/motions");
+            std::vector<double> rotation, translation;
+            for (const RigidMotion& m : d.frameMotions) {
+                for (int i = 0; i < 3; ++i) {
+                    for (int j = 0; j < 3; ++j) rotation.push_back(m.rotation(i, j));
+                    translation.push_back(m.translation(i));
+                }
+            }
+            out.doubles("/frames/motions/rotation", {F, 3, 3}, rotation.data());
+            out.doubles("/frames/motions/translation", {F, 3}, translation.data());
+        }
+
+        // Eigen::MatrixXd is column-major; HDF5 and h5py expect row-major.
+        const RowMatrix weights = d.solution.weights, components = d.solution.components, lambda = d.solution.penalties;
+        out.doubles("/weights", {F, K}, weights.data());
+        out.doubles("/components", {K, static_cast<hsize_t>(d.blockSize()) * E}, components.data(), true);
+        out.doubles("/lambda", {K, E}, lambda.data(), true);
+        const std::vector<int32_t> centres(d.solution.centres.begin(), d.solution.centres.end());
+        out.int32s("/centres", {K}, centres.data());
+        out.doubles("/objective", {d.solution.objective.size()}, d.solution.objective.data());
+    });
+}
+
+Decomposition loadDecomposition(const std::string& path) {
+    std::lock_guard<std::mutex> lock(hdf5Mutex());
+    try {
+        return readDecomposition(path);
+    } catch (const std::bad_alloc&) {
+        throw InputError(path, 0, "the datasets are too large to load (damaged file?)");
+    } catch (const std::length_error&) {
+        throw InputError(path, 0, "the datasets are too large to load (damaged file?)");
+    }
+}
+
+MeshSequence loadSplocsAnimation(const std::string& path) {
+    std::vector<Positions> frames;
+    Triangles faces;
+    {
+        std::lock_guard<std::mutex> lock(hdf5Mutex());
+        Id file = openForReading(path);
+        Reader in(file.get(), path);
+        try {
+            std::vector<hsize_t> vertDims, triDims;
+            in.shape("/verts", H5T_FLOAT).swap(vertDims);
+            if (vertDims.size() != 3 || vertDims[2] != 3)
+                in.fail("dataset /verts has shape " + shapeText(vertDims) + ", expected F x N x 3");
+            in.shape("/tris", H5T_INTEGER).swap(triDims);
+            if (triDims.size() != 2 || triDims[1] != 3)
+                in.fail("dataset /tris has shape " + shapeText(triDims) + ", expected M x 3");
+            const hsize_t F = vertDims[0], N = vertDims[1];
+            if (F == 0 || N == 0) in.fail("dataset /verts is empty");
+            const std::vector<double> verts = in.doubles("/verts", &vertDims);
+            const std::vector<int64_t> tris = in.integers("/tris", &triDims);
+            faces.resize(static_cast<Eigen::Index>(triDims[0]), 3);
+            for (size_t i = 0; i < tris.size(); ++i) {
+                if (tris[i] < 0 || static_cast<hsize_t>(tris[i]) >= N)
+                    in.fail("dataset /tris: triangle " + std::to_string(i / 3) + " refers to vertex " +
+                            std::to_string(tris[i]) + " but there are " + std::to_string(N) + " vertices");
+                faces.data()[i] = static_cast<int>(tris[i]);
+            }
+            const size_t frameSize = static_cast<size_t>(N) * 3;
+            for (hsize_t f = 0; f < F; ++f) {
+                Positions p(static_cast<Eigen::Index>(N), 3);
+                std::copy(verts.begin() + f * frameSize, verts.begin() + (f + 1) * frameSize, p.data());
+                frames.push_back(std::move(p));
+            }
+        } catch (const std::bad_alloc&) {
+            in.fail("the datasets are too large to load (damaged file?)");
+        }
+    }
+    std::vector<std::string> names;
+    const std::string base = fileName(path);
+    for (size_t f = 0; f < frames.size(); ++f) names.push_back(base + " frame " + std::to_string(f));
+    // The same checks as a folder of frames (NaN, reference mesh validity).
+    return makeSequence(std::move(faces), std::move(frames), std::move(names));
+}
+
+void saveSplocsComponents(const std::string& path, const Decomposition& d) {
+    if (d.method() != Method::Vertex)
+        throw ParameterError("cannot save " + path +
+                             ": the SPLOCS components format holds vertex displacements; this is a deformation-gradient "
+                             "result (method dg)");
+    const std::string problem = inconsistency(d);
+    if (!problem.empty()) throw ParameterError("cannot save " + path + ": inconsistent decomposition: " + problem);
+    const Eigen::Index V = d.reference.rows();
+    // Frame 0 is the rest placement (its motion, if any, is the identity).
+    const Positions rest = d.normalization.toInput(d.reference);
+    const Eigen::Matrix<int64_t, Eigen::Dynamic, 3, Eigen::RowMajor> tris = d.faces.cast<int64_t>();
+
+    std::lock_guard<std::mutex> lock(hdf5Mutex());
+    silenceHdf5();
+    writeHdf5Atomically(path, [&](Writer& out) {
+        const hsize_t dims[2] = {static_cast<hsize_t>(V), 3};
+        out.doubles("/default", {dims[0], dims[1]}, rest.data());
+        out.int64s("/tris", {static_cast<hsize_t>(tris.rows()), 3}, tris.data());
+        for (int k = 0; k < d.componentCount(); ++k) {
+            Positions shape = rest;
+            for (Eigen::Index v = 0; v < V; ++v)
+                for (int j = 0; j < 3; ++j) shape(v, j) += d.solution.components(k, 3 * v + j) * d.normalization.scale;
+            char name[32];
+            std::snprintf(name, sizeof(name), "/comp%03d", k);
+            out.doubles(name, {dims[0], dims[1]}, shape.data());
+        }
+    });
+}
+
+}  // namespace sdg

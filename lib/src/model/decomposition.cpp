@@ -1,0 +1,256 @@
+// The decomposition pipeline, METHOD.md section 1: pre-process, geodesics, features, SPLOCS.
+#include "sparsedg/model/decomposition.h"
+
+#include <omp.h>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <cmath>
+#include <memory>
+#include <sstream>
+
+#include "sparsedg/geometry/deformation_gradient.h"
+#include "sparsedg/core/errors.h"
+#include "sparsedg/geometry/heat_geodesics.h"
+#include "sparsedg/core/memory_estimate.h"
+#include "sparsedg/geometry/rotation_lifting.h"
+
+namespace sdg {
+
+const char* methodName(Method method) { return method == Method::Vertex ? "vertex" : "dg"; }
+
+Method parseMethod(const std::string& name) {
+    if (name == "dg" || name == "deformation-gradient" || name == "deformation-gradients") return Method::DeformationGradient;
+    if (name == "vertex" || name == "splocs") return Method::Vertex;
+    throw ParameterError("unknown method '" + name + "' (expected dg or vertex)");
+}
+
+const char* toggleName(Toggle toggle) {
+    return toggle == Toggle::On ? "on" : toggle == Toggle::Off ? "off" : "auto";
+}
+
+Toggle parseToggle(const std::string& name, const std::string& option) {
+    if (name == "on") return Toggle::On;
+    if (name == "off") return Toggle::Off;
+    if (name == "auto") return Toggle::Auto;
+    throw ParameterError(option + " expects on, off or auto, got '" + name + "'");
+}
+
+const char* lambdaScalingName(LambdaScaling scaling) {
+    return scaling == LambdaScaling::Sqrt ? "sqrt" : scaling == LambdaScaling::Linear ? "linear" : "none";
+}
+
+LambdaScaling parseLambdaScaling(const std::string& name) {
+    if (name == "none") return LambdaScaling::None;
+    if (name == "sqrt") return LambdaScaling::Sqrt;
+    if (name == "linear") return LambdaScaling::Linear;
+    throw ParameterError("--lambda-scaling expects none, sqrt or linear, got '" + name + "'");
+}
+
+SplocsParams defaultSolverParams() {
+    SplocsParams p;
+    p.iterations = 100;
+    p.tolerance = 1e-3;
+    return p;
+}
+
+SplocsParams DecompositionSettings::solverParams() const {
+    // The settings keep the user's lambda; the solver gets the per-block one.
+    SplocsParams p = solver;
+    const double b = method == Method::Vertex ? 3.0 : 9.0;
+    if (lambdaScaling == LambdaScaling::Sqrt) p.lambda *= std::sqrt(b / 3.0);
+    if (lambdaScaling == LambdaScaling::Linear) p.lambda *= b / 3.0;
+    return p;
+}
+
+bool DecompositionSettings::usesGlobalMotion() const {
+    if (solver.compat) return false;
+    return globalMotion == Toggle::On || (globalMotion == Toggle::Auto && method == Method::DeformationGradient);
+}
+
+void DecompositionSettings::setPaperMode() {
+    globalMotion = Toggle::Off;
+    rotationLifting = Toggle::Off;
+    stretch = StretchRepresentation::Linear;
+    lambdaScaling = LambdaScaling::None;
+    solver.tolerance = 0;
+    solver.iterations = 10;
+}
+
+Positions PreparedSequence::toInputPlacement(int f, const Positions& x) const {
+    if (!globalMotionApplied || frameMotions.empty()) return x;  // --align alone: the aligned placement
+    return normalization.toNormalised(frameMotions.at(f).applyInverse(normalization.toInput(x)));
+}
+
+int Decomposition::elementCount() const {
+    return settings.method == Method::Vertex ? static_cast<int>(reference.rows()) : static_cast<int>(faces.rows());
+}
+
+Eigen::VectorXd Decomposition::componentMagnitude(int k) const {
+    const int b = blockSize(), n = elementCount();
+    Eigen::VectorXd m(n);
+    for (int i = 0; i < n; ++i) m(i) = solution.components.row(k).segment(b * i, b).norm();
+    return m;
+}
+
+double Decomposition::supportShare(int k) const {
+    const Eigen::VectorXd m = componentMagnitude(k);
+    if (m.size() == 0) return 0;
+    const double peak = m.maxCoeff();
+    if (!(peak > 0)) return 0;
+    // ADMM's shrink gives exact zeros; the relative floor only guards against round-off.
+    return static_cast<double>((m.array() > 1e-12 * peak).count()) / static_cast<double>(m.size());
+}
+
+namespace {
+
+// Principal log angles this close to pi suggest that some rotation wrapped around.
+constexpr double kAutoLiftingAngle = 0.9 * M_PI;
+
+// Rigid motion worth removing: a rotation above 5 degrees or a translation above 5% of the
+// reference's bounding-box diagonal in some frame.
+bool significantMotion(const std::vector<RigidMotion>& motions, const Positions& reference) {
+    const double diagonal = (reference.colwise().maxCoeff() - reference.colwise().minCoeff()).norm();
+    const Eigen::RowVector3d centroid = reference.colwise().mean();
+    for (const RigidMotion& m : motions) {
+        const double angle = Eigen::AngleAxisd(m.rotation).angle();
+        // How far the motion moves the reference centroid: rotation about the origin included.
+        const double shift = (centroid * m.rotation.transpose() + m.translation - centroid).norm();
+        if (angle > 5.0 * M_PI / 180.0 || shift > 0.05 * diagonal) return true;
+    }
+    return false;
+}
+
+// Sets the thread count for OpenMP loops and Eigen's products for the lifetime of the object.
+class ThreadScope {
+public:
+    explicit ThreadScope(int threads) : previous_(omp_get_max_threads()) {
+        if (threads > 0) omp_set_num_threads(threads);
+    }
+    ~ThreadScope() { omp_set_num_threads(previous_); }
+
+private:
+    int previous_;
+};
+
+// Row f of X: the frame's data flattened (b numbers per element).
+template <typename RowMajorMatrix>
+void setRow(Eigen::MatrixXd& X, int f, const RowMajorMatrix& data) {
+    X.row(f) = Eigen::Map<const Eigen::RowVectorXd>(data.data(), data.size());
+}
+
+}  // namespace
+
+PreparedSequence prepareSequence(const MeshSequence& sequence, const DecompositionSettings& settings) {
+    const int F = sequence.frameCount();
+    if (F < 2) throw InputError("the sequence has " + std::to_string(F) + " frame(s); a decomposition needs at least 2");
+    if (sequence.vertexCount() < 3 || sequence.triangleCount() < 1) throw InputError("the sequence has no triangles");
+    PreparedSequence prepared;
+    prepared.faces = sequence.faces;
+    prepared.frameNames = sequence.frameNames;
+    prepared.frames = sequence.frames;
+    if (settings.solver.compat) return prepared;  // the reference solver receives aligned, normalised data
+    const bool motionWanted = settings.usesGlobalMotion();
+    if (settings.align || motionWanted) {
+        prepared.frameMotions.resize(F);
+        for (int f = 0; f < F; ++f) prepared.frameMotions[f] = kabsch(sequence.frames[f], sequence.frames[0]);
+        // Auto: only real rigid motion is removed. On local deformations (a face, a waving hand)
+        // the best-fit motion is a small artefact of the deformation itself, and removing it
+        // would put a little rotation into every triangle and spread the components.
+        prepared.globalMotionApplied = settings.globalMotion == Toggle::On ||
+                                (motionWanted && significantMotion(prepared.frameMotions, sequence.frames[0]));
+        if (!settings.align && !prepared.globalMotionApplied) {
+            prepared.frameMotions.clear();
+        } else {
+            for (int f = 0; f < F; ++f) prepared.frames[f] = prepared.frameMotions[f].apply(sequence.frames[f]);
+        }
+    }
+    prepared.normalization = computeNormalization(prepared.frames);
+    for (Positions& frame : prepared.frames) frame = prepared.normalization.toNormalised(frame);
+    return prepared;
+}
+
+PreparedSequence selectFrames(const PreparedSequence& prepared, const std::vector<int>& frames) {
+    PreparedSequence subset;
+    subset.faces = prepared.faces;
+    subset.normalization = prepared.normalization;
+    subset.globalMotionApplied = prepared.globalMotionApplied;
+    for (int f : frames) {
+        subset.frames.push_back(prepared.frames.at(f));
+        if (f < static_cast<int>(prepared.frameNames.size())) subset.frameNames.push_back(prepared.frameNames[f]);
+        if (!prepared.frameMotions.empty()) subset.frameMotions.push_back(prepared.frameMotions.at(f));
+    }
+    return subset;
+}
+
+Decomposition decomposePrepared(const PreparedSequence& prepared, const DecompositionSettings& settings,
+                                const ProgressCallback& progress) {
+    ThreadScope threads(settings.threads);
+    const int F = static_cast<int>(prepared.frames.size());
+    if (F < 2) throw InputError("the sequence has " + std::to_string(F) + " frame(s); a decomposition needs at least 2");
+    const int V = static_cast<int>(prepared.frames[0].rows());
+    Decomposition result;
+    result.settings = settings;
+    result.faces = prepared.faces;
+    result.frameNames = prepared.frameNames;
+    result.normalization = prepared.normalization;
+    result.frameMotions = prepared.frameMotions;
+    result.globalMotionApplied = prepared.globalMotionApplied;
+    result.reference = prepared.frames[0];
+    const bool vertexMode = settings.method == Method::Vertex;
+    const int b = vertexMode ? 3 : 9;
+    const int elements = vertexMode ? V : static_cast<int>(prepared.faces.rows());
+    validate(result.settings.solver, elements);
+    if (!(settings.heatTimeFactor > 0) || !std::isfinite(settings.heatTimeFactor))
+        throw ParameterError("the heat time factor m must be a finite number > 0");
+    checkMemory(estimateDecompositionBytes(F, elements, b, settings.solver.components, V));
+
+    // Geodesic distances on the reference, factored once and cached per source (section 6).
+    reportProgress(progress, {"geodesics", 1, 1, 0.0, "factoring"});
+    HeatGeodesicsOptions geo;
+    geo.timeFactor = settings.solver.compat ? 10.0 : settings.heatTimeFactor;
+    geo.compat = settings.solver.compat;
+    std::unique_ptr<HeatGeodesics> vertexGeodesics;
+    std::unique_ptr<TriangleGeodesics> triangleGeodesics;
+    ElementDistances distances;
+    if (vertexMode) {
+        vertexGeodesics = std::make_unique<HeatGeodesics>(result.reference, result.faces, geo);
+        distances = [&](int i) -> const Eigen::VectorXd& { return vertexGeodesics->distancesFrom(i); };
+    } else {
+        triangleGeodesics = std::make_unique<TriangleGeodesics>(result.reference, result.faces, geo);
+        distances = [&](int i) -> const Eigen::VectorXd& { return triangleGeodesics->distancesFrom(i); };
+    }
+
+    // The data matrix: one row per frame, frame 0's zero row included (section 1, decision).
+    Eigen::MatrixXd X(F, static_cast<Eigen::Index>(b) * elements);
+    if (vertexMode) {
+        for (int f = 0; f < F; ++f) setRow(X, f, Positions(prepared.frames[f] - prepared.frames[0]));
+    } else {
+        const DeformationGradients gradients(result.reference, result.faces);
+        for (int f = 0; f < F; ++f) {
+            reportProgress(progress, {"features", f + 1, F, 0.0, {}});
+            setRow(X, f, gradients.features(prepared.frames[f], settings.stretch));
+        }
+        const bool lift = settings.rotationLifting == Toggle::On ||
+                          (settings.rotationLifting == Toggle::Auto && !settings.solver.compat &&
+                           maxRotationAngle(X) > kAutoLiftingAngle);
+        if (lift) {
+            reportProgress(progress, {"features", F, F, 0.0, "making rotation vectors consistent"});
+            RotationLifting(result.faces).liftSequence(X);
+            result.rotationsLifted = true;
+        }
+    }
+    const SplocsParams params = settings.solverParams();
+    if (!X.allFinite()) throw InputError("the features contain NaN or infinite values (a degenerate frame?)");
+
+    result.solution = solveSplocs(X, b, distances, params, progress);
+    return result;
+}
+
+Decomposition decompose(const MeshSequence& sequence, const DecompositionSettings& settings,
+                        const ProgressCallback& progress) {
+    reportProgress(progress, {"preprocess", 1, 1, 0.0, {}});
+    return decomposePrepared(prepareSequence(sequence, settings), settings, progress);
+}
+
+}  // namespace sdg

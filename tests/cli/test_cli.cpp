@@ -1,0 +1,147 @@
+// The sparsedg command-line tool, run as a user would: exit codes, messages, files.
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+
+#include "sparsedg/io/mesh_io.h"
+#include "sparsedg/model/pose_model.h"
+#include "sparsedg/io/result_file.h"
+#include "../support.h"
+
+using namespace sdg;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string quoted(const std::string& s) { return "'" + s + "'"; }
+
+// A small folder: the first `count` frames of the bundled example.
+void copyExampleFrames(const std::string& folder, int count) {
+    int copied = 0;
+    for (int i = 0; copied < count; i += 10, ++copied) {
+        char name[32];
+        std::snprintf(name, sizeof name, "frame_%03d.obj", i);
+        fs::copy_file(test::sourcePath("resources/example/") + name, folder + "/" + name);
+    }
+}
+
+}  // namespace
+
+TEST_CASE("cli: help and unknown input", "[cli]") {
+    std::string out;
+    CHECK(test::runCli("--help", &out) == 0);
+    CHECK_THAT(out, Catch::Contains("decompose"));
+    CHECK(test::runCli("decompose --help", &out) == 0);
+    CHECK_THAT(out, Catch::Contains("--dmin"));
+    CHECK_THAT(out, Catch::Contains("--component-solver"));  // every option of settingsOptions() is explained
+    CHECK(test::runCli("frobnicate", &out) != 0);
+    CHECK_THAT(out, Catch::Contains("unknown command"));
+    CHECK(test::runCli("decompose", &out) != 0);
+    CHECK(test::runCli("decompose x -o y.h5 --bogus", &out) != 0);
+    CHECK_THAT(out, Catch::Contains("--bogus"));
+}
+
+TEST_CASE("cli: bad input folders give a clear error and a non-zero exit", "[cli][input]") {
+    test::TempDir dir;
+    std::string out;
+    const std::string result = quoted(dir.file("r.h5"));
+
+    SECTION("empty folder") {
+        fs::create_directory(dir.file("empty"));
+        CHECK(test::runCli("decompose " + quoted(dir.file("empty")) + " -o " + result, &out) != 0);
+        CHECK_THAT(out, Catch::Contains("empty"));
+    }
+    SECTION("missing folder") {
+        CHECK(test::runCli("decompose " + quoted(dir.file("nope")) + " -o " + result, &out) != 0);
+        CHECK_THAT(out, Catch::Contains("nope"));
+    }
+    SECTION("mixed vertex counts") {
+        fs::create_directory(dir.file("seq"));
+        test::writeText(dir.file("seq/a1.obj"), "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nf 1 2 3\nf 2 4 3\n");
+        test::writeText(dir.file("seq/a2.obj"), "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+        CHECK(test::runCli("decompose " + quoted(dir.file("seq")) + " -o " + result, &out) != 0);
+        CHECK_THAT(out, Catch::Contains("a2.obj"));
+    }
+    SECTION("changed face list") {
+        fs::create_directory(dir.file("seq"));
+        test::writeText(dir.file("seq/a1.obj"), "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nf 1 2 3\nf 2 4 3\n");
+        test::writeText(dir.file("seq/a2.obj"), "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nf 1 2 3\nf 2 4 1\n");
+        CHECK(test::runCli("decompose " + quoted(dir.file("seq")) + " -o " + result, &out) != 0);
+        CHECK_THAT(out, Catch::Contains("a2.obj"));
+    }
+    SECTION("NaN coordinate") {
+        fs::create_directory(dir.file("seq"));
+        test::writeText(dir.file("seq/a1.obj"), "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nf 1 2 3\nf 2 4 3\n");
+        test::writeText(dir.file("seq/a2.obj"), "v 0 0 0\nv 1 nan 0\nv 0 1 0\nv 1 1 0\nf 1 2 3\nf 2 4 3\n");
+        CHECK(test::runCli("decompose " + quoted(dir.file("seq")) + " -o " + result, &out) != 0);
+        CHECK_THAT(out, Catch::Contains("a2.obj:2"));
+    }
+    SECTION("truncated file") {
+        fs::create_directory(dir.file("seq"));
+        test::writeText(dir.file("seq/a1.off"), "OFF\n4 2 0\n0 0 0\n1 0 0\n0 1 0\n1 1 0\n3 0 1 2\n3 1 3 2\n");
+        test::writeText(dir.file("seq/a2.off"), "OFF\n4 2 0\n0 0 0\n1 0 0\n0 1 0\n");
+        CHECK(test::runCli("decompose " + quoted(dir.file("seq")) + " -o " + result, &out) != 0);
+        CHECK_THAT(out, Catch::Contains("a2.off"));
+    }
+    CHECK_FALSE(fs::exists(dir.file("r.h5")));
+}
+
+TEST_CASE("cli: decompose, info, reconstruct and export on a small sequence", "[cli]") {
+    test::TempDir dir;
+    fs::create_directory(dir.file("my frames"));
+    copyExampleFrames(dir.file("my frames"), 12);
+    const std::string result = dir.file("result.h5");
+    std::string out;
+    for (const char* method : {"dg", "vertex"}) {
+        DYNAMIC_SECTION("method " << method) {
+            REQUIRE(test::runCli("decompose " + quoted(dir.file("my frames")) + " -o " + quoted(result) + " -K 4 --method " +
+                                     method + " --iterations 3",
+                                 &out) == 0);
+            CHECK_THAT(out, Catch::Contains("iteration 002, E="));
+            REQUIRE(fs::exists(result));
+            REQUIRE(test::runCli("info " + quoted(result), &out) == 0);
+            CHECK_THAT(out, Catch::Contains("K = 4"));
+
+            // reconstruct --frame 5 --weights 1=0.5 equals the library's pose for the same weights.
+            const std::string pose = dir.file("pose.obj");
+            REQUIRE(test::runCli("reconstruct " + quoted(result) + " -o " + quoted(pose) + " --frame 5 --weights 1=0.5", &out) == 0);
+            const Decomposition d = loadDecomposition(result);
+            Eigen::VectorXd w = d.solution.weights.row(5).transpose();
+            w(1) = 0.5;
+            const Positions expected = PoseModel(d).pose(w);
+            const PolygonMesh written = readMeshFile(pose);
+            REQUIRE(written.vertices.rows() == expected.rows());
+            CHECK((written.vertices - expected).cwiseAbs().maxCoeff() < 1e-12);
+
+            CHECK(test::runCli("reconstruct " + quoted(result) + " -o " + quoted(pose) + " --weights 9=1", &out) != 0);
+            CHECK_THAT(out, Catch::Contains("component 9"));
+
+            REQUIRE(test::runCli("export " + quoted(result) + " -o " + quoted(dir.file("anim")) + " --animation", &out) == 0);
+            CHECK(fs::exists(dir.file("anim/frame_0000.obj")));
+            CHECK(fs::exists(dir.file("anim/frame_0011.obj")));
+            REQUIRE(test::runCli("export " + quoted(result) + " -o " + quoted(dir.file("comps")) + " --components", &out) == 0);
+            CHECK(fs::exists(dir.file("comps/component_0003.obj")));
+        }
+    }
+}
+
+TEST_CASE("cli: bad parameters are refused before any work", "[cli][parameters]") {
+    test::TempDir dir;
+    fs::create_directory(dir.file("seq"));
+    copyExampleFrames(dir.file("seq"), 3);
+    const std::string base = "decompose " + quoted(dir.file("seq")) + " -o " + quoted(dir.file("r.h5")) + " ";
+    std::string out;
+    CHECK(test::runCli(base + "-K 0", &out) == 2);
+    CHECK(test::runCli(base + "-K 100000", &out) == 2);
+    CHECK_THAT(out, Catch::Contains("larger than the number of mesh elements"));
+    CHECK(test::runCli(base + "--dmin 0.5 --dmax 0.2", &out) == 2);
+    CHECK_THAT(out, Catch::Contains("d_max"));
+    CHECK(test::runCli(base + "--iterations 0", &out) == 2);
+    CHECK(test::runCli(base + "-K five", &out) == 2);
+    CHECK_THAT(out, Catch::Contains("five"));
+    CHECK(test::runCli(base + "--method nope", &out) == 2);
+    // Compat mode is the reference's exact schedule: the fast component step would break it.
+    CHECK(test::runCli(base + "--method vertex --compat -K 3 --component-solver fast", &out) == 2);
+    CHECK_THAT(out, Catch::Contains("compat"));
+    CHECK_FALSE(fs::exists(dir.file("r.h5")));
+}

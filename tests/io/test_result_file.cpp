@@ -1,0 +1,374 @@
+// Result files (HDF5): round trip, atomic saving, damaged and foreign files, and the reference
+// SPLOCS tool's layouts.
+#include <catch2/catch.hpp>
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <unistd.h>
+
+#include "sparsedg/core/errors.h"
+#include "sparsedg/io/mesh_io.h"
+#include "sparsedg/io/result_file.h"
+#include "../support.h"
+
+// The library links HDF5 privately; Debian's serial headers are reachable from /usr/include.
+#if __has_include(<hdf5.h>)
+#include <hdf5.h>
+#define SPARSEDG_TEST_HDF5 1
+#elif __has_include(<hdf5/serial/hdf5.h>)
+#include <hdf5/serial/hdf5.h>
+#define SPARSEDG_TEST_HDF5 1
+#endif
+
+using namespace sdg;
+namespace fs = std::filesystem;
+
+namespace {
+
+// Values that are not round in binary, so that any conversion shows.
+double value(int i) { return std::sin(1.0 + i) * 1e3 / 7.0; }
+
+Decomposition handBuilt(Method method, bool motions) {
+    const TriangleMesh mesh = test::grid(1.0, 0.5, 3, 2);
+    Decomposition d;
+    d.settings.method = method;
+    d.settings.solver.components = 3;
+    d.settings.solver.dMin = 0.123;
+    d.settings.solver.dMax = 0.789;
+    d.settings.solver.lambda = 2.5;
+    d.settings.solver.rho = 11.0;
+    d.settings.solver.iterations = 7;
+    d.settings.solver.admmIterations = 13;
+    d.settings.solver.tolerance = 1e-7;
+    d.settings.solver.constraint = WeightConstraint::Signed;
+    d.settings.solver.compat = true;
+    d.settings.heatTimeFactor = 3.25;
+    d.settings.align = true;
+    d.settings.solver.componentSolver = ComponentSolver::Fast;
+    d.settings.globalMotion = Toggle::Off;
+    d.settings.rotationLifting = Toggle::On;
+    d.settings.stretch = StretchRepresentation::Log;
+    d.settings.lambdaScaling = LambdaScaling::Sqrt;
+    d.globalMotionApplied = motions;
+    d.rotationsLifted = true;
+    d.faces = mesh.faces;
+    d.reference = mesh.vertices;
+    d.reference(1, 2) = value(99);
+    d.normalization.offset = Eigen::RowVector3d(value(1), value(2), value(3));
+    d.normalization.scale = 0.1 + 1.0 / 3.0;
+    const int F = 4, K = 3, E = d.elementCount(), b = d.blockSize();
+    for (int f = 0; f < F; ++f) d.frameNames.push_back("frame_" + std::to_string(f) + "_ü.obj");
+    if (motions) {
+        for (int f = 0; f < F; ++f) {
+            RigidMotion m;
+            m.rotation = Eigen::AngleAxisd(0.1 * f + 0.05, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+            m.translation = Eigen::RowVector3d(value(10 + f), value(20 + f), value(30 + f));
+            d.frameMotions.push_back(m);
+        }
+    }
+    d.solution.weights.resize(F, K);
+    d.solution.components.resize(K, b * E);
+    d.solution.penalties.resize(K, E);
+    int i = 0;
+    for (int r = 0; r < F; ++r)
+        for (int c = 0; c < K; ++c) d.solution.weights(r, c) = value(i++);
+    for (int r = 0; r < K; ++r)
+        for (int c = 0; c < b * E; ++c) d.solution.components(r, c) = (c % 5 == 0) ? 0.0 : value(i++);
+    for (int r = 0; r < K; ++r)
+        for (int c = 0; c < E; ++c) d.solution.penalties(r, c) = value(i++);
+    d.solution.centres = {E - 1, 0, E / 2};
+    d.solution.objective = {value(500), value(501), value(502)};
+    d.solution.dataScale = 25.2194;
+    d.solution.iterationsRun = 3;
+    return d;
+}
+
+// Bit-for-bit comparison of every stored field (all but settings.threads, a run-time choice).
+void requireEqual(const Decomposition& a, const Decomposition& b) {
+    CHECK(a.settings.method == b.settings.method);
+    CHECK(a.settings.solver.components == b.settings.solver.components);
+    CHECK(a.settings.solver.dMin == b.settings.solver.dMin);
+    CHECK(a.settings.solver.dMax == b.settings.solver.dMax);
+    CHECK(a.settings.solver.lambda == b.settings.solver.lambda);
+    CHECK(a.settings.solver.rho == b.settings.solver.rho);
+    CHECK(a.settings.solver.iterations == b.settings.solver.iterations);
+    CHECK(a.settings.solver.admmIterations == b.settings.solver.admmIterations);
+    CHECK(a.settings.solver.tolerance == b.settings.solver.tolerance);
+    CHECK(a.settings.solver.constraint == b.settings.solver.constraint);
+    CHECK(a.settings.solver.compat == b.settings.solver.compat);
+    CHECK(a.settings.heatTimeFactor == b.settings.heatTimeFactor);
+    CHECK(a.settings.align == b.settings.align);
+    CHECK(a.settings.solver.componentSolver == b.settings.solver.componentSolver);
+    CHECK(a.settings.globalMotion == b.settings.globalMotion);
+    CHECK(a.settings.rotationLifting == b.settings.rotationLifting);
+    CHECK(a.settings.stretch == b.settings.stretch);
+    CHECK(a.settings.lambdaScaling == b.settings.lambdaScaling);
+    CHECK(a.globalMotionApplied == b.globalMotionApplied);
+    CHECK(a.rotationsLifted == b.rotationsLifted);
+    CHECK(a.faces == b.faces);
+    CHECK(a.frameNames == b.frameNames);
+    CHECK(a.reference == b.reference);
+    CHECK(a.normalization.offset == b.normalization.offset);
+    CHECK(a.normalization.scale == b.normalization.scale);
+    REQUIRE(a.frameMotions.size() == b.frameMotions.size());
+    for (size_t f = 0; f < a.frameMotions.size(); ++f) {
+        CHECK(a.frameMotions[f].rotation == b.frameMotions[f].rotation);
+        CHECK(a.frameMotions[f].translation == b.frameMotions[f].translation);
+    }
+    CHECK(a.solution.weights == b.solution.weights);
+    CHECK(a.solution.components == b.solution.components);
+    CHECK(a.solution.penalties == b.solution.penalties);
+    CHECK(a.solution.centres == b.solution.centres);
+    CHECK(a.solution.objective == b.solution.objective);
+    CHECK(a.solution.dataScale == b.solution.dataScale);
+    CHECK(a.solution.iterationsRun == b.solution.iterationsRun);
+}
+
+std::vector<std::string> folderEntries(const std::string& folder) {
+    std::vector<std::string> names;
+    for (const auto& e : fs::directory_iterator(folder)) names.push_back(e.path().filename().string());
+    std::sort(names.begin(), names.end());
+    return names;
+}
+
+// The message of the InputError that `load` throws ("" if it throws nothing or something else).
+template <typename Fn>
+std::string inputErrorMessage(Fn load) {
+    try {
+        load();
+    } catch (const InputError& e) {
+        return e.what();
+    } catch (...) {
+        return "(another exception)";
+    }
+    return "(no exception)";
+}
+
+}  // namespace
+
+TEST_CASE("a decomposition survives a save/load round trip bit for bit", "[result_file]") {
+    test::TempDir dir;
+    for (Method method : {Method::DeformationGradient, Method::Vertex}) {
+        for (bool motions : {false, true}) {
+            const Decomposition d = handBuilt(method, motions);
+            const std::string path = dir.file(std::string("result-") + methodName(method) + (motions ? "-m" : "") + ".sdg.h5");
+            saveDecomposition(path, d);
+            requireEqual(d, loadDecomposition(path));
+        }
+    }
+    // No temporary siblings are left behind.
+    for (const std::string& name : folderEntries(dir.path())) CHECK(name.find(".tmp-") == std::string::npos);
+    CHECK(folderEntries(dir.path()).size() == 4);
+}
+
+TEST_CASE("saving replaces an existing file", "[result_file]") {
+    test::TempDir dir;
+    const std::string path = dir.file("r.h5");
+    Decomposition first = handBuilt(Method::Vertex, false);
+    saveDecomposition(path, first);
+    Decomposition second = handBuilt(Method::DeformationGradient, true);
+    saveDecomposition(path, second);
+    requireEqual(second, loadDecomposition(path));
+    CHECK(folderEntries(dir.path()) == std::vector<std::string>{"r.h5"});
+}
+
+TEST_CASE("a failed save leaves the previous file intact", "[result_file]") {
+    test::TempDir dir;
+    const Decomposition d = handBuilt(Method::DeformationGradient, false);
+
+    SECTION("missing folder") {
+        const std::string path = dir.file("no-such-folder/r.h5");
+        try {
+            saveDecomposition(path, d);
+            FAIL("saving into a missing folder succeeded");
+        } catch (const Error& e) {
+            CHECK_THAT(e.what(), Catch::Contains(path));
+        }
+    }
+
+    SECTION("read-only folder") {
+        const std::string folder = dir.file("ro");
+        fs::create_directory(folder);
+        const std::string path = folder + "/r.h5";
+        saveDecomposition(path, d);
+        const std::string before = test::readText(path);
+        fs::permissions(folder, fs::perms::owner_read | fs::perms::owner_exec);
+        // As root, permissions do not stop writing; then the missing-folder case covers it.
+        const bool enforced = ::access(folder.c_str(), W_OK) != 0;
+        if (enforced) {
+            Decomposition other = handBuilt(Method::Vertex, true);
+            CHECK_THROWS_AS(saveDecomposition(path, other), Error);
+            CHECK(test::readText(path) == before);
+            CHECK(folderEntries(folder) == std::vector<std::string>{"r.h5"});
+        }
+        fs::permissions(folder, fs::perms::owner_all);
+        if (!enforced) WARN("running with write access to read-only folders (root?): read-only check skipped");
+    }
+
+    SECTION("inconsistent decomposition") {
+        const std::string path = dir.file("r.h5");
+        saveDecomposition(path, d);
+        const std::string before = test::readText(path);
+        Decomposition broken = d;
+        broken.solution.penalties.resize(3, 2);
+        try {
+            saveDecomposition(path, broken);
+            FAIL("saving an inconsistent decomposition succeeded");
+        } catch (const ParameterError& e) {
+            CHECK_THAT(e.what(), Catch::Contains("/lambda"));
+        }
+        CHECK(test::readText(path) == before);
+        CHECK(folderEntries(dir.path()) == std::vector<std::string>{"r.h5"});
+    }
+}
+
+TEST_CASE("damaged and foreign files give an InputError naming the file", "[result_file]") {
+    test::TempDir dir;
+    const std::string good = dir.file("good.h5");
+    saveDecomposition(good, handBuilt(Method::DeformationGradient, true));
+    const std::string contents = test::readText(good);
+
+    SECTION("truncated") {
+        const std::string path = dir.file("truncated.h5");
+        test::writeText(path, contents.substr(0, contents.size() / 2));
+        CHECK_THAT(inputErrorMessage([&] { loadDecomposition(path); }), Catch::Contains(path));
+    }
+    SECTION("every truncation length") {
+        // No cut may crash the loader or load silently.
+        const std::string path = dir.file("cut.h5");
+        for (size_t length : {size_t(0), size_t(7), size_t(100), size_t(512), size_t(2048), contents.size() - 1}) {
+            test::writeText(path, contents.substr(0, length));
+            CHECK_THAT(inputErrorMessage([&] { loadDecomposition(path); }), Catch::Contains(path));
+        }
+    }
+    SECTION("not HDF5") {
+        const std::string path = dir.file("text.h5");
+        test::writeText(path, "this is not an HDF5 file\n");
+        CHECK_THAT(inputErrorMessage([&] { loadDecomposition(path); }), Catch::Contains(path) && Catch::Contains("not an HDF5"));
+    }
+    SECTION("missing file") {
+        const std::string path = dir.file("missing.h5");
+        CHECK_THAT(inputErrorMessage([&] { loadDecomposition(path); }), Catch::Contains(path));
+    }
+    SECTION("the reference tool's files are foreign") {
+        const std::string path =
+            test::sharedPath("reference/splocs-cyl5k/reference-tool-files/components_K10.h5");
+        CHECK_THAT(inputErrorMessage([&] { loadDecomposition(path); }),
+                   Catch::Contains(path) && Catch::Contains("not a SparseDG result"));
+    }
+#ifdef SPARSEDG_TEST_HDF5
+    SECTION("a foreign HDF5 file with a random dataset") {
+        const std::string path = dir.file("foreign.h5");
+        H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+        const hid_t file = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+        REQUIRE(file >= 0);
+        const hsize_t dims[2] = {4, 5};
+        const hid_t space = H5Screate_simple(2, dims, nullptr);
+        const hid_t ds = H5Dcreate2(file, "random", H5T_IEEE_F64LE, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+        std::vector<double> data(20);
+        for (int i = 0; i < 20; ++i) data[i] = value(i);
+        H5Dwrite(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data());
+        H5Dclose(ds);
+        H5Sclose(space);
+        H5Fclose(file);
+        CHECK_THAT(inputErrorMessage([&] { loadDecomposition(path); }), Catch::Contains(path));
+    }
+    SECTION("a dataset with the wrong shape is named") {
+        // Replace /lambda (K x E) by a 3 x 2 one; then, in a fresh copy, drop /centres.
+        const std::string path = dir.file("shape.h5");
+        test::writeText(path, contents);
+        H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+        hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+        REQUIRE(file >= 0);
+        REQUIRE(H5Ldelete(file, "/lambda", H5P_DEFAULT) >= 0);
+        const hsize_t dims[2] = {3, 2};
+        const hid_t space = H5Screate_simple(2, dims, nullptr);
+        const hid_t ds = H5Dcreate2(file, "/lambda", H5T_IEEE_F64LE, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+        REQUIRE(ds >= 0);
+        H5Dclose(ds);
+        H5Sclose(space);
+        H5Fclose(file);
+        CHECK_THAT(inputErrorMessage([&] { loadDecomposition(path); }),
+                   Catch::Contains(path) && Catch::Contains("/lambda") && Catch::Contains("K x M"));
+
+        test::writeText(path, contents);
+        file = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+        REQUIRE(H5Ldelete(file, "/centres", H5P_DEFAULT) >= 0);
+        H5Fclose(file);
+        CHECK_THAT(inputErrorMessage([&] { loadDecomposition(path); }), Catch::Contains("/centres"));
+    }
+#endif
+}
+
+TEST_CASE("the reference tool's animation file loads as a sequence", "[result_file][splocs]") {
+    const std::string folder = test::sharedPath("reference/splocs-cyl5k");
+    const MeshSequence s = loadSplocsAnimation(folder + "/reference-tool-files/animation_input.h5");
+    REQUIRE(s.frameCount() == 40);
+    REQUIRE(s.vertexCount() == 5120);
+    REQUIRE(s.triangleCount() == 10112);
+    CHECK(s.frameNames.at(3) == "animation_input.h5 frame 3");
+
+    const PolygonMesh frame0 = readMeshFile(folder + "/frames/frame_000.obj");
+    REQUIRE(frame0.vertices.rows() == 5120);
+    CHECK((s.frames[0] - frame0.vertices).cwiseAbs().maxCoeff() < 1e-6);
+    CHECK(s.faces == triangulate(frame0.polygons));
+    const PolygonMesh frame39 = readMeshFile(folder + "/frames/frame_039.obj");
+    CHECK((s.frames[39] - frame39.vertices).cwiseAbs().maxCoeff() < 1e-6);
+
+    CHECK_THAT(inputErrorMessage([&] { loadSplocsAnimation(folder + "/reference-tool-files/no-such.h5"); }),
+               Catch::Contains("no-such.h5"));
+}
+
+TEST_CASE("vertex results export in the reference tool's components layout", "[result_file][splocs]") {
+    test::TempDir dir;
+    const Decomposition d = handBuilt(Method::Vertex, true);
+    const std::string path = dir.file("components.h5");
+    saveSplocsComponents(path, d);
+    CHECK(folderEntries(dir.path()) == std::vector<std::string>{"components.h5"});
+
+    // Not a result file, and refused for deformation-gradient results.
+    CHECK_THAT(inputErrorMessage([&] { loadDecomposition(path); }), Catch::Contains("not a SparseDG result"));
+    CHECK_THROWS_AS(saveSplocsComponents(dir.file("dg.h5"), handBuilt(Method::DeformationGradient, false)),
+                    ParameterError);
+    CHECK_FALSE(fs::exists(dir.file("dg.h5")));
+
+#ifdef SPARSEDG_TEST_HDF5
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+    const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+    REQUIRE(file >= 0);
+    auto read = [&](const char* name, hid_t memType, void* buffer, hid_t expectedFileType) {
+        const hid_t ds = H5Dopen2(file, name, H5P_DEFAULT);
+        REQUIRE(ds >= 0);
+        const hid_t type = H5Dget_type(ds);
+        CHECK(H5Tequal(type, expectedFileType) > 0);
+        const hid_t space = H5Dget_space(ds);
+        hsize_t dims[2] = {0, 0};
+        CHECK(H5Sget_simple_extent_ndims(space) == 2);
+        H5Sget_simple_extent_dims(space, dims, nullptr);
+        CHECK(dims[1] == 3);
+        REQUIRE(H5Dread(ds, memType, H5S_ALL, H5S_ALL, H5P_DEFAULT, buffer) >= 0);
+        H5Sclose(space);
+        H5Tclose(type);
+        H5Dclose(ds);
+    };
+    const Eigen::Index V = d.reference.rows();
+    Positions rest(V, 3), comp1(V, 3);
+    Eigen::Matrix<int64_t, Eigen::Dynamic, 3, Eigen::RowMajor> tris(d.faces.rows(), 3);
+    read("default", H5T_NATIVE_DOUBLE, rest.data(), H5T_IEEE_F64LE);
+    read("tris", H5T_NATIVE_INT64, tris.data(), H5T_STD_I64LE);
+    read("comp001", H5T_NATIVE_DOUBLE, comp1.data(), H5T_IEEE_F64LE);
+    CHECK(H5Lexists(file, "comp002", H5P_DEFAULT) > 0);
+    CHECK(H5Lexists(file, "comp003", H5P_DEFAULT) == 0);
+    H5Fclose(file);
+
+    const Positions expectedRest = d.normalization.toInput(d.reference);
+    CHECK(rest == expectedRest);
+    CHECK(tris == d.faces.cast<int64_t>());
+    for (Eigen::Index v = 0; v < V; ++v)
+        for (int j = 0; j < 3; ++j)
+            CHECK(comp1(v, j) - rest(v, j) ==
+                  Approx(d.solution.components(1, 3 * v + j) * d.normalization.scale).margin(1e-9));
+#endif
+}

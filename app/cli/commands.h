@@ -16,6 +16,7 @@ int runEvaluate(int argc, char** argv);
 int runInfo(int argc, char** argv);
 int runExport(int argc, char** argv);
 int runBench(int argc, char** argv);
+int runConvert(int argc, char** argv);
 
 // Options shared by decompose and evaluate (solver and pre-processing); method and K are
 // read by each command (single values for decompose, lists for evaluate).

@@ -19,6 +19,7 @@ const char* kUsage =
     "  sparsedg evaluate FOLDER [--train-every 10] [-K 5,10,20,50] [--method dg,vertex] [--csv OUT.csv]\n"
     "  sparsedg export RESULT.h5 -o FOLDER (--animation | --components [--weight 1] | --splocs FILE.h5)\n"
     "  sparsedg info RESULT.h5\n"
+    "  sparsedg convert FOLDER -o FILE.h5 | FILE.h5 -o FOLDER   frames to one HDF5 animation file and back\n"
     "  sparsedg bench [--suite quick|full] [--data NAME|FOLDER] [--synthetic T,F]   time the stages\n"
     "  sparsedg COMMAND --help                           options of one command\n";
 
@@ -37,6 +38,7 @@ int main(int argc, char** argv) {
         if (command == "evaluate") return sdg::cli::runEvaluate(argc, argv);
         if (command == "info") return sdg::cli::runInfo(argc, argv);
         if (command == "export") return sdg::cli::runExport(argc, argv);
+        if (command == "convert") return sdg::cli::runConvert(argc, argv);
         if (command == "bench") return sdg::cli::runBench(argc, argv);
         std::fprintf(stderr, "sparsedg: unknown command '%s'\n\n%s", command.c_str(), kUsage);
         return 2;

@@ -164,9 +164,11 @@ public:
     void int32s(const std::string& name, const std::vector<hsize_t>& dims, const int32_t* data) {
         dataset(name, H5T_STD_I32LE, H5T_NATIVE_INT32, dims, data, false);
     }
-    void int64s(const std::string& name, const std::vector<hsize_t>& dims, const int64_t* data) {
-        dataset(name, H5T_STD_I64LE, H5T_NATIVE_INT64, dims, data, false);
+    void int64s(const std::string& name, const std::vector<hsize_t>& dims, const int64_t* data, bool compress = false) {
+        dataset(name, H5T_STD_I64LE, H5T_NATIVE_INT64, dims, data, compress);
     }
+    // Deflate level of compressed datasets: 1 (fast) for results, 9 for archived animations.
+    void setDeflateLevel(unsigned level) { deflateLevel_ = level; }
     void strings(const std::string& name, const std::vector<std::string>& values) {
         size_t width = 1;
         for (const auto& v : values) width = std::max(width, v.size());
@@ -228,7 +230,7 @@ private:
             }
             const bool deflate = compress && count >= 4096 && filterAvailable(H5Z_FILTER_DEFLATE);
             if (H5Pset_chunk(create.get(), static_cast<int>(chunk.size()), chunk.data()) < 0 ||
-                (deflate && (H5Pset_shuffle(create.get()) < 0 || H5Pset_deflate(create.get(), 1) < 0)) ||
+                (deflate && (H5Pset_shuffle(create.get()) < 0 || H5Pset_deflate(create.get(), deflateLevel_) < 0)) ||
                 H5Pset_fletcher32(create.get()) < 0)
                 fail("dataset " + name + " (filters)");
         } else if (dims.empty() && H5Pset_layout(create.get(), H5D_COMPACT) < 0) {
@@ -245,6 +247,7 @@ private:
 
     hid_t file_;
     std::string path_;
+    unsigned deflateLevel_ = 1;
 };
 
 // Creates "<path>.tmp-XXXXXX" next to the target (O_EXCL, permissions from the umask).
@@ -823,6 +826,29 @@ void saveSplocsComponents(const std::string& path, const Decomposition& d) {
             std::snprintf(name, sizeof(name), "/comp%03d", k);
             out.doubles(name, {dims[0], dims[1]}, shape.data());
         }
+    });
+}
+
+void saveSplocsAnimation(const std::string& path, const MeshSequence& sequence) {
+    const Eigen::Index F = sequence.frameCount(), N = sequence.vertexCount();
+    if (F == 0 || N == 0) throw ParameterError("cannot save " + path + ": the sequence has no frames or no vertices");
+    // F x N x 3 row-major: frame after frame, each N x 3 row-major like Positions.
+    std::vector<double> verts(static_cast<size_t>(F) * static_cast<size_t>(N) * 3);
+    for (Eigen::Index f = 0; f < F; ++f) {
+        const Positions& p = sequence.frames[static_cast<size_t>(f)];
+        if (p.rows() != N)
+            throw ParameterError("cannot save " + path + ": frame " + std::to_string(f) + " has " + std::to_string(p.rows()) +
+                                 " vertices, frame 0 has " + std::to_string(N));
+        std::copy(p.data(), p.data() + N * 3, verts.begin() + f * N * 3);
+    }
+    const Eigen::Matrix<int64_t, Eigen::Dynamic, 3, Eigen::RowMajor> tris = sequence.faces.cast<int64_t>();
+
+    std::lock_guard<std::mutex> lock(hdf5Mutex());
+    silenceHdf5();
+    writeHdf5Atomically(path, [&](Writer& out) {
+        out.setDeflateLevel(9);  // archived data: size matters more than the seconds of writing
+        out.doubles("/verts", {static_cast<hsize_t>(F), static_cast<hsize_t>(N), 3}, verts.data(), true);
+        out.int64s("/tris", {static_cast<hsize_t>(tris.rows()), 3}, tris.data(), true);
     });
 }
 

@@ -15,6 +15,8 @@ Decomposition loadDecomposition(const std::string& path);
 
 // Reference SPLOCS tool: animation file (`verts` F x N x 3, `tris` M x 3).
 MeshSequence loadSplocsAnimation(const std::string& path);
+// Writes that layout: `verts` float64 (bit for bit, shuffle + deflate), `tris` int64; atomic.
+void saveSplocsAnimation(const std::string& path, const MeshSequence& sequence);
 // Reference SPLOCS tool: components file (`default`, `tris`, `comp000`...), vertex-mode results only.
 void saveSplocsComponents(const std::string& path, const Decomposition& decomposition);
 

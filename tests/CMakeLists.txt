@@ -3,8 +3,6 @@
 find_package(Catch2 2.13 REQUIRED)
 include(Catch)
 
-set(SPARSEDG_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "The shared data and reference folder")
-
 # Tests read HDF5 files directly (the library links it privately).
 set(HDF5_PREFER_PARALLEL OFF)
 find_package(HDF5 REQUIRED COMPONENTS C)
@@ -14,7 +12,6 @@ add_library(sparsedg_test_support STATIC catch_main.cpp support.cpp)
 target_link_libraries(sparsedg_test_support PUBLIC sparsedg Catch2::Catch2 ${HDF5_C_LIBRARIES} PRIVATE sparsedg_warnings)
 target_include_directories(sparsedg_test_support SYSTEM PUBLIC ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})
 target_compile_definitions(sparsedg_test_support PRIVATE
-  SPARSEDG_SHARED_DIR="${SPARSEDG_SHARED_DIR}"
   SPARSEDG_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   SPARSEDG_CLI="$<TARGET_FILE:sparsedg_cli>")
 add_dependencies(sparsedg_test_support sparsedg_cli)

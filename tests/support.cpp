@@ -1,6 +1,12 @@
 #include "support.h"
 
+#include "sparsedg/io/mesh_io.h"
+#include "sparsedg/io/result_file.h"
+#include "sparsedg/io/sequence_loader.h"
+
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -14,8 +20,20 @@ namespace fs = std::filesystem;
 
 namespace sdg::test {
 
-std::string sharedPath(const std::string& relative) { return std::string(SPARSEDG_SHARED_DIR) + "/" + relative; }
+std::string dataPath(const std::string& relative) { return std::string(SPARSEDG_SOURCE_DIR) + "/data/" + relative; }
 std::string sourcePath(const std::string& relative) { return std::string(SPARSEDG_SOURCE_DIR) + "/" + relative; }
+
+const MeshSequence& dataSequence(const std::string& name) {
+    static std::map<std::string, MeshSequence> loaded;
+    auto it = loaded.find(name);
+    if (it == loaded.end()) it = loaded.emplace(name, loadSplocsAnimation(dataPath(name + "/" + name + ".h5"))).first;
+    return it->second;
+}
+
+TriangleMesh dataFrame(const std::string& name, int frame) {
+    const MeshSequence& s = dataSequence(name);
+    return {s.frames.at(static_cast<size_t>(frame)), s.faces};
+}
 
 TempDir::TempDir() {
     static std::mt19937_64 rng(std::random_device{}());
@@ -100,6 +118,59 @@ TriangleMesh grid(double sx, double sy, int nx, int ny) {
             mesh.faces.row(k++) << a, d, c;
         }
     return mesh;
+}
+
+MeshSequence articulatedTube(int frames, int around, int rings) {
+    const double radius = 0.1, length = 1.0, dz = length / (rings - 1), width = 0.08;
+    const double joint1 = length / 3, joint2 = 2 * length / 3;
+    Triangles faces(2 * around * (rings - 1), 3);
+    int k = 0;
+    for (int r = 0; r + 1 < rings; ++r)
+        for (int a = 0; a < around; ++a) {
+            const int v00 = r * around + a, v01 = r * around + (a + 1) % around;
+            const int v10 = v00 + around, v11 = v01 + around;
+            faces.row(k++) << v00, v01, v11;
+            faces.row(k++) << v00, v11, v10;
+        }
+    // Bend angle along the tube: each joint adds its angle smoothly over +-width around it.
+    auto smooth = [&](double z, double joint) {
+        const double t = std::clamp((z - joint + width) / (2 * width), 0.0, 1.0);
+        return t * t * (3 - 2 * t);
+    };
+    std::vector<Positions> out;
+    std::vector<std::string> names;
+    for (int f = 0; f < frames; ++f) {
+        const double phase = frames > 1 ? static_cast<double>(f) / (frames - 1) : 0.0;
+        const double angle1 = 1.2 * std::sin(M_PI * phase), angle2 = -0.9 * std::sin(2 * M_PI * phase);
+        auto bend = [&](double z) { return angle1 * smooth(z, joint1) + angle2 * smooth(z, joint2); };
+        Positions x(around * rings, 3);
+        Eigen::Vector3d centre(0, 0, 0);
+        for (int r = 0; r < rings; ++r) {
+            const double z = r * dz;
+            if (r > 0) {  // the centre line keeps its length: step along the mid-segment direction
+                const double mid = bend(z - 0.5 * dz);
+                centre += dz * Eigen::Vector3d(0, -std::sin(mid), std::cos(mid));
+            }
+            const double b = bend(z);
+            const Eigen::Vector3d across(0, std::cos(b), std::sin(b));  // ring plane: x and this
+            for (int a = 0; a < around; ++a) {
+                const double phi = 2 * M_PI * a / around;
+                x.row(r * around + a) = (centre + radius * (std::cos(phi) * Eigen::Vector3d::UnitX() + std::sin(phi) * across)).transpose();
+            }
+        }
+        out.push_back(std::move(x));
+        names.push_back("articulated tube frame " + std::to_string(f));
+    }
+    return makeSequence(std::move(faces), std::move(out), std::move(names));
+}
+
+void writeObjFrames(const MeshSequence& sequence, const std::string& folder) {
+    fs::create_directories(folder);
+    for (int f = 0; f < sequence.frameCount(); ++f) {
+        char name[32];
+        std::snprintf(name, sizeof name, "frame_%03d.obj", f);
+        writeObj((fs::path(folder) / name).string(), sequence.frames[f], sequence.faces);
+    }
 }
 
 TriangleMesh box(double sx, double sy, double sz, int nx, int ny, int nz) {

@@ -1,5 +1,5 @@
 #pragma once
-// Helpers shared by the tests: paths to the shared data, temporary folders, small meshes.
+// Helpers shared by the tests: paths to the repository's data, temporary folders, small meshes.
 #include <catch2/catch.hpp>
 #include <string>
 
@@ -8,9 +8,14 @@
 
 namespace sdg::test {
 
-// ../shared/<relative>; skips nothing: the shared folder is part of the test contract.
-std::string sharedPath(const std::string& relative);
+// <source>/data/<relative>: the data sets and reference values that ship with the repository
+// (data/README.md). Nothing is skipped when a file is missing: the data is part of the tests.
+std::string dataPath(const std::string& relative);
 std::string sourcePath(const std::string& relative);
+// The data set data/<name>/<name>.h5 (reference SPLOCS animation layout), loaded once per process.
+const MeshSequence& dataSequence(const std::string& name);
+// Frame `frame` of that data set as a mesh (the sequence's shared faces).
+TriangleMesh dataFrame(const std::string& name, int frame);
 
 // A fresh empty folder under the system temp dir, removed when the object dies.
 class TempDir {
@@ -35,6 +40,12 @@ TriangleMesh icosphere(int subdivisions);
 TriangleMesh box(double sx, double sy, double sz, int nx, int ny, int nz);
 // Open grid in the z = 0 plane, [0,sx] x [0,sy], nx x ny cells.
 TriangleMesh grid(double sx, double sy, int nx, int ny);
+// An articulated limb: an open tube of `around` x `rings` vertices (radius 0.1, length 1 along
+// z) with two smooth joints at a third and two thirds of its length that bend by different,
+// frame-dependent angles; frame 0 is straight. Stands in for a posed character limb.
+MeshSequence articulatedTube(int frames, int around = 64, int rings = 80);
+// Writes the frames as <folder>/frame_000.obj ... (folder created; full precision, exact round trip).
+void writeObjFrames(const MeshSequence& sequence, const std::string& folder);
 
 // The message of the InputError thrown by f (fails the test if none is thrown).
 template <typename F>

@@ -1,4 +1,4 @@
-// sparsedg bench: the stages of a decomposition timed one by one on shared and synthetic data
+// sparsedg bench: the stages of a decomposition timed one by one on the repository's and synthetic data
 // (PERFORMANCE.md). Every row: data, N, F, K, iterations, threads, wall time (median of the
 // repeats, with min-max), CPU time, peak memory of the row, and for decompositions the objective.
 #include <omp.h>
@@ -50,8 +50,9 @@ const char* kHelp =
     "                          d 0.1-0.5, decomposition 10 iterations. full: the same with the paper's\n"
     "                          100 iterations for both component solvers (the reference schedule and\n"
     "                          fast), and the synthetic Face-size sequence 46853,384, K=50, 50 iterations\n"
-    "  --data NAME|FOLDER      one data set instead of a suite: a name in the shared folder\n"
-    "                          (splocs-cyl5k, ict-facehead, dembones-bone, ...) or a folder of frames\n"
+    "  --data NAME|FOLDER|FILE.h5  one data set instead of a suite: a name in the data folder\n"
+    "                          (splocs-cyl5k, ict-facehead, dembones-bone), a folder of frames or an\n"
+    "                          HDF5 animation file\n"
     "  --synthetic T,F         a synthetic deforming grid of T triangles and F frames (smooth random\n"
     "                          local bumps) instead of a suite (default K 50, 50 iterations, dg)\n"
     "  --method dg|vertex, -K N, --dmin D, --dmax D, --iterations N, --compat\n"
@@ -59,7 +60,8 @@ const char* kHelp =
     "                          0.7, 10 iterations; tolerance 0, so every run does all iterations)\n"
     "  --component-solver admm|fast|both   solver(s) of the whole decomposition (default: both for\n"
     "                          --data; fast for --synthetic; compat runs use the reference ADMM)\n"
-    "  --shared DIR            the shared data folder (default: ../shared, else /work/shared)\n"
+    "  --data-dir DIR          the data folder holding NAME/NAME.h5 (default: the source tree's data/,\n"
+    "                          " SPARSEDG_DATA_DIR ")\n"
     "  --threads N             threads (default: all cores)\n"
     "  --repeats R             repeats of every stage row (default 3; the median is printed)\n"
     "  --decompose-repeats R   repeats of whole decompositions (default 1)\n"
@@ -167,27 +169,17 @@ std::string format(const char* fmt, double a, double b = 0, double c = 0, double
 // ---------------------------------------------------------------------------------------------
 // Data
 
-std::string findShared(const std::string& given) {
-    if (!given.empty()) {
-        if (!fs::is_directory(given)) throw ParameterError("--shared " + given + ": no such folder");
-        return given;
-    }
-    for (const char* candidate : {"../shared", "/work/shared"})
-        if (fs::is_directory(fs::path(candidate) / "data") || fs::is_directory(fs::path(candidate) / "reference"))
-            return candidate;
-    throw ParameterError(
-        "the shared data folder was not found (tried ../shared and /work/shared); give it with --shared DIR");
-}
-
-// A data name in the shared folder, or a folder of frames.
-std::string resolveData(const std::string& name, const std::string& sharedGiven) {
+// A folder of frames, an HDF5 animation file, or the name of a data set: DIR/NAME/NAME.h5 in
+// the data folder (the repository's data/ unless --data-dir says otherwise).
+std::string resolveData(const std::string& name, const std::string& dataDirGiven) {
     if (fs::is_directory(name) && !listFrameFiles(name).empty()) return name;
-    const std::string shared = findShared(sharedGiven);
-    for (const fs::path& p : {fs::path(shared) / "data" / name, fs::path(shared) / "reference" / name / "frames",
-                              fs::path(shared) / "reference" / name})
-        if (fs::is_directory(p)) return p.string();
-    throw ParameterError("no data set '" + name + "': not a folder, and not in " + shared + "/data or " + shared +
-                         "/reference");
+    if (fs::is_regular_file(name)) return name;
+    const std::string dataDir = dataDirGiven.empty() ? std::string(SPARSEDG_DATA_DIR) : dataDirGiven;
+    if (!fs::is_directory(dataDir))
+        throw ParameterError("the data folder " + dataDir + " does not exist; give it with --data-dir DIR");
+    const fs::path file = fs::path(dataDir) / name / (name + ".h5");
+    if (fs::is_regular_file(file)) return file.string();
+    throw ParameterError("no data set '" + name + "': not a folder of frames or a file, and no " + file.string());
 }
 
 // A grid of about T triangles (2 per cell, plus ears on the bottom edge to hit T exactly) in
@@ -314,7 +306,7 @@ void runCase(const Case& c, int repeats, int decomposeRepeats) {
         RowInfo r = info;
         r.stage = c.folder.empty() ? "generate synthetic" : "load frames";
         const Timing t = measure(c.folder.empty() ? 1 : repeats, [&](int) {
-            sequence = c.folder.empty() ? syntheticSequence(c.synthTriangles, c.synthFrames) : loadSequenceFolder(c.folder);
+            sequence = c.folder.empty() ? syntheticSequence(c.synthTriangles, c.synthFrames) : loadInput(c.folder, {});
         });
         r.n = vertexMode ? sequence.vertexCount() : sequence.triangleCount();
         r.frames = sequence.frameCount();
@@ -540,7 +532,7 @@ void runCase(const Case& c, int repeats, int decomposeRepeats) {
 int runBench(int argc, char** argv) {
     const Arguments args(argc, argv, 2, {"--help", "--compat", "--no-stages"},
                          {"--suite", "--data", "--synthetic", "--method", "--components", "--dmin", "--dmax", "--iterations",
-                          "--component-solver", "--shared", "--threads", "--repeats", "--decompose-repeats"},
+                          "--component-solver", "--data-dir", "--threads", "--repeats", "--decompose-repeats"},
                          {{"-K", "--components"}, {"-h", "--help"}});
     if (args.has("--help")) {
         std::fputs(kHelp, stdout);
@@ -555,7 +547,7 @@ int runBench(int argc, char** argv) {
     if (repeats < 1 || decomposeRepeats < 1) throw ParameterError("--repeats and --decompose-repeats must be at least 1");
     const std::string suite = args.text("--suite", "quick");
     if (suite != "quick" && suite != "full") throw ParameterError("--suite expects quick or full, got '" + suite + "'");
-    const std::string sharedGiven = args.text("--shared");
+    const std::string dataDirGiven = args.text("--data-dir");
 
     std::vector<ComponentSolver> chosen;
     if (args.has("--component-solver")) {
@@ -580,9 +572,10 @@ int runBench(int argc, char** argv) {
             c.label = "synthetic " + std::to_string(tf[0]) + "x" + std::to_string(tf[1]);
             c.solvers = chosen.empty() ? std::vector<ComponentSolver>{ComponentSolver::Fast} : chosen;
         } else {
-            c.folder = resolveData(args.text("--data"), sharedGiven);
+            c.folder = resolveData(args.text("--data"), dataDirGiven);
             c.label = fs::path(args.text("--data")).filename().string();
             if (c.label == "frames") c.label = fs::path(args.text("--data")).parent_path().filename().string();
+            if (fs::path(c.label).extension() == ".h5") c.label = fs::path(c.label).stem().string();
             c.solvers = chosen.empty() ? std::vector<ComponentSolver>{ComponentSolver::Admm, ComponentSolver::Fast} : chosen;
         }
         c.label += std::string(" ") + methodName(method) + (c.settings.solver.compat ? " compat" : "");
@@ -592,13 +585,13 @@ int runBench(int argc, char** argv) {
     } else {
         const bool full = suite == "full";
         Case cyl;
-        cyl.folder = resolveData("splocs-cyl5k", sharedGiven);
+        cyl.folder = resolveData("splocs-cyl5k", dataDirGiven);
         cyl.label = "splocs-cyl5k vertex cmp";
         cyl.settings = makeSettings(Method::Vertex, 50, 0.1, 0.7, 10, true);
         cyl.solvers = {ComponentSolver::Admm};
         cases.push_back(cyl);
         Case ict;
-        ict.folder = resolveData("ict-facehead", sharedGiven);
+        ict.folder = resolveData("ict-facehead", dataDirGiven);
         ict.label = "ict-facehead dg";
         ict.settings = makeSettings(Method::DeformationGradient, 100, 0.1, 0.5, full ? 100 : 10, false);
         ict.solvers = full ? std::vector<ComponentSolver>{ComponentSolver::Admm, ComponentSolver::Fast}

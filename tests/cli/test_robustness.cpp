@@ -47,7 +47,8 @@ TEST_CASE("the input frames are never modified", "[robustness]") {
 
 TEST_CASE("Ctrl-C stops a decomposition, writes nothing and keeps the previous result", "[robustness][cli]") {
     test::TempDir dir;
-    copyFrames(test::sharedPath("data/cactus-poses"), dir.file("frames"), 1);
+    // Small enough that the steps between two progress reports stay short on a loaded machine.
+    test::writeObjFrames(test::articulatedTube(19, 32, 40), dir.file("frames"));  // 2,496 triangles
     const std::string result = dir.file("result.h5");
     test::writeText(result, "the previous result");
     const pid_t child = fork();

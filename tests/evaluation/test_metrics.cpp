@@ -39,7 +39,7 @@ struct Expected {
     double sted, stedC1, spatial, temporal;
 };
 
-// shared/reference/sted/expected.json
+// data/sted/expected.json
 const Expected kReference[] = {
     {"sted_test1", 12, 162, 0.0278626044426926, 0.0634680952263829, 0.02786260395, 0.05702520857},
     {"sted_test2", 30, 63, 0.0646704607467332, 0.150107565791128, 0.06467045956, 0.1354622197},
@@ -66,7 +66,7 @@ TriangleMesh equilateral() {
 TEST_CASE("STED matches the values printed by the authors' tool", "[metrics][sted]") {
     for (const Expected& e : kReference) {
         SECTION(e.name) {
-            const std::string base = test::sharedPath(std::string("reference/sted/") + e.name);
+            const std::string base = test::dataPath(std::string("sted/") + e.name);
             const FrameSet orig = readFolder(base + "/orig");
             const FrameSet dist = readFolder(base + "/dist");
             REQUIRE(orig.frames.size() == static_cast<size_t>(e.frames));

@@ -50,7 +50,7 @@ void checkPolar(const Eigen::Matrix3d& j, const Eigen::Vector3d& n, const std::s
     CHECK((j * t2 - u * polar.stretch * t2).norm() < 1e-12 * scale);
 }
 
-PolygonMesh readShared(const std::string& relative) { return readMeshFile(test::sharedPath(relative)); }
+TriangleMesh boneFrame(int frame) { return test::dataFrame("dembones-bone", frame); }
 
 Features readReferenceFeatures(const std::string& path) {
     std::ifstream in(path);
@@ -245,15 +245,15 @@ TEST_CASE("frame and feature sizes are checked", "[deformation_gradient]") {
 }
 
 TEST_CASE("dembones-bone features match the independent reference", "[deformation_gradient][data]") {
-    const PolygonMesh reference = readShared("data/dembones-bone/frame_000.obj");
-    const Triangles faces = triangulate(reference.polygons);
+    const TriangleMesh reference = boneFrame(0);
+    const Triangles& faces = reference.faces;
     const DeformationGradients dg(reference.vertices, faces);
 
     const double frame0 = dg.features(reference.vertices).cwiseAbs().maxCoeff();
     WARN("frame 0 max |q| = " << frame0);
     CHECK(frame0 < 1e-14);
 
-    // max_abs_q, max_angle_rad and median_angle_rad from shared/reference/dg-features/expected.json.
+    // max_abs_q, max_angle_rad and median_angle_rad from data/dg-features/expected.json.
     struct Expected {
         const char* frame;
         double maxAbsQ, maxAngle, medianAngle;
@@ -261,11 +261,11 @@ TEST_CASE("dembones-bone features match the independent reference", "[deformatio
     for (const auto& [frame, maxAbsQ, maxAngle, medianAngle] :
          {Expected{"100", 1.2018981101380122, 1.6440180068464458, 0.5471399795785552},
           Expected{"250", 1.6003752969550538, 1.6045408108237733, 1.5764585616012674}}) {
-        const PolygonMesh mesh = readShared(std::string("data/dembones-bone/frame_") + frame + ".obj");
-        REQUIRE(triangulate(mesh.polygons) == faces);
+        const TriangleMesh mesh = boneFrame(std::stoi(frame));
+        REQUIRE(mesh.faces == faces);
         const Features q = dg.features(mesh.vertices);
         const Features expected = readReferenceFeatures(
-            test::sharedPath(std::string("reference/dg-features/dembones-bone_frame_") + frame + "_q.txt"));
+            test::dataPath(std::string("dg-features/dembones-bone_frame_") + frame + "_q.txt"));
         REQUIRE(expected.rows() == q.rows());
         const double error = (q - expected).cwiseAbs().maxCoeff();
         WARN("frame " << frame << ": max |q - reference| = " << error << ", max |q| = " << q.cwiseAbs().maxCoeff());

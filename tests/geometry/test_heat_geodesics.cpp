@@ -21,7 +21,7 @@
 using namespace sdg;
 using sdg::test::grid;
 using sdg::test::icosphere;
-using sdg::test::sharedPath;
+using sdg::test::dataPath;
 
 namespace {
 
@@ -54,11 +54,6 @@ TriangleMesh twoCopies(const TriangleMesh& mesh, const Eigen::RowVector3d& offse
     both.faces.topRows(F) = mesh.faces;
     both.faces.bottomRows(F) = mesh.faces.array() + V;
     return both;
-}
-
-TriangleMesh readTriangleMesh(const std::string& path) {
-    PolygonMesh polygons = readMeshFile(path);
-    return {polygons.vertices, triangulate(polygons.polygons)};
 }
 
 }  // namespace
@@ -240,11 +235,11 @@ TEST_CASE("out-of-range sources are parameter errors", "[heat_geodesics]") {
 }
 
 TEST_CASE("compat mode reproduces the reference SPLOCS distances on splocs-cyl5k", "[heat_geodesics]") {
-    const TriangleMesh mesh = readTriangleMesh(sharedPath("reference/splocs-cyl5k/frames/frame_000.obj"));
+    const TriangleMesh mesh = sdg::test::dataFrame("splocs-cyl5k", 0);
     REQUIRE(mesh.vertices.rows() == 5120);
     REQUIRE(mesh.faces.rows() == 10112);
 
-    std::ifstream in(sharedPath("reference/splocs-cyl5k/geodesic_from_vertex0.txt"));
+    std::ifstream in(dataPath("splocs-cyl5k/geodesic_from_vertex0.txt"));
     REQUIRE(in);
     std::vector<double> reference;
     std::string line;
@@ -278,7 +273,7 @@ TEST_CASE("compat mode reproduces the reference SPLOCS distances on splocs-cyl5k
 
 // Hidden: timing of the decomposition's use case. Run with "[.benchmark]".
 TEST_CASE("timing on the split mesh of ict-facehead", "[.benchmark]") {
-    const TriangleMesh mesh = readTriangleMesh(sharedPath("data/ict-facehead/frame_000.obj"));
+    const TriangleMesh mesh = sdg::test::dataFrame("ict-facehead", 0);
     using Clock = std::chrono::steady_clock;
     const auto start = Clock::now();
     TriangleGeodesics geodesics(mesh.vertices, mesh.faces);

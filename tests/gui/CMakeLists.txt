@@ -10,7 +10,7 @@ set_target_properties(test_studio_gui PROPERTIES AUTOMOC ON)
 target_link_libraries(test_studio_gui PRIVATE sparsedg_studio_lib Qt6::Test sparsedg_warnings)
 target_compile_definitions(test_studio_gui PRIVATE
   SPARSEDG_EXAMPLE_DIR="${PROJECT_SOURCE_DIR}/resources/example"
-  SPARSEDG_SHARED_DIR="${SPARSEDG_SHARED_DIR}")
+  SPARSEDG_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 
 set(GUI_TESTS
   openSequenceAndDecompose

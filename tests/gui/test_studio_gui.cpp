@@ -42,6 +42,7 @@
 #include "settings_dock.h"
 #include "slider_benchmark.h"
 #include "sparsedg/io/mesh_io.h"
+#include "sparsedg/io/result_file.h"
 #include "sparsedg/model/pose_model.h"
 #include "startup_options.h"
 #include "timeline_dock.h"
@@ -523,8 +524,14 @@ private slots:
     }
 
     void sliderUpdateRateIctFacehead() {
-        const QString folder = QStringLiteral(SPARSEDG_SHARED_DIR) + QStringLiteral("/data/ict-facehead");
-        if (!QFileInfo(folder).isDir()) QSKIP("shared/data/ict-facehead is not available");
+        // The studio opens folders of frames: unpack the repository's HDF5 copy into one.
+        QTemporaryDir dir;
+        QVERIFY(dir.isValid());
+        const QString folder = dir.path();
+        const sdg::MeshSequence face = sdg::loadSplocsAnimation(SPARSEDG_DATA_DIR "/ict-facehead/ict-facehead.h5");
+        for (int f = 0; f < face.frameCount(); ++f)
+            sdg::writeObj(QDir(folder).filePath(QString::fromStdString(sdg::numberedObjName("frame", f, face.frameCount()))).toStdString(),
+                          face.frames[f], face.faces);
         auto window = newWindow();
         QVERIFY(openFolder(*window, folder));
         QVERIFY(decompose(*window, 10, 2));

@@ -321,8 +321,8 @@ TEST_CASE("readMeshFile: extensions, unreadable, empty and binary files", "[mesh
     REQUIRE(test::inputErrorOf([&] { readMeshFile(dir.file("folder.obj")); }).find("folder") != std::string::npos);
 }
 
-TEST_CASE("shared OFF reference frame", "[mesh_io]") {
-    PolygonMesh m = readMeshFile(test::sharedPath("reference/sted/sted_test1/orig/frame_0000.off"));
+TEST_CASE("an OFF reference frame of the STED data", "[mesh_io]") {
+    PolygonMesh m = readMeshFile(test::dataPath("sted/sted_test1/orig/frame_0000.off"));
     REQUIRE(m.vertices.rows() == 162);
     REQUIRE(m.polygons.size() == 320);
     REQUIRE(m.vertices(0, 0) == -1.5771933363574009);

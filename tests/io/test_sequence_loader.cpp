@@ -69,15 +69,22 @@ TEST_CASE("listFrameFiles: missing, not a folder, no mesh files", "[sequence_loa
     REQUIRE_THROWS_AS(loadSequenceFolder(dir.path()), InputError);
 }
 
-TEST_CASE("cactus poses load with the expected sizes", "[sequence_loader]") {
+TEST_CASE("an articulated limb's frames load bit for bit, with one progress report per frame", "[sequence_loader]") {
+    test::TempDir dir;
+    const MeshSequence written = test::articulatedTube(19, 48, 60);
+    test::writeObjFrames(written, dir.path());
     std::vector<ProgressInfo> reports;
-    MeshSequence s = loadSequenceFolder(test::sharedPath("data/cactus-poses"), [&](const ProgressInfo& p) {
+    MeshSequence s = loadSequenceFolder(dir.path(), [&](const ProgressInfo& p) {
         reports.push_back(p);
         return true;
     });
     REQUIRE(s.frameCount() == 19);
-    REQUIRE(s.vertexCount() == 5261);
-    REQUIRE(s.triangleCount() == 10518);
+    REQUIRE(s.vertexCount() == 48 * 60);
+    REQUIRE(s.triangleCount() == 2 * 48 * 59);
+    REQUIRE(s.faces == written.faces);
+    for (int f = 0; f < 19; ++f) REQUIRE(s.frames[f] == written.frames[f]);  // 17 digits: exact round trip
+    // The joints bend: the free end moves away from the straight pose.
+    REQUIRE((s.frames[9].row(s.vertexCount() - 1) - s.frames[0].row(s.vertexCount() - 1)).norm() > 0.2);
     REQUIRE(s.frameNames.size() == 19);
     REQUIRE(fs::path(s.frameNames[0]).filename() == "frame_000.obj");
     REQUIRE(fs::path(s.frameNames[18]).filename() == "frame_018.obj");

@@ -37,7 +37,7 @@ Positions readPositions(const std::string& path, const std::string& name) {
 }  // namespace
 
 TEST_CASE("the reference tool's files: animation in, components out, as the tool wrote them", "[interop]") {
-    const std::string tool = test::sharedPath("reference/splocs-cyl5k/reference-tool-files/");
+    const std::string tool = test::dataPath("splocs-cyl5k/reference-tool-files/");
     const MeshSequence seq = loadSplocsAnimation(tool + "animation_input.h5");
     DecompositionSettings s;
     s.setPaperMode();

@@ -14,8 +14,7 @@ using namespace sdg;
 namespace {
 
 const MeshSequence& bone() {
-    static const MeshSequence s = loadSequenceFolder(test::sharedPath("data/dembones-bone"));
-    return s;
+    return test::dataSequence("dembones-bone");
 }
 
 // dembones-bone plus a rotation growing from 0 to 360 degrees about a tilted axis and a drift

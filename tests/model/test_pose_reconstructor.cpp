@@ -22,21 +22,13 @@ double diagonal(const Positions& x) { return (x.colwise().maxCoeff() - x.colwise
 
 double maxVertexError(const Positions& a, const Positions& b) { return (a - b).rowwise().norm().maxCoeff(); }
 
-std::string frameFile(const std::string& dataset, int frame) {
-    char name[32];
-    std::snprintf(name, sizeof name, "frame_%03d.obj", frame);
-    return test::sharedPath("data/" + dataset + "/" + name);
-}
-
+// The first `count` frames of a data set in data/.
 MeshSequence loadFrames(const std::string& dataset, int count) {
+    const MeshSequence& all = test::dataSequence(dataset);
+    REQUIRE(all.frameCount() >= count);
     MeshSequence sequence;
-    for (int f = 0; f < count; ++f) {
-        const PolygonMesh mesh = readMeshFile(frameFile(dataset, f));
-        const Triangles faces = triangulate(mesh.polygons);
-        if (f == 0) sequence.faces = faces;
-        REQUIRE(faces == sequence.faces);
-        sequence.frames.push_back(mesh.vertices);
-    }
+    sequence.faces = all.faces;
+    sequence.frames.assign(all.frames.begin(), all.frames.begin() + count);
     return sequence;
 }
 
@@ -87,8 +79,8 @@ TEST_CASE("every dembones-bone frame is reconstructed from its own features", "[
 }
 
 TEST_CASE("the reference's own features give the reference", "[pose_reconstructor][data]") {
-    const PolygonMesh mesh = readMeshFile(frameFile("dembones-bone", 0));
-    const Triangles faces = triangulate(mesh.polygons);
+    const TriangleMesh mesh = test::dataFrame("dembones-bone", 0);
+    const Triangles& faces = mesh.faces;
     const PoseReconstructor reconstructor(mesh.vertices, faces);
     const double diag = diagonal(mesh.vertices);
     const Features own = reconstructor.gradientOperator().features(mesh.vertices);

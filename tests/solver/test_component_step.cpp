@@ -227,7 +227,7 @@ TEST_CASE("AVX2 and baseline kernels agree", "[component][simd]") {
 }
 
 TEST_CASE("compat trace on splocs-cyl5k with the baseline kernels too", "[component][reference]") {
-    const MeshSequence seq = loadSequenceFolder(test::sharedPath("reference/splocs-cyl5k/frames"));
+    const MeshSequence seq = test::dataSequence("splocs-cyl5k");
     DecompositionSettings s;
     s.setPaperMode();
     s.method = Method::Vertex;
@@ -272,7 +272,7 @@ TEST_CASE("the fast schedule ends no higher than the reference schedule", "[comp
         CHECK(fast <= reference);
     }
     SECTION("splocs-cyl5k, vertex displacements, default mode, K = 20, 10 iterations") {
-        const MeshSequence seq = loadSequenceFolder(test::sharedPath("reference/splocs-cyl5k/frames"));
+        const MeshSequence seq = test::dataSequence("splocs-cyl5k");
         DecompositionSettings s;
         s.method = Method::Vertex;
         s.solver.components = 20;

@@ -21,7 +21,7 @@ namespace {
 
 // The objective trace for K10 or K50 from the reference's expected.json.
 std::vector<double> referenceTrace(const std::string& key) {
-    const std::string json = test::readText(test::sharedPath("reference/splocs-cyl5k/expected.json"));
+    const std::string json = test::readText(test::dataPath("splocs-cyl5k/expected.json"));
     const auto start = json.find("\"" + key + "\"");
     REQUIRE(start != std::string::npos);
     const auto open = json.find('[', start), close = json.find(']', start);
@@ -33,7 +33,7 @@ std::vector<double> referenceTrace(const std::string& key) {
 }
 
 const MeshSequence& cylinder() {
-    static const MeshSequence sequence = loadSequenceFolder(test::sharedPath("reference/splocs-cyl5k/frames"));
+    static const MeshSequence sequence = test::dataSequence("splocs-cyl5k");
     return sequence;
 }
 

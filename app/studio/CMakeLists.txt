@@ -23,6 +23,7 @@ set(STUDIO_LIB_SOURCES
   result_bundle.cpp
   scene_controller.cpp
   screenshot_runner.cpp
+  sequence_folder_dialog.cpp
   settings_dock.cpp
   slider_benchmark.cpp
   startup_options.cpp

@@ -35,6 +35,7 @@
 #include "evaluation_window.h"
 #include "example_locator.h"
 #include "job_progress_widget.h"
+#include "sequence_folder_dialog.h"
 #include "settings_dock.h"
 #include "sparsedg/core/errors.h"
 #include "sparsedg/io/mesh_io.h"
@@ -170,9 +171,10 @@ void MainWindow::createActions() {
     openSequenceAction_ = new QAction(tr("Open &Sequence Folder..."), this);
     openSequenceAction_->setShortcut(QKeySequence::Open);
     connect(openSequenceAction_, &QAction::triggered, this, [this]() {
-        const QString folder = QFileDialog::getExistingDirectory(this, tr("Open a folder of frames (.obj, .off, .ply)"),
-                                                                 document_->sequenceFolder());
-        if (!folder.isEmpty()) openSequenceFolder(folder);
+        QFileDialog dialog(this, tr("Open a folder of frames (.obj, .off, .ply)"), document_->sequenceFolder());
+        configureSequenceFolderDialog(dialog);
+        if (dialog.exec() == QDialog::Accepted && !dialog.selectedFiles().isEmpty())
+            openSequenceFolder(dialog.selectedFiles().constFirst());
     });
     openExampleAction_ = new QAction(tr("Open &Example"), this);
     openExampleAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_X));

@@ -28,6 +28,7 @@ set(GUI_TESTS
   settingsAndRecentFilesPersist
   compareRunsBothMethods
   evaluationPlotsBothMethods
+  sequenceFolderDialogListsFrames
   sliderUpdateRateExample
   sliderUpdateRateIctFacehead
 )

@@ -6,7 +6,9 @@
 #include <QDoubleSpinBox>
 #include <QElapsedTimer>
 #include <QFile>
+#include <QFileDialog>
 #include <QFileInfo>
+#include <QFileSystemModel>
 #include <QImage>
 #include <QLineEdit>
 #include <QLineSeries>
@@ -39,6 +41,7 @@
 #include "main_window.h"
 #include "gui_thread_setup.h"
 #include "opengl_setup.h"
+#include "sequence_folder_dialog.h"
 #include "settings_dock.h"
 #include "slider_benchmark.h"
 #include "sparsedg/io/mesh_io.h"
@@ -509,6 +512,38 @@ private slots:
         }
         QCOMPARE(parseComponentList(QStringLiteral("10, 5;5 20")), (std::vector<int>{5, 10, 20}));
         QVERIFY(parseComponentList(QStringLiteral("5, x")).empty());
+    }
+
+    void sequenceFolderDialogListsFrames() {
+        // A folder of frames next to an empty one: the dialog must show the frames (but not the
+        // other files) and still return a folder.
+        QTemporaryDir dir;
+        QVERIFY(dir.isValid());
+        const QString frames = QDir(dir.path()).filePath(QStringLiteral("frames"));
+        QVERIFY(QDir().mkpath(frames));
+        QVERIFY(QDir().mkpath(QDir(dir.path()).filePath(QStringLiteral("empty"))));
+        for (const char* name : {"frame_000.obj", "frame_001.OFF", "frame_002.ply", "notes.txt"}) {
+            QFile file(QDir(frames).filePath(QString::fromLatin1(name)));
+            QVERIFY(file.open(QIODevice::WriteOnly));
+        }
+        QFileDialog dialog(nullptr, QStringLiteral("test"), frames);
+        configureSequenceFolderDialog(dialog);
+        QCOMPARE(dialog.fileMode(), QFileDialog::Directory);
+        QVERIFY(!dialog.testOption(QFileDialog::ShowDirsOnly));
+        auto* model = dialog.findChild<QFileSystemModel*>();
+        QVERIFY(model);
+        const QModelIndex root = model->index(frames);
+        QTRY_COMPARE_WITH_TIMEOUT(model->rowCount(root), 3, 10000);  // the three frames, not notes.txt
+        QStringList shown;
+        for (int r = 0; r < model->rowCount(root); ++r) shown << model->fileName(model->index(r, 0, root));
+        shown.sort();
+        QCOMPARE(shown, (QStringList{QStringLiteral("frame_000.obj"), QStringLiteral("frame_001.OFF"),
+                                     QStringLiteral("frame_002.ply")}));
+        dialog.setDirectory(dir.path());
+        dialog.selectFile(frames);
+        static_cast<QDialog&>(dialog).accept();  // QFileDialog::accept is protected; it still runs
+        QCOMPARE(dialog.result(), static_cast<int>(QDialog::Accepted));
+        QCOMPARE(dialog.selectedFiles(), QStringList{frames});
     }
 
     void sliderUpdateRateExample() {

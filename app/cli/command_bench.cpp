@@ -36,7 +36,7 @@ namespace {
 namespace fs = std::filesystem;
 
 const char* kHelp =
-    "usage: sparsedg bench [--suite quick|full] [--data NAME|FOLDER] [--synthetic TRIANGLES,FRAMES] [options]\n"
+    "usage: sparsedg bench [--suite quick|full] [--data NAME|FOLDER|FILE.h5] [--synthetic TRIANGLES,FRAMES] [options]\n"
     "\n"
     "Times the stages of a decomposition separately (loading, features, geodesic factorisation and\n"
     "one source, initialisation, weight step, Lambda step, component step with both solvers and the\n"

@@ -14,13 +14,13 @@ const char* kUsage =
     "sparsedg - sparse localized decomposition of mesh animations\n"
     "\n"
     "usage:\n"
-    "  sparsedg decompose FOLDER -o RESULT.h5 [options]   decompose a sequence (folder of OBJ/OFF/PLY frames)\n"
+    "  sparsedg decompose FOLDER -o RESULT.h5 [options]   decompose a sequence (folder of OBJ/OFF/PLY frames, or .h5)\n"
     "  sparsedg reconstruct RESULT.h5 -o POSE.obj [--weights 0=0.8,3=-0.5] [--frame F]\n"
     "  sparsedg evaluate FOLDER [--train-every 10] [-K 5,10,20,50] [--method dg,vertex] [--csv OUT.csv]\n"
     "  sparsedg export RESULT.h5 -o FOLDER (--animation | --components [--weight 1] | --splocs FILE.h5)\n"
     "  sparsedg info RESULT.h5\n"
     "  sparsedg convert FOLDER -o FILE.h5 | FILE.h5 -o FOLDER   frames to one HDF5 animation file and back\n"
-    "  sparsedg bench [--suite quick|full] [--data NAME|FOLDER] [--synthetic T,F]   time the stages\n"
+    "  sparsedg bench [--suite quick|full] [--data NAME|FOLDER|FILE.h5] [--synthetic T,F]   time the stages\n"
     "  sparsedg COMMAND --help                           options of one command\n";
 
 }  // namespace

@@ -18,6 +18,10 @@ const char* kHelp =
     "frames by least squares and reports, per method and K, E_rms (x1000, normalised units), KG,\n"
     "STED (with STED_s and STED_t), the mean support (share of mesh elements a component touches)\n"
     "and the decomposition time. Alignment and normalisation are computed on the whole sequence.\n"
+    "Locality of the training decomposition: support_1pct, the mean share of elements at >= 1% of\n"
+    "a component's peak; moving, the mean share of vertices that a component alone at weight 1\n"
+    "(the studio's edited pose) moves by more than 1% of the rest mesh's diagonal, over the live\n"
+    "components; dead, the components that move no vertex that far.\n"
     "  --train-every N          n (default 10)\n"
     "  -K, --components LIST    component counts (default 5,10,20,50)\n"
     "  --method LIST            dg, vertex or both (default dg,vertex)\n"
@@ -62,19 +66,21 @@ int runEvaluate(int argc, char** argv) {
     // With every frame in training there is nothing held out: the errors are training errors.
     std::printf("errors on the %s frames, normalised units (longest bounding-box side = 1)\n",
                 trainCount == sequence.frameCount() ? "training" : "test");
-    std::printf("%-7s %4s %9s %9s %9s %9s %9s %8s %8s\n", "method", "K", "E_rms", "KG", "STED", "STED_s", "STED_t",
-                "support", "seconds");
+    std::printf("%-7s %4s %9s %9s %9s %9s %9s %8s %8s %8s %4s %8s\n", "method", "K", "E_rms", "KG", "STED", "STED_s",
+                "STED_t", "support", "sup_1pct", "moving", "dead", "seconds");
     std::fflush(stdout);
     std::ostringstream csv;
-    csv << "method,K,E_rms,KG,STED,STED_s,STED_t,support,seconds\n";
+    csv << "method,K,E_rms,KG,STED,STED_s,STED_t,support,support_1pct,moving_share,dead,seconds\n";
     const auto rows = evaluateHeldOut(sequence, settings, printer.callback(), [&](const EvaluationRow& r) {
         printer.finishLine();
-        std::printf("%-7s %4d %9.4f %9.4f %9.6f %9.6f %9.4f %7.1f%% %8.2f\n", methodName(r.method), r.components, r.erms,
-                    r.kg, r.sted, r.stedSpatial, r.stedTemporal, 100 * r.support, r.seconds);
+        std::printf("%-7s %4d %9.4f %9.4f %9.6f %9.6f %9.4f %7.1f%% %7.1f%% %7.1f%% %4d %8.2f\n", methodName(r.method),
+                    r.components, r.erms, r.kg, r.sted, r.stedSpatial, r.stedTemporal, 100 * r.support, 100 * r.support1pct,
+                    100 * r.movingShare, r.dead, r.seconds);
         std::fflush(stdout);
         char line[512];
-        std::snprintf(line, sizeof line, "%s,%d,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.4f\n", methodName(r.method),
-                      r.components, r.erms, r.kg, r.sted, r.stedSpatial, r.stedTemporal, r.support, r.seconds);
+        std::snprintf(line, sizeof line, "%s,%d,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%d,%.4f\n",
+                      methodName(r.method), r.components, r.erms, r.kg, r.sted, r.stedSpatial, r.stedTemporal, r.support,
+                      r.support1pct, r.movingShare, r.dead, r.seconds);
         csv << line;
     });
     if (args.has("--csv")) {

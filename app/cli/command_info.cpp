@@ -2,9 +2,30 @@
 
 #include "commands.h"
 #include "sparsedg/core/errors.h"
+#include "sparsedg/evaluation/locality.h"
 #include "sparsedg/io/result_file.h"
+#include "sparsedg/model/pose_model.h"
 
 namespace sdg::cli {
+
+namespace {
+
+// The locality measures of sparsedg/evaluation/locality.h, per component and as means.
+void printLocality(const Decomposition& d) {
+    const LocalityMeasures m = measureLocality(PoseModel(d));
+    std::printf("\n  locality      support_1pct %.1f%% (elements at >= 1%% of the component's peak), moving share %.1f%%\n"
+                "                (vertices moved by > 1%% of the diagonal by the component alone at weight 1; live\n"
+                "                components), dead %d of %d (moving no vertex that far)\n",
+                100 * m.meanSupport1pct, 100 * m.meanMovingShare, m.deadCount, d.componentCount());
+    std::printf("  %4s %12s %8s %10s\n", "k", "support_1pct", "moving", "peak move");
+    for (int k = 0; k < d.componentCount(); ++k) {
+        const size_t i = static_cast<size_t>(k);
+        std::printf("  %4d %11.1f%% %7.1f%% %9.2f%%%s\n", k, 100 * m.support1pct[i], 100 * m.movingShare[i],
+                    100 * m.peakDisplacement[i], m.dead[i] ? "  dead" : "");
+    }
+}
+
+}  // namespace
 
 int runInfo(int argc, char** argv) {
     const Arguments args(argc, argv, 2, {"--help"}, {}, {{"-h", "--help"}});
@@ -38,6 +59,7 @@ int runInfo(int argc, char** argv) {
         std::printf("  %4d %8d %9.1f%% %8.4f %10.4f\n", k, d.solution.centres.empty() ? -1 : d.solution.centres[k],
                     100 * d.supportShare(k), m.size() ? m.maxCoeff() : 0.0, d.solution.weights.col(k).cwiseAbs().maxCoeff());
     }
+    printLocality(d);
     return 0;
 }
 

@@ -2,6 +2,9 @@
 #include <catch2/catch.hpp>
 
 #include <filesystem>
+#include <sstream>
+#include <string>
+#include <vector>
 
 #include "sparsedg/io/mesh_io.h"
 #include "sparsedg/model/pose_model.h"
@@ -101,6 +104,8 @@ TEST_CASE("cli: decompose, info, reconstruct and export on a small sequence", "[
             REQUIRE(fs::exists(result));
             REQUIRE(test::runCli("info " + quoted(result), &out) == 0);
             CHECK_THAT(out, Catch::Contains("K = 4"));
+            CHECK_THAT(out, Catch::Contains("support_1pct"));
+            CHECK_THAT(out, Catch::Contains("moving share"));
 
             // reconstruct --frame 5 --weights 1=0.5 equals the library's pose for the same weights.
             const std::string pose = dir.file("pose.obj");
@@ -144,4 +149,36 @@ TEST_CASE("cli: bad parameters are refused before any work", "[cli][parameters]"
     CHECK(test::runCli(base + "--method vertex --compat -K 3 --component-solver fast", &out) == 2);
     CHECK_THAT(out, Catch::Contains("compat"));
     CHECK_FALSE(fs::exists(dir.file("r.h5")));
+}
+
+TEST_CASE("cli: evaluate prints and writes the locality columns", "[cli][evaluate]") {
+    test::TempDir dir;
+    fs::create_directory(dir.file("seq"));
+    copyExampleFrames(dir.file("seq"), 12);
+    std::string out;
+    const std::string csv = dir.file("table.csv");
+    REQUIRE(test::runCli("evaluate " + quoted(dir.file("seq")) + " --train-every 2 -K 3 --iterations 3 -q --csv " + quoted(csv),
+                         &out) == 0);
+    CHECK_THAT(out, Catch::Contains("sup_1pct") && Catch::Contains("moving") && Catch::Contains("dead"));
+    const std::string table = test::readText(csv);
+    REQUIRE_THAT(table, Catch::StartsWith("method,K,E_rms,KG,STED,STED_s,STED_t,support,support_1pct,moving_share,dead,seconds\n"));
+    // One row per method; the shares lie in [0, 1], support_1pct within the support.
+    std::istringstream lines(table.substr(table.find('\n') + 1));
+    std::string line;
+    int rows = 0;
+    while (std::getline(lines, line)) {
+        std::vector<std::string> cells;
+        std::istringstream fields(line);
+        for (std::string cell; std::getline(fields, cell, ',');) cells.push_back(cell);
+        REQUIRE(cells.size() == 12);
+        const double support = std::stod(cells[7]), support1pct = std::stod(cells[8]), moving = std::stod(cells[9]);
+        CHECK(support1pct > 0);
+        CHECK(support1pct <= support);
+        CHECK(moving > 0);
+        CHECK(moving <= 1);
+        CHECK(std::stoi(cells[10]) >= 0);
+        CHECK(std::stod(cells[11]) > 0);  // the decomposition took some time
+        ++rows;
+    }
+    CHECK(rows == 2);
 }

@@ -4,6 +4,7 @@
 #include <chrono>
 
 #include "sparsedg/core/errors.h"
+#include "sparsedg/evaluation/locality.h"
 #include "sparsedg/evaluation/metrics.h"
 #include "sparsedg/model/pose_model.h"
 
@@ -54,8 +55,11 @@ std::vector<EvaluationRow> evaluateHeldOut(const MeshSequence& sequence, const E
             row.sted = st.sted;
             row.stedSpatial = st.spatial;
             row.stedTemporal = st.temporal;
-            for (int k = 0; k < d.componentCount(); ++k) row.support += d.supportShare(k);
-            row.support /= d.componentCount();
+            const LocalityMeasures locality = measureLocality(model);
+            row.support = locality.meanSupport;
+            row.support1pct = locality.meanSupport1pct;
+            row.movingShare = locality.meanMovingShare;
+            row.dead = locality.deadCount;
             rows.push_back(row);
             if (onRow) onRow(row);
         }

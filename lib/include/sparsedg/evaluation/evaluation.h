@@ -21,6 +21,11 @@ struct EvaluationRow {
     int components = 0;
     double erms = 0, kg = 0, sted = 0, stedSpatial = 0, stedTemporal = 0;
     double support = 0;   // mean share of elements where a component is non-zero
+    // Locality of the training decomposition (sparsedg/evaluation/locality.h): mean share of
+    // elements at >= 1% of the component's peak; mean share of vertices a component alone at
+    // weight 1 moves by > 1% of the diagonal (live components; NaN when all are dead); the dead.
+    double support1pct = 0, movingShare = 0;
+    int dead = 0;
     double seconds = 0;   // decomposition time
 };
 

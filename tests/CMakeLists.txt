@@ -9,8 +9,8 @@ set(SPARSEDG_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "The shared
 set(HDF5_PREFER_PARALLEL OFF)
 find_package(HDF5 REQUIRED COMPONENTS C)
 
-# Catch2's main and the helpers in support.h, compiled once for all test executables.
-add_library(sparsedg_test_support STATIC catch_main.cpp support.cpp)
+# Catch2's main, the helpers in support.h and the planted creature (creature.h), compiled once for all test executables.
+add_library(sparsedg_test_support STATIC catch_main.cpp support.cpp creature.cpp)
 target_link_libraries(sparsedg_test_support PUBLIC sparsedg Catch2::Catch2 ${HDF5_C_LIBRARIES} PRIVATE sparsedg_warnings)
 target_include_directories(sparsedg_test_support SYSTEM PUBLIC ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})
 target_compile_definitions(sparsedg_test_support PRIVATE

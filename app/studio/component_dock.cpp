@@ -1,5 +1,6 @@
 #include "component_dock.h"
 
+#include <QCheckBox>
 #include <QDoubleSpinBox>
 #include <QHBoxLayout>
 #include <QHeaderView>
@@ -35,7 +36,7 @@ ComponentDock::ComponentDock(Document* document, ComponentModel* model, QWidget*
     table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
     table_->horizontalHeader()->setSectionResizeMode(ComponentModel::WeightColumn, QHeaderView::Stretch);
     table_->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
-    setMinimumWidth(300);
+    setMinimumWidth(430);
     table_->setAlternatingRowColors(true);
 
     current_ = new QLabel(tr("No component selected"), body);
@@ -57,6 +58,12 @@ ComponentDock::ComponentDock(Document* document, ComponentModel* model, QWidget*
     fromFrame_->setObjectName(QStringLiteral("weightsFromFrameButton"));
     fromFrame_->setToolTip(tr("Set every weight to its value in the current frame"));
 
+    logColours_ = new QCheckBox(tr("Show small magnitudes (log colours, 3 decades)"), body);
+    logColours_->setObjectName(QStringLiteral("logColoursBox"));
+    logColours_->setToolTip(tr("Colour the selected component's magnitude on a logarithmic scale from 1/1000 of its peak "
+                               "(yellow) through 1 % (red) to the peak (blue), so that small magnitudes outside its "
+                               "main region show; below 1/1000, grey"));
+
     auto* weightRow = new QHBoxLayout;
     weightRow->addWidget(slider_, 1);
     weightRow->addWidget(spin_);
@@ -65,6 +72,7 @@ ComponentDock::ComponentDock(Document* document, ComponentModel* model, QWidget*
     buttons->addWidget(fromFrame_);
     auto* layout = new QVBoxLayout(body);
     layout->addWidget(table_, 1);
+    layout->addWidget(logColours_);
     layout->addWidget(current_);
     layout->addLayout(weightRow);
     layout->addLayout(buttons);
@@ -90,6 +98,7 @@ ComponentDock::ComponentDock(Document* document, ComponentModel* model, QWidget*
     });
     connect(reset_, &QPushButton::clicked, document_, &Document::resetWeights);
     connect(fromFrame_, &QPushButton::clicked, this, &ComponentDock::weightsFromFrameRequested);
+    connect(logColours_, &QCheckBox::toggled, this, &ComponentDock::logColoursToggled);
     onCurrentChanged();
 }
 

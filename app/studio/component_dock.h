@@ -1,10 +1,12 @@
 #pragma once
 // The list of components (ComponentModel in a table) and the weight editor of the current
 // component: a slider and a spin box that edit the Document's weights while dragging, plus
-// "Reset weights" and "Weights from frame".
+// "Reset weights" and "Weights from frame"; a toggle for colours on a log scale (small magnitudes
+// visible).
 #include <QDockWidget>
 #include <QList>
 
+class QCheckBox;
 class QDoubleSpinBox;
 class QLabel;
 class QPushButton;
@@ -30,6 +32,7 @@ public:
     QDoubleSpinBox* weightSpin() const { return spin_; }
     QPushButton* resetButton() const { return reset_; }
     QPushButton* fromFrameButton() const { return fromFrame_; }
+    QCheckBox* logColoursBox() const { return logColours_; }
     // Slider units per weight unit.
     static constexpr int kSliderScale = 100;
 
@@ -37,6 +40,7 @@ signals:
     void currentComponentChanged(int component);
     void selectionChanged(const QList<int>& components);
     void weightsFromFrameRequested();
+    void logColoursToggled(bool on);
 
 private:
     void onCurrentChanged();
@@ -50,6 +54,7 @@ private:
     QDoubleSpinBox* spin_;
     QPushButton* reset_;
     QPushButton* fromFrame_;
+    QCheckBox* logColours_;
 };
 
 }  // namespace studio

@@ -26,10 +26,14 @@ QVariant ComponentModel::data(const QModelIndex& index, int role) const {
     const ResultBundle& result = *document_->result();
     const int k = index.row();
     const bool dg = result.perTriangle();
+    const size_t i = static_cast<size_t>(k);
+    auto percent = [](double share) { return QStringLiteral("%1 %").arg(100.0 * share, 0, 'f', 1); };
     if (role == Qt::DisplayRole) {
         switch (index.column()) {
             case IndexColumn: return k;
             case SupportColumn: return QStringLiteral("%1 %").arg(100.0 * result.supportShare[static_cast<size_t>(k)], 0, 'f', 1);
+            case Support1pctColumn: return percent(result.support1pct[i]);
+            case MovingShareColumn: return result.dead[i] ? tr("dead") : percent(result.movingShare[i]);
             case PeakColumn: return QString::number(result.peakMagnitude[static_cast<size_t>(k)], 'g', 4);
             case WeightColumn: return QString::number(document_->weights()[k], 'f', 3);
             default: return {};
@@ -40,6 +44,8 @@ QVariant ComponentModel::data(const QModelIndex& index, int role) const {
         switch (index.column()) {
             case IndexColumn: return k;
             case SupportColumn: return result.supportShare[static_cast<size_t>(k)];
+            case Support1pctColumn: return result.support1pct[i];
+            case MovingShareColumn: return result.movingShare[i];
             case PeakColumn: return result.peakMagnitude[static_cast<size_t>(k)];
             case WeightColumn: return document_->weights()[k];
             default: return {};
@@ -49,6 +55,11 @@ QVariant ComponentModel::data(const QModelIndex& index, int role) const {
     if (role == Qt::ToolTipRole) {
         switch (index.column()) {
             case SupportColumn: return tr("Share of the mesh's %1 where the component is non-zero").arg(dg ? tr("triangles") : tr("vertices"));
+            case Support1pctColumn:
+                return tr("Share of the mesh's %1 where the component's magnitude reaches 1 % of its peak").arg(dg ? tr("triangles") : tr("vertices"));
+            case MovingShareColumn:
+                return tr("Share of the vertices that the component alone at weight 1 (as in the edited pose) moves by more than 1 % "
+                          "of the rest mesh's bounding-box diagonal; dead: it moves none that far");
             case PeakColumn:
                 return dg ? tr("Largest |q| over the triangles (rotation vector and stretch, dimensionless)")
                           : tr("Largest vertex displacement |d| (normalised units: longest bounding-box side = 1)");
@@ -65,6 +76,8 @@ QVariant ComponentModel::headerData(int section, Qt::Orientation orientation, in
     switch (section) {
         case IndexColumn: return tr("#");
         case SupportColumn: return tr("Support");
+        case Support1pctColumn: return tr("Support 1%");
+        case MovingShareColumn: return tr("Moving");
         case PeakColumn: return dg ? tr("Peak |q|") : tr("Peak |d|");
         case WeightColumn: return tr("Weight");
         default: return {};

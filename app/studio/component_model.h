@@ -1,7 +1,8 @@
 #pragma once
-// One row per component of the document's result: index, support (share of the mesh), peak
-// magnitude (|q| per triangle for deformation gradients, |d| per vertex for vertex SPLOCS), and
-// the component's weight in the edited pose (editable; edits go to the Document).
+// One row per component of the document's result: index, support (share of the mesh), support at
+// 1% of the peak, moving share (vertices the component alone moves by > 1% of the diagonal; "dead"
+// when none), peak magnitude (|q| per triangle for deformation gradients, |d| per vertex for vertex
+// SPLOCS), and the component's weight in the edited pose (editable; edits go to the Document).
 #include <QAbstractTableModel>
 
 namespace studio {
@@ -11,7 +12,7 @@ class Document;
 class ComponentModel : public QAbstractTableModel {
     Q_OBJECT
 public:
-    enum Column { IndexColumn, SupportColumn, PeakColumn, WeightColumn, ColumnCount };
+    enum Column { IndexColumn, SupportColumn, Support1pctColumn, MovingShareColumn, PeakColumn, WeightColumn, ColumnCount };
 
     explicit ComponentModel(Document* document, QObject* parent = nullptr);
 

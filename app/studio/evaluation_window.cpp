@@ -19,6 +19,7 @@
 #include <QValueAxis>
 #include <QVBoxLayout>
 #include <algorithm>
+#include <cmath>
 #include <mutex>
 
 #include "background_job.h"
@@ -91,11 +92,19 @@ EvaluationWindow::EvaluationWindow(QWidget* parent) : QWidget(parent, Qt::Window
     top->addLayout(form, 1);
     top->addWidget(run_);
 
-    table_ = new QTableWidget(0, 9, this);
+    const QStringList columns = {tr("Method"), tr("K"),       tr("E_rms"),      tr("KG"),     tr("STED"), tr("STED_s"),
+                                 tr("STED_t"), tr("Support"), tr("Support 1%"), tr("Moving"), tr("Dead"), tr("Seconds")};
+    table_ = new QTableWidget(0, static_cast<int>(columns.size()), this);
     table_->setObjectName(QStringLiteral("evaluationTable"));
-    table_->setHorizontalHeaderLabels({tr("Method"), tr("K"), tr("E_rms"), tr("KG"), tr("STED"), tr("STED_s"), tr("STED_t"),
-                                       tr("Support"), tr("Seconds")});
+    table_->setHorizontalHeaderLabels(columns);
+    // Locality of the training decomposition (sparsedg/evaluation/locality.h).
+    table_->horizontalHeaderItem(8)->setToolTip(tr("Mean share of elements where a component reaches 1 % of its peak"));
+    table_->horizontalHeaderItem(9)->setToolTip(
+        tr("Mean share of vertices that a component alone at weight 1 moves by more than 1 % of the diagonal (live components)"));
+    table_->horizontalHeaderItem(10)->setToolTip(tr("Components that move no vertex by 1 % of the diagonal"));
+    table_->horizontalHeaderItem(11)->setToolTip(tr("Wall time of the decomposition"));
     table_->horizontalHeader()->setStretchLastSection(true);
+    table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);  // 12 columns fit the window
     table_->verticalHeader()->setVisible(false);
     table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
 
@@ -198,7 +207,11 @@ void EvaluationWindow::addRow(const sdg::EvaluationRow& row) {
         QString::number(row.stedSpatial, 'g', 4),
         QString::number(row.stedTemporal, 'g', 4),
         QStringLiteral("%1 %").arg(100.0 * row.support, 0, 'f', 1),
-        QString::number(row.seconds, 'f', 1),
+        QStringLiteral("%1 %").arg(100.0 * row.support1pct, 0, 'f', 1),
+        std::isnan(row.movingShare) ? tr("all dead") : QStringLiteral("%1 %").arg(100.0 * row.movingShare, 0, 'f', 1),
+        QString::number(row.dead),
+        // Three significant digits: small decompositions take milliseconds (one decimal showed 0.0).
+        row.seconds < 100 ? QString::number(row.seconds, 'g', 3) : QString::number(row.seconds, 'f', 0),
     };
     for (int c = 0; c < cells.size(); ++c) table_->setItem(r, c, new QTableWidgetItem(cells[c]));
     emit rowAdded(r);

@@ -339,6 +339,7 @@ void MainWindow::connectDocument() {
     connect(componentDock_, &ComponentDock::selectionChanged, timelineDock_, &TimelineDock::setSelectedComponents);
     connect(componentDock_, &ComponentDock::weightsFromFrameRequested, this,
             [this]() { document_->setWeightsFromFrame(scene_->frame()); });
+    connect(componentDock_, &ComponentDock::logColoursToggled, scene_, &SceneController::setLogColours);
     connect(timelineDock_, &TimelineDock::frameRequested, this, &MainWindow::setFrame);
 }
 

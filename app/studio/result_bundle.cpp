@@ -1,5 +1,6 @@
 #include "result_bundle.h"
 
+#include "sparsedg/evaluation/locality.h"
 #include "sparsedg/evaluation/metrics.h"
 
 namespace studio {
@@ -25,6 +26,10 @@ std::shared_ptr<const ResultBundle> analyseResult(std::shared_ptr<const sdg::Dec
         bundle->supportShare.push_back(d.supportShare(k));
         bundle->magnitudes.push_back(std::move(magnitude));
     }
+    const sdg::LocalityMeasures locality = sdg::measureLocality(*bundle->poses);  // K + 1 poses
+    bundle->support1pct = locality.support1pct;
+    bundle->movingShare = locality.movingShare;
+    bundle->dead = locality.dead;
 
     const int frames = d.frameCount();
     const bool compare = sequence && matchesSequence(d, *sequence);

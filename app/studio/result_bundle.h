@@ -25,6 +25,12 @@ struct ResultBundle {
     std::vector<Eigen::VectorXd> magnitudes;  // per component: ||c_i^(k)|| per element
     std::vector<double> supportShare;         // per component, 0..1
     std::vector<double> peakMagnitude;        // per component
+    // Locality per component (sparsedg/evaluation/locality.h): share of elements at >= 1% of the
+    // peak, share of vertices the component alone at weight 1 moves by > 1% of the diagonal, and
+    // whether it moves none that far (dead).
+    std::vector<double> support1pct;
+    std::vector<double> movingShare;
+    std::vector<bool> dead;
 
     int componentCount() const { return decomposition ? decomposition->componentCount() : 0; }
     int frameCount() const { return decomposition ? decomposition->frameCount() : 0; }

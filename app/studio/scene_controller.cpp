@@ -108,6 +108,12 @@ void SceneController::setSelectedComponent(int component) {
     if (posesUsed()) refresh(false);
 }
 
+void SceneController::setLogColours(bool on) {
+    if (on == logColours_) return;
+    logColours_ = on;
+    if (coloured_) showColours();
+}
+
 void SceneController::refresh(bool geometryOnly) {
     if (!isAvailable(mode_)) {
         view_->clearMesh();
@@ -139,9 +145,14 @@ void SceneController::refresh(bool geometryOnly) {
             timer.start();
             shown_ = result_->poses->pose(w);
             lastPoseMs_ = static_cast<double>(timer.nsecsElapsed()) * 1e-6;
-            caption = tr("Component %1 alone (support %2 %)")
+            const size_t k = static_cast<size_t>(component_);
+            caption = tr("Component %1 alone (support %2 %, %3 % at >= 1 % of its peak)")
                           .arg(component_)
-                          .arg(100.0 * result_->supportShare[static_cast<size_t>(component_)], 0, 'f', 1);
+                          .arg(100.0 * result_->supportShare[k], 0, 'f', 1)
+                          .arg(100.0 * result_->support1pct[k], 0, 'f', 1);
+            caption += result_->dead[k] ? tr("\nat weight 1: dead, moves no vertex by 1 % of the diagonal")
+                                        : tr("\nat weight 1: moves %1 % of the vertices by > 1 % of the diagonal")
+                                              .arg(100.0 * result_->movingShare[k], 0, 'f', 1);
             break;
         }
         case ViewMode::EditedPose: {
@@ -162,19 +173,23 @@ void SceneController::refresh(bool geometryOnly) {
     // Colours: the selected component's magnitude |q| (|d| for vertices), in the component view
     // and in the edited pose (where it shows the region the selected slider acts on). Set once per
     // selection, not per weight change: a drag only moves vertices.
-    const VtkViewWidget::ScalarLocation location =
-        result_ && result_->perTriangle() ? VtkViewWidget::ScalarLocation::PerTriangle : VtkViewWidget::ScalarLocation::PerVertex;
-    const QString title = result_ && result_->perTriangle() ? QStringLiteral("|q|") : QStringLiteral("|d|");
     if (posesUsed() && component_ >= 0) {
-        if (!geometryOnly || !coloured_) {
-            view_->setScalars(result_->magnitudes[static_cast<size_t>(component_)], location,
-                              result_->peakMagnitude[static_cast<size_t>(component_)], title);
-            coloured_ = true;
-        }
+        if (!geometryOnly || !coloured_) showColours();
     } else if (coloured_ || !geometryOnly) {
         view_->clearScalars();
         coloured_ = false;
     }
+}
+
+void SceneController::showColours() {
+    const bool perTriangle = result_->perTriangle();
+    const auto location = perTriangle ? VtkViewWidget::ScalarLocation::PerTriangle : VtkViewWidget::ScalarLocation::PerVertex;
+    QString title = perTriangle ? QStringLiteral("|q|") : QStringLiteral("|d|");
+    if (logColours_) title += tr(" (log)");
+    view_->setScalars(result_->magnitudes[static_cast<size_t>(component_)], location,
+                      result_->peakMagnitude[static_cast<size_t>(component_)], title,
+                      logColours_ ? VtkViewWidget::ColourScale::Logarithmic : VtkViewWidget::ColourScale::Linear);
+    coloured_ = true;
 }
 
 }  // namespace studio

@@ -31,6 +31,10 @@ public:
     void setMode(ViewMode mode);
     void setFrame(int frame);
     void setSelectedComponent(int component);  // -1: none
+    // Colours on a log scale over VtkViewWidget::kLogDecades decades below the component's peak
+    // (small magnitudes, a component's leaks, become visible) instead of linearly.
+    void setLogColours(bool on);
+    bool logColours() const { return logColours_; }
 
     ViewMode mode() const { return mode_; }
     int frame() const { return frame_; }
@@ -51,6 +55,7 @@ signals:
 private:
     void refresh(bool geometryOnly);
     void chooseAvailableMode();
+    void showColours();
     bool posesUsed() const { return mode_ == ViewMode::Component || mode_ == ViewMode::EditedPose; }
 
     VtkViewWidget* view_;
@@ -62,6 +67,7 @@ private:
     int component_ = -1;
     double lastPoseMs_ = 0;
     bool coloured_ = false;  // the view shows the selected component's magnitude
+    bool logColours_ = false;
     sdg::Positions shown_;
 };
 

@@ -1,6 +1,7 @@
 #include "screenshot_runner.h"
 
 #include <QApplication>
+#include <QCheckBox>
 #include <QComboBox>
 #include <QDir>
 #include <QImage>
@@ -95,7 +96,7 @@ void ScreenshotRunner::onResult() {
 void ScreenshotRunner::shootModes(int index) {
     if (failed_) return;
     if (index >= kViewModeCount) {
-        shootCompare();
+        shootLogColours();
         return;
     }
     const ViewMode mode = static_cast<ViewMode>(index);
@@ -107,6 +108,17 @@ void ScreenshotRunner::shootModes(int index) {
         }
         if (!save(window_, viewModeKey(mode))) return;
         shootModes(index + 1);
+    });
+}
+
+// The component view with the dock's log colour scale (small magnitudes visible).
+void ScreenshotRunner::shootLogColours() {
+    window_->componentDock()->logColoursBox()->setChecked(true);
+    window_->setViewMode(ViewMode::Component);
+    QTimer::singleShot(kSettleMs, this, [this]() {
+        if (!save(window_, QStringLiteral("component-log"))) return;
+        window_->componentDock()->logColoursBox()->setChecked(false);
+        shootCompare();
     });
 }
 

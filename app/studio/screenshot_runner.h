@@ -2,7 +2,8 @@
 // --screenshot-dir DIR: drives the real main window through a session: opens a sequence (the
 // bundled example by default), decomposes it with a small K, selects the component with the
 // largest support, sets a few weights, renders every view mode and grabs the main window to
-// DIR/<mode>.png; then the compare window (DIR/compare.png) and the evaluation (DIR/evaluate.png).
+// DIR/<mode>.png, the component view with log colours (DIR/component-log.png); then the compare
+// window (DIR/compare.png) and the evaluation (DIR/evaluate.png).
 #include <QObject>
 #include <QString>
 #include <QStringList>
@@ -25,6 +26,7 @@ private:
     void onSequenceOpened();
     void onResult();
     void shootModes(int index);
+    void shootLogColours();
     void shootCompare();
     void shootEvaluation();
     bool save(QWidget* widget, const QString& name);

@@ -6,6 +6,7 @@
 #include <QMouseEvent>
 #include <QOpenGLContext>
 #include <QWheelEvent>
+#include <cmath>
 #include <qopengl.h>
 #include <vtkActor.h>
 #include <vtkCallbackCommand.h>
@@ -46,6 +47,21 @@ void fillGreyToBlue(vtkLookupTable& table) {
         const double t = static_cast<double>(i) / (n - 1);
         table.SetTableValue(i, kMeshGrey + t * (kBlue[0] - kMeshGrey), kMeshGrey + t * (kBlue[1] - kMeshGrey),
                             kMeshGrey + t * (kBlue[2] - kMeshGrey), 1.0);
+    }
+}
+
+// Yellow (the lowest decade) through red (1% of the maximum, a third up the log scale) to blue.
+void fillLeakRamp(vtkLookupTable& table) {
+    const int n = 256;
+    const double yellow[3] = {0.98, 0.86, 0.25}, red[3] = {0.86, 0.22, 0.16};
+    table.SetNumberOfTableValues(n);
+    table.Build();
+    for (int i = 0; i < n; ++i) {
+        const double t = static_cast<double>(i) / (n - 1);
+        const double* from = t < 1.0 / 3 ? yellow : red;
+        const double* to = t < 1.0 / 3 ? red : kBlue;
+        const double u = t < 1.0 / 3 ? 3 * t : (t - 1.0 / 3) * 1.5;
+        table.SetTableValue(i, from[0] + u * (to[0] - from[0]), from[1] + u * (to[1] - from[1]), from[2] + u * (to[2] - from[2]), 1.0);
     }
 }
 
@@ -101,6 +117,7 @@ VtkViewWidget::VtkViewWidget(QWidget* parent) : QOpenGLWidget(parent) {
 
     lookupTable_ = vtkSmartPointer<vtkLookupTable>::New();
     fillGreyToBlue(*lookupTable_);
+    lookupTable_->SetBelowRangeColor(kMeshGrey, kMeshGrey, kMeshGrey, 1.0);
 
     mapper_ = vtkSmartPointer<vtkPolyDataMapper>::New();
     mapper_->SetInputData(polyData_);
@@ -125,7 +142,10 @@ VtkViewWidget::VtkViewWidget(QWidget* parent) : QOpenGLWidget(parent) {
     scalarBar_->SetWidth(0.09);
     scalarBar_->SetHeight(0.8);
     scalarBar_->UnconstrainedFontSizeOn();
-    for (vtkTextProperty* text : {scalarBar_->GetTitleTextProperty(), scalarBar_->GetLabelTextProperty()}) {
+    // The log scale's below-range swatch: values under 1/1000 of the peak, shown grey.
+    scalarBar_->SetBelowRangeAnnotation("less");
+    for (vtkTextProperty* text :
+         {scalarBar_->GetTitleTextProperty(), scalarBar_->GetLabelTextProperty(), scalarBar_->GetAnnotationTextProperty()}) {
         text->SetColor(0.15, 0.15, 0.2);
         text->ShadowOff();
         text->ItalicOff();
@@ -332,22 +352,39 @@ void VtkViewWidget::updateNormals() {
 }
 
 void VtkViewWidget::setScalars(const Eigen::VectorXd& values, ScalarLocation location, double maximum,
-                               const QString& title) {
+                               const QString& title, ColourScale scale) {
     const bool perTriangle = location == ScalarLocation::PerTriangle;
     const Eigen::Index expected = perTriangle ? faces_.rows() : vertexCount_;
     if (values.size() != expected || expected == 0) {
         clearScalars();
         return;
     }
+    const bool logarithmic = scale == ColourScale::Logarithmic;
+    const double top = maximum > 0 ? maximum : 1.0;
+    const double bottom = logarithmic ? top * std::pow(10.0, -kLogDecades) : 0.0;
     auto array = vtkSmartPointer<vtkFloatArray>::New();
     array->SetName("magnitude");
     array->SetNumberOfValues(values.size());
-    for (Eigen::Index i = 0; i < values.size(); ++i) array->SetValue(i, static_cast<float>(values[i]));
+    // On the log scale VTK maps zero to the lowest colour: values below the range are moved
+    // clearly below it, where the below-range colour (the mesh's grey) applies.
+    for (Eigen::Index i = 0; i < values.size(); ++i)
+        array->SetValue(i, static_cast<float>(logarithmic && values[i] < bottom ? 0.1 * bottom : values[i]));
     polyData_->GetCellData()->SetScalars(perTriangle ? array.Get() : nullptr);
     polyData_->GetPointData()->SetScalars(perTriangle ? nullptr : array.Get());
-    const double top = maximum > 0 ? maximum : 1.0;
-    lookupTable_->SetTableRange(0.0, top);
-    mapper_->SetScalarRange(0.0, top);
+    if (logarithmic) {
+        fillLeakRamp(*lookupTable_);
+        lookupTable_->SetScaleToLog10();
+    } else {
+        lookupTable_->SetScaleToLinear();
+        fillGreyToBlue(*lookupTable_);
+    }
+    lookupTable_->SetUseBelowRangeColor(logarithmic);
+    scalarBar_->SetNumberOfLabels(logarithmic ? kLogDecades + 1 : 5);  // one label per decade
+    scalarBar_->SetDrawBelowRangeSwatch(logarithmic);
+    colourScale_ = scale;
+    scalarsShown_ = true;
+    lookupTable_->SetTableRange(bottom, top);
+    mapper_->SetScalarRange(bottom, top);
     if (perTriangle) {
         mapper_->SetScalarModeToUseCellData();
     } else {
@@ -364,7 +401,15 @@ void VtkViewWidget::clearScalars() {
     polyData_->GetPointData()->SetScalars(nullptr);
     mapper_->ScalarVisibilityOff();
     scalarBar_->SetVisibility(false);
+    scalarsShown_ = false;
     update();
+}
+
+double VtkViewWidget::legendMinimum() const { return lookupTable_->GetTableRange()[0]; }
+double VtkViewWidget::legendMaximum() const { return lookupTable_->GetTableRange()[1]; }
+QString VtkViewWidget::legendTitle() const {
+    const char* title = scalarBar_->GetTitle();
+    return title ? QString::fromUtf8(title) : QString();
 }
 
 void VtkViewWidget::setCaption(const QString& text) {

@@ -33,6 +33,11 @@ class VtkViewWidget : public QOpenGLWidget {
     Q_OBJECT
 public:
     enum class ScalarLocation { PerTriangle, PerVertex };
+    // Linear: grey (0) to blue (maximum). Logarithmic: the kLogDecades decades below the maximum,
+    // yellow through red (1% of the maximum) to blue, so that small magnitudes (a component's
+    // leaks) are visible; smaller values (and zeros) keep the mesh's grey.
+    enum class ColourScale { Linear, Logarithmic };
+    static constexpr int kLogDecades = 3;
 
     explicit VtkViewWidget(QWidget* parent = nullptr);
     ~VtkViewWidget() override;
@@ -45,9 +50,16 @@ public:
     void clearMesh();
     bool hasMesh() const { return vertexCount_ > 0; }
 
-    // Colours the mesh by `values` (one per triangle or per vertex) from grey (0) to blue (maximum).
-    void setScalars(const Eigen::VectorXd& values, ScalarLocation location, double maximum, const QString& title);
+    // Colours the mesh by `values` (one per triangle or per vertex) on `scale` up to `maximum`.
+    void setScalars(const Eigen::VectorXd& values, ScalarLocation location, double maximum, const QString& title,
+                    ColourScale scale = ColourScale::Linear);
     void clearScalars();
+    bool hasScalars() const { return scalarsShown_; }
+    ColourScale colourScale() const { return colourScale_; }
+    // The legend's range and title (the lookup table's).
+    double legendMinimum() const;
+    double legendMaximum() const;
+    QString legendTitle() const;
     // A line of text in the top left corner ("" hides it).
     void setCaption(const QString& text);
 
@@ -109,6 +121,8 @@ private:
     int paintCount_ = 0;
     double lastPaintMs_ = 0;
     QColor background_{QColor(250, 250, 252)};
+    ColourScale colourScale_ = ColourScale::Linear;
+    bool scalarsShown_ = false;
 };
 
 }  // namespace studio

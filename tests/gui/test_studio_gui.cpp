@@ -1,6 +1,7 @@
 // GUI tests of SparseDG Studio: they drive the real main window (menus' slots, docks' widgets,
 // the VTK view) on an X display. Run one with `test_studio_gui <function>`.
 #include <QApplication>
+#include <QCheckBox>
 #include <QComboBox>
 #include <QDir>
 #include <QDoubleSpinBox>
@@ -19,6 +20,7 @@
 #include <QSpinBox>
 #include <QStandardPaths>
 #include <QTableView>
+#include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QUrl>
@@ -41,6 +43,7 @@
 #include "opengl_setup.h"
 #include "settings_dock.h"
 #include "slider_benchmark.h"
+#include "sparsedg/evaluation/locality.h"
 #include "sparsedg/io/mesh_io.h"
 #include "sparsedg/model/pose_model.h"
 #include "startup_options.h"
@@ -110,6 +113,18 @@ std::unique_ptr<MainWindow> decomposedExample(int components = 4, int iterations
 QImage viewImage(MainWindow& window) {
     QCoreApplication::processEvents();
     return window.view()->grabFramebuffer();
+}
+
+// Pixels clearly warm (red well above blue): the log scale's yellow-to-red end; the linear
+// grey-to-blue scale and the grey mesh have none.
+int warmPixels(const QImage& image) {
+    int count = 0;
+    for (int y = 0; y < image.height(); ++y)
+        for (int x = 0; x < image.width(); ++x) {
+            const QColor c = image.pixelColor(x, y);
+            if (c.red() > c.blue() + 60) ++count;
+        }
+    return count;
 }
 
 int largestSupport(const ResultBundle& result) {
@@ -237,6 +252,75 @@ private slots:
                 if (c.blue() > c.red() + 60) ++blue;
             }
         QVERIFY(blue > pixels / 200);
+    }
+
+    void componentListShowsLocality() {
+        auto window = decomposedExample(4, 3);
+        QVERIFY(window);
+        const ResultBundle& result = *window->document()->result();
+        const sdg::LocalityMeasures expected = sdg::measureLocality(sdg::PoseModel(*result.decomposition));
+        ComponentModel* model = window->componentModel();
+        QCOMPARE(model->headerData(ComponentModel::Support1pctColumn, Qt::Horizontal).toString(), QStringLiteral("Support 1%"));
+        QCOMPARE(model->headerData(ComponentModel::MovingShareColumn, Qt::Horizontal).toString(), QStringLiteral("Moving"));
+        for (int k = 0; k < result.componentCount(); ++k) {
+            const size_t i = static_cast<size_t>(k);
+            const double support = model->index(k, ComponentModel::SupportColumn).data(Qt::UserRole).toDouble();
+            const double support1pct = model->index(k, ComponentModel::Support1pctColumn).data(Qt::UserRole).toDouble();
+            const double moving = model->index(k, ComponentModel::MovingShareColumn).data(Qt::UserRole).toDouble();
+            qInfo("component %d: support %.3f, support_1pct %.3f, moving %.3f%s", k, support, support1pct, moving,
+                  expected.dead[i] ? " (dead)" : "");
+            QCOMPARE(support1pct, expected.support1pct[i]);
+            QCOMPARE(moving, expected.movingShare[i]);
+            QVERIFY(support1pct > 0 && support1pct <= support);
+            const QString shown = model->index(k, ComponentModel::MovingShareColumn).data().toString();
+            QCOMPARE(shown == QStringLiteral("dead"), static_cast<bool>(expected.dead[i]));
+        }
+    }
+
+    void logColoursShowSmallMagnitudes() {
+        auto window = decomposedExample(4, 3);
+        QVERIFY(window);
+        const ResultBundle& result = *window->document()->result();
+        const int k = largestSupport(result);
+        window->componentDock()->selectComponent(k);
+        window->setViewMode(ViewMode::Component);
+        VtkViewWidget* view = window->view();
+        QVERIFY(view->hasScalars());
+        QCOMPARE(view->colourScale(), VtkViewWidget::ColourScale::Linear);
+        QCOMPARE(view->legendMinimum(), 0.0);
+        const int linearWarm = warmPixels(viewImage(*window));
+
+        // The dock's toggle: the log scale, its legend from 1/1000 of the peak, warm colours where
+        // the component is small but not zero.
+        QCheckBox* toggle = window->componentDock()->logColoursBox();
+        QTest::mouseClick(toggle, Qt::LeftButton, {}, QPoint(8, toggle->height() / 2));
+        QVERIFY(toggle->isChecked());
+        QVERIFY(window->scene()->logColours());
+        QCOMPARE(view->colourScale(), VtkViewWidget::ColourScale::Logarithmic);
+        const double peak = result.peakMagnitude[static_cast<size_t>(k)];
+        QVERIFY(std::abs(view->legendMinimum() - 1e-3 * peak) < 1e-12 * peak);
+        QVERIFY(std::abs(view->legendMaximum() - peak) < 1e-12 * peak);
+        QVERIFY(view->legendTitle().contains(QStringLiteral("log")));
+        const QImage logImage = viewImage(*window);
+        const int logWarm = warmPixels(logImage);
+        const Eigen::VectorXd& m = result.magnitudes[static_cast<size_t>(k)];
+        const int small = static_cast<int>((m.array() >= 1e-3 * peak && m.array() < 0.05 * peak).count());
+        qInfo("component %d: %d of %d elements in [1e-3, 5e-2] of the peak; warm pixels linear %d, log %d", k, small,
+              static_cast<int>(m.size()), linearWarm, logWarm);
+        QVERIFY(small > 0);  // there is something small to show
+        QCOMPARE(linearWarm, 0);
+        QVERIFY(logWarm > 0);
+        // The setting stays when another component is selected, and the edited pose uses it too.
+        window->componentDock()->selectComponent((k + 1) % result.componentCount());
+        QCOMPARE(view->colourScale(), VtkViewWidget::ColourScale::Logarithmic);
+        window->setViewMode(ViewMode::EditedPose);
+        QCOMPARE(view->colourScale(), VtkViewWidget::ColourScale::Logarithmic);
+
+        toggle->setChecked(false);
+        QCOMPARE(view->colourScale(), VtkViewWidget::ColourScale::Linear);
+        QCOMPARE(view->legendMinimum(), 0.0);
+        QVERIFY(!view->legendTitle().contains(QStringLiteral("log")));
+        QCOMPARE(warmPixels(viewImage(*window)), 0);
     }
 
     void cancelKeepsPreviousResult() {
@@ -505,6 +589,23 @@ private slots:
         for (const sdg::EvaluationRow& row : evaluation->rows()) {
             QVERIFY(row.erms > 0);
             QVERIFY(row.sted > 0);
+            QVERIFY(row.support1pct > 0 && row.support1pct <= row.support);
+            QVERIFY(row.dead >= 0 && row.dead <= row.components);
+            QVERIFY(row.seconds > 0);
+        }
+        // The table shows the locality columns, and seconds that are not rounded to 0.0.
+        auto* table = evaluation->findChild<QTableWidget*>(QStringLiteral("evaluationTable"));
+        QVERIFY(table);
+        QCOMPARE(table->columnCount(), 12);
+        QCOMPARE(table->horizontalHeaderItem(8)->text(), QStringLiteral("Support 1%"));
+        QCOMPARE(table->horizontalHeaderItem(9)->text(), QStringLiteral("Moving"));
+        QCOMPARE(table->horizontalHeaderItem(10)->text(), QStringLiteral("Dead"));
+        QCOMPARE(table->horizontalHeaderItem(11)->text(), QStringLiteral("Seconds"));
+        for (int r = 0; r < table->rowCount(); ++r) {
+            const QString seconds = table->item(r, 11)->text();
+            qInfo("row %d: %s s (%.6f)", r, qPrintable(seconds), evaluation->rows()[static_cast<size_t>(r)].seconds);
+            QVERIFY(seconds.toDouble() > 0);
+            QCOMPARE(table->item(r, 10)->text().toInt(), evaluation->rows()[static_cast<size_t>(r)].dead);
         }
         QCOMPARE(parseComponentList(QStringLiteral("10, 5;5 20")), (std::vector<int>{5, 10, 20}));
         QVERIFY(parseComponentList(QStringLiteral("5, x")).empty());

@@ -1,3 +1,4 @@
+#include <cmath>
 #include <cstdio>
 
 #include "commands.h"
@@ -13,11 +14,14 @@ namespace {
 // The locality measures of sparsedg/evaluation/locality.h, per component and as means.
 void printLocality(const Decomposition& d) {
     const LocalityMeasures m = measureLocality(PoseModel(d));
-    std::printf("\n  locality      support_1pct %.1f%% (elements at >= 1%% of the component's peak), moving share %.1f%%\n"
-                "                (vertices moved by > 1%% of the diagonal by the component alone at weight 1; live\n"
-                "                components), dead %d of %d (moving no vertex that far)\n",
-                100 * m.meanSupport1pct, 100 * m.meanMovingShare, m.deadCount, d.componentCount());
-    std::printf("  %4s %12s %8s %10s\n", "k", "support_1pct", "moving", "peak move");
+    char moving[32] = "- (all dead)";
+    if (!std::isnan(m.meanMovingShare)) std::snprintf(moving, sizeof moving, "%.1f%%", 100 * m.meanMovingShare);
+    std::printf("\n  locality      support_1pct %.1f%%, moving share %s, dead %d of %d\n"
+                "                (support_1pct: elements at >= 1%% of the component's peak; moving: vertices that the\n"
+                "                component alone at weight 1 moves by > 1%% of the rest mesh's diagonal, mean over the\n"
+                "                live components; dead: moves none that far; max move: largest displacement / diagonal)\n",
+                100 * m.meanSupport1pct, moving, m.deadCount, d.componentCount());
+    std::printf("  %4s %12s %8s %10s\n", "k", "support_1pct", "moving", "max move");
     for (int k = 0; k < d.componentCount(); ++k) {
         const size_t i = static_cast<size_t>(k);
         std::printf("  %4d %11.1f%% %7.1f%% %9.2f%%%s\n", k, 100 * m.support1pct[i], 100 * m.movingShare[i],

@@ -16,6 +16,8 @@ set(GUI_TESTS
   openSequenceAndDecompose
   selectComponentSetWeightsExportPose
   viewShowsMeshAndChangesWithWeight
+  componentListShowsLocality
+  logColoursShowSmallMagnitudes
   cancelKeepsPreviousResult
   parameterChangeMarksOutOfDate
   errorsNameTheFile

@@ -24,6 +24,7 @@
 #include "sparsedg/core/errors.h"
 #include "sparsedg/geometry/heat_geodesics.h"
 #include "sparsedg/model/pose_model.h"
+#include "sparsedg/io/frame_folder_importer.h"
 #include "sparsedg/io/sequence_loader.h"
 // The solver's stages and kernels (public staged API); the benchmark times them one by one.
 #include "sparsedg/solver/kernels.h"

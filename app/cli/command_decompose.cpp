@@ -4,6 +4,7 @@
 #include "commands.h"
 #include "progress_printer.h"
 #include "sparsedg/core/errors.h"
+#include "sparsedg/io/importer.h"
 #include "sparsedg/io/result_file.h"
 
 namespace sdg::cli {
@@ -75,7 +76,7 @@ int runDecompose(int argc, char** argv) {
 
     ProgressPrinter printer(args.has("--quiet"));
     const auto start = std::chrono::steady_clock::now();
-    const MeshSequence sequence = loadInput(args.positional()[0], printer.callback());
+    const MeshSequence sequence = loadSequence(args.positional()[0], printer.callback());
     printer.finishLine();
     if (!args.has("--quiet"))
         std::fprintf(stderr, "loaded %d frames, %d vertices, %d triangles from %s\n", sequence.frameCount(),

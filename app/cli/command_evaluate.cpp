@@ -5,7 +5,8 @@
 #include "progress_printer.h"
 #include "sparsedg/core/errors.h"
 #include "sparsedg/evaluation/evaluation.h"
-#include "sparsedg/io/mesh_io.h"
+#include "sparsedg/io/atomic_file.h"
+#include "sparsedg/io/importer.h"
 
 namespace sdg::cli {
 
@@ -52,7 +53,7 @@ int runEvaluate(int argc, char** argv) {
     }
 
     ProgressPrinter printer(args.has("--quiet"));
-    const MeshSequence sequence = loadInput(args.positional()[0], printer.callback());
+    const MeshSequence sequence = loadSequence(args.positional()[0], printer.callback());
     printer.finishLine();
     const int trainCount = (sequence.frameCount() + settings.trainEvery - 1) / settings.trainEvery;
     std::printf("%s: %d frames (%d train: frames 0, n, 2n, ... for n = %d; %d test), %d vertices, %d triangles%s\n",

@@ -4,9 +4,10 @@
 
 #include "commands.h"
 #include "sparsedg/core/errors.h"
+#include "sparsedg/io/animation_export.h"
 #include "sparsedg/io/mesh_io.h"
-#include "sparsedg/model/pose_model.h"
 #include "sparsedg/io/result_file.h"
+#include "sparsedg/model/pose_model.h"
 
 namespace sdg::cli {
 
@@ -20,7 +21,8 @@ const char* kHelp =
     "                   OUT/component_0000.obj, ...\n"
     "  --splocs         a components file in the reference SPLOCS tool's layout (OUT is a .h5 file;\n"
     "                   vertex-method results only)\n"
-    "All meshes are in the input's units.\n";
+    "All meshes are in the input's units; --animation frames also in the input's placement when the\n"
+    "result stored frame motions (--align or global motion).\n";
 
 std::string numbered(const std::string& folder, const char* stem, int i, int count) {
     return (std::filesystem::u8path(folder) / numberedObjName(stem, i, count)).string();
@@ -46,13 +48,13 @@ int runExport(int argc, char** argv) {
         std::printf("wrote %s (%d components)\n", out.c_str(), d.componentCount());
         return 0;
     }
-    std::filesystem::create_directories(std::filesystem::u8path(out));
     const PoseModel model(d);
     if (args.has("--animation")) {
-        for (int f = 0; f < d.frameCount(); ++f)
-            writeObj(numbered(out, "frame", f, d.frameCount()), model.frame(f), d.faces, "frame " + std::to_string(f));
+        // The frame rule of model/frame_reproduction.h: input units and placement.
+        exportAnimation(out, model);
         std::printf("wrote %d frames to %s\n", d.frameCount(), out.c_str());
     } else {
+        std::filesystem::create_directories(std::filesystem::u8path(out));
         const double weight = args.number("--weight", 1.0);
         for (int k = 0; k < d.componentCount(); ++k) {
             Eigen::VectorXd w = Eigen::VectorXd::Zero(d.componentCount());

@@ -23,7 +23,4 @@ std::set<std::string> settingsFlags();
 std::set<std::string> settingsOptions();
 DecompositionSettings parseSettings(const Arguments& args);
 
-// A folder of frames, or a reference SPLOCS animation file (.h5).
-MeshSequence loadInput(const std::string& path, const ProgressCallback& progress);
-
 }  // namespace sdg::cli

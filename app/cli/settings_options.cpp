@@ -1,9 +1,5 @@
-#include <filesystem>
-
 #include "commands.h"
 #include "sparsedg/core/errors.h"
-#include "sparsedg/io/result_file.h"
-#include "sparsedg/io/sequence_loader.h"
 
 namespace sdg::cli {
 
@@ -51,16 +47,6 @@ DecompositionSettings parseSettings(const Arguments& args) {
     if (s.threads < 0) throw ParameterError("--threads must be 0 (all cores) or more, got " + std::to_string(s.threads));
     if (s.solver.compat && s.align) throw ParameterError("--compat and --align exclude each other: compat mode expects aligned data");
     return s;
-}
-
-MeshSequence loadInput(const std::string& path, const ProgressCallback& progress) {
-    namespace fs = std::filesystem;
-    if (fs::is_regular_file(fs::u8path(path))) {
-        const std::string ext = fs::u8path(path).extension().string();
-        if (ext == ".h5" || ext == ".hdf5") return loadSplocsAnimation(path);
-        throw InputError(path, 0, "expected a folder of frames or an HDF5 animation file (.h5)");
-    }
-    return loadSequenceFolder(path, progress);
 }
 
 }  // namespace sdg::cli

@@ -16,6 +16,7 @@ set(STUDIO_LIB_SOURCES
   document.cpp
   evaluation_window.cpp
   example_locator.cpp
+  file_controller.cpp
   gui_thread_setup.cpp
   job_progress_widget.cpp
   main_window.cpp

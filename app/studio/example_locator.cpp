@@ -5,14 +5,20 @@
 #include <QFileInfo>
 #include <QStringList>
 
+#include "sparsedg/core/errors.h"
+#include "sparsedg/io/frame_folder_importer.h"
+
 namespace studio {
 
 namespace {
 
 bool holdsFrames(const QString& folder) {
-    if (folder.isEmpty()) return false;
-    const QDir dir(folder);
-    return dir.exists() && !dir.entryList({QStringLiteral("*.obj"), QStringLiteral("*.off"), QStringLiteral("*.ply")}, QDir::Files).isEmpty();
+    if (folder.isEmpty() || !QFileInfo(folder).isDir()) return false;
+    try {
+        return !sdg::listFrameFiles(folder.toStdString()).empty();
+    } catch (const sdg::InputError&) {
+        return false;  // no frame files
+    }
 }
 
 }  // namespace

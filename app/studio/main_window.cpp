@@ -33,13 +33,11 @@
 #include "decomposition_job.h"
 #include "document.h"
 #include "evaluation_window.h"
-#include "example_locator.h"
+#include "file_controller.h"
 #include "job_progress_widget.h"
 #include "settings_dock.h"
-#include "sparsedg/core/errors.h"
 #include "sparsedg/io/mesh_io.h"
 #include "sparsedg/io/result_file.h"
-#include "sparsedg/io/sequence_loader.h"
 #include "timeline_dock.h"
 #include "vtk_view_widget.h"
 
@@ -50,25 +48,7 @@ namespace {
 constexpr int kMaxRecentFiles = 8;
 constexpr int kPlaybackFps = 25;
 
-bool isResultFile(const QString& path) {
-    const QString suffix = QFileInfo(path).suffix().toLower();
-    return suffix == QLatin1String("h5") || suffix == QLatin1String("hdf5");
-}
-
-bool isMeshFile(const QString& path) {
-    const QString suffix = QFileInfo(path).suffix().toLower();
-    return suffix == QLatin1String("obj") || suffix == QLatin1String("off") || suffix == QLatin1String("ply");
-}
-
 QString displayName(const QString& path) { return QDir::toNativeSeparators(path); }
-
-// The folder a loaded result's frames came from, when its frame names say so.
-QString sequenceFolderOf(const sdg::Decomposition& decomposition) {
-    if (decomposition.frameNames.empty()) return {};
-    const QFileInfo first(QString::fromStdString(decomposition.frameNames.front()));
-    if (!first.isAbsolute() || !first.exists()) return {};
-    return first.absolutePath();
-}
 
 }  // namespace
 
@@ -81,7 +61,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     document_ = new Document(this);
     componentModel_ = new ComponentModel(document_, this);
     decompositionJob_ = new DecompositionJob(this);
-    fileJob_ = new BackgroundJob(this);
+    files_ = new FileController(document_, this);
 
     setCentralWidget(createCentralArea());
     scene_ = new SceneController(view_, this);
@@ -95,7 +75,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     settingsDock_->progress()->follow(decompositionJob_);
 
     fileProgress_ = new JobProgressWidget(this);
-    fileProgress_->follow(fileJob_);
+    fileProgress_->follow(files_->job());
     fileProgress_->setMaximumWidth(460);
     statusLabel_ = new QLabel(this);
     statusBar()->addWidget(statusLabel_, 1);
@@ -112,12 +92,13 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     updateFrameControls();
 }
 
+BackgroundJob* MainWindow::fileJob() const { return files_->job(); }
 CompareWindow* MainWindow::compareWindow() const { return compareWindow_.data(); }
 EvaluationWindow* MainWindow::evaluationWindow() const { return evaluationWindow_.data(); }
 
 MainWindow::~MainWindow() {
     decompositionJob_->cancel();
-    fileJob_->cancel();
+    files_->job()->cancel();
 }
 
 QWidget* MainWindow::createCentralArea() {
@@ -170,36 +151,40 @@ void MainWindow::createActions() {
     openSequenceAction_ = new QAction(tr("Open &Sequence Folder..."), this);
     openSequenceAction_->setShortcut(QKeySequence::Open);
     connect(openSequenceAction_, &QAction::triggered, this, [this]() {
-        const QString folder = QFileDialog::getExistingDirectory(this, tr("Open a folder of frames (.obj, .off, .ply)"),
+        const QString folder = QFileDialog::getExistingDirectory(this, FileController::frameFolderDialogTitle(),
                                                                  document_->sequenceFolder());
         if (!folder.isEmpty()) openSequenceFolder(folder);
     });
     openExampleAction_ = new QAction(tr("Open &Example"), this);
     openExampleAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_X));
     connect(openExampleAction_, &QAction::triggered, this, &MainWindow::openExample);
-    openResultAction_ = new QAction(tr("Open &Result..."), this);
+    openResultAction_ = new QAction(tr("Open &File..."), this);
+    openResultAction_->setToolTip(tr("Open a result, an animation file or a frame file (its folder)"));
     openResultAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_O));
     connect(openResultAction_, &QAction::triggered, this, [this]() {
-        const QString path = QFileDialog::getOpenFileName(this, tr("Open a decomposition"), QString(),
-                                                          tr("SparseDG results (*.h5 *.hdf5);;All files (*)"));
-        if (!path.isEmpty()) openResultFile(path);
+        const QString path = QFileDialog::getOpenFileName(this, tr("Open a result or an animation"), QString(),
+                                                          FileController::openFileFilter());
+        if (!path.isEmpty()) openPath(path);
     });
     saveResultAction_ = new QAction(tr("Sa&ve Result..."), this);
     saveResultAction_->setShortcut(QKeySequence::Save);
     connect(saveResultAction_, &QAction::triggered, this, [this]() {
         QString path = QFileDialog::getSaveFileName(this, tr("Save the decomposition"),
-                                                    document_->resultPath().isEmpty() ? QStringLiteral("result.h5") : document_->resultPath(),
-                                                    tr("SparseDG results (*.h5)"));
+                                                    document_->resultPath().isEmpty()
+                                                        ? QStringLiteral("result") + QString::fromLatin1(sdg::kResultFileExtension)
+                                                        : document_->resultPath(),
+                                                    FileController::resultFileFilter());
         if (path.isEmpty()) return;
-        if (QFileInfo(path).suffix().isEmpty()) path += QStringLiteral(".h5");
+        if (QFileInfo(path).suffix().isEmpty()) path += QString::fromLatin1(sdg::kResultFileExtension);
         saveResultFile(path);
     });
     exportPoseAction_ = new QAction(tr("&Export Pose as OBJ..."), this);
     exportPoseAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_E));
     connect(exportPoseAction_, &QAction::triggered, this, [this]() {
-        QString path = QFileDialog::getSaveFileName(this, tr("Export the edited pose"), QStringLiteral("pose.obj"), tr("OBJ (*.obj)"));
+        const QString obj = QString::fromLatin1(sdg::kObjExtension);
+        QString path = QFileDialog::getSaveFileName(this, tr("Export the edited pose"), QStringLiteral("pose") + obj, tr("OBJ (*%1)").arg(obj));
         if (path.isEmpty()) return;
-        if (QFileInfo(path).suffix().isEmpty()) path += QStringLiteral(".obj");
+        if (QFileInfo(path).suffix().isEmpty()) path += obj;
         exportPoseObj(path);
     });
     exportAnimationAction_ = new QAction(tr("Export &Animation as OBJ sequence..."), this);
@@ -327,10 +312,37 @@ void MainWindow::connectDocument() {
     });
     connect(decompositionJob_, &BackgroundJob::started, this, [this]() { updateActions(); });
     connect(decompositionJob_, &BackgroundJob::finished, this, [this]() { updateActions(); });
-    connect(fileJob_, &BackgroundJob::started, this, [this]() { updateActions(); });
-    connect(fileJob_, &BackgroundJob::failed, this,
-            [this](const QString& message) { reportError(fileJobErrorTitle_, fileJobErrorText_ + QLatin1Char('\n') + message); });
-    connect(fileJob_, &BackgroundJob::finished, this, [this]() { updateActions(); });
+    connect(files_->job(), &BackgroundJob::started, this, [this]() { updateActions(); });
+    connect(files_->job(), &BackgroundJob::finished, this, [this]() { updateActions(); });
+    connect(files_, &FileController::errorReported, this, &MainWindow::reportError);
+    connect(files_, &FileController::aboutToOpen, this, [this]() {
+        decompositionJob_->cancel();
+        setPlaying(false);
+    });
+    connect(files_, &FileController::sequenceOpened, this, [this](const QString& path) {
+        if (!document_->hasResult() || scene_->mode() == ViewMode::Original) setViewMode(ViewMode::Original);
+        view_->resetCamera();
+        addRecentFile(path);
+        emit sequenceOpened(path);
+    });
+    connect(files_, &FileController::resultSettingsLoaded, settingsDock_, &SettingsDock::setSettings);
+    connect(files_, &FileController::resultOpened, this, [this](const QString& path) {
+        setViewMode(ViewMode::Reconstruction);
+        view_->resetCamera();
+        addRecentFile(path);
+        emit resultOpened(path);
+    });
+    connect(files_, &FileController::resultSaved, this, [this](const QString& path) {
+        addRecentFile(path);
+        statusBar()->showMessage(tr("Saved %1").arg(displayName(path)), 5000);
+        emit resultSaved(path);
+    });
+    connect(files_, &FileController::poseExported, this,
+            [this](const QString& path) { statusBar()->showMessage(tr("Exported the pose to %1").arg(displayName(path)), 5000); });
+    connect(files_, &FileController::animationExported, this, [this](const QString& folder, int frames) {
+        statusBar()->showMessage(tr("Exported %1 frames to %2").arg(frames).arg(displayName(folder)), 5000);
+        emit animationExported(folder, frames);
+    });
 
     connect(componentDock_, &ComponentDock::currentComponentChanged, this, [this](int k) {
         scene_->setSelectedComponent(k);
@@ -360,7 +372,7 @@ void MainWindow::closeEvent(QCloseEvent* event) {
     saveSettings();
     setPlaying(false);
     decompositionJob_->cancel();
-    fileJob_->cancel();
+    files_->job()->cancel();
     if (compareWindow_) compareWindow_->close();
     if (evaluationWindow_) evaluationWindow_->close();
     event->accept();
@@ -409,169 +421,13 @@ void MainWindow::rebuildRecentMenu() {
     });
 }
 
-void MainWindow::openPath(const QString& path) {
-    const QFileInfo info(path);
-    if (info.isDir()) {
-        openSequenceFolder(path);
-    } else if (isResultFile(path)) {
-        openResultFile(path);
-    } else if (isMeshFile(path)) {
-        openSequenceFolder(info.absolutePath());
-    } else if (!info.exists()) {
-        reportError(tr("Cannot open"), tr("%1 does not exist.").arg(displayName(path)));
-    } else {
-        reportError(tr("Cannot open"), tr("%1 is neither a folder of frames nor a result file (.h5).").arg(displayName(path)));
-    }
-}
-
-void MainWindow::openExample() {
-    const QString folder = findExampleFolder();
-    if (folder.isEmpty()) {
-        reportError(tr("Example not found"),
-                    tr("The bundled example was not found (looked in %1 and %2).")
-                        .arg(QStringLiteral(SPARSEDG_EXAMPLE_INSTALL_DIR), QStringLiteral(SPARSEDG_EXAMPLE_SOURCE_DIR)));
-        return;
-    }
-    openSequenceFolder(folder);
-}
-
-void MainWindow::openSequenceFolder(const QString& folder) {
-    const QString absolute = QDir::cleanPath(QFileInfo(folder).absoluteFilePath());
-    decompositionJob_->cancel();  // its result would belong to the previous sequence
-    setPlaying(false);
-    std::shared_ptr<const ResultBundle> current = document_->result();
-    const QString resultPath = document_->resultPath();
-    const bool saved = !document_->isUnsaved();
-    fileJobErrorTitle_ = tr("Could not open the sequence");
-    fileJobErrorText_ = tr("Could not open the sequence folder %1:").arg(displayName(absolute));
-    fileJob_->start(tr("Loading %1").arg(displayName(absolute)), [this, absolute, current, resultPath, saved](const sdg::ProgressCallback& progress) -> BackgroundJob::Continuation {
-        auto sequence = std::make_shared<const sdg::MeshSequence>(sdg::loadSequenceFolder(absolute.toStdString(), progress));
-        // A result open for this very mesh stays, with its errors against the new sequence.
-        std::shared_ptr<const ResultBundle> reanalysed;
-        if (current && matchesSequence(*current->decomposition, *sequence)) {
-            reanalysed = analyseResult(current->decomposition, sequence.get(), progress);
-        }
-        return [this, absolute, sequence, reanalysed, resultPath, saved]() {
-            document_->setSequence(sequence, absolute);
-            if (reanalysed) document_->setResult(reanalysed, resultPath, saved);
-            if (!document_->hasResult() || scene_->mode() == ViewMode::Original) setViewMode(ViewMode::Original);
-            view_->resetCamera();
-            addRecentFile(absolute);
-            emit sequenceOpened(absolute);
-        };
-    });
-}
-
-void MainWindow::openResultFile(const QString& path) {
-    const QString absolute = QDir::cleanPath(QFileInfo(path).absoluteFilePath());
-    decompositionJob_->cancel();
-    setPlaying(false);
-    std::shared_ptr<const sdg::MeshSequence> currentSequence = document_->sequence();
-    fileJob_->start(tr("Opening %1").arg(displayName(absolute)), [this, absolute, currentSequence](const sdg::ProgressCallback& progress) -> BackgroundJob::Continuation {
-        auto decomposition = std::make_shared<const sdg::Decomposition>(sdg::loadDecomposition(absolute.toStdString()));
-        std::shared_ptr<const sdg::MeshSequence> sequence;
-        QString folder;
-        if (currentSequence && matchesSequence(*decomposition, *currentSequence)) {
-            sequence = currentSequence;
-        } else {
-            // The frames the result was computed from, when they are still where they were.
-            folder = sequenceFolderOf(*decomposition);
-            if (!folder.isEmpty()) {
-                try {
-                    auto loaded = std::make_shared<const sdg::MeshSequence>(sdg::loadSequenceFolder(folder.toStdString(), progress));
-                    if (matchesSequence(*decomposition, *loaded)) sequence = loaded;
-                } catch (const sdg::Cancelled&) {
-                    throw;
-                } catch (const std::exception&) {
-                    // Not fatal: the result is shown without its original frames.
-                }
-            }
-        }
-        auto bundle = analyseResult(decomposition, sequence.get(), progress);
-        const bool newSequence = sequence && sequence != currentSequence;
-        return [this, absolute, bundle, sequence, folder, newSequence]() {
-            if (newSequence) {
-                document_->setSequence(sequence, folder);
-            } else if (!sequence && document_->hasSequence()) {
-                document_->setSequence(nullptr, QString());  // the open sequence is another mesh
-            }
-            settingsDock_->setSettings(bundle->decomposition->settings);
-            document_->setResult(bundle, absolute, true);
-            setViewMode(ViewMode::Reconstruction);
-            view_->resetCamera();
-            addRecentFile(absolute);
-            emit resultOpened(absolute);
-        };
-    });
-    fileJobErrorTitle_ = tr("Could not open the result");
-    fileJobErrorText_ = tr("Could not open the result file %1:").arg(displayName(absolute));
-}
-
-void MainWindow::saveResultFile(const QString& path) {
-    if (!document_->hasResult()) {
-        reportError(tr("Nothing to save"), tr("There is no result to save yet: decompose a sequence first."));
-        return;
-    }
-    const QString absolute = QDir::cleanPath(QFileInfo(path).absoluteFilePath());
-    std::shared_ptr<const ResultBundle> result = document_->result();
-    fileJob_->start(tr("Saving %1").arg(displayName(absolute)), [this, absolute, result](const sdg::ProgressCallback&) -> BackgroundJob::Continuation {
-        sdg::saveDecomposition(absolute.toStdString(), *result->decomposition);
-        return [this, absolute, result]() {
-            if (document_->result() == result) document_->markSaved(absolute);
-            addRecentFile(absolute);
-            statusBar()->showMessage(tr("Saved %1").arg(displayName(absolute)), 5000);
-            emit resultSaved(absolute);
-        };
-    });
-    fileJobErrorTitle_ = tr("Could not save the result");
-    fileJobErrorText_ = tr("Could not save the result to %1:").arg(displayName(absolute));
-}
-
-bool MainWindow::exportPoseObj(const QString& path) {
-    if (!document_->hasResult()) {
-        reportError(tr("Nothing to export"), tr("There is no result yet: decompose a sequence first."));
-        return false;
-    }
-    const ResultBundle& result = *document_->result();
-    try {
-        const sdg::Positions pose = result.poses->pose(document_->weights());
-        QStringList weights;
-        for (Eigen::Index k = 0; k < document_->weights().size(); ++k) weights << QString::number(document_->weights()[k], 'g', 17);
-        const std::string comment = "SparseDG Studio edited pose (" + std::string(sdg::methodName(result.decomposition->method())) +
-                                    ", input units), weights: " + weights.join(QLatin1Char(' ')).toStdString();
-        sdg::writeObj(path.toStdString(), pose, result.decomposition->faces, comment);
-    } catch (const std::exception& e) {
-        reportError(tr("Could not export the pose"), tr("Could not write %1:\n%2").arg(displayName(path), QString::fromStdString(e.what())));
-        return false;
-    }
-    statusBar()->showMessage(tr("Exported the pose to %1").arg(displayName(path)), 5000);
-    return true;
-}
-
-void MainWindow::exportAnimationObj(const QString& folder) {
-    if (!document_->hasResult()) {
-        reportError(tr("Nothing to export"), tr("There is no result yet: decompose a sequence first."));
-        return;
-    }
-    const QString absolute = QDir::cleanPath(QFileInfo(folder).absoluteFilePath());
-    std::shared_ptr<const ResultBundle> result = document_->result();
-    fileJob_->start(tr("Exporting to %1").arg(displayName(absolute)), [this, absolute, result](const sdg::ProgressCallback& progress) -> BackgroundJob::Continuation {
-        if (!QDir().mkpath(absolute)) throw sdg::InputError(absolute.toStdString(), 0, "cannot create the folder");
-        const int frames = result->frameCount();
-        for (int f = 0; f < frames; ++f) {
-            const QString name = QString::fromStdString(sdg::numberedObjName("frame", f, frames));
-            sdg::writeObj(QDir(absolute).filePath(name).toStdString(), result->reconstruction[static_cast<size_t>(f)],
-                          result->decomposition->faces, "SparseDG Studio reconstruction of frame " + std::to_string(f));
-            sdg::reportProgress(progress, {"export", f + 1, frames, 0.0, {}});
-        }
-        return [this, absolute, frames]() {
-            statusBar()->showMessage(tr("Exported %1 frames to %2").arg(frames).arg(displayName(absolute)), 5000);
-            emit animationExported(absolute, frames);
-        };
-    });
-    fileJobErrorTitle_ = tr("Could not export the animation");
-    fileJobErrorText_ = tr("Could not export the frames to %1:").arg(displayName(absolute));
-}
+void MainWindow::openPath(const QString& path) { files_->openPath(path); }
+void MainWindow::openExample() { files_->openExample(); }
+void MainWindow::openSequenceFolder(const QString& path) { files_->openSequence(path); }
+void MainWindow::openResultFile(const QString& path) { files_->openResultFile(path); }
+void MainWindow::saveResultFile(const QString& path) { files_->saveResultFile(path); }
+bool MainWindow::exportPoseObj(const QString& path) { return files_->exportPoseObj(path); }
+void MainWindow::exportAnimationObj(const QString& folder) { files_->exportAnimationObj(folder); }
 
 void MainWindow::startDecomposition() {
     if (!document_->hasSequence()) {
@@ -654,7 +510,7 @@ void MainWindow::updateActions() {
     weightsFromFrameAction_->setEnabled(result);
     compareAction_->setEnabled(sequence);
     evaluateAction_->setEnabled(sequence);
-    settingsDock_->setDecomposeEnabled(sequence && !decompositionJob_->isRunning() && !fileJob_->isRunning());
+    settingsDock_->setDecomposeEnabled(sequence && !decompositionJob_->isRunning() && !files_->job()->isRunning());
 }
 
 void MainWindow::updateStatus() {
@@ -731,7 +587,7 @@ QString MainWindow::localPathOf(const QMimeData* mime) {
 
 void MainWindow::dragEnterEvent(QDragEnterEvent* event) {
     const QString path = localPathOf(event->mimeData());
-    if (!path.isEmpty() && (QFileInfo(path).isDir() || isResultFile(path) || isMeshFile(path))) {
+    if (!path.isEmpty() && FileController::canOpen(path)) {
         event->acceptProposedAction();
     }
 }

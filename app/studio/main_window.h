@@ -2,7 +2,8 @@
 // The main window of SparseDG Studio: the 3D view with its view-mode switch and frame scrubber,
 // the settings, component and timeline docks, the File/View/Edit/Compare menus, recent files,
 // drag and drop, and the persistence of settings and layout. Every core operation runs on the
-// thread pool (BackgroundJob); errors are reported through errorReported and a non-modal box.
+// thread pool (BackgroundJob); file jobs go through the FileController. Errors are reported
+// through errorReported and a non-modal box.
 // The public slots are what the menus call after their file dialogs, and what tests call.
 #include <QMainWindow>
 #include <QPointer>
@@ -28,6 +29,7 @@ class ComponentModel;
 class DecompositionJob;
 class Document;
 class EvaluationWindow;
+class FileController;
 class JobProgressWidget;
 class SettingsDock;
 class TimelineDock;
@@ -47,7 +49,8 @@ public:
     ComponentDock* componentDock() const { return componentDock_; }
     TimelineDock* timelineDock() const { return timelineDock_; }
     DecompositionJob* decompositionJob() const { return decompositionJob_; }
-    BackgroundJob* fileJob() const { return fileJob_; }
+    FileController* files() const { return files_; }
+    BackgroundJob* fileJob() const;
     CompareWindow* compareWindow() const;
     EvaluationWindow* evaluationWindow() const;
     QSlider* frameSlider() const { return frameSlider_; }
@@ -60,8 +63,8 @@ public:
     QString lastError() const { return lastError_; }
 
 public slots:
-    void openPath(const QString& path);  // folder, result file or a mesh file (its folder)
-    void openSequenceFolder(const QString& folder);
+    void openPath(const QString& path);  // result, folder, animation file or frame file (its folder)
+    void openSequenceFolder(const QString& path);  // a folder of frames or an animation file
     void openExample();
     void openResultFile(const QString& path);
     void saveResultFile(const QString& path);
@@ -111,7 +114,7 @@ private:
     ComponentDock* componentDock_;
     TimelineDock* timelineDock_;
     DecompositionJob* decompositionJob_;
-    BackgroundJob* fileJob_;
+    FileController* files_;
     JobProgressWidget* fileProgress_;
     QPointer<CompareWindow> compareWindow_;
     QPointer<EvaluationWindow> evaluationWindow_;
@@ -139,8 +142,6 @@ private:
     QAction* modeActions_[kViewModeCount] = {};
     QMenu* recentMenu_ = nullptr;
 
-    QString fileJobErrorTitle_;  // how a failure of the current file job is reported
-    QString fileJobErrorText_;
     bool errorDialogs_ = true;
     QString lastError_;
 };

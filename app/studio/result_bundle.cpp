@@ -1,6 +1,7 @@
 #include "result_bundle.h"
 
 #include "sparsedg/evaluation/metrics.h"
+#include "sparsedg/model/frame_reproduction.h"
 
 namespace studio {
 
@@ -31,20 +32,14 @@ std::shared_ptr<const ResultBundle> analyseResult(std::shared_ptr<const sdg::Dec
     // Frames in the decomposition's space (normalised, aligned as it was), to compare against.
     sdg::PreparedSequence prepared;
     if (compare) prepared = sdg::prepareSequence(*sequence, d.settings);
-    const bool motions = d.frameMotions.size() == static_cast<size_t>(frames);
-
     std::vector<sdg::Positions> reconstructedNormalised;
     bundle->reconstruction.reserve(static_cast<size_t>(frames));
     for (int f = 0; f < frames; ++f) {
-        const Eigen::VectorXd w = d.solution.weights.row(f).transpose();
-        // At the centroid of the frame it reproduces (deformation gradients carry no translation),
-        // as the held-out protocol does; without the sequence, at the reference's centroid.
+        // The core's frame rule (model/frame_reproduction.h): the same frames as PoseModel::frame
+        // and `sparsedg export --animation`, placed at the sequence's frame when that matters.
         sdg::Positions normalised =
-            bundle->poses->poseNormalised(w, compare ? &prepared.frames[static_cast<size_t>(f)] : nullptr);
-        // Shown in the input's placement: the rigid motion removed by the alignment is put back.
-        sdg::Positions input = d.normalization.toInput(normalised);
-        if (motions) input = d.frameMotions[static_cast<size_t>(f)].applyInverse(input);
-        bundle->reconstruction.push_back(std::move(input));
+            sdg::reproduceFrameNormalised(*bundle->poses, f, compare ? &prepared.frames[static_cast<size_t>(f)] : nullptr);
+        bundle->reconstruction.push_back(sdg::frameToInput(d, f, normalised));
         if (compare) reconstructedNormalised.push_back(std::move(normalised));
         sdg::reportProgress(progress, {"analysis", f + 1, frames, 0.0, "reproducing frames"});
     }

@@ -16,7 +16,7 @@ namespace studio {
 struct ResultBundle {
     std::shared_ptr<const sdg::Decomposition> decomposition;
     std::shared_ptr<const sdg::PoseModel> poses;
-    std::vector<sdg::Positions> reconstruction;  // per frame, input units
+    std::vector<sdg::Positions> reconstruction;  // per frame by the core's frame rule (input units)
     // Per frame, against the loaded sequence (empty without a matching sequence). E_rms per
     // frame = 1000 ||A_f - A~_f|| / sqrt(3V) and STED_s per frame, both on data normalised as
     // the decomposition normalised it (METHOD.md section 8).

@@ -3,6 +3,7 @@
 
 #include <filesystem>
 
+#include "sparsedg/io/frame_folder_importer.h"
 #include "sparsedg/io/mesh_io.h"
 #include "sparsedg/model/pose_model.h"
 #include "sparsedg/io/result_file.h"
@@ -144,4 +145,30 @@ TEST_CASE("cli: bad parameters are refused before any work", "[cli][parameters]"
     CHECK(test::runCli(base + "--method vertex --compat -K 3 --component-solver fast", &out) == 2);
     CHECK_THAT(out, Catch::Contains("compat"));
     CHECK_FALSE(fs::exists(dir.file("r.h5")));
+}
+
+TEST_CASE("cli: input through the importer registry: animation files by content, a frame file for its folder", "[cli]") {
+    test::TempDir dir;
+    std::string out;
+    // The reference tool's animation under another extension the registry lists.
+    const std::string animation = dir.file("cylinder.hdf5");
+    fs::copy_file(test::sharedPath("reference/splocs-cyl5k/reference-tool-files/animation_input.h5"), animation);
+    const std::string result = dir.file("r.h5");
+    REQUIRE(test::runCli("decompose " + quoted(animation) + " -o " + quoted(result) + " --method vertex -K 2 --iterations 1 -q",
+                         &out) == 0);
+    CHECK(loadDecomposition(result).frameCount() == 40);
+    // A result is not an input sequence, whatever its extension: refused by content (exit 1).
+    CHECK(test::runCli("decompose " + quoted(result) + " -o " + quoted(dir.file("x.h5")), &out) == 1);
+    CHECK_THAT(out, Catch::Contains(result + ": not a file the Reference SPLOCS animation importer reads"));
+    CHECK(test::runCli("decompose " + quoted(dir.file("notes.txt")) + " -o " + quoted(dir.file("x.h5")), &out) == 1);
+    CHECK_THAT(out, Catch::Contains("no such file or folder"));
+    test::writeText(dir.file("notes.txt"), "x");
+    CHECK(test::runCli("decompose " + quoted(dir.file("notes.txt")) + " -o " + quoted(dir.file("x.h5")), &out) == 1);
+    CHECK_THAT(out, Catch::Contains("(.obj, .off, .ply, .h5, .hdf5)"));
+    // A frame file stands for its folder.
+    fs::create_directory(dir.file("seq"));
+    copyExampleFrames(dir.file("seq"), 4);
+    REQUIRE(test::runCli("decompose " + quoted(dir.file("seq/frame_000.obj")) + " -o " + quoted(result) + " -K 2 --iterations 1 -q",
+                         &out) == 0);
+    CHECK(loadDecomposition(result).frameCount() == 4);
 }

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <thread>
 
+#include "sparsedg/io/frame_folder_importer.h"
 #include "sparsedg/model/decomposition.h"
 #include "sparsedg/core/errors.h"
 #include "sparsedg/io/sequence_loader.h"

@@ -7,10 +7,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sparsedg/io/frame_folder_importer.h"
 #include "sparsedg/core/errors.h"
 #include "sparsedg/io/mesh_io.h"
 #include "sparsedg/evaluation/metrics.h"
-#include "sparsedg/io/sequence_loader.h"
 #include "../support.h"
 
 using namespace sdg;

@@ -12,7 +12,8 @@ mkdir -p "$out"
 clang++ -std=c++17 -g -O1 -fno-omit-frame-pointer \
   -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined \
   -I"$root/lib/include" -I/usr/include/eigen3 \
-  "$root/tests/fuzz/fuzz_frame_parser.cpp" "$root/lib/src/io/mesh_io.cpp" "$root/lib/src/core/progress.cpp" \
+  "$root/tests/fuzz/fuzz_frame_parser.cpp" "$root/lib/src/io/mesh_io.cpp" "$root/lib/src/io/atomic_file.cpp" \
+  "$root/lib/src/core/progress.cpp" \
   -o "$out/fuzz_frame_parser"
 
 rm -rf "$out/corpus"

@@ -13,6 +13,7 @@
 #include <thread>
 #include <vector>
 
+#include "sparsedg/io/frame_folder_importer.h"
 #include "sparsedg/core/errors.h"
 #include "sparsedg/geometry/heat_geodesics.h"
 #include "sparsedg/io/mesh_io.h"

@@ -10,7 +10,9 @@ set_target_properties(test_studio_gui PROPERTIES AUTOMOC ON)
 target_link_libraries(test_studio_gui PRIVATE sparsedg_studio_lib Qt6::Test sparsedg_warnings)
 target_compile_definitions(test_studio_gui PRIVATE
   SPARSEDG_EXAMPLE_DIR="${PROJECT_SOURCE_DIR}/resources/example"
-  SPARSEDG_SHARED_DIR="${SPARSEDG_SHARED_DIR}")
+  SPARSEDG_SHARED_DIR="${SPARSEDG_SHARED_DIR}"
+  SPARSEDG_CLI="$<TARGET_FILE:sparsedg_cli>")
+add_dependencies(test_studio_gui sparsedg_cli)
 
 set(GUI_TESTS
   openSequenceAndDecompose
@@ -22,6 +24,8 @@ set(GUI_TESTS
   errorDialogIsNotModal
   saveAndOpenResult
   exportAnimation
+  exportAnimationMatchesCli
+  openReferenceToolAnimation
   timelineClickMovesFrame
   playbackAdvancesFrames
   dragAndDropFolder

@@ -1,6 +1,7 @@
 // GUI tests of SparseDG Studio: they drive the real main window (menus' slots, docks' widgets,
 // the VTK view) on an X display. Run one with `test_studio_gui <function>`.
 #include <QApplication>
+#include <QCheckBox>
 #include <QComboBox>
 #include <QDir>
 #include <QDoubleSpinBox>
@@ -12,6 +13,7 @@
 #include <QLineSeries>
 #include <QMessageBox>
 #include <QMimeData>
+#include <QProcess>
 #include <QPushButton>
 #include <QSettings>
 #include <QSignalSpy>
@@ -35,12 +37,14 @@
 #include "decomposition_job.h"
 #include "document.h"
 #include "evaluation_window.h"
+#include "file_controller.h"
 #include "job_progress_widget.h"
 #include "main_window.h"
 #include "gui_thread_setup.h"
 #include "opengl_setup.h"
 #include "settings_dock.h"
 #include "slider_benchmark.h"
+#include "sparsedg/io/frame_folder_importer.h"
 #include "sparsedg/io/mesh_io.h"
 #include "sparsedg/model/pose_model.h"
 #include "startup_options.h"
@@ -388,6 +392,96 @@ private slots:
         const sdg::PolygonMesh frame = sdg::readMeshFile(dir.filePath(QStringLiteral("frames/frame_0017.obj")).toStdString());
         const sdg::Positions& expected = window->document()->result()->reconstruction[17];
         QVERIFY((frame.vertices - expected).cwiseAbs().maxCoeff() < 1e-9);
+    }
+
+    // The studio's Export Animation and `sparsedg export --animation` of the saved result write the
+    // same bytes, for a result with rigid alignment (global motion off) and one with global motion.
+    void exportAnimationMatchesCli() {
+        for (const bool align : {true, false}) {
+            auto window = newWindow();
+            QVERIFY(openFolder(*window, kExample));
+            SettingsDock* settings = window->settingsDock();
+            auto* alignBox = settings->findChild<QCheckBox*>(QStringLiteral("alignBox"));
+            QVERIFY(alignBox);
+            sdg::DecompositionSettings chosen = settings->settings();
+            chosen.align = align;
+            chosen.globalMotion = align ? sdg::Toggle::Off : sdg::Toggle::On;
+            settings->setSettings(chosen);
+            QCOMPARE(alignBox->isChecked(), align);
+            QVERIFY(decompose(*window, 10, 3));
+            const sdg::Decomposition& d = *window->document()->result()->decomposition;
+            QCOMPARE(d.frameMotions.size(), size_t(40));
+            QCOMPARE(d.globalMotionApplied, !align);
+
+            QTemporaryDir dir;
+            const QString result = dir.filePath(QStringLiteral("result.h5"));
+            QSignalSpy saved(window.get(), &MainWindow::resultSaved);
+            window->saveResultFile(result);
+            QVERIFY(saved.wait(kLong));
+            QSignalSpy exported(window.get(), &MainWindow::animationExported);
+            window->exportAnimationObj(dir.filePath(QStringLiteral("studio")));
+            QVERIFY(exported.wait(kLong));
+
+            QProcess cli;
+            cli.start(QStringLiteral(SPARSEDG_CLI), {QStringLiteral("export"), result, QStringLiteral("-o"),
+                                                     dir.filePath(QStringLiteral("cli")), QStringLiteral("--animation")});
+            QVERIFY(cli.waitForFinished(kLong));
+            QVERIFY2(cli.exitCode() == 0, cli.readAllStandardError().constData());
+
+            const QStringList names = QDir(dir.filePath(QStringLiteral("studio"))).entryList(QDir::Files, QDir::Name);
+            QCOMPARE(names.size(), 40);
+            QCOMPARE(QDir(dir.filePath(QStringLiteral("cli"))).entryList(QDir::Files, QDir::Name), names);
+            for (const QString& name : names) {
+                QFile a(dir.filePath(QStringLiteral("studio/") + name)), b(dir.filePath(QStringLiteral("cli/") + name));
+                QVERIFY(a.open(QIODevice::ReadOnly) && b.open(QIODevice::ReadOnly));
+                QVERIFY2(a.readAll() == b.readAll(), qPrintable(name));
+            }
+            // And they follow the input frames (input placement), frame 17 for one.
+            const sdg::PolygonMesh frame = sdg::readMeshFile(dir.filePath(QStringLiteral("cli/frame_0017.obj")).toStdString());
+            const sdg::Positions& input = window->document()->sequence()->frames[17];
+            const double rms = std::sqrt((frame.vertices - input).rowwise().squaredNorm().mean());
+            const double diagonal = (input.colwise().maxCoeff() - input.colwise().minCoeff()).norm();
+            QVERIFY2(rms < 0.05 * diagonal, qPrintable(QString::number(rms / diagonal)));
+        }
+    }
+
+    // The reference SPLOCS tool's animation .h5 opens as a sequence (File > Open's path, the
+    // open-sequence path and drag and drop), not as a result.
+    void openReferenceToolAnimation() {
+        const QString file = QStringLiteral(SPARSEDG_SHARED_DIR "/reference/splocs-cyl5k/reference-tool-files/animation_input.h5");
+        QVERIFY2(QFileInfo::exists(file), qPrintable(file));
+        QVERIFY(FileController::openFileFilter().contains(QStringLiteral("*.h5")));
+        QVERIFY(FileController::openFileFilter().contains(QStringLiteral("*.ply")));
+        {
+            auto window = newWindow();
+            QSignalSpy opened(window.get(), &MainWindow::sequenceOpened);
+            QSignalSpy errors(window.get(), &MainWindow::errorReported);
+            window->openPath(file);  // what File > Open calls
+            QVERIFY(opened.wait(kLong));
+            QCOMPARE(errors.count(), 0);
+            QCOMPARE(QFileInfo(opened.last().value(0).toString()), QFileInfo(file));
+            QCOMPARE(window->document()->sequence()->frameCount(), 40);
+            QCOMPARE(window->document()->sequence()->vertexCount(), 5120);
+            QVERIFY(!window->document()->hasResult());
+            QCOMPARE(window->scene()->mode(), ViewMode::Original);
+            QVERIFY(window->settingsDock()->decomposeButton()->isEnabled());
+        }
+        {
+            auto window = newWindow();
+            QVERIFY(openFolder(*window, file));  // the open-sequence path
+            QCOMPARE(window->document()->sequence()->frameCount(), 40);
+        }
+        auto window = newWindow();
+        QSignalSpy opened(window.get(), &MainWindow::sequenceOpened);
+        QMimeData mime;
+        mime.setUrls({QUrl::fromLocalFile(file)});
+        QDragEnterEvent enter(QPoint(100, 100), Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+        QApplication::sendEvent(window.get(), &enter);
+        QVERIFY(enter.isAccepted());
+        QDropEvent drop(QPointF(100, 100), Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+        QApplication::sendEvent(window.get(), &drop);
+        QVERIFY(opened.wait(kLong));
+        QCOMPARE(window->document()->sequence()->vertexCount(), 5120);
     }
 
     void timelineClickMovesFrame() {

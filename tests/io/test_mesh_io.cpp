@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <limits>
 
+#include "sparsedg/io/frame_folder_importer.h"
 #include "sparsedg/core/errors.h"
 #include "sparsedg/io/mesh_io.h"
 #include "../support.h"
@@ -328,25 +329,11 @@ TEST_CASE("shared OFF reference frame", "[mesh_io]") {
     REQUIRE(m.vertices(0, 0) == -1.5771933363574009);
 }
 
-TEST_CASE("writeFileAtomically leaves only the target behind", "[mesh_io]") {
-    test::TempDir dir;
-    const std::string path = dir.file("out file ü.txt");
-    writeFileAtomically(path, "first");
-    writeFileAtomically(path, std::string("second\0binary", 13));
-    REQUIRE(test::readText(path) == std::string("second\0binary", 13));
-    int entries = 0;
-    for (const auto& e : fs::directory_iterator(dir.path())) {
-        ++entries;
-        REQUIRE(e.path().filename() == fs::path(path).filename());
-    }
-    REQUIRE(entries == 1);
-}
-
 TEST_CASE("writing into a missing folder throws and creates nothing", "[mesh_io]") {
     test::TempDir dir;
     const std::string path = dir.file("no such folder/out.obj");
     try {
-        writeFileAtomically(path, "data");
+        writeObj(path, test::icosphere(0).vertices, test::icosphere(0).faces);
         FAIL("no exception");
     } catch (const Error& e) {
         REQUIRE(std::string(e.what()).find(path) != std::string::npos);

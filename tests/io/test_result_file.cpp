@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <unistd.h>
 
+#include "sparsedg/io/frame_folder_importer.h"
 #include "sparsedg/core/errors.h"
 #include "sparsedg/io/mesh_io.h"
 #include "sparsedg/io/result_file.h"

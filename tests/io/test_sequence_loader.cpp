@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <limits>
 
+#include "sparsedg/io/frame_folder_importer.h"
 #include "sparsedg/core/errors.h"
 #include "sparsedg/io/mesh_io.h"
 #include "sparsedg/io/sequence_loader.h"

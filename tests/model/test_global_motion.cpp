@@ -4,9 +4,9 @@
 
 #include <cmath>
 
+#include "sparsedg/io/frame_folder_importer.h"
 #include "sparsedg/evaluation/evaluation.h"
 #include "sparsedg/model/pose_model.h"
-#include "sparsedg/io/sequence_loader.h"
 #include "../support.h"
 
 using namespace sdg;

@@ -2,9 +2,9 @@
 // must give the same pose as evaluating the weights from scratch.
 #include <catch2/catch.hpp>
 
+#include "sparsedg/io/frame_folder_importer.h"
 #include "sparsedg/model/decomposition.h"
 #include "sparsedg/model/pose_model.h"
-#include "sparsedg/io/sequence_loader.h"
 #include "../support.h"
 
 using namespace sdg;

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "sparsedg/io/frame_folder_importer.h"
 #include "sparsedg/geometry/deformation_gradient.h"
 #include "sparsedg/io/mesh_io.h"
 #include "sparsedg/model/pose_reconstructor.h"

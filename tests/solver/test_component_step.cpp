@@ -11,9 +11,9 @@
 #include <limits>
 #include <random>
 
+#include "sparsedg/io/frame_folder_importer.h"
 #include "sparsedg/model/decomposition.h"
 #include "sparsedg/core/errors.h"
-#include "sparsedg/io/sequence_loader.h"
 #include "../support.h"
 // Private to the library.
 #include "sparsedg/solver/component_step.h"

@@ -8,6 +8,7 @@
 #include <regex>
 #include <sstream>
 
+#include "sparsedg/io/frame_folder_importer.h"
 #include "sparsedg/model/decomposition.h"
 #include "sparsedg/core/errors.h"
 #include "sparsedg/geometry/heat_geodesics.h"

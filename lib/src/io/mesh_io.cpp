@@ -1,22 +1,16 @@
 #include "sparsedg/io/mesh_io.h"
 
 #include <algorithm>
-#include <atomic>
 #include <cctype>
-#include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
-#include <fcntl.h>
-#include <filesystem>
-#include <fstream>
 #include <sstream>
-#include <sys/stat.h>
 #include <type_traits>
-#include <unistd.h>
 
 #include "sparsedg/core/errors.h"
+#include "sparsedg/io/atomic_file.h"
 
 namespace sdg {
 
@@ -700,45 +694,6 @@ PolygonMesh parsePly(std::string_view text, const std::string& name) {
     return mesh;
 }
 
-PolygonMesh readMeshFile(const std::string& path) {
-    namespace fs = std::filesystem;
-    std::string ext = fs::path(path).extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-    if (ext != ".obj" && ext != ".off" && ext != ".ply")
-        throw InputError(path, 0, "unsupported file type '" + ext + "' (expected .obj, .off or .ply)");
-    std::error_code ec;
-    if (fs::is_directory(path, ec)) throw InputError(path, 0, "is a folder, not a mesh file");
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw InputError(path, 0, std::string("cannot open file: ") + std::strerror(errno));
-    // Read straight into the string (the size is only a hint: whatever follows is appended).
-    std::string text;
-    std::error_code sizeError;
-    const std::uintmax_t size = fs::is_regular_file(path, sizeError) ? fs::file_size(path, sizeError) : 0;
-    if (!sizeError && size > 0) {
-        text.resize(static_cast<size_t>(size));
-        in.read(text.data(), static_cast<std::streamsize>(size));
-        text.resize(static_cast<size_t>(in.gcount()));
-        if (in.bad()) throw InputError(path, 0, "read error");
-        in.clear(in.rdstate() & ~std::ios::failbit & ~std::ios::eofbit);
-    }
-    if (in.peek() != std::char_traits<char>::eof()) {
-        std::ostringstream buffer;
-        buffer << in.rdbuf();
-        text += buffer.str();
-    }
-    if (in.bad()) throw InputError(path, 0, "read error");
-    if (text.empty()) throw InputError(path, 0, "empty file");
-    if (ext == ".ply") return parsePly(text, path);
-    // Text formats: a NUL byte means binary junk (or a mis-named file); say so instead of
-    // reporting a confusing syntax error somewhere in it.
-    size_t nul = text.find('\0');
-    if (nul != std::string::npos) {
-        long line = 1 + static_cast<long>(std::count(text.begin(), text.begin() + static_cast<long>(nul), '\n'));
-        throw InputError(path, line, "binary data in a text mesh file");
-    }
-    return ext == ".obj" ? parseObj(text, path) : parseOff(text, path);
-}
-
 Triangles triangulate(const std::vector<std::vector<int>>& polygons) {
     size_t count = 0;
     for (const auto& p : polygons) {
@@ -756,7 +711,7 @@ std::string numberedObjName(const std::string& stem, int index, int count) {
     const size_t digits = std::max<size_t>(4, std::to_string(std::max(0, count - 1)).size());
     std::string number = std::to_string(index);
     number.insert(0, digits - std::min(digits, number.size()), '0');
-    return stem + "_" + number + ".obj";
+    return stem + "_" + number + kObjExtension;
 }
 
 void writeObj(const std::string& path, const Positions& vertices, const Triangles& faces, const std::string& comment) {
@@ -792,53 +747,6 @@ void writeObj(const std::string& path, const Positions& vertices, const Triangle
         out += '\n';
     }
     writeFileAtomically(path, out);
-}
-
-void writeFileAtomically(const std::string& path, const std::string& contents) {
-    namespace fs = std::filesystem;
-    const fs::path target(path);
-    const fs::path folder = target.has_parent_path() ? target.parent_path() : fs::path(".");
-    auto fail = [&](const std::string& what, int err) {
-        throw Error("cannot write " + path + ": " + what + (err ? std::string(": ") + std::strerror(err) : std::string()));
-    };
-    if (target.filename().empty()) fail("not a file name", 0);
-    // Hidden temporary sibling: same file system (so rename is atomic), ignored by listFrameFiles.
-    static std::atomic<unsigned> counter{0};
-    const fs::path temp = folder / ("." + target.filename().string() + ".tmp-" + std::to_string(::getpid()) + "-" +
-                                    std::to_string(counter++));
-    int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
-    if (fd < 0) fail("cannot create a temporary file in " + folder.string(), errno);
-    auto abandon = [&](const std::string& what) {
-        int err = errno;
-        if (fd >= 0) ::close(fd);
-        ::unlink(temp.c_str());
-        fail(what, err);
-    };
-    // Keep the permissions of a file being replaced (the temp file got the umask default).
-    struct stat st {};
-    if (::stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode)) (void)::fchmod(fd, st.st_mode & 07777);
-    const char* data = contents.data();
-    size_t left = contents.size();
-    while (left > 0) {
-        ssize_t n = ::write(fd, data, left);
-        if (n < 0) {
-            if (errno == EINTR) continue;
-            abandon("write failed");
-        }
-        data += n;
-        left -= static_cast<size_t>(n);
-    }
-    if (::fsync(fd) != 0) abandon("fsync failed");
-    int closed = ::close(fd);
-    fd = -1;
-    if (closed != 0) abandon("close failed");
-    if (::rename(temp.c_str(), path.c_str()) != 0) abandon("rename failed");
-    // Make the rename itself durable; failure here is not worth an error (the data is written).
-    int dir = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-    if (dir >= 0) {
-        (void)::fsync(dir);
-        ::close(dir);
-    }
 }
 
 }  // namespace sdg

@@ -46,28 +46,24 @@
 // also shuffle + deflate; h5py reads all of that transparently. The file format is HDF5 1.10
 // (checksummed metadata; readers need HDF5 >= 1.10). Values are stored bit for bit (IEEE 754 LE).
 //
-// Files are written to a temporary sibling "<path>.tmp-XXXXXX", synced and renamed over the
-// target, so a failed save never damages an existing file.
+// Files are written through an AtomicFile (io/atomic_file.h: a temporary sibling, synced and
+// renamed over the target), so a failed save never damages an existing file.
 #include "sparsedg/io/result_file.h"
 
-#include <fcntl.h>
 #include <hdf5.h>
-#include <sys/stat.h>
-#include <unistd.h>
 
 #include <algorithm>
-#include <cerrno>
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <mutex>
 #include <new>
-#include <random>
 #include <string>
 #include <vector>
 
 #include "sparsedg/core/errors.h"
+#include "sparsedg/io/atomic_file.h"
 #include "sparsedg/io/sequence_loader.h"
 
 namespace sdg {
@@ -247,62 +243,23 @@ private:
     std::string path_;
 };
 
-// Creates "<path>.tmp-XXXXXX" next to the target (O_EXCL, permissions from the umask).
-std::string createTemporarySibling(const std::string& path) {
-    static std::mt19937_64 rng(std::random_device{}());
-    static const char alphabet[] = "abcdefghijklmnopqrstuvwxyz0123456789";
-    for (int attempt = 0; attempt < 100; ++attempt) {
-        std::string candidate = path + ".tmp-";
-        for (int i = 0; i < 6; ++i) candidate += alphabet[rng() % (sizeof(alphabet) - 1)];
-        const int fd = ::open(candidate.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
-        if (fd >= 0) {
-            ::close(fd);
-            return candidate;
-        }
-        if (errno != EEXIST)
-            throw Error("cannot save " + path + ": cannot create a temporary file next to it: " + std::strerror(errno));
-    }
-    throw Error("cannot save " + path + ": no free temporary file name next to it");
-}
-
-void syncFile(const std::string& path, bool directory) {
-    const int fd = ::open(path.c_str(), (directory ? O_RDONLY | O_DIRECTORY : O_RDONLY) | O_CLOEXEC);
-    if (fd < 0) {
-        if (directory) return;  // best effort: some file systems do not open directories
-        throw Error("cannot save " + path + ": " + std::strerror(errno));
-    }
-    const int rc = ::fsync(fd);
-    const int err = errno;
-    ::close(fd);
-    if (rc != 0 && !directory) throw Error("cannot save " + path + ": fsync failed: " + std::strerror(err));
-}
-
-// Runs `write` on a fresh HDF5 file at a temporary sibling, then renames it over `path`.
+// Runs `write` on a fresh HDF5 file at the temporary path of an AtomicFile, then commits it.
 template <typename WriteFn>
 void writeHdf5Atomically(const std::string& path, WriteFn write) {
-    const std::string temporary = createTemporarySibling(path);
-    try {
-        {
-            Id fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
-            // The 1.10 file format: superblock, object headers and chunk indexes carry checksums,
-            // so a damaged file is reported instead of misread (readable by HDF5 >= 1.10, h5py).
-            H5Pset_libver_bounds(fapl.get(), H5F_LIBVER_V110, H5F_LIBVER_LATEST);
-            Id file(H5Fcreate(temporary.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.get()), H5Fclose);
-            if (!file.valid()) throw Error("cannot save " + path + ": HDF5 cannot create " + temporary);
-            Writer writer(file.get(), path);
-            write(writer);
-            if (H5Fflush(file.get(), H5F_SCOPE_LOCAL) < 0 || !file.close())
-                throw Error("cannot save " + path + ": closing the HDF5 file failed (disk full?)");
-        }
-        syncFile(temporary, false);
-        if (std::rename(temporary.c_str(), path.c_str()) != 0)
-            throw Error("cannot save " + path + ": cannot replace it: " + std::strerror(errno));
-    } catch (...) {
-        std::remove(temporary.c_str());
-        throw;
+    AtomicFile target(path);
+    {
+        Id fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
+        // The 1.10 file format: superblock, object headers and chunk indexes carry checksums,
+        // so a damaged file is reported instead of misread (readable by HDF5 >= 1.10, h5py).
+        H5Pset_libver_bounds(fapl.get(), H5F_LIBVER_V110, H5F_LIBVER_LATEST);
+        Id file(H5Fcreate(target.temporaryPath().c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.get()), H5Fclose);
+        if (!file.valid()) throw Error("cannot save " + path + ": HDF5 cannot create " + target.temporaryPath());
+        Writer writer(file.get(), path);
+        write(writer);
+        if (H5Fflush(file.get(), H5F_SCOPE_LOCAL) < 0 || !file.close())
+            throw Error("cannot save " + path + ": closing the HDF5 file failed (disk full?)");
     }
-    const std::string folder = std::filesystem::path(path).parent_path().string();
-    syncFile(folder.empty() ? "." : folder, true);
+    target.commit();
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -751,6 +708,26 @@ Decomposition loadDecomposition(const std::string& path) {
         throw InputError(path, 0, "the datasets are too large to load (damaged file?)");
     } catch (const std::length_error&) {
         throw InputError(path, 0, "the datasets are too large to load (damaged file?)");
+    }
+}
+
+bool isHdf5File(const std::string& path) {
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(path, ec)) return false;
+    std::lock_guard<std::mutex> lock(hdf5Mutex());
+    silenceHdf5();
+    return H5Fis_hdf5(path.c_str()) > 0;
+}
+
+bool isResultFile(const std::string& path) {
+    if (!isHdf5File(path)) return false;
+    std::lock_guard<std::mutex> lock(hdf5Mutex());
+    try {
+        Id file = openForReading(path);
+        const Reader in(file.get(), path);
+        return in.hasAttribute("format") && in.stringAttribute("format") == kFormat;
+    } catch (const InputError&) {
+        return false;  // damaged: whatever it is, it cannot be opened as a result
     }
 }
 

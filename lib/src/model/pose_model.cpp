@@ -6,6 +6,7 @@
 
 #include "sparsedg/geometry/deformation_gradient.h"
 #include "sparsedg/core/errors.h"
+#include "sparsedg/model/frame_reproduction.h"
 #include "sparsedg/model/pose_reconstructor.h"
 #include "sparsedg/geometry/rotation_lifting.h"
 
@@ -155,14 +156,7 @@ Positions PoseModel::pose(const Eigen::VectorXd& weights) const {
     return impl_->d.normalization.toInput(poseNormalised(weights));
 }
 
-Positions PoseModel::frame(int f) const {
-    const Decomposition& d = impl_->d;
-    if (f < 0 || f >= d.frameCount())
-        throw ParameterError("frame " + std::to_string(f) + " is out of range (0.." + std::to_string(d.frameCount() - 1) + ")");
-    const Positions aligned = d.normalization.toInput(poseNormalised(d.solution.weights.row(f).transpose()));
-    // With global motion the frame goes back to where it was in the input.
-    return d.globalMotionApplied && !d.frameMotions.empty() ? d.frameMotions.at(f).applyInverse(aligned) : aligned;
-}
+Positions PoseModel::frame(int f) const { return reproduceFrame(*this, f); }
 
 Eigen::RowVectorXd PoseModel::featuresOfFrame(const Positions& frame) const {
     const Decomposition& d = impl_->d;

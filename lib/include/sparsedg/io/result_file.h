@@ -8,12 +8,23 @@
 
 namespace sdg {
 
-// Atomic: written to a temporary sibling, then renamed over `path`.
+// The extension the studio and the CLI give a result file they name themselves. Only a default:
+// results are told apart from other files by content (isResultFile), never by name.
+inline constexpr const char* kResultFileExtension = ".h5";
+
+// Atomic (io/atomic_file.h).
 void saveDecomposition(const std::string& path, const Decomposition& decomposition);
 // Throws InputError naming the file and the missing or malformed dataset.
 Decomposition loadDecomposition(const std::string& path);
 
-// Reference SPLOCS tool: animation file (`verts` F x N x 3, `tris` M x 3).
+// By content: an HDF5 file (its signature), whatever its name. False for missing files.
+bool isHdf5File(const std::string& path);
+// By content: an HDF5 file whose root attribute `format` is "sparsedg-result" (a reference-tool
+// animation .h5 is not). False for other or unreadable files; never throws InputError.
+bool isResultFile(const std::string& path);
+
+// Reference SPLOCS tool: animation file (`verts` F x N x 3, `tris` M x 3). The registry's
+// importer for it is io/splocs_animation_importer.h.
 MeshSequence loadSplocsAnimation(const std::string& path);
 // Reference SPLOCS tool: components file (`default`, `tris`, `comp000`...), vertex-mode results only.
 void saveSplocsComponents(const std::string& path, const Decomposition& decomposition);

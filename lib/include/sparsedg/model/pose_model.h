@@ -20,7 +20,8 @@ public:
     // The same in the decomposition's (normalised, aligned) space. With a centroid target (same
     // space), each connected component is translated to the target's centroid (METHOD.md 7, 8).
     Positions poseNormalised(const Eigen::VectorXd& weights, const Positions* centroidTarget = nullptr) const;
-    // Frame f from its own weights, input units; with global motion in the input placement.
+    // Frame f from its own weights by the frame rule (model/frame_reproduction.h), without the
+    // sequence: input units, and the input placement when frame motions were stored.
     Positions frame(int f) const;
 
     // Per-element features (F = 1 row of X, unscaled) of a pose from weights.

@@ -1,0 +1,22 @@
+#pragma once
+// Writing the reconstructed animation of a decomposition as numbered OBJ files, the same for
+// `sparsedg export --animation` and the studio's Export Animation.
+#include <string>
+#include <vector>
+
+#include "sparsedg/core/mesh.h"
+#include "sparsedg/core/progress.h"
+#include "sparsedg/model/pose_model.h"
+
+namespace sdg {
+
+// Frames (input units) to folder/frame_0000.obj, ... (numberedObjName), each written atomically;
+// the folder is created. Progress stage "export", one step per frame. Throws Error naming the file.
+void exportAnimation(const std::string& folder, const Triangles& faces, const std::vector<Positions>& frames,
+                     const ProgressCallback& progress = {});
+
+// Every frame of the model's decomposition reproduced by the frame rule without the sequence
+// (model/frame_reproduction.h), exported as above.
+void exportAnimation(const std::string& folder, const PoseModel& model, const ProgressCallback& progress = {});
+
+}  // namespace sdg

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "commands.h"
+#include "sparsedg/io/importer.h"
 #include "sparsedg/model/decomposition.h"
 #include "sparsedg/geometry/deformation_gradient.h"
 #include "sparsedg/core/errors.h"
@@ -307,7 +308,7 @@ void runCase(const Case& c, int repeats, int decomposeRepeats) {
         RowInfo r = info;
         r.stage = c.folder.empty() ? "generate synthetic" : "load frames";
         const Timing t = measure(c.folder.empty() ? 1 : repeats, [&](int) {
-            sequence = c.folder.empty() ? syntheticSequence(c.synthTriangles, c.synthFrames) : loadInput(c.folder, {});
+            sequence = c.folder.empty() ? syntheticSequence(c.synthTriangles, c.synthFrames) : loadSequence(c.folder, {});
         });
         r.n = vertexMode ? sequence.vertexCount() : sequence.triangleCount();
         r.frames = sequence.frameCount();

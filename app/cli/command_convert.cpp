@@ -9,6 +9,7 @@
 
 #include "commands.h"
 #include "progress_printer.h"
+#include "sparsedg/io/importer.h"
 #include "sparsedg/core/errors.h"
 #include "sparsedg/io/mesh_io.h"
 #include "sparsedg/io/result_file.h"
@@ -56,7 +57,7 @@ int runConvert(int argc, char** argv) {
     const std::string input = args.positional()[0], output = args.text("--output");
     const bool quiet = args.has("--quiet");
     ProgressPrinter printer(quiet);
-    const MeshSequence sequence = loadInput(input, printer.callback());
+    const MeshSequence sequence = loadSequence(input, printer.callback());
     if (isHdf5Name(output)) {
         saveSplocsAnimation(output, sequence);
         if (!sameBits(loadSplocsAnimation(output), sequence))

@@ -20,6 +20,8 @@ public:
     std::vector<int> integers(const std::string& name, const std::vector<int>& fallback) const;
     std::vector<std::string> list(const std::string& name, const std::vector<std::string>& fallback) const;
     const std::vector<std::string>& positional() const { return positional_; }
+    // Every option given, by its long name (flags map to "1").
+    const std::map<std::string, std::string>& values() const { return values_; }
 
 private:
     std::map<std::string, std::string> values_;

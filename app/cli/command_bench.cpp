@@ -24,6 +24,7 @@
 #include "sparsedg/core/errors.h"
 #include "sparsedg/geometry/heat_geodesics.h"
 #include "sparsedg/model/pose_model.h"
+#include "sparsedg/model/settings_schema.h"
 #include "sparsedg/io/sequence_loader.h"
 // The solver's stages and kernels (public staged API); the benchmark times them one by one.
 #include "sparsedg/solver/kernels.h"
@@ -569,7 +570,7 @@ int runBench(int argc, char** argv) {
     std::vector<Case> cases;
     if (args.has("--data") || args.has("--synthetic")) {
         Case c;
-        const Method method = args.has("--method") ? parseMethod(args.text("--method")) : Method::DeformationGradient;
+        const Method method = args.has("--method") ? parseEnum<Method>(args.text("--method"), "--method") : Method::DeformationGradient;
         const bool synthetic = args.has("--synthetic");
         c.settings = makeSettings(method, args.integer("--components", 50), args.number("--dmin", 0.1), args.number("--dmax", 0.7),
                                   args.integer("--iterations", synthetic ? 50 : 10), args.has("--compat"));

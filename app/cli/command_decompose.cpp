@@ -18,39 +18,6 @@ const char* kHelp =
     "components and saves them (HDF5, written atomically).\n"
     "\n"
     "  -o, --output FILE        result file (required)\n"
-    "  --method dg|vertex       deformation gradients (default) or vertex displacements (SPLOCS)\n"
-    "  -K, --components N       number of components (default 50)\n"
-    "  --dmin D, --dmax D       support radii in normalised units (longest bounding-box side = 1;\n"
-    "                           default 0.1 and 0.7)\n"
-    "  --lambda L               sparsity weight (default 2)\n"
-    "  --iterations N           outer iterations at most (default 100)\n"
-    "  --admm-iterations N      ADMM steps per component update (default 10)\n"
-    "  --component-solver admm|fast  the component step: the reference schedule (admm: all ADMM\n"
-    "                           steps in double precision; what --compat uses) or fast (the\n"
-    "                           default: half the steps, over-relaxed, single-precision products;\n"
-    "                           ends no higher than the reference schedule, see README)\n"
-    "  --rho R                  ADMM penalty (default 10)\n"
-    "  --tolerance T            stop when the objective falls by less than T (relative; default\n"
-    "                           1e-3); 0 = run all iterations\n"
-    "  --signed-weights         weights in [-1, 1] instead of [0, 1]\n"
-    "  --heat-m M               heat-method time factor (default 1; 10 with --compat)\n"
-    "  --align                  remove each frame's rigid motion (Kabsch onto frame 0) first\n"
-    "  --compat                 reproduce the reference SPLOCS implementation exactly (no\n"
-    "                           normalisation or alignment, its geodesics and its solver defects)\n"
-    "  --threads N              threads (default: all cores)\n"
-    "\n"
-    "Beyond the paper (see README):\n"
-    "  --global-motion on|off|auto  remove each frame's rigid motion, keep it and re-apply it to\n"
-    "                           frames (auto: on for dg when a frame moves rigidly by more than\n"
-    "                           5 degrees or 5% of the diagonal, off for vertex); precedence over\n"
-    "                           --align\n"
-    "  --rotation-lifting on|off|auto  consistent rotation vectors past pi (auto: when a rotation\n"
-    "                           exceeds 0.9 pi)\n"
-    "  --stretch linear|log     stretch features P - I (paper) or log P (default log)\n"
-    "  --lambda-scaling none|sqrt|linear  sparsity weight per block of b numbers: lambda,\n"
-    "                           lambda sqrt(b/3) or lambda b/3 (default linear)\n"
-    "  --paper                  the paper's exact behaviour for all of the above, and its schedule\n"
-    "                           (10 iterations, no tolerance); implied by --compat\n"
     "  -q, --quiet              no progress output\n";
 
 }  // namespace
@@ -59,18 +26,18 @@ int runDecompose(int argc, char** argv) {
     auto flags = settingsFlags();
     flags.insert({"--help", "--quiet"});
     auto options = settingsOptions();
-    options.insert({"--output", "--method", "--components"});
-    const Arguments args(argc, argv, 2, flags, options,
-                         {{"-o", "--output"}, {"-K", "--components"}, {"-h", "--help"}, {"-q", "--quiet"}});
+    options.insert("--output");
+    auto aliases = settingsAliases();
+    aliases.insert({{"-o", "--output"}, {"-h", "--help"}, {"-q", "--quiet"}});
+    const Arguments args(argc, argv, 2, flags, options, aliases);
     if (args.has("--help")) {
         std::fputs(kHelp, stdout);
+        std::fputs(settingsHelp().c_str(), stdout);
         return 0;
     }
     if (args.positional().size() != 1) throw ParameterError("expected one input FOLDER (see --help)");
     if (!args.has("--output")) throw ParameterError("the result file is missing: -o RESULT.h5");
-    DecompositionSettings settings = parseSettings(args);
-    if (args.has("--method")) settings.method = parseMethod(args.text("--method"));
-    settings.solver.components = args.integer("--components", settings.solver.components);
+    const DecompositionSettings settings = parseSettings(args);
     const std::string output = args.text("--output");
 
     ProgressPrinter printer(args.has("--quiet"));

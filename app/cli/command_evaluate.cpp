@@ -6,6 +6,7 @@
 #include "sparsedg/core/errors.h"
 #include "sparsedg/evaluation/evaluation.h"
 #include "sparsedg/io/mesh_io.h"
+#include "sparsedg/model/settings_schema.h"
 
 namespace sdg::cli {
 
@@ -18,11 +19,15 @@ const char* kHelp =
     "frames by least squares and reports, per method and K, E_rms (x1000, normalised units), KG,\n"
     "STED (with STED_s and STED_t), the mean support (share of mesh elements a component touches)\n"
     "and the decomposition time. Alignment and normalisation are computed on the whole sequence.\n"
+    "\n"
     "  --train-every N          n (default 10)\n"
     "  -K, --components LIST    component counts (default 5,10,20,50)\n"
     "  --method LIST            dg, vertex or both (default dg,vertex)\n"
     "  --csv FILE               also write the table as CSV (written atomically)\n"
-    "  and the solver options of `sparsedg decompose` (--dmin, --dmax, --lambda, --iterations, --align, ...)\n";
+    "  -q, --quiet              no progress output\n";
+
+// K and the method are lists here; the command reads them itself.
+const std::set<std::string> kListOptions = {"--method", "--components"};
 
 }  // namespace
 
@@ -30,11 +35,13 @@ int runEvaluate(int argc, char** argv) {
     auto flags = settingsFlags();
     flags.insert({"--help", "--quiet"});
     auto options = settingsOptions();
-    options.insert({"--train-every", "--method", "--components", "--csv"});
-    const Arguments args(argc, argv, 2, flags, options,
-                         {{"-K", "--components"}, {"-h", "--help"}, {"-q", "--quiet"}});
+    options.insert({"--train-every", "--csv"});
+    auto aliases = settingsAliases();
+    aliases.insert({{"-h", "--help"}, {"-q", "--quiet"}});
+    const Arguments args(argc, argv, 2, flags, options, aliases);
     if (args.has("--help")) {
         std::fputs(kHelp, stdout);
+        std::fputs(settingsHelp(kListOptions).c_str(), stdout);
         return 0;
     }
     if (args.positional().size() != 1) throw ParameterError("expected one input FOLDER (see --help)");
@@ -42,8 +49,9 @@ int runEvaluate(int argc, char** argv) {
     settings.trainEvery = args.integer("--train-every", settings.trainEvery);
     settings.componentCounts = args.integers("--components", settings.componentCounts);
     settings.methods.clear();
-    for (const std::string& m : args.list("--method", {"dg", "vertex"})) settings.methods.push_back(parseMethod(m));
-    settings.base = parseSettings(args);  // K and method are set per row
+    for (const std::string& m : args.list("--method", {"dg", "vertex"}))
+        settings.methods.push_back(parseEnum<Method>(m, "--method"));
+    settings.base = parseSettings(args, kListOptions);  // K and method are set per row
     const DecompositionSettings& base = settings.base;
     for (int K : settings.componentCounts) {
         SplocsParams check = base.solver;

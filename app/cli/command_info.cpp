@@ -3,8 +3,20 @@
 #include "commands.h"
 #include "sparsedg/core/errors.h"
 #include "sparsedg/io/result_file.h"
+#include "sparsedg/model/settings_schema.h"
 
 namespace sdg::cli {
+
+namespace {
+
+// `text` padded with spaces to `width` characters (UTF-8: continuation bytes take no room).
+std::string padded(const std::string& text, size_t width) {
+    size_t characters = 0;
+    for (unsigned char c : text) characters += (c & 0xC0) != 0x80;
+    return text + std::string(characters < width ? width - characters : 0, ' ');
+}
+
+}  // namespace
 
 int runInfo(int argc, char** argv) {
     const Arguments args(argc, argv, 2, {"--help"}, {}, {{"-h", "--help"}});
@@ -20,18 +32,25 @@ int runInfo(int argc, char** argv) {
                                                                      : "dg (deformation gradients)");
     std::printf("  mesh          %d vertices, %d triangles; %d frames\n", static_cast<int>(d.reference.rows()),
                 static_cast<int>(d.faces.rows()), d.frameCount());
-    std::printf("  components    K = %d, d_min %g, d_max %g, lambda %g, rho %g\n", d.componentCount(), p.dMin, p.dMax,
-                p.lambda, p.rho);
-    const bool referenceSchedule = usesReferenceSchedule(p);
-    std::printf("  iterations    %d run of %d (component step %s, ADMM %d, tolerance %g)%s\n", d.solution.iterationsRun,
-                p.iterations, referenceSchedule ? "admm (reference schedule)" : "fast", p.admmIterations, p.tolerance,
-                d.settings.solver.compat ? ", compat mode" : "");
-    std::printf("  weights       %s\n", p.constraint == WeightConstraint::Signed ? "signed, max |w| = 1" : "0 <= w <= 1");
-    std::printf("  preprocessing %s; normalisation scale %g, offset (%g, %g, %g)\n",
-                d.frameMotions.empty() ? "no alignment" : "rigidly aligned", d.normalization.scale,
-                d.normalization.offset(0), d.normalization.offset(1), d.normalization.offset(2));
+    std::printf("  components    K = %d\n", d.componentCount());
+    std::printf("  iterations    %d run of %d (component step %s)\n", d.solution.iterationsRun, p.iterations,
+                usesReferenceSchedule(p) ? "admm, the reference schedule" : "fast");
+    std::printf("  preprocessing %s%s%s; normalisation scale %g, offset (%g, %g, %g)\n",
+                d.frameMotions.empty() ? "no alignment" : "rigidly aligned",
+                d.globalMotionApplied ? ", global motion re-applied to frames" : "",
+                d.rotationsLifted ? ", rotations lifted" : "", d.normalization.scale, d.normalization.offset(0),
+                d.normalization.offset(1), d.normalization.offset(2));
     if (!d.solution.objective.empty())
         std::printf("  objective     %.6f (first iteration %.6f)\n", d.solution.objective.back(), d.solution.objective.front());
+    // Every parameter of the result, as `sparsedg decompose` takes it.
+    std::printf("\n  %s %-12s %s\n", padded("setting", 28).c_str(), "value", "option");
+    for (const Setting& s : settingsSchema()) {
+        if (!s.isResultParameter()) continue;
+        const std::string value = s.get(d.settings);
+        // A flag is shown only where it was given: it cannot express the other value.
+        const std::string option = !s.option || (s.flagValue && value != s.flagValue) ? "" : s.option;
+        std::printf("  %s %-12s %s\n", padded(s.label, 28).c_str(), value.c_str(), option.c_str());
+    }
     std::printf("\n  %4s %8s %10s %8s %10s\n", "k", "centre", "support", "peak", "max weight");
     for (int k = 0; k < d.componentCount(); ++k) {
         const Eigen::VectorXd m = d.componentMagnitude(k);

@@ -1,5 +1,6 @@
 #pragma once
 // The sub-commands of `sparsedg`; each returns the process exit code.
+#include <map>
 #include <set>
 #include <string>
 
@@ -17,11 +18,16 @@ int runInfo(int argc, char** argv);
 int runExport(int argc, char** argv);
 int runBench(int argc, char** argv);
 
-// Options shared by decompose and evaluate (solver and pre-processing); method and K are
-// read by each command (single values for decompose, lists for evaluate).
+// The settings options shared by decompose and evaluate, from the settings table
+// (model/settings_schema.h): its flags and presets, its options taking a value, its short aliases.
 std::set<std::string> settingsFlags();
 std::set<std::string> settingsOptions();
-DecompositionSettings parseSettings(const Arguments& args);
+std::map<std::string, std::string> settingsAliases();
+// The settings the command line asks for; the options in `handledByCommand` are left to the
+// command (evaluate reads --method and -K as lists).
+DecompositionSettings parseSettings(const Arguments& args, const std::set<std::string>& handledByCommand = {});
+// The settings part of `--help`, by group, with every default, without `handledByCommand`.
+std::string settingsHelp(const std::set<std::string>& handledByCommand = {});
 
 // A folder of frames, or a reference SPLOCS animation file (.h5).
 MeshSequence loadInput(const std::string& path, const ProgressCallback& progress);

@@ -1,56 +1,120 @@
+// The decomposition settings on the command line: every option, alias, default and help line
+// comes from the settings table (model/settings_schema.h).
 #include <filesystem>
 
 #include "commands.h"
 #include "sparsedg/core/errors.h"
 #include "sparsedg/io/result_file.h"
 #include "sparsedg/io/sequence_loader.h"
+#include "sparsedg/model/settings_schema.h"
 
 namespace sdg::cli {
 
-std::set<std::string> settingsFlags() { return {"--signed-weights", "--align", "--compat", "--paper"}; }
+namespace {
 
-std::set<std::string> settingsOptions() {
-    return {"--dmin", "--dmax", "--lambda", "--iterations", "--admm-iterations",
-            "--rho", "--tolerance", "--heat-m", "--threads", "--global-motion", "--rotation-lifting",
-            "--stretch", "--lambda-scaling", "--component-solver"};
+constexpr size_t kHelpWidth = 100;
+constexpr size_t kOptionColumn = 27;  // where the help text starts
+
+// `text` wrapped to kHelpWidth, every line after the first indented to kOptionColumn. A '\1'
+// is a space that does not break.
+std::string wrapped(const std::string& text, size_t column) {
+    std::string out, word;
+    bool first = true;
+    auto flush = [&] {
+        if (word.empty()) return;
+        if (!first && column + 1 + word.size() > kHelpWidth) {
+            out += "\n" + std::string(kOptionColumn, ' ');
+            column = kOptionColumn;
+        } else if (!first) {
+            out += ' ';
+            ++column;
+        }
+        out += word;
+        column += word.size();
+        word.clear();
+        first = false;
+    };
+    for (char c : text) {
+        if (c == ' ') flush();
+        else word += c == '\1' ? ' ' : c;
+    }
+    flush();
+    return out;
 }
 
-DecompositionSettings parseSettings(const Arguments& args) {
-    DecompositionSettings s;
-    SplocsParams& p = s.solver;
-    // --paper first, so that explicit options can still override single choices.
-    if (args.has("--paper") || args.has("--compat")) s.setPaperMode();
-    p.dMin = args.number("--dmin", p.dMin);
-    p.dMax = args.number("--dmax", p.dMax);
-    p.lambda = args.number("--lambda", p.lambda);
-    p.iterations = args.integer("--iterations", p.iterations);
-    p.admmIterations = args.integer("--admm-iterations", p.admmIterations);
-    p.rho = args.number("--rho", p.rho);
-    p.tolerance = args.number("--tolerance", p.tolerance);
-    if (args.has("--signed-weights")) p.constraint = WeightConstraint::Signed;
-    s.align = args.has("--align");
-    s.solver.compat = args.has("--compat");
-    if (args.has("--component-solver")) {
-        const std::string v = args.text("--component-solver");
-        if (v != "admm" && v != "fast") throw ParameterError("--component-solver expects admm or fast, got '" + v + "'");
-        p.componentSolver = v == "admm" ? ComponentSolver::Admm : ComponentSolver::Fast;
-    }
-    s.heatTimeFactor = args.number("--heat-m", s.solver.compat ? 10.0 : 1.0);
-    s.threads = args.integer("--threads", 0);
-    if (args.has("--global-motion")) s.globalMotion = parseToggle(args.text("--global-motion"), "--global-motion");
-    if (args.has("--rotation-lifting"))
-        s.rotationLifting = parseToggle(args.text("--rotation-lifting"), "--rotation-lifting");
-    if (args.has("--stretch")) {
-        const std::string v = args.text("--stretch");
-        if (v != "linear" && v != "log") throw ParameterError("--stretch expects linear or log, got '" + v + "'");
-        s.stretch = v == "log" ? StretchRepresentation::Log : StretchRepresentation::Linear;
-    }
-    if (args.has("--lambda-scaling")) {
-        s.lambdaScaling = parseLambdaScaling(args.text("--lambda-scaling"));
-    }
-    if (s.threads < 0) throw ParameterError("--threads must be 0 (all cores) or more, got " + std::to_string(s.threads));
+// "  --option VALUE" padded to the help column, then the wrapped help.
+std::string helpLine(const std::string& synopsis, const std::string& help) {
+    std::string line = "  " + synopsis;
+    if (line.size() + 2 > kOptionColumn) line += "  ";
+    else line.resize(kOptionColumn, ' ');
+    return line + wrapped(help, line.size()) + "\n";
+}
+
+std::string synopsisOf(const Setting& s) {
+    std::string text = s.shortOption ? std::string(s.shortOption) + ", " + s.option : std::string(s.option);
+    if (s.flagValue) return text;
+    if (s.metavar) return text + " " + s.metavar;
+    std::string names;
+    for (const ChoiceName& c : *s.choices)
+        if (c.label) names += (names.empty() ? "" : "|") + std::string(c.name);
+    return text + " " + names;
+}
+
+}  // namespace
+
+std::set<std::string> settingsFlags() {
+    std::set<std::string> flags;
+    for (const Setting& s : settingsSchema())
+        if (s.option && s.flagValue) flags.insert(s.option);
+    for (const SettingsPreset& p : settingsPresets()) flags.insert(p.option);
+    return flags;
+}
+
+std::set<std::string> settingsOptions() {
+    std::set<std::string> options;
+    for (const Setting& s : settingsSchema())
+        if (s.option && !s.flagValue) options.insert(s.option);
+    return options;
+}
+
+std::map<std::string, std::string> settingsAliases() {
+    std::map<std::string, std::string> aliases;
+    for (const Setting& s : settingsSchema())
+        if (s.option && s.shortOption) aliases[s.shortOption] = s.option;
+    return aliases;
+}
+
+DecompositionSettings parseSettings(const Arguments& args, const std::set<std::string>& handledByCommand) {
+    std::map<std::string, std::string> given = args.values();
+    for (const std::string& option : handledByCommand) given.erase(option);
+    const DecompositionSettings s = settingsFromOptions(given);
     if (s.solver.compat && s.align) throw ParameterError("--compat and --align exclude each other: compat mode expects aligned data");
     return s;
+}
+
+std::string settingsHelp(const std::set<std::string>& handledByCommand) {
+    std::string help;
+    for (SettingGroup group : {SettingGroup::Main, SettingGroup::BeyondThePaper, SettingGroup::SolverDetails}) {
+        std::string lines;
+        for (const Setting& s : settingsSchema()) {
+            if (s.group != group || !s.option || handledByCommand.count(s.option)) continue;
+            std::string text = s.help;
+            if (!s.flagValue) {
+                std::string fallback = "(default " + s.defaultText() + ")";
+                for (char& c : fallback)
+                    if (c == ' ') c = '\1';
+                text += " " + fallback;
+            }
+            lines += helpLine(synopsisOf(s), text);
+        }
+        if (lines.empty()) continue;
+        help += *groupTitle(group) ? std::string("\n") + groupTitle(group) + ":\n" : std::string("\n");
+        help += lines;
+    }
+    help += "\nPresets, applied before the options above (which still override single choices):\n";
+    for (const SettingsPreset& p : settingsPresets())
+        if (p.help) help += helpLine(p.option, p.help);  // else documented by its setting's flag
+    return help;
 }
 
 MeshSequence loadInput(const std::string& path, const ProgressCallback& progress) {

@@ -1,17 +1,11 @@
 #include "document.h"
 
+#include "sparsedg/model/settings_schema.h"
+
 namespace studio {
 
 bool sameParameters(const sdg::DecompositionSettings& a, const sdg::DecompositionSettings& b) {
-    const sdg::SplocsParams& p = a.solver;
-    const sdg::SplocsParams& q = b.solver;
-    return a.method == b.method && a.align == b.align && a.heatTimeFactor == b.heatTimeFactor &&
-           a.globalMotion == b.globalMotion && a.rotationLifting == b.rotationLifting && a.stretch == b.stretch &&
-           a.lambdaScaling == b.lambdaScaling &&
-           p.components == q.components && p.dMin == q.dMin && p.dMax == q.dMax && p.lambda == q.lambda &&
-           p.rho == q.rho && p.iterations == q.iterations && p.admmIterations == q.admmIterations &&
-           p.tolerance == q.tolerance && p.constraint == q.constraint && p.compat == q.compat &&
-           p.componentSolver == q.componentSolver;
+    return sdg::sameResultParameters(a, b);
 }
 
 Document::Document(QObject* parent) : QObject(parent) {}

@@ -62,7 +62,7 @@ private:
     Eigen::VectorXd weights_;
 };
 
-// Equality of the parameters a user can set in the settings dock (and the others that change a result).
+// Equality of every parameter of a result (every row of the settings table but threads).
 bool sameParameters(const sdg::DecompositionSettings& a, const sdg::DecompositionSettings& b);
 
 }  // namespace studio

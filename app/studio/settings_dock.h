@@ -1,18 +1,21 @@
 #pragma once
-// The decomposition parameters (method, K, d_min, d_max, lambda, iterations, rigid alignment),
-// the Decompose button, the progress of the running decomposition with its Cancel button, and
-// whether the current result is up to date.
+// The decomposition settings, one widget per row of the settings table (model/settings_schema.h)
+// in its group, persisted by the table's string forms; the Decompose button, the progress of the
+// running decomposition with its Cancel button, and whether the current result is up to date.
 #include <QDockWidget>
+#include <vector>
 
 #include "sparsedg/model/decomposition.h"
 
-class QCheckBox;
 class QComboBox;
-class QDoubleSpinBox;
 class QLabel;
 class QPushButton;
 class QSettings;
 class QSpinBox;
+
+namespace sdg {
+struct Setting;
+}
 
 namespace studio {
 
@@ -25,6 +28,7 @@ public:
 
     sdg::DecompositionSettings settings() const;
     void setSettings(const sdg::DecompositionSettings& settings);
+    // QSettings keys "decomposition/<id>"; a value this version cannot read keeps the current one.
     void restore(const QSettings& store);
     void save(QSettings& store) const;
 
@@ -34,31 +38,27 @@ public:
     JobProgressWidget* progress() const { return progress_; }
     QPushButton* decomposeButton() const { return decompose_; }
 
-    // For tests and scripted runs.
-    QComboBox* methodBox() const { return method_; }
-    QSpinBox* componentsBox() const { return components_; }
-    QSpinBox* iterationsBox() const { return iterations_; }
+    // For tests and scripted runs (every setting's widget is also found by objectName "<id>Box").
+    QComboBox* methodBox() const;
+    QSpinBox* componentsBox() const;
+    QSpinBox* iterationsBox() const;
 
 signals:
     void settingsChanged();
     void decomposeRequested();
 
 private:
-    sdg::DecompositionSettings hidden_;  // the fields without a widget (kept from setSettings)
-    QComboBox* method_;
-    QSpinBox* components_;
-    QDoubleSpinBox* dMin_;
-    QDoubleSpinBox* dMax_;
-    QDoubleSpinBox* lambda_;
-    QSpinBox* iterations_;
-    QCheckBox* align_;
-    // Beyond the paper (METHOD.md section 9, README "Better components").
-    QComboBox* globalMotion_;
-    QComboBox* rotationLifting_;
-    QComboBox* stretch_;
-    QComboBox* lambdaScaling_;
-    QDoubleSpinBox* tolerance_;
-    QSpinBox* threads_;
+    // A setting shown in the dock and its widget (QSpinBox, QDoubleSpinBox, QCheckBox or QComboBox).
+    struct Field {
+        const sdg::Setting* setting;
+        QWidget* widget;
+    };
+    QWidget* createWidget(const sdg::Setting& setting, QWidget* parent);
+    void readWidget(const Field& field, sdg::DecompositionSettings& settings) const;
+    void showValue(const Field& field, const sdg::DecompositionSettings& settings);
+
+    sdg::DecompositionSettings hidden_;  // the settings without a widget (kept from setSettings)
+    std::vector<Field> fields_;
     QPushButton* paperMode_;
     QPushButton* decompose_;
     QLabel* status_;

@@ -4,7 +4,8 @@
 // returns exactly these shapes. b = 3 numbers per element for method "vertex" (elements E = V
 // vertices), b = 9 for "dg" (elements E = M triangles).
 //
-//   / (root) attributes
+//   / (root) attributes (from method to lambda_scaling: one per parameter row of the settings
+//   table, model/settings_schema.h, which is what reads and writes them)
 //     format            string   "sparsedg-result"
 //     version           int32    1
 //     method            string   "dg" | "vertex"
@@ -69,6 +70,7 @@
 
 #include "sparsedg/core/errors.h"
 #include "sparsedg/io/sequence_loader.h"
+#include "sparsedg/model/settings_schema.h"
 
 namespace sdg {
 
@@ -342,32 +344,6 @@ std::string inconsistency(const Decomposition& d) {
     return {};
 }
 
-// The names under which enumerations are stored (attributes are strings, not numbers, so that a
-// reordered enum cannot change the meaning of old files).
-template <typename Enum>
-struct Named {
-    Enum value;
-    const char* name;
-};
-const Named<Method> kMethods[] = {{Method::DeformationGradient, "dg"}, {Method::Vertex, "vertex"}};
-const Named<WeightConstraint> kConstraints[] = {{WeightConstraint::NonNegative, "nonnegative"},
-                                                {WeightConstraint::Signed, "signed"}};
-const Named<ComponentSolver> kComponentSolvers[] = {
-    {ComponentSolver::Automatic, "automatic"}, {ComponentSolver::Admm, "admm"}, {ComponentSolver::Fast, "fast"}};
-const Named<Toggle> kToggles[] = {{Toggle::Auto, "auto"}, {Toggle::On, "on"}, {Toggle::Off, "off"}};
-const Named<LambdaScaling> kLambdaScalings[] = {{LambdaScaling::None, "none"},
-                                                 {LambdaScaling::Sqrt, "sqrt"},
-                                                 {LambdaScaling::Linear, "linear"}};
-const Named<StretchRepresentation> kStretches[] = {{StretchRepresentation::Linear, "linear"},
-                                                   {StretchRepresentation::Log, "log"}};
-
-template <typename Enum, size_t N>
-std::string nameOf(const Named<Enum> (&table)[N], Enum value) {
-    for (const auto& entry : table)
-        if (entry.value == value) return entry.name;
-    throw Error("result file: an enumeration value has no stored name");  // a table above is incomplete
-}
-
 // ---------------------------------------------------------------------------------------------
 // Reading
 
@@ -484,16 +460,6 @@ public:
         if (H5Aread(a.get(), memType.get(), buffer.data()) < 0) fail("cannot read attribute " + name);
         return std::string(buffer.data(), strnlen(buffer.data(), size));
     }
-    template <typename Enum, size_t N>
-    Enum named(const std::string& name, const Named<Enum> (&table)[N]) const {
-        const std::string value = stringAttribute(name);
-        std::string known;
-        for (const auto& entry : table) {
-            if (value == entry.name) return entry.value;
-            known += std::string(known.empty() ? "" : ", ") + entry.name;
-        }
-        fail("attribute " + name + " is \"" + value + "\", expected one of " + known);
-    }
     int intAttribute(const std::string& name) const {
         Id a = openAttribute(name, H5T_INTEGER);
         int64_t v = 0;
@@ -575,24 +541,21 @@ Decomposition readDecomposition(const std::string& path) {
 
     Decomposition d;
     DecompositionSettings& s = d.settings;
-    s.method = in.named("method", kMethods);
-    s.solver.components = in.intAttribute("K");
-    s.solver.dMin = in.doubleAttribute("d_min");
-    s.solver.dMax = in.doubleAttribute("d_max");
-    s.solver.lambda = in.doubleAttribute("lambda");
-    s.solver.rho = in.doubleAttribute("rho");
-    s.solver.iterations = in.intAttribute("iterations");
-    s.solver.admmIterations = in.intAttribute("admm_iterations");
-    s.solver.tolerance = in.doubleAttribute("tolerance");
-    s.solver.constraint = in.named("constraint", kConstraints);
-    s.solver.componentSolver = in.named("component_solver", kComponentSolvers);
-    s.solver.compat = in.intAttribute("compat") != 0;  // solver_compat: the same flag, written for older readers
-    s.align = in.intAttribute("align") != 0;
-    s.heatTimeFactor = in.doubleAttribute("heat_time_factor");
-    s.globalMotion = in.named("global_motion", kToggles);
-    s.rotationLifting = in.named("rotation_lifting", kToggles);
-    s.stretch = in.named("stretch", kStretches);
-    s.lambdaScaling = in.named("lambda_scaling", kLambdaScalings);
+    // Every parameter of the result, as the settings table names and types it.
+    for (const Setting& setting : settingsSchema()) {
+        if (!setting.isResultParameter()) continue;
+        const std::string context = std::string("attribute ") + setting.attribute;
+        try {
+            switch (setting.type) {
+                case SettingType::Integer:
+                case SettingType::Boolean: setting.setValue(s, in.intAttribute(setting.attribute), context); break;
+                case SettingType::Real: setting.setValue(s, in.doubleAttribute(setting.attribute), context); break;
+                case SettingType::Choice: setting.set(s, in.stringAttribute(setting.attribute), context); break;
+            }
+        } catch (const ParameterError& e) {
+            in.fail(e.what());
+        }
+    }
     d.globalMotionApplied = in.intAttribute("global_motion_applied") != 0;
     d.rotationsLifted = in.intAttribute("rotations_lifted") != 0;
     d.solution.dataScale = in.doubleAttribute("data_scale");
@@ -684,25 +647,18 @@ void saveDecomposition(const std::string& path, const Decomposition& d) {
         const DecompositionSettings& s = d.settings;
         out.attribute("format", std::string(kFormat));
         out.attribute("version", kVersion);
-        out.attribute("method", nameOf(kMethods, s.method));
-        out.attribute("K", s.solver.components);
-        out.attribute("d_min", s.solver.dMin);
-        out.attribute("d_max", s.solver.dMax);
-        out.attribute("lambda", s.solver.lambda);
-        out.attribute("rho", s.solver.rho);
-        out.attribute("iterations", s.solver.iterations);
-        out.attribute("admm_iterations", s.solver.admmIterations);
-        out.attribute("tolerance", s.solver.tolerance);
-        out.attribute("constraint", nameOf(kConstraints, s.solver.constraint));
-        out.attribute("component_solver", nameOf(kComponentSolvers, s.solver.componentSolver));
-        out.attribute("compat", s.solver.compat ? 1 : 0);
-        out.attribute("solver_compat", s.solver.compat ? 1 : 0);  // = compat (one flag since 0.2)
-        out.attribute("align", s.align ? 1 : 0);
-        out.attribute("heat_time_factor", s.heatTimeFactor);
-        out.attribute("global_motion", nameOf(kToggles, s.globalMotion));
-        out.attribute("rotation_lifting", nameOf(kToggles, s.rotationLifting));
-        out.attribute("stretch", nameOf(kStretches, s.stretch));
-        out.attribute("lambda_scaling", nameOf(kLambdaScalings, s.lambdaScaling));
+        for (const Setting& setting : settingsSchema()) {
+            if (!setting.isResultParameter()) continue;
+            for (const char* name : {setting.attribute, setting.legacyAttribute}) {
+                if (!name) continue;
+                switch (setting.type) {
+                    case SettingType::Integer:
+                    case SettingType::Boolean: out.attribute(name, static_cast<int>(setting.value(s))); break;
+                    case SettingType::Real: out.attribute(name, setting.value(s)); break;
+                    case SettingType::Choice: out.attribute(name, setting.get(s)); break;
+                }
+            }
+        }
         out.attribute("global_motion_applied", d.globalMotionApplied ? 1 : 0);
         out.attribute("rotations_lifted", d.rotationsLifted ? 1 : 0);
         out.attribute("data_scale", d.solution.dataScale);

@@ -14,38 +14,11 @@
 #include "sparsedg/geometry/heat_geodesics.h"
 #include "sparsedg/core/memory_estimate.h"
 #include "sparsedg/geometry/rotation_lifting.h"
+#include "sparsedg/model/settings_schema.h"
 
 namespace sdg {
 
-const char* methodName(Method method) { return method == Method::Vertex ? "vertex" : "dg"; }
-
-Method parseMethod(const std::string& name) {
-    if (name == "dg" || name == "deformation-gradient" || name == "deformation-gradients") return Method::DeformationGradient;
-    if (name == "vertex" || name == "splocs") return Method::Vertex;
-    throw ParameterError("unknown method '" + name + "' (expected dg or vertex)");
-}
-
-const char* toggleName(Toggle toggle) {
-    return toggle == Toggle::On ? "on" : toggle == Toggle::Off ? "off" : "auto";
-}
-
-Toggle parseToggle(const std::string& name, const std::string& option) {
-    if (name == "on") return Toggle::On;
-    if (name == "off") return Toggle::Off;
-    if (name == "auto") return Toggle::Auto;
-    throw ParameterError(option + " expects on, off or auto, got '" + name + "'");
-}
-
-const char* lambdaScalingName(LambdaScaling scaling) {
-    return scaling == LambdaScaling::Sqrt ? "sqrt" : scaling == LambdaScaling::Linear ? "linear" : "none";
-}
-
-LambdaScaling parseLambdaScaling(const std::string& name) {
-    if (name == "none") return LambdaScaling::None;
-    if (name == "sqrt") return LambdaScaling::Sqrt;
-    if (name == "linear") return LambdaScaling::Linear;
-    throw ParameterError("--lambda-scaling expects none, sqrt or linear, got '" + name + "'");
-}
+const char* methodName(Method method) { return enumName(method); }
 
 SplocsParams defaultSolverParams() {
     SplocsParams p;

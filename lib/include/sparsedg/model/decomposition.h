@@ -16,24 +16,22 @@ enum class Method {
     DeformationGradient,  // Huang et al. 2014: per-triangle q = [log U; P - I], block size 9
     Vertex,               // Neumann et al. 2013: vertex displacements, block size 3
 };
-const char* methodName(Method method);  // "dg" / "vertex"
-Method parseMethod(const std::string& name);  // throws ParameterError
+// "dg" / "vertex"; every enum's names are in settings_schema.h (enumName, parseEnum).
+const char* methodName(Method method);
 
 enum class Toggle { Auto, On, Off };
 
 // The sparsity weight applied to a block of b numbers: lambda (the paper), lambda sqrt(b/3)
 // (group lasso's sqrt of the group size, relative to vertex blocks) or lambda b/3.
 enum class LambdaScaling { None, Sqrt, Linear };
-const char* lambdaScalingName(LambdaScaling scaling);  // "none" / "sqrt" / "linear"
-LambdaScaling parseLambdaScaling(const std::string& name);  // throws ParameterError
 
 // The solver schedule of this project's default mode: iterate to a relative objective tolerance
 // (the reference's 10 iterations stop while the objective still falls by up to 12% per
 // iteration); SplocsParams' own defaults are the reference's (10 iterations, no tolerance).
 SplocsParams defaultSolverParams();
-const char* toggleName(Toggle toggle);       // "auto" / "on" / "off"
-Toggle parseToggle(const std::string& name, const std::string& option);  // throws ParameterError
 
+// Every field is a row of the settings table (settings_schema.h), which names it in the CLI, the
+// studio, the result file and `sparsedg info`: a new field needs a row there.
 struct DecompositionSettings {
     Method method = Method::DeformationGradient;
     // solver.compat is the reference mode of the whole pipeline: no normalisation or alignment,

@@ -111,6 +111,10 @@ TEST_CASE("settings schema: the table is consistent", "[settings]") {
         CHECK(s.write != nullptr);
         if (s.attribute) CHECK(attributes.insert(s.attribute).second);
         if (s.legacyAttribute) CHECK(attributes.insert(s.legacyAttribute).second);
+        if (s.valueInOlderFiles) {
+            DecompositionSettings older;
+            CHECK_NOTHROW(s.set(older, s.valueInOlderFiles));
+        }
         if (s.option) CHECK(options.insert(s.option).second);
         if (s.shortOption) CHECK(options.insert(s.shortOption).second);
         CHECK((s.type == SettingType::Choice) == (s.choices != nullptr));
@@ -303,17 +307,25 @@ TEST_CASE("settings schema: the result file keeps version 1's attribute names an
         H5Tclose(type);
         H5Aclose(attribute);
     }
-    // A value out of range or an unknown name is an InputError naming the file and the attribute.
     H5Fclose(file);
-    const hid_t rw = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
-    REQUIRE(rw >= 0);
-    const hid_t rho = H5Aopen(rw, "rho", H5P_DEFAULT);
-    const double negative = -1.0;
-    REQUIRE(H5Awrite(rho, H5T_NATIVE_DOUBLE, &negative) >= 0);
-    H5Aclose(rho);
-    H5Fclose(rw);
+    // A value out of range is an InputError naming the file and the attribute; so is a missing
+    // attribute that has no value for older files.
+    auto damage = [&](double rhoValue, const char* deleted) {
+        const hid_t rw = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+        REQUIRE(rw >= 0);
+        const hid_t rho = H5Aopen(rw, "rho", H5P_DEFAULT);
+        REQUIRE(H5Awrite(rho, H5T_NATIVE_DOUBLE, &rhoValue) >= 0);
+        H5Aclose(rho);
+        if (deleted) REQUIRE(H5Adelete(rw, deleted) >= 0);
+        H5Fclose(rw);
+    };
+    damage(-1.0, nullptr);
     CHECK_THAT(test::inputErrorOf([&] { loadDecomposition(path); }),
                Catch::Contains(path) && Catch::Contains("attribute rho") && Catch::Contains("more than 0"));
+    damage(10.0, "stretch");
+    REQUIRE(!settingById("stretch").valueInOlderFiles);
+    CHECK_THAT(test::inputErrorOf([&] { loadDecomposition(path); }),
+               Catch::Contains(path) && Catch::Contains("attribute stretch is missing"));
 }
 #endif
 

@@ -546,6 +546,10 @@ Decomposition readDecomposition(const std::string& path) {
         if (!setting.isResultParameter()) continue;
         const std::string context = std::string("attribute ") + setting.attribute;
         try {
+            if (setting.valueInOlderFiles && !in.hasAttribute(setting.attribute)) {
+                setting.set(s, setting.valueInOlderFiles, context);
+                continue;
+            }
             switch (setting.type) {
                 case SettingType::Integer:
                 case SettingType::Boolean: setting.setValue(s, in.intAttribute(setting.attribute), context); break;

@@ -260,6 +260,10 @@ public:
         s_.legacyAttribute = legacyAttribute;
         return *this;
     }
+    Row& olderFilesMean(const char* value) {
+        s_.valueInOlderFiles = value;
+        return *this;
+    }
     Row& cli(const char* option, const char* metavar = nullptr) {
         s_.option = option;
         s_.metavar = metavar;

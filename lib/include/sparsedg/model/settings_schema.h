@@ -67,6 +67,9 @@ struct Setting {
     // not compared).
     const char* attribute = nullptr;
     const char* legacyAttribute = nullptr;  // also written under this name, for older readers
+    // The string form that files without the attribute meant (those written before the setting
+    // existed); nullptr: the attribute is required.
+    const char* valueInOlderFiles = nullptr;
     // Command line: the long option (nullptr: none), its short alias, and for a flag the string
     // form it sets (nullptr: the option takes a value, called `metavar` in --help).
     const char* option = nullptr;

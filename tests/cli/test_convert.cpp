@@ -4,6 +4,7 @@
 #include <cstring>
 #include <filesystem>
 
+#include "sparsedg/io/frame_folder_importer.h"
 #include "sparsedg/io/result_file.h"
 #include "sparsedg/io/sequence_loader.h"
 #include "../support.h"

@@ -24,6 +24,7 @@
 #include "sparsedg/core/errors.h"
 #include "sparsedg/geometry/heat_geodesics.h"
 #include "sparsedg/model/pose_model.h"
+#include "sparsedg/model/weight_fit.h"
 #include "sparsedg/io/sequence_loader.h"
 // The solver's stages and kernels (public staged API); the benchmark times them one by one.
 #include "sparsedg/solver/kernels.h"
@@ -299,6 +300,77 @@ SplocsParams solverParams(const DecompositionSettings& s) {
     return s.solverParams();
 }
 
+// Direct manipulation and frame fitting (WeightFit), on the caller's thread count: a drag with
+// 1, 3 and 10 handles (grab = the targets' adjoint solves; each update moves the handles on by
+// 0.5% of the diagonal and fits from the previous weights, at most 3 iterations, pose included),
+// and a whole frame fitted in vertex space from its feature-space fit.
+void benchWeightFit(const RowInfo& info, const Decomposition& d, const PoseModel& model, const Eigen::VectorXd& w0,
+                    int repeats) {
+    const Positions start = model.poseNormalised(w0);
+    const double diagonal = (start.colwise().maxCoeff() - start.colwise().minCoeff()).norm();
+    const int V = static_cast<int>(start.rows());
+    for (int handles : {1, 3, 10}) {
+        std::mt19937 rng(17);
+        VertexTargets targets;
+        targets.normalised = true;
+        for (int h = 0; h < handles; ++h) targets.vertices.push_back(static_cast<int>(rng() % V));
+        std::sort(targets.vertices.begin(), targets.vertices.end());
+        targets.vertices.erase(std::unique(targets.vertices.begin(), targets.vertices.end()), targets.vertices.end());
+        targets.positions.resize(static_cast<int>(targets.vertices.size()), 3);
+        for (size_t h = 0; h < targets.vertices.size(); ++h)
+            targets.positions.row(static_cast<int>(h)) = start.row(targets.vertices[h]);
+        WeightFit fit(model);
+        RowInfo r = info;
+        r.stage = "drag: grab " + std::to_string(handles) + " handle" + (handles > 1 ? "s" : "");
+        r.notes = "WeightFit::setTargets (adjoint solves)";
+        printRow(r, measure(repeats, [&](int) { fit.setTargets(targets); }));
+        WeightFitOptions options;
+        options.mu = 1e-4;
+        options.maxIterations = 3;
+        Eigen::VectorXd w = w0;
+        WeightFitResult result;
+        int iterations = 0;
+        double worst = 0;
+        const Eigen::RowVector3d direction = Eigen::RowVector3d(1, 2, 2).normalized();
+        r.stage = "drag update, " + std::to_string(handles) + " handle" + (handles > 1 ? "s" : "");
+        const Timing t = measure(
+            repeats,
+            [&](int) {
+                result = fit.solve(w, options);
+                fit.pose(result.weights);
+            },
+            [&](int rep) {
+                if (rep > 0) {
+                    w = result.weights;
+                    iterations += result.iterations;
+                }
+                targets.positions.rowwise() += 0.005 * diagonal * direction;
+                fit.setTargets(targets);
+            });
+        iterations += result.iterations;
+        const Positions x = fit.targetPositions(result.weights);
+        for (int h = 0; h < x.rows(); ++h) worst = std::max(worst, (x.row(h) - targets.positions.row(h)).norm());
+        r.objective = format("%.3g", result.objective);
+        r.notes = format("solve <= 3 iterations + pose; %.1f Jacobians per update; last: worst handle off by %.2g%% of the diagonal",
+                         double(iterations) / repeats, 100 * worst / diagonal);
+        printRow(r, t);
+    }
+    // A whole frame: every vertex a target, free translation (evaluate's fit).
+    const Positions frame = model.poseNormalised(d.solution.weights.row(0).transpose());
+    const Positions target = d.reference;  // frame 0 itself, fitted from the last frame's weights
+    WeightFit fit(model);
+    fit.setWholeFrame(target);
+    WeightFitResult result;
+    RowInfo r = info;
+    r.stage = "whole-frame fit";
+    const Timing t = measure(repeats, [&](int) { result = fit.solve(w0); });
+    r.objective = format("%.4g", result.objective);
+    r.notes = format("frame 0 from the last frame's weights, vertex space: %d Jacobians, objective %.4g -> %.4g",
+                     result.iterations, result.startObjective, result.objective);
+    printRow(r, t);
+    (void)frame;
+}
+
 void runCase(const Case& c, int repeats, int decomposeRepeats) {
     const DecompositionSettings& s = c.settings;
     const bool vertexMode = s.method == Method::Vertex;
@@ -531,6 +603,7 @@ void runCase(const Case& c, int repeats, int decomposeRepeats) {
         omp_set_num_threads(1);
         r.notes = "the same on one thread, as the studio's GUI thread";
         printRow(r, measure(repeats, [&](int) { model->pose(w); }, [&](int rep) { w(rep % w.size()) -= 0.05; }));
+        benchWeightFit(info, *last, *model, w0, repeats);
         omp_set_num_threads(threads);
     }
 }

@@ -21,6 +21,10 @@ const char* kHelp =
     "  --train-every N          n (default 10)\n"
     "  -K, --components LIST    component counts (default 5,10,20,50)\n"
     "  --method LIST            dg, vertex or both (default dg,vertex)\n"
+    "  --fit vertex|features    how a held-out frame's weights are fitted: least squares in the\n"
+    "                           solver's feature space (the paper's; the default with --paper), or\n"
+    "                           that fit refined in vertex space, where the errors are measured\n"
+    "                           (default: vertex)\n"
     "  --csv FILE               also write the table as CSV (written atomically)\n"
     "  and the solver options of `sparsedg decompose` (--dmin, --dmax, --lambda, --iterations, --align, ...)\n";
 
@@ -30,7 +34,7 @@ int runEvaluate(int argc, char** argv) {
     auto flags = settingsFlags();
     flags.insert({"--help", "--quiet"});
     auto options = settingsOptions();
-    options.insert({"--train-every", "--method", "--components", "--csv"});
+    options.insert({"--train-every", "--method", "--components", "--csv", "--fit"});
     const Arguments args(argc, argv, 2, flags, options,
                          {{"-K", "--components"}, {"-h", "--help"}, {"-q", "--quiet"}});
     if (args.has("--help")) {
@@ -44,6 +48,9 @@ int runEvaluate(int argc, char** argv) {
     settings.methods.clear();
     for (const std::string& m : args.list("--method", {"dg", "vertex"})) settings.methods.push_back(parseMethod(m));
     settings.base = parseSettings(args);  // K and method are set per row
+    // The paper fits in feature space; an explicit --fit wins.
+    if (args.has("--paper") || args.has("--compat")) settings.fit = HeldOutFit::Features;
+    if (args.has("--fit")) settings.fit = parseHeldOutFit(args.text("--fit"));
     const DecompositionSettings& base = settings.base;
     for (int K : settings.componentCounts) {
         SplocsParams check = base.solver;
@@ -60,8 +67,9 @@ int runEvaluate(int argc, char** argv) {
                 sequence.frameCount() - trainCount, sequence.vertexCount(), sequence.triangleCount(),
                 base.align ? ", rigidly aligned" : "");
     // With every frame in training there is nothing held out: the errors are training errors.
-    std::printf("errors on the %s frames, normalised units (longest bounding-box side = 1)\n",
-                trainCount == sequence.frameCount() ? "training" : "test");
+    std::printf("errors on the %s frames, normalised units (longest bounding-box side = 1); weights fitted in %s space\n",
+                trainCount == sequence.frameCount() ? "training" : "test",
+                settings.fit == HeldOutFit::Vertex ? "vertex" : "feature");
     std::printf("%-7s %4s %9s %9s %9s %9s %9s %8s %8s\n", "method", "K", "E_rms", "KG", "STED", "STED_s", "STED_t",
                 "support", "seconds");
     std::fflush(stdout);

@@ -6,8 +6,17 @@
 #include "sparsedg/core/errors.h"
 #include "sparsedg/evaluation/metrics.h"
 #include "sparsedg/model/pose_model.h"
+#include "sparsedg/model/weight_fit.h"
 
 namespace sdg {
+
+const char* heldOutFitName(HeldOutFit fit) { return fit == HeldOutFit::Vertex ? "vertex" : "features"; }
+
+HeldOutFit parseHeldOutFit(const std::string& name) {
+    if (name == "vertex") return HeldOutFit::Vertex;
+    if (name == "features") return HeldOutFit::Features;
+    throw ParameterError("--fit expects vertex or features, got '" + name + "'");
+}
 
 std::vector<EvaluationRow> evaluateHeldOut(const MeshSequence& sequence, const EvaluationSettings& settings,
                                            const ProgressCallback& progress,
@@ -42,11 +51,18 @@ std::vector<EvaluationRow> evaluateHeldOut(const MeshSequence& sequence, const E
             row.components = K;
             row.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
             const PoseModel model(d);
+            WeightFit vertexFit(model);
             std::vector<Positions> reconstructed;
             for (int f : test) {
                 // Both methods are translated to the centroid of the frame they reproduce.
                 const Positions& frame = all.frames[f];
-                reconstructed.push_back(all.toInputPlacement(f, model.poseNormalised(model.fitWeights(frame), &frame)));
+                Eigen::VectorXd w = model.fitWeights(frame);
+                if (settings.fit == HeldOutFit::Vertex) {
+                    // From the feature-space fit, minimising the centred error measured below.
+                    vertexFit.setWholeFrame(frame);
+                    w = vertexFit.solve(w).weights;
+                }
+                reconstructed.push_back(all.toInputPlacement(f, model.poseNormalised(w, &frame)));
             }
             row.erms = ermsError(originals, reconstructed);
             row.kg = kgError(originals, reconstructed);

@@ -135,6 +135,10 @@ PoseModel& PoseModel::operator=(PoseModel&&) noexcept = default;
 
 const Decomposition& PoseModel::decomposition() const { return impl_->d; }
 
+const PoseReconstructor* PoseModel::reconstructor() const {
+    return impl_->reconstructor ? &*impl_->reconstructor : nullptr;
+}
+
 Eigen::RowVectorXd PoseModel::features(const Eigen::VectorXd& weights) const { return impl_->features(weights); }
 
 Positions PoseModel::poseNormalised(const Eigen::VectorXd& weights, const Positions* target) const {

@@ -133,6 +133,16 @@ struct PoseReconstructor::Impl {
         }
     }
 
+    // Solves L D L^T Y = Y for m columns stored as rows of y (m x V, column k = unknown k).
+    void solveInPlace(Eigen::MatrixXd& y) const {
+        for (int k = 0; k < vertexCount; ++k) {
+            for (int p = lStart[k]; p < lStart[k + 1]; ++p) y.col(lRow[p]) -= lValue[p] * y.col(k);
+            y.col(k) *= dInverse[k];
+        }
+        for (int k = vertexCount - 1; k >= 0; --k)
+            for (int p = lStart[k]; p < lStart[k + 1]; ++p) y.col(k) -= lValue[p] * y.col(lRow[p]);
+    }
+
     Positions solve(const Matrix3dList& j, const Positions& centroidTarget) const {
         if (static_cast<int>(j.size()) != gradients.triangleCount())
             throw InputError("pose reconstruction: " + std::to_string(j.size()) + " gradients for " +
@@ -184,5 +194,28 @@ Positions PoseReconstructor::fromFeatures(const Features& q, const Positions& ce
 }
 
 const DeformationGradients& PoseReconstructor::gradientOperator() const { return impl_->gradients; }
+
+int PoseReconstructor::vertexCount() const { return impl_->vertexCount; }
+const Eigen::Matrix3d& PoseReconstructor::weightedGradient(int face) const { return impl_->weightedGrad[face]; }
+const std::vector<int>& PoseReconstructor::vertexComponentIds() const { return impl_->component; }
+int PoseReconstructor::componentCount() const { return impl_->componentCount; }
+bool PoseReconstructor::pinned(int vertex) const { return impl_->fixed[vertex] != 0; }
+
+void PoseReconstructor::solveLaplacian(Eigen::MatrixXd& rhs) const {
+    const Impl& m = *impl_;
+    if (rhs.rows() != m.vertexCount)
+        throw InputError("pose reconstruction: " + std::to_string(rhs.rows()) + " right-hand-side rows for " +
+                         std::to_string(m.vertexCount) + " vertices");
+    // Transposed into factor order: one pass over L serves all columns.
+    Eigen::MatrixXd y(rhs.cols(), m.vertexCount);
+    for (int v = 0; v < m.vertexCount; ++v) {
+        if (m.fixed[v])
+            y.col(m.permutation[v]).setZero();
+        else
+            y.col(m.permutation[v]) = rhs.row(v).transpose();
+    }
+    m.solveInPlace(y);
+    for (int v = 0; v < m.vertexCount; ++v) rhs.row(v) = y.col(m.permutation[v]).transpose();
+}
 
 }  // namespace sdg

@@ -2,6 +2,7 @@
 // The paper's held-out protocol (section 4.4, METHOD.md section 8): train on frames 0, n, 2n, ...,
 // fit the other frames, report E_rms, KG and STED per method and K.
 #include <functional>
+#include <string>
 #include <vector>
 
 #include "sparsedg/model/decomposition.h"
@@ -9,11 +10,19 @@
 
 namespace sdg {
 
+// How an unseen frame's weights are fitted: least squares in the solver's scaled feature space
+// (the paper's), or that fit refined in vertex space, where the errors are measured (WeightFit:
+// unbounded, the translation free as the measurement's centring, never worse than its start).
+enum class HeldOutFit { Vertex, Features };
+const char* heldOutFitName(HeldOutFit fit);        // "vertex" / "features"
+HeldOutFit parseHeldOutFit(const std::string& name);  // throws ParameterError
+
 struct EvaluationSettings {
     int trainEvery = 10;                 // n; frame 0 always trains
     std::vector<int> componentCounts = {5, 10, 20, 50};
     std::vector<Method> methods = {Method::DeformationGradient, Method::Vertex};
     DecompositionSettings base;          // everything but method and K
+    HeldOutFit fit = HeldOutFit::Vertex;
 };
 
 struct EvaluationRow {

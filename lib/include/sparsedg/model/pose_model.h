@@ -8,6 +8,8 @@
 
 namespace sdg {
 
+class PoseReconstructor;
+
 class PoseModel {
 public:
     explicit PoseModel(const Decomposition& decomposition);  // keeps a reference: keep it alive
@@ -32,6 +34,8 @@ public:
     Eigen::VectorXd fitWeights(const Positions& frameNormalised, double ridge = 1e-5) const;
 
     const Decomposition& decomposition() const;
+    // The prefactored reconstruction (deformation gradients; null for vertex SPLOCS).
+    const PoseReconstructor* reconstructor() const;
 
 private:
     struct Impl;

@@ -4,6 +4,7 @@
 // one vertex per connected component is fixed; factored once, one solve per pose.
 #include <Eigen/Core>
 #include <memory>
+#include <vector>
 
 #include "sparsedg/geometry/deformation_gradient.h"
 #include "sparsedg/core/mesh.h"
@@ -25,6 +26,18 @@ public:
                            StretchRepresentation stretch = StretchRepresentation::Linear) const;
 
     const DeformationGradients& gradientOperator() const;
+
+    // The linear map behind fromGradients, for derivatives of poses (WeightFit).
+    int vertexCount() const;
+    // Row k = A_f grad(phi_k)^T: corner k of face f receives J_f times row k, transposed.
+    const Eigen::Matrix3d& weightedGradient(int face) const;
+    const std::vector<int>& vertexComponentIds() const;  // connected component of every vertex
+    int componentCount() const;
+    bool pinned(int vertex) const;  // one pinned vertex per component (its position is 0 before the placement)
+    // Solves the factored system for the columns of `rhs` (V x m, one row per vertex) in place;
+    // pinned rows are zeroed first, so that the result is that of the unpinned rows alone. The
+    // system is symmetric: the same call serves adjoint solves.
+    void solveLaplacian(Eigen::MatrixXd& rhs) const;
 
 private:
     struct Impl;

@@ -1,0 +1,90 @@
+#pragma once
+// Weights from vertex targets: the weights whose pose best places chosen vertices at given
+// positions (direct manipulation with handles; a whole unseen frame measured in vertex space).
+// Vertex SPLOCS poses are linear in the weights (one bounded least-squares solve); deformation-
+// gradient poses are not, and are fitted by Levenberg-Marquardt through the prefactored
+// reconstruction with an analytic Jacobian (docs/method.md sections 4 and 7). Set the targets
+// once (for few targets this costs one Laplacian solve per target), then solve many times.
+#include <Eigen/Core>
+#include <memory>
+#include <vector>
+
+#include "sparsedg/core/mesh.h"
+
+namespace sdg {
+
+class PoseModel;
+
+// Where the pose sits while it is compared with the targets.
+enum class FitPlacement {
+    // As PoseModel::pose: deformation-gradient poses with every connected component's centroid
+    // on the reference's, vertex poses as reference + displacement.
+    Reference,
+    // Translated to fit the targets best: per connected component for deformation gradients, as a
+    // whole for vertex SPLOCS (what PoseModel::poseNormalised does with a centroid target, so a
+    // whole-frame fit minimises the error evaluate measures). A component without targets keeps
+    // the reference placement.
+    FreeTranslation,
+};
+
+// How the deformation-gradient Jacobian is formed: forward = one Laplacian solve per component
+// and iteration (whole frames); adjoint = one solve per target vertex when the targets are set,
+// none per iteration (a few handles). Automatic picks adjoint for fewer target vertices than K.
+enum class JacobianMode { Automatic, Forward, Adjoint };
+
+struct VertexTargets {
+    std::vector<int> vertices;  // 0-based, distinct
+    Positions positions;        // one row per target vertex
+    Eigen::VectorXd weights;    // one per target, >= 0; empty = all 1
+    // false: input units in the reference placement (what PoseModel::pose returns); true: the
+    // decomposition's normalised space (what PoseModel::poseNormalised returns).
+    bool normalised = false;
+};
+
+struct WeightFitOptions {
+    // The objective is sum_t a_t |x_t(w) - target_t|^2 in normalised units (longest side of the
+    // bounding box 1) + mu |w - w0|^2, w0 the start.
+    double mu = 0;
+    Eigen::VectorXd lower, upper;  // per weight; empty = unbounded (entries may be +-infinity)
+    int maxIterations = 50;
+    double tolerance = 1e-12;  // stop when an accepted step lowers the objective by less, relative
+};
+
+struct WeightFitResult {
+    Eigen::VectorXd weights;
+    double startObjective = 0;  // at the start (clamped into the bounds)
+    double objective = 0;       // never above startObjective
+    int iterations = 0;         // Jacobian evaluations
+    int rejectedSteps = 0;      // trial steps that did not lower the objective
+};
+
+class WeightFit {
+public:
+    explicit WeightFit(const PoseModel& model);  // keeps a reference: keep the model alive
+    ~WeightFit();
+    WeightFit(WeightFit&&) noexcept;
+    WeightFit& operator=(WeightFit&&) noexcept;
+
+    // Throws InputError for an unknown or repeated vertex, a row count or weight that does not fit.
+    void setTargets(const VertexTargets& targets, FitPlacement placement = FitPlacement::Reference,
+                    JacobianMode mode = JacobianMode::Automatic);
+    // All vertices of a frame in the decomposition's space, free translation: evaluate's fit.
+    void setWholeFrame(const Positions& frameNormalised);
+
+    WeightFitResult solve(const Eigen::VectorXd& start, const WeightFitOptions& options = {}) const;
+
+    // The target vertices' positions at w (n x 3, normalised units, Reference placement) and,
+    // when asked, their Jacobian (3n x K, row 3 t + axis).
+    Positions targetPositions(const Eigen::VectorXd& weights, Eigen::MatrixXd* jacobian = nullptr) const;
+    // The objective of `options` at w, with w0 = start.
+    double objective(const Eigen::VectorXd& weights, const Eigen::VectorXd& start, const WeightFitOptions& options) const;
+    // The pose of w in input units, reference placement (PoseModel::pose); for deformation
+    // gradients it reuses the gradients of the last solve's result when w is that result.
+    Positions pose(const Eigen::VectorXd& weights) const;
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace sdg

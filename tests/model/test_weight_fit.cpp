@@ -1,0 +1,236 @@
+// WeightFit: the analytic Jacobian against central differences of PoseModel's own poses, planted
+// weights recovered from a few pinned vertices, bounds, and a fit that never worsens its start.
+#include <catch2/catch.hpp>
+#include <algorithm>
+#include <random>
+
+#include "sparsedg/evaluation/metrics.h"
+#include "sparsedg/io/sequence_loader.h"
+#include "sparsedg/model/decomposition.h"
+#include "sparsedg/model/pose_model.h"
+#include "sparsedg/model/weight_fit.h"
+#include "../support.h"
+
+using namespace sdg;
+
+namespace {
+
+const MeshSequence& example() {
+    static const MeshSequence sequence = loadSequenceFolder(test::sourcePath("resources/example"));
+    return sequence;
+}
+
+Decomposition exampleDecomposition(Method method, StretchRepresentation stretch = StretchRepresentation::Log,
+                                   const std::vector<int>& frames = {}) {
+    DecompositionSettings s;
+    s.method = method;
+    s.stretch = stretch;
+    s.solver.components = 10;
+    s.solver.iterations = 6;
+    s.globalMotion = Toggle::Off;  // the frames stay in the input placement (held-out frames need no motion)
+    if (frames.empty()) return decompose(example(), s);
+    MeshSequence subset;
+    subset.faces = example().faces;
+    for (int f : frames) {
+        subset.frames.push_back(example().frames[f]);
+        subset.frameNames.push_back(example().frameNames[f]);
+    }
+    return decompose(subset, s);
+}
+
+std::vector<int> randomVertices(int count, int vertexCount, unsigned seed) {
+    std::vector<int> all(vertexCount);
+    for (int v = 0; v < vertexCount; ++v) all[v] = v;
+    std::mt19937 rng(seed);
+    std::shuffle(all.begin(), all.end(), rng);
+    all.resize(count);
+    return all;
+}
+
+double diagonal(const Positions& x) { return (x.colwise().maxCoeff() - x.colwise().minCoeff()).norm(); }
+
+VertexTargets targetsFrom(const Positions& poseNormalised, const std::vector<int>& vertices) {
+    VertexTargets t;
+    t.vertices = vertices;
+    t.positions.resize(static_cast<int>(vertices.size()), 3);
+    for (size_t i = 0; i < vertices.size(); ++i) t.positions.row(static_cast<int>(i)) = poseNormalised.row(vertices[i]);
+    t.normalised = true;
+    return t;
+}
+
+// Max |J - J_fd| / max |J| over the targets' rows, J_fd from PoseModel::poseNormalised.
+double jacobianError(const Decomposition& d, const Eigen::VectorXd& w, JacobianMode mode) {
+    const PoseModel model(d);
+    WeightFit fit(model);
+    const std::vector<int> vertices = randomVertices(20, static_cast<int>(d.reference.rows()), 7);
+    fit.setTargets(targetsFrom(model.poseNormalised(w), vertices), FitPlacement::Reference, mode);
+    Eigen::MatrixXd jacobian;
+    const Positions x = fit.targetPositions(w, &jacobian);
+    // The positions themselves are PoseModel's.
+    const Positions pose = model.poseNormalised(w);
+    for (size_t i = 0; i < vertices.size(); ++i)
+        CHECK((x.row(static_cast<int>(i)) - pose.row(vertices[i])).norm() < 1e-12);
+    const double h = 1e-5;
+    Eigen::MatrixXd numeric(jacobian.rows(), jacobian.cols());
+    for (int k = 0; k < d.componentCount(); ++k) {
+        Eigen::VectorXd plus = w, minus = w;
+        plus(k) += h;
+        minus(k) -= h;
+        const Positions a = model.poseNormalised(plus), b = model.poseNormalised(minus);
+        for (size_t i = 0; i < vertices.size(); ++i)
+            numeric.block<3, 1>(3 * static_cast<int>(i), k) =
+                (a.row(vertices[i]) - b.row(vertices[i])).transpose() / (2 * h);
+    }
+    REQUIRE(jacobian.cwiseAbs().maxCoeff() > 1e-3);
+    return (jacobian - numeric).cwiseAbs().maxCoeff() / jacobian.cwiseAbs().maxCoeff();
+}
+
+Eigen::VectorXd randomWeights(int K, unsigned seed) {
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> u(-0.3, 1.0);
+    Eigen::VectorXd w(K);
+    for (int k = 0; k < K; ++k) w(k) = u(rng);
+    return w;
+}
+
+}  // namespace
+
+TEST_CASE("the deformation-gradient Jacobian matches central differences", "[weightfit]") {
+    for (StretchRepresentation stretch : {StretchRepresentation::Log, StretchRepresentation::Linear}) {
+        const Decomposition d = exampleDecomposition(Method::DeformationGradient, stretch);
+        const int K = d.componentCount();
+        for (JacobianMode mode : {JacobianMode::Forward, JacobianMode::Adjoint}) {
+            INFO("stretch " << (stretch == StretchRepresentation::Log ? "log" : "linear") << ", mode "
+                            << (mode == JacobianMode::Forward ? "forward" : "adjoint"));
+            // At rest (all weights 0) every stretch has repeated eigenvalues.
+            CHECK(jacobianError(d, Eigen::VectorXd::Zero(K), mode) < 1e-6);
+            CHECK(jacobianError(d, randomWeights(K, 3), mode) < 1e-6);
+            CHECK(jacobianError(d, d.solution.weights.row(d.frameCount() - 1).transpose(), mode) < 1e-6);
+        }
+    }
+}
+
+TEST_CASE("the vertex Jacobian matches central differences", "[weightfit]") {
+    const Decomposition d = exampleDecomposition(Method::Vertex);
+    CHECK(jacobianError(d, randomWeights(d.componentCount(), 5), JacobianMode::Automatic) < 1e-6);
+}
+
+TEST_CASE("20 pinned vertices of a training frame's pose give back its whole pose", "[weightfit]") {
+    for (Method method : {Method::DeformationGradient, Method::Vertex}) {
+        INFO("method " << methodName(method));
+        const Decomposition d = exampleDecomposition(method);
+        const PoseModel model(d);
+        WeightFit fit(model);
+        const int f = d.frameCount() / 2;
+        const Eigen::VectorXd planted = d.solution.weights.row(f).transpose();
+        const Positions truth = model.poseNormalised(planted);
+        fit.setTargets(targetsFrom(truth, randomVertices(20, static_cast<int>(d.reference.rows()), 11)));
+        // The 60 coordinates determine all K weights (else no fit could recover them).
+        Eigen::MatrixXd jacobian;
+        fit.targetPositions(planted, &jacobian);
+        REQUIRE(Eigen::FullPivLU<Eigen::MatrixXd>(jacobian).rank() == d.componentCount());
+        const WeightFitResult r = fit.solve(Eigen::VectorXd::Zero(d.componentCount()));
+        INFO("iterations " << r.iterations << ", objective " << r.startObjective << " -> " << r.objective);
+        CHECK((model.poseNormalised(r.weights) - truth).rowwise().norm().maxCoeff() < 1e-6 * diagonal(truth));
+        CHECK(r.objective <= r.startObjective);
+        // Input units: the same targets through the normalisation give the same weights.
+        VertexTargets input = targetsFrom(d.normalization.toInput(truth), randomVertices(20, static_cast<int>(d.reference.rows()), 11));
+        input.normalised = false;
+        fit.setTargets(input);
+        const WeightFitResult again = fit.solve(Eigen::VectorXd::Zero(d.componentCount()));
+        CHECK((again.weights - r.weights).cwiseAbs().maxCoeff() < 1e-6);
+        CHECK((fit.pose(again.weights) - model.pose(again.weights)).rowwise().norm().maxCoeff() < 1e-9 * diagonal(truth) * d.normalization.scale);
+    }
+}
+
+TEST_CASE("bounds are respected and the fit never raises the objective from its start", "[weightfit]") {
+    for (Method method : {Method::DeformationGradient, Method::Vertex}) {
+        INFO("method " << methodName(method));
+        const Decomposition d = exampleDecomposition(method);
+        const int K = d.componentCount();
+        const PoseModel model(d);
+        WeightFit fit(model);
+        // Targets no weights reach exactly: another frame's pose, moved.
+        Positions goal = model.poseNormalised(d.solution.weights.row(3).transpose());
+        goal.col(1).array() += 0.02 * goal.col(0).array().square();
+        const std::vector<int> vertices = randomVertices(8, static_cast<int>(d.reference.rows()), 5);
+        fit.setTargets(targetsFrom(goal, vertices));
+
+        WeightFitOptions unbounded;
+        unbounded.mu = 1e-4;
+        const Eigen::VectorXd start = d.solution.weights.row(d.frameCount() - 2).transpose();
+        const WeightFitResult free = fit.solve(start, unbounded);
+        CHECK(free.objective < free.startObjective);
+        CHECK(std::abs(free.objective - fit.objective(free.weights, start, unbounded)) < 1e-12 * free.startObjective);
+        CHECK(std::abs(free.startObjective - fit.objective(start, start, unbounded)) < 1e-12 * free.startObjective);
+
+        WeightFitOptions bounded = unbounded;
+        bounded.lower = Eigen::VectorXd::Constant(K, 0.0);
+        bounded.upper = Eigen::VectorXd::Constant(K, 0.5);
+        const WeightFitResult box = fit.solve(start, bounded);
+        CHECK(box.weights.minCoeff() >= 0.0);
+        CHECK(box.weights.maxCoeff() <= 0.5);
+        const Eigen::VectorXd clampedStart = start.cwiseMax(0.0).cwiseMin(0.5);
+        CHECK(box.objective <= fit.objective(clampedStart, start, bounded));
+        // The bounds bind (else this checks nothing), and the bounded optimum beats clamping the free one.
+        CHECK(((free.weights.array() < 0.0) || (free.weights.array() > 0.5)).any());
+        CHECK(box.objective <= fit.objective(free.weights.cwiseMax(0.0).cwiseMin(0.5), start, bounded) * (1 + 1e-12));
+        CHECK(box.objective >= free.objective * (1 - 1e-9));
+
+        // One iteration from anywhere: never worse than the start.
+        WeightFitOptions once = unbounded;
+        once.maxIterations = 1;
+        for (unsigned seed = 1; seed <= 5; ++seed) {
+            const Eigen::VectorXd from = randomWeights(K, seed) * 2.0;
+            const WeightFitResult r = fit.solve(from, once);
+            CHECK(r.objective <= r.startObjective);
+            CHECK(r.objective == Approx(fit.objective(r.weights, from, once)).epsilon(1e-10));
+        }
+    }
+}
+
+TEST_CASE("a dead component keeps its weight", "[weightfit]") {
+    Decomposition d = exampleDecomposition(Method::DeformationGradient);
+    d.solution.components.row(2).setZero();
+    const PoseModel model(d);
+    WeightFit fit(model);
+    const Positions goal = model.poseNormalised(d.solution.weights.row(5).transpose());
+    fit.setTargets(targetsFrom(goal, randomVertices(20, static_cast<int>(d.reference.rows()), 3)));
+    Eigen::VectorXd start = Eigen::VectorXd::Zero(d.componentCount());
+    start(2) = 0.7;
+    const WeightFitResult r = fit.solve(start);
+    CHECK(r.weights(2) == 0.7);
+    CHECK(r.objective < r.startObjective);
+}
+
+TEST_CASE("the whole-frame fit of held-out frames is never worse than the feature-space fit", "[weightfit]") {
+    // Train on every 4th example frame, fit the others as evaluate does, and measure the centred
+    // per-frame error independently of the fit's own objective.
+    std::vector<int> train, test;
+    for (int f = 0; f < example().frameCount(); ++f) (f % 4 == 0 ? train : test).push_back(f);
+    for (Method method : {Method::DeformationGradient, Method::Vertex}) {
+        INFO("method " << methodName(method));
+        const Decomposition d = exampleDecomposition(method, StretchRepresentation::Log, train);
+        const PoseModel model(d);
+        WeightFit fit(model);
+        std::vector<Positions> originals, features, vertexFits;
+        int lower = 0;
+        for (int f : test) {
+            const Positions frame = d.normalization.toNormalised(example().frames[f]);
+            const Eigen::VectorXd w = model.fitWeights(frame);
+            fit.setWholeFrame(frame);
+            const WeightFitResult r = fit.solve(w);
+            originals.push_back(frame);
+            features.push_back(model.poseNormalised(w, &frame));
+            vertexFits.push_back(model.poseNormalised(r.weights, &frame));
+            const double before = (features.back() - frame).squaredNorm(), after = (vertexFits.back() - frame).squaredNorm();
+            CHECK(after <= before * (1 + 1e-12));
+            CHECK(after == Approx(r.objective).epsilon(1e-9));
+            lower += after < before * (1 - 1e-3);
+        }
+        const double ermsFeatures = ermsError(originals, features), ermsVertex = ermsError(originals, vertexFits);
+        INFO("E_rms features " << ermsFeatures << ", vertex fit " << ermsVertex);
+        CHECK(ermsVertex < 0.99 * ermsFeatures);
+        CHECK(lower > static_cast<int>(test.size()) / 2);
+    }
+}

@@ -18,7 +18,8 @@ const char* kHelp =
     "  --frame F        start from the weights of frame F (0-based, sorted order); default: all 0\n"
     "  --weights LIST   set component weights, e.g. 0=0.8,3=-0.5 (0-based component indices)\n";
 
-// "0=0.8,3=-0.5" applied onto w.
+}  // namespace
+
 void applyWeights(const std::string& list, Eigen::VectorXd& w) {
     std::stringstream ss(list);
     std::string item;
@@ -34,8 +35,6 @@ void applyWeights(const std::string& list, Eigen::VectorXd& w) {
         w(k) = v;
     }
 }
-
-}  // namespace
 
 int runReconstruct(int argc, char** argv) {
     const Arguments args(argc, argv, 2, {"--help"}, {"--output", "--frame", "--weights"},

@@ -1,5 +1,6 @@
 #pragma once
 // The sub-commands of `sparsedg`; each returns the process exit code.
+#include <Eigen/Core>
 #include <set>
 #include <string>
 
@@ -16,12 +17,16 @@ int runEvaluate(int argc, char** argv);
 int runInfo(int argc, char** argv);
 int runExport(int argc, char** argv);
 int runBench(int argc, char** argv);
+int runFit(int argc, char** argv);
 
 // Options shared by decompose and evaluate (solver and pre-processing); method and K are
 // read by each command (single values for decompose, lists for evaluate).
 std::set<std::string> settingsFlags();
 std::set<std::string> settingsOptions();
 DecompositionSettings parseSettings(const Arguments& args);
+
+// "0=0.8,3=-0.5" applied onto w (0-based component indices; ParameterError names a bad pair).
+void applyWeights(const std::string& list, Eigen::VectorXd& w);
 
 // A folder of frames, or a reference SPLOCS animation file (.h5).
 MeshSequence loadInput(const std::string& path, const ProgressCallback& progress);

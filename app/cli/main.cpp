@@ -18,6 +18,7 @@ const char* kUsage =
     "  sparsedg reconstruct RESULT.h5 -o POSE.obj [--weights 0=0.8,3=-0.5] [--frame F]\n"
     "  sparsedg evaluate FOLDER [--train-every 10] [-K 5,10,20,50] [--method dg,vertex] [--csv OUT.csv]\n"
     "  sparsedg export RESULT.h5 -o FOLDER (--animation | --components [--weight 1] | --splocs FILE.h5)\n"
+    "  sparsedg fit RESULT.h5 (--target FRAME.obj | --handles FILE) -o POSE.obj [--weights-out W.csv]\n"
     "  sparsedg info RESULT.h5\n"
     "  sparsedg bench [--suite quick|full] [--data NAME|FOLDER] [--synthetic T,F]   time the stages\n"
     "  sparsedg COMMAND --help                           options of one command\n";
@@ -38,6 +39,7 @@ int main(int argc, char** argv) {
         if (command == "info") return sdg::cli::runInfo(argc, argv);
         if (command == "export") return sdg::cli::runExport(argc, argv);
         if (command == "bench") return sdg::cli::runBench(argc, argv);
+        if (command == "fit") return sdg::cli::runFit(argc, argv);
         std::fprintf(stderr, "sparsedg: unknown command '%s'\n\n%s", command.c_str(), kUsage);
         return 2;
     } catch (const sdg::Cancelled&) {

@@ -52,6 +52,10 @@ std::vector<EvaluationRow> evaluateHeldOut(const MeshSequence& sequence, const E
             row.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
             const PoseModel model(d);
             WeightFit vertexFit(model);
+            // Gauss-Newton converges linearly on large residuals; E_rms is printed to 4 digits.
+            WeightFitOptions fitOptions;
+            fitOptions.maxIterations = 30;
+            fitOptions.tolerance = 1e-6;
             std::vector<Positions> reconstructed;
             for (int f : test) {
                 // Both methods are translated to the centroid of the frame they reproduce.
@@ -60,7 +64,7 @@ std::vector<EvaluationRow> evaluateHeldOut(const MeshSequence& sequence, const E
                 if (settings.fit == HeldOutFit::Vertex) {
                     // From the feature-space fit, minimising the centred error measured below.
                     vertexFit.setWholeFrame(frame);
-                    w = vertexFit.solve(w).weights;
+                    w = vertexFit.solve(w, fitOptions).weights;
                 }
                 reconstructed.push_back(all.toInputPlacement(f, model.poseNormalised(w, &frame)));
             }

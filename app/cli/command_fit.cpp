@@ -1,0 +1,176 @@
+// sparsedg fit: the weights whose pose best matches vertex targets (a whole unseen frame, or a
+// few handles), fitted in vertex space by WeightFit.
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+#include "commands.h"
+#include "sparsedg/core/errors.h"
+#include "sparsedg/geometry/preprocess.h"
+#include "sparsedg/io/mesh_io.h"
+#include "sparsedg/io/result_file.h"
+#include "sparsedg/model/pose_model.h"
+#include "sparsedg/model/weight_fit.h"
+
+namespace sdg::cli {
+
+namespace {
+
+const char* kHelp =
+    "usage: sparsedg fit RESULT.h5 (--target FRAME.obj | --handles FILE) -o POSE.obj [options]\n"
+    "\n"
+    "Fits the component weights to vertex targets in vertex space and writes the pose as OBJ.\n"
+    "  --target FRAME       every vertex of an unseen frame (OBJ, OFF or PLY, the decomposition's\n"
+    "                       connectivity); its rigid motion is removed as decompose removed it and\n"
+    "                       re-applied to the output; prints E_rms against the frame (x1000,\n"
+    "                       normalised units, each connected component centred: evaluate's measure)\n"
+    "  --handles FILE       lines 'vertex x y z' (0-based vertex, input units, reference placement;\n"
+    "                       '#' starts a comment); the output is in the reference placement; prints\n"
+    "                       the worst handle distance in input units and as a share of the diagonal\n"
+    "  --frame F            start from the weights of frame F (0-based); default: the feature-space\n"
+    "                       least-squares fit for --target, all 0 for --handles\n"
+    "  --weights LIST       set start weights, e.g. 0=0.8,3=-0.5 (onto --frame's or all 0)\n"
+    "  --mu M               pull towards the start weights, mu |w - w0|^2 (default 0)\n"
+    "  --weights-out FILE   also write the weights as CSV (component,weight; K rows)\n";
+
+double parseField(const std::string& file, long line, const std::string& text, const char* what) {
+    char* end = nullptr;
+    const double v = std::strtod(text.c_str(), &end);
+    if (text.empty() || *end != '\0' || !std::isfinite(v))
+        throw InputError(file, line, std::string("expected ") + what + ", got '" + text + "'");
+    return v;
+}
+
+VertexTargets readHandles(const std::string& path, int vertexCount) {
+    std::ifstream in(path);
+    if (!in) throw InputError(path, 0, "cannot open the handles file");
+    VertexTargets t;
+    std::vector<int> vertices;
+    std::vector<Eigen::RowVector3d> positions;
+    std::vector<long> lineOf(static_cast<size_t>(vertexCount), 0);
+    std::string text;
+    long line = 0;
+    while (std::getline(in, text)) {
+        ++line;
+        const auto hash = text.find('#');
+        if (hash != std::string::npos) text.resize(hash);
+        std::istringstream fields(text);
+        std::vector<std::string> f;
+        for (std::string s; fields >> s;) f.push_back(s);
+        if (f.empty()) continue;
+        if (f.size() != 4) throw InputError(path, line, "expected 'vertex x y z', got " + std::to_string(f.size()) + " fields");
+        const double index = parseField(path, line, f[0], "a vertex index");
+        if (index != std::floor(index) || index < 0 || index >= vertexCount)
+            throw InputError(path, line, "vertex " + f[0] + " does not exist (0.." + std::to_string(vertexCount - 1) + ")");
+        const int v = static_cast<int>(index);
+        if (lineOf[v]) throw InputError(path, line, "vertex " + f[0] + " already has a handle (line " + std::to_string(lineOf[v]) + ")");
+        lineOf[v] = line;
+        vertices.push_back(v);
+        positions.emplace_back(parseField(path, line, f[1], "a number (x)"), parseField(path, line, f[2], "a number (y)"),
+                               parseField(path, line, f[3], "a number (z)"));
+    }
+    if (vertices.empty()) throw InputError(path, 0, "no handles (the file is empty)");
+    t.vertices = vertices;
+    t.positions.resize(static_cast<int>(vertices.size()), 3);
+    for (size_t i = 0; i < vertices.size(); ++i) t.positions.row(static_cast<int>(i)) = positions[i];
+    return t;
+}
+
+std::string weightsCsv(const Eigen::VectorXd& w) {
+    std::ostringstream out;
+    out << "component,weight\n";
+    char line[64];
+    for (int k = 0; k < w.size(); ++k) {
+        std::snprintf(line, sizeof line, "%d,%.17g\n", k, w(k));
+        out << line;
+    }
+    return out.str();
+}
+
+}  // namespace
+
+int runFit(int argc, char** argv) {
+    const Arguments args(argc, argv, 2, {"--help"},
+                         {"--output", "--target", "--handles", "--frame", "--weights", "--weights-out", "--mu"},
+                         {{"-o", "--output"}, {"-h", "--help"}});
+    if (args.has("--help")) {
+        std::fputs(kHelp, stdout);
+        return 0;
+    }
+    if (args.positional().size() != 1) throw ParameterError("expected one RESULT.h5 (see --help)");
+    if (!args.has("--output")) throw ParameterError("the output file is missing: -o POSE.obj");
+    if (args.has("--target") == args.has("--handles")) throw ParameterError("give either --target FRAME or --handles FILE");
+    WeightFitOptions options;
+    options.mu = args.number("--mu", 0.0);
+    if (!(options.mu >= 0)) throw ParameterError("--mu must be >= 0");
+
+    const Decomposition d = loadDecomposition(args.positional()[0]);
+    const int V = static_cast<int>(d.reference.rows());
+    const bool startGiven = args.has("--frame") || args.has("--weights");
+    Eigen::VectorXd w = Eigen::VectorXd::Zero(d.componentCount());
+    if (args.has("--frame")) {
+        const int f = args.integer("--frame", 0);
+        if (f < 0 || f >= d.frameCount())
+            throw ParameterError("--frame " + std::to_string(f) + " is out of range (0.." + std::to_string(d.frameCount() - 1) + ")");
+        w = d.solution.weights.row(f).transpose();
+    }
+    if (args.has("--weights")) applyWeights(args.text("--weights"), w);
+    const PoseModel model(d);
+    WeightFit fit(model);
+    Positions output;
+    WeightFitResult result;
+    std::string report;
+    char buf[512];
+    if (args.has("--target")) {
+        const std::string path = args.text("--target");
+        const PolygonMesh mesh = readMeshFile(path);
+        if (mesh.vertices.rows() != V)
+            throw InputError(path, 0, "the frame has " + std::to_string(mesh.vertices.rows()) + " vertices, the decomposition " +
+                                          std::to_string(V));
+        if (triangulate(mesh.polygons) != d.faces)
+            throw InputError(path, 0, "the frame's faces are not the decomposition's (same connectivity needed)");
+        // The rigid motion decompose removed from every frame (Kabsch onto frame 0), if any.
+        const bool moved = !d.frameMotions.empty();
+        const RigidMotion motion = moved ? kabsch(mesh.vertices, d.normalization.toInput(d.reference)) : RigidMotion{};
+        const Positions frame = d.normalization.toNormalised(moved ? motion.apply(mesh.vertices) : mesh.vertices);
+        if (!startGiven) w = model.fitWeights(frame);
+        fit.setWholeFrame(frame);
+        result = fit.solve(w, options);
+        const Positions pose = model.poseNormalised(result.weights, &frame);
+        const Positions start = model.poseNormalised(w, &frame);
+        const double count = 3.0 * V;
+        std::snprintf(buf, sizeof buf, "E_rms %.4f against %s (start %.4f; normalised units x1000), %d Jacobians\n",
+                      1000 * std::sqrt((pose - frame).squaredNorm() / count), path.c_str(),
+                      1000 * std::sqrt((start - frame).squaredNorm() / count), result.iterations);
+        report = buf;
+        output = d.normalization.toInput(pose);
+        if (moved) output = motion.applyInverse(output);
+    } else {
+        const std::string path = args.text("--handles");
+        const VertexTargets handles = readHandles(path, V);
+        fit.setTargets(handles);
+        result = fit.solve(w, options);
+        output = fit.pose(result.weights);
+        double worst = 0;
+        int worstVertex = handles.vertices[0];
+        for (size_t i = 0; i < handles.vertices.size(); ++i) {
+            const double e = (output.row(handles.vertices[i]) - handles.positions.row(static_cast<int>(i))).norm();
+            if (e > worst) worst = e, worstVertex = handles.vertices[i];
+        }
+        const Positions reference = d.normalization.toInput(d.reference);
+        const double diagonal = (reference.colwise().maxCoeff() - reference.colwise().minCoeff()).norm();
+        std::snprintf(buf, sizeof buf, "worst handle distance %.6g (vertex %d), %.4f%% of the diagonal; %zu handles, %d Jacobians\n",
+                      worst, worstVertex, 100 * worst / diagonal, handles.vertices.size(), result.iterations);
+        report = buf;
+    }
+    writeObj(args.text("--output"), output, d.faces, "pose fitted by sparsedg");
+    if (args.has("--weights-out")) writeFileAtomically(args.text("--weights-out"), weightsCsv(result.weights));
+    std::fputs(report.c_str(), stdout);
+    std::printf("wrote %s%s%s\n", args.text("--output").c_str(), args.has("--weights-out") ? " and " : "",
+                args.has("--weights-out") ? args.text("--weights-out").c_str() : "");
+    return 0;
+}
+
+}  // namespace sdg::cli

@@ -300,75 +300,94 @@ SplocsParams solverParams(const DecompositionSettings& s) {
     return s.solverParams();
 }
 
-// Direct manipulation and frame fitting (WeightFit), on the caller's thread count: a drag with
-// 1, 3 and 10 handles (grab = the targets' adjoint solves; each update moves the handles on by
-// 0.5% of the diagonal and fits from the previous weights, at most 3 iterations, pose included),
-// and a whole frame fitted in vertex space from its feature-space fit.
-void benchWeightFit(const RowInfo& info, const Decomposition& d, const PoseModel& model, const Eigen::VectorXd& w0,
-                    int repeats) {
+// Direct manipulation and frame fitting (WeightFit), on the caller's thread count. A drag with
+// 1, 3 and 10 handles: the grab sets the handles (one adjoint solve each); every update moves the
+// first handle on by 0.5% of the diagonal (the others stay), fits from the previous weights with
+// one Levenberg-Marquardt iteration (its start's Jacobian is the previous update's) and computes
+// the pose. A whole frame: every vertex a target, from its feature-space fit, as evaluate fits.
+void benchWeightFit(const RowInfo& info, const Decomposition& d, const MeshSequence& sequence, const PoseModel& model,
+                    const Eigen::VectorXd& w0, int repeats) {
     const Positions start = model.poseNormalised(w0);
     const double diagonal = (start.colwise().maxCoeff() - start.colwise().minCoeff()).norm();
     const int V = static_cast<int>(start.rows());
+    const int updates = std::max(repeats, 10);
     for (int handles : {1, 3, 10}) {
         std::mt19937 rng(17);
         VertexTargets targets;
         targets.normalised = true;
-        for (int h = 0; h < handles; ++h) targets.vertices.push_back(static_cast<int>(rng() % V));
-        std::sort(targets.vertices.begin(), targets.vertices.end());
-        targets.vertices.erase(std::unique(targets.vertices.begin(), targets.vertices.end()), targets.vertices.end());
-        targets.positions.resize(static_cast<int>(targets.vertices.size()), 3);
-        for (size_t h = 0; h < targets.vertices.size(); ++h)
-            targets.positions.row(static_cast<int>(h)) = start.row(targets.vertices[h]);
+        while (static_cast<int>(targets.vertices.size()) < handles) {
+            const int v = static_cast<int>(rng() % V);
+            if (std::find(targets.vertices.begin(), targets.vertices.end(), v) == targets.vertices.end()) targets.vertices.push_back(v);
+        }
+        targets.positions.resize(handles, 3);
+        for (int h = 0; h < handles; ++h) targets.positions.row(h) = start.row(targets.vertices[h]);
         WeightFit fit(model);
         RowInfo r = info;
-        r.stage = "drag: grab " + std::to_string(handles) + " handle" + (handles > 1 ? "s" : "");
-        r.notes = "WeightFit::setTargets (adjoint solves)";
-        printRow(r, measure(repeats, [&](int) { fit.setTargets(targets); }));
+        const std::string label = std::to_string(handles) + " handle" + (handles > 1 ? "s" : "");
+        r.stage = "drag: grab, " + label;
+        r.notes = "WeightFit::setTargets: one adjoint solve per handle";
+        printRow(r, measure(repeats, [&](int) {
+            WeightFit fresh(model);
+            fresh.setTargets(targets);
+        }));
+        fit.setTargets(targets);
         WeightFitOptions options;
-        options.mu = 1e-4;
-        options.maxIterations = 3;
-        Eigen::VectorXd w = w0;
+        options.mu = 1e-6;
+        options.maxIterations = 1;
         WeightFitResult result;
-        int iterations = 0;
-        double worst = 0;
+        result.weights = w0;
+        int jacobians = 0;
         const Eigen::RowVector3d direction = Eigen::RowVector3d(1, 2, 2).normalized();
-        r.stage = "drag update, " + std::to_string(handles) + " handle" + (handles > 1 ? "s" : "");
+        r.stage = "drag update, " + label;
         const Timing t = measure(
-            repeats,
+            updates,
             [&](int) {
-                result = fit.solve(w, options);
+                fit.setTargets(targets);
+                result = fit.solve(result.weights, options);
                 fit.pose(result.weights);
             },
             [&](int rep) {
-                if (rep > 0) {
-                    w = result.weights;
-                    iterations += result.iterations;
-                }
-                targets.positions.rowwise() += 0.005 * diagonal * direction;
-                fit.setTargets(targets);
+                if (rep > 0) jacobians += result.iterations;
+                targets.positions.row(0) += 0.005 * diagonal * direction;
             });
-        iterations += result.iterations;
+        jacobians += result.iterations;
         const Positions x = fit.targetPositions(result.weights);
-        for (int h = 0; h < x.rows(); ++h) worst = std::max(worst, (x.row(h) - targets.positions.row(h)).norm());
-        r.objective = format("%.3g", result.objective);
-        r.notes = format("solve <= 3 iterations + pose; %.1f Jacobians per update; last: worst handle off by %.2g%% of the diagonal",
-                         double(iterations) / repeats, 100 * worst / diagonal);
+        double worst = 0;
+        for (int h = 0; h < handles; ++h) worst = std::max(worst, (x.row(h) - targets.positions.row(h)).norm());
+        r.notes = format("%.0f updates: setTargets + 1 iteration + pose; %.2f Jacobians per update; after the last, "
+                         "worst handle %.2f%% of the diagonal off (first handle dragged %.1f%%)",
+                         updates, double(jacobians) / updates, 100 * worst / diagonal, 0.5 * updates);
         printRow(r, t);
     }
-    // A whole frame: every vertex a target, free translation (evaluate's fit).
-    const Positions frame = model.poseNormalised(d.solution.weights.row(0).transpose());
-    const Positions target = d.reference;  // frame 0 itself, fitted from the last frame's weights
+    // A whole frame: the middle input frame, its rigid motion removed as decompose removed it.
+    const int f = sequence.frameCount() / 2;
+    const Positions& input = sequence.frames[f];
+    const Positions frame = d.normalization.toNormalised(
+        d.frameMotions.empty() ? input : kabsch(input, d.normalization.toInput(d.reference)).apply(input));
+    const Eigen::VectorXd featureFit = model.fitWeights(frame);
     WeightFit fit(model);
-    fit.setWholeFrame(target);
     WeightFitResult result;
     RowInfo r = info;
     r.stage = "whole-frame fit";
-    const Timing t = measure(repeats, [&](int) { result = fit.solve(w0); });
-    r.objective = format("%.4g", result.objective);
-    r.notes = format("frame 0 from the last frame's weights, vertex space: %d Jacobians, objective %.4g -> %.4g",
-                     result.iterations, result.startObjective, result.objective);
+    const Timing t = measure(repeats, [&](int) {
+        fit.setWholeFrame(frame);
+        result = fit.solve(featureFit);
+    });
+    const double count = 3.0 * V;
+    r.notes = format("frame %.0f from its feature-space fit: %.0f Jacobians, E_rms %.4f -> %.4f", f, result.iterations,
+                     1000 * std::sqrt(result.startObjective / count), 1000 * std::sqrt(result.objective / count));
     printRow(r, t);
-    (void)frame;
+    WeightFitOptions evaluation;
+    evaluation.maxIterations = 30;
+    evaluation.tolerance = 1e-6;
+    r.stage = "whole-frame fit (evaluate)";
+    const Timing te = measure(repeats, [&](int) {
+        fit.setWholeFrame(frame);
+        result = fit.solve(featureFit, evaluation);
+    });
+    r.notes = format("as evaluate stops (1e-6 relative, 30 iterations): %.0f Jacobians, E_rms %.4f", result.iterations,
+                     1000 * std::sqrt(result.objective / count));
+    printRow(r, te);
 }
 
 void runCase(const Case& c, int repeats, int decomposeRepeats) {
@@ -603,7 +622,7 @@ void runCase(const Case& c, int repeats, int decomposeRepeats) {
         omp_set_num_threads(1);
         r.notes = "the same on one thread, as the studio's GUI thread";
         printRow(r, measure(repeats, [&](int) { model->pose(w); }, [&](int rep) { w(rep % w.size()) -= 0.05; }));
-        benchWeightFit(info, *last, *model, w0, repeats);
+        benchWeightFit(info, *last, sequence, *model, w0, repeats);
         omp_set_num_threads(threads);
     }
 }

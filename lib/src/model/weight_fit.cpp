@@ -63,8 +63,8 @@ Eigen::Matrix3d stretchBasis(int m) {
 
 // J = exp(u) P(p) of one triangle's features and, when asked, dvec(J)/dq (9 x 9, vec column-major).
 // The log stretch P = exp(A) has the Daleckii-Krein derivative Q (F o (Q^T dA Q)) Q^T with
-// F_ij = (e^li - e^lj)/(li - lj), written as e^((li+lj)/2) sinhc((li-lj)/2): exact for repeated
-// eigenvalues (the rest pose, A = 0, has F = 1 everywhere).
+// F_ij = (e^li - e^lj)/(li - lj), for close eigenvalues e^((li+lj)/2) sinhc((li-lj)/2): exact
+// for repeated eigenvalues (the rest pose, A = 0, has F = 1 everywhere).
 void decodeTriangle(const double* q, StretchRepresentation stretch, Eigen::Matrix3d& j, Matrix9d* derivative) {
     const Eigen::Vector3d u(q[0], q[1], q[2]);
     const Vector6d p = Eigen::Map<const Vector6d>(q + 3);
@@ -77,10 +77,15 @@ void decodeTriangle(const double* q, StretchRepresentation stretch, Eigen::Matri
         eig.computeDirect(stretchMatrix(p) - Eigen::Matrix3d::Identity());
         const Eigen::Vector3d l = eig.eigenvalues();
         eigenvectors = eig.eigenvectors();
-        s = eigenvectors * l.array().exp().matrix().asDiagonal() * eigenvectors.transpose();
+        const Eigen::Vector3d e = l.array().exp();
+        s = eigenvectors * e.asDiagonal() * eigenvectors.transpose();
         if (derivative)
             for (int a = 0; a < 3; ++a)
-                for (int b = 0; b < 3; ++b) f(a, b) = std::exp(0.5 * (l(a) + l(b))) * sinhc(0.5 * (l(a) - l(b)));
+                for (int b = 0; b < 3; ++b) {
+                    // The divided difference loses at most eps / |la - lb| where it is used.
+                    const double gap = l(a) - l(b);
+                    f(a, b) = std::abs(gap) > 1e-3 ? (e(a) - e(b)) / gap : std::sqrt(e(a) * e(b)) * sinhc(0.5 * gap);
+                }
     }
     j = r * s;
     if (!derivative) return;
@@ -187,6 +192,7 @@ struct WeightFit::Impl {
     int groupCount = 0;
     FitPlacement placement = FitPlacement::Reference;
     bool adjoint = false;
+    std::vector<int> sameAs;  // the vertices adjointWeights was prepared for
     // Adjoint mode: column i holds, for triangle i and every target t, h_it (rows 3t..3t+2) with
     // x_t = sum_i J_i h_it + centroid: the target's position as a linear function of the gradients.
     Eigen::MatrixXd adjointWeights;
@@ -195,6 +201,28 @@ struct WeightFit::Impl {
     mutable std::mutex cacheMutex;
     mutable Eigen::VectorXd cachedWeights;
     mutable Matrix3dList cachedGradients;
+    // Adjoint mode: the target positions and Jacobian of the last accepted weights. They do not
+    // depend on where the targets are, so a drag (same vertices, moved targets) starts from them.
+    mutable bool linearValid = false;
+    mutable Eigen::VectorXd linearWeights;
+    mutable Positions linearPositions;
+    mutable Eigen::MatrixXd linearJacobian;
+
+    void remember(const Eigen::VectorXd& w, const Positions& x, const Eigen::MatrixXd& jacobian) const {
+        std::lock_guard<std::mutex> lock(cacheMutex);
+        linearValid = true;
+        linearWeights = w;
+        linearPositions = x;
+        linearJacobian = jacobian;
+    }
+
+    bool recall(const Eigen::VectorXd& w, Positions& x, Eigen::MatrixXd& jacobian) const {
+        std::lock_guard<std::mutex> lock(cacheMutex);
+        if (!adjoint || !linearValid || linearWeights.size() != w.size() || linearWeights != w) return false;
+        x = linearPositions;
+        jacobian = linearJacobian;
+        return true;
+    }
 
     explicit Impl(const PoseModel& m) : model(m), d(m.decomposition()), reconstructor(m.reconstructor()) {
         const Eigen::MatrixXd& c = d.solution.components;
@@ -265,7 +293,16 @@ struct WeightFit::Impl {
             for (int i = 0; i < n; ++i) group[i] = reconstructor->vertexComponentIds()[vertices[i]];
             groupCount = reconstructor->componentCount();
         }
-        adjoint = reconstructor && (mode == JacobianMode::Adjoint || (mode == JacobianMode::Automatic && n < K));
+        const bool wantAdjoint = reconstructor && (mode == JacobianMode::Adjoint || (mode == JacobianMode::Automatic && n < K));
+        // The same handles moved: the adjoint solves and the last linearisation still hold.
+        const bool sameVertices = adjoint && wantAdjoint && adjointWeights.cols() > 0 && sameAs == t.vertices;
+        sameAs = t.vertices;
+        adjoint = wantAdjoint;
+        if (sameVertices) return;
+        {
+            std::lock_guard<std::mutex> lock(cacheMutex);
+            linearValid = false;
+        }
         adjointWeights.resize(0, 0);
         if (adjoint) prepareAdjoint();
     }
@@ -327,7 +364,7 @@ struct WeightFit::Impl {
             {
                 Eigen::VectorXd partial = Eigen::VectorXd::Zero(3 * n);
                 Eigen::MatrixXd partialJac = jacobian ? Eigen::MatrixXd::Zero(3 * n, K) : Eigen::MatrixXd();
-                Eigen::MatrixXd g(3 * n, 9);
+                Eigen::MatrixXd g(3 * n, 9), product;
                 Matrix9d m;
 #pragma omp for schedule(static)
                 for (int i = 0; i < T; ++i) {
@@ -339,8 +376,10 @@ struct WeightFit::Impl {
                     for (int t = 0; t < n; ++t)
                         g.middleRows<3>(3 * t) = h(3 * t) * m.middleRows<3>(0) + h(3 * t + 1) * m.middleRows<3>(3) +
                                                  h(3 * t + 2) * m.middleRows<3>(6);
-                    for (int p = pairStart[i]; p < pairStart[i + 1]; ++p)
-                        partialJac.col(pairComponent[p]).noalias() += g * Eigen::Map<const Vector9d>(&pairValue[9 * p]);
+                    // All components of the triangle in one product (9 x P blocks are contiguous).
+                    const int first = pairStart[i], count = pairStart[i + 1] - first;
+                    product.noalias() = g * Eigen::Map<const Eigen::Matrix<double, 9, Eigen::Dynamic>>(&pairValue[9 * first], 9, count);
+                    for (int p = 0; p < count; ++p) partialJac.col(pairComponent[first + p]) += product.col(p);
                 }
 #pragma omp critical
                 {
@@ -358,9 +397,11 @@ struct WeightFit::Impl {
         for (int i = 0; i < T; ++i) {
             Matrix9d m;
             decodeTriangle(featuresOf(i, w).data(), stretch, j[i], jacobian ? &m : nullptr);
-            if (jacobian)
-                for (int p = pairStart[i]; p < pairStart[i + 1]; ++p)
-                    Eigen::Map<Vector9d>(&dj[9 * p]).noalias() = m * Eigen::Map<const Vector9d>(&pairValue[9 * p]);
+            if (jacobian && pairStart[i + 1] > pairStart[i]) {
+                const int first = pairStart[i], count = pairStart[i + 1] - first;
+                Eigen::Map<Eigen::Matrix<double, 9, Eigen::Dynamic>>(&dj[9 * first], 9, count).noalias() =
+                    m * Eigen::Map<const Eigen::Matrix<double, 9, Eigen::Dynamic>>(&pairValue[9 * first], 9, count);
+            }
         }
         const Positions pose = reconstructor->fromGradients(j, d.reference);
         for (int t = 0; t < n; ++t) x.row(t) = pose.row(vertices[t]);
@@ -452,15 +493,23 @@ struct WeightFit::Impl {
         Matrix3dList gradients, trialGradients;
         auto linearise = [&](const Eigen::VectorXd& at, Matrix3dList* g) {
             const Positions x = evaluate(at, &jac, g);
+            if (adjoint) remember(at, x, jac);
             return residuals(x, &jac, r) + o.mu * (at - start).squaredNorm();
         };
-        double e = linearise(w, &gradients);
+        double e;
+        Positions x0;
+        if (recall(w, x0, jac)) {  // a drag: the last solve ended here, only the targets moved
+            e = residuals(x0, &jac, r) + o.mu * (w - start).squaredNorm();
+        } else {
+            e = linearise(w, &gradients);
+            result.iterations = 1;
+        }
         result.startObjective = e;
-        result.iterations = 1;
         double lambda = 0;  // Gauss-Newton first: exact for the linear vertex case
         double nu = 2;
         Eigen::VectorXd trialR;
-        Eigen::MatrixXd trialJac;
+        Eigen::MatrixXd trialJac, rawTrialJac;
+        Positions trialX;
         bool converged = false;
         for (int iteration = 0; iteration < o.maxIterations && m > 0 && e > 0 && !converged; ++iteration) {
             Eigen::MatrixXd h(m, m);
@@ -493,8 +542,9 @@ struct WeightFit::Impl {
                     trialE = residuals(evaluate(trial, nullptr, &trialGradients), nullptr, trialR) +
                              o.mu * (trial - start).squaredNorm();
                 } else {
-                    trialE = residuals(evaluate(trial, &trialJac, &trialGradients), &trialJac, trialR) +
-                             o.mu * (trial - start).squaredNorm();
+                    trialX = evaluate(trial, &trialJac, &trialGradients);
+                    if (adjoint) rawTrialJac = trialJac;
+                    trialE = residuals(trialX, &trialJac, trialR) + o.mu * (trial - start).squaredNorm();
                     ++result.iterations;
                 }
                 if (trialE < e) {
@@ -509,6 +559,7 @@ struct WeightFit::Impl {
                     } else {
                         std::swap(jac, trialJac);
                         std::swap(r, trialR);
+                        if (adjoint) remember(w, trialX, rawTrialJac);
                     }
                     lambda *= std::max(1.0 / 3.0, 1.0 - std::pow(2.0 * rho - 1.0, 3));
                     nu = 2;
@@ -524,7 +575,7 @@ struct WeightFit::Impl {
         }
         result.weights = w;
         result.objective = e;
-        if (reconstructor) {
+        if (reconstructor && !gradients.empty()) {
             std::lock_guard<std::mutex> lock(cacheMutex);
             cachedWeights = w;
             cachedGradients = std::move(gradients);

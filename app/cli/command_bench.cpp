@@ -303,14 +303,20 @@ SplocsParams solverParams(const DecompositionSettings& s) {
 // Direct manipulation and frame fitting (WeightFit), on the caller's thread count. A drag with
 // 1, 3 and 10 handles: the grab sets the handles (one adjoint solve each); every update moves the
 // first handle on by 0.5% of the diagonal (the others stay), fits from the previous weights with
-// one Levenberg-Marquardt iteration (its start's Jacobian is the previous update's) and computes
-// the pose. A whole frame: every vertex a target, from its feature-space fit, as evaluate fits.
+// one Levenberg-Marquardt iteration (the exact Jacobian at the grab, rank-one updates after, the
+// exact one again after a failed step) and computes the pose. A whole frame: every vertex a target, from its feature-space fit, as evaluate fits.
 void benchWeightFit(const RowInfo& info, const Decomposition& d, const MeshSequence& sequence, const PoseModel& model,
                     const Eigen::VectorXd& w0, int repeats) {
     const Positions start = model.poseNormalised(w0);
     const double diagonal = (start.colwise().maxCoeff() - start.colwise().minCoeff()).norm();
     const int V = static_cast<int>(start.rows());
     const int updates = std::max(repeats, 10);
+    {
+        RowInfo r = info;
+        r.stage = "weight fit (construct)";
+        r.notes = "WeightFit construction: the components per triangle";
+        printRow(r, measure(repeats, [&](int) { WeightFit fresh(model); }));
+    }
     for (int handles : {1, 3, 10}) {
         std::mt19937 rng(17);
         VertexTargets targets;
@@ -326,14 +332,21 @@ void benchWeightFit(const RowInfo& info, const Decomposition& d, const MeshSeque
         const std::string label = std::to_string(handles) + " handle" + (handles > 1 ? "s" : "");
         r.stage = "drag: grab, " + label;
         r.notes = "WeightFit::setTargets: one adjoint solve per handle";
-        printRow(r, measure(repeats, [&](int) {
-            WeightFit fresh(model);
-            fresh.setTargets(targets);
-        }));
+        printRow(r, measure(repeats, [&](int) { fit.setTargets(targets); }, [&](int) { fit.setTargets(VertexTargets{}); }));
         fit.setTargets(targets);
+        // Where an update's time goes: the handles' positions (every triangle decoded), the same
+        // with their Jacobian, and the pose from the decoded gradients (one Laplacian solve).
+        Eigen::MatrixXd jacobian;
+        r.stage = "  handle positions, " + label;
+        r.notes = "WeightFit::targetPositions: decode every triangle";
+        printRow(r, measure(repeats, [&](int) { fit.targetPositions(w0); }));
+        r.stage = "  + Jacobian, " + label;
+        r.notes = "WeightFit::targetPositions with the Jacobian (3 x " + std::to_string(handles) + " by K)";
+        printRow(r, measure(repeats, [&](int) { fit.targetPositions(w0, &jacobian); }));
         WeightFitOptions options;
         options.mu = 1e-6;
         options.maxIterations = 1;
+        options.rankOneUpdates = true;
         WeightFitResult result;
         result.weights = w0;
         int jacobians = 0;
@@ -354,10 +367,13 @@ void benchWeightFit(const RowInfo& info, const Decomposition& d, const MeshSeque
         const Positions x = fit.targetPositions(result.weights);
         double worst = 0;
         for (int h = 0; h < handles; ++h) worst = std::max(worst, (x.row(h) - targets.positions.row(h)).norm());
-        r.notes = format("%.0f updates: setTargets + 1 iteration + pose; %.2f Jacobians per update; after the last, "
+        r.notes = format("%.0f updates: setTargets + 1 iteration (Broyden) + pose; %.2f exact Jacobians per update; after the last, "
                          "worst handle %.2f%% of the diagonal off (first handle dragged %.1f%%)",
                          updates, double(jacobians) / updates, 100 * worst / diagonal, 0.5 * updates);
         printRow(r, t);
+        r.stage = "  pose of the result, " + label;
+        r.notes = "WeightFit::pose: the last solve's gradients, one Laplacian solve";
+        printRow(r, measure(repeats, [&](int) { fit.pose(result.weights); }));
     }
     // A whole frame: the middle input frame, its rigid motion removed as decompose removed it.
     const int f = sequence.frameCount() / 2;
@@ -369,7 +385,8 @@ void benchWeightFit(const RowInfo& info, const Decomposition& d, const MeshSeque
     WeightFitResult result;
     RowInfo r = info;
     r.stage = "whole-frame fit";
-    const Timing t = measure(repeats, [&](int) {
+    const int frameRepeats = std::min(repeats, 3);  // seconds each
+    const Timing t = measure(frameRepeats, [&](int) {
         fit.setWholeFrame(frame);
         result = fit.solve(featureFit);
     });
@@ -381,7 +398,7 @@ void benchWeightFit(const RowInfo& info, const Decomposition& d, const MeshSeque
     evaluation.maxIterations = 30;
     evaluation.tolerance = 1e-6;
     r.stage = "whole-frame fit (evaluate)";
-    const Timing te = measure(repeats, [&](int) {
+    const Timing te = measure(frameRepeats, [&](int) {
         fit.setWholeFrame(frame);
         result = fit.solve(featureFit, evaluation);
     });

@@ -140,6 +140,15 @@ TEST_CASE("20 pinned vertices of a training frame's pose give back its whole pos
         const WeightFitResult again = fit.solve(Eigen::VectorXd::Zero(d.componentCount()));
         CHECK((again.weights - r.weights).cwiseAbs().maxCoeff() < 1e-6);
         CHECK((fit.pose(again.weights) - model.pose(again.weights)).rowwise().norm().maxCoeff() < 1e-9 * diagonal(truth) * d.normalization.scale);
+        // Rank-one updates (drags) reach the same pose, the exact Jacobian only where a step fails.
+        fit.setTargets(targetsFrom(truth, randomVertices(20, static_cast<int>(d.reference.rows()), 11)), FitPlacement::Reference,
+                       JacobianMode::Adjoint);
+        WeightFitOptions drag;
+        drag.rankOneUpdates = true;
+        drag.maxIterations = 500;
+        const WeightFitResult broyden = fit.solve(Eigen::VectorXd::Zero(d.componentCount()), drag);
+        INFO("rank-one updates: " << broyden.iterations << " exact Jacobians, objective " << broyden.objective);
+        CHECK((model.poseNormalised(broyden.weights) - truth).rowwise().norm().maxCoeff() < 1e-6 * diagonal(truth));
     }
 }
 
@@ -177,10 +186,11 @@ TEST_CASE("bounds are respected and the fit never raises the objective from its 
         CHECK(box.objective <= fit.objective(free.weights.cwiseMax(0.0).cwiseMin(0.5), start, bounded) * (1 + 1e-12));
         CHECK(box.objective >= free.objective * (1 - 1e-9));
 
-        // One iteration from anywhere: never worse than the start.
+        // One iteration from anywhere, exact or rank-one: never worse than the start.
         WeightFitOptions once = unbounded;
         once.maxIterations = 1;
-        for (unsigned seed = 1; seed <= 5; ++seed) {
+        for (unsigned seed = 1; seed <= 6; ++seed) {
+            once.rankOneUpdates = seed > 3;
             const Eigen::VectorXd from = randomWeights(K, seed) * 2.0;
             const WeightFitResult r = fit.solve(from, once);
             CHECK(r.objective <= r.startObjective);

@@ -488,28 +488,30 @@ struct WeightFit::Impl {
         WeightFitResult result;
         Eigen::VectorXd w = start.cwiseMax(lower).cwiseMin(upper);
         const bool forward = reconstructor && !adjoint;
-        Eigen::MatrixXd jac;
+        // The linearisation at w: target positions and Jacobian before the placement (raw), and
+        // the weighted, placed residuals r and Jacobian jac the step is computed from.
+        Positions x;
+        Eigen::MatrixXd raw, jac;
         Eigen::VectorXd r;
+        bool exact = true;  // raw is the exact Jacobian (not a rank-one update of an older one)
         Matrix3dList gradients, trialGradients;
-        auto linearise = [&](const Eigen::VectorXd& at, Matrix3dList* g) {
-            const Positions x = evaluate(at, &jac, g);
-            if (adjoint) remember(at, x, jac);
+        auto place = [&](const Eigen::VectorXd& at) {
+            jac = raw;
             return residuals(x, &jac, r) + o.mu * (at - start).squaredNorm();
         };
-        double e;
-        Positions x0;
-        if (recall(w, x0, jac)) {  // a drag: the last solve ended here, only the targets moved
-            e = residuals(x0, &jac, r) + o.mu * (w - start).squaredNorm();
-        } else {
-            e = linearise(w, &gradients);
-            result.iterations = 1;
-        }
+        auto linearise = [&](const Eigen::VectorXd& at) {
+            x = evaluate(at, &raw, &gradients);
+            exact = true;
+            if (adjoint) remember(at, x, raw);
+            ++result.iterations;
+            return place(at);
+        };
+        // A drag: the last solve ended at w with these vertices; only the targets moved.
+        double e = recall(w, x, raw) ? place(w) : linearise(w);
         result.startObjective = e;
         double lambda = 0;  // Gauss-Newton first: exact for the linear vertex case
         double nu = 2;
         Eigen::VectorXd trialR;
-        Eigen::MatrixXd trialJac, rawTrialJac;
-        Positions trialX;
         bool converged = false;
         for (int iteration = 0; iteration < o.maxIterations && m > 0 && e > 0 && !converged; ++iteration) {
             Eigen::MatrixXd h(m, m);
@@ -525,8 +527,8 @@ struct WeightFit::Impl {
                 hi(a) = upper(free[a]) - w(free[a]);
             }
             const double scale = std::max(h.diagonal().maxCoeff(), 1e-300);
-            bool accepted = false;
-            for (int attempt = 0; attempt < 40 && !accepted; ++attempt) {
+            bool accepted = false, relinearised = false;
+            for (int attempt = 0; attempt < 40 && !accepted && !relinearised; ++attempt) {
                 Eigen::MatrixXd damped = h;
                 // A tiny ridge keeps under-determined fits (few handles, mu = 0) solvable: the
                 // step then changes the weights least.
@@ -537,41 +539,43 @@ struct WeightFit::Impl {
                 Eigen::VectorXd trial = w;
                 for (int a = 0; a < m; ++a) trial(free[a]) += step(a);
                 trial = trial.cwiseMax(lower).cwiseMin(upper);
-                double trialE;
-                if (forward) {
-                    trialE = residuals(evaluate(trial, nullptr, &trialGradients), nullptr, trialR) +
-                             o.mu * (trial - start).squaredNorm();
-                } else {
-                    trialX = evaluate(trial, &trialJac, &trialGradients);
-                    if (adjoint) rawTrialJac = trialJac;
-                    trialE = residuals(trialX, &trialJac, trialR) + o.mu * (trial - start).squaredNorm();
-                    ++result.iterations;
-                }
+                // The trial's positions only; the Jacobian follows when the step is taken.
+                const Positions trialX = evaluate(trial, nullptr, &trialGradients);
+                const double trialE = residuals(trialX, nullptr, trialR) + o.mu * (trial - start).squaredNorm();
                 if (trialE < e) {
                     const double rho = (e - trialE) / predicted;
                     const double relative = (e - trialE) / e;
-                    w = trial;
-                    e = trialE;
                     std::swap(gradients, trialGradients);
-                    if (forward) {
-                        e = linearise(w, &gradients);
-                        ++result.iterations;
+                    if (o.rankOneUpdates && !forward) {
+                        // Broyden: the Jacobian that maps this step onto the positions' change.
+                        const Eigen::VectorXd delta = trial - w;
+                        const Positions moved = trialX - x;  // row-major: rows 3 t + axis of raw
+                        const Eigen::Map<const Eigen::VectorXd> change(moved.data(), moved.size());
+                        raw.noalias() += (change - raw * delta) * (delta.transpose() / delta.squaredNorm());
+                        x = trialX;
+                        exact = false;
+                        if (adjoint) remember(trial, x, raw);
+                        e = place(trial);
                     } else {
-                        std::swap(jac, trialJac);
-                        std::swap(r, trialR);
-                        if (adjoint) remember(w, trialX, rawTrialJac);
+                        x = trialX;
+                        e = linearise(trial);
                     }
+                    w = trial;
                     lambda *= std::max(1.0 / 3.0, 1.0 - std::pow(2.0 * rho - 1.0, 3));
                     nu = 2;
                     accepted = true;
                     converged = relative < o.tolerance;
+                } else if (!exact) {
+                    // A stale Jacobian may be what failed: the exact one at w, and try again.
+                    e = linearise(w);
+                    relinearised = true;
                 } else {
                     ++result.rejectedSteps;
                     lambda = lambda == 0 ? 1e-6 * scale : lambda * nu;
                     nu *= 2;
                 }
             }
-            if (!accepted) break;
+            if (!accepted && !relinearised) break;
         }
         result.weights = w;
         result.objective = e;

@@ -48,13 +48,17 @@ struct WeightFitOptions {
     Eigen::VectorXd lower, upper;  // per weight; empty = unbounded (entries may be +-infinity)
     int maxIterations = 50;
     double tolerance = 1e-12;  // stop when an accepted step lowers the objective by less, relative
+    // Interactive drags: after a step the Jacobian gets a rank-one (Broyden) update instead of a
+    // new evaluation; the exact one is computed again when a step fails. Each step then costs
+    // the decode of the trial pose only. (Not for whole frames: those use the exact Jacobian.)
+    bool rankOneUpdates = false;
 };
 
 struct WeightFitResult {
     Eigen::VectorXd weights;
     double startObjective = 0;  // at the start (clamped into the bounds)
     double objective = 0;       // never above startObjective
-    int iterations = 0;         // Jacobian evaluations
+    int iterations = 0;         // exact Jacobian evaluations
     int rejectedSteps = 0;      // trial steps that did not lower the objective
 };
 

@@ -349,7 +349,7 @@ void benchWeightFit(const RowInfo& info, const Decomposition& d, const MeshSeque
         options.rankOneUpdates = true;
         WeightFitResult result;
         result.weights = w0;
-        int jacobians = 0;
+        int jacobians = 0, rejected = 0;
         const Eigen::RowVector3d direction = Eigen::RowVector3d(1, 2, 2).normalized();
         r.stage = "drag update, " + label;
         const Timing t = measure(
@@ -360,16 +360,17 @@ void benchWeightFit(const RowInfo& info, const Decomposition& d, const MeshSeque
                 fit.pose(result.weights);
             },
             [&](int rep) {
-                if (rep > 0) jacobians += result.iterations;
+                if (rep > 0) jacobians += result.iterations, rejected += result.rejectedSteps;
                 targets.positions.row(0) += 0.005 * diagonal * direction;
             });
         jacobians += result.iterations;
+        rejected += result.rejectedSteps;
         const Positions x = fit.targetPositions(result.weights);
         double worst = 0;
         for (int h = 0; h < handles; ++h) worst = std::max(worst, (x.row(h) - targets.positions.row(h)).norm());
-        r.notes = format("%.0f updates: setTargets + 1 iteration (Broyden) + pose; %.2f exact Jacobians per update; after the last, "
-                         "worst handle %.2f%% of the diagonal off (first handle dragged %.1f%%)",
-                         updates, double(jacobians) / updates, 100 * worst / diagonal, 0.5 * updates);
+        r.notes = format("%.0f updates: setTargets + 1 iteration (Broyden) + pose; per update %.2f exact Jacobians, %.2f rejected "
+                         "steps; after the last, worst handle %.2f%% of the diagonal off (first handle dragged %.1f%%)",
+                         updates, double(jacobians) / updates, double(rejected) / updates, 100 * worst / diagonal, 0.5 * updates);
         printRow(r, t);
         r.stage = "  pose of the result, " + label;
         r.notes = "WeightFit::pose: the last solve's gradients, one Laplacian solve";

@@ -244,3 +244,50 @@ TEST_CASE("the whole-frame fit of held-out frames is never worse than the featur
         CHECK(lower > static_cast<int>(test.size()) / 2);
     }
 }
+
+// Issue 11's measurement on the whole held-out protocol (hidden: about a minute; run it with
+// `test_weight_fit "[issue11]"`): dembones-bone, every 10th frame trains, K = 10, --align, the
+// 360 others fitted both ways; per frame the vertex fit's E_rms is no higher, and lower on average.
+TEST_CASE("held-out dembones-bone K = 10: the vertex fit against the feature-space fit, per frame", "[.issue11]") {
+    const MeshSequence bone = loadSequenceFolder(test::sharedPath("data/dembones-bone"));
+    DecompositionSettings base;
+    base.align = true;
+    base.solver.components = 10;
+    const PreparedSequence all = prepareSequence(bone, base);
+    std::vector<int> train, test;
+    for (int f = 0; f < static_cast<int>(all.frames.size()); ++f) (f % 10 == 0 ? train : test).push_back(f);
+    const PreparedSequence training = selectFrames(all, train);
+    for (Method method : {Method::DeformationGradient, Method::Vertex}) {
+        DecompositionSettings s = base;
+        s.method = method;
+        const Decomposition d = decomposePrepared(training, s);
+        const PoseModel model(d);
+        WeightFit fit(model);
+        WeightFitOptions options;  // as evaluate fits
+        options.maxIterations = 30;
+        options.tolerance = 1e-6;
+        std::vector<Positions> originals, features, vertexFits;
+        for (int f : test) {
+            const Positions& frame = all.frames[f];
+            const Eigen::VectorXd w = model.fitWeights(frame);
+            fit.setWholeFrame(frame);
+            originals.push_back(frame);
+            features.push_back(model.poseNormalised(w, &frame));
+            vertexFits.push_back(model.poseNormalised(fit.solve(w, options).weights, &frame));
+        }
+        const std::vector<double> a = ermsPerFrame(originals, features), b = ermsPerFrame(originals, vertexFits);
+        double meanA = 0, meanB = 0, worstRise = 0;
+        int lower = 0;
+        for (size_t i = 0; i < a.size(); ++i) {
+            meanA += a[i] / a.size();
+            meanB += b[i] / b.size();
+            worstRise = std::max(worstRise, b[i] - a[i]);
+            lower += b[i] < a[i];
+        }
+        std::printf("%s K=10, %zu held-out frames: mean per-frame E_rms, feature-space fit %.4f, vertex fit %.4f; "
+                    "lower on %d frames, largest rise %.3g\n",
+                    methodName(method), a.size(), meanA, meanB, lower, worstRise);
+        CHECK(worstRise <= 1e-9);
+        CHECK(meanB < meanA);
+    }
+}

@@ -208,19 +208,25 @@ struct WeightFit::Impl {
     mutable Positions linearPositions;
     mutable Eigen::MatrixXd linearJacobian;
 
-    void remember(const Eigen::VectorXd& w, const Positions& x, const Eigen::MatrixXd& jacobian) const {
+    mutable bool linearExact = true;  // not a rank-one update
+    mutable double linearDamping = 0;  // the Levenberg-Marquardt damping the last solve ended with
+
+    void remember(const Eigen::VectorXd& w, const Positions& x, const Eigen::MatrixXd& jacobian, bool exact) const {
         std::lock_guard<std::mutex> lock(cacheMutex);
         linearValid = true;
         linearWeights = w;
         linearPositions = x;
         linearJacobian = jacobian;
+        linearExact = exact;
     }
 
-    bool recall(const Eigen::VectorXd& w, Positions& x, Eigen::MatrixXd& jacobian) const {
+    bool recall(const Eigen::VectorXd& w, Positions& x, Eigen::MatrixXd& jacobian, bool& exact, double& damping) const {
         std::lock_guard<std::mutex> lock(cacheMutex);
         if (!adjoint || !linearValid || linearWeights.size() != w.size() || linearWeights != w) return false;
         x = linearPositions;
         jacobian = linearJacobian;
+        exact = linearExact;
+        damping = linearDamping;
         return true;
     }
 
@@ -502,14 +508,14 @@ struct WeightFit::Impl {
         auto linearise = [&](const Eigen::VectorXd& at) {
             x = evaluate(at, &raw, &gradients);
             exact = true;
-            if (adjoint) remember(at, x, raw);
+            if (adjoint) remember(at, x, raw, true);
             ++result.iterations;
             return place(at);
         };
         // A drag: the last solve ended at w with these vertices; only the targets moved.
-        double e = recall(w, x, raw) ? place(w) : linearise(w);
+        double lambda = 0;  // Gauss-Newton first: exact for the linear vertex case; a drag goes on with its damping
+        double e = recall(w, x, raw, exact, lambda) ? place(w) : linearise(w);
         result.startObjective = e;
-        double lambda = 0;  // Gauss-Newton first: exact for the linear vertex case
         double nu = 2;
         Eigen::VectorXd trialR;
         bool converged = false;
@@ -554,7 +560,7 @@ struct WeightFit::Impl {
                         raw.noalias() += (change - raw * delta) * (delta.transpose() / delta.squaredNorm());
                         x = trialX;
                         exact = false;
-                        if (adjoint) remember(trial, x, raw);
+                        if (adjoint) remember(trial, x, raw, false);
                         e = place(trial);
                     } else {
                         x = trialX;
@@ -576,6 +582,10 @@ struct WeightFit::Impl {
                 }
             }
             if (!accepted && !relinearised) break;
+        }
+        if (adjoint) {
+            std::lock_guard<std::mutex> lock(cacheMutex);
+            linearDamping = lambda;
         }
         result.weights = w;
         result.objective = e;

@@ -24,6 +24,7 @@
 #include "sparsedg/core/errors.h"
 #include "sparsedg/geometry/heat_geodesics.h"
 #include "sparsedg/model/pose_model.h"
+#include "sparsedg/model/pose_reconstructor.h"
 #include "sparsedg/model/weight_fit.h"
 #include "sparsedg/io/sequence_loader.h"
 // The solver's stages and kernels (public staged API); the benchmark times them one by one.
@@ -302,7 +303,9 @@ SplocsParams solverParams(const DecompositionSettings& s) {
 
 // Direct manipulation and frame fitting (WeightFit), on the caller's thread count. A drag with
 // 1, 3 and 10 handles: the grab sets the handles (one adjoint solve each); every update moves the
-// first handle on by 0.5% of the diagonal (the others stay), fits from the previous weights with
+// first handle (the vertex the middle frame's pose moves most) a tenth of the way to its place in
+// that pose (the others, random vertices, stay), fits
+// from the previous weights with
 // one Levenberg-Marquardt iteration (the exact Jacobian at the grab, rank-one updates after, the
 // exact one again after a failed step) and computes the pose. A whole frame: every vertex a target, from its feature-space fit, as evaluate fits.
 void benchWeightFit(const RowInfo& info, const Decomposition& d, const MeshSequence& sequence, const PoseModel& model,
@@ -321,6 +324,11 @@ void benchWeightFit(const RowInfo& info, const Decomposition& d, const MeshSeque
         std::mt19937 rng(17);
         VertexTargets targets;
         targets.normalised = true;
+        // The dragged handle (the first) is where the middle frame's pose moves most.
+        const Positions goal = model.poseNormalised(d.solution.weights.row(d.frameCount() / 2).transpose());
+        int farthest = 0;
+        (goal - start).rowwise().norm().maxCoeff(&farthest);
+        targets.vertices.push_back(farthest);
         while (static_cast<int>(targets.vertices.size()) < handles) {
             const int v = static_cast<int>(rng() % V);
             if (std::find(targets.vertices.begin(), targets.vertices.end(), v) == targets.vertices.end()) targets.vertices.push_back(v);
@@ -350,7 +358,9 @@ void benchWeightFit(const RowInfo& info, const Decomposition& d, const MeshSeque
         WeightFitResult result;
         result.weights = w0;
         int jacobians = 0, rejected = 0;
-        const Eigen::RowVector3d direction = Eigen::RowVector3d(1, 2, 2).normalized();
+        // The dragged handle goes towards where it is in the middle frame's pose (a place the
+        // components can reach), in 10 steps; the other handles stay.
+        const Eigen::RowVector3d stepTo = (goal.row(targets.vertices[0]) - start.row(targets.vertices[0])) / 10.0;
         r.stage = "drag update, " + label;
         const Timing t = measure(
             updates,
@@ -361,7 +371,7 @@ void benchWeightFit(const RowInfo& info, const Decomposition& d, const MeshSeque
             },
             [&](int rep) {
                 if (rep > 0) jacobians += result.iterations, rejected += result.rejectedSteps;
-                targets.positions.row(0) += 0.005 * diagonal * direction;
+                targets.positions.row(0) += stepTo;
             });
         jacobians += result.iterations;
         rejected += result.rejectedSteps;
@@ -370,7 +380,8 @@ void benchWeightFit(const RowInfo& info, const Decomposition& d, const MeshSeque
         for (int h = 0; h < handles; ++h) worst = std::max(worst, (x.row(h) - targets.positions.row(h)).norm());
         r.notes = format("%.0f updates: setTargets + 1 iteration (Broyden) + pose; per update %.2f exact Jacobians, %.2f rejected "
                          "steps; after the last, worst handle %.2f%% of the diagonal off (first handle dragged %.1f%%)",
-                         updates, double(jacobians) / updates, double(rejected) / updates, 100 * worst / diagonal, 0.5 * updates);
+                         updates, double(jacobians) / updates, double(rejected) / updates, 100 * worst / diagonal,
+                         100 * stepTo.norm() * updates / diagonal);
         printRow(r, t);
         r.stage = "  pose of the result, " + label;
         r.notes = "WeightFit::pose: the last solve's gradients, one Laplacian solve";
@@ -395,6 +406,22 @@ void benchWeightFit(const RowInfo& info, const Decomposition& d, const MeshSeque
     r.notes = format("frame %.0f from its feature-space fit: %.0f Jacobians, E_rms %.4f -> %.4f", f, result.iterations,
                      1000 * std::sqrt(result.startObjective / count), 1000 * std::sqrt(result.objective / count));
     printRow(r, t);
+    // Where a whole-frame iteration's time goes: the Jacobian (3V x K, forward: one solve of 3K
+    // columns), of which the solve alone; then the Gauss-Newton matrix J^T J.
+    Eigen::MatrixXd jacobian;
+    r.stage = "  whole-frame Jacobian";
+    r.notes = "WeightFit::targetPositions with the Jacobian, every vertex (3V x K)";
+    printRow(r, measure(frameRepeats, [&](int) { fit.targetPositions(featureFit, &jacobian); }));
+    if (model.reconstructor()) {
+        Eigen::MatrixXd columns = Eigen::MatrixXd::Random(V, 3 * d.componentCount());
+        r.stage = "  of which the solve";
+        r.notes = "PoseReconstructor::solveLaplacian, 3K columns";
+        printRow(r, measure(frameRepeats, [&](int) { model.reconstructor()->solveLaplacian(columns); }));
+    }
+    Eigen::MatrixXd normal;
+    r.stage = "  J^T J";
+    r.notes = "the Gauss-Newton matrix of the whole frame";
+    printRow(r, measure(frameRepeats, [&](int) { normal.noalias() = jacobian.transpose() * jacobian; }));
     WeightFitOptions evaluation;
     evaluation.maxIterations = 30;
     evaluation.tolerance = 1e-6;

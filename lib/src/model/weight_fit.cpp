@@ -520,12 +520,17 @@ struct WeightFit::Impl {
         Eigen::VectorXd trialR;
         bool converged = false;
         for (int iteration = 0; iteration < o.maxIterations && m > 0 && e > 0 && !converged; ++iteration) {
-            Eigen::MatrixXd h(m, m);
+            Eigen::MatrixXd h = Eigen::MatrixXd::Zero(m, m);
             Eigen::VectorXd g(m), lo(m), hi(m);
-            Eigen::MatrixXd jf(jac.rows(), m);
-            for (int a = 0; a < m; ++a) jf.col(a) = jac.col(free[a]);
-            h.noalias() = jf.transpose() * jf;
-            g.noalias() = jf.transpose() * r;
+            Eigen::MatrixXd jf;
+            if (m < K) {
+                jf.resize(jac.rows(), m);
+                for (int a = 0; a < m; ++a) jf.col(a) = jac.col(free[a]);
+            }
+            const Eigen::MatrixXd& j = m < K ? jf : jac;  // no copy of a whole frame's Jacobian when all are free
+            h.selfadjointView<Eigen::Lower>().rankUpdate(j.transpose());
+            h.triangularView<Eigen::StrictlyUpper>() = h.transpose();
+            g.noalias() = j.transpose() * r;
             for (int a = 0; a < m; ++a) {
                 h(a, a) += o.mu;
                 g(a) += o.mu * (w(free[a]) - start(free[a]));

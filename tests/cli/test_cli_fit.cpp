@@ -35,6 +35,15 @@ double numberAfter(const std::string& text, const std::string& key) {
 
 }  // namespace
 
+TEST_CASE("cli evaluate --fit: vertex or features, anything else refused", "[cli][fit]") {
+    test::TempDir dir;
+    std::string out;
+    CHECK(test::runCli("evaluate " + quoted(dir.path()) + " --fit nope", &out) == 2);
+    CHECK_THAT(out, Catch::Contains("--fit expects vertex or features"));
+    REQUIRE(test::runCli("evaluate --help", &out) == 0);
+    CHECK_THAT(out, Catch::Contains("--fit vertex|features"));
+}
+
 TEST_CASE("cli fit: a held-out frame, handles, and bad input", "[cli][fit]") {
     test::TempDir dir;
     fs::create_directory(dir.file("frames"));

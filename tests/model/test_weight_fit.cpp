@@ -199,6 +199,34 @@ TEST_CASE("bounds are respected and the fit never raises the objective from its 
     }
 }
 
+TEST_CASE("a whole vertex-SPLOCS frame is fitted in one step: least squares with the translation free", "[weightfit]") {
+    const Decomposition d = exampleDecomposition(Method::Vertex);
+    const PoseModel model(d);
+    WeightFit fit(model);
+    const Positions frame = d.normalization.toNormalised(example().frames[25]);
+    fit.setWholeFrame(frame);
+    WeightFitOptions once;
+    once.maxIterations = 1;
+    const WeightFitResult r = fit.solve(Eigen::VectorXd::Zero(d.componentCount()), once);
+    // Independently: min |A w - b| with every column and b centred over the vertices (the free
+    // translation), A's columns the components' displacements.
+    const int V = static_cast<int>(d.reference.rows()), K = d.componentCount();
+    Eigen::MatrixXd a(3 * V, K);
+    for (int k = 0; k < K; ++k) {
+        Positions c(V, 3);
+        for (int v = 0; v < V; ++v)
+            for (int axis = 0; axis < 3; ++axis) c(v, axis) = d.solution.components(k, 3 * v + axis);
+        c.rowwise() -= c.colwise().mean();
+        a.col(k) = Eigen::Map<const Eigen::VectorXd>(c.data(), 3 * V);
+    }
+    Positions b = frame - d.reference;
+    b.rowwise() -= b.colwise().mean();
+    const Eigen::VectorXd expected = a.colPivHouseholderQr().solve(Eigen::Map<const Eigen::VectorXd>(b.data(), 3 * V));
+    CHECK((r.weights - expected).cwiseAbs().maxCoeff() < 1e-8 * std::max(1.0, expected.cwiseAbs().maxCoeff()));
+    // Nothing left for a second step.
+    CHECK(fit.solve(r.weights).objective >= r.objective * (1 - 1e-12));
+}
+
 TEST_CASE("a dead component keeps its weight", "[weightfit]") {
     Decomposition d = exampleDecomposition(Method::DeformationGradient);
     d.solution.components.row(2).setZero();

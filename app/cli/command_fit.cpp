@@ -161,7 +161,7 @@ int runFit(int argc, char** argv) {
         }
         const Positions reference = d.normalization.toInput(d.reference);
         const double diagonal = (reference.colwise().maxCoeff() - reference.colwise().minCoeff()).norm();
-        std::snprintf(buf, sizeof buf, "worst handle distance %.6g (vertex %d), %.4f%% of the diagonal; %zu handles, %d Jacobians\n",
+        std::snprintf(buf, sizeof buf, "worst handle distance %.6g (vertex %d), %.4f%% of the diagonal (%zu handle(s), %d Jacobians)\n",
                       worst, worstVertex, 100 * worst / diagonal, handles.vertices.size(), result.iterations);
         report = buf;
     }

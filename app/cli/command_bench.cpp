@@ -27,6 +27,8 @@
 #include "sparsedg/model/pose_model.h"
 #include "sparsedg/io/frame_folder_importer.h"
 #include "sparsedg/model/settings_schema.h"
+#include "sparsedg/model/pose_reconstructor.h"
+#include "sparsedg/model/weight_fit.h"
 #include "sparsedg/io/sequence_loader.h"
 // The solver's stages and kernels (public staged API); the benchmark times them one by one.
 #include "sparsedg/solver/kernels.h"
@@ -47,7 +49,9 @@ const char* kHelp =
     "data, N (elements), F, K, iterations, threads, wall time (median of the repeats, min-max), CPU\n"
     "time, the row's peak memory and, for decompositions, the final objective. The component step\n"
     "also shows GFLOP/s (dense-equivalent 2 K^2 bN per inner iteration, and useful flops) next to a\n"
-    "plain GEMM of the same K x K by K x bN shape measured in the same run.\n"
+    "plain GEMM of the same K x K by K x bN shape measured in the same run. After the poses, on one\n"
+    "thread: the weight fit (WeightFit) of drags with 1, 3 and 10 handles (grab, handle positions,\n"
+    "exact Jacobian, a drag update with its pose) and of a whole frame in vertex space.\n"
     "\n"
     "  --suite quick|full      quick (default): splocs-cyl5k compat K=50 vertex; ict-facehead dg K=100\n"
     "                          d 0.1-0.5, decomposition 10 iterations. full: the same with the paper's\n"
@@ -294,6 +298,140 @@ SplocsParams solverParams(const DecompositionSettings& s) {
     return s.solverParams();
 }
 
+// Direct manipulation and frame fitting (WeightFit), on the caller's thread count. A drag with
+// 1, 3 and 10 handles: the grab sets the handles (one adjoint solve each); every update moves the
+// first handle (the vertex the middle frame's pose moves most) a tenth of the way to its place in
+// that pose (the others, random vertices, stay), fits
+// from the previous weights with
+// one Levenberg-Marquardt iteration (the exact Jacobian at the grab, rank-one updates after, the
+// exact one again after a failed step) and computes the pose. A whole frame: every vertex a target, from its feature-space fit, as evaluate fits.
+void benchWeightFit(const RowInfo& info, const Decomposition& d, const MeshSequence& sequence, const PoseModel& model,
+                    const Eigen::VectorXd& w0, int repeats) {
+    const Positions start = model.poseNormalised(w0);
+    const double diagonal = (start.colwise().maxCoeff() - start.colwise().minCoeff()).norm();
+    const int V = static_cast<int>(start.rows());
+    const int updates = std::max(repeats, 10);
+    {
+        RowInfo r = info;
+        r.stage = "weight fit (construct)";
+        r.notes = "WeightFit construction: the components per triangle";
+        printRow(r, measure(repeats, [&](int) { WeightFit fresh(model); }));
+    }
+    for (int handles : {1, 3, 10}) {
+        std::mt19937 rng(17);
+        VertexTargets targets;
+        targets.normalised = true;
+        // The dragged handle (the first) is where the middle frame's pose moves most.
+        const Positions goal = model.poseNormalised(d.solution.weights.row(d.frameCount() / 2).transpose());
+        int farthest = 0;
+        (goal - start).rowwise().norm().maxCoeff(&farthest);
+        targets.vertices.push_back(farthest);
+        while (static_cast<int>(targets.vertices.size()) < handles) {
+            const int v = static_cast<int>(rng() % V);
+            if (std::find(targets.vertices.begin(), targets.vertices.end(), v) == targets.vertices.end()) targets.vertices.push_back(v);
+        }
+        targets.positions.resize(handles, 3);
+        for (int h = 0; h < handles; ++h) targets.positions.row(h) = start.row(targets.vertices[h]);
+        WeightFit fit(model);
+        RowInfo r = info;
+        const std::string label = std::to_string(handles) + " handle" + (handles > 1 ? "s" : "");
+        r.stage = "drag: grab, " + label;
+        r.notes = "WeightFit::setTargets: one adjoint solve per handle";
+        printRow(r, measure(repeats, [&](int) { fit.setTargets(targets); }, [&](int) { fit.setTargets(VertexTargets{}); }));
+        fit.setTargets(targets);
+        // Where an update's time goes: the handles' positions (every triangle decoded), the same
+        // with their Jacobian, and the pose from the decoded gradients (one Laplacian solve).
+        Eigen::MatrixXd jacobian;
+        r.stage = "  handle positions, " + label;
+        r.notes = "WeightFit::targetPositions: decode every triangle";
+        printRow(r, measure(repeats, [&](int) { fit.targetPositions(w0); }));
+        r.stage = "  + Jacobian, " + label;
+        r.notes = "WeightFit::targetPositions with the Jacobian (3 x " + std::to_string(handles) + " by K)";
+        printRow(r, measure(repeats, [&](int) { fit.targetPositions(w0, &jacobian); }));
+        WeightFitOptions options;
+        options.mu = 1e-6;
+        options.maxIterations = 1;
+        options.rankOneUpdates = true;
+        WeightFitResult result;
+        result.weights = w0;
+        int jacobians = 0, rejected = 0;
+        // The dragged handle goes towards where it is in the middle frame's pose (a place the
+        // components can reach), in 10 steps; the other handles stay.
+        const Eigen::RowVector3d stepTo = (goal.row(targets.vertices[0]) - start.row(targets.vertices[0])) / 10.0;
+        r.stage = "drag update, " + label;
+        const Timing t = measure(
+            updates,
+            [&](int) {
+                fit.setTargets(targets);
+                result = fit.solve(result.weights, options);
+                fit.pose(result.weights);
+            },
+            [&](int rep) {
+                if (rep > 0) jacobians += result.iterations, rejected += result.rejectedSteps;
+                targets.positions.row(0) += stepTo;
+            });
+        jacobians += result.iterations;
+        rejected += result.rejectedSteps;
+        const Positions x = fit.targetPositions(result.weights);
+        double worst = 0;
+        for (int h = 0; h < handles; ++h) worst = std::max(worst, (x.row(h) - targets.positions.row(h)).norm());
+        r.notes = format("%.0f updates: setTargets + 1 iteration (Broyden) + pose; per update %.2f exact Jacobians, %.2f rejected "
+                         "steps; after the last, worst handle %.2f%% of the diagonal off (first handle dragged %.1f%%)",
+                         updates, double(jacobians) / updates, double(rejected) / updates, 100 * worst / diagonal,
+                         100 * stepTo.norm() * updates / diagonal);
+        printRow(r, t);
+        r.stage = "  pose of the result, " + label;
+        r.notes = "WeightFit::pose: the last solve's gradients, one Laplacian solve";
+        printRow(r, measure(repeats, [&](int) { fit.pose(result.weights); }));
+    }
+    // A whole frame: the middle input frame, its rigid motion removed as decompose removed it.
+    const int f = sequence.frameCount() / 2;
+    const Positions& input = sequence.frames[f];
+    const Positions frame = d.normalization.toNormalised(
+        d.frameMotions.empty() ? input : kabsch(input, d.normalization.toInput(d.reference)).apply(input));
+    const Eigen::VectorXd featureFit = model.fitWeights(frame);
+    WeightFit fit(model);
+    WeightFitResult result;
+    RowInfo r = info;
+    r.stage = "whole-frame fit";
+    const int frameRepeats = std::min(repeats, 3);  // seconds each
+    const Timing t = measure(frameRepeats, [&](int) {
+        fit.setWholeFrame(frame);
+        result = fit.solve(featureFit);
+    });
+    const double count = 3.0 * V;
+    r.notes = format("frame %.0f from its feature-space fit: %.0f Jacobians, E_rms %.4f -> %.4f", f, result.iterations,
+                     1000 * std::sqrt(result.startObjective / count), 1000 * std::sqrt(result.objective / count));
+    printRow(r, t);
+    // Where a whole-frame iteration's time goes: the Jacobian (3V x K, forward: one solve of 3K
+    // columns), of which the solve alone; then the Gauss-Newton matrix J^T J.
+    Eigen::MatrixXd jacobian;
+    r.stage = "  whole-frame Jacobian";
+    r.notes = "WeightFit::targetPositions with the Jacobian, every vertex (3V x K)";
+    printRow(r, measure(frameRepeats, [&](int) { fit.targetPositions(featureFit, &jacobian); }));
+    if (model.reconstructor()) {
+        Eigen::MatrixXd columns = Eigen::MatrixXd::Random(V, 3 * d.componentCount());
+        r.stage = "  of which the solve";
+        r.notes = "PoseReconstructor::solveLaplacian, 3K columns";
+        printRow(r, measure(frameRepeats, [&](int) { model.reconstructor()->solveLaplacian(columns); }));
+    }
+    Eigen::MatrixXd normal;
+    r.stage = "  J^T J";
+    r.notes = "the Gauss-Newton matrix of the whole frame";
+    printRow(r, measure(frameRepeats, [&](int) { normal.noalias() = jacobian.transpose() * jacobian; }));
+    WeightFitOptions evaluation;
+    evaluation.maxIterations = 30;
+    evaluation.tolerance = 1e-6;
+    r.stage = "whole-frame fit (evaluate)";
+    const Timing te = measure(frameRepeats, [&](int) {
+        fit.setWholeFrame(frame);
+        result = fit.solve(featureFit, evaluation);
+    });
+    r.notes = format("as evaluate stops (1e-6 relative, 30 iterations): %.0f Jacobians, E_rms %.4f", result.iterations,
+                     1000 * std::sqrt(result.objective / count));
+    printRow(r, te);
+}
+
 void runCase(const Case& c, int repeats, int decomposeRepeats) {
     const DecompositionSettings& s = c.settings;
     const bool vertexMode = s.method == Method::Vertex;
@@ -526,6 +664,7 @@ void runCase(const Case& c, int repeats, int decomposeRepeats) {
         omp_set_num_threads(1);
         r.notes = "the same on one thread, as the studio's GUI thread";
         printRow(r, measure(repeats, [&](int) { model->pose(w); }, [&](int rep) { w(rep % w.size()) -= 0.05; }));
+        benchWeightFit(info, *last, sequence, *model, w0, repeats);
         omp_set_num_threads(threads);
     }
 }

@@ -1,6 +1,7 @@
 #pragma once
 // The sub-commands of `sparsedg`; each returns the process exit code.
 #include <map>
+#include <Eigen/Core>
 #include <set>
 #include <string>
 
@@ -18,6 +19,7 @@ int runInfo(int argc, char** argv);
 int runExport(int argc, char** argv);
 int runBench(int argc, char** argv);
 int runConvert(int argc, char** argv);
+int runFit(int argc, char** argv);
 
 // The settings options shared by decompose and evaluate, from the settings table
 // (model/settings_schema.h): its flags and presets, its options taking a value, its short aliases.
@@ -29,5 +31,8 @@ std::map<std::string, std::string> settingsAliases();
 DecompositionSettings parseSettings(const Arguments& args, const std::set<std::string>& handledByCommand = {});
 // The settings part of `--help`, by group, with every default, without `handledByCommand`.
 std::string settingsHelp(const std::set<std::string>& handledByCommand = {});
+
+// "0=0.8,3=-0.5" applied onto w (0-based component indices; ParameterError names a bad pair).
+void applyWeights(const std::string& list, Eigen::VectorXd& w);
 
 }  // namespace sdg::cli

@@ -6,6 +6,8 @@
 
 #include "sparsedg/geometry/deformation_gradient.h"
 #include "sparsedg/core/errors.h"
+#include "sparsedg/geometry/mesh_validation.h"
+#include "sparsedg/model/pose_placement.h"
 #include "sparsedg/model/pose_reconstructor.h"
 #include "sparsedg/geometry/rotation_lifting.h"
 
@@ -24,6 +26,8 @@ struct PoseModel::Impl {
         std::vector<double> values;  // blockSize per element
     };
     std::vector<SparseComponent> sparse;
+    std::vector<int> vertexComponent;  // connected component of each vertex (pose placement)
+    int connectedComponents = 0;
 
     // Incremental evaluation: the last weights, their features and (gradients) their J per triangle.
     mutable std::mutex mutex;
@@ -37,6 +41,7 @@ struct PoseModel::Impl {
         if (d.method() == Method::DeformationGradient) {
             reconstructor.emplace(d.reference, d.faces);
             if (d.rotationsLifted) lifting.emplace(d.faces);
+            vertexComponent = vertexComponents(d.faces, static_cast<int>(d.reference.rows()), &connectedComponents);
         }
         splitComponents();
     }
@@ -107,14 +112,20 @@ struct PoseModel::Impl {
 
     // Positions for w (deformation gradients): only the triangles whose features changed since
     // the last call are decoded again; the solve is global.
-    Positions reconstruct(const Eigen::VectorXd& w, const Positions& centroidTarget) const {
+    // Without a centroid target (an edited pose) the undeformed regions stay in place
+    // (pose_placement.h); with one (a frame) each component goes to the target's centroid.
+    Positions reconstruct(const Eigen::VectorXd& w, const Positions* centroidTarget) const {
         std::lock_guard<std::mutex> lock(mutex);
         const bool incremental = updateFeatures(w);
         if (incremental && !lastGradients.empty())
             decodeChanged();
         else
             lastGradients = reconstructor->gradientOperator().gradientsFromFeatures(lastFeaturesPerTriangle(), d.settings.stretch);
-        return reconstructor->fromGradients(lastGradients, centroidTarget);
+        if (centroidTarget) return reconstructor->fromGradients(lastGradients, *centroidTarget);
+        Positions p = reconstructor->fromGradients(lastGradients, d.reference);
+        placeOnUndeformedRegions(p, d.reference, anchorWeights(lastFeaturesPerTriangle(), d.faces, static_cast<int>(p.rows())),
+                                 vertexComponent, connectedComponents);
+        return p;
     }
 
     void decodeChanged() const {
@@ -148,7 +159,7 @@ Positions PoseModel::poseNormalised(const Eigen::VectorXd& weights, const Positi
         }
         return p;
     }
-    return impl_->reconstruct(weights, target ? *target : d.reference);
+    return impl_->reconstruct(weights, target);
 }
 
 Positions PoseModel::pose(const Eigen::VectorXd& weights) const {
@@ -159,7 +170,8 @@ Positions PoseModel::frame(int f) const {
     const Decomposition& d = impl_->d;
     if (f < 0 || f >= d.frameCount())
         throw ParameterError("frame " + std::to_string(f) + " is out of range (0.." + std::to_string(d.frameCount() - 1) + ")");
-    const Positions aligned = d.normalization.toInput(poseNormalised(d.solution.weights.row(f).transpose()));
+    // A frame keeps the centroid rule (its aligned centroid is the reference's), not an edit's placement.
+    const Positions aligned = d.normalization.toInput(poseNormalised(d.solution.weights.row(f).transpose(), &d.reference));
     // With global motion the frame goes back to where it was in the input.
     return d.globalMotionApplied && !d.frameMotions.empty() ? d.frameMotions.at(f).applyInverse(aligned) : aligned;
 }

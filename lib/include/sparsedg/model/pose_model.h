@@ -15,10 +15,12 @@ public:
     PoseModel(PoseModel&&) noexcept;
     PoseModel& operator=(PoseModel&&) noexcept;
 
-    // Pose for K weights in input units, reference placement (centroid of frame 0).
+    // Pose for K weights in input units, reference placement: for deformation gradients the
+    // regions the weights leave undeformed stay where they are in frame 0 (pose_placement.h).
     Positions pose(const Eigen::VectorXd& weights) const;
     // The same in the decomposition's (normalised, aligned) space. With a centroid target (same
-    // space), each connected component is translated to the target's centroid (METHOD.md 7, 8).
+    // space), each connected component is translated to the target's centroid instead
+    // (reproducing a frame: METHOD.md 7, 8).
     Positions poseNormalised(const Eigen::VectorXd& weights, const Positions* centroidTarget = nullptr) const;
     // Frame f from its own weights, input units; with global motion in the input placement.
     Positions frame(int f) const;

@@ -1,12 +1,15 @@
 // GUI tests of SparseDG Studio: they drive the real main window (menus' slots, docks' widgets,
 // the VTK view) on an X display. Run one with `test_studio_gui <function>`.
 #include <QApplication>
+#include <QCheckBox>
 #include <QComboBox>
 #include <QDir>
 #include <QDoubleSpinBox>
 #include <QElapsedTimer>
 #include <QFile>
+#include <QFileDialog>
 #include <QFileInfo>
+#include <QFileSystemModel>
 #include <QImage>
 #include <QLineEdit>
 #include <QLineSeries>
@@ -19,6 +22,7 @@
 #include <QSpinBox>
 #include <QStandardPaths>
 #include <QTableView>
+#include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QUrl>
@@ -39,9 +43,12 @@
 #include "main_window.h"
 #include "gui_thread_setup.h"
 #include "opengl_setup.h"
+#include "sequence_folder_dialog.h"
 #include "settings_dock.h"
 #include "slider_benchmark.h"
+#include "sparsedg/evaluation/locality.h"
 #include "sparsedg/io/mesh_io.h"
+#include "sparsedg/io/result_file.h"
 #include "sparsedg/model/pose_model.h"
 #include "startup_options.h"
 #include "timeline_dock.h"
@@ -110,6 +117,18 @@ std::unique_ptr<MainWindow> decomposedExample(int components = 4, int iterations
 QImage viewImage(MainWindow& window) {
     QCoreApplication::processEvents();
     return window.view()->grabFramebuffer();
+}
+
+// Pixels clearly warm (red well above blue): the log scale's yellow-to-red end; the linear
+// grey-to-blue scale and the grey mesh have none.
+int warmPixels(const QImage& image) {
+    int count = 0;
+    for (int y = 0; y < image.height(); ++y)
+        for (int x = 0; x < image.width(); ++x) {
+            const QColor c = image.pixelColor(x, y);
+            if (c.red() > c.blue() + 60) ++count;
+        }
+    return count;
 }
 
 int largestSupport(const ResultBundle& result) {
@@ -237,6 +256,75 @@ private slots:
                 if (c.blue() > c.red() + 60) ++blue;
             }
         QVERIFY(blue > pixels / 200);
+    }
+
+    void componentListShowsLocality() {
+        auto window = decomposedExample(4, 3);
+        QVERIFY(window);
+        const ResultBundle& result = *window->document()->result();
+        const sdg::LocalityMeasures expected = sdg::measureLocality(sdg::PoseModel(*result.decomposition));
+        ComponentModel* model = window->componentModel();
+        QCOMPARE(model->headerData(ComponentModel::Support1pctColumn, Qt::Horizontal).toString(), QStringLiteral("Support 1%"));
+        QCOMPARE(model->headerData(ComponentModel::MovingShareColumn, Qt::Horizontal).toString(), QStringLiteral("Moving"));
+        for (int k = 0; k < result.componentCount(); ++k) {
+            const size_t i = static_cast<size_t>(k);
+            const double support = model->index(k, ComponentModel::SupportColumn).data(Qt::UserRole).toDouble();
+            const double support1pct = model->index(k, ComponentModel::Support1pctColumn).data(Qt::UserRole).toDouble();
+            const double moving = model->index(k, ComponentModel::MovingShareColumn).data(Qt::UserRole).toDouble();
+            qInfo("component %d: support %.3f, support_1pct %.3f, moving %.3f%s", k, support, support1pct, moving,
+                  expected.dead[i] ? " (dead)" : "");
+            QCOMPARE(support1pct, expected.support1pct[i]);
+            QCOMPARE(moving, expected.movingShare[i]);
+            QVERIFY(support1pct > 0 && support1pct <= support);
+            const QString shown = model->index(k, ComponentModel::MovingShareColumn).data().toString();
+            QCOMPARE(shown == QStringLiteral("dead"), static_cast<bool>(expected.dead[i]));
+        }
+    }
+
+    void logColoursShowSmallMagnitudes() {
+        auto window = decomposedExample(4, 3);
+        QVERIFY(window);
+        const ResultBundle& result = *window->document()->result();
+        const int k = largestSupport(result);
+        window->componentDock()->selectComponent(k);
+        window->setViewMode(ViewMode::Component);
+        VtkViewWidget* view = window->view();
+        QVERIFY(view->hasScalars());
+        QCOMPARE(view->colourScale(), VtkViewWidget::ColourScale::Linear);
+        QCOMPARE(view->legendMinimum(), 0.0);
+        const int linearWarm = warmPixels(viewImage(*window));
+
+        // The dock's toggle: the log scale, its legend from 1/1000 of the peak, warm colours where
+        // the component is small but not zero.
+        QCheckBox* toggle = window->componentDock()->logColoursBox();
+        QTest::mouseClick(toggle, Qt::LeftButton, {}, QPoint(8, toggle->height() / 2));
+        QVERIFY(toggle->isChecked());
+        QVERIFY(window->scene()->logColours());
+        QCOMPARE(view->colourScale(), VtkViewWidget::ColourScale::Logarithmic);
+        const double peak = result.peakMagnitude[static_cast<size_t>(k)];
+        QVERIFY(std::abs(view->legendMinimum() - 1e-3 * peak) < 1e-12 * peak);
+        QVERIFY(std::abs(view->legendMaximum() - peak) < 1e-12 * peak);
+        QVERIFY(view->legendTitle().contains(QStringLiteral("log")));
+        const QImage logImage = viewImage(*window);
+        const int logWarm = warmPixels(logImage);
+        const Eigen::VectorXd& m = result.magnitudes[static_cast<size_t>(k)];
+        const int small = static_cast<int>((m.array() >= 1e-3 * peak && m.array() < 0.05 * peak).count());
+        qInfo("component %d: %d of %d elements in [1e-3, 5e-2] of the peak; warm pixels linear %d, log %d", k, small,
+              static_cast<int>(m.size()), linearWarm, logWarm);
+        QVERIFY(small > 0);  // there is something small to show
+        QCOMPARE(linearWarm, 0);
+        QVERIFY(logWarm > 0);
+        // The setting stays when another component is selected, and the edited pose uses it too.
+        window->componentDock()->selectComponent((k + 1) % result.componentCount());
+        QCOMPARE(view->colourScale(), VtkViewWidget::ColourScale::Logarithmic);
+        window->setViewMode(ViewMode::EditedPose);
+        QCOMPARE(view->colourScale(), VtkViewWidget::ColourScale::Logarithmic);
+
+        toggle->setChecked(false);
+        QCOMPARE(view->colourScale(), VtkViewWidget::ColourScale::Linear);
+        QCOMPARE(view->legendMinimum(), 0.0);
+        QVERIFY(!view->legendTitle().contains(QStringLiteral("log")));
+        QCOMPARE(warmPixels(viewImage(*window)), 0);
     }
 
     void cancelKeepsPreviousResult() {
@@ -505,9 +593,58 @@ private slots:
         for (const sdg::EvaluationRow& row : evaluation->rows()) {
             QVERIFY(row.erms > 0);
             QVERIFY(row.sted > 0);
+            QVERIFY(row.support1pct > 0 && row.support1pct <= row.support);
+            QVERIFY(row.dead >= 0 && row.dead <= row.components);
+            QVERIFY(row.seconds > 0);
+        }
+        // The table shows the locality columns, and seconds that are not rounded to 0.0.
+        auto* table = evaluation->findChild<QTableWidget*>(QStringLiteral("evaluationTable"));
+        QVERIFY(table);
+        QCOMPARE(table->columnCount(), 12);
+        QCOMPARE(table->horizontalHeaderItem(8)->text(), QStringLiteral("Support 1%"));
+        QCOMPARE(table->horizontalHeaderItem(9)->text(), QStringLiteral("Moving"));
+        QCOMPARE(table->horizontalHeaderItem(10)->text(), QStringLiteral("Dead"));
+        QCOMPARE(table->horizontalHeaderItem(11)->text(), QStringLiteral("Seconds"));
+        for (int r = 0; r < table->rowCount(); ++r) {
+            const QString seconds = table->item(r, 11)->text();
+            qInfo("row %d: %s s (%.6f)", r, qPrintable(seconds), evaluation->rows()[static_cast<size_t>(r)].seconds);
+            QVERIFY(seconds.toDouble() > 0);
+            QCOMPARE(table->item(r, 10)->text().toInt(), evaluation->rows()[static_cast<size_t>(r)].dead);
         }
         QCOMPARE(parseComponentList(QStringLiteral("10, 5;5 20")), (std::vector<int>{5, 10, 20}));
         QVERIFY(parseComponentList(QStringLiteral("5, x")).empty());
+    }
+
+    void sequenceFolderDialogListsFrames() {
+        // A folder of frames next to an empty one: the dialog must show the frames (but not the
+        // other files) and still return a folder.
+        QTemporaryDir dir;
+        QVERIFY(dir.isValid());
+        const QString frames = QDir(dir.path()).filePath(QStringLiteral("frames"));
+        QVERIFY(QDir().mkpath(frames));
+        QVERIFY(QDir().mkpath(QDir(dir.path()).filePath(QStringLiteral("empty"))));
+        for (const char* name : {"frame_000.obj", "frame_001.OFF", "frame_002.ply", "notes.txt"}) {
+            QFile file(QDir(frames).filePath(QString::fromLatin1(name)));
+            QVERIFY(file.open(QIODevice::WriteOnly));
+        }
+        QFileDialog dialog(nullptr, QStringLiteral("test"), frames);
+        configureSequenceFolderDialog(dialog);
+        QCOMPARE(dialog.fileMode(), QFileDialog::Directory);
+        QVERIFY(!dialog.testOption(QFileDialog::ShowDirsOnly));
+        auto* model = dialog.findChild<QFileSystemModel*>();
+        QVERIFY(model);
+        const QModelIndex root = model->index(frames);
+        QTRY_COMPARE_WITH_TIMEOUT(model->rowCount(root), 3, 10000);  // the three frames, not notes.txt
+        QStringList shown;
+        for (int r = 0; r < model->rowCount(root); ++r) shown << model->fileName(model->index(r, 0, root));
+        shown.sort();
+        QCOMPARE(shown, (QStringList{QStringLiteral("frame_000.obj"), QStringLiteral("frame_001.OFF"),
+                                     QStringLiteral("frame_002.ply")}));
+        dialog.setDirectory(dir.path());
+        dialog.selectFile(frames);
+        static_cast<QDialog&>(dialog).accept();  // QFileDialog::accept is protected; it still runs
+        QCOMPARE(dialog.result(), static_cast<int>(QDialog::Accepted));
+        QCOMPARE(dialog.selectedFiles(), QStringList{frames});
     }
 
     void sliderUpdateRateExample() {
@@ -523,8 +660,14 @@ private slots:
     }
 
     void sliderUpdateRateIctFacehead() {
-        const QString folder = QStringLiteral(SPARSEDG_SHARED_DIR) + QStringLiteral("/data/ict-facehead");
-        if (!QFileInfo(folder).isDir()) QSKIP("shared/data/ict-facehead is not available");
+        // The studio opens folders of frames: unpack the repository's HDF5 copy into one.
+        QTemporaryDir dir;
+        QVERIFY(dir.isValid());
+        const QString folder = dir.path();
+        const sdg::MeshSequence face = sdg::loadSplocsAnimation(SPARSEDG_DATA_DIR "/ict-facehead/ict-facehead.h5");
+        for (int f = 0; f < face.frameCount(); ++f)
+            sdg::writeObj(QDir(folder).filePath(QString::fromStdString(sdg::numberedObjName("frame", f, face.frameCount()))).toStdString(),
+                          face.frames[f], face.faces);
         auto window = newWindow();
         QVERIFY(openFolder(*window, folder));
         QVERIFY(decompose(*window, 10, 2));

@@ -10,6 +10,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "sparsedg/io/atomic_file.h"
 #include "sparsedg/io/mesh_io.h"
 
 namespace sdg::test {

@@ -5,7 +5,9 @@
 #include "progress_printer.h"
 #include "sparsedg/core/errors.h"
 #include "sparsedg/evaluation/evaluation.h"
-#include "sparsedg/io/mesh_io.h"
+#include "sparsedg/io/atomic_file.h"
+#include "sparsedg/io/importer.h"
+#include "sparsedg/model/settings_schema.h"
 
 namespace sdg::cli {
 
@@ -22,11 +24,15 @@ const char* kHelp =
     "a component's peak; moving, the mean share of vertices that a component alone at weight 1\n"
     "(the studio's edited pose) moves by more than 1% of the rest mesh's diagonal, over the live\n"
     "components; dead, the components that move no vertex that far.\n"
+    "\n"
     "  --train-every N          n (default 10)\n"
     "  -K, --components LIST    component counts (default 5,10,20,50)\n"
     "  --method LIST            dg, vertex or both (default dg,vertex)\n"
     "  --csv FILE               also write the table as CSV (written atomically)\n"
-    "  and the solver options of `sparsedg decompose` (--dmin, --dmax, --lambda, --iterations, --align, ...)\n";
+    "  -q, --quiet              no progress output\n";
+
+// K and the method are lists here; the command reads them itself.
+const std::set<std::string> kListOptions = {"--method", "--components"};
 
 }  // namespace
 
@@ -34,11 +40,13 @@ int runEvaluate(int argc, char** argv) {
     auto flags = settingsFlags();
     flags.insert({"--help", "--quiet"});
     auto options = settingsOptions();
-    options.insert({"--train-every", "--method", "--components", "--csv"});
-    const Arguments args(argc, argv, 2, flags, options,
-                         {{"-K", "--components"}, {"-h", "--help"}, {"-q", "--quiet"}});
+    options.insert({"--train-every", "--csv"});
+    auto aliases = settingsAliases();
+    aliases.insert({{"-h", "--help"}, {"-q", "--quiet"}});
+    const Arguments args(argc, argv, 2, flags, options, aliases);
     if (args.has("--help")) {
         std::fputs(kHelp, stdout);
+        std::fputs(settingsHelp(kListOptions).c_str(), stdout);
         return 0;
     }
     if (args.positional().size() != 1) throw ParameterError("expected one input FOLDER (see --help)");
@@ -46,8 +54,9 @@ int runEvaluate(int argc, char** argv) {
     settings.trainEvery = args.integer("--train-every", settings.trainEvery);
     settings.componentCounts = args.integers("--components", settings.componentCounts);
     settings.methods.clear();
-    for (const std::string& m : args.list("--method", {"dg", "vertex"})) settings.methods.push_back(parseMethod(m));
-    settings.base = parseSettings(args);  // K and method are set per row
+    for (const std::string& m : args.list("--method", {"dg", "vertex"}))
+        settings.methods.push_back(parseEnum<Method>(m, "--method"));
+    settings.base = parseSettings(args, kListOptions);  // K and method are set per row
     const DecompositionSettings& base = settings.base;
     for (int K : settings.componentCounts) {
         SplocsParams check = base.solver;
@@ -56,7 +65,7 @@ int runEvaluate(int argc, char** argv) {
     }
 
     ProgressPrinter printer(args.has("--quiet"));
-    const MeshSequence sequence = loadInput(args.positional()[0], printer.callback());
+    const MeshSequence sequence = loadSequence(args.positional()[0], printer.callback());
     printer.finishLine();
     const int trainCount = (sequence.frameCount() + settings.trainEvery - 1) / settings.trainEvery;
     std::printf("%s: %d frames (%d train: frames 0, n, 2n, ... for n = %d; %d test), %d vertices, %d triangles%s\n",

@@ -4,7 +4,8 @@
 // returns exactly these shapes. b = 3 numbers per element for method "vertex" (elements E = V
 // vertices), b = 9 for "dg" (elements E = M triangles).
 //
-//   / (root) attributes
+//   / (root) attributes (from method to lambda_scaling: one per parameter row of the settings
+//   table, model/settings_schema.h, which is what reads and writes them)
 //     format            string   "sparsedg-result"
 //     version           int32    1
 //     method            string   "dg" | "vertex"
@@ -46,29 +47,26 @@
 // also shuffle + deflate; h5py reads all of that transparently. The file format is HDF5 1.10
 // (checksummed metadata; readers need HDF5 >= 1.10). Values are stored bit for bit (IEEE 754 LE).
 //
-// Files are written to a temporary sibling "<path>.tmp-XXXXXX", synced and renamed over the
-// target, so a failed save never damages an existing file.
+// Files are written through an AtomicFile (io/atomic_file.h: a temporary sibling, synced and
+// renamed over the target), so a failed save never damages an existing file.
 #include "sparsedg/io/result_file.h"
 
-#include <fcntl.h>
 #include <hdf5.h>
-#include <sys/stat.h>
-#include <unistd.h>
 
 #include <algorithm>
-#include <cerrno>
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <mutex>
 #include <new>
-#include <random>
 #include <string>
 #include <vector>
 
 #include "sparsedg/core/errors.h"
+#include "sparsedg/io/atomic_file.h"
 #include "sparsedg/io/sequence_loader.h"
+#include "sparsedg/model/settings_schema.h"
 
 namespace sdg {
 
@@ -250,62 +248,23 @@ private:
     unsigned deflateLevel_ = 1;
 };
 
-// Creates "<path>.tmp-XXXXXX" next to the target (O_EXCL, permissions from the umask).
-std::string createTemporarySibling(const std::string& path) {
-    static std::mt19937_64 rng(std::random_device{}());
-    static const char alphabet[] = "abcdefghijklmnopqrstuvwxyz0123456789";
-    for (int attempt = 0; attempt < 100; ++attempt) {
-        std::string candidate = path + ".tmp-";
-        for (int i = 0; i < 6; ++i) candidate += alphabet[rng() % (sizeof(alphabet) - 1)];
-        const int fd = ::open(candidate.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
-        if (fd >= 0) {
-            ::close(fd);
-            return candidate;
-        }
-        if (errno != EEXIST)
-            throw Error("cannot save " + path + ": cannot create a temporary file next to it: " + std::strerror(errno));
-    }
-    throw Error("cannot save " + path + ": no free temporary file name next to it");
-}
-
-void syncFile(const std::string& path, bool directory) {
-    const int fd = ::open(path.c_str(), (directory ? O_RDONLY | O_DIRECTORY : O_RDONLY) | O_CLOEXEC);
-    if (fd < 0) {
-        if (directory) return;  // best effort: some file systems do not open directories
-        throw Error("cannot save " + path + ": " + std::strerror(errno));
-    }
-    const int rc = ::fsync(fd);
-    const int err = errno;
-    ::close(fd);
-    if (rc != 0 && !directory) throw Error("cannot save " + path + ": fsync failed: " + std::strerror(err));
-}
-
-// Runs `write` on a fresh HDF5 file at a temporary sibling, then renames it over `path`.
+// Runs `write` on a fresh HDF5 file at the temporary path of an AtomicFile, then commits it.
 template <typename WriteFn>
 void writeHdf5Atomically(const std::string& path, WriteFn write) {
-    const std::string temporary = createTemporarySibling(path);
-    try {
-        {
-            Id fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
-            // The 1.10 file format: superblock, object headers and chunk indexes carry checksums,
-            // so a damaged file is reported instead of misread (readable by HDF5 >= 1.10, h5py).
-            H5Pset_libver_bounds(fapl.get(), H5F_LIBVER_V110, H5F_LIBVER_LATEST);
-            Id file(H5Fcreate(temporary.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.get()), H5Fclose);
-            if (!file.valid()) throw Error("cannot save " + path + ": HDF5 cannot create " + temporary);
-            Writer writer(file.get(), path);
-            write(writer);
-            if (H5Fflush(file.get(), H5F_SCOPE_LOCAL) < 0 || !file.close())
-                throw Error("cannot save " + path + ": closing the HDF5 file failed (disk full?)");
-        }
-        syncFile(temporary, false);
-        if (std::rename(temporary.c_str(), path.c_str()) != 0)
-            throw Error("cannot save " + path + ": cannot replace it: " + std::strerror(errno));
-    } catch (...) {
-        std::remove(temporary.c_str());
-        throw;
+    AtomicFile target(path);
+    {
+        Id fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
+        // The 1.10 file format: superblock, object headers and chunk indexes carry checksums,
+        // so a damaged file is reported instead of misread (readable by HDF5 >= 1.10, h5py).
+        H5Pset_libver_bounds(fapl.get(), H5F_LIBVER_V110, H5F_LIBVER_LATEST);
+        Id file(H5Fcreate(target.temporaryPath().c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.get()), H5Fclose);
+        if (!file.valid()) throw Error("cannot save " + path + ": HDF5 cannot create " + target.temporaryPath());
+        Writer writer(file.get(), path);
+        write(writer);
+        if (H5Fflush(file.get(), H5F_SCOPE_LOCAL) < 0 || !file.close())
+            throw Error("cannot save " + path + ": closing the HDF5 file failed (disk full?)");
     }
-    const std::string folder = std::filesystem::path(path).parent_path().string();
-    syncFile(folder.empty() ? "." : folder, true);
+    target.commit();
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -343,32 +302,6 @@ std::string inconsistency(const Decomposition& d) {
         return "/frames/motions has " + std::to_string(d.frameMotions.size()) + " frames, expected F = " +
                std::to_string(F);
     return {};
-}
-
-// The names under which enumerations are stored (attributes are strings, not numbers, so that a
-// reordered enum cannot change the meaning of old files).
-template <typename Enum>
-struct Named {
-    Enum value;
-    const char* name;
-};
-const Named<Method> kMethods[] = {{Method::DeformationGradient, "dg"}, {Method::Vertex, "vertex"}};
-const Named<WeightConstraint> kConstraints[] = {{WeightConstraint::NonNegative, "nonnegative"},
-                                                {WeightConstraint::Signed, "signed"}};
-const Named<ComponentSolver> kComponentSolvers[] = {
-    {ComponentSolver::Automatic, "automatic"}, {ComponentSolver::Admm, "admm"}, {ComponentSolver::Fast, "fast"}};
-const Named<Toggle> kToggles[] = {{Toggle::Auto, "auto"}, {Toggle::On, "on"}, {Toggle::Off, "off"}};
-const Named<LambdaScaling> kLambdaScalings[] = {{LambdaScaling::None, "none"},
-                                                 {LambdaScaling::Sqrt, "sqrt"},
-                                                 {LambdaScaling::Linear, "linear"}};
-const Named<StretchRepresentation> kStretches[] = {{StretchRepresentation::Linear, "linear"},
-                                                   {StretchRepresentation::Log, "log"}};
-
-template <typename Enum, size_t N>
-std::string nameOf(const Named<Enum> (&table)[N], Enum value) {
-    for (const auto& entry : table)
-        if (entry.value == value) return entry.name;
-    throw Error("result file: an enumeration value has no stored name");  // a table above is incomplete
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -487,16 +420,6 @@ public:
         if (H5Aread(a.get(), memType.get(), buffer.data()) < 0) fail("cannot read attribute " + name);
         return std::string(buffer.data(), strnlen(buffer.data(), size));
     }
-    template <typename Enum, size_t N>
-    Enum named(const std::string& name, const Named<Enum> (&table)[N]) const {
-        const std::string value = stringAttribute(name);
-        std::string known;
-        for (const auto& entry : table) {
-            if (value == entry.name) return entry.value;
-            known += std::string(known.empty() ? "" : ", ") + entry.name;
-        }
-        fail("attribute " + name + " is \"" + value + "\", expected one of " + known);
-    }
     int intAttribute(const std::string& name) const {
         Id a = openAttribute(name, H5T_INTEGER);
         int64_t v = 0;
@@ -578,24 +501,25 @@ Decomposition readDecomposition(const std::string& path) {
 
     Decomposition d;
     DecompositionSettings& s = d.settings;
-    s.method = in.named("method", kMethods);
-    s.solver.components = in.intAttribute("K");
-    s.solver.dMin = in.doubleAttribute("d_min");
-    s.solver.dMax = in.doubleAttribute("d_max");
-    s.solver.lambda = in.doubleAttribute("lambda");
-    s.solver.rho = in.doubleAttribute("rho");
-    s.solver.iterations = in.intAttribute("iterations");
-    s.solver.admmIterations = in.intAttribute("admm_iterations");
-    s.solver.tolerance = in.doubleAttribute("tolerance");
-    s.solver.constraint = in.named("constraint", kConstraints);
-    s.solver.componentSolver = in.named("component_solver", kComponentSolvers);
-    s.solver.compat = in.intAttribute("compat") != 0;  // solver_compat: the same flag, written for older readers
-    s.align = in.intAttribute("align") != 0;
-    s.heatTimeFactor = in.doubleAttribute("heat_time_factor");
-    s.globalMotion = in.named("global_motion", kToggles);
-    s.rotationLifting = in.named("rotation_lifting", kToggles);
-    s.stretch = in.named("stretch", kStretches);
-    s.lambdaScaling = in.named("lambda_scaling", kLambdaScalings);
+    // Every parameter of the result, as the settings table names and types it.
+    for (const Setting& setting : settingsSchema()) {
+        if (!setting.isResultParameter()) continue;
+        const std::string context = std::string("attribute ") + setting.attribute;
+        try {
+            if (setting.valueInOlderFiles && !in.hasAttribute(setting.attribute)) {
+                setting.set(s, setting.valueInOlderFiles, context);
+                continue;
+            }
+            switch (setting.type) {
+                case SettingType::Integer:
+                case SettingType::Boolean: setting.setValue(s, in.intAttribute(setting.attribute), context); break;
+                case SettingType::Real: setting.setValue(s, in.doubleAttribute(setting.attribute), context); break;
+                case SettingType::Choice: setting.set(s, in.stringAttribute(setting.attribute), context); break;
+            }
+        } catch (const ParameterError& e) {
+            in.fail(e.what());
+        }
+    }
     d.globalMotionApplied = in.intAttribute("global_motion_applied") != 0;
     d.rotationsLifted = in.intAttribute("rotations_lifted") != 0;
     d.solution.dataScale = in.doubleAttribute("data_scale");
@@ -687,25 +611,18 @@ void saveDecomposition(const std::string& path, const Decomposition& d) {
         const DecompositionSettings& s = d.settings;
         out.attribute("format", std::string(kFormat));
         out.attribute("version", kVersion);
-        out.attribute("method", nameOf(kMethods, s.method));
-        out.attribute("K", s.solver.components);
-        out.attribute("d_min", s.solver.dMin);
-        out.attribute("d_max", s.solver.dMax);
-        out.attribute("lambda", s.solver.lambda);
-        out.attribute("rho", s.solver.rho);
-        out.attribute("iterations", s.solver.iterations);
-        out.attribute("admm_iterations", s.solver.admmIterations);
-        out.attribute("tolerance", s.solver.tolerance);
-        out.attribute("constraint", nameOf(kConstraints, s.solver.constraint));
-        out.attribute("component_solver", nameOf(kComponentSolvers, s.solver.componentSolver));
-        out.attribute("compat", s.solver.compat ? 1 : 0);
-        out.attribute("solver_compat", s.solver.compat ? 1 : 0);  // = compat (one flag since 0.2)
-        out.attribute("align", s.align ? 1 : 0);
-        out.attribute("heat_time_factor", s.heatTimeFactor);
-        out.attribute("global_motion", nameOf(kToggles, s.globalMotion));
-        out.attribute("rotation_lifting", nameOf(kToggles, s.rotationLifting));
-        out.attribute("stretch", nameOf(kStretches, s.stretch));
-        out.attribute("lambda_scaling", nameOf(kLambdaScalings, s.lambdaScaling));
+        for (const Setting& setting : settingsSchema()) {
+            if (!setting.isResultParameter()) continue;
+            for (const char* name : {setting.attribute, setting.legacyAttribute}) {
+                if (!name) continue;
+                switch (setting.type) {
+                    case SettingType::Integer:
+                    case SettingType::Boolean: out.attribute(name, static_cast<int>(setting.value(s))); break;
+                    case SettingType::Real: out.attribute(name, setting.value(s)); break;
+                    case SettingType::Choice: out.attribute(name, setting.get(s)); break;
+                }
+            }
+        }
         out.attribute("global_motion_applied", d.globalMotionApplied ? 1 : 0);
         out.attribute("rotations_lifted", d.rotationsLifted ? 1 : 0);
         out.attribute("data_scale", d.solution.dataScale);
@@ -754,6 +671,26 @@ Decomposition loadDecomposition(const std::string& path) {
         throw InputError(path, 0, "the datasets are too large to load (damaged file?)");
     } catch (const std::length_error&) {
         throw InputError(path, 0, "the datasets are too large to load (damaged file?)");
+    }
+}
+
+bool isHdf5File(const std::string& path) {
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(path, ec)) return false;
+    std::lock_guard<std::mutex> lock(hdf5Mutex());
+    silenceHdf5();
+    return H5Fis_hdf5(path.c_str()) > 0;
+}
+
+bool isResultFile(const std::string& path) {
+    if (!isHdf5File(path)) return false;
+    std::lock_guard<std::mutex> lock(hdf5Mutex());
+    try {
+        Id file = openForReading(path);
+        const Reader in(file.get(), path);
+        return in.hasAttribute("format") && in.stringAttribute("format") == kFormat;
+    } catch (const InputError&) {
+        return false;  // damaged: whatever it is, it cannot be opened as a result
     }
 }
 

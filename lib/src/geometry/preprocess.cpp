@@ -1,5 +1,8 @@
 #include "sparsedg/geometry/preprocess.h"
 
+#include <algorithm>
+#include <vector>
+
 #include <Eigen/SVD>
 
 #include "sparsedg/core/errors.h"
@@ -23,8 +26,13 @@ Positions RigidMotion::applyInverse(const Positions& x) const {
 }
 
 RigidMotion kabsch(const Positions& from, const Positions& to) {
-    const Eigen::RowVector3d cf = from.colwise().mean(), ct = to.colwise().mean();
-    const Eigen::Matrix3d H = (from.rowwise() - cf).transpose() * (to.rowwise() - ct);
+    return weightedKabsch(from, to, Eigen::VectorXd::Ones(from.rows()));
+}
+
+RigidMotion weightedKabsch(const Positions& from, const Positions& to, const Eigen::VectorXd& weights) {
+    const double total = weights.sum();
+    const Eigen::RowVector3d cf = (weights.transpose() * from) / total, ct = (weights.transpose() * to) / total;
+    const Eigen::Matrix3d H = (from.rowwise() - cf).transpose() * weights.asDiagonal() * (to.rowwise() - ct);
     Eigen::JacobiSVD<Eigen::Matrix3d> svd(H, Eigen::ComputeFullU | Eigen::ComputeFullV);
     Eigen::Matrix3d V = svd.matrixV();
     // A reflection is fixed by flipping the singular vector of the smallest singular value only.
@@ -32,6 +40,24 @@ RigidMotion kabsch(const Positions& from, const Positions& to) {
     RigidMotion motion;
     motion.rotation = V * svd.matrixU().transpose();
     motion.translation = ct - cf * motion.rotation.transpose();
+    return motion;
+}
+
+RigidMotion dominantRigidMotion(const Positions& from, const Positions& to) {
+    const double diagonal = (to.colwise().maxCoeff() - to.colwise().minCoeff()).norm();
+    RigidMotion motion = kabsch(from, to);
+    Eigen::VectorXd residual(from.rows()), weights(from.rows());
+    for (int iteration = 0; iteration < 100; ++iteration) {
+        residual = (motion.apply(from) - to).rowwise().norm();
+        std::vector<double> sorted(residual.data(), residual.data() + residual.size());
+        std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
+        const double c = std::max(sorted[sorted.size() / 2], 1e-3 * diagonal);
+        weights = 1.0 / (1.0 + (residual / c).array().square());
+        const RigidMotion next = weightedKabsch(from, to, weights);
+        const double change = (next.rotation - motion.rotation).norm() + (next.translation - motion.translation).norm() / diagonal;
+        motion = next;
+        if (change < 1e-12) break;
+    }
     return motion;
 }
 

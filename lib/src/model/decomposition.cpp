@@ -126,7 +126,17 @@ PreparedSequence prepareSequence(const MeshSequence& sequence, const Decompositi
     const bool motionWanted = settings.usesGlobalMotion();
     if (settings.align || motionWanted) {
         prepared.frameMotions.resize(F);
-        for (int f = 0; f < F; ++f) prepared.frameMotions[f] = kabsch(sequence.frames[f], sequence.frames[0]);
+        const bool robust = motionWanted && settings.globalMotionFit == RigidMotionFit::DominantPart;
+        const Positions& reference = sequence.frames[0];
+        for (int f = 0; f < F; ++f) {
+            const Positions& frame = sequence.frames[f];
+            RigidMotion& m = prepared.frameMotions[f];
+            m = robust ? dominantRigidMotion(frame, reference) : kabsch(frame, reference);
+            // The dominant part's rotation with the centroids' translation: features see only the
+            // rotation, and every aligned frame keeps frame 0's centroid (frame_reproduction.h
+            // places reproduced frames by it).
+            if (robust) m.translation = reference.colwise().mean() - frame.colwise().mean() * m.rotation.transpose();
+        }
         // Auto: only real rigid motion is removed. On local deformations (a face, a waving hand)
         // the best-fit motion is a small artefact of the deformation itself, and removing it
         // would put a little rotation into every triangle and spread the components.

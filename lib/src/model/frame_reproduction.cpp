@@ -12,7 +12,12 @@ Positions reproduceFrameNormalised(const PoseModel& model, int f, const Position
     const Decomposition& d = model.decomposition();
     if (f < 0 || f >= d.frameCount())
         throw ParameterError("frame " + std::to_string(f) + " is out of range (0.." + std::to_string(d.frameCount() - 1) + ")");
-    const Positions* target = hasFrameMotions(d) ? &d.reference : frameNormalised;
+    // Without motions or sequence a DG frame still goes to the reference's centroid (an edited
+    // pose's placement, pose_placement.h, is for edits, not frames); vertex poses stay as they are.
+    const Positions* target = hasFrameMotions(d) ? &d.reference
+                              : frameNormalised  ? frameNormalised
+                              : d.method() == Method::DeformationGradient ? &d.reference
+                                                                          : nullptr;
     return model.poseNormalised(d.solution.weights.row(f).transpose(), target);
 }
 

@@ -47,6 +47,15 @@ const std::vector<ChoiceName>& choiceNames<Toggle>() {
 }
 
 template <>
+const std::vector<ChoiceName>& choiceNames<RigidMotionFit>() {
+    static const std::vector<ChoiceName> names = {
+        entry(RigidMotionFit::Whole, "whole", "Whole mesh (Kabsch)"),
+        entry(RigidMotionFit::DominantPart, "dominant", "Largest rigid part"),
+    };
+    return names;
+}
+
+template <>
 const std::vector<ChoiceName>& choiceNames<StretchRepresentation>() {
     static const std::vector<ChoiceName> names = {
         entry(StretchRepresentation::Linear, "linear", "P − I (paper)"),
@@ -390,6 +399,10 @@ std::vector<Setting> buildSchema() {
             .help("remove each frame's rigid motion before the features, keep it and re-apply it to frames (auto: "
                   "on for dg when a frame moves rigidly by more than 5 degrees or 5% of the diagonal, off for "
                   "vertex); takes precedence over rigid alignment"),
+        row<&S::globalMotionFit>("globalMotionFit").stored("global_motion_fit").olderFilesMean("whole")
+            .cli("--global-motion-fit").label("Motion removed", kBeyond)
+            .help("the rigid motion global motion removes: that of the largest rigid part (dominant) or the "
+                  "whole mesh's least-squares fit (whole); --align always fits the whole mesh"),
         row<&S::rotationLifting>("rotationLifting").stored("rotation_lifting").cli("--rotation-lifting")
             .label("Rotations past 180°", kBeyond)
             .help("consistent rotation vectors for limbs that turn past half a turn (auto: when a rotation exceeds "

@@ -26,6 +26,15 @@ struct RigidMotion {
 
 // Kabsch with the reflection fix on the smallest singular value.
 RigidMotion kabsch(const Positions& from, const Positions& to);
+// The same with a weight per vertex (weights >= 0, not all 0).
+RigidMotion weightedKabsch(const Positions& from, const Positions& to, const Eigen::VectorXd& weights);
+// The rigid motion of the part of `from` that moves most rigidly onto `to`: Kabsch, then
+// iteratively reweighted (Cauchy weights 1 / (1 + (r / c)^2) of each vertex's residual r, with
+// c = the median residual, at least 1e-3 of the diagonal: the scale shrinks as the fit settles on
+// the majority of the vertices). On an articulated body this is the motion of its largest rigid
+// part (a trunk), where plain Kabsch returns a compromise between the trunk and the limbs that
+// puts a rotation into every part.
+RigidMotion dominantRigidMotion(const Positions& from, const Positions& to);
 
 // Mean over all frames and vertices; scale = longest side of the bounding box of the animation.
 Normalization computeNormalization(const std::vector<Positions>& frames);

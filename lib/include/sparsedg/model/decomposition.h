@@ -21,6 +21,10 @@ const char* methodName(Method method);
 
 enum class Toggle { Auto, On, Off };
 
+// Which rigid motion global motion removes from a frame: the least-squares motion of the whole
+// mesh (Kabsch), or that of its largest rigid part (dominantRigidMotion in preprocess.h).
+enum class RigidMotionFit { Whole, DominantPart };
+
 // The sparsity weight applied to a block of b numbers: lambda (the paper), lambda sqrt(b/3)
 // (group lasso's sqrt of the group size, relative to vertex blocks) or lambda b/3.
 enum class LambdaScaling { None, Sqrt, Linear };
@@ -46,6 +50,10 @@ struct DecompositionSettings {
     // Auto = on for deformation gradients when some frame moves rigidly by more than 5 degrees or
     // 5% of the diagonal, off for vertices. Takes precedence over `align`.
     Toggle globalMotion = Toggle::Auto;
+    // The motion global motion removes. Whole-mesh Kabsch puts a rotation into every triangle of
+    // an articulated body (the best fit compromises between trunk and limbs); the dominant part's
+    // motion leaves the trunk still and the limbs local. `align` always uses whole-mesh Kabsch.
+    RigidMotionFit globalMotionFit = RigidMotionFit::DominantPart;
     // Consistent rotation vectors over triangles and time. Auto = when a rotation exceeds 0.9 pi.
     Toggle rotationLifting = Toggle::Auto;
     StretchRepresentation stretch = StretchRepresentation::Log;

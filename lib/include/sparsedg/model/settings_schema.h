@@ -25,8 +25,8 @@ struct ChoiceName {
     const char* label;
 };
 
-// The names of Method, Toggle, StretchRepresentation, LambdaScaling, WeightConstraint and
-// ComponentSolver (specialised in settings_schema.cpp; any other Enum does not link).
+// The names of Method, Toggle, RigidMotionFit, StretchRepresentation, LambdaScaling,
+// WeightConstraint and ComponentSolver (specialised in settings_schema.cpp; any other Enum does not link).
 template <typename Enum>
 const std::vector<ChoiceName>& choiceNames();
 

@@ -8,10 +8,10 @@
 //     connected component is translated onto the target's centroid.
 //     - Frame motions stored (rigid alignment, `--align`, or global motion): the aligned frames
 //       all share frame 0's centroid (the stored motion maps a frame's centroid onto frame 0's,
-//       also when its rotation is the dominant part's), so the target is the reference. Exact, and the sequence is not needed: a saved
-//       result reproduces the same bits as the studio with its sequence open.
-//     - No motions: the sequence's frame f when it is known, else the pose where the weights put
-//       is known, else the reference's centroid (deformation gradients; vertex poses keep the
+//       also when its rotation is the dominant part's), so the target is the reference. Exact,
+//       and the sequence is not needed: a saved result reproduces the same bits as the studio
+//       with its sequence open.
+//     - No motions: the sequence's frame f when it is known, else the reference's centroid (deformation gradients; vertex poses keep the
 //       translation their weights give).
 //  3. In input units and, when motions were stored, in the input placement: the frame's rigid
 //     motion is undone whether it was removed for global motion or by `--align` alone (alignment

@@ -11,8 +11,8 @@
 //       also when its rotation is the dominant part's), so the target is the reference. Exact,
 //       and the sequence is not needed: a saved result reproduces the same bits as the studio
 //       with its sequence open.
-//     - No motions: the sequence's frame f when it is known, else the reference's centroid (deformation gradients; vertex poses keep the
-//       translation their weights give).
+//     - No motions: the sequence's frame f when it is known, else the reference's centroid
+//       (deformation gradients; vertex poses keep the translation their weights give).
 //  3. In input units and, when motions were stored, in the input placement: the frame's rigid
 //     motion is undone whether it was removed for global motion or by `--align` alone (alignment
 //     removes the motion from what is decomposed, not from what is reproduced).

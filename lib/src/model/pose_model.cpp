@@ -6,6 +6,8 @@
 
 #include "sparsedg/geometry/deformation_gradient.h"
 #include "sparsedg/core/errors.h"
+#include "sparsedg/geometry/mesh_validation.h"
+#include "sparsedg/model/pose_placement.h"
 #include "sparsedg/model/frame_reproduction.h"
 #include "sparsedg/model/pose_reconstructor.h"
 #include "sparsedg/geometry/rotation_lifting.h"
@@ -25,6 +27,8 @@ struct PoseModel::Impl {
         std::vector<double> values;  // blockSize per element
     };
     std::vector<SparseComponent> sparse;
+    std::vector<int> vertexComponent;  // connected component of each vertex (pose placement)
+    int connectedComponents = 0;
 
     // Incremental evaluation: the last weights, their features and (gradients) their J per triangle.
     mutable std::mutex mutex;
@@ -38,6 +42,7 @@ struct PoseModel::Impl {
         if (d.method() == Method::DeformationGradient) {
             reconstructor.emplace(d.reference, d.faces);
             if (d.rotationsLifted) lifting.emplace(d.faces);
+            vertexComponent = vertexComponents(d.faces, static_cast<int>(d.reference.rows()), &connectedComponents);
         }
         splitComponents();
     }
@@ -108,14 +113,20 @@ struct PoseModel::Impl {
 
     // Positions for w (deformation gradients): only the triangles whose features changed since
     // the last call are decoded again; the solve is global.
-    Positions reconstruct(const Eigen::VectorXd& w, const Positions& centroidTarget) const {
+    // Without a centroid target (an edited pose) the undeformed regions stay in place
+    // (pose_placement.h); with one (a frame) each component goes to the target's centroid.
+    Positions reconstruct(const Eigen::VectorXd& w, const Positions* centroidTarget) const {
         std::lock_guard<std::mutex> lock(mutex);
         const bool incremental = updateFeatures(w);
         if (incremental && !lastGradients.empty())
             decodeChanged();
         else
             lastGradients = reconstructor->gradientOperator().gradientsFromFeatures(lastFeaturesPerTriangle(), d.settings.stretch);
-        return reconstructor->fromGradients(lastGradients, centroidTarget);
+        if (centroidTarget) return reconstructor->fromGradients(lastGradients, *centroidTarget);
+        Positions p = reconstructor->fromGradients(lastGradients, d.reference);
+        placeOnUndeformedRegions(p, d.reference, anchorWeights(lastFeaturesPerTriangle(), d.faces, static_cast<int>(p.rows())),
+                                 vertexComponent, connectedComponents);
+        return p;
     }
 
     void decodeChanged() const {
@@ -153,7 +164,7 @@ Positions PoseModel::poseNormalised(const Eigen::VectorXd& weights, const Positi
         }
         return p;
     }
-    return impl_->reconstruct(weights, target ? *target : d.reference);
+    return impl_->reconstruct(weights, target);
 }
 
 Positions PoseModel::pose(const Eigen::VectorXd& weights) const {

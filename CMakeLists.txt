@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.22)
-# C is enabled because Debian's VTK package refers to MPI::MPI_C (see shared QT6-VTK notes).
+# C is enabled because Debian's VTK package refers to MPI::MPI_C (docs/qt6-vtk.md).
 project(SparseDG VERSION 0.1.0 LANGUAGES C CXX
         DESCRIPTION "Sparse localized decomposition of deformation gradients")
 

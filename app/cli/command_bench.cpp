@@ -1,5 +1,5 @@
 // sparsedg bench: the stages of a decomposition timed one by one on the repository's and synthetic data
-// (PERFORMANCE.md). Every row: data, N, F, K, iterations, threads, wall time (median of the
+// (docs/performance.md). Every row: data, N, F, K, iterations, threads, wall time (median of the
 // repeats, with min-max), CPU time, peak memory of the row, and for decompositions the objective.
 #include <omp.h>
 #include <sys/resource.h>

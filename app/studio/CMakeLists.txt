@@ -1,5 +1,5 @@
 # SparseDG Studio: the desktop front end (core + Qt6 + VTK 9.1 without VTK's Qt module, see
-# shared/docs/QT6-VTK.md). The application's logic is a static library so that the GUI tests in
+# docs/qt6-vtk.md). The application's logic is a static library so that the GUI tests in
 # tests/gui drive exactly the code the executable runs.
 find_package(Qt6 6.2 REQUIRED COMPONENTS Core Gui Widgets OpenGL OpenGLWidgets Charts)
 # Components listed explicitly and none of VTK's Qt ones: without components VTK looks for Qt5.

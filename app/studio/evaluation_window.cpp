@@ -125,7 +125,8 @@ EvaluationWindow::EvaluationWindow(QWidget* parent) : QWidget(parent, Qt::Window
     split->setStretchFactor(1, 1);
     split->setSizes({430, 200});
 
-    auto* note = new QLabel(tr("Metrics on data normalised as the decomposition normalises it (METHOD.md section 8). "
+    auto* note = new QLabel(tr("Errors on data centred and scaled so that the longest side of the bounding box is 1; each "
+                               "reproduced frame is placed at the centroid of the frame it reproduces. "
                                "For sets of poses rather than sequences, STED_t has no meaning."),
                             this);
     note->setWordWrap(true);

@@ -1,5 +1,5 @@
 #pragma once
-// The held-out protocol (METHOD.md section 8, the paper's figure 13) for a list of K on both
+// The held-out protocol (docs/method.md section 8, the paper's figure 13) for a list of K on both
 // methods, in the background: a table that fills row by row and two plots, E_rms and STED
 // against K, one curve per method.
 #include <QWidget>

@@ -1,6 +1,6 @@
 #pragma once
 // What has to happen before QApplication exists for VTK to render inside a QOpenGLWidget
-// (shared/docs/QT6-VTK.md, points 1 and 9).
+// (docs/qt6-vtk.md, points 1 and 9).
 
 namespace studio {
 

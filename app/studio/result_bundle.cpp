@@ -50,7 +50,7 @@ std::shared_ptr<const ResultBundle> analyseResult(std::shared_ptr<const sdg::Dec
     }
 
     if (compare) {
-        // Metrics in the space the decomposition worked in (METHOD.md section 8).
+        // Metrics in the space the decomposition worked in (docs/method.md section 8).
         bundle->ermsPerFrame = sdg::ermsPerFrame(prepared.frames, reconstructedNormalised);
         bundle->stedSpatialPerFrame = sdg::stedSpatialPerFrame(prepared.frames, reconstructedNormalised, d.faces);
     }

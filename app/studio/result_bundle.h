@@ -19,7 +19,7 @@ struct ResultBundle {
     std::vector<sdg::Positions> reconstruction;  // per frame by the core's frame rule (input units)
     // Per frame, against the loaded sequence (empty without a matching sequence). E_rms per
     // frame = 1000 ||A_f - A~_f|| / sqrt(3V) and STED_s per frame, both on data normalised as
-    // the decomposition normalised it (METHOD.md section 8).
+    // the decomposition normalised it (docs/method.md section 8).
     std::vector<double> ermsPerFrame;
     std::vector<double> stedSpatialPerFrame;
     std::vector<Eigen::VectorXd> magnitudes;  // per component: ||c_i^(k)|| per element

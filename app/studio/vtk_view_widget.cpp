@@ -181,7 +181,7 @@ void VtkViewWidget::onRenderWindowEvent(vtkObject*, unsigned long eventId, void*
     switch (eventId) {
         case vtkCommand::WindowMakeCurrentEvent:
             // Not QOpenGLWidget::makeCurrent(): that would also bind the widget's framebuffer
-            // behind VTK's back (QT6-VTK.md, point 3).
+            // behind VTK's back (docs/qt6-vtk.md, point 3).
             if (context && context->surface()) context->makeCurrent(context->surface());
             break;
         case vtkCommand::WindowIsCurrentEvent:

@@ -1,6 +1,6 @@
 #pragma once
 // A VTK 9.1 render window inside a Qt6 QOpenGLWidget through vtkGenericOpenGLRenderWindow,
-// exactly as shared/docs/QT6-VTK.md describes (VTK's own Qt widget is Qt5-only on Debian 12).
+// exactly as docs/qt6-vtk.md describes (VTK's own Qt widget is Qt5-only on Debian 12).
 // It shows one triangle mesh whose connectivity is set once and whose positions are updated in
 // place (vtkPoints::Modified, no new pipeline), optionally coloured by per-triangle or per-vertex
 // scalars through a grey-to-blue lookup table with a scalar bar.

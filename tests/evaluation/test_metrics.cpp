@@ -1,4 +1,4 @@
-// E_rms, KG and STED (METHOD.md section 8): reference values of the authors' STED tool and
+// E_rms, KG and STED (docs/method.md section 8): reference values of the authors' STED tool and
 // hand-computable cases.
 #include <catch2/catch.hpp>
 

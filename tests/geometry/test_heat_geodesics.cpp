@@ -1,4 +1,4 @@
-// Heat method geodesics (METHOD.md section 6) against exact distances on a sphere and a plane,
+// Heat method geodesics (docs/method.md section 6) against exact distances on a sphere and a plane,
 // and against the reference SPLOCS distances on splocs-cyl5k.
 #include <catch2/catch.hpp>
 
@@ -199,7 +199,7 @@ TEST_CASE("open plane: distances match the Euclidean distance, averaged boundary
     INFO("mean relative error m = 1 " << error);
     CHECK(error < 0.03);
 
-    // m = 10 smooths a lot; Neumann-only bends the distance near the boundary (METHOD.md 6).
+    // m = 10 smooths a lot; Neumann-only bends the distance near the boundary (docs/method.md 6).
     HeatGeodesicsOptions averaged, neumann;
     averaged.timeFactor = neumann.timeFactor = 10;
     neumann.averageBoundaryConditions = false;

@@ -1,4 +1,4 @@
-// Reference-mesh checks and connectivity helpers (METHOD.md section 2).
+// Reference-mesh checks and connectivity helpers (docs/method.md section 2).
 #include <catch2/catch.hpp>
 
 #include <limits>

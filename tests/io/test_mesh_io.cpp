@@ -1,4 +1,4 @@
-// Strict OBJ/OFF/PLY readers and atomic writers (METHOD.md section 2).
+// Strict OBJ/OFF/PLY readers and atomic writers (docs/method.md section 2).
 #include <catch2/catch.hpp>
 
 #include <cmath>

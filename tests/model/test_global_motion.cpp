@@ -1,4 +1,4 @@
-// Global motion (METHOD.md section 9): the paper's stated limitation, a sequence that rotates
+// Global motion (docs/method.md section 9): the paper's stated limitation, a sequence that rotates
 // as a whole, handled by removing each frame's rigid motion and re-applying it.
 #include <catch2/catch.hpp>
 

@@ -59,16 +59,22 @@ VertexTargets targetsFrom(const Positions& poseNormalised, const std::vector<int
     return t;
 }
 
+// The Reference placement of FitPlacement: DG poses centred on the reference, vertex poses as they are.
+Positions placed(const PoseModel& model, const Eigen::VectorXd& w) {
+    const Decomposition& d = model.decomposition();
+    return d.method() == Method::DeformationGradient ? model.poseNormalised(w, &d.reference) : model.poseNormalised(w);
+}
+
 // Max |J - J_fd| / max |J| over the targets' rows, J_fd from PoseModel::poseNormalised.
 double jacobianError(const Decomposition& d, const Eigen::VectorXd& w, JacobianMode mode) {
     const PoseModel model(d);
     WeightFit fit(model);
     const std::vector<int> vertices = randomVertices(20, static_cast<int>(d.reference.rows()), 7);
-    fit.setTargets(targetsFrom(model.poseNormalised(w), vertices), FitPlacement::Reference, mode);
+    fit.setTargets(targetsFrom(placed(model, w), vertices), FitPlacement::Reference, mode);
     Eigen::MatrixXd jacobian;
     const Positions x = fit.targetPositions(w, &jacobian);
     // The positions themselves are PoseModel's.
-    const Positions pose = model.poseNormalised(w);
+    const Positions pose = placed(model, w);
     for (size_t i = 0; i < vertices.size(); ++i)
         CHECK((x.row(static_cast<int>(i)) - pose.row(vertices[i])).norm() < 1e-12);
     const double h = 1e-5;
@@ -77,7 +83,7 @@ double jacobianError(const Decomposition& d, const Eigen::VectorXd& w, JacobianM
         Eigen::VectorXd plus = w, minus = w;
         plus(k) += h;
         minus(k) -= h;
-        const Positions a = model.poseNormalised(plus), b = model.poseNormalised(minus);
+        const Positions a = placed(model, plus), b = placed(model, minus);
         for (size_t i = 0; i < vertices.size(); ++i)
             numeric.block<3, 1>(3 * static_cast<int>(i), k) =
                 (a.row(vertices[i]) - b.row(vertices[i])).transpose() / (2 * h);
@@ -124,7 +130,7 @@ TEST_CASE("20 pinned vertices of a training frame's pose give back its whole pos
         WeightFit fit(model);
         const int f = d.frameCount() / 2;
         const Eigen::VectorXd planted = d.solution.weights.row(f).transpose();
-        const Positions truth = model.poseNormalised(planted);
+        const Positions truth = placed(model, planted);
         fit.setTargets(targetsFrom(truth, randomVertices(20, static_cast<int>(d.reference.rows()), 11)));
         // The 60 coordinates determine all K weights (else no fit could recover them).
         Eigen::MatrixXd jacobian;
@@ -132,7 +138,7 @@ TEST_CASE("20 pinned vertices of a training frame's pose give back its whole pos
         REQUIRE(Eigen::FullPivLU<Eigen::MatrixXd>(jacobian).rank() == d.componentCount());
         const WeightFitResult r = fit.solve(Eigen::VectorXd::Zero(d.componentCount()));
         INFO("iterations " << r.iterations << ", objective " << r.startObjective << " -> " << r.objective);
-        CHECK((model.poseNormalised(r.weights) - truth).rowwise().norm().maxCoeff() < 1e-6 * diagonal(truth));
+        CHECK((placed(model, r.weights) - truth).rowwise().norm().maxCoeff() < 1e-6 * diagonal(truth));
         CHECK(r.objective <= r.startObjective);
         // Input units: the same targets through the normalisation give the same weights.
         VertexTargets input = targetsFrom(d.normalization.toInput(truth), randomVertices(20, static_cast<int>(d.reference.rows()), 11));
@@ -140,7 +146,7 @@ TEST_CASE("20 pinned vertices of a training frame's pose give back its whole pos
         fit.setTargets(input);
         const WeightFitResult again = fit.solve(Eigen::VectorXd::Zero(d.componentCount()));
         CHECK((again.weights - r.weights).cwiseAbs().maxCoeff() < 1e-6);
-        CHECK((fit.pose(again.weights) - model.pose(again.weights)).rowwise().norm().maxCoeff() < 1e-9 * diagonal(truth) * d.normalization.scale);
+        CHECK((fit.pose(again.weights) - d.normalization.toInput(placed(model, again.weights))).rowwise().norm().maxCoeff() < 1e-9 * diagonal(truth) * d.normalization.scale);
         // Rank-one updates (drags) reach the same pose, the exact Jacobian only where a step fails.
         fit.setTargets(targetsFrom(truth, randomVertices(20, static_cast<int>(d.reference.rows()), 11)), FitPlacement::Reference,
                        JacobianMode::Adjoint);
@@ -149,7 +155,7 @@ TEST_CASE("20 pinned vertices of a training frame's pose give back its whole pos
         drag.maxIterations = 500;
         const WeightFitResult broyden = fit.solve(Eigen::VectorXd::Zero(d.componentCount()), drag);
         INFO("rank-one updates: " << broyden.iterations << " exact Jacobians, objective " << broyden.objective);
-        CHECK((model.poseNormalised(broyden.weights) - truth).rowwise().norm().maxCoeff() < 1e-6 * diagonal(truth));
+        CHECK((placed(model, broyden.weights) - truth).rowwise().norm().maxCoeff() < 1e-6 * diagonal(truth));
     }
 }
 
@@ -161,7 +167,7 @@ TEST_CASE("bounds are respected and the fit never raises the objective from its 
         const PoseModel model(d);
         WeightFit fit(model);
         // Targets no weights reach exactly: another frame's pose, moved.
-        Positions goal = model.poseNormalised(d.solution.weights.row(3).transpose());
+        Positions goal = placed(model, d.solution.weights.row(3).transpose());
         goal.col(1).array() += 0.02 * goal.col(0).array().square();
         const std::vector<int> vertices = randomVertices(8, static_cast<int>(d.reference.rows()), 5);
         fit.setTargets(targetsFrom(goal, vertices));
@@ -233,7 +239,7 @@ TEST_CASE("a dead component keeps its weight", "[weightfit]") {
     d.solution.components.row(2).setZero();
     const PoseModel model(d);
     WeightFit fit(model);
-    const Positions goal = model.poseNormalised(d.solution.weights.row(5).transpose());
+    const Positions goal = placed(model, d.solution.weights.row(5).transpose());
     fit.setTargets(targetsFrom(goal, randomVertices(20, static_cast<int>(d.reference.rows()), 3)));
     Eigen::VectorXd start = Eigen::VectorXd::Zero(d.componentCount());
     start(2) = 0.7;

@@ -64,7 +64,7 @@ TEST_CASE("compat vertex mode reproduces the reference objective trace on splocs
 }
 
 TEST_CASE("the zero rest row stays in X: it sets the 1/std scale", "[splocs]") {
-    // METHOD.md: 25.2194 with frame 0's zero row, 24.9022 without.
+    // docs/method.md: 25.2194 with frame 0's zero row, 24.9022 without.
     const MeshSequence& seq = cylinder();
     Eigen::MatrixXd X(seq.frameCount(), 3 * seq.vertexCount());
     for (int f = 0; f < seq.frameCount(); ++f) {

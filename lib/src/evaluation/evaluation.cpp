@@ -1,4 +1,4 @@
-// The held-out protocol of the paper (section 4.4) as METHOD.md section 8 fixes it.
+// The held-out protocol of the paper (section 4.4) as docs/method.md section 8 fixes it.
 #include "sparsedg/evaluation/evaluation.h"
 
 #include <chrono>

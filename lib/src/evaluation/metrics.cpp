@@ -1,7 +1,7 @@
-// Reconstruction error metrics (METHOD.md section 8).
+// Reconstruction error metrics (docs/method.md section 8).
 //
 // STED follows the authors' command-line tool; the variant below was pinned against the values it
-// prints (shared/reference/sted/expected.json, agreement better than 2e-10 relative):
+// prints (data/sted/expected.json, agreement better than 2e-10 relative):
 // - spatial: per frame and vertex v, the edges with at least one end point in the closed 1-ring
 //   {v} + N(v) (not only the edges among ring vertices, not only the star of v); the population
 //   standard deviation of ed_e = (l_e - l~_e) / l_e weighted by the original length l_e, with

@@ -59,7 +59,7 @@ PolarDecomposition polarDecomposition(const Eigen::Matrix3d& gradient, const Eig
     PolarDecomposition result;
     result.rotation = a * flip.asDiagonal() * b.transpose();
     const Eigen::Matrix3d s = b * svd.singularValues().cwiseProduct(flip).asDiagonal() * b.transpose();
-    // J n = 0 makes S singular; adding n n^T maps the reference to P = I (METHOD.md section 4).
+    // J n = 0 makes S singular; adding n n^T maps the reference to P = I (docs/method.md section 4).
     result.stretch = 0.5 * (s + s.transpose()) + normal * normal.transpose();
     return result;
 }

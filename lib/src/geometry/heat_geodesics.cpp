@@ -1,4 +1,4 @@
-// Heat method geodesics (METHOD.md section 6): factor once, then three back-substitutions per
+// Heat method geodesics (docs/method.md section 6): factor once, then three back-substitutions per
 // source (Neumann heat, Dirichlet heat on open meshes, Poisson).
 #include "sparsedg/geometry/heat_geodesics.h"
 

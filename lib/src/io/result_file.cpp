@@ -21,7 +21,7 @@
 //     solver_compat     int32    0/1, reference-compatibility solver steps
 //     align             int32    0/1, rigid alignment before normalising
 //     heat_time_factor  float64  m of the heat method
-//     global_motion     string   "auto" | "on" | "off", the setting (METHOD.md section 9)
+//     global_motion     string   "auto" | "on" | "off", the setting (docs/method.md section 9)
 //     rotation_lifting  string   "auto" | "on" | "off", the setting
 //     stretch           string   "linear" | "log", stretch representation of the features
 //     lambda_scaling         string "none", "sqrt" or "linear": lambda per block of b numbers

@@ -1,4 +1,4 @@
-// The decomposition pipeline, METHOD.md section 1: pre-process, geodesics, features, SPLOCS.
+// The decomposition pipeline, docs/method.md section 1: pre-process, geodesics, features, SPLOCS.
 #include "sparsedg/model/decomposition.h"
 
 #include <omp.h>

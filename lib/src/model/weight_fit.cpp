@@ -646,6 +646,7 @@ Positions WeightFit::pose(const Eigen::VectorXd& weights) const {
         if (m.cachedWeights.size() == weights.size() && m.cachedWeights == weights && !m.cachedGradients.empty())
             return m.d.normalization.toInput(m.reconstructor->fromGradients(m.cachedGradients, m.d.reference));
     }
+    if (m.reconstructor) return m.d.normalization.toInput(m.model.poseNormalised(weights, &m.d.reference));
     return m.model.pose(weights);
 }
 

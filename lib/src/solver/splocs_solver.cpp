@@ -1,4 +1,4 @@
-// SPLOCS (Neumann et al. 2013) for block size b, METHOD.md section 5.
+// SPLOCS (Neumann et al. 2013) for block size b, docs/method.md section 5.
 //
 // Layout: X is F x (b N), row = frame, b consecutive columns per element. C, U are K x (b N).
 // The compat mode follows the reference implementation's steps (including the NaN of its shrink

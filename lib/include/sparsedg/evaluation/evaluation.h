@@ -1,5 +1,5 @@
 #pragma once
-// The paper's held-out protocol (section 4.4, METHOD.md section 8): train on frames 0, n, 2n, ...,
+// The paper's held-out protocol (section 4.4, docs/method.md section 8): train on frames 0, n, 2n, ...,
 // fit the other frames, report E_rms, KG and STED per method and K.
 #include <functional>
 #include <string>

@@ -1,5 +1,5 @@
 #pragma once
-// Reconstruction error metrics (METHOD.md section 8).
+// Reconstruction error metrics (docs/method.md section 8).
 #include <vector>
 
 #include "sparsedg/core/mesh.h"

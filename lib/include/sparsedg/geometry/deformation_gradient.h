@@ -1,5 +1,5 @@
 #pragma once
-// Per-triangle deformation gradients and their 9-number features q = [u; p] (METHOD.md section 4).
+// Per-triangle deformation gradients and their 9-number features q = [u; p] (docs/method.md section 4).
 #include <Eigen/Core>
 #include <Eigen/StdVector>
 #include <vector>

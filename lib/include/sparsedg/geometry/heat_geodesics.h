@@ -1,5 +1,5 @@
 #pragma once
-// Geodesic distances by the heat method (Crane, Weischedel, Wardetzky 2013), METHOD.md section 6.
+// Geodesic distances by the heat method (Crane, Weischedel, Wardetzky 2013), docs/method.md section 6.
 // The matrices are factored once in the constructor; each source then costs a few
 // back-substitutions, and results are cached per source.
 #include <Eigen/Core>

@@ -1,5 +1,5 @@
 #pragma once
-// Checks on the reference mesh and connectivity helpers (METHOD.md section 2).
+// Checks on the reference mesh and connectivity helpers (docs/method.md section 2).
 #include <string>
 #include <vector>
 

@@ -1,5 +1,5 @@
 #pragma once
-// Pre-processing (METHOD.md section 3): rigid alignment and unit-box normalisation.
+// Pre-processing (docs/method.md section 3): rigid alignment and unit-box normalisation.
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <vector>

@@ -1,5 +1,5 @@
 #pragma once
-// Rotation log and exp in the paper's basis (METHOD.md section 4):
+// Rotation log and exp in the paper's basis (docs/method.md section 4):
 // u = ((log U)_01, (log U)_02, (log U)_12); with the axis-angle vector w, u = (-w_z, w_y, -w_x).
 #include <Eigen/Core>
 

@@ -1,5 +1,5 @@
 #pragma once
-// Consistent rotation vectors (METHOD.md section 9). The principal log of a rotation jumps at
+// Consistent rotation vectors (docs/method.md section 9). The principal log of a rotation jumps at
 // pi, so blending log-rotations breaks for limbs that turn more than half a turn. A rotation
 // vector u = theta a stands for the same rotation as (theta + 2 pi k) a for every k; this picks,
 // per triangle and frame, the k that agrees with the triangle's neighbours and with its own

@@ -1,5 +1,5 @@
 #pragma once
-// The whole decomposition pipeline (METHOD.md section 1) and its result.
+// The whole decomposition pipeline (docs/method.md section 1) and its result.
 #include <Eigen/Core>
 #include <string>
 #include <vector>
@@ -44,7 +44,7 @@ struct DecompositionSettings {
     double heatTimeFactor = 1.0;  // m of the heat method (compat mode uses 10)
     bool align = false;           // rigid alignment of every frame onto frame 0, motion discarded
     int threads = 0;              // 0 = all cores
-    // Beyond the paper (METHOD.md section 9; setPaperMode() restores the paper's behaviour).
+    // Beyond the paper (docs/method.md section 9; setPaperMode() restores the paper's behaviour).
     // Defaults chosen from measurements on dembones-bone and ict-facehead (README).
     // remove each frame's rigid motion before the features, keep it, re-apply it to frames.
     // Auto = on for deformation gradients when some frame moves rigidly by more than 5 degrees or

@@ -22,7 +22,7 @@ public:
     Positions pose(const Eigen::VectorXd& weights) const;
     // The same in the decomposition's (normalised, aligned) space. With a centroid target (same
     // space), each connected component is translated to the target's centroid instead
-    // (reproducing a frame: METHOD.md 7, 8).
+    // (reproducing a frame: docs/method.md 7, 8).
     Positions poseNormalised(const Eigen::VectorXd& weights, const Positions* centroidTarget = nullptr) const;
     // Frame f from its own weights by the frame rule (model/frame_reproduction.h), without the
     // sequence: input units, and the input placement when frame motions were stored.
@@ -33,7 +33,7 @@ public:
     // Features of a frame given in the decomposition's space (vertex displacement or q).
     Eigen::RowVectorXd featuresOfFrame(const Positions& frameNormalised) const;
     // Weights of an unseen frame (decomposition space): unconstrained ridge least squares in the
-    // solver's scaled feature space (METHOD.md 8).
+    // solver's scaled feature space (docs/method.md 8).
     Eigen::VectorXd fitWeights(const Positions& frameNormalised, double ridge = 1e-5) const;
 
     const Decomposition& decomposition() const;

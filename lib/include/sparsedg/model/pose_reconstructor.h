@@ -1,5 +1,5 @@
 #pragma once
-// Vertex positions from per-triangle deformation gradients (METHOD.md section 7):
+// Vertex positions from per-triangle deformation gradients (docs/method.md section 7):
 // min_x sum_f A_f ||grad_f x - J_f||_F^2, the normal matrix is the positive cotan Laplacian,
 // one vertex per connected component is fixed; factored once, one solve per pose.
 #include <Eigen/Core>

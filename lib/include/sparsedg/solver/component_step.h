@@ -1,6 +1,6 @@
 #pragma once
 // The component (C) update of SPLOCS: ADMM on min_C 1/2 ||s X - W C||^2 + sum_ki Lambda_ki ||c_i^(k)||
-// (METHOD.md section 5), the data scaled by s = 1/std(X). One stage of SplocsSolver
+// (docs/method.md section 5), the data scaled by s = 1/std(X). One stage of SplocsSolver
 // (splocs_stages.h).
 //
 // ADMM steps: C = (W^T W + rho I)^-1 (W^T X + rho (Z - U)), Z = shrink(C + U, Lambda/rho),

@@ -1,5 +1,5 @@
 #pragma once
-// The SPLOCS solver (Neumann et al. 2013), METHOD.md section 5, for any block size
+// The SPLOCS solver (Neumann et al. 2013), docs/method.md section 5, for any block size
 // (3: vertex displacements, 9: deformation-gradient features).
 #include <Eigen/Core>
 #include <functional>

@@ -23,8 +23,15 @@ std::vector<EvaluationRow> evaluateHeldOut(const MeshSequence& sequence, const E
                                            const ProgressCallback& progress,
                                            const std::function<void(const EvaluationRow&)>& onRow) {
     if (settings.trainEvery < 1) throw ParameterError("--train-every must be at least 1 (1: all frames train and are measured)");
-    // Alignment and normalisation once on the whole sequence, before the split.
+    // Alignment and normalisation once on the whole sequence, before the split. The removed
+    // motion is the same for both methods (the base settings decide whether there is any), but
+    // its fit is the dominant part's for deformation gradients only: vertex displacements are
+    // not rotation-invariant, vertex SPLOCS aligns by the whole mesh (as --align).
     const PreparedSequence all = prepareSequence(sequence, settings.base);
+    DecompositionSettings wholeFit = settings.base;
+    wholeFit.globalMotionFit = RigidMotionFit::Whole;
+    const bool sameForVertex = settings.base.globalMotionFit == RigidMotionFit::Whole;
+    const PreparedSequence allWhole = sameForVertex ? PreparedSequence() : prepareSequence(sequence, wholeFit);
     std::vector<int> train, test;
     const int frameCount = static_cast<int>(all.frames.size());
     for (int f = 0; f < frameCount; ++f) (f % settings.trainEvery == 0 ? train : test).push_back(f);
@@ -33,14 +40,14 @@ std::vector<EvaluationRow> evaluateHeldOut(const MeshSequence& sequence, const E
                                            "th frame of " + std::to_string(all.frames.size()) + " gives " +
                                            std::to_string(train.size()));
     if (test.empty()) throw InputError("no frames left to test on");
-    const PreparedSequence training = selectFrames(all, train);
-    // Errors are measured where the decomposition's frames live: aligned with --align, in the
-    // input placement (normalised units) when global motion is re-applied.
-    std::vector<Positions> originals;
-    for (int f : test) originals.push_back(all.toInputPlacement(f, all.frames[f]));
-
     std::vector<EvaluationRow> rows;
     for (Method method : settings.methods) {
+        const PreparedSequence& prepared = method == Method::Vertex && !sameForVertex ? allWhole : all;
+        const PreparedSequence training = selectFrames(prepared, train);
+        // Errors are measured where the decomposition's frames live: aligned with --align, in the
+        // input placement (normalised units) when global motion is re-applied.
+        std::vector<Positions> originals;
+        for (int f : test) originals.push_back(prepared.toInputPlacement(f, prepared.frames[f]));
         for (int K : settings.componentCounts) {
             DecompositionSettings s = settings.base;
             s.method = method;
@@ -60,18 +67,18 @@ std::vector<EvaluationRow> evaluateHeldOut(const MeshSequence& sequence, const E
             std::vector<Positions> reconstructed;
             for (int f : test) {
                 // Both methods are translated to the centroid of the frame they reproduce.
-                const Positions& frame = all.frames[f];
+                const Positions& frame = prepared.frames[f];
                 Eigen::VectorXd w = model.fitWeights(frame);
                 if (settings.fit == HeldOutFit::Vertex) {
                     // From the feature-space fit, minimising the centred error measured below.
                     vertexFit.setWholeFrame(frame);
                     w = vertexFit.solve(w, fitOptions).weights;
                 }
-                reconstructed.push_back(all.toInputPlacement(f, model.poseNormalised(w, &frame)));
+                reconstructed.push_back(prepared.toInputPlacement(f, model.poseNormalised(w, &frame)));
             }
             row.erms = ermsError(originals, reconstructed);
             row.kg = kgError(originals, reconstructed);
-            const StedResult st = sted(originals, reconstructed, all.faces);
+            const StedResult st = sted(originals, reconstructed, prepared.faces);
             row.sted = st.sted;
             row.stedSpatial = st.spatial;
             row.stedTemporal = st.temporal;

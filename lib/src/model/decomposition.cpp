@@ -126,7 +126,9 @@ PreparedSequence prepareSequence(const MeshSequence& sequence, const Decompositi
     const bool motionWanted = settings.usesGlobalMotion();
     if (settings.align || motionWanted) {
         prepared.frameMotions.resize(F);
-        const bool robust = motionWanted && settings.globalMotionFit == RigidMotionFit::DominantPart;
+        // Vertex displacements are not rotation-invariant: vertex SPLOCS keeps the whole-mesh fit.
+        const bool robust = motionWanted && settings.globalMotionFit == RigidMotionFit::DominantPart &&
+                            settings.method == Method::DeformationGradient;
         const Positions& reference = sequence.frames[0];
         for (int f = 0; f < F; ++f) {
             const Positions& frame = sequence.frames[f];

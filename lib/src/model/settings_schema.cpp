@@ -402,7 +402,8 @@ std::vector<Setting> buildSchema() {
         row<&S::globalMotionFit>("globalMotionFit").stored("global_motion_fit").olderFilesMean("whole")
             .cli("--global-motion-fit").label("Motion removed", kBeyond)
             .help("the rigid motion global motion removes: that of the largest rigid part (dominant) or the "
-                  "whole mesh's least-squares fit (whole); --align always fits the whole mesh"),
+                  "whole mesh's least-squares fit (whole); deformation gradients only: --align and vertex SPLOCS "
+                  "always fit the whole mesh"),
         row<&S::rotationLifting>("rotationLifting").stored("rotation_lifting").cli("--rotation-lifting")
             .label("Rotations past 180°", kBeyond)
             .help("consistent rotation vectors for limbs that turn past half a turn (auto: when a rotation exceeds "

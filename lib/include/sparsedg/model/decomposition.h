@@ -52,7 +52,8 @@ struct DecompositionSettings {
     Toggle globalMotion = Toggle::Auto;
     // The motion global motion removes. Whole-mesh Kabsch puts a rotation into every triangle of
     // an articulated body (the best fit compromises between trunk and limbs); the dominant part's
-    // motion leaves the trunk still and the limbs local. `align` always uses whole-mesh Kabsch.
+    // motion leaves the trunk still and the limbs local. Deformation gradients only: `align` and
+    // vertex SPLOCS (whose displacements are not rotation-invariant) use whole-mesh Kabsch.
     RigidMotionFit globalMotionFit = RigidMotionFit::DominantPart;
     // Consistent rotation vectors over triangles and time. Auto = when a rotation exceeds 0.9 pi.
     Toggle rotationLifting = Toggle::Auto;

@@ -1,4 +1,4 @@
-# One Catch2 executable per test file, in folders that mirror lib/src's layers
+# One Catch2 executable per test file, in folders that mirror the core library's layers
 # (tests/<layer>/test_<concept>.cpp; tests/cli for the command-line tool), registered with CTest.
 find_package(Catch2 2.13 REQUIRED)
 include(Catch)

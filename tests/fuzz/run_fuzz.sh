@@ -9,11 +9,17 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 out="${FUZZ_OUT:-/tmp/sparsedg-fuzz}"
 mkdir -p "$out"
 
+# The parser's sources, as the library lists them (its private layout stays in lib/).
+sources=()
+while read -r line; do
+  case "$line" in ''|'#'*) continue ;; esac
+  sources+=("$root/lib/$line")
+done < "$root/lib/frame_parser_sources.txt"
+
 clang++ -std=c++17 -g -O1 -fno-omit-frame-pointer \
   -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined \
   -I"$root/lib/include" -I/usr/include/eigen3 \
-  "$root/tests/fuzz/fuzz_frame_parser.cpp" "$root/lib/src/io/mesh_io.cpp" "$root/lib/src/io/atomic_file.cpp" \
-  "$root/lib/src/core/progress.cpp" \
+  "$root/tests/fuzz/fuzz_frame_parser.cpp" "${sources[@]}" \
   -o "$out/fuzz_frame_parser"
 
 rm -rf "$out/corpus"

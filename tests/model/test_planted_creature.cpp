@@ -212,8 +212,8 @@ TEST_CASE("planted creature, K = joints: which part each component moves and wha
     // Where deformation gradients stand (issue 14): with the edited pose's placement and the
     // dominant part's motion removed they fit the training frames better than vertex SPLOCS, move
     // fewer vertices per component and leave no component dead (measured: E_rms 2.00 against 2.31,
-    // moving 18.2% against 27.3%; before them: 2.70 and 41.4%). Not yet the goal: most DG components still move some vertex
-    // outside their part by 1% of the diagonal (printed above).
+    // moving 18.2% against 27.3%; before them: 2.70 and 41.4%). Not yet the goal: most DG
+    // components still move some vertex outside their part by 1% of the diagonal (printed above).
     CHECK(dgReport.locality.deadCount == 0);
     CHECK(dgReport.erms < vertexReport.erms);
     CHECK(dgReport.locality.meanMovingShare < vertexReport.locality.meanMovingShare);

@@ -74,8 +74,7 @@ TEST_CASE("cli fit: a held-out frame, handles, and bad input", "[cli][fit]") {
     }
 
     SECTION("--handles: three handles on frame 5's pose are met") {
-        // fit --handles works in the Reference placement of FitPlacement (centred on the reference).
-        const Positions goal = d.normalization.toInput(PoseModel(d).poseNormalised(d.solution.weights.row(5).transpose(), &d.reference));
+        const Positions goal = PoseModel(d).pose(d.solution.weights.row(5).transpose());
         char text[512];
         std::snprintf(text, sizeof text, "# vertex x y z\n%d %.17g %.17g %.17g\n\n%d %.17g %.17g %.17g\n%d %.17g %.17g %.17g\n", 10,
                       goal(10, 0), goal(10, 1), goal(10, 2), 300, goal(300, 0), goal(300, 1), goal(300, 2), 600, goal(600, 0),

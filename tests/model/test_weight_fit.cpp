@@ -59,11 +59,9 @@ VertexTargets targetsFrom(const Positions& poseNormalised, const std::vector<int
     return t;
 }
 
-// The Reference placement of FitPlacement: DG poses centred on the reference, vertex poses as they are.
-Positions placed(const PoseModel& model, const Eigen::VectorXd& w) {
-    const Decomposition& d = model.decomposition();
-    return d.method() == Method::DeformationGradient ? model.poseNormalised(w, &d.reference) : model.poseNormalised(w);
-}
+// The Reference placement of FitPlacement: the edited pose's, PoseModel::poseNormalised without a
+// centroid target (deformation gradients: undeformed regions in place, pose_placement.h).
+Positions placed(const PoseModel& model, const Eigen::VectorXd& w) { return model.poseNormalised(w); }
 
 // Max |J - J_fd| / max |J| over the targets' rows, J_fd from PoseModel::poseNormalised.
 double jacobianError(const Decomposition& d, const Eigen::VectorXd& w, JacobianMode mode) {
@@ -146,7 +144,7 @@ TEST_CASE("20 pinned vertices of a training frame's pose give back its whole pos
         fit.setTargets(input);
         const WeightFitResult again = fit.solve(Eigen::VectorXd::Zero(d.componentCount()));
         CHECK((again.weights - r.weights).cwiseAbs().maxCoeff() < 1e-6);
-        CHECK((fit.pose(again.weights) - d.normalization.toInput(placed(model, again.weights))).rowwise().norm().maxCoeff() < 1e-9 * diagonal(truth) * d.normalization.scale);
+        CHECK((fit.pose(again.weights) - model.pose(again.weights)).rowwise().norm().maxCoeff() < 1e-9 * diagonal(truth) * d.normalization.scale);
         // Rank-one updates (drags) reach the same pose, the exact Jacobian only where a step fails.
         fit.setTargets(targetsFrom(truth, randomVertices(20, static_cast<int>(d.reference.rows()), 11)), FitPlacement::Reference,
                        JacobianMode::Adjoint);

@@ -12,6 +12,7 @@
 #include "sparsedg/geometry/deformation_gradient.h"
 #include "sparsedg/geometry/rotation.h"
 #include "sparsedg/model/pose_model.h"
+#include "sparsedg/model/pose_placement.h"
 #include "sparsedg/model/pose_reconstructor.h"
 
 namespace sdg {
@@ -191,6 +192,7 @@ struct WeightFit::Impl {
     std::vector<int> group;  // free-translation group per target
     int groupCount = 0;
     FitPlacement placement = FitPlacement::Reference;
+    PosePlacement placementRule;  // the edited pose's (PoseModel::pose), for the Reference placement
     bool adjoint = false;
     std::vector<int> sameAs;  // the vertices adjointWeights was prepared for
     // Adjoint mode: column i holds, for triangle i and every target t, h_it (rows 3t..3t+2) with
@@ -343,8 +345,92 @@ struct WeightFit::Impl {
         return q;
     }
 
-    // Target positions (Reference placement) at w, their Jacobian and the decoded gradients.
+    // Target positions at w in the placement asked for, their Jacobian and the decoded gradients.
     Positions evaluate(const Eigen::VectorXd& w, Eigen::MatrixXd* jacobian, Matrix3dList* gradients) const {
+        if (!reconstructor || placement != FitPlacement::Reference) return evaluateCentred(w, jacobian, gradients);
+        Matrix3dList local;
+        Matrix3dList& j = gradients ? *gradients : local;
+        Positions x = evaluateCentred(w, jacobian, &j);
+        anchor(w, j, x, jacobian);
+        return x;
+    }
+
+    // Per-triangle features q_i at w (T x 9).
+    Features featuresAt(const Eigen::VectorXd& w) const {
+        Features q(d.faces.rows(), 9);
+        for (Eigen::Index i = 0; i < d.faces.rows(); ++i) q.row(i) = featuresOf(static_cast<int>(i), w).transpose();
+        return q;
+    }
+
+    // The edited pose's placement (pose_placement.h) on top of the reference-centroid positions:
+    // x_t += t_c with t_c = sum_u a_u (r_u - y_u) / A_c over the connected component c, and its
+    // derivative dt_c/dw_k = sum_u da_u/dw_k (r_u - y_u - t_c) / A_c - sum_u (a_u / A_c) dy_u/dw_k.
+    // The first sum goes through the anchor weights a_u = 1 / (1 + e_u / sigma^2),
+    // e_u = mean over u's triangles of |q_i|^2; the second is one adjoint solve per component
+    // (z_c = L^-1 (a / A_c - 1 / |c|) on c), as the targets' own adjoint weights.
+    void anchor(const Eigen::VectorXd& w, const Matrix3dList& j, Positions& x, Eigen::MatrixXd* jacobian) const {
+        const int V = static_cast<int>(d.reference.rows()), T = static_cast<int>(d.faces.rows());
+        const int C = reconstructor->componentCount(), n = targetCount();
+        const std::vector<int>& component = reconstructor->vertexComponentIds();
+        const Features q = featuresAt(w);
+        const Eigen::VectorXd a = anchorWeights(q, d.faces, V, placementRule);
+        const Positions y = reconstructor->fromGradients(j, d.reference);
+        Eigen::VectorXd total = Eigen::VectorXd::Zero(C);
+        Positions shift = Positions::Zero(C, 3);
+        for (int u = 0; u < V; ++u) {
+            total(component[u]) += a(u);
+            shift.row(component[u]) += a(u) * (d.reference.row(u) - y.row(u));
+        }
+        for (int c = 0; c < C; ++c) shift.row(c) /= total(c);
+        for (int t = 0; t < n; ++t) x.row(t) += shift.row(group[t]);
+        if (!jacobian) return;
+        const double s2 = placementRule.sigma * placementRule.sigma;
+        // m_u = -(a_u^2 / (sigma^2 n_u)) (r_u - y_u - t_c) / A_c, summed per triangle.
+        Positions m(V, 3);
+        for (int u = 0; u < V; ++u) {
+            const int c = component[u], incident = cornerStart[u + 1] - cornerStart[u];
+            m.row(u) = incident == 0 ? Eigen::RowVector3d::Zero().eval()
+                                     : (-(a(u) * a(u)) / (s2 * incident * total(c)) *
+                                        (d.reference.row(u) - y.row(u) - shift.row(c))).eval();
+        }
+        Eigen::MatrixXd z = Eigen::MatrixXd::Zero(V, C);
+        for (int u = 0; u < V; ++u) z(u, component[u]) = a(u) / total(component[u]) - 1.0 / componentSize[component[u]];
+        reconstructor->solveLaplacian(z);
+        Eigen::MatrixXd dshift = Eigen::MatrixXd::Zero(3 * C, K);
+        const StretchRepresentation stretch = d.settings.stretch;
+#pragma omp parallel
+        {
+            Eigen::MatrixXd partial = Eigen::MatrixXd::Zero(3 * C, K);
+            Eigen::Matrix3d decoded;
+            Matrix9d dj;
+#pragma omp for schedule(static)
+            for (int i = 0; i < T; ++i) {
+                const int first = pairStart[i], count = pairStart[i + 1] - first;
+                if (count == 0) continue;
+                const int c = component[d.faces(i, 0)];
+                Eigen::Vector3d mi = Eigen::Vector3d::Zero(), g = Eigen::Vector3d::Zero();
+                for (int corner = 0; corner < 3; ++corner) {
+                    const int v = d.faces(i, corner);
+                    mi += m.row(v).transpose();
+                    g += z(v, c) * reconstructor->weightedGradient(i).row(corner).transpose();
+                }
+                decodeTriangle(q.row(i).data(), stretch, decoded, &dj);
+                const Eigen::Matrix<double, 3, 9> dg = g(0) * dj.middleRows<3>(0) + g(1) * dj.middleRows<3>(3) + g(2) * dj.middleRows<3>(6);
+                for (int p = 0; p < count; ++p) {
+                    const Eigen::Map<const Vector9d> cp(&pairValue[9 * (first + p)]);
+                    const int k = pairComponent[first + p];
+                    partial.block<3, 1>(3 * c, k) += 2.0 * q.row(i).dot(cp.transpose()) * mi - dg * cp;
+                }
+            }
+#pragma omp critical
+            dshift += partial;
+        }
+        for (int t = 0; t < n; ++t) jacobian->middleRows<3>(3 * t) += dshift.middleRows<3>(3 * group[t]);
+    }
+
+    // Target positions with each connected component's centroid on the reference's, their
+    // Jacobian and the decoded gradients.
+    Positions evaluateCentred(const Eigen::VectorXd& w, Eigen::MatrixXd* jacobian, Matrix3dList* gradients) const {
         if (w.size() != K) throw ParameterError("expected " + std::to_string(K) + " weights, got " + std::to_string(w.size()));
         const int n = targetCount();
         Positions x(n, 3);
@@ -643,10 +729,13 @@ Positions WeightFit::pose(const Eigen::VectorXd& weights) const {
     const Impl& m = *impl_;
     if (m.reconstructor) {
         std::lock_guard<std::mutex> lock(m.cacheMutex);
-        if (m.cachedWeights.size() == weights.size() && m.cachedWeights == weights && !m.cachedGradients.empty())
-            return m.d.normalization.toInput(m.reconstructor->fromGradients(m.cachedGradients, m.d.reference));
+        if (m.cachedWeights.size() == weights.size() && m.cachedWeights == weights && !m.cachedGradients.empty()) {
+            Positions y = m.reconstructor->fromGradients(m.cachedGradients, m.d.reference);
+            const Eigen::VectorXd a = anchorWeights(m.featuresAt(weights), m.d.faces, static_cast<int>(y.rows()), m.placementRule);
+            placeOnUndeformedRegions(y, m.d.reference, a, m.reconstructor->vertexComponentIds(), m.reconstructor->componentCount());
+            return m.d.normalization.toInput(y);
+        }
     }
-    if (m.reconstructor) return m.d.normalization.toInput(m.model.poseNormalised(weights, &m.d.reference));
     return m.model.pose(weights);
 }
 

@@ -17,11 +17,9 @@ class PoseModel;
 
 // Where the pose sits while it is compared with the targets.
 enum class FitPlacement {
-    // Deformation-gradient poses with every connected component's centroid on the reference's
-    // (PoseModel::poseNormalised with the reference as centroid target), vertex poses as
-    // reference + displacement. Not yet the studio's edited-pose placement, which keeps the
-    // undeformed regions in place (pose_placement.h): fitting that one needs the derivative of
-    // its anchor weights, left to the direct-manipulation work.
+    // As PoseModel::pose, the studio's edited pose: deformation-gradient poses with their
+    // undeformed regions in place (pose_placement.h; the anchor weights' derivative is in the
+    // Jacobian), vertex poses as reference + displacement.
     Reference,
     // Translated to fit the targets best: per connected component for deformation gradients, as a
     // whole for vertex SPLOCS (what PoseModel::poseNormalised does with a centroid target, so a
@@ -85,7 +83,7 @@ public:
     Positions targetPositions(const Eigen::VectorXd& weights, Eigen::MatrixXd* jacobian = nullptr) const;
     // The objective of `options` at w, with w0 = start.
     double objective(const Eigen::VectorXd& weights, const Eigen::VectorXd& start, const WeightFitOptions& options) const;
-    // The pose of w in input units, Reference placement (above); for deformation
+    // The pose of w in input units, Reference placement (PoseModel::pose); for deformation
     // gradients it reuses the gradients of the last solve's result when w is that result.
     Positions pose(const Eigen::VectorXd& weights) const;
 

@@ -193,6 +193,12 @@ struct WeightFit::Impl {
     int groupCount = 0;
     FitPlacement placement = FitPlacement::Reference;
     PosePlacement placementRule;  // the edited pose's (PoseModel::pose), for the Reference placement
+    // Per-triangle features of the last evaluateCentred (written by its decode loop; the anchor
+    // step reads them instead of forming them again). evaluate() runs on the caller's thread.
+    mutable Features lastFeatures;
+    // The last anchored pose (normalised) and its weights, for pose() after a solve.
+    mutable Eigen::VectorXd anchoredWeights;
+    mutable Positions anchoredPose;
     bool adjoint = false;
     std::vector<int> sameAs;  // the vertices adjointWeights was prepared for
     // Adjoint mode: column i holds, for triangle i and every target t, h_it (rows 3t..3t+2) with
@@ -372,7 +378,7 @@ struct WeightFit::Impl {
         const int V = static_cast<int>(d.reference.rows()), T = static_cast<int>(d.faces.rows());
         const int C = reconstructor->componentCount(), n = targetCount();
         const std::vector<int>& component = reconstructor->vertexComponentIds();
-        const Features q = featuresAt(w);
+        const Features& q = lastFeatures;  // evaluateCentred's, at w
         const Eigen::VectorXd a = anchorWeights(q, d.faces, V, placementRule);
         const Positions y = reconstructor->fromGradients(j, d.reference);
         Eigen::VectorXd total = Eigen::VectorXd::Zero(C);
@@ -383,6 +389,12 @@ struct WeightFit::Impl {
         }
         for (int c = 0; c < C; ++c) shift.row(c) /= total(c);
         for (int t = 0; t < n; ++t) x.row(t) += shift.row(group[t]);
+        {
+            std::lock_guard<std::mutex> lock(cacheMutex);
+            anchoredWeights = w;
+            anchoredPose = y;
+            for (int u = 0; u < V; ++u) anchoredPose.row(u) += shift.row(component[u]);
+        }
         if (!jacobian) return;
         const double s2 = placementRule.sigma * placementRule.sigma;
         // m_u = -(a_u^2 / (sigma^2 n_u)) (r_u - y_u - t_c) / A_c, summed per triangle.
@@ -449,6 +461,7 @@ struct WeightFit::Impl {
         Matrix3dList local;
         Matrix3dList& j = gradients ? *gradients : local;
         j.resize(T);
+        lastFeatures.resize(T, 9);
         if (adjoint) {
             Eigen::VectorXd sum = Eigen::VectorXd::Zero(3 * n);
             Eigen::MatrixXd jac = jacobian ? Eigen::MatrixXd::Zero(3 * n, K) : Eigen::MatrixXd();
@@ -460,7 +473,8 @@ struct WeightFit::Impl {
                 Matrix9d m;
 #pragma omp for schedule(static)
                 for (int i = 0; i < T; ++i) {
-                    decodeTriangle(featuresOf(i, w).data(), stretch, j[i], jacobian ? &m : nullptr);
+                    lastFeatures.row(i) = featuresOf(i, w).transpose();
+                    decodeTriangle(lastFeatures.row(i).data(), stretch, j[i], jacobian ? &m : nullptr);
                     const auto h = adjointWeights.col(i);
                     for (int t = 0; t < n; ++t) partial.segment<3>(3 * t) += j[i] * h.segment<3>(3 * t);
                     if (!jacobian || pairStart[i] == pairStart[i + 1]) continue;
@@ -488,7 +502,8 @@ struct WeightFit::Impl {
 #pragma omp parallel for schedule(static)
         for (int i = 0; i < T; ++i) {
             Matrix9d m;
-            decodeTriangle(featuresOf(i, w).data(), stretch, j[i], jacobian ? &m : nullptr);
+            lastFeatures.row(i) = featuresOf(i, w).transpose();
+            decodeTriangle(lastFeatures.row(i).data(), stretch, j[i], jacobian ? &m : nullptr);
             if (jacobian && pairStart[i + 1] > pairStart[i]) {
                 const int first = pairStart[i], count = pairStart[i + 1] - first;
                 Eigen::Map<Eigen::Matrix<double, 9, Eigen::Dynamic>>(&dj[9 * first], 9, count).noalias() =
@@ -729,6 +744,9 @@ Positions WeightFit::pose(const Eigen::VectorXd& weights) const {
     const Impl& m = *impl_;
     if (m.reconstructor) {
         std::lock_guard<std::mutex> lock(m.cacheMutex);
+        if (m.placement == FitPlacement::Reference && m.anchoredWeights.size() == weights.size() &&
+            m.anchoredWeights == weights)
+            return m.d.normalization.toInput(m.anchoredPose);
         if (m.cachedWeights.size() == weights.size() && m.cachedWeights == weights && !m.cachedGradients.empty()) {
             Positions y = m.reconstructor->fromGradients(m.cachedGradients, m.d.reference);
             const Eigen::VectorXd a = anchorWeights(m.featuresAt(weights), m.d.faces, static_cast<int>(y.rows()), m.placementRule);

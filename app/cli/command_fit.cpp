@@ -111,14 +111,7 @@ int runFit(int argc, char** argv) {
     const Decomposition d = loadDecomposition(args.positional()[0]);
     const int V = static_cast<int>(d.reference.rows());
     const bool startGiven = args.has("--frame") || args.has("--weights");
-    Eigen::VectorXd w = Eigen::VectorXd::Zero(d.componentCount());
-    if (args.has("--frame")) {
-        const int f = args.integer("--frame", 0);
-        if (f < 0 || f >= d.frameCount())
-            throw ParameterError("--frame " + std::to_string(f) + " is out of range (0.." + std::to_string(d.frameCount() - 1) + ")");
-        w = d.solution.weights.row(f).transpose();
-    }
-    if (args.has("--weights")) applyWeights(args.text("--weights"), w);
+    Eigen::VectorXd w = startWeights(args, d);
     const PoseModel model(d);
     WeightFit fit(model);
     Positions output;

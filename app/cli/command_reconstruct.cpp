@@ -18,8 +18,7 @@ const char* kHelp =
     "  --frame F        start from the weights of frame F (0-based, sorted order); default: all 0\n"
     "  --weights LIST   set component weights, e.g. 0=0.8,3=-0.5 (0-based component indices)\n";
 
-}  // namespace
-
+// "0=0.8,3=-0.5" applied onto w (0-based component indices; ParameterError names a bad pair).
 void applyWeights(const std::string& list, Eigen::VectorXd& w) {
     std::stringstream ss(list);
     std::string item;
@@ -36,6 +35,20 @@ void applyWeights(const std::string& list, Eigen::VectorXd& w) {
     }
 }
 
+}  // namespace
+
+Eigen::VectorXd startWeights(const Arguments& args, const Decomposition& d) {
+    Eigen::VectorXd w = Eigen::VectorXd::Zero(d.componentCount());
+    if (args.has("--frame")) {
+        const int f = args.integer("--frame", 0);
+        if (f < 0 || f >= d.frameCount())
+            throw ParameterError("--frame " + std::to_string(f) + " is out of range (0.." + std::to_string(d.frameCount() - 1) + ")");
+        w = d.solution.weights.row(f).transpose();
+    }
+    if (args.has("--weights")) applyWeights(args.text("--weights"), w);
+    return w;
+}
+
 int runReconstruct(int argc, char** argv) {
     const Arguments args(argc, argv, 2, {"--help"}, {"--output", "--frame", "--weights"},
                          {{"-o", "--output"}, {"-h", "--help"}});
@@ -46,14 +59,7 @@ int runReconstruct(int argc, char** argv) {
     if (args.positional().size() != 1) throw ParameterError("expected one RESULT.h5 (see --help)");
     if (!args.has("--output")) throw ParameterError("the output file is missing: -o POSE.obj");
     const Decomposition d = loadDecomposition(args.positional()[0]);
-    Eigen::VectorXd w = Eigen::VectorXd::Zero(d.componentCount());
-    if (args.has("--frame")) {
-        const int f = args.integer("--frame", 0);
-        if (f < 0 || f >= d.frameCount())
-            throw ParameterError("--frame " + std::to_string(f) + " is out of range (0.." + std::to_string(d.frameCount() - 1) + ")");
-        w = d.solution.weights.row(f).transpose();
-    }
-    if (args.has("--weights")) applyWeights(args.text("--weights"), w);
+    const Eigen::VectorXd w = startWeights(args, d);
     const PoseModel model(d);
     writeObj(args.text("--output"), model.pose(w), d.faces, "pose reconstructed by sparsedg");
     std::printf("wrote %s (%d vertices, %d triangles)\n", args.text("--output").c_str(), static_cast<int>(d.reference.rows()),

@@ -32,7 +32,7 @@ DecompositionSettings parseSettings(const Arguments& args, const std::set<std::s
 // The settings part of `--help`, by group, with every default, without `handledByCommand`.
 std::string settingsHelp(const std::set<std::string>& handledByCommand = {});
 
-// "0=0.8,3=-0.5" applied onto w (0-based component indices; ParameterError names a bad pair).
-void applyWeights(const std::string& list, Eigen::VectorXd& w);
+// The weights of `reconstruct` and `fit`: all 0, frame F's with --frame, then --weights applied.
+Eigen::VectorXd startWeights(const Arguments& args, const Decomposition& d);
 
 }  // namespace sdg::cli

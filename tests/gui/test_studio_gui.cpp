@@ -98,6 +98,18 @@ bool openFolder(MainWindow& window, const QString& folder) {
     return opened.wait(kLong);
 }
 
+// Drags `path` onto the window and drops it, as a file manager does; false if the drag is refused.
+bool dropOnWindow(MainWindow& window, const QString& path) {
+    QMimeData mime;
+    mime.setUrls({QUrl::fromLocalFile(path)});
+    QDragEnterEvent enter(QPoint(100, 100), Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+    QApplication::sendEvent(&window, &enter);
+    if (!enter.isAccepted()) return false;
+    QDropEvent drop(QPointF(100, 100), Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+    QApplication::sendEvent(&window, &drop);
+    return true;
+}
+
 // Decomposes the open sequence through the settings dock and its Decompose button.
 bool decompose(MainWindow& window, int components, int iterations, int methodIndex = 0) {
     SettingsDock* settings = window.settingsDock();
@@ -560,13 +572,7 @@ private slots:
         }
         auto window = newWindow();
         QSignalSpy opened(window.get(), &MainWindow::sequenceOpened);
-        QMimeData mime;
-        mime.setUrls({QUrl::fromLocalFile(file)});
-        QDragEnterEvent enter(QPoint(100, 100), Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
-        QApplication::sendEvent(window.get(), &enter);
-        QVERIFY(enter.isAccepted());
-        QDropEvent drop(QPointF(100, 100), Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
-        QApplication::sendEvent(window.get(), &drop);
+        QVERIFY(dropOnWindow(*window, file));
         QVERIFY(opened.wait(kLong));
         QCOMPARE(window->document()->sequence()->vertexCount(), 5120);
     }
@@ -603,13 +609,7 @@ private slots:
     void dragAndDropFolder() {
         auto window = newWindow();
         QSignalSpy opened(window.get(), &MainWindow::sequenceOpened);
-        QMimeData mime;
-        mime.setUrls({QUrl::fromLocalFile(kExample)});
-        QDragEnterEvent enter(QPoint(100, 100), Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
-        QApplication::sendEvent(window.get(), &enter);
-        QVERIFY(enter.isAccepted());
-        QDropEvent drop(QPointF(100, 100), Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
-        QApplication::sendEvent(window.get(), &drop);
+        QVERIFY(dropOnWindow(*window, kExample));
         QVERIFY(opened.wait(kLong));
         QCOMPARE(QDir(opened.last().value(0).toString()), QDir(kExample));
 

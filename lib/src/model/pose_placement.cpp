@@ -18,19 +18,24 @@ Eigen::VectorXd anchorWeights(const Eigen::Ref<const Eigen::MatrixXd>& q, const 
     return a;
 }
 
-void placeOnUndeformedRegions(Positions& pose, const Positions& reference, const Eigen::VectorXd& a,
-                              const std::vector<int>& vertexComponent, int componentCount) {
-    Eigen::MatrixXd shift = Eigen::MatrixXd::Zero(componentCount, 3);
+Positions undeformedRegionShifts(const Positions& pose, const Positions& reference, const Eigen::VectorXd& a,
+                                 const std::vector<int>& vertexComponent, int componentCount) {
+    Positions shift = Positions::Zero(componentCount, 3);
     Eigen::VectorXd total = Eigen::VectorXd::Zero(componentCount);
     for (Eigen::Index v = 0; v < pose.rows(); ++v) {
         const int c = vertexComponent[static_cast<size_t>(v)];
         shift.row(c) += a(v) * (reference.row(v) - pose.row(v));
         total(c) += a(v);
     }
-    for (Eigen::Index v = 0; v < pose.rows(); ++v) {
-        const int c = vertexComponent[static_cast<size_t>(v)];
-        if (total(c) > 0) pose.row(v) += shift.row(c) / total(c);
-    }
+    for (int c = 0; c < componentCount; ++c)
+        if (total(c) > 0) shift.row(c) /= total(c);
+    return shift;
+}
+
+void placeOnUndeformedRegions(Positions& pose, const Positions& reference, const Eigen::VectorXd& a,
+                              const std::vector<int>& vertexComponent, int componentCount) {
+    const Positions shift = undeformedRegionShifts(pose, reference, a, vertexComponent, componentCount);
+    for (Eigen::Index v = 0; v < pose.rows(); ++v) pose.row(v) += shift.row(vertexComponent[static_cast<size_t>(v)]);
 }
 
 }  // namespace sdg

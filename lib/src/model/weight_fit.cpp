@@ -381,13 +381,7 @@ struct WeightFit::Impl {
         const Features& q = lastFeatures;  // evaluateCentred's, at w
         const Eigen::VectorXd a = anchorWeights(q, d.faces, V, placementRule);
         const Positions y = reconstructor->fromGradients(j, d.reference);
-        Eigen::VectorXd total = Eigen::VectorXd::Zero(C);
-        Positions shift = Positions::Zero(C, 3);
-        for (int u = 0; u < V; ++u) {
-            total(component[u]) += a(u);
-            shift.row(component[u]) += a(u) * (d.reference.row(u) - y.row(u));
-        }
-        for (int c = 0; c < C; ++c) shift.row(c) /= total(c);
+        const Positions shift = undeformedRegionShifts(y, d.reference, a, component, C);
         for (int t = 0; t < n; ++t) x.row(t) += shift.row(group[t]);
         {
             std::lock_guard<std::mutex> lock(cacheMutex);
@@ -397,6 +391,8 @@ struct WeightFit::Impl {
         }
         if (!jacobian) return;
         const double s2 = placementRule.sigma * placementRule.sigma;
+        Eigen::VectorXd total = Eigen::VectorXd::Zero(C);  // A_c
+        for (int u = 0; u < V; ++u) total(component[u]) += a(u);
         // m_u = -(a_u^2 / (sigma^2 n_u)) (r_u - y_u - t_c) / A_c, summed per triangle.
         Positions m(V, 3);
         for (int u = 0; u < V; ++u) {

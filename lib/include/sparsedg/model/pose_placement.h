@@ -29,8 +29,12 @@ struct PosePlacement {
 Eigen::VectorXd anchorWeights(const Eigen::Ref<const Eigen::MatrixXd>& featuresPerTriangle, const Triangles& faces,
                               int vertexCount, const PosePlacement& placement = {});
 
-// Translates each connected component of `pose` (labels from vertexComponents) by the
-// a-weighted mean of reference - pose.
+// Per connected component (labels from vertexComponents), the a-weighted mean of reference - pose
+// (componentCount x 3).
+Positions undeformedRegionShifts(const Positions& pose, const Positions& reference, const Eigen::VectorXd& anchorWeights,
+                                 const std::vector<int>& vertexComponent, int componentCount);
+
+// Translates each connected component of `pose` by its undeformedRegionShifts.
 void placeOnUndeformedRegions(Positions& pose, const Positions& reference, const Eigen::VectorXd& anchorWeights,
                               const std::vector<int>& vertexComponent, int componentCount);
 

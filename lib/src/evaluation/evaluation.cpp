@@ -1,6 +1,7 @@
 // The held-out protocol of the paper (section 4.4) as docs/method.md section 8 fixes it.
 #include "sparsedg/evaluation/evaluation.h"
 
+#include <algorithm>
 #include <chrono>
 
 #include "sparsedg/core/errors.h"
@@ -30,8 +31,11 @@ std::vector<EvaluationRow> evaluateHeldOut(const MeshSequence& sequence, const E
     const PreparedSequence all = prepareSequence(sequence, settings.base);
     DecompositionSettings wholeFit = settings.base;
     wholeFit.globalMotionFit = RigidMotionFit::Whole;
+    const bool hasVertex =
+        std::find(settings.methods.begin(), settings.methods.end(), Method::Vertex) != settings.methods.end();
     const bool sameForVertex = settings.base.globalMotionFit == RigidMotionFit::Whole;
-    const PreparedSequence allWhole = sameForVertex ? PreparedSequence() : prepareSequence(sequence, wholeFit);
+    const PreparedSequence allWhole =
+        hasVertex && !sameForVertex ? prepareSequence(sequence, wholeFit) : PreparedSequence();
     std::vector<int> train, test;
     const int frameCount = static_cast<int>(all.frames.size());
     for (int f = 0; f < frameCount; ++f) (f % settings.trainEvery == 0 ? train : test).push_back(f);

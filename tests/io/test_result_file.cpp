@@ -309,6 +309,37 @@ TEST_CASE("damaged and foreign files give an InputError naming the file", "[resu
 #endif
 }
 
+#ifdef SPARSEDG_TEST_HDF5
+namespace {
+// Overwrites the root attribute "version" of a saved file in place.
+void setFormatVersion(const std::string& path, int version) {
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+    const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    REQUIRE(file >= 0);
+    const hid_t attribute = H5Aopen(file, "version", H5P_DEFAULT);
+    REQUIRE(attribute >= 0);
+    const int32_t value = version;
+    REQUIRE(H5Awrite(attribute, H5T_NATIVE_INT32, &value) >= 0);
+    H5Aclose(attribute);
+    H5Fclose(file);
+}
+}  // namespace
+
+TEST_CASE("files of the previous format version load; newer versions are refused by number", "[result_file]") {
+    test::TempDir dir;
+    const Decomposition d = handBuilt(Method::DeformationGradient, true);
+    const std::string path = dir.file("r.h5");
+    saveDecomposition(path, d);
+    setFormatVersion(path, 1);
+    requireEqual(d, loadDecomposition(path));
+    for (int unreadable : {0, 99}) {
+        setFormatVersion(path, unreadable);
+        CHECK_THAT(inputErrorMessage([&] { loadDecomposition(path); }),
+                   Catch::Contains(path) && Catch::Contains("version " + std::to_string(unreadable)));
+    }
+}
+#endif
+
 TEST_CASE("the reference tool's animation file loads as a sequence", "[result_file][splocs]") {
     const std::string folder = test::dataPath("splocs-cyl5k");
     const MeshSequence s = loadSplocsAnimation(folder + "/reference-tool-files/animation_input.h5");

@@ -1,13 +1,14 @@
 // Decomposition results as one HDF5 file, and the reference SPLOCS tool's HDF5 files.
 //
-// Result file layout, format "sparsedg-result" version 1. Arrays are row-major (C order), so h5py
+// Result file layout, format "sparsedg-result" version 2 (version 1 files still load: version 2 only
+// adds optional groups, each listed below with what its absence means). Arrays are row-major (C order), so h5py
 // returns exactly these shapes. b = 3 numbers per element for method "vertex" (elements E = V
 // vertices), b = 9 for "dg" (elements E = M triangles).
 //
 //   / (root) attributes (from method to lambda_scaling: one per parameter row of the settings
 //   table, model/settings_schema.h, which is what reads and writes them)
 //     format            string   "sparsedg-result"
-//     version           int32    1
+//     version           int32    2 (1 is read too)
 //     method            string   "dg" | "vertex"
 //     K                 int32    number of components
 //     d_min, d_max      float64  support radii (normalised units)
@@ -73,7 +74,9 @@ namespace sdg {
 namespace {
 
 constexpr const char* kFormat = "sparsedg-result";
-constexpr int kVersion = 1;
+constexpr int kVersion = 2;
+// Oldest version this build reads: version 2 added only optional groups, so version 1 files load as-is.
+constexpr int kOldestReadableVersion = 1;
 
 // HDF5 may not be thread-safe in every build; all our calls into it go through one lock.
 std::mutex& hdf5Mutex() {
@@ -495,9 +498,9 @@ Decomposition readDecomposition(const std::string& path) {
     if (!in.hasAttribute("format") || in.stringAttribute("format") != kFormat)
         in.fail(std::string("not a SparseDG result file (root attribute format is not \"") + kFormat + "\")");
     const int version = in.intAttribute("version");
-    if (version != kVersion)
-        in.fail("result file version " + std::to_string(version) + " is not supported (this build reads version " +
-                std::to_string(kVersion) + ")");
+    if (version < kOldestReadableVersion || version > kVersion)
+        in.fail("result file version " + std::to_string(version) + " is not supported (this build reads versions " +
+                std::to_string(kOldestReadableVersion) + " to " + std::to_string(kVersion) + ")");
 
     Decomposition d;
     DecompositionSettings& s = d.settings;

@@ -43,3 +43,22 @@ add_test(NAME "packaging: the .deb has its control fields and files"
                  $<$<BOOL:${SPARSEDG_BUILD_STUDIO}>:studio>)
 set_tests_properties("packaging: install and find_package(SparseDG) from a consumer"
                      "packaging: the .deb has its control fields and files" PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE)
+
+# glTF export (lib/gltf) and its consumers: the Khronos validator (tests/gltf/validator, installed
+# by ./setup.sh with npm ci) and Blender (one at a time: RESOURCE_LOCK blender).
+find_package(TinyGLTF 2.7 REQUIRED CONFIG)
+add_library(sparsedg_gltf_test_support STATIC gltf/gltf_consumers.cpp)
+target_link_libraries(sparsedg_gltf_test_support PUBLIC sparsedg_test_support PRIVATE sparsedg_warnings)
+target_compile_definitions(sparsedg_gltf_test_support PRIVATE SPARSEDG_CLI_PATH="$<TARGET_FILE:sparsedg_cli>")
+file(GLOB GLTF_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gltf/test_*.cpp)
+foreach(src ${GLTF_TEST_SOURCES})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE sparsedg_gltf_test_support sparsedg_gltf TinyGLTF::TinyGLTF sparsedg_warnings)
+  target_compile_definitions(${name} PRIVATE SPARSEDG_GLTF_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}/gltf")
+  set(lock)
+  if(name MATCHES "blender")
+    set(lock RESOURCE_LOCK blender)
+  endif()
+  catch_discover_tests(${name} TEST_PREFIX "${name}: " PROPERTIES TIMEOUT 600 ${lock})
+endforeach()

@@ -3,10 +3,13 @@
 #include <string>
 
 #include "commands.h"
+#include "progress_printer.h"
 #include "sparsedg/core/errors.h"
+#include "sparsedg/gltf/gltf_export.h"
 #include "sparsedg/io/animation_export.h"
 #include "sparsedg/io/mesh_io.h"
 #include "sparsedg/io/result_file.h"
+#include "sparsedg/model/blend_shape_animation.h"
 #include "sparsedg/model/pose_model.h"
 
 namespace sdg::cli {
@@ -15,6 +18,7 @@ namespace {
 
 const char* kHelp =
     "usage: sparsedg export RESULT.h5 -o OUT (--animation | --components [--weight W] | --splocs)\n"
+    "       sparsedg export RESULT.h5 -o OUT.glb|OUT.gltf (--animation | --components) [--fps N]\n"
     "\n"
     "  --animation      the reconstructed animation, one OBJ per frame: OUT/frame_0000.obj, ...\n"
     "  --components     each component applied at weight W (default 1) to the reference:\n"
@@ -22,7 +26,19 @@ const char* kHelp =
     "  --splocs         a components file in the reference SPLOCS tool's layout (OUT is a .h5 file;\n"
     "                   vertex-method results only)\n"
     "All meshes are in the input's units; --animation frames also in the input's placement when the\n"
-    "result stored frame motions (--align or global motion).\n";
+    "result stored frame motions (--align or global motion).\n"
+    "\n"
+    "glTF 2.0 (OUT ending in .glb: one binary file; .gltf: JSON and OUT's stem .bin beside it):\n"
+    "  --components     the rest mesh with one morph target per component (names in\n"
+    "                   mesh.extras.targetNames: Blender's shape keys) and the frames' weights as\n"
+    "                   an animation. Vertex method: the components, exact. Deformation gradients:\n"
+    "                   target = the component's pose at weight 1 minus the rest, a linearisation\n"
+    "                   of the reconstruction; its E_rms against the true frames is printed and\n"
+    "                   stored in asset.extras.sparsedg. A frame's rigid motion (--align or global\n"
+    "                   motion) is the node's translation and rotation animation.\n"
+    "  --animation      the reconstructed frames, exact: one morph target per frame, stepped weights.\n"
+    "  --fps N          the animation's frame rate (default 24: OBJ frames carry none)\n"
+    "Positions and triangles only: normals, UVs, materials and skeletons are not exported.\n";
 
 std::string numbered(const std::string& folder, const char* stem, int i, int count) {
     return (std::filesystem::u8path(folder) / numberedObjName(stem, i, count)).string();
@@ -30,8 +46,30 @@ std::string numbered(const std::string& folder, const char* stem, int i, int cou
 
 }  // namespace
 
+// The glTF export of --components or --animation (gltf/gltf_export.h).
+int exportGltf(const Arguments& args, const Decomposition& d, const std::string& out) {
+    if (args.has("--splocs")) throw ParameterError("--splocs writes an HDF5 file, not glTF: -o OUT.h5");
+    if (args.has("--weight")) throw ParameterError("--weight is for OBJ components; a glTF morph target has weight 1 built in");
+    const double fps = args.number("--fps", kDefaultFramesPerSecond);
+    if (!(fps > 0)) throw ParameterError("--fps must be positive");
+    const PoseModel model(d);
+    ProgressPrinter printer;
+    const BlendShapeAnimation animation = args.has("--animation") ? frameBlendShapes(model, fps, printer.callback())
+                                                                  : componentBlendShapes(model, fps, printer.callback());
+    printer.finishLine();
+    writeGltf(out, animation);
+    std::printf("wrote %s: %d vertices, %d morph targets, %d frames at %g fps%s\n", out.c_str(),
+                static_cast<int>(animation.rest.rows()), animation.targetCount(), animation.frameCount(), fps,
+                animation.motions.empty() ? "" : ", node translation and rotation animated");
+    if (args.has("--components") && d.method() == Method::DeformationGradient)
+        std::printf("linearisation: E_rms %.6f (normalised units) of the morph-target blend against the deformation-"
+                    "gradient reconstruction over %d frames\n",
+                    animation.linearisationErms, animation.frameCount());
+    return 0;
+}
+
 int runExport(int argc, char** argv) {
-    const Arguments args(argc, argv, 2, {"--help", "--animation", "--components", "--splocs"}, {"--output", "--weight"},
+    const Arguments args(argc, argv, 2, {"--help", "--animation", "--components", "--splocs"}, {"--output", "--weight", "--fps"},
                          {{"-o", "--output"}, {"-h", "--help"}});
     if (args.has("--help")) {
         std::fputs(kHelp, stdout);
@@ -43,6 +81,8 @@ int runExport(int argc, char** argv) {
     if (modes != 1) throw ParameterError("choose exactly one of --animation, --components, --splocs");
     const Decomposition d = loadDecomposition(args.positional()[0]);
     const std::string out = args.text("--output");
+    if (isGltfPath(out)) return exportGltf(args, d, out);
+    if (args.has("--fps")) throw ParameterError("--fps is for glTF output (-o OUT.glb or OUT.gltf)");
     if (args.has("--splocs")) {
         saveSplocsComponents(out, d);
         std::printf("wrote %s (%d components)\n", out.c_str(), d.componentCount());

@@ -1,0 +1,28 @@
+#pragma once
+// Writing a BlendShapeAnimation (model/blend_shape_animation.h) as glTF 2.0 through tinygltf: its
+// own library (sparsedg_gltf), so that the core does not depend on tinygltf; the CLI and the
+// studio link it.
+//
+// One mesh (positions and triangles only: no normals, UVs, materials or skeleton), one morph
+// target per blend shape, their names in mesh.extras.targetNames (Blender names shape keys from
+// it), one node. The frames' weights are the animation of the node's "weights" (LINEAR, or STEP
+// for stepped weights) at frame f / framesPerSecond seconds; the per-frame motions, when there are
+// any, are the animation of its "translation" and "rotation". asset.extras.sparsedg holds the
+// description, whether the frames are exact and the linearisation's E_rms.
+// Coordinates are written as they are (input units, glTF's +Y up is not imposed).
+#include <string>
+
+#include "sparsedg/model/blend_shape_animation.h"
+
+namespace sdg {
+
+// The container follows the extension of `path`: ".glb" one binary file; ".gltf" JSON and the
+// buffer in "<stem>.bin" beside it (written first). Each file is written atomically
+// (io/atomic_file.h). Throws ParameterError for another extension, Error naming the file when
+// writing fails.
+void writeGltf(const std::string& path, const BlendShapeAnimation& animation);
+
+// Whether writeGltf takes `path` (".glb" or ".gltf", any case).
+bool isGltfPath(const std::string& path);
+
+}  // namespace sdg

@@ -19,7 +19,11 @@ packages=(
   qt6-base-dev qt6-charts-dev libqt6opengl6-dev libgl-dev libvtk9-dev mpi-default-dev
   xvfb xauth libgl1-mesa-dri
   desktop-file-utils appstream dpkg-dev file
+  libtinygltf-dev blender python3-numpy
 )
+# The glTF tests' Khronos validator runs on Node.js (npm ci, tests/gltf/validator): Debian's nodejs
+# and npm unless some Node.js with npm is already installed.
+command -v npm >/dev/null 2>&1 || packages+=(nodejs npm)
 
 install_missing() {
   local missing=()
@@ -32,6 +36,16 @@ install_missing() {
   [ "$(id -u)" -ne 0 ] && sudo="sudo"
   $sudo apt-get update -qq
   DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
+}
+
+# The glTF validator at the version pinned in tests/gltf/validator/package-lock.json, installed
+# there (never at test time); again only when the lock file changed.
+install_gltf_validator() {
+  local dir="$here/tests/gltf/validator"
+  if ! cmp -s "$dir/package-lock.json" "$dir/node_modules/.sparsedg-installed-lock.json"; then
+    (cd "$dir" && npm ci --no-audit --no-fund --loglevel=error)
+    cp "$dir/package-lock.json" "$dir/node_modules/.sparsedg-installed-lock.json"
+  fi
 }
 
 configure_and_build() {
@@ -49,7 +63,7 @@ case "$action" in
   build)
     install_missing; configure_and_build ;;
   test)
-    install_missing; configure_and_build
+    install_missing; install_gltf_validator; configure_and_build
     cd "$build"
     with_display ctest --output-on-failure -j"$jobs" ;;
   run)

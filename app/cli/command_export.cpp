@@ -58,9 +58,10 @@ int exportGltf(const Arguments& args, const Decomposition& d, const std::string&
                                                                   : componentBlendShapes(model, fps, printer.callback());
     printer.finishLine();
     writeGltf(out, animation);
+    const char* node = animation.rotates() ? ", node translation and rotation animated"
+                       : animation.translates() ? ", node translation animated" : "";
     std::printf("wrote %s: %d vertices, %d morph targets, %d frames at %g fps%s\n", out.c_str(),
-                static_cast<int>(animation.rest.rows()), animation.targetCount(), animation.frameCount(), fps,
-                animation.motions.empty() ? "" : ", node translation and rotation animated");
+                static_cast<int>(animation.rest.rows()), animation.targetCount(), animation.frameCount(), fps, node);
     if (args.has("--components") && d.method() == Method::DeformationGradient)
         std::printf("linearisation: E_rms %.6f (normalised units) of the morph-target blend against the deformation-"
                     "gradient reconstruction over %d frames\n",

@@ -131,7 +131,7 @@ tinygltf::Model buildModel(const BlendShapeAnimation& a) {
     tinygltf::Node node;
     node.name = "SparseDG";
     node.mesh = 0;
-    // Frame 0's placement for viewers that do not play the animation.
+    // The node rests in frame 0's placement, for viewers that do not play the animation.
     std::vector<Eigen::Quaterniond> rotations;
     if (!a.motions.empty()) {
         for (const RigidMotion& m : a.motions) {
@@ -143,9 +143,9 @@ tinygltf::Model buildModel(const BlendShapeAnimation& a) {
             rotations.push_back(q);
         }
         const Eigen::Quaterniond& q0 = rotations.front();
-        node.rotation = {q0.x(), q0.y(), q0.z(), q0.w()};
+        if (a.rotates()) node.rotation = {q0.x(), q0.y(), q0.z(), q0.w()};
         const Eigen::RowVector3d& t0 = a.motions.front().translation;
-        node.translation = {t0(0), t0(1), t0(2)};
+        if (a.translates()) node.translation = {t0(0), t0(1), t0(2)};
     }
     model.nodes.push_back(std::move(node));
     tinygltf::Scene scene;
@@ -153,7 +153,7 @@ tinygltf::Model buildModel(const BlendShapeAnimation& a) {
     model.scenes.push_back(std::move(scene));
     model.defaultScene = 0;
 
-    if (F > 1 && (K > 0 || !a.motions.empty())) {
+    if (F > 1 && (K > 0 || a.rotates() || a.translates())) {
         tinygltf::Animation animation;
         animation.name = "SparseDG";
         std::vector<float> times(static_cast<size_t>(F));
@@ -178,19 +178,21 @@ tinygltf::Model buildModel(const BlendShapeAnimation& a) {
                 for (int k = 0; k < K; ++k) weights[static_cast<size_t>(f) * K + k] = static_cast<float>(a.weights(f, k));
             channel(weights, TINYGLTF_TYPE_SCALAR, 1, "weights", a.steppedWeights ? "STEP" : "LINEAR");
         }
-        if (!a.motions.empty()) {
-            std::vector<float> translation, rotation;
-            for (int f = 0; f < F; ++f) {
-                const Eigen::RowVector3d& t = a.motions[static_cast<size_t>(f)].translation;
-                const Eigen::Quaterniond& q = rotations[static_cast<size_t>(f)];
-                for (int c = 0; c < 3; ++c) translation.push_back(static_cast<float>(t(c)));
+        const char* interpolation = a.steppedWeights ? "STEP" : "LINEAR";
+        if (a.translates()) {
+            std::vector<float> translation;
+            for (const RigidMotion& m : a.motions)
+                for (int c = 0; c < 3; ++c) translation.push_back(static_cast<float>(m.translation(c)));
+            channel(translation, TINYGLTF_TYPE_VEC3, 3, "translation", interpolation);
+        }
+        if (a.rotates()) {
+            std::vector<float> rotation;
+            for (const Eigen::Quaterniond& q : rotations) {
                 Eigen::Vector4f r(static_cast<float>(q.x()), static_cast<float>(q.y()), static_cast<float>(q.z()),
                                   static_cast<float>(q.w()));
                 r.normalize();  // unit length in float, as validators check
                 for (int c = 0; c < 4; ++c) rotation.push_back(r(c));
             }
-            const char* interpolation = a.steppedWeights ? "STEP" : "LINEAR";
-            channel(translation, TINYGLTF_TYPE_VEC3, 3, "translation", interpolation);
             channel(rotation, TINYGLTF_TYPE_VEC4, 4, "rotation", interpolation);
         }
         model.animations.push_back(std::move(animation));

@@ -36,6 +36,14 @@ Positions BlendShapeAnimation::blend(int f) const {
     return p;
 }
 
+bool BlendShapeAnimation::rotates() const {
+    return std::any_of(motions.begin(), motions.end(), [](const RigidMotion& m) { return !m.rotation.isIdentity(0.0); });
+}
+
+bool BlendShapeAnimation::translates() const {
+    return std::any_of(motions.begin(), motions.end(), [](const RigidMotion& m) { return !m.translation.isZero(0.0); });
+}
+
 Positions BlendShapeAnimation::frame(int f) const {
     const Positions p = blend(f);
     return motions.empty() ? p : motions.at(static_cast<size_t>(f)).apply(p);
@@ -107,7 +115,9 @@ BlendShapeAnimation componentBlendShapes(const PoseModel& model, double framesPe
           "weight 1 of component k alone (edited-pose placement) minus the rest; the frames' blend is a "
           "linearisation of the deformation-gradient reconstruction, E_rms " +
               std::to_string(a.linearisationErms) + " (normalised units) against it";
-    if (!a.motions.empty()) a.description += "; the node's animated translation and rotation carry each frame's rigid motion";
+    if (!a.motions.empty())
+        a.description += frameMotions ? "; the node's animated translation and rotation carry each frame's rigid motion"
+                                      : "; the node's animated translation places each frame's centroid";
     return a;
 }
 

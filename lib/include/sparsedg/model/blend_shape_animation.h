@@ -55,6 +55,9 @@ struct BlendShapeAnimation {
     bool exact = false;                  // frames are the reconstruction up to rounding
 
     int frameCount() const { return static_cast<int>(weights.rows()); }
+    // Whether some frame's motion turns / moves the mesh (what a node animation needs to carry).
+    bool rotates() const;
+    bool translates() const;
     int targetCount() const { return static_cast<int>(targets.size()); }
     // The blend of frame f before its motion, and with it (input units and placement).
     Positions blend(int f) const;

@@ -117,3 +117,23 @@ TEST_CASE("Blender imports every exported glTF with SparseDG's vertices, shape k
         }
     }
 }
+
+TEST_CASE("Blender renders an exported .glb with the Workbench engine (background mode, an X display)") {
+    const ExportedGltf& g = exportedGltfFiles().front();
+    TempDir dir;
+    const std::string png = dir.file("render.png");
+    std::string log;
+    const int code = runCommand(shellQuoted(SPARSEDG_GUI_TEST_DIR "/run_with_display.sh") +
+                                    " blender -b --factory-startup --python " + shellQuoted(SPARSEDG_GLTF_TEST_DIR "/blender_render.py") +
+                                    " -- " + std::to_string(kTestFramesPerSecond) + " 5 " + shellQuoted(png) + " " +
+                                    shellQuoted(g.path) + " 320 240",
+                                &log);
+    INFO(log);
+    REQUIRE(code == 0);
+    CHECK(readText(png).substr(0, 8) == "\x89PNG\r\n\x1a\n");
+    const size_t at = log.find("SPARSEDG_RENDER foreground ");
+    REQUIRE(at != std::string::npos);
+    const double share = std::stod(log.substr(at + 27));
+    CHECK(share > 0.05);  // the mesh is in the picture
+    CHECK(share < 0.95);  // and framed, not filling it
+}

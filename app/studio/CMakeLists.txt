@@ -36,7 +36,7 @@ set_target_properties(sparsedg_studio_lib PROPERTIES AUTOMOC ON)
 target_include_directories(sparsedg_studio_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # Qt and VTK are imported targets: their headers are SYSTEM includes, their warnings do not count.
 target_link_libraries(sparsedg_studio_lib
-  PUBLIC sparsedg Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets Qt6::Charts ${VTK_LIBRARIES}
+  PUBLIC sparsedg sparsedg_gltf Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets Qt6::Charts ${VTK_LIBRARIES}
   PRIVATE sparsedg_warnings)
 # The bundled example is found in the source tree when running from the build tree and in
 # ${CMAKE_INSTALL_DATADIR}/sparsedg/example once installed.

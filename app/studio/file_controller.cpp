@@ -10,10 +10,12 @@
 #include "example_locator.h"
 #include "result_bundle.h"
 #include "sparsedg/core/errors.h"
+#include "sparsedg/gltf/gltf_export.h"
 #include "sparsedg/io/animation_export.h"
 #include "sparsedg/io/importer.h"
 #include "sparsedg/io/mesh_io.h"
 #include "sparsedg/io/result_file.h"
+#include "sparsedg/model/blend_shape_animation.h"
 
 namespace studio {
 
@@ -216,6 +218,47 @@ void FileController::exportAnimationObj(const QString& folder) {
     });
     errorTitle_ = tr("Could not export the animation");
     errorText_ = tr("Could not export the frames to %1:").arg(displayName(absolute));
+}
+
+void FileController::exportGltf(const QString& path, GltfContent content) {
+    if (!document_->hasResult()) {
+        emit errorReported(tr("Nothing to export"), tr("There is no result yet: decompose a sequence first."));
+        return;
+    }
+    const QString absolute = QDir::cleanPath(QFileInfo(path).absoluteFilePath());
+    std::shared_ptr<const ResultBundle> result = document_->result();
+    job_->start(tr("Exporting to %1").arg(displayName(absolute)), [this, absolute, result, content](const sdg::ProgressCallback& progress) -> BackgroundJob::Continuation {
+        // The same rules as `sparsedg export --components / --animation` on the saved result.
+        const sdg::BlendShapeAnimation animation =
+            content == GltfContent::Components
+                ? sdg::componentBlendShapes(*result->poses, sdg::kDefaultFramesPerSecond, progress)
+                : sdg::frameBlendShapes(*result->poses, sdg::kDefaultFramesPerSecond, progress);
+        sdg::writeGltf(absolute.toStdString(), animation);
+        const int targets = animation.targetCount();
+        const bool exact = animation.exact;
+        const double erms = animation.linearisationErms;
+        return [this, absolute, targets, exact, erms]() { emit gltfExported(absolute, targets, exact, erms); };
+    });
+    errorTitle_ = tr("Could not export glTF");
+    errorText_ = tr("Could not export %1:").arg(displayName(absolute));
+}
+
+void FileController::exportGltfPoses(const QString& path, std::vector<std::pair<std::string, Eigen::VectorXd>> poses) {
+    if (!document_->hasResult()) {
+        emit errorReported(tr("Nothing to export"), tr("There is no result yet: decompose a sequence first."));
+        return;
+    }
+    const QString absolute = QDir::cleanPath(QFileInfo(path).absoluteFilePath());
+    std::shared_ptr<const ResultBundle> result = document_->result();
+    job_->start(tr("Exporting to %1").arg(displayName(absolute)), [this, absolute, result, poses = std::move(poses)](const sdg::ProgressCallback&) -> BackgroundJob::Continuation {
+        const sdg::BlendShapeAnimation animation = sdg::poseBlendShapes(*result->poses, poses);
+        sdg::writeGltf(absolute.toStdString(), animation);
+        const int targets = animation.targetCount();
+        const bool exact = animation.exact;
+        return [this, absolute, targets, exact]() { emit gltfExported(absolute, targets, exact, 0.0); };
+    });
+    errorTitle_ = tr("Could not export glTF");
+    errorText_ = tr("Could not export %1:").arg(displayName(absolute));
 }
 
 }  // namespace studio

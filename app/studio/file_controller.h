@@ -4,8 +4,12 @@
 // (one at a time). It changes the Document and says what happened through signals; the main
 // window reacts (view mode, camera, recent files, status bar). What a path is, is decided by
 // content: a SparseDG result (sdg::isResultFile), else whatever the importer registry takes.
+#include <Eigen/Core>
 #include <QObject>
 #include <QString>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "sparsedg/model/decomposition.h"
 
@@ -13,6 +17,10 @@ namespace studio {
 
 class BackgroundJob;
 class Document;
+
+// What File > Export as glTF writes (sparsedg/gltf/gltf_export.h): the components as morph
+// targets with the frames' weights animated, or the reconstructed frames, exact.
+enum class GltfContent { Components, Animation };
 
 class FileController : public QObject {
     Q_OBJECT
@@ -38,6 +46,15 @@ public slots:
     void saveResultFile(const QString& path);
     bool exportPoseObj(const QString& path);         // synchronous: one pose
     void exportAnimationObj(const QString& folder);  // the reconstructed frames, in the background
+    // A .glb or .gltf (+ .bin), in the background; the frame rate is glTF's default for frames
+    // without one (kDefaultFramesPerSecond).
+    void exportGltf(const QString& path, studio::GltfContent content);
+
+public:
+    // Named poses (weights for the result's components) as morph targets, in the background: the
+    // entry point for the pose library's export (File > Export as glTF > Pose Library, once the
+    // studio has a pose library).
+    void exportGltfPoses(const QString& path, std::vector<std::pair<std::string, Eigen::VectorXd>> poses);
 
 signals:
     // Before a sequence or result replaces what is open: stop what belongs to the old one.
@@ -50,6 +67,8 @@ signals:
     void resultSaved(const QString& path);
     void animationExported(const QString& folder, int frames);
     void poseExported(const QString& path);
+    // `linearisationErms`: the blend's E_rms against the reconstruction (0 when exact).
+    void gltfExported(const QString& path, int targets, bool exact, double linearisationErms);
     void errorReported(const QString& title, const QString& message);
 
 private:

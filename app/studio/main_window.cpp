@@ -195,6 +195,31 @@ void MainWindow::createActions() {
         const QString folder = QFileDialog::getExistingDirectory(this, tr("Export the reconstructed frames to a folder"));
         if (!folder.isEmpty()) exportAnimationObj(folder);
     });
+    // File > Export as glTF: what `sparsedg export -o OUT.glb --components / --animation` writes.
+    const auto askGltfPath = [this](const QString& title, const QString& name) {
+        QString path = QFileDialog::getSaveFileName(this, title, name + QStringLiteral(".glb"),
+                                                    tr("glTF binary (*.glb);;glTF JSON + .bin (*.gltf)"));
+        if (!path.isEmpty() && QFileInfo(path).suffix().isEmpty()) path += QStringLiteral(".glb");
+        return path;
+    };
+    exportGltfComponentsAction_ = new QAction(tr("&Components as Morph Targets..."), this);
+    exportGltfComponentsAction_->setToolTip(tr("The rest mesh, one morph target (shape key) per component and the frames' "
+                                               "weights as an animation; deformation gradients are linearised"));
+    connect(exportGltfComponentsAction_, &QAction::triggered, this, [this, askGltfPath]() {
+        const QString path = askGltfPath(tr("Export the components as glTF morph targets"), QStringLiteral("components"));
+        if (!path.isEmpty()) exportGltf(path, GltfContent::Components);
+    });
+    exportGltfAnimationAction_ = new QAction(tr("Reconstructed &Animation..."), this);
+    exportGltfAnimationAction_->setToolTip(tr("The reconstructed frames, exact: one morph target per frame"));
+    connect(exportGltfAnimationAction_, &QAction::triggered, this, [this, askGltfPath]() {
+        const QString path = askGltfPath(tr("Export the reconstructed animation as glTF"), QStringLiteral("animation"));
+        if (!path.isEmpty()) exportGltf(path, GltfContent::Animation);
+    });
+    // The pose library's export: FileController::exportGltfPoses takes named poses; this entry
+    // stays disabled until the studio has a pose library to give it.
+    exportGltfPosesAction_ = new QAction(tr("&Pose Library..."), this);
+    exportGltfPosesAction_->setToolTip(tr("Named poses as morph targets (needs a pose library)"));
+    exportGltfPosesAction_->setEnabled(false);
     quitAction_ = new QAction(tr("&Quit"), this);
     quitAction_->setShortcut(QKeySequence::Quit);
     quitAction_->setMenuRole(QAction::QuitRole);
@@ -240,6 +265,11 @@ void MainWindow::createMenus() {
     file->addAction(saveResultAction_);
     file->addAction(exportPoseAction_);
     file->addAction(exportAnimationAction_);
+    QMenu* gltf = file->addMenu(tr("Export as &glTF"));
+    gltf->setToolTipsVisible(true);
+    gltf->addAction(exportGltfComponentsAction_);
+    gltf->addAction(exportGltfAnimationAction_);
+    gltf->addAction(exportGltfPosesAction_);
     file->addSeparator();
     file->addAction(quitAction_);
 
@@ -346,6 +376,16 @@ void MainWindow::connectDocument() {
         emit animationExported(folder, frames);
     });
 
+    connect(files_, &FileController::gltfExported, this, [this](const QString& path, int targets, bool exact, double erms) {
+        statusBar()->showMessage(exact ? tr("Exported %1 morph targets to %2").arg(targets).arg(displayName(path))
+                                       : tr("Exported %1 morph targets to %2 (linearised: E_rms %3 against the reconstruction)")
+                                             .arg(targets)
+                                             .arg(displayName(path))
+                                             .arg(erms, 0, 'f', 3),
+                                 8000);
+        emit gltfExported(path, targets, exact, erms);
+    });
+
     connect(componentDock_, &ComponentDock::currentComponentChanged, this, [this](int k) {
         scene_->setSelectedComponent(k);
         if (k >= 0 && scene_->mode() != ViewMode::EditedPose) setViewMode(ViewMode::Component);
@@ -431,6 +471,7 @@ void MainWindow::openResultFile(const QString& path) { files_->openResultFile(pa
 void MainWindow::saveResultFile(const QString& path) { files_->saveResultFile(path); }
 bool MainWindow::exportPoseObj(const QString& path) { return files_->exportPoseObj(path); }
 void MainWindow::exportAnimationObj(const QString& folder) { files_->exportAnimationObj(folder); }
+void MainWindow::exportGltf(const QString& path, GltfContent content) { files_->exportGltf(path, content); }
 
 void MainWindow::startDecomposition() {
     if (!document_->hasSequence()) {
@@ -509,6 +550,8 @@ void MainWindow::updateActions() {
     saveResultAction_->setEnabled(result);
     exportPoseAction_->setEnabled(result);
     exportAnimationAction_->setEnabled(result);
+    exportGltfComponentsAction_->setEnabled(result);
+    exportGltfAnimationAction_->setEnabled(result);
     resetWeightsAction_->setEnabled(result);
     weightsFromFrameAction_->setEnabled(result);
     compareAction_->setEnabled(sequence);

@@ -30,6 +30,7 @@ class DecompositionJob;
 class Document;
 class EvaluationWindow;
 class FileController;
+enum class GltfContent;  // file_controller.h
 class JobProgressWidget;
 class SettingsDock;
 class TimelineDock;
@@ -70,6 +71,7 @@ public slots:
     void saveResultFile(const QString& path);
     bool exportPoseObj(const QString& path);         // synchronous: one pose
     void exportAnimationObj(const QString& folder);  // the reconstructed frames, in the background
+    void exportGltf(const QString& path, studio::GltfContent content);  // .glb / .gltf, in the background
     void startDecomposition();
     void cancelDecomposition();
     void setViewMode(studio::ViewMode mode);
@@ -84,6 +86,7 @@ signals:
     void resultOpened(const QString& path);
     void resultSaved(const QString& path);
     void animationExported(const QString& folder, int frames);
+    void gltfExported(const QString& path, int targets, bool exact, double linearisationErms);
 
 protected:
     void closeEvent(QCloseEvent* event) override;
@@ -132,6 +135,9 @@ private:
     QAction* saveResultAction_ = nullptr;
     QAction* exportPoseAction_ = nullptr;
     QAction* exportAnimationAction_ = nullptr;
+    QAction* exportGltfComponentsAction_ = nullptr;
+    QAction* exportGltfAnimationAction_ = nullptr;
+    QAction* exportGltfPosesAction_ = nullptr;
     QAction* quitAction_ = nullptr;
     QAction* resetWeightsAction_ = nullptr;
     QAction* weightsFromFrameAction_ = nullptr;

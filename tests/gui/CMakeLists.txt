@@ -27,6 +27,7 @@ set(GUI_TESTS
   saveAndOpenResult
   exportAnimation
   exportAnimationMatchesCli
+  exportGltfMatchesCli
   openReferenceToolAnimation
   timelineClickMovesFrame
   playbackAdvancesFrames

@@ -13,6 +13,7 @@
 #include <QImage>
 #include <QLineEdit>
 #include <QLineSeries>
+#include <QMenu>
 #include <QMessageBox>
 #include <QMimeData>
 #include <QProcess>
@@ -541,6 +542,54 @@ private slots:
             const double rms = std::sqrt((frame.vertices - input).rowwise().squaredNorm().mean());
             const double diagonal = (input.colwise().maxCoeff() - input.colwise().minCoeff()).norm();
             QVERIFY2(rms < 0.05 * diagonal, qPrintable(QString::number(rms / diagonal)));
+        }
+    }
+
+    // File > Export as glTF writes what `sparsedg export -o OUT.glb --components / --animation`
+    // writes from the saved result, byte for byte, in the background; the menu has its entries.
+    void exportGltfMatchesCli() {
+        auto window = decomposedExample(4, 2);
+        QVERIFY(window);
+        QMenu* gltfMenu = nullptr;
+        for (QMenu* menu : window->findChildren<QMenu*>())
+            if (menu->title().remove(QLatin1Char('&')) == QStringLiteral("Export as glTF")) gltfMenu = menu;
+        QVERIFY(gltfMenu);
+        QCOMPARE(gltfMenu->actions().size(), 3);
+        QVERIFY(gltfMenu->actions()[0]->isEnabled());
+        QTemporaryDir dir;
+        const QString result = dir.filePath(QStringLiteral("result.h5"));
+        QSignalSpy saved(window.get(), &MainWindow::resultSaved);
+        window->saveResultFile(result);
+        QVERIFY(saved.wait(kLong));
+        const struct {
+            GltfContent content;
+            const char* name;
+            const char* option;
+        } cases[] = {{GltfContent::Components, "components.glb", "--components"},
+                     {GltfContent::Animation, "animation.glb", "--animation"}};
+        for (const auto& c : cases) {
+            QSignalSpy exported(window.get(), &MainWindow::gltfExported);
+            window->exportGltf(dir.filePath(QStringLiteral("studio-") + QLatin1String(c.name)), c.content);
+            QVERIFY(exported.wait(kLong));
+            QCOMPARE(exported.last().value(1).toInt(), c.content == GltfContent::Components ? 4 : 40);
+            QCOMPARE(exported.last().value(2).toBool(), c.content == GltfContent::Animation);
+            QProcess cli;
+            cli.start(QStringLiteral(SPARSEDG_CLI), {QStringLiteral("export"), result, QStringLiteral("-o"),
+                                                     dir.filePath(QStringLiteral("cli-") + QLatin1String(c.name)),
+                                                     QLatin1String(c.option)});
+            QVERIFY(cli.waitForFinished(kLong));
+            QVERIFY2(cli.exitCode() == 0, cli.readAllStandardError().constData());
+            if (c.content == GltfContent::Components) {
+                // The E_rms the studio reports is the one the CLI prints.
+                const QString printed = QString::fromUtf8(cli.readAllStandardOutput());
+                QVERIFY2(printed.contains(QString::number(exported.last().value(3).toDouble(), 'f', 6)), qPrintable(printed));
+            }
+            QFile a(dir.filePath(QStringLiteral("studio-") + QLatin1String(c.name)));
+            QFile b(dir.filePath(QStringLiteral("cli-") + QLatin1String(c.name)));
+            QVERIFY(a.open(QIODevice::ReadOnly) && b.open(QIODevice::ReadOnly));
+            const QByteArray bytes = a.readAll();
+            QVERIFY(bytes.startsWith("glTF"));
+            QVERIFY2(bytes == b.readAll(), c.name);
         }
     }
 

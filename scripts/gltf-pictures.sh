@@ -23,5 +23,5 @@ for data in ict-facehead dembones-bone; do
 done
 render "$work/ict-facehead-components.glb" 30 "$out/ict-facehead-components-frame30.png"
 render "$work/ict-facehead-animation.glb" 30 "$out/ict-facehead-animation-frame30.png"
-render "$work/dembones-bone-components.glb" 200 "$out/dembones-bone-components-frame200.png"
-render "$work/dembones-bone-animation.glb" 200 "$out/dembones-bone-animation-frame200.png"
+render "$work/dembones-bone-components.glb" 216 "$out/dembones-bone-components-frame216.png"
+render "$work/dembones-bone-animation.glb" 216 "$out/dembones-bone-animation-frame216.png"

@@ -187,3 +187,26 @@ TEST_CASE("the glTF container follows the extension, anything else is refused be
     CHECK_THROWS_AS(writeGltf(dir.file("broken.glb"), broken), ParameterError);
     CHECK_FALSE(fs::exists(dir.file("broken.glb")));
 }
+
+TEST_CASE("sparsedg export: glTF by the output's extension, its options checked, what is dropped said in --help") {
+    std::string out;
+    REQUIRE(test::runCli("export --help", &out) == 0);
+    CHECK(out.find("OUT.glb|OUT.gltf") != std::string::npos);
+    CHECK(out.find("normals, UVs, materials and skeletons are not exported") != std::string::npos);
+
+    test::TempDir dir;
+    const MeshSequence tube = test::articulatedTube(4, 8, 10);
+    test::writeObjFrames(tube, dir.file("tube"));
+    const std::string result = dir.file("r.h5");
+    REQUIRE(test::runCli("decompose '" + dir.file("tube") + "' -o '" + result + "' --method vertex -K 2 --iterations 3 -q", &out) == 0);
+    CHECK(test::runCli("export '" + result + "' -o '" + dir.file("a.glb") + "' --components --weight 2", &out) == 2);
+    CHECK(out.find("--weight") != std::string::npos);
+    CHECK(test::runCli("export '" + result + "' -o '" + dir.file("a.glb") + "' --splocs", &out) == 2);
+    CHECK(test::runCli("export '" + result + "' -o '" + dir.file("objs") + "' --components --fps 30", &out) == 2);
+    CHECK(out.find("--fps") != std::string::npos);
+    CHECK(test::runCli("export '" + result + "' -o '" + dir.file("a.glb") + "' --components --fps 0", &out) == 2);
+    CHECK_FALSE(fs::exists(dir.file("a.glb")));
+    REQUIRE(test::runCli("export '" + result + "' -o '" + dir.file("a.glb") + "' --components --fps 30", &out) == 0);
+    CHECK(out.find("2 morph targets, 4 frames at 30 fps") != std::string::npos);
+    CHECK(out.find("linearisation") == std::string::npos);  // vertex components are exact
+}

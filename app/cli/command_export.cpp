@@ -44,14 +44,18 @@ std::string numbered(const std::string& folder, const char* stem, int i, int cou
     return (std::filesystem::u8path(folder) / numberedObjName(stem, i, count)).string();
 }
 
-}  // namespace
-
-// The glTF export of --components or --animation (gltf/gltf_export.h).
-int exportGltf(const Arguments& args, const Decomposition& d, const std::string& out) {
+// The options of a glTF export (-o OUT.glb|.gltf), checked before any work; returns the frame rate.
+double checkGltfOptions(const Arguments& args) {
     if (args.has("--splocs")) throw ParameterError("--splocs writes an HDF5 file, not glTF: -o OUT.h5");
     if (args.has("--weight")) throw ParameterError("--weight is for OBJ components; a glTF morph target has weight 1 built in");
     const double fps = args.number("--fps", kDefaultFramesPerSecond);
     if (!(fps > 0)) throw ParameterError("--fps must be positive");
+    return fps;
+}
+
+// The glTF export of --components or --animation (gltf/gltf_export.h).
+// `fps` was checked before the result was loaded (checkGltfOptions).
+int exportGltf(const Arguments& args, const Decomposition& d, const std::string& out, double fps) {
     const PoseModel model(d);
     ProgressPrinter printer;
     const BlendShapeAnimation animation = args.has("--animation") ? frameBlendShapes(model, fps, printer.callback())
@@ -69,6 +73,8 @@ int exportGltf(const Arguments& args, const Decomposition& d, const std::string&
     return 0;
 }
 
+}  // namespace
+
 int runExport(int argc, char** argv) {
     const Arguments args(argc, argv, 2, {"--help", "--animation", "--components", "--splocs"}, {"--output", "--weight", "--fps"},
                          {{"-o", "--output"}, {"-h", "--help"}});
@@ -80,10 +86,13 @@ int runExport(int argc, char** argv) {
     if (!args.has("--output")) throw ParameterError("the output is missing: -o OUT");
     const int modes = args.has("--animation") + args.has("--components") + args.has("--splocs");
     if (modes != 1) throw ParameterError("choose exactly one of --animation, --components, --splocs");
-    const Decomposition d = loadDecomposition(args.positional()[0]);
     const std::string out = args.text("--output");
-    if (isGltfPath(out)) return exportGltf(args, d, out);
+    if (isGltfPath(out)) {
+        const double fps = checkGltfOptions(args);
+        return exportGltf(args, loadDecomposition(args.positional()[0]), out, fps);
+    }
     if (args.has("--fps")) throw ParameterError("--fps is for glTF output (-o OUT.glb or OUT.gltf)");
+    const Decomposition d = loadDecomposition(args.positional()[0]);
     if (args.has("--splocs")) {
         saveSplocsComponents(out, d);
         std::printf("wrote %s (%d components)\n", out.c_str(), d.componentCount());

@@ -49,7 +49,6 @@ set_tests_properties("packaging: install and find_package(SparseDG) from a consu
 find_package(TinyGLTF 2.7 REQUIRED CONFIG)
 add_library(sparsedg_gltf_test_support STATIC gltf/gltf_consumers.cpp)
 target_link_libraries(sparsedg_gltf_test_support PUBLIC sparsedg_test_support PRIVATE sparsedg_warnings)
-target_compile_definitions(sparsedg_gltf_test_support PRIVATE SPARSEDG_CLI_PATH="$<TARGET_FILE:sparsedg_cli>")
 file(GLOB GLTF_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gltf/test_*.cpp)
 foreach(src ${GLTF_TEST_SOURCES})
   get_filename_component(name ${src} NAME_WE)

@@ -35,7 +35,12 @@ const char* kHelp =
     "                   target = the component's pose at weight 1 minus the rest, a linearisation\n"
     "                   of the reconstruction; its E_rms against the true frames is printed and\n"
     "                   stored in asset.extras.sparsedg. A frame's rigid motion (--align or global\n"
-    "                   motion) is the node's translation and rotation animation.\n"
+    "                   motion) is the node's translation and rotation animation. A component\n"
+    "                   whose weights go below 0 (signed weights) is two targets: \"<name>\" with\n"
+    "                   weights max(w, 0) and \"<name> (negative)\", its negation, with max(-w, 0):\n"
+    "                   the same blend (the E_rms unchanged) with every weight >= 0, since\n"
+    "                   importers such as Blender 3.4's clamp shape keys at 0; which targets are\n"
+    "                   negations of which is in asset.extras.sparsedg.negative_targets.\n"
     "  --animation      the reconstructed frames, exact: one morph target per frame, stepped weights.\n"
     "  --fps N          the animation's frame rate (default 24: OBJ frames carry none)\n"
     "Positions and triangles only: normals, UVs, materials and skeletons are not exported.\n";
@@ -66,6 +71,10 @@ int exportGltf(const Arguments& args, const Decomposition& d, const std::string&
                        : animation.translates() ? ", node translation animated" : "";
     std::printf("wrote %s: %d vertices, %d morph targets, %d frames at %g fps%s\n", out.c_str(),
                 static_cast<int>(animation.rest.rows()), animation.targetCount(), animation.frameCount(), fps, node);
+    if (const int negatives = animation.negativeTargetCount(); negatives > 0)
+        std::printf("negative weights: %d of the %d components also have their negation as a target "
+                    "(\"<name> (negative)\", weights max(-w, 0)): the same blend, every weight >= 0\n",
+                    negatives, animation.targetCount() - negatives);
     if (args.has("--components") && d.method() == Method::DeformationGradient)
         std::printf("linearisation: E_rms %.6f (normalised units) of the morph-target blend against the deformation-"
                     "gradient reconstruction over %d frames\n",

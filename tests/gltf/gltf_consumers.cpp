@@ -67,8 +67,12 @@ struct Exports {
             REQUIRE(code == 0);
         };
         const std::string dg = dir.file("dg.h5"), vertex = dir.file("vertex.h5");
+        const std::string dgSigned = dir.file("dg-signed.h5"), vertexSigned = dir.file("vertex-signed.h5");
         run("decompose " + shellQuoted(frames) + " -o " + shellQuoted(dg) + " -K 4 --iterations 15 -q");
         run("decompose " + shellQuoted(frames) + " -o " + shellQuoted(vertex) + " --method vertex --align -K 4 --iterations 15 -q");
+        run("decompose " + shellQuoted(frames) + " -o " + shellQuoted(dgSigned) + " -K 4 --iterations 15 --signed-weights -q");
+        run("decompose " + shellQuoted(frames) + " -o " + shellQuoted(vertexSigned) +
+            " --method vertex --align -K 4 --iterations 15 --signed-weights -q");
         const auto exportAs = [&](const std::string& label, const std::string& result, const std::string& name, bool components) {
             const std::string path = dir.file(name);
             run("export " + shellQuoted(result) + " -o " + shellQuoted(path) + (components ? " --components" : " --animation") +
@@ -79,6 +83,9 @@ struct Exports {
         exportAs("dg --animation", dg, "dg-animation.gltf", false);
         exportAs("vertex --components", vertex, "vertex components.gltf", true);
         exportAs("vertex --animation", vertex, "vertex-animation.glb", false);
+        // Signed weights: components whose weights go below 0 (Blender's importer would clamp them).
+        exportAs("dg signed --components", dgSigned, "dg-signed-components.glb", true);
+        exportAs("vertex signed --components", vertexSigned, "vertex-signed-components.gltf", true);
     }
 };
 

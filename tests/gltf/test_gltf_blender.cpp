@@ -1,10 +1,12 @@
 // Blender (Debian's, in background mode) imports every glTF file `sparsedg export` writes as a
 // user would (bpy.ops.import_scene.gltf, vertex merging off, the scene's frame rate set first):
-// exactly V vertices and K shape keys plus the basis, and at every frame its evaluated mesh (world
+// exactly V vertices and K shape keys plus the basis (--components: plus one for each component
+// whose weights go below 0, its negative), and at every frame its evaluated mesh (world
 // coordinates) equals what SparseDG says the file holds, to 1e-5 of the diagonal: the linearised
 // blend (deformation gradients, --components) or the reconstruction itself (vertex --components,
-// --animation). The deformation-gradient linearisation's E_rms is measured again on Blender's
-// frames against the true reconstruction and compared with what the export printed.
+// --animation); with signed weights too, which Blender 3.4.1's importer would clamp at 0. The
+// deformation-gradient linearisation's E_rms is measured again on Blender's frames against the
+// true reconstruction and compared with what the export printed.
 #include <cmath>
 #include <fstream>
 
@@ -79,14 +81,19 @@ TEST_CASE("Blender imports every exported glTF with SparseDG's vertices, shape k
         const PoseModel model(d);
         const std::vector<Positions> reconstruction = reproduceFrames(model);
         const int V = static_cast<int>(d.reference.rows()), F = d.frameCount();
-        const int K = g.components ? d.componentCount() : F;
+        // A component whose weights go below 0 is two targets, itself and its negative.
+        int negatives = 0;
+        for (int k = 0; k < d.componentCount(); ++k) negatives += d.solution.weights.col(k).minCoeff() < 0;
+        if (g.label.find("signed") != std::string::npos) REQUIRE(negatives > 0);  // the split is exercised
+        const int K = g.components ? d.componentCount() + negatives : F;
         CHECK(s.objects == 1);
         CHECK(s.vertices == V);
         CHECK(s.shapeKeys == K + 1);
         CHECK(s.names.find(g.components ? "\"component_00\"" : "\"frame_0000\"") != std::string::npos);
+        CHECK((s.names.find(" (negative)\"") != std::string::npos) == (g.components && negatives > 0));
         REQUIRE(s.frames == F);
 
-        // Both component exports carry frame motions (global motion, --align): the node moves.
+        // Every component export carries frame motions (global motion, --align): the node moves.
         if (g.components) CHECK(g.printed.find("node translation and rotation animated") != std::string::npos);
         const bool linearised = g.components && d.method() == Method::DeformationGradient;
         std::vector<Positions> expected = reconstruction;

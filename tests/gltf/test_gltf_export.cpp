@@ -3,6 +3,7 @@
 #include <tiny_gltf.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cstring>
 #include <filesystem>
 
@@ -147,6 +148,40 @@ TEST_CASE("a .glb holds the rest mesh, named morph targets, the weights' and the
     CHECK(extras.Get("description").Get<std::string>() == "test");
 }
 
+TEST_CASE("negated targets (negative weights split) are named and listed in asset.extras.sparsedg.negative_targets") {
+    test::TempDir dir;
+    const std::string plainPath = dir.file("plain.glb");
+    writeGltf(plainPath, smallAnimation(false));
+    CHECK_FALSE(load(plainPath).asset.extras.Get("sparsedg").Has("negative_targets"));  // nothing negated
+
+    BlendShapeAnimation a = smallAnimation(true);  // "slide" goes to -0.75
+    splitNegativeWeights(a);
+    REQUIRE(a.targetCount() == 3);
+    const std::string path = dir.file("split.glb");
+    writeGltf(path, a);
+    const tinygltf::Model m = load(path);
+    const tinygltf::Value& names = m.meshes.at(0).extras.Get("targetNames");
+    REQUIRE(names.ArrayLen() == 3);
+    CHECK(names.Get(2).Get<std::string>() == "slide (negative)");
+    const tinygltf::Value& negatives = m.asset.extras.Get("sparsedg").Get("negative_targets");
+    REQUIRE(negatives.ArrayLen() == 1);
+    CHECK(negatives.Get(0).Get("target").GetNumberAsInt() == 2);
+    CHECK(negatives.Get(0).Get("name").Get<std::string>() == "slide (negative)");
+    CHECK(negatives.Get(0).Get("negative_of").GetNumberAsInt() == 1);
+    CHECK(negatives.Get(0).Get("negative_of_name").Get<std::string>() == "slide");
+    const std::vector<float> weights = floatsOf(m, m.animations.at(0).samplers.at(0).output);
+    REQUIRE(weights.size() == 9);
+    CHECK(*std::min_element(weights.begin(), weights.end()) >= 0.0f);
+    CHECK(weights[8] == 0.75f);  // frame 2, the negation of "slide"
+    const BlendShapeAnimation signedOriginal = smallAnimation(true);
+    double worst = 0;
+    for (int f = 0; f < 3; ++f) worst = std::max(worst, (viewerFrame(m, f) - signedOriginal.frame(f)).rowwise().norm().maxCoeff());
+    CHECK(worst < 1e-5);
+
+    a.targets[2].negativeOf = 7;  // a negation of a target that is not there
+    CHECK_THROWS_AS(writeGltf(dir.file("broken.glb"), a), ParameterError);
+}
+
 TEST_CASE("a .gltf names its .bin beside it (URI-encoded), both written atomically") {
     test::TempDir dir;
     BlendShapeAnimation a = smallAnimation(false);
@@ -193,6 +228,8 @@ TEST_CASE("sparsedg export: glTF by the output's extension, its options checked,
     REQUIRE(test::runCli("export --help", &out) == 0);
     CHECK(out.find("OUT.glb|OUT.gltf") != std::string::npos);
     CHECK(out.find("normals, UVs, materials and skeletons are not exported") != std::string::npos);
+    CHECK(out.find("\"<name> (negative)\", its negation, with max(-w, 0)") != std::string::npos);
+    CHECK(out.find("the same blend (the E_rms unchanged)") != std::string::npos);
 
     test::TempDir dir;
     const MeshSequence tube = test::articulatedTube(4, 8, 10);

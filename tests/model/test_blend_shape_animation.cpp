@@ -142,3 +142,95 @@ TEST_CASE("named poses as blend shapes (the studio's pose library)") {
     CHECK(a.weights.isZero());
     CHECK_THROWS_AS(poseBlendShapes(model, {{"short", Eigen::VectorXd::Zero(2)}}), ParameterError);
 }
+
+TEST_CASE("a target whose weights go below 0 becomes itself and its negation, the blend unchanged") {
+    const TriangleMesh grid = test::grid(2.0, 1.0, 3, 2);
+    BlendShapeAnimation a;
+    a.faces = grid.faces;
+    a.rest = grid.vertices;
+    const Eigen::Index V = a.rest.rows();
+    Positions up = Positions::Zero(V, 3), side = Positions::Zero(V, 3), twist = Positions::Zero(V, 3);
+    up.col(2) = Eigen::VectorXd::LinSpaced(V, 0.0, 1.0);
+    side.col(0) = Eigen::VectorXd::LinSpaced(V, -0.5, 0.25);
+    twist.col(1) = Eigen::VectorXd::LinSpaced(V, 0.3, -0.7);
+    a.targets = {{"up", up}, {"side", side}, {"twist", twist}};
+    a.weights.resize(3, 3);
+    a.weights << 0.0, 0.3, -1.0,   //
+        0.5, -0.6, -0.2,           //
+        1.0, 0.2, 0.0;
+    BlendShapeAnimation split = a;
+    splitNegativeWeights(split);
+    REQUIRE(split.targetCount() == 5);
+    CHECK(split.negativeTargetCount() == 2);
+    CHECK(split.targets[0].name == "up");  // never below 0: one target, in place
+    CHECK(split.targets[0].negativeOf == -1);
+    CHECK(split.targets[1].negativeOf == -1);
+    CHECK(split.targets[3].name == "side (negative)");
+    CHECK(split.targets[3].negativeOf == 1);
+    CHECK(split.targets[4].name == "twist (negative)");
+    CHECK(split.targets[4].negativeOf == 2);
+    CHECK(worstDistance(split.targets[4].delta, -twist) == 0.0);
+    CHECK(split.weights.minCoeff() >= 0.0);
+    CHECK(split.weights.col(0) == a.weights.col(0));
+    CHECK(split.weights(1, 1) == 0.0);
+    CHECK(split.weights(1, 3) == 0.6);
+    CHECK(split.weights(0, 1) == 0.3);
+    CHECK(split.weights(0, 3) == 0.0);
+    // The same blend at every frame, and between frames as a viewer interpolates the weights.
+    const auto blendOf = [](const BlendShapeAnimation& b, const Eigen::RowVectorXd& w) {
+        Positions p = b.rest;
+        for (int k = 0; k < b.targetCount(); ++k) p += w(k) * b.targets[static_cast<size_t>(k)].delta;
+        return p;
+    };
+    for (int f = 0; f < 3; ++f) {
+        CHECK(worstDistance(split.blend(f), a.blend(f)) < 1e-15);
+        if (f == 2) break;
+        for (const double t : {0.25, 0.5, 0.8}) {
+            const Eigen::RowVectorXd original = (1 - t) * a.weights.row(f) + t * a.weights.row(f + 1);
+            const Eigen::RowVectorXd lerped = (1 - t) * split.weights.row(f) + t * split.weights.row(f + 1);
+            CHECK(worstDistance(blendOf(split, lerped), blendOf(a, original)) < 1e-15);
+        }
+    }
+    // Nothing left to split.
+    BlendShapeAnimation again = split;
+    splitNegativeWeights(again);
+    CHECK(again.targetCount() == 5);
+}
+
+TEST_CASE("signed components as blend shapes, both methods: negatives split, frames and E_rms as without the split") {
+    for (const Method method : {Method::DeformationGradient, Method::Vertex}) {
+        INFO("method " << (method == Method::Vertex ? "vertex" : "dg"));
+        DecompositionSettings s;
+        s.method = method;
+        s.solver.components = 4;
+        s.solver.iterations = 8;
+        s.solver.tolerance = 0;
+        s.solver.constraint = WeightConstraint::Signed;
+        s.globalMotion = Toggle::On;
+        const Decomposition d = decompose(movingTube(), s);
+        const PoseModel model(d);
+        const int K = d.componentCount();
+        std::vector<int> negativeComponents;
+        for (int k = 0; k < K; ++k)
+            if (d.solution.weights.col(k).minCoeff() < 0) negativeComponents.push_back(k);
+        REQUIRE(!negativeComponents.empty());
+        const BlendShapeAnimation a = componentBlendShapes(model, kDefaultFramesPerSecond);
+        REQUIRE(a.targetCount() == K + static_cast<int>(negativeComponents.size()));
+        CHECK(a.weights.minCoeff() >= 0.0);
+        for (size_t i = 0; i < negativeComponents.size(); ++i) {
+            const BlendShape& negative = a.targets[static_cast<size_t>(K) + i];
+            CHECK(negative.negativeOf == negativeComponents[i]);
+            CHECK(negative.name == a.targets[static_cast<size_t>(negativeComponents[i])].name + " (negative)");
+        }
+        CHECK(a.description.find("(negative)") != std::string::npos);
+        // The same animation with the K signed targets alone: the same frames and E_rms.
+        BlendShapeAnimation unsplit = a;
+        unsplit.targets.resize(static_cast<size_t>(K));
+        unsplit.weights = d.solution.weights;
+        double worst = 0;
+        for (int f = 0; f < d.frameCount(); ++f) worst = std::max(worst, worstDistance(a.frame(f), unsplit.frame(f)));
+        CHECK(worst < 1e-12 * diagonal(d));
+        CHECK(a.linearisationErms == Approx(blendErms(unsplit, reproduceFrames(model), d.normalization)).epsilon(1e-9).margin(1e-12));
+        if (method == Method::Vertex) CHECK(a.linearisationErms < 1e-9);
+    }
+}

@@ -200,15 +200,35 @@ tinygltf::Model buildModel(const BlendShapeAnimation& a) {
 
     model.asset.version = "2.0";
     model.asset.generator = "SparseDG " SPARSEDG_GLTF_VERSION " (tinygltf)";
-    model.asset.extras = tinygltf::Value(tinygltf::Value::Object{
-        {"sparsedg", tinygltf::Value(tinygltf::Value::Object{
-                         {"description", text(a.description)},
-                         {"exact", tinygltf::Value(a.exact)},
-                         {"linearisation_erms", tinygltf::Value(a.linearisationErms)},
-                         {"erms_units", text("1000 ||A - A~||_F / sqrt(3 V F), the decomposition's normalised units "
-                                             "(longest bounding-box side = 1)")},
-                         {"frames_per_second", tinygltf::Value(a.framesPerSecond)},
-                         {"dropped", text("normals, UVs, materials and skeletons are not exported")}})}});
+    tinygltf::Value::Object sparsedg{
+        {"description", text(a.description)},
+        {"exact", tinygltf::Value(a.exact)},
+        {"linearisation_erms", tinygltf::Value(a.linearisationErms)},
+        {"erms_units", text("1000 ||A - A~||_F / sqrt(3 V F), the decomposition's normalised units "
+                            "(longest bounding-box side = 1)")},
+        {"frames_per_second", tinygltf::Value(a.framesPerSecond)},
+        {"dropped", text("normals, UVs, materials and skeletons are not exported")}};
+    // Which targets are negations of which (splitNegativeWeights), for tools that want the signed
+    // weights back: w = weight(negative_of) - weight(target).
+    tinygltf::Value::Array negatives;
+    for (int k = 0; k < K; ++k) {
+        const BlendShape& t = a.targets[static_cast<size_t>(k)];
+        if (t.negativeOf < 0) continue;
+        if (t.negativeOf >= K) throw ParameterError("glTF export: blend shape " + t.name + " negates a missing target");
+        negatives.push_back(tinygltf::Value(tinygltf::Value::Object{
+            {"target", tinygltf::Value(k)},
+            {"name", text(t.name)},
+            {"negative_of", tinygltf::Value(t.negativeOf)},
+            {"negative_of_name", text(a.targets[static_cast<size_t>(t.negativeOf)].name)}}));
+    }
+    if (!negatives.empty()) {
+        sparsedg.emplace("negative_targets", tinygltf::Value(negatives));
+        sparsedg.emplace("negative_targets_rule",
+                         text("target = -(target negative_of); a signed weight w is max(w, 0) on negative_of and "
+                              "max(-w, 0) on target: the same blend, every weight >= 0 (importers such as "
+                              "Blender 3.4's clamp shape keys at 0)"));
+    }
+    model.asset.extras = tinygltf::Value(tinygltf::Value::Object{{"sparsedg", tinygltf::Value(std::move(sparsedg))}});
     return model;
 }
 

@@ -36,6 +36,25 @@ Positions BlendShapeAnimation::blend(int f) const {
     return p;
 }
 
+int BlendShapeAnimation::negativeTargetCount() const {
+    return static_cast<int>(std::count_if(targets.begin(), targets.end(), [](const BlendShape& t) { return t.negativeOf >= 0; }));
+}
+
+void splitNegativeWeights(BlendShapeAnimation& a) {
+    const int K = a.targetCount();
+    if (a.weights.cols() != K) throw ParameterError("the weights do not match the blend shapes");
+    for (int k = 0; k < K; ++k) {
+        if (a.frameCount() == 0 || !(a.weights.col(k).minCoeff() < 0.0)) continue;
+        const BlendShape& positive = a.targets[static_cast<size_t>(k)];
+        BlendShape negative{positive.name + " (negative)", -positive.delta, k};
+        a.targets.push_back(std::move(negative));
+        const Eigen::VectorXd w = a.weights.col(k);
+        a.weights.conservativeResize(Eigen::NoChange, a.weights.cols() + 1);
+        a.weights.col(k) = w.cwiseMax(0.0);
+        a.weights.col(a.weights.cols() - 1) = (-w).cwiseMax(0.0);
+    }
+}
+
 bool BlendShapeAnimation::rotates() const {
     return std::any_of(motions.begin(), motions.end(), [](const RigidMotion& m) { return !m.rotation.isIdentity(0.0); });
 }
@@ -79,6 +98,7 @@ BlendShapeAnimation componentBlendShapes(const PoseModel& model, double framesPe
         }
         a.targets.push_back(std::move(target));
     }
+    splitNegativeWeights(a);
 
     // Per frame: the reconstruction by the frame rule, and the motion that takes the blend there
     // rigidly (the stored frame motion undone, the centroid moved onto the reconstruction's).
@@ -115,6 +135,10 @@ BlendShapeAnimation componentBlendShapes(const PoseModel& model, double framesPe
           "weight 1 of component k alone (edited-pose placement) minus the rest; the frames' blend is a "
           "linearisation of the deformation-gradient reconstruction, E_rms " +
               std::to_string(a.linearisationErms) + " (normalised units) against it";
+    if (a.negativeTargetCount() > 0)
+        a.description += "; each component whose weights go below 0 is two targets, \"<name>\" with weights "
+                         "max(w, 0) and \"<name> (negative)\" = its negation with weights max(-w, 0) "
+                         "(asset.extras.sparsedg.negative_targets), the same blend with every weight >= 0";
     if (!a.motions.empty())
         a.description += frameMotions ? "; the node's animated translation and rotation carry each frame's rigid motion"
                                       : "; the node's animated translation places each frame's centroid";

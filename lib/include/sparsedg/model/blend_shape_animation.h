@@ -17,6 +17,9 @@
 // - Both: the per-frame motion undoes the frame's stored rigid motion (`--align` or global
 //   motion) and moves the blend's centroid onto the reconstruction's (a frame is placed by its
 //   centroid, an edited pose by its undeformed regions): the node transform animation of glTF.
+// - Components, both methods: a component whose weights go below 0 in some frame is two targets
+//   (splitNegativeWeights), so that every weight is >= 0: Blender 3.4.1's glTF importer (Debian
+//   12) sets a shape key's range from the first keyframe's weight only and clamps the rest at 0.
 // - Frames (the `--animation` export): one target per frame, frame f = rest + target f, the
 //   weights held (stepped) from one frame to the next; exact up to float rounding.
 #include <Eigen/Core>
@@ -37,7 +40,8 @@ inline constexpr double kDefaultFramesPerSecond = 24.0;
 
 struct BlendShape {
     std::string name;
-    Positions delta;  // V x 3, input units
+    Positions delta;      // V x 3, input units
+    int negativeOf = -1;  // the target this one is the negation of (splitNegativeWeights), -1: none
 };
 
 struct BlendShapeAnimation {
@@ -59,20 +63,31 @@ struct BlendShapeAnimation {
     bool rotates() const;
     bool translates() const;
     int targetCount() const { return static_cast<int>(targets.size()); }
+    int negativeTargetCount() const;  // targets that are the negation of another
     // The blend of frame f before its motion, and with it (input units and placement).
     Positions blend(int f) const;
     Positions frame(int f) const;
 };
 
-// The components as targets (names "component_00", ...), the frames' weights, the frame rate given
-// (the sequence's, or kDefaultFramesPerSecond). Progress stage "export", one step per frame.
+// The components as targets (names "component_00", ...; target k is component k), the frames'
+// weights, the frame rate given (the sequence's, or kDefaultFramesPerSecond); then
+// splitNegativeWeights. Progress stage "export", one step per frame.
 BlendShapeAnimation componentBlendShapes(const PoseModel& model, double framesPerSecond,
                                          const ProgressCallback& progress = {});
 
 // Named poses (weights for the model's K components, the studio's pose library) as targets,
-// each posed by the edited-pose rule minus the rest; no animation (one frame, all weights 0).
+// each posed by the edited-pose rule minus the rest; no animation (one frame, all weights 0, so
+// nothing to split: a pose's own negative component weights are in its target).
 BlendShapeAnimation poseBlendShapes(const PoseModel& model,
                                     const std::vector<std::pair<std::string, Eigen::VectorXd>>& poses);
+
+// Every target whose weight goes below 0 in some frame gets its negation appended as a target,
+// "<name> (negative)" with negativeOf = its index; the target keeps weights max(w, 0), its
+// negation takes max(-w, 0). The blend is the same up to rounding (the order of the additions):
+// w c = max(w, 0) c + max(-w, 0) (-c) at every frame, and between frames under linear
+// interpolation too, since lerp(max(a, 0), max(b, 0)) - lerp(max(-a, 0), max(-b, 0)) = lerp(a, b).
+// Targets whose weights are never below 0 stay as they are, in place (target k stays target k).
+void splitNegativeWeights(BlendShapeAnimation& animation);
 
 // The reconstructed frames (frame rule) as one target per frame ("frame_0000", ...), stepped.
 BlendShapeAnimation frameBlendShapes(const PoseModel& model, double framesPerSecond,

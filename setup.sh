@@ -15,10 +15,11 @@ jobs="${SPARSEDG_JOBS:-2}"
 
 packages=(
   build-essential cmake git pkg-config ccache
-  libeigen3-dev libopenmesh-dev libhdf5-dev catch2
+  libeigen3-dev libopenmesh-dev libhdf5-dev catch2 libassimp-dev
   qt6-base-dev qt6-charts-dev libqt6opengl6-dev libgl-dev libvtk9-dev mpi-default-dev
   xvfb xauth libgl1-mesa-dri
   desktop-file-utils appstream dpkg-dev file
+  blender python3-numpy
 )
 
 install_missing() {

@@ -7,7 +7,9 @@ find_path(OPENMESH_INCLUDE_DIR OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh REQUIR
 find_library(OPENMESH_CORE_LIBRARY NAMES OpenMeshCore REQUIRED)
 
 # Sources by layer (src/core, io, geometry, solver, model, evaluation), public headers mirror them.
+# src/io/assimp is a target of its own (below).
 file(GLOB_RECURSE SPARSEDG_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+list(FILTER SPARSEDG_SOURCES EXCLUDE REGEX "/src/io/assimp/")
 add_library(sparsedg STATIC ${SPARSEDG_SOURCES})
 add_library(SparseDG::sparsedg ALIAS sparsedg)
 set_target_properties(sparsedg PROPERTIES POSITION_INDEPENDENT_CODE ON)
@@ -20,6 +22,17 @@ target_compile_definitions(sparsedg PRIVATE _USE_MATH_DEFINES ${HDF5_C_DEFINITIO
 target_link_libraries(sparsedg
   PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX
   PRIVATE ${OPENMESH_CORE_LIBRARY} ${HDF5_C_LIBRARIES} $<BUILD_INTERFACE:sparsedg_warnings>)
+
+# The Assimp importer (io/assimp_importer.h): only these sources include Assimp; their objects
+# join the library, which links Assimp privately.
+find_package(assimp 5.2 REQUIRED)
+file(GLOB SPARSEDG_ASSIMP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/io/assimp/*.cpp)
+add_library(sparsedg_assimp OBJECT ${SPARSEDG_ASSIMP_SOURCES})
+set_target_properties(sparsedg_assimp PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_include_directories(sparsedg_assimp PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(sparsedg_assimp PRIVATE Eigen3::Eigen assimp::assimp sparsedg_warnings)
+target_sources(sparsedg PRIVATE $<TARGET_OBJECTS:sparsedg_assimp>)
+target_link_libraries(sparsedg PRIVATE assimp::assimp)
 
 install(TARGETS sparsedg EXPORT SparseDGTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}

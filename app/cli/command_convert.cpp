@@ -1,7 +1,8 @@
 // sparsedg convert: a sequence from one container to the other, losslessly. A folder of frames
 // becomes one HDF5 animation file in the reference SPLOCS tool's layout (float64, compressed;
-// read back and compared bit for bit before the command succeeds), and such a file becomes a
-// folder of OBJ frames (17 significant digits, so the doubles survive the text exactly).
+// read back and compared bit for bit before the command succeeds), and any input the loader
+// reads (such a file, a folder, an FBX/glTF/Collada scene) becomes a folder of OBJ frames (17
+// significant digits, so the doubles survive the text exactly).
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -19,14 +20,16 @@ namespace sdg::cli {
 namespace {
 
 const char* kHelp =
-    "usage: sparsedg convert INPUT -o OUTPUT [--stem NAME] [-q]\n"
+    "usage: sparsedg convert INPUT -o OUTPUT [--stem NAME] [--fps N] [--mesh NAME] [--animation NAME] [-q]\n"
     "\n"
     "Converts a mesh sequence without changing a bit of it:\n"
-    "  FOLDER -o FILE.h5    a folder of OBJ/OFF/PLY frames (natural order) to one HDF5 animation file\n"
-    "                       in the reference SPLOCS tool's layout: verts float64 F x N x 3, tris int64\n"
-    "                       M x 3 (shuffle + deflate); the file is read back and compared bit for bit\n"
-    "  FILE.h5 -o FOLDER    such a file to OBJ frames STEM_0000.obj ... (default stem: frame)\n"
-    "Every command that takes a FOLDER of frames also takes the .h5 file.\n";
+    "  INPUT -o FILE.h5     the sequence as one HDF5 animation file in the reference SPLOCS tool's\n"
+    "                       layout: verts float64 F x N x 3, tris int64 M x 3 (shuffle + deflate);\n"
+    "                       the file is read back and compared bit for bit\n"
+    "  INPUT -o FOLDER      the sequence as OBJ frames STEM_0000.obj ... (default stem: frame) in a\n"
+    "                       new or empty folder (a folder with files in it is refused)\n"
+    "INPUT is anything the other commands read: a folder of OBJ/OFF/PLY frames (natural order), such\n"
+    "an .h5 file, or an FBX, glTF or Collada scene (sampled and welded as the import options say).\n";
 
 bool isHdf5Name(const std::string& path) {
     const std::string ext = std::filesystem::u8path(path).extension().string();
@@ -45,9 +48,12 @@ bool sameBits(const MeshSequence& a, const MeshSequence& b) {
 }  // namespace
 
 int runConvert(int argc, char** argv) {
-    const Arguments args(argc, argv, 2, {"--help", "--quiet"}, {"--output", "--stem"}, {{"-h", "--help"}, {"-q", "--quiet"}, {"-o", "--output"}});
+    std::set<std::string> options = importOptionNames();
+    options.insert({"--output", "--stem"});
+    const Arguments args(argc, argv, 2, {"--help", "--quiet"}, options, {{"-h", "--help"}, {"-q", "--quiet"}, {"-o", "--output"}});
     if (args.has("--help")) {
         std::fputs(kHelp, stdout);
+        std::fputs(importOptionsHelp(), stdout);
         return 0;
     }
     if (args.positional().size() != 1 || !args.has("--output")) {
@@ -57,14 +63,21 @@ int runConvert(int argc, char** argv) {
     const std::string input = args.positional()[0], output = args.text("--output");
     const bool quiet = args.has("--quiet");
     ProgressPrinter printer(quiet);
-    const MeshSequence sequence = loadSequence(input, printer.callback());
+    const ImportOptions importOptions = parseImportOptions(args);
+    const bool toFolder = !isHdf5Name(output);
+    const std::filesystem::path folder = std::filesystem::u8path(output);
+    std::error_code ec;
+    if (toFolder && std::filesystem::is_regular_file(folder, ec))
+        throw ParameterError("-o " + output + ": a file; give a folder, or a name ending in .h5");
+    // Frames are never mixed with what a folder already holds.
+    if (toFolder && std::filesystem::is_directory(folder, ec) && !std::filesystem::is_empty(folder, ec))
+        throw ParameterError("-o " + output + ": the folder is not empty; give a new or empty folder");
+    const MeshSequence sequence = loadSequence(input, printer.callback(), importOptions);
     if (isHdf5Name(output)) {
         saveSplocsAnimation(output, sequence);
         if (!sameBits(loadSplocsAnimation(output), sequence))
             throw Error(output + ": read back, it differs from " + input + " (HDF5 conversion not exact)");
     } else {
-        if (std::filesystem::is_regular_file(std::filesystem::u8path(output)))
-            throw ParameterError("-o " + output + ": a file; give a folder, or a name ending in .h5");
         std::filesystem::create_directories(std::filesystem::u8path(output));
         const std::string stem = args.text("--stem", "frame");
         const int count = sequence.frameCount();
@@ -73,9 +86,12 @@ int runConvert(int argc, char** argv) {
                      sequence.faces);
     }
     printer.finishLine();
-    if (!quiet)
-        std::printf("%s: %d frames, %d vertices, %d triangles -> %s\n", input.c_str(), sequence.frameCount(),
-                    sequence.vertexCount(), sequence.triangleCount(), output.c_str());
+    if (!quiet) {
+        std::printf("%s: %d frames, %d vertices, %d triangles", input.c_str(), sequence.frameCount(), sequence.vertexCount(),
+                    sequence.triangleCount());
+        if (sequence.framesPerSecond > 0) std::printf(" at %g fps", sequence.framesPerSecond);
+        std::printf(" -> %s\n", output.c_str());
+    }
     return 0;
 }
 

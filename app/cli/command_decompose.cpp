@@ -12,11 +12,11 @@ namespace sdg::cli {
 namespace {
 
 const char* kHelp =
-    "usage: sparsedg decompose FOLDER -o RESULT.h5 [options]\n"
+    "usage: sparsedg decompose INPUT -o RESULT.h5 [options]\n"
     "\n"
     "Decomposes a mesh animation (a folder of OBJ/OFF/PLY frames with one connectivity, sorted in\n"
-    "natural order, frame 0 = reference; or a reference SPLOCS animation .h5) into K sparse, localized\n"
-    "components and saves them (HDF5, written atomically).\n"
+    "natural order, frame 0 = reference; a reference SPLOCS animation .h5; or an FBX, glTF or Collada\n"
+    "scene) into K sparse, localized components and saves them (HDF5, written atomically).\n"
     "\n"
     "  -o, --output FILE        result file (required)\n"
     "  -q, --quiet              no progress output\n";
@@ -28,22 +28,25 @@ int runDecompose(int argc, char** argv) {
     flags.insert({"--help", "--quiet"});
     auto options = settingsOptions();
     options.insert("--output");
+    for (const std::string& o : importOptionNames()) options.insert(o);
     auto aliases = settingsAliases();
     aliases.insert({{"-o", "--output"}, {"-h", "--help"}, {"-q", "--quiet"}});
     const Arguments args(argc, argv, 2, flags, options, aliases);
     if (args.has("--help")) {
         std::fputs(kHelp, stdout);
+        std::fputs(importOptionsHelp(), stdout);
         std::fputs(settingsHelp().c_str(), stdout);
         return 0;
     }
-    if (args.positional().size() != 1) throw ParameterError("expected one input FOLDER (see --help)");
+    if (args.positional().size() != 1) throw ParameterError("expected one INPUT: a folder of frames or an animation file (see --help)");
     if (!args.has("--output")) throw ParameterError("the result file is missing: -o RESULT.h5");
-    const DecompositionSettings settings = parseSettings(args);
+    const DecompositionSettings settings = parseSettings(args, importOptionNames());
+    const ImportOptions importOptions = parseImportOptions(args);
     const std::string output = args.text("--output");
 
     ProgressPrinter printer(args.has("--quiet"));
     const auto start = std::chrono::steady_clock::now();
-    const MeshSequence sequence = loadSequence(args.positional()[0], printer.callback());
+    const MeshSequence sequence = loadSequence(args.positional()[0], printer.callback(), importOptions);
     printer.finishLine();
     if (!args.has("--quiet"))
         std::fprintf(stderr, "loaded %d frames, %d vertices, %d triangles from %s\n", sequence.frameCount(),

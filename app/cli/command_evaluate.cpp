@@ -14,7 +14,7 @@ namespace sdg::cli {
 namespace {
 
 const char* kHelp =
-    "usage: sparsedg evaluate FOLDER [options]\n"
+    "usage: sparsedg evaluate INPUT [options]\n"
     "\n"
     "The paper's held-out experiment (section 4.4): trains on frames 0, n, 2n, ..., fits the other\n"
     "frames by least squares and reports, per method and K, E_rms (x1000, normalised units), KG,\n"
@@ -45,11 +45,13 @@ int runEvaluate(int argc, char** argv) {
     flags.insert({"--help", "--quiet"});
     auto options = settingsOptions();
     options.insert({"--train-every", "--csv", "--fit"});
+    for (const std::string& o : importOptionNames()) options.insert(o);
     auto aliases = settingsAliases();
     aliases.insert({{"-h", "--help"}, {"-q", "--quiet"}});
     const Arguments args(argc, argv, 2, flags, options, aliases);
     if (args.has("--help")) {
         std::fputs(kHelp, stdout);
+        std::fputs(importOptionsHelp(), stdout);
         std::fputs(settingsHelp(kListOptions).c_str(), stdout);
         return 0;
     }
@@ -60,7 +62,9 @@ int runEvaluate(int argc, char** argv) {
     settings.methods.clear();
     for (const std::string& m : args.list("--method", {"dg", "vertex"}))
         settings.methods.push_back(parseEnum<Method>(m, "--method"));
-    settings.base = parseSettings(args, kListOptions);  // K and method are set per row
+    std::set<std::string> handled = kListOptions;
+    for (const std::string& o : importOptionNames()) handled.insert(o);
+    settings.base = parseSettings(args, handled);  // K and method are set per row
     // The paper fits in feature space; an explicit --fit wins.
     if (args.has("--paper") || args.has("--compat")) settings.fit = HeldOutFit::Features;
     if (args.has("--fit")) settings.fit = parseHeldOutFit(args.text("--fit"));
@@ -72,7 +76,7 @@ int runEvaluate(int argc, char** argv) {
     }
 
     ProgressPrinter printer(args.has("--quiet"));
-    const MeshSequence sequence = loadSequence(args.positional()[0], printer.callback());
+    const MeshSequence sequence = loadSequence(args.positional()[0], printer.callback(), parseImportOptions(args));
     printer.finishLine();
     const int trainCount = (sequence.frameCount() + settings.trainEvery - 1) / settings.trainEvery;
     std::printf("%s: %d frames (%d train: frames 0, n, 2n, ... for n = %d; %d test), %d vertices, %d triangles%s\n",

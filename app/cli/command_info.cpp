@@ -1,9 +1,11 @@
 #include <cmath>
 #include <cstdio>
+#include <optional>
 
 #include "commands.h"
 #include "sparsedg/core/errors.h"
 #include "sparsedg/evaluation/locality.h"
+#include "sparsedg/io/importer.h"
 #include "sparsedg/io/result_file.h"
 #include "sparsedg/model/pose_model.h"
 #include "sparsedg/model/settings_schema.h"
@@ -37,15 +39,44 @@ std::string padded(const std::string& text, size_t width) {
     return text + std::string(characters < width ? width - characters : 0, ' ');
 }
 
+const char* kHelp =
+    "usage: sparsedg info RESULT.h5\n"
+    "       sparsedg info INPUT [--fps N] [--mesh NAME] [--animation NAME]\n"
+    "\n"
+    "Prints the parameters and components of a saved decomposition; for any other input (a folder of\n"
+    "frames, a reference SPLOCS .h5, an FBX/glTF/Collada scene: told apart by content) what the\n"
+    "commands read from it: frames, vertices, triangles, frame rate and extent.\n";
+
+// The sequence an input loads as (what decompose would read).
+int printInput(const std::string& path, const ImportOptions& options) {
+    const ImporterRegistry& registry = ImporterRegistry::global();
+    const MeshSequence s = registry.loadSequence(path, {}, options);
+    const std::optional<Importer> importer = registry.find(path);
+    const Eigen::RowVector3d low = s.frames[0].colwise().minCoeff(), high = s.frames[0].colwise().maxCoeff();
+    std::printf("%s\n", path.c_str());
+    std::printf("  input         %s\n", importer ? importer->name.c_str() : "frames");
+    std::printf("  frames        %d", s.frameCount());
+    if (s.framesPerSecond > 0) std::printf(" at %g fps (%.3f s)\n", s.framesPerSecond, (s.frameCount() - 1) / s.framesPerSecond);
+    else std::printf(", frame rate not stored\n");
+    std::printf("  mesh          %d vertices, %d triangles\n", s.vertexCount(), s.triangleCount());
+    std::printf("  extent        frame 0 from (%g, %g, %g) to (%g, %g, %g), diagonal %g (input units)\n", low(0), low(1), low(2),
+                high(0), high(1), high(2), (high - low).norm());
+    std::printf("  first frame   %s\n", s.frameNames.front().c_str());
+    return 0;
+}
+
 }  // namespace
 
 int runInfo(int argc, char** argv) {
-    const Arguments args(argc, argv, 2, {"--help"}, {}, {{"-h", "--help"}});
+    const Arguments args(argc, argv, 2, {"--help"}, importOptionNames(), {{"-h", "--help"}});
     if (args.has("--help") || args.positional().size() != 1) {
-        std::fputs("usage: sparsedg info RESULT.h5\n\nPrints the parameters and components of a saved decomposition.\n",
-                   args.has("--help") ? stdout : stderr);
+        std::fputs(kHelp, args.has("--help") ? stdout : stderr);
         return args.has("--help") ? 0 : 2;
     }
+    const ImportOptions options = parseImportOptions(args);
+    if (!isResultFile(args.positional()[0])) return printInput(args.positional()[0], options);
+    if (!options.mesh.empty() || !options.animation.empty() || options.framesPerSecond > 0)
+        throw ParameterError(args.positional()[0] + ": a result file; --fps, --mesh and --animation are for inputs");
     const Decomposition d = loadDecomposition(args.positional()[0]);
     const SplocsParams& p = d.settings.solver;
     std::printf("%s\n", args.positional()[0].c_str());

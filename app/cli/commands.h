@@ -9,6 +9,7 @@
 #include "sparsedg/model/decomposition.h"
 #include "sparsedg/core/mesh.h"
 #include "sparsedg/core/progress.h"
+#include "sparsedg/io/importer.h"
 
 namespace sdg::cli {
 
@@ -31,6 +32,12 @@ std::map<std::string, std::string> settingsAliases();
 DecompositionSettings parseSettings(const Arguments& args, const std::set<std::string>& handledByCommand = {});
 // The settings part of `--help`, by group, with every default, without `handledByCommand`.
 std::string settingsHelp(const std::set<std::string>& handledByCommand = {});
+
+// The import options of the commands that read an input animation (import_options.cpp):
+// --fps, --mesh, --animation; what they ask for; their part of `--help`.
+std::set<std::string> importOptionNames();
+ImportOptions parseImportOptions(const Arguments& args);
+const char* importOptionsHelp();
 
 // The weights of `reconstruct` and `fit`: all 0, frame F's with --frame, then --weights applied.
 Eigen::VectorXd startWeights(const Arguments& args, const Decomposition& d);

@@ -145,7 +145,7 @@ TEST_CASE("a new format is one registration", "[importer]") {
     planted.name = "Planted";
     planted.extensions = {".tst"};
     planted.canRead = [](const std::string& path) { return fs::exists(path); };
-    planted.read = [&](const std::string& path, const ProgressCallback& progress) {
+    planted.read = [&](const std::string& path, const ImportOptions&, const ProgressCallback& progress) {
         ++reads;
         reportProgress(progress, {"loading", 1, 1, 0.0, path});
         return small;

@@ -75,7 +75,7 @@ Importer frameFolderImporter() {
     importer.readsFolders = true;
     // Any folder: listFrameFiles says precisely what is wrong with one that has no frames.
     importer.canRead = [](const std::string& path) { return isFolder(path) || formatOf(lowerCaseExtension(path)) != nullptr; };
-    importer.read = [](const std::string& path, const ProgressCallback& progress) {
+    importer.read = [](const std::string& path, const ImportOptions&, const ProgressCallback& progress) {
         if (isFolder(path)) return loadSequenceFolder(path, progress);
         const fs::path folder = fs::u8path(path).parent_path();  // a frame file stands for its folder
         return loadSequenceFolder(folder.empty() ? std::string(".") : folder.u8string(), progress);

@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <filesystem>
 
 #include "sparsedg/core/errors.h"
+#include "sparsedg/io/assimp_importer.h"
 #include "sparsedg/io/frame_folder_importer.h"
 #include "sparsedg/io/splocs_animation_importer.h"
 
@@ -16,7 +18,7 @@ namespace {
 
 // The built-in importers, in the order the registry asks them. A new format is one entry here
 // (its importer in its own file).
-std::vector<Importer> builtInImporters() { return {frameFolderImporter(), splocsAnimationImporter()}; }
+std::vector<Importer> builtInImporters() { return {frameFolderImporter(), splocsAnimationImporter(), assimpImporter()}; }
 
 bool lists(const Importer& importer, const std::string& extension) {
     return !extension.empty() &&
@@ -80,17 +82,32 @@ std::string ImporterRegistry::sequencePath(const std::string& path) const {
     return path;
 }
 
-MeshSequence ImporterRegistry::loadSequence(const std::string& path, const ProgressCallback& progress) const {
+namespace {
+
+MeshSequence readWith(const Importer& importer, const std::string& path, const ImportOptions& options, const ProgressCallback& progress) {
+    if (!importer.readsScenes && (!options.mesh.empty() || !options.animation.empty()))
+        throw ParameterError(path + ": a mesh or animation name chooses within a scene file (FBX, glTF, Collada); this is read as " +
+                             importer.name);
+    if (!(options.framesPerSecond >= 0.0) || !std::isfinite(options.framesPerSecond))
+        throw ParameterError("frames per second must be positive, got " + std::to_string(options.framesPerSecond));
+    MeshSequence sequence = importer.read(path, options, progress);
+    if (sequence.framesPerSecond <= 0.0) sequence.framesPerSecond = options.framesPerSecond;
+    return sequence;
+}
+
+}  // namespace
+
+MeshSequence ImporterRegistry::loadSequence(const std::string& path, const ProgressCallback& progress, const ImportOptions& options) const {
     const bool folder = isFolder(path);
     if (folder) {
         for (const Importer& importer : importers_)
-            if (importer.readsFolders && importer.canRead(path)) return importer.read(path, progress);
+            if (importer.readsFolders && importer.canRead(path)) return readWith(importer, path, options, progress);
         throw InputError(path, 0, "no importer reads this folder");
     }
     std::error_code ec;
     if (!fs::exists(fs::u8path(path), ec)) throw InputError(path, 0, "no such file or folder");
     const std::optional<Importer> importer = find(path);
-    if (importer) return importer->read(importer->readsFolders ? sequencePath(path) : path, progress);
+    if (importer) return readWith(*importer, importer->readsFolders ? sequencePath(path) : path, options, progress);
     const std::string supported = joined(supportedExtensions(), ", ");
     const std::string extension = lowerCaseExtension(path);
     for (const Importer& candidate : importers_)
@@ -114,8 +131,8 @@ std::string ImporterRegistry::fileDialogFilter(const std::string& allLabel) cons
     return filter;
 }
 
-MeshSequence loadSequence(const std::string& path, const ProgressCallback& progress) {
-    return ImporterRegistry::global().loadSequence(path, progress);
+MeshSequence loadSequence(const std::string& path, const ProgressCallback& progress, const ImportOptions& options) {
+    return ImporterRegistry::global().loadSequence(path, progress, options);
 }
 
 }  // namespace sdg

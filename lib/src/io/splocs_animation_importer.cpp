@@ -9,7 +9,7 @@ Importer splocsAnimationImporter() {
     importer.name = "Reference SPLOCS animation";
     importer.extensions = {".h5", ".hdf5"};
     importer.canRead = [](const std::string& path) { return isHdf5File(path) && !isResultFile(path); };
-    importer.read = [](const std::string& path, const ProgressCallback& progress) {
+    importer.read = [](const std::string& path, const ImportOptions&, const ProgressCallback& progress) {
         reportProgress(progress, {"loading", 1, 1, 0.0, path});
         return loadSplocsAnimation(path);
     };

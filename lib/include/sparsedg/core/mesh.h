@@ -21,6 +21,7 @@ struct MeshSequence {
     Triangles faces;
     std::vector<Positions> frames;
     std::vector<std::string> frameNames;  // file each frame came from (for messages)
+    double framesPerSecond = 0.0;         // the rate the frames were sampled at; 0: not known
 
     int frameCount() const { return static_cast<int>(frames.size()); }
     int vertexCount() const { return frames.empty() ? 0 : static_cast<int>(frames[0].rows()); }

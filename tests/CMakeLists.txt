@@ -33,6 +33,9 @@ if(SPARSEDG_BUILD_STUDIO)
   add_subdirectory(gui)
 endif()
 
+# Import of Blender-made FBX, glTF and Collada files, checked against Blender's own frames.
+add_subdirectory(blender)
+
 # Packaging: validators, install + find_package consumer, the .deb (scripts in tests/packaging).
 add_test(NAME "packaging: desktop file, metainfo and icons validate"
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/packaging/check_desktop_files.sh ${PROJECT_SOURCE_DIR})

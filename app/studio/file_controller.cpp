@@ -95,7 +95,7 @@ void FileController::openExample() {
     openSequence(folder);
 }
 
-void FileController::openSequence(const QString& path) {
+void FileController::openSequence(const QString& path, const sdg::ImportOptions& options) {
     const QString absolute = QDir::cleanPath(QFileInfo(path).absoluteFilePath());
     emit aboutToOpen();  // a running decomposition's result would belong to the previous sequence
     std::shared_ptr<const ResultBundle> current = document_->result();
@@ -104,8 +104,22 @@ void FileController::openSequence(const QString& path) {
     errorTitle_ = tr("Could not open the sequence");
     errorText_ = QFileInfo(absolute).isDir() ? tr("Could not open the sequence folder %1:").arg(displayName(absolute))
                                              : tr("Could not open the sequence %1:").arg(displayName(absolute));
-    job_->start(tr("Loading %1").arg(displayName(absolute)), [this, absolute, current, resultPath, saved](const sdg::ProgressCallback& progress) -> BackgroundJob::Continuation {
-        auto sequence = std::make_shared<const sdg::MeshSequence>(sdg::loadSequence(absolute.toStdString(), progress));
+    job_->start(tr("Loading %1").arg(displayName(absolute)), [this, absolute, options, current, resultPath, saved](const sdg::ProgressCallback& progress) -> BackgroundJob::Continuation {
+        std::shared_ptr<const sdg::MeshSequence> sequence;
+        try {
+            sequence = std::make_shared<const sdg::MeshSequence>(sdg::loadSequence(absolute.toStdString(), progress, options));
+        } catch (const sdg::ImportChoiceError& e) {
+            // Not a failure: the window asks which one, then chooseImport opens it again.
+            QStringList choices;
+            for (const std::string& c : e.choices) choices << QString::fromStdString(c);
+            const sdg::ImportChoiceError::Element element = e.element;
+            return [this, absolute, options, element, choices]() {
+                pendingPath_ = absolute;
+                pendingOptions_ = options;
+                pendingElement_ = element;
+                emit importChoiceNeeded(absolute, element == sdg::ImportChoiceError::Element::Mesh ? tr("mesh") : tr("animation"), choices);
+            };
+        }
         // A result open for this very mesh stays, with its errors against the new sequence.
         std::shared_ptr<const ResultBundle> reanalysed;
         if (current && matchesSequence(*current->decomposition, *sequence)) {
@@ -117,6 +131,15 @@ void FileController::openSequence(const QString& path) {
             emit sequenceOpened(absolute);
         };
     });
+}
+
+void FileController::chooseImport(const QString& choice) {
+    if (pendingPath_.isEmpty()) return;
+    sdg::ImportOptions options = pendingOptions_;
+    (pendingElement_ == sdg::ImportChoiceError::Element::Mesh ? options.mesh : options.animation) = choice.toStdString();
+    const QString path = pendingPath_;
+    pendingPath_.clear();
+    openSequence(path, options);
 }
 
 void FileController::openResultFile(const QString& path) {

@@ -6,7 +6,9 @@
 // content: a SparseDG result (sdg::isResultFile), else whatever the importer registry takes.
 #include <QObject>
 #include <QString>
+#include <QStringList>
 
+#include "sparsedg/io/importer.h"
 #include "sparsedg/model/decomposition.h"
 
 namespace studio {
@@ -32,7 +34,10 @@ public:
 
 public slots:
     void openPath(const QString& path);  // result file, folder, animation file, frame file (its folder)
-    void openSequence(const QString& path);  // a folder of frames or an animation file
+    // A folder of frames or an animation file; `options` choose within a scene file.
+    void openSequence(const QString& path, const sdg::ImportOptions& options = {});
+    // The answer to importChoiceNeeded: opens the scene again with that mesh or animation.
+    void chooseImport(const QString& choice);
     void openExample();
     void openResultFile(const QString& path);
     void saveResultFile(const QString& path);
@@ -51,12 +56,19 @@ signals:
     void animationExported(const QString& folder, int frames);
     void poseExported(const QString& path);
     void errorReported(const QString& title, const QString& message);
+    // A scene file has several animated meshes or animations: the window asks which
+    // (`what`: "mesh" or "animation") and answers with chooseImport.
+    void importChoiceNeeded(const QString& path, const QString& what, const QStringList& choices);
 
 private:
     Document* document_;
     BackgroundJob* job_;
     QString errorTitle_;  // how a failure of the current job is reported
     QString errorText_;
+    // The scene waiting for a choice, and what was already chosen.
+    QString pendingPath_;
+    sdg::ImportOptions pendingOptions_;
+    sdg::ImportChoiceError::Element pendingElement_ = sdg::ImportChoiceError::Element::Mesh;
 };
 
 }  // namespace studio

@@ -11,6 +11,7 @@
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QHBoxLayout>
+#include <QInputDialog>
 #include <QLabel>
 #include <QMenu>
 #include <QMenuBar>
@@ -327,6 +328,7 @@ void MainWindow::connectDocument() {
         addRecentFile(path);
         emit sequenceOpened(path);
     });
+    connect(files_, &FileController::importChoiceNeeded, this, &MainWindow::askImportChoice);
     connect(files_, &FileController::resultSettingsLoaded, settingsDock_, &SettingsDock::setSettings);
     connect(files_, &FileController::resultOpened, this, [this](const QString& path) {
         setViewMode(ViewMode::Reconstruction);
@@ -392,6 +394,19 @@ void MainWindow::reportError(const QString& title, const QString& message) {
     box->setAttribute(Qt::WA_DeleteOnClose);
     box->setModal(false);
     box->show();
+}
+
+void MainWindow::askImportChoice(const QString& path, const QString& what, const QStringList& choices) {
+    auto* dialog = new QInputDialog(this);
+    dialog->setObjectName(QStringLiteral("importChoiceDialog"));
+    dialog->setAttribute(Qt::WA_DeleteOnClose);
+    dialog->setWindowTitle(tr("Choose the %1").arg(what));
+    dialog->setLabelText(tr("%1 has several; which %2 to open?").arg(displayName(path), what));
+    dialog->setComboBoxItems(choices);
+    dialog->setComboBoxEditable(false);
+    dialog->setModal(false);
+    connect(dialog, &QInputDialog::textValueSelected, files_, &FileController::chooseImport);
+    dialog->show();
 }
 
 QStringList MainWindow::recentFiles() const { return QSettings().value(QStringLiteral("recentFiles")).toStringList(); }

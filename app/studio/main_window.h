@@ -98,6 +98,8 @@ private:
     void restoreSettings();
     void saveSettings() const;
     void reportError(const QString& title, const QString& message);
+    // Which mesh or animation of a scene file to open: a non-modal chooser ("importChoiceDialog").
+    void askImportChoice(const QString& path, const QString& what, const QStringList& choices);
     void addRecentFile(const QString& path);
     void rebuildRecentMenu();
     void updateActions();

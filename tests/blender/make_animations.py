@@ -9,12 +9,13 @@
 #                                                 splits the mesh per material), a UV seam
 #   morph.fbx morph.gltf(+.bin) morph.glb          a grid with two animated shape keys, 20 frames
 #   still.fbx                                      the cylinder without any animation
-#   skin_blender/frame_NN.obj, morph_blender/...   Blender's evaluated meshes in world space
-#                                                  (Blender's Z-up metres), vertices only
-# Blender's Collada exporter writes shape keys but not their animation: the morph-target Collada
-# case is a hand-written file in tests/io/test_assimp_importer.cpp.
+#   skin_blender/frame_NN.obj, morph_blender/...   Blender's evaluated meshes of frames 0..20 in
+#                                                  world space (Blender's Z-up metres), vertices only
+# No morph-target Collada file: Assimp 5.2 cannot read Collada morph controllers (Blender's or
+# any), which tests/io/test_assimp_importer.cpp checks is a clear error.
 import math
 import os
+import shutil
 import sys
 
 import bpy
@@ -23,7 +24,8 @@ FRAMES = 20
 RINGS, SEGMENTS, RADIUS, HEIGHT = 12, 16, 0.5, 3.0
 
 out = sys.argv[sys.argv.index("--") + 1]
-os.makedirs(out, exist_ok=True)
+shutil.rmtree(out, ignore_errors=True)  # nothing stale from an earlier run
+os.makedirs(out)
 
 bpy.ops.wm.read_factory_settings(use_empty=True)
 scene = bpy.context.scene
@@ -132,7 +134,7 @@ def morph_grid():
 
 def write_evaluated(obj, folder):
     os.makedirs(folder, exist_ok=True)
-    for frame in range(1, FRAMES + 1):
+    for frame in range(0, FRAMES + 1):  # frame 0 too: exporters may start there
         scene.frame_set(frame)
         depsgraph = bpy.context.evaluated_depsgraph_get()
         evaluated = obj.evaluated_get(depsgraph)

@@ -201,7 +201,7 @@ TEST_CASE("cli: input through the importer registry: animation files by content,
     CHECK_THAT(out, Catch::Contains("no such file or folder"));
     test::writeText(dir.file("notes.txt"), "x");
     CHECK(test::runCli("decompose " + quoted(dir.file("notes.txt")) + " -o " + quoted(dir.file("x.h5")), &out) == 1);
-    CHECK_THAT(out, Catch::Contains("(.obj, .off, .ply, .h5, .hdf5)"));
+    CHECK_THAT(out, Catch::Contains("(.obj, .off, .ply, .h5, .hdf5, .fbx, .gltf, .glb, .dae)"));
     // A frame file stands for its folder.
     fs::create_directory(dir.file("seq"));
     copyExampleFrames(dir.file("seq"), 4);

@@ -28,6 +28,7 @@ set(GUI_TESTS
   exportAnimation
   exportAnimationMatchesCli
   openReferenceToolAnimation
+  openSceneAsksWhichMesh
   timelineClickMovesFrame
   playbackAdvancesFrames
   dragAndDropFolder

@@ -10,6 +10,7 @@
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QFileSystemModel>
+#include <QInputDialog>
 #include <QImage>
 #include <QLineEdit>
 #include <QLineSeries>
@@ -575,6 +576,72 @@ private slots:
         QVERIFY(dropOnWindow(*window, file));
         QVERIFY(opened.wait(kLong));
         QCOMPARE(window->document()->sequence()->vertexCount(), 5120);
+    }
+
+    // A scene file with two animated meshes (Collada: two quads moving up): the studio asks which
+    // one, from File > Open and from a drop, and opens the one chosen.
+    void openSceneAsksWhichMesh() {
+        QVERIFY(FileController::openFileFilter().contains(QStringLiteral("*.fbx")));
+        QVERIFY(FileController::openFileFilter().contains(QStringLiteral("*.glb")));
+        QVERIFY(FileController::openFileFilter().contains(QStringLiteral("*.dae")));
+        QTemporaryDir dir;
+        const QString file = dir.filePath(QStringLiteral("two.dae"));
+        QString collada = QStringLiteral(
+            "<?xml version=\"1.0\"?><COLLADA xmlns=\"http://www.collada.org/2005/11/COLLADASchema\" version=\"1.4.1\">"
+            "<asset><up_axis>Y_UP</up_axis></asset><library_geometries>");
+        QString animations, nodes;
+        for (int i = 0; i < 2; ++i) {
+            const QString id = i ? QStringLiteral("Right") : QStringLiteral("Left");
+            const int x = 3 * i;
+            collada += QStringLiteral(
+                           "<geometry id=\"%1-mesh\"><mesh><source id=\"%1-p\"><float_array id=\"%1-a\" count=\"12\">%2 0 0 %3 0 0 %3 1 0 %2 1 0"
+                           "</float_array><technique_common><accessor source=\"#%1-a\" count=\"4\" stride=\"3\"><param name=\"X\" type=\"float\"/>"
+                           "<param name=\"Y\" type=\"float\"/><param name=\"Z\" type=\"float\"/></accessor></technique_common></source>"
+                           "<vertices id=\"%1-v\"><input semantic=\"POSITION\" source=\"#%1-p\"/></vertices><triangles count=\"2\">"
+                           "<input semantic=\"VERTEX\" source=\"#%1-v\" offset=\"0\"/><p>0 1 2 0 2 3</p></triangles></mesh></geometry>")
+                           .arg(id).arg(x).arg(x + 1);
+            animations += QStringLiteral(
+                              "<animation id=\"%1-move\"><source id=\"%1-i\"><float_array id=\"%1-ia\" count=\"2\">0 1</float_array><technique_common>"
+                              "<accessor source=\"#%1-ia\" count=\"2\" stride=\"1\"><param name=\"TIME\" type=\"float\"/></accessor></technique_common>"
+                              "</source><source id=\"%1-o\"><float_array id=\"%1-oa\" count=\"6\">0 0 0 0 1 0</float_array><technique_common>"
+                              "<accessor source=\"#%1-oa\" count=\"2\" stride=\"3\"><param name=\"X\" type=\"float\"/><param name=\"Y\" type=\"float\"/>"
+                              "<param name=\"Z\" type=\"float\"/></accessor></technique_common></source><sampler id=\"%1-s\"><input semantic=\"INPUT\" "
+                              "source=\"#%1-i\"/><input semantic=\"OUTPUT\" source=\"#%1-o\"/></sampler><channel source=\"#%1-s\" target=\"%1/location\"/>"
+                              "</animation>")
+                              .arg(id);
+            nodes += QStringLiteral("<node id=\"%1\" name=\"%1\"><translate sid=\"location\">0 0 0</translate>"
+                                    "<instance_geometry url=\"#%1-mesh\"/></node>")
+                         .arg(id);
+        }
+        collada += QStringLiteral("</library_geometries><library_animations>") + animations +
+                   QStringLiteral("</library_animations><library_visual_scenes><visual_scene id=\"Scene\">") + nodes +
+                   QStringLiteral("</visual_scene></library_visual_scenes><scene><instance_visual_scene url=\"#Scene\"/></scene></COLLADA>");
+        QFile out(file);
+        QVERIFY(out.open(QIODevice::WriteOnly));
+        out.write(collada.toUtf8());
+        out.close();
+
+        auto window = newWindow();
+        QSignalSpy opened(window.get(), &MainWindow::sequenceOpened);
+        QSignalSpy errors(window.get(), &MainWindow::errorReported);
+        window->openPath(file);  // what File > Open calls
+        QInputDialog* chooser = nullptr;
+        QTRY_VERIFY_WITH_TIMEOUT((chooser = window->findChild<QInputDialog*>(QStringLiteral("importChoiceDialog"))) != nullptr, kLong);
+        QCOMPARE(chooser->comboBoxItems(), QStringList({QStringLiteral("Left"), QStringLiteral("Right")}));
+        QCOMPARE(errors.count(), 0);
+        QCOMPARE(opened.count(), 0);
+        chooser->setTextValue(QStringLiteral("Right"));
+        chooser->accept();
+        QVERIFY(opened.wait(kLong));
+        QCOMPARE(errors.count(), 0);
+        const sdg::MeshSequence& sequence = *window->document()->sequence();
+        QCOMPARE(sequence.vertexCount(), 4);  // two triangles' six corners, welded
+        QCOMPARE(sequence.frames[0].col(0).minCoeff(), 3.0);  // the right quad
+        QCOMPARE(sequence.frames.back().col(1).maxCoeff(), 2.0);
+
+        auto dropped = newWindow();
+        QVERIFY(dropOnWindow(*dropped, file));
+        QTRY_VERIFY_WITH_TIMEOUT(dropped->findChild<QInputDialog*>(QStringLiteral("importChoiceDialog")) != nullptr, kLong);
     }
 
     void timelineClickMovesFrame() {

@@ -56,13 +56,15 @@ MeshSequence smallSequence() {
 
 TEST_CASE("the built-in importers, their extensions and the file-dialog filter", "[importer]") {
     const ImporterRegistry registry;
-    REQUIRE(registry.importers().size() == 2);
+    REQUIRE(registry.importers().size() == 3);
     CHECK(registry.importers()[0].readsFolders);
     CHECK_FALSE(registry.importers()[1].readsFolders);
-    CHECK(registry.supportedExtensions() == std::vector<std::string>{".obj", ".off", ".ply", ".h5", ".hdf5"});
+    CHECK(registry.importers()[2].readsScenes);
+    CHECK(registry.supportedExtensions() ==
+          std::vector<std::string>{".obj", ".off", ".ply", ".h5", ".hdf5", ".fbx", ".gltf", ".glb", ".dae"});
     CHECK(registry.fileDialogFilter("All") ==
-          "All (*.obj *.off *.ply *.h5 *.hdf5);;OBJ, OFF or PLY frames (*.obj *.off *.ply);;"
-          "Reference SPLOCS animation (*.h5 *.hdf5)");
+          "All (*.obj *.off *.ply *.h5 *.hdf5 *.fbx *.gltf *.glb *.dae);;OBJ, OFF or PLY frames (*.obj *.off *.ply);;"
+          "Reference SPLOCS animation (*.h5 *.hdf5);;FBX, glTF or Collada scene (*.fbx *.gltf *.glb *.dae)");
     CHECK(registry.hasExtension("x/FRAME.OBJ"));
     CHECK(registry.hasExtension("a.hdf5"));
     CHECK_FALSE(registry.hasExtension("notes.txt"));
@@ -130,7 +132,7 @@ TEST_CASE("unknown and missing paths name the path and the supported extensions"
     test::TempDir dir;
     test::writeText(dir.file("notes.txt"), "x");
     CHECK(test::inputErrorOf([&] { loadSequence(dir.file("notes.txt")); }) ==
-          dir.file("notes.txt") + ": expected a folder of frames or an animation file (.obj, .off, .ply, .h5, .hdf5)");
+          dir.file("notes.txt") + ": expected a folder of frames or an animation file (.obj, .off, .ply, .h5, .hdf5, .fbx, .gltf, .glb, .dae)");
     CHECK(test::inputErrorOf([&] { loadSequence(dir.file("gone")); }) == dir.file("gone") + ": no such file or folder");
     // An empty folder: the frame importer says what is missing.
     CHECK_THAT(test::inputErrorOf([&] { loadSequence(dir.path()); }), Catch::Contains("no mesh files (.obj, .off or .ply)"));

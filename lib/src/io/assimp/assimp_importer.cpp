@@ -31,6 +31,7 @@ class ProgressBridge : public Assimp::ProgressHandler {
 public:
     ProgressBridge(const ProgressCallback& progress, const std::string& path) : progress_(progress), path_(path) {}
     bool Update(float) override {
+        if (cancelled_) return false;  // Assimp may poll again before it stops
         try {
             reportProgress(progress_, {"loading", 0, 0, 0.0, path_, true});
         } catch (const Cancelled&) {
@@ -127,7 +128,7 @@ Choice choose(const aiScene& scene, const ImportOptions& options, const std::str
         std::vector<std::string> names;
         for (const aiAnimation* a : animations) names.push_back(nameOf(a));
         throw ImportChoiceError(path, ImportChoiceError::Element::Animation, names,
-                                path + ": " + std::to_string(names.size()) + " animations (" + listed(names) + "): choose one (--animation NAME)");
+                                std::to_string(names.size()) + " animations (" + listed(names) + "): choose one (--animation NAME)");
     }
 
     Choice choice;
@@ -143,7 +144,7 @@ Choice choose(const aiScene& scene, const ImportOptions& options, const std::str
         std::vector<std::string> names;
         for (const aiNode* n : animated) names.push_back(nameOf(n));
         throw ImportChoiceError(path, ImportChoiceError::Element::Mesh, names,
-                                path + ": " + std::to_string(names.size()) + " animated meshes (" + listed(names) + "): choose one (--mesh NAME)");
+                                std::to_string(names.size()) + " animated meshes (" + listed(names) + "): choose one (--mesh NAME)");
     }
     choice.node = animated.front();
     return choice;
@@ -274,7 +275,11 @@ const aiScene* readScene(Assimp::Importer& importer, const std::string& path, co
     importer.SetProgressHandler(nullptr);  // the bridge is ours: Assimp must not delete it
     if (bridge.cancelled()) throw Cancelled();
     if (!scene) throw InputError(path, 0, std::string("not a readable scene: ") + importer.GetErrorString());
-    if (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE) throw InputError(path, 0, "the scene is incomplete (Assimp could not read all of it)");
+    // Assimp flags a scene without meshes as incomplete (a skeleton, or geometry it skipped such as
+    // a Collada morph controller, which Assimp 5.2 cannot resolve).
+    if ((scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE) || scene->mNumMeshes == 0)
+        throw InputError(path, 0, "no mesh that Assimp could read (an empty scene, only a skeleton, or geometry it skips, such as "
+                                  "a Collada morph controller)");
     return scene;
 }
 

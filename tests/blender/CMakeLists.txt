@@ -1,0 +1,23 @@
+# The producer test: Blender (Debian's `blender`, background mode) builds a skinned and a
+# shape-key animation and exports them as FBX, glTF and Collada with its own evaluated frames
+# (make_animations.py); test_blender_import.cpp reads every file with SparseDG and compares.
+# The Blender run is a CTest fixture that the comparisons require; RESOURCE_LOCK blender keeps
+# Blender runs (this one and other Blender tests) from running at the same time.
+find_program(BLENDER_PROGRAM blender)
+if(NOT BLENDER_PROGRAM)
+  message(WARNING "blender not found: the Blender import tests are not registered (./setup.sh installs it)")
+  return()
+endif()
+
+set(BLENDER_ANIMATIONS ${CMAKE_CURRENT_BINARY_DIR}/animations)
+add_test(NAME "blender: make the animations (FBX, glTF, Collada and Blender's frames)"
+         COMMAND ${BLENDER_PROGRAM} -b --factory-startup --python-exit-code 1
+                 --python ${CMAKE_CURRENT_SOURCE_DIR}/make_animations.py -- ${BLENDER_ANIMATIONS})
+set_tests_properties("blender: make the animations (FBX, glTF, Collada and Blender's frames)" PROPERTIES
+                     FIXTURES_SETUP blender_animations RESOURCE_LOCK blender TIMEOUT 300)
+
+add_executable(test_blender_import test_blender_import.cpp)
+target_link_libraries(test_blender_import PRIVATE sparsedg_test_support sparsedg_warnings)
+target_compile_definitions(test_blender_import PRIVATE SPARSEDG_BLENDER_ANIMATIONS="${BLENDER_ANIMATIONS}")
+catch_discover_tests(test_blender_import TEST_PREFIX "test_blender_import: "
+                     PROPERTIES FIXTURES_REQUIRED blender_animations RESOURCE_LOCK blender TIMEOUT 600)

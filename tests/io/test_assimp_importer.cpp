@@ -1,0 +1,225 @@
+// The Assimp importer on small hand-written glTF and Collada scenes with known answers: pieces
+// merged and welded, frames sampled at the rate asked or found, morph weights and node motion,
+// the choice among several meshes or animations, and clear errors for what cannot be read.
+// (Blender-made files: tests/blender/test_blender_import.cpp.)
+#include <catch2/catch.hpp>
+
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "sparsedg/io/assimp_importer.h"
+#include "sparsedg/io/importer.h"
+#include "../support.h"
+
+using namespace sdg;
+
+namespace {
+
+std::string base64(const std::vector<unsigned char>& bytes) {
+    static const char* digits = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    std::string out;
+    for (size_t i = 0; i < bytes.size(); i += 3) {
+        const unsigned v = bytes[i] << 16 | (i + 1 < bytes.size() ? bytes[i + 1] << 8 : 0) | (i + 2 < bytes.size() ? bytes[i + 2] : 0);
+        out += digits[v >> 18 & 63];
+        out += digits[v >> 12 & 63];
+        out += i + 1 < bytes.size() ? digits[v >> 6 & 63] : '=';
+        out += i + 2 < bytes.size() ? digits[v & 63] : '=';
+    }
+    return out;
+}
+
+std::vector<unsigned char> floatBytes(const std::vector<float>& values) {
+    std::vector<unsigned char> bytes(values.size() * sizeof(float));
+    std::memcpy(bytes.data(), values.data(), bytes.size());
+    return bytes;
+}
+
+// A unit square in z = 0 as two glTF primitives (one triangle each, no indices: the shared
+// diagonal's corners are stored twice), one morph target lifting corner (1, 1) by 1 in both,
+// and an animation over 0..1 s of the target's weight (0 -> 1) and the node's translation
+// ((0,0,0) -> (2,0,0)). With `positions` false the second primitive has no POSITION.
+std::string squareGltf(bool positions = true) {
+    const std::vector<float> data = {
+        0, 0, 0, 1, 0, 0, 1, 1, 0,  // primitive 0
+        0, 0, 0, 1, 1, 0, 0, 1, 0,  // primitive 1
+        0, 0, 0, 0, 0, 0, 0, 0, 1,  // target of primitive 0
+        0, 0, 0, 0, 0, 1, 0, 0, 0,  // target of primitive 1
+        0, 1,                       // key times
+        0, 1,                       // weights
+        0, 0, 0, 2, 0, 0,           // translations
+    };
+    const std::string second = positions ? R"("POSITION": 1)" : R"("NORMAL": 1)";
+    return R"({
+  "asset": {"version": "2.0"},
+  "scene": 0, "scenes": [{"nodes": [0]}],
+  "nodes": [{"name": "Square", "mesh": 0}],
+  "meshes": [{"name": "SquareMesh", "primitives": [
+    {"attributes": {"POSITION": 0}, "targets": [{"POSITION": 2}]},
+    {"attributes": {)" + second + R"(}, "targets": [{"POSITION": 3}]}]}],
+  "animations": [{"name": "Lift", "channels": [
+      {"sampler": 0, "target": {"node": 0, "path": "weights"}},
+      {"sampler": 1, "target": {"node": 0, "path": "translation"}}],
+    "samplers": [{"input": 4, "output": 5}, {"input": 4, "output": 6}]}],
+  "buffers": [{"byteLength": 184, "uri": "data:application/octet-stream;base64,)" + base64(floatBytes(data)) + R"("}],
+  "bufferViews": [{"buffer": 0, "byteOffset": 0, "byteLength": 144}, {"buffer": 0, "byteOffset": 144, "byteLength": 8},
+                  {"buffer": 0, "byteOffset": 152, "byteLength": 8}, {"buffer": 0, "byteOffset": 160, "byteLength": 24}],
+  "accessors": [
+    {"bufferView": 0, "byteOffset": 0, "componentType": 5126, "count": 3, "type": "VEC3", "min": [0, 0, 0], "max": [1, 1, 0]},
+    {"bufferView": 0, "byteOffset": 36, "componentType": 5126, "count": 3, "type": "VEC3", "min": [0, 0, 0], "max": [1, 1, 0]},
+    {"bufferView": 0, "byteOffset": 72, "componentType": 5126, "count": 3, "type": "VEC3", "min": [0, 0, 0], "max": [0, 0, 1]},
+    {"bufferView": 0, "byteOffset": 108, "componentType": 5126, "count": 3, "type": "VEC3", "min": [0, 0, 0], "max": [0, 0, 1]},
+    {"bufferView": 1, "componentType": 5126, "count": 2, "type": "SCALAR", "min": [0], "max": [1]},
+    {"bufferView": 2, "componentType": 5126, "count": 2, "type": "SCALAR"},
+    {"bufferView": 3, "componentType": 5126, "count": 2, "type": "VEC3"}]
+})";
+}
+
+// Two quads (two triangles, four positions each) whose nodes move up by 1 and 2 over 0..1 s.
+std::string twoQuadsCollada() {
+    auto geometry = [](const std::string& id, int x) {
+        const std::string a = std::to_string(x), b = std::to_string(x + 1);
+        return "<geometry id=\"" + id + "-mesh\" name=\"" + id + "\"><mesh><source id=\"" + id + "-pos\"><float_array id=\"" + id +
+               "-pos-array\" count=\"12\">" + a + " 0 0 " + b + " 0 0 " + b + " 1 0 " + a + " 1 0</float_array><technique_common>" +
+               "<accessor source=\"#" + id + "-pos-array\" count=\"4\" stride=\"3\"><param name=\"X\" type=\"float\"/>" +
+               "<param name=\"Y\" type=\"float\"/><param name=\"Z\" type=\"float\"/></accessor></technique_common></source>" +
+               "<vertices id=\"" + id + "-vtx\"><input semantic=\"POSITION\" source=\"#" + id + "-pos\"/></vertices>" +
+               "<triangles count=\"2\"><input semantic=\"VERTEX\" source=\"#" + id + "-vtx\" offset=\"0\"/><p>0 1 2 0 2 3</p></triangles>" +
+               "</mesh></geometry>\n";
+    };
+    auto animation = [](const std::string& id, int up) {
+        return "<animation id=\"" + id + "-move\"><source id=\"" + id + "-in\"><float_array id=\"" + id +
+               "-in-array\" count=\"2\">0 1</float_array><technique_common><accessor source=\"#" + id +
+               "-in-array\" count=\"2\" stride=\"1\"><param name=\"TIME\" type=\"float\"/></accessor></technique_common></source>" +
+               "<source id=\"" + id + "-out\"><float_array id=\"" + id + "-out-array\" count=\"6\">0 0 0 0 " + std::to_string(up) +
+               " 0</float_array><technique_common><accessor source=\"#" + id + "-out-array\" count=\"2\" stride=\"3\">" +
+               "<param name=\"X\" type=\"float\"/><param name=\"Y\" type=\"float\"/><param name=\"Z\" type=\"float\"/></accessor>" +
+               "</technique_common></source><sampler id=\"" + id + "-sampler\"><input semantic=\"INPUT\" source=\"#" + id +
+               "-in\"/><input semantic=\"OUTPUT\" source=\"#" + id + "-out\"/></sampler><channel source=\"#" + id +
+               "-sampler\" target=\"" + id + "/location\"/></animation>\n";
+    };
+    auto node = [](const std::string& id) {
+        return "<node id=\"" + id + "\" name=\"" + id + "\"><translate sid=\"location\">0 0 0</translate><instance_geometry url=\"#" + id +
+               "-mesh\"/></node>\n";
+    };
+    return "<?xml version=\"1.0\" encoding=\"utf-8\"?>\n"
+           "<COLLADA xmlns=\"http://www.collada.org/2005/11/COLLADASchema\" version=\"1.4.1\">\n"
+           "<asset><unit name=\"meter\" meter=\"1\"/><up_axis>Y_UP</up_axis></asset>\n"
+           "<library_geometries>" + geometry("Left", 0) + geometry("Right", 3) + "</library_geometries>\n"
+           "<library_animations>" + animation("Left", 1) + animation("Right", 2) + "</library_animations>\n"
+           "<library_visual_scenes><visual_scene id=\"Scene\" name=\"Scene\">" + node("Left") + node("Right") +
+           "</visual_scene></library_visual_scenes>\n<scene><instance_visual_scene url=\"#Scene\"/></scene>\n</COLLADA>\n";
+}
+
+// The vertex of `frame` at `p` (within 1e-9), or -1.
+int vertexAt(const Positions& frame, const Eigen::RowVector3d& p) {
+    for (Eigen::Index v = 0; v < frame.rows(); ++v)
+        if ((frame.row(v) - p).norm() < 1e-9) return static_cast<int>(v);
+    return -1;
+}
+
+}  // namespace
+
+TEST_CASE("assimp: a glTF mesh of two primitives is merged, welded and sampled at the rate asked", "[io][assimp]") {
+    test::TempDir dir;
+    test::writeText(dir.file("square.gltf"), squareGltf());
+    ImportOptions options;
+    options.framesPerSecond = 4;
+    const MeshSequence s = loadSequence(dir.file("square.gltf"), {}, options);
+    // Six stored corners, four places: the diagonal's copies coincide in every frame.
+    REQUIRE(s.vertexCount() == 4);
+    REQUIRE(s.triangleCount() == 2);
+    REQUIRE(s.frameCount() == 5);
+    CHECK(s.framesPerSecond == 4);
+    for (int f = 0; f < 5; ++f) {
+        const double t = f / 4.0;  // weight and translation both go linearly from 0 to 1 over 1 s
+        const Positions& p = s.frames[static_cast<size_t>(f)];
+        CHECK(vertexAt(p, {2 * t, 0, 0}) >= 0);
+        CHECK(vertexAt(p, {2 * t + 1, 0, 0}) >= 0);
+        CHECK(vertexAt(p, {2 * t + 1, 1, t}) >= 0);
+        CHECK(vertexAt(p, {2 * t, 1, 0}) >= 0);
+    }
+    CHECK_THAT(s.frameNames[2], Catch::Contains("mesh 'Square'") && Catch::Contains("animation 'Lift'"));
+    // Without a rate: the keys' own (two keys 1 s apart: 1 fps).
+    const MeshSequence keys = loadSequence(dir.file("square.gltf"));
+    CHECK(keys.frameCount() == 2);
+    CHECK(keys.framesPerSecond == 1);
+    CHECK((keys.frames[1] - s.frames[4]).cwiseAbs().maxCoeff() < 1e-12);
+}
+
+TEST_CASE("assimp: several animated meshes need a choice, and the error lists them", "[io][assimp]") {
+    test::TempDir dir;
+    test::writeText(dir.file("two.dae"), twoQuadsCollada());
+    try {
+        loadSequence(dir.file("two.dae"));
+        FAIL("no error");
+    } catch (const ImportChoiceError& e) {
+        CHECK(e.element == ImportChoiceError::Element::Mesh);
+        CHECK(e.choices == std::vector<std::string>{"Left", "Right"});
+        CHECK(std::string(e.what()) == dir.file("two.dae") + ": 2 animated meshes ('Left', 'Right'): choose one (--mesh NAME)");
+    }
+    ImportOptions options;
+    options.mesh = "Right";
+    options.framesPerSecond = 2;
+    const MeshSequence right = loadSequence(dir.file("two.dae"), {}, options);
+    REQUIRE(right.frameCount() == 3);
+    REQUIRE(right.vertexCount() == 4);  // six corners of two triangles, welded
+    CHECK(vertexAt(right.frames[0], {3, 0, 0}) >= 0);
+    CHECK(vertexAt(right.frames[1], {3, 1, 0}) >= 0);  // half way up to 2
+    CHECK(vertexAt(right.frames[2], {4, 3, 0}) >= 0);
+    options.mesh = "Middle";
+    CHECK(test::inputErrorOf([&] { loadSequence(dir.file("two.dae"), {}, options); }) ==
+          dir.file("two.dae") + ": no mesh named 'Middle' (meshes: 'Left', 'Right')");
+    options.mesh = "Left";
+    options.animation = "Dance";
+    CHECK_THAT(test::inputErrorOf([&] { loadSequence(dir.file("two.dae"), {}, options); }),
+               Catch::StartsWith(dir.file("two.dae") + ": no animation named 'Dance' (animations: '"));
+}
+
+TEST_CASE("assimp: bad scenes fail with the file and the element named", "[io][assimp]") {
+    test::TempDir dir;
+    // A primitive without positions.
+    test::writeText(dir.file("nopositions.gltf"), squareGltf(false));
+    const std::string noPositions = test::inputErrorOf([&] { loadSequence(dir.file("nopositions.gltf")); });
+    CHECK_THAT(noPositions, Catch::StartsWith(dir.file("nopositions.gltf") + ": "));
+    CHECK_THAT(noPositions, Catch::Contains("position", Catch::CaseSensitive::No));
+    // Not a scene at all, and a file cut short.
+    test::writeText(dir.file("text.glb"), "hello");
+    CHECK_THAT(test::inputErrorOf([&] { loadSequence(dir.file("text.glb")); }), Catch::StartsWith(dir.file("text.glb") + ": not a readable scene: "));
+    const std::string gltf = squareGltf();
+    test::writeText(dir.file("cut.gltf"), gltf.substr(0, gltf.size() / 2));
+    CHECK_THAT(test::inputErrorOf([&] { loadSequence(dir.file("cut.gltf")); }), Catch::StartsWith(dir.file("cut.gltf") + ": not a readable scene: "));
+    // Options that choose within a scene mean nothing to a folder of frames: refused, not ignored.
+    test::writeObjFrames(test::articulatedTube(2, 8, 4), dir.file("frames"));
+    ImportOptions options;
+    options.mesh = "Tube";
+    CHECK_THROWS_AS(loadSequence(dir.file("frames"), {}, options), ParameterError);
+    options = {};
+    options.framesPerSecond = 30;
+    CHECK(loadSequence(dir.file("frames"), {}, options).framesPerSecond == 30);  // the rate they play at
+}
+
+TEST_CASE("assimp: a Collada morph controller, which Assimp 5.2 skips, is a clear error", "[io][assimp]") {
+    // Assimp 5.2.5 keeps the '#' of <morph source="#..."> and finds no geometry: the scene has no mesh.
+    test::TempDir dir;
+    const std::string collada = twoQuadsCollada();
+    std::string morph = collada.substr(0, collada.find("<library_animations>"));
+    morph += "<library_controllers><controller id=\"Left-morph\"><morph source=\"#Left-mesh\" method=\"NORMALIZED\">"
+             "<source id=\"t\"><IDREF_array id=\"t-array\" count=\"1\">Right-mesh</IDREF_array></source>"
+             "<targets><input semantic=\"MORPH_TARGET\" source=\"#t\"/></targets></morph></controller></library_controllers>"
+             "<library_visual_scenes><visual_scene id=\"Scene\"><node id=\"Left\" name=\"Left\"><instance_controller url=\"#Left-morph\"/>"
+             "</node></visual_scene></library_visual_scenes><scene><instance_visual_scene url=\"#Scene\"/></scene></COLLADA>\n";
+    test::writeText(dir.file("morph.dae"), morph);
+    CHECK_THAT(test::inputErrorOf([&] { loadSequence(dir.file("morph.dae")); }), Catch::StartsWith(dir.file("morph.dae") + ": no mesh"));
+}
+
+TEST_CASE("assimp: a long import can be cancelled", "[io][assimp]") {
+    test::TempDir dir;
+    test::writeText(dir.file("square.gltf"), squareGltf());
+    int calls = 0;
+    CHECK_THROWS_AS(loadSequence(dir.file("square.gltf"), [&](const ProgressInfo&) { return ++calls < 3; }), Cancelled);
+    CHECK(calls == 3);
+    CHECK(ImporterRegistry::global().hasExtension("a/walk.FBX"));
+    CHECK(ImporterRegistry::global().hasExtension("a/walk.glb"));
+    CHECK_THAT(ImporterRegistry::global().fileDialogFilter("All"), Catch::Contains("FBX, glTF or Collada scene (*.fbx *.gltf *.glb *.dae)"));
+}

@@ -7,6 +7,7 @@
 // at Blender's last frame (20); glTF's skinned export starts at frame 0, the others at frame 1.
 #include <catch2/catch.hpp>
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -79,6 +80,7 @@ double compareWithBlender(const std::string& file, const std::string& object, in
     }
     INFO(file << ": largest difference " << worst / diag << " of the diagonal over " << s.frameCount() << " frames");
     CHECK(worst <= tolerance);
+    std::printf("%s: %d frames, largest difference %.2g of the bounding-box diagonal\n", file.c_str(), s.frameCount(), worst / diag);
     return worst / diag;
 }
 

@@ -29,6 +29,7 @@ set(GUI_TESTS
   exportAnimationMatchesCli
   exportGltfMatchesCli
   openReferenceToolAnimation
+  openSceneAsksWhichMesh
   timelineClickMovesFrame
   playbackAdvancesFrames
   dragAndDropFolder

@@ -217,3 +217,49 @@ TEST_CASE("metrics reject mismatched input", "[metrics]") {
     bad(0, 2) = 7;
     CHECK_THROWS_AS(stedSpatialPerFrame(one, one, bad), ParameterError);
 }
+
+TEST_CASE("STED of several sequences: each one's own, pooled frame-weighted; a jump between them changes nothing",
+          "[metrics][sted][sequences]") {
+    const MeshSequence tube = test::articulatedTube(21, 16, 20);
+    // A reconstruction that wobbles a little, differently per vertex and frame.
+    std::vector<Positions> reconstructed = tube.frames;
+    for (size_t f = 0; f < reconstructed.size(); ++f)
+        for (Eigen::Index v = 0; v < reconstructed[f].rows(); ++v)
+            reconstructed[f](v, 0) += 2e-3 * std::sin(0.7 * static_cast<double>(v) + 1.3 * static_cast<double>(f));
+    const std::vector<SequenceRange> ranges = {{"a", "a", 0, 12}, {"b", "b", 12, 9}};
+    auto slice = [](const std::vector<Positions>& x, int first, int count) {
+        return std::vector<Positions>(x.begin() + first, x.begin() + first + count);
+    };
+
+    std::vector<StedResult> perSequence;
+    const StedResult pooled = stedOfSequences(tube.frames, reconstructed, tube.faces, ranges, {}, &perSequence);
+    REQUIRE(perSequence.size() == 2);
+    const StedResult a = sted(slice(tube.frames, 0, 12), slice(reconstructed, 0, 12), tube.faces);
+    const StedResult b = sted(slice(tube.frames, 12, 9), slice(reconstructed, 12, 9), tube.faces);
+    CHECK(perSequence[0].temporal == a.temporal);
+    CHECK(perSequence[0].spatial == a.spatial);
+    CHECK(perSequence[1].temporal == b.temporal);
+    CHECK(perSequence[1].sted == b.sted);
+    CHECK_THAT(pooled.temporal, WithinRel((12 * a.temporal + 9 * b.temporal) / 21, 1e-14));
+    CHECK_THAT(pooled.spatial, WithinRel((12 * a.spatial + 9 * b.spatial) / 21, 1e-14));
+    CHECK_THAT(pooled.sted, WithinRel(pooled.combined(StedOptions{}.c), 1e-14));
+
+    // The second sequence far away, original and reconstruction alike: a jump at frame 12.
+    std::vector<Positions> farOriginal = tube.frames, farReconstructed = reconstructed;
+    for (int f = 12; f < 21; ++f) {
+        farOriginal[f].rowwise() += Eigen::RowVector3d(4.0, 0, 0);
+        farReconstructed[f].rowwise() += Eigen::RowVector3d(4.0, 0, 0);
+    }
+    const StedResult jumped = stedOfSequences(farOriginal, farReconstructed, tube.faces, ranges);
+    CHECK_THAT(jumped.temporal, WithinRel(pooled.temporal, 1e-9));
+    CHECK_THAT(jumped.spatial, WithinRel(pooled.spatial, 1e-9));
+    // Across the boundary, the jump would count: the test above would see it.
+    const double across = sted(farOriginal, farReconstructed, tube.faces).temporal;
+    CHECK(std::abs(across - pooled.temporal) > 0.05 * pooled.temporal);
+
+    // No ranges or one: sted() itself.
+    const StedResult whole = sted(tube.frames, reconstructed, tube.faces);
+    CHECK(stedOfSequences(tube.frames, reconstructed, tube.faces, {}).temporal == whole.temporal);
+    CHECK(stedOfSequences(tube.frames, reconstructed, tube.faces, {{"all", "x", 0, 21}}).sted == whole.sted);
+    CHECK_THROWS_AS(stedOfSequences(tube.frames, reconstructed, tube.faces, {{"a", "a", 0, 12}}), ParameterError);
+}

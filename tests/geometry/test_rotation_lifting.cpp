@@ -86,3 +86,25 @@ TEST_CASE("lifting leaves small rotations alone and undoes a 2 pi jump", "[lifti
     CHECK(lifting.liftFrame(again, nullptr) == 0);
     CHECK(maxRotationAngle(truth) == Approx(1.2 * M_PI * (1 - 1.0 / 24)).epsilon(0.05));
 }
+
+TEST_CASE("rotation lifting restarts at each sequence's first frame", "[lifting]") {
+    // Every triangle of a strip turns by the same angle about one axis: up to 0.95 pi in the
+    // first sequence, then 1.1 pi in the first frame of the second, whose principal log is
+    // -0.9 pi about the axis. Carried on from the frame before, lifting would make it +1.1 pi.
+    const TriangleMesh strip = test::grid(1, 1, 3, 3);
+    const int M = static_cast<int>(strip.faces.rows());
+    const Eigen::Vector3d axis = Eigen::Vector3d(1, 2, 2).normalized();
+    const std::vector<double> angles = {0.0, 0.5 * M_PI, 0.8 * M_PI, 0.95 * M_PI, -0.9 * M_PI, -0.8 * M_PI};
+    Eigen::MatrixXd X = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(angles.size()), 9 * M);
+    for (size_t f = 0; f < angles.size(); ++f)
+        for (int t = 0; t < M; ++t) X.row(static_cast<Eigen::Index>(f)).segment<3>(9 * t) = (angles[f] * axis).transpose();
+    const RotationLifting lifting(strip.faces);
+
+    Eigen::MatrixXd restarted = X;
+    CHECK(lifting.liftSequence(restarted, {0, 4}) == 0);  // nothing leaves the principal branch
+    CHECK(restarted == X);
+
+    Eigen::MatrixXd continued = X;
+    CHECK(lifting.liftSequence(continued) == 2 * M);  // frames 4 and 5 move to the next branch
+    CHECK((continued.row(4).segment<3>(0).transpose() - 1.1 * M_PI * axis).norm() < 1e-12);
+}

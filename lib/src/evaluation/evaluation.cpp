@@ -5,6 +5,7 @@
 #include <chrono>
 
 #include "sparsedg/core/errors.h"
+#include "sparsedg/core/sequence_ranges.h"
 #include "sparsedg/evaluation/locality.h"
 #include "sparsedg/evaluation/metrics.h"
 #include "sparsedg/model/pose_model.h"
@@ -18,6 +19,15 @@ HeldOutFit parseHeldOutFit(const std::string& name) {
     if (name == "vertex") return HeldOutFit::Vertex;
     if (name == "features") return HeldOutFit::Features;
     throw ParameterError("--fit expects vertex or features, got '" + name + "'");
+}
+
+HeldOutSplit heldOutSplit(const std::vector<SequenceRange>& ranges, int frameCount, int trainEvery) {
+    if (trainEvery < 1) throw ParameterError("--train-every must be at least 1 (1: all frames train and are measured)");
+    HeldOutSplit split;
+    for (const SequenceRange& r : sequenceRangesOrWhole(ranges, frameCount))
+        for (int f = 0; f < r.frameCount; ++f) (f % trainEvery == 0 ? split.train : split.test).push_back(r.firstFrame + f);
+    if (trainEvery == 1) split.test = split.train;  // training error of a set of poses
+    return split;
 }
 
 std::vector<EvaluationRow> evaluateHeldOut(const MeshSequence& sequence, const EvaluationSettings& settings,
@@ -36,10 +46,11 @@ std::vector<EvaluationRow> evaluateHeldOut(const MeshSequence& sequence, const E
     const bool sameForVertex = settings.base.globalMotionFit == RigidMotionFit::Whole;
     const PreparedSequence allWhole =
         hasVertex && !sameForVertex ? prepareSequence(sequence, wholeFit) : PreparedSequence();
-    std::vector<int> train, test;
-    const int frameCount = static_cast<int>(all.frames.size());
-    for (int f = 0; f < frameCount; ++f) (f % settings.trainEvery == 0 ? train : test).push_back(f);
-    if (settings.trainEvery == 1) test = train;  // training error of a set of poses
+    const HeldOutSplit split = heldOutSplit(sequence.sequences, static_cast<int>(all.frames.size()), settings.trainEvery);
+    const std::vector<int>& train = split.train;
+    const std::vector<int>& test = split.test;
+    // Several sequences: the test frames' ranges, for per-sequence errors and STED_t within each.
+    const std::vector<SequenceRange> testRanges = selectRanges(sequence.sequences, test);
     if (train.size() < 2) throw InputError("too few frames to train on: every " + std::to_string(settings.trainEvery) +
                                            "th frame of " + std::to_string(all.frames.size()) + " gives " +
                                            std::to_string(train.size()));
@@ -82,7 +93,24 @@ std::vector<EvaluationRow> evaluateHeldOut(const MeshSequence& sequence, const E
             }
             row.erms = ermsError(originals, reconstructed);
             row.kg = kgError(originals, reconstructed);
-            const StedResult st = sted(originals, reconstructed, prepared.faces);
+            std::vector<StedResult> perSequence;
+            const StedResult st = stedOfSequences(originals, reconstructed, prepared.faces, testRanges, {}, &perSequence);
+            for (size_t i = 0; testRanges.size() > 1 && i < testRanges.size(); ++i) {
+                const SequenceRange& r = testRanges[i];
+                const auto first = originals.begin() + r.firstFrame;
+                const std::vector<Positions> o(first, first + r.frameCount);
+                const std::vector<Positions> x(reconstructed.begin() + r.firstFrame,
+                                               reconstructed.begin() + r.firstFrame + r.frameCount);
+                SequenceErrors e;
+                e.name = r.name;
+                e.frames = r.frameCount;
+                e.erms = ermsError(o, x);
+                e.kg = kgError(o, x);
+                e.sted = perSequence[i].sted;
+                e.stedSpatial = perSequence[i].spatial;
+                e.stedTemporal = perSequence[i].temporal;
+                row.sequences.push_back(e);
+            }
             row.sted = st.sted;
             row.stedSpatial = st.spatial;
             row.stedTemporal = st.temporal;

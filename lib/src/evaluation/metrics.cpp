@@ -14,9 +14,11 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstddef>
 #include <string>
 
 #include "sparsedg/core/errors.h"
+#include "sparsedg/core/sequence_ranges.h"
 
 namespace sdg {
 
@@ -215,6 +217,34 @@ StedResult sted(const std::vector<Positions>& original, const std::vector<Positi
     result.temporal = temporal(original, reconstructed, options);
     result.sted = result.combined(options.c);
     return result;
+}
+
+StedResult stedOfSequences(const std::vector<Positions>& original, const std::vector<Positions>& reconstructed,
+                           const Triangles& faces, const std::vector<SequenceRange>& ranges, const StedOptions& options,
+                           std::vector<StedResult>* perSequence) {
+    checkShapes(original, reconstructed);
+    const std::string problem = rangeInconsistency(ranges, static_cast<int>(original.size()));
+    if (!problem.empty()) throw ParameterError("STED: " + problem);
+    if (perSequence) perSequence->clear();
+    if (ranges.size() <= 1) {
+        const StedResult whole = sted(original, reconstructed, faces, options);
+        if (perSequence && !ranges.empty()) perSequence->push_back(whole);
+        return whole;
+    }
+    StedResult pooled;
+    for (const SequenceRange& r : ranges) {
+        const auto first = static_cast<std::ptrdiff_t>(r.firstFrame), end = first + r.frameCount;
+        const std::vector<Positions> o(original.begin() + first, original.begin() + end);
+        const std::vector<Positions> x(reconstructed.begin() + first, reconstructed.begin() + end);
+        const StedResult own = sted(o, x, faces, options);
+        pooled.spatial += r.frameCount * own.spatial;
+        pooled.temporal += r.frameCount * own.temporal;
+        if (perSequence) perSequence->push_back(own);
+    }
+    pooled.spatial /= static_cast<double>(original.size());
+    pooled.temporal /= static_cast<double>(original.size());
+    pooled.sted = pooled.combined(options.c);
+    return pooled;
 }
 
 }  // namespace sdg

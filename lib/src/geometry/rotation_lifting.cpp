@@ -103,12 +103,15 @@ int RotationLifting::liftFrame(Eigen::RowVectorXd& q, const Eigen::RowVectorXd* 
     return moved;
 }
 
-int RotationLifting::liftSequence(Eigen::MatrixXd& X) const {
+int RotationLifting::liftSequence(Eigen::MatrixXd& X) const { return liftSequence(X, {0}); }
+
+int RotationLifting::liftSequence(Eigen::MatrixXd& X, const std::vector<int>& sequenceStarts) const {
     int moved = 0;
     Eigen::RowVectorXd previous;
     for (Eigen::Index f = 0; f < X.rows(); ++f) {
         Eigen::RowVectorXd row = X.row(f);
-        moved += liftFrame(row, f > 0 ? &previous : nullptr);
+        const bool starts = f == 0 || std::find(sequenceStarts.begin(), sequenceStarts.end(), f) != sequenceStarts.end();
+        moved += liftFrame(row, starts ? nullptr : &previous);
         X.row(f) = row;
         previous = std::move(row);
     }

@@ -37,6 +37,10 @@
 //   /frames/names                string   F          where each frame came from
 //   /frames/motions/rotation     float64  F x 3 x 3  only if frame motions were kept: R of
 //   /frames/motions/translation  float64  F x 3      x_aligned = x R^T + t (row vectors)
+//   /sequences/names             string   S          optional (absent: one sequence, as in version 1
+//   /sequences/origins           string   S          files): the S >= 2 sequences trained on as one set,
+//   /sequences/first_frames      int32    S          each one's name, input path as given, first frame and
+//   /sequences/frame_counts      int32    S          frame count; they follow each other and cover F
 //   /weights                     float64  F x K
 //   /components                  float64  K x (b E)  element i in columns b i .. b i + b - 1, in
 //                                                    feature units (normalised displacement or q)
@@ -65,6 +69,7 @@
 #include <vector>
 
 #include "sparsedg/core/errors.h"
+#include "sparsedg/core/sequence_ranges.h"
 #include "sparsedg/io/atomic_file.h"
 #include "sparsedg/io/sequence_loader.h"
 #include "sparsedg/model/settings_schema.h"
@@ -304,6 +309,8 @@ std::string inconsistency(const Decomposition& d) {
     if (!d.frameMotions.empty() && static_cast<Eigen::Index>(d.frameMotions.size()) != F)
         return "/frames/motions has " + std::to_string(d.frameMotions.size()) + " frames, expected F = " +
                std::to_string(F);
+    const std::string sequences = rangeInconsistency(d.sequences, static_cast<int>(F));
+    if (!sequences.empty()) return "/sequences: " + sequences;
     return {};
 }
 
@@ -585,6 +592,21 @@ Decomposition readDecomposition(const std::string& path) {
             }
         }
     }
+    if (in.exists("/sequences")) {
+        const std::vector<std::string> names = in.strings("/sequences/names", &dims);
+        const std::vector<std::string> origins = in.strings("/sequences/origins", &dims);
+        const std::vector<int64_t> firsts = in.integers("/sequences/first_frames", &dims);
+        const std::vector<int64_t> counts = in.integers("/sequences/frame_counts", &dims);
+        if (origins.size() != names.size() || firsts.size() != names.size() || counts.size() != names.size())
+            in.fail("the datasets of /sequences have " + std::to_string(names.size()) + " names, " +
+                    std::to_string(origins.size()) + " origins, " + std::to_string(firsts.size()) + " first frames and " +
+                    std::to_string(counts.size()) + " frame counts");
+        for (size_t i = 0; i < names.size(); ++i) {
+            if (firsts[i] < 0 || counts[i] < 0 || firsts[i] > static_cast<int64_t>(F) || counts[i] > static_cast<int64_t>(F))
+                in.fail("/sequences: sequence " + std::to_string(i) + " lies outside the " + std::to_string(F) + " frames");
+            d.sequences.push_back({names[i], origins[i], static_cast<int>(firsts[i]), static_cast<int>(counts[i])});
+        }
+    }
     d.solution.weights = toMatrix(in.doubles("/weights", &dims), F, K);
     d.solution.components = toMatrix(in.doubles("/components", &dims), K, b * E);
     d.solution.penalties = toMatrix(in.doubles("/lambda", &dims), K, E);
@@ -653,6 +675,23 @@ void saveDecomposition(const std::string& path, const Decomposition& d) {
             }
             out.doubles("/frames/motions/rotation", {F, 3, 3}, rotation.data());
             out.doubles("/frames/motions/translation", {F, 3}, translation.data());
+        }
+
+        if (!d.sequences.empty()) {
+            out.group("/sequences");
+            std::vector<std::string> names, origins;
+            std::vector<int32_t> firsts, counts;
+            for (const SequenceRange& r : d.sequences) {
+                names.push_back(r.name);
+                origins.push_back(r.origin);
+                firsts.push_back(r.firstFrame);
+                counts.push_back(r.frameCount);
+            }
+            const hsize_t S = d.sequences.size();
+            out.strings("/sequences/names", names);
+            out.strings("/sequences/origins", origins);
+            out.int32s("/sequences/first_frames", {S}, firsts.data());
+            out.int32s("/sequences/frame_counts", {S}, counts.data());
         }
 
         // Eigen::MatrixXd is column-major; HDF5 and h5py expect row-major.

@@ -13,6 +13,7 @@
 #include "sparsedg/core/errors.h"
 #include "sparsedg/geometry/heat_geodesics.h"
 #include "sparsedg/core/memory_estimate.h"
+#include "sparsedg/core/sequence_ranges.h"
 #include "sparsedg/geometry/rotation_lifting.h"
 #include "sparsedg/model/settings_schema.h"
 
@@ -121,6 +122,7 @@ PreparedSequence prepareSequence(const MeshSequence& sequence, const Decompositi
     PreparedSequence prepared;
     prepared.faces = sequence.faces;
     prepared.frameNames = sequence.frameNames;
+    prepared.sequences = sequence.sequences;
     prepared.frames = sequence.frames;
     if (settings.solver.compat) return prepared;  // the reference solver receives aligned, normalised data
     const bool motionWanted = settings.usesGlobalMotion();
@@ -160,6 +162,7 @@ PreparedSequence selectFrames(const PreparedSequence& prepared, const std::vecto
     subset.faces = prepared.faces;
     subset.normalization = prepared.normalization;
     subset.globalMotionApplied = prepared.globalMotionApplied;
+    subset.sequences = selectRanges(prepared.sequences, frames);
     for (int f : frames) {
         subset.frames.push_back(prepared.frames.at(f));
         if (f < static_cast<int>(prepared.frameNames.size())) subset.frameNames.push_back(prepared.frameNames[f]);
@@ -178,6 +181,7 @@ Decomposition decomposePrepared(const PreparedSequence& prepared, const Decompos
     result.settings = settings;
     result.faces = prepared.faces;
     result.frameNames = prepared.frameNames;
+    result.sequences = prepared.sequences;
     result.normalization = prepared.normalization;
     result.frameMotions = prepared.frameMotions;
     result.globalMotionApplied = prepared.globalMotionApplied;
@@ -221,7 +225,8 @@ Decomposition decomposePrepared(const PreparedSequence& prepared, const Decompos
                            maxRotationAngle(X) > kAutoLiftingAngle);
         if (lift) {
             reportProgress(progress, {"features", F, F, 0.0, "making rotation vectors consistent"});
-            RotationLifting(result.faces).liftSequence(X);
+            // Each sequence from its own first frame: its frame 0 has no temporal neighbour.
+            RotationLifting(result.faces).liftSequence(X, sequenceStarts(prepared.sequences));
             result.rotationsLifted = true;
         }
     }

@@ -16,11 +16,22 @@ struct TriangleMesh {
     Triangles faces;
 };
 
+// One of several sequences trained on as one set (io/training_set.h): frames firstFrame ..
+// firstFrame + frameCount - 1 of the set. Temporal things (rotation lifting, STED_t, the held-out
+// split) restart at its first frame.
+struct SequenceRange {
+    std::string name;    // what the studio and evaluate show: the folder's or file's name
+    std::string origin;  // the input path as given
+    int firstFrame = 0;
+    int frameCount = 0;
+};
+
 // A mesh animation: F frames with one shared connectivity. Frame 0 is the reference.
 struct MeshSequence {
     Triangles faces;
     std::vector<Positions> frames;
     std::vector<std::string> frameNames;  // file each frame came from (for messages)
+    std::vector<SequenceRange> sequences;  // several sequences in one set; empty: one sequence
 
     int frameCount() const { return static_cast<int>(frames.size()); }
     int vertexCount() const { return frames.empty() ? 0 : static_cast<int>(frames[0].rows()); }

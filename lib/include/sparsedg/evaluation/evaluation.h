@@ -25,6 +25,13 @@ struct EvaluationSettings {
     HeldOutFit fit = HeldOutFit::Vertex;
 };
 
+// The errors on one sequence's test frames, when several sequences are evaluated as one set.
+struct SequenceErrors {
+    std::string name;
+    int frames = 0;  // test frames of this sequence
+    double erms = 0, kg = 0, sted = 0, stedSpatial = 0, stedTemporal = 0;
+};
+
 struct EvaluationRow {
     Method method = Method::DeformationGradient;
     int components = 0;
@@ -36,7 +43,18 @@ struct EvaluationRow {
     double support1pct = 0, movingShare = 0;
     int dead = 0;
     double seconds = 0;   // decomposition time
+    // Several sequences: each one's errors; the row's STED_s and STED_t are then their
+    // frame-weighted means (stedOfSequences in metrics.h), E_rms and KG are over all test frames.
+    std::vector<SequenceErrors> sequences;
 };
+
+// The frames that train and those that are measured: frames 0, n, 2n, ... of each sequence train
+// (counted from its own first frame; `ranges` empty: one sequence), the others are the test
+// frames; with n = 1 every frame trains and is measured. Ascending frame indices of the set.
+struct HeldOutSplit {
+    std::vector<int> train, test;
+};
+HeldOutSplit heldOutSplit(const std::vector<SequenceRange>& ranges, int frameCount, int trainEvery);
 
 // Calls `onRow` after each row (for progressive output); progress as in decompose().
 std::vector<EvaluationRow> evaluateHeldOut(const MeshSequence& sequence, const EvaluationSettings& settings,

@@ -27,6 +27,14 @@ struct StedResult {
 // STED (Vasa & Skala 2011) exactly as the authors' tool computes it.
 StedResult sted(const std::vector<Positions>& original, const std::vector<Positions>& reconstructed,
                 const Triangles& faces, const StedOptions& options = {});
+// STED of several sequences one after the other (`ranges` over the frames; none: one sequence).
+// Each sequence's STED is its own, sted() of its frames alone: STED_t within it, with its first
+// frame's diameter and the speed window clipped to it. Pooled: STED_s and STED_t are the
+// frame-weighted means over the sequences, STED is combined from them. One sequence: sted().
+// `perSequence`, if given, receives each sequence's figures (one entry per range).
+StedResult stedOfSequences(const std::vector<Positions>& original, const std::vector<Positions>& reconstructed,
+                           const Triangles& faces, const std::vector<SequenceRange>& ranges,
+                           const StedOptions& options = {}, std::vector<StedResult>* perSequence = nullptr);
 // STED_s of every frame separately (for the per-frame timeline).
 std::vector<double> stedSpatialPerFrame(const std::vector<Positions>& original,
                                         const std::vector<Positions>& reconstructed, const Triangles& faces);

@@ -5,6 +5,7 @@
 // per triangle and frame, the k that agrees with the triangle's neighbours and with its own
 // value in the previous frame.
 #include <Eigen/Core>
+#include <vector>
 
 #include "sparsedg/core/mesh.h"
 
@@ -26,6 +27,9 @@ public:
 
     // All frames in time order; frame f uses frame f-1 as its temporal neighbour.
     int liftSequence(Eigen::MatrixXd& features) const;
+    // Several sequences one after the other: a frame in `sequenceStarts` starts anew (no temporal
+    // neighbour), as frame 0 does; the others use the frame before them.
+    int liftSequence(Eigen::MatrixXd& features, const std::vector<int>& sequenceStarts) const;
 
 private:
     std::vector<std::vector<int>> neighbours_;  // triangles sharing an edge

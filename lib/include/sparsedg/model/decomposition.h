@@ -73,6 +73,7 @@ struct Decomposition {
     DecompositionSettings settings;
     Triangles faces;
     std::vector<std::string> frameNames;
+    std::vector<SequenceRange> sequences;  // the sequences trained on as one set; empty: one
     Positions reference;                  // frame 0 in the decomposition's (normalised, aligned) space
     Normalization normalization;          // maps that space back to input units
     std::vector<RigidMotion> frameMotions;  // per frame, when alignment was applied (else empty)
@@ -96,6 +97,7 @@ struct PreparedSequence {
     Triangles faces;
     std::vector<Positions> frames;          // decomposition space
     std::vector<std::string> frameNames;
+    std::vector<SequenceRange> sequences;   // as MeshSequence::sequences (empty: one sequence)
     Normalization normalization;            // decomposition space -> input units
     std::vector<RigidMotion> frameMotions;  // input frame -> aligned placement (empty: none)
     bool globalMotionApplied = false;       // the motions are to be re-applied (not discarded)
@@ -105,9 +107,11 @@ struct PreparedSequence {
     Positions toInputPlacement(int f, const Positions& x) const;
 };
 
-// Alignment and normalisation as `settings` ask (none in compat mode).
+// Alignment and normalisation as `settings` ask (none in compat mode). Every frame of every
+// sequence of a set is aligned onto frame 0 of the first.
 PreparedSequence prepareSequence(const MeshSequence& sequence, const DecompositionSettings& settings);
-// The same frames, subset (keeps the normalisation and the matching motions).
+// The same frames, subset (keeps the normalisation, the matching motions and the sequences that
+// still have frames, counted within the subset).
 PreparedSequence selectFrames(const PreparedSequence& prepared, const std::vector<int>& frames);
 
 // Geodesics, features and SPLOCS on prepared frames.

@@ -4,19 +4,21 @@
 #include "commands.h"
 #include "progress_printer.h"
 #include "sparsedg/core/errors.h"
-#include "sparsedg/io/importer.h"
 #include "sparsedg/io/result_file.h"
+#include "sparsedg/io/training_set.h"
 
 namespace sdg::cli {
 
 namespace {
 
 const char* kHelp =
-    "usage: sparsedg decompose FOLDER -o RESULT.h5 [options]\n"
+    "usage: sparsedg decompose INPUT [INPUT...] -o RESULT.h5 [options]\n"
     "\n"
     "Decomposes a mesh animation (a folder of OBJ/OFF/PLY frames with one connectivity, sorted in\n"
     "natural order, frame 0 = reference; or a reference SPLOCS animation .h5) into K sparse, localized\n"
-    "components and saves them (HDF5, written atomically).\n"
+    "components and saves them (HDF5, written atomically). Several inputs with one connectivity are\n"
+    "one training set: frame 0 of the first is the reference, each sequence's frame names and path\n"
+    "are stored, rotation lifting restarts at each sequence's first frame.\n"
     "\n"
     "  -o, --output FILE        result file (required)\n"
     "  -q, --quiet              no progress output\n";
@@ -36,18 +38,22 @@ int runDecompose(int argc, char** argv) {
         std::fputs(settingsHelp().c_str(), stdout);
         return 0;
     }
-    if (args.positional().size() != 1) throw ParameterError("expected one input FOLDER (see --help)");
+    if (args.positional().empty()) throw ParameterError("expected an input FOLDER or animation file (see --help)");
     if (!args.has("--output")) throw ParameterError("the result file is missing: -o RESULT.h5");
     const DecompositionSettings settings = parseSettings(args);
     const std::string output = args.text("--output");
 
     ProgressPrinter printer(args.has("--quiet"));
     const auto start = std::chrono::steady_clock::now();
-    const MeshSequence sequence = loadSequence(args.positional()[0], printer.callback());
+    const MeshSequence sequence = loadTrainingSet(args.positional(), printer.callback());
     printer.finishLine();
-    if (!args.has("--quiet"))
+    if (!args.has("--quiet") && sequence.sequences.empty()) {
         std::fprintf(stderr, "loaded %d frames, %d vertices, %d triangles from %s\n", sequence.frameCount(),
                      sequence.vertexCount(), sequence.triangleCount(), args.positional()[0].c_str());
+    } else if (!args.has("--quiet")) {
+        std::fprintf(stderr, "loaded %d frames of %zu sequences, %d vertices, %d triangles\n", sequence.frameCount(),
+                     sequence.sequences.size(), sequence.vertexCount(), sequence.triangleCount());
+    }
     const Decomposition d = decompose(sequence, settings, printer.callback());
     printer.finishLine();
     saveDecomposition(output, d);
@@ -58,6 +64,9 @@ int runDecompose(int argc, char** argv) {
     std::printf("method %s, K = %d, d = %g..%g, lambda %g, %d iterations: objective %.6f\n", methodName(d.method()),
                 d.componentCount(), settings.solver.dMin, settings.solver.dMax, settings.solver.lambda,
                 d.solution.iterationsRun, d.solution.objective.empty() ? 0.0 : d.solution.objective.back());
+    for (const SequenceRange& r : d.sequences)
+        std::printf("sequence %s: frames %d..%d (%d) from %s\n", r.name.c_str(), r.firstFrame, r.firstFrame + r.frameCount - 1,
+                    r.frameCount, r.origin.c_str());
     std::printf("mean support %.1f%% of the %s, %.2f s in all; saved %s\n", 100.0 * support / d.componentCount(),
                 d.method() == Method::Vertex ? "vertices" : "triangles", seconds, output.c_str());
     return 0;

@@ -1,12 +1,13 @@
 #include <cstdio>
 #include <sstream>
+#include <string>
 
 #include "commands.h"
 #include "progress_printer.h"
 #include "sparsedg/core/errors.h"
 #include "sparsedg/evaluation/evaluation.h"
 #include "sparsedg/io/atomic_file.h"
-#include "sparsedg/io/importer.h"
+#include "sparsedg/io/training_set.h"
 #include "sparsedg/model/settings_schema.h"
 
 namespace sdg::cli {
@@ -14,12 +15,16 @@ namespace sdg::cli {
 namespace {
 
 const char* kHelp =
-    "usage: sparsedg evaluate FOLDER [options]\n"
+    "usage: sparsedg evaluate INPUT [INPUT...] [options]\n"
     "\n"
     "The paper's held-out experiment (section 4.4): trains on frames 0, n, 2n, ..., fits the other\n"
     "frames by least squares and reports, per method and K, E_rms (x1000, normalised units), KG,\n"
     "STED (with STED_s and STED_t), the mean support (share of mesh elements a component touches)\n"
     "and the decomposition time. Alignment and normalisation are computed on the whole sequence.\n"
+    "Several inputs with one connectivity are one set (as in decompose): every n-th frame of each\n"
+    "sequence trains, counted from its first frame; each sequence's errors follow the row, STED_t\n"
+    "within it (its first frame's diameter, its own window); the row's STED_s and STED_t are the\n"
+    "frame-weighted means, its E_rms and KG are over all test frames.\n"
     "Locality of the training decomposition: support_1pct, the mean share of elements at >= 1% of\n"
     "a component's peak; moving, the mean share of vertices that a component alone at weight 1\n"
     "(the studio's edited pose) moves by more than 1% of the rest mesh's diagonal, over the live\n"
@@ -53,7 +58,7 @@ int runEvaluate(int argc, char** argv) {
         std::fputs(settingsHelp(kListOptions).c_str(), stdout);
         return 0;
     }
-    if (args.positional().size() != 1) throw ParameterError("expected one input FOLDER (see --help)");
+    if (args.positional().empty()) throw ParameterError("expected an input FOLDER or animation file (see --help)");
     EvaluationSettings settings;
     settings.trainEvery = args.integer("--train-every", settings.trainEvery);
     settings.componentCounts = args.integers("--components", settings.componentCounts);
@@ -72,22 +77,31 @@ int runEvaluate(int argc, char** argv) {
     }
 
     ProgressPrinter printer(args.has("--quiet"));
-    const MeshSequence sequence = loadSequence(args.positional()[0], printer.callback());
+    const MeshSequence sequence = loadTrainingSet(args.positional(), printer.callback());
     printer.finishLine();
-    const int trainCount = (sequence.frameCount() + settings.trainEvery - 1) / settings.trainEvery;
-    std::printf("%s: %d frames (%d train: frames 0, n, 2n, ... for n = %d; %d test), %d vertices, %d triangles%s\n",
-                args.positional()[0].c_str(), sequence.frameCount(), trainCount, settings.trainEvery,
+    const HeldOutSplit split = heldOutSplit(sequence.sequences, sequence.frameCount(), settings.trainEvery);
+    const int trainCount = static_cast<int>(split.train.size()), testCount = static_cast<int>(split.test.size());
+    const bool several = !sequence.sequences.empty();
+    std::printf("%s: %d frames (%d train: frames 0, n, 2n, ... %sfor n = %d; %d test), %d vertices, %d triangles%s\n",
+                several ? (std::to_string(sequence.sequences.size()) + " sequences").c_str() : args.positional()[0].c_str(),
+                sequence.frameCount(), trainCount, several ? "of each sequence " : "", settings.trainEvery,
                 sequence.frameCount() - trainCount, sequence.vertexCount(), sequence.triangleCount(),
                 base.align ? ", rigidly aligned" : "");
+    for (const SequenceRange& r : sequence.sequences)
+        std::printf("  %s: frames %d..%d (%d) from %s\n", r.name.c_str(), r.firstFrame, r.firstFrame + r.frameCount - 1,
+                    r.frameCount, r.origin.c_str());
     // With every frame in training there is nothing held out: the errors are training errors.
     std::printf("errors on the %s frames, normalised units (longest bounding-box side = 1); weights fitted in %s space\n",
                 trainCount == sequence.frameCount() ? "training" : "test",
                 settings.fit == HeldOutFit::Vertex ? "vertex" : "feature");
     std::printf("%-7s %4s %9s %9s %9s %9s %9s %8s %8s %8s %4s %8s\n", "method", "K", "E_rms", "KG", "STED", "STED_s",
                 "STED_t", "support", "sup_1pct", "moving", "dead", "seconds");
+    if (several) std::printf("  then per sequence: name, E_rms, KG, STED, STED_s, STED_t on its test frames\n");
     std::fflush(stdout);
     std::ostringstream csv;
-    csv << "method,K,E_rms,KG,STED,STED_s,STED_t,support,support_1pct,moving_share,dead,seconds\n";
+    // Several sequences: two more columns, "all" for the row over the set, then one row per sequence.
+    csv << "method,K,E_rms,KG,STED,STED_s,STED_t,support,support_1pct,moving_share,dead,seconds"
+        << (several ? ",sequence,test_frames\n" : "\n");
     const auto rows = evaluateHeldOut(sequence, settings, printer.callback(), [&](const EvaluationRow& r) {
         printer.finishLine();
         std::printf("%-7s %4d %9.4f %9.4f %9.6f %9.6f %9.4f %7.1f%% %7.1f%% %7.1f%% %4d %8.2f\n", methodName(r.method),
@@ -98,7 +112,20 @@ int runEvaluate(int argc, char** argv) {
         std::snprintf(line, sizeof line, "%s,%d,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%d,%.4f\n",
                       methodName(r.method), r.components, r.erms, r.kg, r.sted, r.stedSpatial, r.stedTemporal, r.support,
                       r.support1pct, r.movingShare, r.dead, r.seconds);
-        csv << line;
+        std::string text = line;
+        if (several) {
+            text.pop_back();  // the newline
+            text += ",all," + std::to_string(testCount) + "\n";
+        }
+        csv << text;
+        for (const SequenceErrors& e : r.sequences) {
+            std::printf("  %-10s %9.4f %9.4f %9.6f %9.6f %9.4f  (%d test frames)\n", e.name.c_str(), e.erms, e.kg, e.sted,
+                        e.stedSpatial, e.stedTemporal, e.frames);
+            std::snprintf(line, sizeof line, "%s,%d,%.10g,%.10g,%.10g,%.10g,%.10g,,,,,,", methodName(r.method), r.components,
+                          e.erms, e.kg, e.sted, e.stedSpatial, e.stedTemporal);
+            csv << line << e.name << ',' << e.frames << '\n';
+        }
+        std::fflush(stdout);
     });
     if (args.has("--csv")) {
         writeFileAtomically(args.text("--csv"), csv.str());

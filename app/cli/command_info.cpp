@@ -53,6 +53,9 @@ int runInfo(int argc, char** argv) {
                                                                      : "dg (deformation gradients)");
     std::printf("  mesh          %d vertices, %d triangles; %d frames\n", static_cast<int>(d.reference.rows()),
                 static_cast<int>(d.faces.rows()), d.frameCount());
+    for (const SequenceRange& r : d.sequences)
+        std::printf("  sequence      %s: frames %d..%d from %s\n", r.name.c_str(), r.firstFrame,
+                    r.firstFrame + r.frameCount - 1, r.origin.c_str());
     std::printf("  components    K = %d\n", d.componentCount());
     std::printf("  iterations    %d run of %d (component step %s)\n", d.solution.iterationsRun, p.iterations,
                 usesReferenceSchedule(p) ? "admm, the reference schedule" : "fast");

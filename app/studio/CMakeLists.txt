@@ -25,6 +25,7 @@ set(STUDIO_LIB_SOURCES
   scene_controller.cpp
   screenshot_runner.cpp
   sequence_folder_dialog.cpp
+  sequence_slider.cpp
   settings_dock.cpp
   slider_benchmark.cpp
   startup_options.cpp

@@ -14,6 +14,7 @@
 #include "sparsedg/io/importer.h"
 #include "sparsedg/io/mesh_io.h"
 #include "sparsedg/io/result_file.h"
+#include "sparsedg/io/training_set.h"
 
 namespace studio {
 
@@ -119,6 +120,29 @@ void FileController::openSequence(const QString& path) {
     });
 }
 
+void FileController::addSequence(const QString& path) {
+    if (!document_->hasSequence()) {
+        openSequence(path);
+        return;
+    }
+    const QString absolute = QDir::cleanPath(QFileInfo(path).absoluteFilePath());
+    emit aboutToOpen();  // a running decomposition would be of the smaller set
+    std::shared_ptr<const sdg::MeshSequence> current = document_->sequence();
+    const QString folder = document_->sequenceFolder();
+    errorTitle_ = tr("Could not add the sequence");
+    errorText_ = tr("Could not add %1 to the training set:").arg(displayName(absolute));
+    job_->start(tr("Loading %1").arg(displayName(absolute)), [this, absolute, current, folder](const sdg::ProgressCallback& progress) -> BackgroundJob::Continuation {
+        sdg::MeshSequence added = sdg::loadSequence(absolute.toStdString(), progress);
+        // The open set keeps its ranges; a single open sequence becomes the first, named by its folder.
+        auto set = std::make_shared<const sdg::MeshSequence>(
+            sdg::concatenateSequences({*current, std::move(added)}, {folder.toStdString(), absolute.toStdString()}));
+        return [this, absolute, set, folder]() {
+            document_->setSequence(set, folder);  // the result, of fewer frames, is dropped
+            emit sequenceAdded(absolute);
+        };
+    });
+}
+
 void FileController::openResultFile(const QString& path) {
     const QString absolute = QDir::cleanPath(QFileInfo(path).absoluteFilePath());
     emit aboutToOpen();
@@ -130,11 +154,15 @@ void FileController::openResultFile(const QString& path) {
         if (currentSequence && matchesSequence(*decomposition, *currentSequence)) {
             sequence = currentSequence;
         } else {
-            // The frames the result was computed from, when they are still where they were.
-            folder = sequenceFolderOf(*decomposition);
+            // The frames the result was computed from, when they are still where they were: the
+            // inputs of a training set of several, else the folder of the frame names.
+            std::vector<std::string> origins;
+            for (const sdg::SequenceRange& r : decomposition->sequences) origins.push_back(r.origin);
+            folder = origins.empty() ? sequenceFolderOf(*decomposition) : QString::fromStdString(origins.front());
             if (!folder.isEmpty()) {
                 try {
-                    auto loaded = std::make_shared<const sdg::MeshSequence>(sdg::loadSequence(folder.toStdString(), progress));
+                    auto loaded = std::make_shared<const sdg::MeshSequence>(
+                        origins.empty() ? sdg::loadSequence(folder.toStdString(), progress) : sdg::loadTrainingSet(origins, progress));
                     if (matchesSequence(*decomposition, *loaded)) sequence = loaded;
                 } catch (const sdg::Cancelled&) {
                     throw;

@@ -33,6 +33,9 @@ public:
 public slots:
     void openPath(const QString& path);  // result file, folder, animation file, frame file (its folder)
     void openSequence(const QString& path);  // a folder of frames or an animation file
+    // Appends a sequence (a folder of frames or an animation file with the open one's mesh) to
+    // the open training set; the next decomposition runs on all of them. Opens it when none is.
+    void addSequence(const QString& path);
     void openExample();
     void openResultFile(const QString& path);
     void saveResultFile(const QString& path);
@@ -44,6 +47,8 @@ signals:
     void aboutToOpen();
     // The sequence is in the document (`path`: its folder or file).
     void sequenceOpened(const QString& path);
+    // A sequence was appended to the training set (`path`: its folder or file).
+    void sequenceAdded(const QString& path);
     // A loaded result's settings, just before the result goes into the document.
     void resultSettingsLoaded(const sdg::DecompositionSettings& settings);
     void resultOpened(const QString& path);

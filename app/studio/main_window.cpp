@@ -37,6 +37,7 @@
 #include "job_progress_widget.h"
 #include "sequence_folder_dialog.h"
 #include "settings_dock.h"
+#include "sparsedg/core/sequence_ranges.h"
 #include "sparsedg/io/mesh_io.h"
 #include "sparsedg/io/result_file.h"
 #include "timeline_dock.h"
@@ -79,6 +80,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     fileProgress_->follow(files_->job());
     fileProgress_->setMaximumWidth(460);
     statusLabel_ = new QLabel(this);
+    statusLabel_->setObjectName(QStringLiteral("statusLabel"));
     statusBar()->addWidget(statusLabel_, 1);
     statusBar()->addPermanentWidget(fileProgress_);
 
@@ -117,7 +119,7 @@ QWidget* MainWindow::createCentralArea() {
     playButton_->setCheckable(true);
     playButton_->setIcon(style()->standardIcon(QStyle::SP_MediaPlay));
     playButton_->setToolTip(tr("Play / pause (Space)"));
-    frameSlider_ = new QSlider(Qt::Horizontal, area);
+    frameSlider_ = new SequenceSlider(area);
     frameSlider_->setObjectName(QStringLiteral("frameSlider"));
     frameSlider_->setRange(0, 0);
     frameLabel_ = new QLabel(area);
@@ -156,6 +158,15 @@ void MainWindow::createActions() {
         configureSequenceFolderDialog(dialog);
         if (dialog.exec() == QDialog::Accepted && !dialog.selectedFiles().isEmpty())
             openSequenceFolder(dialog.selectedFiles().constFirst());
+    });
+    addSequenceAction_ = new QAction(tr("&Add Sequence Folder..."), this);
+    addSequenceAction_->setToolTip(tr("Add a sequence with the same mesh to the training set; the decomposition runs on all"));
+    addSequenceAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_A));
+    connect(addSequenceAction_, &QAction::triggered, this, [this]() {
+        QFileDialog dialog(this, tr("Add a sequence to the training set"), document_->sequenceFolder());
+        configureSequenceFolderDialog(dialog);
+        if (dialog.exec() == QDialog::Accepted && !dialog.selectedFiles().isEmpty())
+            addSequenceFolder(dialog.selectedFiles().constFirst());
     });
     openExampleAction_ = new QAction(tr("Open &Example"), this);
     openExampleAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_X));
@@ -232,6 +243,7 @@ void MainWindow::createActions() {
 void MainWindow::createMenus() {
     QMenu* file = menuBar()->addMenu(tr("&File"));
     file->addAction(openSequenceAction_);
+    file->addAction(addSequenceAction_);
     file->addAction(openExampleAction_);
     file->addAction(openResultAction_);
     recentMenu_ = file->addMenu(tr("Open &Recent"));
@@ -293,6 +305,7 @@ void MainWindow::connectDocument() {
         frameSlider_->setValue(frame);
         timelineDock_->setCurrentFrame(frame);
         updateFrameControls();
+        updateStatus();  // the current frame's sequence
     });
 
     connect(settingsDock_, &SettingsDock::settingsChanged, this, [this]() {
@@ -326,6 +339,14 @@ void MainWindow::connectDocument() {
         view_->resetCamera();
         addRecentFile(path);
         emit sequenceOpened(path);
+    });
+    connect(files_, &FileController::sequenceAdded, this, [this](const QString& path) {
+        setViewMode(ViewMode::Original);
+        statusBar()->showMessage(tr("Added %1: decompose to train on all %2 sequences")
+                                     .arg(displayName(path))
+                                     .arg(document_->sequence()->sequences.size()),
+                                 8000);
+        emit sequenceAdded(path);
     });
     connect(files_, &FileController::resultSettingsLoaded, settingsDock_, &SettingsDock::setSettings);
     connect(files_, &FileController::resultOpened, this, [this](const QString& path) {
@@ -427,6 +448,7 @@ void MainWindow::rebuildRecentMenu() {
 void MainWindow::openPath(const QString& path) { files_->openPath(path); }
 void MainWindow::openExample() { files_->openExample(); }
 void MainWindow::openSequenceFolder(const QString& path) { files_->openSequence(path); }
+void MainWindow::addSequenceFolder(const QString& path) { files_->addSequence(path); }
 void MainWindow::openResultFile(const QString& path) { files_->openResultFile(path); }
 void MainWindow::saveResultFile(const QString& path) { files_->saveResultFile(path); }
 bool MainWindow::exportPoseObj(const QString& path) { return files_->exportPoseObj(path); }
@@ -511,6 +533,7 @@ void MainWindow::updateActions() {
     exportAnimationAction_->setEnabled(result);
     resetWeightsAction_->setEnabled(result);
     weightsFromFrameAction_->setEnabled(result);
+    addSequenceAction_->setEnabled(sequence);
     compareAction_->setEnabled(sequence);
     evaluateAction_->setEnabled(sequence);
     settingsDock_->setDecomposeEnabled(sequence && !decompositionJob_->isRunning() && !files_->job()->isRunning());
@@ -521,14 +544,33 @@ void MainWindow::updateStatus() {
     if (document_->hasSequence()) {
         const sdg::MeshSequence& s = *document_->sequence();
         title = QStringLiteral("%1 - %2").arg(QFileInfo(document_->sequenceFolder()).fileName(), title);
-        statusLabel_->setText(tr("%1: %2 frames, %3 vertices, %4 triangles")
-                                  .arg(displayName(document_->sequenceFolder()))
-                                  .arg(s.frameCount())
-                                  .arg(s.vertexCount())
-                                  .arg(s.triangleCount()));
+        QString text = tr("%1: %2 frames, %3 vertices, %4 triangles")
+                           .arg(displayName(document_->sequenceFolder()))
+                           .arg(s.frameCount())
+                           .arg(s.vertexCount())
+                           .arg(s.triangleCount());
+        if (!s.sequences.empty()) {
+            // A training set: how many sequences, and the one the current frame belongs to.
+            const sdg::SequenceRange& r = s.sequences[static_cast<size_t>(sdg::sequenceOfFrame(s.sequences, scene_->frame()))];
+            text = tr("%1 sequences: %2 frames, %3 vertices, %4 triangles; frame %5 is frame %6 of %7")
+                       .arg(s.sequences.size())
+                       .arg(s.frameCount())
+                       .arg(s.vertexCount())
+                       .arg(s.triangleCount())
+                       .arg(scene_->frame())
+                       .arg(scene_->frame() - r.firstFrame)
+                       .arg(QString::fromStdString(r.name));
+        }
+        statusLabel_->setText(text);
     } else if (document_->hasResult()) {
         title = QStringLiteral("%1 - %2").arg(QFileInfo(document_->resultPath()).fileName(), title);
-        statusLabel_->setText(tr("%1 (its frames are not open)").arg(displayName(document_->resultPath())));
+        QString text = tr("%1 (its frames are not open)").arg(displayName(document_->resultPath()));
+        const std::vector<sdg::SequenceRange>& ranges = document_->result()->decomposition->sequences;
+        if (!ranges.empty())
+            text += tr("; frame %1 is in %2")
+                        .arg(scene_->frame())
+                        .arg(QString::fromStdString(ranges[static_cast<size_t>(sdg::sequenceOfFrame(ranges, scene_->frame()))].name));
+        statusLabel_->setText(text);
     } else {
         statusLabel_->setText(tr("Open a sequence folder (Ctrl+O) or drop one on the window"));
     }
@@ -580,6 +622,17 @@ void MainWindow::updateFrameControls() {
     frameLabel_->setEnabled(framed);
     timelineDock_->setFrameCount(frames);
     timelineDock_->setCurrentFrame(scene_->frame());
+    QList<int> boundaries;
+    for (const sdg::SequenceRange& r : shownSequences())
+        if (r.firstFrame > 0 && r.firstFrame < frames) boundaries.append(r.firstFrame);
+    frameSlider_->setBoundaries(boundaries);
+    timelineDock_->setSequenceBoundaries(boundaries);
+}
+
+std::vector<sdg::SequenceRange> MainWindow::shownSequences() const {
+    if (document_->hasSequence()) return document_->sequence()->sequences;
+    if (document_->hasResult()) return document_->result()->decomposition->sequences;
+    return {};
 }
 
 QString MainWindow::localPathOf(const QMimeData* mime) {

@@ -8,8 +8,12 @@
 #include <QMainWindow>
 #include <QPointer>
 #include <QString>
+#include <vector>
+
+#include "sparsedg/core/mesh.h"
 
 #include "scene_controller.h"
+#include "sequence_slider.h"
 
 class QAction;
 class QComboBox;
@@ -54,6 +58,7 @@ public:
     CompareWindow* compareWindow() const;
     EvaluationWindow* evaluationWindow() const;
     QSlider* frameSlider() const { return frameSlider_; }
+    SequenceSlider* sequenceSlider() const { return frameSlider_; }
     QComboBox* modeBox() const { return modeBox_; }
     QStringList recentFiles() const;
     bool isPlaying() const;
@@ -65,6 +70,7 @@ public:
 public slots:
     void openPath(const QString& path);  // result, folder, animation file or frame file (its folder)
     void openSequenceFolder(const QString& path);  // a folder of frames or an animation file
+    void addSequenceFolder(const QString& path);   // File > Add Sequence Folder: one more sequence to train on
     void openExample();
     void openResultFile(const QString& path);
     void saveResultFile(const QString& path);
@@ -81,6 +87,7 @@ public slots:
 signals:
     void errorReported(const QString& title, const QString& message);
     void sequenceOpened(const QString& folder);
+    void sequenceAdded(const QString& folder);
     void resultOpened(const QString& path);
     void resultSaved(const QString& path);
     void animationExported(const QString& folder, int frames);
@@ -104,6 +111,8 @@ private:
     void updateStatus();
     void updateModeBox();
     void updateFrameControls();
+    // The sequences of what is shown: the open set's, else the result's (empty: one sequence).
+    std::vector<sdg::SequenceRange> shownSequences() const;
     static QString localPathOf(const QMimeData* mime);
 
     Document* document_;
@@ -120,13 +129,14 @@ private:
     QPointer<EvaluationWindow> evaluationWindow_;
 
     QComboBox* modeBox_ = nullptr;
-    QSlider* frameSlider_ = nullptr;
+    SequenceSlider* frameSlider_ = nullptr;
     QLabel* frameLabel_ = nullptr;
     QToolButton* playButton_ = nullptr;
     QTimer* playTimer_ = nullptr;
     QLabel* statusLabel_ = nullptr;
 
     QAction* openSequenceAction_ = nullptr;
+    QAction* addSequenceAction_ = nullptr;
     QAction* openExampleAction_ = nullptr;
     QAction* openResultAction_ = nullptr;
     QAction* saveResultAction_ = nullptr;

@@ -65,6 +65,9 @@ void hideLegendEntry(QChart* chart, QLineSeries* series) {
     for (QLegendMarker* marker : chart->legend()->markers(series)) marker->setVisible(false);
 }
 
+// The name of the series that mark where a sequence begins.
+QString boundaryName() { return QObject::tr("start of a sequence"); }
+
 }  // namespace
 
 TimelineDock::TimelineDock(QWidget* parent) : QDockWidget(tr("Timeline"), parent) {
@@ -165,6 +168,34 @@ void TimelineDock::setFrameCount(int frames) {
     rebuildErrors();
 }
 
+void TimelineDock::setSequenceBoundaries(const QList<int>& firstFrames) {
+    if (firstFrames == boundaries_) return;
+    boundaries_ = firstFrames;
+    rebuildWeights();
+    rebuildErrors();
+}
+
+int TimelineDock::boundaryLineCount(QChart* chart) const {
+    int count = 0;
+    for (QAbstractSeries* series : chart->series()) count += series->name() == boundaryName();
+    return count;
+}
+
+void TimelineDock::addBoundaryLines(QChart* chart, QValueAxis* x, QValueAxis* y) {
+    for (int frame : boundaries_) {
+        auto* line = new QLineSeries(chart);
+        line->setName(boundaryName());
+        QPen pen(QColor(120, 120, 120));
+        pen.setWidthF(1.0);
+        line->setPen(pen);
+        line->replace(QList<QPointF>{{static_cast<double>(frame), y->min()}, {static_cast<double>(frame), y->max()}});
+        chart->addSeries(line);
+        line->attachAxis(x);
+        line->attachAxis(y);
+        hideLegendEntry(chart, line);
+    }
+}
+
 void TimelineDock::setCurrentFrame(int frame) {
     current_ = frame;
     moveMarkers();
@@ -201,6 +232,7 @@ void TimelineDock::rebuildWeights() {
         }
     }
     weightsY_->setRange(low, high);
+    addBoundaryLines(weightsChart_, weightsX_, weightsY_);
     weightsChart_->setTitle(components_.isEmpty() ? tr("Weights (select components in the list)")
                                                   : tr("Weights of the selected components"));
     moveMarkers();
@@ -247,6 +279,7 @@ void TimelineDock::rebuildErrors() {
     }
     ermsY_->setRange(0, ermsMax * 1.05);
     stedY_->setRange(0, stedMax * 1.05);
+    addBoundaryLines(errorsChart_, errorsX_, ermsY_);
     moveMarkers();
 }
 

@@ -1,7 +1,7 @@
 #pragma once
 // Plots over frames (Qt Charts): the weights of the selected components, and the per-frame
-// reconstruction error (E_rms and STED_s), with the current frame marked. Clicking a plot asks
-// for that frame.
+// reconstruction error (E_rms and STED_s), with the current frame marked and, for a training set
+// of several sequences, where each begins. Clicking a plot asks for that frame.
 #include <QDockWidget>
 #include <QList>
 #include <memory>
@@ -24,6 +24,11 @@ public:
     void setSelectedComponents(const QList<int>& components);
     void setFrameCount(int frames);
     void setCurrentFrame(int frame);
+    // First frames of the sequences after the first (empty: one sequence): grey lines on both plots.
+    void setSequenceBoundaries(const QList<int>& firstFrames);
+    const QList<int>& sequenceBoundaries() const { return boundaries_; }
+    // The boundary lines drawn on `chart` (for tests).
+    int boundaryLineCount(QChart* chart) const;
 
     QChartView* weightsView() const { return weightsView_; }
     QChartView* errorsView() const { return errorsView_; }
@@ -38,9 +43,11 @@ private:
     void rebuildWeights();
     void rebuildErrors();
     void moveMarkers();
+    void addBoundaryLines(QChart* chart, QValueAxis* x, QValueAxis* y);
 
     std::shared_ptr<const ResultBundle> result_;
     QList<int> components_;
+    QList<int> boundaries_;
     int frames_ = 0;
     int current_ = 0;
     QChartView* weightsView_;

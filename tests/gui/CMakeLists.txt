@@ -31,6 +31,7 @@ set(GUI_TESTS
   timelineClickMovesFrame
   playbackAdvancesFrames
   dragAndDropFolder
+  addSequenceFolder
   settingsAndRecentFilesPersist
   compareRunsBothMethods
   evaluationPlotsBothMethods

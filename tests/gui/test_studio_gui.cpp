@@ -11,6 +11,7 @@
 #include <QFileInfo>
 #include <QFileSystemModel>
 #include <QImage>
+#include <QLabel>
 #include <QLineEdit>
 #include <QLineSeries>
 #include <QMessageBox>
@@ -624,6 +625,61 @@ private slots:
         refused.setAccepted(false);
         QApplication::sendEvent(window.get(), &refused);
         QVERIFY(!refused.isAccepted());
+    }
+
+    void addSequenceFolder() {
+        // A second sequence: every fourth frame of the example, copied into its own folder.
+        QTemporaryDir dir;
+        const QString second = dir.filePath(QStringLiteral("second"));
+        QVERIFY(QDir().mkpath(second));
+        const QStringList frames = QDir(kExample).entryList({QStringLiteral("*.obj")}, QDir::Files, QDir::Name);
+        int copied = 0;
+        for (int i = 0; i < frames.size(); i += 4, ++copied)
+            QVERIFY(QFile::copy(QDir(kExample).filePath(frames[i]), QDir(second).filePath(frames[i])));
+        auto window = newWindow();
+        QVERIFY(openFolder(*window, kExample));
+        const int first = window->document()->sequence()->frameCount();
+        QCOMPARE(first, frames.size());
+        QSignalSpy added(window.get(), &MainWindow::sequenceAdded);
+        window->addSequenceFolder(second);
+        QVERIFY(added.wait(kLong));
+        const sdg::MeshSequence& set = *window->document()->sequence();
+        QCOMPARE(set.frameCount(), first + copied);
+        QCOMPARE(static_cast<int>(set.sequences.size()), 2);
+        QCOMPARE(QString::fromStdString(set.sequences[1].name), QStringLiteral("second"));
+        QCOMPARE(set.sequences[1].firstFrame, first);
+
+        // The boundary on the scrubber and the timeline; the status line names the frame's sequence.
+        QCOMPARE(window->sequenceSlider()->boundaries(), QList<int>{first});
+        QCOMPARE(window->timelineDock()->sequenceBoundaries(), QList<int>{first});
+        auto* status = window->findChild<QLabel*>(QStringLiteral("statusLabel"));
+        QVERIFY(status);
+        window->setFrame(first + 2);
+        QVERIFY2(status->text().contains(QStringLiteral("frame 2 of second")), qPrintable(status->text()));
+        window->setFrame(1);
+        QVERIFY2(status->text().contains(QStringLiteral("frame 1 of ") + QFileInfo(kExample).fileName()), qPrintable(status->text()));
+
+        // The decomposition runs on every frame of both, and the result knows the sequences.
+        QVERIFY(decompose(*window, 3, 2));
+        const sdg::Decomposition& d = *window->document()->result()->decomposition;
+        QCOMPARE(d.frameCount(), first + copied);
+        QCOMPARE(static_cast<int>(d.sequences.size()), 2);
+        QCOMPARE(window->timelineDock()->boundaryLineCount(window->timelineDock()->errorsView()->chart()), 1);
+        QCOMPARE(window->timelineDock()->boundaryLineCount(window->timelineDock()->weightsView()->chart()), 1);
+
+        // Another mesh is refused with an error naming the folder; the set stays as it was.
+        const QString other = dir.filePath(QStringLiteral("tetrahedron"));
+        QVERIFY(QDir().mkpath(other));
+        for (const char* name : {"a.obj", "b.obj"}) {
+            QFile obj(QDir(other).filePath(QString::fromLatin1(name)));
+            QVERIFY(obj.open(QIODevice::WriteOnly));
+            obj.write("v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 2 3 4\nf 3 1 4\n");
+        }
+        QSignalSpy failed(window.get(), &MainWindow::errorReported);
+        window->addSequenceFolder(other);
+        QVERIFY(failed.wait(kLong));
+        QVERIFY2(window->lastError().contains(other), qPrintable(window->lastError()));
+        QCOMPARE(window->document()->sequence()->frameCount(), first + copied);
     }
 
     void settingsAndRecentFilesPersist() {

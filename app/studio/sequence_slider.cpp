@@ -23,7 +23,8 @@ void SequenceSlider::paintEvent(QPaintEvent* event) {
     const QRect handle = style()->subControlRect(QStyle::CC_Slider, &option, QStyle::SC_SliderHandle, this);
     const int span = width() - handle.width();
     QPainter painter(this);
-    QPen pen(palette().color(QPalette::Highlight));
+    // The text colour: it shows on the filled and the empty part of the groove alike.
+    QPen pen(palette().color(QPalette::WindowText));
     pen.setWidth(2);
     painter.setPen(pen);
     for (int frame : boundaries_) {

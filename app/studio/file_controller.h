@@ -46,6 +46,9 @@ public slots:
     void openSequence(const QString& path, const sdg::ImportOptions& options = {});
     // The answer to importChoiceNeeded: opens the scene again with that mesh or animation.
     void chooseImport(const QString& choice);
+    // Appends a sequence (a folder of frames or an animation file with the open one's mesh) to
+    // the open training set; the next decomposition runs on all of them. Opens it when none is.
+    void addSequence(const QString& path);
     void openExample();
     void openResultFile(const QString& path);
     void saveResultFile(const QString& path);
@@ -66,6 +69,8 @@ signals:
     void aboutToOpen();
     // The sequence is in the document (`path`: its folder or file).
     void sequenceOpened(const QString& path);
+    // A sequence was appended to the training set (`path`: its folder or file).
+    void sequenceAdded(const QString& path);
     // A loaded result's settings, just before the result goes into the document.
     void resultSettingsLoaded(const sdg::DecompositionSettings& settings);
     void resultOpened(const QString& path);

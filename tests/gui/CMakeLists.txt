@@ -33,6 +33,7 @@ set(GUI_TESTS
   timelineClickMovesFrame
   playbackAdvancesFrames
   dragAndDropFolder
+  addSequenceFolder
   settingsAndRecentFilesPersist
   compareRunsBothMethods
   evaluationPlotsBothMethods

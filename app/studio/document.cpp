@@ -18,9 +18,12 @@ void Document::setSequence(std::shared_ptr<const sdg::MeshSequence> sequence, co
         resultPath_.clear();
         unsaved_ = false;
         weights_.resize(0);
+        const bool hadHandles = !handles_.empty();
+        handles_.clear();
         emit sequenceChanged();
         emit resultChanged();
         emit weightsChanged(-1);
+        if (hadHandles) emit handlesChanged();
     } else {
         emit sequenceChanged();
     }
@@ -32,8 +35,11 @@ void Document::setResult(std::shared_ptr<const ResultBundle> result, const QStri
     resultPath_ = path;
     unsaved_ = result_ && !saved;
     weights_ = Eigen::VectorXd::Zero(result_ ? result_->componentCount() : 0);
+    const bool hadHandles = !handles_.empty();
+    handles_.clear();  // their vertices belong to the previous result's mesh
     emit resultChanged();
     emit weightsChanged(-1);
+    if (hadHandles) emit handlesChanged();
     emit stateChanged();
 }
 
@@ -70,6 +76,20 @@ void Document::resetWeights() { setWeights(Eigen::VectorXd::Zero(weights_.size()
 void Document::setWeightsFromFrame(int frame) {
     if (!result_ || frame < 0 || frame >= result_->frameCount()) return;
     setWeights(result_->decomposition->solution.weights.row(frame).transpose());
+}
+
+void Document::setHandles(const std::vector<PinnedHandle>& handles) {
+    if (handles == handles_) return;
+    const int vertices = result_ ? static_cast<int>(result_->decomposition->reference.rows()) : 0;
+    // Only what the weight solver accepts: known vertices, finite targets, each vertex once.
+    std::vector<char> seen(static_cast<size_t>(vertices), 0);
+    handles_.clear();
+    for (const PinnedHandle& h : handles) {
+        if (h.vertex < 0 || h.vertex >= vertices || !h.target.allFinite() || seen[static_cast<size_t>(h.vertex)]) continue;
+        seen[static_cast<size_t>(h.vertex)] = 1;
+        handles_.push_back(h);
+    }
+    emit handlesChanged();
 }
 
 }  // namespace studio

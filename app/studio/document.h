@@ -1,12 +1,14 @@
 #pragma once
 // What the user has open: the sequence (and the folder it came from), the current result, the
 // weights of the edited pose, whether the result is out of date with respect to the settings,
-// and whether it has unsaved changes. Only the GUI thread touches it.
+// the Drag tool's handles, and whether it has unsaved changes. Only the GUI thread touches it.
 #include <Eigen/Core>
 #include <QObject>
 #include <QString>
 #include <memory>
+#include <vector>
 
+#include "pinned_handle.h"
 #include "result_bundle.h"
 #include "sparsedg/model/decomposition.h"
 #include "sparsedg/core/mesh.h"
@@ -46,10 +48,16 @@ public:
     void resetWeights();                 // all zero: the rest pose
     void setWeightsFromFrame(int frame);  // the decomposition's weights of that frame
 
+    // The Drag tool's pinned vertices with their targets (cleared with a new result). Setting
+    // them does not solve anything: the Drag tool does.
+    const std::vector<PinnedHandle>& handles() const { return handles_; }
+    void setHandles(const std::vector<PinnedHandle>& handles);
+
 signals:
     void sequenceChanged();
     void resultChanged();
     void weightsChanged(int component);  // -1: several changed
+    void handlesChanged();
     void stateChanged();                 // out-of-date or unsaved flags
 
 private:
@@ -60,6 +68,7 @@ private:
     bool unsaved_ = false;
     sdg::DecompositionSettings currentSettings_;
     Eigen::VectorXd weights_;
+    std::vector<PinnedHandle> handles_;
 };
 
 // Equality of every parameter of a result (every row of the settings table but threads).

@@ -1,0 +1,18 @@
+#pragma once
+// A handle of the Drag tool: a vertex of the edited pose pinned to a target position (input
+// units, the edited pose's reference placement: where PoseModel::pose puts the vertex). The
+// weights are solved so that every pinned vertex reaches its target (sdg::WeightFit).
+#include <Eigen/Core>
+#include <vector>
+
+namespace studio {
+
+struct PinnedHandle {
+    int vertex = -1;  // 0-based, as in the result file
+    Eigen::Vector3d target = Eigen::Vector3d::Zero();
+};
+
+inline bool operator==(const PinnedHandle& a, const PinnedHandle& b) { return a.vertex == b.vertex && a.target == b.target; }
+inline bool operator!=(const PinnedHandle& a, const PinnedHandle& b) { return !(a == b); }
+
+}  // namespace studio

@@ -14,6 +14,7 @@ set(STUDIO_LIB_SOURCES
   compare_window.cpp
   decomposition_job.cpp
   document.cpp
+  drag_tool.cpp
   edit_history.cpp
   evaluation_window.cpp
   example_locator.cpp

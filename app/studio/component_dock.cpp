@@ -51,6 +51,7 @@ ComponentDock::ComponentDock(Document* document, ComponentModel* model, QWidget*
     spin_->setRange(ComponentModel::kMinWeight, ComponentModel::kMaxWeight);
     spin_->setDecimals(2);
     spin_->setSingleStep(0.05);
+    spin_->setKeyboardTracking(false);  // a typed value is one edit (one undo step), not one per key
     reset_ = new QPushButton(tr("Reset weights"), body);
     reset_->setObjectName(QStringLiteral("resetWeightsButton"));
     reset_->setToolTip(tr("All weights to 0: the rest pose (frame 0)"));
@@ -96,7 +97,7 @@ ComponentDock::ComponentDock(Document* document, ComponentModel* model, QWidget*
     connect(document_, &Document::weightsChanged, this, [this](int k) {
         if (k < 0 || k == currentComponent()) showWeight();
     });
-    connect(reset_, &QPushButton::clicked, document_, &Document::resetWeights);
+    connect(reset_, &QPushButton::clicked, this, &ComponentDock::resetWeightsRequested);
     connect(fromFrame_, &QPushButton::clicked, this, &ComponentDock::weightsFromFrameRequested);
     connect(logColours_, &QCheckBox::toggled, this, &ComponentDock::logColoursToggled);
     onCurrentChanged();

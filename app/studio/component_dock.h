@@ -1,7 +1,7 @@
 #pragma once
 // The list of components (ComponentModel in a table) and the weight editor of the current
-// component: a slider and a spin box that edit the Document's weights while dragging, plus
-// "Reset weights" and "Weights from frame"; a toggle for colours on a log scale (small magnitudes
+// component: a slider and a spin box that edit the Document's weights while dragging (the spin
+// box when a typed value is entered), plus "Reset weights" and "Weights from frame"; a toggle for colours on a log scale (small magnitudes
 // visible).
 #include <QDockWidget>
 #include <QList>
@@ -40,6 +40,7 @@ signals:
     void currentComponentChanged(int component);
     void selectionChanged(const QList<int>& components);
     void weightsFromFrameRequested();
+    void resetWeightsRequested();
     void logColoursToggled(bool on);
 
 private:

@@ -23,6 +23,7 @@
 #include <QStatusBar>
 #include <QTimer>
 #include <QToolButton>
+#include <QUndoStack>
 #include <QUrl>
 #include <QVBoxLayout>
 
@@ -32,6 +33,8 @@
 #include "component_model.h"
 #include "decomposition_job.h"
 #include "document.h"
+#include "drag_tool.h"
+#include "edit_history.h"
 #include "evaluation_window.h"
 #include "file_controller.h"
 #include "job_progress_widget.h"
@@ -63,9 +66,11 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     componentModel_ = new ComponentModel(document_, this);
     decompositionJob_ = new DecompositionJob(this);
     files_ = new FileController(document_, this);
+    history_ = new EditHistory(document_, this);
 
     setCentralWidget(createCentralArea());
     scene_ = new SceneController(view_, this);
+    dragTool_ = new DragTool(document_, scene_, history_, this);
 
     settingsDock_ = new SettingsDock(this);
     componentDock_ = new ComponentDock(document_, componentModel_, this);
@@ -91,6 +96,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     updateStatus();
     updateModeBox();
     updateFrameControls();
+    updateUndoActions();
 }
 
 BackgroundJob* MainWindow::fileJob() const { return files_->job(); }
@@ -124,10 +130,14 @@ QWidget* MainWindow::createCentralArea() {
     frameLabel_->setMinimumWidth(90);
     playTimer_ = new QTimer(this);
     playTimer_->setInterval(1000 / kPlaybackFps);
+    dragButton_ = new QToolButton(area);
+    dragButton_->setObjectName(QStringLiteral("dragToolButton"));
+    dragButton_->setToolButtonStyle(Qt::ToolButtonTextOnly);
 
     auto* bar = new QHBoxLayout;
     bar->addWidget(new QLabel(tr("Show"), area));
     bar->addWidget(modeBox_);
+    bar->addWidget(dragButton_);
     bar->addSpacing(12);
     bar->addWidget(playButton_);
     bar->addWidget(frameSlider_, 1);
@@ -202,10 +212,50 @@ void MainWindow::createActions() {
 
     resetWeightsAction_ = new QAction(tr("&Reset Weights"), this);
     resetWeightsAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_R));
-    connect(resetWeightsAction_, &QAction::triggered, document_, &Document::resetWeights);
+    connect(resetWeightsAction_, &QAction::triggered, this,
+            [this]() { history_->perform(tr("reset weights"), [this]() { document_->resetWeights(); }); });
     weightsFromFrameAction_ = new QAction(tr("Weights from Current &Frame"), this);
     weightsFromFrameAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_F));
-    connect(weightsFromFrameAction_, &QAction::triggered, this, [this]() { document_->setWeightsFromFrame(scene_->frame()); });
+    connect(weightsFromFrameAction_, &QAction::triggered, this, [this]() {
+        const int frame = scene_->frame();
+        history_->perform(tr("weights from frame %1").arg(frame), [this, frame]() { document_->setWeightsFromFrame(frame); });
+    });
+
+    undoAction_ = new QAction(tr("&Undo"), this);
+    undoAction_->setObjectName(QStringLiteral("undoAction"));
+    undoAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_Z));
+    connect(undoAction_, &QAction::triggered, this, [this]() {
+        if (!history_->inGesture()) history_->stack()->undo();
+    });
+    redoAction_ = new QAction(tr("&Redo"), this);
+    redoAction_->setObjectName(QStringLiteral("redoAction"));
+    redoAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z));
+    connect(redoAction_, &QAction::triggered, this, [this]() {
+        if (!history_->inGesture()) history_->stack()->redo();
+    });
+    connect(history_->stack(), &QUndoStack::indexChanged, this, &MainWindow::updateUndoActions);
+    connect(history_, &EditHistory::gestureChanged, this, &MainWindow::updateUndoActions);
+
+    dragToolAction_ = new QAction(tr("&Drag Tool"), this);
+    dragToolAction_->setObjectName(QStringLiteral("dragToolAction"));
+    dragToolAction_->setCheckable(true);
+    dragToolAction_->setIconText(tr("Drag"));  // the button beside the view-mode box
+    dragToolAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_D));
+    dragToolAction_->setToolTip(tr("Drag tool (Ctrl+D): in the edited pose, press on the mesh to pin a vertex and drag it; "
+                                   "the weights follow. Right-click a handle to remove it."));
+    connect(dragToolAction_, &QAction::toggled, this, [this](bool on) {
+        if (on && document_->hasResult()) setViewMode(ViewMode::EditedPose);
+        dragTool_->setActive(on && scene_->mode() == ViewMode::EditedPose);
+    });
+    connect(dragTool_, &DragTool::activeChanged, this, [this](bool on) {
+        const QSignalBlocker block(dragToolAction_);
+        dragToolAction_->setChecked(on);
+    });
+    connect(dragTool_, &DragTool::errorReported, this, &MainWindow::reportError);
+    dragButton_->setDefaultAction(dragToolAction_);
+    clearHandlesAction_ = new QAction(tr("Remove All &Handles"), this);
+    connect(clearHandlesAction_, &QAction::triggered, this,
+            [this]() { history_->perform(tr("remove all handles"), [this]() { document_->setHandles({}); }); });
 
     compareAction_ = new QAction(tr("&Compare Methods..."), this);
     compareAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_M));
@@ -244,6 +294,12 @@ void MainWindow::createMenus() {
     file->addAction(quitAction_);
 
     QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+    edit->addAction(undoAction_);
+    edit->addAction(redoAction_);
+    edit->addSeparator();
+    edit->addAction(dragToolAction_);
+    edit->addAction(clearHandlesAction_);
+    edit->addSeparator();
     edit->addAction(resetWeightsAction_);
     edit->addAction(weightsFromFrameAction_);
 
@@ -274,11 +330,16 @@ void MainWindow::connectDocument() {
         scene_->setResult(document_->result());
         scene_->setWeights(document_->weights());
         timelineDock_->setResult(document_->result());
+        timelineDock_->setEditedWeights(document_->weights());
         updateFrameControls();
         updateActions();
         updateStatus();
     });
-    connect(document_, &Document::weightsChanged, this, [this](int) { scene_->setWeights(document_->weights()); });
+    connect(document_, &Document::weightsChanged, this, [this](int) {
+        scene_->setWeights(document_->weights());
+        timelineDock_->setEditedWeights(document_->weights());
+    });
+    connect(document_, &Document::handlesChanged, this, &MainWindow::updateActions);
     connect(document_, &Document::stateChanged, this, [this]() {
         updateStatus();
         updateActions();
@@ -351,8 +412,12 @@ void MainWindow::connectDocument() {
         if (k >= 0 && scene_->mode() != ViewMode::EditedPose) setViewMode(ViewMode::Component);
     });
     connect(componentDock_, &ComponentDock::selectionChanged, timelineDock_, &TimelineDock::setSelectedComponents);
-    connect(componentDock_, &ComponentDock::weightsFromFrameRequested, this,
-            [this]() { document_->setWeightsFromFrame(scene_->frame()); });
+    connect(componentDock_, &ComponentDock::weightsFromFrameRequested, weightsFromFrameAction_, &QAction::trigger);
+    connect(componentDock_, &ComponentDock::resetWeightsRequested, resetWeightsAction_, &QAction::trigger);
+    // A slider drag is one undo step: the gesture spans press to release.
+    connect(componentDock_->weightSlider(), &QSlider::sliderPressed, history_, &EditHistory::beginGesture);
+    connect(componentDock_->weightSlider(), &QSlider::sliderReleased, this,
+            [this]() { history_->endGesture(tr("slider of component %1").arg(componentDock_->currentComponent())); });
     connect(componentDock_, &ComponentDock::logColoursToggled, scene_, &SceneController::setLogColours);
     connect(timelineDock_, &TimelineDock::frameRequested, this, &MainWindow::setFrame);
 }
@@ -511,6 +576,8 @@ void MainWindow::updateActions() {
     exportAnimationAction_->setEnabled(result);
     resetWeightsAction_->setEnabled(result);
     weightsFromFrameAction_->setEnabled(result);
+    dragToolAction_->setEnabled(result);
+    clearHandlesAction_->setEnabled(result && !document_->handles().empty());
     compareAction_->setEnabled(sequence);
     evaluateAction_->setEnabled(sequence);
     settingsDock_->setDecomposeEnabled(sequence && !decompositionJob_->isRunning() && !files_->job()->isRunning());
@@ -580,6 +647,15 @@ void MainWindow::updateFrameControls() {
     frameLabel_->setEnabled(framed);
     timelineDock_->setFrameCount(frames);
     timelineDock_->setCurrentFrame(scene_->frame());
+}
+
+void MainWindow::updateUndoActions() {
+    const QUndoStack* stack = history_->stack();
+    const bool free = !history_->inGesture();
+    undoAction_->setEnabled(free && stack->canUndo());
+    redoAction_->setEnabled(free && stack->canRedo());
+    undoAction_->setText(stack->canUndo() ? tr("&Undo %1").arg(stack->undoText()) : tr("&Undo"));
+    redoAction_->setText(stack->canRedo() ? tr("&Redo %1").arg(stack->redoText()) : tr("&Redo"));
 }
 
 QString MainWindow::localPathOf(const QMimeData* mime) {

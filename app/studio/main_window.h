@@ -1,7 +1,8 @@
 #pragma once
 // The main window of SparseDG Studio: the 3D view with its view-mode switch and frame scrubber,
 // the settings, component and timeline docks, the File/View/Edit/Compare menus, recent files,
-// drag and drop, and the persistence of settings and layout. Every core operation runs on the
+// drag and drop, and the persistence of settings and layout; the Drag tool (handles on the
+// edited pose) and undo/redo of the edited pose (EditHistory). Every core operation runs on the
 // thread pool (BackgroundJob); file jobs go through the FileController. Errors are reported
 // through errorReported and a non-modal box.
 // The public slots are what the menus call after their file dialogs, and what tests call.
@@ -28,6 +29,8 @@ class ComponentDock;
 class ComponentModel;
 class DecompositionJob;
 class Document;
+class DragTool;
+class EditHistory;
 class EvaluationWindow;
 class FileController;
 class JobProgressWidget;
@@ -50,6 +53,12 @@ public:
     TimelineDock* timelineDock() const { return timelineDock_; }
     DecompositionJob* decompositionJob() const { return decompositionJob_; }
     FileController* files() const { return files_; }
+    EditHistory* history() const { return history_; }
+    DragTool* dragTool() const { return dragTool_; }
+    QAction* dragToolAction() const { return dragToolAction_; }
+    QAction* undoAction() const { return undoAction_; }
+    QAction* weightsFromFrameAction() const { return weightsFromFrameAction_; }
+    QAction* redoAction() const { return redoAction_; }
     BackgroundJob* fileJob() const;
     CompareWindow* compareWindow() const;
     EvaluationWindow* evaluationWindow() const;
@@ -104,6 +113,7 @@ private:
     void updateStatus();
     void updateModeBox();
     void updateFrameControls();
+    void updateUndoActions();
     static QString localPathOf(const QMimeData* mime);
 
     Document* document_;
@@ -115,6 +125,8 @@ private:
     TimelineDock* timelineDock_;
     DecompositionJob* decompositionJob_;
     FileController* files_;
+    EditHistory* history_;
+    DragTool* dragTool_;
     JobProgressWidget* fileProgress_;
     QPointer<CompareWindow> compareWindow_;
     QPointer<EvaluationWindow> evaluationWindow_;
@@ -123,6 +135,7 @@ private:
     QSlider* frameSlider_ = nullptr;
     QLabel* frameLabel_ = nullptr;
     QToolButton* playButton_ = nullptr;
+    QToolButton* dragButton_ = nullptr;
     QTimer* playTimer_ = nullptr;
     QLabel* statusLabel_ = nullptr;
 
@@ -135,6 +148,10 @@ private:
     QAction* quitAction_ = nullptr;
     QAction* resetWeightsAction_ = nullptr;
     QAction* weightsFromFrameAction_ = nullptr;
+    QAction* undoAction_ = nullptr;
+    QAction* redoAction_ = nullptr;
+    QAction* dragToolAction_ = nullptr;
+    QAction* clearHandlesAction_ = nullptr;
     QAction* compareAction_ = nullptr;
     QAction* evaluateAction_ = nullptr;
     QAction* resetCameraAction_ = nullptr;

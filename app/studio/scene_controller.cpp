@@ -119,6 +119,7 @@ void SceneController::refresh(bool geometryOnly) {
         view_->clearMesh();
         view_->setCaption(QString());
         shown_.resize(0, 3);
+        emit shownChanged();
         return;
     }
     const sdg::Triangles& faces = result_ ? result_->decomposition->faces : sequence_->faces;
@@ -179,6 +180,7 @@ void SceneController::refresh(bool geometryOnly) {
         view_->clearScalars();
         coloured_ = false;
     }
+    emit shownChanged();
 }
 
 void SceneController::showColours() {

@@ -51,6 +51,7 @@ signals:
     void availabilityChanged();
     void modeChanged(ViewMode mode);
     void frameChanged(int frame);
+    void shownChanged();  // shownPositions() changed (or the view was cleared)
 
 private:
     void refresh(bool geometryOnly);

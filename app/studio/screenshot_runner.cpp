@@ -6,11 +6,13 @@
 #include <QDir>
 #include <QImage>
 #include <QLineEdit>
+#include <QMouseEvent>
 #include <QPixmap>
 #include <QSet>
 #include <QSpinBox>
 #include <QTimer>
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <numeric>
 
@@ -19,9 +21,11 @@
 #include "component_dock.h"
 #include "decomposition_job.h"
 #include "document.h"
+#include "drag_tool.h"
 #include "evaluation_window.h"
 #include "main_window.h"
 #include "settings_dock.h"
+#include "vtk_view_widget.h"
 
 namespace studio {
 
@@ -118,7 +122,83 @@ void ScreenshotRunner::shootLogColours() {
     QTimer::singleShot(kSettleMs, this, [this]() {
         if (!save(window_, QStringLiteral("component-log"))) return;
         window_->componentDock()->logColoursBox()->setChecked(false);
-        shootCompare();
+        shootDrag();
+    });
+}
+
+void ScreenshotRunner::sendMouse(int type, Qt::MouseButton button, QPoint position) {
+    VtkViewWidget* view = window_->view();
+    const Qt::MouseButtons buttons = type == QEvent::MouseButtonRelease ? Qt::NoButton : Qt::MouseButtons(button);
+    QMouseEvent event(static_cast<QEvent::Type>(type), QPointF(position), QPointF(view->mapToGlobal(position)),
+                      type == QEvent::MouseMove ? Qt::NoButton : button, buttons, Qt::NoModifier);
+    QApplication::sendEvent(view, &event);
+}
+
+void ScreenshotRunner::whenReady(const std::function<bool()>& condition, const std::function<void()>& then, int polls) {
+    if (failed_) return;
+    if (condition()) {
+        QTimer::singleShot(kSettleMs, this, then);
+        return;
+    }
+    if (polls > 1200) {
+        fail(QStringLiteral("the drag's solves did not finish"));
+        return;
+    }
+    QTimer::singleShot(50, this, [this, condition, then, polls]() { whenReady(condition, then, polls + 1); });
+}
+
+// The Drag tool with real mouse events on the view: a click pins the vertex that moves least
+// towards a quarter of the sequence's pose, then the vertex that moves most on screen is pressed
+// and dragged a good part of the way to its place in that pose. Shot while held and after.
+void ScreenshotRunner::shootDrag() {
+    window_->setViewMode(ViewMode::EditedPose);
+    window_->dragToolAction()->setChecked(true);
+    QTimer::singleShot(kSettleMs, this, [this]() {
+        VtkViewWidget* view = window_->view();
+        const ResultBundle& result = *window_->document()->result();
+        const sdg::Positions shown = window_->scene()->shownPositions();
+        const int frame = result.frameCount() / 4;
+        const sdg::Positions goal = result.poses->pose(result.decomposition->solution.weights.row(frame).transpose());
+        const QRectF inside = QRectF(view->rect()).adjusted(40, 40, -40, -40);
+        int moving = -1, still = -1;
+        double most = 0, least = 0;
+        QPointF from, to, pin;
+        for (int v = 0; v < shown.rows(); ++v) {
+            const QPointF a = view->project(shown.row(v).transpose()), b = view->project(goal.row(v).transpose());
+            if (!inside.contains(a) || !inside.contains(b)) continue;
+            const QPointF d = b - a;
+            const double pixels = std::hypot(d.x(), d.y());
+            if (pixels > most && view->pickVertex(QPointF(a.toPoint())) == v) moving = v, most = pixels, from = a, to = b;
+        }
+        for (int v = 0; v < shown.rows() && moving >= 0; ++v) {
+            const QPointF a = view->project(shown.row(v).transpose());
+            const QPointF d = a - from;
+            const double motion = (goal.row(v) - shown.row(v)).norm();
+            if (!inside.contains(a) || std::hypot(d.x(), d.y()) < 150) continue;
+            if ((still < 0 || motion < least) && view->pickVertex(QPointF(a.toPoint())) == v) still = v, least = motion, pin = a;
+        }
+        if (moving < 0 || still < 0) {
+            fail(QStringLiteral("no vertex to drag in the edited pose"));
+            return;
+        }
+        sendMouse(QEvent::MouseButtonPress, Qt::LeftButton, pin.toPoint());
+        sendMouse(QEvent::MouseButtonRelease, Qt::LeftButton, pin.toPoint());
+        const QPoint start = from.toPoint(), end = (from + 0.8 * (to - from)).toPoint();
+        sendMouse(QEvent::MouseButtonPress, Qt::LeftButton, start);
+        for (int i = 1; i <= 10; ++i) {
+            sendMouse(QEvent::MouseMove, Qt::LeftButton, start + (end - start) * i / 10);
+            QCoreApplication::processEvents();
+        }
+        DragTool* tool = window_->dragTool();
+        whenReady([tool]() { return !tool->isSolving(); }, [this, end, tool]() {
+            if (!save(window_, QStringLiteral("drag-tool"))) return;
+            sendMouse(QEvent::MouseButtonRelease, Qt::LeftButton, end);
+            whenReady([tool]() { return !tool->isBusy(); }, [this]() {
+                if (!save(window_, QStringLiteral("drag-tool-released"))) return;
+                window_->dragToolAction()->setChecked(false);
+                shootCompare();
+            });
+        });
     });
 }
 

@@ -2,9 +2,13 @@
 // --screenshot-dir DIR: drives the real main window through a session: opens a sequence (the
 // bundled example by default), decomposes it with a small K, selects the component with the
 // largest support, sets a few weights, renders every view mode and grabs the main window to
-// DIR/<mode>.png, the component view with log colours (DIR/component-log.png); then the compare
-// window (DIR/compare.png) and the evaluation (DIR/evaluate.png).
+// DIR/<mode>.png, the component view with log colours (DIR/component-log.png), the Drag tool in
+// the edited pose with a pinned handle and one being dragged by mouse events (DIR/drag-tool.png,
+// DIR/drag-tool-released.png); then the compare window (DIR/compare.png) and the evaluation
+// (DIR/evaluate.png).
 #include <QObject>
+#include <QPoint>
+#include <functional>
 #include <QString>
 #include <QStringList>
 
@@ -27,6 +31,10 @@ private:
     void onResult();
     void shootModes(int index);
     void shootLogColours();
+    void shootDrag();
+    void sendMouse(int type, Qt::MouseButton button, QPoint position);
+    // Calls `then` once `condition` holds (polled), or fails after a minute.
+    void whenReady(const std::function<bool()>& condition, const std::function<void()>& then, int polls = 0);
     void shootCompare();
     void shootEvaluation();
     bool save(QWidget* widget, const QString& name);

@@ -171,6 +171,7 @@ void TimelineDock::setCurrentFrame(int frame) {
 }
 
 void TimelineDock::rebuildWeights() {
+    editedLines_.clear();
     for (QAbstractSeries* series : weightsChart_->series()) {
         if (series != weightsMarker_) {
             weightsChart_->removeSeries(series);
@@ -198,12 +199,55 @@ void TimelineDock::rebuildWeights() {
             weightsChart_->addSeries(series);
             series->attachAxis(weightsX_);
             series->attachAxis(weightsY_);
+            auto* edited = new QLineSeries(weightsChart_);
+            edited->setName(tr("component %1, edited pose").arg(k));
+            QPen pen(series->color());
+            pen.setStyle(Qt::DashLine);
+            pen.setWidthF(1.5);
+            edited->setPen(pen);
+            weightsChart_->addSeries(edited);
+            edited->attachAxis(weightsX_);
+            edited->attachAxis(weightsY_);
+            hideLegendEntry(weightsChart_, edited);
+            editedLines_.append(edited);
         }
     }
+    trainedLow_ = low;
+    trainedHigh_ = high;
     weightsY_->setRange(low, high);
     weightsChart_->setTitle(components_.isEmpty() ? tr("Weights (select components in the list)")
-                                                  : tr("Weights of the selected components"));
+                                                  : tr("Weights of the selected components (dashed: edited pose)"));
+    moveEditedLines();
     moveMarkers();
+}
+
+void TimelineDock::setEditedWeights(const Eigen::VectorXd& weights) {
+    edited_ = weights;
+    moveEditedLines();
+    moveMarkers();
+}
+
+void TimelineDock::moveEditedLines() {
+    double low = trainedLow_, high = trainedHigh_;
+    const double last = std::max(1, frames_ - 1);
+    for (int i = 0; i < editedLines_.size(); ++i) {
+        const int k = components_[i];
+        const bool known = k < edited_.size();
+        editedLines_[i]->setVisible(known);
+        if (!known) continue;
+        const double w = edited_[k];
+        editedLines_[i]->replace(QList<QPointF>{{0.0, w}, {last, w}});
+        low = std::min(low, w);
+        high = std::max(high, w);
+    }
+    if (low != weightsY_->min() || high != weightsY_->max()) weightsY_->setRange(low, high);
+}
+
+double TimelineDock::editedWeightLine(int component) const {
+    const int i = static_cast<int>(components_.indexOf(component));
+    if (i < 0 || i >= editedLines_.size() || !editedLines_[i]->isVisible() || editedLines_[i]->count() == 0)
+        return std::nan("");
+    return editedLines_[i]->at(0).y();
 }
 
 void TimelineDock::rebuildErrors() {

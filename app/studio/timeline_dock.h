@@ -1,7 +1,8 @@
 #pragma once
 // Plots over frames (Qt Charts): the weights of the selected components, and the per-frame
-// reconstruction error (E_rms and STED_s), with the current frame marked. Clicking a plot asks
-// for that frame.
+// reconstruction error (E_rms and STED_s), with the current frame marked, and each plotted
+// component's weight in the edited pose as a dashed level line. Clicking a plot asks for that frame.
+#include <Eigen/Core>
 #include <QDockWidget>
 #include <QList>
 #include <memory>
@@ -24,10 +25,14 @@ public:
     void setSelectedComponents(const QList<int>& components);
     void setFrameCount(int frames);
     void setCurrentFrame(int frame);
+    // The edited pose's weights (K entries), drawn as level lines of the plotted components.
+    void setEditedWeights(const Eigen::VectorXd& weights);
 
     QChartView* weightsView() const { return weightsView_; }
     QChartView* errorsView() const { return errorsView_; }
     int plottedComponentCount() const { return static_cast<int>(components_.size()); }
+    // The level of component k's edited-weight line; NaN when k is not plotted.
+    double editedWeightLine(int component) const;
     // The frame a click at `position` (view coordinates) on either chart would choose.
     int frameAt(QChartView* view, const QPointF& position) const;
 
@@ -38,6 +43,7 @@ private:
     void rebuildWeights();
     void rebuildErrors();
     void moveMarkers();
+    void moveEditedLines();
 
     std::shared_ptr<const ResultBundle> result_;
     QList<int> components_;
@@ -54,6 +60,9 @@ private:
     QValueAxis* stedY_;
     QLineSeries* weightsMarker_;
     QLineSeries* errorsMarker_;
+    Eigen::VectorXd edited_;
+    QList<QLineSeries*> editedLines_;  // one per plotted component, in components_' order
+    double trainedLow_ = 0, trainedHigh_ = 1;  // the range of the plotted per-frame weights
 };
 
 }  // namespace studio

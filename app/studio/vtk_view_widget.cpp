@@ -1,6 +1,7 @@
 #include "vtk_view_widget.h"
 
 #include <QElapsedTimer>
+#include <algorithm>
 #include <QEnterEvent>
 #include <QKeyEvent>
 #include <QMouseEvent>
@@ -12,6 +13,7 @@
 #include <vtkCallbackCommand.h>
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
+#include <vtkCellPicker.h>
 #include <vtkCellData.h>
 #include <vtkFloatArray.h>
 #include <vtkGenericOpenGLRenderWindow.h>
@@ -31,6 +33,7 @@
 #include <vtkScalarBarActor.h>
 #include <vtkTextActor.h>
 #include <vtkTextProperty.h>
+#include <vtkUnsignedCharArray.h>
 
 namespace studio {
 
@@ -38,6 +41,8 @@ namespace {
 
 constexpr double kMeshGrey = 0.74;
 const double kBlue[3] = {0.05, 0.25, 0.85};
+const unsigned char kHandleColour[3] = {245, 140, 20};        // orange
+const unsigned char kHighlightedHandleColour[3] = {215, 25, 60};  // red: the handle being dragged
 
 void fillGreyToBlue(vtkLookupTable& table) {
     const int n = 256;
@@ -162,6 +167,45 @@ VtkViewWidget::VtkViewWidget(QWidget* parent) : QOpenGLWidget(parent) {
     caption_->GetPositionCoordinate()->SetValue(0.02, 0.97);
     caption_->SetVisibility(false);
     renderer_->AddActor2D(caption_);
+
+    // Layer 1 keeps layer 0's colours and clears only the depth: the markers are drawn over the mesh.
+    renderWindow_->SetNumberOfLayers(2);
+    overlay_ = vtkSmartPointer<vtkRenderer>::New();
+    overlay_->SetLayer(1);
+    overlay_->InteractiveOff();
+    overlay_->SetActiveCamera(renderer_->GetActiveCamera());
+    renderWindow_->AddRenderer(overlay_);
+    handlePoints_ = vtkSmartPointer<vtkPolyData>::New();
+    auto handleMapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+    handleMapper->SetInputData(handlePoints_);
+    handleMapper->SetColorModeToDirectScalars();
+    handleMapper->SetScalarModeToUsePointData();
+    handleMapper->ScalarVisibilityOn();
+    handleActor_ = vtkSmartPointer<vtkActor>::New();
+    handleActor_->SetMapper(handleMapper);
+    handleActor_->GetProperty()->SetRenderPointsAsSpheres(true);
+    handleActor_->GetProperty()->SetPointSize(static_cast<float>(kHandleMarkerPixels));
+    handleActor_->GetProperty()->SetSpecular(0.4);
+    handleActor_->SetVisibility(false);
+    handleActor_->PickableOff();
+    overlay_->AddActor(handleActor_);
+    handleLinks_ = vtkSmartPointer<vtkPolyData>::New();
+    auto linkMapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+    linkMapper->SetInputData(handleLinks_);
+    linkMapper->ScalarVisibilityOff();
+    linkActor_ = vtkSmartPointer<vtkActor>::New();
+    linkActor_->SetMapper(linkMapper);
+    linkActor_->GetProperty()->SetColor(0.35, 0.2, 0.1);
+    linkActor_->GetProperty()->SetLineWidth(2.0f);
+    linkActor_->GetProperty()->LightingOff();
+    linkActor_->SetVisibility(false);
+    linkActor_->PickableOff();
+    overlay_->AddActor(linkActor_);
+
+    picker_ = vtkSmartPointer<vtkCellPicker>::New();
+    picker_->PickFromListOn();
+    picker_->AddPickList(actor_);
+    picker_->SetTolerance(1e-6);
 }
 
 VtkViewWidget::~VtkViewWidget() {
@@ -247,7 +291,7 @@ void VtkViewWidget::paintGL() {
     state->Reset();
     state->Push();
     state->vtkglDepthFunc(GL_LEQUAL);
-    if (hasMesh()) renderer_->ResetCameraClippingRange();
+    if (hasMesh()) resetClippingRange();
     renderWindow_->Render();
 
     // Blit VTK's display framebuffer into the widget's framebuffer.
@@ -269,6 +313,120 @@ void VtkViewWidget::paintGL() {
     lastPaintMs_ = static_cast<double>(timer.nsecsElapsed()) * 1e-6;
     ++paintCount_;
     emit painted();
+}
+
+void VtkViewWidget::resetClippingRange() {
+    double bounds[6];
+    renderer_->ComputeVisiblePropBounds(bounds);
+    if (handleCount_ > 0) {  // the markers share the camera and may leave the mesh's box
+        double markers[6];
+        handlePoints_->GetBounds(markers);
+        for (int axis = 0; axis < 3; ++axis) {
+            bounds[2 * axis] = std::min(bounds[2 * axis], markers[2 * axis]);
+            bounds[2 * axis + 1] = std::max(bounds[2 * axis + 1], markers[2 * axis + 1]);
+        }
+    }
+    if (bounds[0] <= bounds[1]) {
+        renderer_->ResetCameraClippingRange(bounds);
+    } else {
+        renderer_->ResetCameraClippingRange();
+    }
+}
+
+void VtkViewWidget::setHandleMarkers(const sdg::Positions& targets, const sdg::Positions& attached, int highlighted) {
+    const int n = static_cast<int>(targets.rows());
+    const bool linked = attached.rows() == targets.rows();
+    auto points = vtkSmartPointer<vtkPoints>::New();
+    points->SetDataTypeToDouble();
+    auto verts = vtkSmartPointer<vtkCellArray>::New();
+    auto colours = vtkSmartPointer<vtkUnsignedCharArray>::New();
+    colours->SetNumberOfComponents(3);
+    colours->SetName("colours");
+    auto linkPoints = vtkSmartPointer<vtkPoints>::New();
+    linkPoints->SetDataTypeToDouble();
+    auto lines = vtkSmartPointer<vtkCellArray>::New();
+    for (int i = 0; i < n; ++i) {
+        points->InsertNextPoint(targets(i, 0), targets(i, 1), targets(i, 2));
+        verts->InsertNextCell(1);
+        verts->InsertCellPoint(i);
+        colours->InsertNextTypedTuple(i == highlighted ? kHighlightedHandleColour : kHandleColour);
+        if (linked && (attached.row(i) - targets.row(i)).squaredNorm() > 0) {
+            const vtkIdType a = linkPoints->InsertNextPoint(targets(i, 0), targets(i, 1), targets(i, 2));
+            const vtkIdType b = linkPoints->InsertNextPoint(attached(i, 0), attached(i, 1), attached(i, 2));
+            lines->InsertNextCell(2);
+            lines->InsertCellPoint(a);
+            lines->InsertCellPoint(b);
+        }
+    }
+    handlePoints_->SetPoints(points);
+    handlePoints_->SetVerts(verts);
+    handlePoints_->GetPointData()->SetScalars(colours);
+    handleLinks_->SetPoints(linkPoints);
+    handleLinks_->SetLines(lines);
+    handleActor_->GetProperty()->SetPointSize(static_cast<float>(kHandleMarkerPixels * devicePixelRatioF()));
+    handleCount_ = n;
+    handleActor_->SetVisibility(n > 0);
+    linkActor_->SetVisibility(lines->GetNumberOfCells() > 0);
+    update();
+}
+
+Eigen::Vector2d VtkViewWidget::toDisplay(const QPointF& position) const {
+    const double dpr = devicePixelRatioF();
+    return {position.x() * dpr, static_cast<int>(height() * dpr) - position.y() * dpr};
+}
+
+QPointF VtkViewWidget::fromDisplay(double x, double y) const {
+    const double dpr = devicePixelRatioF();
+    return {x / dpr, (static_cast<int>(height() * dpr) - y) / dpr};
+}
+
+QPointF VtkViewWidget::project(const Eigen::Vector3d& point) const {
+    renderer_->SetWorldPoint(point.x(), point.y(), point.z(), 1.0);
+    renderer_->WorldToDisplay();
+    double display[3];
+    renderer_->GetDisplayPoint(display);
+    return fromDisplay(display[0], display[1]);
+}
+
+Eigen::Vector3d VtkViewWidget::pointInViewPlane(const QPointF& position, const Eigen::Vector3d& through) const {
+    const Eigen::Vector2d d = toDisplay(position);
+    auto worldAt = [&](double depth) {
+        renderer_->SetDisplayPoint(d.x(), d.y(), depth);
+        renderer_->DisplayToWorld();
+        double w[4];
+        renderer_->GetWorldPoint(w);
+        const double h = w[3] != 0 ? w[3] : 1.0;
+        return Eigen::Vector3d(w[0] / h, w[1] / h, w[2] / h);
+    };
+    // The ray under the cursor (near to far plane) meets the plane at `through`.
+    const Eigen::Vector3d nearPoint = worldAt(0.0), farPoint = worldAt(1.0);
+    double normal[3];
+    renderer_->GetActiveCamera()->GetDirectionOfProjection(normal);
+    const Eigen::Vector3d n(normal[0], normal[1], normal[2]);
+    const double along = n.dot(farPoint - nearPoint);
+    if (std::abs(along) < 1e-300) return through;
+    return nearPoint + (n.dot(through - nearPoint) / along) * (farPoint - nearPoint);
+}
+
+int VtkViewWidget::pickVertex(const QPointF& position) const {
+    if (!hasMesh() || !actor_->GetVisibility()) return -1;
+    const Eigen::Vector2d d = toDisplay(position);
+    if (!picker_->Pick(d.x(), d.y(), 0.0, renderer_)) return -1;
+    const vtkIdType cell = picker_->GetCellId();
+    if (cell < 0 || cell >= faces_.rows()) return -1;
+    double picked[3];
+    picker_->GetPickPosition(picked);
+    int best = -1;
+    double bestDistance = 0;
+    for (int c = 0; c < 3; ++c) {
+        const int v = faces_(cell, c);
+        double p[3];
+        points_->GetPoint(v, p);
+        const double distance = (p[0] - picked[0]) * (p[0] - picked[0]) + (p[1] - picked[1]) * (p[1] - picked[1]) +
+                                (p[2] - picked[2]) * (p[2] - picked[2]);
+        if (best < 0 || distance < bestDistance) best = v, bestDistance = distance;
+    }
+    return best;
 }
 
 void VtkViewWidget::setMesh(const sdg::Positions& vertices, const sdg::Triangles& faces) {
@@ -306,6 +464,9 @@ void VtkViewWidget::clearMesh() {
     normals_->SetNumberOfTuples(0);
     clearScalars();
     actor_->SetVisibility(false);
+    handleCount_ = 0;
+    handleActor_->SetVisibility(false);
+    linkActor_->SetVisibility(false);
     polyData_->Modified();
     update();
 }
@@ -443,6 +604,7 @@ void VtkViewWidget::resetCamera() {
 
 void VtkViewWidget::shareCameraWith(VtkViewWidget& other) {
     renderer_->SetActiveCamera(other.renderer_->GetActiveCamera());
+    overlay_->SetActiveCamera(other.renderer_->GetActiveCamera());
     connect(&other, &VtkViewWidget::cameraInteracted, this, [this]() { update(); });
     connect(this, &VtkViewWidget::cameraInteracted, &other, [&other]() { other.update(); });
     update();

@@ -3,7 +3,9 @@
 // exactly as docs/qt6-vtk.md describes (VTK's own Qt widget is Qt5-only on Debian 12).
 // It shows one triangle mesh whose connectivity is set once and whose positions are updated in
 // place (vtkPoints::Modified, no new pipeline), optionally coloured by per-triangle or per-vertex
-// scalars through a grey-to-blue lookup table with a scalar bar.
+// scalars through a grey-to-blue lookup table with a scalar bar. Handle markers (the Drag tool's
+// pinned vertices) are drawn on top of the mesh, and the view maps between widget pixels and the
+// scene (projection, picking a vertex, a point in the view plane).
 #include <Eigen/Core>
 #include <QColor>
 #include <QImage>
@@ -15,6 +17,7 @@
 
 class vtkActor;
 class vtkCallbackCommand;
+class vtkCellPicker;
 class vtkFloatArray;
 class vtkGenericOpenGLRenderWindow;
 class vtkGenericRenderWindowInteractor;
@@ -63,6 +66,22 @@ public:
     // A line of text in the top left corner ("" hides it).
     void setCaption(const QString& text);
 
+    // Handle markers: a sphere (constant size on screen) at each target, `highlighted` (-1: none)
+    // in another colour, and a line from each `attached` point (the pinned vertex in the pose) to
+    // its target. Empty targets hide them.
+    void setHandleMarkers(const sdg::Positions& targets, const sdg::Positions& attached, int highlighted);
+    int handleMarkerCount() const { return handleCount_; }
+    static constexpr double kHandleMarkerPixels = 14;
+
+    // Mapping between widget coordinates (logical pixels, origin top left, as QMouseEvent) and
+    // the scene through the current camera.
+    QPointF project(const Eigen::Vector3d& point) const;
+    // The point under `position` on the plane through `through` parallel to the view plane.
+    Eigen::Vector3d pointInViewPlane(const QPointF& position, const Eigen::Vector3d& through) const;
+    // The vertex of the mesh's front-most triangle under `position` nearest to the picked point;
+    // -1 when no triangle is there.
+    int pickVertex(const QPointF& position) const;
+
     void resetCamera();
     // Makes this view use `other`'s camera; both repaint when either is interacted with.
     void shareCameraWith(VtkViewWidget& other);
@@ -100,6 +119,10 @@ private:
     void finalizeVtk();
     void forwardMouse(QMouseEvent* event, unsigned long vtkEvent);
     void updateNormals();
+    void resetClippingRange();
+    // Widget coordinates to VTK display coordinates (device pixels, origin bottom left) and back.
+    Eigen::Vector2d toDisplay(const QPointF& position) const;
+    QPointF fromDisplay(double x, double y) const;
 
     vtkSmartPointer<vtkGenericOpenGLRenderWindow> renderWindow_;
     vtkSmartPointer<vtkGenericRenderWindowInteractor> interactor_;
@@ -112,6 +135,14 @@ private:
     vtkSmartPointer<vtkLookupTable> lookupTable_;
     vtkSmartPointer<vtkScalarBarActor> scalarBar_;
     vtkSmartPointer<vtkTextActor> caption_;
+    // The handle markers, in a renderer of the layer above the mesh's (same camera): never hidden.
+    vtkSmartPointer<vtkRenderer> overlay_;
+    vtkSmartPointer<vtkPolyData> handlePoints_;
+    vtkSmartPointer<vtkPolyData> handleLinks_;
+    vtkSmartPointer<vtkActor> handleActor_;
+    vtkSmartPointer<vtkActor> linkActor_;
+    vtkSmartPointer<vtkCellPicker> picker_;
+    int handleCount_ = 0;
     vtkSmartPointer<vtkCallbackCommand> windowObserver_;
     vtkSmartPointer<vtkCallbackCommand> styleObserver_;
     sdg::Triangles faces_;

@@ -35,6 +35,9 @@ set(GUI_TESTS
   compareRunsBothMethods
   evaluationPlotsBothMethods
   sequenceFolderDialogListsFrames
+  dragHandleFollowsCursorAndUndoes
+  pinnedHandleHoldsWhileAnotherIsDragged
+  sliderDragIsOneUndoStep
   sliderUpdateRateExample
   sliderUpdateRateIctFacehead
 )

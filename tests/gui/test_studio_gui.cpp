@@ -23,12 +23,18 @@
 #include <QSpinBox>
 #include <QStandardPaths>
 #include <QTableView>
+#include <QStyle>
+#include <QStyleOptionSlider>
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QUrl>
 #include <QChart>
 #include <QChartView>
+#include <QUndoStack>
+#include <algorithm>
+#include <cmath>
+#include <cstring>
 #include <memory>
 #include <vtkRenderer.h>
 #include <vtkCamera.h>
@@ -39,6 +45,8 @@
 #include "component_model.h"
 #include "decomposition_job.h"
 #include "document.h"
+#include "drag_tool.h"
+#include "edit_history.h"
 #include "evaluation_window.h"
 #include "file_controller.h"
 #include "job_progress_widget.h"
@@ -144,6 +152,95 @@ int warmPixels(const QImage& image) {
             if (c.red() > c.blue() + 60) ++count;
         }
     return count;
+}
+
+// Bit-for-bit equality (undo must restore exactly what was there, -0.0 included).
+bool sameBits(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
+    return a.size() == b.size() && std::memcmp(a.data(), b.data(), sizeof(double) * static_cast<size_t>(a.size())) == 0;
+}
+
+double pixelDistance(const QPointF& a, const QPointF& b) { return std::hypot(a.x() - b.x(), a.y() - b.y()); }
+
+// A drag the weights can follow by construction: vertex `vertex`, shown at `from` (a pixel where
+// the view picks that very vertex), goes to `to`, its projection in the pose of a training
+// frame's weights (frame `frame`), which the solver can reach with those weights. Among the
+// vertices that move far enough on screen, the one whose motion is most parallel to the view
+// plane (the drag moves the handle in that plane).
+struct DragPlan {
+    int vertex = -1;
+    int frame = -1;
+    QPoint from, to;
+};
+
+DragPlan planDrag(MainWindow& window, int excludedFrame, int onlyFrame = -1, double minimumPixels = 40) {
+    VtkViewWidget* view = window.view();
+    const ResultBundle& result = *window.document()->result();
+    const sdg::Positions shown = window.scene()->shownPositions();
+    const Eigen::MatrixXd& W = result.decomposition->solution.weights;
+    double direction[3];
+    view->renderer()->GetActiveCamera()->GetDirectionOfProjection(direction);
+    const Eigen::Vector3d n(direction[0], direction[1], direction[2]);
+    const QRectF inside = QRectF(view->rect()).adjusted(20, 20, -20, -20);
+    struct Candidate {
+        double depthShare;
+        DragPlan plan;
+    };
+    std::vector<Candidate> candidates;
+    for (int f = 0; f < W.rows(); ++f) {
+        if (f == excludedFrame || (onlyFrame >= 0 && f != onlyFrame) || W.row(f).minCoeff() < ComponentModel::kMinWeight || W.row(f).maxCoeff() > ComponentModel::kMaxWeight)
+            continue;
+        const sdg::Positions goal = result.poses->pose(W.row(f).transpose());
+        for (int v = 0; v < shown.rows(); ++v) {
+            const Eigen::Vector3d a = shown.row(v).transpose(), b = goal.row(v).transpose();
+            const QPointF from = view->project(a), to = view->project(b);
+            if (pixelDistance(from, to) < minimumPixels || !inside.contains(from) || !inside.contains(to)) continue;
+            candidates.push_back({std::abs(n.dot(b - a)) / (b - a).norm(), DragPlan{v, f, from.toPoint(), to.toPoint()}});
+        }
+    }
+    std::sort(candidates.begin(), candidates.end(), [](const Candidate& x, const Candidate& y) { return x.depthShare < y.depthShare; });
+    for (size_t i = 0; i < std::min<size_t>(candidates.size(), 400); ++i) {
+        if (view->pickVertex(QPointF(candidates[i].plan.from)) == candidates[i].plan.vertex) {
+            qInfo("drag plan: vertex %d towards its place in frame %d's pose, (%d, %d) -> (%d, %d), depth share of the motion %.3f",
+                  candidates[i].plan.vertex, candidates[i].plan.frame, candidates[i].plan.from.x(), candidates[i].plan.from.y(),
+                  candidates[i].plan.to.x(), candidates[i].plan.to.y(), candidates[i].depthShare);
+            return candidates[i].plan;
+        }
+    }
+    return {};
+}
+
+// Presses at `from`, moves to `to` in `steps` mouse moves (events processed in between, so that
+// solves land while the drag goes on), releases at `to`.
+void mouseDrag(QWidget* widget, QPoint from, QPoint to, int steps, Qt::MouseButton button = Qt::LeftButton) {
+    QTest::mousePress(widget, button, {}, from);
+    for (int i = 1; i <= steps; ++i) {
+        const QPoint p = from + (to - from) * i / steps;
+        QTest::mouseMove(widget, p);
+        QTest::qWait(15);
+    }
+    QTest::mouseRelease(widget, button, {}, to);
+}
+
+// The pixel of vertex v in the edited pose shown now.
+QPointF shownVertexPixel(MainWindow& window, int v) {
+    return window.view()->project(window.scene()->shownPositions().row(v).transpose());
+}
+
+QRect sliderHandleRect(QSlider* slider) {
+    QStyleOptionSlider option;
+    option.initFrom(slider);
+    option.orientation = slider->orientation();
+    option.minimum = slider->minimum();
+    option.maximum = slider->maximum();
+    option.sliderPosition = slider->sliderPosition();
+    option.sliderValue = slider->value();
+    option.singleStep = slider->singleStep();
+    option.pageStep = slider->pageStep();
+    option.tickPosition = slider->tickPosition();
+    option.tickInterval = slider->tickInterval();
+    option.upsideDown = slider->invertedAppearance();
+    option.subControls = QStyle::SC_All;
+    return slider->style()->subControlRect(QStyle::CC_Slider, &option, QStyle::SC_SliderHandle, slider);
 }
 
 int largestSupport(const ResultBundle& result) {
@@ -738,6 +835,206 @@ private slots:
         static_cast<QDialog&>(dialog).accept();  // QFileDialog::accept is protected; it still runs
         QCOMPARE(dialog.result(), static_cast<int>(QDialog::Accepted));
         QCOMPARE(dialog.selectedFiles(), QStringList{frames});
+    }
+
+    // Drag tool with real mouse events on the render widget: press on a rendered vertex, move,
+    // release; the handle's vertex ends under the cursor; undo and redo restore exactly.
+    void dragHandleFollowsCursorAndUndoes() {
+        auto window = decomposedExample(4, 3);
+        QVERIFY(window);
+        const int startFrame = 5;
+        window->setFrame(startFrame);
+        window->weightsFromFrameAction()->trigger();
+        const Eigen::VectorXd before = window->document()->weights();
+        QVERIFY(sameBits(before, window->document()->result()->decomposition->solution.weights.row(startFrame).transpose()));
+        QUndoStack* stack = window->history()->stack();
+        QCOMPARE(stack->count(), 1);  // weights from frame: one step
+
+        window->dragToolAction()->trigger();
+        QVERIFY(window->dragTool()->isActive());
+        QCOMPARE(window->scene()->mode(), ViewMode::EditedPose);
+        VtkViewWidget* view = window->view();
+        viewImage(*window);  // rendered once: the camera matches the view's size
+        const DragPlan plan = planDrag(*window, startFrame);
+        QVERIFY2(plan.vertex >= 0, "no vertex to drag");
+
+        window->dragTool()->resetStatistics();
+        mouseDrag(view, plan.from, plan.to, 12);
+        QTRY_VERIFY_WITH_TIMEOUT(!window->dragTool()->isBusy(), kLong);
+        const DragStatistics& stats = window->dragTool()->statistics();
+        qInfo("example, K = 4, 1 handle: %d solves applied, %d positions dropped, solve mean %.2f ms (max %.2f), "
+              "mouse move to weights mean %.2f ms (max %.2f)",
+              stats.solves, stats.dropped, stats.solveMeanMs, stats.solveMaxMs, stats.latencyMeanMs, stats.latencyMaxMs);
+        QVERIFY(stats.solves >= 1);
+
+        // One handle, on the dragged vertex; marker and vertex under the cursor.
+        QCOMPARE(static_cast<int>(window->document()->handles().size()), 1);
+        const PinnedHandle handle = window->document()->handles()[0];
+        QCOMPARE(handle.vertex, plan.vertex);
+        QCOMPARE(view->handleMarkerCount(), 1);
+        const double markerOff = pixelDistance(view->project(handle.target), QPointF(plan.to));
+        const double vertexOff = pixelDistance(shownVertexPixel(*window, plan.vertex), QPointF(plan.to));
+        qInfo("after the release: handle marker %.2f px, its vertex %.2f px from the cursor", markerOff, vertexOff);
+        QVERIFY(markerOff <= 3.0);
+        QVERIFY(vertexOff <= 3.0);
+        const Eigen::VectorXd after = window->document()->weights();
+        QVERIFY(!sameBits(after, before));
+        QVERIFY((after - before).norm() > 1e-3);
+        // The component list and the timeline show the new weights.
+        window->componentDock()->selectComponent(0);
+        for (int k = 0; k < after.size(); ++k)
+            QCOMPARE(window->componentModel()->index(k, ComponentModel::WeightColumn).data(Qt::EditRole).toDouble(), after[k]);
+        QCOMPARE(window->timelineDock()->editedWeightLine(0), after[0]);
+        QCOMPARE(window->componentDock()->weightSpin()->value(), std::round(after[0] * 100) / 100);
+
+        // The whole press-move-release is one step; undo restores the weights bit for bit.
+        QCOMPARE(stack->count(), 2);
+        QVERIFY(window->undoAction()->isEnabled());
+        window->undoAction()->trigger();
+        QVERIFY(sameBits(window->document()->weights(), before));
+        QVERIFY(window->document()->handles().empty());
+        QCOMPARE(view->handleMarkerCount(), 0);
+        QCOMPARE(window->timelineDock()->editedWeightLine(0), before[0]);
+        window->redoAction()->trigger();
+        QVERIFY(sameBits(window->document()->weights(), after));
+        QCOMPARE(static_cast<int>(window->document()->handles().size()), 1);
+        QVERIFY(window->document()->handles()[0] == handle);
+
+        // Right-click on the handle removes it (one step, the weights stay); undo brings it back.
+        QTest::mouseClick(view, Qt::RightButton, {}, view->project(handle.target).toPoint());
+        QVERIFY(window->document()->handles().empty());
+        QVERIFY(sameBits(window->document()->weights(), after));
+        QCOMPARE(stack->count(), 3);
+        window->undoAction()->trigger();
+        QCOMPARE(static_cast<int>(window->document()->handles().size()), 1);
+        // Ctrl+Z twice: back to frame 5's weights, then to the rest pose.
+        window->undoAction()->trigger();
+        QVERIFY(sameBits(window->document()->weights(), before));
+        window->undoAction()->trigger();
+        QVERIFY(window->document()->weights().isZero(0.0));
+        QVERIFY(!window->undoAction()->isEnabled());
+    }
+
+    // Two handles: one pinned (a click without a move) holds while the other is dragged. Both
+    // targets are reachable with frame f's weights: the pin is placed in frame f's pose, the
+    // weights go back to another frame's, and the other vertex is dragged to its place in f's pose.
+    void pinnedHandleHoldsWhileAnotherIsDragged() {
+        auto window = decomposedExample(4, 3);
+        QVERIFY(window);
+        const int startFrame = 5;
+        window->setFrame(startFrame);
+        window->weightsFromFrameAction()->trigger();
+        window->dragToolAction()->trigger();
+        QVERIFY(window->dragTool()->isActive());
+        VtkViewWidget* view = window->view();
+        viewImage(*window);
+        const DragPlan plan = planDrag(*window, startFrame);
+        QVERIFY2(plan.vertex >= 0, "no vertex to drag");
+
+        // In frame f's pose: pin a vertex far from the drag.
+        window->setFrame(plan.frame);
+        window->weightsFromFrameAction()->trigger();
+        QCOMPARE(window->scene()->mode(), ViewMode::EditedPose);
+        viewImage(*window);
+        const sdg::Positions goal = window->scene()->shownPositions();
+        int still = -1;
+        QPoint stillPixel;
+        const QRectF inside = QRectF(view->rect()).adjusted(20, 20, -20, -20);
+        for (int v = 0; v < goal.rows() && still < 0; v += 7) {
+            const QPointF p = view->project(goal.row(v).transpose());
+            if (!inside.contains(p) || pixelDistance(p, plan.from) < 80 || pixelDistance(p, plan.to) < 80) continue;
+            if (view->pickVertex(QPointF(p.toPoint())) == v) still = v, stillPixel = p.toPoint();
+        }
+        QVERIFY(still >= 0);
+        const Eigen::VectorXd frameWeights = window->document()->weights();
+        QTest::mouseClick(view, Qt::LeftButton, {}, stillPixel);
+        QCOMPARE(static_cast<int>(window->document()->handles().size()), 1);
+        QVERIFY(sameBits(window->document()->weights(), frameWeights));  // a pin alone moves nothing
+        const PinnedHandle pinned = window->document()->handles()[0];
+        QCOMPARE(pinned.vertex, still);
+
+        // Back to the start frame's weights: the pinned vertex is off its handle now.
+        window->setFrame(startFrame);
+        window->weightsFromFrameAction()->trigger();
+        viewImage(*window);
+        const double offBefore = pixelDistance(shownVertexPixel(*window, still), view->project(pinned.target));
+        QVERIFY(pixelDistance(shownVertexPixel(*window, plan.vertex), QPointF(plan.from)) < 1.0);
+        const int steps = window->history()->stack()->count();
+
+        mouseDrag(view, plan.from, plan.to, 12);
+        QTRY_VERIFY_WITH_TIMEOUT(!window->dragTool()->isBusy(), kLong);
+        QCOMPARE(static_cast<int>(window->document()->handles().size()), 2);
+        QVERIFY(window->document()->handles()[0] == pinned);
+        QCOMPARE(window->history()->stack()->count(), steps + 1);
+        QCOMPARE(view->handleMarkerCount(), 2);
+        const double stillOff = pixelDistance(shownVertexPixel(*window, still), view->project(pinned.target));
+        const double draggedOff = pixelDistance(shownVertexPixel(*window, plan.vertex), QPointF(plan.to));
+        qInfo("pinned vertex %d: %.2f px from its handle before the drag, %.2f px after; dragged vertex %.2f px from the cursor",
+              still, offBefore, stillOff, draggedOff);
+        QVERIFY(stillOff <= 3.0);
+        QVERIFY(draggedOff <= 3.0);
+    }
+
+    // A whole slider drag is one undo step, and so are a typed value, Reset weights and Weights
+    // from frame; undoing them in turn restores each previous state bit for bit.
+    void sliderDragIsOneUndoStep() {
+        auto window = decomposedExample(4, 3);
+        QVERIFY(window);
+        ComponentDock* dock = window->componentDock();
+        QUndoStack* stack = window->history()->stack();
+        window->setViewMode(ViewMode::EditedPose);
+        dock->selectComponent(1);
+        QSlider* slider = dock->weightSlider();
+        QCOMPARE(slider->value(), 0);
+        const Eigen::VectorXd rest = window->document()->weights();
+        QSignalSpy ticks(slider, &QSlider::valueChanged);
+        const QPoint grab = sliderHandleRect(slider).center();
+        QTest::mousePress(slider, Qt::LeftButton, {}, grab);
+        QVERIFY(slider->isSliderDown());
+        for (int i = 1; i <= 8; ++i) {
+            QTest::mouseMove(slider, grab + QPoint(6 * i, 0));
+            QTest::qWait(10);
+        }
+        QTest::mouseRelease(slider, Qt::LeftButton, {}, grab + QPoint(48, 0));
+        qInfo("slider drag: %d value changes, weight 1 = %.2f", static_cast<int>(ticks.count()), window->document()->weights()[1]);
+        QVERIFY(ticks.count() >= 3);  // several ticks ...
+        QVERIFY(window->document()->weights()[1] > 0);
+        QCOMPARE(stack->count(), 1);  // ... one step
+        const Eigen::VectorXd dragged = window->document()->weights();
+
+        // A typed value: one step (not one per key).
+        QDoubleSpinBox* spin = dock->weightSpin();
+        spin->setFocus();
+        spin->selectAll();
+        QTest::keyClicks(spin, QStringLiteral("1.25"));
+        QTest::keyClick(spin, Qt::Key_Return);
+        QCOMPARE(window->document()->weights()[1], 1.25);
+        QCOMPARE(stack->count(), 2);
+        const Eigen::VectorXd typed = window->document()->weights();
+
+        window->setFrame(9);
+        QTest::mouseClick(dock->fromFrameButton(), Qt::LeftButton);
+        QCOMPARE(stack->count(), 3);
+        const Eigen::VectorXd fromFrame = window->document()->weights();
+        QTest::mouseClick(dock->resetButton(), Qt::LeftButton);
+        QCOMPARE(stack->count(), 4);
+        QVERIFY(window->document()->weights().isZero(0.0));
+
+        window->undoAction()->trigger();
+        QVERIFY(sameBits(window->document()->weights(), fromFrame));
+        window->undoAction()->trigger();
+        QVERIFY(sameBits(window->document()->weights(), typed));
+        window->undoAction()->trigger();
+        QVERIFY(sameBits(window->document()->weights(), dragged));
+        QCOMPARE(slider->value(), static_cast<int>(std::lround(dragged[1] * ComponentDock::kSliderScale)));
+        window->undoAction()->trigger();
+        QVERIFY(sameBits(window->document()->weights(), rest));
+        QVERIFY(!window->undoAction()->isEnabled());
+        // Redo all the way: the reset's zeros again.
+        for (int i = 0; i < 4; ++i) window->redoAction()->trigger();
+        QVERIFY(window->document()->weights().isZero(0.0));
+        window->undoAction()->trigger();
+        QVERIFY(sameBits(window->document()->weights(), fromFrame));
     }
 
     void sliderUpdateRateExample() {

@@ -4,6 +4,7 @@
 #include <QMouseEvent>
 #include <algorithm>
 #include <cmath>
+#include <omp.h>
 
 #include "background_job.h"
 #include "component_model.h"
@@ -23,16 +24,17 @@ qint64 nowNs() {
     return clock.nsecsElapsed();
 }
 
-// Updates during a drag: a few Levenberg-Marquardt iterations from the previous weights with
-// rank-one Jacobian updates (the bench's drag update); the release: to convergence, exact
-// Jacobians.
-sdg::WeightFitOptions solveOptions(int components, bool final) {
+// Updates during a drag: one Levenberg-Marquardt iteration from the previous weights with a
+// rank-one (Broyden) Jacobian update, the bench's drag update; the release: more of them, until
+// an accepted step gains less than 1e-9 (the exact Jacobian is formed again after a failed step).
+sdg::WeightFitOptions solveOptions(int components, bool final, bool prepare) {
     sdg::WeightFitOptions options;
     options.mu = DragTool::kPull;
     options.lower = Eigen::VectorXd::Constant(components, ComponentModel::kMinWeight);
     options.upper = Eigen::VectorXd::Constant(components, ComponentModel::kMaxWeight);
-    options.maxIterations = final ? 50 : 3;
-    options.rankOneUpdates = !final;
+    options.maxIterations = prepare ? 0 : final ? 12 : 1;
+    options.tolerance = 1e-9;
+    options.rankOneUpdates = true;
     return options;
 }
 
@@ -77,8 +79,21 @@ DragTool::~DragTool() = default;
 void DragTool::setActive(bool on) {
     if (on == active_) return;
     active_ = on;
+    if (on) prepareSolver();
     scene_->view()->setCursor(on ? Qt::CrossCursor : Qt::ArrowCursor);
     emit activeChanged(on);
+}
+
+// The solver's set-up (the components per triangle) on the pool once the tool is on, not at the
+// first drag.
+void DragTool::prepareSolver() {
+    if (!solver_ || solver_->fit || inFlight_) return;
+    inFlight_ = true;
+    const std::shared_ptr<Solver> solver = solver_;
+    job_->start(tr("Drag"), [solver](const sdg::ProgressCallback&) -> BackgroundJob::Continuation {
+        if (!solver->fit) solver->fit = std::make_unique<sdg::WeightFit>(*solver->result->poses);
+        return {};
+    });
 }
 
 bool DragTool::isBusy() const { return held_ >= 0 || inFlight_ || pending_.has_value() || awaitingFinal_; }
@@ -158,6 +173,7 @@ bool DragTool::onPress(QMouseEvent* event) {
     grabOffset_ = scene_->view()->project(planePoint_) - position;
     if (pinnedNew_) {
         setOwnHandles(handles);
+        requestSolve(Kind::Prepare);  // a new handle set: its adjoint solves while the user aims
     } else {
         updateMarkers();
     }
@@ -171,7 +187,7 @@ bool DragTool::onMove(QMouseEvent* event) {
     handles[static_cast<size_t>(held_)].target = scene_->view()->pointInViewPlane(event->position() + grabOffset_, planePoint_);
     setOwnHandles(handles);
     moved_ = true;
-    requestSolve(false);
+    requestSolve(Kind::Update);
     return true;
 }
 
@@ -185,18 +201,19 @@ bool DragTool::onRelease(QMouseEvent* event) {
     updateMarkers();
     if (moved_) {
         awaitingFinal_ = true;
-        requestSolve(true);
+        requestSolve(Kind::Final);
     } else {
         finishGesture();  // a pin (or a click on a handle) without a move: no solve
     }
     return true;
 }
 
-void DragTool::requestSolve(bool final) {
+void DragTool::requestSolve(Kind kind) {
     if (!solver_ || document_->handles().empty()) return;
-    Request request{document_->handles(), final, nowNs()};
+    Request request{document_->handles(), kind, nowNs()};
     if (inFlight_) {
-        if (pending_) ++statistics_.dropped;  // superseded: always solve the newest
+        // Superseded: always solve the newest (a waiting preparation is no position).
+        if (pending_ && pending_->kind != Kind::Prepare) ++statistics_.dropped;
         pending_ = std::move(request);
         return;
     }
@@ -209,6 +226,14 @@ void DragTool::startSolve(const Request& request) {
     const Eigen::VectorXd start = document_->weights();
     const quint64 generation = generation_;
     job_->start(tr("Drag"), [this, solver, start, generation, request](const sdg::ProgressCallback&) -> BackgroundJob::Continuation {
+        // One thread, as the bench measures it: a team of the pool's size would compete with the
+        // GUI thread and a running decomposition. The setting is this thread's only, and restored.
+        const int threads = omp_get_max_threads();
+        omp_set_num_threads(1);
+        struct Restore {
+            int threads;
+            ~Restore() { omp_set_num_threads(threads); }
+        } restore{threads};
         QElapsedTimer timer;
         timer.start();
         if (!solver->fit) solver->fit = std::make_unique<sdg::WeightFit>(*solver->result->poses);
@@ -220,13 +245,15 @@ void DragTool::startSolve(const Request& request) {
         }
         // Reference placement: where PoseModel::pose, the edited pose, puts the vertices.
         solver->fit->setTargets(targets, sdg::FitPlacement::Reference);
-        const sdg::WeightFitResult result = solver->fit->solve(start, solveOptions(static_cast<int>(start.size()), request.final));
+        const sdg::WeightFitResult result = solver->fit->solve(
+            start, solveOptions(static_cast<int>(start.size()), request.kind == Kind::Final, request.kind == Kind::Prepare));
         const double ms = static_cast<double>(timer.nsecsElapsed()) * 1e-6;
         return [this, generation, weights = result.weights, ms, request]() { onSolved(generation, weights, ms, request); };
     });
 }
 
 void DragTool::onSolved(quint64 generation, const Eigen::VectorXd& weights, double solveMs, const Request& request) {
+    if (request.kind == Kind::Prepare) return;  // the weights stay as they are
     if (generation != generation_ || !document_->hasResult() || weights.size() != document_->weights().size()) {
         ++statistics_.dropped;
         return;
@@ -236,6 +263,12 @@ void DragTool::onSolved(quint64 generation, const Eigen::VectorXd& weights, doub
     applying_ = false;
     const double latencyMs = static_cast<double>(nowNs() - request.requestedNs) * 1e-6;
     DragStatistics& s = statistics_;
+    if (request.kind == Kind::Final) {
+        s.finalMeanMs = (s.finalMeanMs * s.finalSolves + solveMs) / (s.finalSolves + 1);
+        ++s.finalSolves;
+        emit weightsSolved();
+        return;
+    }
     s.solveMeanMs = (s.solveMeanMs * s.solves + solveMs) / (s.solves + 1);
     s.latencyMeanMs = (s.latencyMeanMs * s.solves + latencyMs) / (s.solves + 1);
     s.solveMaxMs = std::max(s.solveMaxMs, solveMs);
@@ -276,6 +309,7 @@ void DragTool::onResultChanged() {
     if (document_->hasResult()) {
         solver_ = std::make_shared<Solver>();
         solver_->result = document_->result();
+        if (active_) prepareSolver();
     }
     updateMarkers();
 }

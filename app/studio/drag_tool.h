@@ -28,12 +28,14 @@ class SceneController;
 
 // What the solves of the drags so far cost (reset with resetStatistics).
 struct DragStatistics {
-    int solves = 0;           // applied
+    int solves = 0;           // drag updates applied (the releases' final solves apart)
     int dropped = 0;          // handle positions superseded before they were solved
-    double solveMeanMs = 0;   // worker time: WeightFit::setTargets + solve
+    double solveMeanMs = 0;   // worker time of an update: WeightFit::setTargets + solve
     double solveMaxMs = 0;
     double latencyMeanMs = 0;  // from the mouse move to its weights in the Document
     double latencyMaxMs = 0;
+    int finalSolves = 0;       // at the releases: to convergence
+    double finalMeanMs = 0;
 };
 
 class DragTool : public QObject {
@@ -69,19 +71,24 @@ protected:
 
 private:
     struct Solver;  // the current result's WeightFit; one worker uses it at a time
+    // Prepare: at a press, the solver's per-handle work (WeightFit::setTargets, the Jacobian at
+    // the current weights) ahead of the first move; the weights stay. Update: a move. Final: the
+    // release.
+    enum class Kind { Prepare, Update, Final };
     struct Request {
         std::vector<PinnedHandle> handles;
-        bool final = false;
+        Kind kind = Kind::Update;
         qint64 requestedNs = 0;
     };
 
     bool usable() const;
+    void prepareSolver();
     bool onPress(QMouseEvent* event);
     bool onMove(QMouseEvent* event);
     bool onRelease(QMouseEvent* event);
     int handleNear(const QPointF& position) const;
     void setOwnHandles(const std::vector<PinnedHandle>& handles);
-    void requestSolve(bool final);
+    void requestSolve(Kind kind);
     void startSolve(const Request& request);
     void onSolved(quint64 generation, const Eigen::VectorXd& weights, double solveMs, const Request& request);
     void onJobFinished();

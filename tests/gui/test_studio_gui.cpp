@@ -862,10 +862,11 @@ private slots:
         mouseDrag(view, plan.from, plan.to, 12);
         QTRY_VERIFY_WITH_TIMEOUT(!window->dragTool()->isBusy(), kLong);
         const DragStatistics& stats = window->dragTool()->statistics();
-        qInfo("example, K = 4, 1 handle: %d solves applied, %d positions dropped, solve mean %.2f ms (max %.2f), "
-              "mouse move to weights mean %.2f ms (max %.2f)",
-              stats.solves, stats.dropped, stats.solveMeanMs, stats.solveMaxMs, stats.latencyMeanMs, stats.latencyMaxMs);
+        qInfo("example, K = 4, 1 handle: %d updates applied, %d positions dropped, update solve mean %.2f ms (max %.2f), "
+              "mouse move to weights mean %.2f ms (max %.2f); solve at the release %.2f ms",
+              stats.solves, stats.dropped, stats.solveMeanMs, stats.solveMaxMs, stats.latencyMeanMs, stats.latencyMaxMs, stats.finalMeanMs);
         QVERIFY(stats.solves >= 1);
+        QCOMPARE(stats.finalSolves, 1);
 
         // One handle, on the dragged vertex; marker and vertex under the cursor.
         QCOMPARE(static_cast<int>(window->document()->handles().size()), 1);

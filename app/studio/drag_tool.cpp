@@ -87,7 +87,8 @@ void DragTool::setActive(bool on) {
 // The solver's set-up (the components per triangle) on the pool once the tool is on, not at the
 // first drag.
 void DragTool::prepareSolver() {
-    if (!solver_ || solver_->fit || inFlight_) return;
+    // inFlight_ first: while a solve runs its worker may be writing `fit`.
+    if (inFlight_ || !solver_ || solver_->fit) return;
     inFlight_ = true;
     const std::shared_ptr<Solver> solver = solver_;
     job_->start(tr("Drag"), [solver](const sdg::ProgressCallback&) -> BackgroundJob::Continuation {

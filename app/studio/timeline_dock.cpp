@@ -6,6 +6,7 @@
 #include <QLineSeries>
 #include <QMouseEvent>
 #include <QSplitter>
+#include <QTimer>
 #include <QValueAxis>
 #include <algorithm>
 #include <cmath>
@@ -127,6 +128,13 @@ TimelineDock::TimelineDock(QWidget* parent) : QDockWidget(tr("Timeline"), parent
     splitter->addWidget(errorsView_);
     setWidget(splitter);
     setMinimumHeight(180);
+    editedRefresh_ = new QTimer(this);
+    editedRefresh_->setSingleShot(true);
+    editedRefresh_->setInterval(kEditedRefreshMs);
+    connect(editedRefresh_, &QTimer::timeout, this, [this]() {
+        moveEditedLines();
+        moveMarkers();
+    });
     rebuildWeights();
     rebuildErrors();
 }
@@ -223,8 +231,8 @@ void TimelineDock::rebuildWeights() {
 
 void TimelineDock::setEditedWeights(const Eigen::VectorXd& weights) {
     edited_ = weights;
-    moveEditedLines();
-    moveMarkers();
+    if (editedLines_.isEmpty()) return;  // nothing plotted: rebuildWeights draws them
+    if (!editedRefresh_->isActive()) editedRefresh_->start();
 }
 
 void TimelineDock::moveEditedLines() {

@@ -10,6 +10,7 @@
 #include "result_bundle.h"
 
 class QChart;
+class QTimer;
 class QChartView;
 class QLineSeries;
 class QValueAxis;
@@ -25,8 +26,10 @@ public:
     void setSelectedComponents(const QList<int>& components);
     void setFrameCount(int frames);
     void setCurrentFrame(int frame);
-    // The edited pose's weights (K entries), drawn as level lines of the plotted components.
+    // The edited pose's weights (K entries), drawn as level lines of the plotted components, at
+    // most every kEditedRefreshMs: a slider drag or a handle drag does not repaint the chart per tick.
     void setEditedWeights(const Eigen::VectorXd& weights);
+    static constexpr int kEditedRefreshMs = 100;
 
     QChartView* weightsView() const { return weightsView_; }
     QChartView* errorsView() const { return errorsView_; }
@@ -62,6 +65,7 @@ private:
     QLineSeries* errorsMarker_;
     Eigen::VectorXd edited_;
     QList<QLineSeries*> editedLines_;  // one per plotted component, in components_' order
+    QTimer* editedRefresh_;
     double trainedLow_ = 0, trainedHigh_ = 1;  // the range of the plotted per-frame weights
 };
 

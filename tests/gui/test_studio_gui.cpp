@@ -885,7 +885,7 @@ private slots:
         window->componentDock()->selectComponent(0);
         for (int k = 0; k < after.size(); ++k)
             QCOMPARE(window->componentModel()->index(k, ComponentModel::WeightColumn).data(Qt::EditRole).toDouble(), after[k]);
-        QCOMPARE(window->timelineDock()->editedWeightLine(0), after[0]);
+        QTRY_COMPARE(window->timelineDock()->editedWeightLine(0), after[0]);
         QCOMPARE(window->componentDock()->weightSpin()->value(), std::round(after[0] * 100) / 100);
 
         // The whole press-move-release is one step; undo restores the weights bit for bit.
@@ -895,7 +895,7 @@ private slots:
         QVERIFY(sameBits(window->document()->weights(), before));
         QVERIFY(window->document()->handles().empty());
         QCOMPARE(view->handleMarkerCount(), 0);
-        QCOMPARE(window->timelineDock()->editedWeightLine(0), before[0]);
+        QTRY_COMPARE(window->timelineDock()->editedWeightLine(0), before[0]);
         window->redoAction()->trigger();
         QVERIFY(sameBits(window->document()->weights(), after));
         QCOMPARE(static_cast<int>(window->document()->handles().size()), 1);
@@ -1036,6 +1036,63 @@ private slots:
         QVERIFY(window->document()->weights().isZero(0.0));
         window->undoAction()->trigger();
         QVERIFY(sameBits(window->document()->weights(), fromFrame));
+    }
+
+    // Not a CTest test (it needs a result file): the drag update times on a real-size result,
+    // SPARSEDG_DRAG_RESULT=RESULT.h5 test_studio_gui dragUpdateTimeOnResult. Drags the vertex
+    // that the middle frame's pose moves most half way there with 1, then 3, then up to 10
+    // handles (the others pinned by clicks), 30 mouse moves each, undoing each drag.
+    void dragUpdateTimeOnResult() {
+        const QString path = qEnvironmentVariable("SPARSEDG_DRAG_RESULT");
+        if (path.isEmpty()) QSKIP("set SPARSEDG_DRAG_RESULT to a result file");
+        auto window = newWindow();
+        QSignalSpy opened(window.get(), &MainWindow::resultOpened);
+        window->openResultFile(path);
+        QVERIFY(opened.wait(kLong));
+        QTRY_VERIFY_WITH_TIMEOUT(window->document()->hasResult(), kLong);
+        window->dragToolAction()->trigger();
+        QVERIFY(window->dragTool()->isActive());
+        VtkViewWidget* view = window->view();
+        viewImage(*window);
+        const ResultBundle& result = *window->document()->result();
+        qInfo("%s: %d vertices, K = %d", qPrintable(path), static_cast<int>(result.decomposition->reference.rows()), result.componentCount());
+        const Eigen::MatrixXd& W = result.decomposition->solution.weights;
+        const int f = static_cast<int>(W.rows()) / 2;
+        const sdg::Positions shown = window->scene()->shownPositions();
+        const sdg::Positions goal = result.poses->pose(W.row(f).transpose());
+        int best = -1; double most = 0; QPointF from, to;
+        const QRectF inside = QRectF(view->rect()).adjusted(30, 30, -30, -30);
+        for (int v = 0; v < shown.rows(); v += 3) {
+            const QPointF a = view->project(shown.row(v).transpose()), b = view->project(goal.row(v).transpose());
+            if (!inside.contains(a) || !inside.contains(b)) continue;
+            const double d = pixelDistance(a, b);
+            if (d > most && view->pickVertex(QPointF(a.toPoint())) == v) best = v, most = d, from = a, to = b;
+        }
+        QVERIFY(best >= 0);
+        qInfo("vertex %d moves %.1f px", best, most);
+        std::vector<QPoint> pins;
+        for (int v = 1; v < shown.rows() && pins.size() < 9; v += 997) {
+            const QPointF a = view->project(shown.row(v).transpose());
+            if (inside.contains(a) && pixelDistance(a, from) > 40 && view->pickVertex(QPointF(a.toPoint())) == v) pins.push_back(a.toPoint());
+        }
+        for (int handles : {1, 3, 10}) {
+            while (static_cast<int>(window->document()->handles().size()) < handles - 1 && !pins.empty()) {
+                QTest::mouseClick(view, Qt::LeftButton, {}, pins.back());
+                pins.pop_back();
+            }
+            window->dragTool()->resetStatistics();
+            const QPoint a = from.toPoint(), b = (from + 0.5 * (to - from)).toPoint();
+            mouseDrag(view, a, b, 30);
+            QTRY_VERIFY_WITH_TIMEOUT(!window->dragTool()->isBusy(), kLong);
+            const DragStatistics& s = window->dragTool()->statistics();
+            qInfo("%d handles: %d updates, %d positions dropped, update solve mean %.2f ms (max %.2f), move to weights mean %.2f ms "
+                  "(max %.2f); release solve %.2f ms; vertex %.2f px from the cursor",
+                  static_cast<int>(window->document()->handles().size()), s.solves, s.dropped, s.solveMeanMs, s.solveMaxMs,
+                  s.latencyMeanMs, s.latencyMaxMs, s.finalMeanMs, pixelDistance(shownVertexPixel(*window, best), QPointF(b)));
+            if (handles == 1) QVERIFY(pixelDistance(shownVertexPixel(*window, best), QPointF(b)) <= 3.0);
+            window->undoAction()->trigger();  // the drag (the pins stay)
+            from = shownVertexPixel(*window, best);
+        }
     }
 
     void sliderUpdateRateExample() {

@@ -1,8 +1,8 @@
 #!/bin/sh
 # Screenshots of SparseDG Studio, one per view mode, the Drag tool with handles, and the compare
-# and evaluate windows, taken
-# from the real application under Xvfb: it opens the bundled example (or FOLDER), decomposes it
-# with a small K, renders every view mode and grabs the window (sparsedg-studio --screenshot-dir).
+# and evaluate windows, taken from the real application under Xvfb: it opens the bundled example
+# (or FOLDER), decomposes it with a small K, renders every view mode, drags a handle with mouse
+# events and grabs the window (sparsedg-studio --screenshot-dir).
 # Builds nothing: pass the binary.
 #
 #   scripts/studio-screenshots.sh build/bin/sparsedg-studio [OUTPUT_DIR] [FOLDER]

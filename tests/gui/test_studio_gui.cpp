@@ -1140,6 +1140,11 @@ int main(int argc, char** argv) {
     QApplication app(argc, argv);
     setApplicationIdentity();
     QStandardPaths::setTestModeEnabled(true);  // QSettings go to a test location
+    // ... of this process alone: ctest -j runs several test processes at once, and each test's
+    // init() clears the settings (recent files written by one were read by another).
+    QTemporaryDir settingsDir;
+    QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, settingsDir.path());
+    QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, settingsDir.path());
     StudioGuiTest test;
     return QTest::qExec(&test, argc, argv);
 }

@@ -1,7 +1,8 @@
 #pragma once
 // The main window of SparseDG Studio: the 3D view with its view-mode switch and frame scrubber,
 // the settings, component and timeline docks, the File/View/Edit/Compare menus, recent files,
-// drag and drop, and the persistence of settings and layout. Every core operation runs on the
+// drag and drop, and the persistence of settings and layout; the Drag tool (handles on the
+// edited pose) and undo/redo of the edited pose (EditHistory). Every core operation runs on the
 // thread pool (BackgroundJob); file jobs go through the FileController. Errors are reported
 // through errorReported and a non-modal box.
 // The public slots are what the menus call after their file dialogs, and what tests call.
@@ -32,6 +33,8 @@ class ComponentDock;
 class ComponentModel;
 class DecompositionJob;
 class Document;
+class DragTool;
+class EditHistory;
 class EvaluationWindow;
 class FileController;
 enum class GltfContent;  // file_controller.h
@@ -55,6 +58,12 @@ public:
     TimelineDock* timelineDock() const { return timelineDock_; }
     DecompositionJob* decompositionJob() const { return decompositionJob_; }
     FileController* files() const { return files_; }
+    EditHistory* history() const { return history_; }
+    DragTool* dragTool() const { return dragTool_; }
+    QAction* dragToolAction() const { return dragToolAction_; }
+    QAction* undoAction() const { return undoAction_; }
+    QAction* weightsFromFrameAction() const { return weightsFromFrameAction_; }
+    QAction* redoAction() const { return redoAction_; }
     BackgroundJob* fileJob() const;
     CompareWindow* compareWindow() const;
     EvaluationWindow* evaluationWindow() const;
@@ -118,6 +127,7 @@ private:
     void updateFrameControls();
     // The sequences of what is shown: the open set's, else the result's (empty: one sequence).
     std::vector<sdg::SequenceRange> shownSequences() const;
+    void updateUndoActions();
     static QString localPathOf(const QMimeData* mime);
 
     Document* document_;
@@ -129,6 +139,8 @@ private:
     TimelineDock* timelineDock_;
     DecompositionJob* decompositionJob_;
     FileController* files_;
+    EditHistory* history_;
+    DragTool* dragTool_;
     JobProgressWidget* fileProgress_;
     QPointer<CompareWindow> compareWindow_;
     QPointer<EvaluationWindow> evaluationWindow_;
@@ -137,6 +149,7 @@ private:
     SequenceSlider* frameSlider_ = nullptr;
     QLabel* frameLabel_ = nullptr;
     QToolButton* playButton_ = nullptr;
+    QToolButton* dragButton_ = nullptr;
     QTimer* playTimer_ = nullptr;
     QLabel* statusLabel_ = nullptr;
 
@@ -153,6 +166,10 @@ private:
     QAction* quitAction_ = nullptr;
     QAction* resetWeightsAction_ = nullptr;
     QAction* weightsFromFrameAction_ = nullptr;
+    QAction* undoAction_ = nullptr;
+    QAction* redoAction_ = nullptr;
+    QAction* dragToolAction_ = nullptr;
+    QAction* clearHandlesAction_ = nullptr;
     QAction* compareAction_ = nullptr;
     QAction* evaluateAction_ = nullptr;
     QAction* resetCameraAction_ = nullptr;

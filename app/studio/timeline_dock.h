@@ -1,7 +1,9 @@
 #pragma once
 // Plots over frames (Qt Charts): the weights of the selected components, and the per-frame
-// reconstruction error (E_rms and STED_s), with the current frame marked and, for a training set
-// of several sequences, where each begins. Clicking a plot asks for that frame.
+// reconstruction error (E_rms and STED_s), with the current frame marked, for a training set of
+// several sequences where each begins, and each plotted component's weight in the edited pose as a
+// dashed level line. Clicking a plot asks for that frame.
+#include <Eigen/Core>
 #include <QDockWidget>
 #include <QList>
 #include <memory>
@@ -9,6 +11,7 @@
 #include "result_bundle.h"
 
 class QChart;
+class QTimer;
 class QChartView;
 class QLineSeries;
 class QValueAxis;
@@ -29,10 +32,16 @@ public:
     const QList<int>& sequenceBoundaries() const { return boundaries_; }
     // The boundary lines drawn on `chart` (for tests).
     int boundaryLineCount(QChart* chart) const;
+    // The edited pose's weights (K entries), drawn as level lines of the plotted components, at
+    // most every kEditedRefreshMs: a slider drag or a handle drag does not repaint the chart per tick.
+    void setEditedWeights(const Eigen::VectorXd& weights);
+    static constexpr int kEditedRefreshMs = 100;
 
     QChartView* weightsView() const { return weightsView_; }
     QChartView* errorsView() const { return errorsView_; }
     int plottedComponentCount() const { return static_cast<int>(components_.size()); }
+    // The level of component k's edited-weight line; NaN when k is not plotted.
+    double editedWeightLine(int component) const;
     // The frame a click at `position` (view coordinates) on either chart would choose.
     int frameAt(QChartView* view, const QPointF& position) const;
 
@@ -44,6 +53,7 @@ private:
     void rebuildErrors();
     void moveMarkers();
     void addBoundaryLines(QChart* chart, QValueAxis* x, QValueAxis* y);
+    void moveEditedLines();
 
     std::shared_ptr<const ResultBundle> result_;
     QList<int> components_;
@@ -61,6 +71,10 @@ private:
     QValueAxis* stedY_;
     QLineSeries* weightsMarker_;
     QLineSeries* errorsMarker_;
+    Eigen::VectorXd edited_;
+    QList<QLineSeries*> editedLines_;  // one per plotted component, in components_' order
+    QTimer* editedRefresh_;
+    double trainedLow_ = 0, trainedHigh_ = 1;  // the range of the plotted per-frame weights
 };
 
 }  // namespace studio

@@ -38,6 +38,9 @@ set(GUI_TESTS
   compareRunsBothMethods
   evaluationPlotsBothMethods
   sequenceFolderDialogListsFrames
+  dragHandleFollowsCursorAndUndoes
+  pinnedHandleHoldsWhileAnotherIsDragged
+  sliderDragIsOneUndoStep
   sliderUpdateRateExample
   sliderUpdateRateIctFacehead
 )

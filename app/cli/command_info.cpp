@@ -63,6 +63,11 @@ int runInfo(int argc, char** argv) {
                 d.normalization.offset(1), d.normalization.offset(2));
     if (!d.solution.objective.empty())
         std::printf("  objective     %.6f (first iteration %.6f)\n", d.solution.objective.back(), d.solution.objective.front());
+    if (!d.poses.empty()) {
+        std::string names;
+        for (const NamedPose& pose : d.poses.poses()) names += (names.empty() ? "\"" : ", \"") + pose.name + "\"";
+        std::printf("  poses         %d saved (/poses): %s\n", d.poses.size(), names.c_str());
+    }
     // Every parameter of the result, as `sparsedg decompose` takes it.
     std::printf("\n  %s %-12s %s\n", padded("setting", 28).c_str(), "value", "option");
     for (const Setting& s : settingsSchema()) {

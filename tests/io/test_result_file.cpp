@@ -89,7 +89,22 @@ Decomposition handBuilt(Method method, bool motions) {
     d.solution.objective = {value(500), value(501), value(502)};
     d.solution.dataScale = 25.2194;
     d.solution.iterationsRun = 3;
+    // A pose library: names of different lengths (UTF-8 too), weights not round in binary and a -0.
+    d.poses = PoseLibrary(K);
+    d.poses.add("smile", Eigen::Vector3d(value(600), value(601), -0.0));
+    d.poses.add("Lächeln, weit offen (2)", Eigen::Vector3d(value(602), value(603), value(604)));
+    d.poses.add("x", Eigen::Vector3d(1e-300, -value(605), 2.0));
     return d;
+}
+
+// Bit-for-bit equality of two pose libraries (-0 and 0 differ).
+void requireSamePoses(const PoseLibrary& a, const PoseLibrary& b) {
+    REQUIRE(a.size() == b.size());
+    for (int p = 0; p < a.size(); ++p) {
+        CHECK(a.at(p).name == b.at(p).name);
+        REQUIRE(a.at(p).weights.size() == b.at(p).weights.size());
+        CHECK(std::memcmp(a.at(p).weights.data(), b.at(p).weights.data(), sizeof(double) * a.at(p).weights.size()) == 0);
+    }
 }
 
 // Bit-for-bit comparison of every stored field (all but settings.threads, a run-time choice).
@@ -131,6 +146,7 @@ void requireEqual(const Decomposition& a, const Decomposition& b) {
     CHECK(a.solution.objective == b.solution.objective);
     CHECK(a.solution.dataScale == b.solution.dataScale);
     CHECK(a.solution.iterationsRun == b.solution.iterationsRun);
+    requireSamePoses(a.poses, b.poses);
 }
 
 std::vector<std::string> folderEntries(const std::string& folder) {
@@ -325,7 +341,7 @@ void setFormatVersion(const std::string& path, int version) {
 }
 }  // namespace
 
-TEST_CASE("files of the previous format version load; newer versions are refused by number", "[result_file]") {
+TEST_CASE("files of the previous format version load, newer versions are refused by number", "[result_file]") {
     test::TempDir dir;
     const Decomposition d = handBuilt(Method::DeformationGradient, true);
     const std::string path = dir.file("r.h5");
@@ -336,6 +352,109 @@ TEST_CASE("files of the previous format version load; newer versions are refused
         setFormatVersion(path, unreadable);
         CHECK_THAT(inputErrorMessage([&] { loadDecomposition(path); }),
                    Catch::Contains(path) && Catch::Contains("version " + std::to_string(unreadable)));
+    }
+}
+#endif
+
+TEST_CASE("the pose library is stored in /poses, and without poses the group is absent and loads empty", "[result_file][poses]") {
+    test::TempDir dir;
+    Decomposition d = handBuilt(Method::Vertex, false);
+    const std::string path = dir.file("poses.h5");
+    saveDecomposition(path, d);
+    const Decomposition loaded = loadDecomposition(path);
+    requireSamePoses(d.poses, loaded.poses);
+    CHECK(loaded.poses.componentCount() == 3);
+
+    // The library passed beside the decomposition is the one saved (the studio's edited library).
+    PoseLibrary edited(3);
+    edited.add("only", Eigen::Vector3d(value(700), value(701), value(702)));
+    saveDecomposition(path, d, edited);
+    requireSamePoses(edited, loadDecomposition(path).poses);
+    // Poses of another K are refused before anything is written.
+    PoseLibrary wrongK(2);
+    wrongK.add("two", Eigen::Vector2d(1.0, 2.0));
+    CHECK_THROWS_AS(saveDecomposition(path, d, wrongK), ParameterError);
+    requireSamePoses(edited, loadDecomposition(path).poses);
+
+    d.poses = PoseLibrary();
+    saveDecomposition(path, d);
+    const Decomposition empty = loadDecomposition(path);
+    CHECK(empty.poses.empty());
+    CHECK(empty.poses.componentCount() == 3);
+#ifdef SPARSEDG_TEST_HDF5
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+    const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+    REQUIRE(file >= 0);
+    CHECK(H5Lexists(file, "/poses", H5P_DEFAULT) == 0);
+    H5Fclose(file);
+#endif
+}
+
+#ifdef SPARSEDG_TEST_HDF5
+namespace {
+// Replaces dataset `name` of a saved file by a float64 one of shape rows x cols (all zeros).
+void replaceWithDoubles(const std::string& path, const char* name, hsize_t rows, hsize_t cols) {
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+    const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    REQUIRE(file >= 0);
+    REQUIRE(H5Ldelete(file, name, H5P_DEFAULT) >= 0);
+    const hsize_t dims[2] = {rows, cols};
+    const hid_t space = H5Screate_simple(2, dims, nullptr);
+    const hid_t ds = H5Dcreate2(file, name, H5T_IEEE_F64LE, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    REQUIRE(ds >= 0);
+    const std::vector<double> zeros(static_cast<size_t>(rows * cols), 0.0);
+    REQUIRE(H5Dwrite(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, zeros.data()) >= 0);
+    H5Dclose(ds);
+    H5Sclose(space);
+    H5Fclose(file);
+}
+
+// Rewrites the fixed-length string dataset /poses/names with `names` (same width).
+void rewritePoseNames(const std::string& path, const std::vector<std::string>& names) {
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+    const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    REQUIRE(file >= 0);
+    const hid_t ds = H5Dopen2(file, "/poses/names", H5P_DEFAULT);
+    REQUIRE(ds >= 0);
+    const hid_t type = H5Dget_type(ds);
+    const size_t width = H5Tget_size(type);
+    std::vector<char> packed(names.size() * width, '\0');
+    for (size_t i = 0; i < names.size(); ++i) std::copy(names[i].begin(), names[i].end(), packed.begin() + i * width);
+    REQUIRE(H5Dwrite(ds, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, packed.data()) >= 0);
+    H5Tclose(type);
+    H5Dclose(ds);
+    H5Fclose(file);
+}
+}  // namespace
+
+TEST_CASE("a malformed /poses is an InputError naming the file and the dataset", "[result_file][poses]") {
+    test::TempDir dir;
+    const std::string path = dir.file("r.h5");
+    const Decomposition d = handBuilt(Method::DeformationGradient, false);  // K = 3, 3 poses
+    SECTION("weights of the wrong width") {
+        saveDecomposition(path, d);
+        replaceWithDoubles(path, "/poses/weights", 3, 4);
+        CHECK_THAT(inputErrorMessage([&] { loadDecomposition(path); }),
+                   Catch::Contains(path) && Catch::Contains("/poses/weights") && Catch::Contains("3 x 4") &&
+                       Catch::Contains("P x K = 3 x 3"));
+    }
+    SECTION("fewer weight rows than names") {
+        saveDecomposition(path, d);
+        replaceWithDoubles(path, "/poses/weights", 2, 3);
+        CHECK_THAT(inputErrorMessage([&] { loadDecomposition(path); }),
+                   Catch::Contains(path) && Catch::Contains("/poses/weights") && Catch::Contains("2 x 3"));
+    }
+    SECTION("two poses of the same name") {
+        saveDecomposition(path, d);
+        rewritePoseNames(path, {"smile", "smile", "x"});
+        CHECK_THAT(inputErrorMessage([&] { loadDecomposition(path); }),
+                   Catch::Contains(path) && Catch::Contains("/poses: pose 1") && Catch::Contains("already exists"));
+    }
+    SECTION("an empty name") {
+        saveDecomposition(path, d);
+        rewritePoseNames(path, {"smile", "", "x"});
+        CHECK_THAT(inputErrorMessage([&] { loadDecomposition(path); }),
+                   Catch::Contains(path) && Catch::Contains("/poses: pose 1") && Catch::Contains("empty"));
     }
 }
 #endif

@@ -43,6 +43,9 @@
 //   /lambda                      float64  K x E      final per-element penalties (scaled space)
 //   /centres                     int32    K          support centre (element index) per component
 //   /objective                   float64  n          objective after each outer iteration
+//   /poses/names                 string   P          optional (version 2): the pose library's
+//   /poses/weights               float64  P x K      named poses, in library order; names unique
+//                                                    and non-empty. Absent = an empty library.
 // Strings are fixed-length, null-padded UTF-8 (h5py: bytes; use .decode() or .asstr()). Every
 // non-empty array is chunked with a Fletcher-32 checksum (scalars are compact), /components and /lambda (mostly zeros)
 // also shuffle + deflate; h5py reads all of that transparently. The file format is HDF5 1.10
@@ -307,6 +310,12 @@ std::string inconsistency(const Decomposition& d) {
     return {};
 }
 
+// Empty if `poses` can be stored with a decomposition of K components.
+std::string poseLibraryInconsistency(const PoseLibrary& poses, Eigen::Index K) {
+    if (poses.empty() || poses.componentCount() == K) return {};
+    return "/poses holds poses of " + std::to_string(poses.componentCount()) + " weights, expected K = " + std::to_string(K);
+}
+
 // ---------------------------------------------------------------------------------------------
 // Reading
 
@@ -492,6 +501,27 @@ RowMatrix toMatrix(const std::vector<double>& values, hsize_t rows, hsize_t cols
     return m;
 }
 
+// The optional group /poses (absent: an empty library of K weights per pose).
+PoseLibrary readPoseLibrary(const Reader& in, hsize_t K) {
+    PoseLibrary poses(static_cast<int>(K));
+    if (!in.exists("/poses")) return poses;
+    const auto nameDims = in.shape("/poses/names", H5T_STRING);
+    if (nameDims.size() != 1) in.fail("dataset /poses/names has shape " + shapeText(nameDims) + ", expected P");
+    const hsize_t P = nameDims[0];
+    in.expectShape("/poses/weights", in.shape("/poses/weights", H5T_FLOAT), {P, K}, "P x K");
+    std::vector<hsize_t> dims;
+    const std::vector<std::string> names = in.strings("/poses/names", &dims);
+    const RowMatrix weights = toMatrix(in.doubles("/poses/weights", &dims), P, K);
+    for (hsize_t p = 0; p < P; ++p) {
+        try {
+            poses.add(names[static_cast<size_t>(p)], weights.row(static_cast<Eigen::Index>(p)).transpose());
+        } catch (const ParameterError& e) {
+            in.fail("/poses: pose " + std::to_string(p) + ": " + e.what());
+        }
+    }
+    return poses;
+}
+
 Decomposition readDecomposition(const std::string& path) {
     Id file = openForReading(path);
     Reader in(file.get(), path);
@@ -594,6 +624,7 @@ Decomposition readDecomposition(const std::string& path) {
         d.solution.centres.push_back(static_cast<int>(c));
     }
     d.solution.objective = in.doubles("/objective", &dims);
+    d.poses = readPoseLibrary(in, K);
     const std::string problem = inconsistency(d);
     if (!problem.empty()) in.fail(problem);
     return d;
@@ -601,8 +632,11 @@ Decomposition readDecomposition(const std::string& path) {
 
 }  // namespace
 
-void saveDecomposition(const std::string& path, const Decomposition& d) {
-    const std::string problem = inconsistency(d);
+void saveDecomposition(const std::string& path, const Decomposition& d) { saveDecomposition(path, d, d.poses); }
+
+void saveDecomposition(const std::string& path, const Decomposition& d, const PoseLibrary& poses) {
+    std::string problem = inconsistency(d);
+    if (problem.empty()) problem = poseLibraryInconsistency(poses, d.componentCount());
     if (!problem.empty()) throw ParameterError("cannot save " + path + ": inconsistent decomposition: " + problem);
     const hsize_t V = static_cast<hsize_t>(d.reference.rows()), M = static_cast<hsize_t>(d.faces.rows());
     const hsize_t F = static_cast<hsize_t>(d.solution.weights.rows()), K = static_cast<hsize_t>(d.solution.weights.cols());
@@ -663,6 +697,18 @@ void saveDecomposition(const std::string& path, const Decomposition& d) {
         const std::vector<int32_t> centres(d.solution.centres.begin(), d.solution.centres.end());
         out.int32s("/centres", {K}, centres.data());
         out.doubles("/objective", {d.solution.objective.size()}, d.solution.objective.data());
+
+        if (!poses.empty()) {
+            out.group("/poses");
+            std::vector<std::string> names;
+            RowMatrix poseWeights(poses.size(), static_cast<Eigen::Index>(K));
+            for (int p = 0; p < poses.size(); ++p) {
+                names.push_back(poses.at(p).name);
+                poseWeights.row(p) = poses.at(p).weights.transpose();
+            }
+            out.strings("/poses/names", names);
+            out.doubles("/poses/weights", {static_cast<hsize_t>(poses.size()), K}, poseWeights.data());
+        }
     });
 }
 

@@ -12,8 +12,10 @@ namespace sdg {
 // results are told apart from other files by content (isResultFile), never by name.
 inline constexpr const char* kResultFileExtension = ".h5";
 
-// Atomic (io/atomic_file.h).
+// Atomic (io/atomic_file.h). The pose library saved is decomposition.poses, or `poses` (the
+// studio's edited library, without copying the decomposition); K weights per pose.
 void saveDecomposition(const std::string& path, const Decomposition& decomposition);
+void saveDecomposition(const std::string& path, const Decomposition& decomposition, const PoseLibrary& poses);
 // Throws InputError naming the file and the missing or malformed dataset.
 Decomposition loadDecomposition(const std::string& path);
 

@@ -7,6 +7,7 @@
 #include "sparsedg/geometry/deformation_gradient.h"
 #include "sparsedg/core/mesh.h"
 #include "sparsedg/geometry/preprocess.h"
+#include "sparsedg/model/pose_library.h"
 #include "sparsedg/core/progress.h"
 #include "sparsedg/solver/splocs_solver.h"
 
@@ -79,6 +80,9 @@ struct Decomposition {
     bool globalMotionApplied = false;     // frames are reproduced with their motion re-applied
     bool rotationsLifted = false;         // rotation vectors were made consistent (RotationLifting)
     SplocsResult solution;                // W, C (in feature units: normalised displacement or q), ...
+    // Named poses the user saved (the studio's pose library; result file group /poses). Empty
+    // after a decomposition; when not empty its componentCount() is K.
+    PoseLibrary poses;
 
     Method method() const { return settings.method; }
     int blockSize() const { return settings.method == Method::Vertex ? 3 : 9; }

@@ -1,0 +1,23 @@
+#pragma once
+// Writing every pose of a pose library as an OBJ file, by the edited pose's rule (PoseModel::pose:
+// input units, reference placement), the same as the studio's Edited pose view and
+// `sparsedg reconstruct --weights`.
+#include <string>
+#include <vector>
+
+#include "sparsedg/model/pose_library.h"
+#include "sparsedg/model/pose_model.h"
+
+namespace sdg {
+
+// One file name per pose, in library order: the name with characters that are unsafe in file
+// names (path separators, control and shell-special characters) replaced by '_', "pose" for a
+// name left without letters or digits, made unique case-insensitively with "-2", "-3", ...; ".obj".
+std::vector<std::string> poseFileNames(const PoseLibrary& library);
+
+// Writes folder/<poseFileNames[i]> for every pose (the folder is created), each atomically
+// (io/atomic_file.h); returns the paths written. Throws Error naming the file, ParameterError
+// when the library's K is not the model's.
+std::vector<std::string> exportPoseLibrary(const std::string& folder, const PoseModel& model, const PoseLibrary& library);
+
+}  // namespace sdg

@@ -1,0 +1,50 @@
+#pragma once
+// A pose library: named weight vectors of one decomposition (K weights each), in the order they
+// were saved. Names are unique and non-empty; weights are finite. Stored in the result file as
+// the optional group /poses (io/result_file.h); the studio's Pose library dock edits one.
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+namespace sdg {
+
+struct NamedPose {
+    std::string name;
+    Eigen::VectorXd weights;  // K entries
+};
+
+class PoseLibrary {
+public:
+    explicit PoseLibrary(int componentCount = 0);
+
+    int componentCount() const { return componentCount_; }
+    int size() const { return static_cast<int>(poses_.size()); }
+    bool empty() const { return poses_.empty(); }
+    const std::vector<NamedPose>& poses() const { return poses_; }
+    const NamedPose& at(int index) const;  // ParameterError when out of range
+    int find(const std::string& name) const;  // -1 if no pose has that name
+
+    // Appends a pose. ParameterError (naming the pose) for an invalid or taken name, a weight
+    // vector of the wrong length or a non-finite weight; the library is then unchanged.
+    void add(const std::string& name, const Eigen::VectorXd& weights);
+    // Replaces the weights of pose `index` (same checks as add).
+    void setWeights(int index, const Eigen::VectorXd& weights);
+    // Renames pose `index`; renaming to its own name is allowed.
+    void rename(int index, const std::string& name);
+    void remove(int index);
+
+    // Why `name` cannot name a pose (empty or blank, contains a NUL or line break); empty if it can.
+    static std::string nameProblem(const std::string& name);
+
+    bool operator==(const PoseLibrary& other) const;
+    bool operator!=(const PoseLibrary& other) const { return !(*this == other); }
+
+private:
+    void checkWeights(const std::string& name, const Eigen::VectorXd& weights) const;
+    void checkIndex(int index) const;
+
+    int componentCount_;
+    std::vector<NamedPose> poses_;
+};
+
+}  // namespace sdg

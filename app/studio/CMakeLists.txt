@@ -21,9 +21,12 @@ set(STUDIO_LIB_SOURCES
   job_progress_widget.cpp
   main_window.cpp
   opengl_setup.cpp
+  pose_library_dock.cpp
   result_bundle.cpp
   scene_controller.cpp
   screenshot_runner.cpp
+  session_file.cpp
+  session_keeper.cpp
   sequence_folder_dialog.cpp
   settings_dock.cpp
   slider_benchmark.cpp

@@ -1,5 +1,6 @@
 #include "document.h"
 
+#include "sparsedg/core/errors.h"
 #include "sparsedg/model/settings_schema.h"
 
 namespace studio {
@@ -18,9 +19,15 @@ void Document::setSequence(std::shared_ptr<const sdg::MeshSequence> sequence, co
         resultPath_.clear();
         unsaved_ = false;
         weights_.resize(0);
+        handles_.clear();
+        poses_ = sdg::PoseLibrary();
+        posesUnsaved_ = false;
+        ++poseRevision_;
         emit sequenceChanged();
         emit resultChanged();
         emit weightsChanged(-1);
+        emit handlesChanged();
+        emit poseLibraryChanged();
     } else {
         emit sequenceChanged();
     }
@@ -28,18 +35,94 @@ void Document::setSequence(std::shared_ptr<const sdg::MeshSequence> sequence, co
 }
 
 void Document::setResult(std::shared_ptr<const ResultBundle> result, const QString& path, bool saved) {
+    const bool sameDecomposition = result_ && result && result_->decomposition == result->decomposition;
     result_ = std::move(result);
     resultPath_ = path;
     unsaved_ = result_ && !saved;
     weights_ = Eigen::VectorXd::Zero(result_ ? result_->componentCount() : 0);
+    handles_.clear();
+    if (!sameDecomposition) {
+        const int K = result_ ? result_->componentCount() : 0;
+        const sdg::PoseLibrary& stored = result_ ? result_->decomposition->poses : sdg::PoseLibrary();
+        poses_ = stored.componentCount() == K ? stored : sdg::PoseLibrary(K);
+        posesUnsaved_ = false;
+        ++poseRevision_;
+    }
     emit resultChanged();
     emit weightsChanged(-1);
+    emit handlesChanged();
+    emit poseLibraryChanged();
     emit stateChanged();
 }
 
-void Document::markSaved(const QString& path) {
+void Document::markSaved(const QString& path, int poseRevision) {
     resultPath_ = path;
     unsaved_ = false;
+    if (poseRevision == poseRevision_) posesUnsaved_ = false;
+    emit stateChanged();
+}
+
+void Document::setHandles(const std::vector<PinnedHandle>& handles) {
+    handles_ = handles;
+    emit handlesChanged();
+}
+
+void Document::posesEdited() {
+    posesUnsaved_ = true;
+    ++poseRevision_;
+    emit poseLibraryChanged();
+    emit stateChanged();
+}
+
+QString Document::savePose(const QString& name) {
+    if (!result_) return tr("There is no result to save a pose of.");
+    const std::string n = name.toStdString();
+    try {
+        const int existing = poses_.find(n);
+        if (existing >= 0) {
+            poses_.setWeights(existing, weights_);
+        } else {
+            poses_.add(n, weights_);
+        }
+    } catch (const sdg::ParameterError& e) {
+        return QString::fromStdString(e.what());
+    }
+    posesEdited();
+    return {};
+}
+
+QString Document::renamePose(int index, const QString& name) {
+    try {
+        if (poses_.at(index).name == name.toStdString()) return {};
+        poses_.rename(index, name.toStdString());
+    } catch (const sdg::ParameterError& e) {
+        return QString::fromStdString(e.what());
+    }
+    posesEdited();
+    return {};
+}
+
+QString Document::removePose(int index) {
+    try {
+        poses_.remove(index);
+    } catch (const sdg::ParameterError& e) {
+        return QString::fromStdString(e.what());
+    }
+    posesEdited();
+    return {};
+}
+
+void Document::applyPose(int index) {
+    if (index < 0 || index >= poses_.size()) return;
+    setWeights(poses_.at(index).weights);
+}
+
+void Document::setPoseLibrary(const sdg::PoseLibrary& poses, bool unsaved) {
+    if (poses.componentCount() != static_cast<int>(weights_.size())) return;
+    poses_ = poses;
+    posesUnsaved_ = unsaved;
+    ++poseRevision_;
+    emit poseLibraryChanged();
     emit stateChanged();
 }
 

@@ -1,13 +1,17 @@
 #pragma once
 // What the user has open: the sequence (and the folder it came from), the current result, the
-// weights of the edited pose, whether the result is out of date with respect to the settings,
-// and whether it has unsaved changes. Only the GUI thread touches it.
+// weights of the edited pose, its pinned handles, the result's pose library, whether the result
+// is out of date with respect to the settings, and whether it has unsaved changes (a new result,
+// or pose library changes). Only the GUI thread touches it.
 #include <Eigen/Core>
 #include <QObject>
 #include <QString>
 #include <memory>
+#include <vector>
 
+#include "pinned_handle.h"
 #include "result_bundle.h"
+#include "sparsedg/model/pose_library.h"
 #include "sparsedg/model/decomposition.h"
 #include "sparsedg/core/mesh.h"
 
@@ -25,13 +29,18 @@ public:
     QString sequenceFolder() const { return sequenceFolder_; }
     bool hasSequence() const { return static_cast<bool>(sequence_); }
 
-    // A new result; weights are reset to zero (the rest pose). `path` is its file, if any.
+    // A new result; weights are reset to zero (the rest pose), handles removed. `path` is its
+    // file, if any. The pose library becomes the decomposition's, unless the decomposition is the
+    // one already open (the same result re-analysed for another sequence keeps the edited library).
     void setResult(std::shared_ptr<const ResultBundle> result, const QString& path, bool saved);
     std::shared_ptr<const ResultBundle> result() const { return result_; }
     bool hasResult() const { return static_cast<bool>(result_); }
     QString resultPath() const { return resultPath_; }
-    void markSaved(const QString& path);
-    bool isUnsaved() const { return unsaved_; }
+    // The result as of poseRevision `revision` is in `path`: unsaved only if the library changed since.
+    void markSaved(const QString& path, int poseRevision);
+    void markSaved(const QString& path) { markSaved(path, poseRevision_); }
+    bool isUnsaved() const { return unsaved_ || posesUnsaved_; }
+    bool posesUnsaved() const { return posesUnsaved_; }
 
     // The settings the user has chosen now; the result is out of date when they differ from the
     // settings it was computed with.
@@ -46,10 +55,27 @@ public:
     void resetWeights();                 // all zero: the rest pose
     void setWeightsFromFrame(int frame);  // the decomposition's weights of that frame
 
+    // Pinned handles of the edited pose (the Drag tool's); kept in the session file.
+    const std::vector<PinnedHandle>& handles() const { return handles_; }
+    void setHandles(const std::vector<PinnedHandle>& handles);
+
+    // The open result's pose library (K weights per pose). Changes mark the result unsaved; it is
+    // written only when the user saves the result. Each change returns an error text (empty: done).
+    const sdg::PoseLibrary& poseLibrary() const { return poses_; }
+    int poseRevision() const { return poseRevision_; }  // counts library changes
+    QString savePose(const QString& name);  // the current weights; replaces a pose of that name
+    QString renamePose(int index, const QString& name);
+    QString removePose(int index);
+    void applyPose(int index);  // its weights become the edited weights
+    // Replaces the whole library (session restore); `unsaved`: it differs from the file's.
+    void setPoseLibrary(const sdg::PoseLibrary& poses, bool unsaved);
+
 signals:
     void sequenceChanged();
     void resultChanged();
     void weightsChanged(int component);  // -1: several changed
+    void handlesChanged();
+    void poseLibraryChanged();
     void stateChanged();                 // out-of-date or unsaved flags
 
 private:
@@ -60,6 +86,12 @@ private:
     bool unsaved_ = false;
     sdg::DecompositionSettings currentSettings_;
     Eigen::VectorXd weights_;
+    std::vector<PinnedHandle> handles_;
+    sdg::PoseLibrary poses_;
+    bool posesUnsaved_ = false;
+    int poseRevision_ = 0;
+
+    void posesEdited();
 };
 
 // Equality of every parameter of a result (every row of the settings table but threads).

@@ -13,6 +13,7 @@
 #include "sparsedg/io/animation_export.h"
 #include "sparsedg/io/importer.h"
 #include "sparsedg/io/mesh_io.h"
+#include "sparsedg/io/pose_library_export.h"
 #include "sparsedg/io/result_file.h"
 
 namespace studio {
@@ -167,10 +168,13 @@ void FileController::saveResultFile(const QString& path) {
     }
     const QString absolute = QDir::cleanPath(QFileInfo(path).absoluteFilePath());
     std::shared_ptr<const ResultBundle> result = document_->result();
-    job_->start(tr("Saving %1").arg(displayName(absolute)), [this, absolute, result](const sdg::ProgressCallback&) -> BackgroundJob::Continuation {
-        sdg::saveDecomposition(absolute.toStdString(), *result->decomposition);
-        return [this, absolute, result]() {
-            if (document_->result() == result) document_->markSaved(absolute);
+    // The library as it is now; changes made while the file is written stay unsaved.
+    auto poses = std::make_shared<const sdg::PoseLibrary>(document_->poseLibrary());
+    const int revision = document_->poseRevision();
+    job_->start(tr("Saving %1").arg(displayName(absolute)), [this, absolute, result, poses, revision](const sdg::ProgressCallback&) -> BackgroundJob::Continuation {
+        sdg::saveDecomposition(absolute.toStdString(), *result->decomposition, *poses);
+        return [this, absolute, result, revision]() {
+            if (document_->result() == result) document_->markSaved(absolute, revision);
             emit resultSaved(absolute);
         };
     });
@@ -198,6 +202,25 @@ bool FileController::exportPoseObj(const QString& path) {
     }
     emit poseExported(path);
     return true;
+}
+
+int FileController::exportPoseLibrary(const QString& folder) {
+    if (!document_->hasResult() || document_->poseLibrary().empty()) {
+        emit errorReported(tr("Nothing to export"), tr("The pose library is empty: save a pose first."));
+        return -1;
+    }
+    const QString absolute = QDir::cleanPath(QFileInfo(folder).absoluteFilePath());
+    try {
+        // On this thread: PoseModel::pose is what the view uses and is not to be shared with a worker.
+        const std::vector<std::string> written =
+            sdg::exportPoseLibrary(absolute.toStdString(), *document_->result()->poses, document_->poseLibrary());
+        emit poseLibraryExported(absolute, static_cast<int>(written.size()));
+        return static_cast<int>(written.size());
+    } catch (const std::exception& e) {
+        emit errorReported(tr("Could not export the poses"),
+                           tr("Could not export the pose library to %1:\n%2").arg(displayName(absolute), QString::fromStdString(e.what())));
+        return -1;
+    }
 }
 
 void FileController::exportAnimationObj(const QString& folder) {

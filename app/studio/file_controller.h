@@ -38,6 +38,9 @@ public slots:
     void saveResultFile(const QString& path);
     bool exportPoseObj(const QString& path);         // synchronous: one pose
     void exportAnimationObj(const QString& folder);  // the reconstructed frames, in the background
+    // Synchronous: every pose of the library as folder/<name>.obj (sdg::exportPoseLibrary);
+    // returns the number of files written, -1 on failure (reported).
+    int exportPoseLibrary(const QString& folder);
 
 signals:
     // Before a sequence or result replaces what is open: stop what belongs to the old one.
@@ -50,6 +53,7 @@ signals:
     void resultSaved(const QString& path);
     void animationExported(const QString& folder, int frames);
     void poseExported(const QString& path);
+    void poseLibraryExported(const QString& folder, int poses);
     void errorReported(const QString& title, const QString& message);
 
 private:

@@ -5,7 +5,9 @@
 #include <QStandardPaths>
 #include <cstdio>
 #include <cstdlib>
+#include <memory>
 
+#include "document.h"
 #include "gui_thread_setup.h"
 #include "main_window.h"
 #include "opengl_setup.h"
@@ -50,6 +52,7 @@ int main(int argc, char** argv) {
     }
 
     studio::MainWindow window;
+    if (scripted) window.setRestorePolicy(studio::MainWindow::RestorePolicy::Skip);
     if (!options.benchmarkFolder.isEmpty()) {
         auto* benchmark = new studio::SliderBenchmark(&window, options.components, options.iterations, options.benchmarkSteps,
                                                       options.method, &window);
@@ -61,6 +64,17 @@ int main(int argc, char** argv) {
                                                     options.method, &window);
         runner->start(options.open);
         return leave(app.exec());
+    }
+    window.setRestorePolicy(options.restore == studio::StartupOptions::Restore::Accept ? studio::MainWindow::RestorePolicy::Accept
+                            : options.restore == studio::StartupOptions::Restore::Skip  ? studio::MainWindow::RestorePolicy::Skip
+                                                                                        : studio::MainWindow::RestorePolicy::Ask);
+    if (!options.setWeights.isEmpty()) {
+        // Once, after the first result opens (and after a restore, which it then edits).
+        auto connection = std::make_shared<QMetaObject::Connection>();
+        *connection = QObject::connect(&window, &studio::MainWindow::resultOpened, &window, [&window, &options, connection]() {
+            QObject::disconnect(*connection);
+            for (const auto& [k, w] : options.setWeights) window.document()->setWeight(k, w);
+        });
     }
     window.show();
     if (!options.open.isEmpty()) {

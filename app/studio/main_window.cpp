@@ -16,6 +16,7 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QMimeData>
+#include <QPushButton>
 #include <QSettings>
 #include <QSignalBlocker>
 #include <QSlider>
@@ -35,6 +36,8 @@
 #include "evaluation_window.h"
 #include "file_controller.h"
 #include "job_progress_widget.h"
+#include "pose_library_dock.h"
+#include "session_keeper.h"
 #include "sequence_folder_dialog.h"
 #include "settings_dock.h"
 #include "sparsedg/io/mesh_io.h"
@@ -70,8 +73,11 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     settingsDock_ = new SettingsDock(this);
     componentDock_ = new ComponentDock(document_, componentModel_, this);
     timelineDock_ = new TimelineDock(this);
+    poseLibraryDock_ = new PoseLibraryDock(document_, this);
+    sessionKeeper_ = new SessionKeeper(document_, this);
     addDockWidget(Qt::LeftDockWidgetArea, settingsDock_);
     addDockWidget(Qt::RightDockWidgetArea, componentDock_);
+    addDockWidget(Qt::RightDockWidgetArea, poseLibraryDock_);
     addDockWidget(Qt::BottomDockWidgetArea, timelineDock_);
     settingsDock_->progress()->follow(decompositionJob_);
 
@@ -168,18 +174,13 @@ void MainWindow::createActions() {
                                                           FileController::openFileFilter());
         if (!path.isEmpty()) openPath(path);
     });
-    saveResultAction_ = new QAction(tr("Sa&ve Result..."), this);
+    saveResultAction_ = new QAction(tr("&Save Result"), this);
     saveResultAction_->setShortcut(QKeySequence::Save);
-    connect(saveResultAction_, &QAction::triggered, this, [this]() {
-        QString path = QFileDialog::getSaveFileName(this, tr("Save the decomposition"),
-                                                    document_->resultPath().isEmpty()
-                                                        ? QStringLiteral("result") + QString::fromLatin1(sdg::kResultFileExtension)
-                                                        : document_->resultPath(),
-                                                    FileController::resultFileFilter());
-        if (path.isEmpty()) return;
-        if (QFileInfo(path).suffix().isEmpty()) path += QString::fromLatin1(sdg::kResultFileExtension);
-        saveResultFile(path);
-    });
+    saveResultAction_->setToolTip(tr("Save the result and its pose library to its file"));
+    connect(saveResultAction_, &QAction::triggered, this, &MainWindow::saveResult);
+    saveResultAsAction_ = new QAction(tr("Sa&ve Result As..."), this);
+    saveResultAsAction_->setShortcut(QKeySequence::SaveAs);
+    connect(saveResultAsAction_, &QAction::triggered, this, &MainWindow::saveResultAs);
     exportPoseAction_ = new QAction(tr("&Export Pose as OBJ..."), this);
     exportPoseAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_E));
     connect(exportPoseAction_, &QAction::triggered, this, [this]() {
@@ -238,6 +239,7 @@ void MainWindow::createMenus() {
     connect(recentMenu_, &QMenu::aboutToShow, this, &MainWindow::rebuildRecentMenu);
     file->addSeparator();
     file->addAction(saveResultAction_);
+    file->addAction(saveResultAsAction_);
     file->addAction(exportPoseAction_);
     file->addAction(exportAnimationAction_);
     file->addSeparator();
@@ -256,6 +258,7 @@ void MainWindow::createMenus() {
     viewMenu->addAction(settingsDock_->toggleViewAction());
     viewMenu->addAction(componentDock_->toggleViewAction());
     viewMenu->addAction(timelineDock_->toggleViewAction());
+    viewMenu->addAction(poseLibraryDock_->toggleViewAction());
 
     QMenu* compare = menuBar()->addMenu(tr("&Compare"));
     compare->addAction(compareAction_);
@@ -332,13 +335,25 @@ void MainWindow::connectDocument() {
         setViewMode(ViewMode::Reconstruction);
         view_->resetCamera();
         addRecentFile(path);
+        offerSessionRestore();
         emit resultOpened(path);
     });
     connect(files_, &FileController::resultSaved, this, [this](const QString& path) {
         addRecentFile(path);
         statusBar()->showMessage(tr("Saved %1").arg(displayName(path)), 5000);
         emit resultSaved(path);
+        if (closeAfterSave_ && !document_->posesUnsaved()) close();
+        closeAfterSave_ = false;
     });
+    connect(files_->job(), &BackgroundJob::failed, this, [this]() { closeAfterSave_ = false; });
+    connect(files_, &FileController::poseLibraryExported, this, [this](const QString& folder, int poses) {
+        statusBar()->showMessage(tr("Exported %1 poses to %2").arg(poses).arg(displayName(folder)), 5000);
+    });
+    connect(poseLibraryDock_, &PoseLibraryDock::exportRequested, this, [this]() {
+        const QString folder = QFileDialog::getExistingDirectory(this, tr("Export every saved pose as OBJ into a folder"));
+        if (!folder.isEmpty()) exportPoseLibrary(folder);
+    });
+    connect(sessionKeeper_, &SessionKeeper::notice, this, [this](const QString& message) { statusBar()->showMessage(message, 8000); });
     connect(files_, &FileController::poseExported, this,
             [this](const QString& path) { statusBar()->showMessage(tr("Exported the pose to %1").arg(displayName(path)), 5000); });
     connect(files_, &FileController::animationExported, this, [this](const QString& folder, int frames) {
@@ -372,6 +387,25 @@ void MainWindow::saveSettings() const {
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
+    if (document_->posesUnsaved() && !closeAfterSave_) {
+        const auto answer = QMessageBox::question(
+            this, tr("Unsaved poses"),
+            tr("The pose library of %1 has changes that are not saved in the result file.")
+                .arg(document_->resultPath().isEmpty() ? tr("the result") : displayName(document_->resultPath())),
+            QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
+        if (answer == QMessageBox::Cancel) {
+            event->ignore();
+            return;
+        }
+        if (answer == QMessageBox::Save) {
+            event->ignore();  // closes once saved (resultSaved)
+            closeAfterSave_ = true;
+            saveResult();
+            if (!files_->job()->isRunning()) closeAfterSave_ = false;  // no file chosen
+            return;
+        }
+    }
+    sessionKeeper_->finish();  // a clean close: nothing to restore
     saveSettings();
     setPlaying(false);
     decompositionJob_->cancel();
@@ -431,6 +465,69 @@ void MainWindow::openResultFile(const QString& path) { files_->openResultFile(pa
 void MainWindow::saveResultFile(const QString& path) { files_->saveResultFile(path); }
 bool MainWindow::exportPoseObj(const QString& path) { return files_->exportPoseObj(path); }
 void MainWindow::exportAnimationObj(const QString& folder) { files_->exportAnimationObj(folder); }
+int MainWindow::exportPoseLibrary(const QString& folder) { return files_->exportPoseLibrary(folder); }
+
+void MainWindow::saveResult() {
+    if (!document_->hasResult()) return;
+    if (document_->resultPath().isEmpty()) {
+        saveResultAs();
+    } else {
+        saveResultFile(document_->resultPath());
+    }
+}
+
+void MainWindow::saveResultAs() {
+    QString path = QFileDialog::getSaveFileName(this, tr("Save the decomposition"),
+                                                document_->resultPath().isEmpty()
+                                                    ? QStringLiteral("result") + QString::fromLatin1(sdg::kResultFileExtension)
+                                                    : document_->resultPath(),
+                                                FileController::resultFileFilter());
+    if (path.isEmpty()) return;
+    if (QFileInfo(path).suffix().isEmpty()) path += QString::fromLatin1(sdg::kResultFileExtension);
+    saveResultFile(path);
+}
+
+void MainWindow::offerSessionRestore() {
+    if (restorePolicy_ == RestorePolicy::Skip) {
+        sessionKeeper_->skip();
+        return;
+    }
+    const std::shared_ptr<const SessionState> session = sessionKeeper_->pendingSession();
+    if (!session) return;
+    const QString path = session->resultPath;
+    if (restorePolicy_ == RestorePolicy::Accept) {
+        sessionKeeper_->restore(*session);
+        statusBar()->showMessage(tr("Restored the session of %1").arg(displayName(path)), 8000);
+        emit sessionRestored(path);
+        return;
+    }
+    const int poses = session->posesUnsaved ? session->poses.size() : -1;
+    QString what = tr("the edited weights");
+    if (!session->handles.empty()) what += tr(", %1 pinned handle(s)").arg(session->handles.size());
+    if (poses >= 0) what += tr(" and the unsaved pose library (%1 pose(s))").arg(poses);
+    auto* box = new QMessageBox(QMessageBox::Question, tr("Restore the session?"),
+                                tr("SparseDG Studio did not close cleanly while %1 was open. Restore %2?")
+                                    .arg(displayName(path), what),
+                                QMessageBox::NoButton, this);
+    box->setObjectName(QStringLiteral("restoreSessionBox"));
+    QPushButton* restore = box->addButton(tr("Restore"), QMessageBox::AcceptRole);
+    restore->setObjectName(QStringLiteral("restoreSessionButton"));
+    box->addButton(tr("Discard"), QMessageBox::DestructiveRole)->setObjectName(QStringLiteral("discardSessionButton"));
+    box->setDefaultButton(restore);
+    box->setAttribute(Qt::WA_DeleteOnClose);
+    const std::shared_ptr<const ResultBundle> result = document_->result();
+    connect(box, &QMessageBox::buttonClicked, this, [this, box, restore, result, session](QAbstractButton* button) {
+        if (document_->result() != result) return;  // another result opened meanwhile
+        if (button == restore) {
+            sessionKeeper_->restore(*session);
+            emit sessionRestored(session->resultPath);
+        } else {
+            sessionKeeper_->discard();
+        }
+        box->close();
+    });
+    box->open();  // window-modal, does not block
+}
 
 void MainWindow::startDecomposition() {
     if (!document_->hasSequence()) {
@@ -507,6 +604,7 @@ void MainWindow::updateActions() {
     const bool result = document_->hasResult();
     const bool sequence = document_->hasSequence();
     saveResultAction_->setEnabled(result);
+    saveResultAsAction_->setEnabled(result);
     exportPoseAction_->setEnabled(result);
     exportAnimationAction_->setEnabled(result);
     resetWeightsAction_->setEnabled(result);
@@ -534,6 +632,7 @@ void MainWindow::updateStatus() {
     }
     if (document_->isUnsaved()) title = QStringLiteral("*") + title;
     setWindowTitle(title);
+    poseLibraryDock_->setWindowTitle(document_->posesUnsaved() ? tr("Pose library (unsaved)") : tr("Pose library"));
 
     if (!document_->hasSequence() && !document_->hasResult()) {
         settingsDock_->setStatus(tr("No sequence open."), false);

@@ -31,6 +31,8 @@ class Document;
 class EvaluationWindow;
 class FileController;
 class JobProgressWidget;
+class PoseLibraryDock;
+class SessionKeeper;
 class SettingsDock;
 class TimelineDock;
 class VtkViewWidget;
@@ -48,6 +50,8 @@ public:
     SettingsDock* settingsDock() const { return settingsDock_; }
     ComponentDock* componentDock() const { return componentDock_; }
     TimelineDock* timelineDock() const { return timelineDock_; }
+    PoseLibraryDock* poseLibraryDock() const { return poseLibraryDock_; }
+    SessionKeeper* sessionKeeper() const { return sessionKeeper_; }
     DecompositionJob* decompositionJob() const { return decompositionJob_; }
     FileController* files() const { return files_; }
     BackgroundJob* fileJob() const;
@@ -62,14 +66,22 @@ public:
     void setErrorDialogsEnabled(bool enabled) { errorDialogs_ = enabled; }
     QString lastError() const { return lastError_; }
 
+    // What happens when an opened result has a session left by a crash or kill: a Restore /
+    // Discard box (objectName "restoreSessionBox", non-blocking), restore without asking
+    // (--restore), or nothing (--no-restore: the session is left untouched).
+    enum class RestorePolicy { Ask, Accept, Skip };
+    void setRestorePolicy(RestorePolicy policy) { restorePolicy_ = policy; }
+
 public slots:
     void openPath(const QString& path);  // result, folder, animation file or frame file (its folder)
     void openSequenceFolder(const QString& path);  // a folder of frames or an animation file
     void openExample();
     void openResultFile(const QString& path);
-    void saveResultFile(const QString& path);
+    void saveResultFile(const QString& path);  // the result and its pose library
+    void saveResult();                         // to its file; asks for one when it has none
     bool exportPoseObj(const QString& path);         // synchronous: one pose
     void exportAnimationObj(const QString& folder);  // the reconstructed frames, in the background
+    int exportPoseLibrary(const QString& folder);    // synchronous: every saved pose; -1 on failure
     void startDecomposition();
     void cancelDecomposition();
     void setViewMode(studio::ViewMode mode);
@@ -84,6 +96,7 @@ signals:
     void resultOpened(const QString& path);
     void resultSaved(const QString& path);
     void animationExported(const QString& folder, int frames);
+    void sessionRestored(const QString& resultPath);
 
 protected:
     void closeEvent(QCloseEvent* event) override;
@@ -105,6 +118,8 @@ private:
     void updateModeBox();
     void updateFrameControls();
     static QString localPathOf(const QMimeData* mime);
+    void offerSessionRestore();
+    void saveResultAs();
 
     Document* document_;
     ComponentModel* componentModel_;
@@ -113,6 +128,8 @@ private:
     SettingsDock* settingsDock_;
     ComponentDock* componentDock_;
     TimelineDock* timelineDock_;
+    PoseLibraryDock* poseLibraryDock_;
+    SessionKeeper* sessionKeeper_;
     DecompositionJob* decompositionJob_;
     FileController* files_;
     JobProgressWidget* fileProgress_;
@@ -130,6 +147,7 @@ private:
     QAction* openExampleAction_ = nullptr;
     QAction* openResultAction_ = nullptr;
     QAction* saveResultAction_ = nullptr;
+    QAction* saveResultAsAction_ = nullptr;
     QAction* exportPoseAction_ = nullptr;
     QAction* exportAnimationAction_ = nullptr;
     QAction* quitAction_ = nullptr;
@@ -143,6 +161,8 @@ private:
     QMenu* recentMenu_ = nullptr;
 
     bool errorDialogs_ = true;
+    RestorePolicy restorePolicy_ = RestorePolicy::Ask;
+    bool closeAfterSave_ = false;  // the close prompt's Save: close once the save succeeded
     QString lastError_;
 };
 

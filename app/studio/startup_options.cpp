@@ -35,7 +35,14 @@ bool parseStartupOptions(const QStringList& arguments, StartupOptions& options, 
     const QCommandLineOption method(QStringLiteral("method"),
                                     QCoreApplication::translate("main", "dg or vertex for --screenshot-dir/--benchmark-slider"),
                                     QStringLiteral("METHOD"), QStringLiteral("dg"));
-    parser.addOptions({noExample, screenshots, benchmark, components, iterations, steps, method});
+    const QCommandLineOption noRestore(QStringLiteral("no-restore"),
+                                       QCoreApplication::translate("main", "Do not offer to restore a session left by a crash (scripted runs)"));
+    const QCommandLineOption restore(QStringLiteral("restore"),
+                                     QCoreApplication::translate("main", "Restore a session left by a crash without asking (tests, scripting)"));
+    const QCommandLineOption setWeights(QStringLiteral("set-weights"),
+                                        QCoreApplication::translate("main", "Set edited weights once the result is open, e.g. 0=0.8,3=-0.5 (tests, scripting)"),
+                                        QStringLiteral("LIST"));
+    parser.addOptions({noExample, screenshots, benchmark, components, iterations, steps, method, noRestore, restore, setWeights});
 
     exitCode = 0;
     if (!parser.parse(arguments)) {
@@ -71,6 +78,26 @@ bool parseStartupOptions(const QStringList& arguments, StartupOptions& options, 
         message = QCoreApplication::translate("main", "--components, --iterations and --steps need positive integers, --method dg or vertex");
         exitCode = 2;
         return false;
+    }
+    if (parser.isSet(noRestore) && parser.isSet(restore)) {
+        message = QCoreApplication::translate("main", "--restore and --no-restore exclude each other");
+        exitCode = 2;
+        return false;
+    }
+    options.restore = parser.isSet(noRestore) ? StartupOptions::Restore::Skip
+                      : parser.isSet(restore) ? StartupOptions::Restore::Accept
+                                              : StartupOptions::Restore::Ask;
+    for (const QString& item : parser.value(setWeights).split(QLatin1Char(','), Qt::SkipEmptyParts)) {
+        const qsizetype eq = item.indexOf(QLatin1Char('='));
+        bool okK = false, okW = false;
+        const int k = eq > 0 ? item.left(eq).toInt(&okK) : -1;
+        const double w = eq > 0 ? item.mid(eq + 1).toDouble(&okW) : 0.0;
+        if (!okK || !okW || k < 0) {
+            message = QCoreApplication::translate("main", "--set-weights expects K=W pairs (0-based K), got '%1'").arg(item);
+            exitCode = 2;
+            return false;
+        }
+        options.setWeights.append({k, w});
     }
     return true;
 }

@@ -6,6 +6,12 @@
 //                                               small K, writes DIR/<view-mode>.png per view mode, quits
 //   --benchmark-slider FOLDER                   decomposes FOLDER with a small K, drags a weight
 //                                               slider through the real widgets and prints the update rate
+//   --no-restore                                never offers to restore a session left by a crash
+//                                               (scripted runs; the session is left untouched)
+//   --restore                                   restores such a session without asking (tests, scripting)
+//   --set-weights K=W,...                       sets edited weights once the result is open (tests, scripting)
+#include <QList>
+#include <QPair>
 #include <QString>
 #include <QStringList>
 
@@ -20,6 +26,8 @@ struct StartupOptions {
     int iterations = 5;         // iterations for the same
     int benchmarkSteps = 300;   // slider positions visited
     QString method = QStringLiteral("dg");
+    enum class Restore { Ask, Accept, Skip } restore = Restore::Ask;
+    QList<QPair<int, double>> setWeights;  // component (0-based), weight
 };
 
 // Parses the arguments (the first is the program). On error or --help/--version, returns false

@@ -11,8 +11,9 @@ target_link_libraries(test_studio_gui PRIVATE sparsedg_studio_lib Qt6::Test spar
 target_compile_definitions(test_studio_gui PRIVATE
   SPARSEDG_EXAMPLE_DIR="${PROJECT_SOURCE_DIR}/resources/example"
   SPARSEDG_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
-  SPARSEDG_CLI="$<TARGET_FILE:sparsedg_cli>")
-add_dependencies(test_studio_gui sparsedg_cli)
+  SPARSEDG_CLI="$<TARGET_FILE:sparsedg_cli>"
+  SPARSEDG_STUDIO="$<TARGET_FILE:sparsedg_studio>")
+add_dependencies(test_studio_gui sparsedg_cli sparsedg_studio)
 
 set(GUI_TESTS
   openSequenceAndDecompose
@@ -35,6 +36,9 @@ set(GUI_TESTS
   compareRunsBothMethods
   evaluationPlotsBothMethods
   sequenceFolderDialogListsFrames
+  poseLibrarySavedWithResult
+  sessionRestoredAfterKill
+  sessionKeepsHandlesAndUnsavedPoses
   sliderUpdateRateExample
   sliderUpdateRateIctFacehead
 )

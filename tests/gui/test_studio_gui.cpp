@@ -12,6 +12,7 @@
 #include <QFileSystemModel>
 #include <QImage>
 #include <QLineEdit>
+#include <QListWidget>
 #include <QLineSeries>
 #include <QMessageBox>
 #include <QMimeData>
@@ -29,6 +30,8 @@
 #include <QUrl>
 #include <QChart>
 #include <QChartView>
+#include <cmath>
+#include <cstring>
 #include <memory>
 #include <vtkRenderer.h>
 #include <vtkCamera.h>
@@ -43,6 +46,9 @@
 #include "file_controller.h"
 #include "job_progress_widget.h"
 #include "main_window.h"
+#include "pose_library_dock.h"
+#include "session_file.h"
+#include "session_keeper.h"
 #include "gui_thread_setup.h"
 #include "opengl_setup.h"
 #include "sequence_folder_dialog.h"
@@ -51,6 +57,7 @@
 #include "sparsedg/evaluation/locality.h"
 #include "sparsedg/io/frame_folder_importer.h"
 #include "sparsedg/io/mesh_io.h"
+#include "sparsedg/io/pose_library_export.h"
 #include "sparsedg/io/result_file.h"
 #include "sparsedg/model/pose_model.h"
 #include "startup_options.h"
@@ -146,6 +153,30 @@ int warmPixels(const QImage& image) {
     return count;
 }
 
+// Bit-for-bit equality of two weight vectors.
+bool sameBits(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
+    return a.size() == b.size() && std::memcmp(a.data(), b.data(), sizeof(double) * static_cast<size_t>(a.size())) == 0;
+}
+
+// Opens a result file in `window` and waits until it is open.
+bool openResult(MainWindow& window, const QString& path) {
+    QSignalSpy opened(&window, &MainWindow::resultOpened);
+    window.openResultFile(path);
+    return opened.wait(kLong);
+}
+
+// Decomposes the example (K components) in a window of its own and saves it to `path`.
+bool saveExampleResult(const QString& path, int components) {
+    auto window = decomposedExample(components, 2);
+    if (!window) return false;
+    QSignalSpy saved(window.get(), &MainWindow::resultSaved);
+    window->saveResultFile(path);
+    return saved.wait(kLong);
+}
+
+// The session kept for `resultPath` (null while there is none).
+std::shared_ptr<const SessionState> keptSession(const QString& resultPath) { return readSessionFile(resultPath); }
+
 int largestSupport(const ResultBundle& result) {
     return static_cast<int>(std::max_element(result.supportShare.begin(), result.supportShare.end()) - result.supportShare.begin());
 }
@@ -154,8 +185,15 @@ int largestSupport(const ResultBundle& result) {
 
 class StudioGuiTest : public QObject {
     Q_OBJECT
+private:
+    std::unique_ptr<QTemporaryDir> sessions_;  // this test's session folder (tests run in parallel)
+
 private slots:
-    void init() { QSettings().clear(); }
+    void init() {
+        QSettings().clear();
+        sessions_ = std::make_unique<QTemporaryDir>();
+        qputenv("SPARSEDG_STUDIO_SESSION_DIR", sessions_->path().toUtf8());
+    }
 
     void openSequenceAndDecompose() {
         auto window = newWindow();
@@ -738,6 +776,198 @@ private slots:
         static_cast<QDialog&>(dialog).accept();  // QFileDialog::accept is protected; it still runs
         QCOMPARE(dialog.result(), static_cast<int>(QDialog::Accepted));
         QCOMPARE(dialog.selectedFiles(), QStringList{frames});
+    }
+
+    // The pose library dock: save, replace, rename, apply, delete, export all; the library reaches
+    // the result file only when the result is saved, and comes back when it is reopened.
+    void poseLibrarySavedWithResult() {
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("poses.h5"));
+        QVERIFY(saveExampleResult(path, 4));
+        auto window = newWindow();
+        QVERIFY(openResult(*window, path));
+        PoseLibraryDock* dock = window->poseLibraryDock();
+        QVERIFY(!window->windowTitle().startsWith(QLatin1Char('*')));
+
+        Eigen::VectorXd open(4), wide(4);
+        open << 0.1234567890123456789, -0.75, 1.0 / 3.0, 0.0;
+        wide << 1.5, std::sqrt(0.5), -1.0 / 7.0, 0.25;
+        window->document()->setWeights(open);
+        QTest::keyClicks(dock->nameEdit(), QStringLiteral("open"));
+        QTest::mouseClick(dock->saveButton(), Qt::LeftButton);
+        window->document()->setWeights(wide);
+        dock->nameEdit()->setText(QStringLiteral("wide"));
+        QTest::keyClick(dock->nameEdit(), Qt::Key_Return);
+        dock->nameEdit()->setText(QStringLiteral("spare"));
+        QTest::mouseClick(dock->saveButton(), Qt::LeftButton);
+        QTRY_COMPARE(dock->list()->count(), 3);
+        QVERIFY(window->document()->posesUnsaved());
+        QVERIFY(window->windowTitle().startsWith(QLatin1Char('*')));
+        // The file is not touched behind the user's back.
+        QVERIFY(sdg::loadDecomposition(path.toStdString()).poses.empty());
+
+        // A taken or empty name is refused with a message; the library is unchanged.
+        dock->nameEdit()->setText(QStringLiteral("   "));
+        QVERIFY(!dock->saveButton()->isEnabled());
+        QCOMPARE(window->document()->renamePose(2, QStringLiteral("open")).isEmpty(), false);
+        // Rename by editing the list item, delete "spare", apply "open".
+        dock->list()->item(1)->setText(QStringLiteral("wide open"));
+        QTRY_COMPARE(QString::fromStdString(window->document()->poseLibrary().at(1).name), QStringLiteral("wide open"));
+        dock->list()->item(0)->setText(QStringLiteral("wide open"));  // taken: refused, the old name comes back
+        QTRY_COMPARE(dock->list()->item(0)->text(), QStringLiteral("open"));
+        QVERIFY(dock->message().contains(QStringLiteral("already exists")));
+        dock->list()->setCurrentRow(2);
+        QTest::mouseClick(dock->deleteButton(), Qt::LeftButton);
+        QTRY_COMPARE(dock->list()->count(), 2);
+        window->document()->resetWeights();
+        dock->list()->setCurrentRow(0);
+        QTest::mouseClick(dock->applyButton(), Qt::LeftButton);
+        QVERIFY(sameBits(window->document()->weights(), open));
+
+        // Export all: one OBJ per pose, each the pose its weights give (the Edited pose rule).
+        const QString folder = dir.filePath(QStringLiteral("exported"));
+        QCOMPARE(window->exportPoseLibrary(folder), 2);
+        const sdg::Decomposition& d = *window->document()->result()->decomposition;
+        const sdg::PoseModel model(d);
+        const sdg::Positions exportedWide = sdg::readMeshFile((folder + QStringLiteral("/wide open.obj")).toStdString()).vertices;
+        const sdg::Positions exportedOpen = sdg::readMeshFile((folder + QStringLiteral("/open.obj")).toStdString()).vertices;
+        QVERIFY((exportedWide - model.pose(wide)).cwiseAbs().maxCoeff() < 1e-9);
+        QVERIFY((exportedOpen - model.pose(open)).cwiseAbs().maxCoeff() < 1e-9);
+        QVERIFY((exportedWide - exportedOpen).cwiseAbs().maxCoeff() > 1e-3);  // two different poses
+
+        // Save (File > Save Result writes to the open file), then reopen elsewhere.
+        QSignalSpy saved(window.get(), &MainWindow::resultSaved);
+        window->saveResult();
+        QVERIFY(saved.wait(kLong));
+        QVERIFY(!window->document()->isUnsaved());
+        QVERIFY(!window->windowTitle().startsWith(QLatin1Char('*')));
+        auto other = newWindow();
+        QVERIFY(openResult(*other, path));
+        const sdg::PoseLibrary& reopened = other->document()->poseLibrary();
+        QCOMPARE(reopened.size(), 2);
+        QCOMPARE(QString::fromStdString(reopened.at(0).name), QStringLiteral("open"));
+        QCOMPARE(QString::fromStdString(reopened.at(1).name), QStringLiteral("wide open"));
+        QVERIFY(sameBits(reopened.at(0).weights, open));
+        QVERIFY(sameBits(reopened.at(1).weights, wide));
+        QTRY_COMPARE(other->poseLibraryDock()->list()->count(), 2);
+        QVERIFY(!other->document()->posesUnsaved());
+    }
+
+    // A studio process killed during an edit leaves its session; the next start that opens the
+    // result offers it, and Restore brings the weights back bit for bit.
+    void sessionRestoredAfterKill() {
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("killed.h5"));
+        QVERIFY(saveExampleResult(path, 3));
+        const double weights[3] = {0.1234567890123456789, -0.987654321, 1.0 / 3.0};
+        QStringList list;
+        for (int k = 0; k < 3; ++k) list << QStringLiteral("%1=%2").arg(k).arg(weights[k], 0, 'g', 17);
+        Eigen::VectorXd expected(3);
+        expected << weights[0], weights[1], weights[2];
+
+        QProcess studioProcess;
+        QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+        env.insert(QStringLiteral("SPARSEDG_STUDIO_SESSION_DIR"), sessions_->path());
+        env.insert(QStringLiteral("XDG_CONFIG_HOME"), dir.filePath(QStringLiteral("config")));  // not the user's settings
+        env.insert(QStringLiteral("XDG_DATA_HOME"), dir.filePath(QStringLiteral("data")));
+        studioProcess.setProcessEnvironment(env);
+        studioProcess.setProcessChannelMode(QProcess::ForwardedChannels);
+        studioProcess.start(QStringLiteral(SPARSEDG_STUDIO), {path, QStringLiteral("--set-weights"), list.join(QLatin1Char(','))});
+        QVERIFY(studioProcess.waitForStarted(kLong));
+        // The session write (within SessionKeeper::kWriteDelayMs of the edit) holds the weights.
+        QTRY_VERIFY_WITH_TIMEOUT(keptSession(path) && sameBits(keptSession(path)->weights, expected), kLong);
+        studioProcess.kill();  // SIGKILL: no clean close
+        QVERIFY(studioProcess.waitForFinished(kLong));
+        QCOMPARE(studioProcess.exitStatus(), QProcess::CrashExit);
+        QVERIFY(keptSession(path));
+
+        auto window = newWindow();
+        QSignalSpy restored(window.get(), &MainWindow::sessionRestored);
+        QVERIFY(openResult(*window, path));
+        QVERIFY(window->document()->weights().isZero(0.0));  // nothing applied before the answer
+        QMessageBox* box = nullptr;
+        QTRY_VERIFY_WITH_TIMEOUT((box = window->findChild<QMessageBox*>(QStringLiteral("restoreSessionBox"))), kLong);
+        auto* restore = box->findChild<QPushButton*>(QStringLiteral("restoreSessionButton"));
+        QVERIFY(restore);
+        QTest::mouseClick(restore, Qt::LeftButton);
+        QTRY_COMPARE(restored.count(), 1);
+        QVERIFY(sameBits(window->document()->weights(), expected));
+        // A clean close removes the session.
+        window->close();
+        QVERIFY(!keptSession(path));
+    }
+
+    // Handles and an unsaved pose library are kept too; Discard removes the session; a run
+    // that skips the offer (--no-restore) leaves the session untouched.
+    void sessionKeepsHandlesAndUnsavedPoses() {
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("session.h5"));
+        QVERIFY(saveExampleResult(path, 3));
+        Eigen::VectorXd weights(3), pose(3);
+        weights << -0.3, 0.7071067811865476, 1e-17;
+        pose << 0.5, std::acos(-1.0) / 4.0, -1.25;
+        const std::vector<PinnedHandle> handles = {{17, Eigen::Vector3d(0.1, -2.0 / 3.0, 1e-3)},
+                                                   {403, Eigen::Vector3d(std::sqrt(2.0), 0.0, -7.5)}};
+        {
+            auto crashed = newWindow();
+            QVERIFY(openResult(*crashed, path));
+            crashed->document()->setWeights(pose);
+            QVERIFY(crashed->document()->savePose(QStringLiteral("kept")).isEmpty());
+            crashed->document()->setWeights(weights);
+            crashed->document()->setHandles(handles);
+            QTRY_VERIFY_WITH_TIMEOUT(keptSession(path) && keptSession(path)->handles.size() == 2 &&
+                                         sameBits(keptSession(path)->weights, weights),
+                                     kLong);
+        }  // destroyed without a clean close, as by a crash
+
+        auto restoring = newWindow();
+        restoring->setRestorePolicy(MainWindow::RestorePolicy::Accept);  // --restore
+        QSignalSpy restored(restoring.get(), &MainWindow::sessionRestored);
+        QVERIFY(openResult(*restoring, path));
+        QCOMPARE(restored.count(), 1);
+        QVERIFY(sameBits(restoring->document()->weights(), weights));
+        QCOMPARE(restoring->document()->handles().size(), size_t(2));
+        for (size_t h = 0; h < handles.size(); ++h) {
+            QCOMPARE(restoring->document()->handles()[h].vertex, handles[h].vertex);
+            QVERIFY(restoring->document()->handles()[h].target == handles[h].target);
+        }
+        QCOMPARE(restoring->document()->poseLibrary().size(), 1);
+        QVERIFY(sameBits(restoring->document()->poseLibrary().at(0).weights, pose));
+        QVERIFY(restoring->document()->posesUnsaved());  // still not in the file
+        QVERIFY(restoring->windowTitle().startsWith(QLatin1Char('*')));
+        QVERIFY(sdg::loadDecomposition(path.toStdString()).poses.empty());
+        restoring.reset();  // a crash again: the restored session stays
+
+        const QByteArray before = [&] {
+            QFile f(sessionFilePath(path));
+            return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
+        }();
+        QVERIFY(!before.isEmpty());
+        {
+            auto skipping = newWindow();
+            skipping->setRestorePolicy(MainWindow::RestorePolicy::Skip);  // --no-restore
+            QVERIFY(openResult(*skipping, path));
+            QVERIFY(!skipping->findChild<QMessageBox*>(QStringLiteral("restoreSessionBox")));
+            QVERIFY(skipping->document()->weights().isZero(0.0));
+            skipping->document()->setWeight(0, 0.5);
+            skipping->sessionKeeper()->flush();
+            QFile f(sessionFilePath(path));
+            QVERIFY(f.open(QIODevice::ReadOnly));
+            QCOMPARE(f.readAll(), before);
+        }
+
+        auto discarding = newWindow();
+        QVERIFY(openResult(*discarding, path));
+        QMessageBox* box = nullptr;
+        QTRY_VERIFY_WITH_TIMEOUT((box = discarding->findChild<QMessageBox*>(QStringLiteral("restoreSessionBox"))), kLong);
+        QVERIFY(box->text().contains(QStringLiteral("2 pinned handle")));
+        auto* discard = box->findChild<QPushButton*>(QStringLiteral("discardSessionButton"));
+        QVERIFY(discard);
+        QTest::mouseClick(discard, Qt::LeftButton);
+        QTRY_VERIFY(!QFileInfo::exists(sessionFilePath(path)));
+        QVERIFY(discarding->document()->weights().isZero(0.0));
+        QVERIFY(discarding->document()->handles().empty());
+        QVERIFY(discarding->document()->poseLibrary().empty());
     }
 
     void sliderUpdateRateExample() {

@@ -107,6 +107,14 @@ TEST_CASE("cli: decompose, info, reconstruct and export on a small sequence", "[
             CHECK_THAT(out, Catch::Contains("K = 4"));
             CHECK_THAT(out, Catch::Contains("support_1pct"));
             CHECK_THAT(out, Catch::Contains("moving share"));
+            CHECK_THAT(out, !Catch::Contains("/poses"));
+            // A result with a pose library (the studio's) lists its poses.
+            Decomposition withPoses = loadDecomposition(result);
+            withPoses.poses.add("smile", Eigen::VectorXd::Constant(4, 0.5));
+            withPoses.poses.add("wide open", Eigen::VectorXd::Constant(4, -0.25));
+            saveDecomposition(result, withPoses);
+            REQUIRE(test::runCli("info " + quoted(result), &out) == 0);
+            CHECK_THAT(out, Catch::Contains("poses         2 saved (/poses): \"smile\", \"wide open\""));
 
             // reconstruct --frame 5 --weights 1=0.5 equals the library's pose for the same weights.
             const std::string pose = dir.file("pose.obj");

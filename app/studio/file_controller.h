@@ -63,6 +63,9 @@ public:
     // entry point for the pose library's export (File > Export as glTF > Pose Library, once the
     // studio has a pose library).
     void exportGltfPoses(const QString& path, std::vector<std::pair<std::string, Eigen::VectorXd>> poses);
+    // Synchronous: every pose of the library as folder/<name>.obj (sdg::exportPoseLibrary);
+    // returns the number of files written, -1 on failure (reported).
+    int exportPoseLibrary(const QString& folder);
 
 signals:
     // Before a sequence or result replaces what is open: stop what belongs to the old one.
@@ -79,6 +82,7 @@ signals:
     void poseExported(const QString& path);
     // `linearisationErms`: the blend's E_rms against the reconstruction (0 when exact).
     void gltfExported(const QString& path, int targets, bool exact, double linearisationErms);
+    void poseLibraryExported(const QString& folder, int poses);
     void errorReported(const QString& title, const QString& message);
     // A scene file has several animated meshes or animations: the window asks which
     // (`what`: "mesh" or "animation") and answers with chooseImport.

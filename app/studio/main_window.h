@@ -39,6 +39,8 @@ class EvaluationWindow;
 class FileController;
 enum class GltfContent;  // file_controller.h
 class JobProgressWidget;
+class PoseLibraryDock;
+class SessionKeeper;
 class SettingsDock;
 class TimelineDock;
 class VtkViewWidget;
@@ -56,6 +58,8 @@ public:
     SettingsDock* settingsDock() const { return settingsDock_; }
     ComponentDock* componentDock() const { return componentDock_; }
     TimelineDock* timelineDock() const { return timelineDock_; }
+    PoseLibraryDock* poseLibraryDock() const { return poseLibraryDock_; }
+    SessionKeeper* sessionKeeper() const { return sessionKeeper_; }
     DecompositionJob* decompositionJob() const { return decompositionJob_; }
     FileController* files() const { return files_; }
     EditHistory* history() const { return history_; }
@@ -77,16 +81,24 @@ public:
     void setErrorDialogsEnabled(bool enabled) { errorDialogs_ = enabled; }
     QString lastError() const { return lastError_; }
 
+    // What happens when an opened result has a session left by a crash or kill: a Restore /
+    // Discard box (objectName "restoreSessionBox", non-blocking), restore without asking
+    // (--restore), or nothing (--no-restore: the session is left untouched).
+    enum class RestorePolicy { Ask, Accept, Skip };
+    void setRestorePolicy(RestorePolicy policy) { restorePolicy_ = policy; }
+
 public slots:
     void openPath(const QString& path);  // result, folder, animation file or frame file (its folder)
     void openSequenceFolder(const QString& path);  // a folder of frames or an animation file
     void addSequenceFolder(const QString& path);   // File > Add Sequence Folder: one more sequence to train on
     void openExample();
     void openResultFile(const QString& path);
-    void saveResultFile(const QString& path);
+    void saveResultFile(const QString& path);  // the result and its pose library
+    void saveResult();                         // to its file; asks for one when it has none
     bool exportPoseObj(const QString& path);         // synchronous: one pose
     void exportAnimationObj(const QString& folder);  // the reconstructed frames, in the background
     void exportGltf(const QString& path, studio::GltfContent content);  // .glb / .gltf, in the background
+    int exportPoseLibrary(const QString& folder);    // synchronous: every saved pose; -1 on failure
     void startDecomposition();
     void cancelDecomposition();
     void setViewMode(studio::ViewMode mode);
@@ -103,6 +115,7 @@ signals:
     void resultSaved(const QString& path);
     void animationExported(const QString& folder, int frames);
     void gltfExported(const QString& path, int targets, bool exact, double linearisationErms);
+    void sessionRestored(const QString& resultPath);
 
 protected:
     void closeEvent(QCloseEvent* event) override;
@@ -129,6 +142,8 @@ private:
     std::vector<sdg::SequenceRange> shownSequences() const;
     void updateUndoActions();
     static QString localPathOf(const QMimeData* mime);
+    void offerSessionRestore();
+    void saveResultAs();
 
     Document* document_;
     ComponentModel* componentModel_;
@@ -137,6 +152,8 @@ private:
     SettingsDock* settingsDock_;
     ComponentDock* componentDock_;
     TimelineDock* timelineDock_;
+    PoseLibraryDock* poseLibraryDock_;
+    SessionKeeper* sessionKeeper_;
     DecompositionJob* decompositionJob_;
     FileController* files_;
     EditHistory* history_;
@@ -158,6 +175,7 @@ private:
     QAction* openExampleAction_ = nullptr;
     QAction* openResultAction_ = nullptr;
     QAction* saveResultAction_ = nullptr;
+    QAction* saveResultAsAction_ = nullptr;
     QAction* exportPoseAction_ = nullptr;
     QAction* exportAnimationAction_ = nullptr;
     QAction* exportGltfComponentsAction_ = nullptr;
@@ -178,6 +196,8 @@ private:
     QMenu* recentMenu_ = nullptr;
 
     bool errorDialogs_ = true;
+    RestorePolicy restorePolicy_ = RestorePolicy::Ask;
+    bool closeAfterSave_ = false;  // the close prompt's Save: close once the save succeeded
     QString lastError_;
 };
 

@@ -24,7 +24,7 @@ endif()
 add_library(sparsedg_warnings INTERFACE)
 target_compile_options(sparsedg_warnings INTERFACE -Wall -Wextra $<$<BOOL:${SPARSEDG_WERROR}>:-Werror>)
 if(SPARSEDG_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

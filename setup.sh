@@ -4,12 +4,17 @@
 #
 #   ./setup.sh run    build, then start SparseDG Studio on the bundled example
 #                     (without a display: decompose the example with the CLI and print a summary)
-#   ./setup.sh test   build, then run every test (GUI tests under Xvfb)
+#   ./setup.sh test   build, then run every test (GUI tests under Xvfb); then build the core and
+#                     CLI with AddressSanitizer + UndefinedBehaviorSanitizer (build-sanitize/) and
+#                     run their fast tests (ctest -L fast), and fuzz the frame parser for 60 s
+#                     (what CI runs: .ci/run; README "Continuous integration")
 #   ./setup.sh build  build only
 set -euo pipefail
 
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 build="${SPARSEDG_BUILD_DIR:-$here/build}"
+sanitize_build="${SPARSEDG_SANITIZE_BUILD_DIR:-$build-sanitize}"
+fuzz_seconds="${SPARSEDG_FUZZ_SECONDS:-60}"
 action="${1:-build}"
 jobs="${SPARSEDG_JOBS:-2}"
 
@@ -19,6 +24,7 @@ packages=(
   qt6-base-dev qt6-charts-dev libqt6opengl6-dev libgl-dev libvtk9-dev mpi-default-dev
   xvfb xauth libgl1-mesa-dri
   desktop-file-utils appstream dpkg-dev file
+  clang libclang-rt-14-dev
 )
 
 install_missing() {
@@ -40,6 +46,39 @@ configure_and_build() {
   cmake --build "$build" -j"$jobs"
 }
 
+# The core library, the CLI and their tests (no studio) with ASan + UBSan; any report fails the run.
+# -O1 -g without NDEBUG: assertions (Eigen's index checks too) stay on, stacks have lines.
+configure_and_build_sanitized() {
+  export CCACHE_DIR="${CCACHE_DIR:-$HOME/.cache/ccache}"
+  cmake -S "$here" -B "$sanitize_build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" \
+    -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g" -DSPARSEDG_WERROR=ON -DSPARSEDG_SANITIZE=ON -DSPARSEDG_BUILD_STUDIO=OFF
+  cmake --build "$sanitize_build" -j"$jobs"
+}
+
+# Runs the named step, prints and records how long it took; a failing step fails the run at the
+# end, after the others have run.
+step_times=()
+failed_steps=()
+timed_step() {
+  local name="$1" start=$SECONDS
+  shift
+  echo "setup: == $name"
+  if "$@"; then step_times+=("$name: $((SECONDS - start)) s"); return 0; fi
+  step_times+=("$name: $((SECONDS - start)) s, FAILED"); failed_steps+=("$name"); return 1
+}
+report_steps() {
+  printf 'setup: %s\n' "${step_times[@]}"
+  if [ ${#failed_steps[@]} -gt 0 ]; then echo "setup: FAILED: ${failed_steps[*]}" >&2; exit 1; fi
+}
+
+run_tests() { (cd "$build" && with_display ctest --output-on-failure -j"$jobs"); }
+run_sanitized_tests() {
+  (cd "$sanitize_build" &&
+   ASAN_OPTIONS="detect_leaks=1:strict_init_order=1:check_initialization_order=1" \
+   UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1" ctest --output-on-failure -j"$jobs" -L fast)
+}
+run_fuzzer() { FUZZ_OUT="$sanitize_build/fuzz" "$here/tests/fuzz/run_fuzz.sh" "$fuzz_seconds"; }
+
 # Runs a command with an X display: the current one, or a private Xvfb.
 with_display() {
   if [ -n "${DISPLAY:-}" ]; then "$@"; else xvfb-run -a -s "-screen 0 1280x1024x24" "$@"; fi
@@ -49,9 +88,14 @@ case "$action" in
   build)
     install_missing; configure_and_build ;;
   test)
-    install_missing; configure_and_build
-    cd "$build"
-    with_display ctest --output-on-failure -j"$jobs" ;;
+    install_missing
+    # A failed build stops the run; failed tests do not stop the other steps.
+    timed_step "build (Release, studio)" configure_and_build || report_steps
+    timed_step "tests (ctest -j$jobs)" run_tests || true
+    timed_step "build (ASan + UBSan, no studio)" configure_and_build_sanitized || report_steps
+    timed_step "sanitized fast tests (ctest -L fast)" run_sanitized_tests || true
+    timed_step "fuzz the frame parser (${fuzz_seconds} s)" run_fuzzer || true
+    report_steps ;;
   run)
     install_missing; configure_and_build
     if [ -x "$build/bin/sparsedg-studio" ] && { [ -n "${DISPLAY:-}" ] || [ -n "${WAYLAND_DISPLAY:-}" ]; }; then

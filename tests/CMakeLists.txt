@@ -21,13 +21,28 @@ foreach(layer core io geometry solver model evaluation cli)
   file(GLOB layer_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/test_*.cpp)
   list(APPEND TEST_SOURCES ${layer_sources})
 endforeach()
+# Labels: a test case tagged [slow] (minutes under the sanitizers, README "Continuous
+# integration") is labelled "slow", every other one "fast"; the sanitizer build of `./setup.sh
+# test` runs `ctest -L fast`. Tag a new test case [slow] when it takes more than ~5 s in Release.
+# (~[.]: the exclusion alone would also list the hidden test cases, [.benchmark] and the like.)
 foreach(src ${TEST_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE sparsedg_test_support sparsedg_warnings)
   target_compile_definitions(${name} PRIVATE SPARSEDG_CLI_PATH="$<TARGET_FILE:sparsedg_cli>")
-  catch_discover_tests(${name} TEST_PREFIX "${name}: " PROPERTIES TIMEOUT 600)
+  catch_discover_tests(${name} TEST_SPEC "~[slow]~[.]" TEST_PREFIX "${name}: " PROPERTIES TIMEOUT 600 LABELS fast)
+  file(STRINGS ${src} slow_cases REGEX "\\[slow\\]")
+  if(slow_cases)
+    catch_discover_tests(${name} TEST_SPEC "[slow]" TEST_PREFIX "${name}: " PROPERTIES TIMEOUT 600 LABELS slow)
+  endif()
 endforeach()
+
+# Resources that only one test at a time may use: a test that needs one names it in its
+# RESOURCE_LOCK property, and CTest never runs two such tests at once (with `ctest -j`).
+#   display  the X display the GUI tests share when ctest runs inside one xvfb-run (tests/gui)
+#   blender  a Blender process (a headless Blender is memory-hungry and writes to its user
+#            folders); every test that starts Blender sets
+#            set_tests_properties(<test> PROPERTIES RESOURCE_LOCK blender)
 
 if(SPARSEDG_BUILD_STUDIO)
   add_subdirectory(gui)

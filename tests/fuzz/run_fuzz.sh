@@ -16,11 +16,17 @@ while read -r line; do
   sources+=("$root/lib/$line")
 done < "$root/lib/frame_parser_sources.txt"
 
-clang++ -std=c++17 -g -O1 -fno-omit-frame-pointer \
-  -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined \
-  -I"$root/lib/include" -I/usr/include/eigen3 \
-  "$root/tests/fuzz/fuzz_frame_parser.cpp" "${sources[@]}" \
-  -o "$out/fuzz_frame_parser"
+# Each source on its own, so that ccache (when there is one) can reuse the objects.
+flags=(-std=c++17 -g -O1 -fno-omit-frame-pointer -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all
+       -I"$root/lib/include" -I/usr/include/eigen3)
+launcher="$(command -v ccache || true)"
+objects=()
+for src in "$root/tests/fuzz/fuzz_frame_parser.cpp" "${sources[@]}"; do
+  obj="$out/$(basename "$src" .cpp).o"
+  $launcher clang++ "${flags[@]}" -c "$src" -o "$obj"
+  objects+=("$obj")
+done
+clang++ -fsanitize=fuzzer,address,undefined "${objects[@]}" -o "$out/fuzz_frame_parser"
 
 rm -rf "$out/corpus"
 cp -r "$root/tests/fuzz/corpus" "$out/corpus"

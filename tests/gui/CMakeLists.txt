@@ -41,5 +41,8 @@ set(GUI_TESTS
 foreach(fn ${GUI_TESTS})
   add_test(NAME "gui: ${fn}"
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/run_with_display.sh $<TARGET_FILE:test_studio_gui> ${fn})
-  set_tests_properties("gui: ${fn}" PROPERTIES TIMEOUT 900 LABELS gui ENVIRONMENT "QT_QPA_PLATFORM=xcb")
+  # One display at a time: under `xvfb-run ctest -j` they all share one X server, where parallel
+  # windows would take each other's focus and input.
+  set_tests_properties("gui: ${fn}" PROPERTIES TIMEOUT 900 LABELS gui ENVIRONMENT "QT_QPA_PLATFORM=xcb"
+                       RESOURCE_LOCK display)
 endforeach()

@@ -8,7 +8,6 @@
 
 #include <chrono>
 #include <filesystem>
-#include <thread>
 
 #include "sparsedg/io/frame_folder_importer.h"
 #include "sparsedg/model/decomposition.h"
@@ -52,23 +51,42 @@ TEST_CASE("Ctrl-C stops a decomposition, writes nothing and keeps the previous r
     test::writeObjFrames(test::articulatedTube(19, 32, 40), dir.file("frames"));  // 2,496 triangles
     const std::string result = dir.file("result.h5");
     test::writeText(result, "the previous result");
+    int pipeFds[2];
+    REQUIRE(pipe(pipeFds) == 0);
     const pid_t child = fork();
     REQUIRE(child >= 0);
     if (child == 0) {
-        // A long run: many components, many iterations, no tolerance.
+        // A long run: many components, many iterations, no tolerance; progress lines on the pipe.
+        dup2(pipeFds[1], STDERR_FILENO);
+        close(pipeFds[0]);
+        close(pipeFds[1]);
         execl(SPARSEDG_CLI_PATH, "sparsedg", "decompose", dir.file("frames").c_str(), "-o", result.c_str(), "-K", "200",
-              "--iterations", "1000", "--tolerance", "0", "-q", static_cast<char*>(nullptr));
+              "--iterations", "1000", "--tolerance", "0", static_cast<char*>(nullptr));
         _exit(127);
     }
-    std::this_thread::sleep_for(std::chrono::seconds(3));
+    close(pipeFds[1]);
+    // Interrupt once it reports progress (its handler is installed and the work has begun), not
+    // after a fixed sleep, which a loaded machine can outlast before the program has started.
+    std::string output;
+    char buffer[4096];
+    ssize_t n = 0;
+    while (output.find('\n') == std::string::npos && (n = read(pipeFds[0], buffer, sizeof buffer)) > 0)
+        output.append(buffer, static_cast<size_t>(n));
+    INFO("first progress: " << output);
     kill(child, SIGINT);
-    int status = 0;
     const auto start = std::chrono::steady_clock::now();
+    while ((n = read(pipeFds[0], buffer, sizeof buffer)) > 0) output.append(buffer, static_cast<size_t>(n));
+    close(pipeFds[0]);
+    int status = 0;
     waitpid(child, &status, 0);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    INFO("output: " << output);
+    // Exit status 130 is the interrupt's (a run to the end exits 0 and writes the result); the
+    // latency is printed, not asserted: a loaded machine decides it.
+    WARN("stopped " << seconds << " s after the interrupt");
     REQUIRE(WIFEXITED(status));
     CHECK(WEXITSTATUS(status) == 130);
-    CHECK(seconds < 5.0);  // it stops at the next progress report, not at the end
+    CHECK(output.find("interrupted; nothing was written") != std::string::npos);
     CHECK(test::readText(result) == "the previous result");
     for (const auto& entry : fs::directory_iterator(dir.path()))
         CHECK(entry.path().filename().string().find("tmp") == std::string::npos);

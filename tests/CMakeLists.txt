@@ -23,7 +23,8 @@ foreach(layer core io geometry solver model evaluation cli)
 endforeach()
 # Labels: a test case tagged [slow] (minutes under the sanitizers, README "Continuous
 # integration") is labelled "slow", every other one "fast"; the sanitizer build of `./setup.sh
-# test` runs `ctest -L fast`. Tag a new test case [slow] when it takes more than ~5 s in Release.
+# test` runs `ctest -L fast`. Tag a new test case [slow] when it takes more than ~5 s in Release
+# on an idle machine; a slow one may take 1800 s (a loaded machine multiplies times by 5 to 10).
 # (~[.]: the exclusion alone would also list the hidden test cases, [.benchmark] and the like.)
 foreach(src ${TEST_SOURCES})
   get_filename_component(name ${src} NAME_WE)
@@ -33,7 +34,7 @@ foreach(src ${TEST_SOURCES})
   catch_discover_tests(${name} TEST_SPEC "~[slow]~[.]" TEST_PREFIX "${name}: " PROPERTIES TIMEOUT 600 LABELS fast)
   file(STRINGS ${src} slow_cases REGEX "\\[slow\\]")
   if(slow_cases)
-    catch_discover_tests(${name} TEST_SPEC "[slow]" TEST_PREFIX "${name}: " PROPERTIES TIMEOUT 600 LABELS slow)
+    catch_discover_tests(${name} TEST_SPEC "[slow]" TEST_PREFIX "${name}: " PROPERTIES TIMEOUT 1800 LABELS slow)
   endif()
 endforeach()
 

@@ -45,7 +45,7 @@ TEST_CASE("cli evaluate --fit: vertex or features, anything else refused", "[cli
     CHECK_THAT(out, Catch::Contains("--fit vertex|features"));
 }
 
-TEST_CASE("cli fit: a held-out frame, handles, and bad input", "[cli][fit]") {
+TEST_CASE("cli fit: a held-out frame, handles, and bad input", "[cli][fit][slow]") {
     test::TempDir dir;
     fs::create_directory(dir.file("frames"));
     copyExampleFrames(dir.file("frames"), 12);

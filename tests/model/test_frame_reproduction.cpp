@@ -61,7 +61,7 @@ std::string bytesOfFolder(const std::string& folder) {
 
 }  // namespace
 
-TEST_CASE("frames with stored motions follow the input placement, with or without the sequence, bit for bit", "[frame_reproduction]") {
+TEST_CASE("frames with stored motions follow the input placement, with or without the sequence, bit for bit", "[frame_reproduction][slow]") {
     struct Case {
         const char* name;
         bool align;

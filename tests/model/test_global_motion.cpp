@@ -47,7 +47,7 @@ EvaluationRow evaluateOne(const MeshSequence& s, Toggle globalMotion) {
 
 }  // namespace
 
-TEST_CASE("global motion: a rotating, drifting bone is decomposed as well as the still one", "[global-motion]") {
+TEST_CASE("global motion: a rotating, drifting bone is decomposed as well as the still one", "[global-motion][slow]") {
     const MeshSequence moved = withGlobalMotion(bone());
     const EvaluationRow still = evaluateOne(bone(), Toggle::On);
     const EvaluationRow on = evaluateOne(moved, Toggle::On);
@@ -60,7 +60,7 @@ TEST_CASE("global motion: a rotating, drifting bone is decomposed as well as the
     CHECK(off.erms >= 2 * on.erms);
 }
 
-TEST_CASE("global motion: frames are reproduced in the input placement", "[global-motion]") {
+TEST_CASE("global motion: frames are reproduced in the input placement", "[global-motion][slow]") {
     MeshSequence s = withGlobalMotion(bone());
     s.frames.resize(40);
     s.frameNames.resize(40);

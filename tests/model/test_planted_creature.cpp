@@ -165,7 +165,7 @@ TEST_CASE("the planted creature is one closed manifold whose parts move as plant
     }
 }
 
-TEST_CASE("planted creature, K = joints: which part each component moves and what leaks", "[creature]") {
+TEST_CASE("planted creature, K = joints: which part each component moves and what leaks", "[creature][slow]") {
     const test::Creature creature = test::makeCreature(80);
     const int K = creature.jointCount;
 

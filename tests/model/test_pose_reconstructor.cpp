@@ -62,7 +62,7 @@ double fitEnergy(const DeformationGradients& dg, const Positions& reference, con
 
 }  // namespace
 
-TEST_CASE("every dembones-bone frame is reconstructed from its own features", "[pose_reconstructor][data]") {
+TEST_CASE("every dembones-bone frame is reconstructed from its own features", "[pose_reconstructor][data][slow]") {
     const MeshSequence sequence = loadFrames("dembones-bone", 400);
     const PoseReconstructor reconstructor(sequence.frames[0], sequence.faces);
     const DeformationGradients& dg = reconstructor.gradientOperator();

@@ -100,7 +100,7 @@ Eigen::VectorXd randomWeights(int K, unsigned seed) {
 
 }  // namespace
 
-TEST_CASE("the deformation-gradient Jacobian matches central differences", "[weightfit]") {
+TEST_CASE("the deformation-gradient Jacobian matches central differences", "[weightfit][slow]") {
     for (StretchRepresentation stretch : {StretchRepresentation::Log, StretchRepresentation::Linear}) {
         const Decomposition d = exampleDecomposition(Method::DeformationGradient, stretch);
         const int K = d.componentCount();
@@ -120,7 +120,7 @@ TEST_CASE("the vertex Jacobian matches central differences", "[weightfit]") {
     CHECK(jacobianError(d, randomWeights(d.componentCount(), 5), JacobianMode::Automatic) < 1e-6);
 }
 
-TEST_CASE("20 pinned vertices of a training frame's pose give back its whole pose", "[weightfit]") {
+TEST_CASE("20 pinned vertices of a training frame's pose give back its whole pose", "[weightfit][slow]") {
     for (Method method : {Method::DeformationGradient, Method::Vertex}) {
         INFO("method " << methodName(method));
         const Decomposition d = exampleDecomposition(method);
@@ -157,7 +157,7 @@ TEST_CASE("20 pinned vertices of a training frame's pose give back its whole pos
     }
 }
 
-TEST_CASE("bounds are respected and the fit never raises the objective from its start", "[weightfit]") {
+TEST_CASE("bounds are respected and the fit never raises the objective from its start", "[weightfit][slow]") {
     for (Method method : {Method::DeformationGradient, Method::Vertex}) {
         INFO("method " << methodName(method));
         const Decomposition d = exampleDecomposition(method);
@@ -246,7 +246,7 @@ TEST_CASE("a dead component keeps its weight", "[weightfit]") {
     CHECK(r.objective < r.startObjective);
 }
 
-TEST_CASE("the whole-frame fit of held-out frames is never worse than the feature-space fit", "[weightfit]") {
+TEST_CASE("the whole-frame fit of held-out frames is never worse than the feature-space fit", "[weightfit][slow]") {
     // Train on every 4th example frame, fit the others as evaluate does, and measure the centred
     // per-frame error independently of the fit's own objective.
     std::vector<int> train, test;

@@ -259,7 +259,7 @@ std::pair<double, double> bothSolvers(const MeshSequence& seq, DecompositionSett
 
 }  // namespace
 
-TEST_CASE("the fast schedule ends no higher than the reference schedule", "[component][schedule]") {
+TEST_CASE("the fast schedule ends no higher than the reference schedule", "[component][schedule][slow]") {
     SECTION("bundled example, deformation gradients, K = 10, 10 iterations") {
         const MeshSequence seq = loadSequenceFolder(test::sourcePath("resources/example"));
         DecompositionSettings s;

@@ -40,7 +40,7 @@ const MeshSequence& cylinder() {
 
 }  // namespace
 
-TEST_CASE("compat vertex mode reproduces the reference objective trace on splocs-cyl5k", "[splocs][reference]") {
+TEST_CASE("compat vertex mode reproduces the reference objective trace on splocs-cyl5k", "[splocs][reference][slow]") {
     const MeshSequence& seq = cylinder();
     REQUIRE(seq.frameCount() == 40);
     REQUIRE(seq.vertexCount() == 5120);

@@ -42,6 +42,7 @@ install_missing() {
 
 configure_and_build() {
   export CCACHE_DIR="${CCACHE_DIR:-$HOME/.cache/ccache}"
+  export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$here}"  # clones in other folders share the cache
   cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=Release -DSPARSEDG_WERROR=ON
   cmake --build "$build" -j"$jobs"
 }
@@ -50,6 +51,7 @@ configure_and_build() {
 # -O1 -g without NDEBUG: assertions (Eigen's index checks too) stay on, stacks have lines.
 configure_and_build_sanitized() {
   export CCACHE_DIR="${CCACHE_DIR:-$HOME/.cache/ccache}"
+  export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$here}"
   cmake -S "$here" -B "$sanitize_build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" \
     -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g" -DSPARSEDG_WERROR=ON -DSPARSEDG_SANITIZE=ON -DSPARSEDG_BUILD_STUDIO=OFF
   cmake --build "$sanitize_build" -j"$jobs"

@@ -43,7 +43,7 @@ install_missing() {
 configure_and_build() {
   export CCACHE_DIR="${CCACHE_DIR:-$HOME/.cache/ccache}"
   export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$here}"  # clones in other folders share the cache
-  cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=Release -DSPARSEDG_WERROR=ON
+  cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=Release -DSPARSEDG_WERROR=ON &&
   cmake --build "$build" -j"$jobs"
 }
 
@@ -53,12 +53,13 @@ configure_and_build_sanitized() {
   export CCACHE_DIR="${CCACHE_DIR:-$HOME/.cache/ccache}"
   export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$here}"
   cmake -S "$here" -B "$sanitize_build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" \
-    -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g" -DSPARSEDG_WERROR=ON -DSPARSEDG_SANITIZE=ON -DSPARSEDG_BUILD_STUDIO=OFF
+    -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g" -DSPARSEDG_WERROR=ON -DSPARSEDG_SANITIZE=ON -DSPARSEDG_BUILD_STUDIO=OFF &&
   cmake --build "$sanitize_build" -j"$jobs"
 }
 
 # Runs the named step, prints and records how long it took; a failing step fails the run at the
-# end, after the others have run.
+# end, after the others have run. set -e does not hold inside a step (it runs as a condition), so
+# the steps chain their commands with &&.
 step_times=()
 failed_steps=()
 timed_step() {

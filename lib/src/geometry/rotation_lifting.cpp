@@ -1,9 +1,10 @@
 #include "sparsedg/geometry/rotation_lifting.h"
 
+#include "sparsedg/geometry/element_adjacency.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <map>
 #include <queue>
 #include <utility>
 
@@ -23,18 +24,7 @@ double maxRotationAngle(const Eigen::MatrixXd& X) {
     return m;
 }
 
-RotationLifting::RotationLifting(const Triangles& faces) : neighbours_(faces.rows()) {
-    std::map<std::pair<int, int>, int> firstOwner;
-    for (int t = 0; t < faces.rows(); ++t)
-        for (int c = 0; c < 3; ++c) {
-            const auto edge = std::minmax(faces(t, c), faces(t, (c + 1) % 3));
-            auto [it, inserted] = firstOwner.emplace(edge, t);
-            if (!inserted) {
-                neighbours_[t].push_back(it->second);
-                neighbours_[it->second].push_back(t);
-            }
-        }
-}
+RotationLifting::RotationLifting(const Triangles& faces) : neighbours_(triangleAdjacency(faces)) {}
 
 int RotationLifting::liftFrame(Eigen::RowVectorXd& q, const Eigen::RowVectorXd* previous) const {
     const int n = static_cast<int>(neighbours_.size());

@@ -1,6 +1,8 @@
 // The decomposition pipeline, docs/method.md section 1: pre-process, geodesics, features, SPLOCS.
 #include "sparsedg/model/decomposition.h"
 
+#include "sparsedg/geometry/element_adjacency.h"
+
 #include <omp.h>
 
 #include <Eigen/Core>
@@ -10,6 +12,7 @@
 #include <sstream>
 
 #include "sparsedg/geometry/deformation_gradient.h"
+#include "sparsedg/geometry/element_adjacency.h"
 #include "sparsedg/core/errors.h"
 #include "sparsedg/geometry/heat_geodesics.h"
 #include "sparsedg/core/memory_estimate.h"
@@ -24,6 +27,7 @@ SplocsParams defaultSolverParams() {
     SplocsParams p;
     p.iterations = 100;
     p.tolerance = 1e-3;
+    p.constraint = WeightConstraint::Automatic;
     return p;
 }
 
@@ -33,7 +37,17 @@ SplocsParams DecompositionSettings::solverParams() const {
     const double b = method == Method::Vertex ? 3.0 : 9.0;
     if (lambdaScaling == LambdaScaling::Sqrt) p.lambda *= std::sqrt(b / 3.0);
     if (lambdaScaling == LambdaScaling::Linear) p.lambda *= b / 3.0;
+    p.connectedSupports = usesConnectedSupports();
+    if (p.constraint == WeightConstraint::Automatic)
+        p.constraint = method == Method::DeformationGradient && !solver.compat ? WeightConstraint::Signed
+                                                                                 : WeightConstraint::NonNegative;
     return p;
+}
+
+bool DecompositionSettings::usesConnectedSupports() const {
+    if (solver.compat) return false;
+    return connectedSupports == Toggle::On ||
+           (connectedSupports == Toggle::Auto && method == Method::DeformationGradient);
 }
 
 bool DecompositionSettings::usesGlobalMotion() const {
@@ -43,6 +57,8 @@ bool DecompositionSettings::usesGlobalMotion() const {
 
 void DecompositionSettings::setPaperMode() {
     globalMotion = Toggle::Off;
+    connectedSupports = Toggle::Off;
+    solver.constraint = WeightConstraint::NonNegative;
     rotationLifting = Toggle::Off;
     stretch = StretchRepresentation::Linear;
     lambdaScaling = LambdaScaling::None;
@@ -228,7 +244,10 @@ Decomposition decomposePrepared(const PreparedSequence& prepared, const Decompos
     const SplocsParams params = settings.solverParams();
     if (!X.allFinite()) throw InputError("the features contain NaN or infinite values (a degenerate frame?)");
 
-    result.solution = solveSplocs(X, b, distances, params, progress);
+    ElementAdjacency adjacency;
+    if (params.connectedSupports)
+        adjacency = vertexMode ? vertexAdjacency(result.faces, V) : triangleAdjacency(result.faces);
+    result.solution = solveSplocs(X, b, distances, params, progress, &adjacency);
     return result;
 }
 

@@ -79,6 +79,7 @@ const std::vector<ChoiceName>& choiceNames<WeightConstraint>() {
     static const std::vector<ChoiceName> names = {
         entry(WeightConstraint::NonNegative, "nonnegative", "0 ≤ w ≤ 1"),
         entry(WeightConstraint::Signed, "signed", "Signed, max |w| = 1"),
+        entry(WeightConstraint::Automatic, "auto", "Auto"),
     };
     return names;
 }
@@ -404,6 +405,11 @@ std::vector<Setting> buildSchema() {
             .help("the rigid motion global motion removes: that of the largest rigid part (dominant) or the "
                   "whole mesh's least-squares fit (whole); deformation gradients only: --align and vertex SPLOCS "
                   "always fit the whole mesh"),
+        row<&S::connectedSupports>("connectedSupports").stored("connected_supports").olderFilesMean("off")
+            .cli("--connected-supports").label("Connected supports", kBeyond)
+            .help("a component keeps only the region joined to its largest element: elements at 1% of its peak "
+                  "that no path of such elements reaches (a distant limb whose motion merely correlates) are "
+                  "set to zero (auto: on for dg, off for vertex and --compat)"),
         row<&S::rotationLifting>("rotationLifting").stored("rotation_lifting").cli("--rotation-lifting")
             .label("Rotations past 180°", kBeyond)
             .help("consistent rotation vectors for limbs that turn past half a turn (auto: when a rotation exceeds "
@@ -429,9 +435,11 @@ std::vector<Setting> buildSchema() {
         row<&S::heatTimeFactor>("heatTimeFactor").stored("heat_time_factor").cli("--heat-m", "M").above(0)
             .label("Heat time factor m", kSolver).spin(2, 0.5, 1000)
             .help("time factor m of the heat method for geodesic distances (--compat uses 10)"),
-        row<&P::constraint>("constraint").stored("constraint").flag("--signed-weights", "signed")
+        row<&P::constraint>("constraint").stored("constraint").cli("--weight-constraint")
             .label("Weights", kSolver)
-            .help("weights in [-1, 1] with max |w| = 1 (signed) instead of [0, 1] (nonnegative)"),
+            .help("weights in [-1, 1] with max |w| = 1 (signed) or in [0, 1] (nonnegative, the paper's first "
+                  "option); auto: signed for dg, whose joints bend both ways from the rest pose, nonnegative "
+                  "for vertex and --paper"),
         row<&P::componentSolver>("componentSolver").stored("component_solver").cli("--component-solver")
             .label("Component step", kSolver)
             .help("admm: the reference schedule, all ADMM steps in double precision; fast: half the steps, "

@@ -82,9 +82,15 @@ void parallelFor(int n, Body&& body) {
 
 
 SplocsSolver::SplocsSolver(const Eigen::MatrixXd& X, int b, const ElementDistances& distances, const SplocsParams& params,
-                           const ProgressCallback& progress)
+                           const ProgressCallback& progress, const ElementAdjacency* adjacency)
     : X_(X), p_(params), b_(b), n_(static_cast<int>(X.cols()) / b), f_(static_cast<int>(X.rows())), k_(params.components),
-      distances_(distances), progress_(progress), step_(params) {
+      distances_(distances), progress_(progress), adjacency_(adjacency), step_(params) {
+    if (p_.constraint == WeightConstraint::Automatic)
+        throw ParameterError("the weight constraint \"auto\" must be resolved (signed or nonnegative) before solving");
+    if (p_.connectedSupports && (!adjacency_ || static_cast<int>(adjacency_->size()) != n_))
+        throw ParameterError("connected supports need the adjacency of all " + std::to_string(n_) + " elements");
+    islands_.setConstant(p_.connectedSupports ? k_ : 0, p_.connectedSupports ? n_ : 0, false);
+    islandCentres_.assign(k_, -1);
     // One scalar scale: the population standard deviation over all entries (ddof 0).
     const double mean = X.mean();
     const double var = (X.array() - mean).square().mean();
@@ -114,7 +120,19 @@ SplocsResult SplocsSolver::run() {
         if (!std::isfinite(e) && !p_.compat)
             throw Error("the decomposition diverged (objective " + std::to_string(e) + " at iteration " +
                         std::to_string(it + 1) + ")");
-        if (p_.tolerance > 0 && std::isfinite(previous) && previous - e <= p_.tolerance * std::abs(previous)) break;
+        // New islands raise the objective once (their share of the data is given up); the
+        // components then need iterations to take it over, so that is no convergence.
+        if (islandsGrew_) previous = std::numeric_limits<double>::infinity();
+        const bool converged =
+            p_.tolerance > 0 && std::isfinite(previous) && previous - e <= p_.tolerance * std::abs(previous);
+        // Connected supports act on converged components (early ones are broad least-squares
+        // fits, connected to anything): from convergence, or half the iterations, on.
+        if (p_.connectedSupports && !islandsActive_ && (converged || it + 1 >= p_.iterations / 2)) {
+            islandsActive_ = true;
+            previous = std::numeric_limits<double>::infinity();
+            continue;
+        }
+        if (converged) break;
         previous = e;
     }
     return result();
@@ -265,6 +283,7 @@ void SplocsSolver::updateLambda() {
     for (int i = 0; i < n_; ++i)
         for (int k = 0; k < K; ++k)
             if (blockNorm(k, i) > best[k]) best[k] = blockNorm(k, i), idx[k] = i;
+    const std::vector<int> largest = idx;
     const bool guarded = !p_.compat && !step_.isReference();
     // The distance fields of all candidate centres, in parallel (cached; centres rarely move).
     std::vector<const Eigen::VectorXd*> fields(K), current(K, nullptr);
@@ -290,6 +309,55 @@ void SplocsSolver::updateLambda() {
         if (!p_.compat && best[k] > 0) centres_[k] = idx[k];
         const Eigen::VectorXd& d = *fields[k];
         for (int i = 0; i < n_; ++i) Lambda_(k, i) = p_.lambda * ramp(d(i), p_.dMin, p_.dMax);
+    }
+    if (islandsActive_) markIslands(blockNorm, best, largest);
+}
+
+// Islands of each component: elements at >= 1% of its peak magnitude that no path of such
+// elements joins to its largest element. They keep a prohibitive penalty (the component step then
+// sets them to zero) for as long as the component's centre stays where it was when they were found.
+void SplocsSolver::markIslands(const Eigen::MatrixXd& blockNorm, const std::vector<double>& best,
+                               const std::vector<int>& /*largest*/) {
+    constexpr double kFraction = 0.01;
+    const double penalty = 1e6 * std::max(1.0, p_.lambda);
+    islandsGrew_ = false;
+    std::vector<int> region(n_);
+    std::vector<int> queue;
+    for (int k = 0; k < k_; ++k) {
+        if (islandCentres_[k] != centres_[k]) {
+            islands_.row(k).setConstant(false);
+            islandCentres_[k] = centres_[k];
+        }
+        if (best[k] > 0) {
+            // Connected regions of elements at >= 1% of the peak; the one with the largest sum
+            // of magnitudes is the component, the others are islands.
+            const double threshold = kFraction * kFraction * best[k];  // blockNorm holds squared norms
+            std::fill(region.begin(), region.end(), -1);
+            std::vector<double> mass;
+            for (int start = 0; start < n_; ++start) {
+                if (region[start] >= 0 || blockNorm(k, start) < threshold) continue;
+                const int r = static_cast<int>(mass.size());
+                mass.push_back(0.0);
+                queue.assign(1, start);
+                region[start] = r;
+                for (size_t head = 0; head < queue.size(); ++head) {
+                    mass[r] += std::sqrt(blockNorm(k, queue[head]));
+                    for (int j : (*adjacency_)[queue[head]])
+                        if (region[j] < 0 && blockNorm(k, j) >= threshold) {
+                            region[j] = r;
+                            queue.push_back(j);
+                        }
+                }
+            }
+            const int main = static_cast<int>(std::max_element(mass.begin(), mass.end()) - mass.begin());
+            for (int i = 0; i < n_; ++i)
+                if (region[i] >= 0 && region[i] != main && !islands_(k, i)) {
+                    islands_(k, i) = true;
+                    islandsGrew_ = true;
+                }
+        }
+        for (int i = 0; i < n_; ++i)
+            if (islands_(k, i)) Lambda_(k, i) = penalty;
     }
 }
 
@@ -323,14 +391,15 @@ double SplocsSolver::objective() const {
 
 
 SplocsResult solveSplocs(const Eigen::MatrixXd& X, int blockSize, const ElementDistances& distances,
-                         const SplocsParams& params, const ProgressCallback& progress) {
+                         const SplocsParams& params, const ProgressCallback& progress,
+                         const ElementAdjacency* adjacency) {
     if (blockSize < 1 || X.cols() % blockSize != 0)
         throw ParameterError("the data matrix has " + std::to_string(X.cols()) + " columns, not a multiple of the block size " +
                              std::to_string(blockSize));
     if (X.rows() < 1) throw ParameterError("the data matrix has no frames");
     if (!X.allFinite()) throw InputError("the data matrix contains NaN or infinite values");
     validate(params, static_cast<int>(X.cols() / blockSize));
-    SplocsSolver solver(X, blockSize, distances, params, progress);
+    SplocsSolver solver(X, blockSize, distances, params, progress, adjacency);
     return solver.run();
 }
 

@@ -10,6 +10,8 @@ namespace sdg {
 using Positions = Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>;
 // M x 3 triangle vertex indices (0-based), one row per triangle, counter-clockwise.
 using Triangles = Eigen::Matrix<int, Eigen::Dynamic, 3, Eigen::RowMajor>;
+// Per element (triangle or vertex), the indices of the elements it touches (geometry/element_adjacency.h).
+using ElementAdjacency = std::vector<std::vector<int>>;
 
 struct TriangleMesh {
     Positions vertices;

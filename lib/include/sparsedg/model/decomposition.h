@@ -55,6 +55,9 @@ struct DecompositionSettings {
     // motion leaves the trunk still and the limbs local. Deformation gradients only: `align` and
     // vertex SPLOCS (whose displacements are not rotation-invariant) use whole-mesh Kabsch.
     RigidMotionFit globalMotionFit = RigidMotionFit::DominantPart;
+    // A component keeps only the region joined to its largest element (SplocsParams::
+    // connectedSupports). Auto = on for deformation gradients, off for vertices and compat mode.
+    Toggle connectedSupports = Toggle::Auto;
     // Consistent rotation vectors over triangles and time. Auto = when a rotation exceeds 0.9 pi.
     Toggle rotationLifting = Toggle::Auto;
     StretchRepresentation stretch = StretchRepresentation::Log;
@@ -62,7 +65,9 @@ struct DecompositionSettings {
     LambdaScaling lambdaScaling = LambdaScaling::Linear;
 
     bool usesGlobalMotion() const;
-    // What the solver receives: `solver` with lambda scaled per block (lambdaScaling).
+    bool usesConnectedSupports() const;
+    // What the solver receives: `solver` with lambda scaled per block (lambdaScaling) and
+    // connectedSupports resolved (usesConnectedSupports; solver.connectedSupports is not read).
     SplocsParams solverParams() const;
     // The paper's (and reference's) exact choices for every option above, and its schedule
     // (10 outer iterations, no tolerance).

@@ -5,6 +5,7 @@
 #include <functional>
 #include <vector>
 
+#include "sparsedg/core/mesh.h"
 #include "sparsedg/core/progress.h"
 
 namespace sdg {
@@ -12,6 +13,10 @@ namespace sdg {
 enum class WeightConstraint {
     NonNegative,  // 0 <= W <= 1, max_t W_tk = 1 (paper eq. 18, first option; the reference's default)
     Signed,       // max_t |W_tk| = 1
+    // The decomposition's default: Signed for deformation gradients, NonNegative for vertex
+    // SPLOCS and the paper's mode (DecompositionSettings::solverParams resolves it; the solver
+    // itself takes only the two above).
+    Automatic,
 };
 
 // How the component (C) sub-problem is solved each outer iteration.
@@ -34,6 +39,11 @@ struct SplocsParams {
     WeightConstraint constraint = WeightConstraint::NonNegative;
     bool compat = false;           // reproduce the reference implementation step by step (its defects included)
     ComponentSolver componentSolver = ComponentSolver::Automatic;
+    // Connected supports (beyond the paper; needs the element adjacency): an element where a
+    // component reaches 1% of its peak but that no path of such elements joins to the component's
+    // largest element is an island, penalised prohibitively from then on (while the centre stays),
+    // so a component cannot take up a distant region whose motion merely correlates with its own.
+    bool connectedSupports = false;
 };
 
 // True when the component step runs the reference schedule (Admm, or Automatic in compat mode).
@@ -57,7 +67,9 @@ struct SplocsResult {
 
 // X: F x (blockSize * elements), row = frame. Progress: stage "init" per component, stage
 // "iteration" per outer iteration with the objective. Throws Cancelled if the callback says stop.
+// `adjacency` (which elements touch) is needed by params.connectedSupports only.
 SplocsResult solveSplocs(const Eigen::MatrixXd& X, int blockSize, const ElementDistances& distances,
-                         const SplocsParams& params, const ProgressCallback& progress = {});
+                         const SplocsParams& params, const ProgressCallback& progress = {},
+                         const ElementAdjacency* adjacency = nullptr);
 
 }  // namespace sdg

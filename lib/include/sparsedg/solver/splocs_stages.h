@@ -20,8 +20,9 @@ namespace sdg {
 class SplocsSolver {
 public:
     // X and distances must outlive the solver (it keeps references; copies share them).
+    // `adjacency` (needed by params.connectedSupports only) must outlive the solver too.
     SplocsSolver(const Eigen::MatrixXd& X, int blockSize, const ElementDistances& distances, const SplocsParams& params,
-                 const ProgressCallback& progress = {});
+                 const ProgressCallback& progress = {}, const ElementAdjacency* adjacency = nullptr);
 
     // The whole schedule: initialise, then outer iterations (weights, Lambda, components).
     SplocsResult run();
@@ -29,7 +30,7 @@ public:
     // Stages.
     void initialise();        // greedy initialisation; also updates the products
     void updateWeights();     // one Gauss-Seidel pass over the weight columns (needs current products)
-    void updateLambda();      // per-element penalties from each component's current centre
+    void updateLambda();      // per-element penalties from each component's current centre (and islands)
     void updateComponents();  // the C sub-problem (ADMM or Fast), then the products
     void updateProducts();    // s X C^T and C C^T for the current C
     double objective() const; // ||sX - WC||^2 + sum Lambda ||c|| (needs current products)
@@ -51,6 +52,8 @@ public:
     int componentCount() const { return k_; }
 
 private:
+    void markIslands(const Eigen::MatrixXd& blockNorm, const std::vector<double>& best, const std::vector<int>& largest);
+
     const Eigen::MatrixXd& X_;  // unscaled
     SplocsParams p_;
     int b_, n_, f_, k_;
@@ -64,6 +67,13 @@ private:
     Eigen::MatrixXd gramC_;  // C C^T, K x K
     Eigen::RowVectorXd wtR_;  // initialisation: w^T R for the current component
     std::vector<int> centres_;
+    // Connected supports: per component (row), the elements found to be islands, and the centre
+    // they were found for (a moved centre starts afresh).
+    const ElementAdjacency* adjacency_ = nullptr;
+    Eigen::Array<bool, Eigen::Dynamic, Eigen::Dynamic> islands_;
+    std::vector<int> islandCentres_;
+    bool islandsActive_ = false;  // islands are looked for (from convergence on, see run())
+    bool islandsGrew_ = false;    // the last updateLambda found new islands
     std::vector<double> objectives_;
     int iterationsRun_ = 0;
     ComponentStep step_;

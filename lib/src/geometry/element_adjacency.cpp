@@ -1,0 +1,39 @@
+#include "sparsedg/geometry/element_adjacency.h"
+
+#include <algorithm>
+#include <map>
+#include <utility>
+
+namespace sdg {
+
+ElementAdjacency triangleAdjacency(const Triangles& faces) {
+    ElementAdjacency neighbours(static_cast<size_t>(faces.rows()));
+    std::map<std::pair<int, int>, int> firstOwner;
+    for (int t = 0; t < faces.rows(); ++t)
+        for (int c = 0; c < 3; ++c) {
+            const auto edge = std::minmax(faces(t, c), faces(t, (c + 1) % 3));
+            auto [it, inserted] = firstOwner.emplace(edge, t);
+            if (!inserted) {
+                neighbours[static_cast<size_t>(t)].push_back(it->second);
+                neighbours[static_cast<size_t>(it->second)].push_back(t);
+            }
+        }
+    return neighbours;
+}
+
+ElementAdjacency vertexAdjacency(const Triangles& faces, int vertexCount) {
+    ElementAdjacency neighbours(static_cast<size_t>(vertexCount));
+    for (int t = 0; t < faces.rows(); ++t)
+        for (int c = 0; c < 3; ++c) {
+            const int a = faces(t, c), b = faces(t, (c + 1) % 3);
+            neighbours[static_cast<size_t>(a)].push_back(b);
+            neighbours[static_cast<size_t>(b)].push_back(a);
+        }
+    for (std::vector<int>& n : neighbours) {
+        std::sort(n.begin(), n.end());
+        n.erase(std::unique(n.begin(), n.end()), n.end());
+    }
+    return neighbours;
+}
+
+}  // namespace sdg

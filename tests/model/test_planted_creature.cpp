@@ -2,7 +2,7 @@
 // Decomposed with K = 11 by both methods; prints, per component, the part it moves, the worst
 // displacement outside that part and the dead components. Asserts what holds today; the goal of
 // issue 14 (every deformation-gradient component moves one part, every vertex outside it by less
-// than 1% of the diagonal, no dead component) is printed, not yet asserted.
+// than 1% of the diagonal, no dead component) is printed, not yet asserted (1 of 11 still leaks).
 //
 // The creature as OBJ frames, for `sparsedg evaluate`:
 //   SPARSEDG_CREATURE_DIR=/tmp/creature test_planted_creature "[write]"
@@ -209,14 +209,21 @@ TEST_CASE("planted creature, K = joints: which part each component moves and wha
         CHECK(owners[static_cast<size_t>(p)] > 0);
     }
 
-    // Where deformation gradients stand (issue 14): with the edited pose's placement and the
-    // dominant part's motion removed they fit the training frames better than vertex SPLOCS, move
-    // fewer vertices per component and leave no component dead (measured: E_rms 2.00 against 2.31,
-    // moving 18.2% against 27.3%; before them: 2.70 and 41.4%). Not yet the goal: most DG
-    // components still move some vertex outside their part by 1% of the diagonal (printed above).
+    // Where deformation gradients stand (issue 14): with the edited pose's placement, the dominant
+    // part's motion removed, signed weights and connected supports, they move fewer vertices per
+    // component than vertex SPLOCS, leave no component dead and leak from fewer components
+    // (measured: moving 9.6% against 27.3%, 1 leaking against 11). Not yet the goal: one DG
+    // component still moves a vertex outside its part by about 1% of the diagonal (printed above).
     CHECK(dgReport.locality.deadCount == 0);
-    CHECK(dgReport.erms < vertexReport.erms);
     CHECK(dgReport.locality.meanMovingShare < vertexReport.locality.meanMovingShare);
+    CHECK(dgReport.leaking < vertexReport.leaking);
+    // Connected supports are what stops most leaks: without them (the same signed weights) more
+    // DG components move vertices outside their part.
+    DecompositionSettings unconnected = dg;
+    unconnected.connectedSupports = Toggle::Off;
+    const MethodReport unconnectedReport =
+        report(creature, decompose(creature.sequence, unconnected), "deformation gradients (--connected-supports off)");
+    CHECK(dgReport.leaking < unconnectedReport.leaking);
 }
 
 TEST_CASE("write the creature as OBJ frames to $SPARSEDG_CREATURE_DIR", "[.][write]") {

@@ -59,9 +59,8 @@ public slots:
     void exportGltf(const QString& path, studio::GltfContent content);
 
 public:
-    // Named poses (weights for the result's components) as morph targets, in the background: the
-    // entry point for the pose library's export (File > Export as glTF > Pose Library, once the
-    // studio has a pose library).
+    // Named poses (weights for the result's components) as morph targets, in the background
+    // (File > Export as glTF > Pose Library).
     void exportGltfPoses(const QString& path, std::vector<std::pair<std::string, Eigen::VectorXd>> poses);
     // Synchronous: every pose of the library as folder/<name>.obj (sdg::exportPoseLibrary);
     // returns the number of files written, -1 on failure (reported).

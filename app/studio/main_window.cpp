@@ -238,11 +238,18 @@ void MainWindow::createActions() {
         const QString path = askGltfPath(tr("Export the reconstructed animation as glTF"), QStringLiteral("animation"));
         if (!path.isEmpty()) exportGltf(path, GltfContent::Animation);
     });
-    // The pose library's export: FileController::exportGltfPoses takes named poses; this entry
-    // stays disabled until the studio has a pose library to give it.
+    // The pose library's saved poses, one named morph target each (enabled when there are some).
     exportGltfPosesAction_ = new QAction(tr("&Pose Library..."), this);
-    exportGltfPosesAction_->setToolTip(tr("Named poses as morph targets (needs a pose library)"));
+    exportGltfPosesAction_->setToolTip(tr("The pose library's poses as named morph targets"));
     exportGltfPosesAction_->setEnabled(false);
+    connect(exportGltfPosesAction_, &QAction::triggered, this, [this, askGltfPath]() {
+        if (!document_->hasResult() || document_->poseLibrary().empty()) return;
+        const QString path = askGltfPath(tr("Export the pose library as glTF morph targets"), QStringLiteral("poses"));
+        if (path.isEmpty()) return;
+        std::vector<std::pair<std::string, Eigen::VectorXd>> poses;
+        for (const sdg::NamedPose& pose : document_->poseLibrary().poses()) poses.emplace_back(pose.name, pose.weights);
+        files_->exportGltfPoses(path, std::move(poses));
+    });
     quitAction_ = new QAction(tr("&Quit"), this);
     quitAction_->setShortcut(QKeySequence::Quit);
     quitAction_->setMenuRole(QAction::QuitRole);
@@ -386,6 +393,7 @@ void MainWindow::connectDocument() {
         timelineDock_->setEditedWeights(document_->weights());
     });
     connect(document_, &Document::handlesChanged, this, &MainWindow::updateActions);
+    connect(document_, &Document::poseLibraryChanged, this, &MainWindow::updateActions);
     connect(document_, &Document::stateChanged, this, [this]() {
         updateStatus();
         updateActions();
@@ -753,6 +761,7 @@ void MainWindow::updateActions() {
     exportAnimationAction_->setEnabled(result);
     exportGltfComponentsAction_->setEnabled(result);
     exportGltfAnimationAction_->setEnabled(result);
+    exportGltfPosesAction_->setEnabled(result && !document_->poseLibrary().empty());
     resetWeightsAction_->setEnabled(result);
     weightsFromFrameAction_->setEnabled(result);
     addSequenceAction_->setEnabled(sequence);

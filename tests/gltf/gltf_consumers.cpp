@@ -68,11 +68,11 @@ struct Exports {
         };
         const std::string dg = dir.file("dg.h5"), vertex = dir.file("vertex.h5");
         const std::string dgSigned = dir.file("dg-signed.h5"), vertexSigned = dir.file("vertex-signed.h5");
-        run("decompose " + shellQuoted(frames) + " -o " + shellQuoted(dg) + " -K 4 --iterations 15 -q");
+        run("decompose " + shellQuoted(frames) + " -o " + shellQuoted(dg) + " -K 4 --iterations 15 --weight-constraint nonnegative -q");
         run("decompose " + shellQuoted(frames) + " -o " + shellQuoted(vertex) + " --method vertex --align -K 4 --iterations 15 -q");
-        run("decompose " + shellQuoted(frames) + " -o " + shellQuoted(dgSigned) + " -K 4 --iterations 15 --signed-weights -q");
+        run("decompose " + shellQuoted(frames) + " -o " + shellQuoted(dgSigned) + " -K 4 --iterations 15 --weight-constraint signed -q");
         run("decompose " + shellQuoted(frames) + " -o " + shellQuoted(vertexSigned) +
-            " --method vertex --align -K 4 --iterations 15 --signed-weights -q");
+            " --method vertex --align -K 4 --iterations 15 --weight-constraint signed -q");
         const auto exportAs = [&](const std::string& label, const std::string& result, const std::string& name, bool components) {
             const std::string path = dir.file(name);
             run("export " + shellQuoted(result) + " -o " + shellQuoted(path) + (components ? " --components" : " --animation") +

@@ -21,7 +21,7 @@ struct ExportedGltf {
 // Once per process: an articulated tube that also moves rigidly (so that global motion and
 // --align store frame motions), decomposed with both methods, and exported to .glb and .gltf in
 // both modes (a frame rate of kTestFramesPerSecond); and decomposed with both methods and signed
-// weights (--signed-weights), exported --components. Fails the test when a command fails.
+// weights (--weight-constraint signed), exported --components. Fails the test when a command fails.
 const std::vector<ExportedGltf>& exportedGltfFiles();
 inline constexpr int kTestFramesPerSecond = 24;
 

@@ -709,7 +709,11 @@ private slots:
             QSignalSpy exported(window.get(), &MainWindow::gltfExported);
             window->exportGltf(dir.filePath(QStringLiteral("studio-") + QLatin1String(c.name)), c.content);
             QVERIFY(exported.wait(kLong));
-            QCOMPARE(exported.last().value(1).toInt(), c.content == GltfContent::Components ? 4 : 40);
+            // Components: K targets and one more per component whose weights go below 0 (its negation).
+            const Eigen::MatrixXd& W = window->document()->result()->decomposition->solution.weights;
+            int negative = 0;
+            for (Eigen::Index k = 0; k < W.cols(); ++k) negative += W.col(k).minCoeff() < 0;
+            QCOMPARE(exported.last().value(1).toInt(), c.content == GltfContent::Components ? 4 + negative : 40);
             QCOMPARE(exported.last().value(2).toBool(), c.content == GltfContent::Animation);
             QProcess cli;
             cli.start(QStringLiteral(SPARSEDG_CLI), {QStringLiteral("export"), result, QStringLiteral("-o"),
@@ -1304,6 +1308,8 @@ private slots:
             window->undoAction()->trigger();  // the drag (the pins stay)
             from = shownVertexPixel(*window, best);
         }
+    }
+
     // The pose library dock: save, replace, rename, apply, delete, export all; the library reaches
     // the result file only when the result is saved, and comes back when it is reopened.
     void poseLibrarySavedWithResult() {

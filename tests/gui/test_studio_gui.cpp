@@ -443,7 +443,16 @@ private slots:
         auto window = decomposedExample(4, 3);
         QVERIFY(window);
         const ResultBundle& result = *window->document()->result();
-        const int k = largestSupport(result);
+        // The component with the most elements between 1/1000 and 1/20 of its peak: what the
+        // linear scale shows as grey and the log scale must show.
+        const auto smallCount = [&](int c) {
+            const Eigen::VectorXd& m = result.magnitudes[static_cast<size_t>(c)];
+            const double p = result.peakMagnitude[static_cast<size_t>(c)];
+            return static_cast<int>((m.array() >= 1e-3 * p && m.array() < 0.05 * p).count());
+        };
+        int k = 0;
+        for (int c = 1; c < result.componentCount(); ++c)
+            if (smallCount(c) > smallCount(k)) k = c;
         window->componentDock()->selectComponent(k);
         window->setViewMode(ViewMode::Component);
         VtkViewWidget* view = window->view();

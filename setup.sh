@@ -62,12 +62,12 @@ configure_and_build() {
 }
 
 # The core library, the CLI and their tests (no studio) with ASan + UBSan; any report fails the run.
-# -O1 -g without NDEBUG: assertions (Eigen's index checks too) stay on, stacks have lines.
+# -O1 -g1 without NDEBUG: assertions (Eigen's index checks too) stay on, stacks have lines (-g1: line tables, a faster compile than -g).
 configure_and_build_sanitized() {
   export CCACHE_DIR="${CCACHE_DIR:-$HOME/.cache/ccache}"
   export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$here}"
-  cmake -S "$here" -B "$sanitize_build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" \
-    -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g" -DSPARSEDG_WERROR=ON -DSPARSEDG_SANITIZE=ON -DSPARSEDG_BUILD_STUDIO=OFF &&
+  cmake -S "$here" -B "$sanitize_build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" \
+    -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g1" -DSPARSEDG_WERROR=ON -DSPARSEDG_SANITIZE=ON -DSPARSEDG_BUILD_STUDIO=OFF &&
   cmake --build "$sanitize_build" -j"$jobs"
 }
 

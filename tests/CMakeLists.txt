@@ -16,8 +16,19 @@ target_compile_definitions(sparsedg_test_support PRIVATE
   SPARSEDG_CLI="$<TARGET_FILE:sparsedg_cli>")
 add_dependencies(sparsedg_test_support sparsedg_cli)
 
+# The sanitizer build (SPARSEDG_SANITIZE, `./setup.sh test`'s third step) holds the tests of the
+# layers that read input and run the kernels (core, io, geometry, solver, and the CLI, whose tests
+# run the sanitized command on whole decompositions), plus the settings table and the pose library:
+# compiling every test at -O1 with ASan costs more of CI's 30 minutes than it finds.
 set(TEST_SOURCES)
-foreach(layer core io geometry solver model evaluation cli)
+if(SPARSEDG_SANITIZE)
+  set(test_layers core io geometry solver cli)
+  list(APPEND TEST_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/model/test_settings_schema.cpp
+                           ${CMAKE_CURRENT_SOURCE_DIR}/model/test_pose_library.cpp)
+else()
+  set(test_layers core io geometry solver model evaluation cli)
+endif()
+foreach(layer ${test_layers})
   file(GLOB layer_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/test_*.cpp)
   list(APPEND TEST_SOURCES ${layer_sources})
 endforeach()
@@ -49,8 +60,11 @@ if(SPARSEDG_BUILD_STUDIO)
   add_subdirectory(gui)
 endif()
 
-# Import of Blender-made FBX, glTF and Collada files, checked against Blender's own frames.
-add_subdirectory(blender)
+# Import of Blender-made FBX, glTF and Collada files, checked against Blender's own frames
+# (not in the sanitizer build, which runs the fast label only).
+if(NOT SPARSEDG_SANITIZE)
+  add_subdirectory(blender)
+endif()
 
 # Packaging: validators, install + find_package consumer, the .deb (scripts in tests/packaging).
 add_test(NAME "packaging: desktop file, metainfo and icons validate"
@@ -65,6 +79,7 @@ set_tests_properties("packaging: install and find_package(SparseDG) from a consu
 
 # glTF export (lib/gltf) and its consumers: the Khronos validator (tests/gltf/validator, installed
 # by ./setup.sh with npm ci) and Blender (one at a time: RESOURCE_LOCK blender).
+if(NOT SPARSEDG_SANITIZE)  # unlabelled: the sanitizer build runs the fast label only
 find_package(TinyGLTF 2.7 REQUIRED CONFIG)
 add_library(sparsedg_gltf_test_support STATIC gltf/gltf_consumers.cpp)
 target_link_libraries(sparsedg_gltf_test_support PUBLIC sparsedg_test_support PRIVATE sparsedg_warnings)
@@ -81,3 +96,4 @@ foreach(src ${GLTF_TEST_SOURCES})
   endif()
   catch_discover_tests(${name} TEST_PREFIX "${name}: " PROPERTIES TIMEOUT 600 ${lock})
 endforeach()
+endif()

@@ -22,6 +22,7 @@
 #include "sparsedg/io/importer.h"
 #include "sparsedg/model/decomposition.h"
 #include "sparsedg/geometry/deformation_gradient.h"
+#include "sparsedg/geometry/element_adjacency.h"
 #include "sparsedg/core/errors.h"
 #include "sparsedg/geometry/heat_geodesics.h"
 #include "sparsedg/model/pose_model.h"
@@ -522,13 +523,17 @@ void runCase(const Case& c, int repeats, int decomposeRepeats) {
             return vertexMode ? vg->distancesFrom(i) : tg->distancesFrom(i);
         };
         const SplocsParams params = solverParams(s);
+        // Connected supports (the dg default) walk the element adjacency, as decompose builds it.
+        const ElementAdjacency adjacency = !params.connectedSupports ? ElementAdjacency()
+                                           : vertexMode ? vertexAdjacency(prepared.faces, static_cast<int>(reference.rows()))
+                                                        : triangleAdjacency(prepared.faces);
         std::unique_ptr<SplocsSolver> state;
         {
             RowInfo r = info;
             r.stage = "init";
             r.notes = "greedy, K components (first repeat also solves the geodesics)";
             printRow(r, measure(repeats, [&](int) {
-                         state = std::make_unique<SplocsSolver>(X, b, distances, params);
+                         state = std::make_unique<SplocsSolver>(X, b, distances, params, ProgressCallback(), &adjacency);
                          state->initialise();
                      }));
         }

@@ -407,9 +407,9 @@ std::vector<Setting> buildSchema() {
                   "always fit the whole mesh"),
         row<&S::connectedSupports>("connectedSupports").stored("connected_supports").olderFilesMean("off")
             .cli("--connected-supports").label("Connected supports", kBeyond)
-            .help("a component keeps only the region joined to its largest element: elements at 1% of its peak "
-                  "that no path of such elements reaches (a distant limb whose motion merely correlates) are "
-                  "set to zero (auto: on for dg, off for vertex and --compat)"),
+            .help("a converged component keeps only its heaviest connected region of elements at 1% of its "
+                  "peak; its other regions (a distant limb whose motion merely correlates) are set to zero "
+                  "(auto: on for dg, off for vertex and --compat)"),
         row<&S::rotationLifting>("rotationLifting").stored("rotation_lifting").cli("--rotation-lifting")
             .label("Rotations past 180°", kBeyond)
             .help("consistent rotation vectors for limbs that turn past half a turn (auto: when a rotation exceeds "

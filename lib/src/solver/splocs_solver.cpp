@@ -283,7 +283,6 @@ void SplocsSolver::updateLambda() {
     for (int i = 0; i < n_; ++i)
         for (int k = 0; k < K; ++k)
             if (blockNorm(k, i) > best[k]) best[k] = blockNorm(k, i), idx[k] = i;
-    const std::vector<int> largest = idx;
     const bool guarded = !p_.compat && !step_.isReference();
     // The distance fields of all candidate centres, in parallel (cached; centres rarely move).
     std::vector<const Eigen::VectorXd*> fields(K), current(K, nullptr);
@@ -310,14 +309,13 @@ void SplocsSolver::updateLambda() {
         const Eigen::VectorXd& d = *fields[k];
         for (int i = 0; i < n_; ++i) Lambda_(k, i) = p_.lambda * ramp(d(i), p_.dMin, p_.dMax);
     }
-    if (islandsActive_) markIslands(blockNorm, best, largest);
+    if (islandsActive_) markIslands(blockNorm, best);
 }
 
-// Islands of each component: elements at >= 1% of its peak magnitude that no path of such
-// elements joins to its largest element. They keep a prohibitive penalty (the component step then
+// Islands of each component: elements at >= 1% of its peak magnitude outside the connected region
+// of such elements with the largest sum of magnitudes. They keep a prohibitive penalty (the component step then
 // sets them to zero) for as long as the component's centre stays where it was when they were found.
-void SplocsSolver::markIslands(const Eigen::MatrixXd& blockNorm, const std::vector<double>& best,
-                               const std::vector<int>& /*largest*/) {
+void SplocsSolver::markIslands(const Eigen::MatrixXd& blockNorm, const std::vector<double>& best) {
     constexpr double kFraction = 0.01;
     const double penalty = 1e6 * std::max(1.0, p_.lambda);
     islandsGrew_ = false;

@@ -56,7 +56,7 @@ struct DecompositionSettings {
     // motion leaves the trunk still and the limbs local. Deformation gradients only: `align` and
     // vertex SPLOCS (whose displacements are not rotation-invariant) use whole-mesh Kabsch.
     RigidMotionFit globalMotionFit = RigidMotionFit::DominantPart;
-    // A component keeps only the region joined to its largest element (SplocsParams::
+    // A component keeps only its heaviest connected region (SplocsParams::
     // connectedSupports). Auto = on for deformation gradients, off for vertices and compat mode.
     Toggle connectedSupports = Toggle::Auto;
     // Consistent rotation vectors over triangles and time. Auto = when a rotation exceeds 0.9 pi.

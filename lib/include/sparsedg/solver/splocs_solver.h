@@ -39,9 +39,10 @@ struct SplocsParams {
     WeightConstraint constraint = WeightConstraint::NonNegative;
     bool compat = false;           // reproduce the reference implementation step by step (its defects included)
     ComponentSolver componentSolver = ComponentSolver::Automatic;
-    // Connected supports (beyond the paper; needs the element adjacency): an element where a
-    // component reaches 1% of its peak but that no path of such elements joins to the component's
-    // largest element is an island, penalised prohibitively from then on (while the centre stays),
+    // Connected supports (beyond the paper; needs the element adjacency): once the components have
+    // converged, an element where a component reaches 1% of its peak but outside the heaviest
+    // connected region of such elements is an island, penalised prohibitively from then on (while
+    // the centre stays),
     // so a component cannot take up a distant region whose motion merely correlates with its own.
     bool connectedSupports = false;
 };

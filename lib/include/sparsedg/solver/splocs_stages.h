@@ -52,7 +52,7 @@ public:
     int componentCount() const { return k_; }
 
 private:
-    void markIslands(const Eigen::MatrixXd& blockNorm, const std::vector<double>& best, const std::vector<int>& largest);
+    void markIslands(const Eigen::MatrixXd& blockNorm, const std::vector<double>& best);
 
     const Eigen::MatrixXd& X_;  // unscaled
     SplocsParams p_;

@@ -14,6 +14,18 @@ namespace sdg::cli {
 
 namespace {
 
+// A CSV field as RFC 4180 writes it: in double quotes, inner quotes doubled, when it holds a
+// comma, a quote or a line break (a sequence named after its folder may).
+std::string csvField(const std::string& text) {
+    if (text.find_first_of(",\"\r\n") == std::string::npos) return text;
+    std::string quoted = "\"";
+    for (char c : text) {
+        if (c == '"') quoted += '"';
+        quoted += c;
+    }
+    return quoted + '"';
+}
+
 const char* kHelp =
     "usage: sparsedg evaluate INPUT [INPUT...] [options]\n"
     "\n"
@@ -127,7 +139,7 @@ int runEvaluate(int argc, char** argv) {
                         e.stedSpatial, e.stedTemporal, e.frames);
             std::snprintf(line, sizeof line, "%s,%d,%.10g,%.10g,%.10g,%.10g,%.10g,,,,,,", methodName(r.method), r.components,
                           e.erms, e.kg, e.sted, e.stedSpatial, e.stedTemporal);
-            csv << line << e.name << ',' << e.frames << '\n';
+            csv << line << csvField(e.name) << ',' << e.frames << '\n';
         }
         std::fflush(stdout);
     });

@@ -26,16 +26,34 @@ void copyExampleFrames(const std::string& folder, int first, int count) {
     }
 }
 
+// RFC 4180: fields in double quotes may hold commas, doubled quotes and line breaks.
 std::vector<std::vector<std::string>> csvRows(const std::string& text) {
-    std::vector<std::vector<std::string>> rows;
-    std::istringstream lines(text);
-    for (std::string line; std::getline(lines, line);) {
-        std::vector<std::string> cells;
-        std::istringstream fields(line);
-        for (std::string cell; std::getline(fields, cell, ',');) cells.push_back(cell);
-        if (!line.empty() && line.back() == ',') cells.push_back("");
-        rows.push_back(cells);
+    std::vector<std::vector<std::string>> rows(1);
+    std::string cell;
+    bool inQuotes = false, rowOpen = false;
+    for (size_t i = 0; i < text.size(); ++i) {
+        const char c = text[i];
+        rowOpen = true;
+        if (inQuotes) {
+            if (c != '"') cell += c;
+            else if (i + 1 < text.size() && text[i + 1] == '"') cell += text[++i];
+            else inQuotes = false;
+        } else if (c == '"') {
+            inQuotes = true;
+        } else if (c == ',') {
+            rows.back().push_back(cell);
+            cell.clear();
+        } else if (c == '\n') {
+            rows.back().push_back(cell);
+            cell.clear();
+            rows.emplace_back();
+            rowOpen = false;
+        } else {
+            cell += c;
+        }
     }
+    if (rowOpen) rows.back().push_back(cell);
+    else rows.pop_back();
     return rows;
 }
 
@@ -82,6 +100,25 @@ TEST_CASE("cli: decompose and evaluate two folders as one training set", "[cli][
     // The pooled STED_t is the frame-weighted mean of the two.
     const double pooled = std::stod(rows[1][6]), walkT = std::stod(rows[2][6]), runT = std::stod(rows[3][6]);
     CHECK(pooled == Approx((4 * walkT + 3 * runT) / 7).epsilon(1e-8));
+}
+
+TEST_CASE("cli: evaluate's CSV quotes a sequence name that holds a comma or a quote", "[cli][sequences]") {
+    test::TempDir dir;
+    const std::string walk = dir.file("walk, slow"), run = dir.file("run \"fast\"");
+    copyExampleFrames(walk, 0, 4);
+    copyExampleFrames(run, 200, 4);
+    const std::string csv = dir.file("table.csv");
+    std::string out;
+    REQUIRE(test::runCli("evaluate " + quoted(walk) + " " + quoted(run) +
+                             " --train-every 2 -K 2 --iterations 2 --method dg -q --csv " + quoted(csv),
+                         &out) == 0);
+    const std::string text = test::readText(csv);
+    CHECK_THAT(text, Catch::Contains(",\"walk, slow\",2\n") && Catch::Contains(",\"run \"\"fast\"\"\",2\n"));
+    const auto rows = csvRows(text);
+    REQUIRE(rows.size() == 4);
+    for (const auto& row : rows) CHECK(row.size() == 14);  // no name splits a row
+    CHECK(rows[2][12] == "walk, slow");
+    CHECK(rows[3][12] == "run \"fast\"");
 }
 
 TEST_CASE("cli: a second input with another mesh is an error naming it", "[cli][sequences]") {

@@ -51,7 +51,9 @@ TEST_CASE("anchor weights: 1 where a vertex's triangles are undeformed, small wh
     const TriangleMesh bar = test::box(3, 0.3, 0.3, 30, 3, 3);
     const Positions bent = bentBar(bar.vertices, 1.0);
     const Features q = DeformationGradients(bar.vertices, bar.faces).features(bent, StretchRepresentation::Log);
-    const Eigen::VectorXd a = anchorWeights(q, bar.faces, static_cast<int>(bar.vertices.rows()));
+    int count = 0;
+    const std::vector<int> labels = vertexComponents(bar.faces, static_cast<int>(bar.vertices.rows()), &count);
+    const Eigen::VectorXd a = anchorWeights(q, bar.faces, labels, count);
     for (Eigen::Index v = 0; v < bar.vertices.rows(); ++v) {
         if (bar.vertices(v, 0) < 1.8) CHECK(a(v) == 1.0);
         if (bar.vertices(v, 0) > 2.2) CHECK(a(v) < 1e-3);  // rotated by 1 rad: |q|^2 / sigma^2 ~ 1e4
@@ -91,4 +93,51 @@ TEST_CASE("bending one end of a bar leaves the rest of it in place", "[placement
     CHECK(shapeError < 1e-3 * diag);  // and the pose is the bent bar itself
     // The weights at 0 give the reference exactly.
     CHECK((model.pose(Eigen::VectorXd::Zero(1)) - bar.vertices).cwiseAbs().maxCoeff() < 1e-9 * diag);
+}
+
+TEST_CASE("bending a band across a bar keeps the heavier undeformed side in place", "[placement]") {
+    // The component bends only the band 0.9 < x < 1.2 and leaves both sides undeformed (q = 0), as
+    // a component that takes a joint's rotation and not the limb beyond it does: the sides move
+    // apart, so one of them has to move; it should be the lighter (left) one, not both.
+    const TriangleMesh bar = test::box(3, 0.3, 0.3, 30, 3, 3);
+    Positions bandBent = bar.vertices;
+    for (Eigen::Index v = 0; v < bar.vertices.rows(); ++v) {
+        const double t = std::clamp((bar.vertices(v, 0) - 0.9) / 0.3, 0.0, 1.0);
+        const Eigen::AngleAxisd r(0.6 * t, Eigen::Vector3d::UnitY());
+        const Eigen::Vector3d hinge(0.9, 0.15, 0.15);
+        bandBent.row(v) = (r * (bar.vertices.row(v).transpose() - hinge) + hinge).transpose();
+    }
+    Features q = DeformationGradients(bar.vertices, bar.faces).features(bandBent, StretchRepresentation::Log);
+    for (Eigen::Index t = 0; t < bar.faces.rows(); ++t) {
+        double x = 0;
+        for (int j = 0; j < 3; ++j) x += bar.vertices(bar.faces(t, j), 0) / 3;
+        if (x > 1.2) q.row(t).setZero();  // the right side keeps its orientation: only the band bends
+    }
+    Decomposition d = bendComponent(bar, bar.vertices);
+    d.solution.components = Eigen::Map<const Eigen::RowVectorXd>(q.data(), q.size());
+    const PoseModel model(d);
+    const Positions pose = model.pose(Eigen::VectorXd::Ones(1));
+    const double diag = diagonal(bar.vertices);
+    double rightWorst = 0, leftLeast = 1e30;
+    for (Eigen::Index v = 0; v < pose.rows(); ++v) {
+        const double moved = (pose.row(v) - bar.vertices.row(v)).norm();
+        if (bar.vertices(v, 0) > 1.3) rightWorst = std::max(rightWorst, moved);
+        if (bar.vertices(v, 0) < 0.8) leftLeast = std::min(leftLeast, moved);
+    }
+    INFO("right side moved by " << rightWorst / diag << ", left side by at least " << leftLeast / diag << " of the diagonal");
+    // Not exactly still: a band rotated next to an unrotated side is not the gradient of any
+    // mesh, so the least-squares solve bends the side near the band a little.
+    CHECK(rightWorst < 0.01 * diag);  // below the moving share's threshold
+    CHECK(leftLeast > 0.02 * diag);   // the band does bend the sides apart
+    // With both sides counted (the mean rule), the heavier side would move as well.
+    PosePlacement both;
+    both.heaviestRegionOnly = false;
+    Positions meanPlaced = model.poseNormalised(Eigen::VectorXd::Ones(1), &d.reference);
+    int count = 0;
+    const std::vector<int> labels = vertexComponents(bar.faces, static_cast<int>(pose.rows()), &count);
+    placeOnUndeformedRegions(meanPlaced, d.reference, anchorWeights(q, bar.faces, labels, count, both), labels, count);
+    double meanRightWorst = 0;
+    for (Eigen::Index v = 0; v < pose.rows(); ++v)
+        if (bar.vertices(v, 0) > 1.3) meanRightWorst = std::max(meanRightWorst, (meanPlaced.row(v) - bar.vertices.row(v)).norm());
+    CHECK(meanRightWorst > 0.01 * diag);  // the heavier side would count as moving
 }

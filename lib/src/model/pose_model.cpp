@@ -124,7 +124,7 @@ struct PoseModel::Impl {
             lastGradients = reconstructor->gradientOperator().gradientsFromFeatures(lastFeaturesPerTriangle(), d.settings.stretch);
         if (centroidTarget) return reconstructor->fromGradients(lastGradients, *centroidTarget);
         Positions p = reconstructor->fromGradients(lastGradients, d.reference);
-        placeOnUndeformedRegions(p, d.reference, anchorWeights(lastFeaturesPerTriangle(), d.faces, static_cast<int>(p.rows())),
+        placeOnUndeformedRegions(p, d.reference, anchorWeights(lastFeaturesPerTriangle(), d.faces, vertexComponent, connectedComponents),
                                  vertexComponent, connectedComponents);
         return p;
     }

@@ -1,9 +1,51 @@
 #include "sparsedg/model/pose_placement.h"
 
+#include <numeric>
+
 namespace sdg {
 
-Eigen::VectorXd anchorWeights(const Eigen::Ref<const Eigen::MatrixXd>& q, const Triangles& faces, int vertexCount,
-                              const PosePlacement& placement) {
+namespace {
+
+// Zeroes a outside the heaviest undeformed region of each connected component of the mesh. An
+// undeformed region is a set of vertices with a_v >= 1/2 (|q|^2 <= sigma^2 around them) connected
+// by mesh edges; components without one keep their weights.
+void keepHeaviestUndeformedRegion(Eigen::VectorXd& a, const Triangles& faces, const std::vector<int>& component,
+                                  int meshComponents) {
+    const int n = static_cast<int>(a.size());
+    std::vector<int> parent(static_cast<size_t>(n));
+    std::iota(parent.begin(), parent.end(), 0);
+    auto find = [&](int x) {
+        while (parent[x] != x) x = parent[x] = parent[parent[x]];
+        return x;
+    };
+    for (Eigen::Index f = 0; f < faces.rows(); ++f)
+        for (int k = 0; k < 3; ++k) {
+            const int u = faces(f, k), v = faces(f, (k + 1) % 3);
+            if (a(u) < 0.5 || a(v) < 0.5) continue;
+            const int ru = find(u), rv = find(v);
+            if (ru != rv) parent[std::max(ru, rv)] = std::min(ru, rv);
+        }
+    std::vector<double> regionWeight(static_cast<size_t>(n), 0.0);
+    for (int v = 0; v < n; ++v)
+        if (a(v) >= 0.5) regionWeight[static_cast<size_t>(find(v))] += a(v);
+    // Per mesh component, the root of its heaviest region (ties: the lowest root, deterministic).
+    std::vector<int> heaviest(static_cast<size_t>(meshComponents), -1);
+    for (int v = 0; v < n; ++v) {
+        if (a(v) < 0.5 || find(v) != v) continue;
+        int& best = heaviest[static_cast<size_t>(component[static_cast<size_t>(v)])];
+        if (best < 0 || regionWeight[static_cast<size_t>(v)] > regionWeight[static_cast<size_t>(best)]) best = v;
+    }
+    for (int v = 0; v < n; ++v) {
+        const int best = heaviest[static_cast<size_t>(component[static_cast<size_t>(v)])];
+        if (best >= 0 && (a(v) < 0.5 || find(v) != best)) a(v) = 0.0;
+    }
+}
+
+}  // namespace
+
+Eigen::VectorXd anchorWeights(const Eigen::Ref<const Eigen::MatrixXd>& q, const Triangles& faces,
+                              const std::vector<int>& vertexComponent, int componentCount, const PosePlacement& placement) {
+    const int vertexCount = static_cast<int>(vertexComponent.size());
     Eigen::VectorXd energy = Eigen::VectorXd::Zero(vertexCount), count = Eigen::VectorXd::Zero(vertexCount);
     for (Eigen::Index t = 0; t < faces.rows(); ++t) {
         const double e = q.row(t).squaredNorm();
@@ -15,6 +57,7 @@ Eigen::VectorXd anchorWeights(const Eigen::Ref<const Eigen::MatrixXd>& q, const 
     const double s2 = placement.sigma * placement.sigma;
     Eigen::VectorXd a(vertexCount);
     for (int v = 0; v < vertexCount; ++v) a(v) = 1.0 / (1.0 + (count(v) > 0 ? energy(v) / count(v) : 0.0) / s2);
+    if (placement.heaviestRegionOnly) keepHeaviestUndeformedRegion(a, faces, vertexComponent, componentCount);
     return a;
 }
 

@@ -373,13 +373,15 @@ struct WeightFit::Impl {
     // derivative dt_c/dw_k = sum_u da_u/dw_k (r_u - y_u - t_c) / A_c - sum_u (a_u / A_c) dy_u/dw_k.
     // The first sum goes through the anchor weights a_u = 1 / (1 + e_u / sigma^2),
     // e_u = mean over u's triangles of |q_i|^2; the second is one adjoint solve per component
-    // (z_c = L^-1 (a / A_c - 1 / |c|) on c), as the targets' own adjoint weights.
+    // (z_c = L^-1 (a / A_c - 1 / |c|) on c), as the targets' own adjoint weights. a is 0 outside
+    // the heaviest undeformed region; the region counts as fixed (it changes only where a vertex
+    // crosses a = 1/2), and inside it da/dq is that of the formula, so the terms stay as they are.
     void anchor(const Eigen::VectorXd& w, const Matrix3dList& j, Positions& x, Eigen::MatrixXd* jacobian) const {
         const int V = static_cast<int>(d.reference.rows()), T = static_cast<int>(d.faces.rows());
         const int C = reconstructor->componentCount(), n = targetCount();
         const std::vector<int>& component = reconstructor->vertexComponentIds();
         const Features& q = lastFeatures;  // evaluateCentred's, at w
-        const Eigen::VectorXd a = anchorWeights(q, d.faces, V, placementRule);
+        const Eigen::VectorXd a = anchorWeights(q, d.faces, component, C, placementRule);
         const Positions y = reconstructor->fromGradients(j, d.reference);
         const Positions shift = undeformedRegionShifts(y, d.reference, a, component, C);
         for (int t = 0; t < n; ++t) x.row(t) += shift.row(group[t]);
@@ -745,7 +747,8 @@ Positions WeightFit::pose(const Eigen::VectorXd& weights) const {
             return m.d.normalization.toInput(m.anchoredPose);
         if (m.cachedWeights.size() == weights.size() && m.cachedWeights == weights && !m.cachedGradients.empty()) {
             Positions y = m.reconstructor->fromGradients(m.cachedGradients, m.d.reference);
-            const Eigen::VectorXd a = anchorWeights(m.featuresAt(weights), m.d.faces, static_cast<int>(y.rows()), m.placementRule);
+            const Eigen::VectorXd a = anchorWeights(m.featuresAt(weights), m.d.faces, m.reconstructor->vertexComponentIds(),
+                                                    m.reconstructor->componentCount(), m.placementRule);
             placeOnUndeformedRegions(y, m.d.reference, a, m.reconstructor->vertexComponentIds(), m.reconstructor->componentCount());
             return m.d.normalization.toInput(y);
         }

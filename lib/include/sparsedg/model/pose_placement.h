@@ -11,6 +11,15 @@
 // next to none. a_v is smooth in q and q is linear in the weights, so the placement is smooth in
 // the weights (weight fitting differentiates it). With no undeformed region left the weights are
 // nearly uniform again and the rule falls back to the centroid.
+//
+// Only one undeformed region can stay: when an edit bends a band across a limb or a trunk and
+// leaves both sides undeformed, the sides move apart, and a mean over both moves both (on
+// cactus-poses, K = 20, three components that bend a band of the trunk moved 98-100% of the
+// vertices). So the weights count only the heaviest undeformed region (vertices with a_v >= 1/2,
+// connected by edges, largest sum of a) of each connected component; the others and the
+// deformed vertices get 0. The region changes only where a vertex crosses a_v = 1/2, where its
+// triangles deform by about sigma, so the sides are still almost together and the placement
+// barely jumps; between such points it is smooth in the weights as before.
 #include <Eigen/Core>
 #include <vector>
 
@@ -23,11 +32,16 @@ struct PosePlacement {
     // radians or a stretch of sigma (about half a degree or 1%). Results vary little with it
     // (cactus-poses: the same moving share to 1% for sigma from 0.002 to 0.05).
     double sigma = 0.01;
+    // Count only the heaviest undeformed region of each connected component (above).
+    bool heaviestRegionOnly = true;
 };
 
-// Per-vertex anchor weights a_v for per-triangle features q (M x 9, one row per triangle).
+// Per-vertex anchor weights a_v for per-triangle features q (M x 9, one row per triangle), zero
+// outside each connected component's heaviest undeformed region.
+// vertexComponent labels each vertex with its connected component (vertexComponents).
 Eigen::VectorXd anchorWeights(const Eigen::Ref<const Eigen::MatrixXd>& featuresPerTriangle, const Triangles& faces,
-                              int vertexCount, const PosePlacement& placement = {});
+                              const std::vector<int>& vertexComponent, int componentCount,
+                              const PosePlacement& placement = {});
 
 // Per connected component (labels from vertexComponents), the a-weighted mean of reference - pose
 // (componentCount x 3).

@@ -215,6 +215,27 @@ void EvaluationWindow::addRow(const sdg::EvaluationRow& row) {
         row.seconds < 100 ? QString::number(row.seconds, 'g', 3) : QString::number(row.seconds, 'f', 0),
     };
     for (int c = 0; c < cells.size(); ++c) table_->setItem(r, c, new QTableWidgetItem(cells[c]));
+    // Several sequences: the row's errors are over the set (STED_s, STED_t frame-weighted); each
+    // sequence's own follow it, indented and grey, in the error columns.
+    for (const sdg::SequenceErrors& e : row.sequences) {
+        const int s = table_->rowCount();
+        table_->insertRow(s);
+        const QStringList sequenceCells = {
+            QStringLiteral("    %1 (%2 test frames)").arg(QString::fromStdString(e.name)).arg(e.frames),
+            QString::number(row.components),
+            QString::number(e.erms, 'f', 4),
+            QString::number(e.kg, 'f', 3),
+            QString::number(e.sted, 'g', 4),
+            QString::number(e.stedSpatial, 'g', 4),
+            QString::number(e.stedTemporal, 'g', 4),
+        };
+        for (int c = 0; c < table_->columnCount(); ++c) {
+            auto* item = new QTableWidgetItem(c < sequenceCells.size() ? sequenceCells[c] : QString());
+            item->setForeground(palette().color(QPalette::Disabled, QPalette::Text));
+            item->setToolTip(tr("Sequence %1 alone: its held-out frames, STED_t within it").arg(QString::fromStdString(e.name)));
+            table_->setItem(s, c, item);
+        }
+    }
     emit rowAdded(r);
 }
 

@@ -41,7 +41,7 @@ public:
 
 signals:
     void errorReported(const QString& title, const QString& message);
-    void rowAdded(int row);
+    void rowAdded(int row);  // the table row of a method and K (per-sequence rows follow it)
 
 private:
     struct Mailbox;

@@ -932,6 +932,32 @@ private slots:
         QCOMPARE(window->timelineDock()->boundaryLineCount(window->timelineDock()->errorsView()->chart()), 1);
         QCOMPARE(window->timelineDock()->boundaryLineCount(window->timelineDock()->weightsView()->chart()), 1);
 
+        // The evaluation window shows each sequence's errors under the row of the set.
+        window->showEvaluationWindow();
+        EvaluationWindow* evaluation = window->evaluationWindow();
+        QVERIFY(evaluation);
+        evaluation->componentList()->setText(QStringLiteral("2"));
+        QSignalSpy evaluated(evaluation->job(), &BackgroundJob::succeeded);
+        evaluation->run();
+        QVERIFY(evaluated.wait(kLong));
+        QCOMPARE(static_cast<int>(evaluation->rows().size()), 2);  // both methods
+        auto* table = evaluation->findChild<QTableWidget*>(QStringLiteral("evaluationTable"));
+        QVERIFY(table);
+        QCOMPARE(table->rowCount(), 6);  // per method: the set, then its two sequences
+        for (int m = 0; m < 2; ++m) {
+            const sdg::EvaluationRow& row = evaluation->rows()[static_cast<size_t>(m)];
+            QCOMPARE(static_cast<int>(row.sequences.size()), 2);
+            for (int s = 0; s < 2; ++s) {
+                const QTableWidgetItem* name = table->item(3 * m + 1 + s, 0);
+                QVERIFY(name);
+                QVERIFY2(name->text().contains(QString::fromStdString(row.sequences[static_cast<size_t>(s)].name)), qPrintable(name->text()));
+                // Shown to 4 decimals.
+                QVERIFY(std::abs(table->item(3 * m + 1 + s, 2)->text().toDouble() - row.sequences[static_cast<size_t>(s)].erms) < 6e-5);
+            }
+            QVERIFY(table->item(3 * m + 1, 0)->text().contains(QStringLiteral("second")) ||
+                    table->item(3 * m + 2, 0)->text().contains(QStringLiteral("second")));
+        }
+
         // Another mesh is refused with an error naming the folder; the set stays as it was.
         const QString other = dir.filePath(QStringLiteral("tetrahedron"));
         QVERIFY(QDir().mkpath(other));

@@ -18,26 +18,31 @@ void keepHeaviestUndeformedRegion(Eigen::VectorXd& a, const Triangles& faces, co
         while (parent[x] != x) x = parent[x] = parent[parent[x]];
         return x;
     };
-    for (Eigen::Index f = 0; f < faces.rows(); ++f)
-        for (int k = 0; k < 3; ++k) {
-            const int u = faces(f, k), v = faces(f, (k + 1) % 3);
-            if (a(u) < 0.5 || a(v) < 0.5) continue;
-            const int ru = find(u), rv = find(v);
-            if (ru != rv) parent[std::max(ru, rv)] = std::min(ru, rv);
-        }
+    auto unite = [&](int u, int v) {
+        const int ru = find(u), rv = find(v);
+        if (ru != rv) parent[std::max(ru, rv)] = std::min(ru, rv);
+    };
+    // Two unions per triangle connect its undeformed corners (the third edge adds nothing).
+    for (Eigen::Index f = 0; f < faces.rows(); ++f) {
+        int kept[3], count = 0;
+        for (int k = 0; k < 3; ++k)
+            if (a(faces(f, k)) >= 0.5) kept[count++] = faces(f, k);
+        for (int k = 1; k < count; ++k) unite(kept[0], kept[k]);
+    }
+    // Region weights at their roots, then per mesh component the heaviest root (ties: the lowest).
+    std::vector<int> root(static_cast<size_t>(n), -1);
     std::vector<double> regionWeight(static_cast<size_t>(n), 0.0);
     for (int v = 0; v < n; ++v)
-        if (a(v) >= 0.5) regionWeight[static_cast<size_t>(find(v))] += a(v);
-    // Per mesh component, the root of its heaviest region (ties: the lowest root, deterministic).
+        if (a(v) >= 0.5) regionWeight[static_cast<size_t>(root[static_cast<size_t>(v)] = find(v))] += a(v);
     std::vector<int> heaviest(static_cast<size_t>(meshComponents), -1);
     for (int v = 0; v < n; ++v) {
-        if (a(v) < 0.5 || find(v) != v) continue;
+        if (root[static_cast<size_t>(v)] != v) continue;
         int& best = heaviest[static_cast<size_t>(component[static_cast<size_t>(v)])];
         if (best < 0 || regionWeight[static_cast<size_t>(v)] > regionWeight[static_cast<size_t>(best)]) best = v;
     }
     for (int v = 0; v < n; ++v) {
         const int best = heaviest[static_cast<size_t>(component[static_cast<size_t>(v)])];
-        if (best >= 0 && (a(v) < 0.5 || find(v) != best)) a(v) = 0.0;
+        if (best >= 0 && root[static_cast<size_t>(v)] != best) a(v) = 0.0;
     }
 }
 

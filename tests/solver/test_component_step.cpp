@@ -266,10 +266,19 @@ TEST_CASE("the fast schedule ends no higher than the reference schedule", "[comp
         s.method = Method::DeformationGradient;
         s.solver.components = 10;
         s.solver.iterations = 10;
+        // With lambda b/3 per gradient block (the default until the connected supports came) the
+        // fast schedule ends lower; with lambda unscaled (today's default) it ends 0.24% higher
+        // on this set (16242.6 against 16203.9): not lower, but close.
+        s.lambdaScaling = LambdaScaling::Linear;
         const auto [reference, fast] = bothSolvers(seq, s);
-        std::printf("example dg K=10, 10 iterations: reference schedule %.6f, fast %.6f (ratio %.4f)\n", reference, fast,
-                    fast / reference);
+        std::printf("example dg K=10, 10 iterations, lambda b/3: reference schedule %.6f, fast %.6f (ratio %.4f)\n",
+                    reference, fast, fast / reference);
         CHECK(fast <= reference);
+        s.lambdaScaling = LambdaScaling::None;
+        const auto [referenceUnscaled, fastUnscaled] = bothSolvers(seq, s);
+        std::printf("example dg K=10, 10 iterations, lambda: reference schedule %.6f, fast %.6f (ratio %.4f)\n",
+                    referenceUnscaled, fastUnscaled, fastUnscaled / referenceUnscaled);
+        CHECK(fastUnscaled <= 1.01 * referenceUnscaled);
     }
     SECTION("splocs-cyl5k, vertex displacements, default mode, K = 20, 10 iterations") {
         const MeshSequence seq = test::dataSequence("splocs-cyl5k");

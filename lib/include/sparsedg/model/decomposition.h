@@ -62,8 +62,10 @@ struct DecompositionSettings {
     // Consistent rotation vectors over triangles and time. Auto = when a rotation exceeds 0.9 pi.
     Toggle rotationLifting = Toggle::Auto;
     StretchRepresentation stretch = StretchRepresentation::Log;
-    // One lambda penalises a 9-number gradient block relatively less than a 3-number vertex block.
-    LambdaScaling lambdaScaling = LambdaScaling::Linear;
+    // Lambda per block of b numbers (lambda, lambda sqrt(b/3), lambda b/3). None since the
+    // connected supports and the edited-pose placement keep DG components local: b/3 then cost
+    // error on every data set for little locality (docs/method.md section 9).
+    LambdaScaling lambdaScaling = LambdaScaling::None;
 
     bool usesGlobalMotion() const;
     bool usesConnectedSupports() const;

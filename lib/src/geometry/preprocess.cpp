@@ -61,6 +61,12 @@ RigidMotion dominantRigidMotion(const Positions& from, const Positions& to) {
     return motion;
 }
 
+double rigidShare(const RigidMotion& motion, const Positions& from, const Positions& to, double tolerance) {
+    if (from.rows() == 0) return 0.0;
+    const Eigen::VectorXd residual = (motion.apply(from) - to).rowwise().norm();
+    return static_cast<double>((residual.array() < tolerance).count()) / static_cast<double>(from.rows());
+}
+
 Normalization computeNormalization(const std::vector<Positions>& frames) {
     if (frames.empty()) throw InputError("no frames to normalise");
     Eigen::RowVector3d sum = Eigen::RowVector3d::Zero();

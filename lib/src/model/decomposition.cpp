@@ -111,6 +111,24 @@ bool significantMotion(const std::vector<RigidMotion>& motions, const Positions&
     return false;
 }
 
+// Whether the sequence has a dominant rigid part: the dominant fits keep, on average over the
+// frames, at least twice the share of vertices in place (within 1% of the diagonal) that the
+// whole-mesh fits keep. A body with a trunk does (planted creature: 54% against 18%,
+// cactus-poses: 58% against 12%); a limb of two similar bones does not (dembones-bone: 17%
+// against 14%), and there the dominant fit picks either bone, frame by frame, and puts the
+// whole rotation into the other.
+bool hasDominantPart(const std::vector<RigidMotion>& dominant, const std::vector<RigidMotion>& whole,
+                     const std::vector<Positions>& frames) {
+    const Positions& reference = frames[0];
+    const double tolerance = 0.01 * (reference.colwise().maxCoeff() - reference.colwise().minCoeff()).norm();
+    double dominantShare = 0, wholeShare = 0;
+    for (size_t f = 0; f < frames.size(); ++f) {
+        dominantShare += rigidShare(dominant[f], frames[f], reference, tolerance);
+        wholeShare += rigidShare(whole[f], frames[f], reference, tolerance);
+    }
+    return dominantShare >= 2.0 * wholeShare;
+}
+
 // Sets the thread count for OpenMP loops and Eigen's products for the lifetime of the object.
 class ThreadScope {
 public:
@@ -145,13 +163,19 @@ PreparedSequence prepareSequence(const MeshSequence& sequence, const Decompositi
     if (settings.align || motionWanted) {
         prepared.frameMotions.resize(F);
         // Vertex displacements are not rotation-invariant: vertex SPLOCS keeps the whole-mesh fit.
-        const bool robust = motionWanted && settings.globalMotionFit == RigidMotionFit::DominantPart &&
-                            settings.method == Method::DeformationGradient;
+        bool robust = motionWanted && settings.globalMotionFit == RigidMotionFit::DominantPart &&
+                      settings.method == Method::DeformationGradient;
         const Positions& reference = sequence.frames[0];
+        for (int f = 0; f < F; ++f) prepared.frameMotions[f] = kabsch(sequence.frames[f], reference);
+        if (robust) {
+            std::vector<RigidMotion> dominant(static_cast<size_t>(F));
+            for (int f = 0; f < F; ++f) dominant[f] = dominantRigidMotion(sequence.frames[f], reference);
+            robust = hasDominantPart(dominant, prepared.frameMotions, sequence.frames);
+            if (robust) prepared.frameMotions = std::move(dominant);
+        }
         for (int f = 0; f < F; ++f) {
             const Positions& frame = sequence.frames[f];
             RigidMotion& m = prepared.frameMotions[f];
-            m = robust ? dominantRigidMotion(frame, reference) : kabsch(frame, reference);
             // The dominant part's rotation with the centroids' translation: features see only the
             // rotation, and every aligned frame keeps frame 0's centroid (frame_reproduction.h
             // places reproduced frames by it).

@@ -36,6 +36,9 @@ RigidMotion weightedKabsch(const Positions& from, const Positions& to, const Eig
 // puts a rotation into every part.
 RigidMotion dominantRigidMotion(const Positions& from, const Positions& to);
 
+// Share of the vertices of `from` that `motion` brings within `tolerance` of their place in `to`.
+double rigidShare(const RigidMotion& motion, const Positions& from, const Positions& to, double tolerance);
+
 // Mean over all frames and vertices; scale = longest side of the bounding box of the animation.
 Normalization computeNormalization(const std::vector<Positions>& frames);
 

@@ -37,15 +37,19 @@ endforeach()
 # test` runs `ctest -L fast`. Tag a new test case [slow] when it takes more than ~5 s in Release
 # on an idle machine; a slow one may take 1800 s (a loaded machine multiplies times by 5 to 10).
 # (~[.]: the exclusion alone would also list the hidden test cases, [.benchmark] and the like.)
+# Every ctest test runs one Catch test case by name, and ctest splits names at ';': a test case
+# whose name held one matched nothing and passed. `--warn NoTests` makes a run that matches
+# nothing fail (exit code 2).
+set(catch_args --warn NoTests)
 foreach(src ${TEST_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE sparsedg_test_support sparsedg_warnings)
   target_compile_definitions(${name} PRIVATE SPARSEDG_CLI_PATH="$<TARGET_FILE:sparsedg_cli>")
-  catch_discover_tests(${name} TEST_SPEC "~[slow]~[.]" TEST_PREFIX "${name}: " PROPERTIES TIMEOUT 600 LABELS fast)
+  catch_discover_tests(${name} TEST_SPEC "~[slow]~[.]" TEST_PREFIX "${name}: " EXTRA_ARGS ${catch_args} PROPERTIES TIMEOUT 600 LABELS fast)
   file(STRINGS ${src} slow_cases REGEX "\\[slow\\]")
   if(slow_cases)
-    catch_discover_tests(${name} TEST_SPEC "[slow]" TEST_PREFIX "${name}: " PROPERTIES TIMEOUT 1800 LABELS slow)
+    catch_discover_tests(${name} TEST_SPEC "[slow]" TEST_PREFIX "${name}: " EXTRA_ARGS ${catch_args} PROPERTIES TIMEOUT 1800 LABELS slow)
   endif()
 endforeach()
 
@@ -94,6 +98,6 @@ foreach(src ${GLTF_TEST_SOURCES})
   if(name MATCHES "blender")
     set(lock RESOURCE_LOCK blender)
   endif()
-  catch_discover_tests(${name} TEST_PREFIX "${name}: " PROPERTIES TIMEOUT 600 ${lock})
+  catch_discover_tests(${name} TEST_PREFIX "${name}: " EXTRA_ARGS ${catch_args} PROPERTIES TIMEOUT 600 ${lock})
 endforeach()
 endif()

@@ -19,5 +19,5 @@ set_tests_properties("blender: make the animations (FBX, glTF, Collada and Blend
 add_executable(test_blender_import test_blender_import.cpp)
 target_link_libraries(test_blender_import PRIVATE sparsedg_test_support sparsedg_warnings)
 target_compile_definitions(test_blender_import PRIVATE SPARSEDG_BLENDER_ANIMATIONS="${BLENDER_ANIMATIONS}")
-catch_discover_tests(test_blender_import TEST_PREFIX "test_blender_import: "
+catch_discover_tests(test_blender_import TEST_PREFIX "test_blender_import: " EXTRA_ARGS --warn NoTests
                      PROPERTIES FIXTURES_REQUIRED blender_animations RESOURCE_LOCK blender TIMEOUT 600)

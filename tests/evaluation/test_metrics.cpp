@@ -218,7 +218,7 @@ TEST_CASE("metrics reject mismatched input", "[metrics]") {
     CHECK_THROWS_AS(stedSpatialPerFrame(one, one, bad), ParameterError);
 }
 
-TEST_CASE("STED of several sequences: each one's own, pooled frame-weighted; a jump between them changes nothing",
+TEST_CASE("STED of several sequences: each one's own, pooled frame-weighted, a jump between them changes nothing",
           "[metrics][sted][sequences]") {
     const MeshSequence tube = test::articulatedTube(21, 16, 20);
     // A reconstruction that wobbles a little, differently per vertex and frame.

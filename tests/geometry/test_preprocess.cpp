@@ -22,7 +22,7 @@ double rotationError(const RigidMotion& a, const RigidMotion& b) {
 
 }  // namespace
 
-TEST_CASE("Kabsch recovers a rigid motion; uniform weights change nothing", "[preprocess]") {
+TEST_CASE("Kabsch recovers a rigid motion, uniform weights change nothing", "[preprocess]") {
     const TriangleMesh bar = test::box(3, 0.4, 0.3, 12, 2, 2);
     const RigidMotion truth = motion(0.7, {1, 2, -0.5}, {0.3, -2, 1});
     const Positions moved = truth.applyInverse(bar.vertices);  // so that truth maps moved onto rest

@@ -86,7 +86,7 @@ TEST_CASE("a folder, or one of its frame files, loads as the folder's sequence",
     CHECK(ImporterRegistry::global().find(example)->name == "OBJ, OFF or PLY frames");
 }
 
-TEST_CASE("the reference tool's animation .h5 loads; a SparseDG result .h5 is told apart by content", "[importer]") {
+TEST_CASE("the reference tool's animation .h5 loads, a SparseDG result .h5 is told apart by content", "[importer]") {
     test::TempDir dir;
     const MeshSequence small = smallSequence();
     // Named like a result, holding an animation; and a result named like an animation.

@@ -105,7 +105,7 @@ TEST_CASE("loading can be cancelled from the progress callback", "[sequence_load
     REQUIRE(calls == 2);
 }
 
-TEST_CASE("frames come in natural order; a non-mesh file is ignored", "[sequence_loader]") {
+TEST_CASE("frames come in natural order, a non-mesh file is ignored", "[sequence_loader]") {
     test::TempDir dir;
     writeFrames(dir, 12);
     test::writeText(dir.file("info.json"), "{}");

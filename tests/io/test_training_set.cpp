@@ -82,7 +82,7 @@ TEST_CASE("training set: another vertex count or other faces is an error naming 
     CHECK_THAT(faces, Catch::StartsWith("second: has other faces than first"));
 }
 
-TEST_CASE("training set: two folders load as one set; names and origins survive the result file", "[training_set]") {
+TEST_CASE("training set: two folders load as one set, names and origins survive the result file", "[training_set]") {
     const test::TempDir dir;
     const MeshSequence a = tube(6, "a"), b = movedRigidly(tube(4, "b"));
     test::writeObjFrames(a, dir.file("first"));

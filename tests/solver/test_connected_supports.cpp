@@ -112,7 +112,7 @@ TEST_CASE("connected supports: a correlated distant bump is not part of another 
     CHECK(share[1] < 0.05);
 }
 
-TEST_CASE("connected supports need the adjacency; 'auto' weights must be resolved first", "[splocs][connected]") {
+TEST_CASE("connected supports need the adjacency, 'auto' weights must be resolved first", "[splocs][connected]") {
     const Bumps b = correlatedBumps();
     std::vector<Eigen::VectorXd> fields(b.mesh.vertices.rows());
     const ElementDistances distances = [&](int i) -> const Eigen::VectorXd& {

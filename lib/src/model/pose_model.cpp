@@ -6,7 +6,6 @@
 
 #include "sparsedg/geometry/deformation_gradient.h"
 #include "sparsedg/core/errors.h"
-#include "sparsedg/geometry/mesh_validation.h"
 #include "sparsedg/model/pose_placement.h"
 #include "sparsedg/model/frame_reproduction.h"
 #include "sparsedg/model/pose_reconstructor.h"
@@ -27,8 +26,6 @@ struct PoseModel::Impl {
         std::vector<double> values;  // blockSize per element
     };
     std::vector<SparseComponent> sparse;
-    std::vector<int> vertexComponent;  // connected component of each vertex (pose placement)
-    int connectedComponents = 0;
 
     // Incremental evaluation: the last weights, their features and (gradients) their J per triangle.
     mutable std::mutex mutex;
@@ -42,7 +39,6 @@ struct PoseModel::Impl {
         if (d.method() == Method::DeformationGradient) {
             reconstructor.emplace(d.reference, d.faces);
             if (d.rotationsLifted) lifting.emplace(d.faces);
-            vertexComponent = vertexComponents(d.faces, static_cast<int>(d.reference.rows()), &connectedComponents);
         }
         splitComponents();
     }
@@ -124,8 +120,11 @@ struct PoseModel::Impl {
             lastGradients = reconstructor->gradientOperator().gradientsFromFeatures(lastFeaturesPerTriangle(), d.settings.stretch);
         if (centroidTarget) return reconstructor->fromGradients(lastGradients, *centroidTarget);
         Positions p = reconstructor->fromGradients(lastGradients, d.reference);
-        placeOnUndeformedRegions(p, d.reference, anchorWeights(lastFeaturesPerTriangle(), d.faces, vertexComponent, connectedComponents),
-                                 vertexComponent, connectedComponents);
+        const std::vector<int>& component = reconstructor->vertexComponentIds();
+        const int components = reconstructor->componentCount();
+        placeOnUndeformedRegions(p, d.reference,
+                                 anchorWeights(lastFeaturesPerTriangle(), d.faces, component, components),
+                                 component, components);
         return p;
     }
 

@@ -63,6 +63,13 @@ QChart* makeChart(const QString& title, const QString& yTitle) {
     return chart;
 }
 
+// The error columns (E_rms, KG, STED, STED_s, STED_t) of a row of the set or of one sequence.
+template <typename Errors>
+QStringList errorCells(const Errors& e) {
+    return {QString::number(e.erms, 'f', 4), QString::number(e.kg, 'f', 3), QString::number(e.sted, 'g', 4),
+            QString::number(e.stedSpatial, 'g', 4), QString::number(e.stedTemporal, 'g', 4)};
+}
+
 }  // namespace
 
 EvaluationWindow::EvaluationWindow(QWidget* parent) : QWidget(parent, Qt::Window) {
@@ -199,14 +206,10 @@ void EvaluationWindow::addRow(const sdg::EvaluationRow& row) {
     rows_.push_back(row);
     const int r = table_->rowCount();
     table_->insertRow(r);
-    const QStringList cells = {
+    const QStringList cells = QStringList{
         row.method == sdg::Method::Vertex ? tr("vertex SPLOCS") : tr("deformation gradients"),
         QString::number(row.components),
-        QString::number(row.erms, 'f', 4),
-        QString::number(row.kg, 'f', 3),
-        QString::number(row.sted, 'g', 4),
-        QString::number(row.stedSpatial, 'g', 4),
-        QString::number(row.stedTemporal, 'g', 4),
+    } + errorCells(row) + QStringList{
         QStringLiteral("%1 %").arg(100.0 * row.support, 0, 'f', 1),
         QStringLiteral("%1 %").arg(100.0 * row.support1pct, 0, 'f', 1),
         std::isnan(row.movingShare) ? tr("all dead") : QStringLiteral("%1 %").arg(100.0 * row.movingShare, 0, 'f', 1),
@@ -220,19 +223,15 @@ void EvaluationWindow::addRow(const sdg::EvaluationRow& row) {
     for (const sdg::SequenceErrors& e : row.sequences) {
         const int s = table_->rowCount();
         table_->insertRow(s);
-        const QStringList sequenceCells = {
-            QStringLiteral("    %1 (%2 test frames)").arg(QString::fromStdString(e.name)).arg(e.frames),
+        const QString name = QString::fromStdString(e.name);
+        const QStringList sequenceCells = QStringList{
+            QStringLiteral("    %1 (%2 test frames)").arg(name).arg(e.frames),
             QString::number(row.components),
-            QString::number(e.erms, 'f', 4),
-            QString::number(e.kg, 'f', 3),
-            QString::number(e.sted, 'g', 4),
-            QString::number(e.stedSpatial, 'g', 4),
-            QString::number(e.stedTemporal, 'g', 4),
-        };
+        } + errorCells(e);
         for (int c = 0; c < table_->columnCount(); ++c) {
             auto* item = new QTableWidgetItem(c < sequenceCells.size() ? sequenceCells[c] : QString());
             item->setForeground(palette().color(QPalette::Disabled, QPalette::Text));
-            item->setToolTip(tr("Sequence %1 alone: its held-out frames, STED_t within it").arg(QString::fromStdString(e.name)));
+            item->setToolTip(tr("Sequence %1 alone: its held-out frames, STED_t within it").arg(name));
             table_->setItem(s, c, item);
         }
     }

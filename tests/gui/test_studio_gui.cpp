@@ -137,6 +137,18 @@ bool decompose(MainWindow& window, int components, int iterations, int methodInd
     return done.wait(kLong);
 }
 
+// Runs the held-out evaluation of the open sequence for the K list `ks` in the evaluation window;
+// the window when it succeeded, null otherwise.
+EvaluationWindow* evaluate(MainWindow& window, const QString& ks) {
+    window.showEvaluationWindow();
+    EvaluationWindow* evaluation = window.evaluationWindow();
+    if (!evaluation) return nullptr;
+    evaluation->componentList()->setText(ks);
+    QSignalSpy done(evaluation->job(), &BackgroundJob::succeeded);
+    evaluation->run();
+    return done.wait(kLong) ? evaluation : nullptr;
+}
+
 std::unique_ptr<MainWindow> decomposedExample(int components = 4, int iterations = 3) {
     auto window = newWindow();
     if (!openFolder(*window, kExample)) return nullptr;
@@ -933,13 +945,8 @@ private slots:
         QCOMPARE(window->timelineDock()->boundaryLineCount(window->timelineDock()->weightsView()->chart()), 1);
 
         // The evaluation window shows each sequence's errors under the row of the set.
-        window->showEvaluationWindow();
-        EvaluationWindow* evaluation = window->evaluationWindow();
+        EvaluationWindow* evaluation = evaluate(*window, QStringLiteral("2"));
         QVERIFY(evaluation);
-        evaluation->componentList()->setText(QStringLiteral("2"));
-        QSignalSpy evaluated(evaluation->job(), &BackgroundJob::succeeded);
-        evaluation->run();
-        QVERIFY(evaluated.wait(kLong));
         QCOMPARE(static_cast<int>(evaluation->rows().size()), 2);  // both methods
         auto* table = evaluation->findChild<QTableWidget*>(QStringLiteral("evaluationTable"));
         QVERIFY(table);
@@ -1022,13 +1029,8 @@ private slots:
         auto window = newWindow();
         QVERIFY(openFolder(*window, kExample));
         window->settingsDock()->iterationsBox()->setValue(2);
-        window->showEvaluationWindow();
-        EvaluationWindow* evaluation = window->evaluationWindow();
+        EvaluationWindow* evaluation = evaluate(*window, QStringLiteral("2, 3"));
         QVERIFY(evaluation);
-        evaluation->componentList()->setText(QStringLiteral("2, 3"));
-        QSignalSpy done(evaluation->job(), &BackgroundJob::succeeded);
-        evaluation->run();
-        QVERIFY(done.wait(kLong));
         QCOMPARE(static_cast<int>(evaluation->rows().size()), 4);
         for (const sdg::EvaluationRow& row : evaluation->rows()) {
             QVERIFY(row.erms > 0);

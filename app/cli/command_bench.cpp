@@ -365,7 +365,7 @@ void benchWeightFit(const RowInfo& info, const Decomposition& d, const MeshSeque
             [&](int) {
                 fit.setTargets(targets);
                 result = fit.solve(result.weights, options);
-                fit.pose(result.weights);
+                fit.previewPose(result.weights);
             },
             [&](int rep) {
                 if (rep > 0) jacobians += result.iterations, rejected += result.rejectedSteps;
@@ -382,8 +382,8 @@ void benchWeightFit(const RowInfo& info, const Decomposition& d, const MeshSeque
                          100 * stepTo.norm() * updates / diagonal);
         printRow(r, t);
         r.stage = "  pose of the result, " + label;
-        r.notes = "WeightFit::pose: the last solve's gradients, one Laplacian solve";
-        printRow(r, measure(repeats, [&](int) { fit.pose(result.weights); }));
+        r.notes = "WeightFit::previewPose: the last solve's gradients, one Laplacian solve";
+        printRow(r, measure(repeats, [&](int) { fit.previewPose(result.weights); }));
     }
     // A whole frame: the middle input frame, its rigid motion removed as decompose removed it.
     const int f = sequence.frameCount() / 2;
@@ -655,19 +655,28 @@ void runCase(const Case& c, int repeats, int decomposeRepeats) {
         r.notes = "PoseModel construction";
         printRow(r, measure(repeats, [&](int) { model = std::make_unique<PoseModel>(*last); }));
         r.stage = "pose from scratch";
-        r.notes = "PoseModel::pose, all K weights";
+        r.notes = "PoseModel::previewPose, all K weights";
         printRow(r, measure(
-                        repeats, [&](int) { model->pose(w0); },
+                        repeats, [&](int) { model->previewPose(w0); },
                         [&](int) { model = std::make_unique<PoseModel>(*last); }));
         Eigen::VectorXd w = w0;
-        model->pose(w);
+        model->previewPose(w);
+        // What the studio draws while a slider is dragged (the plain solve), and once it is let go.
         r.stage = "pose, one weight changed";
-        r.notes = "PoseModel::pose after a slider move";
-        printRow(r, measure(repeats, [&](int) { model->pose(w); }, [&](int rep) { w(rep % w.size()) += 0.05; }));
+        r.notes = "PoseModel::previewPose after a slider move";
+        printRow(r, measure(repeats, [&](int) { model->previewPose(w); }, [&](int rep) { w(rep % w.size()) += 0.05; }));
+        r.stage = "settled pose, one weight changed";
+        r.notes = "PoseModel::pose (stiffened undeformed triangles: one factorisation)";
+        model->pose(w);  // builds the stiffened solve's ordering once
+        printRow(r, measure(repeats, [&](int) { model->pose(w); }, [&](int rep) { w(rep % w.size()) -= 0.05; }));
         // The studio computes poses on its GUI thread without an OpenMP team (gui_thread_setup.h).
         const int threads = omp_get_max_threads();
         omp_set_num_threads(1);
-        r.notes = "the same on one thread, as the studio's GUI thread";
+        r.stage = "pose, one weight changed";
+        r.notes = "previewPose on one thread, as the studio's GUI thread";
+        printRow(r, measure(repeats, [&](int) { model->previewPose(w); }, [&](int rep) { w(rep % w.size()) += 0.05; }));
+        r.stage = "settled pose, one weight changed";
+        r.notes = "pose on one thread, as the studio's GUI thread";
         printRow(r, measure(repeats, [&](int) { model->pose(w); }, [&](int rep) { w(rep % w.size()) -= 0.05; }));
         benchWeightFit(info, *last, sequence, *model, w0, repeats);
         omp_set_num_threads(threads);

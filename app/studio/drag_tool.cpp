@@ -168,6 +168,7 @@ bool DragTool::onPress(QMouseEvent* event) {
     }
     history_->beginGesture();
     gestureOpen_ = true;
+    emit gestureStarted();
     held_ = h;
     moved_ = false;
     planePoint_ = handles[static_cast<size_t>(h)].target;

@@ -63,6 +63,7 @@ public:
 signals:
     void activeChanged(bool on);
     void weightsSolved();    // a solve's weights were applied to the Document
+    void gestureStarted();   // a press grabbed a handle (or pinned a vertex)
     void gestureFinished();  // after a release: the last solve landed and the undo step exists
     void errorReported(const QString& title, const QString& message);
 

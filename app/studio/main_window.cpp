@@ -504,6 +504,11 @@ void MainWindow::connectDocument() {
     connect(componentDock_->weightSlider(), &QSlider::sliderPressed, history_, &EditHistory::beginGesture);
     connect(componentDock_->weightSlider(), &QSlider::sliderReleased, this,
             [this]() { history_->endGesture(tr("slider of component %1").arg(componentDock_->currentComponent())); });
+    // While a slider or a handle is dragged the view shows the fast preview pose, then the settled one.
+    connect(componentDock_->weightSlider(), &QSlider::sliderPressed, scene_, [this]() { scene_->setInteracting(true); });
+    connect(componentDock_->weightSlider(), &QSlider::sliderReleased, scene_, [this]() { scene_->setInteracting(false); });
+    connect(dragTool_, &DragTool::gestureStarted, scene_, [this]() { scene_->setInteracting(true); });
+    connect(dragTool_, &DragTool::gestureFinished, scene_, [this]() { scene_->setInteracting(false); });
     connect(componentDock_, &ComponentDock::logColoursToggled, scene_, &SceneController::setLogColours);
     connect(timelineDock_, &TimelineDock::frameRequested, this, &MainWindow::setFrame);
 }

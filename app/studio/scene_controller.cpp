@@ -68,6 +68,7 @@ void SceneController::setSequence(std::shared_ptr<const sdg::MeshSequence> seque
 
 void SceneController::setResult(std::shared_ptr<const ResultBundle> result) {
     result_ = std::move(result);
+    interacting_ = false;
     weights_ = Eigen::VectorXd::Zero(result_ ? result_->componentCount() : 0);
     if (!result_ || component_ >= result_->componentCount()) component_ = -1;
     frame_ = std::clamp(frame_, 0, std::max(0, frameCount() - 1));
@@ -108,6 +109,12 @@ void SceneController::setSelectedComponent(int component) {
     if (posesUsed()) refresh(false);
 }
 
+void SceneController::setInteracting(bool on) {
+    if (on == interacting_) return;
+    interacting_ = on;
+    if (!on && (mode_ == ViewMode::EditedPose || mode_ == ViewMode::Component)) refresh(true);
+}
+
 void SceneController::setLogColours(bool on) {
     if (on == logColours_) return;
     logColours_ = on;
@@ -144,7 +151,7 @@ void SceneController::refresh(bool geometryOnly) {
             w[component_] = weights_[component_];
             QElapsedTimer timer;
             timer.start();
-            shown_ = result_->poses->pose(w);
+            shown_ = interacting_ ? result_->poses->previewPose(w) : result_->poses->pose(w);
             lastPoseMs_ = static_cast<double>(timer.nsecsElapsed()) * 1e-6;
             const size_t k = static_cast<size_t>(component_);
             caption = tr("Component %1 alone (support %2 %, %3 % at >= 1 % of its peak)")
@@ -159,7 +166,7 @@ void SceneController::refresh(bool geometryOnly) {
         case ViewMode::EditedPose: {
             QElapsedTimer timer;
             timer.start();
-            shown_ = result_->poses->pose(weights_);
+            shown_ = interacting_ ? result_->poses->previewPose(weights_) : result_->poses->pose(weights_);
             lastPoseMs_ = static_cast<double>(timer.nsecsElapsed()) * 1e-6;
             caption = tr("Edited pose (all %1 components at their weights)").arg(weights_.size());
             if (component_ >= 0) caption += tr("\ncolour: %1 of component %2").arg(result_->perTriangle() ? QStringLiteral("|q|") : QStringLiteral("|d|")).arg(component_);

@@ -35,6 +35,11 @@ public:
     // (small magnitudes, a component's leaks, become visible) instead of linearly.
     void setLogColours(bool on);
     bool logColours() const { return logColours_; }
+    // While a slider or a handle is dragged, edited poses come from the plain solve
+    // (PoseModel::previewPose, fast enough to follow); when the interaction ends the settled pose
+    // (PoseModel::pose) replaces it.
+    void setInteracting(bool on);
+    bool interacting() const { return interacting_; }
 
     ViewMode mode() const { return mode_; }
     int frame() const { return frame_; }
@@ -69,6 +74,7 @@ private:
     double lastPoseMs_ = 0;
     bool coloured_ = false;  // the view shows the selected component's magnitude
     bool logColours_ = false;
+    bool interacting_ = false;
     sdg::Positions shown_;
 };
 

@@ -60,6 +60,7 @@ SliderBenchmarkResult SliderBenchmark::drag(MainWindow* window, int steps) {
     std::vector<double> poseMs, frameMs, paintMs, syncMs;
     const int low = 0, high = slider->maximum() / 2 * 2;  // 0 .. 2 in slider units (weights 0 .. 2)
     int value = low, direction = 1;
+    slider->setSliderDown(true);  // pressed, as a mouse drag (the view shows the preview pose)
     QElapsedTimer total;
     total.start();
     for (int i = 0; i < steps; ++i) {
@@ -75,8 +76,9 @@ SliderBenchmarkResult SliderBenchmark::drag(MainWindow* window, int steps) {
         frameMs.push_back(static_cast<double>(frame.nsecsElapsed()) * 1e-6);
         paintMs.push_back(view->lastPaintMilliseconds());
     }
-    result.updates = steps;
     result.seconds = static_cast<double>(total.nsecsElapsed()) * 1e-9;
+    slider->setSliderDown(false);
+    result.updates = steps;
     result.updatesPerSecond = result.seconds > 0 ? steps / result.seconds : 0;
     result.poseMeanMs = mean(poseMs);
     result.poseP95Ms = percentile(poseMs, 0.95);

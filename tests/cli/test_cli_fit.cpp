@@ -82,11 +82,14 @@ TEST_CASE("cli fit: a held-out frame, handles, and bad input", "[cli][fit][slow]
         test::writeText(dir.file("handles.txt"), text);
         REQUIRE(test::runCli("fit " + quoted(result) + " --handles " + quoted(dir.file("handles.txt")) + " -o " + quoted(pose), &out) == 0);
         CHECK_THAT(out, Catch::Contains("of the diagonal"));
+        // The fit meets the handles exactly on the plain solve (PoseModel::previewPose); the written
+        // pose is the settled one (PoseModel::pose, as `reconstruct` gives it for the written
+        // weights), whose stiffened undeformed triangles move vertices by a small fraction of that.
         const double share = numberAfter(out, "), ");
-        CHECK(share < 1e-3);  // percent of the diagonal
+        CHECK(share < 0.1);  // percent of the diagonal
         const PolygonMesh written = readMeshFile(pose);
         const double diagonal = (goal.colwise().maxCoeff() - goal.colwise().minCoeff()).norm();
-        for (int v : {10, 300, 600}) CHECK((written.vertices.row(v) - goal.row(v)).norm() < 1e-5 * diagonal);
+        for (int v : {10, 300, 600}) CHECK((written.vertices.row(v) - goal.row(v)).norm() < 1e-3 * diagonal);
     }
 
     SECTION("bad input names the file and line, exits 1 and writes nothing") {

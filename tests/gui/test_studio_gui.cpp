@@ -1248,8 +1248,19 @@ private slots:
             QTest::mouseMove(slider, grab + QPoint(6 * i, 0));
             QTest::qWait(10);
         }
+        // While the slider is held the view follows with the plain solve (PoseModel::previewPose);
+        // on release it shows the settled pose (PoseModel::pose), and the two differ.
+        const sdg::PoseModel& poses = *window->document()->result()->poses;
+        const Eigen::VectorXd held = window->document()->weights();
+        const double previewGap = (window->scene()->shownPositions() - poses.previewPose(held)).cwiseAbs().maxCoeff();
+        const double settledGap = (poses.pose(held) - poses.previewPose(held)).cwiseAbs().maxCoeff();
         QTest::mouseRelease(slider, Qt::LeftButton, {}, grab + QPoint(48, 0));
-        qInfo("slider drag: %d value changes, weight 1 = %.2f", static_cast<int>(ticks.count()), window->document()->weights()[1]);
+        qInfo("slider drag: %d value changes, weight 1 = %.2f; shown - preview while held %g, settled - preview %g",
+              static_cast<int>(ticks.count()), window->document()->weights()[1], previewGap, settledGap);
+        QVERIFY(previewGap < 1e-12);
+        QVERIFY(settledGap > 1e-9);
+        QVERIFY(sameBits(window->document()->weights(), held));
+        QVERIFY((window->scene()->shownPositions() - poses.pose(held)).cwiseAbs().maxCoeff() < 1e-12);
         QVERIFY(ticks.count() >= 3);  // several ticks ...
         QVERIFY(window->document()->weights()[1] > 0);
         QCOMPARE(stack->count(), 1);  // ... one step

@@ -1,8 +1,8 @@
 // A planted articulated creature (tests/creature.h): body, four legs, neck and tail, 11 joints.
 // Decomposed with K = 11 by both methods; prints, per component, the part it moves, the worst
-// displacement outside that part and the dead components. Asserts what holds today; the goal of
-// issue 14 (every deformation-gradient component moves one part, every vertex outside it by less
-// than 1% of the diagonal, no dead component) is printed, not yet asserted (1 of 11 still leaks).
+// displacement outside that part and the dead components, and asserts the goal of issue 14:
+// every deformation-gradient component moves one part, every vertex outside it by less than 1% of
+// the diagonal, no dead component.
 //
 // The creature as OBJ frames, for `sparsedg evaluate`:
 //   SPARSEDG_CREATURE_DIR=/tmp/creature test_planted_creature "[write]"
@@ -209,14 +209,14 @@ TEST_CASE("planted creature, K = joints: which part each component moves and wha
         CHECK(owners[static_cast<size_t>(p)] > 0);
     }
 
-    // Where deformation gradients stand (issue 14): with the edited pose's placement, the dominant
-    // part's motion removed, signed weights and connected supports, they move fewer vertices per
-    // component than vertex SPLOCS, leave no component dead and leak from fewer components
-    // (measured: moving 9.6% against 27.3%, 1 leaking against 11). Not yet the goal: one DG
-    // component still moves a vertex outside its part by about 1% of the diagonal (printed above).
+    // The goal (issue 14): with the edited pose's placement and stiffened undeformed triangles,
+    // the dominant part's motion removed, signed weights and connected supports, no deformation-
+    // gradient component is dead or moves a vertex outside its part by 1% of the diagonal, and
+    // they move fewer vertices than vertex SPLOCS' (measured: 9.1% against 27.3%). Without the
+    // stiffening one leg component pulled the body's hip by 1.3% of the diagonal.
     CHECK(dgReport.locality.deadCount == 0);
+    CHECK(dgReport.leaking == 0);
     CHECK(dgReport.locality.meanMovingShare < vertexReport.locality.meanMovingShare);
-    CHECK(dgReport.leaking < vertexReport.leaking);
     // Connected supports are what stops most leaks: without them (the same signed weights) more
     // DG components move vertices outside their part.
     DecompositionSettings unconnected = dg;

@@ -59,9 +59,10 @@ VertexTargets targetsFrom(const Positions& poseNormalised, const std::vector<int
     return t;
 }
 
-// The Reference placement of FitPlacement: the edited pose's, PoseModel::poseNormalised without a
-// centroid target (deformation gradients: undeformed regions in place, pose_placement.h).
-Positions placed(const PoseModel& model, const Eigen::VectorXd& w) { return model.poseNormalised(w); }
+// The Reference placement of FitPlacement: the edited pose's (deformation gradients: undeformed
+// regions in place, pose_placement.h) on the plain solve, PoseModel::previewPoseNormalised: the
+// pose the fit models (the settled pose stiffens undeformed triangles, one factorisation each).
+Positions placed(const PoseModel& model, const Eigen::VectorXd& w) { return model.previewPoseNormalised(w); }
 
 // Max |J - J_fd| / max |J| over the targets' rows, J_fd from PoseModel::poseNormalised.
 double jacobianError(const Decomposition& d, const Eigen::VectorXd& w, JacobianMode mode) {

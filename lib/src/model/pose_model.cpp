@@ -9,6 +9,7 @@
 #include "sparsedg/model/pose_placement.h"
 #include "sparsedg/model/frame_reproduction.h"
 #include "sparsedg/model/pose_reconstructor.h"
+#include "sparsedg/model/stiffened_reconstruction.h"
 #include "sparsedg/geometry/rotation_lifting.h"
 
 namespace sdg {
@@ -17,6 +18,9 @@ struct PoseModel::Impl {
     const Decomposition& d;
     std::optional<PoseReconstructor> reconstructor;  // deformation gradients only
     std::optional<RotationLifting> lifting;          // for unseen frames, when the training was lifted
+    PosePlacement placement;                         // of edited poses
+    // Edited poses' solve (built on first use, under the mutex: its ordering costs a few ms).
+    mutable std::optional<StiffenedReconstruction> stiffened;
 
     // Each component's non-zero blocks, copied out of C once (C's rows are strided by K and mostly
     // zero): a slider move then touches only the component's support, and a pose from scratch
@@ -111,7 +115,8 @@ struct PoseModel::Impl {
     // the last call are decoded again; the solve is global.
     // Without a centroid target (an edited pose) the undeformed regions stay in place
     // (pose_placement.h); with one (a frame) each component goes to the target's centroid.
-    Positions reconstruct(const Eigen::VectorXd& w, const Positions* centroidTarget) const {
+    // `preview`: an edited pose from the plain solve (previewPose).
+    Positions reconstruct(const Eigen::VectorXd& w, const Positions* centroidTarget, bool preview = false) const {
         std::lock_guard<std::mutex> lock(mutex);
         const bool incremental = updateFeatures(w);
         if (incremental && !lastGradients.empty())
@@ -119,11 +124,18 @@ struct PoseModel::Impl {
         else
             lastGradients = reconstructor->gradientOperator().gradientsFromFeatures(lastFeaturesPerTriangle(), d.settings.stretch);
         if (centroidTarget) return reconstructor->fromGradients(lastGradients, *centroidTarget);
-        Positions p = reconstructor->fromGradients(lastGradients, d.reference);
+        Positions p;
+        if (preview || placement.undeformedStiffness <= 0) {
+            p = reconstructor->fromGradients(lastGradients, d.reference);
+        } else {
+            if (!stiffened) stiffened.emplace(*reconstructor);
+            p = stiffened->solve(lastGradients, lastFeaturesPerTriangle(), placement.undeformedStiffness, placement.sigma,
+                                 d.reference);
+        }
         const std::vector<int>& component = reconstructor->vertexComponentIds();
         const int components = reconstructor->componentCount();
         placeOnUndeformedRegions(p, d.reference,
-                                 anchorWeights(lastFeaturesPerTriangle(), d.faces, component, components),
+                                 anchorWeights(lastFeaturesPerTriangle(), d.faces, component, components, placement),
                                  component, components);
         return p;
     }
@@ -169,6 +181,17 @@ Positions PoseModel::poseNormalised(const Eigen::VectorXd& weights, const Positi
 Positions PoseModel::pose(const Eigen::VectorXd& weights) const {
     return impl_->d.normalization.toInput(poseNormalised(weights));
 }
+
+Positions PoseModel::previewPose(const Eigen::VectorXd& weights) const {
+    return impl_->d.normalization.toInput(previewPoseNormalised(weights));
+}
+
+Positions PoseModel::previewPoseNormalised(const Eigen::VectorXd& weights) const {
+    if (impl_->d.method() == Method::Vertex) return poseNormalised(weights);
+    return impl_->reconstruct(weights, nullptr, true);
+}
+
+const PosePlacement& PoseModel::placement() const { return impl_->placement; }
 
 Positions PoseModel::frame(int f) const { return reproduceFrame(*this, f); }
 

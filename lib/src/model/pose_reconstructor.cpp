@@ -18,6 +18,7 @@ struct PoseReconstructor::Impl {
     // Area-weighted hat-function gradients: row k of weightedGrad[f] = A_f grad(phi_k)^T, so vertex k
     // of face f receives A_f J_f grad(phi_k) on the right-hand side.
     Matrix3dList weightedGrad;
+    std::vector<double> area;  // reference triangle areas
     // Corners incident to each vertex (CSR, entries face*3 + corner): lets the right-hand side be
     // gathered per vertex in parallel without write conflicts.
     std::vector<int> cornerStart, corners;
@@ -36,7 +37,7 @@ struct PoseReconstructor::Impl {
         const int m = static_cast<int>(faces.rows());
 
         weightedGrad.resize(m);
-        std::vector<double> area(m);
+        area.resize(m);
         // E maps vertex positions to edges: [x1-x0, x2-x0] = X^T E.
         Eigen::Matrix<double, 3, 2> e;
         e << -1, -1, 1, 0, 0, 1;
@@ -197,6 +198,7 @@ const DeformationGradients& PoseReconstructor::gradientOperator() const { return
 
 int PoseReconstructor::vertexCount() const { return impl_->vertexCount; }
 const Eigen::Matrix3d& PoseReconstructor::weightedGradient(int face) const { return impl_->weightedGrad[face]; }
+double PoseReconstructor::area(int face) const { return impl_->area[face]; }
 const std::vector<int>& PoseReconstructor::vertexComponentIds() const { return impl_->component; }
 int PoseReconstructor::componentCount() const { return impl_->componentCount; }
 bool PoseReconstructor::pinned(int vertex) const { return impl_->fixed[vertex] != 0; }

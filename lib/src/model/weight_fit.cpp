@@ -238,7 +238,7 @@ struct WeightFit::Impl {
         return true;
     }
 
-    explicit Impl(const PoseModel& m) : model(m), d(m.decomposition()), reconstructor(m.reconstructor()) {
+    explicit Impl(const PoseModel& m) : model(m), d(m.decomposition()), reconstructor(m.reconstructor()), placementRule(m.placement()) {
         const Eigen::MatrixXd& c = d.solution.components;
         K = static_cast<int>(c.rows());
         alive.assign(K, 0);
@@ -738,7 +738,9 @@ double WeightFit::objective(const Eigen::VectorXd& weights, const Eigen::VectorX
            options.mu * (weights - start).squaredNorm();
 }
 
-Positions WeightFit::pose(const Eigen::VectorXd& weights) const {
+Positions WeightFit::pose(const Eigen::VectorXd& weights) const { return impl_->model.pose(weights); }
+
+Positions WeightFit::previewPose(const Eigen::VectorXd& weights) const {
     const Impl& m = *impl_;
     if (m.reconstructor) {
         std::lock_guard<std::mutex> lock(m.cacheMutex);
@@ -753,7 +755,7 @@ Positions WeightFit::pose(const Eigen::VectorXd& weights) const {
             return m.d.normalization.toInput(y);
         }
     }
-    return m.model.pose(weights);
+    return m.model.previewPose(weights);
 }
 
 }  // namespace sdg

@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "sparsedg/model/decomposition.h"
+#include "sparsedg/model/pose_placement.h"
 
 namespace sdg {
 
@@ -19,11 +20,21 @@ public:
 
     // Pose for K weights in input units, reference placement: for deformation gradients the
     // regions the weights leave undeformed stay where they are in frame 0 (pose_placement.h).
+    // The undeformed triangles are stiff in the solve (stiffened_reconstruction.h): about five
+    // times the cost of previewPose.
     Positions pose(const Eigen::VectorXd& weights) const;
+    // The same placement on the plain least-squares solve: for interaction (a slider or a handle
+    // being dragged), where the pose must follow at 30 frames per second or more; show pose()
+    // when the interaction ends. Differs from pose() only where a blend is not integrable.
+    // WeightFit fits this pose (its Jacobian is the plain solve's).
+    Positions previewPose(const Eigen::VectorXd& weights) const;
+    Positions previewPoseNormalised(const Eigen::VectorXd& weights) const;
     // The same in the decomposition's (normalised, aligned) space. With a centroid target (same
     // space), each connected component is translated to the target's centroid instead
     // (reproducing a frame: docs/method.md 7, 8).
     Positions poseNormalised(const Eigen::VectorXd& weights, const Positions* centroidTarget = nullptr) const;
+    // The edited pose's placement rule and stiffness (pose_placement.h).
+    const PosePlacement& placement() const;
     // Frame f from its own weights by the frame rule (model/frame_reproduction.h), without the
     // sequence: input units, and the input placement when frame motions were stored.
     Positions frame(int f) const;

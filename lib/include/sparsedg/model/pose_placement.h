@@ -34,6 +34,10 @@ struct PosePlacement {
     double sigma = 0.01;
     // Count only the heaviest undeformed region of each connected component (above).
     bool heaviestRegionOnly = true;
+    // How much stiffer an undeformed triangle is than a deformed one in the reconstruction of an
+    // edited pose (stiffened_reconstruction.h): the residual of a blend stays where the edit
+    // deforms instead of pulling the undeformed regions next to it. 0: the plain solve.
+    double undeformedStiffness = 100.0;
 };
 
 // Per-vertex anchor weights a_v for per-triangle features q (M x 9, one row per triangle), zero

@@ -31,6 +31,7 @@ public:
     int vertexCount() const;
     // Row k = A_f grad(phi_k)^T: corner k of face f receives J_f times row k, transposed.
     const Eigen::Matrix3d& weightedGradient(int face) const;
+    double area(int face) const;  // of the reference triangle
     const std::vector<int>& vertexComponentIds() const;  // connected component of every vertex
     int componentCount() const;
     bool pinned(int vertex) const;  // one pinned vertex per component (its position is 0 before the placement)

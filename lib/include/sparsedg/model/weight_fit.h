@@ -83,9 +83,11 @@ public:
     Positions targetPositions(const Eigen::VectorXd& weights, Eigen::MatrixXd* jacobian = nullptr) const;
     // The objective of `options` at w, with w0 = start.
     double objective(const Eigen::VectorXd& weights, const Eigen::VectorXd& start, const WeightFitOptions& options) const;
-    // The pose of w in input units, Reference placement (PoseModel::pose); for deformation
-    // gradients it reuses the gradients of the last solve's result when w is that result.
+    // The pose of w in input units, Reference placement: PoseModel::pose.
     Positions pose(const Eigen::VectorXd& weights) const;
+    // PoseModel::previewPose (shown while a handle is dragged); for deformation gradients it
+    // reuses the gradients of the last solve's result when w is that result.
+    Positions previewPose(const Eigen::VectorXd& weights) const;
 
 private:
     struct Impl;

@@ -91,6 +91,7 @@ TEST_CASE("a deformation-gradient component that scales every triangle moves the
     // log P = s (I - n n^T) on every triangle: the grid grows by e^s about its centroid (the
     // reference placement keeps the centroid), so vertex i moves by (e^s - 1) |x_i - c|.
     Decomposition d = gridDecomposition(Method::DeformationGradient, 3);
+    d.settings.stretch = StretchRepresentation::Log;  // the closed forms below are log P's
     auto scale = [&](int k, int t, double value) {
         d.solution.components(k, 9 * t + 3) = value;  // p1 = (log P)_xx
         d.solution.components(k, 9 * t + 4) = value;  // p2 = (log P)_yy

@@ -61,7 +61,9 @@ struct DecompositionSettings {
     Toggle connectedSupports = Toggle::Auto;
     // Consistent rotation vectors over triangles and time. Auto = when a rotation exceeds 0.9 pi.
     Toggle rotationLifting = Toggle::Auto;
-    StretchRepresentation stretch = StretchRepresentation::Log;
+    // Linear (the paper's) since issue 14: a bending limb's arc lengths, so P - I, are linear in the
+    // bend angle, and log P is not; log fit held-out articulated frames worse (docs/method.md 9).
+    StretchRepresentation stretch = StretchRepresentation::Linear;
     // Lambda per block of b numbers (lambda, lambda sqrt(b/3), lambda b/3). None since the
     // connected supports and the edited-pose placement keep DG components local: b/3 then cost
     // error on every data set for little locality (docs/method.md section 9).

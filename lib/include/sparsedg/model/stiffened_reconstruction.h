@@ -2,7 +2,7 @@
 // The reconstruction of an edited pose, with its undeformed triangles made stiff.
 //
 // A blend of components is in general not the gradient field of any mesh (a joint bent by a
-// linear blend of log rotations and log stretches is not a bent joint), so the least-squares
+// linear blend of log rotations and stretches is not a bent joint), so the least-squares
 // solve of pose_reconstructor.h leaves a residual, and it spreads evenly: into the undeformed
 // body next to a bent leg, into both sides of a bent band. There it shows as a leak (a leg
 // component that pulls the hip of the body by 1% of the diagonal on the planted creature).

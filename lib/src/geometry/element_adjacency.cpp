@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <map>
+#include <numeric>
 #include <utility>
 
 namespace sdg {
@@ -34,6 +35,19 @@ ElementAdjacency vertexAdjacency(const Triangles& faces, int vertexCount) {
         n.erase(std::unique(n.begin(), n.end()), n.end());
     }
     return neighbours;
+}
+
+VertexCorners vertexCorners(const Triangles& faces, int vertexCount) {
+    VertexCorners incident;
+    incident.start.assign(static_cast<size_t>(vertexCount) + 1, 0);
+    for (Eigen::Index f = 0; f < faces.rows(); ++f)
+        for (int k = 0; k < 3; ++k) ++incident.start[static_cast<size_t>(faces(f, k)) + 1];
+    std::partial_sum(incident.start.begin(), incident.start.end(), incident.start.begin());
+    incident.corners.resize(3 * static_cast<size_t>(faces.rows()));
+    std::vector<int> fill(incident.start.begin(), incident.start.end() - 1);
+    for (Eigen::Index f = 0; f < faces.rows(); ++f)
+        for (int k = 0; k < 3; ++k) incident.corners[static_cast<size_t>(fill[static_cast<size_t>(faces(f, k))]++)] = static_cast<int>(3 * f + k);
+    return incident;
 }
 
 }  // namespace sdg

@@ -3,11 +3,11 @@
 #include <Eigen/Geometry>
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
-#include <numeric>
 #include <string>
 #include <vector>
 
 #include "sparsedg/core/errors.h"
+#include "sparsedg/geometry/element_adjacency.h"
 #include "sparsedg/geometry/mesh_validation.h"
 
 namespace sdg {
@@ -19,9 +19,7 @@ struct PoseReconstructor::Impl {
     // of face f receives A_f J_f grad(phi_k) on the right-hand side.
     Matrix3dList weightedGrad;
     std::vector<double> area;  // reference triangle areas
-    // Corners incident to each vertex (CSR, entries face*3 + corner): lets the right-hand side be
-    // gathered per vertex in parallel without write conflicts.
-    std::vector<int> cornerStart, corners;
+    VertexCorners incident;  // the right-hand side is gathered per vertex through it
     std::vector<int> component;
     int componentCount = 0;
     std::vector<int> componentSize;
@@ -49,14 +47,7 @@ struct PoseReconstructor::Impl {
             weightedGrad[f] = area[f] * (e * gradients.pseudoInverse(f));
         }
 
-        cornerStart.assign(vertexCount + 1, 0);
-        for (int f = 0; f < m; ++f)
-            for (int k = 0; k < 3; ++k) ++cornerStart[faces(f, k) + 1];
-        std::partial_sum(cornerStart.begin(), cornerStart.end(), cornerStart.begin());
-        corners.resize(3 * static_cast<size_t>(m));
-        std::vector<int> fill(cornerStart.begin(), cornerStart.end() - 1);
-        for (int f = 0; f < m; ++f)
-            for (int k = 0; k < 3; ++k) corners[fill[faces(f, k)]++] = 3 * f + k;
+        incident = sdg::vertexCorners(faces, vertexCount);
 
         component = vertexComponents(faces, vertexCount, &componentCount);
         componentSize.assign(componentCount, 0);
@@ -159,23 +150,25 @@ struct PoseReconstructor::Impl {
         for (int v = 0; v < vertexCount; ++v) {
             Eigen::Vector3d sum = Eigen::Vector3d::Zero();
             if (!fixed[v])
-                for (int c = cornerStart[v]; c < cornerStart[v + 1]; ++c) {
-                    const int f = corners[c] / 3, k = corners[c] % 3;
+                for (int c = incident.start[v]; c < incident.start[v + 1]; ++c) {
+                    const int f = incident.corners[c] / 3, k = incident.corners[c] % 3;
                     sum.noalias() += j[f] * weightedGrad[f].row(k).transpose();
                 }
             y.col(permutation[v]) = sum;
         }
         solveInPlace(y);
-
-        // The fit is translation-free: move each component onto the target's centroid.
-        Eigen::Matrix<double, Eigen::Dynamic, 3> shift = Eigen::Matrix<double, Eigen::Dynamic, 3>::Zero(componentCount, 3);
-        for (int v = 0; v < vertexCount; ++v)
-            shift.row(component[v]) += centroidTarget.row(v) - y.col(permutation[v]).transpose();
-        for (int c = 0; c < componentCount; ++c) shift.row(c) /= componentSize[c];
         Positions result(vertexCount, 3);
-        for (int v = 0; v < vertexCount; ++v)
-            result.row(v) = y.col(permutation[v]).transpose() + shift.row(component[v]);
+        for (int v = 0; v < vertexCount; ++v) result.row(v) = y.col(permutation[v]).transpose();
+        centre(result, centroidTarget);
         return result;
+    }
+
+    // The fit is translation-free: moves each component onto the target's centroid.
+    void centre(Positions& pose, const Positions& centroidTarget) const {
+        Eigen::Matrix<double, Eigen::Dynamic, 3> shift = Eigen::Matrix<double, Eigen::Dynamic, 3>::Zero(componentCount, 3);
+        for (int v = 0; v < vertexCount; ++v) shift.row(component[v]) += centroidTarget.row(v) - pose.row(v);
+        for (int c = 0; c < componentCount; ++c) shift.row(c) /= componentSize[c];
+        for (int v = 0; v < vertexCount; ++v) pose.row(v) += shift.row(component[v]);
     }
 };
 
@@ -199,6 +192,10 @@ const DeformationGradients& PoseReconstructor::gradientOperator() const { return
 int PoseReconstructor::vertexCount() const { return impl_->vertexCount; }
 const Eigen::Matrix3d& PoseReconstructor::weightedGradient(int face) const { return impl_->weightedGrad[face]; }
 double PoseReconstructor::area(int face) const { return impl_->area[face]; }
+const VertexCorners& PoseReconstructor::vertexCorners() const { return impl_->incident; }
+void PoseReconstructor::centreOnTarget(Positions& pose, const Positions& centroidTarget) const {
+    impl_->centre(pose, centroidTarget);
+}
 const std::vector<int>& PoseReconstructor::vertexComponentIds() const { return impl_->component; }
 int PoseReconstructor::componentCount() const { return impl_->componentCount; }
 bool PoseReconstructor::pinned(int vertex) const { return impl_->fixed[vertex] != 0; }

@@ -4,7 +4,6 @@
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 #include <mutex>
-#include <numeric>
 #include <string>
 #include <vector>
 
@@ -21,8 +20,6 @@ struct StiffenedReconstruction::Impl {
     Matrix3dList local;
     std::vector<int> slot;  // 9 per triangle
     std::vector<int> pinnedSlot;  // the diagonal entry of each pinned vertex
-    std::vector<int> cornerStart, corners;  // corners (face * 3 + k) per vertex
-    std::vector<int> componentSize;
 
     mutable std::mutex mutex;
     mutable Eigen::SparseMatrix<double> matrix;
@@ -62,17 +59,6 @@ struct StiffenedReconstruction::Impl {
         for (int v = 0; v < vertexCount; ++v)
             if (plain.pinned(v)) pinnedSlot.push_back(find(v, v));
         factor.analyzePattern(matrix);
-
-        cornerStart.assign(vertexCount + 1, 0);
-        for (int f = 0; f < triangleCount; ++f)
-            for (int k = 0; k < 3; ++k) ++cornerStart[faces(f, k) + 1];
-        std::partial_sum(cornerStart.begin(), cornerStart.end(), cornerStart.begin());
-        corners.resize(3 * static_cast<size_t>(triangleCount));
-        std::vector<int> fill(cornerStart.begin(), cornerStart.end() - 1);
-        for (int f = 0; f < triangleCount; ++f)
-            for (int k = 0; k < 3; ++k) corners[fill[faces(f, k)]++] = 3 * f + k;
-        componentSize.assign(plain.componentCount(), 0);
-        for (int v = 0; v < vertexCount; ++v) ++componentSize[plain.vertexComponentIds()[v]];
     }
 
     Positions solve(const Matrix3dList& j, const Eigen::Ref<const Features>& q, double stiffness, double sigma,
@@ -91,19 +77,20 @@ struct StiffenedReconstruction::Impl {
         for (int f = 0; f < triangleCount; ++f) scale[f] = 1.0 + stiffness / (1.0 + q.row(f).squaredNorm() * inverseSigma2);
 
         // Right-hand side gathered per vertex (no write conflicts).
+        const VertexCorners& incident = plain.vertexCorners();
         Eigen::MatrixXd rhs(vertexCount, 3);
 #pragma omp parallel for schedule(static)
         for (int v = 0; v < vertexCount; ++v) {
             Eigen::Vector3d sum = Eigen::Vector3d::Zero();
             if (!plain.pinned(v))
-                for (int c = cornerStart[v]; c < cornerStart[v + 1]; ++c) {
-                    const int f = corners[c] / 3, k = corners[c] % 3;
+                for (int c = incident.start[v]; c < incident.start[v + 1]; ++c) {
+                    const int f = incident.corners[c] / 3, k = incident.corners[c] % 3;
                     sum.noalias() += scale[f] * (j[f] * plain.weightedGradient(f).row(k).transpose());
                 }
             rhs.row(v) = sum.transpose();
         }
 
-        Eigen::MatrixXd y;
+        Positions y;
         {
             std::lock_guard<std::mutex> lock(mutex);
             double* values = matrix.valuePtr();
@@ -118,14 +105,8 @@ struct StiffenedReconstruction::Impl {
             y = factor.solve(rhs);
         }
 
-        // Translation-free like the plain solve: each component onto the target's centroid.
-        const std::vector<int>& component = plain.vertexComponentIds();
-        Eigen::Matrix<double, Eigen::Dynamic, 3> shift = Eigen::Matrix<double, Eigen::Dynamic, 3>::Zero(plain.componentCount(), 3);
-        for (int v = 0; v < vertexCount; ++v) shift.row(component[v]) += centroidTarget.row(v) - y.row(v);
-        for (int c = 0; c < plain.componentCount(); ++c) shift.row(c) /= componentSize[c];
-        Positions result(vertexCount, 3);
-        for (int v = 0; v < vertexCount; ++v) result.row(v) = y.row(v) + shift.row(component[v]);
-        return result;
+        plain.centreOnTarget(y, centroidTarget);  // translation-free like the plain solve
+        return y;
     }
 };
 

@@ -181,7 +181,7 @@ struct WeightFit::Impl {
     // blocks), so one pass over the triangles decodes each once and serves all its components.
     std::vector<int> pairStart, pairComponent;
     std::vector<double> pairValue;  // 9 per pair
-    std::vector<int> cornerStart, corners;  // corners (face * 3 + k) per vertex
+    const VertexCorners* incident = nullptr;  // the reconstructor's triangle corners per vertex
     std::vector<int> componentSize;
     Positions referenceCentroid;  // per connected component
 
@@ -258,14 +258,7 @@ struct WeightFit::Impl {
             pairStart.push_back(static_cast<int>(pairComponent.size()));
         }
         const int V = static_cast<int>(d.reference.rows());
-        cornerStart.assign(V + 1, 0);
-        for (int f = 0; f < d.faces.rows(); ++f)
-            for (int k = 0; k < 3; ++k) ++cornerStart[d.faces(f, k) + 1];
-        for (int v = 0; v < V; ++v) cornerStart[v + 1] += cornerStart[v];
-        corners.resize(cornerStart.back());
-        std::vector<int> fill(cornerStart.begin(), cornerStart.end() - 1);
-        for (int f = 0; f < d.faces.rows(); ++f)
-            for (int k = 0; k < 3; ++k) corners[fill[d.faces(f, k)]++] = 3 * f + k;
+        incident = &reconstructor->vertexCorners();
         const std::vector<int>& component = reconstructor->vertexComponentIds();
         componentSize.assign(reconstructor->componentCount(), 0);
         referenceCentroid = Positions::Zero(reconstructor->componentCount(), 3);
@@ -398,9 +391,9 @@ struct WeightFit::Impl {
         // m_u = -(a_u^2 / (sigma^2 n_u)) (r_u - y_u - t_c) / A_c, summed per triangle.
         Positions m(V, 3);
         for (int u = 0; u < V; ++u) {
-            const int c = component[u], incident = cornerStart[u + 1] - cornerStart[u];
-            m.row(u) = incident == 0 ? Eigen::RowVector3d::Zero().eval()
-                                     : (-(a(u) * a(u)) / (s2 * incident * total(c)) *
+            const int c = component[u], corners = incident->start[u + 1] - incident->start[u];
+            m.row(u) = corners == 0 ? Eigen::RowVector3d::Zero().eval()
+                                    : (-(a(u) * a(u)) / (s2 * corners * total(c)) *
                                         (d.reference.row(u) - y.row(u) - shift.row(c))).eval();
         }
         Eigen::MatrixXd z = Eigen::MatrixXd::Zero(V, C);
@@ -517,8 +510,8 @@ struct WeightFit::Impl {
         Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(V, 3 * K);
 #pragma omp parallel for schedule(static)
         for (int v = 0; v < V; ++v)
-            for (int c = cornerStart[v]; c < cornerStart[v + 1]; ++c) {
-                const int f = corners[c] / 3, k = corners[c] % 3;
+            for (int c = incident->start[v]; c < incident->start[v + 1]; ++c) {
+                const int f = incident->corners[c] / 3, k = incident->corners[c] % 3;
                 const Eigen::Vector3d g = reconstructor->weightedGradient(f).row(k).transpose();
                 for (int p = pairStart[f]; p < pairStart[f + 1]; ++p) {
                     const Eigen::Vector3d add = Eigen::Map<const Eigen::Matrix3d>(&dj[9 * p]) * g;

@@ -12,4 +12,13 @@ ElementAdjacency triangleAdjacency(const Triangles& faces);
 // Vertices joined by an edge of some triangle, for `vertexCount` vertices.
 ElementAdjacency vertexAdjacency(const Triangles& faces, int vertexCount);
 
+// The triangle corners at each vertex, compressed: corners[c] = 3 f + k (corner k of face f) for c
+// in [start[v], start[v + 1]). Per-vertex sums over triangles (right-hand sides of the
+// reconstruction) gather through it in parallel without write conflicts.
+struct VertexCorners {
+    std::vector<int> start;    // vertexCount + 1
+    std::vector<int> corners;  // 3 per triangle
+};
+VertexCorners vertexCorners(const Triangles& faces, int vertexCount);
+
 }  // namespace sdg

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "sparsedg/geometry/deformation_gradient.h"
+#include "sparsedg/geometry/element_adjacency.h"
 #include "sparsedg/core/mesh.h"
 
 namespace sdg {
@@ -32,6 +33,7 @@ public:
     // Row k = A_f grad(phi_k)^T: corner k of face f receives J_f times row k, transposed.
     const Eigen::Matrix3d& weightedGradient(int face) const;
     double area(int face) const;  // of the reference triangle
+    const VertexCorners& vertexCorners() const;  // the triangle corners at each vertex
     const std::vector<int>& vertexComponentIds() const;  // connected component of every vertex
     int componentCount() const;
     bool pinned(int vertex) const;  // one pinned vertex per component (its position is 0 before the placement)
@@ -39,6 +41,9 @@ public:
     // pinned rows are zeroed first, so that the result is that of the unpinned rows alone. The
     // system is symmetric: the same call serves adjoint solves.
     void solveLaplacian(Eigen::MatrixXd& rhs) const;
+    // Translates each connected component of `pose` so that its centroid is that of the same
+    // component of `centroidTarget`: the placement fromGradients ends with.
+    void centreOnTarget(Positions& pose, const Positions& centroidTarget) const;
 
 private:
     struct Impl;

@@ -112,7 +112,11 @@ void SceneController::setSelectedComponent(int component) {
 void SceneController::setInteracting(bool on) {
     if (on == interacting_) return;
     interacting_ = on;
-    if (!on && (mode_ == ViewMode::EditedPose || mode_ == ViewMode::Component)) refresh(true);
+    if (!on && posesUsed()) refresh(true);
+}
+
+sdg::Positions SceneController::editedPose(const Eigen::VectorXd& weights) const {
+    return interacting_ ? result_->poses->previewPose(weights) : result_->poses->pose(weights);
 }
 
 void SceneController::setLogColours(bool on) {
@@ -151,7 +155,7 @@ void SceneController::refresh(bool geometryOnly) {
             w[component_] = weights_[component_];
             QElapsedTimer timer;
             timer.start();
-            shown_ = interacting_ ? result_->poses->previewPose(w) : result_->poses->pose(w);
+            shown_ = editedPose(w);
             lastPoseMs_ = static_cast<double>(timer.nsecsElapsed()) * 1e-6;
             const size_t k = static_cast<size_t>(component_);
             caption = tr("Component %1 alone (support %2 %, %3 % at >= 1 % of its peak)")
@@ -166,7 +170,7 @@ void SceneController::refresh(bool geometryOnly) {
         case ViewMode::EditedPose: {
             QElapsedTimer timer;
             timer.start();
-            shown_ = interacting_ ? result_->poses->previewPose(weights_) : result_->poses->pose(weights_);
+            shown_ = editedPose(weights_);
             lastPoseMs_ = static_cast<double>(timer.nsecsElapsed()) * 1e-6;
             caption = tr("Edited pose (all %1 components at their weights)").arg(weights_.size());
             if (component_ >= 0) caption += tr("\ncolour: %1 of component %2").arg(result_->perTriangle() ? QStringLiteral("|q|") : QStringLiteral("|d|")).arg(component_);

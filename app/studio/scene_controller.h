@@ -62,6 +62,8 @@ private:
     void refresh(bool geometryOnly);
     void chooseAvailableMode();
     void showColours();
+    // The pose of these weights as the view shows it: the preview while interacting, else settled.
+    sdg::Positions editedPose(const Eigen::VectorXd& weights) const;
     bool posesUsed() const { return mode_ == ViewMode::Component || mode_ == ViewMode::EditedPose; }
 
     VtkViewWidget* view_;

@@ -101,3 +101,11 @@ foreach(src ${GLTF_TEST_SOURCES})
   catch_discover_tests(${name} TEST_PREFIX "${name}: " EXTRA_ARGS ${catch_args} PROPERTIES TIMEOUT 600 ${lock})
 endforeach()
 endif()
+
+# Documentation: every relative link and image of every tracked Markdown file resolves, #anchors
+# included (scripts/check_links.py; python3, standard library only). Labelled fast, so the
+# sanitizer build's `ctest -L fast` runs it too (it takes well under a second).
+add_test(NAME "docs: links resolve"
+         COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/check_links.py
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties("docs: links resolve" PROPERTIES LABELS fast TIMEOUT 60)

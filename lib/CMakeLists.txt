@@ -6,7 +6,8 @@ find_package(HDF5 REQUIRED COMPONENTS C)
 find_path(OPENMESH_INCLUDE_DIR OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh REQUIRED)
 find_library(OPENMESH_CORE_LIBRARY NAMES OpenMeshCore REQUIRED)
 
-# Sources by layer (src/core, io, geometry, solver, model, evaluation), public headers mirror them.
+# Sources by layer, public headers mirror them. A layer includes only those before it:
+# core < geometry < solver < model < evaluation < io (io reads and writes what the others make).
 # src/io/assimp is a target of its own (below).
 file(GLOB_RECURSE SPARSEDG_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 list(FILTER SPARSEDG_SOURCES EXCLUDE REGEX "/src/io/assimp/")

@@ -9,7 +9,7 @@
 #include "sparsedg/io/animation_export.h"
 #include "sparsedg/io/mesh_io.h"
 #include "sparsedg/io/result_file.h"
-#include "sparsedg/model/blend_shape_animation.h"
+#include "sparsedg/io/blend_shape_animation.h"
 #include "sparsedg/model/pose_model.h"
 
 namespace sdg::cli {

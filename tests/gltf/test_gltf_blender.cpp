@@ -14,7 +14,7 @@
 #include "gltf_consumers.h"
 #include "sparsedg/evaluation/metrics.h"
 #include "sparsedg/io/result_file.h"
-#include "sparsedg/model/blend_shape_animation.h"
+#include "sparsedg/io/blend_shape_animation.h"
 #include "sparsedg/model/frame_reproduction.h"
 
 using namespace sdg;

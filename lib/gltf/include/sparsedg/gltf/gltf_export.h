@@ -12,7 +12,7 @@
 // Coordinates are written as they are (input units, glTF's +Y up is not imposed).
 #include <string>
 
-#include "sparsedg/model/blend_shape_animation.h"
+#include "sparsedg/io/blend_shape_animation.h"
 
 namespace sdg {
 

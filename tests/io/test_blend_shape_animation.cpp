@@ -7,7 +7,7 @@
 
 #include "sparsedg/core/errors.h"
 #include "sparsedg/evaluation/metrics.h"
-#include "sparsedg/model/blend_shape_animation.h"
+#include "sparsedg/io/blend_shape_animation.h"
 #include "sparsedg/model/decomposition.h"
 #include "sparsedg/model/frame_reproduction.h"
 #include "sparsedg/model/pose_model.h"

@@ -1,4 +1,4 @@
-#include "sparsedg/model/blend_shape_animation.h"
+#include "sparsedg/io/blend_shape_animation.h"
 
 #include <algorithm>
 

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "sparsedg/io/frame_folder_importer.h"
+#include "sparsedg/io/importer.h"
 #include "sparsedg/io/mesh_io.h"
 #include "sparsedg/model/pose_model.h"
 #include "sparsedg/io/result_file.h"
@@ -35,6 +36,10 @@ TEST_CASE("cli: help and unknown input", "[cli]") {
     std::string out;
     CHECK(test::runCli("--help", &out) == 0);
     CHECK_THAT(out, Catch::Contains("decompose"));
+    // The top-level help names every format the importer registry reads, and the glTF output.
+    for (const Importer& importer : ImporterRegistry::global().importers())
+        for (const std::string& extension : importer.extensions) CHECK_THAT(out, Catch::Contains(extension));
+    CHECK_THAT(out, Catch::Contains("OUT.glb|OUT.gltf"));
     CHECK(test::runCli("decompose --help", &out) == 0);
     CHECK_THAT(out, Catch::Contains("--dmin"));
     CHECK_THAT(out, Catch::Contains("--component-solver"));  // every option of settingsOptions() is explained

@@ -7,13 +7,13 @@
 #include <cstdlib>
 #include <memory>
 
-#include "document.h"
-#include "gui_thread_setup.h"
-#include "main_window.h"
-#include "opengl_setup.h"
-#include "screenshot_runner.h"
-#include "slider_benchmark.h"
-#include "startup_options.h"
+#include "document/document.h"
+#include "startup/gui_thread_setup.h"
+#include "window/main_window.h"
+#include "startup/opengl_setup.h"
+#include "scripted/screenshot_runner.h"
+#include "scripted/slider_benchmark.h"
+#include "startup/startup_options.h"
 
 namespace {
 

@@ -22,6 +22,9 @@ set(GUI_TESTS
   componentListShowsLocality
   logColoursShowSmallMagnitudes
   cancelKeepsPreviousResult
+  wheelOverUnfocusedSpinBoxScrollsDock
+  ctrlReturnStartsDecomposition
+  exportDialogStartsNextToInput
   parameterChangeMarksOutOfDate
   errorsNameTheFile
   errorDialogIsNotModal

@@ -24,6 +24,11 @@
 #include <QSettings>
 #include <QSignalSpy>
 #include <QSlider>
+#include <QWheelEvent>
+#include <QToolBar>
+#include <QTimer>
+#include <QScrollBar>
+#include <QScrollArea>
 #include <QSpinBox>
 #include <QStandardPaths>
 #include <QTableView>
@@ -39,39 +44,41 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <functional>
 #include <memory>
 #include <vtkRenderer.h>
 #include <vtkCamera.h>
 
-#include "background_job.h"
-#include "compare_window.h"
-#include "component_dock.h"
-#include "component_model.h"
-#include "decomposition_job.h"
-#include "document.h"
-#include "drag_tool.h"
-#include "edit_history.h"
-#include "evaluation_window.h"
-#include "file_controller.h"
-#include "job_progress_widget.h"
-#include "main_window.h"
-#include "pose_library_dock.h"
-#include "session_file.h"
-#include "session_keeper.h"
-#include "gui_thread_setup.h"
-#include "opengl_setup.h"
-#include "sequence_folder_dialog.h"
-#include "settings_dock.h"
-#include "slider_benchmark.h"
+#include "jobs/background_job.h"
+#include "window/compare_window.h"
+#include "window/file_actions.h"
+#include "docks/component_dock.h"
+#include "docks/component_model.h"
+#include "jobs/decomposition_job.h"
+#include "document/document.h"
+#include "editing/drag_tool.h"
+#include "editing/edit_history.h"
+#include "window/evaluation_window.h"
+#include "document/file_controller.h"
+#include "jobs/job_progress_widget.h"
+#include "window/main_window.h"
+#include "docks/pose_library_dock.h"
+#include "session/session_file.h"
+#include "session/session_keeper.h"
+#include "startup/gui_thread_setup.h"
+#include "startup/opengl_setup.h"
+#include "window/sequence_folder_dialog.h"
+#include "docks/settings_dock.h"
+#include "scripted/slider_benchmark.h"
 #include "sparsedg/evaluation/locality.h"
 #include "sparsedg/io/frame_folder_importer.h"
 #include "sparsedg/io/mesh_io.h"
 #include "sparsedg/io/pose_library_export.h"
 #include "sparsedg/io/result_file.h"
 #include "sparsedg/model/pose_model.h"
-#include "startup_options.h"
-#include "timeline_dock.h"
-#include "vtk_view_widget.h"
+#include "startup/startup_options.h"
+#include "docks/timeline_dock.h"
+#include "view/vtk_view_widget.h"
 
 using namespace studio;
 
@@ -296,6 +303,34 @@ void sliderDragReachedDocument(MainWindow& window, const SliderBenchmarkResult& 
     QCOMPARE(window.document()->weights()[static_cast<size_t>(k)], static_cast<double>(slider) / ComponentDock::kSliderScale);
     QVERIFY(r.poseMeanMs > 0);
     QVERIFY(window.view()->paintCount() > paintsBefore);
+}
+
+// What the first file dialog that `open` shows starts with; the dialog is cancelled.
+struct FileDialogSeen {
+    bool shown = false;
+    QString directory, selected;
+};
+
+FileDialogSeen whileFileDialogOpens(const std::function<void()>& open) {
+    FileDialogSeen seen;
+    QTimer poll;
+    poll.setInterval(50);
+    QElapsedTimer waited;
+    waited.start();
+    QObject::connect(&poll, &QTimer::timeout, [&]() {
+        auto* dialog = qobject_cast<QFileDialog*>(QApplication::activeModalWidget());
+        if (dialog && dialog->isVisible()) {
+            seen.shown = true;
+            seen.directory = dialog->directory().absolutePath();
+            seen.selected = dialog->selectedFiles().value(0);
+            dialog->reject();
+        } else if (waited.elapsed() > 20000 && QApplication::activeModalWidget()) {
+            QApplication::activeModalWidget()->close();  // not a Qt file dialog: do not hang
+        }
+    });
+    poll.start();
+    open();
+    return seen;
 }
 
 }  // namespace
@@ -551,6 +586,95 @@ private slots:
         QCOMPARE(window->componentModel()->rowCount(), 3);
         QCOMPARE(window->document()->weights()[1], 0.5);
         QVERIFY(window->document()->isOutOfDate());  // the settings now differ from the result's
+    }
+
+    // The mouse wheel over a spin box the user has not clicked scrolls the dock and leaves the
+    // setting; once the box has focus the wheel changes it (what a user means by clicking it).
+    void wheelOverUnfocusedSpinBoxScrollsDock() {
+        auto window = newWindow();
+        window->resize(1280, 700);
+        QVERIFY(openFolder(*window, kExample));
+        SettingsDock* dock = window->settingsDock();
+        auto* area = dock->findChild<QScrollArea*>(QStringLiteral("settingsScrollArea"));
+        QVERIFY(area);
+        QTRY_VERIFY(area->verticalScrollBar()->maximum() > 0);  // the settings are taller than the dock
+        // The Decompose button is outside the scrolled part: always visible.
+        QVERIFY(!area->widget()->isAncestorOf(dock->decomposeButton()));
+        QVERIFY(dock->decomposeButton()->isVisible());
+        auto* spin = dock->findChild<QSpinBox*>(QStringLiteral("admmIterationsBox"));
+        QVERIFY(spin);
+        area->ensureWidgetVisible(spin);
+        area->verticalScrollBar()->setValue(0);
+        const int value = spin->value();
+        const auto wheel = [spin](int steps) {
+            const QPointF centre(spin->width() / 2.0, spin->height() / 2.0);
+            QWheelEvent event(centre, spin->mapToGlobal(centre), QPoint(), QPoint(0, -120 * steps), Qt::NoButton,
+                              Qt::NoModifier, Qt::NoScrollPhase, false);
+            QApplication::sendEvent(spin, &event);
+        };
+        QVERIFY(!spin->hasFocus());
+        wheel(3);
+        QCOMPARE(spin->value(), value);
+        QVERIFY(area->verticalScrollBar()->value() > 0);
+
+        window->activateWindow();
+        QVERIFY(QTest::qWaitForWindowActive(window.get()));
+        spin->setFocus();
+        QTRY_VERIFY(spin->hasFocus());
+        wheel(1);
+        QVERIFY(spin->value() != value);
+    }
+
+    // Decompose is in the Decomposition menu and the toolbar with Ctrl+Return; Cancel likewise.
+    void ctrlReturnStartsDecomposition() {
+        auto window = newWindow();
+        QVERIFY(openFolder(*window, kExample));
+        QVERIFY(window->decomposeAction()->isEnabled());
+        QVERIFY(!window->cancelDecompositionAction()->isEnabled());
+        QVERIFY(window->mainToolBar()->actions().contains(window->decomposeAction()));
+        QVERIFY(window->mainToolBar()->actions().contains(window->cancelDecompositionAction()));
+        window->settingsDock()->componentsBox()->setValue(3);
+        window->settingsDock()->iterationsBox()->setValue(2);
+        window->activateWindow();
+        QVERIFY(QTest::qWaitForWindowActive(window.get()));
+        QSignalSpy started(window->decompositionJob(), &BackgroundJob::started);
+        QSignalSpy done(window->decompositionJob(), &BackgroundJob::succeeded);
+        QTest::keyClick(window.get(), Qt::Key_Return, Qt::ControlModifier);
+        QTRY_COMPARE(started.count(), 1);
+        QVERIFY(!window->decomposeAction()->isEnabled());
+        QVERIFY(done.wait(kLong));
+        QCOMPARE(window->document()->result()->componentCount(), 3);
+        QVERIFY(window->decomposeAction()->isEnabled());
+        QVERIFY(!window->cancelDecompositionAction()->isEnabled());
+    }
+
+    // Export Pose as OBJ opens next to the input, named after it; then in the folder last used.
+    void exportDialogStartsNextToInput() {
+        QTemporaryDir dir;
+        const QString frames = dir.filePath(QStringLiteral("walk"));
+        QVERIFY(QDir().mkpath(frames));
+        for (int f = 0; f < 3; ++f) {
+            const QString name = QStringLiteral("frame_%1.obj").arg(f * 10, 3, 10, QLatin1Char('0'));
+            QVERIFY(QFile::copy(QDir(kExample).filePath(name), QDir(frames).filePath(name)));
+        }
+        auto window = newWindow();
+        QVERIFY(openFolder(*window, frames));
+        QVERIFY(decompose(*window, 2, 1));
+        FileDialogSeen seen = whileFileDialogOpens([&]() { window->fileActions()->exportPoseAction()->trigger(); });
+        QVERIFY(seen.shown);
+        QCOMPARE(QDir::cleanPath(seen.directory), QDir::cleanPath(dir.path()));
+        QCOMPARE(QFileInfo(seen.selected).fileName(), QStringLiteral("walk-pose.obj"));
+        seen = whileFileDialogOpens([&]() { window->fileActions()->exportGltfComponentsAction()->trigger(); });
+        QVERIFY(seen.shown);
+        QCOMPARE(QFileInfo(seen.selected).fileName(), QStringLiteral("walk-components.glb"));
+
+        // A folder used for an export is where the next dialog starts.
+        const QString elsewhere = dir.filePath(QStringLiteral("exports"));
+        QVERIFY(QDir().mkpath(elsewhere));
+        window->fileActions()->exportPaths().used(QDir(elsewhere).filePath(QStringLiteral("x.obj")));
+        seen = whileFileDialogOpens([&]() { window->fileActions()->exportPoseAction()->trigger(); });
+        QVERIFY(seen.shown);
+        QCOMPARE(QDir::cleanPath(seen.directory), QDir::cleanPath(elsewhere));
     }
 
     void parameterChangeMarksOutOfDate() {

@@ -1,0 +1,169 @@
+#include "document/document.h"
+
+#include "sparsedg/core/errors.h"
+#include "sparsedg/model/settings_schema.h"
+
+namespace studio {
+
+bool sameParameters(const sdg::DecompositionSettings& a, const sdg::DecompositionSettings& b) {
+    return sdg::sameResultParameters(a, b);
+}
+
+Document::Document(QObject* parent) : QObject(parent) {}
+
+void Document::setSequence(std::shared_ptr<const sdg::MeshSequence> sequence, const QString& folder) {
+    sequence_ = std::move(sequence);
+    sequenceFolder_ = folder;
+    if (result_ && !(sequence_ && matchesSequence(*result_->decomposition, *sequence_))) {
+        result_.reset();
+        resultPath_.clear();
+        unsaved_ = false;
+        weights_.resize(0);
+        const bool hadHandles = !handles_.empty();
+        handles_.clear();
+        poses_ = sdg::PoseLibrary();
+        posesUnsaved_ = false;
+        ++poseRevision_;
+        emit sequenceChanged();
+        emit resultChanged();
+        emit weightsChanged(-1);
+        if (hadHandles) emit handlesChanged();
+        emit poseLibraryChanged();
+    } else {
+        emit sequenceChanged();
+    }
+    emit stateChanged();
+}
+
+void Document::setResult(std::shared_ptr<const ResultBundle> result, const QString& path, bool saved) {
+    const bool sameDecomposition = result_ && result && result_->decomposition == result->decomposition;
+    result_ = std::move(result);
+    resultPath_ = path;
+    unsaved_ = result_ && !saved;
+    weights_ = Eigen::VectorXd::Zero(result_ ? result_->componentCount() : 0);
+    const bool hadHandles = !handles_.empty();
+    handles_.clear();  // their vertices belong to the previous result's mesh
+    if (!sameDecomposition) {
+        const int K = result_ ? result_->componentCount() : 0;
+        const sdg::PoseLibrary& stored = result_ ? result_->decomposition->poses : sdg::PoseLibrary();
+        poses_ = stored.componentCount() == K ? stored : sdg::PoseLibrary(K);
+        posesUnsaved_ = false;
+        ++poseRevision_;
+    }
+    emit resultChanged();
+    emit weightsChanged(-1);
+    if (hadHandles) emit handlesChanged();
+    emit poseLibraryChanged();
+    emit stateChanged();
+}
+
+void Document::markSaved(const QString& path, int poseRevision) {
+    resultPath_ = path;
+    unsaved_ = false;
+    if (poseRevision == poseRevision_) posesUnsaved_ = false;
+    emit stateChanged();
+}
+
+void Document::posesEdited() {
+    posesUnsaved_ = true;
+    ++poseRevision_;
+    emit poseLibraryChanged();
+    emit stateChanged();
+}
+
+QString Document::savePose(const QString& name) {
+    if (!result_) return tr("There is no result to save a pose of.");
+    const std::string n = name.toStdString();
+    try {
+        const int existing = poses_.find(n);
+        if (existing >= 0) {
+            poses_.setWeights(existing, weights_);
+        } else {
+            poses_.add(n, weights_);
+        }
+    } catch (const sdg::ParameterError& e) {
+        return QString::fromStdString(e.what());
+    }
+    posesEdited();
+    return {};
+}
+
+QString Document::renamePose(int index, const QString& name) {
+    try {
+        if (poses_.at(index).name == name.toStdString()) return {};
+        poses_.rename(index, name.toStdString());
+    } catch (const sdg::ParameterError& e) {
+        return QString::fromStdString(e.what());
+    }
+    posesEdited();
+    return {};
+}
+
+QString Document::removePose(int index) {
+    try {
+        poses_.remove(index);
+    } catch (const sdg::ParameterError& e) {
+        return QString::fromStdString(e.what());
+    }
+    posesEdited();
+    return {};
+}
+
+void Document::applyPose(int index) {
+    if (index < 0 || index >= poses_.size()) return;
+    setWeights(poses_.at(index).weights);
+}
+
+void Document::setPoseLibrary(const sdg::PoseLibrary& poses, bool unsaved) {
+    if (poses.componentCount() != static_cast<int>(weights_.size())) return;
+    poses_ = poses;
+    posesUnsaved_ = unsaved;
+    ++poseRevision_;
+    emit poseLibraryChanged();
+    emit stateChanged();
+}
+
+void Document::setCurrentSettings(const sdg::DecompositionSettings& settings) {
+    const bool before = isOutOfDate();
+    currentSettings_ = settings;
+    if (before != isOutOfDate()) emit stateChanged();
+}
+
+bool Document::isOutOfDate() const {
+    return result_ && !sameParameters(result_->decomposition->settings, currentSettings_);
+}
+
+void Document::setWeight(int component, double weight) {
+    if (component < 0 || component >= weights_.size() || weights_[component] == weight) return;
+    weights_[component] = weight;
+    emit weightsChanged(component);
+}
+
+void Document::setWeights(const Eigen::VectorXd& weights) {
+    if (weights.size() != weights_.size()) return;
+    weights_ = weights;
+    emit weightsChanged(-1);
+}
+
+void Document::resetWeights() { setWeights(Eigen::VectorXd::Zero(weights_.size())); }
+
+void Document::setWeightsFromFrame(int frame) {
+    if (!result_ || frame < 0 || frame >= result_->frameCount()) return;
+    setWeights(result_->decomposition->solution.weights.row(frame).transpose());
+}
+
+void Document::setHandles(const std::vector<PinnedHandle>& handles) {
+    if (handles == handles_) return;
+    const int vertices = result_ ? static_cast<int>(result_->decomposition->reference.rows()) : 0;
+    // Only what the weight solver accepts: known vertices, finite targets, each vertex once.
+    std::vector<char> seen(static_cast<size_t>(vertices), 0);
+    handles_.clear();
+    for (const PinnedHandle& h : handles) {
+        if (h.vertex < 0 || h.vertex >= vertices || !h.target.allFinite() || seen[static_cast<size_t>(h.vertex)]) continue;
+        seen[static_cast<size_t>(h.vertex)] = 1;
+        handles_.push_back(h);
+    }
+    emit handlesChanged();
+}
+
+}  // namespace studio

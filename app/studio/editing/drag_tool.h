@@ -1,0 +1,125 @@
+#pragma once
+// The Drag tool of the Edited pose view (direct manipulation). With the tool on, a left press on
+// the mesh pins the vertex under the cursor (a handle) and drags it in the view plane; a press on
+// a handle drags that handle; a right press on a handle removes it; presses elsewhere still move
+// the camera. While a handle moves, the weights are solved so that every pinned vertex reaches
+// its target (sdg::WeightFit, bounded by the slider range, pulled towards the weights before the
+// update), on the thread pool: one solve at a time, and only the newest handle position waits
+// (stale ones are dropped). The release solves once more to convergence; the whole press-drag-
+// release is one undo step. The handles live in the Document.
+#include <Eigen/Core>
+#include <QObject>
+#include <QPointF>
+#include <QString>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "editing/pinned_handle.h"
+
+class QMouseEvent;
+
+namespace studio {
+
+class BackgroundJob;
+class Document;
+class EditHistory;
+class SceneController;
+
+// What the solves of the drags so far cost (reset with resetStatistics).
+struct DragStatistics {
+    int solves = 0;           // drag updates applied (the releases' final solves apart)
+    int dropped = 0;          // handle positions superseded before they were solved
+    double solveMeanMs = 0;   // worker time of an update: WeightFit::setTargets + solve
+    double solveMaxMs = 0;
+    double latencyMeanMs = 0;  // from the mouse move to its weights in the Document
+    double latencyMaxMs = 0;
+    int finalSolves = 0;       // at the releases: to convergence
+    double finalMeanMs = 0;
+};
+
+class DragTool : public QObject {
+    Q_OBJECT
+public:
+    DragTool(Document* document, SceneController* scene, EditHistory* history, QObject* parent = nullptr);
+    ~DragTool() override;
+
+    void setActive(bool on);
+    bool isActive() const { return active_; }
+    // A handle is held, or a solve runs or waits.
+    bool isBusy() const;
+    // A solve runs or waits.
+    bool isSolving() const { return inFlight_ || pending_.has_value(); }
+    int heldHandle() const { return held_; }  // index into Document::handles(), -1: none
+    const DragStatistics& statistics() const { return statistics_; }
+    void resetStatistics() { statistics_ = {}; }
+    BackgroundJob* job() const { return job_; }
+
+    // A press this close to a handle's marker (widget pixels) grabs it.
+    static constexpr double kGrabPixels = 10;
+    // The pull towards the weights before each update (WeightFitOptions::mu; normalised units).
+    static constexpr double kPull = 1e-8;
+
+signals:
+    void activeChanged(bool on);
+    void weightsSolved();    // a solve's weights were applied to the Document
+    void gestureStarted();   // a press grabbed a handle (or pinned a vertex)
+    void gestureFinished();  // after a release: the last solve landed and the undo step exists
+    void errorReported(const QString& title, const QString& message);
+
+protected:
+    bool eventFilter(QObject* watched, QEvent* event) override;
+
+private:
+    struct Solver;  // the current result's WeightFit; one worker uses it at a time
+    // Prepare: at a press, the solver's per-handle work (WeightFit::setTargets, the Jacobian at
+    // the current weights) ahead of the first move; the weights stay. Update: a move. Final: the
+    // release.
+    enum class Kind { Prepare, Update, Final };
+    struct Request {
+        std::vector<PinnedHandle> handles;
+        Kind kind = Kind::Update;
+        qint64 requestedNs = 0;
+    };
+
+    bool usable() const;
+    void prepareSolver();
+    bool onPress(QMouseEvent* event);
+    bool onMove(QMouseEvent* event);
+    bool onRelease(QMouseEvent* event);
+    int handleNear(const QPointF& position) const;
+    void setOwnHandles(const std::vector<PinnedHandle>& handles);
+    void requestSolve(Kind kind);
+    void startSolve(const Request& request);
+    void onSolved(quint64 generation, const Eigen::VectorXd& weights, double solveMs, const Request& request);
+    void onJobFinished();
+    void finishGesture();
+    void onResultChanged();
+    void updateMarkers();
+
+    Document* document_;
+    SceneController* scene_;
+    EditHistory* history_;
+    BackgroundJob* job_;
+    std::shared_ptr<Solver> solver_;
+    bool active_ = false;
+
+    // The gesture.
+    int held_ = -1;
+    bool gestureOpen_ = false;
+    bool pinnedNew_ = false;
+    bool moved_ = false;
+    bool awaitingFinal_ = false;
+    bool swallowRightRelease_ = false;
+    QPointF grabOffset_;           // handle marker minus press point, kept while dragging
+    Eigen::Vector3d planePoint_;   // the drag plane: through the handle at the press, facing the camera
+
+    // The solves.
+    bool inFlight_ = false;
+    std::optional<Request> pending_;
+    quint64 generation_ = 0;  // bumped by edits from elsewhere: older solves are dropped
+    bool applying_ = false;   // the Document changes come from this tool
+    DragStatistics statistics_;
+};
+
+}  // namespace studio

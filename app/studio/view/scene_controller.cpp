@@ -1,0 +1,208 @@
+#include "view/scene_controller.h"
+
+#include <QElapsedTimer>
+#include <algorithm>
+
+#include "view/vtk_view_widget.h"
+
+namespace studio {
+
+QString viewModeLabel(ViewMode mode) {
+    switch (mode) {
+        case ViewMode::Original: return QObject::tr("Original");
+        case ViewMode::Reconstruction: return QObject::tr("Reconstruction");
+        case ViewMode::Component: return QObject::tr("Component");
+        case ViewMode::EditedPose: return QObject::tr("Edited pose");
+    }
+    return {};
+}
+
+QString viewModeKey(ViewMode mode) {
+    switch (mode) {
+        case ViewMode::Original: return QStringLiteral("original");
+        case ViewMode::Reconstruction: return QStringLiteral("reconstruction");
+        case ViewMode::Component: return QStringLiteral("component");
+        case ViewMode::EditedPose: return QStringLiteral("edited-pose");
+    }
+    return {};
+}
+
+SceneController::SceneController(VtkViewWidget* view, QObject* parent) : QObject(parent), view_(view) {}
+
+int SceneController::frameCount() const {
+    if (sequence_) return sequence_->frameCount();
+    if (result_) return result_->frameCount();
+    return 0;
+}
+
+bool SceneController::isAvailable(ViewMode mode) const {
+    switch (mode) {
+        case ViewMode::Original: return static_cast<bool>(sequence_);
+        case ViewMode::Reconstruction: return static_cast<bool>(result_);
+        case ViewMode::Component: return result_ && component_ >= 0 && component_ < result_->componentCount();
+        case ViewMode::EditedPose: return static_cast<bool>(result_);
+    }
+    return false;
+}
+
+void SceneController::chooseAvailableMode() {
+    if (isAvailable(mode_)) return;
+    const ViewMode previous = mode_;
+    if (mode_ == ViewMode::Component && isAvailable(ViewMode::EditedPose)) {
+        mode_ = ViewMode::EditedPose;
+    } else if (isAvailable(ViewMode::Original)) {
+        mode_ = ViewMode::Original;
+    } else if (isAvailable(ViewMode::Reconstruction)) {
+        mode_ = ViewMode::Reconstruction;
+    }
+    if (mode_ != previous) emit modeChanged(mode_);
+}
+
+void SceneController::setSequence(std::shared_ptr<const sdg::MeshSequence> sequence) {
+    sequence_ = std::move(sequence);
+    frame_ = std::clamp(frame_, 0, std::max(0, frameCount() - 1));
+    emit availabilityChanged();
+    chooseAvailableMode();
+    refresh(false);
+}
+
+void SceneController::setResult(std::shared_ptr<const ResultBundle> result) {
+    result_ = std::move(result);
+    interacting_ = false;
+    weights_ = Eigen::VectorXd::Zero(result_ ? result_->componentCount() : 0);
+    if (!result_ || component_ >= result_->componentCount()) component_ = -1;
+    frame_ = std::clamp(frame_, 0, std::max(0, frameCount() - 1));
+    emit availabilityChanged();
+    chooseAvailableMode();
+    refresh(false);
+}
+
+void SceneController::setWeights(const Eigen::VectorXd& weights) {
+    if (!result_ || weights.size() != result_->componentCount()) return;
+    weights_ = weights;
+    if (mode_ == ViewMode::EditedPose || mode_ == ViewMode::Component) refresh(true);
+}
+
+void SceneController::setMode(ViewMode mode) {
+    if (!isAvailable(mode)) return;
+    if (mode_ != mode) {
+        mode_ = mode;
+        emit modeChanged(mode_);
+    }
+    refresh(false);
+}
+
+void SceneController::setFrame(int frame) {
+    const int clamped = std::clamp(frame, 0, std::max(0, frameCount() - 1));
+    if (clamped == frame_) return;
+    frame_ = clamped;
+    emit frameChanged(frame_);
+    if (mode_ == ViewMode::Original || mode_ == ViewMode::Reconstruction) refresh(true);
+}
+
+void SceneController::setSelectedComponent(int component) {
+    if (result_ && (component < -1 || component >= result_->componentCount())) component = -1;
+    if (component == component_) return;
+    component_ = component;
+    emit availabilityChanged();
+    chooseAvailableMode();
+    if (posesUsed()) refresh(false);
+}
+
+void SceneController::setInteracting(bool on) {
+    if (on == interacting_) return;
+    interacting_ = on;
+    if (!on && posesUsed()) refresh(true);
+}
+
+sdg::Positions SceneController::editedPose(const Eigen::VectorXd& weights) const {
+    return interacting_ ? result_->poses->previewPose(weights) : result_->poses->pose(weights);
+}
+
+void SceneController::setLogColours(bool on) {
+    if (on == logColours_) return;
+    logColours_ = on;
+    if (coloured_) showColours();
+}
+
+void SceneController::refresh(bool geometryOnly) {
+    if (!isAvailable(mode_)) {
+        view_->clearMesh();
+        view_->setCaption(QString());
+        shown_.resize(0, 3);
+        emit shownChanged();
+        return;
+    }
+    const sdg::Triangles& faces = result_ ? result_->decomposition->faces : sequence_->faces;
+    const size_t f = static_cast<size_t>(frame_);
+    QString caption;
+    switch (mode_) {
+        case ViewMode::Original: {
+            shown_ = sequence_->frames[f];
+            QString name = f < sequence_->frameNames.size() ? QString::fromStdString(sequence_->frameNames[f]) : QString();
+            name = name.section(QLatin1Char('/'), -1);
+            caption = tr("Original, frame %1 / %2  %3").arg(frame_).arg(frameCount() - 1).arg(name);
+            break;
+        }
+        case ViewMode::Reconstruction: {
+            shown_ = result_->reconstruction[f];
+            caption = tr("Reconstruction, frame %1 / %2").arg(frame_).arg(frameCount() - 1);
+            if (result_->hasErrors()) caption += tr("  (E_rms %1, STED_s %2)").arg(result_->ermsPerFrame[f], 0, 'f', 3).arg(result_->stedSpatialPerFrame[f], 0, 'g', 3);
+            break;
+        }
+        case ViewMode::Component: {
+            Eigen::VectorXd w = Eigen::VectorXd::Zero(weights_.size());
+            w[component_] = weights_[component_];
+            QElapsedTimer timer;
+            timer.start();
+            shown_ = editedPose(w);
+            lastPoseMs_ = static_cast<double>(timer.nsecsElapsed()) * 1e-6;
+            const size_t k = static_cast<size_t>(component_);
+            caption = tr("Component %1 alone (support %2 %, %3 % at >= 1 % of its peak)")
+                          .arg(component_)
+                          .arg(100.0 * result_->supportShare[k], 0, 'f', 1)
+                          .arg(100.0 * result_->support1pct[k], 0, 'f', 1);
+            caption += result_->dead[k] ? tr("\nat weight 1: dead, moves no vertex by 1 % of the diagonal")
+                                        : tr("\nat weight 1: moves %1 % of the vertices by > 1 % of the diagonal")
+                                              .arg(100.0 * result_->movingShare[k], 0, 'f', 1);
+            break;
+        }
+        case ViewMode::EditedPose: {
+            QElapsedTimer timer;
+            timer.start();
+            shown_ = editedPose(weights_);
+            lastPoseMs_ = static_cast<double>(timer.nsecsElapsed()) * 1e-6;
+            caption = tr("Edited pose (all %1 components at their weights)").arg(weights_.size());
+            if (component_ >= 0) caption += tr("\ncolour: %1 of component %2").arg(result_->perTriangle() ? QStringLiteral("|q|") : QStringLiteral("|d|")).arg(component_);
+            break;
+        }
+    }
+    const bool wasShown = view_->hasMesh();
+    view_->setMesh(shown_, faces);
+    if (!wasShown) view_->resetCamera();
+    view_->setCaption(caption);
+
+    // Colours: the selected component's magnitude |q| (|d| for vertices), in the component view
+    // and in the edited pose (where it shows the region the selected slider acts on). Set once per
+    // selection, not per weight change: a drag only moves vertices.
+    if (posesUsed() && component_ >= 0) {
+        if (!geometryOnly || !coloured_) showColours();
+    } else if (coloured_ || !geometryOnly) {
+        view_->clearScalars();
+        coloured_ = false;
+    }
+    emit shownChanged();
+}
+
+void SceneController::showColours() {
+    const bool perTriangle = result_->perTriangle();
+    const auto location = perTriangle ? VtkViewWidget::ScalarLocation::PerTriangle : VtkViewWidget::ScalarLocation::PerVertex;
+    QString title = perTriangle ? QStringLiteral("|q|") : QStringLiteral("|d|");
+    if (logColours_) title += tr(" (log)");
+    view_->setScalars(result_->magnitudes[static_cast<size_t>(component_)], location,
+                      result_->peakMagnitude[static_cast<size_t>(component_)], title,
+                      logColours_ ? VtkViewWidget::ColourScale::Logarithmic : VtkViewWidget::ColourScale::Linear);
+    coloured_ = true;
+}
+
+}  // namespace studio

@@ -1,0 +1,83 @@
+#pragma once
+// Decides what a VtkViewWidget shows: the original sequence, its reconstruction, one component
+// (at its weight) or the edited pose (all components at the user's weights), at the current
+// frame; in the last two, coloured by the selected component's magnitude. Mesh positions are updated in
+// place; the pipeline is built once per connectivity.
+#include <Eigen/Core>
+#include <QObject>
+#include <QString>
+#include <memory>
+
+#include "document/result_bundle.h"
+#include "sparsedg/core/mesh.h"
+
+namespace studio {
+
+class VtkViewWidget;
+
+enum class ViewMode { Original, Reconstruction, Component, EditedPose };
+constexpr int kViewModeCount = 4;
+QString viewModeLabel(ViewMode mode);  // "Original", ...
+QString viewModeKey(ViewMode mode);    // "original", "reconstruction", "component", "edited-pose"
+
+class SceneController : public QObject {
+    Q_OBJECT
+public:
+    explicit SceneController(VtkViewWidget* view, QObject* parent = nullptr);
+
+    void setSequence(std::shared_ptr<const sdg::MeshSequence> sequence);
+    void setResult(std::shared_ptr<const ResultBundle> result);
+    void setWeights(const Eigen::VectorXd& weights);
+    void setMode(ViewMode mode);
+    void setFrame(int frame);
+    void setSelectedComponent(int component);  // -1: none
+    // Colours on a log scale over VtkViewWidget::kLogDecades decades below the component's peak
+    // (small magnitudes, a component's leaks, become visible) instead of linearly.
+    void setLogColours(bool on);
+    bool logColours() const { return logColours_; }
+    // While a slider or a handle is dragged, edited poses come from the plain solve
+    // (PoseModel::previewPose, fast enough to follow); when the interaction ends the settled pose
+    // (PoseModel::pose) replaces it.
+    void setInteracting(bool on);
+    bool interacting() const { return interacting_; }
+
+    ViewMode mode() const { return mode_; }
+    int frame() const { return frame_; }
+    int frameCount() const;
+    int selectedComponent() const { return component_; }
+    bool isAvailable(ViewMode mode) const;
+    VtkViewWidget* view() const { return view_; }
+    // Time of the last pose evaluation (PoseModel::pose), milliseconds.
+    double lastPoseMilliseconds() const { return lastPoseMs_; }
+    // The positions shown now (input units).
+    const sdg::Positions& shownPositions() const { return shown_; }
+
+signals:
+    void availabilityChanged();
+    void modeChanged(ViewMode mode);
+    void frameChanged(int frame);
+    void shownChanged();  // shownPositions() changed (or the view was cleared)
+
+private:
+    void refresh(bool geometryOnly);
+    void chooseAvailableMode();
+    void showColours();
+    // The pose of these weights as the view shows it: the preview while interacting, else settled.
+    sdg::Positions editedPose(const Eigen::VectorXd& weights) const;
+    bool posesUsed() const { return mode_ == ViewMode::Component || mode_ == ViewMode::EditedPose; }
+
+    VtkViewWidget* view_;
+    std::shared_ptr<const sdg::MeshSequence> sequence_;
+    std::shared_ptr<const ResultBundle> result_;
+    Eigen::VectorXd weights_;
+    ViewMode mode_ = ViewMode::Original;
+    int frame_ = 0;
+    int component_ = -1;
+    double lastPoseMs_ = 0;
+    bool coloured_ = false;  // the view shows the selected component's magnitude
+    bool logColours_ = false;
+    bool interacting_ = false;
+    sdg::Positions shown_;
+};
+
+}  // namespace studio

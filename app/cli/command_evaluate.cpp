@@ -1,4 +1,6 @@
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <sstream>
 #include <string>
 
@@ -9,6 +11,7 @@
 #include "sparsedg/io/atomic_file.h"
 #include "sparsedg/io/training_set.h"
 #include "sparsedg/model/settings_schema.h"
+#include "sparsedg/model/weight_fit.h"
 
 namespace sdg::cli {
 
@@ -49,7 +52,20 @@ const char* kHelp =
     "                           solver's feature space (the paper's; the default with --paper), or\n"
     "                           that fit refined in vertex space, where the errors are measured\n"
     "                           (default: vertex)\n"
-    "  --csv FILE               also write the table as CSV (written atomically)\n"
+    "  --drags N                also measure N one-vertex drags of each training decomposition's\n"
+    "                           rest pose (seeded: random vertices and directions, 5% of the\n"
+    "                           diagonal, fitted as `fit --handles` fits, the settled pose): the\n"
+    "                           medians of far_def, the share of edges farther than 0.3 diagonal\n"
+    "                           from the handle whose length changes by > 1% or dihedral angle by\n"
+    "                           > 2 degrees; far_mov, the share of vertices that far moving > 1% of\n"
+    "                           the diagonal (a limb carried along counts here, not in far_def);\n"
+    "                           h_err, the handle's distance to its target (% of the diagonal);\n"
+    "                           w_chg, the weights that changed by > 0.05 (default 0: none)\n"
+    "  --drag-seed S            the drags' random seed (default 1)\n"
+    "  --drag-stillness S       the drags' stillness weight (fit --stillness; default 0.3)\n"
+    "  --csv FILE               also write the table as CSV (written atomically); with --drags the\n"
+    "                           columns drag_far_deformed, drag_far_moved, drag_handle_error (share\n"
+    "                           of the diagonal) and drag_weights_changed follow 'seconds'\n"
     "  -q, --quiet              no progress output\n";
 
 // K and the method are lists here; the command reads them itself.
@@ -61,7 +77,7 @@ int runEvaluate(int argc, char** argv) {
     auto flags = settingsFlags();
     flags.insert({"--help", "--quiet"});
     auto options = settingsOptions();
-    options.insert({"--train-every", "--csv", "--fit"});
+    options.insert({"--train-every", "--csv", "--fit", "--drags", "--drag-seed", "--drag-stillness"});
     for (const std::string& o : importOptionNames()) options.insert(o);
     auto aliases = settingsAliases();
     aliases.insert({{"-h", "--help"}, {"-q", "--quiet"}});
@@ -85,6 +101,15 @@ int runEvaluate(int argc, char** argv) {
     // The paper fits in feature space; an explicit --fit wins.
     if (args.has("--paper") || args.has("--compat")) settings.fit = HeldOutFit::Features;
     if (args.has("--fit")) settings.fit = parseHeldOutFit(args.text("--fit"));
+    settings.drags = args.integer("--drags", 0);
+    if (settings.drags < 0) throw ParameterError("--drags must be 0 (none) or more");
+    const int seed = args.integer("--drag-seed", 1);
+    if (seed < 0) throw ParameterError("--drag-seed must be >= 0");
+    settings.dragSeed = static_cast<unsigned>(seed);
+    settings.dragStillness = args.number("--drag-stillness", kHandleStillness);
+    if (!(settings.dragStillness >= 0) || !std::isfinite(settings.dragStillness))
+        throw ParameterError("--drag-stillness must be finite and >= 0");
+    const bool drags = settings.drags > 0;
     const DecompositionSettings& base = settings.base;
     for (int K : settings.componentCounts) {
         SplocsParams check = base.solver;
@@ -110,25 +135,37 @@ int runEvaluate(int argc, char** argv) {
     std::printf("errors on the %s frames, normalised units (longest bounding-box side = 1); weights fitted in %s space\n",
                 trainCount == sequence.frameCount() ? "training" : "test",
                 settings.fit == HeldOutFit::Vertex ? "vertex" : "feature");
-    std::printf("%-7s %4s %9s %9s %9s %9s %9s %8s %8s %8s %4s %8s\n", "method", "K", "E_rms", "KG", "STED", "STED_s",
+    std::printf("%-7s %4s %9s %9s %9s %9s %9s %8s %8s %8s %4s %8s", "method", "K", "E_rms", "KG", "STED", "STED_s",
                 "STED_t", "support", "sup_1pct", "moving", "dead", "seconds");
+    std::printf(drags ? " %8s %8s %7s %5s\n" : "\n", "far_def", "far_mov", "h_err", "w_chg");
     if (several) std::printf("  then per sequence: name, E_rms, KG, STED, STED_s, STED_t on its test frames\n");
     std::fflush(stdout);
     std::ostringstream csv;
     // Several sequences: two more columns, "all" for the row over the set, then one row per sequence.
     csv << "method,K,E_rms,KG,STED,STED_s,STED_t,support,support_1pct,moving_share,dead,seconds"
+        << (drags ? ",drag_far_deformed,drag_far_moved,drag_handle_error,drag_weights_changed" : "")
         << (several ? ",sequence,test_frames\n" : "\n");
     const auto rows = evaluateHeldOut(sequence, settings, printer.callback(), [&](const EvaluationRow& r) {
         printer.finishLine();
-        std::printf("%-7s %4d %9.4f %9.4f %9.6f %9.6f %9.4f %7.1f%% %7.1f%% %7.1f%% %4d %8.2f\n", methodName(r.method),
+        std::printf("%-7s %4d %9.4f %9.4f %9.6f %9.6f %9.4f %7.1f%% %7.1f%% %7.1f%% %4d %8.2f", methodName(r.method),
                     r.components, r.erms, r.kg, r.sted, r.stedSpatial, r.stedTemporal, 100 * r.support, 100 * r.support1pct,
                     100 * r.movingShare, r.dead, r.seconds);
+        if (drags)
+            std::printf(" %7.1f%% %7.1f%% %6.2f%% %5.1f", 100 * r.dragFarDeformed, 100 * r.dragFarMoved, 100 * r.dragHandleError,
+                        r.dragWeightsChanged);
+        std::printf("\n");
         std::fflush(stdout);
         char line[512];
         std::snprintf(line, sizeof line, "%s,%d,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%d,%.4f\n",
                       methodName(r.method), r.components, r.erms, r.kg, r.sted, r.stedSpatial, r.stedTemporal, r.support,
                       r.support1pct, r.movingShare, r.dead, r.seconds);
         std::string text = line;
+        if (drags) {
+            text.pop_back();
+            std::snprintf(line, sizeof line, ",%.10g,%.10g,%.10g,%.10g\n", r.dragFarDeformed, r.dragFarMoved, r.dragHandleError,
+                          r.dragWeightsChanged);
+            text += line;
+        }
         if (several) {
             text.pop_back();  // the newline
             text += ",all," + std::to_string(testCount) + "\n";
@@ -139,7 +176,7 @@ int runEvaluate(int argc, char** argv) {
                         e.stedSpatial, e.stedTemporal, e.frames);
             std::snprintf(line, sizeof line, "%s,%d,%.10g,%.10g,%.10g,%.10g,%.10g,,,,,,", methodName(r.method), r.components,
                           e.erms, e.kg, e.sted, e.stedSpatial, e.stedTemporal);
-            csv << line << csvField(e.name) << ',' << e.frames << '\n';
+            csv << line << (drags ? ",,,," : "") << csvField(e.name) << ',' << e.frames << '\n';
         }
         std::fflush(stdout);
     });

@@ -35,6 +35,10 @@ const char* kHelp =
     "                       least-squares fit for --target, all 0 for --handles\n"
     "  --weights LIST       set start weights, e.g. 0=0.8,3=-0.5 (onto --frame's or all 0)\n"
     "  --mu M               pull towards the start weights, mu |w - w0|^2 (default 0)\n"
+    "  --stillness S        --handles: how strongly the mesh away from the handles keeps its shape:\n"
+    "                       S (w - w0)^T M (w - w0), M the deformation per weight change weighted by\n"
+    "                       the fourth power of the distance from the handles (default 0.3; 0: only\n"
+    "                       the handles count, the smallest change of weights)\n"
     "  --weights-out FILE   also write the weights as CSV (component,weight; K rows)\n";
 
 double parseField(const std::string& file, long line, const std::string& text, const char* what) {
@@ -95,7 +99,7 @@ std::string weightsCsv(const Eigen::VectorXd& w) {
 
 int runFit(int argc, char** argv) {
     const Arguments args(argc, argv, 2, {"--help"},
-                         {"--output", "--target", "--handles", "--frame", "--weights", "--weights-out", "--mu"},
+                         {"--output", "--target", "--handles", "--frame", "--weights", "--weights-out", "--mu", "--stillness"},
                          {{"-o", "--output"}, {"-h", "--help"}});
     if (args.has("--help")) {
         std::fputs(kHelp, stdout);
@@ -104,9 +108,15 @@ int runFit(int argc, char** argv) {
     if (args.positional().size() != 1) throw ParameterError("expected one RESULT.h5 (see --help)");
     if (!args.has("--output")) throw ParameterError("the output file is missing: -o POSE.obj");
     if (args.has("--target") == args.has("--handles")) throw ParameterError("give either --target FRAME or --handles FILE");
-    WeightFitOptions options;
+    // A whole frame is every vertex: nothing else to keep still. Handles: the rest of the mesh.
+    WeightFitOptions options = args.has("--handles") ? handleFitOptions() : WeightFitOptions{};
     options.mu = args.number("--mu", 0.0);
     if (!(options.mu >= 0)) throw ParameterError("--mu must be >= 0");
+    if (args.has("--stillness")) {
+        if (!args.has("--handles")) throw ParameterError("--stillness goes with --handles");
+        options.stillness = args.number("--stillness", kHandleStillness);
+        if (!(options.stillness >= 0) || !std::isfinite(options.stillness)) throw ParameterError("--stillness must be finite and >= 0");
+    }
 
     const Decomposition d = loadDecomposition(args.positional()[0]);
     const int V = static_cast<int>(d.reference.rows());

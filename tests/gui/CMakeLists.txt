@@ -44,6 +44,8 @@ set(GUI_TESTS
   sequenceFolderDialogListsFrames
   dragHandleFollowsCursorAndUndoes
   pinnedHandleHoldsWhileAnotherIsDragged
+  shiftClickPinHoldsWhileAnotherIsDragged
+  showWhatMovedColoursTheEditedPose
   sliderDragIsOneUndoStep
   poseLibrarySavedWithResult
   sessionRestoredAfterKill

@@ -305,6 +305,23 @@ void sliderDragReachedDocument(MainWindow& window, const SliderBenchmarkResult& 
     QVERIFY(window.view()->paintCount() > paintsBefore);
 }
 
+// A vertex of the shown pose, inside the view and at least 80 px from both ends of the drag,
+// that the view picks at its own pixel (returned in `pixel`); -1 if there is none.
+int vertexAwayFromDrag(MainWindow& window, const DragPlan& plan, QPoint* pixel) {
+    VtkViewWidget* view = window.view();
+    const sdg::Positions shown = window.scene()->shownPositions();
+    const QRectF inside = QRectF(view->rect()).adjusted(20, 20, -20, -20);
+    for (int v = 0; v < shown.rows(); v += 7) {
+        const QPointF p = view->project(shown.row(v).transpose());
+        if (!inside.contains(p) || pixelDistance(p, plan.from) < 80 || pixelDistance(p, plan.to) < 80) continue;
+        if (view->pickVertex(QPointF(p.toPoint())) == v) {
+            *pixel = p.toPoint();
+            return v;
+        }
+    }
+    return -1;
+}
+
 // What the first file dialog that `open` shows starts with; the dialog is cancelled.
 struct FileDialogSeen {
     bool shown = false;
@@ -1313,15 +1330,8 @@ private slots:
         window->weightsFromFrameAction()->trigger();
         QCOMPARE(window->scene()->mode(), ViewMode::EditedPose);
         viewImage(*window);
-        const sdg::Positions goal = window->scene()->shownPositions();
-        int still = -1;
         QPoint stillPixel;
-        const QRectF inside = QRectF(view->rect()).adjusted(20, 20, -20, -20);
-        for (int v = 0; v < goal.rows() && still < 0; v += 7) {
-            const QPointF p = view->project(goal.row(v).transpose());
-            if (!inside.contains(p) || pixelDistance(p, plan.from) < 80 || pixelDistance(p, plan.to) < 80) continue;
-            if (view->pickVertex(QPointF(p.toPoint())) == v) still = v, stillPixel = p.toPoint();
-        }
+        const int still = vertexAwayFromDrag(*window, plan, &stillPixel);
         QVERIFY(still >= 0);
         const Eigen::VectorXd frameWeights = window->document()->weights();
         QTest::mouseClick(view, Qt::LeftButton, {}, stillPixel);
@@ -1350,6 +1360,77 @@ private slots:
               still, offBefore, stillOff, draggedOff);
         QVERIFY(stillOff <= 3.0);
         QVERIFY(draggedOff <= 3.0);
+    }
+
+    // Shift+click pins a vertex where it is (no drag, no weight change, one undo step); a drag of
+    // another vertex then leaves it within a pixel, changes a few weights, and undo restores the
+    // weights bit for bit, then removes the pin.
+    void shiftClickPinHoldsWhileAnotherIsDragged() {
+        auto window = decomposedExample(8, 3);
+        QVERIFY(window);
+        const int startFrame = 5;
+        window->setFrame(startFrame);
+        window->weightsFromFrameAction()->trigger();
+        window->dragToolAction()->trigger();
+        QVERIFY(window->dragTool()->isActive());
+        VtkViewWidget* view = window->view();
+        viewImage(*window);
+        const DragPlan plan = planDrag(*window, startFrame);
+        QVERIFY2(plan.vertex >= 0, "no vertex to drag");
+        viewImage(*window);
+        QPoint stillPixel;
+        const int still = vertexAwayFromDrag(*window, plan, &stillPixel);
+        QVERIFY(still >= 0);
+        const Eigen::VectorXd before = window->document()->weights();
+        QUndoStack* stack = window->history()->stack();
+        const int steps = stack->count();
+        QTest::mouseClick(view, Qt::LeftButton, Qt::ShiftModifier, stillPixel);
+        QTRY_VERIFY_WITH_TIMEOUT(!window->dragTool()->isBusy(), kLong);
+        QCOMPARE(static_cast<int>(window->document()->handles().size()), 1);
+        QCOMPARE(window->document()->handles()[0].vertex, still);
+        QVERIFY(sameBits(window->document()->weights(), before));
+        QCOMPARE(stack->count(), steps + 1);
+        const PinnedHandle pinned = window->document()->handles()[0];
+        const QPointF pinPixel = view->project(pinned.target);
+
+        mouseDrag(view, plan.from, plan.to, 12);
+        QTRY_VERIFY_WITH_TIMEOUT(!window->dragTool()->isBusy(), kLong);
+        QCOMPARE(static_cast<int>(window->document()->handles().size()), 2);
+        QCOMPARE(stack->count(), steps + 2);
+        const Eigen::VectorXd after = window->document()->weights();
+        const int changed = static_cast<int>(((after - before).array().abs() > 0.05).count());
+        const double stillOff = pixelDistance(shownVertexPixel(*window, still), pinPixel);
+        const double draggedOff = pixelDistance(shownVertexPixel(*window, plan.vertex), QPointF(plan.to));
+        qInfo("Shift+click pin of vertex %d: %.2f px from its place after the drag; dragged vertex %.2f px from the cursor; "
+              "%d of %d weights changed by > 0.05", still, stillOff, draggedOff, changed, static_cast<int>(after.size()));
+        QVERIFY(stillOff <= 1.0);
+        QVERIFY(draggedOff <= 3.0);
+        QVERIFY(changed >= 1);
+        QVERIFY(changed < after.size());
+
+        stack->undo();
+        QVERIFY(sameBits(window->document()->weights(), before));
+        QCOMPARE(static_cast<int>(window->document()->handles().size()), 1);
+        stack->undo();
+        QVERIFY(window->document()->handles().empty());
+        QVERIFY(sameBits(window->document()->weights(), before));
+    }
+
+    // "Show what moved" colours the edited pose by the distance from the rest pose.
+    void showWhatMovedColoursTheEditedPose() {
+        auto window = decomposedExample(4, 3);
+        QVERIFY(window);
+        window->setViewMode(ViewMode::EditedPose);
+        window->componentDock()->showMotionBox()->setChecked(true);
+        QVERIFY(window->scene()->showMotion());
+        QVERIFY(window->view()->hasScalars());
+        QCOMPARE(window->scene()->shownMotionPeak(), 0.0);  // the rest pose: nothing moved
+        window->document()->setWeight(1, 1.0);
+        QVERIFY(window->scene()->shownMotionPeak() > 0.01);
+        const QImage moved = viewImage(*window);
+        window->componentDock()->showMotionBox()->setChecked(false);
+        QVERIFY(!window->view()->hasScalars());
+        QVERIFY(differingPixels(moved, viewImage(*window)) > 100);
     }
 
     // A whole slider drag is one undo step, and so are a typed value, Reset weights and Weights

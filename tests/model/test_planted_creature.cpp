@@ -19,6 +19,7 @@
 #include "sparsedg/geometry/mesh_validation.h"
 #include "sparsedg/model/decomposition.h"
 #include "sparsedg/model/pose_model.h"
+#include "sparsedg/model/weight_fit.h"
 
 using namespace sdg;
 
@@ -234,4 +235,70 @@ TEST_CASE("write the creature as OBJ frames to $SPARSEDG_CREATURE_DIR", "[.][wri
     test::writeCreature(creature, folder);
     std::printf("wrote %d frames of %d vertices and parts.txt to %s\n", creature.sequence.frameCount(),
                 creature.sequence.vertexCount(), folder);
+}
+
+// Issue 22: a drag of one foot about 5% of the diagonal moves nothing outside its leg by more
+// than 0.5% of the diagonal, and the foot reaches its target to 0.5%, for each of the four legs.
+// The target is where the foot is, relative to the body, in the frame where that offset is
+// nearest 5% of the diagonal: a place the leg's own joints reach.
+TEST_CASE("planted creature: dragging a foot moves only its leg", "[creature][slow]") {
+    const test::Creature creature = test::makeCreature(80);
+    DecompositionSettings dg;
+    dg.solver.components = creature.jointCount;
+    const Decomposition d = decompose(creature.sequence, dg);
+    const PoseModel model(d);
+    const int K = d.componentCount();
+    const Positions rest = model.pose(Eigen::VectorXd::Zero(K));
+    const double diag = diagonal(rest);
+    const Positions& frame0 = creature.sequence.frames[0];
+    Eigen::RowVector3d bodyCentre = Eigen::RowVector3d::Zero();
+    int bodyVertices = 0;
+    for (int v = 0; v < rest.rows(); ++v)
+        if (creature.part[static_cast<size_t>(v)] == 0) bodyCentre += rest.row(v), ++bodyVertices;
+    bodyCentre /= bodyVertices;
+    WeightFit fit(model);
+    int legs = 0;
+    for (int p = 1; p < creature.partCount(); ++p) {
+        const std::string& name = creature.partNames[static_cast<size_t>(p)];
+        if (name.find("leg") == std::string::npos) continue;
+        ++legs;
+        int foot = -1;
+        for (int v = 0; v < rest.rows(); ++v)
+            if (creature.part[static_cast<size_t>(v)] == p &&
+                (foot < 0 || (rest.row(v) - bodyCentre).norm() > (rest.row(foot) - bodyCentre).norm()))
+                foot = v;
+        // The foot's motion relative to the body (the creature also translates).
+        Eigen::RowVector3d offset = Eigen::RowVector3d::Zero();
+        for (const Positions& x : creature.sequence.frames) {
+            Eigen::RowVector3d shift = Eigen::RowVector3d::Zero();
+            for (int v = 0; v < rest.rows(); ++v)
+                if (creature.part[static_cast<size_t>(v)] == 0) shift += x.row(v) - frame0.row(v);
+            const Eigen::RowVector3d m = x.row(foot) - frame0.row(foot) - shift / bodyVertices;
+            if (std::abs(m.norm() - 0.05 * diag) < std::abs(offset.norm() - 0.05 * diag)) offset = m;
+        }
+        REQUIRE(offset.norm() > 0.02 * diag);
+        VertexTargets handle;
+        handle.vertices = {foot};
+        handle.positions = rest.row(foot) + offset;
+        fit.setTargets(handle);
+        for (double stillness : {0.0, kHandleStillness}) {
+            WeightFitOptions options = handleFitOptions();
+            options.stillness = stillness;
+            const Eigen::VectorXd w = fit.solve(Eigen::VectorXd::Zero(K), options).weights;
+            const Positions pose = model.pose(w);
+            double outside = 0;
+            for (int v = 0; v < rest.rows(); ++v)
+                if (creature.part[static_cast<size_t>(v)] != p) outside = std::max(outside, (pose.row(v) - rest.row(v)).norm() / diag);
+            const double error = (pose.row(foot) - handle.positions).norm() / diag;
+            std::printf("%-16s foot %4d dragged %.2f%%, stillness %.2f: handle error %.3f%%, largest motion outside the leg "
+                        "%.3f%% of the diagonal\n",
+                        name.c_str(), foot, 100 * offset.norm() / diag, stillness, 100 * error, 100 * outside);
+            if (stillness > 0) {
+                INFO(name);
+                CHECK(error <= 0.005);
+                CHECK(outside <= 0.005);
+            }
+        }
+    }
+    CHECK(legs == 4);
 }

@@ -79,12 +79,16 @@ void benchWeightFit(const RowInfo& info, const Decomposition& d, const MeshSeque
         r.stage = "  + Jacobian, " + label;
         r.notes = "WeightFit::targetPositions with the Jacobian (3 x " + std::to_string(handles) + " by K)";
         printRow(r, measure(repeats, [&](int) { fit.targetPositions(w0, &jacobian); }));
-        WeightFitOptions options;
-        options.mu = 1e-6;
+        // As the studio's drag tool: handleFitOptions from the gesture's start weights, one
+        // iteration per update, the stillness relaxed from update to update as the handles need.
+        WeightFitOptions options = handleFitOptions();
+        options.mu = 1e-8;
         options.maxIterations = 1;
         options.rankOneUpdates = true;
+        options.anchor = w0;
         WeightFitResult result;
         result.weights = w0;
+        result.stillness = options.stillness;
         int jacobians = 0, rejected = 0;
         // The dragged handle goes towards where it is in the middle frame's pose (a place the
         // components can reach), in 10 steps; the other handles stay.
@@ -94,6 +98,7 @@ void benchWeightFit(const RowInfo& info, const Decomposition& d, const MeshSeque
             updates,
             [&](int) {
                 fit.setTargets(targets);
+                options.stillness = result.stillness;
                 result = fit.solve(result.weights, options);
                 fit.previewPose(result.weights);
             },
@@ -106,8 +111,9 @@ void benchWeightFit(const RowInfo& info, const Decomposition& d, const MeshSeque
         const Positions x = fit.targetPositions(result.weights);
         double worst = 0;
         for (int h = 0; h < handles; ++h) worst = std::max(worst, (x.row(h) - targets.positions.row(h)).norm());
-        r.notes = format("%.0f updates: setTargets + 1 iteration (Broyden) + pose; per update %.2f exact Jacobians, %.2f rejected "
-                         "steps; after the last, worst handle %.2f%% of the diagonal off (first handle dragged %.1f%%)",
+        r.notes = format("%.0f updates: setTargets + 1 iteration (Broyden, stillness relaxed as needed) + pose; per update %.2f "
+                         "exact Jacobians, %.2f rejected steps; after the last, worst handle %.2f%% of the diagonal off "
+                         "(first handle dragged %.1f%%)",
                          updates, double(jacobians) / updates, double(rejected) / updates, 100 * worst / diagonal,
                          100 * stepTo.norm() * updates / diagonal);
         printRow(r, t);

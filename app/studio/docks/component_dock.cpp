@@ -75,6 +75,11 @@ ComponentDock::ComponentDock(Document* document, ComponentModel* model, QWidget*
     auto* layout = new QVBoxLayout(body);
     layout->addWidget(table_, 1);
     layout->addWidget(logColours_);
+    showMotion_ = new QCheckBox(tr("Show what moved (edited pose coloured by distance from the rest)"), body);
+    showMotion_->setObjectName(QStringLiteral("showMotionBox"));
+    showMotion_->setToolTip(tr("Colour the edited pose by how far each vertex moved from the rest pose (share of the "
+                               "bounding-box diagonal): what a slider or a drag moved, leaks included"));
+    layout->addWidget(showMotion_);
     layout->addWidget(current_);
     layout->addLayout(weightRow);
     layout->addLayout(buttons);
@@ -101,6 +106,7 @@ ComponentDock::ComponentDock(Document* document, ComponentModel* model, QWidget*
     connect(reset_, &QPushButton::clicked, this, &ComponentDock::resetWeightsRequested);
     connect(fromFrame_, &QPushButton::clicked, this, &ComponentDock::weightsFromFrameRequested);
     connect(logColours_, &QCheckBox::toggled, this, &ComponentDock::logColoursToggled);
+    connect(showMotion_, &QCheckBox::toggled, this, &ComponentDock::showMotionToggled);
     WheelGuard::install(this);
     onCurrentChanged();
 }

@@ -33,6 +33,7 @@ public:
     QPushButton* resetButton() const { return reset_; }
     QPushButton* fromFrameButton() const { return fromFrame_; }
     QCheckBox* logColoursBox() const { return logColours_; }
+    QCheckBox* showMotionBox() const { return showMotion_; }
     // Slider units per weight unit.
     static constexpr int kSliderScale = 100;
 
@@ -42,6 +43,7 @@ signals:
     void weightsFromFrameRequested();
     void resetWeightsRequested();
     void logColoursToggled(bool on);
+    void showMotionToggled(bool on);
 
 private:
     void onCurrentChanged();
@@ -56,6 +58,7 @@ private:
     QPushButton* reset_;
     QPushButton* fromFrame_;
     QCheckBox* logColours_;
+    QCheckBox* showMotion_;
 };
 
 }  // namespace studio

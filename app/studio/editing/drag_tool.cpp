@@ -28,7 +28,7 @@ qint64 nowNs() {
 // rank-one (Broyden) Jacobian update, the bench's drag update; the release: more of them, until
 // an accepted step gains less than 1e-9 (the exact Jacobian is formed again after a failed step).
 sdg::WeightFitOptions solveOptions(int components, bool final, bool prepare) {
-    sdg::WeightFitOptions options;
+    sdg::WeightFitOptions options = sdg::handleFitOptions();
     options.mu = DragTool::kPull;
     options.lower = Eigen::VectorXd::Constant(components, ComponentModel::kMinWeight);
     options.upper = Eigen::VectorXd::Constant(components, ComponentModel::kMaxWeight);
@@ -148,6 +148,7 @@ bool DragTool::onPress(QMouseEvent* event) {
     if (event->button() != Qt::LeftButton || held_ >= 0) return held_ >= 0;
     // A gesture still waiting for its last solve ends here: its step comes first.
     if (gestureOpen_) finishGesture();
+    if (event->modifiers() & Qt::ShiftModifier) return pinAt(position);
 
     int h = handleNear(position);
     std::vector<PinnedHandle> handles = document_->handles();
@@ -168,6 +169,8 @@ bool DragTool::onPress(QMouseEvent* event) {
     }
     history_->beginGesture();
     gestureOpen_ = true;
+    gestureAnchor_ = document_->weights();
+    gestureStillness_ = sdg::kHandleStillness;
     emit gestureStarted();
     held_ = h;
     moved_ = false;
@@ -179,6 +182,22 @@ bool DragTool::onPress(QMouseEvent* event) {
     } else {
         updateMarkers();
     }
+    return true;
+}
+
+// Shift+click: a pin, a handle whose target is where the vertex is now (it holds still while
+// other handles move); on a handle, nothing. One undo step, no solve (nothing moves).
+bool DragTool::pinAt(const QPointF& position) {
+    if (handleNear(position) >= 0) return true;
+    const int vertex = scene_->view()->pickVertex(position);
+    if (vertex < 0) return false;  // not on the mesh: the camera's
+    const sdg::Positions& shown = scene_->shownPositions();
+    std::vector<PinnedHandle> handles = document_->handles();
+    if (vertex >= shown.rows()) return false;
+    if (std::any_of(handles.begin(), handles.end(), [vertex](const PinnedHandle& p) { return p.vertex == vertex; })) return true;
+    handles.push_back(PinnedHandle{vertex, shown.row(vertex).transpose()});
+    history_->perform(tr("pin a vertex"), [&]() { setOwnHandles(handles); });
+    requestSolve(Kind::Prepare);  // the new handle set's adjoint solves, before the next drag
     return true;
 }
 
@@ -212,7 +231,7 @@ bool DragTool::onRelease(QMouseEvent* event) {
 
 void DragTool::requestSolve(Kind kind) {
     if (!solver_ || document_->handles().empty()) return;
-    Request request{document_->handles(), kind, nowNs()};
+    Request request{document_->handles(), kind, nowNs(), gestureAnchor_, gestureStillness_};
     if (inFlight_) {
         // Superseded: always solve the newest (a waiting preparation is no position).
         if (pending_ && pending_->kind != Kind::Prepare) ++statistics_.dropped;
@@ -247,10 +266,16 @@ void DragTool::startSolve(const Request& request) {
         }
         // Reference placement: where PoseModel::pose, the edited pose, puts the vertices.
         solver->fit->setTargets(targets, sdg::FitPlacement::Reference);
-        const sdg::WeightFitResult result = solver->fit->solve(
-            start, solveOptions(static_cast<int>(start.size()), request.kind == Kind::Final, request.kind == Kind::Prepare));
+        sdg::WeightFitOptions options =
+            solveOptions(static_cast<int>(start.size()), request.kind == Kind::Final, request.kind == Kind::Prepare);
+        if (request.anchor.size() == start.size()) options.anchor = request.anchor;
+        options.stillness = request.stillness;
+        const sdg::WeightFitResult result = solver->fit->solve(start, options);
         const double ms = static_cast<double>(timer.nsecsElapsed()) * 1e-6;
-        return [this, generation, weights = result.weights, ms, request]() { onSolved(generation, weights, ms, request); };
+        return [this, generation, weights = result.weights, ms, request, stillness = result.stillness]() {
+            if (generation == generation_) gestureStillness_ = std::min(gestureStillness_, stillness);
+            onSolved(generation, weights, ms, request);
+        };
     });
 }
 

@@ -1,10 +1,11 @@
 #pragma once
 // The Drag tool of the Edited pose view (direct manipulation). With the tool on, a left press on
-// the mesh pins the vertex under the cursor (a handle) and drags it in the view plane; a press on
+// the mesh pins the vertex under the cursor (a handle) and drags it in the view plane (Shift+click
+// pins it where it is, without a drag: a handle that holds still); a press on
 // a handle drags that handle; a right press on a handle removes it; presses elsewhere still move
 // the camera. While a handle moves, the weights are solved so that every pinned vertex reaches
-// its target (sdg::WeightFit, bounded by the slider range, pulled towards the weights before the
-// update), on the thread pool: one solve at a time, and only the newest handle position waits
+// its target (sdg::WeightFit with sdg::handleFitOptions: bounded by the slider range, the mesh
+// away from the handles kept in shape, relaxed only as far as the handles need), on the thread pool: one solve at a time, and only the newest handle position waits
 // (stale ones are dropped). The release solves once more to convergence; the whole press-drag-
 // release is one undo step. The handles live in the Document.
 #include <Eigen/Core>
@@ -80,6 +81,8 @@ private:
         std::vector<PinnedHandle> handles;
         Kind kind = Kind::Update;
         qint64 requestedNs = 0;
+        Eigen::VectorXd anchor;  // the weights before the gesture: what the stillness keeps
+        double stillness = 0;    // the gesture's stillness so far (relaxed as the handles need)
     };
 
     bool usable() const;
@@ -89,6 +92,7 @@ private:
     bool onRelease(QMouseEvent* event);
     int handleNear(const QPointF& position) const;
     void setOwnHandles(const std::vector<PinnedHandle>& handles);
+    bool pinAt(const QPointF& position);
     void requestSolve(Kind kind);
     void startSolve(const Request& request);
     void onSolved(quint64 generation, const Eigen::VectorXd& weights, double solveMs, const Request& request);
@@ -108,6 +112,8 @@ private:
     int held_ = -1;
     bool gestureOpen_ = false;
     bool pinnedNew_ = false;
+    Eigen::VectorXd gestureAnchor_;  // the weights when the gesture began
+    double gestureStillness_ = 0;
     bool moved_ = false;
     bool awaitingFinal_ = false;
     bool swallowRightRelease_ = false;

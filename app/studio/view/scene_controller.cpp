@@ -69,6 +69,7 @@ void SceneController::setSequence(std::shared_ptr<const sdg::MeshSequence> seque
 void SceneController::setResult(std::shared_ptr<const ResultBundle> result) {
     result_ = std::move(result);
     interacting_ = false;
+    rest_.resize(0, 3);
     weights_ = Eigen::VectorXd::Zero(result_ ? result_->componentCount() : 0);
     if (!result_ || component_ >= result_->componentCount()) component_ = -1;
     frame_ = std::clamp(frame_, 0, std::max(0, frameCount() - 1));
@@ -122,7 +123,27 @@ sdg::Positions SceneController::editedPose(const Eigen::VectorXd& weights) const
 void SceneController::setLogColours(bool on) {
     if (on == logColours_) return;
     logColours_ = on;
-    if (coloured_) showColours();
+    if (coloured_) refresh(false);
+}
+
+void SceneController::setShowMotion(bool on) {
+    if (on == showMotion_) return;
+    showMotion_ = on;
+    refresh(false);
+}
+
+void SceneController::showMotionColours() {
+    if (rest_.rows() != shown_.rows()) {
+        rest_ = result_->poses->pose(Eigen::VectorXd::Zero(weights_.size()));
+        restDiagonal_ = (rest_.colwise().maxCoeff() - rest_.colwise().minCoeff()).norm();
+    }
+    const Eigen::VectorXd moved = (shown_ - rest_).rowwise().norm() / std::max(restDiagonal_, 1e-300);
+    motionPeak_ = moved.size() ? moved.maxCoeff() : 0.0;
+    // A rest pose still gets a legend: up to 1% of the diagonal (the locality measures' threshold).
+    view_->setScalars(moved, VtkViewWidget::ScalarLocation::PerVertex, std::max(motionPeak_, 0.01),
+                      logColours_ ? tr("moved (share of diagonal, log)") : tr("moved (share of diagonal)"),
+                      logColours_ ? VtkViewWidget::ColourScale::Logarithmic : VtkViewWidget::ColourScale::Linear);
+    coloured_ = true;
 }
 
 void SceneController::refresh(bool geometryOnly) {
@@ -173,7 +194,8 @@ void SceneController::refresh(bool geometryOnly) {
             shown_ = editedPose(weights_);
             lastPoseMs_ = static_cast<double>(timer.nsecsElapsed()) * 1e-6;
             caption = tr("Edited pose (all %1 components at their weights)").arg(weights_.size());
-            if (component_ >= 0) caption += tr("\ncolour: %1 of component %2").arg(result_->perTriangle() ? QStringLiteral("|q|") : QStringLiteral("|d|")).arg(component_);
+            if (showMotion_) caption += tr("\ncolour: distance moved from the rest pose");
+            else if (component_ >= 0) caption += tr("\ncolour: %1 of component %2").arg(result_->perTriangle() ? QStringLiteral("|q|") : QStringLiteral("|d|")).arg(component_);
             break;
         }
     }
@@ -185,7 +207,9 @@ void SceneController::refresh(bool geometryOnly) {
     // Colours: the selected component's magnitude |q| (|d| for vertices), in the component view
     // and in the edited pose (where it shows the region the selected slider acts on). Set once per
     // selection, not per weight change: a drag only moves vertices.
-    if (posesUsed() && component_ >= 0) {
+    if (mode_ == ViewMode::EditedPose && showMotion_) {
+        showMotionColours();  // every pose: the colours are the motion itself
+    } else if (posesUsed() && component_ >= 0) {
         if (!geometryOnly || !coloured_) showColours();
     } else if (coloured_ || !geometryOnly) {
         view_->clearScalars();

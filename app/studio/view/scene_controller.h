@@ -35,6 +35,12 @@ public:
     // (small magnitudes, a component's leaks, become visible) instead of linearly.
     void setLogColours(bool on);
     bool logColours() const { return logColours_; }
+    // "Show what moved": the edited pose coloured by each vertex's distance from the rest pose
+    // (share of the rest's bounding-box diagonal), so that a leak is visible at a glance.
+    void setShowMotion(bool on);
+    bool showMotion() const { return showMotion_; }
+    // The largest distance from the rest shown by the motion colours (share of the diagonal).
+    double shownMotionPeak() const { return motionPeak_; }
     // While a slider or a handle is dragged, edited poses come from the plain solve
     // (PoseModel::previewPose, fast enough to follow); when the interaction ends the settled pose
     // (PoseModel::pose) replaces it.
@@ -62,6 +68,7 @@ private:
     void refresh(bool geometryOnly);
     void chooseAvailableMode();
     void showColours();
+    void showMotionColours();
     // The pose of these weights as the view shows it: the preview while interacting, else settled.
     sdg::Positions editedPose(const Eigen::VectorXd& weights) const;
     bool posesUsed() const { return mode_ == ViewMode::Component || mode_ == ViewMode::EditedPose; }
@@ -76,6 +83,10 @@ private:
     double lastPoseMs_ = 0;
     bool coloured_ = false;  // the view shows the selected component's magnitude
     bool logColours_ = false;
+    bool showMotion_ = false;
+    double motionPeak_ = 0;
+    sdg::Positions rest_;  // the edited pose at weights 0, for the motion colours
+    double restDiagonal_ = 0;
     bool interacting_ = false;
     sdg::Positions shown_;
 };

@@ -371,6 +371,7 @@ void MainWindow::connectDocument() {
     connect(dragTool_, &DragTool::gestureStarted, scene_, [this]() { scene_->setInteracting(true); });
     connect(dragTool_, &DragTool::gestureFinished, scene_, [this]() { scene_->setInteracting(false); });
     connect(componentDock_, &ComponentDock::logColoursToggled, scene_, &SceneController::setLogColours);
+    connect(componentDock_, &ComponentDock::showMotionToggled, scene_, &SceneController::setShowMotion);
     connect(timelineDock_, &TimelineDock::frameRequested, this, &MainWindow::setFrame);
 }
 

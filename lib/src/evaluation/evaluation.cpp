@@ -3,9 +3,11 @@
 
 #include <algorithm>
 #include <chrono>
+#include <limits>
 
 #include "sparsedg/core/errors.h"
 #include "sparsedg/core/sequence_ranges.h"
+#include "sparsedg/evaluation/drag_locality.h"
 #include "sparsedg/evaluation/locality.h"
 #include "sparsedg/evaluation/metrics.h"
 #include "sparsedg/model/pose_model.h"
@@ -119,6 +121,20 @@ std::vector<EvaluationRow> evaluateHeldOut(const MeshSequence& sequence, const E
             row.support1pct = locality.meanSupport1pct;
             row.movingShare = locality.meanMovingShare;
             row.dead = locality.deadCount;
+            row.dragFarDeformed = row.dragFarMoved = row.dragHandleError = row.dragWeightsChanged =
+                std::numeric_limits<double>::quiet_NaN();
+            if (settings.drags > 0) {
+                DragLocalitySettings drag;
+                drag.drags = settings.drags;
+                drag.seed = settings.dragSeed;
+                WeightFitOptions dragFit = handleFitOptions();
+                dragFit.stillness = settings.dragStillness;
+                const DragLocality dl = measureDragLocality(model, drag, dragFit);
+                row.dragFarDeformed = dl.medianFarDeformedShare;
+                row.dragFarMoved = dl.medianFarMovedShare;
+                row.dragHandleError = dl.medianHandleError;
+                row.dragWeightsChanged = dl.medianWeightsChanged;
+            }
             rows.push_back(row);
             if (onRow) onRow(row);
         }

@@ -216,6 +216,10 @@ struct WeightFit::Impl {
     mutable Positions linearPositions;
     mutable Eigen::MatrixXd linearJacobian;
 
+    // The stillness term's metric and the target vertices it was formed for.
+    mutable Eigen::MatrixXd stillness;
+    mutable std::vector<int> stillnessFor;
+
     mutable bool linearExact = true;  // not a rank-one update
     mutable double linearDamping = 0;  // the Levenberg-Marquardt damping the last solve ended with
 
@@ -567,11 +571,108 @@ struct WeightFit::Impl {
         return r.squaredNorm();
     }
 
-    WeightFitResult solve(const Eigen::VectorXd& start, const WeightFitOptions& o) const {
+    // The stillness metric of the current targets (see the header), formed when first asked for
+    // after the target vertices changed. g = the fourth power of the distance (normalised units,
+    // at rest) of the element's centre to the nearest target vertex.
+    const Eigen::MatrixXd& stillnessMetric() const {
+        std::lock_guard<std::mutex> lock(cacheMutex);
+        if (stillnessFor == vertices && stillness.rows() == K) return stillness;
+        stillnessFor = vertices;
+        stillness = Eigen::MatrixXd::Zero(K, K);
+        const Eigen::Index T = d.faces.rows();
+        const auto farness = [this](const Eigen::RowVector3d& centre) {
+            double nearest = std::numeric_limits<double>::infinity();
+            for (int v : vertices) nearest = std::min(nearest, (centre - d.reference.row(v)).squaredNorm());
+            return vertices.empty() ? 1.0 : nearest * nearest;
+        };
+        if (reconstructor) {
+            double total = 0;
+            for (Eigen::Index i = 0; i < T; ++i) {
+                const Eigen::RowVector3d p = d.reference.row(d.faces(i, 0)), q = d.reference.row(d.faces(i, 1)),
+                                         r = d.reference.row(d.faces(i, 2));
+                const double area = 0.5 * (q - p).cross(r - p).norm();
+                total += area;
+                const double a = area * farness((p + q + r) / 3.0);
+                for (int x = pairStart[i]; x < pairStart[i + 1]; ++x)
+                    for (int y = pairStart[i]; y < pairStart[i + 1]; ++y)
+                        stillness(pairComponent[x], pairComponent[y]) +=
+                            a * Eigen::Map<const Vector9d>(&pairValue[9 * x]).dot(Eigen::Map<const Vector9d>(&pairValue[9 * y]));
+            }
+            if (total > 0) stillness /= total;
+            return stillness;
+        }
+        // Vertex SPLOCS: each edge once, its vector's change; over the sum of the squared rest
+        // lengths, so that M is a mean squared strain as the triangles' features are.
+        const Eigen::MatrixXd& c = d.solution.components;
+        std::vector<std::pair<int, int>> edges;
+        for (Eigen::Index i = 0; i < T; ++i)
+            for (int corner = 0; corner < 3; ++corner) {
+                const int a = d.faces(i, corner), b = d.faces(i, (corner + 1) % 3);
+                edges.emplace_back(std::min(a, b), std::max(a, b));
+            }
+        std::sort(edges.begin(), edges.end());
+        edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+        Eigen::MatrixXd change(3 * static_cast<Eigen::Index>(edges.size()), K);
+        double lengths = 0;
+        for (size_t e = 0; e < edges.size(); ++e) {
+            const auto [a, b] = edges[e];
+            lengths += (d.reference.row(a) - d.reference.row(b)).squaredNorm();
+            const double g = std::sqrt(farness(0.5 * (d.reference.row(a) + d.reference.row(b))));
+            for (int axis = 0; axis < 3; ++axis)
+                change.row(3 * static_cast<Eigen::Index>(e) + axis) = g * (c.col(3 * b + axis) - c.col(3 * a + axis)).transpose();
+        }
+        stillness.selfadjointView<Eigen::Lower>().rankUpdate(change.transpose(), lengths > 0 ? 1.0 / lengths : 0.0);
+        stillness.triangularView<Eigen::StrictlyUpper>() = stillness.transpose();
+        return stillness;
+    }
+
+    // mu |w - w0|^2 + stillness (w - w0)^T M (w - w0), w0 = `start` (the anchor).
+    double penalty(const Eigen::VectorXd& w, const Eigen::VectorXd& start, const WeightFitOptions& o) const {
+        const Eigen::VectorXd change = w - start;
+        double p = o.mu * change.squaredNorm();
+        if (o.stillness > 0) p += o.stillness * change.dot(stillnessMetric() * change);
+        return p;
+    }
+
+    // The handles' largest distance to their targets at w (normalised units, as placed).
+    double worstTargetDistance(const Eigen::VectorXd& w) const {
+        const Positions x = evaluate(w, nullptr, nullptr);
+        return targetCount() ? (x - targets).rowwise().norm().maxCoeff() : 0.0;
+    }
+
+    // With a reach: the stillness is relaxed in steps (a quarter each, from where the last step
+    // ended; the penalty still measured from `start`) until every target is within the reach,
+    // or the stillness is negligible. The stillest pose that puts the handles where asked.
+    WeightFitResult solve(const Eigen::VectorXd& initial, const WeightFitOptions& o) const {
+        if (o.anchor.size() && o.anchor.size() != K)
+            throw ParameterError("the anchor needs " + std::to_string(K) + " weights, got " + std::to_string(o.anchor.size()));
+        const Eigen::VectorXd& start = o.anchor.size() ? o.anchor : initial;
+        WeightFitResult result = solveFrom(start, initial, o);
+        result.stillness = o.stillness;
+        if (!(o.reach > 0) || !(o.stillness > 0) || o.maxIterations == 0) return result;
+        WeightFitOptions relaxed = o;
+        const double startObjective = result.startObjective;
+        for (int stage = 0; stage < 12 && worstTargetDistance(result.weights) > o.reach; ++stage) {
+            relaxed.stillness *= 0.25;
+            const WeightFitResult next = solveFrom(start, result.weights, relaxed);
+            result.weights = next.weights;
+            result.objective = next.objective;
+            result.iterations += next.iterations;
+            result.rejectedSteps += next.rejectedSteps;
+            result.stillness = relaxed.stillness;
+        }
+        result.startObjective = startObjective;
+        return result;
+    }
+
+    WeightFitResult solveFrom(const Eigen::VectorXd& start, const Eigen::VectorXd& initial, const WeightFitOptions& o) const {
+        if (initial.size() != K) throw ParameterError("expected " + std::to_string(K) + " weights, got " + std::to_string(initial.size()));
         if (start.size() != K) throw ParameterError("expected " + std::to_string(K) + " weights, got " + std::to_string(start.size()));
         if ((o.lower.size() && o.lower.size() != K) || (o.upper.size() && o.upper.size() != K))
             throw ParameterError("the bounds need " + std::to_string(K) + " entries");
         if (!(o.mu >= 0)) throw ParameterError("the regulariser strength must be >= 0");
+        if (!(o.stillness >= 0) || !std::isfinite(o.stillness)) throw ParameterError("the stillness weight must be finite and >= 0");
+        const Eigen::MatrixXd* still = o.stillness > 0 ? &stillnessMetric() : nullptr;
         const double inf = std::numeric_limits<double>::infinity();
         const Eigen::VectorXd lower = o.lower.size() ? o.lower : Eigen::VectorXd::Constant(K, -inf);
         const Eigen::VectorXd upper = o.upper.size() ? o.upper : Eigen::VectorXd::Constant(K, inf);
@@ -583,8 +684,9 @@ struct WeightFit::Impl {
             if (alive[k] && lower(k) < upper(k)) free.push_back(k);
         const int m = static_cast<int>(free.size());
 
+        if (!(o.reach >= 0)) throw ParameterError("the reach must be >= 0");
         WeightFitResult result;
-        Eigen::VectorXd w = start.cwiseMax(lower).cwiseMin(upper);
+        Eigen::VectorXd w = initial.cwiseMax(lower).cwiseMin(upper);
         const bool forward = reconstructor && !adjoint;
         // The linearisation at w: target positions and Jacobian before the placement (raw), and
         // the weighted, placed residuals r and Jacobian jac the step is computed from.
@@ -595,7 +697,7 @@ struct WeightFit::Impl {
         Matrix3dList gradients, trialGradients;
         auto place = [&](const Eigen::VectorXd& at) {
             jac = raw;
-            return residuals(x, &jac, r) + o.mu * (at - start).squaredNorm();
+            return residuals(x, &jac, r) + penalty(at, start, o);
         };
         auto linearise = [&](const Eigen::VectorXd& at) {
             x = evaluate(at, &raw, &gradients);
@@ -623,6 +725,13 @@ struct WeightFit::Impl {
             h.selfadjointView<Eigen::Lower>().rankUpdate(j.transpose());
             h.triangularView<Eigen::StrictlyUpper>() = h.transpose();
             g.noalias() = j.transpose() * r;
+            if (still) {
+                const Eigen::VectorXd pull = *still * (w - start);
+                for (int a = 0; a < m; ++a) {
+                    g(a) += o.stillness * pull(free[a]);
+                    for (int b = 0; b < m; ++b) h(a, b) += o.stillness * (*still)(free[a], free[b]);
+                }
+            }
             for (int a = 0; a < m; ++a) {
                 h(a, a) += o.mu;
                 g(a) += o.mu * (w(free[a]) - start(free[a]));
@@ -644,7 +753,7 @@ struct WeightFit::Impl {
                 trial = trial.cwiseMax(lower).cwiseMin(upper);
                 // The trial's positions only; the Jacobian follows when the step is taken.
                 const Positions trialX = evaluate(trial, nullptr, &trialGradients);
-                const double trialE = residuals(trialX, nullptr, trialR) + o.mu * (trial - start).squaredNorm();
+                const double trialE = residuals(trialX, nullptr, trialR) + penalty(trial, start, o);
                 if (trialE < e) {
                     const double rho = (e - trialE) / predicted;
                     const double relative = (e - trialE) / e;
@@ -728,7 +837,16 @@ double WeightFit::objective(const Eigen::VectorXd& weights, const Eigen::VectorX
                             const WeightFitOptions& options) const {
     Eigen::VectorXd r;
     return impl_->residuals(impl_->evaluate(weights, nullptr, nullptr), nullptr, r) +
-           options.mu * (weights - start).squaredNorm();
+           impl_->penalty(weights, options.anchor.size() ? options.anchor : start, options);
+}
+
+const Eigen::MatrixXd& WeightFit::stillnessMetric() const { return impl_->stillnessMetric(); }
+
+WeightFitOptions handleFitOptions() {
+    WeightFitOptions options;
+    options.stillness = kHandleStillness;
+    options.reach = kHandleReach;
+    return options;
 }
 
 Positions WeightFit::pose(const Eigen::VectorXd& weights) const { return impl_->model.pose(weights); }

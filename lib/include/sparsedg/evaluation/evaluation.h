@@ -7,6 +7,7 @@
 
 #include "sparsedg/model/decomposition.h"
 #include "sparsedg/core/mesh.h"
+#include "sparsedg/model/weight_fit.h"
 
 namespace sdg {
 
@@ -23,6 +24,11 @@ struct EvaluationSettings {
     std::vector<Method> methods = {Method::DeformationGradient, Method::Vertex};
     DecompositionSettings base;          // everything but method and K
     HeldOutFit fit = HeldOutFit::Vertex;
+    // One-vertex drags of each training decomposition's rest pose (evaluation/drag_locality.h);
+    // 0: none, the drag columns are NaN.
+    int drags = 0;
+    unsigned dragSeed = 1;
+    double dragStillness = kHandleStillness;  // WeightFitOptions::stillness of the drags
 };
 
 // The errors on one sequence's test frames, when several sequences are evaluated as one set.
@@ -42,6 +48,9 @@ struct EvaluationRow {
     // weight 1 moves by > 1% of the diagonal (live components; NaN when all are dead); the dead.
     double support1pct = 0, movingShare = 0;
     int dead = 0;
+    // Medians over the drags (EvaluationSettings::drags; NaN without): the far deformed and far
+    // moved shares, the handle's error (share of the diagonal), the weights that changed.
+    double dragFarDeformed, dragFarMoved, dragHandleError, dragWeightsChanged;
     double seconds = 0;   // decomposition time
     // Several sequences: each one's errors; the row's STED_s and STED_t are then their
     // frame-weighted means (stedOfSequences in metrics.h), E_rms and KG are over all test frames.

@@ -44,8 +44,24 @@ struct VertexTargets {
 
 struct WeightFitOptions {
     // The objective is sum_t a_t |x_t(w) - target_t|^2 in normalised units (longest side of the
-    // bounding box 1) + mu |w - w0|^2, w0 the start.
+    // bounding box 1) + mu |w - w0|^2 + stillness (w - w0)^T M (w - w0), w0 the start.
     double mu = 0;
+    // M (WeightFit::stillnessMetric) measures how much a change of the weights deforms the mesh
+    // away from the targets: the change of each element's features (deformation gradients' q per
+    // triangle, vertex SPLOCS' edge vectors) weighted by the element's area and by g, the fourth power
+    // of its distance from the nearest target vertex (free near the handles, stiff far away). The stillness term asks for the change of weights
+    // that moves the targets with the least deformation away from them ("move these points, leave
+    // what I did not touch"): among the many weight changes that reach a few handles it picks
+    // local ones, where |w - w0|^2 alone picks broad components whose large weights cancel at the
+    // handles and not elsewhere. A part carried along rigidly costs nothing (it does not deform).
+    double stillness = 0;
+    // With stillness: when a target ends farther than this from its place (normalised units), the
+    // fit goes on with a quarter of the stillness from where it ended, until every target is
+    // within it (the stillest pose that reaches them). 0: one pass at `stillness`.
+    double reach = 0;
+    // The weights w0 the penalties measure the change from; empty: the start. (A drag's updates
+    // start from the last update's weights and measure from the weights before the gesture.)
+    Eigen::VectorXd anchor;
     Eigen::VectorXd lower, upper;  // per weight; empty = unbounded (entries may be +-infinity)
     int maxIterations = 50;
     double tolerance = 1e-12;  // stop when an accepted step lowers the objective by less, relative
@@ -55,12 +71,20 @@ struct WeightFitOptions {
     bool rankOneUpdates = false;
 };
 
+// What a fit to a few handles uses (`sparsedg fit --handles`, the studio's drag tool, evaluate's
+// drag measure): the stillness term from kHandleStillness, relaxed until the handles are within
+// kHandleReach (0.1% of the bounding box's longest side); no pull towards the start otherwise.
+inline constexpr double kHandleStillness = 10.0;
+inline constexpr double kHandleReach = 1e-3;
+WeightFitOptions handleFitOptions();
+
 struct WeightFitResult {
     Eigen::VectorXd weights;
     double startObjective = 0;  // at the start (clamped into the bounds)
     double objective = 0;       // never above startObjective
     int iterations = 0;         // exact Jacobian evaluations
     int rejectedSteps = 0;      // trial steps that did not lower the objective
+    double stillness = 0;       // the stillness the fit ended with (below the options' after relaxing)
 };
 
 class WeightFit {
@@ -83,6 +107,13 @@ public:
     Positions targetPositions(const Eigen::VectorXd& weights, Eigen::MatrixXd* jacobian = nullptr) const;
     // The objective of `options` at w, with w0 = start.
     double objective(const Eigen::VectorXd& weights, const Eigen::VectorXd& start, const WeightFitOptions& options) const;
+    // M of the stillness term for the current targets (K x K, symmetric positive semi-definite):
+    // (1/A) sum_i a_i g_i c_i^T c_i over the triangles (c_i the 9 x K features of triangle i per
+    // unit weight, a_i its area, A the total, g_i the fourth power of its centroid's distance to
+    // the nearest target at rest, normalised units) for deformation gradients; (1/E) sum over the edges of
+    // g_e |change of the edge vector|^2 for vertex SPLOCS. Formed when first needed after the
+    // target vertices changed (a pass over the triangles, no solve).
+    const Eigen::MatrixXd& stillnessMetric() const;
     // The pose of w in input units, Reference placement: PoseModel::pose.
     Positions pose(const Eigen::VectorXd& weights) const;
     // PoseModel::previewPose (shown while a handle is dragged); for deformation gradients it

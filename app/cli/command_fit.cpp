@@ -1,5 +1,6 @@
 // sparsedg fit: the weights whose pose best matches vertex targets (a whole unseen frame, or a
 // few handles), fitted in vertex space by WeightFit.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -14,6 +15,7 @@
 #include "sparsedg/io/mesh_io.h"
 #include "sparsedg/io/result_file.h"
 #include "sparsedg/model/pose_model.h"
+#include "sparsedg/model/rigid_handle_fit.h"
 #include "sparsedg/model/weight_fit.h"
 
 namespace sdg::cli {
@@ -35,6 +37,10 @@ const char* kHelp =
     "                       least-squares fit for --target, all 0 for --handles\n"
     "  --weights LIST       set start weights, e.g. 0=0.8,3=-0.5 (onto --frame's or all 0)\n"
     "  --mu M               pull towards the start weights, mu |w - w0|^2 (default 0)\n"
+    "  --rigid              --handles: the targets are in a placement of their own (motion-capture\n"
+    "                       markers, a scan): also fit a rigid motion of the whole pose (alternating\n"
+    "                       with the weights; a translation only for fewer than 3 handles), print\n"
+    "                       it, and write the pose in the targets' placement\n"
     "  --stillness S        --handles: how strongly the mesh away from the handles keeps its shape:\n"
     "                       S (w - w0)^T M (w - w0), M the deformation per weight change weighted by\n"
     "                       the fourth power of the distance from the handles (default 0.3; 0: only\n"
@@ -98,7 +104,7 @@ std::string weightsCsv(const Eigen::VectorXd& w) {
 }  // namespace
 
 int runFit(int argc, char** argv) {
-    const Arguments args(argc, argv, 2, {"--help"},
+    const Arguments args(argc, argv, 2, {"--help", "--rigid"},
                          {"--output", "--target", "--handles", "--frame", "--weights", "--weights-out", "--mu", "--stillness"},
                          {{"-o", "--output"}, {"-h", "--help"}});
     if (args.has("--help")) {
@@ -126,8 +132,9 @@ int runFit(int argc, char** argv) {
     WeightFit fit(model);
     Positions output;
     WeightFitResult result;
-    std::string report;
+    std::string report, rigidReport;
     char buf[512];
+    if (args.has("--rigid") && !args.has("--handles")) throw ParameterError("--rigid goes with --handles");
     if (args.has("--target")) {
         const std::string path = args.text("--target");
         const PolygonMesh mesh = readMeshFile(path);
@@ -155,9 +162,19 @@ int runFit(int argc, char** argv) {
     } else {
         const std::string path = args.text("--handles");
         const VertexTargets handles = readHandles(path, V);
-        fit.setTargets(handles);
-        result = fit.solve(w, options);
-        output = fit.pose(result.weights);
+        if (args.has("--rigid")) {
+            const RigidHandleFit rigid = fitHandlesRigidly(model, fit, handles, w, options);
+            result.weights = rigid.weights;
+            output = rigid.pose;
+            const double angle = std::acos(std::clamp((rigid.motion.rotation.trace() - 1.0) / 2.0, -1.0, 1.0)) * 180.0 / M_PI;
+            std::snprintf(buf, sizeof buf, "rigid motion: rotation %.4g degrees, translation (%.6g, %.6g, %.6g), %d rounds\n", angle,
+                          rigid.motion.translation(0), rigid.motion.translation(1), rigid.motion.translation(2), rigid.rounds);
+            rigidReport = buf;
+        } else {
+            fit.setTargets(handles);
+            result = fit.solve(w, options);
+            output = fit.pose(result.weights);
+        }
         double worst = 0;
         int worstVertex = handles.vertices[0];
         for (size_t i = 0; i < handles.vertices.size(); ++i) {
@@ -168,7 +185,7 @@ int runFit(int argc, char** argv) {
         const double diagonal = (reference.colwise().maxCoeff() - reference.colwise().minCoeff()).norm();
         std::snprintf(buf, sizeof buf, "worst handle distance %.6g (vertex %d), %.4f%% of the diagonal (%zu handle(s), %d Jacobians)\n",
                       worst, worstVertex, 100 * worst / diagonal, handles.vertices.size(), result.iterations);
-        report = buf;
+        report = rigidReport + buf;
     }
     writeObj(args.text("--output"), output, d.faces, "pose fitted by sparsedg");
     if (args.has("--weights-out")) writeFileAtomically(args.text("--weights-out"), weightsCsv(result.weights));

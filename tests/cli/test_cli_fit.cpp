@@ -6,6 +6,10 @@
 #include <cstdio>
 #include <filesystem>
 
+#include <Eigen/Geometry>
+#include <cmath>
+
+#include "sparsedg/geometry/preprocess.h"
 #include "sparsedg/io/frame_folder_importer.h"
 #include "sparsedg/io/mesh_io.h"
 #include "sparsedg/io/result_file.h"
@@ -90,6 +94,37 @@ TEST_CASE("cli fit: a held-out frame, handles, and bad input", "[cli][fit][slow]
         const PolygonMesh written = readMeshFile(pose);
         const double diagonal = (goal.colwise().maxCoeff() - goal.colwise().minCoeff()).norm();
         for (int v : {10, 300, 600}) CHECK((written.vertices.row(v) - goal.row(v)).norm() < 1e-3 * diagonal);
+    }
+
+    SECTION("--rigid: frame 5's pose moved rigidly is found, pose and motion") {
+        const Positions goal = PoseModel(d).pose(d.solution.weights.row(5).transpose());
+        // A planted motion: 25 degrees about a tilted axis and a shift of a third of the size.
+        const double diagonal = (goal.colwise().maxCoeff() - goal.colwise().minCoeff()).norm();
+        RigidMotion planted;
+        planted.rotation = Eigen::AngleAxisd(25.0 * M_PI / 180.0, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+        planted.translation << 0.3 * diagonal, -0.1 * diagonal, 0.2 * diagonal;
+        const Positions moved = planted.apply(goal);
+        std::string text = "# frame 5's pose, moved\n";
+        for (int v = 0; v < V; v += V / 12) {
+            char line[160];
+            std::snprintf(line, sizeof line, "%d %.17g %.17g %.17g\n", v, moved(v, 0), moved(v, 1), moved(v, 2));
+            text += line;
+        }
+        test::writeText(dir.file("markers.txt"), text);
+        const std::string base = "fit " + quoted(result) + " --handles " + quoted(dir.file("markers.txt")) + " -o " + quoted(pose);
+        REQUIRE(test::runCli(base + " --rigid", &out) == 0);
+        CHECK_THAT(out, Catch::Contains("rigid motion: rotation"));
+        // 13 markers on a bending bone leave a little room between bend and rotation.
+        CHECK(numberAfter(out, "rotation ") == Approx(25.0).margin(2.0));
+        INFO(out);
+        const double withRigid = numberAfter(out.substr(out.find("worst handle")), "), ");
+        CHECK(withRigid < 0.5);  // percent of the diagonal
+        const PolygonMesh written = readMeshFile(pose);
+        CHECK((written.vertices - moved).rowwise().norm().maxCoeff() < 0.02 * diagonal);
+        // Without --rigid the markers cannot be met.
+        REQUIRE(test::runCli(base, &out) == 0);
+        CHECK(numberAfter(out.substr(out.find("worst handle")), "), ") > 10 * withRigid);
+        CHECK(test::runCli("fit " + quoted(result) + " --target " + quoted(dir.file("markers.txt")) + " --rigid -o " + quoted(pose), &out) == 2);
     }
 
     SECTION("bad input names the file and line, exits 1 and writes nothing") {

@@ -8,11 +8,11 @@
 
 #include "commands.h"
 #include "sparsedg/core/errors.h"
-#include "sparsedg/geometry/preprocess.h"
 #include "sparsedg/io/atomic_file.h"
 #include "sparsedg/io/frame_folder_importer.h"
 #include "sparsedg/io/mesh_io.h"
 #include "sparsedg/io/result_file.h"
+#include "sparsedg/model/frame_fit.h"
 #include "sparsedg/model/pose_model.h"
 #include "sparsedg/model/weight_fit.h"
 
@@ -113,7 +113,6 @@ int runFit(int argc, char** argv) {
     const bool startGiven = args.has("--frame") || args.has("--weights");
     Eigen::VectorXd w = startWeights(args, d);
     const PoseModel model(d);
-    WeightFit fit(model);
     Positions output;
     WeightFitResult result;
     std::string report;
@@ -126,25 +125,16 @@ int runFit(int argc, char** argv) {
                                           std::to_string(V));
         if (triangulate(mesh.polygons) != d.faces)
             throw InputError(path, 0, "the frame's faces are not the decomposition's (same connectivity needed)");
-        // The rigid motion decompose removed from every frame (Kabsch onto frame 0), if any.
-        const bool moved = !d.frameMotions.empty();
-        const RigidMotion motion = moved ? kabsch(mesh.vertices, d.normalization.toInput(d.reference)) : RigidMotion{};
-        const Positions frame = d.normalization.toNormalised(moved ? motion.apply(mesh.vertices) : mesh.vertices);
-        if (!startGiven) w = model.fitWeights(frame);
-        fit.setWholeFrame(frame);
-        result = fit.solve(w, options);
-        const Positions pose = model.poseNormalised(result.weights, &frame);
-        const Positions start = model.poseNormalised(w, &frame);
-        const double count = 3.0 * V;
+        const FrameFit frameFit = fitFrame(model, mesh.vertices, startGiven ? &w : nullptr, options);
+        result = frameFit.fit;
         std::snprintf(buf, sizeof buf, "E_rms %.4f against %s (start %.4f; normalised units x1000), %d Jacobians\n",
-                      1000 * std::sqrt((pose - frame).squaredNorm() / count), path.c_str(),
-                      1000 * std::sqrt((start - frame).squaredNorm() / count), result.iterations);
+                      frameFit.erms, path.c_str(), frameFit.startErms, result.iterations);
         report = buf;
-        output = d.normalization.toInput(pose);
-        if (moved) output = motion.applyInverse(output);
+        output = frameFit.pose;
     } else {
         const std::string path = args.text("--handles");
         const VertexTargets handles = readHandles(path, V);
+        WeightFit fit(model);
         fit.setTargets(handles);
         result = fit.solve(w, options);
         output = fit.pose(result.weights);

@@ -12,6 +12,7 @@ endif()
 
 option(SPARSEDG_BUILD_STUDIO "Build the Qt6/VTK desktop application" ON)
 option(SPARSEDG_BUILD_TESTS "Build the Catch2 test suite" ON)
+option(SPARSEDG_BUILD_PYTHON "Build the Python module sparsedg (python/; skipped without pybind11)" ON)
 option(SPARSEDG_WERROR "Treat warnings as errors" OFF)
 option(SPARSEDG_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
@@ -33,10 +34,13 @@ enable_testing()
 
 add_subdirectory(lib)
 add_subdirectory(app)
+if(SPARSEDG_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 add_subdirectory(packaging)
 if(SPARSEDG_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 
 message(STATUS "SparseDG ${PROJECT_VERSION}: build type ${CMAKE_BUILD_TYPE}, studio ${SPARSEDG_BUILD_STUDIO}, "
-               "tests ${SPARSEDG_BUILD_TESTS}, sanitizers ${SPARSEDG_SANITIZE}, ccache ${CCACHE_PROGRAM}")
+               "tests ${SPARSEDG_BUILD_TESTS}, python ${SPARSEDG_BUILD_PYTHON}, sanitizers ${SPARSEDG_SANITIZE}, ccache ${CCACHE_PROGRAM}")

@@ -25,6 +25,7 @@ packages=(
   xvfb xauth libgl1-mesa-dri
   desktop-file-utils appstream dpkg-dev file
   libtinygltf-dev blender python3-numpy
+  pybind11-dev python3-dev python3-pytest
   clang libclang-rt-14-dev
 )
 # The glTF tests' Khronos validator runs on Node.js (npm ci, tests/gltf/validator): Debian's nodejs

@@ -27,10 +27,16 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/SparseDGConfig.cmake ${CMAKE_CURRENT_B
 set(CPACK_PACKAGE_NAME sparsedg)
 set(CPACK_PACKAGE_VENDOR "The SparseDG developers")
 set(CPACK_PACKAGE_CONTACT "The SparseDG developers <sparsedg@users.noreply.github.com>")
-set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "Sparse localized decomposition of mesh animations (library, CLI, studio)")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "Sparse localized decomposition of mesh animations (library, CLI, studio, Python module)")
 set(CPACK_PACKAGE_HOMEPAGE_URL "https://github.com/sparsedg/sparsedg")
 set(CPACK_DEBIAN_PACKAGE_SECTION graphics)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+# The Python module (python/) is built for the system's python3 and imports NumPy; the Blender
+# add-on runs in Debian's Blender, which uses that python3.
+if(TARGET sparsedg_python)
+  set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "python3-numpy")
+  set(CPACK_DEBIAN_PACKAGE_SUGGESTS "blender")
+endif()
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_STRIP_FILES ON)
 set(CPACK_PACKAGING_INSTALL_PREFIX /usr)

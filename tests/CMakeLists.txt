@@ -70,6 +70,9 @@ if(NOT SPARSEDG_SANITIZE)
   add_subdirectory(blender)
 endif()
 
+# The Python module (python/): pytest files, run with the build's package (tests/python).
+add_subdirectory(python)
+
 # Packaging: validators, install + find_package consumer, the .deb (scripts in tests/packaging).
 add_test(NAME "packaging: desktop file, metainfo and icons validate"
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/packaging/check_desktop_files.sh ${PROJECT_SOURCE_DIR})

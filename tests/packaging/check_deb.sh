@@ -11,6 +11,13 @@ echo "$info" | grep -q "Depends:.*libhdf5" || { echo "no shlibdeps dependency on
 for f in ./usr/bin/sparsedg ./usr/include/sparsedg/model/decomposition.h ./usr/lib/cmake/SparseDG/SparseDGConfig.cmake; do
   echo "$contents" | grep -q " $f\$" || { echo "not in the package: $f"; exit 1; }
 done
+if [ -e "$build/python/sparsedg/__init__.py" ]; then  # the Python module was built
+  for f in ./usr/lib/python3/dist-packages/sparsedg/__init__.py; do
+    echo "$contents" | grep -q " $f\$" || { echo "not in the package: $f"; exit 1; }
+  done
+  echo "$contents" | grep -q " ./usr/lib/python3/dist-packages/sparsedg/_sparsedg\.cpython-.*\.so\$" ||
+    { echo "not in the package: the compiled module _sparsedg"; exit 1; }
+fi
 if [ "${2:-}" = studio ]; then
   for f in ./usr/bin/sparsedg-studio ./usr/share/applications/io.github.sparsedg.Studio.desktop \
            ./usr/share/metainfo/io.github.sparsedg.Studio.metainfo.xml \

@@ -12,4 +12,9 @@ cmake -S "$source/tests/packaging/consumer" -B "$scratch/consumer" -DCMAKE_PREFI
 cmake --build "$scratch/consumer" -j2 > "$scratch/build.log" || { cat "$scratch/build.log"; exit 1; }
 "$scratch/consumer/consumer"
 "$scratch/prefix/bin/sparsedg" --help > /dev/null
+if [ -e "$build/python/sparsedg/__init__.py" ]; then  # the Python module was built: it imports from the prefix
+  python="$(sed -n 's/^SPARSEDG_PYTHON_EXECUTABLE:INTERNAL=//p' "$build/CMakeCache.txt")"
+  PYTHONPATH="$scratch/prefix/lib/python3/dist-packages" "${python:-python3}" -c \
+    "import sparsedg, sys; assert sparsedg.__file__.startswith(sys.argv[1]), sparsedg.__file__" "$scratch/prefix"
+fi
 echo "install + find_package consumer: ok"

@@ -1,0 +1,33 @@
+"""evaluate() gives the rows of `sparsedg evaluate --csv`."""
+import csv
+
+import pytest
+
+import sparsedg
+from conftest import run_cli
+
+
+def test_evaluate_equals_the_cli(tube_files):
+    rows = sparsedg.evaluate(sparsedg.load_sequence(tube_files / "frames"), train_every=3, K=[2, 3], method="vertex")
+    run_cli("evaluate", tube_files / "frames", "--train-every", 3, "-K", "2,3", "--method", "vertex", "-q",
+            "--csv", tube_files / "table.csv")
+    with open(tube_files / "table.csv") as f:
+        expected = list(csv.DictReader(f))
+    assert [(r["method"], r["K"]) for r in rows] == [("vertex", 2), ("vertex", 3)]
+    for row, cli in zip(rows, expected):
+        for key in ("E_rms", "KG", "STED", "STED_s", "STED_t", "support", "support_1pct", "moving_share"):
+            assert row[key] == pytest.approx(float(cli[key]), rel=1e-9, abs=1e-12), key
+        assert row["dead"] == int(cli["dead"]) and row["sequences"] == []
+
+
+def test_settings_table_lists_every_keyword():
+    table = sparsedg.settings_table()
+    keywords = [row["keyword"] for row in table]
+    for name in ("method", "components", "dmin", "dmax", "lambda", "iterations", "align", "compat", "global_motion",
+                 "weight_constraint", "paper"):
+        assert name in keywords
+    components = table[keywords.index("components")]
+    assert components["aliases"] == ["K"] and components["default"] == 50 and components["option"] == "--components"
+    assert table[keywords.index("lambda")]["aliases"] == ["lambda_"]
+    method = table[keywords.index("method")]
+    assert method["type"] == "choice" and [c[0] for c in method["choices"]] == ["dg", "vertex"]

@@ -1,0 +1,68 @@
+"""Poses and fits from a result against the CLI's: `sparsedg reconstruct --weights`, `sparsedg
+fit --target` and `--handles`, on the result file the CLI wrote."""
+import numpy as np
+import pytest
+
+import sparsedg
+from conftest import diagonal, read_obj_vertices, run_cli
+
+
+@pytest.fixture(scope="module")
+def result(tube_files):
+    return sparsedg.load_result(tube_files / "cli.h5")
+
+
+@pytest.mark.parametrize("weights", [{0: 1.0}, {1: 0.8, 3: -0.5}, {2: 1.0, 0: 0.3}])
+def test_reconstruct_equals_the_cli(result, tube_files, weights):
+    text = ",".join("%d=%r" % kw for kw in weights.items())
+    obj = tube_files / ("pose-%s.obj" % text.replace(",", "_"))
+    run_cli("reconstruct", tube_files / "cli.h5", "-o", obj, "--weights", text)
+    expected = read_obj_vertices(obj)
+    pose = result.reconstruct(weights)
+    assert pose.shape == expected.shape and pose.dtype == np.float64
+    difference = np.abs(pose - expected).max() / diagonal(expected)
+    print("reconstruct %s: max difference %.3g of the diagonal" % (text, difference))
+    assert difference <= 1e-9
+    # The same weights as a whole array.
+    w = np.zeros(result.K)
+    for k, v in weights.items():
+        w[k] = v
+    assert np.abs(result.reconstruct(w) - expected).max() <= 1e-9 * diagonal(expected)
+
+
+def test_reconstruct_from_a_frame_equals_the_cli(result, tube_files):
+    obj = tube_files / "frame5.obj"
+    run_cli("reconstruct", tube_files / "cli.h5", "-o", obj, "--frame", 5, "--weights", "1=0.25")
+    expected = read_obj_vertices(obj)
+    assert np.abs(result.reconstruct({1: 0.25}, frame=5) - expected).max() <= 1e-9 * diagonal(expected)
+    # All 0: the rest pose; a frame's reproduction is near that frame.
+    rest = result.reconstruct()
+    assert np.abs(rest - result.reference).max() <= 1e-6 * diagonal(rest)
+    frames = sparsedg.load_sequence(tube_files / "frames").frames
+    reproduced = result.reproduce_frame(6)
+    assert np.sqrt(((reproduced - frames[6]) ** 2).mean()) <= 0.05 * diagonal(frames[6])
+
+
+def test_fit_target_equals_the_cli(result, tube_files):
+    frames = sparsedg.load_sequence(tube_files / "frames").frames
+    out = tube_files / "fit-target.obj"
+    printed = run_cli("fit", tube_files / "cli.h5", "--target", tube_files / "frames" / "frame_007.obj", "-o", out)
+    fit = result.fit(target=frames[7])
+    assert np.abs(fit.pose - read_obj_vertices(out)).max() <= 1e-9 * diagonal(frames[7])
+    assert ("E_rms %.4f against" % fit.erms) in printed
+    assert fit.erms <= fit.start_erms and fit.weights.shape == (result.K,)
+
+
+def test_fit_handles_equals_the_cli(result, tube_files):
+    target = result.reconstruct({0: 0.7, 2: 0.4})
+    handles = {10: target[10], 150: target[150]}
+    path = tube_files / "handles.txt"
+    path.write_text("".join("%d %r %r %r\n" % (v, *map(float, p)) for v, p in handles.items()))
+    out = tube_files / "fit-handles.obj"
+    printed = run_cli("fit", tube_files / "cli.h5", "--handles", path, "-o", out)
+    fit = result.fit(handles=handles)
+    expected = read_obj_vertices(out)
+    assert np.abs(fit.pose - expected).max() <= 1e-9 * diagonal(expected)
+    assert ("%.4f%% of the diagonal" % (100 * fit.worst_share)) in printed
+    pair = result.fit(handles=(np.array(list(handles)), np.array(list(handles.values()))))
+    assert np.array_equal(pair.weights, fit.weights)

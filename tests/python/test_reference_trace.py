@@ -1,0 +1,48 @@
+"""The reference SPLOCS tool's objective trace from Python, and the CLI's result from the same
+input: the module calls the core's pipeline as the CLI does."""
+import json
+
+import numpy as np
+
+import sparsedg
+from conftest import data_path, run_cli
+
+
+def test_compat_vertex_splocs_gives_the_reference_trace(cylinder):
+    result = sparsedg.decompose(cylinder, method="vertex", compat=True, K=50, iterations=10)
+    with open(data_path("splocs-cyl5k", "expected.json")) as f:
+        expected = json.load(f)["objective_printed_each_iteration"]["K50"]
+    objectives = result.objectives
+    print("objectives:", " ".join("%.6f" % e for e in objectives))
+    assert len(objectives) == 10
+    np.testing.assert_allclose(objectives, expected, rtol=1e-5)
+    # As the CLI prints it (README, "Performance"): iteration 009, E=2311.259752.
+    assert "%.6f" % objectives[-1] == "2311.259752"
+    assert abs(result.data_scale - 25.21940985892787) <= 1e-9 * 25.22
+    assert result.settings["compat"] is True and result.settings["heat_m"] == 10.0
+
+
+def close(a, b, share=1e-9):
+    """Equal to `share` of the largest magnitude: the CLI's own runs differ by rounding (1e-15 of
+    the weights on this tube, 1e-11 on splocs-cyl5k), as its OpenMP reductions add in the order
+    the threads finish."""
+    return a.shape == b.shape and np.abs(a - b).max() <= share * max(np.abs(b).max(), 1e-300)
+
+
+def test_decompose_gives_the_cli_result(tube_files):
+    """The tube decomposed by Python and by `sparsedg decompose` (dg, K = 4, the defaults)."""
+    cli = sparsedg.load_result(tube_files / "cli.h5")
+    python = sparsedg.decompose(sparsedg.load_sequence(tube_files / "frames"), K=4)
+    assert python.method == cli.method == "dg"
+    assert python.settings == cli.settings
+    assert np.array_equal(python.faces, cli.faces) and python.frame_names == cli.frame_names
+    assert len(python.objectives) == len(cli.objectives)
+    for name in ("weights", "components", "objectives"):
+        assert close(getattr(python, name), getattr(cli, name)), name
+    # Saved by Python and read back: the same arrays.
+    python.save(tube_files / "python.h5")
+    again = sparsedg.load_result(tube_files / "python.h5")
+    for name in ("weights", "components", "objectives", "faces"):
+        assert np.array_equal(getattr(again, name), getattr(python, name)), name
+    assert again.settings == python.settings
+    assert "components    K = 4" in run_cli("info", tube_files / "python.h5")  # the CLI reads it

@@ -33,10 +33,10 @@ include(GNUInstallDirs)
 enable_testing()
 
 add_subdirectory(lib)
-add_subdirectory(app)
 if(SPARSEDG_BUILD_PYTHON)
-  add_subdirectory(python)
+  add_subdirectory(python)  # before app/: the Blender add-on (app/blender) bundles the module
 endif()
+add_subdirectory(app)
 add_subdirectory(packaging)
 if(SPARSEDG_BUILD_TESTS)
   add_subdirectory(tests)

@@ -21,3 +21,17 @@ target_link_libraries(test_blender_import PRIVATE sparsedg_test_support sparsedg
 target_compile_definitions(test_blender_import PRIVATE SPARSEDG_BLENDER_ANIMATIONS="${BLENDER_ANIMATIONS}")
 catch_discover_tests(test_blender_import TEST_PREFIX "test_blender_import: " EXTRA_ARGS --warn NoTests
                      PROPERTIES FIXTURES_REQUIRED blender_animations RESOURCE_LOCK blender TIMEOUT 600)
+
+# The add-on (app/blender), installed from the zip the build makes into scratch user folders,
+# on the skinned FBX of the fixture (test_blender_addon.py says what it checks).
+if(TARGET sparsedg_blender_addon)
+  set(addon_test "blender: the add-on decomposes, poses live with the DG reconstruction and animates a keyed slider")
+  set(addon_scratch ${CMAKE_CURRENT_BINARY_DIR}/addon)
+  add_test(NAME "${addon_test}"
+           COMMAND ${BLENDER_PROGRAM} -b --factory-startup --python-exit-code 1
+                   --python ${CMAKE_CURRENT_SOURCE_DIR}/test_blender_addon.py --
+                   ${SPARSEDG_BLENDER_ADDON_ZIP} ${BLENDER_ANIMATIONS}/skin.fbx $<TARGET_FILE:sparsedg_cli> ${addon_scratch}/output)
+  set_tests_properties("${addon_test}" PROPERTIES
+    ENVIRONMENT "BLENDER_USER_SCRIPTS=${addon_scratch}/scripts;BLENDER_USER_CONFIG=${addon_scratch}/config"
+    FIXTURES_REQUIRED blender_animations RESOURCE_LOCK blender TIMEOUT 300)
+endif()

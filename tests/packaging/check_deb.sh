@@ -12,7 +12,7 @@ for f in ./usr/bin/sparsedg ./usr/include/sparsedg/model/decomposition.h ./usr/l
   echo "$contents" | grep -q " $f\$" || { echo "not in the package: $f"; exit 1; }
 done
 if [ -e "$build/python/sparsedg/__init__.py" ]; then  # the Python module was built
-  for f in ./usr/lib/python3/dist-packages/sparsedg/__init__.py; do
+  for f in ./usr/lib/python3/dist-packages/sparsedg/__init__.py ./usr/share/sparsedg/blender/sparsedg_blender.zip; do
     echo "$contents" | grep -q " $f\$" || { echo "not in the package: $f"; exit 1; }
   done
   echo "$contents" | grep -q " ./usr/lib/python3/dist-packages/sparsedg/_sparsedg\.cpython-.*\.so\$" ||

@@ -1,0 +1,45 @@
+"""SparseDG for Blender: decompose an animated mesh into sparse localized deformation
+components and pose it with one slider per component, live, with the deformation-gradient
+reconstruction (docs/blender.md).
+
+    bpy.ops.sparsedg.decompose(components=10)        # the active mesh, the scene's frame range
+    sparsedg_blender.result_path(obj)                # where its result file is
+    sparsedg_blender.set_weights(obj, {3: 0.8})      # pose it from a script
+"""
+bl_info = {
+    "name": "SparseDG",
+    "author": "The SparseDG developers",
+    "version": (0, 1, 0),
+    "blender": (3, 4, 0),
+    "location": "View3D > Sidebar > SparseDG",
+    "description": "Sparse localized deformation components of a mesh animation, posed live by their weights",
+    "doc_url": "https://github.com/sparsedg/sparsedg/blob/main/docs/blender.md",
+    "category": "Animation",
+}
+
+if "bpy" in locals():  # a reload (F3 > Reload Scripts)
+    import importlib
+
+    for _name in ("module_loader", "frame_sampling", "object_state", "live_pose", "decomposition_job",
+                  "decompose_operator", "pose_operators", "panel"):
+        if _name in locals():
+            importlib.reload(locals()[_name])
+
+import bpy  # noqa: E402
+
+from . import decompose_operator, live_pose, object_state, panel, pose_operators  # noqa: E402
+from .live_pose import result_path, set_weights  # noqa: E402,F401
+
+__all__ = ["result_path", "set_weights", "register", "unregister"]
+
+_PARTS = [object_state, live_pose, decompose_operator, pose_operators, panel]
+
+
+def register():
+    for part in _PARTS:
+        part.register()
+
+
+def unregister():
+    for part in reversed(_PARTS):
+        part.unregister()

@@ -1,0 +1,243 @@
+"""bpy.ops.sparsedg.decompose: decomposes the active mesh object's animation over the scene's
+frame range (frame_sampling.py) with the settings table's keywords as operator properties
+(components, method, dmin, ...), saves the result file next to the .blend (or in a temporary
+folder) and makes the pose object (live_pose.py).
+
+From a script (EXEC_DEFAULT) or in background mode it runs to the end before it returns. From
+the UI (INVOKE_DEFAULT) it runs on a worker thread with Blender's progress bar and a status line;
+Esc cancels, and nothing is saved or changed then."""
+import keyword
+import os
+import re
+import tempfile
+
+import bpy
+
+from . import frame_sampling, live_pose, module_loader
+from .decomposition_job import DecompositionJob
+
+
+def property_name(row):
+    """The operator property of a settings-table row: its keyword (lambda_ for Python's own)."""
+    name = row["keyword"]
+    return name + "_" if keyword.iskeyword(name) else name
+
+
+def settings_properties(sparsedg):
+    """One Blender property per keyword of the settings table, with its default and help."""
+    props = {}
+    for row in sparsedg.settings_table():
+        common = dict(name=row["label"], description=row["help"])
+        kind = row["type"]
+        if kind in ("bool", "preset"):
+            prop = bpy.props.BoolProperty(default=bool(row["default"]), **common)
+        elif kind == "int":
+            limits = {}
+            if row["minimum"] > -2**31:
+                limits["min"] = int(row["minimum"])
+            if row["maximum"] < 2**31:
+                limits["max"] = int(row["maximum"])
+            prop = bpy.props.IntProperty(default=int(row["default"]), **limits, **common)
+        elif kind == "float":
+            limits = {"min": row["minimum"]} if row["minimum"] > -1e300 else {}
+            prop = bpy.props.FloatProperty(default=float(row["default"]), precision=4, **limits, **common)
+        else:  # choice
+            items = [(name, label, "") for name, label in row["choices"]]
+            prop = bpy.props.EnumProperty(items=items, default=row["default"], **common)
+        props[property_name(row)] = prop
+    return props
+
+
+def result_file_for(obj):
+    """Next to the .blend (<blend name>_<object>.sparsedg.h5, as a '//' path), or in the
+    temporary folder when the .blend was never saved."""
+    name = re.sub(r"[^\w.-]+", "_", obj.name)
+    if bpy.data.filepath:
+        stem = os.path.splitext(os.path.basename(bpy.data.filepath))[0]
+        return "//%s_%s.sparsedg.h5" % (stem, name)
+    folder = os.path.join(tempfile.gettempdir(), "sparsedg_blender")
+    os.makedirs(folder, exist_ok=True)
+    return os.path.join(folder, "%s.sparsedg.h5" % name)
+
+
+def make_pose_object(context, source, mesh, result, path, numbers):
+    """The pose object of `source` (made, or reused from an earlier decomposition) with `mesh`,
+    its weights at 0, the source hidden."""
+    state = source.sparsedg
+    pose = state.pose if state.pose and state.pose.sparsedg.role == "POSE" else None
+    if pose is None:
+        pose = bpy.data.objects.new(source.name + " SparseDG", mesh)
+        collection = source.users_collection[0] if source.users_collection else context.scene.collection
+        collection.objects.link(pose)
+    else:
+        old = pose.data
+        pose.data = mesh
+        if old.users == 0:
+            bpy.data.meshes.remove(old)
+    pose.matrix_world = source.matrix_world.copy()
+    p = pose.sparsedg
+    p.role, p.source, p.result_path = "POSE", source, path
+    p.frame_start, p.frame_step = numbers[0], (numbers[1] - numbers[0]) if len(numbers) > 1 else 1
+    p.components, p.method = result.K, result.method
+    p.signed = result.settings["weight_constraint"] == "signed" or bool((result.weights < 0).any())
+    state.role, state.pose, state.result_path = "SOURCE", pose, path
+    live_pose.make_weight_properties(pose, result.K, p.signed)
+    live_pose.remember(pose, result)
+    live_pose.show(pose, force=True)
+    source.hide_set(True)
+    for o in context.view_layer.objects:
+        o.select_set(False)
+    pose.select_set(True)
+    context.view_layer.objects.active = pose
+    return pose
+
+
+class DecomposeOperatorBase:
+    """The operator without its settings properties (added from the table in make_operator)."""
+
+    bl_idname = "sparsedg.decompose"
+    bl_label = "Decompose Animation"
+    bl_description = ("Decompose the active mesh's animation over the scene's frame range into sparse localized "
+                      "deformation components (SparseDG), and pose it with one slider per component")
+    bl_options = {"REGISTER", "UNDO"}
+
+    @classmethod
+    def poll(cls, context):
+        obj = context.active_object
+        return obj is not None and obj.type == "MESH" and obj.sparsedg.role in ("NONE", "SOURCE")
+
+    def settings(self):
+        """The keywords for sparsedg.decompose: only the properties that were set, so that
+        presets (compat, paper) keep their values as on the command line."""
+        out = {}
+        for name in self.settings_names:
+            if self.properties.is_property_set(name):
+                out[name] = getattr(self, name)
+        return out
+
+    def most_iterations(self, settings):
+        if "iterations" in settings:
+            return settings["iterations"]
+        return 10 if settings.get("compat") or settings.get("paper") else self.default_iterations
+
+    def prepare(self, context):
+        self.sparsedg = module_loader.import_sparsedg()
+        self.source = context.active_object
+        frames, faces, self.numbers, self.mesh = frame_sampling.sample_frames(context, self.source)
+        names = ["frame %d" % n for n in self.numbers]
+        try:
+            sequence = self.sparsedg.Sequence(frames, faces, names=names, fps=context.scene.render.fps / context.scene.render.fps_base)
+        except ValueError:
+            bpy.data.meshes.remove(self.mesh)
+            raise
+        settings = self.settings()
+        return DecompositionJob(self.sparsedg, sequence, settings, self.most_iterations(settings))
+
+    def finish(self, context, job):
+        if job.error is not None:
+            bpy.data.meshes.remove(self.mesh)
+            if job.cancelled:
+                self.report({"WARNING"}, "SparseDG: cancelled; nothing was saved")
+                return {"CANCELLED"}
+            self.report({"ERROR"}, "SparseDG: %s" % job.error)
+            return {"CANCELLED"}
+        result = job.result
+        path = result_file_for(self.source)
+        try:
+            result.save(bpy.path.abspath(path))
+        except OSError as error:
+            bpy.data.meshes.remove(self.mesh)
+            self.report({"ERROR"}, "SparseDG: %s" % error)
+            return {"CANCELLED"}
+        pose = make_pose_object(context, self.source, self.mesh, result, path, self.numbers)
+        self.report({"INFO"}, "SparseDG: %s, K = %d, %d iterations, objective %.6f; saved %s; pose: %s" % (
+            result.method, result.K, len(result.objectives), result.objectives[-1], bpy.path.abspath(path), pose.name))
+        return {"FINISHED"}
+
+    def execute(self, context):
+        try:
+            job = self.prepare(context)
+        except (ImportError, ValueError, frame_sampling.SamplingError) as error:
+            self.report({"ERROR"}, "SparseDG: %s" % error)
+            return {"CANCELLED"}
+        job.run()
+        return self.finish(context, job)
+
+    def invoke(self, context, event):
+        if bpy.app.background or context.window is None:
+            return self.execute(context)
+        try:
+            self.job = self.prepare(context)
+        except (ImportError, ValueError, frame_sampling.SamplingError) as error:
+            self.report({"ERROR"}, "SparseDG: %s" % error)
+            return {"CANCELLED"}
+        wm = context.window_manager
+        wm.progress_begin(0, 1000)
+        self.timer = wm.event_timer_add(0.2, window=context.window)
+        wm.modal_handler_add(self)
+        self.job.start()
+        return {"RUNNING_MODAL"}
+
+    def modal(self, context, event):
+        job = self.job
+        if event.type == "ESC" and event.value == "PRESS":
+            job.cancel()
+        if event.type != "TIMER":
+            return {"PASS_THROUGH"}
+        wm = context.window_manager
+        wm.progress_update(int(1000 * job.fraction()))
+        text = "SparseDG: %s %d" % (job.stage, job.step)
+        if job.stage == "iteration":
+            text += ", objective %.3f" % job.objective
+        context.workspace.status_text_set(text + " (Esc to cancel)")
+        if not job.done:
+            return {"PASS_THROUGH"}
+        wm.event_timer_remove(self.timer)
+        wm.progress_end()
+        context.workspace.status_text_set(None)
+        return self.finish(context, job)
+
+
+def make_operator(sparsedg):
+    """The operator class with one property per keyword of the settings table."""
+    props = settings_properties(sparsedg)
+    defaults = {row["keyword"]: row["default"] for row in sparsedg.settings_table()}
+    return type("SPARSEDG_OT_decompose", (DecomposeOperatorBase, bpy.types.Operator), {
+        "__annotations__": props,
+        "settings_names": list(props),
+        "default_iterations": defaults.get("iterations", 100),
+    })
+
+
+class SPARSEDG_OT_decompose_unavailable(bpy.types.Operator):
+    """Stands in for the operator when the module cannot be imported: says why."""
+
+    bl_idname = "sparsedg.decompose"
+    bl_label = "Decompose Animation"
+    bl_description = "SparseDG's Python module is missing"
+    components: bpy.props.IntProperty(default=50)
+
+    def execute(self, context):
+        try:
+            module_loader.import_sparsedg()
+        except ImportError as error:
+            self.report({"ERROR"}, str(error))
+        return {"CANCELLED"}
+
+
+_registered = []
+
+
+def register():
+    try:
+        cls = make_operator(module_loader.import_sparsedg())
+    except ImportError as error:
+        print("SparseDG:", error)
+        cls = SPARSEDG_OT_decompose_unavailable
+    bpy.utils.register_class(cls)
+    _registered.append(cls)
+
+
+def unregister():
+    while _registered:
+        bpy.utils.unregister_class(_registered.pop())

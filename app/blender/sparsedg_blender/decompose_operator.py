@@ -17,6 +17,14 @@ from . import frame_sampling, live_pose, module_loader
 from .decomposition_job import DecompositionJob
 
 
+_running = []  # the modal decompositions under way (DecompositionJob), oldest first
+
+
+def running_job():
+    """The modal decomposition under way (its stage, step and objective), or None."""
+    return _running[0] if _running else None
+
+
 def property_name(row):
     """The operator property of a settings-table row: its keyword (lambda_ for Python's own)."""
     name = row["keyword"]
@@ -176,6 +184,7 @@ class DecomposeOperatorBase:
         self.timer = wm.event_timer_add(0.2, window=context.window)
         wm.modal_handler_add(self)
         self.job.start()
+        _running.append(self.job)
         return {"RUNNING_MODAL"}
 
     def modal(self, context, event):
@@ -195,6 +204,7 @@ class DecomposeOperatorBase:
         wm.event_timer_remove(self.timer)
         wm.progress_end()
         context.workspace.status_text_set(None)
+        _running.remove(job)
         return self.finish(context, job)
 
 

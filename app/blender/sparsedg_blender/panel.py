@@ -54,16 +54,15 @@ class VIEW3D_PT_sparsedg(bpy.types.Panel):
         path = live_pose.result_path(pose) or ""
         box.label(text=os.path.basename(path), icon="FILE")
         row = box.row(align=True)
-        row.operator("sparsedg.reset_weights", icon="LOOP_BACK")
-        row.operator("sparsedg.weights_from_frame", text="From Frame", icon="TIME")
+        row.operator("sparsedg.reset_weights")
+        row.operator("sparsedg.weights_from_frame", text="From Frame")
         col = layout.column(align=True)
         for k in range(p.components):
             col.prop(pose, '["%s"]' % live_pose.weight_name(k), text="Component %d" % k, slider=True)
         col = layout.column(align=True)
-        col.label(text="Bake as shape keys:")
-        row = col.row(align=True)
-        row.operator("sparsedg.bake_pose", text="Pose", icon="SHAPEKEY_DATA")
-        row.operator("sparsedg.bake_components", text="Components", icon="SHAPEKEY_DATA")
+        col.label(text="As shape keys:")
+        col.operator("sparsedg.bake_pose", text="Bake Pose", icon="SHAPEKEY_DATA")
+        col.operator("sparsedg.bake_components", text="Bake Components", icon="SHAPEKEY_DATA")
         if p.source is not None:
             col.operator("sparsedg.toggle_source", text="Hide Source" if not p.source.hide_get() else "Show Source",
                          icon="HIDE_OFF")

@@ -27,7 +27,9 @@ set(SPARSEDG_PYTHON_INSTALL_DIR lib/python3/dist-packages CACHE STRING
     "Where `cmake --install` puts the package, under the prefix (Debian's python3 module folder)")
 
 file(GLOB PYTHON_MODULE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
-pybind11_add_module(sparsedg_python MODULE ${PYTHON_MODULE_SOURCES})
+# NO_EXTRAS: no link-time optimisation (nor strip; CPack strips): the core's code, inline
+# templates included, is the same as the CLI's (docs/python.md, "Overhead against the CLI").
+pybind11_add_module(sparsedg_python MODULE NO_EXTRAS ${PYTHON_MODULE_SOURCES})
 target_link_libraries(sparsedg_python PRIVATE sparsedg sparsedg_warnings)
 set_target_properties(sparsedg_python PROPERTIES OUTPUT_NAME _sparsedg
                       LIBRARY_OUTPUT_DIRECTORY ${SPARSEDG_PYTHON_DIR}/sparsedg)

@@ -46,3 +46,12 @@ def test_decompose_gives_the_cli_result(tube_files):
         assert np.array_equal(getattr(again, name), getattr(python, name)), name
     assert again.settings == python.settings
     assert "components    K = 4" in run_cli("info", tube_files / "python.h5")  # the CLI reads it
+
+
+def test_one_thread_gives_the_cli_bits(tube_files):
+    """With one thread the reductions add in one order: Python's decomposition is the CLI's bit for bit."""
+    run_cli("decompose", tube_files / "frames", "-o", tube_files / "cli-1thread.h5", "-K", 4, "--threads", 1, "-q")
+    cli = sparsedg.load_result(tube_files / "cli-1thread.h5")
+    python = sparsedg.decompose(sparsedg.load_sequence(tube_files / "frames"), K=4, threads=1)
+    for name in ("weights", "components", "objectives"):
+        assert np.array_equal(getattr(python, name), getattr(cli, name)), name

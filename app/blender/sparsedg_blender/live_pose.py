@@ -46,6 +46,7 @@ _shown = {}
 def clear_cache():
     _results.clear()
     _shown.clear()
+    _reported.clear()
 
 
 def remember(pose, result):
@@ -125,6 +126,9 @@ def set_weights(obj, weights):
 _busy = False
 
 
+_reported = {}  # pose object -> the error last printed for it (printed once, not at every update)
+
+
 def show_all(scene):
     """Every pose object of `scene` whose weights changed."""
     global _busy
@@ -136,8 +140,11 @@ def show_all(scene):
             if obj.type == "MESH" and obj.sparsedg.role == "POSE":
                 try:
                     show(obj)
+                    _reported.pop(obj.as_pointer(), None)
                 except (OSError, RuntimeError, ValueError) as error:
-                    print("SparseDG: %s: %s" % (obj.name, error))
+                    if _reported.get(obj.as_pointer()) != str(error):
+                        print("SparseDG: %s: %s" % (obj.name, error))
+                        _reported[obj.as_pointer()] = str(error)
     finally:
         _busy = False
 

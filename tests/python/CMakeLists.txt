@@ -12,9 +12,11 @@ endif()
 file(GLOB PYTHON_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.py)
 foreach(test ${PYTHON_TESTS})
   get_filename_component(name ${test} NAME)
-  # -p no:cacheprovider: nothing written into the checkout.
+  # -p no:cacheprovider: nothing written into the checkout; a scratch folder of its own per test
+  # file (pytest empties it first), so that tests running at once (ctest -j) never share one.
   add_test(NAME "python: ${name}"
-           COMMAND ${SPARSEDG_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider -rs ${test})
+           COMMAND ${SPARSEDG_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider -rs
+                   --basetemp=${CMAKE_CURRENT_BINARY_DIR}/scratch-${name} ${test})
   set_tests_properties("python: ${name}" PROPERTIES
     ENVIRONMENT "PYTHONPATH=${SPARSEDG_PYTHON_DIR};SPARSEDG_CLI=$<TARGET_FILE:sparsedg_cli>;SPARSEDG_SOURCE_DIR=${PROJECT_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1"
     TIMEOUT 600 LABELS "python;fast")

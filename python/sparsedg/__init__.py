@@ -6,16 +6,28 @@ settings), whose reconstruct() and fit() give poses; load_result() reads a resul
 `sparsedg decompose` or Result.save() wrote; evaluate() runs the held-out experiment. The
 settings are the keywords of the settings table (settings_table()), named as the CLI's options.
 """
-from ._sparsedg import (
-    Cancelled,
-    Result,
-    Sequence,
-    decompose,
-    evaluate,
-    load_result,
-    load_sequence,
-    settings_table,
-)
+import sys
+
+try:
+    import numpy  # noqa: F401  (the compiled part makes and takes NumPy arrays)
+except ImportError as error:
+    raise ImportError("sparsedg needs NumPy for %s (Debian: python3-numpy; the module is built for the system's "
+                      "python3, /usr/bin/python3)" % sys.executable) from error
+try:
+    from ._sparsedg import (
+        Cancelled,
+        Result,
+        Sequence,
+        decompose,
+        evaluate,
+        load_result,
+        load_sequence,
+        settings_table,
+    )
+except ImportError as error:
+    raise ImportError("sparsedg's compiled part (_sparsedg) does not load into Python %d.%d at %s: it is built for the "
+                      "system's python3 (/usr/bin/python3, or -DPython3_EXECUTABLE=... at configure time): %s"
+                      % (sys.version_info[0], sys.version_info[1], sys.executable, error)) from error
 
 __all__ = [
     "Cancelled",

@@ -12,6 +12,7 @@ endif()
 
 option(SPARSEDG_BUILD_STUDIO "Build the Qt6/VTK desktop application" ON)
 option(SPARSEDG_BUILD_TESTS "Build the Catch2 test suite" ON)
+option(SPARSEDG_BUILD_PYTHON "Build the Python module sparsedg (python/; skipped without pybind11)" ON)
 option(SPARSEDG_WERROR "Treat warnings as errors" OFF)
 option(SPARSEDG_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
@@ -32,6 +33,9 @@ include(GNUInstallDirs)
 enable_testing()
 
 add_subdirectory(lib)
+if(SPARSEDG_BUILD_PYTHON)
+  add_subdirectory(python)  # before app/: the Blender add-on (app/blender) bundles the module
+endif()
 add_subdirectory(app)
 add_subdirectory(packaging)
 if(SPARSEDG_BUILD_TESTS)
@@ -39,4 +43,4 @@ if(SPARSEDG_BUILD_TESTS)
 endif()
 
 message(STATUS "SparseDG ${PROJECT_VERSION}: build type ${CMAKE_BUILD_TYPE}, studio ${SPARSEDG_BUILD_STUDIO}, "
-               "tests ${SPARSEDG_BUILD_TESTS}, sanitizers ${SPARSEDG_SANITIZE}, ccache ${CCACHE_PROGRAM}")
+               "tests ${SPARSEDG_BUILD_TESTS}, python ${SPARSEDG_BUILD_PYTHON}, sanitizers ${SPARSEDG_SANITIZE}, ccache ${CCACHE_PROGRAM}")

@@ -12,7 +12,7 @@
 #include "settings_keywords.h"
 #include "sparsedg/core/errors.h"
 #include "sparsedg/io/result_file.h"
-#include "sparsedg/model/blend_shape_animation.h"
+#include "sparsedg/io/blend_shape_animation.h"
 #include "sparsedg/model/frame_fit.h"
 #include "sparsedg/model/frame_reproduction.h"
 #include "sparsedg/model/settings_schema.h"

@@ -62,7 +62,7 @@ const char* kHelp =
     "                           h_err, the handle's distance to its target (% of the diagonal);\n"
     "                           w_chg, the weights that changed by > 0.05 (default 0: none)\n"
     "  --drag-seed S            the drags' random seed (default 1)\n"
-    "  --drag-stillness S       the drags' stillness weight (fit --stillness; default 0.3)\n"
+    "  --drag-stillness S       the drags' stillness weight (fit --stillness; default 10)\n"
     "  --csv FILE               also write the table as CSV (written atomically); with --drags the\n"
     "                           columns drag_far_deformed, drag_far_moved, drag_handle_error (share\n"
     "                           of the diagonal) and drag_weights_changed follow 'seconds'\n"

@@ -43,7 +43,8 @@ const char* kHelp =
     "                       it, and write the pose in the targets' placement\n"
     "  --stillness S        --handles: how strongly the mesh away from the handles keeps its shape:\n"
     "                       S (w - w0)^T M (w - w0), M the deformation per weight change weighted by\n"
-    "                       the fourth power of the distance from the handles (default 0.3; 0: only\n"
+    "                       the fourth power of the distance from the handles (default 10, relaxed\n"
+    "                       by quarters until the handles are within 0.1% of the longest side; 0: only\n"
     "                       the handles count, the smallest change of weights)\n"
     "  --weights-out FILE   also write the weights as CSV (component,weight; K rows)\n";
 

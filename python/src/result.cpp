@@ -318,7 +318,7 @@ The weights whose pose best matches vertex targets, fitted in vertex space, as `
 target=V x 3 (an unseen frame, input units; its rigid motion removed as decompose removed it)
 or handles={vertex: (x, y, z)} / (vertices, positions) (input units, reference placement).
 The start: weights / frame as for reconstruct(), else the feature-space fit (target) or all 0
-(handles); mu pulls towards it; stillness (handles only, default 0.3 as `fit --stillness`)
+(handles); mu pulls towards it; stillness (handles only, default 10 as `fit --stillness`)
 keeps the mesh away from the handles in shape. Returns a namespace: weights, pose (V x 3, input units),
 start, objective, start_objective, iterations, and erms, start_erms (target: E_rms x1000 in
 normalised units, evaluate's measure) or worst_distance, worst_vertex, worst_share (handles).)doc")

@@ -195,6 +195,11 @@ void ScreenshotRunner::shootDrag() {
             sendMouse(QEvent::MouseButtonRelease, Qt::LeftButton, end);
             whenReady([tool]() { return !tool->isBusy(); }, [this]() {
                 if (!save(window_, QStringLiteral("drag-tool-released"))) return;
+                // The same pose coloured by how far each vertex moved from the rest.
+                window_->componentDock()->showMotionBox()->setChecked(true);
+                QCoreApplication::processEvents();
+                if (!save(window_, QStringLiteral("show-what-moved"))) return;
+                window_->componentDock()->showMotionBox()->setChecked(false);
                 window_->dragToolAction()->setChecked(false);
                 shootCompare();
             });

@@ -141,7 +141,7 @@ void SceneController::showMotionColours() {
     motionPeak_ = moved.size() ? moved.maxCoeff() : 0.0;
     // A rest pose still gets a legend: up to 1% of the diagonal (the locality measures' threshold).
     view_->setScalars(moved, VtkViewWidget::ScalarLocation::PerVertex, std::max(motionPeak_, 0.01),
-                      logColours_ ? tr("moved (share of diagonal, log)") : tr("moved (share of diagonal)"),
+                      logColours_ ? tr("moved / diagonal (log)") : tr("moved / diagonal"),
                       logColours_ ? VtkViewWidget::ColourScale::Logarithmic : VtkViewWidget::ColourScale::Linear);
     coloured_ = true;
 }

@@ -5,6 +5,7 @@
 #include <catch2/catch.hpp>
 
 #include <cstring>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -38,14 +39,15 @@ std::vector<unsigned char> floatBytes(const std::vector<float>& values) {
 // A unit square in z = 0 as two glTF primitives (one triangle each, no indices: the shared
 // diagonal's corners are stored twice), one morph target lifting corner (1, 1) by 1 in both,
 // and an animation over 0..1 s of the target's weight (0 -> 1) and the node's translation
-// ((0,0,0) -> (2,0,0)). With `positions` false the second primitive has no POSITION.
-std::string squareGltf(bool positions = true) {
+// ((0,0,0) -> (2,0,0)). With `positions` false the second primitive has no POSITION; `lift` is
+// the targets' lift and `lastKey` the time of the second key (damaged files: NaN, huge values).
+std::string squareGltf(bool positions = true, float lift = 1, float lastKey = 1) {
     const std::vector<float> data = {
         0, 0, 0, 1, 0, 0, 1, 1, 0,  // primitive 0
         0, 0, 0, 1, 1, 0, 0, 1, 0,  // primitive 1
-        0, 0, 0, 0, 0, 0, 0, 0, 1,  // target of primitive 0
-        0, 0, 0, 0, 0, 1, 0, 0, 0,  // target of primitive 1
-        0, 1,                       // key times
+        0, 0, 0, 0, 0, 0, 0, 0, lift,  // target of primitive 0
+        0, 0, 0, 0, 0, lift, 0, 0, 0,  // target of primitive 1
+        0, lastKey,                 // key times
         0, 1,                       // weights
         0, 0, 0, 2, 0, 0,           // translations
     };
@@ -222,4 +224,30 @@ TEST_CASE("assimp: a long import can be cancelled", "[io][assimp]") {
     CHECK(ImporterRegistry::global().hasExtension("a/walk.FBX"));
     CHECK(ImporterRegistry::global().hasExtension("a/walk.glb"));
     CHECK_THAT(ImporterRegistry::global().fileDialogFilter("All"), Catch::Contains("FBX, glTF or Collada scene (*.fbx *.gltf *.glb *.dae)"));
+}
+
+TEST_CASE("assimp importer: NaN or infinite positions and key times are clear errors, never reach the weld", "[assimp]") {
+    // A damaged file's morph target (or bone matrix) made frames NaN, and NaN reached the weld
+    // grid's integer cell index (UBSan, issue 23); a NaN or huge key time made the frame count's
+    // float-to-integer cast undefined. Each is now an InputError naming the file.
+    test::TempDir dir;
+    const float nan = std::numeric_limits<float>::quiet_NaN(), inf = std::numeric_limits<float>::infinity();
+    for (const float lift : {nan, inf}) {
+        const std::string path = dir.file("lift.gltf");
+        test::writeText(path, squareGltf(true, lift));
+        const std::string message = test::inputErrorOf([&] { loadAssimpAnimation(path); });
+        CHECK_THAT(message, Catch::Contains(path) && Catch::Contains("NaN or infinite coordinate"));
+    }
+    for (const float key : {nan, inf, 3e38f}) {
+        const std::string path = dir.file("key.gltf");
+        test::writeText(path, squareGltf(true, 1, key));
+        ImportOptions options;
+        options.framesPerSecond = 1e6;  // with the huge key: 3e44 frames, refused as a number before any cast
+        try {
+            loadAssimpAnimation(path, options);
+            FAIL("loaded a square with key time " << key);
+        } catch (const InputError& e) {
+            CHECK_THAT(e.what(), Catch::Contains(path));
+        }
+    }
 }

@@ -1,5 +1,6 @@
 #include "sparsedg/geometry/vertex_welding.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <unordered_map>
@@ -19,9 +20,22 @@ struct CellKey {
 
 struct CellHash {
     size_t operator()(const CellKey& k) const {
-        return static_cast<size_t>(k.x * 73856093LL ^ k.y * 19349663LL ^ k.z * 83492791LL);
+        // Unsigned arithmetic: it wraps, where a signed product of a large cell index would overflow.
+        const auto u = [](std::int64_t v) { return static_cast<std::uint64_t>(v); };
+        return static_cast<size_t>(u(k.x) * 73856093ULL ^ u(k.y) * 19349663ULL ^ u(k.z) * 83492791ULL);
     }
 };
+
+// Cell indices stay within +-2^52, so that a neighbour's index (cell + 1) and the hash's products
+// are defined, and the float-to-integer cast is too: floor(x / tolerance) is clamped before it is
+// converted (its argument is finite, checked before any index arithmetic). Clamping only makes
+// far-away cells share a bucket; whether two vertices weld is decided by their distance.
+constexpr double kCellLimit = 4503599627370496.0;  // 2^52
+
+std::int64_t cellIndex(double coordinate, double tolerance) {
+    const double cell = std::floor(coordinate / tolerance);
+    return static_cast<std::int64_t>(std::clamp(cell, -kCellLimit, kCellLimit));
+}
 
 bool coincideInEveryFrame(const std::vector<Positions>& frames, int a, int b, double tolerance) {
     for (const Positions& p : frames)
@@ -33,10 +47,15 @@ bool coincideInEveryFrame(const std::vector<Positions>& frames, int a, int b, do
 
 WeldedFrames weldCoincidentVertices(const Triangles& faces, const std::vector<Positions>& frames, double tolerance) {
     if (frames.empty()) throw InputError("no frames to weld");
-    if (!(tolerance > 0.0)) throw ParameterError("the weld tolerance must be positive");
+    if (!(tolerance > 0.0) || !std::isfinite(tolerance)) throw ParameterError("the weld tolerance must be a finite number > 0");
     const int vertexCount = static_cast<int>(frames[0].rows());
     for (const Positions& p : frames)
         if (p.rows() != vertexCount) throw InputError("frames with different vertex counts cannot be welded");
+    // Finite coordinates before any index arithmetic: a NaN or infinite coordinate has no cell.
+    for (size_t f = 0; f < frames.size(); ++f)
+        for (Eigen::Index v = 0; v < frames[f].rows(); ++v)
+            if (!frames[f].row(v).allFinite())
+                throw InputError("frame " + std::to_string(f) + ": vertex " + std::to_string(v) + " has a NaN or infinite coordinate");
 
     std::vector<bool> used(static_cast<size_t>(vertexCount), false);
     for (Eigen::Index f = 0; f < faces.rows(); ++f)
@@ -53,9 +72,7 @@ WeldedFrames weldCoincidentVertices(const Triangles& faces, const std::vector<Po
     std::vector<int> keptOf(static_cast<size_t>(vertexCount), -1);
     std::vector<int> kept;
     auto cellOf = [&](int v) {
-        return CellKey{static_cast<std::int64_t>(std::floor(rest(v, 0) / tolerance)),
-                       static_cast<std::int64_t>(std::floor(rest(v, 1) / tolerance)),
-                       static_cast<std::int64_t>(std::floor(rest(v, 2) / tolerance))};
+        return CellKey{cellIndex(rest(v, 0), tolerance), cellIndex(rest(v, 1), tolerance), cellIndex(rest(v, 2), tolerance)};
     };
     for (int v = 0; v < vertexCount; ++v) {
         if (!used[static_cast<size_t>(v)]) continue;

@@ -17,7 +17,9 @@ struct WeldedFrames {
 // Merges vertices that lie within `tolerance` of each other in EVERY frame (a seam's copies move
 // together; vertices that only touch at rest stay apart), keeps the first of each group in input
 // order, drops vertices no triangle uses and triangles whose corners collapse. All frames must
-// have the same vertex count.
+// have the same vertex count. Every coordinate of every frame must be finite (InputError naming
+// the frame and vertex, checked before any grid arithmetic); `tolerance` finite and > 0
+// (ParameterError). Any finite coordinates work: cell indices are clamped, never overflow.
 WeldedFrames weldCoincidentVertices(const Triangles& faces, const std::vector<Positions>& frames, double tolerance);
 
 }  // namespace sdg

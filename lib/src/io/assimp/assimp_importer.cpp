@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <limits>
 
 #include "scene_animation.h"
 #include "sparsedg/core/errors.h"
@@ -156,6 +157,8 @@ std::vector<double> frameTimes(const SceneAnimation& animation, const aiAnimatio
                                const std::string& path, double* rate) {
     const std::vector<double>& keys = animation.keyTimes();
     if (keys.empty()) throw InputError(path, 0, "animation " + quoted(nameOf(&source)) + " has no keys");
+    if (animation.hasNonFiniteKeys() || !std::all_of(keys.begin(), keys.end(), [](double t) { return std::isfinite(t); }))
+        throw InputError(path, 0, "animation " + quoted(nameOf(&source)) + " has a key time that is not a finite number");
     const double start = keys.front(), span = keys.back() - keys.front();
     if (options.framesPerSecond > 0) {
         *rate = options.framesPerSecond;
@@ -176,8 +179,14 @@ std::vector<double> frameTimes(const SceneAnimation& animation, const aiAnimatio
                                               " s at " + std::to_string(*rate) + " fps): give the frame rate to sample at (--fps N)");
         }
     }
-    const long count = *rate > 0 ? static_cast<long>(std::floor(span * *rate + 1e-6)) + 1 : 1;
-    if (count > 1000000) throw InputError(path, 0, "animation " + quoted(nameOf(&source)) + " would be " + std::to_string(count) + " frames");
+    // The count is checked as a double before it becomes an integer: a damaged file's key times
+    // or rate can make it huge or NaN, and that cast would be undefined.
+    constexpr double kMaxFrames = 1000000;
+    const double steps = *rate > 0 ? std::floor(span * *rate + 1e-6) : 0.0;
+    if (!(steps < kMaxFrames))
+        throw InputError(path, 0, "animation " + quoted(nameOf(&source)) + " would be more than " + std::to_string(static_cast<long>(kMaxFrames)) +
+                                      " frames (" + std::to_string(span) + " s at " + std::to_string(*rate) + " fps)");
+    const long count = static_cast<long>(steps) + 1;
     std::vector<double> times;
     for (long f = 0; f < count; ++f) times.push_back(start + static_cast<double>(f) / (*rate > 0 ? *rate : 1.0));
     return times;
@@ -209,9 +218,15 @@ std::vector<Piece> piecesOf(const aiScene& scene, const aiNode* node, const std:
                                               std::to_string(target->HasPositions() ? target->mNumVertices : 0) + " vertex positions, the mesh " +
                                               std::to_string(mesh->mNumVertices));
         }
+        if (vertices + mesh->mNumVertices > std::numeric_limits<int>::max())
+            throw InputError(path, 0, "node " + quoted(nameOf(node)) + " has more than " + std::to_string(std::numeric_limits<int>::max()) + " vertices");
         for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
             const aiFace& face = mesh->mFaces[f];
             if (face.mNumIndices != 3) continue;
+            for (unsigned c = 0; c < 3; ++c)
+                if (face.mIndices[c] >= mesh->mNumVertices)
+                    throw InputError(path, 0, what + ": face " + std::to_string(f) + " uses vertex " + std::to_string(face.mIndices[c]) +
+                                                  " of " + std::to_string(mesh->mNumVertices));
             triangles.emplace_back(static_cast<int>(vertices + face.mIndices[0]), static_cast<int>(vertices + face.mIndices[1]),
                                    static_cast<int>(vertices + face.mIndices[2]));
         }
@@ -305,6 +320,13 @@ MeshSequence loadAssimpAnimation(const std::string& path, const ImportOptions& o
         for (const Piece& piece : pieces) deform(piece, choice.node, animation, &frame);
         frames.push_back(std::move(frame));
     }
+    // Finite positions before anything measures or welds them (a damaged file's vertices, bone
+    // matrices or morph targets can be NaN or infinite; they would reach the weld grid's indices).
+    for (size_t f = 0; f < frames.size(); ++f)
+        for (Eigen::Index v = 0; v < frames[f].rows(); ++v)
+            if (!frames[f].row(v).allFinite())
+                throw InputError(path, 0, "frame " + std::to_string(f) + ": vertex " + std::to_string(v) +
+                                              " of mesh " + quoted(nameOf(choice.node)) + " has a NaN or infinite coordinate");
     const double diagonal = (frames[0].colwise().maxCoeff() - frames[0].colwise().minCoeff()).norm();
     WeldedFrames welded = weldCoincidentVertices(faces, frames, std::max(kWeldTolerance * diagonal, 1e-300));
     std::vector<std::string> names;

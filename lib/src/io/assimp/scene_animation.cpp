@@ -88,7 +88,8 @@ Matrix toEigen(const aiMatrix4x4& m) {
 SceneAnimation::SceneAnimation(const aiScene& scene, const aiAnimation* animation) : scene_(scene), animation_(animation) {
     if (animation) {
         // Assimp's own fallback for files that do not say: 25 ticks per second.
-        secondsPerTick_ = 1.0 / (animation->mTicksPerSecond > 0 ? animation->mTicksPerSecond : 25.0);
+        const double ticksPerSecond = animation->mTicksPerSecond;
+        secondsPerTick_ = 1.0 / (ticksPerSecond > 0 && std::isfinite(ticksPerSecond) ? ticksPerSecond : 25.0);
         std::vector<double> ticks;
         for (unsigned c = 0; c < animation->mNumChannels; ++c) {
             const aiNodeAnim* channel = animation->mChannels[c];
@@ -100,6 +101,11 @@ SceneAnimation::SceneAnimation(const aiScene& scene, const aiAnimation* animatio
         for (unsigned c = 0; c < animation->mNumMorphMeshChannels; ++c)
             for (unsigned k = 0; k < animation->mMorphMeshChannels[c]->mNumKeys; ++k)
                 ticks.push_back(animation->mMorphMeshChannels[c]->mKeys[k].mTime);
+        // A damaged file's key times can be NaN, which std::sort cannot order: non-finite times
+        // are left out here (the importer refuses an animation with any, keyTimes() keeps one).
+        const size_t total = ticks.size();
+        ticks.erase(std::remove_if(ticks.begin(), ticks.end(), [](double t) { return !std::isfinite(t); }), ticks.end());
+        nonFiniteKeys_ = ticks.size() != total;
         std::sort(ticks.begin(), ticks.end());
         for (double t : ticks) {
             const double seconds = t * secondsPerTick_;

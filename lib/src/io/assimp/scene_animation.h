@@ -19,6 +19,8 @@ public:
 
     // The animation's key times in seconds, sorted, each once.
     const std::vector<double>& keyTimes() const { return keyTimes_; }
+    // Whether some key time of the animation was NaN or infinite (left out of keyTimes()).
+    bool hasNonFiniteKeys() const { return nonFiniteKeys_; }
     // Seconds per tick of the animation's key times.
     double secondsPerTick() const { return secondsPerTick_; }
 
@@ -44,6 +46,7 @@ private:
     const aiAnimation* animation_;
     double secondsPerTick_ = 1.0;
     double ticks_ = 0.0;
+    bool nonFiniteKeys_ = false;
     std::vector<double> keyTimes_;
     std::map<const aiNode*, const aiNodeAnim*> channels_;
     std::map<const aiNode*, Matrix> globals_;

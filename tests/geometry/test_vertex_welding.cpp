@@ -64,6 +64,7 @@ TEST_CASE("vertex welding: unused vertices go, collapsed triangles are dropped",
     CHECK(w.frames[0].rows() == 3);
     CHECK(w.newIndexOf[4] == -1);
     CHECK(w.faces.rows() == 1);
+    CHECK(w.keptFaces == std::vector<int>{0});
     CHECK(w.collapsedFaces == 1);
     CHECK_THROWS_AS(weldCoincidentVertices(faces, {p, Positions(2, 3)}, 1e-9), InputError);
 }

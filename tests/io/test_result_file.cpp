@@ -147,6 +147,29 @@ void requireEqual(const Decomposition& a, const Decomposition& b) {
     CHECK(a.solution.dataScale == b.solution.dataScale);
     CHECK(a.solution.iterationsRun == b.solution.iterationsRun);
     requireSamePoses(a.poses, b.poses);
+    CHECK(a.surface == b.surface);
+}
+
+// A surface that uses every dataset of /surface, for handBuilt's grid (12 vertices, 12
+// triangles: 6 quads).
+Surface handBuiltSurface() {
+    Surface s;
+    s.texcoords.resize(14, 2);
+    for (Eigen::Index i = 0; i < s.texcoords.rows(); ++i) s.texcoords.row(i) << value(static_cast<int>(i)) / 1e3, 1.0 / (3.0 + i);
+    s.cornerTexcoords.resize(12, 3);
+    s.cornerNormals.resize(12, 3);
+    for (Eigen::Index t = 0; t < 12; ++t)
+        for (int c = 0; c < 3; ++c) {
+            s.cornerTexcoords(t, c) = t == 5 ? -1 : static_cast<int>((t + c) % 14);
+            s.cornerNormals(t, c) = static_cast<int>((2 * t + c) % 9);
+        }
+    s.normalCount = 10;  // one slot no corner uses: the input had an unused vn line
+    s.materials = {"Skin", "Cloth \u00e9 with spaces"};
+    s.triangleMaterials = {-1, -1, 0, 0, 0, 0, 1, 1, 1, 1, 0, 0};
+    s.materialLibraries = {{"grid.mtl", "newmtl Skin\nKd 1 0.5 0.25\n\nnewmtl Cloth \u00e9 with spaces\n"}, {"../elsewhere.mtl", ""}};
+    s.polygonSizes = {4, 4, 4, 4, 4, 4};
+    s.sourceVertices = {0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, -1, 3};
+    return s;
 }
 
 std::vector<std::string> folderEntries(const std::string& folder) {
@@ -585,3 +608,108 @@ TEST_CASE("an animation file keeps every bit of every coordinate", "[result_file
     H5Fclose(file);
 #endif
 }
+
+TEST_CASE("the input's surface is stored in /surface (version 3) and loads bit for bit, and without one there is no group", "[result_file][surface]") {
+    test::TempDir dir;
+    Decomposition d = handBuilt(Method::DeformationGradient, true);
+    REQUIRE(d.reference.rows() == 12);
+    REQUIRE(d.faces.rows() == 12);
+    d.surface = handBuiltSurface();
+    const std::string path = dir.file("surface.h5");
+    saveDecomposition(path, d);
+    requireEqual(d, loadDecomposition(path));
+    // Each attribute alone (the others absent) loads as it was saved.
+    const Surface full = d.surface;
+    for (int part = 0; part < 5; ++part) {
+        Surface one;
+        if (part == 0) one.texcoords = full.texcoords, one.cornerTexcoords = full.cornerTexcoords;
+        if (part == 1) one.cornerNormals = full.cornerNormals, one.normalCount = full.normalCount;
+        if (part == 2) one.materials = full.materials, one.triangleMaterials = full.triangleMaterials;
+        if (part == 3) one.materialLibraries = full.materialLibraries, one.polygonSizes = full.polygonSizes;
+        if (part == 4) one.sourceVertices = full.sourceVertices;
+        d.surface = one;
+        saveDecomposition(path, d);
+        INFO("part " << part);
+        CHECK(loadDecomposition(path).surface == one);
+    }
+#ifdef SPARSEDG_TEST_HDF5
+    d.surface = Surface();
+    saveDecomposition(path, d);
+    CHECK(loadDecomposition(path).surface.empty());
+    const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+    REQUIRE(file >= 0);
+    CHECK(H5Lexists(file, "/surface", H5P_DEFAULT) == 0);
+    int32_t version = 0;
+    const hid_t attribute = H5Aopen(file, "version", H5P_DEFAULT);
+    REQUIRE(H5Aread(attribute, H5T_NATIVE_INT32, &version) >= 0);
+    CHECK(version == 3);
+    H5Aclose(attribute);
+    H5Fclose(file);
+#endif
+    // A surface that does not fit the mesh is refused at saving.
+    d.surface = handBuiltSurface();
+    d.surface.cornerTexcoords(3, 1) = 14;
+    CHECK_THROWS_AS(saveDecomposition(path, d), ParameterError);
+}
+
+TEST_CASE("a result file written by the version 2 build (before /surface) loads, with an empty surface", "[result_file][surface]") {
+    // tests/io/data/result-v2.h5: `sparsedg decompose` of commit 949c5c0 on a 5 x 4 grid of 4 OBJ
+    // frames, K = 2, 5 iterations (tests/io/data/README.md).
+    const std::string path = test::sourcePath("tests/io/data/result-v2.h5");
+    const Decomposition d = loadDecomposition(path);
+    CHECK(d.componentCount() == 2);
+    CHECK(d.frameCount() == 4);
+    CHECK(d.reference.rows() == 20);
+    CHECK(d.faces.rows() == 24);
+    CHECK(d.surface.empty());
+    CHECK(d.poses.empty());
+    // Saved again by this build, it is version 3 and the same decomposition.
+    test::TempDir dir;
+    saveDecomposition(dir.file("again.h5"), d);
+    requireEqual(d, loadDecomposition(dir.file("again.h5")));
+}
+
+#ifdef SPARSEDG_TEST_HDF5
+namespace {
+// Replaces the integer dataset `name` by one of these values and shape.
+void replaceWithInts(const std::string& path, const char* name, const std::vector<hsize_t>& dims, const std::vector<int32_t>& values) {
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+    const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    REQUIRE(file >= 0);
+    REQUIRE(H5Ldelete(file, name, H5P_DEFAULT) >= 0);
+    const hid_t space = dims.empty() ? H5Screate(H5S_SCALAR) : H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr);
+    const hid_t ds = H5Dcreate2(file, name, H5T_STD_I32LE, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    REQUIRE(ds >= 0);
+    REQUIRE(H5Dwrite(ds, H5T_NATIVE_INT32, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()) >= 0);
+    H5Dclose(ds);
+    H5Sclose(space);
+    H5Fclose(file);
+}
+}  // namespace
+
+TEST_CASE("a malformed /surface is an InputError naming the file and the dataset", "[result_file][surface]") {
+    test::TempDir dir;
+    const std::string path = dir.file("r.h5");
+    Decomposition d = handBuilt(Method::Vertex, false);
+    d.surface = handBuiltSurface();
+    const auto damaged = [&](const char* name, const std::vector<hsize_t>& dims, const std::vector<int32_t>& values) {
+        saveDecomposition(path, d);
+        replaceWithInts(path, name, dims, values);
+        return inputErrorMessage([&] { loadDecomposition(path); });
+    };
+    std::vector<int32_t> corners(36, 0);
+    corners[7] = 14;  // one past the 14 texture coordinates
+    CHECK_THAT(damaged("/surface/corner_texcoords", {12, 3}, corners),
+               Catch::Contains(path) && Catch::Contains("/surface/corner_texcoords") && Catch::Contains("triangle 2"));
+    CHECK_THAT(damaged("/surface/corner_texcoords", {11, 3}, std::vector<int32_t>(33, 0)),
+               Catch::Contains("/surface/corner_texcoords") && Catch::Contains("M x 3"));
+    corners[7] = -2;
+    CHECK_THAT(damaged("/surface/corner_normals", {12, 3}, corners), Catch::Contains("/surface/corner_normals"));
+    CHECK_THAT(damaged("/surface/normal_count", {}, {8}), Catch::Contains("/surface/corner_normals") && Catch::Contains("of 8"));
+    CHECK_THAT(damaged("/surface/triangle_materials", {12}, std::vector<int32_t>(12, 2)),
+               Catch::Contains("/surface/triangle_materials") && Catch::Contains("material 2 of 2"));
+    CHECK_THAT(damaged("/surface/polygon_sizes", {5}, {4, 4, 4, 4, 4}), Catch::Contains("/surface/polygon_sizes"));
+    CHECK_THAT(damaged("/surface/polygon_sizes", {6}, {4, 4, 4, 4, 4, 2}), Catch::Contains("/surface/polygon_sizes"));
+    CHECK_THAT(damaged("/surface/source_vertices", {2}, {0, 12}), Catch::Contains("/surface/source_vertices"));
+}
+#endif

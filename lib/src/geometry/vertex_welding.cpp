@@ -115,6 +115,7 @@ WeldedFrames weldCoincidentVertices(const Triangles& faces, const std::vector<Po
             continue;
         }
         triangles.push_back(t);
+        out.keptFaces.push_back(static_cast<int>(f));
     }
     out.faces.resize(static_cast<Eigen::Index>(triangles.size()), 3);
     for (size_t f = 0; f < triangles.size(); ++f) out.faces.row(static_cast<Eigen::Index>(f)) = triangles[f].transpose();

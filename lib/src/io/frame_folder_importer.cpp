@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "sparsedg/core/errors.h"
+#include "sparsedg/io/obj_surface.h"
 #include "sparsedg/io/sequence_loader.h"
 
 namespace sdg {
@@ -83,7 +84,9 @@ Importer frameFolderImporter() {
     return importer;
 }
 
-PolygonMesh readMeshFile(const std::string& path) {
+PolygonMesh readMeshFile(const std::string& path) { return readMeshFile(path, nullptr); }
+
+PolygonMesh readMeshFile(const std::string& path, Surface* surface) {
     const std::string ext = lowerCaseExtension(path);
     const FrameFormat* format = formatOf(ext);
     if (!format) throw InputError(path, 0, "unsupported file type '" + ext + "' (expected " + extensionList() + ")");
@@ -109,6 +112,7 @@ PolygonMesh readMeshFile(const std::string& path) {
     }
     if (in.bad()) throw InputError(path, 0, "read error");
     if (text.empty()) throw InputError(path, 0, "empty file");
+    if (surface) *surface = Surface();
     if (format->binary) return format->parse(text, path);
     // Text formats: a NUL byte means binary junk (or a mis-named file); say so instead of
     // reporting a confusing syntax error somewhere in it.
@@ -117,7 +121,13 @@ PolygonMesh readMeshFile(const std::string& path) {
         long line = 1 + static_cast<long>(std::count(text.begin(), text.begin() + static_cast<long>(nul), '\n'));
         throw InputError(path, line, "binary data in a text mesh file");
     }
-    return format->parse(text, path);
+    PolygonMesh mesh = format->parse(text, path);
+    // The surface after the geometry: the strict parser has accepted the file's grammar.
+    if (surface && format->parse == parseObj) {
+        *surface = parseObjSurface(text, path);
+        readMaterialLibraries(*surface, path);
+    }
+    return mesh;
 }
 
 std::vector<std::string> listFrameFiles(const std::string& folder) {
@@ -155,10 +165,11 @@ MeshSequence loadSequenceFolder(const std::string& folder, const ProgressCallbac
     frames.reserve(files.size());
     std::vector<std::vector<int>> referencePolygons;
     Triangles faces;
+    Surface surface;  // frame 0's: the reference's texture coordinates, normals and materials
     for (int f = 0; f < total; ++f) {
         const std::string& file = files[static_cast<size_t>(f)];
         reportProgress(progress, {"loading", f + 1, total, 0.0, fileName(file)});
-        PolygonMesh mesh = readMeshFile(file);
+        PolygonMesh mesh = readMeshFile(file, f == 0 ? &surface : nullptr);
         if (f == 0) {
             faces = triangulate(mesh.polygons);
             referencePolygons = std::move(mesh.polygons);
@@ -181,7 +192,9 @@ MeshSequence loadSequenceFolder(const std::string& folder, const ProgressCallbac
         }
         frames.push_back(std::move(mesh.vertices));
     }
-    return makeSequence(std::move(faces), std::move(frames), files);
+    MeshSequence sequence = makeSequence(std::move(faces), std::move(frames), files);
+    sequence.surface = std::move(surface);
+    return sequence;
 }
 
 }  // namespace sdg

@@ -1,14 +1,14 @@
 // Decomposition results as one HDF5 file, and the reference SPLOCS tool's HDF5 files.
 //
-// Result file layout, format "sparsedg-result" version 2 (version 1 files still load: version 2 only
-// adds optional groups, each listed below with what its absence means). Arrays are row-major (C order), so h5py
+// Result file layout, format "sparsedg-result" version 3 (version 1 and 2 files still load: versions
+// 2 and 3 only add optional groups, each listed below with what its absence means). Arrays are row-major (C order), so h5py
 // returns exactly these shapes. b = 3 numbers per element for method "vertex" (elements E = V
 // vertices), b = 9 for "dg" (elements E = M triangles).
 //
 //   / (root) attributes (from method to lambda_scaling: one per parameter row of the settings
 //   table, model/settings_schema.h, which is what reads and writes them)
 //     format            string   "sparsedg-result"
-//     version           int32    2 (1 is read too)
+//     version           int32    3 (1 and 2 are read too)
 //     method            string   "dg" | "vertex"
 //     K                 int32    number of components
 //     d_min, d_max      float64  support radii (normalised units)
@@ -50,6 +50,23 @@
 //   /poses/names                 string   P          optional (version 2): the pose library's
 //   /poses/weights               float64  P x K      named poses, in library order; names unique
 //                                                    and non-empty. Absent = an empty library.
+//   /surface/...                                     optional (version 3): what the input said about
+//                                                    the reference's surface (core/surface.h), for
+//                                                    the exports; absent = nothing (a file without
+//                                                    vt, vn, usemtl, or version 1 and 2 files). Each
+//                                                    dataset is optional on its own:
+//   /surface/texcoords           float64  T x 2      (u, v), OBJ's convention (v up)
+//   /surface/corner_texcoords    int32    M x 3      row of texcoords per triangle corner, -1: none
+//   /surface/corner_normals      int32    M x 3      normal slot per corner, -1: none (normals are
+//   /surface/normal_count        int32    scalar     recomputed per pose); the number of slots
+//   /surface/materials           string   G          material names, in order of first use
+//   /surface/triangle_materials  int32    M          material of each triangle, -1: none
+//   /surface/material_libraries  string   L          OBJ mtllib names as written
+//   /surface/material_library_texts string L         their texts when they were beside the input
+//                                                    (else empty), written next to exported OBJs
+//   /surface/polygon_sizes       int32    P          the input's polygons (fan-triangulated, in order)
+//   /surface/source_vertices     int32    N          per vertex of the input file, its vertex (-1:
+//                                                    dropped); absent: the file's own order
 // Strings are fixed-length, null-padded UTF-8 (h5py: bytes; use .decode() or .asstr()). Every
 // non-empty array is chunked with a Fletcher-32 checksum (scalars are compact), /components and /lambda (mostly zeros)
 // also shuffle + deflate; h5py reads all of that transparently. The file format is HDF5 1.10
@@ -73,6 +90,7 @@
 
 #include "sparsedg/core/errors.h"
 #include "sparsedg/core/sequence_ranges.h"
+#include "sparsedg/core/surface.h"
 #include "sparsedg/io/atomic_file.h"
 #include "sparsedg/io/sequence_loader.h"
 #include "sparsedg/model/settings_schema.h"
@@ -82,8 +100,9 @@ namespace sdg {
 namespace {
 
 constexpr const char* kFormat = "sparsedg-result";
-constexpr int kVersion = 2;
-// Oldest version this build reads: version 2 added only optional groups, so version 1 files load as-is.
+constexpr int kVersion = 3;
+// Oldest version this build reads: versions 2 and 3 added only optional groups (/poses,
+// /surface), so version 1 files load as-is.
 constexpr int kOldestReadableVersion = 1;
 
 // HDF5 may not be thread-safe in every build; all our calls into it go through one lock.
@@ -314,7 +333,7 @@ std::string inconsistency(const Decomposition& d) {
                std::to_string(F);
     const std::string sequences = rangeInconsistency(d.sequences, static_cast<int>(F));
     if (!sequences.empty()) return "/sequences: " + sequences;
-    return {};
+    return surfaceInconsistency(d.surface, V, d.faces);
 }
 
 // Empty if `poses` can be stored with a decomposition of K components.
@@ -529,6 +548,78 @@ PoseLibrary readPoseLibrary(const Reader& in, hsize_t K) {
     return poses;
 }
 
+// An integer dataset of `rows` x `cols` (cols 0: one-dimensional, rows entries) as ints, every
+// value in [minimum, INT32_MAX].
+std::vector<int> readInts(const Reader& in, const std::string& name, hsize_t rows, hsize_t cols, int64_t minimum,
+                          const std::string& meaning) {
+    std::vector<hsize_t> dims;
+    in.open(name, H5T_INTEGER, &dims);
+    const std::vector<hsize_t> expected = cols ? std::vector<hsize_t>{rows, cols} : std::vector<hsize_t>{rows};
+    in.expectShape(name, dims, expected, meaning);
+    const std::vector<int64_t> values = in.integers(name, &dims);
+    std::vector<int> out(values.size());
+    for (size_t i = 0; i < values.size(); ++i) {
+        if (values[i] < minimum || values[i] > INT32_MAX)
+            in.fail("dataset " + name + ": entry " + std::to_string(i) + " is " + std::to_string(values[i]) + ", out of range");
+        out[i] = static_cast<int>(values[i]);
+    }
+    return out;
+}
+
+Triangles toTriangles(const std::vector<int>& values, hsize_t rows) {
+    Triangles t(static_cast<Eigen::Index>(rows), 3);
+    std::copy(values.begin(), values.end(), t.data());
+    return t;
+}
+
+// The optional group /surface (absent: an empty surface). Shapes are checked against M (the
+// triangles) before anything is read; the values by surfaceInconsistency with the whole result.
+Surface readSurface(const Reader& in, hsize_t M) {
+    Surface s;
+    if (!in.exists("/surface")) return s;
+    std::vector<hsize_t> dims;
+    if (in.exists("/surface/texcoords")) {
+        in.open("/surface/texcoords", H5T_FLOAT, &dims);
+        if (dims.size() != 2 || dims[1] != 2) in.fail("dataset /surface/texcoords has shape " + shapeText(dims) + ", expected T x 2");
+        const hsize_t T = dims[0];
+        s.texcoords = toMatrix(in.doubles("/surface/texcoords", &dims), T, 2);
+    }
+    if (in.exists("/surface/corner_texcoords"))
+        s.cornerTexcoords = toTriangles(readInts(in, "/surface/corner_texcoords", M, 3, -1, "M x 3"), M);
+    if (in.exists("/surface/corner_normals")) {
+        s.cornerNormals = toTriangles(readInts(in, "/surface/corner_normals", M, 3, -1, "M x 3"), M);
+        const auto countDims = in.shape("/surface/normal_count", H5T_INTEGER);
+        if (!countDims.empty() && countDims != std::vector<hsize_t>{1})
+            in.fail("dataset /surface/normal_count has shape " + shapeText(countDims) + ", expected a scalar");
+        const int64_t count = in.integers("/surface/normal_count", &dims).at(0);
+        if (count < 0 || count > INT32_MAX) in.fail("dataset /surface/normal_count is out of range");
+        s.normalCount = static_cast<int>(count);
+    }
+    if (in.exists("/surface/triangle_materials")) {
+        s.triangleMaterials = readInts(in, "/surface/triangle_materials", M, 0, -1, "M");
+        s.materials = in.strings("/surface/materials", &dims);
+    }
+    if (in.exists("/surface/material_libraries")) {
+        const std::vector<std::string> names = in.strings("/surface/material_libraries", &dims);
+        std::vector<std::string> texts;
+        if (in.exists("/surface/material_library_texts")) texts = in.strings("/surface/material_library_texts", &dims);
+        if (!texts.empty() && texts.size() != names.size())
+            in.fail("/surface: " + std::to_string(names.size()) + " material libraries but " + std::to_string(texts.size()) + " texts");
+        for (size_t i = 0; i < names.size(); ++i) s.materialLibraries.push_back({names[i], texts.empty() ? std::string() : texts[i]});
+    }
+    if (in.exists("/surface/polygon_sizes")) {
+        const auto sizeDims = in.shape("/surface/polygon_sizes", H5T_INTEGER);
+        if (sizeDims.size() != 1 || sizeDims[0] > M) in.fail("dataset /surface/polygon_sizes has shape " + shapeText(sizeDims) + ", expected at most M");
+        s.polygonSizes = readInts(in, "/surface/polygon_sizes", sizeDims[0], 0, 3, "P");
+    }
+    if (in.exists("/surface/source_vertices")) {
+        const auto sourceDims = in.shape("/surface/source_vertices", H5T_INTEGER);
+        if (sourceDims.size() != 1) in.fail("dataset /surface/source_vertices has shape " + shapeText(sourceDims) + ", expected N");
+        s.sourceVertices = readInts(in, "/surface/source_vertices", sourceDims[0], 0, -1, "N");
+    }
+    return s;
+}
+
 Decomposition readDecomposition(const std::string& path) {
     Id file = openForReading(path);
     Reader in(file.get(), path);
@@ -647,6 +738,7 @@ Decomposition readDecomposition(const std::string& path) {
     }
     d.solution.objective = in.doubles("/objective", &dims);
     d.poses = readPoseLibrary(in, K);
+    d.surface = readSurface(in, M);
     const std::string problem = inconsistency(d);
     if (!problem.empty()) in.fail(problem);
     return d;
@@ -747,6 +839,37 @@ void saveDecomposition(const std::string& path, const Decomposition& d, const Po
             }
             out.strings("/poses/names", names);
             out.doubles("/poses/weights", {static_cast<hsize_t>(poses.size()), K}, poseWeights.data());
+        }
+
+        const Surface& surface = d.surface;
+        if (!surface.empty()) {
+            out.group("/surface");
+            if (surface.hasTexcoords()) {
+                out.doubles("/surface/texcoords", {static_cast<hsize_t>(surface.texcoords.rows()), 2}, surface.texcoords.data());
+                out.int32s("/surface/corner_texcoords", {M, 3}, surface.cornerTexcoords.data());
+            }
+            if (surface.hasNormals()) {
+                out.int32s("/surface/corner_normals", {M, 3}, surface.cornerNormals.data());
+                const int32_t count = surface.normalCount;
+                out.int32s("/surface/normal_count", {}, &count);
+            }
+            if (surface.hasMaterials()) {
+                out.strings("/surface/materials", surface.materials);
+                out.int32s("/surface/triangle_materials", {M}, surface.triangleMaterials.data());
+            }
+            if (!surface.materialLibraries.empty()) {
+                std::vector<std::string> names, texts;
+                for (const MaterialLibrary& l : surface.materialLibraries) {
+                    names.push_back(l.name);
+                    texts.push_back(l.text);
+                }
+                out.strings("/surface/material_libraries", names);
+                out.strings("/surface/material_library_texts", texts);
+            }
+            if (surface.hasPolygons())
+                out.int32s("/surface/polygon_sizes", {surface.polygonSizes.size()}, surface.polygonSizes.data());
+            if (!surface.sourceVertices.empty())
+                out.int32s("/surface/source_vertices", {surface.sourceVertices.size()}, surface.sourceVertices.data());
         }
     });
 }

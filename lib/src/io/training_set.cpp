@@ -24,6 +24,7 @@ MeshSequence concatenateSequences(std::vector<MeshSequence> parts, const std::ve
     MeshSequence set;
     set.faces = parts[0].faces;
     set.framesPerSecond = parts[0].framesPerSecond;  // the rate of the first, as its frame 0 is the reference
+    set.surface = parts[0].surface;  // the first's surface, as its frame 0 is the reference
     const int vertices = parts[0].vertexCount();
     for (size_t i = 0; i < parts.size(); ++i) {
         MeshSequence& part = parts[i];

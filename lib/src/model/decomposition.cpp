@@ -158,6 +158,7 @@ PreparedSequence prepareSequence(const MeshSequence& sequence, const Decompositi
     prepared.frameNames = sequence.frameNames;
     prepared.sequences = sequence.sequences;
     prepared.frames = sequence.frames;
+    prepared.surface = sequence.surface;
     if (settings.solver.compat) return prepared;  // the reference solver receives aligned, normalised data
     const bool motionWanted = settings.usesGlobalMotion();
     if (settings.align || motionWanted) {
@@ -202,6 +203,7 @@ PreparedSequence selectFrames(const PreparedSequence& prepared, const std::vecto
     subset.faces = prepared.faces;
     subset.normalization = prepared.normalization;
     subset.globalMotionApplied = prepared.globalMotionApplied;
+    subset.surface = prepared.surface;
     subset.sequences = selectRanges(prepared.sequences, frames);
     for (int f : frames) {
         subset.frames.push_back(prepared.frames.at(f));
@@ -225,6 +227,7 @@ Decomposition decomposePrepared(const PreparedSequence& prepared, const Decompos
     result.normalization = prepared.normalization;
     result.frameMotions = prepared.frameMotions;
     result.globalMotionApplied = prepared.globalMotionApplied;
+    result.surface = prepared.surface;
     result.reference = prepared.frames[0];
     const bool vertexMode = settings.method == Method::Vertex;
     const int b = vertexMode ? 3 : 9;

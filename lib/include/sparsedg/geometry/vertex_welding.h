@@ -11,6 +11,7 @@ struct WeldedFrames {
     Triangles faces;
     std::vector<Positions> frames;
     std::vector<int> newIndexOf;  // per input vertex: its welded vertex, -1 if no triangle used it
+    std::vector<int> keptFaces;   // per output triangle, the input triangle it is
     int collapsedFaces = 0;       // triangles with two corners welded together, dropped
 };
 

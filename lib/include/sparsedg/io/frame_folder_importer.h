@@ -18,15 +18,19 @@ Importer frameFolderImporter();
 // ".obj", ".off", ".ply".
 const std::vector<std::string>& frameFileExtensions();
 
-// Reads one frame file by its extension (case-insensitive).
+// Reads one frame file by its extension (case-insensitive). With `surface`, also what an OBJ
+// says about its surface (io/obj_surface.h: parseObjSurface, and the material libraries beside
+// it); other formats give an empty one.
 PolygonMesh readMeshFile(const std::string& path);
+PolygonMesh readMeshFile(const std::string& path, Surface* surface);
 
 // The frame files of a folder in natural order; other files and hidden files are ignored.
 // Throws InputError if the folder does not exist or holds no frame file.
 std::vector<std::string> listFrameFiles(const std::string& folder);
 
 // Loads every frame, checks that all frames share the vertex count and face list (the error names
-// the first offending file and face), rejects NaN/Inf, then validates the reference mesh.
+// the first offending file and face), rejects NaN/Inf, then validates the reference mesh. The
+// sequence's surface is frame 0's (OBJ: vt, vn, usemtl, mtllib; io/obj_surface.h).
 MeshSequence loadSequenceFolder(const std::string& folder, const ProgressCallback& progress = {});
 
 }  // namespace sdg

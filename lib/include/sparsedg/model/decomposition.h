@@ -90,6 +90,10 @@ struct Decomposition {
     bool globalMotionApplied = false;     // frames are reproduced with their motion re-applied
     bool rotationsLifted = false;         // rotation vectors were made consistent (RotationLifting)
     SplocsResult solution;                // W, C (in feature units: normalised displacement or q), ...
+    // What the input said about the reference's surface (texture coordinates, normal slots,
+    // materials, polygons, vertex order: core/surface.h), for the exports; result file group
+    // /surface. Empty for inputs without any.
+    Surface surface;
     // Named poses the user saved (the studio's pose library; result file group /poses). Empty
     // after a decomposition; when not empty its componentCount() is K.
     PoseLibrary poses;
@@ -114,6 +118,7 @@ struct PreparedSequence {
     Normalization normalization;            // decomposition space -> input units
     std::vector<RigidMotion> frameMotions;  // input frame -> aligned placement (empty: none)
     bool globalMotionApplied = false;       // the motions are to be re-applied (not discarded)
+    Surface surface;                        // the input's (MeshSequence::surface), for the result
 
     // Frame f's positions (decomposition space) moved back to the input placement, still in
     // normalised units: what errors are measured on when global motion is re-applied.

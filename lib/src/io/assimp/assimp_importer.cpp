@@ -3,12 +3,15 @@
 #include <assimp/Importer.hpp>
 #include <assimp/ProgressHandler.hpp>
 #include <assimp/postprocess.h>
+#include <assimp/material.h>
 #include <assimp/scene.h>
 
 #include <algorithm>
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <map>
+#include <tuple>
 
 #include "scene_animation.h"
 #include "sparsedg/core/errors.h"
@@ -198,6 +201,7 @@ struct Piece {
     unsigned index;  // within the node
     Eigen::Index firstVertex;
     std::vector<const aiNode*> bones;
+    Eigen::Index firstTriangle = 0, triangleCount = 0;  // its triangles in the merged list
 };
 
 std::vector<Piece> piecesOf(const aiScene& scene, const aiNode* node, const std::string& path, Triangles* faces) {
@@ -209,7 +213,7 @@ std::vector<Piece> piecesOf(const aiScene& scene, const aiNode* node, const std:
         if (!(mesh->mPrimitiveTypes & aiPrimitiveType_TRIANGLE)) continue;  // points and lines
         const std::string what = "mesh " + quoted(mesh->mName.C_Str()) + " of node " + quoted(nameOf(node));
         if (!mesh->HasPositions() || mesh->mNumVertices == 0) throw InputError(path, 0, what + " has no vertex positions");
-        Piece piece{mesh, p, vertices, {}};
+        Piece piece{mesh, p, vertices, {}, static_cast<Eigen::Index>(triangles.size()), 0};
         for (unsigned b = 0; b < mesh->mNumBones; ++b) piece.bones.push_back(boneNode(scene, *mesh->mBones[b], *mesh, path));
         for (unsigned a = 0; a < mesh->mNumAnimMeshes; ++a) {
             const aiAnimMesh* target = mesh->mAnimMeshes[a];
@@ -231,6 +235,7 @@ std::vector<Piece> piecesOf(const aiScene& scene, const aiNode* node, const std:
                                    static_cast<int>(vertices + face.mIndices[2]));
         }
         vertices += mesh->mNumVertices;
+        piece.triangleCount = static_cast<Eigen::Index>(triangles.size()) - piece.firstTriangle;
         pieces.push_back(std::move(piece));
     }
     faces->resize(static_cast<Eigen::Index>(triangles.size()), 3);
@@ -278,6 +283,99 @@ void deform(const Piece& piece, const aiNode* node, const SceneAnimation& animat
         const Matrix m = total[i] > 0 ? Matrix(blend[i] / total[i]) : animation.global(node);
         out->row(piece.firstVertex + v) = (m.topLeftCorner<3, 3>() * p.row(v).transpose() + m.topRightCorner<3, 1>()).transpose();
     }
+}
+
+// What the pieces say about the welded mesh's surface (core/surface.h): texture coordinates of
+// the first UV channel, one row per distinct (welded vertex, uv); normal slots, a welded
+// vertex's copies whose normals agree (to 0.8 degrees) sharing one; each triangle's material by
+// name (Assimp's own default material is none); the split vertices' welded vertex.
+Surface sceneSurface(const aiScene& scene, const std::vector<Piece>& pieces, const Triangles& splitFaces, const WeldedFrames& welded,
+                     const std::string& path) {
+    Surface surface;
+    const Eigen::Index M = welded.faces.rows();
+    std::vector<const Piece*> pieceOfVertex, pieceOfTriangle;
+    for (const Piece& piece : pieces) {
+        pieceOfVertex.insert(pieceOfVertex.end(), piece.mesh->mNumVertices, &piece);
+        pieceOfTriangle.insert(pieceOfTriangle.end(), static_cast<size_t>(piece.triangleCount), &piece);
+    }
+    const auto splitVertex = [&](Eigen::Index t, int c) { return splitFaces(welded.keptFaces[static_cast<size_t>(t)], c); };
+
+    const bool anyUv = std::any_of(pieces.begin(), pieces.end(), [](const Piece& p) { return p.mesh->HasTextureCoords(0); });
+    if (anyUv) {
+        std::map<std::tuple<int, double, double>, int> rowOf;
+        std::vector<double> uv;
+        surface.cornerTexcoords.resize(M, 3);
+        for (Eigen::Index t = 0; t < M; ++t)
+            for (int c = 0; c < 3; ++c) {
+                const int s = splitVertex(t, c);
+                const Piece& piece = *pieceOfVertex[static_cast<size_t>(s)];
+                if (!piece.mesh->HasTextureCoords(0)) {
+                    surface.cornerTexcoords(t, c) = -1;
+                    continue;
+                }
+                const aiVector3D& x = piece.mesh->mTextureCoords[0][s - piece.firstVertex];
+                const double u = x.x, v = piece.mesh->mNumUVComponents[0] >= 2 ? x.y : 0.0;
+                if (!std::isfinite(u) || !std::isfinite(v))
+                    throw InputError(path, 0, "mesh " + quoted(piece.mesh->mName.C_Str()) + ": the texture coordinate of vertex " +
+                                                  std::to_string(s - piece.firstVertex) + " is not a finite number");
+                const auto key = std::make_tuple(welded.newIndexOf[static_cast<size_t>(s)], u, v);
+                auto it = rowOf.find(key);
+                if (it == rowOf.end()) {
+                    it = rowOf.emplace(key, static_cast<int>(uv.size() / 2)).first;
+                    uv.push_back(u);
+                    uv.push_back(v);
+                }
+                surface.cornerTexcoords(t, c) = it->second;
+            }
+        surface.texcoords.resize(static_cast<Eigen::Index>(uv.size() / 2), 2);
+        std::copy(uv.begin(), uv.end(), surface.texcoords.data());
+    }
+
+    const bool anyNormal = std::any_of(pieces.begin(), pieces.end(), [](const Piece& p) { return p.mesh->HasNormals(); });
+    if (anyNormal) {
+        // Per welded vertex: its slots so far and their normals (zero: a piece without normals).
+        std::vector<std::vector<std::pair<Eigen::Vector3d, int>>> slots(welded.frames[0].rows());
+        surface.cornerNormals.resize(M, 3);
+        for (Eigen::Index t = 0; t < M; ++t)
+            for (int c = 0; c < 3; ++c) {
+                const int s = splitVertex(t, c);
+                const Piece& piece = *pieceOfVertex[static_cast<size_t>(s)];
+                Eigen::Vector3d n = Eigen::Vector3d::Zero();
+                if (piece.mesh->HasNormals()) {
+                    const aiVector3D& x = piece.mesh->mNormals[s - piece.firstVertex];
+                    n = Eigen::Vector3d(x.x, x.y, x.z);
+                    const double length = n.norm();
+                    n = length > 0 && std::isfinite(length) ? Eigen::Vector3d(n / length) : Eigen::Vector3d::Zero();
+                }
+                auto& candidates = slots[static_cast<size_t>(welded.newIndexOf[static_cast<size_t>(s)])];
+                int slot = -1;
+                for (const auto& [normal, index] : candidates)
+                    if ((normal.isZero() && n.isZero()) || normal.dot(n) >= 0.9999) slot = index;
+                if (slot < 0) {
+                    slot = surface.normalCount++;
+                    candidates.emplace_back(n, slot);
+                }
+                surface.cornerNormals(t, c) = slot;
+            }
+    }
+
+    std::vector<std::string> names;
+    std::vector<int> materials(static_cast<size_t>(M), -1);
+    for (Eigen::Index t = 0; t < M; ++t) {
+        const aiMesh& mesh = *pieceOfTriangle[static_cast<size_t>(welded.keptFaces[static_cast<size_t>(t)])]->mesh;
+        if (mesh.mMaterialIndex >= scene.mNumMaterials) continue;
+        const std::string name = scene.mMaterials[mesh.mMaterialIndex]->GetName().C_Str();
+        if (name.empty() || name == AI_DEFAULT_MATERIAL_NAME) continue;
+        auto it = std::find(names.begin(), names.end(), name);
+        if (it == names.end()) it = names.insert(names.end(), name);
+        materials[static_cast<size_t>(t)] = static_cast<int>(it - names.begin());
+    }
+    if (!names.empty()) {
+        surface.materials = std::move(names);
+        surface.triangleMaterials = std::move(materials);
+    }
+    surface.sourceVertices = welded.newIndexOf;
+    return surface;
 }
 
 const aiScene* readScene(Assimp::Importer& importer, const std::string& path, const ProgressCallback& progress) {
@@ -332,8 +430,10 @@ MeshSequence loadAssimpAnimation(const std::string& path, const ImportOptions& o
     std::vector<std::string> names;
     const std::string element = path + " (mesh " + quoted(nameOf(choice.node)) + ", animation " + quoted(nameOf(choice.animation)) + ")";
     for (size_t f = 0; f < times.size(); ++f) names.push_back(element + " frame " + std::to_string(f));
+    Surface surface = sceneSurface(scene, pieces, faces, welded, path);
     MeshSequence sequence = makeSequence(std::move(welded.faces), std::move(welded.frames), std::move(names));
     sequence.framesPerSecond = rate;
+    sequence.surface = std::move(surface);
     return sequence;
 }
 

@@ -1,0 +1,154 @@
+// An OBJ's surface attributes (io/obj_surface.h): vt, vn slots, usemtl groups, mtllib and
+// polygons read from the text, written back with the input's indices, and the plain writer's
+// bytes when there is nothing to keep.
+#include <catch2/catch.hpp>
+
+#include <Eigen/Geometry>
+#include <filesystem>
+#include <sstream>
+
+#include "../support.h"
+#include "sparsedg/core/errors.h"
+#include "sparsedg/core/surface.h"
+#include "sparsedg/io/frame_folder_importer.h"
+#include "sparsedg/io/mesh_io.h"
+#include "sparsedg/io/obj_surface.h"
+
+using namespace sdg;
+namespace fs = std::filesystem;
+
+namespace {
+
+// A quad and a triangle in two materials, vt with a seam (the quad's last corner has its own),
+// smooth vn on the quad, a flat one on the triangle, relative indices on the triangle.
+const char* kTwoGroups =
+    "# two groups\n"
+    "mtllib two.mtl\n"
+    "o thing\n"
+    "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 2 0.5 0.25\n"
+    "vt 0 0\nvt 0.5 0\nvt 0.5 1\nvt 0 1\nvt 0.75 0.25 0.5\nvt 1 0.125\n"
+    "vn 0 0 1\nvn 0 0 1\nvn 0 0 1\nvn 0 0 1\nvn 0 0 1\n"
+    "usemtl Skin tone\n"
+    "s 1\n"
+    "f 1/1/1 2/2/2 3/3/3 4/6/4\n"
+    "usemtl Cloth\n"
+    "g other\n"
+    "f -4/-2/-1 5/5/5 3/3/5\n";
+
+std::vector<std::string> linesStartingWith(const std::string& text, const std::vector<std::string>& keys) {
+    std::vector<std::string> out;
+    std::istringstream in(text);
+    for (std::string line; std::getline(in, line);)
+        for (const std::string& key : keys)
+            if (line.rfind(key + " ", 0) == 0) out.push_back(line);
+    return out;
+}
+
+}  // namespace
+
+TEST_CASE("OBJ surface: vt, vn slots, materials and polygons per triangle corner", "[io][obj_surface]") {
+    const PolygonMesh mesh = parseObj(kTwoGroups, "two.obj");
+    const Triangles faces = triangulate(mesh.polygons);
+    const Surface s = parseObjSurface(kTwoGroups, "two.obj");
+    REQUIRE(faces.rows() == 3);
+    REQUIRE(s.texcoords.rows() == 6);
+    CHECK(s.texcoords.row(4) == Eigen::RowVector2d(0.75, 0.25));  // w dropped
+    REQUIRE(s.cornerTexcoords.rows() == 3);
+    // The quad (0 1 2 3) is triangles (0 1 2), (0 2 3); the triangle's -4/-2/-1 is vertex 2, vt 5, vn 5.
+    CHECK(s.cornerTexcoords.row(0) == Eigen::RowVector3i(0, 1, 2));
+    CHECK(s.cornerTexcoords.row(1) == Eigen::RowVector3i(0, 2, 5));
+    CHECK(s.cornerTexcoords.row(2) == Eigen::RowVector3i(4, 4, 2));
+    CHECK(s.normalCount == 5);
+    CHECK(s.cornerNormals.row(2) == Eigen::RowVector3i(4, 4, 4));
+    CHECK(s.materials == std::vector<std::string>{"Skin tone", "Cloth"});
+    CHECK(s.triangleMaterials == std::vector<int>{0, 0, 1});
+    REQUIRE(s.materialLibraries.size() == 1);
+    CHECK(s.materialLibraries[0].name == "two.mtl");
+    CHECK(s.polygonSizes == std::vector<int>{4, 3});
+    CHECK(surfaceInconsistency(s, mesh.vertices.rows(), faces).empty());
+}
+
+TEST_CASE("OBJ surface: a file without vt, vn, usemtl or mtllib has an empty surface, quads or not", "[io][obj_surface]") {
+    const char* plain = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\ng quad\ns off\nf 1 2 3 4\n";
+    CHECK(parseObjSurface(plain, "plain.obj").empty());
+    // vt lines that no face uses are not kept either.
+    CHECK(parseObjSurface(std::string(plain) + "vt 0 0\nvn 0 0 1\n", "unused.obj").empty());
+}
+
+TEST_CASE("OBJ surface: bad indices and values name the file and line", "[io][obj_surface]") {
+    const std::string head = "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvn 0 0 1\n";
+    const auto error = [&](const std::string& tail) { return test::inputErrorOf([&] { parseObjSurface(head + tail, "bad.obj"); }); };
+    CHECK_THAT(error("f 1/2 2/1 3/1\n"), Catch::Contains("bad.obj:6") && Catch::Contains("texture coordinate index 2 out of range"));
+    CHECK_THAT(error("f 1//3 2//1 3//1\n"), Catch::Contains("bad.obj:6") && Catch::Contains("normal index 3 out of range"));
+    CHECK_THAT(error("f 1/0 2/1 3/1\n"), Catch::Contains("bad.obj:6") && Catch::Contains("invalid face corner"));
+    CHECK_THAT(error("f 1/-2 2/1 3/1\n"), Catch::Contains("bad.obj:6") && Catch::Contains("refers before the first"));
+    CHECK_THAT(error("vt nan 0\nf 1/1 2/1 3/1\n"), Catch::Contains("bad.obj:6") && Catch::Contains("non-finite texture coordinate"));
+    CHECK_THAT(error("vn 0 1\nf 1/1 2/1 3/1\n"), Catch::Contains("bad.obj:6") && Catch::Contains("normal line"));
+    CHECK_THAT(error("usemtl   \nf 1/1 2/1 3/1\n"), Catch::Contains("bad.obj:6") && Catch::Contains("usemtl without"));
+    // A vt defined after the face that uses it is fine, as for v (indices are checked at the end).
+    CHECK_NOTHROW(parseObjSurface(head + "f 1/2 2/1 3/1\nvt 1 1\n", "later.obj"));
+}
+
+TEST_CASE("OBJ surface: written back with the input's vt lines, corners, materials, with vn recomputed from the pose", "[io][obj_surface]") {
+    test::TempDir dir;
+    test::writeText(dir.file("two.mtl"), "newmtl Skin tone\nKd 1 0.5 0.25\nnewmtl Cloth\nKd 0 0 1\n");
+    test::writeText(dir.file("two.obj"), kTwoGroups);
+    Surface surface;
+    const PolygonMesh mesh = readMeshFile(dir.file("two.obj"), &surface);
+    const Triangles faces = triangulate(mesh.polygons);
+    REQUIRE(surface.materialLibraries.at(0).text == test::readText(dir.file("two.mtl")));
+
+    // A pose: vertex 4 lifted, so the triangle's flat normal is not the rest's.
+    Positions pose = mesh.vertices;
+    pose(4, 2) = 1.0;
+    fs::create_directories(dir.file("out"));
+    writeObj(dir.file("out/pose.obj"), pose, faces, surface, "a pose");
+    const std::string written = test::readText(dir.file("out/pose.obj"));
+    const std::vector<std::string> keys = {"mtllib", "vt", "usemtl", "f"};
+    CHECK(linesStartingWith(written, keys) ==
+          std::vector<std::string>{"mtllib two.mtl", "vt 0 0", "vt 0.5 0", "vt 0.5 1", "vt 0 1", "vt 0.75 0.25", "vt 1 0.125",
+                                   "usemtl Skin tone", "f 1/1/1 2/2/2 3/3/3 4/6/4", "usemtl Cloth", "f 2/5/5 5/5/5 3/3/5"});
+    // The .mtl beside the input is copied beside the output.
+    CHECK(test::readText(dir.file("out/two.mtl")) == test::readText(dir.file("two.mtl")));
+
+    // vn: 5 lines (the input's count), slot 4 is the triangle's normal in the pose.
+    const std::vector<std::string> vn = linesStartingWith(written, {"vn"});
+    REQUIRE(vn.size() == 5);
+    const PolygonMesh back = parseObj(written, "pose.obj");
+    CHECK(back.vertices == pose);
+    const Eigen::Vector3d a = pose.row(1), b = pose.row(4), c = pose.row(2);
+    const Eigen::Vector3d expected = (b - a).cross(c - a).normalized();
+    std::istringstream slot4(vn[4].substr(3));
+    Eigen::Vector3d n;
+    slot4 >> n.x() >> n.y() >> n.z();
+    CHECK((n - expected).norm() < 1e-12);
+    CHECK(expected.z() < 0.99);  // the pose's normal, not the input's (0 0 1)
+    // Read back, the written file has the same surface (the texts aside, which stay with the input).
+    Surface again = parseObjSurface(written, "pose.obj");
+    CHECK(again.texcoords == surface.texcoords);
+    CHECK(again.cornerTexcoords == surface.cornerTexcoords);
+    CHECK(again.cornerNormals == surface.cornerNormals);
+    CHECK(again.normalCount == surface.normalCount);
+    CHECK(again.materials == surface.materials);
+    CHECK(again.triangleMaterials == surface.triangleMaterials);
+    CHECK(again.polygonSizes == surface.polygonSizes);
+
+    // An .mtl already next to the output is never overwritten.
+    test::writeText(dir.file("out/two.mtl"), "newmtl Mine\n");
+    writeObj(dir.file("out/pose2.obj"), pose, faces, surface);
+    CHECK(test::readText(dir.file("out/two.mtl")) == "newmtl Mine\n");
+}
+
+TEST_CASE("OBJ surface: an empty surface writes exactly the plain writer's bytes", "[io][obj_surface]") {
+    test::TempDir dir;
+    const TriangleMesh m = test::icosphere(1);
+    writeObj(dir.file("plain.obj"), m.vertices, m.faces, "comment");
+    writeObj(dir.file("surface.obj"), m.vertices, m.faces, Surface(), "comment");
+    CHECK(test::readText(dir.file("surface.obj")) == test::readText(dir.file("plain.obj")));
+    // A surface that does not fit the mesh is an Error, not a wrong file.
+    Surface bad;
+    bad.triangleMaterials.assign(3, 0);
+    bad.materials = {"x"};
+    CHECK_THROWS_AS(writeObj(dir.file("bad.obj"), m.vertices, m.faces, bad), Error);
+    CHECK_FALSE(fs::exists(dir.file("bad.obj")));
+}

@@ -13,6 +13,7 @@
 #include "sparsedg/io/importer.h"
 #include "sparsedg/core/errors.h"
 #include "sparsedg/io/mesh_io.h"
+#include "sparsedg/io/obj_surface.h"
 #include "sparsedg/io/result_file.h"
 
 namespace sdg::cli {
@@ -83,7 +84,7 @@ int runConvert(int argc, char** argv) {
         const int count = sequence.frameCount();
         for (int f = 0; f < count; ++f)
             writeObj((std::filesystem::u8path(output) / numberedObjName(stem, f, count)).string(), sequence.frames[f],
-                     sequence.faces);
+                     sequence.faces, sequence.surface);
     }
     printer.finishLine();
     if (!quiet) {

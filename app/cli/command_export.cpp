@@ -8,6 +8,7 @@
 #include "sparsedg/gltf/gltf_export.h"
 #include "sparsedg/io/animation_export.h"
 #include "sparsedg/io/mesh_io.h"
+#include "sparsedg/io/obj_surface.h"
 #include "sparsedg/io/result_file.h"
 #include "sparsedg/model/blend_shape_animation.h"
 #include "sparsedg/model/pose_model.h"
@@ -26,7 +27,9 @@ const char* kHelp =
     "  --splocs         a components file in the reference SPLOCS tool's layout (OUT is a .h5 file;\n"
     "                   vertex-method results only)\n"
     "All meshes are in the input's units; --animation frames also in the input's placement when the\n"
-    "result stored frame motions (--align or global motion).\n"
+    "result stored frame motions (--align or global motion). OBJ files keep the input's surface: its vt\n"
+    "lines and face corners (v/vt/vn, the input's polygons and vertex order), usemtl groups and mtllib\n"
+    "(the .mtl, when it was beside the input, written beside OUT), vn recomputed from each pose.\n"
     "\n"
     "glTF 2.0 (OUT ending in .glb: one binary file; .gltf: JSON and OUT's stem .bin beside it):\n"
     "  --components     the rest mesh with one morph target per component (names in\n"
@@ -118,7 +121,7 @@ int runExport(int argc, char** argv) {
         for (int k = 0; k < d.componentCount(); ++k) {
             Eigen::VectorXd w = Eigen::VectorXd::Zero(d.componentCount());
             w(k) = weight;
-            writeObj(numbered(out, "component", k, d.componentCount()), model.pose(w), d.faces,
+            writeObj(numbered(out, "component", k, d.componentCount()), model.pose(w), d.faces, d.surface,
                      "component " + std::to_string(k) + " at weight " + std::to_string(weight));
         }
         std::printf("wrote %d components to %s\n", d.componentCount(), out.c_str());

@@ -12,6 +12,7 @@
 #include "sparsedg/io/atomic_file.h"
 #include "sparsedg/io/frame_folder_importer.h"
 #include "sparsedg/io/mesh_io.h"
+#include "sparsedg/io/obj_surface.h"
 #include "sparsedg/io/result_file.h"
 #include "sparsedg/model/pose_model.h"
 #include "sparsedg/model/weight_fit.h"
@@ -160,7 +161,7 @@ int runFit(int argc, char** argv) {
                       worst, worstVertex, 100 * worst / diagonal, handles.vertices.size(), result.iterations);
         report = buf;
     }
-    writeObj(args.text("--output"), output, d.faces, "pose fitted by sparsedg");
+    writeObj(args.text("--output"), output, d.faces, d.surface, "pose fitted by sparsedg");
     if (args.has("--weights-out")) writeFileAtomically(args.text("--weights-out"), weightsCsv(result.weights));
     std::fputs(report.c_str(), stdout);
     std::printf("wrote %s%s%s\n", args.text("--output").c_str(), args.has("--weights-out") ? " and " : "",

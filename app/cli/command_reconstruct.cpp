@@ -4,6 +4,7 @@
 #include "commands.h"
 #include "sparsedg/core/errors.h"
 #include "sparsedg/io/mesh_io.h"
+#include "sparsedg/io/obj_surface.h"
 #include "sparsedg/model/pose_model.h"
 #include "sparsedg/io/result_file.h"
 
@@ -61,7 +62,7 @@ int runReconstruct(int argc, char** argv) {
     const Decomposition d = loadDecomposition(args.positional()[0]);
     const Eigen::VectorXd w = startWeights(args, d);
     const PoseModel model(d);
-    writeObj(args.text("--output"), model.pose(w), d.faces, "pose reconstructed by sparsedg");
+    writeObj(args.text("--output"), model.pose(w), d.faces, d.surface, "pose reconstructed by sparsedg");
     std::printf("wrote %s (%d vertices, %d triangles)\n", args.text("--output").c_str(), static_cast<int>(d.reference.rows()),
                 static_cast<int>(d.faces.rows()));
     return 0;

@@ -14,6 +14,7 @@
 #include "sparsedg/io/animation_export.h"
 #include "sparsedg/io/importer.h"
 #include "sparsedg/io/mesh_io.h"
+#include "sparsedg/io/obj_surface.h"
 #include "sparsedg/io/pose_library_export.h"
 #include "sparsedg/io/result_file.h"
 #include "sparsedg/model/blend_shape_animation.h"
@@ -247,7 +248,7 @@ bool FileController::exportPoseObj(const QString& path) {
         for (Eigen::Index k = 0; k < document_->weights().size(); ++k) weights << QString::number(document_->weights()[k], 'g', 17);
         const std::string comment = "SparseDG Studio edited pose (" + std::string(sdg::methodName(result.decomposition->method())) +
                                     ", input units), weights: " + weights.join(QLatin1Char(' ')).toStdString();
-        sdg::writeObj(path.toStdString(), pose, result.decomposition->faces, comment);
+        sdg::writeObj(path.toStdString(), pose, result.decomposition->faces, result.decomposition->surface, comment);
     } catch (const std::exception& e) {
         emit errorReported(tr("Could not export the pose"),
                            tr("Could not write %1:\n%2").arg(displayName(path), QString::fromStdString(e.what())));
@@ -286,7 +287,8 @@ void FileController::exportAnimationObj(const QString& folder) {
     job_->start(tr("Exporting to %1").arg(displayName(absolute)), [this, absolute, result](const sdg::ProgressCallback& progress) -> BackgroundJob::Continuation {
         // The frames the view shows, reproduced by the core's frame rule (analyseResult): the
         // same files as `sparsedg export --animation` writes from the saved result.
-        sdg::exportAnimation(absolute.toStdString(), result->decomposition->faces, result->reconstruction, progress);
+        sdg::exportAnimation(absolute.toStdString(), result->decomposition->faces, result->decomposition->surface,
+                             result->reconstruction, progress);
         const int frames = result->frameCount();
         return [this, absolute, frames]() { emit animationExported(absolute, frames); };
     });

@@ -91,7 +91,7 @@ TEST_CASE("frames with stored motions follow the input placement, with or withou
             // The CLI's export (no sequence) and the studio's (its bundle's frames) write the same bytes.
             test::TempDir dir;
             exportAnimation(dir.file("cli"), model);
-            exportAnimation(dir.file("studio"), d.faces, studio);
+            exportAnimation(dir.file("studio"), d.faces, d.surface, studio);
             REQUIRE(listFrameFiles(dir.file("cli")).size() == 40);
             CHECK(bytesOfFolder(dir.file("cli")) == bytesOfFolder(dir.file("studio")));
         }

@@ -4,11 +4,12 @@
 
 #include "sparsedg/core/errors.h"
 #include "sparsedg/io/mesh_io.h"
+#include "sparsedg/io/obj_surface.h"
 #include "sparsedg/model/frame_reproduction.h"
 
 namespace sdg {
 
-void exportAnimation(const std::string& folder, const Triangles& faces, const std::vector<Positions>& frames,
+void exportAnimation(const std::string& folder, const Triangles& faces, const Surface& surface, const std::vector<Positions>& frames,
                      const ProgressCallback& progress) {
     namespace fs = std::filesystem;
     const fs::path dir = fs::u8path(folder);
@@ -17,14 +18,14 @@ void exportAnimation(const std::string& folder, const Triangles& faces, const st
     if (ec || !fs::is_directory(dir)) throw Error("cannot create the folder " + folder + (ec ? ": " + ec.message() : std::string()));
     const int count = static_cast<int>(frames.size());
     for (int f = 0; f < count; ++f) {
-        writeObj((dir / numberedObjName("frame", f, count)).u8string(), frames[static_cast<size_t>(f)], faces,
+        writeObj((dir / numberedObjName("frame", f, count)).u8string(), frames[static_cast<size_t>(f)], faces, surface,
                  "SparseDG reconstruction of frame " + std::to_string(f) + " (input units)");
         reportProgress(progress, {"export", f + 1, count, 0.0, {}});
     }
 }
 
 void exportAnimation(const std::string& folder, const PoseModel& model, const ProgressCallback& progress) {
-    exportAnimation(folder, model.decomposition().faces, reproduceFrames(model), progress);
+    exportAnimation(folder, model.decomposition().faces, model.decomposition().surface, reproduceFrames(model), progress);
 }
 
 }  // namespace sdg

@@ -7,6 +7,7 @@
 
 #include "sparsedg/core/errors.h"
 #include "sparsedg/io/mesh_io.h"
+#include "sparsedg/io/obj_surface.h"
 
 namespace sdg {
 
@@ -68,7 +69,7 @@ std::vector<std::string> exportPoseLibrary(const std::string& folder, const Pose
             std::snprintf(number, sizeof(number), "%s%.17g", k ? " " : "", pose.weights[k]);
             weights += number;
         }
-        writeObj(path, model.pose(pose.weights), d.faces,
+        writeObj(path, model.pose(pose.weights), d.faces, d.surface,
                  "SparseDG pose \"" + pose.name + "\" (" + methodName(d.method()) + ", input units), weights: " + weights);
         written.push_back(path);
     }

@@ -16,7 +16,8 @@ namespace sdg {
 std::vector<std::string> poseFileNames(const PoseLibrary& library);
 
 // Writes folder/<poseFileNames[i]> for every pose (the folder is created), each atomically
-// (io/atomic_file.h); returns the paths written. Throws Error naming the file, ParameterError
+// (io/atomic_file.h) with the decomposition's surface (io/obj_surface.h); returns the OBJ paths
+// written. Throws Error naming the file, ParameterError
 // when the library's K is not the model's.
 std::vector<std::string> exportPoseLibrary(const std::string& folder, const PoseModel& model, const PoseLibrary& library);
 

@@ -46,7 +46,9 @@ const char* kHelp =
     "                   negations of which is in asset.extras.sparsedg.negative_targets.\n"
     "  --animation      the reconstructed frames, exact: one morph target per frame, stepped weights.\n"
     "  --fps N          the animation's frame rate (default 24: OBJ frames carry none)\n"
-    "Positions and triangles only: normals, UVs, materials and skeletons are not exported.\n";
+    "Kept: normals recomputed from each pose (rest and targets), the input's first UV channel\n"
+    "(TEXCOORD_0; vertices split where UVs or normals are) and one material per material group by name.\n"
+    "Not kept: skeletons, skin weights, cameras and texture images are not exported.\n";
 
 std::string numbered(const std::string& folder, const char* stem, int i, int count) {
     return (std::filesystem::u8path(folder) / numberedObjName(stem, i, count)).string();

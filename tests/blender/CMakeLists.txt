@@ -21,3 +21,12 @@ target_link_libraries(test_blender_import PRIVATE sparsedg_test_support sparsedg
 target_compile_definitions(test_blender_import PRIVATE SPARSEDG_BLENDER_ANIMATIONS="${BLENDER_ANIMATIONS}")
 catch_discover_tests(test_blender_import TEST_PREFIX "test_blender_import: " EXTRA_ARGS --warn NoTests
                      PROPERTIES FIXTURES_REQUIRED blender_animations RESOURCE_LOCK blender TIMEOUT 600)
+
+# The surface round trip: our glTF of the textured tube imported into Blender again has the
+# source's UV map and materials (and passes the validator, tests/gltf/validator).
+add_executable(test_blender_surface test_blender_surface.cpp)
+target_link_libraries(test_blender_surface PRIVATE sparsedg_gltf_test_support sparsedg_warnings)
+target_compile_definitions(test_blender_surface PRIVATE SPARSEDG_BLENDER_ANIMATIONS="${BLENDER_ANIMATIONS}"
+                                                        SPARSEDG_GLTF_TEST_DIR="${PROJECT_SOURCE_DIR}/tests/gltf")
+catch_discover_tests(test_blender_surface TEST_PREFIX "test_blender_surface: " EXTRA_ARGS --warn NoTests
+                     PROPERTIES FIXTURES_REQUIRED blender_animations RESOURCE_LOCK blender TIMEOUT 600)

@@ -11,6 +11,9 @@
 #   still.fbx                                      the cylinder without any animation
 #   skin_blender/frame_NN.obj, morph_blender/...   Blender's evaluated meshes of frames 0..20 in
 #                                                  world space (Blender's Z-up metres), vertices only
+#   skin_blender/corners.txt                       every face corner (loop) of the evaluated tube at
+#                                                  the first frame (1): "x y z u v", world space and
+#                                                  its UV map (tests/blender/test_blender_surface.cpp)
 # No morph-target Collada file: Assimp 5.2 cannot read Collada morph controllers (Blender's or
 # any), which tests/io/test_assimp_importer.cpp checks is a clear error.
 import math
@@ -148,6 +151,22 @@ def write_evaluated(obj, folder):
     scene.frame_set(1)
 
 
+def write_corners(obj, path, frame):
+    scene.frame_set(frame)
+    depsgraph = bpy.context.evaluated_depsgraph_get()
+    evaluated = obj.evaluated_get(depsgraph)
+    mesh = evaluated.to_mesh()
+    world = evaluated.matrix_world
+    uv = mesh.uv_layers.active.data
+    with open(path, "w") as f:
+        for loop in mesh.loops:
+            p = world @ mesh.vertices[loop.vertex_index].co
+            u, v = uv[loop.index].uv
+            f.write("%.9f %.9f %.9f %.9f %.9f\n" % (p.x, p.y, p.z, u, v))
+    evaluated.to_mesh_clear()
+    scene.frame_set(1)
+
+
 def select_only(objects):
     bpy.ops.object.select_all(action="DESELECT")
     for o in objects:
@@ -167,6 +186,7 @@ def export_gltf(path, fmt):
 
 tube, rig = skinned_tube()
 write_evaluated(tube, os.path.join(out, "skin_blender"))
+write_corners(tube, os.path.join(out, "skin_blender", "corners.txt"), scene.frame_start)
 select_only([rig, tube])
 export_fbx(os.path.join(out, "skin.fbx"))
 export_gltf(os.path.join(out, "skin.gltf"), "GLTF_SEPARATE")

@@ -9,6 +9,7 @@
 
 #include "../support.h"
 #include "sparsedg/core/errors.h"
+#include "sparsedg/core/surface.h"
 #include "sparsedg/gltf/gltf_export.h"
 
 using namespace sdg;
@@ -148,6 +149,97 @@ TEST_CASE("a .glb holds the rest mesh, named morph targets, the weights' and the
     CHECK(extras.Get("description").Get<std::string>() == "test");
 }
 
+TEST_CASE("a surface becomes TEXCOORD_0, NORMAL (rest and targets) and a primitive per material, vertices split at UV seams") {
+    BlendShapeAnimation a = smallAnimation(false);
+    const Eigen::Index V = a.rest.rows(), M = a.faces.rows();
+    REQUIRE(M == 12);
+    // Triangles 0..5 are material "Skin", 6..11 "Cloth"; each half has its own UVs (a seam
+    // between them: the vertices both halves use are split, once).
+    Surface& s = a.surface;
+    s.texcoords.resize(2 * V, 2);
+    for (Eigen::Index v = 0; v < V; ++v) {
+        s.texcoords.row(v) << a.rest(v, 0) / 2, a.rest(v, 1);
+        s.texcoords.row(V + v) << 0.5 + a.rest(v, 0) / 4, 0.25 * a.rest(v, 1);
+    }
+    s.cornerTexcoords.resize(M, 3);
+    s.materials = {"Skin", "Cloth"};
+    for (Eigen::Index t = 0; t < M; ++t) {
+        for (int c = 0; c < 3; ++c) s.cornerTexcoords(t, c) = static_cast<int>(a.faces(t, c) + (t >= 6 ? V : 0));
+        s.triangleMaterials.push_back(t >= 6 ? 1 : 0);
+    }
+    std::vector<int> halves(static_cast<size_t>(V), 0);
+    for (Eigen::Index t = 0; t < M; ++t)
+        for (int c = 0; c < 3; ++c) halves[static_cast<size_t>(a.faces(t, c))] |= t >= 6 ? 2 : 1;
+    const long shared = std::count(halves.begin(), halves.end(), 3);
+    REQUIRE(shared > 0);
+
+    test::TempDir dir;
+    writeGltf(dir.file("surface.glb"), a);
+    const tinygltf::Model m = load(dir.file("surface.glb"));
+    REQUIRE(m.meshes.size() == 1);
+    REQUIRE(m.meshes[0].primitives.size() == 2);
+    REQUIRE(m.materials.size() == 2);
+    CHECK(m.materials[0].name == "Skin");
+    CHECK(m.materials[1].name == "Cloth");
+    CHECK(m.materials[0].pbrMetallicRoughness.metallicFactor == 0.0);
+    const tinygltf::Primitive& first = m.meshes[0].primitives[0];
+    const std::vector<float> position = floatsOf(m, first.attributes.at("POSITION")), uv = floatsOf(m, first.attributes.at("TEXCOORD_0")),
+                             normal = floatsOf(m, first.attributes.at("NORMAL"));
+    const size_t count = position.size() / 3;
+    CHECK(static_cast<long>(count) == V + shared);
+    REQUIRE(first.targets.size() == 2);
+    const std::vector<float> lift = floatsOf(m, first.targets[0].at("POSITION")), liftNormal = floatsOf(m, first.targets[0].at("NORMAL"));
+    const Positions posed = a.rest + a.targets[0].delta;
+    Triangles smooth = a.faces;  // no normal slots in the surface: one per vertex
+    const Positions restNormals = slotNormals(a.rest, a.faces, smooth, static_cast<int>(V)),
+                    posedNormals = slotNormals(posed, a.faces, smooth, static_cast<int>(V));
+    Eigen::Index t = 0;
+    for (size_t p = 0; p < 2; ++p) {
+        const tinygltf::Primitive& primitive = m.meshes[0].primitives[p];
+        CHECK(primitive.material == static_cast<int>(p));
+        CHECK(primitive.attributes == first.attributes);  // one set of vertex data
+        const tinygltf::Accessor& indices = m.accessors.at(static_cast<size_t>(primitive.indices));
+        REQUIRE(indices.count == 18);
+        const tinygltf::BufferView& view = m.bufferViews.at(static_cast<size_t>(indices.bufferView));
+        const auto* index = reinterpret_cast<const uint32_t*>(m.buffers[0].data.data() + view.byteOffset + indices.byteOffset);
+        for (size_t k = 0; k < 18; ++k) {
+            const Eigen::Index tri = t + static_cast<Eigen::Index>(k / 3);
+            const int c = static_cast<int>(k % 3), v = a.faces(tri, c), i = static_cast<int>(index[k]);
+            REQUIRE(i < static_cast<int>(count));
+            INFO("triangle " << tri << " corner " << c << ": glTF vertex " << i << " of mesh vertex " << v);
+            for (int x = 0; x < 3; ++x) {
+                CHECK(position[3 * i + x] == static_cast<float>(a.rest(v, x)));
+                CHECK(lift[3 * i + x] == static_cast<float>(a.targets[0].delta(v, x)));
+                CHECK(std::abs(normal[3 * i + x] - restNormals(v, x)) < 1e-6);
+                CHECK(std::abs(normal[3 * i + x] + liftNormal[3 * i + x] - posedNormals(v, x)) < 1e-6);
+            }
+            const Eigen::RowVector2d expected = s.texcoords.row(s.cornerTexcoords(tri, c));
+            CHECK(uv[2 * i] == static_cast<float>(expected(0)));
+            CHECK(uv[2 * i + 1] == static_cast<float>(1.0 - expected(1)));  // glTF's v runs down
+        }
+        t += 6;
+    }
+    // The lift bends the grid: the targets' normals are not zero.
+    double largest = 0;
+    for (float x : liftNormal) largest = std::max(largest, static_cast<double>(std::abs(x)));
+    CHECK(largest > 0.01);
+}
+
+TEST_CASE("without a surface the glTF mesh keeps its vertices, one primitive, smooth normals, no UVs") {
+    test::TempDir dir;
+    const BlendShapeAnimation a = smallAnimation(false);
+    writeGltf(dir.file("plain.glb"), a);
+    const tinygltf::Model m = load(dir.file("plain.glb"));
+    REQUIRE(m.meshes[0].primitives.size() == 1);
+    const tinygltf::Primitive& p = m.meshes[0].primitives[0];
+    CHECK(p.material == -1);
+    CHECK(p.attributes.count("TEXCOORD_0") == 0);
+    CHECK(maxDifference(floatsOf(m, p.attributes.at("POSITION")), a.rest) < 1e-6);
+    const std::vector<float> normal = floatsOf(m, p.attributes.at("NORMAL"));
+    REQUIRE(normal.size() == static_cast<size_t>(3 * a.rest.rows()));
+    for (size_t i = 0; i < normal.size(); i += 3) CHECK(std::abs(normal[i + 2] - 1.0f) < 1e-6);  // the grid lies in z = 5
+}
+
 TEST_CASE("negated targets (negative weights split) are named and listed in asset.extras.sparsedg.negative_targets") {
     test::TempDir dir;
     const std::string plainPath = dir.file("plain.glb");
@@ -227,7 +319,7 @@ TEST_CASE("sparsedg export: glTF by the output's extension, its options checked,
     std::string out;
     REQUIRE(test::runCli("export --help", &out) == 0);
     CHECK(out.find("OUT.glb|OUT.gltf") != std::string::npos);
-    CHECK(out.find("normals, UVs, materials and skeletons are not exported") != std::string::npos);
+    CHECK(out.find("skeletons, skin weights, cameras and texture images are not exported") != std::string::npos);
     CHECK(out.find("\"<name> (negative)\", its negation, with max(-w, 0)") != std::string::npos);
     CHECK(out.find("the same blend (the E_rms unchanged)") != std::string::npos);
 

@@ -10,10 +10,15 @@
 #include <fstream>
 #include <iterator>
 #include <limits>
+#include <locale>
+#include <map>
+#include <optional>
 #include <sstream>
+#include <tuple>
 #include <unistd.h>
 
 #include "sparsedg/core/errors.h"
+#include "sparsedg/core/surface.h"
 #include "sparsedg/io/atomic_file.h"
 
 namespace sdg {
@@ -87,14 +92,109 @@ private:
     tinygltf::Model& model_;
 };
 
-std::vector<float> floatsOf(const Positions& p) {
-    std::vector<float> out(static_cast<size_t>(p.size()));
-    for (Eigen::Index i = 0; i < p.rows(); ++i)
-        for (int c = 0; c < 3; ++c) out[static_cast<size_t>(3 * i + c)] = static_cast<float>(p(i, c));
+tinygltf::Value text(const std::string& s) { return tinygltf::Value(s); }
+
+// The glTF vertices: a glTF vertex has one texture coordinate and one normal, so a mesh vertex
+// whose corners have several (a UV seam, a hard edge) is several glTF vertices. The mesh's V
+// vertices come first, in order, each with the attributes of its first corner (so that a mesh
+// without seams keeps its vertex numbers), then one more for every other combination of
+// (vertex, texture coordinate, normal slot) a corner has, in the order the corners meet them.
+struct GltfVertices {
+    std::vector<int> vertex;     // per glTF vertex: its mesh vertex
+    std::vector<int> texcoord;   // row of surface.texcoords, -1: none
+    std::vector<int> slot;       // its normal slot
+    Triangles faces;             // M x 3 in glTF vertices
+    Triangles cornerSlots;       // M x 3 normal slots: the surface's, else the vertex (smooth)
+    int slotCount = 0;
+};
+
+GltfVertices splitVertices(const Triangles& faces, const Surface& surface, int V) {
+    GltfVertices g;
+    const Eigen::Index M = faces.rows();
+    const bool uv = surface.hasTexcoords() && surface.cornerTexcoords.rows() == M;
+    const bool normals = surface.hasNormals() && surface.cornerNormals.rows() == M;
+    g.slotCount = normals ? surface.normalCount + V : V;
+    g.cornerSlots.resize(M, 3);
+    g.faces.resize(M, 3);
+    g.vertex.resize(static_cast<size_t>(V));
+    g.texcoord.assign(static_cast<size_t>(V), -1);
+    g.slot.resize(static_cast<size_t>(V));
+    std::vector<bool> seen(static_cast<size_t>(V), false);
+    for (int v = 0; v < V; ++v) g.vertex[static_cast<size_t>(v)] = v, g.slot[static_cast<size_t>(v)] = normals ? surface.normalCount + v : v;
+    std::map<std::tuple<int, int, int>, int> copies;
+    for (Eigen::Index t = 0; t < M; ++t)
+        for (int c = 0; c < 3; ++c) {
+            const int v = faces(t, c);
+            const int texcoord = uv ? surface.cornerTexcoords(t, c) : -1;
+            const int given = normals ? surface.cornerNormals(t, c) : -1;
+            const int slot = given >= 0 ? given : (normals ? surface.normalCount + v : v);
+            g.cornerSlots(t, c) = slot;
+            const size_t i = static_cast<size_t>(v);
+            if (!seen[i]) {
+                seen[i] = true;
+                g.texcoord[i] = texcoord;
+                g.slot[i] = slot;
+                g.faces(t, c) = v;
+            } else if (g.texcoord[i] == texcoord && g.slot[i] == slot) {
+                g.faces(t, c) = v;
+            } else {
+                const auto key = std::make_tuple(v, texcoord, slot);
+                auto it = copies.find(key);
+                if (it == copies.end()) {
+                    it = copies.emplace(key, static_cast<int>(g.vertex.size())).first;
+                    g.vertex.push_back(v);
+                    g.texcoord.push_back(texcoord);
+                    g.slot.push_back(slot);
+                }
+                g.faces(t, c) = it->second;
+            }
+        }
+    return g;
+}
+
+// Per glTF vertex, the position of its mesh vertex in `p` (V x 3), as floats.
+std::vector<float> vertexFloats(const Positions& p, const GltfVertices& g) {
+    std::vector<float> out(3 * g.vertex.size());
+    for (size_t i = 0; i < g.vertex.size(); ++i)
+        for (int c = 0; c < 3; ++c) out[3 * i + static_cast<size_t>(c)] = static_cast<float>(p(g.vertex[i], c));
     return out;
 }
 
-tinygltf::Value text(const std::string& s) { return tinygltf::Value(s); }
+// Per glTF vertex, its slot's normal in the pose `p` (unit length in float, as glTF requires).
+std::vector<float> normalFloats(const Positions& p, const Triangles& faces, const GltfVertices& g) {
+    const Positions normals = slotNormals(p, faces, g.cornerSlots, g.slotCount);
+    std::vector<float> out(3 * g.vertex.size());
+    for (size_t i = 0; i < g.vertex.size(); ++i) {
+        Eigen::Vector3f n = normals.row(g.slot[i]).transpose().cast<float>();
+        n.normalize();
+        for (int c = 0; c < 3; ++c) out[3 * i + static_cast<size_t>(c)] = n(c);
+    }
+    return out;
+}
+
+// The Kd colour of material `name` in the OBJ material libraries' texts, if one says it.
+std::optional<Eigen::Vector3d> diffuseColour(const Surface& surface, const std::string& name) {
+    for (const MaterialLibrary& library : surface.materialLibraries) {
+        std::istringstream in(library.text);
+        bool inside = false;
+        for (std::string line; std::getline(in, line);) {
+            std::istringstream fields(line);
+            fields.imbue(std::locale::classic());
+            std::string key;
+            fields >> key;
+            if (key == "newmtl") {
+                std::string rest;
+                std::getline(fields >> std::ws, rest);
+                while (!rest.empty() && std::isspace(static_cast<unsigned char>(rest.back()))) rest.pop_back();
+                inside = rest == name;
+            } else if (inside && key == "Kd") {
+                Eigen::Vector3d kd;
+                if (fields >> kd.x() >> kd.y() >> kd.z() && kd.allFinite()) return kd.cwiseMax(0.0).cwiseMin(1.0);
+            }
+        }
+    }
+    return std::nullopt;
+}
 
 tinygltf::Model buildModel(const BlendShapeAnimation& a) {
     const int V = static_cast<int>(a.rest.rows()), K = a.targetCount(), F = a.frameCount();
@@ -105,21 +205,79 @@ tinygltf::Model buildModel(const BlendShapeAnimation& a) {
     if (!a.motions.empty() && static_cast<int>(a.motions.size()) != F)
         throw ParameterError("glTF export: the motions do not match the frames");
 
+    const std::string problem = surfaceInconsistency(a.surface, V, a.faces);
+    if (!problem.empty()) throw ParameterError("glTF export: the surface does not fit the mesh: " + problem);
+
     tinygltf::Model model;
     ModelBuilder builder(model);
-    tinygltf::Primitive primitive;
-    primitive.mode = TINYGLTF_MODE_TRIANGLES;
-    primitive.attributes["POSITION"] = builder.floats(floatsOf(a.rest), TINYGLTF_TYPE_VEC3, 3, TINYGLTF_TARGET_ARRAY_BUFFER);
-    primitive.indices = builder.indices(a.faces);
+    // The vertex attributes, shared by every primitive (one per material group).
+    const GltfVertices g = splitVertices(a.faces, a.surface, V);
+    std::map<std::string, int> attributes;
+    attributes["POSITION"] = builder.floats(vertexFloats(a.rest, g), TINYGLTF_TYPE_VEC3, 3, TINYGLTF_TARGET_ARRAY_BUFFER);
+    const std::vector<float> restNormals = normalFloats(a.rest, a.faces, g);
+    attributes["NORMAL"] = builder.floats(restNormals, TINYGLTF_TYPE_VEC3, 3, TINYGLTF_TARGET_ARRAY_BUFFER);
+    if (a.surface.hasTexcoords()) {
+        // glTF's v runs down from the image's top; the surface's (OBJ's, Assimp's) up from its bottom.
+        std::vector<float> uv(2 * g.vertex.size(), 0.0f);
+        for (size_t i = 0; i < g.vertex.size(); ++i)
+            if (g.texcoord[i] >= 0) {
+                uv[2 * i] = static_cast<float>(a.surface.texcoords(g.texcoord[i], 0));
+                uv[2 * i + 1] = static_cast<float>(1.0 - a.surface.texcoords(g.texcoord[i], 1));
+            }
+        attributes["TEXCOORD_0"] = builder.floats(uv, TINYGLTF_TYPE_VEC2, 2, TINYGLTF_TARGET_ARRAY_BUFFER);
+    }
+    std::vector<std::map<std::string, int>> targets;
     tinygltf::Value::Array names;
     for (const BlendShape& t : a.targets) {
-        primitive.targets.push_back(
-            {{"POSITION", builder.floats(floatsOf(t.delta), TINYGLTF_TYPE_VEC3, 3, TINYGLTF_TARGET_ARRAY_BUFFER)}});
+        // Each target moves the normals too: the pose's normals minus the rest's.
+        const Positions posed = a.rest + t.delta;
+        std::vector<float> normalDelta = normalFloats(posed, a.faces, g);
+        for (size_t i = 0; i < normalDelta.size(); ++i) normalDelta[i] -= restNormals[i];
+        targets.push_back({{"POSITION", builder.floats(vertexFloats(t.delta, g), TINYGLTF_TYPE_VEC3, 3, TINYGLTF_TARGET_ARRAY_BUFFER)},
+                           {"NORMAL", builder.floats(normalDelta, TINYGLTF_TYPE_VEC3, 3, TINYGLTF_TARGET_ARRAY_BUFFER)}});
         names.push_back(text(t.name));
     }
+    // One primitive per material group (in the order the triangles meet them), each a material
+    // of the group's name; without materials one primitive without one.
+    std::vector<int> groups;  // material of each primitive, -1: none
+    std::vector<std::vector<Eigen::Index>> groupTriangles;
+    for (Eigen::Index t = 0; t < g.faces.rows(); ++t) {
+        const int m = a.surface.hasMaterials() ? a.surface.triangleMaterials[static_cast<size_t>(t)] : -1;
+        auto it = std::find(groups.begin(), groups.end(), m);
+        if (it == groups.end()) {
+            groups.push_back(m);
+            groupTriangles.emplace_back();
+            it = groups.end() - 1;
+        }
+        groupTriangles[static_cast<size_t>(it - groups.begin())].push_back(t);
+    }
+    std::map<int, int> materialOf;  // surface material -> glTF material
     tinygltf::Mesh mesh;
     mesh.name = "SparseDG";
-    mesh.primitives.push_back(std::move(primitive));
+    for (size_t p = 0; p < groups.size(); ++p) {
+        tinygltf::Primitive primitive;
+        primitive.mode = TINYGLTF_MODE_TRIANGLES;
+        primitive.attributes = attributes;
+        primitive.targets = targets;
+        Triangles faces(static_cast<Eigen::Index>(groupTriangles[p].size()), 3);
+        for (size_t i = 0; i < groupTriangles[p].size(); ++i) faces.row(static_cast<Eigen::Index>(i)) = g.faces.row(groupTriangles[p][i]);
+        primitive.indices = builder.indices(faces);
+        if (groups[p] >= 0) {
+            auto it = materialOf.find(groups[p]);
+            if (it == materialOf.end()) {
+                tinygltf::Material material;
+                material.name = a.surface.materials[static_cast<size_t>(groups[p])];
+                // Not metal (glTF's default metallicFactor is 1): OBJ and most scene materials are dielectrics.
+                material.pbrMetallicRoughness.metallicFactor = 0.0;
+                if (const auto kd = diffuseColour(a.surface, material.name))
+                    material.pbrMetallicRoughness.baseColorFactor = {kd->x(), kd->y(), kd->z(), 1.0};
+                model.materials.push_back(std::move(material));
+                it = materialOf.emplace(groups[p], static_cast<int>(model.materials.size()) - 1).first;
+            }
+            primitive.material = it->second;
+        }
+        mesh.primitives.push_back(std::move(primitive));
+    }
     if (K > 0) {
         mesh.weights.assign(static_cast<size_t>(K), 0.0);
         if (F > 0)
@@ -207,7 +365,10 @@ tinygltf::Model buildModel(const BlendShapeAnimation& a) {
         {"erms_units", text("1000 ||A - A~||_F / sqrt(3 V F), the decomposition's normalised units "
                             "(longest bounding-box side = 1)")},
         {"frames_per_second", tinygltf::Value(a.framesPerSecond)},
-        {"dropped", text("normals, UVs, materials and skeletons are not exported")}};
+        {"kept", text("positions, normals recomputed from each pose (rest and morph targets), the input's first UV "
+                      "channel (TEXCOORD_0) and one material per material group by name (OBJ: with the .mtl's Kd)")},
+        {"dropped", text("skeletons, skin weights, cameras, textures (images) and material parameters other than the "
+                         "name and the OBJ diffuse colour are not exported")}};
     // Which targets are negations of which (splitNegativeWeights), for tools that want the signed
     // weights back: w = weight(negative_of) - weight(target).
     tinygltf::Value::Array negatives;

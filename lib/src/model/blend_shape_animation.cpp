@@ -83,6 +83,7 @@ BlendShapeAnimation componentBlendShapes(const PoseModel& model, double framesPe
     const Eigen::Index V = d.reference.rows();
     BlendShapeAnimation a;
     a.faces = d.faces;
+    a.surface = d.surface;
     a.rest = d.normalization.toInput(d.reference);
     a.weights = d.solution.weights;
     a.framesPerSecond = framesPerSecond;
@@ -150,6 +151,7 @@ BlendShapeAnimation poseBlendShapes(const PoseModel& model,
     const Decomposition& d = model.decomposition();
     BlendShapeAnimation a;
     a.faces = d.faces;
+    a.surface = d.surface;
     a.rest = d.normalization.toInput(d.reference);
     for (const auto& [name, w] : poses) {
         if (w.size() != d.componentCount())
@@ -169,6 +171,7 @@ BlendShapeAnimation frameBlendShapes(const PoseModel& model, double framesPerSec
     const int F = d.frameCount();
     BlendShapeAnimation a;
     a.faces = d.faces;
+    a.surface = d.surface;
     a.rest = d.normalization.toInput(d.reference);
     a.framesPerSecond = framesPerSecond;
     a.steppedWeights = true;

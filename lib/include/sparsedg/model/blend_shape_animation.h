@@ -30,6 +30,7 @@
 
 #include "sparsedg/core/mesh.h"
 #include "sparsedg/core/progress.h"
+#include "sparsedg/core/surface.h"
 #include "sparsedg/geometry/preprocess.h"
 #include "sparsedg/model/pose_model.h"
 
@@ -46,6 +47,7 @@ struct BlendShape {
 
 struct BlendShapeAnimation {
     Triangles faces;
+    Surface surface;                     // the decomposition's (core/surface.h): UVs, normal slots, materials
     Positions rest;                      // V x 3, input units
     std::vector<BlendShape> targets;
     Eigen::MatrixXd weights;             // frames x targets

@@ -3,9 +3,15 @@
 // own library (sparsedg_gltf), so that the core does not depend on tinygltf; the CLI and the
 // studio link it.
 //
-// One mesh (positions and triangles only: no normals, UVs, materials or skeleton), one morph
-// target per blend shape, their names in mesh.extras.targetNames (Blender names shape keys from
-// it), one node. The frames' weights are the animation of the node's "weights" (LINEAR, or STEP
+// One mesh, one morph target per blend shape, their names in mesh.extras.targetNames (Blender
+// names shape keys from it), one node. The mesh carries the animation's surface (core/surface.h):
+// NORMAL recomputed from the rest and from each target's pose (a target's NORMAL is the
+// difference), the input's texture coordinates as TEXCOORD_0 (v flipped to glTF's top-down
+// convention), and one primitive per material group with a material of the group's name (not
+// metallic; an OBJ material's Kd as the base colour). A vertex whose corners have different
+// texture coordinates or normal slots is split into several glTF vertices (morph targets move each
+// copy as its vertex); the mesh's vertices come first, in order, so that a mesh without seams
+// keeps its vertex numbers. Skeletons, skin weights, cameras and texture images are not written. The frames' weights are the animation of the node's "weights" (LINEAR, or STEP
 // for stepped weights) at frame f / framesPerSecond seconds; the per-frame motions, when there are
 // any, are the animation of its "translation" and "rotation". asset.extras.sparsedg holds the
 // description, whether the frames are exact and the linearisation's E_rms.

@@ -11,6 +11,7 @@
 #include "sparsedg/geometry/preprocess.h"
 #include "sparsedg/io/atomic_file.h"
 #include "sparsedg/io/frame_folder_importer.h"
+#include "sparsedg/io/handles_file.h"
 #include "sparsedg/io/mesh_io.h"
 #include "sparsedg/io/obj_surface.h"
 #include "sparsedg/io/result_file.h"
@@ -37,49 +38,6 @@ const char* kHelp =
     "  --weights LIST       set start weights, e.g. 0=0.8,3=-0.5 (onto --frame's or all 0)\n"
     "  --mu M               pull towards the start weights, mu |w - w0|^2 (default 0)\n"
     "  --weights-out FILE   also write the weights as CSV (component,weight; K rows)\n";
-
-double parseField(const std::string& file, long line, const std::string& text, const char* what) {
-    char* end = nullptr;
-    const double v = std::strtod(text.c_str(), &end);
-    if (text.empty() || *end != '\0' || !std::isfinite(v))
-        throw InputError(file, line, std::string("expected ") + what + ", got '" + text + "'");
-    return v;
-}
-
-VertexTargets readHandles(const std::string& path, int vertexCount) {
-    std::ifstream in(path);
-    if (!in) throw InputError(path, 0, "cannot open the handles file");
-    VertexTargets t;
-    std::vector<int> vertices;
-    std::vector<Eigen::RowVector3d> positions;
-    std::vector<long> lineOf(static_cast<size_t>(vertexCount), 0);
-    std::string text;
-    long line = 0;
-    while (std::getline(in, text)) {
-        ++line;
-        const auto hash = text.find('#');
-        if (hash != std::string::npos) text.resize(hash);
-        std::istringstream fields(text);
-        std::vector<std::string> f;
-        for (std::string s; fields >> s;) f.push_back(s);
-        if (f.empty()) continue;
-        if (f.size() != 4) throw InputError(path, line, "expected 'vertex x y z', got " + std::to_string(f.size()) + " fields");
-        const double index = parseField(path, line, f[0], "a vertex index");
-        if (index != std::floor(index) || index < 0 || index >= vertexCount)
-            throw InputError(path, line, "vertex " + f[0] + " does not exist (0.." + std::to_string(vertexCount - 1) + ")");
-        const int v = static_cast<int>(index);
-        if (lineOf[v]) throw InputError(path, line, "vertex " + f[0] + " already has a handle (line " + std::to_string(lineOf[v]) + ")");
-        lineOf[v] = line;
-        vertices.push_back(v);
-        positions.emplace_back(parseField(path, line, f[1], "a number (x)"), parseField(path, line, f[2], "a number (y)"),
-                               parseField(path, line, f[3], "a number (z)"));
-    }
-    if (vertices.empty()) throw InputError(path, 0, "no handles (the file is empty)");
-    t.vertices = vertices;
-    t.positions.resize(static_cast<int>(vertices.size()), 3);
-    for (size_t i = 0; i < vertices.size(); ++i) t.positions.row(static_cast<int>(i)) = positions[i];
-    return t;
-}
 
 std::string weightsCsv(const Eigen::VectorXd& w) {
     std::ostringstream out;
@@ -145,7 +103,7 @@ int runFit(int argc, char** argv) {
         if (moved) output = motion.applyInverse(output);
     } else {
         const std::string path = args.text("--handles");
-        const VertexTargets handles = readHandles(path, V);
+        const VertexTargets handles = readHandlesFile(path, V);
         fit.setTargets(handles);
         result = fit.solve(w, options);
         output = fit.pose(result.weights);

@@ -95,8 +95,18 @@ std::shared_ptr<const SessionState> readSessionFile(const QString& resultPath, Q
     QFile file(path);
     if (!file.exists()) return nullptr;
     if (!file.open(QIODevice::ReadOnly)) return fail(QStringLiteral("%1: cannot be read").arg(path));
+    return parseSessionFile(file.readAll(), resultPath, path, problem);
+}
+
+std::shared_ptr<const SessionState> parseSessionFile(const QByteArray& bytes, const QString& resultPath, const QString& path,
+                                                     QString* problem) {
+    auto fail = [&](const QString& why) -> std::shared_ptr<const SessionState> {
+        if (problem) *problem = why;
+        return nullptr;
+    };
+    if (problem) problem->clear();
     QJsonParseError error{};
-    const QJsonDocument document = QJsonDocument::fromJson(file.readAll(), &error);
+    const QJsonDocument document = QJsonDocument::fromJson(bytes, &error);
     if (error.error != QJsonParseError::NoError || !document.isObject())
         return fail(QStringLiteral("%1: not a session file (%2)").arg(path, error.errorString()));
     const QJsonObject root = document.object();

@@ -3,6 +3,7 @@
 // weights, the pinned handles and the pose library when it has unsaved changes). One JSON file
 // per result path, in sessionDirectory(); written atomically (sdg::writeFileAtomically).
 // Numbers are written with the shortest representation that reads back bit for bit.
+#include <QByteArray>
 #include <QString>
 #include <memory>
 #include <vector>
@@ -35,5 +36,9 @@ void writeSessionFile(const SessionState& state);
 // null with `problem` saying why; a missing file gives null and an empty problem.
 std::shared_ptr<const SessionState> readSessionFile(const QString& resultPath, QString* problem = nullptr);
 void removeSessionFile(const QString& resultPath);
+// What readSessionFile does with the file's bytes (the session-file fuzzer of tests/fuzz calls
+// it): the session of `resultPath`, or null with `problem` saying why; `path` names the file.
+std::shared_ptr<const SessionState> parseSessionFile(const QByteArray& bytes, const QString& resultPath, const QString& path,
+                                                     QString* problem = nullptr);
 
 }  // namespace studio

@@ -251,3 +251,44 @@ TEST_CASE("assimp importer: NaN or infinite positions and key times are clear er
         }
     }
 }
+
+TEST_CASE("assimp importer: a scene's bytes load from memory as from the file, the format by the name's extension", "[assimp]") {
+    test::TempDir dir;
+    const std::string text = squareGltf();
+    test::writeText(dir.file("square.gltf"), text);
+    const MeshSequence fromFile = loadAssimpAnimation(dir.file("square.gltf"));
+    const MeshSequence fromMemory = loadAssimpAnimationFromMemory(text.data(), text.size(), "square.gltf");
+    REQUIRE(fromMemory.frameCount() == fromFile.frameCount());
+    for (int f = 0; f < fromFile.frameCount(); ++f) CHECK(fromMemory.frames[static_cast<size_t>(f)] == fromFile.frames[static_cast<size_t>(f)]);
+    CHECK(fromMemory.faces == fromFile.faces);
+    CHECK(fromMemory.surface == fromFile.surface);
+    CHECK_THAT(fromMemory.frameNames[0], Catch::Contains("square.gltf"));
+    CHECK_THROWS_AS(loadAssimpAnimationFromMemory(text.data(), 0, "empty.gltf"), InputError);
+    CHECK_THAT(test::inputErrorOf([&] { loadAssimpAnimationFromMemory(text.data(), text.size() / 2, "half.gltf"); }), Catch::Contains("half.gltf"));
+}
+
+TEST_CASE("assimp importer: a damaged Collada count or a byte that is no XML character is refused before Assimp reads it", "[assimp]") {
+    // Assimp 5.2.5 allocated 1.6 GB (and took minutes) for such files (fuzzing, issue 23).
+    test::TempDir dir;
+    const std::string good = twoQuadsCollada();
+    REQUIRE(good.find("count=\"12\"") != std::string::npos);
+    const auto errorOf = [&](const std::string& text) {
+        test::writeText(dir.file("bad.dae"), text);
+        return test::inputErrorOf([&] { loadAssimpAnimation(dir.file("bad.dae"), ImportOptions{0, "Left", ""}); });
+    };
+    std::string huge = good;
+    huge.replace(huge.find("count=\"12\""), 10, "count=\"268435456\"");
+    CHECK_THAT(errorOf(huge), Catch::Contains("bad.dae:") && Catch::Contains("count of 268435456 is more than the file's"));
+    std::string longer = good;
+    longer.replace(longer.find("stride=\"3\""), 10, "stride=\"00000000000000000000000000000000000000000000000000099999999999999999999999\"");
+    CHECK_THAT(errorOf(longer), Catch::Contains("stride of 99999999999999999999...") && Catch::Contains("a damaged file"));
+    std::string binary = good;
+    binary[binary.find("<p>") + 4] = '\xff';
+    CHECK_THAT(errorOf(binary), Catch::Contains("bad.dae:") && Catch::Contains("not XML text"));
+    // The same checks on bytes in memory; a count of the file's size or less is Assimp's to judge.
+    CHECK_THROWS_AS(loadAssimpAnimationFromMemory(binary.data(), binary.size(), "bad.dae"), InputError);
+    std::string fits = good;
+    fits.replace(fits.find("count=\"12\""), 10, "count=\"0012\"");
+    test::writeText(dir.file("fits.dae"), fits);
+    CHECK(loadAssimpAnimation(dir.file("fits.dae"), ImportOptions{0, "Left", ""}).vertexCount() == 4);
+}

@@ -713,3 +713,21 @@ TEST_CASE("a malformed /surface is an InputError naming the file and the dataset
     CHECK_THAT(damaged("/surface/source_vertices", {2}, {0, 12}), Catch::Contains("/surface/source_vertices"));
 }
 #endif
+
+TEST_CASE("a result file's bytes load from memory as from the file (HDF5's core driver)", "[result_file]") {
+    test::TempDir dir;
+    Decomposition d = handBuilt(Method::DeformationGradient, true);
+    d.surface = handBuiltSurface();
+    const std::string path = dir.file("r.h5");
+    saveDecomposition(path, d);
+    const std::string bytes = test::readText(path);
+    requireEqual(d, loadDecompositionFromMemory(bytes.data(), bytes.size(), "in memory"));
+    // Damaged bytes are InputErrors naming the name given, as from a file.
+    for (size_t length : {size_t(0), size_t(8), bytes.size() / 3, bytes.size() - 1}) {
+        INFO("cut at " << length);
+        CHECK_THAT(inputErrorMessage([&] { loadDecompositionFromMemory(bytes.data(), length, "in memory"); }), Catch::Contains("in memory"));
+    }
+    std::string flipped = bytes;
+    for (size_t i = 0; i < flipped.size(); i += 97) flipped[i] = static_cast<char>(flipped[i] ^ 0x5a);
+    CHECK_THAT(inputErrorMessage([&] { loadDecompositionFromMemory(flipped.data(), flipped.size(), "in memory"); }), Catch::Contains("in memory"));
+}

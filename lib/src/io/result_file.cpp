@@ -521,6 +521,21 @@ Id openForReading(const std::string& path) {
     return file;
 }
 
+// Opens the `size` bytes at `data` as an HDF5 file held in memory (the core driver with a file
+// image: nothing is read from or written to disk); `name` names it in messages.
+Id openImageForReading(const void* data, size_t size, const std::string& name) {
+    silenceHdf5();
+    if (!data || size == 0) throw InputError(name, 0, "empty file");
+    Id fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
+    // The image is copied into the property list; no backing store.
+    if (!fapl.valid() || H5Pset_fapl_core(fapl.get(), 1 << 16, false) < 0 ||
+        H5Pset_file_image(fapl.get(), const_cast<void*>(data), size) < 0)
+        throw InputError(name, 0, "cannot hold the HDF5 file in memory");
+    Id file(H5Fopen(name.c_str(), H5F_ACC_RDONLY, fapl.get()), H5Fclose);
+    if (!file.valid()) throw InputError(name, 0, "not an HDF5 file, or a truncated or damaged one");
+    return file;
+}
+
 RowMatrix toMatrix(const std::vector<double>& values, hsize_t rows, hsize_t cols) {
     RowMatrix m(static_cast<Eigen::Index>(rows), static_cast<Eigen::Index>(cols));
     if (!values.empty()) std::copy(values.begin(), values.end(), m.data());
@@ -620,8 +635,7 @@ Surface readSurface(const Reader& in, hsize_t M) {
     return s;
 }
 
-Decomposition readDecomposition(const std::string& path) {
-    Id file = openForReading(path);
+Decomposition readDecomposition(const Id& file, const std::string& path) {
     Reader in(file.get(), path);
     if (!in.hasAttribute("format") || in.stringAttribute("format") != kFormat)
         in.fail(std::string("not a SparseDG result file (root attribute format is not \"") + kFormat + "\")");
@@ -877,11 +891,22 @@ void saveDecomposition(const std::string& path, const Decomposition& d, const Po
 Decomposition loadDecomposition(const std::string& path) {
     std::lock_guard<std::mutex> lock(hdf5Mutex());
     try {
-        return readDecomposition(path);
+        return readDecomposition(openForReading(path), path);
     } catch (const std::bad_alloc&) {
         throw InputError(path, 0, "the datasets are too large to load (damaged file?)");
     } catch (const std::length_error&) {
         throw InputError(path, 0, "the datasets are too large to load (damaged file?)");
+    }
+}
+
+Decomposition loadDecompositionFromMemory(const void* data, size_t size, const std::string& name) {
+    std::lock_guard<std::mutex> lock(hdf5Mutex());
+    try {
+        return readDecomposition(openImageForReading(data, size, name), name);
+    } catch (const std::bad_alloc&) {
+        throw InputError(name, 0, "the datasets are too large to load (damaged file?)");
+    } catch (const std::length_error&) {
+        throw InputError(name, 0, "the datasets are too large to load (damaged file?)");
     }
 }
 

@@ -34,4 +34,10 @@ Importer assimpImporter();
 // Reads one animated mesh of a scene file as described above.
 MeshSequence loadAssimpAnimation(const std::string& path, const ImportOptions& options = {}, const ProgressCallback& progress = {});
 
+// The same from the `size` bytes at `data` (Assimp's memory import, as the scene fuzzer of
+// tests/fuzz reads): `name` names them in messages and its extension says the format (".fbx",
+// ".glb", ".gltf" with its buffers embedded as data URIs, ".dae").
+MeshSequence loadAssimpAnimationFromMemory(const void* data, size_t size, const std::string& name, const ImportOptions& options = {},
+                                           const ProgressCallback& progress = {});
+
 }  // namespace sdg

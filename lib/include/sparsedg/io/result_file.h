@@ -18,6 +18,9 @@ void saveDecomposition(const std::string& path, const Decomposition& decompositi
 void saveDecomposition(const std::string& path, const Decomposition& decomposition, const PoseLibrary& poses);
 // Throws InputError naming the file and the missing or malformed dataset.
 Decomposition loadDecomposition(const std::string& path);
+// The same from the `size` bytes of an HDF5 file at `data`, held in memory (HDF5's core driver
+// with a file image: the result-file fuzzer of tests/fuzz reads this way); `name` names it.
+Decomposition loadDecompositionFromMemory(const void* data, size_t size, const std::string& name);
 
 // By content: an HDF5 file (its signature), whatever its name. False for missing files.
 bool isHdf5File(const std::string& path);

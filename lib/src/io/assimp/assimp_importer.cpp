@@ -8,9 +8,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <functional>
+#include <iterator>
 #include <limits>
 #include <map>
+#include <string_view>
 #include <tuple>
 
 #include "scene_animation.h"
@@ -378,13 +381,69 @@ Surface sceneSurface(const aiScene& scene, const std::vector<Piece>& pieces, con
     return surface;
 }
 
-const aiScene* readScene(Assimp::Importer& importer, const std::string& path, const ProgressCallback& progress) {
+// Assimp 5.2's Collada parser allocates what an array's or a primitive's count="N" (and an
+// accessor's stride) says before it reads the items: a damaged count made it take 1.6 GB and
+// minutes (fuzzing, issue 23). In a valid file every count and stride is at most the file's size
+// in bytes (each item takes at least one), so a larger one is refused before Assimp sees it.
+void checkColladaCounts(std::string_view text, const std::string& path) {
+    // And it is XML: UTF-8 text without control characters but tab, line feed and carriage
+    // return (XML 1.0's characters). Damaged bytes inside a number list (0xff in a <p>) made the
+    // same parser allocate 3.3 GB.
+    for (size_t i = 0; i < text.size();) {
+        const unsigned char c = static_cast<unsigned char>(text[i]);
+        size_t length = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xe ? 3 : (c >> 3) == 0x1e ? 4 : 0;
+        bool valid = length > 0 && i + length <= text.size() && (c >= 0x20 || c == '\t' || c == '\n' || c == '\r');
+        for (size_t k = 1; valid && k < length; ++k) valid = (static_cast<unsigned char>(text[i + k]) >> 6) == 0x2;
+        if (!valid) {
+            const long line = 1 + static_cast<long>(std::count(text.begin(), text.begin() + static_cast<long>(i), '\n'));
+            throw InputError(path, line, "not XML text: byte " + std::to_string(i) + " is not a character of a Collada file (a damaged file)");
+        }
+        i += length;
+    }
+    for (const std::string_view key : {std::string_view("count="), std::string_view("stride=")}) {
+        for (size_t at = text.find(key); at != std::string_view::npos; at = text.find(key, at + 1)) {
+            size_t p = at + key.size();
+            if (p >= text.size() || (text[p] != '"' && text[p] != '\'')) continue;
+            ++p;
+            while (p < text.size() && (text[p] == ' ' || text[p] == '\t')) ++p;
+            // Digits only, compared before anything is converted: no overflow, no cast.
+            size_t end = p;
+            while (end < text.size() && text[end] >= '0' && text[end] <= '9') ++end;
+            const std::string_view digits = text.substr(p, end - p);
+            const std::string limit = std::to_string(text.size());
+            const size_t significant = std::min(digits.find_first_not_of('0'), digits.size());
+            const std::string_view value = digits.substr(significant);
+            if (value.size() > limit.size() || (value.size() == limit.size() && value > limit)) {
+                const long line = 1 + static_cast<long>(std::count(text.begin(), text.begin() + static_cast<long>(at), '\n'));
+                throw InputError(path, line, "a Collada " + std::string(key.substr(0, key.size() - 1)) + " of " +
+                                                 std::string(value.substr(0, 20)) + (value.size() > 20 ? "..." : "") +
+                                                 " is more than the file's " + limit + " bytes can hold (a damaged file)");
+            }
+        }
+    }
+}
+
+// The bytes of the file at `path` (for checks before Assimp reads it).
+std::string fileBytes(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw InputError(path, 0, "cannot open the file");
+    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+// The file at `path`, or with `data` the `size` bytes there (Assimp's memory import; the format
+// is the extension of `path`, which then only names them).
+const aiScene* readScene(Assimp::Importer& importer, const std::string& path, const ProgressCallback& progress,
+                         const void* data = nullptr, size_t size = 0) {
+    if (lowerCaseExtension(path) == ".dae")
+        checkColladaCounts(data ? std::string_view(static_cast<const char*>(data), size) : std::string_view(fileBytes(path)), path);
     ProgressBridge bridge(progress, path);
     importer.SetProgressHandler(&bridge);
     // Points and lines are dropped; polygons become triangles; FBX's unit scale is applied.
     importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
-    const aiScene* scene = importer.ReadFile(path, aiProcess_Triangulate | aiProcess_SortByPType | aiProcess_GlobalScale |
-                                                       aiProcess_ValidateDataStructure);
+    const unsigned flags = aiProcess_Triangulate | aiProcess_SortByPType | aiProcess_GlobalScale | aiProcess_ValidateDataStructure;
+    std::string hint = lowerCaseExtension(path);
+    if (!hint.empty()) hint.erase(0, 1);  // "glb": Assimp's hint has no dot
+    const aiScene* scene = data ? importer.ReadFileFromMemory(data, size, flags, hint.c_str()) : importer.ReadFile(path, flags);
     importer.SetProgressHandler(nullptr);  // the bridge is ours: Assimp must not delete it
     if (bridge.cancelled()) throw Cancelled();
     if (!scene) throw InputError(path, 0, std::string("not a readable scene: ") + importer.GetErrorString());
@@ -398,10 +457,10 @@ const aiScene* readScene(Assimp::Importer& importer, const std::string& path, co
 
 }  // namespace
 
-MeshSequence loadAssimpAnimation(const std::string& path, const ImportOptions& options, const ProgressCallback& progress) {
-    reportProgress(progress, {"loading", 0, 0, 0.0, path});
-    Assimp::Importer importer;
-    const aiScene& scene = *readScene(importer, path, progress);
+namespace {
+
+// The animated mesh of a scene Assimp has read (the importer owns it).
+MeshSequence sceneAnimation(const aiScene& scene, const std::string& path, const ImportOptions& options, const ProgressCallback& progress) {
     const Choice choice = choose(scene, options, path);
     SceneAnimation animation(scene, choice.animation);
     double rate = 0;
@@ -435,6 +494,22 @@ MeshSequence loadAssimpAnimation(const std::string& path, const ImportOptions& o
     sequence.framesPerSecond = rate;
     sequence.surface = std::move(surface);
     return sequence;
+}
+
+}  // namespace
+
+MeshSequence loadAssimpAnimation(const std::string& path, const ImportOptions& options, const ProgressCallback& progress) {
+    reportProgress(progress, {"loading", 0, 0, 0.0, path});
+    Assimp::Importer importer;
+    return sceneAnimation(*readScene(importer, path, progress), path, options, progress);
+}
+
+MeshSequence loadAssimpAnimationFromMemory(const void* data, size_t size, const std::string& name, const ImportOptions& options,
+                                           const ProgressCallback& progress) {
+    reportProgress(progress, {"loading", 0, 0, 0.0, name});
+    if (!data || size == 0) throw InputError(name, 0, "empty file");
+    Assimp::Importer importer;
+    return sceneAnimation(*readScene(importer, name, progress, data, size), name, options, progress);
 }
 
 Importer assimpImporter() {

@@ -8,6 +8,7 @@
 // name. The Khronos validator reports no error and no warning on these files.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -69,6 +70,16 @@ TEST_CASE("blender surface: our glTF of Blender's textured tube has the source's
         const Decomposition d = loadDecomposition(result);
         CHECK(d.surface.hasTexcoords());
         CHECK(d.surface.materials == std::vector<std::string>{"Lower", "Upper"});
+        // The file's own vertices (Assimp's split pieces: README "Importing FBX, glTF and
+        // Collada") each map to one of Blender's 194, which all have one.
+        CHECK(d.surface.sourceVertices.size() == (input == std::string("skin.fbx") ? 800u : 606u));
+        std::vector<int> used(194, 0);
+        for (int v : d.surface.sourceVertices) {
+            REQUIRE(v >= 0);
+            REQUIRE(v < 194);
+            used[static_cast<size_t>(v)] = 1;
+        }
+        CHECK(std::count(used.begin(), used.end(), 1) == 194);
         const std::string components = dir.file(input + "-components.glb"), animation = dir.file(input + "-animation.gltf");
         REQUIRE(runCli("export " + shellQuoted(result) + " -o " + shellQuoted(components) + " --components --fps 24", &out) == 0);
         REQUIRE(runCli("export " + shellQuoted(result) + " -o " + shellQuoted(animation) + " --animation --fps 24", &out) == 0);

@@ -14,6 +14,10 @@ option(SPARSEDG_BUILD_STUDIO "Build the Qt6/VTK desktop application" ON)
 option(SPARSEDG_BUILD_TESTS "Build the Catch2 test suite" ON)
 option(SPARSEDG_WERROR "Treat warnings as errors" OFF)
 option(SPARSEDG_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# The libFuzzer targets (tests/fuzz; clang only): the core library with ASan + UBSan and the
+# fuzzer's coverage instrumentation, and the fuzz targets; no applications, tests or glTF writer.
+# tests/fuzz/run_fuzz.sh configures and runs such a build.
+option(SPARSEDG_FUZZ "Build the libFuzzer targets of tests/fuzz (clang) instead of the applications and tests" OFF)
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
@@ -27,16 +31,24 @@ if(SPARSEDG_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
 endif()
+if(SPARSEDG_FUZZ)
+  add_compile_options(-fsanitize=address,undefined,fuzzer-no-link -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 include(GNUInstallDirs)
 enable_testing()
 
 add_subdirectory(lib)
-add_subdirectory(app)
-add_subdirectory(packaging)
-if(SPARSEDG_BUILD_TESTS)
-  add_subdirectory(tests)
+if(SPARSEDG_FUZZ)
+  add_subdirectory(tests/fuzz)
+else()
+  add_subdirectory(app)
+  add_subdirectory(packaging)
+  if(SPARSEDG_BUILD_TESTS)
+    add_subdirectory(tests)
+  endif()
 endif()
 
 message(STATUS "SparseDG ${PROJECT_VERSION}: build type ${CMAKE_BUILD_TYPE}, studio ${SPARSEDG_BUILD_STUDIO}, "
-               "tests ${SPARSEDG_BUILD_TESTS}, sanitizers ${SPARSEDG_SANITIZE}, ccache ${CCACHE_PROGRAM}")
+               "tests ${SPARSEDG_BUILD_TESTS}, sanitizers ${SPARSEDG_SANITIZE}, fuzz targets ${SPARSEDG_FUZZ}, ccache ${CCACHE_PROGRAM}")

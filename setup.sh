@@ -6,8 +6,10 @@
 #                     (without a display: decompose the example with the CLI and print a summary)
 #   ./setup.sh test   build, then run every test (GUI tests under Xvfb); then build the core and
 #                     CLI with AddressSanitizer + UndefinedBehaviorSanitizer (build-sanitize/) and
-#                     run their fast tests (ctest -L fast), and fuzz the frame parser for 60 s
-#                     (what CI runs: .ci/run; README "Continuous integration")
+#                     run their fast tests (ctest -L fast), and run the libFuzzer targets (frame
+#                     parser, scene import, result file, handles file, session file) for 60 s in
+#                     all, then the damaged scenes (what CI runs: .ci/run; README "Continuous
+#                     integration")
 #   ./setup.sh build  build only
 set -euo pipefail
 
@@ -25,7 +27,7 @@ packages=(
   xvfb xauth libgl1-mesa-dri
   desktop-file-utils appstream dpkg-dev file
   libtinygltf-dev blender python3-numpy
-  clang libclang-rt-14-dev
+  clang libclang-rt-14-dev libomp-dev
 )
 # The glTF tests' Khronos validator runs on Node.js (npm ci, tests/gltf/validator): Debian's nodejs
 # and npm unless some Node.js with npm is already installed.
@@ -113,7 +115,7 @@ case "$action" in
     timed_step "tests (ctest -j$jobs)" run_tests || true
     timed_step "build (ASan + UBSan, no studio)" configure_and_build_sanitized || report_steps
     timed_step "sanitized fast tests (ctest -L fast)" run_sanitized_tests || true
-    timed_step "fuzz the frame parser (${fuzz_seconds} s)" run_fuzzer || true
+    timed_step "fuzz the parsers (${fuzz_seconds} s in all) and the damaged scenes" run_fuzzer || true
     report_steps ;;
   run)
     install_missing; configure_and_build

@@ -38,4 +38,6 @@ install(TARGETS sparsedg EXPORT SparseDGTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(DIRECTORY include/sparsedg DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-add_subdirectory(gltf)
+if(NOT SPARSEDG_FUZZ)  # the fuzz build (tests/fuzz) needs only the core
+  add_subdirectory(gltf)
+endif()

@@ -1,6 +1,8 @@
 // libFuzzer target for the strict frame readers: every input must either parse into a mesh that
-// satisfies the reader's contract or throw sdg::Error. Any other exception, a sanitizer report
-// or a broken invariant is a bug. Build and run with tests/fuzz/run_fuzz.sh.
+// satisfies the reader's contract or throw sdg::Error; an OBJ the geometry parser accepts must
+// give a surface (io/obj_surface.h) that fits its triangles, or an InputError. Any other
+// exception, a sanitizer report or a broken invariant is a bug. Build and run with
+// tests/fuzz/run_fuzz.sh.
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
@@ -8,7 +10,9 @@
 #include <string_view>
 
 #include "sparsedg/core/errors.h"
+#include "sparsedg/core/surface.h"
 #include "sparsedg/io/mesh_io.h"
+#include "sparsedg/io/obj_surface.h"
 
 namespace {
 
@@ -40,9 +44,26 @@ void run(Parser parse, std::string_view text, const char* name) {
 
 }  // namespace
 
+// The surface of an OBJ whose geometry parsed: it fits the triangles (the table sizes and
+// ranges surfaceInconsistency checks), or it is an InputError.
+void runObjSurface(std::string_view text) {
+    sdg::PolygonMesh mesh;
+    try {
+        mesh = sdg::parseObj(text, "fuzz.obj");
+    } catch (const sdg::Error&) {
+        return;
+    }
+    try {
+        const sdg::Surface surface = sdg::parseObjSurface(text, "fuzz.obj");
+        if (!sdg::surfaceInconsistency(surface, mesh.vertices.rows(), sdg::triangulate(mesh.polygons)).empty()) std::abort();
+    } catch (const sdg::InputError&) {
+    }
+}
+
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     const std::string_view text(reinterpret_cast<const char*>(data), size);
     run(sdg::parseObj, text, "fuzz.obj");
+    runObjSurface(text);
     run(sdg::parseOff, text, "fuzz.off");
     run(sdg::parsePly, text, "fuzz.ply");
     return 0;

@@ -29,6 +29,7 @@ set(GUI_TESTS
   exportAnimation
   exportAnimationMatchesCli
   exportGltfMatchesCli
+  exportsKeepTheInputSurface
   openReferenceToolAnimation
   openSceneAsksWhichMesh
   timelineClickMovesFrame

@@ -704,6 +704,92 @@ private slots:
         }
     }
 
+    // File > Export Pose as OBJ and Export Animation keep a textured input's surface: the same
+    // lines as `sparsedg reconstruct` and `export --animation` write (vt, v/vt/vn corners, the
+    // input's quads, usemtl, mtllib), the .mtl beside the files (core io/obj_surface.h).
+    void exportsKeepTheInputSurface() {
+        QTemporaryDir dir;
+        const QString frames = dir.filePath(QStringLiteral("frames"));
+        QVERIFY(QDir().mkpath(frames));
+        const auto write = [](const QString& path, const QByteArray& text) {
+            QFile f(path);
+            return f.open(QIODevice::WriteOnly) && f.write(text) == text.size();
+        };
+        const int nx = 5, ny = 4;
+        for (int f = 0; f < 4; ++f) {
+            QByteArray obj = "mtllib grid.mtl\n";
+            for (int j = 0; j < ny; ++j)
+                for (int i = 0; i < nx; ++i)
+                    obj += QByteArray("v ") + QByteArray::number(0.25 * i) + " " + QByteArray::number(0.25 * j) + " " +
+                           QByteArray::number(0.1 * f * std::sin(0.75 * i) * (i > 2 ? 1.0 : 0.2), 'g', 17) + "\n";
+            for (int j = 0; j < ny; ++j)
+                for (int i = 0; i < nx; ++i)
+                    obj += QByteArray("vt ") + QByteArray::number(i / 4.0) + " " + QByteArray::number(j / 3.0, 'g', 17) + "\n";
+            obj += "vn 0 0 1\n";
+            for (int j = 0; j + 1 < ny; ++j) {
+                obj += j == 0 ? "usemtl Low\n" : j == 1 ? "usemtl High\n" : "";
+                for (int i = 0; i + 1 < nx; ++i) {
+                    const int a = j * nx + i + 1;
+                    const QByteArray c[4] = {QByteArray::number(a), QByteArray::number(a + 1), QByteArray::number(a + nx + 1),
+                                             QByteArray::number(a + nx)};
+                    obj += "f " + c[0] + "/" + c[0] + "/1 " + c[1] + "/" + c[1] + "/1 " + c[2] + "/" + c[2] + "/1 " + c[3] + "/" + c[3] + "/1\n";
+                }
+            }
+            QVERIFY(write(frames + QStringLiteral("/frame_%1.obj").arg(f), obj));
+        }
+        const QByteArray mtl = "newmtl Low\nKd 1 0 0\nnewmtl High\nKd 0 0 1\n";
+        QVERIFY(write(frames + QStringLiteral("/grid.mtl"), mtl));
+        const QString result = dir.filePath(QStringLiteral("result.h5"));
+        const auto runCli = [](const QStringList& arguments) {
+            QProcess cli;
+            cli.start(QStringLiteral(SPARSEDG_CLI), arguments);
+            return cli.waitForFinished(kLong) && cli.exitCode() == 0;
+        };
+        QVERIFY(runCli({QStringLiteral("decompose"), frames, QStringLiteral("-o"), result, QStringLiteral("-K"), QStringLiteral("2"),
+                        QStringLiteral("--iterations"), QStringLiteral("5"), QStringLiteral("-q")}));
+        auto window = newWindow();
+        QVERIFY(openResult(*window, result));
+        QVERIFY(window->document()->result()->decomposition->surface.hasTexcoords());
+
+        // The pose the studio shows, and the CLI's reconstruction at the same weights.
+        QVERIFY(QDir().mkpath(dir.filePath(QStringLiteral("studio"))) && QDir().mkpath(dir.filePath(QStringLiteral("cli"))));
+        QVERIFY(window->exportPoseObj(dir.filePath(QStringLiteral("studio/pose.obj"))));
+        QStringList weights;
+        const Eigen::VectorXd& w = window->document()->weights();
+        for (Eigen::Index k = 0; k < w.size(); ++k) weights << QStringLiteral("%1=%2").arg(k).arg(w[k], 0, 'g', 17);
+        QVERIFY(runCli({QStringLiteral("reconstruct"), result, QStringLiteral("-o"), dir.filePath(QStringLiteral("cli/pose.obj")),
+                        QStringLiteral("--weights"), weights.join(QLatin1Char(','))}));
+        // The same lines after each file's own comment.
+        const auto body = [](const QString& path) {
+            QFile f(path);
+            if (!f.open(QIODevice::ReadOnly)) return QByteArrayList();
+            QByteArrayList lines = f.readAll().split('\n');
+            lines.removeIf([](const QByteArray& line) { return line.startsWith('#'); });
+            return lines;
+        };
+        const QByteArrayList studioPose = body(dir.filePath(QStringLiteral("studio/pose.obj")));
+        QCOMPARE(studioPose, body(dir.filePath(QStringLiteral("cli/pose.obj"))));
+        QVERIFY(studioPose.contains("usemtl High"));
+        QVERIFY(studioPose.contains("f 6/6/1 7/7/1 12/12/1 11/11/1"));
+        QVERIFY(studioPose.contains("vt 0.25 0"));
+        QFile copied(dir.filePath(QStringLiteral("studio/grid.mtl")));
+        QVERIFY(copied.open(QIODevice::ReadOnly));
+        QCOMPARE(copied.readAll(), mtl);
+
+        // Export Animation: the same files as the CLI's (textured, with the .mtl).
+        QSignalSpy exported(window.get(), &MainWindow::animationExported);
+        window->exportAnimationObj(dir.filePath(QStringLiteral("studio-animation")));
+        QVERIFY(exported.wait(kLong));
+        QVERIFY(runCli({QStringLiteral("export"), result, QStringLiteral("-o"), dir.filePath(QStringLiteral("cli-animation")),
+                        QStringLiteral("--animation")}));
+        const QStringList names = QDir(dir.filePath(QStringLiteral("studio-animation"))).entryList(QDir::Files, QDir::Name);
+        QCOMPARE(names, QDir(dir.filePath(QStringLiteral("cli-animation"))).entryList(QDir::Files, QDir::Name));
+        QVERIFY(names.contains(QStringLiteral("grid.mtl")));
+        QCOMPARE(names.size(), 5);
+        for (const QString& name : names)
+            QCOMPARE(body(dir.filePath(QStringLiteral("studio-animation/") + name)), body(dir.filePath(QStringLiteral("cli-animation/") + name)));
+    }
+
     // File > Export as glTF writes what `sparsedg export -o OUT.glb --components / --animation`
     // writes from the saved result, byte for byte, in the background; the menu has its entries.
     void exportGltfMatchesCli() {

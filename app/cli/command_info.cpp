@@ -14,6 +14,24 @@ namespace sdg::cli {
 
 namespace {
 
+// "surface       130 texture coordinates, 180 normal slots, materials "Lower part", "Upper",
+// 108 polygons, mtllib tube.mtl (kept)": what the exports write back (core/surface.h); nothing
+// printed for an input without any.
+void printSurface(const Surface& s, const char* where) {
+    std::string parts;
+    const auto add = [&](const std::string& part) { parts += (parts.empty() ? "" : ", ") + part; };
+    if (s.hasTexcoords()) add(std::to_string(s.texcoords.rows()) + " texture coordinates");
+    if (s.hasNormals()) add(std::to_string(s.normalCount) + " normal slots");
+    if (s.hasMaterials()) {
+        std::string names;
+        for (const std::string& m : s.materials) names += (names.empty() ? "\"" : ", \"") + m + "\"";
+        add(std::string(s.materials.size() == 1 ? "material " : "materials ") + names);
+    }
+    if (s.hasPolygons()) add(std::to_string(s.polygonSizes.size()) + " polygons");
+    for (const MaterialLibrary& l : s.materialLibraries) add("mtllib " + l.name + (l.text.empty() ? " (not beside the input)" : " (kept)"));
+    if (!parts.empty()) std::printf("  surface       %s%s\n", parts.c_str(), where);
+}
+
 // The locality measures of sparsedg/evaluation/locality.h, per component and as means.
 void printLocality(const Decomposition& d) {
     const LocalityMeasures m = measureLocality(PoseModel(d));
@@ -62,6 +80,7 @@ int printInput(const std::string& path, const ImportOptions& options) {
     std::printf("  extent        frame 0 from (%g, %g, %g) to (%g, %g, %g), diagonal %g (input units)\n", low(0), low(1), low(2),
                 high(0), high(1), high(2), (high - low).norm());
     std::printf("  first frame   %s\n", s.frameNames.front().c_str());
+    printSurface(s.surface, "");
     return 0;
 }
 
@@ -97,6 +116,7 @@ int runInfo(int argc, char** argv) {
                 d.normalization.offset(1), d.normalization.offset(2));
     if (!d.solution.objective.empty())
         std::printf("  objective     %.6f (first iteration %.6f)\n", d.solution.objective.back(), d.solution.objective.front());
+    printSurface(d.surface, " (/surface)");
     if (!d.poses.empty()) {
         std::string names;
         for (const NamedPose& pose : d.poses.poses()) names += (names.empty() ? "\"" : ", \"") + pose.name + "\"";

@@ -145,6 +145,13 @@ TEST_CASE("cli surface: an OBJ sequence's vt, corners, materials and .mtl surviv
     REQUIRE(d.surface.materialLibraries.size() == 1);
     CHECK(d.surface.materialLibraries[0].text == kMtl);
 
+    // info says what is kept, for the input and the result.
+    REQUIRE(test::runCli("info " + quoted(result), &out) == 0);
+    CHECK_THAT(out, Catch::Contains("surface       130 texture coordinates, 180 normal slots, materials \"Lower part\", \"Upper\", "
+                                    "108 polygons, mtllib tube.mtl (kept) (/surface)"));
+    REQUIRE(test::runCli("info " + quoted(frames), &out) == 0);
+    CHECK_THAT(out, Catch::Contains("surface       130 texture coordinates"));
+
     const auto checkFile = [&](const std::string& path, const std::string& label) {
         INFO(label << ": " << path);
         REQUIRE(fs::exists(path));
@@ -206,6 +213,8 @@ TEST_CASE("cli surface: without vt, vn or materials the exports and the result f
     REQUIRE(test::runCli("decompose " + quoted(frames) + " -o " + quoted(result) + " -K 3 --iterations 5 -q", &out) == 0);
     const Decomposition d = loadDecomposition(result);
     CHECK(d.surface.empty());
+    REQUIRE(test::runCli("info " + quoted(result), &out) == 0);
+    CHECK(out.find("surface ") == std::string::npos);
     const PoseModel model(d);
     REQUIRE(test::runCli("reconstruct " + quoted(result) + " -o " + quoted(dir.file("pose.obj")) + " --frame 2", &out) == 0);
     // The plain writer's bytes (io/mesh_io.h), as before surfaces existed.

@@ -11,7 +11,9 @@
 #include "sparsedg/core/errors.h"
 #include "sparsedg/io/atomic_file.h"
 #include "sparsedg/io/frame_folder_importer.h"
+#include "sparsedg/io/handles_file.h"
 #include "sparsedg/io/mesh_io.h"
+#include "sparsedg/io/obj_surface.h"
 #include "sparsedg/io/result_file.h"
 #include "sparsedg/model/frame_fit.h"
 #include "sparsedg/model/pose_model.h"
@@ -47,49 +49,6 @@ const char* kHelp =
     "                       by quarters until the handles are within 0.1% of the longest side; 0: only\n"
     "                       the handles count, the smallest change of weights)\n"
     "  --weights-out FILE   also write the weights as CSV (component,weight; K rows)\n";
-
-double parseField(const std::string& file, long line, const std::string& text, const char* what) {
-    char* end = nullptr;
-    const double v = std::strtod(text.c_str(), &end);
-    if (text.empty() || *end != '\0' || !std::isfinite(v))
-        throw InputError(file, line, std::string("expected ") + what + ", got '" + text + "'");
-    return v;
-}
-
-VertexTargets readHandles(const std::string& path, int vertexCount) {
-    std::ifstream in(path);
-    if (!in) throw InputError(path, 0, "cannot open the handles file");
-    VertexTargets t;
-    std::vector<int> vertices;
-    std::vector<Eigen::RowVector3d> positions;
-    std::vector<long> lineOf(static_cast<size_t>(vertexCount), 0);
-    std::string text;
-    long line = 0;
-    while (std::getline(in, text)) {
-        ++line;
-        const auto hash = text.find('#');
-        if (hash != std::string::npos) text.resize(hash);
-        std::istringstream fields(text);
-        std::vector<std::string> f;
-        for (std::string s; fields >> s;) f.push_back(s);
-        if (f.empty()) continue;
-        if (f.size() != 4) throw InputError(path, line, "expected 'vertex x y z', got " + std::to_string(f.size()) + " fields");
-        const double index = parseField(path, line, f[0], "a vertex index");
-        if (index != std::floor(index) || index < 0 || index >= vertexCount)
-            throw InputError(path, line, "vertex " + f[0] + " does not exist (0.." + std::to_string(vertexCount - 1) + ")");
-        const int v = static_cast<int>(index);
-        if (lineOf[v]) throw InputError(path, line, "vertex " + f[0] + " already has a handle (line " + std::to_string(lineOf[v]) + ")");
-        lineOf[v] = line;
-        vertices.push_back(v);
-        positions.emplace_back(parseField(path, line, f[1], "a number (x)"), parseField(path, line, f[2], "a number (y)"),
-                               parseField(path, line, f[3], "a number (z)"));
-    }
-    if (vertices.empty()) throw InputError(path, 0, "no handles (the file is empty)");
-    t.vertices = vertices;
-    t.positions.resize(static_cast<int>(vertices.size()), 3);
-    for (size_t i = 0; i < vertices.size(); ++i) t.positions.row(static_cast<int>(i)) = positions[i];
-    return t;
-}
 
 std::string weightsCsv(const Eigen::VectorXd& w) {
     std::ostringstream out;
@@ -151,7 +110,7 @@ int runFit(int argc, char** argv) {
         output = frameFit.pose;
     } else {
         const std::string path = args.text("--handles");
-        const VertexTargets handles = readHandles(path, V);
+        const VertexTargets handles = readHandlesFile(path, V);
         WeightFit fit(model);
         if (args.has("--rigid")) {
             const RigidHandleFit rigid = fitHandlesRigidly(model, fit, handles, w, options);
@@ -178,7 +137,7 @@ int runFit(int argc, char** argv) {
                       worst, worstVertex, 100 * worst / diagonal, handles.vertices.size(), result.iterations);
         report = rigidReport + buf;
     }
-    writeObj(args.text("--output"), output, d.faces, "pose fitted by sparsedg");
+    writeObj(args.text("--output"), output, d.faces, d.surface, "pose fitted by sparsedg");
     if (args.has("--weights-out")) writeFileAtomically(args.text("--weights-out"), weightsCsv(result.weights));
     std::fputs(report.c_str(), stdout);
     std::printf("wrote %s%s%s\n", args.text("--output").c_str(), args.has("--weights-out") ? " and " : "",

@@ -32,6 +32,7 @@ set(GUI_TESTS
   exportAnimation
   exportAnimationMatchesCli
   exportGltfMatchesCli
+  exportsKeepTheInputSurface
   openReferenceToolAnimation
   openSceneAsksWhichMesh
   timelineClickMovesFrame

@@ -3,11 +3,18 @@
 #include <assimp/Importer.hpp>
 #include <assimp/ProgressHandler.hpp>
 #include <assimp/postprocess.h>
+#include <assimp/material.h>
 #include <assimp/scene.h>
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <functional>
+#include <iterator>
+#include <limits>
+#include <map>
+#include <string_view>
+#include <tuple>
 
 #include "scene_animation.h"
 #include "sparsedg/core/errors.h"
@@ -156,6 +163,8 @@ std::vector<double> frameTimes(const SceneAnimation& animation, const aiAnimatio
                                const std::string& path, double* rate) {
     const std::vector<double>& keys = animation.keyTimes();
     if (keys.empty()) throw InputError(path, 0, "animation " + quoted(nameOf(&source)) + " has no keys");
+    if (animation.hasNonFiniteKeys() || !std::all_of(keys.begin(), keys.end(), [](double t) { return std::isfinite(t); }))
+        throw InputError(path, 0, "animation " + quoted(nameOf(&source)) + " has a key time that is not a finite number");
     const double start = keys.front(), span = keys.back() - keys.front();
     if (options.framesPerSecond > 0) {
         *rate = options.framesPerSecond;
@@ -176,8 +185,14 @@ std::vector<double> frameTimes(const SceneAnimation& animation, const aiAnimatio
                                               " s at " + std::to_string(*rate) + " fps): give the frame rate to sample at (--fps N)");
         }
     }
-    const long count = *rate > 0 ? static_cast<long>(std::floor(span * *rate + 1e-6)) + 1 : 1;
-    if (count > 1000000) throw InputError(path, 0, "animation " + quoted(nameOf(&source)) + " would be " + std::to_string(count) + " frames");
+    // The count is checked as a double before it becomes an integer: a damaged file's key times
+    // or rate can make it huge or NaN, and that cast would be undefined.
+    constexpr double kMaxFrames = 1000000;
+    const double steps = *rate > 0 ? std::floor(span * *rate + 1e-6) : 0.0;
+    if (!(steps < kMaxFrames))
+        throw InputError(path, 0, "animation " + quoted(nameOf(&source)) + " would be more than " + std::to_string(static_cast<long>(kMaxFrames)) +
+                                      " frames (" + std::to_string(span) + " s at " + std::to_string(*rate) + " fps)");
+    const long count = static_cast<long>(steps) + 1;
     std::vector<double> times;
     for (long f = 0; f < count; ++f) times.push_back(start + static_cast<double>(f) / (*rate > 0 ? *rate : 1.0));
     return times;
@@ -189,6 +204,7 @@ struct Piece {
     unsigned index;  // within the node
     Eigen::Index firstVertex;
     std::vector<const aiNode*> bones;
+    Eigen::Index firstTriangle = 0, triangleCount = 0;  // its triangles in the merged list
 };
 
 std::vector<Piece> piecesOf(const aiScene& scene, const aiNode* node, const std::string& path, Triangles* faces) {
@@ -200,7 +216,7 @@ std::vector<Piece> piecesOf(const aiScene& scene, const aiNode* node, const std:
         if (!(mesh->mPrimitiveTypes & aiPrimitiveType_TRIANGLE)) continue;  // points and lines
         const std::string what = "mesh " + quoted(mesh->mName.C_Str()) + " of node " + quoted(nameOf(node));
         if (!mesh->HasPositions() || mesh->mNumVertices == 0) throw InputError(path, 0, what + " has no vertex positions");
-        Piece piece{mesh, p, vertices, {}};
+        Piece piece{mesh, p, vertices, {}, static_cast<Eigen::Index>(triangles.size()), 0};
         for (unsigned b = 0; b < mesh->mNumBones; ++b) piece.bones.push_back(boneNode(scene, *mesh->mBones[b], *mesh, path));
         for (unsigned a = 0; a < mesh->mNumAnimMeshes; ++a) {
             const aiAnimMesh* target = mesh->mAnimMeshes[a];
@@ -209,13 +225,20 @@ std::vector<Piece> piecesOf(const aiScene& scene, const aiNode* node, const std:
                                               std::to_string(target->HasPositions() ? target->mNumVertices : 0) + " vertex positions, the mesh " +
                                               std::to_string(mesh->mNumVertices));
         }
+        if (vertices + mesh->mNumVertices > std::numeric_limits<int>::max())
+            throw InputError(path, 0, "node " + quoted(nameOf(node)) + " has more than " + std::to_string(std::numeric_limits<int>::max()) + " vertices");
         for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
             const aiFace& face = mesh->mFaces[f];
             if (face.mNumIndices != 3) continue;
+            for (unsigned c = 0; c < 3; ++c)
+                if (face.mIndices[c] >= mesh->mNumVertices)
+                    throw InputError(path, 0, what + ": face " + std::to_string(f) + " uses vertex " + std::to_string(face.mIndices[c]) +
+                                                  " of " + std::to_string(mesh->mNumVertices));
             triangles.emplace_back(static_cast<int>(vertices + face.mIndices[0]), static_cast<int>(vertices + face.mIndices[1]),
                                    static_cast<int>(vertices + face.mIndices[2]));
         }
         vertices += mesh->mNumVertices;
+        piece.triangleCount = static_cast<Eigen::Index>(triangles.size()) - piece.firstTriangle;
         pieces.push_back(std::move(piece));
     }
     faces->resize(static_cast<Eigen::Index>(triangles.size()), 3);
@@ -265,13 +288,162 @@ void deform(const Piece& piece, const aiNode* node, const SceneAnimation& animat
     }
 }
 
-const aiScene* readScene(Assimp::Importer& importer, const std::string& path, const ProgressCallback& progress) {
+// What the pieces say about the welded mesh's surface (core/surface.h): texture coordinates of
+// the first UV channel, one row per distinct (welded vertex, uv); normal slots, a welded
+// vertex's copies whose normals agree (to 0.8 degrees) sharing one; each triangle's material by
+// name (Assimp's own default material is none); the split vertices' welded vertex.
+Surface sceneSurface(const aiScene& scene, const std::vector<Piece>& pieces, const Triangles& splitFaces, const WeldedFrames& welded,
+                     const std::string& path) {
+    Surface surface;
+    const Eigen::Index M = welded.faces.rows();
+    std::vector<const Piece*> pieceOfVertex, pieceOfTriangle;
+    for (const Piece& piece : pieces) {
+        pieceOfVertex.insert(pieceOfVertex.end(), piece.mesh->mNumVertices, &piece);
+        pieceOfTriangle.insert(pieceOfTriangle.end(), static_cast<size_t>(piece.triangleCount), &piece);
+    }
+    const auto splitVertex = [&](Eigen::Index t, int c) { return splitFaces(welded.keptFaces[static_cast<size_t>(t)], c); };
+
+    const bool anyUv = std::any_of(pieces.begin(), pieces.end(), [](const Piece& p) { return p.mesh->HasTextureCoords(0); });
+    if (anyUv) {
+        std::map<std::tuple<int, double, double>, int> rowOf;
+        std::vector<double> uv;
+        surface.cornerTexcoords.resize(M, 3);
+        for (Eigen::Index t = 0; t < M; ++t)
+            for (int c = 0; c < 3; ++c) {
+                const int s = splitVertex(t, c);
+                const Piece& piece = *pieceOfVertex[static_cast<size_t>(s)];
+                if (!piece.mesh->HasTextureCoords(0)) {
+                    surface.cornerTexcoords(t, c) = -1;
+                    continue;
+                }
+                const aiVector3D& x = piece.mesh->mTextureCoords[0][s - piece.firstVertex];
+                const double u = x.x, v = piece.mesh->mNumUVComponents[0] >= 2 ? x.y : 0.0;
+                if (!std::isfinite(u) || !std::isfinite(v))
+                    throw InputError(path, 0, "mesh " + quoted(piece.mesh->mName.C_Str()) + ": the texture coordinate of vertex " +
+                                                  std::to_string(s - piece.firstVertex) + " is not a finite number");
+                const auto key = std::make_tuple(welded.newIndexOf[static_cast<size_t>(s)], u, v);
+                auto it = rowOf.find(key);
+                if (it == rowOf.end()) {
+                    it = rowOf.emplace(key, static_cast<int>(uv.size() / 2)).first;
+                    uv.push_back(u);
+                    uv.push_back(v);
+                }
+                surface.cornerTexcoords(t, c) = it->second;
+            }
+        surface.texcoords.resize(static_cast<Eigen::Index>(uv.size() / 2), 2);
+        std::copy(uv.begin(), uv.end(), surface.texcoords.data());
+    }
+
+    const bool anyNormal = std::any_of(pieces.begin(), pieces.end(), [](const Piece& p) { return p.mesh->HasNormals(); });
+    if (anyNormal) {
+        // Per welded vertex: its slots so far and their normals (zero: a piece without normals).
+        std::vector<std::vector<std::pair<Eigen::Vector3d, int>>> slots(welded.frames[0].rows());
+        surface.cornerNormals.resize(M, 3);
+        for (Eigen::Index t = 0; t < M; ++t)
+            for (int c = 0; c < 3; ++c) {
+                const int s = splitVertex(t, c);
+                const Piece& piece = *pieceOfVertex[static_cast<size_t>(s)];
+                Eigen::Vector3d n = Eigen::Vector3d::Zero();
+                if (piece.mesh->HasNormals()) {
+                    const aiVector3D& x = piece.mesh->mNormals[s - piece.firstVertex];
+                    n = Eigen::Vector3d(x.x, x.y, x.z);
+                    const double length = n.norm();
+                    n = length > 0 && std::isfinite(length) ? Eigen::Vector3d(n / length) : Eigen::Vector3d::Zero();
+                }
+                auto& candidates = slots[static_cast<size_t>(welded.newIndexOf[static_cast<size_t>(s)])];
+                int slot = -1;
+                for (const auto& [normal, index] : candidates)
+                    if ((normal.isZero() && n.isZero()) || normal.dot(n) >= 0.9999) slot = index;
+                if (slot < 0) {
+                    slot = surface.normalCount++;
+                    candidates.emplace_back(n, slot);
+                }
+                surface.cornerNormals(t, c) = slot;
+            }
+    }
+
+    std::vector<std::string> names;
+    std::vector<int> materials(static_cast<size_t>(M), -1);
+    for (Eigen::Index t = 0; t < M; ++t) {
+        const aiMesh& mesh = *pieceOfTriangle[static_cast<size_t>(welded.keptFaces[static_cast<size_t>(t)])]->mesh;
+        if (mesh.mMaterialIndex >= scene.mNumMaterials) continue;
+        const std::string name = scene.mMaterials[mesh.mMaterialIndex]->GetName().C_Str();
+        if (name.empty() || name == AI_DEFAULT_MATERIAL_NAME) continue;
+        auto it = std::find(names.begin(), names.end(), name);
+        if (it == names.end()) it = names.insert(names.end(), name);
+        materials[static_cast<size_t>(t)] = static_cast<int>(it - names.begin());
+    }
+    if (!names.empty()) {
+        surface.materials = std::move(names);
+        surface.triangleMaterials = std::move(materials);
+    }
+    surface.sourceVertices = welded.newIndexOf;
+    return surface;
+}
+
+// Assimp 5.2's Collada parser allocates what an array's or a primitive's count="N" (and an
+// accessor's stride) says before it reads the items: a damaged count made it take 1.6 GB and
+// minutes (fuzzing, issue 23). In a valid file every count and stride is at most the file's size
+// in bytes (each item takes at least one), so a larger one is refused before Assimp sees it.
+void checkColladaCounts(std::string_view text, const std::string& path) {
+    // And it is XML: UTF-8 text without control characters but tab, line feed and carriage
+    // return (XML 1.0's characters). Damaged bytes inside a number list (0xff in a <p>) made the
+    // same parser allocate 3.3 GB.
+    for (size_t i = 0; i < text.size();) {
+        const unsigned char c = static_cast<unsigned char>(text[i]);
+        size_t length = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xe ? 3 : (c >> 3) == 0x1e ? 4 : 0;
+        bool valid = length > 0 && i + length <= text.size() && (c >= 0x20 || c == '\t' || c == '\n' || c == '\r');
+        for (size_t k = 1; valid && k < length; ++k) valid = (static_cast<unsigned char>(text[i + k]) >> 6) == 0x2;
+        if (!valid) {
+            const long line = 1 + static_cast<long>(std::count(text.begin(), text.begin() + static_cast<long>(i), '\n'));
+            throw InputError(path, line, "not XML text: byte " + std::to_string(i) + " is not a character of a Collada file (a damaged file)");
+        }
+        i += length;
+    }
+    for (const std::string_view key : {std::string_view("count="), std::string_view("stride=")}) {
+        for (size_t at = text.find(key); at != std::string_view::npos; at = text.find(key, at + 1)) {
+            size_t p = at + key.size();
+            if (p >= text.size() || (text[p] != '"' && text[p] != '\'')) continue;
+            ++p;
+            while (p < text.size() && (text[p] == ' ' || text[p] == '\t')) ++p;
+            // Digits only, compared before anything is converted: no overflow, no cast.
+            size_t end = p;
+            while (end < text.size() && text[end] >= '0' && text[end] <= '9') ++end;
+            const std::string_view digits = text.substr(p, end - p);
+            const std::string limit = std::to_string(text.size());
+            const size_t significant = std::min(digits.find_first_not_of('0'), digits.size());
+            const std::string_view value = digits.substr(significant);
+            if (value.size() > limit.size() || (value.size() == limit.size() && value > limit)) {
+                const long line = 1 + static_cast<long>(std::count(text.begin(), text.begin() + static_cast<long>(at), '\n'));
+                throw InputError(path, line, "a Collada " + std::string(key.substr(0, key.size() - 1)) + " of " +
+                                                 std::string(value.substr(0, 20)) + (value.size() > 20 ? "..." : "") +
+                                                 " is more than the file's " + limit + " bytes can hold (a damaged file)");
+            }
+        }
+    }
+}
+
+// The bytes of the file at `path` (for checks before Assimp reads it).
+std::string fileBytes(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw InputError(path, 0, "cannot open the file");
+    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+// The file at `path`, or with `data` the `size` bytes there (Assimp's memory import; the format
+// is the extension of `path`, which then only names them).
+const aiScene* readScene(Assimp::Importer& importer, const std::string& path, const ProgressCallback& progress,
+                         const void* data = nullptr, size_t size = 0) {
+    if (lowerCaseExtension(path) == ".dae")
+        checkColladaCounts(data ? std::string_view(static_cast<const char*>(data), size) : std::string_view(fileBytes(path)), path);
     ProgressBridge bridge(progress, path);
     importer.SetProgressHandler(&bridge);
     // Points and lines are dropped; polygons become triangles; FBX's unit scale is applied.
     importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
-    const aiScene* scene = importer.ReadFile(path, aiProcess_Triangulate | aiProcess_SortByPType | aiProcess_GlobalScale |
-                                                       aiProcess_ValidateDataStructure);
+    const unsigned flags = aiProcess_Triangulate | aiProcess_SortByPType | aiProcess_GlobalScale | aiProcess_ValidateDataStructure;
+    std::string hint = lowerCaseExtension(path);
+    if (!hint.empty()) hint.erase(0, 1);  // "glb": Assimp's hint has no dot
+    const aiScene* scene = data ? importer.ReadFileFromMemory(data, size, flags, hint.c_str()) : importer.ReadFile(path, flags);
     importer.SetProgressHandler(nullptr);  // the bridge is ours: Assimp must not delete it
     if (bridge.cancelled()) throw Cancelled();
     if (!scene) throw InputError(path, 0, std::string("not a readable scene: ") + importer.GetErrorString());
@@ -285,10 +457,10 @@ const aiScene* readScene(Assimp::Importer& importer, const std::string& path, co
 
 }  // namespace
 
-MeshSequence loadAssimpAnimation(const std::string& path, const ImportOptions& options, const ProgressCallback& progress) {
-    reportProgress(progress, {"loading", 0, 0, 0.0, path});
-    Assimp::Importer importer;
-    const aiScene& scene = *readScene(importer, path, progress);
+namespace {
+
+// The animated mesh of a scene Assimp has read (the importer owns it).
+MeshSequence sceneAnimation(const aiScene& scene, const std::string& path, const ImportOptions& options, const ProgressCallback& progress) {
     const Choice choice = choose(scene, options, path);
     SceneAnimation animation(scene, choice.animation);
     double rate = 0;
@@ -305,14 +477,39 @@ MeshSequence loadAssimpAnimation(const std::string& path, const ImportOptions& o
         for (const Piece& piece : pieces) deform(piece, choice.node, animation, &frame);
         frames.push_back(std::move(frame));
     }
+    // Finite positions before anything measures or welds them (a damaged file's vertices, bone
+    // matrices or morph targets can be NaN or infinite; they would reach the weld grid's indices).
+    for (size_t f = 0; f < frames.size(); ++f)
+        for (Eigen::Index v = 0; v < frames[f].rows(); ++v)
+            if (!frames[f].row(v).allFinite())
+                throw InputError(path, 0, "frame " + std::to_string(f) + ": vertex " + std::to_string(v) +
+                                              " of mesh " + quoted(nameOf(choice.node)) + " has a NaN or infinite coordinate");
     const double diagonal = (frames[0].colwise().maxCoeff() - frames[0].colwise().minCoeff()).norm();
     WeldedFrames welded = weldCoincidentVertices(faces, frames, std::max(kWeldTolerance * diagonal, 1e-300));
     std::vector<std::string> names;
     const std::string element = path + " (mesh " + quoted(nameOf(choice.node)) + ", animation " + quoted(nameOf(choice.animation)) + ")";
     for (size_t f = 0; f < times.size(); ++f) names.push_back(element + " frame " + std::to_string(f));
+    Surface surface = sceneSurface(scene, pieces, faces, welded, path);
     MeshSequence sequence = makeSequence(std::move(welded.faces), std::move(welded.frames), std::move(names));
     sequence.framesPerSecond = rate;
+    sequence.surface = std::move(surface);
     return sequence;
+}
+
+}  // namespace
+
+MeshSequence loadAssimpAnimation(const std::string& path, const ImportOptions& options, const ProgressCallback& progress) {
+    reportProgress(progress, {"loading", 0, 0, 0.0, path});
+    Assimp::Importer importer;
+    return sceneAnimation(*readScene(importer, path, progress), path, options, progress);
+}
+
+MeshSequence loadAssimpAnimationFromMemory(const void* data, size_t size, const std::string& name, const ImportOptions& options,
+                                           const ProgressCallback& progress) {
+    reportProgress(progress, {"loading", 0, 0, 0.0, name});
+    if (!data || size == 0) throw InputError(name, 0, "empty file");
+    Assimp::Importer importer;
+    return sceneAnimation(*readScene(importer, name, progress, data, size), name, options, progress);
 }
 
 Importer assimpImporter() {

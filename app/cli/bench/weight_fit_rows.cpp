@@ -86,6 +86,7 @@ void benchWeightFit(const RowInfo& info, const Decomposition& d, const MeshSeque
         options.maxIterations = 1;
         options.rankOneUpdates = true;
         options.anchor = w0;
+        options.reachStages = 1;
         WeightFitResult result;
         result.weights = w0;
         result.stillness = options.stillness;

@@ -33,6 +33,8 @@ sdg::WeightFitOptions solveOptions(int components, bool final, bool prepare) {
     options.lower = Eigen::VectorXd::Constant(components, ComponentModel::kMinWeight);
     options.upper = Eigen::VectorXd::Constant(components, ComponentModel::kMaxWeight);
     options.maxIterations = prepare ? 0 : final ? 12 : 1;
+    // An update relaxes the stillness once at most; the gesture carries it on to the next.
+    if (!final) options.reachStages = 1;
     options.tolerance = 1e-9;
     options.rankOneUpdates = true;
     return options;

@@ -647,16 +647,19 @@ struct WeightFit::Impl {
         if (o.anchor.size() && o.anchor.size() != K)
             throw ParameterError("the anchor needs " + std::to_string(K) + " weights, got " + std::to_string(o.anchor.size()));
         const Eigen::VectorXd& start = o.anchor.size() ? o.anchor : initial;
-        WeightFitResult result = solveFrom(start, initial, o);
+        WeightFitOptions first = o;
+        if (!(o.stillness > 0) || o.maxIterations == 0) first.reach = 0;  // nothing to relax
+        WeightFitResult result = solveFrom(start, initial, first);
         result.stillness = o.stillness;
-        if (!(o.reach > 0) || !(o.stillness > 0) || o.maxIterations == 0) return result;
+        if (!(first.reach > 0)) return result;
         WeightFitOptions relaxed = o;
         const double startObjective = result.startObjective;
-        for (int stage = 0; stage < 12 && worstTargetDistance(result.weights) > o.reach; ++stage) {
+        for (int stage = 0; stage < o.reachStages && result.worstTargetDistance > o.reach; ++stage) {
             relaxed.stillness *= 0.25;
             const WeightFitResult next = solveFrom(start, result.weights, relaxed);
             result.weights = next.weights;
             result.objective = next.objective;
+            result.worstTargetDistance = next.worstTargetDistance;
             result.iterations += next.iterations;
             result.rejectedSteps += next.rejectedSteps;
             result.stillness = relaxed.stillness;
@@ -795,6 +798,11 @@ struct WeightFit::Impl {
         }
         result.weights = w;
         result.objective = e;
+        // x holds the positions at w (the last evaluation was of w), as placed for Reference.
+        if (o.reach > 0)
+            result.worstTargetDistance = targetCount() && x.rows() == targetCount() && placement == FitPlacement::Reference
+                                             ? (x - targets).rowwise().norm().maxCoeff()
+                                             : worstTargetDistance(w);
         if (reconstructor && !gradients.empty()) {
             std::lock_guard<std::mutex> lock(cacheMutex);
             cachedWeights = w;

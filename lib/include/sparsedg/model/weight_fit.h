@@ -59,6 +59,7 @@ struct WeightFitOptions {
     // fit goes on with a quarter of the stillness from where it ended, until every target is
     // within it (the stillest pose that reaches them). 0: one pass at `stillness`.
     double reach = 0;
+    int reachStages = 12;  // relaxations at most (a drag update: 1, carrying the stillness on)
     // The weights w0 the penalties measure the change from; empty: the start. (A drag's updates
     // start from the last update's weights and measure from the weights before the gesture.)
     Eigen::VectorXd anchor;
@@ -85,6 +86,7 @@ struct WeightFitResult {
     int iterations = 0;         // exact Jacobian evaluations
     int rejectedSteps = 0;      // trial steps that did not lower the objective
     double stillness = 0;       // the stillness the fit ended with (below the options' after relaxing)
+    double worstTargetDistance = 0;  // the largest target distance at `weights` (normalised units, as placed)
 };
 
 class WeightFit {

@@ -47,6 +47,7 @@ set(GUI_TESTS
   pinnedHandleHoldsWhileAnotherIsDragged
   shiftClickPinHoldsWhileAnotherIsDragged
   showWhatMovedColoursTheEditedPose
+  materialGroupsColourTheView
   sliderDragIsOneUndoStep
   poseLibrarySavedWithResult
   sessionRestoredAfterKill

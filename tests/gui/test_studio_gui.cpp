@@ -21,6 +21,7 @@
 #include <QMimeData>
 #include <QProcess>
 #include <QPushButton>
+#include <QRegularExpression>
 #include <QSettings>
 #include <QSignalSpy>
 #include <QSlider>
@@ -1517,6 +1518,44 @@ private slots:
         window->componentDock()->showMotionBox()->setChecked(false);
         QVERIFY(!window->view()->hasScalars());
         QVERIFY(differingPixels(moved, viewImage(*window)) > 100);
+    }
+
+    // View > Colour by Material colours the mesh by the input's usemtl groups, in the original
+    // and the edited pose, and says which group is which; an input without materials disables it.
+    void materialGroupsColourTheView() {
+        QTemporaryDir dir;
+        const QString frames = dir.filePath(QStringLiteral("dressed"));
+        QVERIFY(QDir().mkpath(frames));
+        for (int f = 0; f < 4; ++f) {
+            const QString name = QStringLiteral("frame_%1.obj").arg(f * 10, 3, 10, QLatin1Char('0'));
+            QFile in(QDir(kExample).filePath(name));
+            QVERIFY(in.open(QIODevice::ReadOnly));
+            QStringList lines = QString::fromUtf8(in.readAll()).split(QLatin1Char('\n'));
+            // The first half of the faces "skin", the rest "cloth".
+            const int first = static_cast<int>(lines.indexOf(QRegularExpression(QStringLiteral("f .*"))));
+            const int faces = static_cast<int>(lines.filter(QRegularExpression(QStringLiteral("^f "))).size());
+            QVERIFY(first >= 0);
+            lines.insert(first + faces / 2, QStringLiteral("usemtl cloth"));
+            lines.insert(first, QStringLiteral("usemtl skin"));
+            QFile out(QDir(frames).filePath(name));
+            QVERIFY(out.open(QIODevice::WriteOnly));
+            out.write(lines.join(QLatin1Char('\n')).toUtf8());
+        }
+        auto window = newWindow();
+        QVERIFY(openFolder(*window, kExample));
+        QVERIFY(!window->materialsAction()->isEnabled());  // the example has no materials
+        QVERIFY(openFolder(*window, frames));
+        QVERIFY(window->materialsAction()->isEnabled());
+        const QImage plain = viewImage(*window);
+        window->materialsAction()->trigger();
+        QVERIFY(window->scene()->showMaterials());
+        QVERIFY(window->view()->hasScalars());
+        QVERIFY(differingPixels(plain, viewImage(*window)) > 100);
+        QVERIFY(decompose(*window, 2, 1));
+        window->setViewMode(ViewMode::EditedPose);
+        QVERIFY(window->view()->hasScalars());
+        window->materialsAction()->trigger();
+        QVERIFY(!window->view()->hasScalars());
     }
 
     // A whole slider drag is one undo step, and so are a typed value, Reset weights and Weights

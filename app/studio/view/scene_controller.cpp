@@ -1,5 +1,7 @@
 #include "view/scene_controller.h"
 
+#include <QStringList>
+
 #include <QElapsedTimer>
 #include <algorithm>
 
@@ -132,6 +134,32 @@ void SceneController::setShowMotion(bool on) {
     refresh(false);
 }
 
+void SceneController::setShowMaterials(bool on) {
+    if (on == showMaterials_) return;
+    showMaterials_ = on;
+    refresh(false);
+}
+
+const sdg::Surface* SceneController::surface() const {
+    if (result_) return &result_->decomposition->surface;
+    return sequence_ ? &sequence_->surface : nullptr;
+}
+
+bool SceneController::hasMaterials() const {
+    const sdg::Surface* s = surface();
+    return s && s->hasMaterials();
+}
+
+void SceneController::showMaterialColours() {
+    const sdg::Surface& s = *surface();
+    Eigen::VectorXd group(static_cast<Eigen::Index>(s.triangleMaterials.size()));
+    for (size_t i = 0; i < s.triangleMaterials.size(); ++i) group(static_cast<Eigen::Index>(i)) = std::max(0, s.triangleMaterials[i]);
+    const int groups = static_cast<int>(s.materials.size());
+    view_->setScalars(group, VtkViewWidget::ScalarLocation::PerTriangle, std::max(1, groups - 1), tr("material"),
+                      VtkViewWidget::ColourScale::Linear);
+    coloured_ = true;
+}
+
 void SceneController::showMotionColours() {
     if (rest_.rows() != shown_.rows()) {
         rest_ = result_->poses->pose(Eigen::VectorXd::Zero(weights_.size()));
@@ -207,8 +235,18 @@ void SceneController::refresh(bool geometryOnly) {
     // Colours: the selected component's magnitude |q| (|d| for vertices), in the component view
     // and in the edited pose (where it shows the region the selected slider acts on). Set once per
     // selection, not per weight change: a drag only moves vertices.
+    const bool materials = showMaterials_ && mode_ != ViewMode::Component && hasMaterials() &&
+                           surface()->triangleMaterials.size() == static_cast<size_t>(faces.rows());
+    if (materials) {
+        QStringList names;
+        for (size_t g = 0; g < surface()->materials.size(); ++g)
+            names << QStringLiteral("%1 %2").arg(g).arg(QString::fromStdString(surface()->materials[g]));
+        view_->setCaption(caption + tr("\ncolour: material groups (%1)").arg(names.join(QStringLiteral(", "))));
+    }
     if (mode_ == ViewMode::EditedPose && showMotion_) {
         showMotionColours();  // every pose: the colours are the motion itself
+    } else if (materials) {
+        if (!geometryOnly || !coloured_) showMaterialColours();
     } else if (posesUsed() && component_ >= 0) {
         if (!geometryOnly || !coloured_) showColours();
     } else if (coloured_ || !geometryOnly) {

@@ -39,6 +39,11 @@ public:
     // (share of the rest's bounding-box diagonal), so that a leak is visible at a glance.
     void setShowMotion(bool on);
     bool showMotion() const { return showMotion_; }
+    // The input's material groups (usemtl, a scene's materials) as colours, one per group, in
+    // every view but the component's; nothing when the input has none.
+    void setShowMaterials(bool on);
+    bool showMaterials() const { return showMaterials_; }
+    bool hasMaterials() const;
     // The largest distance from the rest shown by the motion colours (share of the diagonal).
     double shownMotionPeak() const { return motionPeak_; }
     // While a slider or a handle is dragged, edited poses come from the plain solve
@@ -69,6 +74,8 @@ private:
     void chooseAvailableMode();
     void showColours();
     void showMotionColours();
+    void showMaterialColours();
+    const sdg::Surface* surface() const;
     // The pose of these weights as the view shows it: the preview while interacting, else settled.
     sdg::Positions editedPose(const Eigen::VectorXd& weights) const;
     bool posesUsed() const { return mode_ == ViewMode::Component || mode_ == ViewMode::EditedPose; }
@@ -84,6 +91,7 @@ private:
     bool coloured_ = false;  // the view shows the selected component's magnitude
     bool logColours_ = false;
     bool showMotion_ = false;
+    bool showMaterials_ = false;
     double motionPeak_ = 0;
     sdg::Positions rest_;  // the edited pose at weights 0, for the motion colours
     double restDiagonal_ = 0;

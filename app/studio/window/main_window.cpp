@@ -194,6 +194,10 @@ void MainWindow::createActions() {
     resetCameraAction_ = new QAction(tr("Reset &Camera"), this);
     resetCameraAction_->setShortcut(QKeySequence(Qt::Key_Home));
     connect(resetCameraAction_, &QAction::triggered, view_, &VtkViewWidget::resetCamera);
+    materialsAction_ = new QAction(tr("Colour by &Material"), this);
+    materialsAction_->setCheckable(true);
+    materialsAction_->setToolTip(tr("Colour the mesh by the input's material groups (OBJ usemtl, a scene's materials)"));
+    connect(materialsAction_, &QAction::toggled, scene_, &SceneController::setShowMaterials);
     playAction_ = new QAction(tr("&Play / Pause"), this);
     playAction_->setShortcut(QKeySequence(Qt::Key_Space));
     connect(playAction_, &QAction::triggered, this, [this]() { setPlaying(!isPlaying()); });
@@ -224,6 +228,7 @@ void MainWindow::createMenus() {
     viewMenu->addSeparator();
     viewMenu->addAction(playAction_);
     viewMenu->addAction(resetCameraAction_);
+    viewMenu->addAction(materialsAction_);
     viewMenu->addSeparator();
     viewMenu->addAction(settingsDock_->toggleViewAction());
     viewMenu->addAction(componentDock_->toggleViewAction());
@@ -481,34 +486,31 @@ void MainWindow::setPlaying(bool playing) {
     frameControls_->setPlaying(playing);
 }
 
-void MainWindow::showCompareWindow() {
+// The compare or evaluation window, made on first use (deleted when closed); null without a sequence.
+template <class Window>
+Window* MainWindow::toolWindow(QPointer<Window>& window, const QString& needed) {
     if (!document_->hasSequence()) {
-        reportError(tr("No sequence"), tr("Open a sequence folder before comparing the methods."));
-        return;
+        reportError(tr("No sequence"), tr("Open a sequence folder before %1.").arg(needed));
+        return nullptr;
     }
-    if (!compareWindow_) {
-        compareWindow_ = new CompareWindow(this);
-        compareWindow_->setAttribute(Qt::WA_DeleteOnClose);
-        connect(compareWindow_, &CompareWindow::errorReported, this, &MainWindow::reportError);
+    if (!window) {
+        window = new Window(this);
+        window->setAttribute(Qt::WA_DeleteOnClose);
+        connect(window, &Window::errorReported, this, &MainWindow::reportError);
     }
-    compareWindow_->show();
-    compareWindow_->raise();
-    compareWindow_->start(document_->sequence(), document_->sequenceFolder(), settingsDock_->settings());
+    window->show();
+    window->raise();
+    return window;
+}
+
+void MainWindow::showCompareWindow() {
+    if (CompareWindow* w = toolWindow(compareWindow_, tr("comparing the methods")))
+        w->start(document_->sequence(), document_->sequenceFolder(), settingsDock_->settings());
 }
 
 void MainWindow::showEvaluationWindow() {
-    if (!document_->hasSequence()) {
-        reportError(tr("No sequence"), tr("Open a sequence folder before evaluating."));
-        return;
-    }
-    if (!evaluationWindow_) {
-        evaluationWindow_ = new EvaluationWindow(this);
-        evaluationWindow_->setAttribute(Qt::WA_DeleteOnClose);
-        connect(evaluationWindow_, &EvaluationWindow::errorReported, this, &MainWindow::reportError);
-    }
-    evaluationWindow_->setInput(document_->sequence(), document_->sequenceFolder(), settingsDock_->settings());
-    evaluationWindow_->show();
-    evaluationWindow_->raise();
+    if (EvaluationWindow* w = toolWindow(evaluationWindow_, tr("evaluating")))
+        w->setInput(document_->sequence(), document_->sequenceFolder(), settingsDock_->settings());
 }
 
 void MainWindow::updateActions() {
@@ -520,6 +522,7 @@ void MainWindow::updateActions() {
     dragToolAction_->setEnabled(result);
     clearHandlesAction_->setEnabled(result && !document_->handles().empty());
     compareAction_->setEnabled(sequence);
+    materialsAction_->setEnabled(scene_->hasMaterials());
     evaluateAction_->setEnabled(sequence);
     const bool running = decompositionJob_->isRunning();
     const bool canDecompose = sequence && !running && !files_->job()->isRunning();

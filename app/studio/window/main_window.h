@@ -69,6 +69,7 @@ public:
     QAction* weightsFromFrameAction() const { return weightsFromFrameAction_; }
     QAction* redoAction() const { return redoAction_; }
     QAction* decomposeAction() const { return decomposeAction_; }
+    QAction* materialsAction() const { return materialsAction_; }
     QAction* cancelDecompositionAction() const { return cancelDecompositionAction_; }
     QToolBar* mainToolBar() const { return toolBar_; }
     FileActions* fileActions() const { return fileActions_; }
@@ -133,6 +134,8 @@ private:
     void restoreSettings();
     void saveSettings() const;
     void reportError(const QString& title, const QString& message);
+    template <class Window>
+    Window* toolWindow(QPointer<Window>& window, const QString& needed);
     void updateActions();
     void updateStatus();
     void updateModeBox();
@@ -176,6 +179,7 @@ private:
     QAction* compareAction_ = nullptr;
     QAction* evaluateAction_ = nullptr;
     QAction* resetCameraAction_ = nullptr;
+    QAction* materialsAction_ = nullptr;
     QAction* playAction_ = nullptr;
     QAction* modeActions_[kViewModeCount] = {};
 

@@ -657,11 +657,14 @@ struct WeightFit::Impl {
         for (int stage = 0; stage < o.reachStages && result.worstTargetDistance > o.reach; ++stage) {
             relaxed.stillness *= 0.25;
             const WeightFitResult next = solveFrom(start, result.weights, relaxed);
+            result.iterations += next.iterations;
+            result.rejectedSteps += next.rejectedSteps;
+            // A handle that relaxing does not bring closer (by a tenth) is out of the components'
+            // reach: the stiffer pose stays, rather than deforming the mesh for nothing.
+            if (!(next.worstTargetDistance < 0.9 * result.worstTargetDistance)) break;
             result.weights = next.weights;
             result.objective = next.objective;
             result.worstTargetDistance = next.worstTargetDistance;
-            result.iterations += next.iterations;
-            result.rejectedSteps += next.rejectedSteps;
             result.stillness = relaxed.stillness;
         }
         result.startObjective = startObjective;

@@ -57,7 +57,8 @@ struct WeightFitOptions {
     double stillness = 0;
     // With stillness: when a target ends farther than this from its place (normalised units), the
     // fit goes on with a quarter of the stillness from where it ended, until every target is
-    // within it (the stillest pose that reaches them). 0: one pass at `stillness`.
+    // within it (the stillest pose that reaches them), or until relaxing no longer brings them
+    // closer by a tenth (out of reach: the stiffer pose stays). 0: one pass at `stillness`.
     double reach = 0;
     int reachStages = 12;  // relaxations at most (a drag update: 1, carrying the stillness on)
     // The weights w0 the penalties measure the change from; empty: the start. (A drag's updates

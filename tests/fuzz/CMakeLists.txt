@@ -13,12 +13,13 @@ foreach(target frame_parser scene_import result_file handles_file)
 endforeach()
 
 # The studio's session file is parsed with Qt's JSON (QtCore only): that target is built where Qt 6
-# is found. Its sources are found by name under app/studio, wherever the studio keeps them.
+# is found. Its sources are found by name under app/studio, wherever the studio keeps them; the
+# studio's includes name their folder from app/studio (session/session_file.h).
 find_package(Qt6 6.2 QUIET COMPONENTS Core)
 file(GLOB_RECURSE SESSION_FILE_SOURCE ${PROJECT_SOURCE_DIR}/app/studio/session_file.cpp)
 file(GLOB_RECURSE SESSION_FILE_HEADERS ${PROJECT_SOURCE_DIR}/app/studio/session_file.h ${PROJECT_SOURCE_DIR}/app/studio/pinned_handle.h)
 if(Qt6Core_FOUND AND SESSION_FILE_SOURCE)
-  set(session_include_dirs)
+  set(session_include_dirs ${PROJECT_SOURCE_DIR}/app/studio)
   foreach(header ${SESSION_FILE_HEADERS})
     get_filename_component(dir ${header} DIRECTORY)
     list(APPEND session_include_dirs ${dir})

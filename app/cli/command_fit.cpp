@@ -17,7 +17,7 @@
 #include "sparsedg/io/result_file.h"
 #include "sparsedg/model/frame_fit.h"
 #include "sparsedg/model/pose_model.h"
-#include "sparsedg/model/rigid_handle_fit.h"
+#include "sparsedg/model/handle_fit.h"
 #include "sparsedg/model/weight_fit.h"
 
 namespace sdg::cli {
@@ -112,29 +112,18 @@ int runFit(int argc, char** argv) {
         const std::string path = args.text("--handles");
         const VertexTargets handles = readHandlesFile(path, V);
         WeightFit fit(model);
-        if (args.has("--rigid")) {
-            const RigidHandleFit rigid = fitHandlesRigidly(model, fit, handles, w, options);
-            result.weights = rigid.weights;
-            output = rigid.pose;
-            const double angle = std::acos(std::clamp((rigid.motion.rotation.trace() - 1.0) / 2.0, -1.0, 1.0)) * 180.0 / M_PI;
+        const bool rigid = args.has("--rigid");
+        const HandleFit h = rigid ? fitHandlesRigidly(model, fit, handles, w, options) : fitHandles(model, fit, handles, w, options);
+        result = h.fit;
+        output = h.pose;
+        if (rigid) {
+            const double angle = std::acos(std::clamp((h.motion.rotation.trace() - 1.0) / 2.0, -1.0, 1.0)) * 180.0 / M_PI;
             std::snprintf(buf, sizeof buf, "rigid motion: rotation %.4g degrees, translation (%.6g, %.6g, %.6g), %d rounds\n", angle,
-                          rigid.motion.translation(0), rigid.motion.translation(1), rigid.motion.translation(2), rigid.rounds);
+                          h.motion.translation(0), h.motion.translation(1), h.motion.translation(2), h.rounds);
             rigidReport = buf;
-        } else {
-            fit.setTargets(handles);
-            result = fit.solve(w, options);
-            output = fit.pose(result.weights);
         }
-        double worst = 0;
-        int worstVertex = handles.vertices[0];
-        for (size_t i = 0; i < handles.vertices.size(); ++i) {
-            const double e = (output.row(handles.vertices[i]) - handles.positions.row(static_cast<int>(i))).norm();
-            if (e > worst) worst = e, worstVertex = handles.vertices[i];
-        }
-        const Positions reference = d.normalization.toInput(d.reference);
-        const double diagonal = (reference.colwise().maxCoeff() - reference.colwise().minCoeff()).norm();
         std::snprintf(buf, sizeof buf, "worst handle distance %.6g (vertex %d), %.4f%% of the diagonal (%zu handle(s), %d Jacobians)\n",
-                      worst, worstVertex, 100 * worst / diagonal, handles.vertices.size(), result.iterations);
+                      h.worstDistance, h.worstVertex, 100 * h.worstShare, handles.vertices.size(), result.iterations);
         report = rigidReport + buf;
     }
     writeObj(args.text("--output"), output, d.faces, d.surface, "pose fitted by sparsedg");

@@ -15,6 +15,7 @@
 #include "sparsedg/io/blend_shape_animation.h"
 #include "sparsedg/model/frame_fit.h"
 #include "sparsedg/model/frame_reproduction.h"
+#include "sparsedg/model/handle_fit.h"
 #include "sparsedg/model/settings_schema.h"
 #include "sparsedg/model/weight_fit.h"
 
@@ -139,36 +140,24 @@ py::object fit(const py::object& self, const py::object& handles, const py::obje
         if (!(options.stillness >= 0) || !std::isfinite(options.stillness)) throw py::value_error("stillness must be finite and >= 0");
     }
     const VertexTargets t = handlesArgument(handles, V);
-    WeightFitResult result;
-    Positions pose;
+    HandleFit h;
     {
         py::gil_scoped_release release;
-        r.withModel([&](const PoseModel& model) {
+        h = r.withModel([&](const PoseModel& model) {
             WeightFit fit(model);
-            fit.setTargets(t);
-            result = fit.solve(w, options);
-            pose = fit.pose(result.weights);
-            return 0;
+            return fitHandles(model, fit, t, w, options);
         });
     }
-    // The worst handle, in input units and as a share of the reference's diagonal (as the CLI prints).
-    double worst = 0;
-    int worstVertex = t.vertices[0];
-    for (size_t i = 0; i < t.vertices.size(); ++i) {
-        const double e = (pose.row(t.vertices[i]) - t.positions.row(static_cast<int>(i))).norm();
-        if (e > worst) worst = e, worstVertex = t.vertices[i];
-    }
-    const Positions reference = d.normalization.toInput(d.reference);
-    const double diagonal = (reference.colwise().maxCoeff() - reference.colwise().minCoeff()).norm();
-    out["weights"] = vectorArray(result.weights);
-    out["pose"] = positionsArray(pose);
+    // The worst handle as the CLI prints it (HandleFit, model/handle_fit.h).
+    out["weights"] = vectorArray(h.fit.weights);
+    out["pose"] = positionsArray(h.pose);
     out["start"] = vectorArray(w);
-    out["worst_distance"] = worst;
-    out["worst_vertex"] = worstVertex;
-    out["worst_share"] = worst / diagonal;
-    out["objective"] = result.objective;
-    out["start_objective"] = result.startObjective;
-    out["iterations"] = result.iterations;
+    out["worst_distance"] = h.worstDistance;
+    out["worst_vertex"] = h.worstVertex;
+    out["worst_share"] = h.worstShare;
+    out["objective"] = h.fit.objective;
+    out["start_objective"] = h.fit.startObjective;
+    out["iterations"] = h.fit.iterations;
     return namespaceOf(out);
 }
 

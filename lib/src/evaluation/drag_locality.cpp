@@ -4,12 +4,12 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <map>
 #include <random>
 #include <utility>
 
 #include "sparsedg/core/errors.h"
 #include "sparsedg/evaluation/locality.h"
+#include "sparsedg/geometry/element_adjacency.h"
 #include "sparsedg/model/pose_model.h"
 
 namespace sdg {
@@ -17,29 +17,6 @@ namespace sdg {
 namespace {
 
 const double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-// Every edge once, with the one or two triangles beside it.
-struct Edge {
-    int a, b;
-    int left = -1, right = -1;
-};
-
-std::vector<Edge> edgesOf(const Triangles& faces) {
-    std::map<std::pair<int, int>, int> index;
-    std::vector<Edge> edges;
-    for (Eigen::Index f = 0; f < faces.rows(); ++f)
-        for (int c = 0; c < 3; ++c) {
-            const int a = faces(f, c), b = faces(f, (c + 1) % 3);
-            const auto key = std::minmax(a, b);
-            const auto [it, added] = index.emplace(key, static_cast<int>(edges.size()));
-            if (added) {
-                edges.push_back({key.first, key.second, static_cast<int>(f), -1});
-            } else if (edges[it->second].right < 0) {
-                edges[it->second].right = static_cast<int>(f);  // a third triangle (non-manifold) is ignored
-            }
-        }
-    return edges;
-}
 
 Eigen::RowVector3d normalOf(const Positions& x, const Triangles& faces, int f) {
     const Eigen::RowVector3d p = x.row(faces(f, 0)), q = x.row(faces(f, 1)), r = x.row(faces(f, 2));
@@ -74,7 +51,7 @@ DragOutcome measureDragOutcome(const Positions& rest, const Positions& pose, con
     const double dihedralTolerance = s.dihedralToleranceDegrees * M_PI / 180.0;
 
     Eigen::Index farEdges = 0, deformed = 0;
-    for (const Edge& e : edgesOf(faces)) {
+    for (const MeshEdge& e : meshEdges(faces)) {
         if ((0.5 * (rest.row(e.a) + rest.row(e.b)) - at).norm() <= far) continue;
         ++farEdges;
         const double restLength = (rest.row(e.a) - rest.row(e.b)).norm();

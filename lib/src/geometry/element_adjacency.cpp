@@ -1,11 +1,33 @@
 #include "sparsedg/geometry/element_adjacency.h"
 
 #include <algorithm>
+#include <array>
 #include <map>
 #include <numeric>
 #include <utility>
 
 namespace sdg {
+
+std::vector<MeshEdge> meshEdges(const Triangles& faces) {
+    // (a, b, triangle) per triangle side, sorted: an edge's sides are adjacent, lowest triangle first.
+    std::vector<std::array<int, 3>> sides;
+    sides.reserve(static_cast<size_t>(faces.rows()) * 3);
+    for (Eigen::Index f = 0; f < faces.rows(); ++f)
+        for (int c = 0; c < 3; ++c) {
+            const auto [a, b] = std::minmax(faces(f, c), faces(f, (c + 1) % 3));
+            sides.push_back({a, b, static_cast<int>(f)});
+        }
+    std::sort(sides.begin(), sides.end());
+    std::vector<MeshEdge> edges;
+    for (const auto& [a, b, f] : sides) {
+        if (!edges.empty() && edges.back().a == a && edges.back().b == b) {
+            if (edges.back().right < 0) edges.back().right = f;
+        } else {
+            edges.push_back({a, b, f, -1});
+        }
+    }
+    return edges;
+}
 
 ElementAdjacency triangleAdjacency(const Triangles& faces) {
     ElementAdjacency neighbours(static_cast<size_t>(faces.rows()));

@@ -10,6 +10,7 @@
 
 #include "sparsedg/core/errors.h"
 #include "sparsedg/geometry/deformation_gradient.h"
+#include "sparsedg/geometry/element_adjacency.h"
 #include "sparsedg/geometry/rotation.h"
 #include "sparsedg/model/pose_model.h"
 #include "sparsedg/model/pose_placement.h"
@@ -604,18 +605,11 @@ struct WeightFit::Impl {
         // Vertex SPLOCS: each edge once, its vector's change; over the sum of the squared rest
         // lengths, so that M is a mean squared strain as the triangles' features are.
         const Eigen::MatrixXd& c = d.solution.components;
-        std::vector<std::pair<int, int>> edges;
-        for (Eigen::Index i = 0; i < T; ++i)
-            for (int corner = 0; corner < 3; ++corner) {
-                const int a = d.faces(i, corner), b = d.faces(i, (corner + 1) % 3);
-                edges.emplace_back(std::min(a, b), std::max(a, b));
-            }
-        std::sort(edges.begin(), edges.end());
-        edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+        const std::vector<MeshEdge> edges = meshEdges(d.faces);
         Eigen::MatrixXd change(3 * static_cast<Eigen::Index>(edges.size()), K);
         double lengths = 0;
         for (size_t e = 0; e < edges.size(); ++e) {
-            const auto [a, b] = edges[e];
+            const int a = edges[e].a, b = edges[e].b;
             lengths += (d.reference.row(a) - d.reference.row(b)).squaredNorm();
             const double g = std::sqrt(farness(0.5 * (d.reference.row(a) + d.reference.row(b))));
             for (int axis = 0; axis < 3; ++axis)

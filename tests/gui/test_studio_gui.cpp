@@ -306,6 +306,19 @@ void sliderDragReachedDocument(MainWindow& window, const SliderBenchmarkResult& 
     QVERIFY(window.view()->paintCount() > paintsBefore);
 }
 
+// The bundled example decomposed with K components (3 iterations), the weights of `frame`, the
+// Drag tool on and the view rendered once; null if a step fails.
+std::unique_ptr<MainWindow> exampleReadyToDrag(int components, int frame) {
+    auto window = decomposedExample(components, 3);
+    if (!window) return nullptr;
+    window->setFrame(frame);
+    window->weightsFromFrameAction()->trigger();
+    window->dragToolAction()->trigger();
+    if (!window->dragTool()->isActive()) return nullptr;
+    viewImage(*window);
+    return window;
+}
+
 // A vertex of the shown pose, inside the view and at least 80 px from both ends of the drag,
 // that the view picks at its own pixel (returned in `pixel`); -1 if there is none.
 int vertexAwayFromDrag(MainWindow& window, const DragPlan& plan, QPoint* pixel) {
@@ -1400,15 +1413,10 @@ private slots:
     // targets are reachable with frame f's weights: the pin is placed in frame f's pose, the
     // weights go back to another frame's, and the other vertex is dragged to its place in f's pose.
     void pinnedHandleHoldsWhileAnotherIsDragged() {
-        auto window = decomposedExample(4, 3);
-        QVERIFY(window);
         const int startFrame = 5;
-        window->setFrame(startFrame);
-        window->weightsFromFrameAction()->trigger();
-        window->dragToolAction()->trigger();
-        QVERIFY(window->dragTool()->isActive());
+        auto window = exampleReadyToDrag(4, startFrame);
+        QVERIFY(window);
         VtkViewWidget* view = window->view();
-        viewImage(*window);
         const DragPlan plan = planDrag(*window, startFrame);
         QVERIFY2(plan.vertex >= 0, "no vertex to drag");
 
@@ -1453,15 +1461,10 @@ private slots:
     // another vertex then leaves it within a pixel, changes a few weights, and undo restores the
     // weights bit for bit, then removes the pin.
     void shiftClickPinHoldsWhileAnotherIsDragged() {
-        auto window = decomposedExample(8, 3);
-        QVERIFY(window);
         const int startFrame = 5;
-        window->setFrame(startFrame);
-        window->weightsFromFrameAction()->trigger();
-        window->dragToolAction()->trigger();
-        QVERIFY(window->dragTool()->isActive());
+        auto window = exampleReadyToDrag(8, startFrame);
+        QVERIFY(window);
         VtkViewWidget* view = window->view();
-        viewImage(*window);
         const DragPlan plan = planDrag(*window, startFrame);
         QVERIFY2(plan.vertex >= 0, "no vertex to drag");
         viewImage(*window);

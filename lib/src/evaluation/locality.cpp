@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "sparsedg/core/errors.h"
+#include "sparsedg/model/component_motion.h"
 #include "sparsedg/model/pose_model.h"
 
 namespace sdg {
@@ -15,21 +16,6 @@ double supportAbove(const Decomposition& decomposition, int k, double fraction) 
     const double peak = m.maxCoeff();
     if (!(peak > 0)) return 0;
     return static_cast<double>((m.array() >= fraction * peak).count()) / static_cast<double>(m.size());
-}
-
-Eigen::VectorXd componentDisplacement(const PoseModel& model, int k) {
-    const int K = model.decomposition().componentCount();
-    if (k < 0 || k >= K) throw ParameterError("component " + std::to_string(k) + " is out of range (0.." + std::to_string(K - 1) + ")");
-    Eigen::VectorXd w = Eigen::VectorXd::Zero(K);
-    const Positions rest = model.pose(w);
-    w(k) = 1.0;
-    return (model.pose(w) - rest).rowwise().norm();
-}
-
-double restDiagonal(const PoseModel& model) {
-    const Positions rest = model.pose(Eigen::VectorXd::Zero(model.decomposition().componentCount()));
-    if (rest.rows() == 0) return 0;
-    return (rest.colwise().maxCoeff() - rest.colwise().minCoeff()).norm();
 }
 
 LocalityMeasures measureLocality(const PoseModel& model) {
@@ -44,14 +30,14 @@ LocalityMeasures measureLocality(const PoseModel& model) {
         m.support.push_back(d.supportShare(k));
         m.support1pct.push_back(supportAbove(d, k));
         const Eigen::VectorXd displacement = componentDisplacement(model, k);
-        const Eigen::Index moved = (displacement.array() > threshold).count();
-        const double share = displacement.size() ? static_cast<double>(moved) / static_cast<double>(displacement.size()) : 0.0;
+        const double share = movedShare(displacement, threshold);
+        const bool moved = share > 0;
         m.movingShare.push_back(share);
-        m.dead.push_back(moved == 0);
+        m.dead.push_back(!moved);
         m.peakDisplacement.push_back(displacement.size() && diagonal > 0 ? displacement.maxCoeff() / diagonal : 0.0);
         m.meanSupport += m.support.back();
         m.meanSupport1pct += m.support1pct.back();
-        if (moved == 0) {
+        if (!moved) {
             ++m.deadCount;
         } else {
             ++live;

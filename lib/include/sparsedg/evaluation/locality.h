@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "sparsedg/model/component_motion.h"  // componentDisplacement, restDiagonal
 #include "sparsedg/model/decomposition.h"
 
 namespace sdg {
@@ -21,13 +22,6 @@ constexpr double kLocalityFraction = 0.01;
 // (Decomposition::componentMagnitude) is at least `fraction` of the component's peak; 0 for a
 // zero component.
 double supportAbove(const Decomposition& decomposition, int k, double fraction = kLocalityFraction);
-
-// |x_k - x_0| per vertex, input units: x_k is PoseModel::pose with weight 1 on component k and 0
-// on all others (reference placement, as the studio's "Edited pose"), x_0 the pose at weights 0.
-Eigen::VectorXd componentDisplacement(const PoseModel& model, int k);
-
-// Bounding-box diagonal of the pose at weights 0 (input units): the rest mesh.
-double restDiagonal(const PoseModel& model);
 
 struct LocalityMeasures {
     // Per component.

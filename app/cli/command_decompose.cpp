@@ -6,6 +6,7 @@
 #include "sparsedg/core/errors.h"
 #include "sparsedg/io/result_file.h"
 #include "sparsedg/io/training_set.h"
+#include "sparsedg/model/sparsity_choice.h"
 
 namespace sdg::cli {
 
@@ -65,8 +66,9 @@ int runDecompose(int argc, char** argv) {
     double support = 0;
     for (int k = 0; k < d.componentCount(); ++k) support += d.supportShare(k);
     std::printf("method %s, K = %d, d = %g..%g, lambda %g, %d iterations: objective %.6f\n", methodName(d.method()),
-                d.componentCount(), settings.solver.dMin, settings.solver.dMax, settings.solver.lambda,
+                d.componentCount(), settings.solver.dMin, settings.solver.dMax, d.settings.solver.lambda,
                 d.solution.iterationsRun, d.solution.objective.empty() ? 0.0 : d.solution.objective.back());
+    if (!d.lambdaChoice.empty()) std::printf("%s\n", lambdaChoiceText(d.lambdaChoice).c_str());
     for (const SequenceRange& r : d.sequences)
         std::printf("sequence %s: frames %d..%d (%d) from %s\n", r.name.c_str(), r.firstFrame, r.firstFrame + r.frameCount - 1,
                     r.frameCount, r.origin.c_str());

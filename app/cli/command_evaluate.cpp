@@ -8,6 +8,7 @@
 #include "progress_printer.h"
 #include "sparsedg/core/errors.h"
 #include "sparsedg/evaluation/evaluation.h"
+#include "sparsedg/model/sparsity_choice.h"
 #include "sparsedg/io/atomic_file.h"
 #include "sparsedg/io/training_set.h"
 #include "sparsedg/model/settings_schema.h"
@@ -34,8 +35,9 @@ const char* kHelp =
     "\n"
     "The paper's held-out experiment (section 4.4): trains on frames 0, n, 2n, ..., fits the other\n"
     "frames by least squares and reports, per method and K, E_rms (x1000, normalised units), KG,\n"
-    "STED (with STED_s and STED_t), the mean support (share of mesh elements a component touches)\n"
-    "and the decomposition time. Alignment and normalisation are computed on the whole sequence.\n"
+    "STED (with STED_s and STED_t), the mean support (share of mesh elements a component touches),\n"
+    "the decomposition time and the lambda used (with --lambda auto: the one chosen, and how).\n"
+    "Alignment and normalisation are computed on the whole sequence.\n"
     "Several inputs with one connectivity are one set (as in decompose): every n-th frame of each\n"
     "sequence trains, counted from its first frame; each sequence's errors follow the row, STED_t\n"
     "within it (its first frame's diameter, its own window); the row's STED_s and STED_t are the\n"
@@ -65,7 +67,7 @@ const char* kHelp =
     "  --drag-stillness S       the drags' stillness weight (fit --stillness; default 10)\n"
     "  --csv FILE               also write the table as CSV (written atomically); with --drags the\n"
     "                           columns drag_far_deformed, drag_far_moved, drag_handle_error (share\n"
-    "                           of the diagonal) and drag_weights_changed follow 'seconds'\n"
+    "                           of the diagonal) and drag_weights_changed follow 'lambda'\n"
     "  -q, --quiet              no progress output\n";
 
 // K and the method are lists here; the command reads them itself.
@@ -135,30 +137,31 @@ int runEvaluate(int argc, char** argv) {
     std::printf("errors on the %s frames, normalised units (longest bounding-box side = 1); weights fitted in %s space\n",
                 trainCount == sequence.frameCount() ? "training" : "test",
                 settings.fit == HeldOutFit::Vertex ? "vertex" : "feature");
-    std::printf("%-7s %4s %9s %9s %9s %9s %9s %8s %8s %8s %4s %8s", "method", "K", "E_rms", "KG", "STED", "STED_s",
-                "STED_t", "support", "sup_1pct", "moving", "dead", "seconds");
+    std::printf("%-7s %4s %9s %9s %9s %9s %9s %8s %8s %8s %4s %8s %6s", "method", "K", "E_rms", "KG", "STED", "STED_s",
+                "STED_t", "support", "sup_1pct", "moving", "dead", "seconds", "lambda");
     std::printf(drags ? " %8s %8s %7s %5s\n" : "\n", "far_def", "far_mov", "h_err", "w_chg");
     if (several) std::printf("  then per sequence: name, E_rms, KG, STED, STED_s, STED_t on its test frames\n");
     std::fflush(stdout);
     std::ostringstream csv;
     // Several sequences: two more columns, "all" for the row over the set, then one row per sequence.
-    csv << "method,K,E_rms,KG,STED,STED_s,STED_t,support,support_1pct,moving_share,dead,seconds"
+    csv << "method,K,E_rms,KG,STED,STED_s,STED_t,support,support_1pct,moving_share,dead,seconds,lambda"
         << (drags ? ",drag_far_deformed,drag_far_moved,drag_handle_error,drag_weights_changed" : "")
         << (several ? ",sequence,test_frames\n" : "\n");
     const auto rows = evaluateHeldOut(sequence, settings, printer.callback(), [&](const EvaluationRow& r) {
         printer.finishLine();
-        std::printf("%-7s %4d %9.4f %9.4f %9.6f %9.6f %9.4f %7.1f%% %7.1f%% %7.1f%% %4d %8.2f", methodName(r.method),
+        std::printf("%-7s %4d %9.4f %9.4f %9.6f %9.6f %9.4f %7.1f%% %7.1f%% %7.1f%% %4d %8.2f %6g", methodName(r.method),
                     r.components, r.erms, r.kg, r.sted, r.stedSpatial, r.stedTemporal, 100 * r.support, 100 * r.support1pct,
-                    100 * r.movingShare, r.dead, r.seconds);
+                    100 * r.movingShare, r.dead, r.seconds, r.lambda);
         if (drags)
             std::printf(" %7.1f%% %7.1f%% %6.2f%% %5.1f", 100 * r.dragFarDeformed, 100 * r.dragFarMoved, 100 * r.dragHandleError,
                         r.dragWeightsChanged);
         std::printf("\n");
+        if (!r.lambdaChoice.empty()) std::printf("  %s\n", lambdaChoiceText(r.lambdaChoice).c_str());
         std::fflush(stdout);
         char line[512];
-        std::snprintf(line, sizeof line, "%s,%d,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%d,%.4f\n",
+        std::snprintf(line, sizeof line, "%s,%d,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%d,%.4f,%.10g\n",
                       methodName(r.method), r.components, r.erms, r.kg, r.sted, r.stedSpatial, r.stedTemporal, r.support,
-                      r.support1pct, r.movingShare, r.dead, r.seconds);
+                      r.support1pct, r.movingShare, r.dead, r.seconds, r.lambda);
         std::string text = line;
         if (drags) {
             text.pop_back();
@@ -174,7 +177,7 @@ int runEvaluate(int argc, char** argv) {
         for (const SequenceErrors& e : r.sequences) {
             std::printf("  %-10s %9.4f %9.4f %9.6f %9.6f %9.4f  (%d test frames)\n", e.name.c_str(), e.erms, e.kg, e.sted,
                         e.stedSpatial, e.stedTemporal, e.frames);
-            std::snprintf(line, sizeof line, "%s,%d,%.10g,%.10g,%.10g,%.10g,%.10g,,,,,,", methodName(r.method), r.components,
+            std::snprintf(line, sizeof line, "%s,%d,%.10g,%.10g,%.10g,%.10g,%.10g,,,,,,,", methodName(r.method), r.components,
                           e.erms, e.kg, e.sted, e.stedSpatial, e.stedTemporal);
             csv << line << (drags ? ",,,," : "") << csvField(e.name) << ',' << e.frames << '\n';
         }

@@ -7,6 +7,7 @@
 #include "sparsedg/evaluation/locality.h"
 #include "sparsedg/io/importer.h"
 #include "sparsedg/io/result_file.h"
+#include "sparsedg/model/sparsity_choice.h"
 #include "sparsedg/model/pose_model.h"
 #include "sparsedg/model/settings_schema.h"
 
@@ -117,6 +118,7 @@ int runInfo(int argc, char** argv) {
     if (!d.solution.objective.empty())
         std::printf("  objective     %.6f (first iteration %.6f)\n", d.solution.objective.back(), d.solution.objective.front());
     printSurface(d.surface, " (/surface)");
+    if (!d.lambdaChoice.empty()) std::printf("  sparsity      %s\n", lambdaChoiceText(d.lambdaChoice).c_str());
     if (!d.poses.empty()) {
         std::string names;
         for (const NamedPose& pose : d.poses.poses()) names += (names.empty() ? "\"" : ", \"") + pose.name + "\"";

@@ -71,6 +71,7 @@ py::list evaluateBinding(py::handle sequenceIn, int trainEvery, const py::object
         row["moving_share"] = r.movingShare;
         row["dead"] = r.dead;
         row["seconds"] = r.seconds;
+        row["lambda"] = r.lambda;
         py::list sequences;
         for (const SequenceErrors& e : r.sequences)
             sequences.append(py::dict(py::arg("name") = e.name, py::arg("test_frames") = e.frames, py::arg("E_rms") = e.erms,

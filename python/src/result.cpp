@@ -269,6 +269,21 @@ decompose() or load_result(). Its arrays are read-only views of the result, not 
                 return vectorArray(s);
             },
             "per component, the share of elements where it is not zero")
+        .def_property_readonly(
+            "lambda_choice",
+            [](const py::object& self) -> py::object {
+                const SparsityChoiceReport& c = of(self).lambdaChoice;
+                if (c.empty()) return py::none();
+                py::list candidates;
+                for (const LambdaCandidate& k : c.candidates)
+                    candidates.append(py::dict(py::arg("lambda") = k.lambda, py::arg("validation_erms") = k.validationErms,
+                                               py::arg("moving_share") = k.movingShare));
+                return py::dict(py::arg("chosen") = c.chosenLambda(), py::arg("candidates") = candidates,
+                                py::arg("training_frames") = c.trainingFrames,
+                                py::arg("validation_frames") = c.validationFrames);
+            },
+            "how lambda was chosen with lambda_=\"auto\" (chosen, candidates with their validation E_rms and "
+            "moving share, the inner training and validation frame counts); None when it was given")
         .def_property_readonly("centres", [](const py::object& self) { return of(self).solution.centres; },
                                "per component, its support centre (element index)")
         .def_property_readonly("data_scale", [](const py::object& self) { return of(self).solution.dataScale; },

@@ -139,6 +139,11 @@ DecompositionSettings settingsFromKeywords(const py::dict& keywords, const std::
             continue;
         }
         const Setting& s = *k.setting;
+        // lambda_="auto", as --lambda auto: short for lambda_choice="validation".
+        if (std::string(s.id) == "lambda" && py::isinstance<py::str>(item.second) && item.second.cast<std::string>() == "auto") {
+            given[s.option] = "auto";
+            continue;
+        }
         const std::string text = textOf(s, item.second, name);
         DecompositionSettings scratch;
         s.set(scratch, text, name);  // checks the value with this keyword in the message

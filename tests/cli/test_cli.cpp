@@ -175,7 +175,7 @@ TEST_CASE("cli: evaluate prints and writes the locality columns", "[cli][evaluat
                          &out) == 0);
     CHECK_THAT(out, Catch::Contains("sup_1pct") && Catch::Contains("moving") && Catch::Contains("dead"));
     const std::string table = test::readText(csv);
-    REQUIRE_THAT(table, Catch::StartsWith("method,K,E_rms,KG,STED,STED_s,STED_t,support,support_1pct,moving_share,dead,seconds\n"));
+    REQUIRE_THAT(table, Catch::StartsWith("method,K,E_rms,KG,STED,STED_s,STED_t,support,support_1pct,moving_share,dead,seconds,lambda\n"));
     // One row per method; the shares lie in [0, 1], support_1pct within the support.
     std::istringstream lines(table.substr(table.find('\n') + 1));
     std::string line;
@@ -184,7 +184,8 @@ TEST_CASE("cli: evaluate prints and writes the locality columns", "[cli][evaluat
         std::vector<std::string> cells;
         std::istringstream fields(line);
         for (std::string cell; std::getline(fields, cell, ',');) cells.push_back(cell);
-        REQUIRE(cells.size() == 12);
+        REQUIRE(cells.size() == 13);
+        CHECK(std::stod(cells[12]) == 2.0);  // the lambda used: the default, given
         const double support = std::stod(cells[7]), support1pct = std::stod(cells[8]), moving = std::stod(cells[9]);
         CHECK(support1pct > 0);
         CHECK(support1pct <= support);

@@ -15,7 +15,7 @@ def test_evaluate_equals_the_cli(tube_files):
         expected = list(csv.DictReader(f))
     assert [(r["method"], r["K"]) for r in rows] == [("vertex", 2), ("vertex", 3)]
     for row, cli in zip(rows, expected):
-        for key in ("E_rms", "KG", "STED", "STED_s", "STED_t", "support", "support_1pct", "moving_share"):
+        for key in ("E_rms", "KG", "STED", "STED_s", "STED_t", "support", "support_1pct", "moving_share", "lambda"):
             assert row[key] == pytest.approx(float(cli[key]), rel=1e-9, abs=1e-12), key
         assert row["dead"] == int(cli["dead"]) and row["sequences"] == []
 

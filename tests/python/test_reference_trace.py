@@ -55,3 +55,18 @@ def test_one_thread_gives_the_cli_bits(tube_files):
     python = sparsedg.decompose(sparsedg.load_sequence(tube_files / "frames"), K=4, threads=1)
     for name in ("weights", "components", "objectives"):
         assert np.array_equal(getattr(python, name), getattr(cli, name)), name
+
+
+def test_lambda_auto_chooses_as_the_cli(tube_files):
+    """lambda_="auto" is --lambda auto: the same choice and the same bits, and the report says it."""
+    run_cli("decompose", tube_files / "frames", "-o", tube_files / "cli-auto.h5", "-K", 3, "--threads", 1,
+            "--lambda", "auto", "-q")
+    cli = sparsedg.load_result(tube_files / "cli-auto.h5")
+    python = sparsedg.decompose(sparsedg.load_sequence(tube_files / "frames"), K=3, threads=1, lambda_="auto")
+    choice = python.lambda_choice
+    assert choice is not None and choice == cli.lambda_choice
+    assert [c["lambda"] for c in choice["candidates"]] == [1, 2, 4, 8, 16]
+    assert choice["chosen"] == python.settings["lambda"]
+    assert python.settings["lambda_choice"] == "validation"
+    assert np.array_equal(python.weights, cli.weights)
+    assert sparsedg.decompose(sparsedg.load_sequence(tube_files / "frames"), K=3).lambda_choice is None

@@ -107,6 +107,8 @@ SettingsDock::SettingsDock(QWidget* parent) : QDockWidget(tr("Decomposition"), p
     dockLayout->addLayout(runLayout);
     setWidget(dockBody);
 
+    // A lambda chosen by validation ignores the one given: its box is greyed out meanwhile.
+    connect(this, &SettingsDock::settingsChanged, this, &SettingsDock::updateDependentWidgets);
     setSettings(sdg::DecompositionSettings());
     connect(paperMode_, &QPushButton::clicked, this, [this] {
         sdg::DecompositionSettings s = settings();
@@ -216,6 +218,12 @@ void SettingsDock::save(QSettings& store) const {
 QComboBox* SettingsDock::methodBox() const { return findChild<QComboBox*>(QStringLiteral("methodBox")); }
 QSpinBox* SettingsDock::componentsBox() const { return findChild<QSpinBox*>(QStringLiteral("componentsBox")); }
 QSpinBox* SettingsDock::iterationsBox() const { return findChild<QSpinBox*>(QStringLiteral("iterationsBox")); }
+
+void SettingsDock::updateDependentWidgets() {
+    const bool lambdaGiven = settings().lambdaChoice == sdg::LambdaChoice::Fixed;
+    for (const Field& field : fields_)
+        if (std::string(field.setting->id) == "lambda") field.widget->setEnabled(lambdaGiven);
+}
 
 void SettingsDock::setDecomposeEnabled(bool enabled) { decompose_->setEnabled(enabled); }
 

@@ -54,6 +54,7 @@ private:
         QWidget* widget;
     };
     QWidget* createWidget(const sdg::Setting& setting, QWidget* parent);
+    void updateDependentWidgets();
     void readWidget(const Field& field, sdg::DecompositionSettings& settings) const;
     void showValue(const Field& field, const sdg::DecompositionSettings& settings);
 

@@ -16,6 +16,7 @@ QString describeProgress(const QString& stage, int step, int total, double objec
         text = QObject::tr("Iteration %1").arg(step);
         if (total > 0) text += QStringLiteral(" / %1").arg(total);
         text += QObject::tr(", objective %1").arg(objective, 0, 'g', 6);
+        if (!message.isEmpty()) text += QStringLiteral(" (%1)").arg(message);  // e.g. which lambda is tried
         return text;
     }
     static const std::pair<const char*, const char*> names[] = {
@@ -24,6 +25,7 @@ QString describeProgress(const QString& stage, int step, int total, double objec
         {"geodesics", QT_TRANSLATE_NOOP("studio", "Geodesic distances")},
         {"features", QT_TRANSLATE_NOOP("studio", "Deformation gradients")},
         {"init", QT_TRANSLATE_NOOP("studio", "Initialising components")},
+        {"lambda", QT_TRANSLATE_NOOP("studio", "Choosing lambda by validation")},
         {"analysis", QT_TRANSLATE_NOOP("studio", "Reproducing frames")},
     };
     text = stage;

@@ -6,6 +6,7 @@
 
 #include "document/document.h"
 #include "document/result_bundle.h"
+#include "sparsedg/model/sparsity_choice.h"
 #include "sparsedg/core/sequence_ranges.h"
 #include "sparsedg/model/decomposition.h"
 
@@ -61,10 +62,12 @@ WindowStatus describeWindowStatus(const Document& document, int frame) {
         s.resultLine = tr("No result yet: press Decompose (Ctrl+Return).");
     } else {
         const sdg::Decomposition& d = *document.result()->decomposition;
-        const QString summary = tr("%1, K = %2, %3 iterations")
-                                    .arg(d.method() == sdg::Method::Vertex ? tr("vertex SPLOCS") : tr("deformation gradients"))
-                                    .arg(d.componentCount())
-                                    .arg(d.solution.iterationsRun);
+        QString summary = tr("%1, K = %2, %3 iterations")
+                              .arg(d.method() == sdg::Method::Vertex ? tr("vertex SPLOCS") : tr("deformation gradients"))
+                              .arg(d.componentCount())
+                              .arg(d.solution.iterationsRun);
+        if (!d.lambdaChoice.empty())
+            summary += QStringLiteral("; ") + QString::fromStdString(sdg::lambdaChoiceText(d.lambdaChoice, false));
         s.resultOutOfDate = document.isOutOfDate();
         s.resultLine = s.resultOutOfDate
             ? tr("Out of date: the parameters differ from those of the result (%1). Decompose again to update it.").arg(summary)

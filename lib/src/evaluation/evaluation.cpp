@@ -75,12 +75,11 @@ std::vector<EvaluationRow> evaluateHeldOut(const MeshSequence& sequence, const E
             row.method = method;
             row.components = K;
             row.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+            row.lambda = d.settings.solver.lambda;
+            row.lambdaChoice = d.lambdaChoice;
             const PoseModel model(d);
             WeightFit vertexFit(model);
-            // Gauss-Newton converges linearly on large residuals; E_rms is printed to 4 digits.
-            WeightFitOptions fitOptions;
-            fitOptions.maxIterations = 30;
-            fitOptions.tolerance = 1e-6;
+            const WeightFitOptions fitOptions = wholeFrameFitOptions();
             std::vector<Positions> reconstructed;
             for (int f : test) {
                 // Both methods are translated to the centroid of the frame they reproduce.

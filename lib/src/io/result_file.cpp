@@ -50,6 +50,11 @@
 //   /poses/names                 string   P          optional (version 2): the pose library's
 //   /poses/weights               float64  P x K      named poses, in library order; names unique
 //                                                    and non-empty. Absent = an empty library.
+//   /lambda_choice/lambda        float64  C          optional (absent: lambda was given, not chosen):
+//   /lambda_choice/validation_erms float64 C         lambda_choice "validation"'s candidates, each
+//   /lambda_choice/moving_share  float64  C          one's validation E_rms (x1000) and mean moving
+//   /lambda_choice/chosen        int32    scalar     share; the index chosen; the inner training and
+//   /lambda_choice/frames        int32    2          validation frame counts (model/sparsity_choice.h)
 //   /surface/...                                     optional (version 3): what the input said about
 //                                                    the reference's surface (core/surface.h), for
 //                                                    the exports; absent = nothing (a file without
@@ -587,6 +592,29 @@ Triangles toTriangles(const std::vector<int>& values, hsize_t rows) {
     return t;
 }
 
+// The optional group /lambda_choice (absent: no choice was made).
+SparsityChoiceReport readLambdaChoice(const Reader& in) {
+    SparsityChoiceReport choice;
+    if (!in.exists("/lambda_choice")) return choice;
+    std::vector<hsize_t> dims;
+    const std::vector<double> lambdas = in.doubles("/lambda_choice/lambda", &dims);
+    const std::vector<double> erms = in.doubles("/lambda_choice/validation_erms", &dims);
+    const std::vector<double> moving = in.doubles("/lambda_choice/moving_share", &dims);
+    if (lambdas.empty() || erms.size() != lambdas.size() || moving.size() != lambdas.size())
+        in.fail("the datasets of /lambda_choice have " + std::to_string(lambdas.size()) + " lambdas, " +
+                std::to_string(erms.size()) + " errors and " + std::to_string(moving.size()) + " moving shares");
+    const std::vector<int64_t> chosen = in.integers("/lambda_choice/chosen", &dims);
+    const std::vector<int64_t> frames = in.integers("/lambda_choice/frames", &dims);
+    if (chosen.size() != 1 || chosen[0] < 0 || chosen[0] >= static_cast<int64_t>(lambdas.size()))
+        in.fail("dataset /lambda_choice/chosen must be one index of the " + std::to_string(lambdas.size()) + " candidates");
+    if (frames.size() != 2) in.fail("dataset /lambda_choice/frames must hold 2 frame counts");
+    for (size_t i = 0; i < lambdas.size(); ++i) choice.candidates.push_back({lambdas[i], erms[i], moving[i]});
+    choice.chosen = static_cast<int>(chosen[0]);
+    choice.trainingFrames = static_cast<int>(frames[0]);
+    choice.validationFrames = static_cast<int>(frames[1]);
+    return choice;
+}
+
 // The optional group /surface (absent: an empty surface). Shapes are checked against M (the
 // triangles) before anything is read; the values by surfaceInconsistency with the whole result.
 Surface readSurface(const Reader& in, hsize_t M) {
@@ -752,6 +780,7 @@ Decomposition readDecomposition(const Id& file, const std::string& path) {
     }
     d.solution.objective = in.doubles("/objective", &dims);
     d.poses = readPoseLibrary(in, K);
+    d.lambdaChoice = readLambdaChoice(in);
     d.surface = readSurface(in, M);
     const std::string problem = inconsistency(d);
     if (!problem.empty()) in.fail(problem);
@@ -842,6 +871,25 @@ void saveDecomposition(const std::string& path, const Decomposition& d, const Po
         const std::vector<int32_t> centres(d.solution.centres.begin(), d.solution.centres.end());
         out.int32s("/centres", {K}, centres.data());
         out.doubles("/objective", {d.solution.objective.size()}, d.solution.objective.data());
+
+        const SparsityChoiceReport& choice = d.lambdaChoice;
+        if (!choice.empty()) {
+            out.group("/lambda_choice");
+            std::vector<double> lambdas, erms, moving;
+            for (const LambdaCandidate& c : choice.candidates) {
+                lambdas.push_back(c.lambda);
+                erms.push_back(c.validationErms);
+                moving.push_back(c.movingShare);
+            }
+            const hsize_t C = choice.candidates.size();
+            out.doubles("/lambda_choice/lambda", {C}, lambdas.data());
+            out.doubles("/lambda_choice/validation_erms", {C}, erms.data());
+            out.doubles("/lambda_choice/moving_share", {C}, moving.data());
+            const int32_t chosen = choice.chosen;
+            out.int32s("/lambda_choice/chosen", {}, &chosen);
+            const int32_t frames[2] = {choice.trainingFrames, choice.validationFrames};
+            out.int32s("/lambda_choice/frames", {2}, frames);
+        }
 
         if (!poses.empty()) {
             out.group("/poses");

@@ -19,6 +19,7 @@
 #include "sparsedg/core/sequence_ranges.h"
 #include "sparsedg/geometry/rotation_lifting.h"
 #include "sparsedg/model/settings_schema.h"
+#include "sparsedg/model/sparsity_choice.h"
 
 namespace sdg {
 
@@ -63,6 +64,7 @@ void DecompositionSettings::setPaperMode() {
     rotationLifting = Toggle::Off;
     stretch = StretchRepresentation::Linear;
     lambdaScaling = LambdaScaling::None;
+    lambdaChoice = LambdaChoice::Fixed;
     solver.tolerance = 0;
     solver.iterations = 10;
 }
@@ -215,6 +217,17 @@ PreparedSequence selectFrames(const PreparedSequence& prepared, const std::vecto
 
 Decomposition decomposePrepared(const PreparedSequence& prepared, const DecompositionSettings& settings,
                                 const ProgressCallback& progress) {
+    if (settings.lambdaChoice == LambdaChoice::Validation) {
+        ThreadScope threads(settings.threads);
+        SparsityChoiceReport choice = chooseLambda(prepared, settings, progress);
+        DecompositionSettings chosen = settings;
+        chosen.lambdaChoice = LambdaChoice::Fixed;
+        chosen.solver.lambda = choice.chosenLambda();
+        Decomposition result = decomposePrepared(prepared, chosen, progress);
+        result.settings.lambdaChoice = LambdaChoice::Validation;  // the result says how lambda came about
+        result.lambdaChoice = std::move(choice);
+        return result;
+    }
     ThreadScope threads(settings.threads);
     const int F = static_cast<int>(prepared.frames.size());
     if (F < 2) throw InputError("the sequence has " + std::to_string(F) + " frame(s); a decomposition needs at least 2");

@@ -75,6 +75,16 @@ const std::vector<ChoiceName>& choiceNames<LambdaScaling>() {
 }
 
 template <>
+const std::vector<ChoiceName>& choiceNames<LambdaChoice>() {
+    static const std::vector<ChoiceName> names = {
+        entry(LambdaChoice::Fixed, "fixed", "as given"),
+        entry(LambdaChoice::Validation, "validation", "chosen by validation"),
+        entry(LambdaChoice::Validation, "auto", nullptr),
+    };
+    return names;
+}
+
+template <>
 const std::vector<ChoiceName>& choiceNames<WeightConstraint>() {
     static const std::vector<ChoiceName> names = {
         entry(WeightConstraint::NonNegative, "nonnegative", "0 ≤ w ≤ 1"),
@@ -378,7 +388,13 @@ std::vector<Setting> buildSchema() {
             .help("support radius beyond which the penalty is full, in the same units; larger than d_min"),
         row<&P::lambda>("lambda").stored("lambda").cli("--lambda", "L").range(0, kUnbounded)
             .label("lambda", kMain).spin(3, 1, 1000)
-            .help("sparsity weight lambda, in the data scaled by 1/std(X)"),
+            .help("sparsity weight lambda, in the data scaled by 1/std(X); 'auto' chooses it by validation "
+                  "(--lambda-choice validation)"),
+        row<&S::lambdaChoice>("lambdaChoice").stored("lambda_choice").olderFilesMean("fixed")
+            .cli("--lambda-choice").label("lambda from", kMain)
+            .help("fixed: the lambda given; validation: each of 1, 2, 4, 8, 16 decomposes three quarters of the "
+                  "training frames and the one that reproduces the other quarter best (vertex E_rms, the most "
+                  "local within 2%) is used, reported with the result (costs five extra decompositions)"),
         row<&P::iterations>("iterations").stored("iterations").cli("--iterations", "N").range(1, INT_MAX)
             .label("Iterations", kMain).spin(0, 1, 10000)
             .help("outer iterations of the solver (at most, when a tolerance stops it earlier)"),
@@ -485,14 +501,25 @@ DecompositionSettings settingsFromOptions(const std::map<std::string, std::strin
     for (const Setting& s : settingsSchema()) {
         if (!s.option) continue;
         const auto it = given.find(s.option);
-        if (it != given.end()) s.set(settings, s.flagValue ? s.flagValue : it->second);
+        if (it == given.end()) continue;
+        // `--lambda auto` is short for --lambda-choice validation (which then ignores lambda).
+        if (std::string(s.id) == "lambda" && it->second == "auto") {
+            settings.lambdaChoice = LambdaChoice::Validation;
+            continue;
+        }
+        s.set(settings, s.flagValue ? s.flagValue : it->second);
     }
     return settings;
 }
 
 bool sameResultParameters(const DecompositionSettings& a, const DecompositionSettings& b) {
-    for (const Setting& s : settingsSchema())
+    // A lambda chosen by validation is the choice's outcome, not a parameter: two settings that
+    // both ask for the choice agree whatever lambda each holds.
+    const bool bothChoose = a.lambdaChoice == LambdaChoice::Validation && b.lambdaChoice == LambdaChoice::Validation;
+    for (const Setting& s : settingsSchema()) {
+        if (bothChoose && std::string(s.id) == "lambda") continue;
         if (s.isResultParameter() && !s.same(a, b)) return false;
+    }
     return true;
 }
 

@@ -854,6 +854,13 @@ WeightFitOptions handleFitOptions() {
     return options;
 }
 
+WeightFitOptions wholeFrameFitOptions() {
+    WeightFitOptions options;
+    options.maxIterations = 30;
+    options.tolerance = 1e-6;
+    return options;
+}
+
 Positions WeightFit::pose(const Eigen::VectorXd& weights) const { return impl_->model.pose(weights); }
 
 Positions WeightFit::previewPose(const Eigen::VectorXd& weights) const {

@@ -51,7 +51,10 @@ struct EvaluationRow {
     // Medians over the drags (EvaluationSettings::drags; NaN without): the far deformed and far
     // moved shares, the handle's error (share of the diagonal), the weights that changed.
     double dragFarDeformed, dragFarMoved, dragHandleError, dragWeightsChanged;
-    double seconds = 0;   // decomposition time
+    double seconds = 0;   // decomposition time (with --lambda auto: the choice's included)
+    // The lambda the decomposition used, and how it was chosen (empty when it was given).
+    double lambda = 0;
+    SparsityChoiceReport lambdaChoice;
     // Several sequences: each one's errors; the row's STED_s and STED_t are then their
     // frame-weighted means (stedOfSequences in metrics.h), E_rms and KG are over all test frames.
     std::vector<SequenceErrors> sequences;

@@ -8,6 +8,7 @@
 #include "sparsedg/core/mesh.h"
 #include "sparsedg/geometry/preprocess.h"
 #include "sparsedg/model/pose_library.h"
+#include "sparsedg/model/sparsity_choice_report.h"
 #include "sparsedg/core/progress.h"
 #include "sparsedg/solver/splocs_solver.h"
 
@@ -29,6 +30,11 @@ enum class RigidMotionFit { Whole, DominantPart };
 // The sparsity weight applied to a block of b numbers: lambda (the paper), lambda sqrt(b/3)
 // (group lasso's sqrt of the group size, relative to vertex blocks) or lambda b/3.
 enum class LambdaScaling { None, Sqrt, Linear };
+
+// Where lambda comes from: the setting as given, or chosen by validation on held-out training
+// frames (model/sparsity_choice.h): captured data (noise, cloth, many frames) wants more sparsity
+// than clean skinned data, and one fixed lambda cannot serve both.
+enum class LambdaChoice { Fixed, Validation };
 
 // The solver schedule of this project's default mode: iterate to a relative objective tolerance
 // (the reference's 10 iterations stop while the objective still falls by up to 12% per
@@ -68,6 +74,8 @@ struct DecompositionSettings {
     // connected supports and the edited-pose placement keep DG components local: b/3 then cost
     // error on every data set for little locality (docs/method.md section 9).
     LambdaScaling lambdaScaling = LambdaScaling::None;
+    // Validation: solver.lambda is ignored on input; the result's settings hold the lambda chosen.
+    LambdaChoice lambdaChoice = LambdaChoice::Fixed;
 
     bool usesGlobalMotion() const;
     bool usesConnectedSupports() const;
@@ -97,6 +105,9 @@ struct Decomposition {
     // Named poses the user saved (the studio's pose library; result file group /poses). Empty
     // after a decomposition; when not empty its componentCount() is K.
     PoseLibrary poses;
+    // How lambda was chosen, when settings.lambdaChoice is Validation (empty otherwise; result
+    // file group /lambda_choice).
+    SparsityChoiceReport lambdaChoice;
 
     Method method() const { return settings.method; }
     int blockSize() const { return settings.method == Method::Vertex ? 3 : 9; }
@@ -132,7 +143,9 @@ PreparedSequence prepareSequence(const MeshSequence& sequence, const Decompositi
 // still have frames, counted within the subset).
 PreparedSequence selectFrames(const PreparedSequence& prepared, const std::vector<int>& frames);
 
-// Geodesics, features and SPLOCS on prepared frames.
+// Geodesics, features and SPLOCS on prepared frames; with LambdaChoice::Validation, lambda is
+// chosen first (chooseLambda in sparsity_choice.h: progress stage "lambda", then the candidates'
+// own stages).
 Decomposition decomposePrepared(const PreparedSequence& prepared, const DecompositionSettings& settings,
                                 const ProgressCallback& progress = {});
 

@@ -25,7 +25,7 @@ struct ChoiceName {
     const char* label;
 };
 
-// The names of Method, Toggle, RigidMotionFit, StretchRepresentation, LambdaScaling,
+// The names of Method, Toggle, RigidMotionFit, StretchRepresentation, LambdaScaling, LambdaChoice,
 // WeightConstraint and ComponentSolver (specialised in settings_schema.cpp; any other Enum does not link).
 template <typename Enum>
 const std::vector<ChoiceName>& choiceNames();
@@ -132,7 +132,8 @@ const std::vector<SettingsPreset>& settingsPresets();
 // order. Entries that are not settings' options are ignored. Throws ParameterError naming the option.
 DecompositionSettings settingsFromOptions(const std::map<std::string, std::string>& given);
 
-// Equality of every parameter of the result (every setting but threads).
+// Equality of every parameter of the result (every setting but threads; lambda not either when
+// both choose it by validation).
 bool sameResultParameters(const DecompositionSettings& a, const DecompositionSettings& b);
 
 }  // namespace sdg

@@ -80,6 +80,11 @@ inline constexpr double kHandleStillness = 10.0;
 inline constexpr double kHandleReach = 1e-3;
 WeightFitOptions handleFitOptions();
 
+// What a whole unseen frame's fit uses where it is measured (evaluate's held-out frames, the
+// validation frames of the lambda choice): at most 30 Gauss-Newton iterations, relative tolerance
+// 1e-6 (it converges linearly on large residuals; E_rms is printed to 4 digits).
+WeightFitOptions wholeFrameFitOptions();
+
 struct WeightFitResult {
     Eigen::VectorXd weights;
     double startObjective = 0;  // at the start (clamped into the bounds)

@@ -1,14 +1,16 @@
 #!/usr/bin/env python3
-"""A capture-like set from the planted creature: per-frame surface noise and a slow jitter.
+"""A capture-like set from clean OBJ frames: per-frame surface noise and a slow jitter.
 
-Captured sequences (scans, performance capture) carry noise that clean skinned data has not.
-This takes the creature's OBJ frames (written by
-`SPARSEDG_CREATURE_DIR=DIR build/tests/test_planted_creature "[write]"`) and writes a copy with,
-per frame, Gaussian noise of `--noise` (share of the bounding-box diagonal) on every vertex
-coordinate and a smooth per-vertex jitter of `--jitter` (a random phase sinusoid per vertex, so
-that neighbouring frames stay correlated as tracking drift does). Frame 0 (the reference) gets
-the same treatment: a capture has no clean rest pose. Seeded: the same arguments give the same
-bytes. Standard library only.
+Captured sequences (scans, performance capture) carry noise that clean skinned or simulated data
+has not. This takes any folder of OBJ frames with one connectivity (named for its first use, the
+planted creature's frames, written by
+`SPARSEDG_CREATURE_DIR=DIR build/tests/test_planted_creature "[write]"`; data/cloth-figure uses
+it on the frames of scripts/make_cloth_figure.py) and writes a copy with, per frame, Gaussian
+noise of `--noise` (share of frame 0's bounding-box diagonal) on every vertex coordinate and a
+smooth per-vertex jitter of `--jitter` (a random phase sinusoid per vertex, so that neighbouring
+frames stay correlated as tracking drift does). Frame 0 (the reference) gets the same treatment:
+a capture has no clean rest pose. Lines other than vertices and comments (faces) are copied.
+Seeded: the same arguments give the same bytes. Standard library only.
 
     scripts/make_noisy_creature.py IN_DIR OUT_DIR [--noise 0.0005] [--jitter 0.001] [--seed 1]
 """

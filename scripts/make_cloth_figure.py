@@ -274,7 +274,7 @@ def animate(rig, frames, seed):
         w = smooth((f - t_walk) / 10.0) * (1 - smooth((f - (t_stop - 8)) / 8.0))
         if f > 0:
             phase += 2 * math.pi / period * (0.6 + 0.4 * w) * (w > 1e-3)
-        turn = smooth((f - t_turn0) / (t_turn1 - t_turn0)) * (math.pi / 2)
+        turn = smooth((f - t_turn0) / max(1, t_turn1 - t_turn0)) * (math.pi / 2)
         heading = turn
         v = speed * w
         if f > 0:

@@ -44,3 +44,12 @@ target_compile_definitions(test_blender_surface PRIVATE SPARSEDG_BLENDER_ANIMATI
                                                         SPARSEDG_GLTF_TEST_DIR="${PROJECT_SOURCE_DIR}/tests/gltf")
 catch_discover_tests(test_blender_surface TEST_PREFIX "test_blender_surface: " EXTRA_ARGS --warn NoTests
                      PROPERTIES FIXTURES_REQUIRED blender_animations RESOURCE_LOCK blender TIMEOUT 600)
+
+# data/cloth-figure made again: scripts/make_cloth_figure.py runs for 3 frames (27 simulated,
+# about 15 s) and its frame 0 must be the stored set's (check_cloth_figure.py: same triangles,
+# same vertices within the noise, and exactly after the set's noise). Labelled blender.
+set(cloth_test "blender: scripts/make_cloth_figure.py makes data/cloth-figure's frame 0 and triangles again")
+add_test(NAME "${cloth_test}"
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_cloth_figure.py ${BLENDER_PROGRAM}
+                 $<TARGET_FILE:sparsedg_cli> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cloth-figure)
+set_tests_properties("${cloth_test}" PROPERTIES RESOURCE_LOCK blender TIMEOUT 300 LABELS blender)

@@ -23,6 +23,7 @@ set(GUI_TESTS
   logColoursShowSmallMagnitudes
   cancelKeepsPreviousResult
   wheelOverUnfocusedSpinBoxScrollsDock
+  lambdaChosenByValidationIsReportedAndUpToDate
   ctrlReturnStartsDecomposition
   exportDialogStartsNextToInput
   parameterChangeMarksOutOfDate

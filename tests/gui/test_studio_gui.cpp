@@ -621,6 +621,31 @@ private slots:
 
     // The mouse wheel over a spin box the user has not clicked scrolls the dock and leaves the
     // setting; once the box has focus the wheel changes it (what a user means by clicking it).
+    // "lambda from: chosen by validation" greys the lambda box, the decomposition tries every
+    // candidate, the result line says what was chosen, and the result is up to date afterwards
+    // (its lambda is the chosen one, the dock's is ignored).
+    void lambdaChosenByValidationIsReportedAndUpToDate() {
+        auto window = newWindow();
+        QVERIFY(openFolder(*window, kExample));
+        SettingsDock* dock = window->settingsDock();
+        auto* choice = dock->findChild<QComboBox*>(QStringLiteral("lambdaChoiceBox"));
+        auto* lambda = dock->findChild<QDoubleSpinBox*>(QStringLiteral("lambdaBox"));
+        QVERIFY(choice && lambda);
+        QVERIFY(lambda->isEnabled());
+        choice->setCurrentIndex(choice->findData(QStringLiteral("validation")));
+        QVERIFY(!lambda->isEnabled());
+        QVERIFY(decompose(*window, 3, 3));
+        const sdg::Decomposition& d = *window->document()->result()->decomposition;
+        QCOMPARE(static_cast<int>(d.lambdaChoice.candidates.size()), 5);
+        QCOMPARE(d.settings.solver.lambda, d.lambdaChoice.chosenLambda());
+        QVERIFY(!window->document()->isOutOfDate());
+        QVERIFY(dock->status().contains(QStringLiteral("up to date")));
+        QVERIFY2(dock->status().contains(QStringLiteral("chosen by validation")), qPrintable(dock->status()));
+        choice->setCurrentIndex(choice->findData(QStringLiteral("fixed")));
+        QVERIFY(lambda->isEnabled());
+        QVERIFY(window->document()->isOutOfDate());  // now the dock asks for lambda as given
+    }
+
     void wheelOverUnfocusedSpinBoxScrollsDock() {
         auto window = newWindow();
         window->resize(1280, 700);

@@ -248,6 +248,7 @@ TEST_CASE("settings schema: presets come before explicit options", "[settings]")
     CHECK(compat.solver.tolerance == 0.0);
     CHECK(compat.stretch == StretchRepresentation::Linear);
     CHECK(compat.lambdaScaling == LambdaScaling::None);
+    CHECK(compat.sliverGuard == 0.0);
     CHECK(compat.globalMotion == Toggle::Off);
     CHECK(settingsFromOptions({{"--compat", "1"}, {"--heat-m", "3"}}).heatTimeFactor == 3.0);
     const DecompositionSettings paper = settingsFromOptions({{"--paper", "1"}, {"--iterations", "7"}, {"--stretch", "log"}});

@@ -63,6 +63,7 @@ void DecompositionSettings::setPaperMode() {
     rotationLifting = Toggle::Off;
     stretch = StretchRepresentation::Linear;
     lambdaScaling = LambdaScaling::None;
+    sliverGuard = 0.0;
     solver.tolerance = 0;
     solver.iterations = 10;
 }
@@ -90,6 +91,11 @@ double Decomposition::supportShare(int k) const {
     if (!(peak > 0)) return 0;
     // ADMM's shrink gives exact zeros; the relative floor only guards against round-off.
     return static_cast<double>((m.array() > 1e-12 * peak).count()) / static_cast<double>(m.size());
+}
+
+std::vector<int> Decomposition::guardFeatures(Eigen::Ref<Eigen::MatrixXd> rows) const {
+    if (settings.method == Method::Vertex || !(settings.sliverGuard > 0)) return {};
+    return guardSlivers(rows, faces, triangleQualities(reference, faces), settings.sliverGuard);
 }
 
 namespace {
@@ -273,6 +279,7 @@ Decomposition decomposePrepared(const PreparedSequence& prepared, const Decompos
             result.rotationsLifted = true;
         }
     }
+    if (!vertexMode) result.guardFeatures(X);  // after lifting: neighbours' lifted values
     const SplocsParams params = settings.solverParams();
     if (!X.allFinite()) throw InputError("the features contain NaN or infinite values (a degenerate frame?)");
 

@@ -207,6 +207,11 @@ Eigen::RowVectorXd PoseModel::featuresOfFrame(const Positions& frame) const {
     const Features q = impl_->reconstructor->gradientOperator().features(frame, d.settings.stretch);
     Eigen::RowVectorXd row = Eigen::Map<const Eigen::RowVectorXd>(q.data(), q.size());
     if (impl_->lifting) impl_->lifting->liftFrame(row, nullptr);
+    if (d.settings.sliverGuard > 0) {  // as the training frames were (Decomposition::guardFeatures)
+        Eigen::MatrixXd rows = row;
+        d.guardFeatures(rows);
+        row = rows;
+    }
     return row;
 }
 

@@ -421,6 +421,11 @@ std::vector<Setting> buildSchema() {
             .label("Sparsity per block", kBeyond)
             .help("sparsity weight per block of b numbers (b = 9 for gradients, 3 for vertices): lambda, "
                   "lambda sqrt(b/3) or lambda b/3"),
+        row<&S::sliverGuard>("sliverGuard").stored("sliver_guard").olderFilesMean("0").cli("--sliver-guard", "Q")
+            .range(0, 1).label("Sliver guard", kBeyond).spin(3, 0.01, 1).special("Off")
+            .help("triangles of reference quality (4 sqrt(3) area / sum of squared edges, 1 = equilateral) below "
+                  "Q take their neighbours' mean features, so that vertex noise on a sliver cannot take a "
+                  "component (dg only; 0 = off)"),
         row<&P::tolerance>("tolerance").stored("tolerance").cli("--tolerance", "T").range(0, kUnbounded)
             .label("Tolerance", kBeyond).spin(5, 0.0005, 0.5)
             .help("stop when the objective falls by less than this share per iteration (0 = run all iterations)"),

@@ -7,6 +7,7 @@
 #include "sparsedg/geometry/deformation_gradient.h"
 #include "sparsedg/core/mesh.h"
 #include "sparsedg/geometry/preprocess.h"
+#include "sparsedg/geometry/triangle_quality.h"
 #include "sparsedg/model/pose_library.h"
 #include "sparsedg/core/progress.h"
 #include "sparsedg/solver/splocs_solver.h"
@@ -68,6 +69,11 @@ struct DecompositionSettings {
     // connected supports and the edited-pose placement keep DG components local: b/3 then cost
     // error on every data set for little locality (docs/method.md section 9).
     LambdaScaling lambdaScaling = LambdaScaling::None;
+    // The sliver guard (deformation gradients only; docs/method.md section 4): triangles of
+    // reference quality below this take their edge-neighbours' mean features (guardSlivers in
+    // geometry/triangle_quality.h); 0 = off. 0.1 since issue 22: vertex noise on slivers took
+    // components; no triangle of dembones-bone or the creatures is below it, 2 of ict-facehead's.
+    double sliverGuard = 0.1;
 
     bool usesGlobalMotion() const;
     bool usesConnectedSupports() const;
@@ -107,6 +113,9 @@ struct Decomposition {
     Eigen::VectorXd componentMagnitude(int k) const;
     // Share of elements where component k is non-zero (the "support").
     double supportShare(int k) const;
+    // The triangles the sliver guard replaces (settings.sliverGuard on the reference; none for
+    // vertex SPLOCS), and that replacement applied to rows of features (9 per triangle).
+    std::vector<int> guardFeatures(Eigen::Ref<Eigen::MatrixXd> rows) const;
 };
 
 // A sequence after pre-processing (section 3): aligned (optional) and normalised frames.

@@ -1,0 +1,76 @@
+// Triangle areas, qualities and the sliver guard (see the header).
+#include "sparsedg/geometry/triangle_quality.h"
+
+#include <Eigen/Geometry>
+#include <cmath>
+
+#include "sparsedg/geometry/element_adjacency.h"
+
+namespace sdg {
+
+namespace {
+
+Eigen::Vector3d corner(const Positions& x, const Triangles& faces, Eigen::Index t, int c) {
+    return x.row(faces(t, c)).transpose();
+}
+
+}  // namespace
+
+Eigen::VectorXd triangleAreas(const Positions& vertices, const Triangles& faces) {
+    Eigen::VectorXd area(faces.rows());
+    for (Eigen::Index t = 0; t < faces.rows(); ++t) {
+        const Eigen::Vector3d a = corner(vertices, faces, t, 0), b = corner(vertices, faces, t, 1),
+                              c = corner(vertices, faces, t, 2);
+        area(t) = 0.5 * (b - a).cross(c - a).norm();
+    }
+    return area;
+}
+
+Eigen::VectorXd triangleQualities(const Positions& vertices, const Triangles& faces) {
+    Eigen::VectorXd quality(faces.rows());
+    for (Eigen::Index t = 0; t < faces.rows(); ++t) {
+        const Eigen::Vector3d a = corner(vertices, faces, t, 0), b = corner(vertices, faces, t, 1),
+                              c = corner(vertices, faces, t, 2);
+        const double squares = (b - a).squaredNorm() + (c - b).squaredNorm() + (a - c).squaredNorm();
+        const double area = 0.5 * (b - a).cross(c - a).norm();
+        quality(t) = squares > 0 ? 4.0 * std::sqrt(3.0) * area / squares : 0.0;
+    }
+    return quality;
+}
+
+std::vector<int> guardSlivers(Eigen::Ref<Eigen::MatrixXd> X, const Triangles& faces, const Eigen::VectorXd& quality,
+                              double threshold) {
+    std::vector<int> guarded;
+    if (!(threshold > 0)) return guarded;
+    for (Eigen::Index t = 0; t < quality.size(); ++t)
+        if (quality(t) < threshold) guarded.push_back(static_cast<int>(t));
+    if (guarded.empty()) return guarded;
+    const ElementAdjacency adjacency = triangleAdjacency(faces);
+    std::vector<char> known(static_cast<size_t>(quality.size()), 1);
+    for (int t : guarded) known[static_cast<size_t>(t)] = 0;
+    std::vector<int> left = guarded;
+    while (!left.empty()) {
+        std::vector<int> next, done;
+        for (int t : left) {
+            Eigen::MatrixXd mean = Eigen::MatrixXd::Zero(X.rows(), 9);
+            int count = 0;
+            for (int n : adjacency[static_cast<size_t>(t)]) {
+                if (!known[static_cast<size_t>(n)]) continue;
+                mean += X.middleCols(9 * static_cast<Eigen::Index>(n), 9);
+                ++count;
+            }
+            if (count == 0) {
+                next.push_back(t);
+                continue;
+            }
+            X.middleCols(9 * static_cast<Eigen::Index>(t), 9) = mean / count;
+            done.push_back(t);
+        }
+        if (done.empty()) break;  // a piece of slivers only: left as measured
+        for (int t : done) known[static_cast<size_t>(t)] = 1;  // usable from the next pass on
+        left = std::move(next);
+    }
+    return guarded;
+}
+
+}  // namespace sdg

@@ -31,8 +31,7 @@ VertexTargets parseHandles(std::string_view text, const std::string& name, int v
     std::string_view line;
     while (lines.next(line)) {
         const long ln = lines.number();
-        const size_t hash = line.find('#');
-        splitTokens(hash == std::string_view::npos ? line : line.substr(0, hash), tokens);
+        splitTokens(withoutComment(line), tokens);
         if (tokens.empty()) continue;
         if (tokens.size() != 4) throw InputError(name, ln, "expected 'vertex x y z', got " + std::to_string(tokens.size()) + " fields");
         // The index is checked as a number before it becomes an integer: the cast of a huge or

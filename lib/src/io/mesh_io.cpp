@@ -340,8 +340,7 @@ PolygonMesh parseObj(std::string_view text, const std::string& name) {
     std::string_view line;
     while (lines.next(line)) {
         const long ln = lines.number();
-        const size_t hash = line.find('#');
-        const std::string_view content = hash == std::string_view::npos ? line : line.substr(0, hash);
+        const std::string_view content = withoutComment(line);
         if (content.size() > 1 && isSpace(content[1])) {
             if (content[0] == 'v' && fastObjVertex(content, xyz)) continue;
             if (content[0] == 'f') {
@@ -421,8 +420,7 @@ PolygonMesh parseOff(std::string_view text, const std::string& name) {
     auto nextTokens = [&](std::vector<std::string_view>& tokens) {
         while (lines.next(raw)) {
             ln = lines.number();
-            const size_t hash = raw.find('#');
-            splitTokens(hash == std::string_view::npos ? raw : raw.substr(0, hash), tokens);
+            splitTokens(withoutComment(raw), tokens);
             if (!tokens.empty()) return true;
         }
         return false;

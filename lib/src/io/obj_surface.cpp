@@ -93,8 +93,7 @@ Surface parseObjSurface(std::string_view text, const std::string& name) {
     std::string_view line;
     while (lines.next(line)) {
         const long ln = lines.number();
-        const size_t hash = line.find('#');
-        const std::string_view content = hash == std::string_view::npos ? line : line.substr(0, hash);
+        const std::string_view content = withoutComment(line);
         splitTokens(content, tok);
         if (tok.empty()) continue;
         const std::string_view key = tok[0];

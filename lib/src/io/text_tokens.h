@@ -31,6 +31,12 @@ inline void splitTokens(std::string_view line, std::vector<std::string_view>& to
     }
 }
 
+// The line without its comment (from '#' to the end), as every reader here treats comments.
+inline std::string_view withoutComment(std::string_view line) {
+    const size_t hash = line.find('#');
+    return hash == std::string_view::npos ? line : line.substr(0, hash);
+}
+
 inline std::vector<std::string_view> splitTokens(std::string_view line) {
     std::vector<std::string_view> tokens;
     splitTokens(line, tokens);

@@ -38,39 +38,48 @@ Eigen::VectorXd triangleQualities(const Positions& vertices, const Triangles& fa
     return quality;
 }
 
-std::vector<int> guardSlivers(Eigen::Ref<Eigen::MatrixXd> X, const Triangles& faces, const Eigen::VectorXd& quality,
-                              double threshold) {
-    std::vector<int> guarded;
-    if (!(threshold > 0)) return guarded;
+SliverGuard::SliverGuard(const Triangles& faces, const Eigen::VectorXd& quality, double threshold) {
+    if (!(threshold > 0)) return;
     for (Eigen::Index t = 0; t < quality.size(); ++t)
-        if (quality(t) < threshold) guarded.push_back(static_cast<int>(t));
-    if (guarded.empty()) return guarded;
+        if (quality(t) < threshold) guarded_.push_back(static_cast<int>(t));
+    if (guarded_.empty()) return;
     const ElementAdjacency adjacency = triangleAdjacency(faces);
     std::vector<char> known(static_cast<size_t>(quality.size()), 1);
-    for (int t : guarded) known[static_cast<size_t>(t)] = 0;
-    std::vector<int> left = guarded;
+    for (int t : guarded_) known[static_cast<size_t>(t)] = 0;
+    std::vector<int> left = guarded_;
     while (!left.empty()) {
         std::vector<int> next, done;
         for (int t : left) {
-            Eigen::MatrixXd mean = Eigen::MatrixXd::Zero(X.rows(), 9);
-            int count = 0;
-            for (int n : adjacency[static_cast<size_t>(t)]) {
-                if (!known[static_cast<size_t>(n)]) continue;
-                mean += X.middleCols(9 * static_cast<Eigen::Index>(n), 9);
-                ++count;
-            }
-            if (count == 0) {
+            Fill fill{t, {}};
+            for (int n : adjacency[static_cast<size_t>(t)])
+                if (known[static_cast<size_t>(n)]) fill.sources.push_back(n);
+            if (fill.sources.empty()) {
                 next.push_back(t);
                 continue;
             }
-            X.middleCols(9 * static_cast<Eigen::Index>(t), 9) = mean / count;
+            fills_.push_back(std::move(fill));
             done.push_back(t);
         }
         if (done.empty()) break;  // a piece of slivers only: left as measured
         for (int t : done) known[static_cast<size_t>(t)] = 1;  // usable from the next pass on
         left = std::move(next);
     }
-    return guarded;
+}
+
+void SliverGuard::apply(Eigen::Ref<Eigen::MatrixXd> X) const {
+    // A fill reads only triangles filled in earlier passes, which come before it here.
+    for (const Fill& fill : fills_) {
+        Eigen::MatrixXd mean = Eigen::MatrixXd::Zero(X.rows(), 9);
+        for (int n : fill.sources) mean += X.middleCols(9 * static_cast<Eigen::Index>(n), 9);
+        X.middleCols(9 * static_cast<Eigen::Index>(fill.triangle), 9) = mean / static_cast<double>(fill.sources.size());
+    }
+}
+
+std::vector<int> guardSlivers(Eigen::Ref<Eigen::MatrixXd> X, const Triangles& faces, const Eigen::VectorXd& quality,
+                              double threshold) {
+    const SliverGuard guard(faces, quality, threshold);
+    guard.apply(X);
+    return guard.guarded();
 }
 
 }  // namespace sdg

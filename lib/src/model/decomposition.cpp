@@ -95,9 +95,9 @@ double Decomposition::supportShare(int k) const {
     return static_cast<double>((m.array() > 1e-12 * peak).count()) / static_cast<double>(m.size());
 }
 
-std::vector<int> Decomposition::guardFeatures(Eigen::Ref<Eigen::MatrixXd> rows) const {
+SliverGuard Decomposition::sliverGuard() const {
     if (settings.method == Method::Vertex || !(settings.sliverGuard > 0)) return {};
-    return guardSlivers(rows, faces, triangleQualities(reference, faces), settings.sliverGuard);
+    return SliverGuard(faces, triangleQualities(reference, faces), settings.sliverGuard);
 }
 
 namespace {
@@ -292,7 +292,7 @@ Decomposition decomposePrepared(const PreparedSequence& prepared, const Decompos
             result.rotationsLifted = true;
         }
     }
-    if (!vertexMode) result.guardFeatures(X);  // after lifting: neighbours' lifted values
+    result.sliverGuard().apply(X);  // after lifting: neighbours' lifted values
     const SplocsParams params = settings.solverParams();
     if (!X.allFinite()) throw InputError("the features contain NaN or infinite values (a degenerate frame?)");
 

@@ -19,6 +19,7 @@ struct PoseModel::Impl {
     std::optional<PoseReconstructor> reconstructor;  // deformation gradients only
     std::optional<RotationLifting> lifting;          // for unseen frames, when the training was lifted
     PosePlacement placement;                         // of edited poses
+    SliverGuard sliverGuard;                         // what the training features went through
     // Edited poses' solve (built on first use, under the mutex: its ordering costs a few ms).
     mutable std::optional<StiffenedReconstruction> stiffened;
 
@@ -39,7 +40,7 @@ struct PoseModel::Impl {
     mutable std::vector<int> changedElements;
     mutable std::vector<char> elementChanged;
 
-    explicit Impl(const Decomposition& decomposition) : d(decomposition) {
+    explicit Impl(const Decomposition& decomposition) : d(decomposition), sliverGuard(decomposition.sliverGuard()) {
         if (d.method() == Method::DeformationGradient) {
             reconstructor.emplace(d.reference, d.faces);
             if (d.rotationsLifted) lifting.emplace(d.faces);
@@ -207,9 +208,9 @@ Eigen::RowVectorXd PoseModel::featuresOfFrame(const Positions& frame) const {
     const Features q = impl_->reconstructor->gradientOperator().features(frame, d.settings.stretch);
     Eigen::RowVectorXd row = Eigen::Map<const Eigen::RowVectorXd>(q.data(), q.size());
     if (impl_->lifting) impl_->lifting->liftFrame(row, nullptr);
-    if (d.settings.sliverGuard > 0) {  // as the training frames were (Decomposition::guardFeatures)
+    if (!impl_->sliverGuard.empty()) {  // as the training frames were
         Eigen::MatrixXd rows = row;
-        d.guardFeatures(rows);
+        impl_->sliverGuard.apply(rows);
         row = rows;
     }
     return row;

@@ -22,7 +22,30 @@ Eigen::VectorXd triangleQualities(const Positions& vertices, const Triangles& fa
 // own deformation (noise enters its gradient 1 / (area x quality) times as strongly, above),
 // so in every row of X (9 numbers per triangle) its features become the mean of its
 // edge-neighbours' that are not guarded, or already replaced (passes until none is left that
-// has such a neighbour). Returns the guarded triangles. threshold <= 0: nothing changes.
+// has such a neighbour). Which triangle takes which neighbours depends on the mesh only: it is
+// worked out once, and applied to the training features and to every unseen frame's.
+class SliverGuard {
+public:
+    SliverGuard() = default;  // guards nothing
+    // threshold <= 0: guards nothing.
+    SliverGuard(const Triangles& faces, const Eigen::VectorXd& quality, double threshold);
+
+    // The triangles below the threshold, ascending (those of a piece of slivers only included:
+    // they keep what they measured).
+    const std::vector<int>& guarded() const { return guarded_; }
+    bool empty() const { return guarded_.empty(); }
+    void apply(Eigen::Ref<Eigen::MatrixXd> X) const;
+
+private:
+    struct Fill {
+        int triangle;
+        std::vector<int> sources;  // its neighbours known when it is filled, in adjacency order
+    };
+    std::vector<int> guarded_;
+    std::vector<Fill> fills_;  // in the order they are applied (pass by pass)
+};
+
+// SliverGuard(faces, quality, threshold) applied to X; returns the guarded triangles.
 std::vector<int> guardSlivers(Eigen::Ref<Eigen::MatrixXd> X, const Triangles& faces, const Eigen::VectorXd& quality,
                               double threshold);
 

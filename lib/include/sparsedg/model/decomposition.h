@@ -124,9 +124,9 @@ struct Decomposition {
     Eigen::VectorXd componentMagnitude(int k) const;
     // Share of elements where component k is non-zero (the "support").
     double supportShare(int k) const;
-    // The triangles the sliver guard replaces (settings.sliverGuard on the reference; none for
-    // vertex SPLOCS), and that replacement applied to rows of features (9 per triangle).
-    std::vector<int> guardFeatures(Eigen::Ref<Eigen::MatrixXd> rows) const;
+    // The sliver guard of settings.sliverGuard on the reference's triangles (guards nothing for
+    // vertex SPLOCS): what the training features went through, and unseen frames' must.
+    SliverGuard sliverGuard() const;
 };
 
 // A sequence after pre-processing (section 3): aligned (optional) and normalised frames.

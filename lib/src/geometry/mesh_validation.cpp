@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "sparsedg/core/errors.h"
+#include "sparsedg/geometry/triangle_quality.h"
 
 namespace sdg {
 
@@ -80,17 +81,13 @@ void validateReferenceMesh(const TriangleMesh& mesh, const std::string& name) {
     }
 
     // Zero-area test relative to the mean, so it does not depend on the mesh's units.
-    std::vector<double> area(static_cast<size_t>(faces.rows()));
+    const Eigen::VectorXd area = triangleAreas(v, faces);
     double total = 0.0;
-    for (Eigen::Index f = 0; f < faces.rows(); ++f) {
-        const Eigen::Vector3d a = v.row(faces(f, 0)), b = v.row(faces(f, 1)), c = v.row(faces(f, 2));
-        area[static_cast<size_t>(f)] = 0.5 * (b - a).cross(c - a).norm();
-        total += area[static_cast<size_t>(f)];
-    }
+    for (Eigen::Index f = 0; f < faces.rows(); ++f) total += area(f);
     const double mean = total / static_cast<double>(faces.rows());
     for (Eigen::Index f = 0; f < faces.rows(); ++f)
-        if (!(area[static_cast<size_t>(f)] >= 1e-12 * mean) || mean == 0.0)
-            throw InputError(name, 0, faceText(faces, f) + " has zero area (" + std::to_string(area[static_cast<size_t>(f)]) +
+        if (!(area(f) >= 1e-12 * mean) || mean == 0.0)
+            throw InputError(name, 0, faceText(faces, f) + " has zero area (" + std::to_string(area(f)) +
                                           ", mean triangle area " + std::to_string(mean) + ")");
 
     for (Eigen::Index i = 0; i < nv; ++i)

@@ -591,7 +591,7 @@ struct WeightFit::Impl {
             for (Eigen::Index i = 0; i < T; ++i) {
                 const Eigen::RowVector3d p = d.reference.row(d.faces(i, 0)), q = d.reference.row(d.faces(i, 1)),
                                          r = d.reference.row(d.faces(i, 2));
-                const double area = 0.5 * (q - p).cross(r - p).norm();
+                const double area = reconstructor->area(static_cast<int>(i));
                 total += area;
                 const double a = area * farness((p + q + r) / 3.0);
                 for (int x = pairStart[i]; x < pairStart[i + 1]; ++x)

@@ -80,6 +80,8 @@ std::string textOf(const Setting& s, py::handle value, const std::string& keywor
         return py::value_error(keyword + " expects " + expected + ", got " + typeName(value) + " " +
                                py::repr(value).cast<std::string>());
     };
+    // The setting's word, as the CLI takes it (lambda_="auto" is --lambda auto).
+    if (s.word && py::isinstance<py::str>(value) && value.cast<std::string>() == s.word) return s.word;
     switch (s.type) {
         case SettingType::Boolean:
             if (!isBoolean(value)) throw wrong("True or False");
@@ -139,11 +141,6 @@ DecompositionSettings settingsFromKeywords(const py::dict& keywords, const std::
             continue;
         }
         const Setting& s = *k.setting;
-        // lambda_="auto", as --lambda auto: short for lambda_choice="validation".
-        if (std::string(s.id) == "lambda" && py::isinstance<py::str>(item.second) && item.second.cast<std::string>() == "auto") {
-            given[s.option] = "auto";
-            continue;
-        }
         const std::string text = textOf(s, item.second, name);
         DecompositionSettings scratch;
         s.set(scratch, text, name);  // checks the value with this keyword in the message

@@ -194,6 +194,10 @@ std::string Setting::get(const DecompositionSettings& settings) const {
 }
 
 void Setting::set(DecompositionSettings& settings, const std::string& text, const std::string& context) const {
+    if (word && text == word) {
+        applyWord(settings);
+        return;
+    }
     const std::string who = context.empty() ? name() : context;
     switch (type) {
         case SettingType::Integer: setValue(settings, parseInteger(text, who), who); break;
@@ -314,6 +318,11 @@ public:
         s_.group = group;
         return *this;
     }
+    Row& word(const char* text, void (*apply)(DecompositionSettings&)) {
+        s_.word = text;
+        s_.applyWord = apply;
+        return *this;
+    }
     Row& notInStudio() {
         s_.inStudio = false;
         return *this;
@@ -388,6 +397,7 @@ std::vector<Setting> buildSchema() {
             .help("support radius beyond which the penalty is full, in the same units; larger than d_min"),
         row<&P::lambda>("lambda").stored("lambda").cli("--lambda", "L").range(0, kUnbounded)
             .label("lambda", kMain).spin(3, 1, 1000)
+            .word("auto", [](S& s) { s.lambdaChoice = LambdaChoice::Validation; })
             .help("sparsity weight lambda, in the data scaled by 1/std(X); 'auto' chooses it by validation "
                   "(--lambda-choice validation)"),
         row<&S::lambdaChoice>("lambdaChoice").stored("lambda_choice").olderFilesMean("fixed")
@@ -506,13 +516,7 @@ DecompositionSettings settingsFromOptions(const std::map<std::string, std::strin
     for (const Setting& s : settingsSchema()) {
         if (!s.option) continue;
         const auto it = given.find(s.option);
-        if (it == given.end()) continue;
-        // `--lambda auto` is short for --lambda-choice validation (which then ignores lambda).
-        if (std::string(s.id) == "lambda" && it->second == "auto") {
-            settings.lambdaChoice = LambdaChoice::Validation;
-            continue;
-        }
-        s.set(settings, s.flagValue ? s.flagValue : it->second);
+        if (it != given.end()) s.set(settings, s.flagValue ? s.flagValue : it->second);
     }
     return settings;
 }

@@ -93,6 +93,10 @@ struct Setting {
     const char* suffix = nullptr;
     const char* specialValueText = nullptr;
     const char* help = nullptr;  // --help text and the studio's tooltip
+    // A word the setting takes instead of a value, and what it sets then (nullptr: none):
+    // `--lambda auto` is --lambda-choice validation. get() never writes it.
+    const char* word = nullptr;
+    void (*applyWord)(DecompositionSettings&) = nullptr;
     // The field: numbers as they are, booleans as 0/1, enums as their int value.
     double (*read)(const DecompositionSettings&) = nullptr;
     void (*write)(DecompositionSettings&, double) = nullptr;
@@ -104,7 +108,8 @@ struct Setting {
     // The string form (CLI value, QSettings value, HDF5 string attribute).
     std::string get(const DecompositionSettings& settings) const;
     std::string defaultText() const { return get(DecompositionSettings()); }
-    // Parses and validates `text`; ParameterError naming `context` (default: name()) otherwise.
+    // Parses and validates `text` (or applies `word`); ParameterError naming `context` (default:
+    // name()) otherwise.
     void set(DecompositionSettings& settings, const std::string& text, const std::string& context = {}) const;
     double value(const DecompositionSettings& settings) const { return read(settings); }
     // Validates (range, whole number, known enum value; booleans take any number, non-zero = true).

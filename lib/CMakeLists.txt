@@ -31,9 +31,11 @@ file(GLOB SPARSEDG_ASSIMP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/
 add_library(sparsedg_assimp OBJECT ${SPARSEDG_ASSIMP_SOURCES})
 set_target_properties(sparsedg_assimp PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(sparsedg_assimp PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(sparsedg_assimp PRIVATE Eigen3::Eigen assimp::assimp sparsedg_warnings)
+# zlib: the FBX check (src/io/assimp/fbx_check.h) inflates animation curves before Assimp reads them.
+find_package(ZLIB REQUIRED)
+target_link_libraries(sparsedg_assimp PRIVATE Eigen3::Eigen assimp::assimp ZLIB::ZLIB sparsedg_warnings)
 target_sources(sparsedg PRIVATE $<TARGET_OBJECTS:sparsedg_assimp>)
-target_link_libraries(sparsedg PRIVATE assimp::assimp)
+target_link_libraries(sparsedg PRIVATE assimp::assimp ZLIB::ZLIB)
 
 install(TARGETS sparsedg EXPORT SparseDGTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}

@@ -292,3 +292,73 @@ TEST_CASE("assimp importer: a damaged Collada count or a byte that is no XML cha
     test::writeText(dir.file("fits.dae"), fits);
     CHECK(loadAssimpAnimation(dir.file("fits.dae"), ImportOptions{0, "Left", ""}).vertexCount() == 4);
 }
+
+namespace {
+
+// Blender's skinned FBX of the fuzz corpus (its first byte is the fuzz target's format byte).
+std::string skinFbx() { return test::readText(test::sourcePath("tests/fuzz/corpus/scene_import/skin-fbx.seed")).substr(1); }
+
+// Where the first array property of the first record called `name` starts in a binary FBX (its
+// type code), and a uint32 or float there.
+size_t firstArrayOf(const std::string& fbx, const std::string& name) {
+    const size_t at = fbx.find(std::string(1, static_cast<char>(name.size())) + name);
+    REQUIRE(at != std::string::npos);
+    return at + 1 + name.size();
+}
+uint32_t word(const std::string& bytes, size_t at) {
+    uint32_t v;
+    std::memcpy(&v, bytes.data() + at, 4);
+    return v;
+}
+
+}  // namespace
+
+TEST_CASE("assimp importer: an FBX curve that travels absurdly far, or an array its bytes cannot hold, is refused before Assimp reads it",
+          "[assimp]") {
+    // A fuzzed KeyValueFloat of -5.2e10 made Assimp 5.2.5's converter insert a key per 180 degrees:
+    // `sparsedg info` took 24 GB and was killed after three minutes.
+    test::TempDir dir;
+    const std::string good = skinFbx();
+    const auto errorOf = [&](const std::string& bytes) {
+        test::writeText(dir.file("bad.fbx"), bytes);
+        return test::inputErrorOf([&] { loadAssimpAnimation(dir.file("bad.fbx")); });
+    };
+    REQUIRE(loadAssimpAnimationFromMemory(good.data(), good.size(), "skin.fbx").frameCount() == 20);
+
+    const size_t curve = firstArrayOf(good, "KeyValueFloat");
+    REQUIRE(good[curve] == 'f');
+    REQUIRE(word(good, curve + 5) == 0);  // stored, not compressed
+    REQUIRE(word(good, curve + 1) >= 2);
+    std::string far = good;
+    const float jump = -5.2e10f;
+    std::memcpy(far.data() + curve + 13 + 4, &jump, 4);  // the second key
+    CHECK_THAT(errorOf(far), Catch::Contains("bad.fbx:") && Catch::Contains("(KeyValueFloat): an animation curve whose") &&
+                                 Catch::Contains("between their keys, more than 1.8e+08 (a damaged file)"));
+    CHECK_THROWS_AS(loadAssimpAnimationFromMemory(far.data(), far.size(), "far.fbx"), InputError);
+    const float infinite = std::numeric_limits<float>::infinity();
+    std::memcpy(far.data() + curve + 13 + 4, &infinite, 4);
+    CHECK_THAT(errorOf(far), Catch::Contains("travel inf"));
+
+    // A compressed array (Blender compresses vertices) whose count its bytes cannot inflate to,
+    // and a stored one whose length is not its count's.
+    const size_t vertices = firstArrayOf(good, "Vertices");
+    REQUIRE(good[vertices] == 'd');
+    REQUIRE(word(good, vertices + 5) == 1);
+    std::string compressed = good;
+    const uint32_t huge = 0x40000000;
+    std::memcpy(compressed.data() + vertices + 1, &huge, 4);
+    CHECK_THAT(errorOf(compressed), Catch::Contains("(Vertices): an array of 1073741824 values in") &&
+                                        Catch::Contains("compressed bytes (a damaged file)"));
+    std::string stored = good;
+    const uint32_t more = word(good, curve + 1) + 1;
+    std::memcpy(stored.data() + curve + 1, &more, 4);
+    CHECK_THAT(errorOf(stored), Catch::Contains("(KeyValueFloat): an array of " + std::to_string(more) + " values in"));
+
+    // ASCII FBX: the same curve travel and a declared count larger than the file.
+    CHECK_THAT(errorOf("; FBX 7.4.0 project file\nKeyValueFloat: *3 {\n\ta: 0,1e12,0\n}\n"),
+               Catch::Contains("bad.fbx:2: KeyValueFloat: an animation curve whose 3 values travel 2e+12"));
+    CHECK_THAT(errorOf("; FBX 7.4.0 project file\nVertices: *99999999999 {\n\ta: 0\n}\n"),
+               Catch::Contains("bad.fbx:2: an array of 99999999999 values, more than the file's"));
+    // A curve that turns a few times is fine (Assimp's to read: not an FBX it can use here).
+    CHECK_THAT(errorOf("; FBX 7.4.0 project file\nKeyValueFloat: *3 {\n\ta: 0,720,-1e3\n}\n"), !Catch::Contains("travel"));
+}

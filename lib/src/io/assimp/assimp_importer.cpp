@@ -16,6 +16,7 @@
 #include <string_view>
 #include <tuple>
 
+#include "fbx_check.h"
 #include "scene_animation.h"
 #include "sparsedg/core/errors.h"
 #include "sparsedg/geometry/vertex_welding.h"
@@ -434,8 +435,13 @@ std::string fileBytes(const std::string& path) {
 // is the extension of `path`, which then only names them).
 const aiScene* readScene(Assimp::Importer& importer, const std::string& path, const ProgressCallback& progress,
                          const void* data = nullptr, size_t size = 0) {
-    if (lowerCaseExtension(path) == ".dae")
-        checkColladaCounts(data ? std::string_view(static_cast<const char*>(data), size) : std::string_view(fileBytes(path)), path);
+    const std::string extension = lowerCaseExtension(path);
+    if (extension == ".dae" || extension == ".fbx") {
+        const std::string file = data ? std::string() : fileBytes(path);
+        const std::string_view bytes = data ? std::string_view(static_cast<const char*>(data), size) : std::string_view(file);
+        if (extension == ".dae") checkColladaCounts(bytes, path);
+        else assimp::checkFbx(bytes, path);
+    }
     ProgressBridge bridge(progress, path);
     importer.SetProgressHandler(&bridge);
     // Points and lines are dropped; polygons become triangles; FBX's unit scale is applied.

@@ -65,6 +65,7 @@ const char* kHelp =
     "                           w_chg, the weights that changed by > 0.05 (default 0: none)\n"
     "  --drag-seed S            the drags' random seed (default 1)\n"
     "  --drag-stillness S       the drags' stillness weight (fit --stillness; default 10)\n"
+    "  --drag-falloff R         the drags are local edits of radius R (fit --falloff; default 0)\n"
     "  --csv FILE               also write the table as CSV (written atomically); with --drags the\n"
     "                           columns drag_far_deformed, drag_far_moved, drag_handle_error (share\n"
     "                           of the diagonal) and drag_weights_changed follow 'lambda'\n"
@@ -79,7 +80,7 @@ int runEvaluate(int argc, char** argv) {
     auto flags = settingsFlags();
     flags.insert({"--help", "--quiet"});
     auto options = settingsOptions();
-    options.insert({"--train-every", "--csv", "--fit", "--drags", "--drag-seed", "--drag-stillness"});
+    options.insert({"--train-every", "--csv", "--fit", "--drags", "--drag-seed", "--drag-stillness", "--drag-falloff"});
     for (const std::string& o : importOptionNames()) options.insert(o);
     auto aliases = settingsAliases();
     aliases.insert({{"-h", "--help"}, {"-q", "--quiet"}});
@@ -111,6 +112,9 @@ int runEvaluate(int argc, char** argv) {
     settings.dragStillness = args.number("--drag-stillness", kHandleStillness);
     if (!(settings.dragStillness >= 0) || !std::isfinite(settings.dragStillness))
         throw ParameterError("--drag-stillness must be finite and >= 0");
+    settings.dragFalloff = args.number("--drag-falloff", 0.0);
+    if (!(settings.dragFalloff >= 0) || !std::isfinite(settings.dragFalloff))
+        throw ParameterError("--drag-falloff must be finite and >= 0");
     const bool drags = settings.drags > 0;
     const DecompositionSettings& base = settings.base;
     for (int K : settings.componentCounts) {

@@ -48,14 +48,23 @@ const char* kHelp =
     "                       the fourth power of the distance from the handles (default 10, relaxed\n"
     "                       by quarters until the handles are within 0.1% of the longest side; 0: only\n"
     "                       the handles count, the smallest change of weights)\n"
-    "  --weights-out FILE   also write the weights as CSV (component,weight; K rows)\n";
+    "  --falloff R          --handles: a local edit (soft selection): the change of weights is felt\n"
+    "                       fully at the handles and fades out to nothing at geodesic distance R\n"
+    "                       (a share of the diagonal) from them, so nothing farther deforms or moves;\n"
+    "                       0 (default): the weights alone\n"
+    "  --weights-out FILE   also write the weights as CSV (component,weight; K rows; with --falloff\n"
+    "                       a third column, local_change: the change felt at the handles)\n";
 
-std::string weightsCsv(const Eigen::VectorXd& w) {
+// local: the local edit's changes (empty: none, two columns).
+std::string weightsCsv(const Eigen::VectorXd& w, const Eigen::VectorXd& local) {
     std::ostringstream out;
-    out << "component,weight\n";
-    char line[64];
+    out << (local.size() ? "component,weight,local_change\n" : "component,weight\n");
+    char line[96];
     for (int k = 0; k < w.size(); ++k) {
-        std::snprintf(line, sizeof line, "%d,%.17g\n", k, w(k));
+        if (local.size())
+            std::snprintf(line, sizeof line, "%d,%.17g,%.17g\n", k, w(k), local(k));
+        else
+            std::snprintf(line, sizeof line, "%d,%.17g\n", k, w(k));
         out << line;
     }
     return out.str();
@@ -65,7 +74,7 @@ std::string weightsCsv(const Eigen::VectorXd& w) {
 
 int runFit(int argc, char** argv) {
     const Arguments args(argc, argv, 2, {"--help", "--rigid"},
-                         {"--output", "--target", "--handles", "--frame", "--weights", "--weights-out", "--mu", "--stillness"},
+                         {"--output", "--target", "--handles", "--frame", "--weights", "--weights-out", "--mu", "--stillness", "--falloff"},
                          {{"-o", "--output"}, {"-h", "--help"}});
     if (args.has("--help")) {
         std::fputs(kHelp, stdout);
@@ -84,6 +93,11 @@ int runFit(int argc, char** argv) {
         if (!(options.stillness >= 0) || !std::isfinite(options.stillness)) throw ParameterError("--stillness must be finite and >= 0");
     }
 
+    const double falloff = args.number("--falloff", 0.0);
+    if (!(falloff >= 0) || !std::isfinite(falloff)) throw ParameterError("--falloff must be finite and >= 0");
+    if (falloff > 0 && !args.has("--handles")) throw ParameterError("--falloff goes with --handles");
+    if (falloff > 0 && args.has("--rigid")) throw ParameterError("--falloff and --rigid do not go together yet");
+
     const Decomposition d = loadDecomposition(args.positional()[0]);
     const int V = static_cast<int>(d.reference.rows());
     const bool startGiven = args.has("--frame") || args.has("--weights");
@@ -91,6 +105,7 @@ int runFit(int argc, char** argv) {
     const PoseModel model(d);
     Positions output;
     WeightFitResult result;
+    Eigen::VectorXd localChange;
     std::string report, rigidReport;
     char buf[512];
     if (args.has("--rigid") && !args.has("--handles")) throw ParameterError("--rigid goes with --handles");
@@ -113,7 +128,10 @@ int runFit(int argc, char** argv) {
         const VertexTargets handles = readHandlesFile(path, V);
         WeightFit fit(model);
         const bool rigid = args.has("--rigid");
-        const HandleFit h = rigid ? fitHandlesRigidly(model, fit, handles, w, options) : fitHandles(model, fit, handles, w, options);
+        const HandleFit h = falloff > 0 ? fitHandlesLocally(model, handles, w, falloff, options)
+                            : rigid     ? fitHandlesRigidly(model, fit, handles, w, options)
+                                        : fitHandles(model, fit, handles, w, options);
+        localChange = h.localChange;
         result = h.fit;
         output = h.pose;
         if (rigid) {
@@ -125,9 +143,14 @@ int runFit(int argc, char** argv) {
         std::snprintf(buf, sizeof buf, "worst handle distance %.6g (vertex %d), %.4f%% of the diagonal (%zu handle(s), %d Jacobians)\n",
                       h.worstDistance, h.worstVertex, 100 * h.worstShare, handles.vertices.size(), result.iterations);
         report = rigidReport + buf;
+        if (falloff > 0) {
+            std::snprintf(buf, sizeof buf, "local edit, falloff %.3g of the diagonal: the components took the handles %.1f%% of the way, offsets the rest\n",
+                          falloff, 100 * h.componentShare);
+            report += buf;
+        }
     }
     writeObj(args.text("--output"), output, d.faces, d.surface, "pose fitted by sparsedg");
-    if (args.has("--weights-out")) writeFileAtomically(args.text("--weights-out"), weightsCsv(result.weights));
+    if (args.has("--weights-out")) writeFileAtomically(args.text("--weights-out"), weightsCsv(result.weights, localChange));
     std::fputs(report.c_str(), stdout);
     std::printf("wrote %s%s%s\n", args.text("--output").c_str(), args.has("--weights-out") ? " and " : "",
                 args.has("--weights-out") ? args.text("--weights-out").c_str() : "");

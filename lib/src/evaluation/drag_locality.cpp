@@ -10,6 +10,7 @@
 #include "sparsedg/core/errors.h"
 #include "sparsedg/evaluation/locality.h"
 #include "sparsedg/geometry/element_adjacency.h"
+#include "sparsedg/model/local_edit.h"
 #include "sparsedg/model/pose_model.h"
 
 namespace sdg {
@@ -77,7 +78,8 @@ DragOutcome measureDragOutcome(const Positions& rest, const Positions& pose, con
     return out;
 }
 
-DragLocality measureDragLocality(const PoseModel& model, const DragLocalitySettings& s, const WeightFitOptions& fitOptions) {
+DragLocality measureDragLocality(const PoseModel& model, const DragLocalitySettings& s, const WeightFitOptions& fitOptions,
+                                 double falloff) {
     if (s.drags < 1) throw ParameterError("the number of drags must be at least 1");
     const Decomposition& d = model.decomposition();
     const int K = d.componentCount();
@@ -89,6 +91,7 @@ DragLocality measureDragLocality(const PoseModel& model, const DragLocalitySetti
     std::uniform_int_distribution<int> vertexOf(0, V - 1);
     std::normal_distribution<double> gauss(0.0, 1.0);
     WeightFit fit(model);
+    const LocalEditor editor(model);
     DragLocality out;
     std::vector<double> deformed, moved, error, changed;
     for (int i = 0; i < s.drags; ++i) {
@@ -101,10 +104,19 @@ DragLocality measureDragLocality(const PoseModel& model, const DragLocalitySetti
         VertexTargets targets;
         targets.vertices = {vertex};
         targets.positions = target;
-        fit.setTargets(targets);
-        const Eigen::VectorXd w = fit.solve(rest, fitOptions).weights;
-        DragOutcome o = measureDragOutcome(restPose, model.pose(w), d.faces, vertex, target, diagonal, s);
-        o.weightsChanged = static_cast<int>(((w - rest).array().abs() > s.weightChange).count());
+        Eigen::VectorXd change;
+        Positions pose;
+        if (falloff > 0) {
+            const LocalEditFit edit = editor.fit(targets, EditedPose{rest, {}}, falloff, fitOptions);
+            change = edit.edit.change;
+            pose = edit.pose;
+        } else {
+            fit.setTargets(targets);
+            change = fit.solve(rest, fitOptions).weights - rest;
+            pose = model.pose(rest + change);
+        }
+        DragOutcome o = measureDragOutcome(restPose, pose, d.faces, vertex, target, diagonal, s);
+        o.weightsChanged = static_cast<int>((change.array().abs() > s.weightChange).count());
         out.drags.push_back(o);
         deformed.push_back(o.farDeformedShare);
         moved.push_back(o.farMovedShare);

@@ -128,7 +128,7 @@ std::vector<EvaluationRow> evaluateHeldOut(const MeshSequence& sequence, const E
                 drag.seed = settings.dragSeed;
                 WeightFitOptions dragFit = handleFitOptions();
                 dragFit.stillness = settings.dragStillness;
-                const DragLocality dl = measureDragLocality(model, drag, dragFit);
+                const DragLocality dl = measureDragLocality(model, drag, dragFit, settings.dragFalloff);
                 row.dragFarDeformed = dl.medianFarDeformedShare;
                 row.dragFarMoved = dl.medianFarMovedShare;
                 row.dragHandleError = dl.medianHandleError;

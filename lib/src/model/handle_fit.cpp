@@ -2,6 +2,7 @@
 #include "sparsedg/model/handle_fit.h"
 
 #include "sparsedg/core/errors.h"
+#include "sparsedg/model/local_edit.h"
 #include "sparsedg/model/pose_model.h"
 
 namespace sdg {
@@ -47,6 +48,20 @@ HandleFit fitHandles(const PoseModel& model, WeightFit& fit, const VertexTargets
     fit.setTargets(targets);
     out.fit = fit.solve(start, options);
     out.pose = fit.pose(out.fit.weights);
+    measureHandles(model, targets, out);
+    return out;
+}
+
+HandleFit fitHandlesLocally(const PoseModel& model, const VertexTargets& targets, const Eigen::VectorXd& start,
+                            double falloff, const WeightFitOptions& options) {
+    checkTargets(targets);
+    HandleFit out;
+    const LocalEditFit edit = LocalEditor(model).fit(targets, EditedPose{start, {}}, falloff, options);
+    out.fit = edit.fit;
+    out.fit.weights = start;
+    out.localChange = edit.edit.change;
+    out.componentShare = edit.componentShare;
+    out.pose = edit.pose;
     measureHandles(model, targets, out);
     return out;
 }

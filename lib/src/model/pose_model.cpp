@@ -1,6 +1,7 @@
 #include "sparsedg/model/pose_model.h"
 
 #include <Eigen/Cholesky>
+#include <memory>
 #include <mutex>
 #include <optional>
 
@@ -16,7 +17,8 @@ namespace sdg {
 
 struct PoseModel::Impl {
     const Decomposition& d;
-    std::optional<PoseReconstructor> reconstructor;  // deformation gradients only
+    // Deformation gradients only; shared with the models of the same mesh made from this one.
+    std::shared_ptr<const PoseReconstructor> reconstructor;
     std::optional<RotationLifting> lifting;          // for unseen frames, when the training was lifted
     PosePlacement placement;                         // of edited poses
     SliverGuard sliverGuard;                         // what the training features went through
@@ -40,9 +42,10 @@ struct PoseModel::Impl {
     mutable std::vector<int> changedElements;
     mutable std::vector<char> elementChanged;
 
-    explicit Impl(const Decomposition& decomposition) : d(decomposition), sliverGuard(decomposition.sliverGuard()) {
+    Impl(const Decomposition& decomposition, std::shared_ptr<const PoseReconstructor> shared)
+        : d(decomposition), reconstructor(std::move(shared)), sliverGuard(decomposition.sliverGuard()) {
         if (d.method() == Method::DeformationGradient) {
-            reconstructor.emplace(d.reference, d.faces);
+            if (!reconstructor) reconstructor = std::make_shared<const PoseReconstructor>(d.reference, d.faces);
             if (d.rotationsLifted) lifting.emplace(d.faces);
         }
         splitComponents();
@@ -152,7 +155,15 @@ struct PoseModel::Impl {
     }
 };
 
-PoseModel::PoseModel(const Decomposition& decomposition) : impl_(std::make_unique<Impl>(decomposition)) {}
+PoseModel::PoseModel(const Decomposition& decomposition) : impl_(std::make_unique<Impl>(decomposition, nullptr)) {}
+
+PoseModel::PoseModel(const Decomposition& decomposition, const PoseModel& sameMesh)
+    : impl_(std::make_unique<Impl>(decomposition, sameMesh.impl_->reconstructor)) {
+    const Decomposition& other = sameMesh.decomposition();
+    if (decomposition.method() != other.method() || decomposition.faces != other.faces ||
+        decomposition.reference != other.reference)
+        throw ParameterError("a pose model can share the reconstruction only of the same mesh and method");
+}
 PoseModel::~PoseModel() = default;
 PoseModel::PoseModel(PoseModel&&) noexcept = default;
 PoseModel& PoseModel::operator=(PoseModel&&) noexcept = default;
@@ -160,7 +171,7 @@ PoseModel& PoseModel::operator=(PoseModel&&) noexcept = default;
 const Decomposition& PoseModel::decomposition() const { return impl_->d; }
 
 const PoseReconstructor* PoseModel::reconstructor() const {
-    return impl_->reconstructor ? &*impl_->reconstructor : nullptr;
+    return impl_->reconstructor.get();
 }
 
 Eigen::RowVectorXd PoseModel::features(const Eigen::VectorXd& weights) const { return impl_->features(weights); }

@@ -29,6 +29,7 @@ struct EvaluationSettings {
     int drags = 0;
     unsigned dragSeed = 1;
     double dragStillness = kHandleStillness;  // WeightFitOptions::stillness of the drags
+    double dragFalloff = 0;  // > 0: the drags are local edits of this radius (model/local_edit.h)
 };
 
 // The errors on one sequence's test frames, when several sequences are evaluated as one set.

@@ -1,6 +1,7 @@
 #pragma once
 // Handles: a few vertices with targets (`sparsedg fit --handles`, the Python module's
-// Result.fit(handles=)). fitHandles fits the weights in the reference placement; fitHandlesRigidly
+// Result.fit(handles=)). fitHandles fits the weights in the reference placement; fitHandlesLocally
+// a local edit around the handles on top of them (`--falloff`); fitHandlesRigidly
 // is for targets that are not in the reference placement (motion-capture markers, points of a
 // scan): the weights and a rigid motion of the whole pose are fitted together, by alternation.
 // The motion starts as the one that takes the rest pose's handle vertices onto the targets
@@ -26,11 +27,19 @@ struct HandleFit {
     double worstDistance = 0;   // the largest handle distance to its target, input units
     int worstVertex = -1;       // its vertex
     double worstShare = 0;      // worstDistance over the reference's bounding-box diagonal
+    // fitHandlesLocally: the local edit's weight changes (fit.weights are then the start's,
+    // unchanged); empty otherwise.
+    Eigen::VectorXd localChange;
+    double componentShare = 1;  // fitHandlesLocally: LocalEditFit::componentShare
 };
 
 // `targets` in input units (targets.normalised must be false); `fit` is the model's.
 HandleFit fitHandles(const PoseModel& model, WeightFit& fit, const VertexTargets& targets, const Eigen::VectorXd& start,
                      const WeightFitOptions& options);
+// A local edit around the handles (model/local_edit.h) of radius `falloff` (share of the
+// diagonal) on top of the weights `start`.
+HandleFit fitHandlesLocally(const PoseModel& model, const VertexTargets& targets, const Eigen::VectorXd& start,
+                            double falloff, const WeightFitOptions& options);
 HandleFit fitHandlesRigidly(const PoseModel& model, WeightFit& fit, const VertexTargets& targets,
                             const Eigen::VectorXd& start, const WeightFitOptions& options, int maxRounds = 30);
 

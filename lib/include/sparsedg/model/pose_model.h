@@ -14,6 +14,10 @@ class PoseReconstructor;
 class PoseModel {
 public:
     explicit PoseModel(const Decomposition& decomposition);  // keeps a reference: keep it alive
+    // A model of another decomposition of the same mesh (reference and faces) and method, which
+    // shares `sameMesh`'s factored reconstruction instead of factoring it again (local edits:
+    // model/local_edit.h). ParameterError when the mesh differs.
+    PoseModel(const Decomposition& decomposition, const PoseModel& sameMesh);
     ~PoseModel();
     PoseModel(PoseModel&&) noexcept;
     PoseModel& operator=(PoseModel&&) noexcept;

@@ -1,0 +1,283 @@
+// Local edits: weight changes faded out with the geodesic distance from the handles (see the header).
+#include "sparsedg/model/local_edit.h"
+
+#include <Eigen/Cholesky>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <mutex>
+#include <optional>
+#include <string>
+
+#include "sparsedg/core/errors.h"
+#include "sparsedg/geometry/heat_geodesics.h"
+#include "sparsedg/model/decomposition.h"
+#include "sparsedg/model/pose_model.h"
+
+namespace sdg {
+
+namespace {
+
+double smoothstep(double x) {
+    x = std::clamp(x, 0.0, 1.0);
+    return x * x * (3.0 - 2.0 * x);
+}
+
+// A decomposition of the same mesh whose components are `components` (rows): what a pose model
+// of masked or summed features is built on. Only what posing reads is copied.
+Decomposition withComponents(const Decomposition& d, Eigen::MatrixXd components) {
+    Decomposition out;
+    out.settings = d.settings;
+    out.settings.sliverGuard = 0;  // the guard acts on frames' features; these are poses'
+    out.faces = d.faces;
+    out.reference = d.reference;
+    out.normalization = d.normalization;
+    out.solution.weights = Eigen::MatrixXd::Zero(1, components.rows());
+    out.solution.components = std::move(components);
+    out.solution.dataScale = d.solution.dataScale;
+    return out;
+}
+
+}  // namespace
+
+struct LocalEditor::Impl {
+    const PoseModel& model;
+    const Decomposition& d;
+    double diagonal = 0;  // of the reference, normalised units
+    mutable std::mutex mutex;
+    mutable std::optional<HeatGeodesics> geodesics;  // built on first use
+
+    explicit Impl(const PoseModel& m) : model(m), d(m.decomposition()) {
+        if (d.reference.rows()) diagonal = (d.reference.colwise().maxCoeff() - d.reference.colwise().minCoeff()).norm();
+    }
+
+    int K() const { return d.componentCount(); }
+
+    void checkCentres(const std::vector<int>& centres, double radius) const {
+        const int V = static_cast<int>(d.reference.rows());
+        if (centres.empty()) throw ParameterError("a local edit needs at least one centre vertex");
+        if (!(radius > 0) || !std::isfinite(radius))
+            throw ParameterError("the falloff radius must be > 0 (a share of the diagonal), got " + std::to_string(radius));
+        for (int c : centres)
+            if (c < 0 || c >= V)
+                throw ParameterError("the local edit's centre vertex " + std::to_string(c) + " is out of range (0.." +
+                                     std::to_string(V - 1) + ")");
+    }
+
+    // Geodesic distance of every vertex from `centre` at rest (normalised units).
+    Eigen::VectorXd distancesFrom(int centre) const {
+        {
+            std::lock_guard<std::mutex> lock(mutex);
+            if (!geodesics) geodesics.emplace(d.reference, d.faces);
+        }
+        Eigen::VectorXd distance = geodesics->distancesFrom(centre);
+        distance(centre) = 0;  // the heat method's distance at its source is not exactly 0
+        return distance;
+    }
+
+    Eigen::VectorXd vertexFalloff(const Eigen::VectorXd& distance, double radius) const {
+        const double r = radius * diagonal;
+        return distance.unaryExpr([r](double x) { return std::isfinite(x) ? smoothstep(1.0 - x / r) : 0.0; });
+    }
+
+    Eigen::VectorXd falloff(const std::vector<int>& centres, double radius) const {
+        checkCentres(centres, radius);
+        Eigen::VectorXd distance = Eigen::VectorXd::Constant(d.reference.rows(), std::numeric_limits<double>::infinity());
+        for (int c : centres) distance = distance.cwiseMin(distancesFrom(c));
+        if (d.method() == Method::Vertex) return vertexFalloff(distance, radius);
+        // A triangle's distance is the mean of its corners'.
+        const Eigen::Index T = d.faces.rows();
+        Eigen::VectorXd mean(T);
+        for (Eigen::Index t = 0; t < T; ++t)
+            mean(t) = (distance(d.faces(t, 0)) + distance(d.faces(t, 1)) + distance(d.faces(t, 2))) / 3.0;
+        return vertexFalloff(mean, radius);
+    }
+
+    Eigen::MatrixXd vertexFalloffs(const std::vector<int>& centres, double radius) const {
+        checkCentres(centres, radius);
+        Eigen::MatrixXd f(d.reference.rows(), static_cast<Eigen::Index>(centres.size()));
+        for (size_t j = 0; j < centres.size(); ++j) f.col(static_cast<Eigen::Index>(j)) = vertexFalloff(distancesFrom(centres[j]), radius);
+        return f;
+    }
+
+    void checkPose(const EditedPose& p) const {
+        if (p.weights.size() != K())
+            throw ParameterError("expected " + std::to_string(K()) + " weights, got " + std::to_string(p.weights.size()));
+        for (size_t i = 0; i < p.edits.size(); ++i)
+            if (p.edits[i].change.size() != K())
+                throw ParameterError("local edit " + std::to_string(i) + ": expected " + std::to_string(K()) +
+                                     " weight changes, got " + std::to_string(p.edits[i].change.size()));
+            else if (p.edits[i].offsets.rows() && p.edits[i].offsets.rows() != static_cast<Eigen::Index>(p.edits[i].centres.size()))
+                throw ParameterError("local edit " + std::to_string(i) + ": " + std::to_string(p.edits[i].centres.size()) +
+                                     " centres but " + std::to_string(p.edits[i].offsets.rows()) + " offsets");
+    }
+
+    // Row = the features of change c masked by f (f per element, blockSize numbers each).
+    Eigen::RowVectorXd masked(const Eigen::RowVectorXd& features, const Eigen::VectorXd& f) const {
+        const int b = d.blockSize();
+        Eigen::RowVectorXd out = features;
+        for (Eigen::Index e = 0; e < f.size(); ++e) out.segment(b * e, b) *= f(e);
+        return out;
+    }
+
+    Eigen::RowVectorXd features(const EditedPose& p) const {
+        checkPose(p);
+        const Eigen::MatrixXd& C = d.solution.components;
+        Eigen::RowVectorXd q = p.weights.transpose() * C;
+        for (const LocalEdit& edit : p.edits) q += masked(edit.change.transpose() * C, falloff(edit.centres, edit.radius));
+        return q;
+    }
+
+    // The edits' offsets at every vertex (input units).
+    Positions offsets(const EditedPose& p) const {
+        Positions out = Positions::Zero(d.reference.rows(), 3);
+        for (const LocalEdit& edit : p.edits)
+            if (edit.offsets.rows()) out += vertexFalloffs(edit.centres, edit.radius) * edit.offsets;
+        return out;
+    }
+
+    // The pose of the features alone (no offsets).
+    Positions componentPose(const EditedPose& p, bool preview) const {
+        if (p.edits.empty()) return preview ? model.previewPose(p.weights) : model.pose(p.weights);
+        const Decomposition one = withComponents(d, features(p));
+        const PoseModel single(one, model);
+        const Eigen::VectorXd unit = Eigen::VectorXd::Ones(1);
+        return preview ? single.previewPose(unit) : single.pose(unit);
+    }
+
+    Positions pose(const EditedPose& p, bool preview) const {
+        Positions x = componentPose(p, preview);
+        if (!p.edits.empty()) x += offsets(p);
+        return x;
+    }
+
+};
+
+struct LocalDrag::Impl {
+    const LocalEditor::Impl& editor;
+    std::vector<int> centres;
+    double radius = 0;
+    std::vector<int> reached;  // the components the falloff leaves non-zero (rows 1.. of the local model)
+    std::unique_ptr<Decomposition> local;
+    std::unique_ptr<PoseModel> localModel;
+    std::unique_ptr<WeightFit> weightFit;
+    Positions earlier;       // the offsets of the edits before (every vertex, input units)
+    Eigen::MatrixXd spread;  // V x centres: this edit's offsets' falloffs
+    Eigen::VectorXd last;    // the local model's weights of the last update (row 0 fixed at 1)
+    Positions beforePose;    // the pose before (plain solve), for componentShare
+    int K = 0;
+
+    Impl(const LocalEditor::Impl& e, const EditedPose& before, const std::vector<int>& c, double r)
+        : editor(e), centres(c), radius(r), K(e.K()) {
+        e.checkPose(before);
+        const Decomposition& d = e.d;
+        const Eigen::VectorXd f = e.falloff(centres, radius);
+        // Row 0: the pose before the edit (its weight fixed at 1); then every component that the
+        // falloff leaves non-zero, masked.
+        const Eigen::MatrixXd& C = d.solution.components;
+        const int b = d.blockSize();
+        for (int k = 0; k < K; ++k) {
+            bool any = false;
+            for (Eigen::Index el = 0; el < f.size() && !any; ++el)
+                any = f(el) > 0 && !(C.block(k, b * el, 1, b).array() == 0.0).all();
+            if (any) reached.push_back(k);
+        }
+        const int m = static_cast<int>(reached.size());
+        Eigen::MatrixXd rows(m + 1, C.cols());
+        rows.row(0) = e.features(before);
+        for (int i = 0; i < m; ++i) rows.row(i + 1) = e.masked(C.row(reached[i]), f);
+        local = std::make_unique<Decomposition>(withComponents(d, std::move(rows)));
+        localModel = std::make_unique<PoseModel>(*local, e.model);
+        weightFit = std::make_unique<WeightFit>(*localModel);
+        earlier = e.offsets(before);
+        beforePose.resize(0, 3);
+        beforePose = e.pose(before, true);
+        spread = e.vertexFalloffs(centres, radius);
+        last = Eigen::VectorXd::Zero(m + 1);
+        last(0) = 1.0;
+    }
+
+    LocalEditFit update(const Positions& targets, const WeightFitOptions& options, bool preview) {
+        const int n = static_cast<int>(centres.size()), m = static_cast<int>(reached.size());
+        if (targets.rows() != n)
+            throw InputError(std::to_string(n) + " centres but " + std::to_string(targets.rows()) + " targets");
+        // The earlier edits' offsets come on top of the features' pose: the features aim short of them.
+        VertexTargets aimed;
+        aimed.vertices = centres;
+        aimed.positions = targets;
+        for (int i = 0; i < n; ++i) aimed.positions.row(i) -= earlier.row(centres[i]);
+        weightFit->setTargets(aimed);
+        WeightFitOptions o = options;
+        const double inf = std::numeric_limits<double>::infinity();
+        o.lower = Eigen::VectorXd::Constant(m + 1, -inf);
+        o.upper = Eigen::VectorXd::Constant(m + 1, inf);
+        o.lower(0) = o.upper(0) = 1.0;
+        o.anchor = Eigen::VectorXd::Zero(m + 1);  // the change is measured from none
+        o.anchor(0) = 1.0;
+        LocalEditFit out;
+        out.fit = weightFit->solve(last, o);
+        last = out.fit.weights;
+        out.pose = (preview ? weightFit->previewPose(last) : weightFit->pose(last)) + earlier;
+        out.edit.centres = centres;
+        out.edit.radius = radius;
+        out.edit.change = Eigen::VectorXd::Zero(K);
+        for (int i = 0; i < m; ++i) out.edit.change(reached[i]) = last(i + 1);
+        out.fit.weights = out.edit.change;
+        // The rest of the way: offsets a with sum_j f_j(v_i) a_j = target_i - x(v_i) at every
+        // centre (least squares with a small ridge when centres share their falloffs closely).
+        Eigen::MatrixXd a(n, n);
+        Positions missing(n, 3);
+        for (int i = 0; i < n; ++i) {
+            a.row(i) = spread.row(centres[i]);
+            missing.row(i) = targets.row(i) - out.pose.row(centres[i]);
+        }
+        Eigen::MatrixXd normal = a.transpose() * a;
+        normal.diagonal().array() += 1e-9;
+        out.edit.offsets = normal.ldlt().solve(a.transpose() * missing);
+        const Positions added = spread * out.edit.offsets;
+        out.pose += added;
+        double way = 0, offset = 0;
+        for (int i = 0; i < n; ++i) {
+            way += (targets.row(i) - beforePose.row(centres[i])).norm();
+            offset += added.row(centres[i]).norm();
+        }
+        out.componentShare = way > 0 ? 1.0 - offset / way : std::numeric_limits<double>::quiet_NaN();
+        return out;
+    }
+};
+
+LocalEditor::LocalEditor(const PoseModel& model) : impl_(std::make_unique<Impl>(model)) {}
+LocalEditor::~LocalEditor() = default;
+LocalEditor::LocalEditor(LocalEditor&&) noexcept = default;
+LocalEditor& LocalEditor::operator=(LocalEditor&&) noexcept = default;
+
+Eigen::VectorXd LocalEditor::falloff(const std::vector<int>& centres, double radius) const {
+    return impl_->falloff(centres, radius);
+}
+Eigen::MatrixXd LocalEditor::vertexFalloffs(const std::vector<int>& centres, double radius) const {
+    return impl_->vertexFalloffs(centres, radius);
+}
+Eigen::RowVectorXd LocalEditor::features(const EditedPose& pose) const { return impl_->features(pose); }
+Positions LocalEditor::pose(const EditedPose& pose) const { return impl_->pose(pose, false); }
+Positions LocalEditor::previewPose(const EditedPose& pose) const { return impl_->pose(pose, true); }
+
+LocalEditFit LocalEditor::fit(const VertexTargets& targets, const EditedPose& before, double radius,
+                              const WeightFitOptions& options) const {
+    if (targets.normalised) throw ParameterError("local edit targets are in input units");
+    LocalDrag drag(*this, before, targets.vertices, radius);
+    return drag.update(targets.positions, options);
+}
+
+LocalDrag::LocalDrag(const LocalEditor& editor, const EditedPose& before, const std::vector<int>& centres, double radius)
+    : impl_(std::make_unique<Impl>(*editor.impl_, before, centres, radius)) {}
+LocalDrag::~LocalDrag() = default;
+LocalDrag::LocalDrag(LocalDrag&&) noexcept = default;
+LocalDrag& LocalDrag::operator=(LocalDrag&&) noexcept = default;
+
+LocalEditFit LocalDrag::update(const Positions& targets, const WeightFitOptions& options, bool preview) {
+    return impl_->update(targets, options, preview);
+}
+const std::vector<int>& LocalDrag::centres() const { return impl_->centres; }
+double LocalDrag::radius() const { return impl_->radius; }
+
+}  // namespace sdg

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "commands.h"
+#include "sparsedg/model/local_edit.h"
 #include "progress_printer.h"
 #include "sparsedg/core/errors.h"
 #include "sparsedg/evaluation/evaluation.h"
@@ -65,7 +66,7 @@ const char* kHelp =
     "                           w_chg, the weights that changed by > 0.05 (default 0: none)\n"
     "  --drag-seed S            the drags' random seed (default 1)\n"
     "  --drag-stillness S       the drags' stillness weight (fit --stillness; default 10)\n"
-    "  --drag-falloff R         the drags are local edits of radius R (fit --falloff; default 0)\n"
+    "  --drag-falloff R         how far the drags reach (fit --falloff; default 0.2; 0: the weights alone)\n"
     "  --csv FILE               also write the table as CSV (written atomically); with --drags the\n"
     "                           columns drag_far_deformed, drag_far_moved, drag_handle_error (share\n"
     "                           of the diagonal) and drag_weights_changed follow 'lambda'\n"
@@ -112,7 +113,7 @@ int runEvaluate(int argc, char** argv) {
     settings.dragStillness = args.number("--drag-stillness", kHandleStillness);
     if (!(settings.dragStillness >= 0) || !std::isfinite(settings.dragStillness))
         throw ParameterError("--drag-stillness must be finite and >= 0");
-    settings.dragFalloff = args.number("--drag-falloff", 0.0);
+    settings.dragFalloff = args.number("--drag-falloff", kDragFalloff);
     if (!(settings.dragFalloff >= 0) || !std::isfinite(settings.dragFalloff))
         throw ParameterError("--drag-falloff must be finite and >= 0");
     const bool drags = settings.drags > 0;

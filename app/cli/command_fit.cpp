@@ -18,6 +18,7 @@
 #include "sparsedg/model/frame_fit.h"
 #include "sparsedg/model/pose_model.h"
 #include "sparsedg/model/handle_fit.h"
+#include "sparsedg/model/local_edit.h"
 #include "sparsedg/model/weight_fit.h"
 
 namespace sdg::cli {
@@ -48,12 +49,15 @@ const char* kHelp =
     "                       the fourth power of the distance from the handles (default 10, relaxed\n"
     "                       by quarters until the handles are within 0.1% of the longest side; 0: only\n"
     "                       the handles count, the smallest change of weights)\n"
-    "  --falloff R          --handles: a local edit (soft selection): the change of weights is felt\n"
-    "                       fully at the handles and fades out to nothing at geodesic distance R\n"
-    "                       (a share of the diagonal) from them, so nothing farther deforms or moves;\n"
-    "                       0 (default): the weights alone\n"
-    "  --weights-out FILE   also write the weights as CSV (component,weight; K rows; with --falloff\n"
-    "                       a third column, local_change: the change felt at the handles)\n";
+    "  --falloff R          --handles: how far the drag reaches (default 0.2): the change of weights\n"
+    "                       is a local edit, felt fully at the handles and fading out to nothing at\n"
+    "                       geodesic distance R (a share of the diagonal) from them, so nothing\n"
+    "                       farther deforms or moves; what the components cannot reach there is\n"
+    "                       made up by offsets spread the same way (printed); 0: the weights alone,\n"
+    "                       as --rigid always fits\n"
+    "  --weights-out FILE   also write the weights as CSV (component,weight; K rows; for a local edit\n"
+    "                       a third column, local_change: the change felt at the handles; the pose\n"
+    "                       also has the offsets, so the OBJ is the result)\n";
 
 // local: the local edit's changes (empty: none, two columns).
 std::string weightsCsv(const Eigen::VectorXd& w, const Eigen::VectorXd& local) {
@@ -93,10 +97,11 @@ int runFit(int argc, char** argv) {
         if (!(options.stillness >= 0) || !std::isfinite(options.stillness)) throw ParameterError("--stillness must be finite and >= 0");
     }
 
-    const double falloff = args.number("--falloff", 0.0);
+    // Markers or a scan (--rigid) cover the whole body: the weights alone fit them.
+    const double falloff = args.number("--falloff", args.has("--rigid") ? 0.0 : kDragFalloff);
     if (!(falloff >= 0) || !std::isfinite(falloff)) throw ParameterError("--falloff must be finite and >= 0");
-    if (falloff > 0 && !args.has("--handles")) throw ParameterError("--falloff goes with --handles");
-    if (falloff > 0 && args.has("--rigid")) throw ParameterError("--falloff and --rigid do not go together yet");
+    if (args.has("--falloff") && !args.has("--handles")) throw ParameterError("--falloff goes with --handles");
+    if (falloff > 0 && args.has("--rigid")) throw ParameterError("--rigid fits the weights alone: leave out --falloff");
 
     const Decomposition d = loadDecomposition(args.positional()[0]);
     const int V = static_cast<int>(d.reference.rows());

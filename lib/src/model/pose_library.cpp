@@ -29,7 +29,12 @@ std::string PoseLibrary::nameProblem(const std::string& name) {
     return {};
 }
 
-void PoseLibrary::checkWeights(const std::string& name, const Eigen::VectorXd& weights) const {
+void PoseLibrary::checkPose(const std::string& name, const EditedPose& pose) const {
+    const Eigen::VectorXd& weights = pose.weights;
+    for (size_t i = 0; i < pose.edits.size(); ++i) {
+        const std::string problem = localEditProblem(pose.edits[i], componentCount_);
+        if (!problem.empty()) throw ParameterError("pose \"" + name + "\": edit " + std::to_string(i) + ": " + problem);
+    }
     if (weights.size() != componentCount_)
         throw ParameterError("pose \"" + name + "\" has " + std::to_string(weights.size()) + " weights, expected K = " +
                              std::to_string(componentCount_));
@@ -44,18 +49,24 @@ void PoseLibrary::checkIndex(int index) const {
                              " poses)");
 }
 
-void PoseLibrary::add(const std::string& name, const Eigen::VectorXd& weights) {
+void PoseLibrary::add(const std::string& name, const Eigen::VectorXd& weights) { add(name, EditedPose{weights, {}}); }
+
+void PoseLibrary::add(const std::string& name, const EditedPose& pose) {
     const std::string problem = nameProblem(name);
     if (!problem.empty()) throw ParameterError(problem);
     if (find(name) >= 0) throw ParameterError("a pose named \"" + name + "\" already exists");
-    checkWeights(name, weights);
-    poses_.push_back({name, weights});
+    checkPose(name, pose);
+    poses_.push_back({name, pose.weights, pose.edits});
 }
 
-void PoseLibrary::setWeights(int index, const Eigen::VectorXd& weights) {
+void PoseLibrary::setWeights(int index, const Eigen::VectorXd& weights) { setPose(index, EditedPose{weights, {}}); }
+
+void PoseLibrary::setPose(int index, const EditedPose& pose) {
     checkIndex(index);
-    checkWeights(poses_[static_cast<size_t>(index)].name, weights);
-    poses_[static_cast<size_t>(index)].weights = weights;
+    NamedPose& p = poses_[static_cast<size_t>(index)];
+    checkPose(p.name, pose);
+    p.weights = pose.weights;
+    p.edits = pose.edits;
 }
 
 void PoseLibrary::rename(int index, const std::string& name) {
@@ -75,7 +86,7 @@ void PoseLibrary::remove(int index) {
 bool PoseLibrary::operator==(const PoseLibrary& other) const {
     if (componentCount_ != other.componentCount_ || poses_.size() != other.poses_.size()) return false;
     for (size_t i = 0; i < poses_.size(); ++i)
-        if (poses_[i].name != other.poses_[i].name || poses_[i].weights != other.poses_[i].weights) return false;
+        if (poses_[i].name != other.poses_[i].name || poses_[i].pose() != other.poses_[i].pose()) return false;
     return true;
 }
 

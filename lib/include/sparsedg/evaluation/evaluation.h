@@ -7,6 +7,7 @@
 
 #include "sparsedg/model/decomposition.h"
 #include "sparsedg/core/mesh.h"
+#include "sparsedg/model/local_edit.h"
 #include "sparsedg/model/weight_fit.h"
 
 namespace sdg {
@@ -29,7 +30,7 @@ struct EvaluationSettings {
     int drags = 0;
     unsigned dragSeed = 1;
     double dragStillness = kHandleStillness;  // WeightFitOptions::stillness of the drags
-    double dragFalloff = 0;  // > 0: the drags are local edits of this radius (model/local_edit.h)
+    double dragFalloff = kDragFalloff;  // > 0: the drags are local edits of this radius (model/local_edit.h); 0: weights alone
 };
 
 // The errors on one sequence's test frames, when several sequences are evaluated as one set.

@@ -25,27 +25,16 @@
 #include <vector>
 
 #include "sparsedg/core/mesh.h"
+#include "sparsedg/model/edited_pose.h"
 #include "sparsedg/model/weight_fit.h"
 
 namespace sdg {
 
 class PoseModel;
 
-struct LocalEdit {
-    std::vector<int> centres;  // 0-based vertices the distance is measured from (the handles)
-    double radius = 0;         // share of the rest pose's bounding-box diagonal, > 0
-    Eigen::VectorXd change;    // K weight changes, felt fully at the centres
-    // What the components cannot do: one offset per centre (input units; empty = none), spread
-    // over the vertices by that centre's own falloff and added to the pose: vertex v moves by
-    // sum_j f_j(v) offsets_j (soft selection in vertex space).
-    Positions offsets;
-};
-
-// A pose beyond the component weights: the weights, then local edits in the order made.
-struct EditedPose {
-    Eigen::VectorXd weights;
-    std::vector<LocalEdit> edits;
-};
+// How far a drag reaches by default (`fit --handles`, the studio's Drag tool, `evaluate --drags`):
+// a fifth of the diagonal, a limb's part on a figure (docs/quality.md, "Local control").
+inline constexpr double kDragFalloff = 0.2;
 
 struct LocalEditFit {
     LocalEdit edit;

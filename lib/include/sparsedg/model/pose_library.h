@@ -1,16 +1,22 @@
 #pragma once
-// A pose library: named weight vectors of one decomposition (K weights each), in the order they
-// were saved. Names are unique and non-empty; weights are finite. Stored in the result file as
-// the optional group /poses (io/result_file.h); the studio's Pose library dock edits one.
+// A pose library: named poses of one decomposition (K weights each, and the local edits made on
+// top of them: model/edited_pose.h), in the order they were saved. Names are unique and
+// non-empty; weights are finite. Stored in the result file as the optional group /poses
+// (io/result_file.h); the studio's Pose library dock edits one.
 #include <Eigen/Core>
 #include <string>
 #include <vector>
+
+#include "sparsedg/model/edited_pose.h"
 
 namespace sdg {
 
 struct NamedPose {
     std::string name;
-    Eigen::VectorXd weights;  // K entries
+    Eigen::VectorXd weights;       // K entries
+    std::vector<LocalEdit> edits;  // on top of the weights, in order; usually none
+
+    EditedPose pose() const { return {weights, edits}; }
 };
 
 class PoseLibrary {
@@ -25,10 +31,13 @@ public:
     int find(const std::string& name) const;  // -1 if no pose has that name
 
     // Appends a pose. ParameterError (naming the pose) for an invalid or taken name, a weight
-    // vector of the wrong length or a non-finite weight; the library is then unchanged.
+    // vector of the wrong length, a non-finite weight or a bad edit (localEditProblem); the
+    // library is then unchanged.
     void add(const std::string& name, const Eigen::VectorXd& weights);
-    // Replaces the weights of pose `index` (same checks as add).
-    void setWeights(int index, const Eigen::VectorXd& weights);
+    void add(const std::string& name, const EditedPose& pose);
+    // Replaces pose `index` (same checks as add): its weights, and its edits by `pose`'s.
+    void setWeights(int index, const Eigen::VectorXd& weights);  // the edits are removed
+    void setPose(int index, const EditedPose& pose);
     // Renames pose `index`; renaming to its own name is allowed.
     void rename(int index, const std::string& name);
     void remove(int index);
@@ -40,7 +49,7 @@ public:
     bool operator!=(const PoseLibrary& other) const { return !(*this == other); }
 
 private:
-    void checkWeights(const std::string& name, const Eigen::VectorXd& weights) const;
+    void checkPose(const std::string& name, const EditedPose& pose) const;
     void checkIndex(int index) const;
 
     int componentCount_;

@@ -1,0 +1,44 @@
+#pragma once
+// A pose beyond the component weights: the weights, then local edits (model/local_edit.h) in the
+// order they were made. Plain data, for the pose library, the result file and the studio.
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "sparsedg/core/mesh.h"
+
+namespace sdg {
+
+// A change of the weights felt only near some vertices, fading out with the geodesic distance
+// from them (local_edit.h has the rule).
+struct LocalEdit {
+    std::vector<int> centres;  // 0-based vertices the distance is measured from (the handles)
+    double radius = 0;         // share of the rest pose's bounding-box diagonal, > 0
+    Eigen::VectorXd change;    // K weight changes, felt fully at the centres
+    // What the components cannot do: one offset per centre (input units; empty = none), spread
+    // over the vertices by that centre's own falloff and added to the pose: vertex v moves by
+    // sum_j f_j(v) offsets_j (soft selection in vertex space).
+    Positions offsets;
+
+    bool operator==(const LocalEdit& o) const {
+        return centres == o.centres && radius == o.radius && change.size() == o.change.size() && change == o.change &&
+               offsets.rows() == o.offsets.rows() && (offsets.rows() == 0 || offsets == o.offsets);
+    }
+    bool operator!=(const LocalEdit& o) const { return !(*this == o); }
+};
+
+struct EditedPose {
+    Eigen::VectorXd weights;
+    std::vector<LocalEdit> edits;
+
+    bool operator==(const EditedPose& o) const {
+        return weights.size() == o.weights.size() && weights == o.weights && edits == o.edits;
+    }
+    bool operator!=(const EditedPose& o) const { return !(*this == o); }
+};
+
+// Why `edit` cannot be an edit of K components (empty if it can): the change's size, a
+// non-finite number, a radius not > 0, a negative centre, offsets that are not one per centre.
+std::string localEditProblem(const LocalEdit& edit, Eigen::Index K);
+
+}  // namespace sdg

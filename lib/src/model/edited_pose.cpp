@@ -1,0 +1,24 @@
+// What makes a local edit valid (see the header).
+#include "sparsedg/model/edited_pose.h"
+
+#include <string>
+
+namespace sdg {
+
+std::string localEditProblem(const LocalEdit& edit, Eigen::Index K) {
+    if (edit.change.size() != K)
+        return "the local edit has " + std::to_string(edit.change.size()) + " weight changes, expected K = " + std::to_string(K);
+    if (!edit.change.allFinite()) return "the local edit has a weight change that is not a finite number";
+    if (!(edit.radius > 0) || !std::isfinite(edit.radius))
+        return "the local edit's radius must be > 0 and finite, got " + std::to_string(edit.radius);
+    if (edit.centres.empty()) return "the local edit has no centre vertex";
+    for (int c : edit.centres)
+        if (c < 0) return "the local edit has a negative centre vertex (" + std::to_string(c) + ")";
+    if (edit.offsets.rows() && (edit.offsets.rows() != static_cast<Eigen::Index>(edit.centres.size()) || edit.offsets.cols() != 3))
+        return "the local edit has " + std::to_string(edit.centres.size()) + " centres but " + std::to_string(edit.offsets.rows()) +
+               " offsets";
+    if (!edit.offsets.allFinite()) return "the local edit has an offset that is not a finite number";
+    return {};
+}
+
+}  // namespace sdg

@@ -713,6 +713,14 @@ struct WeightFit::Impl {
         double nu = 2;
         Eigen::VectorXd trialR;
         bool converged = false;
+        bool corrected = false;  // a failed rank-one step has had its secant correction
+        // Broyden: the Jacobian that maps the step from w to `to` onto the positions' change there.
+        auto secant = [&](const Eigen::VectorXd& to, const Positions& xTo) {
+            const Eigen::VectorXd delta = to - w;
+            const Positions moved = xTo - x;  // row-major: rows 3 t + axis of raw
+            const Eigen::Map<const Eigen::VectorXd> change(moved.data(), moved.size());
+            raw.noalias() += (change - raw * delta) * (delta.transpose() / delta.squaredNorm());
+        };
         for (int iteration = 0; iteration < o.maxIterations && m > 0 && e > 0 && !converged; ++iteration) {
             Eigen::MatrixXd h = Eigen::MatrixXd::Zero(m, m);
             Eigen::VectorXd g(m), lo(m), hi(m);
@@ -739,7 +747,7 @@ struct WeightFit::Impl {
                 hi(a) = upper(free[a]) - w(free[a]);
             }
             const double scale = std::max(h.diagonal().maxCoeff(), 1e-300);
-            bool accepted = false, relinearised = false;
+            bool accepted = false, relinearised = false;  // relinearised: a new Jacobian at w, the step again
             for (int attempt = 0; attempt < 40 && !accepted && !relinearised; ++attempt) {
                 Eigen::MatrixXd damped = h;
                 // A tiny ridge keeps under-determined fits (few handles, mu = 0) solvable: the
@@ -759,11 +767,7 @@ struct WeightFit::Impl {
                     const double relative = (e - trialE) / e;
                     std::swap(gradients, trialGradients);
                     if (o.rankOneUpdates && !forward) {
-                        // Broyden: the Jacobian that maps this step onto the positions' change.
-                        const Eigen::VectorXd delta = trial - w;
-                        const Positions moved = trialX - x;  // row-major: rows 3 t + axis of raw
-                        const Eigen::Map<const Eigen::VectorXd> change(moved.data(), moved.size());
-                        raw.noalias() += (change - raw * delta) * (delta.transpose() / delta.squaredNorm());
+                        secant(trial, trialX);
                         x = trialX;
                         exact = false;
                         if (adjoint) remember(trial, x, raw, false);
@@ -777,8 +781,18 @@ struct WeightFit::Impl {
                     nu = 2;
                     accepted = true;
                     converged = relative < o.tolerance;
+                } else if (!exact && !corrected) {
+                    // A stale rank-one Jacobian may be what failed. The trial measured the
+                    // positions at the step's end: the secant update with them makes the
+                    // Jacobian right along the failed step, and the step is formed again at w
+                    // (one decode where the exact Jacobian costs several: docs/performance.md).
+                    secant(trial, trialX);
+                    if (adjoint) remember(w, x, raw, false);
+                    e = place(w);
+                    corrected = true;
+                    relinearised = true;
                 } else if (!exact) {
-                    // A stale Jacobian may be what failed: the exact one at w, and try again.
+                    // The corrected Jacobian failed too: the exact one at w, and try again.
                     e = linearise(w);
                     relinearised = true;
                 } else {
@@ -788,6 +802,10 @@ struct WeightFit::Impl {
                 }
             }
             if (!accepted && !relinearised) break;
+            // The new Jacobian's step belongs to this iteration (a drag update has one; a
+            // Jacobian formed and not used would only be carried to the next update). Bounded:
+            // a correction happens once, an exact Jacobian only after an accepted rank-one step.
+            if (relinearised && !accepted && corrected) --iteration;
         }
         if (adjoint) {
             std::lock_guard<std::mutex> lock(cacheMutex);

@@ -68,8 +68,10 @@ struct WeightFitOptions {
     int maxIterations = 50;
     double tolerance = 1e-12;  // stop when an accepted step lowers the objective by less, relative
     // Interactive drags: after a step the Jacobian gets a rank-one (Broyden) update instead of a
-    // new evaluation; the exact one is computed again when a step fails. Each step then costs
-    // the decode of the trial pose only. (Not for whole frames: those use the exact Jacobian.)
+    // new evaluation. When a step fails, the failed trial's positions give the Jacobian one more
+    // rank-one (secant) correction and the step is formed again; the exact Jacobian is computed
+    // only when that one fails too (once per solve). Each step then costs the decode of the trial
+    // pose only. (Not for whole frames: those use the exact Jacobian.)
     bool rankOneUpdates = false;
 };
 

@@ -2,6 +2,7 @@
 // weights recovered from a few pinned vertices, bounds, and a fit that never worsens its start.
 #include <catch2/catch.hpp>
 #include <algorithm>
+#include <iomanip>
 #include <random>
 
 #include "sparsedg/evaluation/metrics.h"
@@ -203,6 +204,80 @@ TEST_CASE("bounds are respected and the fit never raises the objective from its 
             CHECK(r.objective == Approx(fit.objective(r.weights, from, once)).epsilon(1e-10));
         }
     }
+}
+
+// A drag as the studio's (handleFitOptions, one rank-one iteration per update, the stillness
+// carried on) against the same drag on exact Jacobians, then the release: more iterations on the
+// objective the drag ended with, rank-one against exact, which must reach the same minimum.
+TEST_CASE("a rank-one drag follows the exact-Jacobian drag and its release reaches the same minimum", "[weightfit]") {
+    const Decomposition d = exampleDecomposition(Method::DeformationGradient);
+    const PoseModel model(d);
+    const Eigen::VectorXd w0 = d.solution.weights.row(d.frameCount() - 1).transpose();
+    const Positions start = placed(model, w0);
+    const Positions goal = placed(model, d.solution.weights.row(d.frameCount() / 2).transpose());
+    int handle = 0;
+    (goal - start).rowwise().norm().maxCoeff(&handle);
+    std::vector<int> vertices = randomVertices(2, static_cast<int>(d.reference.rows()), 9);
+    vertices.erase(std::remove(vertices.begin(), vertices.end(), handle), vertices.end());
+    vertices.insert(vertices.begin(), handle);
+    const int updates = 8;
+    const Eigen::RowVector3d step = (goal.row(handle) - start.row(handle)) / updates;
+    struct Drag {
+        WeightFitResult result;
+        int exactJacobians = 0;
+        double worst = 0;  // the handles' largest distance after the last update
+    };
+    const auto drag = [&](bool rankOne) {
+        WeightFit fit(model);
+        VertexTargets targets = targetsFrom(start, vertices);
+        WeightFitOptions options = handleFitOptions();
+        options.maxIterations = 1;
+        options.reachStages = 1;
+        options.rankOneUpdates = rankOne;
+        options.anchor = w0;
+        Drag out;
+        out.result.weights = w0;
+        out.result.stillness = options.stillness;
+        for (int u = 0; u < updates; ++u) {
+            targets.positions.row(0) += step;
+            fit.setTargets(targets);
+            options.stillness = out.result.stillness;
+            out.result = fit.solve(out.result.weights, options);
+            CHECK(out.result.objective <= out.result.startObjective);
+            out.exactJacobians += out.result.iterations;
+        }
+        const Positions x = fit.targetPositions(out.result.weights);
+        for (size_t t = 0; t < vertices.size(); ++t)
+            out.worst = std::max(out.worst, (x.row(static_cast<int>(t)) - targets.positions.row(static_cast<int>(t))).norm());
+        // The release: the stillness the drag ended with, no relaxation, to convergence.
+        WeightFitOptions release = options;
+        release.maxIterations = 200;
+        release.reach = 0;
+        release.rankOneUpdates = true;
+        const WeightFitResult broyden = fit.solve(out.result.weights, release);
+        release.rankOneUpdates = false;
+        const WeightFitResult exact = fit.solve(out.result.weights, release);
+        INFO("release from the " << (rankOne ? "rank-one" : "exact") << " drag: objective " << std::setprecision(12) << broyden.objective << " (rank-one, "
+                                 << broyden.iterations << " exact Jacobians) vs " << exact.objective);
+        CHECK(broyden.objective <= exact.objective * (1 + 1e-5));
+        CHECK((fit.targetPositions(broyden.weights) - fit.targetPositions(exact.weights)).rowwise().norm().maxCoeff() <
+              1e-5 * diagonal(start));
+        return out;
+    };
+    const Drag exact = drag(false), rankOne = drag(true);
+    INFO("exact: worst " << exact.worst << ", stillness " << exact.result.stillness << ", " << exact.exactJacobians
+                         << " Jacobians; rank-one: worst " << rankOne.worst << ", stillness " << rankOne.result.stillness << ", "
+                         << rankOne.exactJacobians << " Jacobians");
+    // On fewer exact Jacobians than updates the dragged handle follows. (One iteration per update
+    // lags behind the exact drag here, which relaxes the stillness further: the release above
+    // catches up with the stillness the drag ended with.)
+    const double dragged = (goal.row(handle) - start.row(handle)).norm();
+    INFO("dragged " << dragged);
+    CHECK(rankOne.exactJacobians < updates);
+    CHECK(rankOne.worst < 0.2 * dragged);
+    CHECK(exact.worst < 0.1 * dragged);
+    CHECK(rankOne.result.stillness > 0);
+    CHECK(rankOne.result.stillness <= kHandleStillness);
 }
 
 TEST_CASE("a whole vertex-SPLOCS frame is fitted in one step: least squares with the translation free", "[weightfit]") {

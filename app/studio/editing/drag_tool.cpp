@@ -26,7 +26,8 @@ qint64 nowNs() {
 
 // Updates during a drag: one Levenberg-Marquardt iteration from the previous weights with a
 // rank-one (Broyden) Jacobian update, the bench's drag update; the release: more of them, until
-// an accepted step gains less than 1e-9 (the exact Jacobian is formed again after a failed step).
+// an accepted step gains less than 1e-9 (a failed step gets a secant correction from its trial,
+// the exact Jacobian when that fails too).
 sdg::WeightFitOptions solveOptions(int components, bool final, bool prepare) {
     sdg::WeightFitOptions options = sdg::handleFitOptions();
     options.mu = DragTool::kPull;

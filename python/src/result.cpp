@@ -1,5 +1,7 @@
 #include "result.h"
 
+#include <limits>
+
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
@@ -16,6 +18,7 @@
 #include "sparsedg/model/frame_fit.h"
 #include "sparsedg/model/frame_reproduction.h"
 #include "sparsedg/model/handle_fit.h"
+#include "sparsedg/model/local_edit.h"
 #include "sparsedg/model/settings_schema.h"
 #include "sparsedg/model/weight_fit.h"
 
@@ -103,13 +106,16 @@ VertexTargets handlesArgument(const py::object& handles, int V) {
 }
 
 py::object fit(const py::object& self, const py::object& handles, const py::object& target, const py::object& weights,
-               const py::object& frame, double mu, const py::object& stillness) {
+               const py::object& frame, double mu, const py::object& stillness, const py::object& falloffArgument) {
     const Result& r = self.cast<const Result&>();
     const Decomposition& d = r.decomposition();
     const int V = static_cast<int>(d.reference.rows());
     if (handles.is_none() == target.is_none()) throw py::value_error("give either handles=... or target=...");
     if (!(mu >= 0) || !std::isfinite(mu)) throw py::value_error("mu must be >= 0");
     if (!stillness.is_none() && handles.is_none()) throw py::value_error("stillness goes with handles=");
+    if (!falloffArgument.is_none() && handles.is_none()) throw py::value_error("falloff goes with handles=");
+    const double falloff = falloffArgument.is_none() ? kDragFalloff : falloffArgument.cast<double>();
+    if (!(falloff >= 0) || !std::isfinite(falloff)) throw py::value_error("falloff must be finite and >= 0");
     WeightFitOptions options;
     options.mu = mu;
     const bool startGiven = !weights.is_none() || !frame.is_none();
@@ -144,6 +150,7 @@ py::object fit(const py::object& self, const py::object& handles, const py::obje
     {
         py::gil_scoped_release release;
         h = r.withModel([&](const PoseModel& model) {
+            if (falloff > 0) return fitHandlesLocally(model, t, w, falloff, options);
             WeightFit fit(model);
             return fitHandles(model, fit, t, w, options);
         });
@@ -155,6 +162,9 @@ py::object fit(const py::object& self, const py::object& handles, const py::obje
     out["worst_distance"] = h.worstDistance;
     out["worst_vertex"] = h.worstVertex;
     out["worst_share"] = h.worstShare;
+    // A local edit (falloff > 0): the change felt at the handles and how far the components took them.
+    out["local_change"] = falloff > 0 ? py::object(vectorArray(h.localChange)) : py::object(py::none());
+    out["component_share"] = falloff > 0 ? h.componentShare : std::numeric_limits<double>::quiet_NaN();
     out["objective"] = h.fit.objective;
     out["start_objective"] = h.fit.startObjective;
     out["iterations"] = h.fit.iterations;
@@ -316,16 +326,20 @@ applied onto all 0 or onto frame's weights (as --frame F --weights 0=0.8,3=-0.5)
             "--animation` writes")
         .def("fit", &fit, py::kw_only(), py::arg("handles") = py::none(), py::arg("target") = py::none(),
              py::arg("weights") = py::none(), py::arg("frame") = py::none(), py::arg("mu") = 0.0,
-             py::arg("stillness") = py::none(),
+             py::arg("stillness") = py::none(), py::arg("falloff") = py::none(),
              R"doc(
 The weights whose pose best matches vertex targets, fitted in vertex space, as `sparsedg fit`:
 target=V x 3 (an unseen frame, input units; its rigid motion removed as decompose removed it)
 or handles={vertex: (x, y, z)} / (vertices, positions) (input units, reference placement).
 The start: weights / frame as for reconstruct(), else the feature-space fit (target) or all 0
 (handles); mu pulls towards it; stillness (handles only, default 10 as `fit --stillness`)
-keeps the mesh away from the handles in shape. Returns a namespace: weights, pose (V x 3, input units),
-start, objective, start_objective, iterations, and erms, start_erms (target: E_rms x1000 in
-normalised units, evaluate's measure) or worst_distance, worst_vertex, worst_share (handles).)doc")
+keeps the mesh away from the handles in shape; falloff (handles only, default 0.2 as
+`fit --falloff`: a share of the diagonal) makes the drag a local edit that nothing beyond that
+geodesic distance from the handles feels, 0 fits the weights alone. Returns a namespace: weights
+(a local edit leaves them as they started), pose (V x 3, input units), start, objective,
+start_objective, iterations, and erms, start_erms (target: E_rms x1000 in normalised units,
+evaluate's measure) or worst_distance, worst_vertex, worst_share, local_change (the edit's
+weight changes, None for falloff 0), component_share (handles).)doc")
         .def("blend_shapes", &blendShapes, py::arg("fps") = kDefaultFramesPerSecond,
              R"doc(
 The components as blend shapes, as `sparsedg export --components` writes them: rest (V x 3),

@@ -104,6 +104,7 @@ void requireSamePoses(const PoseLibrary& a, const PoseLibrary& b) {
         CHECK(a.at(p).name == b.at(p).name);
         REQUIRE(a.at(p).weights.size() == b.at(p).weights.size());
         CHECK(std::memcmp(a.at(p).weights.data(), b.at(p).weights.data(), sizeof(double) * a.at(p).weights.size()) == 0);
+        CHECK(a.at(p).edits == b.at(p).edits);  // bit for bit
     }
 }
 
@@ -413,6 +414,32 @@ TEST_CASE("the pose library is stored in /poses, and without poses the group is 
 #endif
 }
 
+TEST_CASE("the poses' local edits are stored beside them and load bit for bit", "[result_file][poses]") {
+    test::TempDir dir;
+    const Decomposition d = handBuilt(Method::DeformationGradient, false);  // K = 3, 12 vertices
+    const std::string path = dir.file("edits.h5");
+    PoseLibrary poses(3);
+    poses.add("plain", Eigen::Vector3d(0.1, 0.2, 0.3));
+    LocalEdit one{{4}, 0.2, Eigen::Vector3d(value(1), -value(2), value(3)), Positions(1, 3)};
+    one.offsets << value(4), value(5), -value(6);
+    LocalEdit two{{1, 7, 11}, 0.35, Eigen::Vector3d(-value(7), value(8), 0.0), Positions(3, 3)};
+    two.offsets << value(9), 0, 0, 0, value(10), 0, 0, 0, -value(11);
+    poses.add("one edit", EditedPose{Eigen::Vector3d(0.5, 0, -0.25), {one}});
+    poses.add("plain too", Eigen::Vector3d(1, 1, 1));
+    poses.add("two edits", EditedPose{Eigen::Vector3d(0, 0, 0), {two, one}});
+    saveDecomposition(path, d, poses);
+    const PoseLibrary loaded = loadDecomposition(path).poses;
+    requireSamePoses(poses, loaded);
+    CHECK(loaded == poses);
+    CHECK(loaded.at(3).edits.size() == 2);
+    CHECK(loaded.at(0).edits.empty());
+    // An edit around a vertex the mesh does not have is refused before anything is written.
+    PoseLibrary outside(3);
+    outside.add("outside", EditedPose{Eigen::Vector3d(0, 0, 0), {LocalEdit{{12}, 0.2, Eigen::Vector3d(1, 0, 0), {}}}});
+    CHECK_THROWS_WITH(saveDecomposition(path, d, outside), Catch::Contains("vertex 12") && Catch::Contains("12 vertices"));
+    CHECK(loadDecomposition(path).poses == poses);
+}
+
 #ifdef SPARSEDG_TEST_HDF5
 namespace {
 // Replaces dataset `name` of a saved file by a float64 one of shape rows x cols (all zeros).
@@ -478,6 +505,23 @@ TEST_CASE("a malformed /poses is an InputError naming the file and the dataset",
         rewritePoseNames(path, {"smile", "", "x"});
         CHECK_THAT(inputErrorMessage([&] { loadDecomposition(path); }),
                    Catch::Contains(path) && Catch::Contains("/poses: pose 1") && Catch::Contains("empty"));
+    }
+    SECTION("local edits whose datasets disagree") {
+        PoseLibrary poses = d.poses;
+        poses.setPose(1, EditedPose{poses.at(1).weights, {LocalEdit{{2, 3}, 0.2, Eigen::Vector3d(1, 0, 0), Positions::Zero(2, 3)}}});
+        saveDecomposition(path, d, poses);
+        REQUIRE(loadDecomposition(path).poses == poses);
+        replaceWithDoubles(path, "/poses/edit_change", 1, 2);
+        CHECK_THAT(inputErrorMessage([&] { loadDecomposition(path); }),
+                   Catch::Contains(path) && Catch::Contains("/poses/edit_change") && Catch::Contains("L x K"));
+        saveDecomposition(path, d, poses);
+        replaceWithDoubles(path, "/poses/edit_offsets", 3, 3);
+        CHECK_THAT(inputErrorMessage([&] { loadDecomposition(path); }),
+                   Catch::Contains(path) && Catch::Contains("/poses/edit_offsets") && Catch::Contains("N x 3"));
+        saveDecomposition(path, d, poses);
+        replaceWithDoubles(path, "/poses/edit_radius", 1, 1);  // 1 x 1 where L = 1 numbers are expected
+        CHECK_THAT(inputErrorMessage([&] { loadDecomposition(path); }),
+                   Catch::Contains(path) && Catch::Contains("/poses/edit_radius"));
     }
 }
 #endif
@@ -642,7 +686,7 @@ TEST_CASE("the input's surface is stored in /surface (version 3) and loads bit f
     int32_t version = 0;
     const hid_t attribute = H5Aopen(file, "version", H5P_DEFAULT);
     REQUIRE(H5Aread(attribute, H5T_NATIVE_INT32, &version) >= 0);
-    CHECK(version == 3);
+    CHECK(version == 4);
     H5Aclose(attribute);
     H5Fclose(file);
 #endif
@@ -663,7 +707,7 @@ TEST_CASE("a result file written by the version 2 build (before /surface) loads,
     CHECK(d.faces.rows() == 24);
     CHECK(d.surface.empty());
     CHECK(d.poses.empty());
-    // Saved again by this build, it is version 3 and the same decomposition.
+    // Saved again by this build, it is version 4 and the same decomposition.
     test::TempDir dir;
     saveDecomposition(dir.file("again.h5"), d);
     requireEqual(d, loadDecomposition(dir.file("again.h5")));

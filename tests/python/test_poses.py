@@ -66,3 +66,14 @@ def test_fit_handles_equals_the_cli(result, tube_files):
     assert ("%.4f%% of the diagonal" % (100 * fit.worst_share)) in printed
     pair = result.fit(handles=(np.array(list(handles)), np.array(list(handles.values()))))
     assert np.array_equal(pair.weights, fit.weights)
+    # The default drag is a local edit (falloff 0.2): the weights stay at the start, the change is
+    # local_change, and how far the components took the handles is printed alike.
+    assert np.array_equal(fit.weights, np.zeros(result.K)) and fit.local_change.shape == (result.K,)
+    assert ("took the handles %.1f%% of the way" % (100 * fit.component_share)) in printed
+    # falloff=0: the weights alone, as `--falloff 0`.
+    out0 = tube_files / "fit-handles-weights.obj"
+    printed0 = run_cli("fit", tube_files / "cli.h5", "--handles", path, "--falloff", "0", "-o", out0)
+    alone = result.fit(handles=handles, falloff=0)
+    assert np.abs(alone.pose - read_obj_vertices(out0)).max() <= 1e-9 * diagonal(expected)
+    assert alone.local_change is None and "local edit" not in printed0
+    assert not np.array_equal(alone.weights, np.zeros(result.K))

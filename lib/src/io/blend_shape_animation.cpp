@@ -5,6 +5,7 @@
 #include "sparsedg/core/errors.h"
 #include "sparsedg/evaluation/metrics.h"
 #include "sparsedg/model/frame_reproduction.h"
+#include "sparsedg/model/local_edit.h"
 
 namespace sdg {
 
@@ -148,16 +149,23 @@ BlendShapeAnimation componentBlendShapes(const PoseModel& model, double framesPe
 
 BlendShapeAnimation poseBlendShapes(const PoseModel& model,
                                     const std::vector<std::pair<std::string, Eigen::VectorXd>>& poses) {
+    std::vector<std::pair<std::string, EditedPose>> edited;
+    for (const auto& [name, w] : poses) edited.emplace_back(name, EditedPose{w, {}});
+    return poseBlendShapes(model, edited);
+}
+
+BlendShapeAnimation poseBlendShapes(const PoseModel& model, const std::vector<std::pair<std::string, EditedPose>>& poses) {
     const Decomposition& d = model.decomposition();
     BlendShapeAnimation a;
     a.faces = d.faces;
     a.surface = d.surface;
     a.rest = d.normalization.toInput(d.reference);
-    for (const auto& [name, w] : poses) {
-        if (w.size() != d.componentCount())
-            throw ParameterError("pose " + name + " has " + std::to_string(w.size()) + " weights, the decomposition " +
+    const LocalEditor editor(model);
+    for (const auto& [name, pose] : poses) {
+        if (pose.weights.size() != d.componentCount())
+            throw ParameterError("pose " + name + " has " + std::to_string(pose.weights.size()) + " weights, the decomposition " +
                                  std::to_string(d.componentCount()) + " components");
-        a.targets.push_back({name, model.pose(w) - a.rest});
+        a.targets.push_back({name, editor.pose(pose) - a.rest});
     }
     a.weights = Eigen::MatrixXd::Zero(1, static_cast<Eigen::Index>(poses.size()));
     a.exact = d.method() == Method::Vertex;

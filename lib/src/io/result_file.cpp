@@ -1,14 +1,14 @@
 // Decomposition results as one HDF5 file, and the reference SPLOCS tool's HDF5 files.
 //
-// Result file layout, format "sparsedg-result" version 3 (version 1 and 2 files still load: versions
-// 2 and 3 only add optional groups, each listed below with what its absence means). Arrays are row-major (C order), so h5py
+// Result file layout, format "sparsedg-result" version 4 (version 1 to 3 files still load: versions
+// 2 to 4 only add optional groups and datasets, each listed below with what its absence means). Arrays are row-major (C order), so h5py
 // returns exactly these shapes. b = 3 numbers per element for method "vertex" (elements E = V
 // vertices), b = 9 for "dg" (elements E = M triangles).
 //
 //   / (root) attributes (from method to lambda_scaling: one per parameter row of the settings
 //   table, model/settings_schema.h, which is what reads and writes them)
 //     format            string   "sparsedg-result"
-//     version           int32    3 (1 and 2 are read too)
+//     version           int32    4 (1 to 3 are read too)
 //     method            string   "dg" | "vertex"
 //     K                 int32    number of components
 //     d_min, d_max      float64  support radii (normalised units)
@@ -50,6 +50,13 @@
 //   /poses/names                 string   P          optional (version 2): the pose library's
 //   /poses/weights               float64  P x K      named poses, in library order; names unique
 //                                                    and non-empty. Absent = an empty library.
+//   /poses/edit_pose             int32    L          optional (version 4; absent: no pose has
+//   /poses/edit_radius           float64  L          edits): the poses' local edits
+//   /poses/edit_change           float64  L x K      (model/edited_pose.h), in order: the pose each
+//   /poses/edit_centre_counts    int32    L          belongs to (non-decreasing), its radius, weight
+//   /poses/edit_centres          int32    N          changes and centre count; then all centres
+//   /poses/edit_offsets          float64  N x 3      (vertex indices) and their offsets (input units;
+//                                                    an edit without offsets is stored as zeros)
 //   /lambda_choice/lambda        float64  C          optional (absent: lambda was given, not chosen):
 //   /lambda_choice/validation_erms float64 C         lambda_choice "validation"'s candidates, each
 //   /lambda_choice/moving_share  float64  C          one's validation E_rms (x1000) and mean moving
@@ -105,9 +112,9 @@ namespace sdg {
 namespace {
 
 constexpr const char* kFormat = "sparsedg-result";
-constexpr int kVersion = 3;
-// Oldest version this build reads: versions 2 and 3 added only optional groups (/poses,
-// /surface), so version 1 files load as-is.
+constexpr int kVersion = 4;
+// Oldest version this build reads: versions 2 to 4 added only optional groups and datasets
+// (/poses, /surface, /poses/edit_*), so version 1 files load as-is.
 constexpr int kOldestReadableVersion = 1;
 
 // HDF5 may not be thread-safe in every build; all our calls into it go through one lock.
@@ -342,9 +349,17 @@ std::string inconsistency(const Decomposition& d) {
 }
 
 // Empty if `poses` can be stored with a decomposition of K components.
-std::string poseLibraryInconsistency(const PoseLibrary& poses, Eigen::Index K) {
-    if (poses.empty() || poses.componentCount() == K) return {};
-    return "/poses holds poses of " + std::to_string(poses.componentCount()) + " weights, expected K = " + std::to_string(K);
+std::string poseLibraryInconsistency(const PoseLibrary& poses, Eigen::Index K, Eigen::Index V) {
+    if (poses.empty()) return {};
+    if (poses.componentCount() != K)
+        return "/poses holds poses of " + std::to_string(poses.componentCount()) + " weights, expected K = " + std::to_string(K);
+    for (const NamedPose& pose : poses.poses())
+        for (const LocalEdit& edit : pose.edits)
+            for (int c : edit.centres)
+                if (c >= V)
+                    return "/poses: pose \"" + pose.name + "\" has a local edit around vertex " + std::to_string(c) +
+                           ", the mesh has " + std::to_string(V) + " vertices";
+    return {};
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -547,8 +562,61 @@ RowMatrix toMatrix(const std::vector<double>& values, hsize_t rows, hsize_t cols
     return m;
 }
 
+// The optional /poses/edit_* datasets: each pose's local edits (absent: none), checked against the
+// P poses, K components and V vertices.
+std::vector<std::vector<LocalEdit>> readPoseEdits(const Reader& in, hsize_t P, hsize_t K, hsize_t V) {
+    std::vector<std::vector<LocalEdit>> edits(static_cast<size_t>(P));
+    if (!in.exists("/poses/edit_pose")) return edits;
+    const auto poseDims = in.shape("/poses/edit_pose", H5T_INTEGER);
+    if (poseDims.size() != 1) in.fail("dataset /poses/edit_pose has shape " + shapeText(poseDims) + ", expected L");
+    const hsize_t L = poseDims[0];
+    in.expectShape("/poses/edit_radius", in.shape("/poses/edit_radius", H5T_FLOAT), {L}, "L");
+    in.expectShape("/poses/edit_change", in.shape("/poses/edit_change", H5T_FLOAT), {L, K}, "L x K");
+    in.expectShape("/poses/edit_centre_counts", in.shape("/poses/edit_centre_counts", H5T_INTEGER), {L}, "L");
+    std::vector<hsize_t> dims;
+    const std::vector<int64_t> owner = in.integers("/poses/edit_pose", &dims);
+    const std::vector<double> radius = in.doubles("/poses/edit_radius", &dims);
+    const RowMatrix change = toMatrix(in.doubles("/poses/edit_change", &dims), L, K);
+    const std::vector<int64_t> counts = in.integers("/poses/edit_centre_counts", &dims);
+    hsize_t N = 0;
+    for (hsize_t l = 0; l < L; ++l) {
+        if (counts[l] < 1)
+            in.fail("dataset /poses/edit_centre_counts: edit " + std::to_string(l) + " has " + std::to_string(counts[l]) +
+                    " centres, expected at least 1");
+        N += static_cast<hsize_t>(counts[l]);
+    }
+    in.expectShape("/poses/edit_centres", in.shape("/poses/edit_centres", H5T_INTEGER), {N}, "N (the sum of the centre counts)");
+    in.expectShape("/poses/edit_offsets", in.shape("/poses/edit_offsets", H5T_FLOAT), {N, 3}, "N x 3");
+    const std::vector<int64_t> centres = in.integers("/poses/edit_centres", &dims);
+    const RowMatrix offsets = toMatrix(in.doubles("/poses/edit_offsets", &dims), N, 3);
+    hsize_t next = 0;
+    int64_t previous = 0;
+    for (hsize_t l = 0; l < L; ++l) {
+        const std::string which = "/poses: edit " + std::to_string(l);
+        if (owner[l] < previous || owner[l] >= static_cast<int64_t>(P))
+            in.fail(which + " belongs to pose " + std::to_string(owner[l]) + ", expected " + std::to_string(previous) + ".." +
+                    std::to_string(static_cast<int64_t>(P) - 1) + " (non-decreasing)");
+        previous = owner[l];
+        LocalEdit edit;
+        edit.radius = radius[l];
+        edit.change = change.row(static_cast<Eigen::Index>(l)).transpose();
+        edit.offsets.resize(counts[l], 3);
+        for (int64_t j = 0; j < counts[l]; ++j, ++next) {
+            const int64_t c = centres[next];
+            if (c < 0 || static_cast<hsize_t>(c) >= V)
+                in.fail(which + ": centre " + std::to_string(c) + " is not one of the " + std::to_string(V) + " vertices");
+            edit.centres.push_back(static_cast<int>(c));
+            edit.offsets.row(j) = offsets.row(static_cast<Eigen::Index>(next));
+        }
+        const std::string problem = localEditProblem(edit, static_cast<Eigen::Index>(K));
+        if (!problem.empty()) in.fail(which + ": " + problem);
+        edits[static_cast<size_t>(owner[l])].push_back(std::move(edit));
+    }
+    return edits;
+}
+
 // The optional group /poses (absent: an empty library of K weights per pose).
-PoseLibrary readPoseLibrary(const Reader& in, hsize_t K) {
+PoseLibrary readPoseLibrary(const Reader& in, hsize_t K, hsize_t V) {
     PoseLibrary poses(static_cast<int>(K));
     if (!in.exists("/poses")) return poses;
     const auto nameDims = in.shape("/poses/names", H5T_STRING);
@@ -558,9 +626,11 @@ PoseLibrary readPoseLibrary(const Reader& in, hsize_t K) {
     std::vector<hsize_t> dims;
     const std::vector<std::string> names = in.strings("/poses/names", &dims);
     const RowMatrix weights = toMatrix(in.doubles("/poses/weights", &dims), P, K);
+    const std::vector<std::vector<LocalEdit>> edits = readPoseEdits(in, P, K, V);
     for (hsize_t p = 0; p < P; ++p) {
         try {
-            poses.add(names[static_cast<size_t>(p)], weights.row(static_cast<Eigen::Index>(p)).transpose());
+            poses.add(names[static_cast<size_t>(p)],
+                      EditedPose{weights.row(static_cast<Eigen::Index>(p)).transpose(), edits[static_cast<size_t>(p)]});
         } catch (const ParameterError& e) {
             in.fail("/poses: pose " + std::to_string(p) + ": " + e.what());
         }
@@ -779,12 +849,39 @@ Decomposition readDecomposition(const Id& file, const std::string& path) {
         d.solution.centres.push_back(static_cast<int>(c));
     }
     d.solution.objective = in.doubles("/objective", &dims);
-    d.poses = readPoseLibrary(in, K);
+    d.poses = readPoseLibrary(in, K, static_cast<hsize_t>(d.reference.rows()));
     d.lambdaChoice = readLambdaChoice(in);
     d.surface = readSurface(in, M);
     const std::string problem = inconsistency(d);
     if (!problem.empty()) in.fail(problem);
     return d;
+}
+
+
+// The poses' local edits as /poses/edit_* (nothing when no pose has any).
+void writePoseEdits(Writer& out, const PoseLibrary& poses, hsize_t K) {
+    std::vector<int32_t> owner, counts, centres;
+    std::vector<double> radius, change, offsets;
+    for (int p = 0; p < poses.size(); ++p)
+        for (const LocalEdit& edit : poses.at(p).edits) {
+            owner.push_back(p);
+            radius.push_back(edit.radius);
+            for (Eigen::Index k = 0; k < edit.change.size(); ++k) change.push_back(edit.change(k));
+            counts.push_back(static_cast<int32_t>(edit.centres.size()));
+            for (size_t j = 0; j < edit.centres.size(); ++j) {
+                centres.push_back(edit.centres[j]);
+                for (int axis = 0; axis < 3; ++axis)
+                    offsets.push_back(edit.offsets.rows() ? edit.offsets(static_cast<Eigen::Index>(j), axis) : 0.0);
+            }
+        }
+    if (owner.empty()) return;
+    const hsize_t L = owner.size(), N = centres.size();
+    out.int32s("/poses/edit_pose", {L}, owner.data());
+    out.doubles("/poses/edit_radius", {L}, radius.data());
+    out.doubles("/poses/edit_change", {L, K}, change.data());
+    out.int32s("/poses/edit_centre_counts", {L}, counts.data());
+    out.int32s("/poses/edit_centres", {N}, centres.data());
+    out.doubles("/poses/edit_offsets", {N, 3}, offsets.data());
 }
 
 }  // namespace
@@ -793,7 +890,7 @@ void saveDecomposition(const std::string& path, const Decomposition& d) { saveDe
 
 void saveDecomposition(const std::string& path, const Decomposition& d, const PoseLibrary& poses) {
     std::string problem = inconsistency(d);
-    if (problem.empty()) problem = poseLibraryInconsistency(poses, d.componentCount());
+    if (problem.empty()) problem = poseLibraryInconsistency(poses, d.componentCount(), d.reference.rows());
     if (!problem.empty()) throw ParameterError("cannot save " + path + ": inconsistent decomposition: " + problem);
     const hsize_t V = static_cast<hsize_t>(d.reference.rows()), M = static_cast<hsize_t>(d.faces.rows());
     const hsize_t F = static_cast<hsize_t>(d.solution.weights.rows()), K = static_cast<hsize_t>(d.solution.weights.cols());
@@ -901,6 +998,7 @@ void saveDecomposition(const std::string& path, const Decomposition& d, const Po
             }
             out.strings("/poses/names", names);
             out.doubles("/poses/weights", {static_cast<hsize_t>(poses.size()), K}, poseWeights.data());
+            writePoseEdits(out, poses, K);
         }
 
         const Surface& surface = d.surface;

@@ -29,6 +29,7 @@
 #include <vector>
 
 #include "sparsedg/core/mesh.h"
+#include "sparsedg/model/edited_pose.h"
 #include "sparsedg/core/progress.h"
 #include "sparsedg/core/surface.h"
 #include "sparsedg/geometry/preprocess.h"
@@ -82,6 +83,8 @@ BlendShapeAnimation componentBlendShapes(const PoseModel& model, double framesPe
 // nothing to split: a pose's own negative component weights are in its target).
 BlendShapeAnimation poseBlendShapes(const PoseModel& model,
                                     const std::vector<std::pair<std::string, Eigen::VectorXd>>& poses);
+// The same with each pose's local edits (model/local_edit.h) on top of its weights.
+BlendShapeAnimation poseBlendShapes(const PoseModel& model, const std::vector<std::pair<std::string, EditedPose>>& poses);
 
 // Every target whose weight goes below 0 in some frame gets its negation appended as a target,
 // "<name> (negative)" with negativeOf = its index; the target keeps weights max(w, 0), its

@@ -69,7 +69,8 @@ const char* kHelp =
     "  --drag-falloff R         how far the drags reach (fit --falloff; default 0.2; 0: the weights alone)\n"
     "  --csv FILE               also write the table as CSV (written atomically); with --drags the\n"
     "                           columns drag_far_deformed, drag_far_moved, drag_handle_error (share\n"
-    "                           of the diagonal) and drag_weights_changed follow 'lambda'\n"
+    "                           of the diagonal), drag_weights_changed and drag_by_components (the\n"
+    "                           share of the handle's way the components made) follow 'lambda'\n"
     "  -q, --quiet              no progress output\n";
 
 // K and the method are lists here; the command reads them itself.
@@ -144,13 +145,13 @@ int runEvaluate(int argc, char** argv) {
                 settings.fit == HeldOutFit::Vertex ? "vertex" : "feature");
     std::printf("%-7s %4s %9s %9s %9s %9s %9s %8s %8s %8s %4s %8s %6s", "method", "K", "E_rms", "KG", "STED", "STED_s",
                 "STED_t", "support", "sup_1pct", "moving", "dead", "seconds", "lambda");
-    std::printf(drags ? " %8s %8s %7s %5s\n" : "\n", "far_def", "far_mov", "h_err", "w_chg");
+    std::printf(drags ? " %8s %8s %7s %5s %7s\n" : "\n", "far_def", "far_mov", "h_err", "w_chg", "by_comp");
     if (several) std::printf("  then per sequence: name, E_rms, KG, STED, STED_s, STED_t on its test frames\n");
     std::fflush(stdout);
     std::ostringstream csv;
     // Several sequences: two more columns, "all" for the row over the set, then one row per sequence.
     csv << "method,K,E_rms,KG,STED,STED_s,STED_t,support,support_1pct,moving_share,dead,seconds,lambda"
-        << (drags ? ",drag_far_deformed,drag_far_moved,drag_handle_error,drag_weights_changed" : "")
+        << (drags ? ",drag_far_deformed,drag_far_moved,drag_handle_error,drag_weights_changed,drag_by_components" : "")
         << (several ? ",sequence,test_frames\n" : "\n");
     const auto rows = evaluateHeldOut(sequence, settings, printer.callback(), [&](const EvaluationRow& r) {
         printer.finishLine();
@@ -158,8 +159,8 @@ int runEvaluate(int argc, char** argv) {
                     r.components, r.erms, r.kg, r.sted, r.stedSpatial, r.stedTemporal, 100 * r.support, 100 * r.support1pct,
                     100 * r.movingShare, r.dead, r.seconds, r.lambda);
         if (drags)
-            std::printf(" %7.1f%% %7.1f%% %6.2f%% %5.1f", 100 * r.dragFarDeformed, 100 * r.dragFarMoved, 100 * r.dragHandleError,
-                        r.dragWeightsChanged);
+            std::printf(" %7.1f%% %7.1f%% %6.2f%% %5.1f %6.1f%%", 100 * r.dragFarDeformed, 100 * r.dragFarMoved,
+                        100 * r.dragHandleError, r.dragWeightsChanged, 100 * r.dragByComponents);
         std::printf("\n");
         if (!r.lambdaChoice.empty()) std::printf("  %s\n", lambdaChoiceText(r.lambdaChoice).c_str());
         std::fflush(stdout);
@@ -170,8 +171,8 @@ int runEvaluate(int argc, char** argv) {
         std::string text = line;
         if (drags) {
             text.pop_back();
-            std::snprintf(line, sizeof line, ",%.10g,%.10g,%.10g,%.10g\n", r.dragFarDeformed, r.dragFarMoved, r.dragHandleError,
-                          r.dragWeightsChanged);
+            std::snprintf(line, sizeof line, ",%.10g,%.10g,%.10g,%.10g,%.10g\n", r.dragFarDeformed, r.dragFarMoved,
+                          r.dragHandleError, r.dragWeightsChanged, r.dragByComponents);
             text += line;
         }
         if (several) {
@@ -184,7 +185,7 @@ int runEvaluate(int argc, char** argv) {
                         e.stedSpatial, e.stedTemporal, e.frames);
             std::snprintf(line, sizeof line, "%s,%d,%.10g,%.10g,%.10g,%.10g,%.10g,,,,,,,", methodName(r.method), r.components,
                           e.erms, e.kg, e.sted, e.stedSpatial, e.stedTemporal);
-            csv << line << (drags ? ",,,," : "") << csvField(e.name) << ',' << e.frames << '\n';
+            csv << line << (drags ? ",,,,," : "") << csvField(e.name) << ',' << e.frames << '\n';
         }
         std::fflush(stdout);
     });

@@ -24,6 +24,7 @@
 #include "sparsedg/geometry/element_adjacency.h"
 #include "sparsedg/core/errors.h"
 #include "sparsedg/geometry/heat_geodesics.h"
+#include "sparsedg/model/local_edit.h"
 #include "sparsedg/model/pose_model.h"
 #include "sparsedg/io/frame_folder_importer.h"
 #include "sparsedg/model/settings_schema.h"
@@ -47,6 +48,14 @@ void benchWeightFit(const RowInfo& info, const Decomposition& d, const MeshSeque
         r.stage = "weight fit (construct)";
         r.notes = "WeightFit construction: the components per triangle";
         printRow(r, measure(repeats, [&](int) { WeightFit fresh(model); }));
+    }
+    // Local drags' geodesic falloffs: the heat method's matrices, factored at the first falloff.
+    const LocalEditor editor(model);
+    {
+        RowInfo r = info;
+        r.stage = "local drag: geodesics (once)";
+        r.notes = "LocalEditor's first falloff: the heat method's factorisations and one source";
+        printRow(r, measure(1, [&](int) { editor.falloff({0}, kDragFalloff); }));
     }
     for (int handles : {1, 3, 10}) {
         std::mt19937 rng(17);
@@ -121,6 +130,36 @@ void benchWeightFit(const RowInfo& info, const Decomposition& d, const MeshSeque
         r.stage = "  pose of the result, " + label;
         r.notes = "WeightFit::previewPose: the last solve's gradients, one Laplacian solve";
         printRow(r, measure(repeats, [&](int) { fit.previewPose(result.weights); }));
+
+        // The same gesture as a local edit (the studio's and `fit --handles`' default falloff):
+        // the press builds the LocalDrag, each update solves the masked weights and the offsets.
+        for (int h = 0; h < handles; ++h) targets.positions.row(h) = start.row(targets.vertices[h]);
+        const EditedPose before{w0, {}};
+        std::unique_ptr<LocalDrag> drag;
+        r.stage = "local drag: grab, " + label;
+        r.notes = format("LocalDrag construction, falloff %.2g: the falloff, the masked model and its WeightFit (the "
+                         "geodesics are factored once per result, above)", kDragFalloff);
+        printRow(r, measure(repeats, [&](int) { drag = std::make_unique<LocalDrag>(editor, before, targets.vertices, kDragFalloff); }));
+        LocalEditFit edit;
+        edit.fit.stillness = options.stillness;
+        jacobians = rejected = 0;
+        r.stage = "local drag update, " + label;
+        const Timing local = measure(
+            updates,
+            [&](int) {
+                options.stillness = edit.fit.stillness;
+                edit = drag->update(d.normalization.toInput(targets.positions), options, true);
+            },
+            [&](int rep) {
+                if (rep > 0) jacobians += edit.fit.iterations, rejected += edit.fit.rejectedSteps;
+                targets.positions.row(0) += stepTo;
+            });
+        jacobians += edit.fit.iterations;
+        rejected += edit.fit.rejectedSteps;
+        r.notes = format("%.0f updates as above on the masked components, + offsets + pose; per update %.2f exact Jacobians, "
+                         "%.2f rejected steps; after the last the components took the handles %.1f%% of the way",
+                         updates, double(jacobians) / updates, double(rejected) / updates, 100 * edit.componentShare);
+        printRow(r, local);
     }
     // A whole frame: the middle input frame, its rigid motion removed as decompose removed it.
     const int f = sequence.frameCount() / 2;

@@ -93,7 +93,7 @@ DragLocality measureDragLocality(const PoseModel& model, const DragLocalitySetti
     WeightFit fit(model);
     const LocalEditor editor(model);
     DragLocality out;
-    std::vector<double> deformed, moved, error, changed;
+    std::vector<double> deformed, moved, error, changed, byComponents;
     for (int i = 0; i < s.drags; ++i) {
         const int vertex = vertexOf(rng);
         Eigen::RowVector3d direction;
@@ -106,10 +106,12 @@ DragLocality measureDragLocality(const PoseModel& model, const DragLocalitySetti
         targets.positions = target;
         Eigen::VectorXd change;
         Positions pose;
+        double componentShare = kNaN;
         if (falloff > 0) {
             const LocalEditFit edit = editor.fit(targets, EditedPose{rest, {}}, falloff, fitOptions);
             change = edit.edit.change;
             pose = edit.pose;
+            componentShare = edit.componentShare;
         } else {
             fit.setTargets(targets);
             change = fit.solve(rest, fitOptions).weights - rest;
@@ -117,16 +119,19 @@ DragLocality measureDragLocality(const PoseModel& model, const DragLocalitySetti
         }
         DragOutcome o = measureDragOutcome(restPose, pose, d.faces, vertex, target, diagonal, s);
         o.weightsChanged = static_cast<int>((change.array().abs() > s.weightChange).count());
+        o.componentShare = componentShare;
         out.drags.push_back(o);
         deformed.push_back(o.farDeformedShare);
         moved.push_back(o.farMovedShare);
         error.push_back(o.handleError);
         changed.push_back(o.weightsChanged);
+        byComponents.push_back(o.componentShare);
     }
     out.medianFarDeformedShare = median(deformed);
     out.medianFarMovedShare = median(moved);
     out.medianHandleError = median(error);
     out.medianWeightsChanged = median(changed);
+    out.medianComponentShare = median(byComponents);
     return out;
 }
 

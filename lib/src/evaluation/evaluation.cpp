@@ -120,7 +120,7 @@ std::vector<EvaluationRow> evaluateHeldOut(const MeshSequence& sequence, const E
             row.support1pct = locality.meanSupport1pct;
             row.movingShare = locality.meanMovingShare;
             row.dead = locality.deadCount;
-            row.dragFarDeformed = row.dragFarMoved = row.dragHandleError = row.dragWeightsChanged =
+            row.dragFarDeformed = row.dragFarMoved = row.dragHandleError = row.dragWeightsChanged = row.dragByComponents =
                 std::numeric_limits<double>::quiet_NaN();
             if (settings.drags > 0) {
                 DragLocalitySettings drag;
@@ -133,6 +133,7 @@ std::vector<EvaluationRow> evaluateHeldOut(const MeshSequence& sequence, const E
                 row.dragFarMoved = dl.medianFarMovedShare;
                 row.dragHandleError = dl.medianHandleError;
                 row.dragWeightsChanged = dl.medianWeightsChanged;
+                row.dragByComponents = dl.medianComponentShare;
             }
             rows.push_back(row);
             if (onRow) onRow(row);

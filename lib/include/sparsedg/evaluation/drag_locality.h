@@ -39,11 +39,13 @@ struct DragOutcome {
     double farMovedShare = 0;     // NaN when no vertex is that far
     double handleError = 0;       // share of the diagonal
     int weightsChanged = 0;
+    double componentShare = 0;    // local edits: LocalEditFit::componentShare; NaN for the weights alone
 };
 
 struct DragLocality {
     std::vector<DragOutcome> drags;
     double medianFarDeformedShare = 0, medianFarMovedShare = 0, medianHandleError = 0, medianWeightsChanged = 0;
+    double medianComponentShare = 0;  // NaN for the weights alone
 };
 
 // The far measures of one pose against the rest: `rest` and `pose` in one placement and unit,

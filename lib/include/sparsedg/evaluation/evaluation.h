@@ -51,8 +51,9 @@ struct EvaluationRow {
     double support1pct = 0, movingShare = 0;
     int dead = 0;
     // Medians over the drags (EvaluationSettings::drags; NaN without): the far deformed and far
-    // moved shares, the handle's error (share of the diagonal), the weights that changed.
-    double dragFarDeformed, dragFarMoved, dragHandleError, dragWeightsChanged;
+    // moved shares, the handle's error (share of the diagonal), the weights that changed, the
+    // share of the handle's way the components made (local edits; NaN for the weights alone).
+    double dragFarDeformed, dragFarMoved, dragHandleError, dragWeightsChanged, dragByComponents;
     double seconds = 0;   // decomposition time (with --lambda auto: the choice's included)
     // The lambda the decomposition used, and how it was chosen (empty when it was given).
     double lambda = 0;

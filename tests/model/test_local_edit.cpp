@@ -51,12 +51,17 @@ VertexTargets dragOf(const Positions& pose, int vertex, const Eigen::RowVector3d
 }  // namespace
 
 TEST_CASE("a local edit puts the handle on its target and changes nothing beyond its radius", "[localedit]") {
+    // From the rest pose and from a bent frame's weights (no undeformed region: the placement
+    // alone would centre the whole mesh and let the edit slide it).
+    for (const bool posed : {false, true})
     for (Method method : {Method::DeformationGradient, Method::Vertex}) {
         const Decomposition& d = tubeDecomposition(method);
         const PoseModel model(d);
         const LocalEditor editor(model);
         const int K = d.componentCount();
-        const EditedPose rest{Eigen::VectorXd::Zero(K), {}};
+        const EditedPose rest{posed ? Eigen::VectorXd(d.solution.weights.row(d.frameCount() / 2).transpose())
+                                    : Eigen::VectorXd::Zero(K),
+                              {}};
         const Positions before = editor.pose(rest);
         const double diag = diagonal(before);
         const int handle = endVertex(before, true);
@@ -75,19 +80,21 @@ TEST_CASE("a local edit puts the handle on its target and changes nothing beyond
             if (f(v) == 0) outside = std::max(outside, moved), ++outsideCount;
             else inside = std::max(inside, moved);
         }
-        std::printf("%s: handle error %.2e, largest motion beyond the radius %.2e, inside %.4f of the diagonal (%d of %d "
-                    "vertices beyond), components took %.1f%% of the way\n",
-                    method == Method::Vertex ? "vertex" : "dg", error, outside, inside, outsideCount,
+        std::printf("%s from %s: handle error %.2e, largest motion beyond the radius %.2e, inside %.4f of the diagonal (%d of "
+                    "%d vertices beyond), components took %.1f%% of the way\n",
+                    method == Method::Vertex ? "vertex" : "dg", posed ? "a bent frame" : "rest", error, outside, inside, outsideCount,
                     static_cast<int>(before.rows()), 100 * fit.componentShare);
-        INFO((method == Method::Vertex ? "vertex" : "dg"));
+        INFO((method == Method::Vertex ? "vertex" : "dg") << (posed ? " from a bent frame" : " from rest"));
         REQUIRE(outsideCount > before.rows() / 4);
         CHECK(error < 1e-9);
         CHECK(inside > 0.04);
         // Vertex SPLOCS: the masked displacements are exactly 0 there. Deformation gradients: the
-        // features are unchanged there and the solve is global, so what leaks is the least-squares
-        // compromise of the fading band, far below what a user sees.
-        CHECK(outside < (method == Method::Vertex ? 1e-12 : 1e-3));
-        CHECK(fit.componentShare > 0.5);
+        // features are unchanged there and the untouched region is put back rigidly where the
+        // weights alone put it, but the solve is global: what is left is the least-squares
+        // compromise of the fading band (larger from a bent frame, whose blend is less integrable),
+        // far below what a user sees.
+        CHECK(outside < (method == Method::Vertex ? 1e-12 : posed ? 5e-3 : 1e-3));
+        CHECK(fit.componentShare > (posed ? 0.2 : 0.5));
         CHECK(fit.componentShare <= 1 + 1e-9);
     }
 }

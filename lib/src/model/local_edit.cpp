@@ -11,8 +11,10 @@
 
 #include "sparsedg/core/errors.h"
 #include "sparsedg/geometry/heat_geodesics.h"
+#include "sparsedg/geometry/preprocess.h"
 #include "sparsedg/model/decomposition.h"
 #include "sparsedg/model/pose_model.h"
+#include "sparsedg/model/pose_reconstructor.h"
 
 namespace sdg {
 
@@ -145,10 +147,70 @@ struct LocalEditor::Impl {
         return preview ? single.previewPose(unit) : single.pose(unit);
     }
 
+    // Vertices no edit reaches (every edit's falloff 0 there), plus `extra` (centres, radius) when given.
+    std::vector<char> untouched(const std::vector<LocalEdit>& edits, const std::vector<int>* extraCentres = nullptr,
+                                double extraRadius = 0) const {
+        std::vector<char> out(static_cast<size_t>(d.reference.rows()), 1);
+        auto mark = [&](const std::vector<int>& centres, double radius) {
+            const Eigen::MatrixXd f = vertexFalloffs(centres, radius);
+            for (Eigen::Index v = 0; v < f.rows(); ++v)
+                if (f.row(v).maxCoeff() > 0) out[static_cast<size_t>(v)] = 0;
+        };
+        for (const LocalEdit& edit : edits) mark(edit.centres, edit.radius);
+        if (extraCentres) mark(*extraCentres, extraRadius);
+        return out;
+    }
+
+    int componentOf(Eigen::Index v) const {
+        const PoseReconstructor* r = model.reconstructor();
+        return r ? r->vertexComponentIds()[static_cast<size_t>(v)] : 0;
+    }
+    int componentCount() const { return model.reconstructor() ? model.reconstructor()->componentCount() : 1; }
+
+    // Per connected component, the rigid motion that puts `x`'s untouched vertices where
+    // `weightsAlone` has them (Kabsch; a translation for fewer than 3): an edit changes no feature
+    // there, but the solve is global (the fading band's compromise turns and shifts what lies
+    // beyond it a little) and the placement (pose_placement.h) may follow the edit (from a posed
+    // frame, with no undeformed region, it centres the whole mesh). A component without untouched
+    // vertices keeps the placement.
+    std::vector<RigidMotion> untouchedMotions(const Positions& x, const Positions& weightsAlone, const std::vector<char>& still) const {
+        const int C = componentCount();
+        std::vector<std::vector<Eigen::Index>> members(static_cast<size_t>(C));
+        for (Eigen::Index v = 0; v < x.rows(); ++v)
+            if (still[static_cast<size_t>(v)]) members[static_cast<size_t>(componentOf(v))].push_back(v);
+        std::vector<RigidMotion> motions(static_cast<size_t>(C));
+        for (int c = 0; c < C; ++c) {
+            const std::vector<Eigen::Index>& m = members[static_cast<size_t>(c)];
+            if (m.empty()) continue;
+            Positions from(static_cast<Eigen::Index>(m.size()), 3), to(from.rows(), 3);
+            for (size_t i = 0; i < m.size(); ++i) {
+                from.row(static_cast<Eigen::Index>(i)) = x.row(m[i]);
+                to.row(static_cast<Eigen::Index>(i)) = weightsAlone.row(m[i]);
+            }
+            if (m.size() >= 3) {
+                motions[static_cast<size_t>(c)] = kabsch(from, to);
+            } else {
+                motions[static_cast<size_t>(c)].translation = to.colwise().mean() - from.colwise().mean();
+            }
+        }
+        return motions;
+    }
+
+    void move(Positions& x, const std::vector<RigidMotion>& motions) const {
+        for (Eigen::Index v = 0; v < x.rows(); ++v) {
+            const RigidMotion& m = motions[static_cast<size_t>(componentOf(v))];
+            x.row(v) = x.row(v) * m.rotation.transpose() + m.translation;
+        }
+    }
+
+    // An edited pose: the features' pose with the untouched vertices kept where the weights alone
+    // put them, then the offsets.
     Positions pose(const EditedPose& p, bool preview) const {
         Positions x = componentPose(p, preview);
-        if (!p.edits.empty()) x += offsets(p);
-        return x;
+        if (p.edits.empty()) return x;
+        const Positions alone = preview ? model.previewPose(p.weights) : model.pose(p.weights);
+        move(x, untouchedMotions(x, alone, untouched(p.edits)));
+        return x + offsets(p);
     }
 
 };
@@ -162,6 +224,10 @@ struct LocalDrag::Impl {
     std::unique_ptr<PoseModel> localModel;
     std::unique_ptr<WeightFit> weightFit;
     Positions earlier;       // the offsets of the edits before (every vertex, input units)
+    std::vector<char> still;  // the vertices neither the edits before nor this one reach
+    Positions alonePreview, aloneSettled;  // the weights' pose alone (settled: made when first needed)
+    std::vector<RigidMotion> motions;  // the last update's untouchedMotions (the next one aims with them)
+    EditedPose beforeEdits;
     Eigen::MatrixXd spread;  // V x centres: this edit's offsets' falloffs
     Eigen::VectorXd last;    // the local model's weights of the last update (row 0 fixed at 1)
     Positions beforePose;    // the pose before (plain solve), for componentShare
@@ -190,8 +256,11 @@ struct LocalDrag::Impl {
         localModel = std::make_unique<PoseModel>(*local, e.model);
         weightFit = std::make_unique<WeightFit>(*localModel);
         earlier = e.offsets(before);
-        beforePose.resize(0, 3);
         beforePose = e.pose(before, true);
+        beforeEdits = before;
+        still = e.untouched(before.edits, &centres, radius);
+        alonePreview = e.model.previewPose(before.weights);
+        motions.assign(static_cast<size_t>(e.componentCount()), RigidMotion{});
         spread = e.vertexFalloffs(centres, radius);
         last = Eigen::VectorXd::Zero(m + 1);
         last(0) = 1.0;
@@ -205,7 +274,10 @@ struct LocalDrag::Impl {
         VertexTargets aimed;
         aimed.vertices = centres;
         aimed.positions = targets;
-        for (int i = 0; i < n; ++i) aimed.positions.row(i) -= earlier.row(centres[i]);
+        for (int i = 0; i < n; ++i) {
+            const RigidMotion& m = motions[static_cast<size_t>(editor.componentOf(centres[i]))];
+            aimed.positions.row(i) = (targets.row(i) - earlier.row(centres[i]) - m.translation) * m.rotation;
+        }
         weightFit->setTargets(aimed);
         WeightFitOptions o = options;
         const double inf = std::numeric_limits<double>::infinity();
@@ -217,7 +289,11 @@ struct LocalDrag::Impl {
         LocalEditFit out;
         out.fit = weightFit->solve(last, o);
         last = out.fit.weights;
-        out.pose = (preview ? weightFit->previewPose(last) : weightFit->pose(last)) + earlier;
+        out.pose = preview ? weightFit->previewPose(last) : weightFit->pose(last);
+        if (!preview && aloneSettled.rows() == 0) aloneSettled = editor.model.pose(beforeEdits.weights);
+        motions = editor.untouchedMotions(out.pose, preview ? alonePreview : aloneSettled, still);
+        editor.move(out.pose, motions);
+        out.pose += earlier;
         out.edit.centres = centres;
         out.edit.radius = radius;
         out.edit.change = Eigen::VectorXd::Zero(K);
@@ -265,6 +341,8 @@ LocalEditFit LocalEditor::fit(const VertexTargets& targets, const EditedPose& be
                               const WeightFitOptions& options) const {
     if (targets.normalised) throw ParameterError("local edit targets are in input units");
     LocalDrag drag(*this, before, targets.vertices, radius);
+    // The second update aims with the first one's motion of the untouched region (Impl::motions).
+    drag.update(targets.positions, options);
     return drag.update(targets.positions, options);
 }
 

@@ -47,12 +47,18 @@ set(GUI_TESTS
   dragHandleFollowsCursorAndUndoes
   pinnedHandleHoldsWhileAnotherIsDragged
   shiftClickPinHoldsWhileAnotherIsDragged
+  localDragStaysWithinFalloffVertex
+  localDragStaysWithinFalloffDeformationGradient
+  dragFalloffPersistsAndZeroIsWeightsOnly
+  clearLocalEditsIsUndoable
   showWhatMovedColoursTheEditedPose
   materialGroupsColourTheView
   sliderDragIsOneUndoStep
   poseLibrarySavedWithResult
   sessionRestoredAfterKill
   sessionKeepsHandlesAndUnsavedPoses
+  poseLibraryKeepsLocalEdits
+  sessionKeepsLocalEdits
   sliderUpdateRateExample
   sliderUpdateRateIctFacehead
 )

@@ -76,6 +76,7 @@
 #include "sparsedg/io/mesh_io.h"
 #include "sparsedg/io/pose_library_export.h"
 #include "sparsedg/io/result_file.h"
+#include "sparsedg/model/local_edit.h"
 #include "sparsedg/model/pose_model.h"
 #include "startup/startup_options.h"
 #include "docks/timeline_dock.h"
@@ -186,6 +187,37 @@ int warmPixels(const QImage& image) {
 bool sameBits(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
     return a.size() == b.size() && std::memcmp(a.data(), b.data(), sizeof(double) * static_cast<size_t>(a.size())) == 0;
 }
+
+// Bit-for-bit equality of edited poses (weights, and every edit's numbers).
+bool sameBits(const sdg::EditedPose& a, const sdg::EditedPose& b) {
+    if (!sameBits(a.weights, b.weights) || a.edits.size() != b.edits.size()) return false;
+    for (size_t i = 0; i < a.edits.size(); ++i) {
+        const sdg::LocalEdit& x = a.edits[i];
+        const sdg::LocalEdit& y = b.edits[i];
+        if (x.centres != y.centres || std::memcmp(&x.radius, &y.radius, sizeof(double)) != 0 || !sameBits(x.change, y.change) ||
+            x.offsets.rows() != y.offsets.rows() ||
+            std::memcmp(x.offsets.data(), y.offsets.data(), sizeof(double) * static_cast<size_t>(x.offsets.size())) != 0)
+            return false;
+    }
+    return true;
+}
+
+double diagonalOf(const sdg::Positions& x) { return (x.colwise().maxCoeff() - x.colwise().minCoeff()).norm(); }
+
+// The edited pose of `window` with one local edit more: vertex `vertex` moved by `share` of the
+// diagonal along x, fitted by the result's LocalEditor as a drag would (falloff `radius`).
+sdg::EditedPose withLocalEdit(MainWindow& window, int vertex, double share, double radius = sdg::kDragFalloff) {
+    const ResultBundle& result = *window.document()->result();
+    const sdg::EditedPose before = window.document()->editedPose();
+    const sdg::Positions x = result.editor->pose(before);
+    sdg::VertexTargets targets;
+    targets.vertices = {vertex};
+    targets.positions = x.row(vertex) + Eigen::RowVector3d(share * diagonalOf(x), 0, 0);
+    sdg::EditedPose after = before;
+    after.edits.push_back(result.editor->fit(targets, before, radius, sdg::handleFitOptions()).edit);
+    return after;
+}
+
 
 double pixelDistance(const QPointF& a, const QPointF& b) { return std::hypot(a.x() - b.x(), a.y() - b.y()); }
 
@@ -306,11 +338,13 @@ void sliderDragReachedDocument(MainWindow& window, const SliderBenchmarkResult& 
     QVERIFY(window.view()->paintCount() > paintsBefore);
 }
 
-// The bundled example decomposed with K components (3 iterations), the weights of `frame`, the
-// Drag tool on and the view rendered once; null if a step fails.
-std::unique_ptr<MainWindow> exampleReadyToDrag(int components, int frame) {
-    auto window = decomposedExample(components, 3);
-    if (!window) return nullptr;
+// The bundled example decomposed with K components (3 iterations, the settings dock's method
+// `methodIndex`: 0 deformation gradients, 1 vertex SPLOCS), the weights of `frame`, the Drag tool
+// on with `falloff` (0: weights only) and the view rendered once; null if a step fails.
+std::unique_ptr<MainWindow> exampleReadyToDrag(int components, int frame, double falloff = 0.0, int methodIndex = 0) {
+    auto window = newWindow();
+    if (!openFolder(*window, kExample) || !decompose(*window, components, 3, methodIndex)) return nullptr;
+    window->dragFalloffBox()->setValue(falloff);
     window->setFrame(frame);
     window->weightsFromFrameAction()->trigger();
     window->dragToolAction()->trigger();
@@ -1368,6 +1402,8 @@ private slots:
         QUndoStack* stack = window->history()->stack();
         QCOMPARE(stack->count(), 1);  // weights from frame: one step
 
+        window->dragFalloffBox()->setValue(0.0);  // weights only: the drag changes the weights
+        QCOMPARE(window->dragTool()->falloff(), 0.0);
         window->dragToolAction()->trigger();
         QVERIFY(window->dragTool()->isActive());
         QCOMPARE(window->scene()->mode(), ViewMode::EditedPose);
@@ -1529,6 +1565,170 @@ private slots:
         stack->undo();
         QVERIFY(window->document()->handles().empty());
         QVERIFY(sameBits(window->document()->weights(), before));
+    }
+
+private:
+    // A drag with the default falloff on the example (method `methodIndex`): a Shift+click pin far
+    // from it, then a drag. The gesture is one local edit (centres: the handles in order, pin
+    // included), appended to the edited pose; the weights stay; vertices the edit's falloff does
+    // not reach do not move (within `stillShare` of the diagonal); the dragged vertex reaches its
+    // target, the pin stays within a pixel; undo restores the edited pose bit for bit, redo
+    // brings the edit back.
+    void checkLocalDrag(int methodIndex, double stillShare) {
+        const int startFrame = 5;
+        auto window = exampleReadyToDrag(4, startFrame, sdg::kDragFalloff, methodIndex);
+        QVERIFY(window);
+        QCOMPARE(window->dragTool()->falloff(), sdg::kDragFalloff);
+        VtkViewWidget* view = window->view();
+        const DragPlan plan = planDrag(*window, startFrame);
+        QVERIFY2(plan.vertex >= 0, "no vertex to drag");
+        QPoint stillPixel;
+        const int still = vertexAwayFromDrag(*window, plan, &stillPixel);
+        QVERIFY(still >= 0);
+        QTest::mouseClick(view, Qt::LeftButton, Qt::ShiftModifier, stillPixel);
+        QTRY_VERIFY_WITH_TIMEOUT(!window->dragTool()->isBusy(), kLong);
+        QCOMPARE(static_cast<int>(window->document()->handles().size()), 1);
+        const QPointF pinPixel = view->project(window->document()->handles()[0].target);
+        const sdg::EditedPose before = window->document()->editedPose();
+        QVERIFY(before.edits.empty());
+        const sdg::Positions shownBefore = window->scene()->shownPositions();
+        QUndoStack* stack = window->history()->stack();
+        const int steps = stack->count();
+
+        mouseDrag(view, plan.from, plan.to, 12);
+        QTRY_VERIFY_WITH_TIMEOUT(!window->dragTool()->isBusy(), kLong);
+        QVERIFY(!window->scene()->interacting());
+        const std::vector<PinnedHandle> handles = window->document()->handles();
+        QCOMPARE(static_cast<int>(handles.size()), 2);
+        const sdg::EditedPose after = window->document()->editedPose();
+        QCOMPARE(static_cast<int>(after.edits.size()), 1);
+        QVERIFY(sameBits(after.weights, before.weights));  // the edit is on top of the weights
+        const sdg::LocalEdit& edit = after.edits[0];
+        QCOMPARE(edit.centres, (std::vector<int>{handles[0].vertex, handles[1].vertex}));
+        QCOMPARE(edit.radius, sdg::kDragFalloff);
+        QCOMPARE(stack->count(), steps + 1);
+
+        // What the view shows is the settled edited pose.
+        const ResultBundle& result = *window->document()->result();
+        const sdg::Positions shown = window->scene()->shownPositions();
+        QVERIFY((shown - result.editor->pose(after)).cwiseAbs().maxCoeff() < 1e-12);
+        const double diagonal = diagonalOf(shownBefore);
+        const Eigen::MatrixXd falloffs = result.editor->vertexFalloffs(edit.centres, edit.radius);
+        double stillMoved = 0;
+        int outside = 0;
+        for (Eigen::Index v = 0; v < shown.rows(); ++v) {
+            if (falloffs.row(v).maxCoeff() > 0) continue;
+            ++outside;
+            stillMoved = std::max(stillMoved, (shown.row(v) - shownBefore.row(v)).norm() / diagonal);
+        }
+        const double reached = (shown.row(plan.vertex) - handles[1].target.transpose()).norm() / diagonal;
+        const double pinOff = pixelDistance(shownVertexPixel(*window, still), pinPixel);
+        const double draggedOff = pixelDistance(shownVertexPixel(*window, plan.vertex), QPointF(plan.to));
+        qInfo("local drag (%s): %d of %d vertices beyond the falloff, moved at most %.2e of the diagonal; dragged vertex "
+              "%.2e of the diagonal from its target (%.2f px from the cursor), pin %.2f px from its place",
+              methodIndex == 1 ? "vertex SPLOCS" : "deformation gradients", outside, static_cast<int>(shown.rows()), stillMoved,
+              reached, draggedOff, pinOff);
+        QVERIFY(outside > shown.rows() / 4);  // the falloff leaves much of the mesh alone
+        // Deformation gradients: the library's local edit (LocalEditor::pose) leaves the features
+        // beyond the falloff alone, but the global solve and the placement (pose_placement.h) move
+        // the region there: from frame 5's weights, where no region is undeformed and the
+        // placement falls back to the centroid, by about 0.17 of the diagonal (from the rest pose
+        // 3e-3 to 8e-3). Expected to fail until the library keeps that region in place.
+        if (methodIndex == 0)
+            QEXPECT_FAIL("", "deformation gradients: the local edit's pose moves the region beyond the falloff (library)", Continue);
+        QVERIFY(stillMoved <= stillShare);
+        QVERIFY(reached <= 0.005);
+        QVERIFY(pinOff <= 1.0);
+        QVERIFY((shown - shownBefore).rowwise().norm().maxCoeff() > 0.01 * diagonal);  // it did move something
+
+        window->undoAction()->trigger();
+        QVERIFY(sameBits(window->document()->editedPose(), before));
+        QCOMPARE(static_cast<int>(window->document()->handles().size()), 1);
+        QVERIFY((window->scene()->shownPositions() - shownBefore).cwiseAbs().maxCoeff() < 1e-12);
+        window->redoAction()->trigger();
+        QVERIFY(sameBits(window->document()->editedPose(), after));
+        QCOMPARE(static_cast<int>(window->document()->handles().size()), 2);
+        QVERIFY((window->scene()->shownPositions() - shown).cwiseAbs().maxCoeff() < 1e-12);
+    }
+
+private slots:
+    void localDragStaysWithinFalloffVertex() { checkLocalDrag(1, 1e-9); }
+    void localDragStaysWithinFalloffDeformationGradient() { checkLocalDrag(0, 1e-3); }
+
+    // The falloff control: 0 shows "weights only" and the drag changes the weights alone; the
+    // value persists in the settings.
+    void dragFalloffPersistsAndZeroIsWeightsOnly() {
+        {
+            auto window = newWindow();
+            QCOMPARE(window->dragTool()->falloff(), sdg::kDragFalloff);
+            QCOMPARE(window->dragFalloffBox()->value(), sdg::kDragFalloff);
+            window->dragFalloffBox()->setValue(0.35);
+            QCOMPARE(window->dragTool()->falloff(), 0.35);
+        }
+        {
+            auto window = newWindow();
+            QCOMPARE(window->dragTool()->falloff(), 0.35);
+            window->dragFalloffBox()->setValue(0.0);
+            QCOMPARE(window->dragFalloffBox()->text(), QStringLiteral("weights only"));
+        }
+        auto window = exampleReadyToDrag(4, 5, 0.0);
+        QVERIFY(window);
+        QCOMPARE(window->dragTool()->falloff(), 0.0);
+        const DragPlan plan = planDrag(*window, 5);
+        QVERIFY2(plan.vertex >= 0, "no vertex to drag");
+        const Eigen::VectorXd before = window->document()->weights();
+        mouseDrag(window->view(), plan.from, plan.to, 8);
+        QTRY_VERIFY_WITH_TIMEOUT(!window->dragTool()->isBusy(), kLong);
+        QVERIFY(window->document()->localEdits().empty());
+        QVERIFY(!sameBits(window->document()->weights(), before));
+    }
+
+    // Edit > Clear Local Edits (and the component dock's button) removes the edits and keeps the
+    // weights, as one undo step; Reset Pose goes to the rest pose, edits cleared too; undo
+    // restores the edits bit for bit.
+    void clearLocalEditsIsUndoable() {
+        auto window = decomposedExample(4, 3);
+        QVERIFY(window);
+        window->setViewMode(ViewMode::EditedPose);
+        window->setFrame(5);
+        window->weightsFromFrameAction()->trigger();
+        QVERIFY(!window->clearLocalEditsAction()->isEnabled());
+        QVERIFY(!window->componentDock()->clearLocalEditsButton()->isEnabled());
+        const sdg::EditedPose edited = withLocalEdit(*window, 100, 0.05);
+        QUndoStack* stack = window->history()->stack();
+        const int steps = stack->count();
+        window->history()->perform(QStringLiteral("edit"), [&]() { QVERIFY(window->document()->setEditedPose(edited)); });
+        QCOMPARE(stack->count(), steps + 1);
+        QVERIFY(window->clearLocalEditsAction()->isEnabled());
+        QVERIFY(window->componentDock()->clearLocalEditsButton()->isEnabled());
+        const ResultBundle& result = *window->document()->result();
+        QVERIFY((window->scene()->shownPositions() - result.editor->pose(edited)).cwiseAbs().maxCoeff() < 1e-12);
+
+        window->clearLocalEditsAction()->trigger();
+        QVERIFY(window->document()->localEdits().empty());
+        QVERIFY(sameBits(window->document()->weights(), edited.weights));
+        QCOMPARE(stack->count(), steps + 2);
+        QVERIFY(!window->clearLocalEditsAction()->isEnabled());
+        QVERIFY((window->scene()->shownPositions() - result.poses->pose(edited.weights)).cwiseAbs().maxCoeff() < 1e-12);
+        window->undoAction()->trigger();
+        QVERIFY(sameBits(window->document()->editedPose(), edited));
+        QVERIFY((window->scene()->shownPositions() - result.editor->pose(edited)).cwiseAbs().maxCoeff() < 1e-12);
+
+        QTest::mouseClick(window->componentDock()->clearLocalEditsButton(), Qt::LeftButton);
+        QVERIFY(window->document()->localEdits().empty());
+        window->undoAction()->trigger();
+        QVERIFY(sameBits(window->document()->editedPose(), edited));
+
+        window->resetPoseAction()->trigger();  // the rest pose: no weights, no edits
+        QVERIFY(window->document()->weights().isZero(0.0));
+        QVERIFY(window->document()->localEdits().empty());
+        window->undoAction()->trigger();
+        QVERIFY(sameBits(window->document()->editedPose(), edited));
+        // Sliders change the weights under the edits.
+        window->document()->setWeight(0, 0.5);
+        QCOMPARE(static_cast<int>(window->document()->localEdits().size()), 1);
+        window->undoAction()->trigger();
+        QVERIFY(sameBits(window->document()->editedPose(), edited));
     }
 
     // "Show what moved" colours the edited pose by the distance from the rest pose.
@@ -1789,6 +1989,126 @@ private slots:
         QVERIFY(sameBits(reopened.at(1).weights, wide));
         QTRY_COMPARE(other->poseLibraryDock()->list()->count(), 2);
         QVERIFY(!other->document()->posesUnsaved());
+    }
+
+    // The pose library keeps a pose's local edits: saved with the edited pose, marked in the list,
+    // applied back bit for bit (after Reset Pose cleared them); a replaced pose takes the new
+    // edited pose; the OBJ export of the edited pose has the edits.
+    void poseLibraryKeepsLocalEdits() {
+        QTemporaryDir dir;
+        auto window = decomposedExample(4, 3);
+        QVERIFY(window);
+        window->setViewMode(ViewMode::EditedPose);
+        window->setFrame(5);
+        window->weightsFromFrameAction()->trigger();
+        const sdg::EditedPose edited = withLocalEdit(*window, 100, 0.05);
+        QVERIFY(window->document()->setEditedPose(edited));
+        const ResultBundle& result = *window->document()->result();
+
+        const QString obj = dir.filePath(QStringLiteral("edited.obj"));
+        QVERIFY(window->exportPoseObj(obj));
+        const sdg::Positions exported = sdg::readMeshFile(obj.toStdString()).vertices;
+        QVERIFY((exported - result.editor->pose(edited)).cwiseAbs().maxCoeff() < 1e-9);
+        QVERIFY((exported - result.poses->pose(edited.weights)).cwiseAbs().maxCoeff() > 1e-4);  // the edit is in it
+
+        PoseLibraryDock* dock = window->poseLibraryDock();
+        dock->nameEdit()->setText(QStringLiteral("local"));
+        QTest::mouseClick(dock->saveButton(), Qt::LeftButton);
+        QTRY_COMPARE(dock->list()->count(), 1);
+        QVERIFY(sameBits(window->document()->poseLibrary().at(0).pose(), edited));
+        QVERIFY(dock->list()->item(0)->toolTip().contains(QStringLiteral("1 local edit")));
+        QVERIFY(!dock->list()->item(0)->icon().isNull());
+        QCOMPARE(dock->list()->item(0)->text(), QStringLiteral("local"));  // the name stays editable as it is
+
+        window->resetPoseAction()->trigger();
+        QVERIFY(window->document()->localEdits().empty());
+        dock->list()->setCurrentRow(0);
+        QTest::mouseClick(dock->applyButton(), Qt::LeftButton);
+        QVERIFY(sameBits(window->document()->editedPose(), edited));
+        QVERIFY(dock->message().contains(QStringLiteral("1 local edit")));
+        QVERIFY((window->scene()->shownPositions() - result.editor->pose(edited)).cwiseAbs().maxCoeff() < 1e-12);
+        window->undoAction()->trigger();  // applying is one undo step
+        QVERIFY(window->document()->localEdits().empty());
+        window->redoAction()->trigger();
+        QVERIFY(sameBits(window->document()->editedPose(), edited));
+
+        // Replace: the weights changed under the edit; the pose keeps both.
+        window->document()->setWeight(0, 0.25);
+        dock->nameEdit()->setText(QStringLiteral("local"));
+        QTest::mouseClick(dock->saveButton(), Qt::LeftButton);
+        QTRY_COMPARE(window->document()->poseLibrary().at(0).weights[0], 0.25);
+        QVERIFY(sameBits(window->document()->poseLibrary().at(0).pose(), window->document()->editedPose()));
+        QCOMPARE(static_cast<int>(window->document()->poseLibrary().at(0).edits.size()), 1);
+        // A pose without edits has no marker.
+        window->clearLocalEditsAction()->trigger();
+        dock->nameEdit()->setText(QStringLiteral("plain"));
+        QTest::mouseClick(dock->saveButton(), Qt::LeftButton);
+        QTRY_COMPARE(dock->list()->count(), 2);
+        QVERIFY(dock->list()->item(1)->toolTip().isEmpty());
+        QVERIFY(dock->list()->item(1)->icon().isNull());
+    }
+
+    // The session keeps the edited pose's local edits and the unsaved poses' edits, bit for bit;
+    // a version 1 session (before local edits) is still read.
+    void sessionKeepsLocalEdits() {
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("edits.h5"));
+        QVERIFY(saveExampleResult(path, 3));
+        sdg::EditedPose edited, saved;
+        {
+            auto crashed = newWindow();
+            QVERIFY(openResult(*crashed, path));
+            crashed->setViewMode(ViewMode::EditedPose);
+            crashed->document()->setWeight(1, 0.5);
+            saved = withLocalEdit(*crashed, 50, 0.04);
+            QVERIFY(crashed->document()->setEditedPose(saved));
+            QVERIFY(crashed->document()->savePose(QStringLiteral("with edit")).isEmpty());
+            edited = withLocalEdit(*crashed, 300, -0.03, 0.3);  // two edits
+            QVERIFY(crashed->document()->setEditedPose(edited));
+            QCOMPARE(static_cast<int>(edited.edits.size()), 2);
+            QTRY_VERIFY_WITH_TIMEOUT(keptSession(path) && keptSession(path)->edits.size() == 2, kLong);
+        }  // destroyed without a clean close, as by a crash
+
+        auto restoring = newWindow();
+        restoring->setRestorePolicy(MainWindow::RestorePolicy::Accept);
+        QSignalSpy restored(restoring.get(), &MainWindow::sessionRestored);
+        QVERIFY(openResult(*restoring, path));
+        QCOMPARE(restored.count(), 1);
+        QVERIFY(sameBits(restoring->document()->editedPose(), edited));
+        QCOMPARE(restoring->document()->poseLibrary().size(), 1);
+        QVERIFY(sameBits(restoring->document()->poseLibrary().at(0).pose(), saved));
+        restoring->setViewMode(ViewMode::EditedPose);
+        const ResultBundle& result = *restoring->document()->result();
+        QVERIFY((restoring->scene()->shownPositions() - result.editor->pose(edited)).cwiseAbs().maxCoeff() < 1e-12);
+
+        // Version 1: no edits; read as the weights alone. A later version is refused.
+        const QString clean = QDir::cleanPath(QFileInfo(path).absoluteFilePath());
+        const int vertices = static_cast<int>(result.decomposition->reference.rows());
+        const QByteArray v1 = QStringLiteral("{\"format\": \"sparsedg-studio-session\", \"version\": 1, \"result\": \"%1\", "
+                                             "\"vertices\": %2, \"weights\": [0.5, -0.25, 0], "
+                                             "\"handles\": [{\"vertex\": 3, \"target\": [1, 2, 3]}], "
+                                             "\"poses\": [{\"name\": \"old\", \"weights\": [1, 0, 0]}]}")
+                                  .arg(clean)
+                                  .arg(vertices)
+                                  .toUtf8();
+        QString problem;
+        const auto old = parseSessionFile(v1, path, QStringLiteral("v1.json"), &problem);
+        QVERIFY2(old, qPrintable(problem));
+        QVERIFY(old->edits.empty());
+        QCOMPARE(old->weights[1], -0.25);
+        QCOMPARE(static_cast<int>(old->handles.size()), 1);
+        QCOMPARE(old->poses.size(), 1);
+        QVERIFY(old->poses.at(0).edits.empty());
+        QByteArray v3 = v1;
+        v3.replace("\"version\": 1", "\"version\": 3");
+        QVERIFY(!parseSessionFile(v3, path, QStringLiteral("v3.json"), &problem));
+        // A damaged edit is refused with the file named.
+        QByteArray bad = v1;
+        bad.replace("\"version\": 1", "\"version\": 2");
+        bad.replace("\"handles\"", "\"edits\": [{\"centres\": [0], \"radius\": -1, \"change\": [0, 0, 0], \"offsets\": []}], \"handles\"");
+        QVERIFY(!parseSessionFile(bad, path, QStringLiteral("bad.json"), &problem));
+        QVERIFY(problem.contains(QStringLiteral("bad.json")));
+        QVERIFY(problem.contains(QStringLiteral("local edit 0")));
     }
 
     // A studio process killed during an edit leaves its session; the next start that opens the

@@ -53,9 +53,13 @@ ComponentDock::ComponentDock(Document* document, ComponentModel* model, QWidget*
     spin_->setDecimals(2);
     spin_->setSingleStep(0.05);
     spin_->setKeyboardTracking(false);  // a typed value is one edit (one undo step), not one per key
-    reset_ = new QPushButton(tr("Reset weights"), body);
+    reset_ = new QPushButton(tr("Reset pose"), body);
     reset_->setObjectName(QStringLiteral("resetWeightsButton"));
-    reset_->setToolTip(tr("All weights to 0: the rest pose (frame 0)"));
+    reset_->setToolTip(tr("All weights to 0 and no local edits: the rest pose (frame 0)"));
+    clearEdits_ = new QPushButton(tr("Clear local edits"), body);
+    clearEdits_->setObjectName(QStringLiteral("clearLocalEditsButton"));
+    clearEdits_->setToolTip(tr("Remove the Drag tool's local edits; the weights stay"));
+    clearEdits_->setEnabled(false);
     fromFrame_ = new QPushButton(tr("Weights from frame"), body);
     fromFrame_->setObjectName(QStringLiteral("weightsFromFrameButton"));
     fromFrame_->setToolTip(tr("Set every weight to its value in the current frame"));
@@ -71,6 +75,7 @@ ComponentDock::ComponentDock(Document* document, ComponentModel* model, QWidget*
     weightRow->addWidget(spin_);
     auto* buttons = new QHBoxLayout;
     buttons->addWidget(reset_);
+    buttons->addWidget(clearEdits_);
     buttons->addWidget(fromFrame_);
     auto* layout = new QVBoxLayout(body);
     layout->addWidget(table_, 1);
@@ -104,6 +109,7 @@ ComponentDock::ComponentDock(Document* document, ComponentModel* model, QWidget*
         if (k < 0 || k == currentComponent()) showWeight();
     });
     connect(reset_, &QPushButton::clicked, this, &ComponentDock::resetWeightsRequested);
+    connect(clearEdits_, &QPushButton::clicked, this, &ComponentDock::clearLocalEditsRequested);
     connect(fromFrame_, &QPushButton::clicked, this, &ComponentDock::weightsFromFrameRequested);
     connect(logColours_, &QCheckBox::toggled, this, &ComponentDock::logColoursToggled);
     connect(showMotion_, &QCheckBox::toggled, this, &ComponentDock::showMotionToggled);
@@ -154,5 +160,7 @@ void ComponentDock::showWeight() {
     if (slider_->value() != sliderValue) slider_->setValue(sliderValue);
     spin_->setValue(w);
 }
+
+void ComponentDock::setClearLocalEditsEnabled(bool enabled) { clearEdits_->setEnabled(enabled); }
 
 }  // namespace studio

@@ -1,8 +1,9 @@
 #pragma once
 // The list of components (ComponentModel in a table) and the weight editor of the current
 // component: a slider and a spin box that edit the Document's weights while dragging (the spin
-// box when a typed value is entered), plus "Reset weights" and "Weights from frame"; a toggle for colours on a log scale (small magnitudes
-// visible).
+// box when a typed value is entered), plus "Reset pose" (the rest pose: weights 0, no local edits),
+// "Clear local edits" (the Drag tool's, the weights stay) and "Weights from frame"; a toggle for
+// colours on a log scale (small magnitudes visible).
 #include <QDockWidget>
 #include <QList>
 
@@ -31,6 +32,8 @@ public:
     QSlider* weightSlider() const { return slider_; }
     QDoubleSpinBox* weightSpin() const { return spin_; }
     QPushButton* resetButton() const { return reset_; }
+    QPushButton* clearLocalEditsButton() const { return clearEdits_; }
+    void setClearLocalEditsEnabled(bool enabled);
     QPushButton* fromFrameButton() const { return fromFrame_; }
     QCheckBox* logColoursBox() const { return logColours_; }
     QCheckBox* showMotionBox() const { return showMotion_; }
@@ -41,7 +44,8 @@ signals:
     void currentComponentChanged(int component);
     void selectionChanged(const QList<int>& components);
     void weightsFromFrameRequested();
-    void resetWeightsRequested();
+    void resetWeightsRequested();  // the rest pose
+    void clearLocalEditsRequested();
     void logColoursToggled(bool on);
     void showMotionToggled(bool on);
 
@@ -56,6 +60,7 @@ private:
     QSlider* slider_;
     QDoubleSpinBox* spin_;
     QPushButton* reset_;
+    QPushButton* clearEdits_;
     QPushButton* fromFrame_;
     QCheckBox* logColours_;
     QCheckBox* showMotion_;

@@ -5,6 +5,7 @@
 #include <QLineEdit>
 #include <QListWidget>
 #include <QPushButton>
+#include <QStyle>
 #include <QVBoxLayout>
 #include <algorithm>
 
@@ -22,13 +23,14 @@ PoseLibraryDock::PoseLibraryDock(Document* document, QWidget* parent)
     name_->setPlaceholderText(tr("Name of the pose"));
     save_ = new QPushButton(tr("Save pose"), body);
     save_->setObjectName(QStringLiteral("savePoseButton"));
-    save_->setToolTip(tr("Save the edited weights under this name (in the result file when the result is saved)"));
+    save_->setToolTip(tr("Save the edited pose (its weights and local edits) under this name (in the result file when the "
+                         "result is saved)"));
     list_ = new QListWidget(body);
     list_->setObjectName(QStringLiteral("poseList"));
     list_->setEditTriggers(QAbstractItemView::EditKeyPressed | QAbstractItemView::SelectedClicked);
     apply_ = new QPushButton(tr("Apply"), body);
     apply_->setObjectName(QStringLiteral("applyPoseButton"));
-    apply_->setToolTip(tr("Set the edited weights to this pose's (double-click does the same)"));
+    apply_->setToolTip(tr("Make this pose the edited pose: its weights and its local edits (double-click does the same)"));
     rename_ = new QPushButton(tr("Rename"), body);
     rename_->setObjectName(QStringLiteral("renamePoseButton"));
     delete_ = new QPushButton(tr("Delete"), body);
@@ -92,6 +94,11 @@ void PoseLibraryDock::rebuild() {
     for (const sdg::NamedPose& pose : document_->poseLibrary().poses()) {
         auto* item = new QListWidgetItem(QString::fromStdString(pose.name), list_);
         item->setFlags(item->flags() | Qt::ItemIsEditable);
+        // A pose with local edits: a marker beside the (editable) name, and how many.
+        if (!pose.edits.empty()) {
+            item->setIcon(style()->standardIcon(QStyle::SP_FileDialogDetailedView));
+            item->setToolTip(tr("%n local edit(s) on top of the weights", nullptr, static_cast<int>(pose.edits.size())));
+        }
     }
     if (list_->count() > 0) list_->setCurrentRow(std::min(std::max(current, 0), list_->count() - 1));
     rebuilding_ = false;
@@ -129,7 +136,10 @@ void PoseLibraryDock::applyCurrentPose() {
     const int index = list_->currentRow();
     if (index < 0) return;
     document_->applyPose(index);
-    showMessage(tr("Applied \"%1\".").arg(list_->item(index)->text()), false);
+    const int edits = static_cast<int>(document_->poseLibrary().at(index).edits.size());
+    showMessage(edits ? tr("Applied \"%1\" (%n local edit(s)).", nullptr, edits).arg(list_->item(index)->text())
+                      : tr("Applied \"%1\".").arg(list_->item(index)->text()),
+                false);
 }
 
 void PoseLibraryDock::renameCurrentPose() {

@@ -1,6 +1,7 @@
 #pragma once
-// The pose library of the open result: save the edited weights under a name (a pose of that name
-// is replaced), list, apply (its weights become the edited weights), rename (edit the name in the
+// The pose library of the open result: save the edited pose (weights and local edits) under a name
+// (a pose of that name is replaced), list (a pose with local edits has an icon and says how many
+// in its tooltip), apply (it becomes the edited pose, edits included), rename (edit the name in the
 // list), delete, and export every pose as OBJ into a folder. Changes go to the Document, which
 // marks the result unsaved; the library reaches the file only with File > Save Result.
 #include <QDockWidget>

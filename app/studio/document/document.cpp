@@ -1,5 +1,7 @@
 #include "document/document.h"
 
+#include <cstring>
+
 #include "sparsedg/core/errors.h"
 #include "sparsedg/model/settings_schema.h"
 
@@ -18,7 +20,8 @@ void Document::setSequence(std::shared_ptr<const sdg::MeshSequence> sequence, co
         result_.reset();
         resultPath_.clear();
         unsaved_ = false;
-        weights_.resize(0);
+        const bool hadEdits = !pose_.edits.empty();
+        pose_ = sdg::EditedPose{};
         const bool hadHandles = !handles_.empty();
         handles_.clear();
         poses_ = sdg::PoseLibrary();
@@ -27,6 +30,7 @@ void Document::setSequence(std::shared_ptr<const sdg::MeshSequence> sequence, co
         emit sequenceChanged();
         emit resultChanged();
         emit weightsChanged(-1);
+        if (hadEdits) emit localEditsChanged();
         if (hadHandles) emit handlesChanged();
         emit poseLibraryChanged();
     } else {
@@ -40,7 +44,8 @@ void Document::setResult(std::shared_ptr<const ResultBundle> result, const QStri
     result_ = std::move(result);
     resultPath_ = path;
     unsaved_ = result_ && !saved;
-    weights_ = Eigen::VectorXd::Zero(result_ ? result_->componentCount() : 0);
+    const bool hadEdits = !pose_.edits.empty();
+    pose_ = sdg::EditedPose{Eigen::VectorXd::Zero(result_ ? result_->componentCount() : 0), {}};
     const bool hadHandles = !handles_.empty();
     handles_.clear();  // their vertices belong to the previous result's mesh
     if (!sameDecomposition) {
@@ -52,6 +57,7 @@ void Document::setResult(std::shared_ptr<const ResultBundle> result, const QStri
     }
     emit resultChanged();
     emit weightsChanged(-1);
+    if (hadEdits) emit localEditsChanged();
     if (hadHandles) emit handlesChanged();
     emit poseLibraryChanged();
     emit stateChanged();
@@ -77,9 +83,9 @@ QString Document::savePose(const QString& name) {
     try {
         const int existing = poses_.find(n);
         if (existing >= 0) {
-            poses_.setWeights(existing, weights_);
+            poses_.setPose(existing, pose_);
         } else {
-            poses_.add(n, weights_);
+            poses_.add(n, pose_);
         }
     } catch (const sdg::ParameterError& e) {
         return QString::fromStdString(e.what());
@@ -111,11 +117,11 @@ QString Document::removePose(int index) {
 
 void Document::applyPose(int index) {
     if (index < 0 || index >= poses_.size()) return;
-    setWeights(poses_.at(index).weights);
+    setEditedPose(poses_.at(index).pose());
 }
 
 void Document::setPoseLibrary(const sdg::PoseLibrary& poses, bool unsaved) {
-    if (poses.componentCount() != static_cast<int>(weights_.size())) return;
+    if (poses.componentCount() != static_cast<int>(pose_.weights.size())) return;
     poses_ = poses;
     posesUnsaved_ = unsaved;
     ++poseRevision_;
@@ -134,18 +140,46 @@ bool Document::isOutOfDate() const {
 }
 
 void Document::setWeight(int component, double weight) {
-    if (component < 0 || component >= weights_.size() || weights_[component] == weight) return;
-    weights_[component] = weight;
+    Eigen::VectorXd& w = pose_.weights;
+    if (component < 0 || component >= w.size() || w[component] == weight) return;
+    w[component] = weight;
     emit weightsChanged(component);
 }
 
 void Document::setWeights(const Eigen::VectorXd& weights) {
-    if (weights.size() != weights_.size()) return;
-    weights_ = weights;
+    if (weights.size() != pose_.weights.size()) return;
+    pose_.weights = weights;
     emit weightsChanged(-1);
 }
 
-void Document::resetWeights() { setWeights(Eigen::VectorXd::Zero(weights_.size())); }
+void Document::resetWeights() { setWeights(Eigen::VectorXd::Zero(pose_.weights.size())); }
+
+bool Document::setEditedPose(const sdg::EditedPose& pose) {
+    if (!result_ || pose.weights.size() != pose_.weights.size()) return false;
+    const Eigen::Index K = pose_.weights.size();
+    const int vertices = static_cast<int>(result_->decomposition->reference.rows());
+    for (const sdg::LocalEdit& edit : pose.edits) {
+        if (!sdg::localEditProblem(edit, K).empty()) return false;
+        for (int c : edit.centres)
+            if (c >= vertices) return false;
+    }
+    const bool editsChanged = pose.edits != pose_.edits;
+    // Bit for bit (undo restores -0.0 too).
+    const bool weightsDiffer =
+        K > 0 && std::memcmp(pose.weights.data(), pose_.weights.data(), sizeof(double) * static_cast<size_t>(K)) != 0;
+    pose_ = pose;
+    if (weightsDiffer) emit weightsChanged(-1);
+    if (editsChanged) emit localEditsChanged();
+    return true;
+}
+
+void Document::clearLocalEdits() {
+    if (pose_.edits.empty()) return;
+    pose_.edits.clear();
+    emit localEditsChanged();
+}
+
+void Document::resetPose() { setEditedPose(sdg::EditedPose{Eigen::VectorXd::Zero(pose_.weights.size()), {}}); }
 
 void Document::setWeightsFromFrame(int frame) {
     if (!result_ || frame < 0 || frame >= result_->frameCount()) return;

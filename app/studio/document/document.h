@@ -1,6 +1,6 @@
 #pragma once
 // What the user has open: the sequence (and the folder it came from), the current result, the
-// weights of the edited pose, the Drag tool's handles, the result's pose library, whether the
+// edited pose (the weights and the local edits on top of them: sdg::EditedPose), the Drag tool's handles, the result's pose library, whether the
 // result is out of date with respect to the settings, and whether it has unsaved changes (a new
 // result, or pose library changes). Only the GUI thread touches it.
 #include <Eigen/Core>
@@ -11,6 +11,7 @@
 
 #include "editing/pinned_handle.h"
 #include "document/result_bundle.h"
+#include "sparsedg/model/edited_pose.h"
 #include "sparsedg/model/pose_library.h"
 #include "sparsedg/model/decomposition.h"
 #include "sparsedg/core/mesh.h"
@@ -29,7 +30,7 @@ public:
     QString sequenceFolder() const { return sequenceFolder_; }
     bool hasSequence() const { return static_cast<bool>(sequence_); }
 
-    // A new result; weights are reset to zero (the rest pose), handles removed. `path` is its
+    // A new result; weights are reset to zero and local edits removed (the rest pose), handles removed. `path` is its
     // file, if any. The pose library becomes the decomposition's, unless the decomposition is the
     // one already open (the same result re-analysed for another sequence keeps the edited library).
     void setResult(std::shared_ptr<const ResultBundle> result, const QString& path, bool saved);
@@ -48,12 +49,21 @@ public:
     const sdg::DecompositionSettings& currentSettings() const { return currentSettings_; }
     bool isOutOfDate() const;
 
-    // Weights of the edited pose (K entries).
-    const Eigen::VectorXd& weights() const { return weights_; }
+    // The edited pose: K weights, then the local edits made on top of them (the Drag tool's, in
+    // order). The weights' setters keep the edits: a slider changes the weights under them.
+    const sdg::EditedPose& editedPose() const { return pose_; }
+    const Eigen::VectorXd& weights() const { return pose_.weights; }
+    const std::vector<sdg::LocalEdit>& localEdits() const { return pose_.edits; }
     void setWeight(int component, double weight);
     void setWeights(const Eigen::VectorXd& weights);
-    void resetWeights();                 // all zero: the rest pose
-    void setWeightsFromFrame(int frame);  // the decomposition's weights of that frame
+    void resetWeights();                 // all zero (the edits stay)
+    void setWeightsFromFrame(int frame);  // the decomposition's weights of that frame (the edits stay)
+    // The whole edited pose (undo, the Drag tool, a saved pose, a session); refused (false) when
+    // its weights are not K or an edit is not one of this result's (sdg::localEditProblem, a
+    // centre beyond the mesh).
+    bool setEditedPose(const sdg::EditedPose& pose);
+    void clearLocalEdits();  // the weights stay
+    void resetPose();        // the rest pose: all weights zero, no local edits
 
     // The Drag tool's pinned vertices with their targets (cleared with a new result). Setting
     // them does not solve anything: the Drag tool does.
@@ -64,10 +74,10 @@ public:
     // written only when the user saves the result. Each change returns an error text (empty: done).
     const sdg::PoseLibrary& poseLibrary() const { return poses_; }
     int poseRevision() const { return poseRevision_; }  // counts library changes
-    QString savePose(const QString& name);  // the current weights; replaces a pose of that name
+    QString savePose(const QString& name);  // the edited pose (weights and edits); replaces a pose of that name
     QString renamePose(int index, const QString& name);
     QString removePose(int index);
-    void applyPose(int index);  // its weights become the edited weights
+    void applyPose(int index);  // it becomes the edited pose (its weights and its local edits)
     // Replaces the whole library (session restore); `unsaved`: it differs from the file's.
     void setPoseLibrary(const sdg::PoseLibrary& poses, bool unsaved);
 
@@ -75,6 +85,7 @@ signals:
     void sequenceChanged();
     void resultChanged();
     void weightsChanged(int component);  // -1: several changed
+    void localEditsChanged();            // the edited pose's local edits changed
     void handlesChanged();
     void poseLibraryChanged();
     void stateChanged();                 // out-of-date or unsaved flags
@@ -86,7 +97,7 @@ private:
     QString resultPath_;
     bool unsaved_ = false;
     sdg::DecompositionSettings currentSettings_;
-    Eigen::VectorXd weights_;
+    sdg::EditedPose pose_;
     std::vector<PinnedHandle> handles_;
     sdg::PoseLibrary poses_;
     bool posesUnsaved_ = false;

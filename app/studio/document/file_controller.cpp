@@ -19,6 +19,7 @@
 #include "sparsedg/io/result_file.h"
 #include "sparsedg/io/blend_shape_animation.h"
 #include "sparsedg/io/training_set.h"
+#include "sparsedg/model/local_edit.h"
 
 namespace studio {
 
@@ -243,11 +244,13 @@ bool FileController::exportPoseObj(const QString& path) {
     }
     const ResultBundle& result = *document_->result();
     try {
-        const sdg::Positions pose = result.poses->pose(document_->weights());
+        // The pose the view shows settled: the weights and the local edits on top.
+        const sdg::Positions pose = result.editor->pose(document_->editedPose());
         QStringList weights;
         for (Eigen::Index k = 0; k < document_->weights().size(); ++k) weights << QString::number(document_->weights()[k], 'g', 17);
-        const std::string comment = "SparseDG Studio edited pose (" + std::string(sdg::methodName(result.decomposition->method())) +
-                                    ", input units), weights: " + weights.join(QLatin1Char(' ')).toStdString();
+        std::string comment = "SparseDG Studio edited pose (" + std::string(sdg::methodName(result.decomposition->method())) +
+                              ", input units), weights: " + weights.join(QLatin1Char(' ')).toStdString();
+        if (const size_t edits = document_->localEdits().size()) comment += ", " + std::to_string(edits) + " local edit(s) on top";
         sdg::writeObj(path.toStdString(), pose, result.decomposition->faces, result.decomposition->surface, comment);
     } catch (const std::exception& e) {
         emit errorReported(tr("Could not export the pose"),

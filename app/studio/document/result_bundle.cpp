@@ -2,6 +2,7 @@
 
 #include "sparsedg/evaluation/locality.h"
 #include "sparsedg/evaluation/metrics.h"
+#include "sparsedg/model/local_edit.h"
 #include "sparsedg/model/frame_reproduction.h"
 
 namespace studio {
@@ -18,6 +19,7 @@ std::shared_ptr<const ResultBundle> analyseResult(std::shared_ptr<const sdg::Dec
     auto bundle = std::make_shared<ResultBundle>();
     bundle->decomposition = decomposition;
     bundle->poses = std::make_shared<const sdg::PoseModel>(*decomposition);
+    bundle->editor = std::make_shared<const sdg::LocalEditor>(*bundle->poses);
     const sdg::Decomposition& d = *decomposition;
 
     const int components = d.componentCount();

@@ -1,6 +1,7 @@
 #pragma once
 // A decomposition together with everything the studio derives from it once, in a worker thread:
-// the pose model (its reconstruction factored once), every frame reproduced from its weights,
+// the pose model (its reconstruction factored once) and its local editor (edited poses with local
+// edits: sdg::LocalEditor), every frame reproduced from its weights,
 // per-frame errors against the loaded sequence, and per-component magnitudes, supports and peaks.
 #include <Eigen/Core>
 #include <memory>
@@ -11,11 +12,16 @@
 #include "sparsedg/model/pose_model.h"
 #include "sparsedg/core/progress.h"
 
+namespace sdg {
+class LocalEditor;  // model/local_edit.h
+}
+
 namespace studio {
 
 struct ResultBundle {
     std::shared_ptr<const sdg::Decomposition> decomposition;
     std::shared_ptr<const sdg::PoseModel> poses;
+    std::shared_ptr<const sdg::LocalEditor> editor;  // of `poses` (declared after it: destroyed first)
     std::vector<sdg::Positions> reconstruction;  // per frame by the core's frame rule (input units)
     // Per frame, against the loaded sequence (empty without a matching sequence). E_rms per
     // frame = 1000 ||A_f - A~_f|| / sqrt(3V) and STED_s per frame, both on data normalised as

@@ -11,6 +11,7 @@
 #include "document/document.h"
 #include "editing/edit_history.h"
 #include "view/scene_controller.h"
+#include "sparsedg/model/local_edit.h"
 #include "sparsedg/model/weight_fit.h"
 #include "view/vtk_view_widget.h"
 
@@ -41,22 +42,50 @@ sdg::WeightFitOptions solveOptions(int components, bool final, bool prepare) {
     return options;
 }
 
+// A local edit's updates: one iteration from the last update's change, the rank-one Jacobian,
+// one relaxation of the stillness at most (the gesture carries it on); the release: the full
+// handleFitOptions(). The change is unbounded (LocalDrag ignores the bounds and the anchor).
+sdg::WeightFitOptions localOptions(bool final, double stillness) {
+    sdg::WeightFitOptions options = sdg::handleFitOptions();
+    if (final) return options;
+    options.mu = DragTool::kPull;
+    options.maxIterations = 1;
+    options.reachStages = 1;
+    options.tolerance = 1e-9;
+    options.rankOneUpdates = true;
+    options.stillness = stillness;
+    return options;
+}
+
 }  // namespace
 
 struct DragTool::Solver {
-    std::shared_ptr<const ResultBundle> result;  // keeps the pose model alive
+    std::shared_ptr<const ResultBundle> result;  // keeps the pose model and its editor alive
     std::unique_ptr<sdg::WeightFit> fit;         // built by the first solve, on the worker
+    std::unique_ptr<sdg::LocalDrag> drag;        // the local gesture's, built by its first solve
+    quint64 dragGesture = 0;                     // the gesture `drag` belongs to
+};
+
+struct DragTool::Outcome {
+    Eigen::VectorXd weights;  // weights only: the solved weights
+    sdg::EditedPose pose;     // a local edit: the pose before the gesture plus the edit
+    sdg::Positions positions;  // ... and its positions (the preview for an update)
+    double stillness = 0;
+    double ms = 0;
 };
 
 DragTool::DragTool(Document* document, SceneController* scene, EditHistory* history, QObject* parent)
-    : QObject(parent), document_(document), scene_(scene), history_(history), job_(new BackgroundJob(this)) {
+    : QObject(parent), document_(document), scene_(scene), history_(history), job_(new BackgroundJob(this)),
+      falloff_(sdg::kDragFalloff) {
     scene_->view()->installEventFilter(this);
     connect(document_, &Document::resultChanged, this, &DragTool::onResultChanged);
-    connect(document_, &Document::weightsChanged, this, [this]() {
+    const auto stale = [this]() {
         if (applying_) return;
-        ++generation_;  // undo, a slider, a new frame's weights: what is on the way is stale
+        ++generation_;  // undo, a slider, a new frame's weights, cleared edits: what is on the way is stale
         pending_.reset();
-    });
+    };
+    connect(document_, &Document::weightsChanged, this, stale);
+    connect(document_, &Document::localEditsChanged, this, stale);
     connect(document_, &Document::handlesChanged, this, [this]() {
         if (!applying_) {
             ++generation_;
@@ -79,10 +108,18 @@ DragTool::DragTool(Document* document, SceneController* scene, EditHistory* hist
 
 DragTool::~DragTool() = default;
 
+void DragTool::setFalloff(double share) {
+    share = std::isfinite(share) ? std::clamp(share, 0.0, kMaxFalloff) : sdg::kDragFalloff;
+    if (share == falloff_) return;
+    falloff_ = share;
+    if (active_ && falloff_ == 0) prepareSolver();
+    emit falloffChanged(falloff_);
+}
+
 void DragTool::setActive(bool on) {
     if (on == active_) return;
     active_ = on;
-    if (on) prepareSolver();
+    if (on && falloff_ == 0) prepareSolver();  // a local drag builds its own at the press
     scene_->view()->setCursor(on ? Qt::CrossCursor : Qt::ArrowCursor);
     emit activeChanged(on);
 }
@@ -174,6 +211,10 @@ bool DragTool::onPress(QMouseEvent* event) {
     gestureOpen_ = true;
     gestureAnchor_ = document_->weights();
     gestureStillness_ = sdg::kHandleStillness;
+    gestureLocal_ = falloff_ > 0;
+    gestureBefore_ = document_->editedPose();
+    gestureRadius_ = falloff_;
+    ++gestureId_;
     emit gestureStarted();
     held_ = h;
     moved_ = false;
@@ -181,10 +222,11 @@ bool DragTool::onPress(QMouseEvent* event) {
     grabOffset_ = scene_->view()->project(planePoint_) - position;
     if (pinnedNew_) {
         setOwnHandles(handles);
-        requestSolve(Kind::Prepare);  // a new handle set: its adjoint solves while the user aims
     } else {
         updateMarkers();
     }
+    // While the user aims: a new handle set's adjoint solves, or the gesture's local drag.
+    if (pinnedNew_ || gestureLocal_) requestSolve(Kind::Prepare);
     return true;
 }
 
@@ -200,7 +242,8 @@ bool DragTool::pinAt(const QPointF& position) {
     if (std::any_of(handles.begin(), handles.end(), [vertex](const PinnedHandle& p) { return p.vertex == vertex; })) return true;
     handles.push_back(PinnedHandle{vertex, shown.row(vertex).transpose()});
     history_->perform(tr("pin a vertex"), [&]() { setOwnHandles(handles); });
-    requestSolve(Kind::Prepare);  // the new handle set's adjoint solves, before the next drag
+    // The new handle set's adjoint solves, before the next drag (a local drag builds its own).
+    if (falloff_ == 0) requestSolve(Kind::Prepare);
     return true;
 }
 
@@ -234,7 +277,19 @@ bool DragTool::onRelease(QMouseEvent* event) {
 
 void DragTool::requestSolve(Kind kind) {
     if (!solver_ || document_->handles().empty()) return;
-    Request request{document_->handles(), kind, nowNs(), gestureAnchor_, gestureStillness_};
+    Request request;
+    request.handles = document_->handles();
+    request.kind = kind;
+    request.requestedNs = nowNs();
+    request.anchor = gestureAnchor_;
+    request.stillness = gestureStillness_;
+    // A press-less preparation (Shift+click) is never local; everything within a gesture follows it.
+    request.local = gestureOpen_ && gestureLocal_;
+    if (request.local) {
+        request.gesture = gestureId_;
+        request.before = gestureBefore_;
+        request.radius = gestureRadius_;
+    }
     if (inFlight_) {
         // Superseded: always solve the newest (a waiting preparation is no position).
         if (pending_ && pending_->kind != Kind::Prepare) ++statistics_.dropped;
@@ -260,36 +315,74 @@ void DragTool::startSolve(const Request& request) {
         } restore{threads};
         QElapsedTimer timer;
         timer.start();
-        if (!solver->fit) solver->fit = std::make_unique<sdg::WeightFit>(*solver->result->poses);
-        sdg::VertexTargets targets;
-        targets.positions.resize(static_cast<Eigen::Index>(request.handles.size()), 3);
-        for (size_t i = 0; i < request.handles.size(); ++i) {
-            targets.vertices.push_back(request.handles[i].vertex);
-            targets.positions.row(static_cast<Eigen::Index>(i)) = request.handles[i].target.transpose();
+        Outcome outcome;
+        if (request.local) {
+            std::vector<int> centres;
+            sdg::Positions targets(static_cast<Eigen::Index>(request.handles.size()), 3);
+            for (size_t i = 0; i < request.handles.size(); ++i) {
+                centres.push_back(request.handles[i].vertex);
+                targets.row(static_cast<Eigen::Index>(i)) = request.handles[i].target.transpose();
+            }
+            // The gesture's drag: the pose before it and the centres are fixed at its press.
+            if (!solver->drag || solver->dragGesture != request.gesture || solver->drag->centres() != centres) {
+                solver->drag.reset();
+                solver->drag = std::make_unique<sdg::LocalDrag>(*solver->result->editor, request.before, centres, request.radius);
+                solver->dragGesture = request.gesture;
+            }
+            if (request.kind != Kind::Prepare) {
+                const bool final = request.kind == Kind::Final;
+                sdg::LocalEditFit fit = solver->drag->update(targets, localOptions(final, request.stillness), !final);
+                outcome.pose = request.before;
+                outcome.pose.edits.push_back(std::move(fit.edit));
+                outcome.positions = std::move(fit.pose);
+                outcome.stillness = fit.fit.stillness;
+            }
+        } else {
+            if (!solver->fit) solver->fit = std::make_unique<sdg::WeightFit>(*solver->result->poses);
+            sdg::VertexTargets targets;
+            targets.positions.resize(static_cast<Eigen::Index>(request.handles.size()), 3);
+            for (size_t i = 0; i < request.handles.size(); ++i) {
+                targets.vertices.push_back(request.handles[i].vertex);
+                targets.positions.row(static_cast<Eigen::Index>(i)) = request.handles[i].target.transpose();
+            }
+            // Reference placement: where PoseModel::pose, the edited pose, puts the vertices.
+            solver->fit->setTargets(targets, sdg::FitPlacement::Reference);
+            sdg::WeightFitOptions options =
+                solveOptions(static_cast<int>(start.size()), request.kind == Kind::Final, request.kind == Kind::Prepare);
+            if (request.anchor.size() == start.size()) options.anchor = request.anchor;
+            options.stillness = request.stillness;
+            const sdg::WeightFitResult result = solver->fit->solve(start, options);
+            outcome.weights = result.weights;
+            outcome.stillness = result.stillness;
         }
-        // Reference placement: where PoseModel::pose, the edited pose, puts the vertices.
-        solver->fit->setTargets(targets, sdg::FitPlacement::Reference);
-        sdg::WeightFitOptions options =
-            solveOptions(static_cast<int>(start.size()), request.kind == Kind::Final, request.kind == Kind::Prepare);
-        if (request.anchor.size() == start.size()) options.anchor = request.anchor;
-        options.stillness = request.stillness;
-        const sdg::WeightFitResult result = solver->fit->solve(start, options);
-        const double ms = static_cast<double>(timer.nsecsElapsed()) * 1e-6;
-        return [this, generation, weights = result.weights, ms, request, stillness = result.stillness]() {
-            if (generation == generation_) gestureStillness_ = std::min(gestureStillness_, stillness);
-            onSolved(generation, weights, ms, request);
+        outcome.ms = static_cast<double>(timer.nsecsElapsed()) * 1e-6;
+        return [this, generation, outcome = std::move(outcome), request]() {
+            if (generation == generation_ && request.kind != Kind::Prepare && (!request.local || request.gesture == gestureId_))
+                gestureStillness_ = std::min(gestureStillness_, outcome.stillness);
+            onSolved(generation, outcome, request);
         };
     });
 }
 
-void DragTool::onSolved(quint64 generation, const Eigen::VectorXd& weights, double solveMs, const Request& request) {
-    if (request.kind == Kind::Prepare) return;  // the weights stay as they are
-    if (generation != generation_ || !document_->hasResult() || weights.size() != document_->weights().size()) {
+void DragTool::onSolved(quint64 generation, const Outcome& outcome, const Request& request) {
+    if (request.kind == Kind::Prepare) return;  // the pose stays as it is
+    const double solveMs = outcome.ms;
+    const Eigen::Index K = document_->weights().size();
+    const bool current = generation == generation_ && document_->hasResult() &&
+                         (request.local ? request.gesture == gestureId_ && outcome.pose.weights.size() == K
+                                        : outcome.weights.size() == K);
+    if (!current) {
         ++statistics_.dropped;
         return;
     }
     applying_ = true;
-    document_->setWeights(weights);
+    if (request.local) {
+        // The worker's positions are the view's: it need not pose them again.
+        scene_->offerPositions(outcome.pose, outcome.positions, request.kind == Kind::Final);
+        document_->setEditedPose(outcome.pose);
+    } else {
+        document_->setWeights(outcome.weights);
+    }
     applying_ = false;
     const double latencyMs = static_cast<double>(nowNs() - request.requestedNs) * 1e-6;
     DragStatistics& s = statistics_;

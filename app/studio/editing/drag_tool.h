@@ -3,11 +3,19 @@
 // the mesh pins the vertex under the cursor (a handle) and drags it in the view plane (Shift+click
 // pins it where it is, without a drag: a handle that holds still); a press on
 // a handle drags that handle; a right press on a handle removes it; presses elsewhere still move
-// the camera. While a handle moves, the weights are solved so that every pinned vertex reaches
-// its target (sdg::WeightFit with sdg::handleFitOptions: bounded by the slider range, the mesh
-// away from the handles kept in shape, relaxed only as far as the handles need), on the thread pool: one solve at a time, and only the newest handle position waits
+// the camera. While a handle moves, the edited pose is solved so that every pinned vertex reaches
+// its target, on the thread pool: one solve at a time, and only the newest handle position waits
 // (stale ones are dropped). The release solves once more to convergence; the whole press-drag-
 // release is one undo step. The handles live in the Document.
+//
+// With a falloff (> 0, a share of the bounding-box diagonal; sdg::kDragFalloff by default) a
+// gesture is a local edit (sdg::LocalDrag, model/local_edit.h): built at the press on the pool
+// from the edited pose then and every handle (pins included, as centres whose targets are their
+// handles'), updated with each move (the plain solve), settled at the release, and appended to
+// the edited pose's local edits: nothing beyond the falloff moves, and the handles land on their
+// targets. With falloff 0 ("weights only") the gesture changes the K weights alone
+// (sdg::WeightFit with sdg::handleFitOptions: bounded by the slider range, the mesh away from the
+// handles kept in shape, relaxed only as far as the handles need).
 #include <Eigen/Core>
 #include <QObject>
 #include <QPointF>
@@ -17,6 +25,7 @@
 #include <vector>
 
 #include "editing/pinned_handle.h"
+#include "sparsedg/model/edited_pose.h"
 
 class QMouseEvent;
 
@@ -31,9 +40,9 @@ class SceneController;
 struct DragStatistics {
     int solves = 0;           // drag updates applied (the releases' final solves apart)
     int dropped = 0;          // handle positions superseded before they were solved
-    double solveMeanMs = 0;   // worker time of an update: WeightFit::setTargets + solve
+    double solveMeanMs = 0;   // worker time of an update: WeightFit::setTargets + solve, or LocalDrag::update
     double solveMaxMs = 0;
-    double latencyMeanMs = 0;  // from the mouse move to its weights in the Document
+    double latencyMeanMs = 0;  // from the mouse move to its pose in the Document
     double latencyMaxMs = 0;
     int finalSolves = 0;       // at the releases: to convergence
     double finalMeanMs = 0;
@@ -47,6 +56,11 @@ public:
 
     void setActive(bool on);
     bool isActive() const { return active_; }
+    // How far a drag reaches: a share of the rest pose's bounding-box diagonal (> 0: a local
+    // edit; 0: the weights only). Takes effect at the next press.
+    void setFalloff(double share);
+    double falloff() const { return falloff_; }
+    static constexpr double kMaxFalloff = 2.0;
     // A handle is held, or a solve runs or waits.
     bool isBusy() const;
     // A solve runs or waits.
@@ -63,7 +77,8 @@ public:
 
 signals:
     void activeChanged(bool on);
-    void weightsSolved();    // a solve's weights were applied to the Document
+    void weightsSolved();    // a solve's weights (or local edit) were applied to the Document
+    void falloffChanged(double share);
     void gestureStarted();   // a press grabbed a handle (or pinned a vertex)
     void gestureFinished();  // after a release: the last solve landed and the undo step exists
     void errorReported(const QString& title, const QString& message);
@@ -72,10 +87,11 @@ protected:
     bool eventFilter(QObject* watched, QEvent* event) override;
 
 private:
-    struct Solver;  // the current result's WeightFit; one worker uses it at a time
-    // Prepare: at a press, the solver's per-handle work (WeightFit::setTargets, the Jacobian at
-    // the current weights) ahead of the first move; the weights stay. Update: a move. Final: the
-    // release.
+    struct Solver;  // the current result's WeightFit and the gesture's LocalDrag; one worker uses them at a time
+    struct Outcome;  // what a solve gives
+    // Prepare: at a press, the solver's per-handle work ahead of the first move (WeightFit::setTargets
+    // and the Jacobian at the current weights; or the gesture's LocalDrag); the pose stays.
+    // Update: a move. Final: the release.
     enum class Kind { Prepare, Update, Final };
     struct Request {
         std::vector<PinnedHandle> handles;
@@ -83,6 +99,11 @@ private:
         qint64 requestedNs = 0;
         Eigen::VectorXd anchor;  // the weights before the gesture: what the stillness keeps
         double stillness = 0;    // the gesture's stillness so far (relaxed as the handles need)
+        // A local edit: the gesture it belongs to, the edited pose at its press and the falloff.
+        bool local = false;
+        quint64 gesture = 0;
+        sdg::EditedPose before;
+        double radius = 0;
     };
 
     bool usable() const;
@@ -95,7 +116,7 @@ private:
     bool pinAt(const QPointF& position);
     void requestSolve(Kind kind);
     void startSolve(const Request& request);
-    void onSolved(quint64 generation, const Eigen::VectorXd& weights, double solveMs, const Request& request);
+    void onSolved(quint64 generation, const Outcome& outcome, const Request& request);
     void onJobFinished();
     void finishGesture();
     void onResultChanged();
@@ -107,6 +128,7 @@ private:
     BackgroundJob* job_;
     std::shared_ptr<Solver> solver_;
     bool active_ = false;
+    double falloff_;
 
     // The gesture.
     int held_ = -1;
@@ -114,6 +136,10 @@ private:
     bool pinnedNew_ = false;
     Eigen::VectorXd gestureAnchor_;  // the weights when the gesture began
     double gestureStillness_ = 0;
+    bool gestureLocal_ = false;      // a local edit (the falloff was > 0 at the press)
+    sdg::EditedPose gestureBefore_;  // the edited pose when the gesture began
+    double gestureRadius_ = 0;
+    quint64 gestureId_ = 0;          // counts presses: a local solve of an earlier gesture is dropped
     bool moved_ = false;
     bool awaitingFinal_ = false;
     bool swallowRightRelease_ = false;

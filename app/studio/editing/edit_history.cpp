@@ -42,10 +42,11 @@ EditHistory::EditHistory(Document* document, QObject* parent)
     connect(document_, &Document::weightsChanged, this, [this](int component) {
         onDocumentEdited(component >= 0 ? tr("weight of component %1").arg(component) : tr("weights"));
     });
+    connect(document_, &Document::localEditsChanged, this, [this]() { onDocumentEdited(tr("local edits")); });
     connect(document_, &Document::handlesChanged, this, [this]() { onDocumentEdited(tr("handles")); });
 }
 
-EditState EditHistory::current() const { return EditState{document_->weights(), document_->handles()}; }
+EditState EditHistory::current() const { return EditState{document_->editedPose(), document_->handles()}; }
 
 void EditHistory::beginGesture() {
     if (depth_++ == 0) emit gestureChanged(true);
@@ -66,7 +67,7 @@ void EditHistory::perform(const QString& label, const std::function<void()>& edi
 
 void EditHistory::apply(const EditState& state) {
     applying_ = true;
-    document_->setWeights(state.weights);
+    document_->setEditedPose(state.pose);
     document_->setHandles(state.handles);
     applying_ = false;
     committed_ = current();
@@ -81,7 +82,7 @@ void EditHistory::record(const QString& label) {
     EditState after = current();
     if (after == committed_) return;
     // A state of another result (the weights' size differs) is no step: the stack was cleared.
-    if (after.weights.size() == committed_.weights.size()) {
+    if (after.pose.weights.size() == committed_.pose.weights.size()) {
         stack_->push(new EditCommand(this, committed_, after, label));
     }
     committed_ = std::move(after);

@@ -1,9 +1,9 @@
 #pragma once
-// Undo and redo of the edited pose: every change of the Document's weights or handles becomes one
-// step of a QUndoStack, except inside a gesture (a slider drag, a handle drag, a button's action),
-// whose changes become one step when it ends. A step stores the whole state before and after
-// (weights and handles), so undo restores the previous weights bit for bit. A new result clears
-// the history.
+// Undo and redo of the edited pose: every change of the Document's weights, local edits or handles
+// becomes one step of a QUndoStack, except inside a gesture (a slider drag, a handle drag, a
+// button's action), whose changes become one step when it ends. A step stores the whole state
+// before and after (the edited pose and the handles), so undo restores the previous edited pose
+// bit for bit. A new result clears the history.
 #include <Eigen/Core>
 #include <QObject>
 #include <QString>
@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "editing/pinned_handle.h"
+#include "sparsedg/model/edited_pose.h"
 
 class QUndoStack;
 
@@ -19,11 +20,9 @@ namespace studio {
 class Document;
 
 struct EditState {
-    Eigen::VectorXd weights;
+    sdg::EditedPose pose;  // the weights and the local edits
     std::vector<PinnedHandle> handles;
-    bool operator==(const EditState& other) const {
-        return weights.size() == other.weights.size() && weights == other.weights && handles == other.handles;
-    }
+    bool operator==(const EditState& other) const { return pose == other.pose && handles == other.handles; }
 };
 
 class EditHistory : public QObject {

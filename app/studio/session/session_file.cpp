@@ -18,7 +18,8 @@ namespace studio {
 namespace {
 
 constexpr const char* kFormat = "sparsedg-studio-session";
-constexpr int kVersion = 1;
+// 2: the edited pose's and the unsaved poses' local edits ("edits"). Version 1 (no edits) is read too.
+constexpr int kVersion = 2;
 
 QString cleanAbsolute(const QString& path) { return QDir::cleanPath(QFileInfo(path).absoluteFilePath()); }
 
@@ -38,6 +39,72 @@ bool readNumbers(const QJsonValue& value, Eigen::Index count, Eigen::VectorXd& o
         if (!array[i].isDouble() || !std::isfinite(array[i].toDouble())) return false;
         out[i] = array[i].toDouble();
     }
+    return true;
+}
+
+QJsonArray editsJson(const std::vector<sdg::LocalEdit>& edits) {
+    QJsonArray array;
+    for (const sdg::LocalEdit& e : edits) {
+        QJsonObject edit;
+        QJsonArray centres;
+        for (int c : e.centres) centres.append(c);
+        edit[QStringLiteral("centres")] = centres;
+        edit[QStringLiteral("radius")] = e.radius;
+        edit[QStringLiteral("change")] = numbers(e.change.data(), e.change.size());
+        QJsonArray offsets;
+        for (Eigen::Index i = 0; i < e.offsets.rows(); ++i) {
+            const Eigen::RowVector3d row = e.offsets.row(i);
+            offsets.append(numbers(row.data(), 3));
+        }
+        edit[QStringLiteral("offsets")] = offsets;
+        array.append(edit);
+    }
+    return array;
+}
+
+// The edits in `value` (absent: none), or false with `why` when one is malformed or is not an edit
+// of K components on `vertices` vertices.
+bool readEdits(const QJsonValue& value, Eigen::Index K, int vertices, std::vector<sdg::LocalEdit>& out, QString& why) {
+    out.clear();
+    if (value.isUndefined()) return true;
+    if (!value.isArray()) {
+        why = QStringLiteral("\"edits\" is not a list");
+        return false;
+    }
+    const QJsonArray list = value.toArray();
+    for (qsizetype i = 0; i < list.size(); ++i) {
+        why = QStringLiteral("local edit %1 is malformed").arg(i);
+        if (!list[i].isObject()) return false;
+        const QJsonObject edit = list[i].toObject();
+        sdg::LocalEdit e;
+        const QJsonValue centres = edit.value(QStringLiteral("centres"));
+        if (!centres.isArray()) return false;
+        for (const QJsonValue& c : centres.toArray()) {
+            const double d = c.toDouble(-1);
+            if (!c.isDouble() || d < 0 || d >= vertices || d != std::floor(d)) return false;
+            e.centres.push_back(static_cast<int>(d));
+        }
+        const QJsonValue radius = edit.value(QStringLiteral("radius"));
+        if (!radius.isDouble()) return false;
+        e.radius = radius.toDouble();
+        if (!readNumbers(edit.value(QStringLiteral("change")), K, e.change)) return false;
+        const QJsonValue offsets = edit.value(QStringLiteral("offsets"));
+        if (!offsets.isArray()) return false;
+        const QJsonArray rows = offsets.toArray();
+        e.offsets.resize(rows.size(), 3);
+        for (qsizetype r = 0; r < rows.size(); ++r) {
+            Eigen::VectorXd row;
+            if (!readNumbers(rows[r], 3, row)) return false;
+            e.offsets.row(r) = row.transpose();
+        }
+        const std::string problem = sdg::localEditProblem(e, K);
+        if (!problem.empty()) {
+            why = QStringLiteral("local edit %1: %2").arg(i).arg(QString::fromStdString(problem));
+            return false;
+        }
+        out.push_back(std::move(e));
+    }
+    why.clear();
     return true;
 }
 
@@ -61,6 +128,7 @@ void writeSessionFile(const SessionState& state) {
     root[QStringLiteral("result")] = cleanAbsolute(state.resultPath);
     root[QStringLiteral("vertices")] = state.vertexCount;
     root[QStringLiteral("weights")] = numbers(state.weights.data(), state.weights.size());
+    root[QStringLiteral("edits")] = editsJson(state.edits);
     QJsonArray handles;
     for (const PinnedHandle& h : state.handles) {
         QJsonObject handle;
@@ -75,6 +143,7 @@ void writeSessionFile(const SessionState& state) {
             QJsonObject pose;
             pose[QStringLiteral("name")] = QString::fromStdString(p.name);
             pose[QStringLiteral("weights")] = numbers(p.weights.data(), p.weights.size());
+            if (!p.edits.empty()) pose[QStringLiteral("edits")] = editsJson(p.edits);
             poses.append(pose);
         }
         root[QStringLiteral("poses")] = poses;  // absent: the library is the file's
@@ -110,8 +179,8 @@ std::shared_ptr<const SessionState> parseSessionFile(const QByteArray& bytes, co
     if (error.error != QJsonParseError::NoError || !document.isObject())
         return fail(QStringLiteral("%1: not a session file (%2)").arg(path, error.errorString()));
     const QJsonObject root = document.object();
-    if (root.value(QStringLiteral("format")).toString() != QLatin1String(kFormat) ||
-        root.value(QStringLiteral("version")).toInt() != kVersion)
+    const int version = root.value(QStringLiteral("version")).toInt();
+    if (root.value(QStringLiteral("format")).toString() != QLatin1String(kFormat) || version < 1 || version > kVersion)
         return fail(QStringLiteral("%1: not a session file of this version").arg(path));
     auto kept = std::make_shared<SessionState>();
     SessionState& state = *kept;
@@ -121,6 +190,9 @@ std::shared_ptr<const SessionState> parseSessionFile(const QByteArray& bytes, co
     state.vertexCount = root.value(QStringLiteral("vertices")).toInt(-1);
     if (!readNumbers(root.value(QStringLiteral("weights")), -1, state.weights))
         return fail(QStringLiteral("%1: \"weights\" is not a list of numbers").arg(path));
+    QString why;
+    if (!readEdits(root.value(QStringLiteral("edits")), state.weights.size(), state.vertexCount, state.edits, why))
+        return fail(QStringLiteral("%1: %2").arg(path, why));
     const QJsonArray handles = root.value(QStringLiteral("handles")).toArray();
     for (qsizetype i = 0; i < handles.size(); ++i) {
         const QJsonObject handle = handles[i].toObject();
@@ -139,8 +211,11 @@ std::shared_ptr<const SessionState> parseSessionFile(const QByteArray& bytes, co
         Eigen::VectorXd weights;
         if (!readNumbers(pose.value(QStringLiteral("weights")), state.weights.size(), weights))
             return fail(QStringLiteral("%1: pose %2 does not have %3 weights").arg(path).arg(i).arg(state.weights.size()));
+        std::vector<sdg::LocalEdit> edits;
+        if (!readEdits(pose.value(QStringLiteral("edits")), state.weights.size(), state.vertexCount, edits, why))
+            return fail(QStringLiteral("%1: pose %2: %3").arg(path).arg(i).arg(why));
         try {
-            state.poses.add(pose.value(QStringLiteral("name")).toString().toStdString(), weights);
+            state.poses.add(pose.value(QStringLiteral("name")).toString().toStdString(), sdg::EditedPose{weights, std::move(edits)});
         } catch (const sdg::ParameterError& e) {
             return fail(QStringLiteral("%1: pose %2: %3").arg(path).arg(i).arg(QString::fromStdString(e.what())));
         }

@@ -1,6 +1,7 @@
 #pragma once
 // The studio's session file of one result: what a crash or kill would otherwise lose (the edited
-// weights, the pinned handles and the pose library when it has unsaved changes). One JSON file
+// pose's weights and local edits, the pinned handles and the pose library, with its poses' edits,
+// when it has unsaved changes). Version 2; version 1 files (before local edits) are read too. One JSON file
 // per result path, in sessionDirectory(); written atomically (sdg::writeFileAtomically).
 // Numbers are written with the shortest representation that reads back bit for bit.
 #include <QByteArray>
@@ -19,6 +20,7 @@ struct SessionState {
     QString resultPath;  // absolute, clean
     int vertexCount = 0;  // of the result, to refuse a session of another result at that path
     Eigen::VectorXd weights;
+    std::vector<sdg::LocalEdit> edits;  // the edited pose's, on top of the weights
     std::vector<PinnedHandle> handles;
     bool posesUnsaved = false;  // `poses` is meaningful only then
     sdg::PoseLibrary poses;

@@ -15,6 +15,7 @@ SessionKeeper::SessionKeeper(Document* document, QObject* parent)
     connect(timer_, &QTimer::timeout, this, &SessionKeeper::flush);
     connect(document_, &Document::resultChanged, this, &SessionKeeper::onResultChanged);
     connect(document_, &Document::weightsChanged, this, &SessionKeeper::schedule);
+    connect(document_, &Document::localEditsChanged, this, &SessionKeeper::schedule);
     connect(document_, &Document::handlesChanged, this, &SessionKeeper::schedule);
     connect(document_, &Document::poseLibraryChanged, this, &SessionKeeper::schedule);
     connect(document_, &Document::stateChanged, this, &SessionKeeper::onPathMaybeChanged);
@@ -64,7 +65,8 @@ bool SessionKeeper::isWaiting() const { return timer_->isActive(); }
 
 bool SessionKeeper::worthKeeping() const {
     return document_->hasResult() &&
-           (!document_->weights().isZero(0.0) || !document_->handles().empty() || document_->posesUnsaved());
+           (!document_->weights().isZero(0.0) || !document_->localEdits().empty() || !document_->handles().empty() ||
+            document_->posesUnsaved());
 }
 
 void SessionKeeper::flush() {
@@ -78,6 +80,7 @@ void SessionKeeper::flush() {
     state.resultPath = path_;
     state.vertexCount = static_cast<int>(document_->result()->decomposition->reference.rows());
     state.weights = document_->weights();
+    state.edits = document_->localEdits();
     state.handles = document_->handles();
     state.posesUnsaved = document_->posesUnsaved();
     state.poses = document_->poseLibrary();
@@ -109,7 +112,8 @@ std::shared_ptr<const SessionState> SessionKeeper::pendingSession() {
 
 void SessionKeeper::restore(const SessionState& state) {
     held_ = false;
-    document_->setWeights(state.weights);
+    // An edit that does not fit this result is refused with the rest (pendingSession checked K and V).
+    if (!document_->setEditedPose(sdg::EditedPose{state.weights, state.edits})) document_->setWeights(state.weights);
     document_->setHandles(state.handles);
     if (state.posesUnsaved) document_->setPoseLibrary(state.poses, true);
     flush();  // the restored state is what a next crash must bring back

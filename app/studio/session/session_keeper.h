@@ -1,8 +1,8 @@
 #pragma once
 // Keeps the session file (session_file.h) of the open result up to date: after an edit of the
-// weights, the handles or the pose library it is written within kWriteDelayMs (at most once per
-// that interval while editing), and removed when nothing would be lost (rest pose, no handles,
-// library saved) and on a clean close. A session found when a result is opened is left alone
+// edited pose (weights, local edits), the handles or the pose library it is written within
+// kWriteDelayMs (at most once per that interval while editing), and removed when nothing would be
+// lost (rest pose without local edits, no handles, library saved) and on a clean close. A session found when a result is opened is left alone
 // until the main window has offered it (restore / discard) or was told to skip the offer; after
 // a skip, nothing is written over it (a scripted run does not overwrite the user's session).
 #include <QObject>
@@ -28,7 +28,8 @@ public:
     // The session left by an earlier run for the open result, if one waits to be offered.
     // Sessions that cannot apply to the result (other K or vertex count, damaged) are removed.
     std::shared_ptr<const SessionState> pendingSession();
-    // The pending session's weights, handles and unsaved library go into the document.
+    // The pending session's edited pose (weights and local edits), handles and unsaved library go
+    // into the document.
     void restore(const SessionState& state);
     void discard();  // removes the pending session
     void skip();     // leaves a pending session untouched: nothing is written over it for this result

@@ -30,6 +30,7 @@ void SessionRestorePrompt::offer() {
     }
     const int poses = session->posesUnsaved ? session->poses.size() : -1;
     QString what = tr("the edited weights");
+    if (!session->edits.empty()) what += tr(", %n local edit(s)", nullptr, static_cast<int>(session->edits.size()));
     if (!session->handles.empty()) what += tr(", %1 pinned handle(s)").arg(session->handles.size());
     if (poses >= 0) what += tr(" and the unsaved pose library (%1 pose(s))").arg(poses);
     auto* box = new QMessageBox(QMessageBox::Question, tr("Restore the session?"),

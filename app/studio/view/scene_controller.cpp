@@ -5,6 +5,7 @@
 #include <QElapsedTimer>
 #include <algorithm>
 
+#include "sparsedg/model/local_edit.h"
 #include "view/vtk_view_widget.h"
 
 namespace studio {
@@ -72,7 +73,8 @@ void SceneController::setResult(std::shared_ptr<const ResultBundle> result) {
     result_ = std::move(result);
     interacting_ = false;
     rest_.resize(0, 3);
-    weights_ = Eigen::VectorXd::Zero(result_ ? result_->componentCount() : 0);
+    pose_ = sdg::EditedPose{Eigen::VectorXd::Zero(result_ ? result_->componentCount() : 0), {}};
+    offered_ = {};
     if (!result_ || component_ >= result_->componentCount()) component_ = -1;
     frame_ = std::clamp(frame_, 0, std::max(0, frameCount() - 1));
     emit availabilityChanged();
@@ -80,10 +82,15 @@ void SceneController::setResult(std::shared_ptr<const ResultBundle> result) {
     refresh(false);
 }
 
-void SceneController::setWeights(const Eigen::VectorXd& weights) {
-    if (!result_ || weights.size() != result_->componentCount()) return;
-    weights_ = weights;
+void SceneController::setPose(const sdg::EditedPose& pose) {
+    if (!result_ || pose.weights.size() != result_->componentCount() || pose == pose_) return;
+    pose_ = pose;
     if (mode_ == ViewMode::EditedPose || mode_ == ViewMode::Component) refresh(true);
+}
+
+void SceneController::offerPositions(const sdg::EditedPose& pose, const sdg::Positions& positions, bool settled) {
+    if (!result_ || pose.weights.size() != result_->componentCount() || positions.rows() != result_->decomposition->reference.rows()) return;
+    offered_ = Offered{pose, positions, settled};
 }
 
 void SceneController::setMode(ViewMode mode) {
@@ -118,8 +125,9 @@ void SceneController::setInteracting(bool on) {
     if (!on && posesUsed()) refresh(true);
 }
 
-sdg::Positions SceneController::editedPose(const Eigen::VectorXd& weights) const {
-    return interacting_ ? result_->poses->previewPose(weights) : result_->poses->pose(weights);
+sdg::Positions SceneController::editedPose(const sdg::EditedPose& pose) const {
+    if (offered_.pose.weights.size() && (offered_.settled || interacting_) && offered_.pose == pose) return offered_.positions;
+    return interacting_ ? result_->editor->previewPose(pose) : result_->editor->pose(pose);
 }
 
 void SceneController::setLogColours(bool on) {
@@ -162,7 +170,7 @@ void SceneController::showMaterialColours() {
 
 void SceneController::showMotionColours() {
     if (rest_.rows() != shown_.rows()) {
-        rest_ = result_->poses->pose(Eigen::VectorXd::Zero(weights_.size()));
+        rest_ = result_->poses->pose(Eigen::VectorXd::Zero(pose_.weights.size()));
         restDiagonal_ = (rest_.colwise().maxCoeff() - rest_.colwise().minCoeff()).norm();
     }
     const Eigen::VectorXd moved = (shown_ - rest_).rowwise().norm() / std::max(restDiagonal_, 1e-300);
@@ -200,11 +208,12 @@ void SceneController::refresh(bool geometryOnly) {
             break;
         }
         case ViewMode::Component: {
-            Eigen::VectorXd w = Eigen::VectorXd::Zero(weights_.size());
-            w[component_] = weights_[component_];
+            // The component alone, without the edits.
+            sdg::EditedPose alone{Eigen::VectorXd::Zero(pose_.weights.size()), {}};
+            alone.weights[component_] = pose_.weights[component_];
             QElapsedTimer timer;
             timer.start();
-            shown_ = editedPose(w);
+            shown_ = editedPose(alone);
             lastPoseMs_ = static_cast<double>(timer.nsecsElapsed()) * 1e-6;
             const size_t k = static_cast<size_t>(component_);
             caption = tr("Component %1 alone (support %2 %, %3 % at >= 1 % of its peak)")
@@ -219,9 +228,10 @@ void SceneController::refresh(bool geometryOnly) {
         case ViewMode::EditedPose: {
             QElapsedTimer timer;
             timer.start();
-            shown_ = editedPose(weights_);
+            shown_ = editedPose(pose_);
             lastPoseMs_ = static_cast<double>(timer.nsecsElapsed()) * 1e-6;
-            caption = tr("Edited pose (all %1 components at their weights)").arg(weights_.size());
+            caption = tr("Edited pose (all %1 components at their weights)").arg(pose_.weights.size());
+            if (!pose_.edits.empty()) caption += tr(", %n local edit(s) on top", nullptr, static_cast<int>(pose_.edits.size()));
             if (showMotion_) caption += tr("\ncolour: distance moved from the rest pose");
             else if (component_ >= 0) caption += tr("\ncolour: %1 of component %2").arg(result_->perTriangle() ? QStringLiteral("|q|") : QStringLiteral("|d|")).arg(component_);
             break;

@@ -1,6 +1,7 @@
 #pragma once
 // Decides what a VtkViewWidget shows: the original sequence, its reconstruction, one component
-// (at its weight) or the edited pose (all components at the user's weights), at the current
+// (at its weight) or the edited pose (all components at the user's weights, with the local edits
+// on top: sdg::LocalEditor), at the current
 // frame; in the last two, coloured by the selected component's magnitude. Mesh positions are updated in
 // place; the pipeline is built once per connectivity.
 #include <Eigen/Core>
@@ -10,6 +11,7 @@
 
 #include "document/result_bundle.h"
 #include "sparsedg/core/mesh.h"
+#include "sparsedg/model/edited_pose.h"
 
 namespace studio {
 
@@ -27,7 +29,14 @@ public:
 
     void setSequence(std::shared_ptr<const sdg::MeshSequence> sequence);
     void setResult(std::shared_ptr<const ResultBundle> result);
-    void setWeights(const Eigen::VectorXd& weights);
+    // The edited pose (its weights also give the component view's weight). Nothing is redrawn when
+    // it is the pose shown already.
+    void setPose(const sdg::EditedPose& pose);
+    void setWeights(const Eigen::VectorXd& weights) { setPose(sdg::EditedPose{weights, {}}); }
+    // Positions of `pose` computed elsewhere (the Drag tool's worker: `settled` for
+    // LocalEditor::pose, else previewPose), used instead of computing them again when the view
+    // next shows that very pose (a settled pose serves while interacting too).
+    void offerPositions(const sdg::EditedPose& pose, const sdg::Positions& positions, bool settled);
     void setMode(ViewMode mode);
     void setFrame(int frame);
     void setSelectedComponent(int component);  // -1: none
@@ -47,8 +56,8 @@ public:
     // The largest distance from the rest shown by the motion colours (share of the diagonal).
     double shownMotionPeak() const { return motionPeak_; }
     // While a slider or a handle is dragged, edited poses come from the plain solve
-    // (PoseModel::previewPose, fast enough to follow); when the interaction ends the settled pose
-    // (PoseModel::pose) replaces it.
+    // (LocalEditor::previewPose, fast enough to follow); when the interaction ends the settled pose
+    // (LocalEditor::pose) replaces it.
     void setInteracting(bool on);
     bool interacting() const { return interacting_; }
 
@@ -76,14 +85,20 @@ private:
     void showMotionColours();
     void showMaterialColours();
     const sdg::Surface* surface() const;
-    // The pose of these weights as the view shows it: the preview while interacting, else settled.
-    sdg::Positions editedPose(const Eigen::VectorXd& weights) const;
+    // The pose as the view shows it: the preview while interacting, else settled.
+    sdg::Positions editedPose(const sdg::EditedPose& pose) const;
     bool posesUsed() const { return mode_ == ViewMode::Component || mode_ == ViewMode::EditedPose; }
 
     VtkViewWidget* view_;
     std::shared_ptr<const sdg::MeshSequence> sequence_;
     std::shared_ptr<const ResultBundle> result_;
-    Eigen::VectorXd weights_;
+    sdg::EditedPose pose_;
+    struct Offered {
+        sdg::EditedPose pose;
+        sdg::Positions positions;
+        bool settled = false;
+    };
+    Offered offered_;  // empty pose.weights: none
     ViewMode mode_ = ViewMode::Original;
     int frame_ = 0;
     int component_ = -1;
@@ -93,7 +108,7 @@ private:
     bool showMotion_ = false;
     bool showMaterials_ = false;
     double motionPeak_ = 0;
-    sdg::Positions rest_;  // the edited pose at weights 0, for the motion colours
+    sdg::Positions rest_;  // the edited pose at weights 0 without edits, for the motion colours
     double restDiagonal_ = 0;
     bool interacting_ = false;
     sdg::Positions shown_;

@@ -5,6 +5,7 @@
 #include <QApplication>
 #include <QCloseEvent>
 #include <QComboBox>
+#include <QDoubleSpinBox>
 #include <QDir>
 #include <QDragEnterEvent>
 #include <QDropEvent>
@@ -39,6 +40,7 @@
 #include "session/session_keeper.h"
 #include "docks/settings_dock.h"
 #include "sparsedg/core/sequence_ranges.h"
+#include "sparsedg/model/local_edit.h"
 #include "docks/timeline_dock.h"
 #include "view/vtk_view_widget.h"
 
@@ -137,10 +139,17 @@ void MainWindow::createActions() {
     cancelDecompositionAction_->setToolTip(tr("Stop the running decomposition; the previous result is kept (Ctrl+.)"));
     connect(cancelDecompositionAction_, &QAction::triggered, this, &MainWindow::cancelDecomposition);
 
-    resetWeightsAction_ = new QAction(tr("&Reset Weights"), this);
+    resetWeightsAction_ = new QAction(tr("&Reset Pose"), this);
+    resetWeightsAction_->setObjectName(QStringLiteral("resetPoseAction"));
     resetWeightsAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_R));
+    resetWeightsAction_->setToolTip(tr("The rest pose: every weight 0 and no local edits (Ctrl+R)"));
     connect(resetWeightsAction_, &QAction::triggered, this,
-            [this]() { history_->perform(tr("reset weights"), [this]() { document_->resetWeights(); }); });
+            [this]() { history_->perform(tr("reset pose"), [this]() { document_->resetPose(); }); });
+    clearEditsAction_ = new QAction(tr("Clear &Local Edits"), this);
+    clearEditsAction_->setObjectName(QStringLiteral("clearLocalEditsAction"));
+    clearEditsAction_->setToolTip(tr("Remove the Drag tool's local edits from the edited pose; the weights stay"));
+    connect(clearEditsAction_, &QAction::triggered, this,
+            [this]() { history_->perform(tr("clear local edits"), [this]() { document_->clearLocalEdits(); }); });
     weightsFromFrameAction_ = new QAction(tr("Weights from Current &Frame"), this);
     weightsFromFrameAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_F));
     connect(weightsFromFrameAction_, &QAction::triggered, this, [this]() {
@@ -169,7 +178,8 @@ void MainWindow::createActions() {
     dragToolAction_->setIconText(tr("Drag"));  // the button beside the view-mode box
     dragToolAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_D));
     dragToolAction_->setToolTip(tr("Drag tool (Ctrl+D): in the edited pose, press on the mesh to pin a vertex and drag it; "
-                                   "the weights follow. Right-click a handle to remove it."));
+                                   "a local edit within the falloff follows (or the weights, with falloff 0). "
+                                   "Shift+click pins a vertex; right-click a handle to remove it."));
     connect(dragToolAction_, &QAction::toggled, this, [this](bool on) {
         if (on && document_->hasResult()) setViewMode(ViewMode::EditedPose);
         dragTool_->setActive(on && scene_->mode() == ViewMode::EditedPose);
@@ -180,6 +190,24 @@ void MainWindow::createActions() {
     });
     connect(dragTool_, &DragTool::errorReported, this, &MainWindow::reportError);
     frameControls_->setDragAction(dragToolAction_);
+    falloffBox_ = new QDoubleSpinBox(this);
+    falloffBox_->setObjectName(QStringLiteral("dragFalloffBox"));
+    falloffBox_->setRange(0.0, DragTool::kMaxFalloff);
+    falloffBox_->setDecimals(2);
+    falloffBox_->setSingleStep(0.05);
+    falloffBox_->setSpecialValueText(tr("weights only"));  // at 0
+    falloffBox_->setKeyboardTracking(false);
+    falloffBox_->setValue(dragTool_->falloff());
+    falloffBox_->setToolTip(tr("How far a drag reaches, as a share of the mesh's bounding-box diagonal: a drag is a local "
+                               "edit that fades out with the distance from the handles, nothing beyond it moves "
+                               "(default %1). 0: weights only, the drag changes the component weights (the whole mesh).")
+                                .arg(sdg::kDragFalloff));
+    connect(falloffBox_, &QDoubleSpinBox::valueChanged, dragTool_, &DragTool::setFalloff);
+    connect(dragTool_, &DragTool::falloffChanged, this, [this](double share) {
+        const QSignalBlocker block(falloffBox_);
+        falloffBox_->setValue(share);
+        QSettings().setValue(QStringLiteral("dragTool/falloff"), share);
+    });
     clearHandlesAction_ = new QAction(tr("Remove All &Handles"), this);
     connect(clearHandlesAction_, &QAction::triggered, this,
             [this]() { history_->perform(tr("remove all handles"), [this]() { document_->setHandles({}); }); });
@@ -221,6 +249,7 @@ void MainWindow::createMenus() {
     edit->addAction(clearHandlesAction_);
     edit->addSeparator();
     edit->addAction(resetWeightsAction_);
+    edit->addAction(clearEditsAction_);
     edit->addAction(weightsFromFrameAction_);
 
     QMenu* viewMenu = menuBar()->addMenu(tr("&View"));
@@ -255,6 +284,10 @@ void MainWindow::createToolBar() {
     toolBar_->addAction(cancelDecompositionAction_);
     toolBar_->addSeparator();
     toolBar_->addAction(dragToolAction_);
+    auto* falloffLabel = new QLabel(tr(" Falloff "), toolBar_);
+    falloffLabel->setToolTip(falloffBox_->toolTip());
+    toolBar_->addWidget(falloffLabel);
+    toolBar_->addWidget(falloffBox_);
 }
 
 void MainWindow::connectDocument() {
@@ -266,7 +299,7 @@ void MainWindow::connectDocument() {
     });
     connect(document_, &Document::resultChanged, this, [this]() {
         scene_->setResult(document_->result());
-        scene_->setWeights(document_->weights());
+        scene_->setPose(document_->editedPose());
         timelineDock_->setResult(document_->result());
         timelineDock_->setEditedWeights(document_->weights());
         updateFrameControls();
@@ -274,8 +307,12 @@ void MainWindow::connectDocument() {
         updateStatus();
     });
     connect(document_, &Document::weightsChanged, this, [this](int) {
-        scene_->setWeights(document_->weights());
+        scene_->setPose(document_->editedPose());
         timelineDock_->setEditedWeights(document_->weights());
+    });
+    connect(document_, &Document::localEditsChanged, this, [this]() {
+        scene_->setPose(document_->editedPose());
+        updateActions();
     });
     connect(document_, &Document::handlesChanged, this, &MainWindow::updateActions);
     connect(document_, &Document::poseLibraryChanged, this, &MainWindow::updateActions);
@@ -366,6 +403,7 @@ void MainWindow::connectDocument() {
     connect(componentDock_, &ComponentDock::selectionChanged, timelineDock_, &TimelineDock::setSelectedComponents);
     connect(componentDock_, &ComponentDock::weightsFromFrameRequested, weightsFromFrameAction_, &QAction::trigger);
     connect(componentDock_, &ComponentDock::resetWeightsRequested, resetWeightsAction_, &QAction::trigger);
+    connect(componentDock_, &ComponentDock::clearLocalEditsRequested, clearEditsAction_, &QAction::trigger);
     // A slider drag is one undo step: the gesture spans press to release.
     connect(componentDock_->weightSlider(), &QSlider::sliderPressed, history_, &EditHistory::beginGesture);
     connect(componentDock_->weightSlider(), &QSlider::sliderReleased, this,
@@ -383,6 +421,7 @@ void MainWindow::connectDocument() {
 void MainWindow::restoreSettings() {
     QSettings store;
     settingsDock_->restore(store);
+    dragTool_->setFalloff(store.value(QStringLiteral("dragTool/falloff"), sdg::kDragFalloff).toDouble());
     if (!restoreGeometry(store.value(QStringLiteral("window/geometry")).toByteArray())) resize(1280, 860);
     restoreState(store.value(QStringLiteral("window/state")).toByteArray());
 }
@@ -390,6 +429,7 @@ void MainWindow::restoreSettings() {
 void MainWindow::saveSettings() const {
     QSettings store;
     settingsDock_->save(store);
+    store.setValue(QStringLiteral("dragTool/falloff"), dragTool_->falloff());
     store.setValue(QStringLiteral("window/geometry"), saveGeometry());
     store.setValue(QStringLiteral("window/state"), saveState());
 }
@@ -521,6 +561,8 @@ void MainWindow::updateActions() {
     weightsFromFrameAction_->setEnabled(result);
     dragToolAction_->setEnabled(result);
     clearHandlesAction_->setEnabled(result && !document_->handles().empty());
+    clearEditsAction_->setEnabled(result && !document_->localEdits().empty());
+    componentDock_->setClearLocalEditsEnabled(result && !document_->localEdits().empty());
     compareAction_->setEnabled(sequence);
     materialsAction_->setEnabled(scene_->hasMaterials());
     evaluateAction_->setEnabled(sequence);

@@ -19,6 +19,7 @@
 
 class QAction;
 class QComboBox;
+class QDoubleSpinBox;
 class QLabel;
 class QMimeData;
 class QSlider;
@@ -65,6 +66,9 @@ public:
     EditHistory* history() const { return history_; }
     DragTool* dragTool() const { return dragTool_; }
     QAction* dragToolAction() const { return dragToolAction_; }
+    QDoubleSpinBox* dragFalloffBox() const { return falloffBox_; }  // beside the Drag button of the toolbar
+    QAction* clearLocalEditsAction() const { return clearEditsAction_; }
+    QAction* resetPoseAction() const { return resetWeightsAction_; }
     QAction* undoAction() const { return undoAction_; }
     QAction* weightsFromFrameAction() const { return weightsFromFrameAction_; }
     QAction* redoAction() const { return redoAction_; }
@@ -176,6 +180,8 @@ private:
     QAction* redoAction_ = nullptr;
     QAction* dragToolAction_ = nullptr;
     QAction* clearHandlesAction_ = nullptr;
+    QAction* clearEditsAction_ = nullptr;
+    QDoubleSpinBox* falloffBox_ = nullptr;
     QAction* compareAction_ = nullptr;
     QAction* evaluateAction_ = nullptr;
     QAction* resetCameraAction_ = nullptr;

@@ -2019,6 +2019,11 @@ private slots:
         QVERIFY(dock->list()->item(0)->toolTip().contains(QStringLiteral("1 local edit")));
         QVERIFY(!dock->list()->item(0)->icon().isNull());
         QCOMPARE(dock->list()->item(0)->text(), QStringLiteral("local"));  // the name stays editable as it is
+        // Export all as OBJ: the pose with its edit.
+        const QString folder = dir.filePath(QStringLiteral("library"));
+        QCOMPARE(window->exportPoseLibrary(folder), 1);
+        const sdg::Positions exportedPose = sdg::readMeshFile((folder + QStringLiteral("/local.obj")).toStdString()).vertices;
+        QVERIFY((exportedPose - result.editor->pose(edited)).cwiseAbs().maxCoeff() < 1e-9);
 
         window->resetPoseAction()->trigger();
         QVERIFY(window->document()->localEdits().empty());

@@ -10,6 +10,7 @@
 #include "sparsedg/io/blend_shape_animation.h"
 #include "sparsedg/model/decomposition.h"
 #include "sparsedg/model/frame_reproduction.h"
+#include "sparsedg/model/local_edit.h"
 #include "sparsedg/model/pose_model.h"
 #include "../support.h"
 
@@ -141,6 +142,24 @@ TEST_CASE("named poses as blend shapes (the studio's pose library)") {
     CHECK(a.frameCount() == 1);
     CHECK(a.weights.isZero());
     CHECK_THROWS_AS(poseBlendShapes(model, {{"short", Eigen::VectorXd::Zero(2)}}), ParameterError);
+}
+
+TEST_CASE("named edited poses as blend shapes: a pose's local edits are in its target") {
+    const Decomposition d = decomposeTube(Method::Vertex, false, Toggle::On);
+    const PoseModel model(d);
+    const LocalEditor editor(model);
+    EditedPose plain{Eigen::VectorXd::Constant(d.componentCount(), 0.3), {}};
+    const Positions x = editor.pose(plain);
+    VertexTargets target;
+    target.vertices = {0};
+    target.positions = x.row(0) + Eigen::RowVector3d(0.05 * diagonal(d), 0, 0);
+    EditedPose edited = plain;
+    edited.edits.push_back(editor.fit(target, plain, kDragFalloff, handleFitOptions()).edit);
+    const BlendShapeAnimation a = poseBlendShapes(model, std::vector<std::pair<std::string, EditedPose>>{{"plain", plain}, {"edited", edited}});
+    REQUIRE(a.targetCount() == 2);
+    CHECK(worstDistance(a.rest + a.targets[0].delta, model.pose(plain.weights)) < 1e-12);
+    CHECK(worstDistance(a.rest + a.targets[1].delta, editor.pose(edited)) < 1e-12);
+    CHECK(worstDistance(a.rest + a.targets[1].delta, a.rest + a.targets[0].delta) > 0.01 * diagonal(d));
 }
 
 TEST_CASE("a target whose weights go below 0 becomes itself and its negation, the blend unchanged") {

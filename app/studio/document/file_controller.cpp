@@ -322,7 +322,7 @@ void FileController::exportGltf(const QString& path, GltfContent content) {
     errorText_ = tr("Could not export %1:").arg(displayName(absolute));
 }
 
-void FileController::exportGltfPoses(const QString& path, std::vector<std::pair<std::string, Eigen::VectorXd>> poses) {
+void FileController::exportGltfPoses(const QString& path, std::vector<std::pair<std::string, sdg::EditedPose>> poses) {
     if (!document_->hasResult()) {
         emit errorReported(tr("Nothing to export"), tr("There is no result yet: decompose a sequence first."));
         return;

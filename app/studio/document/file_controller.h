@@ -61,7 +61,7 @@ public slots:
 public:
     // Named poses (weights for the result's components) as morph targets, in the background
     // (File > Export as glTF > Pose Library).
-    void exportGltfPoses(const QString& path, std::vector<std::pair<std::string, Eigen::VectorXd>> poses);
+    void exportGltfPoses(const QString& path, std::vector<std::pair<std::string, sdg::EditedPose>> poses);
     // Synchronous: every pose of the library as folder/<name>.obj (sdg::exportPoseLibrary);
     // returns the number of files written, -1 on failure (reported).
     int exportPoseLibrary(const QString& folder);

@@ -211,8 +211,8 @@ void FileActions::exportGltfPosesDialog() {
     const QString path = askSavePath(tr("Export the pose library as glTF morph targets"), QStringLiteral("poses"),
                                      QStringLiteral(".glb"), glbFilter());
     if (path.isEmpty()) return;
-    std::vector<std::pair<std::string, Eigen::VectorXd>> poses;
-    for (const sdg::NamedPose& pose : document_->poseLibrary().poses()) poses.emplace_back(pose.name, pose.weights);
+    std::vector<std::pair<std::string, sdg::EditedPose>> poses;  // with their local edits
+    for (const sdg::NamedPose& pose : document_->poseLibrary().poses()) poses.emplace_back(pose.name, pose.pose());
     files_->exportGltfPoses(path, std::move(poses));
 }
 

@@ -5,6 +5,7 @@
 #include "sparsedg/core/errors.h"
 #include "sparsedg/evaluation/metrics.h"
 #include "sparsedg/model/frame_reproduction.h"
+#include "sparsedg/model/local_edit.h"
 
 namespace sdg {
 
@@ -148,20 +149,29 @@ BlendShapeAnimation componentBlendShapes(const PoseModel& model, double framesPe
 
 BlendShapeAnimation poseBlendShapes(const PoseModel& model,
                                     const std::vector<std::pair<std::string, Eigen::VectorXd>>& poses) {
+    std::vector<std::pair<std::string, EditedPose>> edited;
+    edited.reserve(poses.size());
+    for (const auto& [name, w] : poses) edited.emplace_back(name, EditedPose{w, {}});
+    return poseBlendShapes(model, edited);
+}
+
+BlendShapeAnimation poseBlendShapes(const PoseModel& model, const std::vector<std::pair<std::string, EditedPose>>& poses) {
     const Decomposition& d = model.decomposition();
+    const LocalEditor editor(model);  // without edits: model.pose(w)
     BlendShapeAnimation a;
     a.faces = d.faces;
     a.surface = d.surface;
     a.rest = d.normalization.toInput(d.reference);
-    for (const auto& [name, w] : poses) {
-        if (w.size() != d.componentCount())
-            throw ParameterError("pose " + name + " has " + std::to_string(w.size()) + " weights, the decomposition " +
+    for (const auto& [name, pose] : poses) {
+        if (pose.weights.size() != d.componentCount())
+            throw ParameterError("pose " + name + " has " + std::to_string(pose.weights.size()) + " weights, the decomposition " +
                                  std::to_string(d.componentCount()) + " components");
-        a.targets.push_back({name, model.pose(w) - a.rest});
+        a.targets.push_back({name, editor.pose(pose) - a.rest});
     }
     a.weights = Eigen::MatrixXd::Zero(1, static_cast<Eigen::Index>(poses.size()));
     a.exact = d.method() == Method::Vertex;
-    a.description = "SparseDG pose library as morph targets: target = the pose (edited-pose placement) minus the rest";
+    a.description = "SparseDG pose library as morph targets: target = the pose (edited-pose placement, local edits "
+                    "included) minus the rest";
     return a;
 }
 

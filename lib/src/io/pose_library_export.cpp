@@ -8,6 +8,7 @@
 #include "sparsedg/core/errors.h"
 #include "sparsedg/io/mesh_io.h"
 #include "sparsedg/io/obj_surface.h"
+#include "sparsedg/model/local_edit.h"
 
 namespace sdg {
 
@@ -59,6 +60,7 @@ std::vector<std::string> exportPoseLibrary(const std::string& folder, const Pose
     fs::create_directories(dir, ec);
     if (ec || !fs::is_directory(dir)) throw Error("cannot create the folder " + folder + (ec ? ": " + ec.message() : std::string()));
     const std::vector<std::string> names = poseFileNames(library);
+    const LocalEditor editor(model);  // a pose's local edits on top of its weights (none: model.pose)
     std::vector<std::string> written;
     for (int p = 0; p < library.size(); ++p) {
         const NamedPose& pose = library.at(p);
@@ -69,7 +71,8 @@ std::vector<std::string> exportPoseLibrary(const std::string& folder, const Pose
             std::snprintf(number, sizeof(number), "%s%.17g", k ? " " : "", pose.weights[k]);
             weights += number;
         }
-        writeObj(path, model.pose(pose.weights), d.faces, d.surface,
+        if (!pose.edits.empty()) weights += ", " + std::to_string(pose.edits.size()) + " local edit(s) on top";
+        writeObj(path, editor.pose(pose.pose()), d.faces, d.surface,
                  "SparseDG pose \"" + pose.name + "\" (" + methodName(d.method()) + ", input units), weights: " + weights);
         written.push_back(path);
     }

@@ -32,6 +32,7 @@
 #include "sparsedg/core/progress.h"
 #include "sparsedg/core/surface.h"
 #include "sparsedg/geometry/preprocess.h"
+#include "sparsedg/model/edited_pose.h"
 #include "sparsedg/model/pose_model.h"
 
 namespace sdg {
@@ -82,6 +83,8 @@ BlendShapeAnimation componentBlendShapes(const PoseModel& model, double framesPe
 // nothing to split: a pose's own negative component weights are in its target).
 BlendShapeAnimation poseBlendShapes(const PoseModel& model,
                                     const std::vector<std::pair<std::string, Eigen::VectorXd>>& poses);
+// The same for edited poses: each target is the pose with its local edits (LocalEditor::pose).
+BlendShapeAnimation poseBlendShapes(const PoseModel& model, const std::vector<std::pair<std::string, EditedPose>>& poses);
 
 // Every target whose weight goes below 0 in some frame gets its negation appended as a target,
 // "<name> (negative)" with negativeOf = its index; the target keeps weights max(w, 0), its

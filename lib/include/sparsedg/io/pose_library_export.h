@@ -1,7 +1,7 @@
 #pragma once
 // Writing every pose of a pose library as an OBJ file, by the edited pose's rule (PoseModel::pose:
-// input units, reference placement), the same as the studio's Edited pose view and
-// `sparsedg reconstruct --weights`.
+// input units, reference placement; a pose's local edits on top, LocalEditor::pose), the same as
+// the studio's Edited pose view and `sparsedg reconstruct --weights`.
 #include <string>
 #include <vector>
 

@@ -88,12 +88,9 @@ TEST_CASE("a local edit puts the handle on its target and changes nothing beyond
         REQUIRE(outsideCount > before.rows() / 4);
         CHECK(error < 1e-9);
         CHECK(inside > 0.04);
-        // Vertex SPLOCS: the masked displacements are exactly 0 there. Deformation gradients: the
-        // features are unchanged there and the untouched region is put back rigidly where the
-        // weights alone put it, but the solve is global: what is left is the least-squares
-        // compromise of the fading band (larger from a bent frame, whose blend is less integrable),
-        // far below what a user sees.
-        CHECK(outside < (method == Method::Vertex ? 1e-12 : posed ? 5e-3 : 1e-3));
+        // Vertex SPLOCS: the masked displacements are 0 there. Deformation gradients: the solve
+        // holds the untouched vertices where the weights alone put them.
+        CHECK(outside < 1e-12);
         CHECK(fit.componentShare > (posed ? 0.2 : 0.5));
         CHECK(fit.componentShare <= 1 + 1e-9);
     }
@@ -120,13 +117,11 @@ TEST_CASE("a stored local edit gives back its pose, and a second edit keeps the 
         pose.edits.push_back(b.edit);
         CHECK((editor.pose(pose) - b.pose).cwiseAbs().maxCoeff() < 1e-9 * diag);
         CHECK((b.pose.row(bottom) - second.positions.row(0)).norm() < 1e-9 * diag);
-        // The first handle, at the other end of the tube, stays where the first edit put it (for
-        // deformation gradients up to the global solve's compromise and the placement, whose
-        // undeformed region the second edit may move: 0.5% of the diagonal, the drag tests' bound).
+        // The first handle, at the other end of the tube, stays where the first edit put it.
         const double kept = (b.pose.row(top) - first.positions.row(0)).norm() / diag;
         std::printf("%s: the first handle moved %.2e of the diagonal by the second edit\n",
                     method == Method::Vertex ? "vertex" : "dg", kept);
-        CHECK(kept < (method == Method::Vertex ? 1e-12 : 5e-3));
+        CHECK(kept < 1e-9);
         // The weights stay the user's: an edit is on top of them.
         CHECK(pose.weights == Eigen::VectorXd::Constant(K, 0.2));
     }

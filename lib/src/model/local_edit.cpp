@@ -2,6 +2,7 @@
 #include "sparsedg/model/local_edit.h"
 
 #include <Eigen/Cholesky>
+#include <Eigen/SparseCholesky>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -48,6 +49,10 @@ struct LocalEditor::Impl {
     double diagonal = 0;  // of the reference, normalised units
     mutable std::mutex mutex;
     mutable std::optional<HeatGeodesics> geodesics;  // built on first use
+    // reconstructHeld's factorisation of the free vertices' Laplacian, for the mask `heldFor`.
+    mutable std::mutex heldMutex;
+    mutable std::vector<char> heldFor;
+    mutable std::unique_ptr<Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>>> held;
 
     explicit Impl(const PoseModel& m) : model(m), d(m.decomposition()) {
         if (d.reference.rows()) diagonal = (d.reference.colwise().maxCoeff() - d.reference.colwise().minCoeff()).norm();
@@ -167,40 +172,79 @@ struct LocalEditor::Impl {
     }
     int componentCount() const { return model.reconstructor() ? model.reconstructor()->componentCount() : 1; }
 
-    // Per connected component, the rigid motion that puts `x`'s untouched vertices where
-    // `weightsAlone` has them (Kabsch; a translation for fewer than 3): an edit changes no feature
-    // there, but the solve is global (the fading band's compromise turns and shifts what lies
-    // beyond it a little) and the placement (pose_placement.h) may follow the edit (from a posed
-    // frame, with no undeformed region, it centres the whole mesh). A component without untouched
-    // vertices keeps the placement.
-    std::vector<RigidMotion> untouchedMotions(const Positions& x, const Positions& weightsAlone, const std::vector<char>& still) const {
-        const int C = componentCount();
-        std::vector<std::vector<Eigen::Index>> members(static_cast<size_t>(C));
-        for (Eigen::Index v = 0; v < x.rows(); ++v)
-            if (still[static_cast<size_t>(v)]) members[static_cast<size_t>(componentOf(v))].push_back(v);
-        std::vector<RigidMotion> motions(static_cast<size_t>(C));
-        for (int c = 0; c < C; ++c) {
-            const std::vector<Eigen::Index>& m = members[static_cast<size_t>(c)];
-            if (m.empty()) continue;
-            Positions from(static_cast<Eigen::Index>(m.size()), 3), to(from.rows(), 3);
-            for (size_t i = 0; i < m.size(); ++i) {
-                from.row(static_cast<Eigen::Index>(i)) = x.row(m[i]);
-                to.row(static_cast<Eigen::Index>(i)) = weightsAlone.row(m[i]);
+    // The reconstruction of an edited pose (deformation gradients): the least-squares fit of the
+    // features' gradients (section 7 of docs/method.md) over the vertices an edit reaches, with
+    // the untouched ones held where the weights alone put them (`alone`, normalised units). An
+    // edit changes no feature there, but the global solve would spread the fading band's
+    // compromise over the whole mesh, and the placement (pose_placement.h) may follow the edit
+    // (from a posed frame, with no undeformed region, it centres the whole mesh): a large drag
+    // then moved the far body by several percent of the diagonal. A connected component without
+    // untouched vertices keeps `global`. The factorisation is kept for the last mask.
+    Positions reconstructHeld(const Eigen::RowVectorXd& features, const Positions& alone, const Positions& global,
+                              const std::vector<char>& still) const {
+        const PoseReconstructor& r = *model.reconstructor();
+        const Eigen::Index V = d.reference.rows(), T = d.faces.rows();
+        std::vector<char> anchored(static_cast<size_t>(componentCount()), 0);
+        for (Eigen::Index v = 0; v < V; ++v)
+            if (still[static_cast<size_t>(v)]) anchored[static_cast<size_t>(componentOf(v))] = 1;
+        std::vector<int> index(static_cast<size_t>(V), -1);  // into the free vertices
+        int n = 0;
+        for (Eigen::Index v = 0; v < V; ++v)
+            if (!still[static_cast<size_t>(v)] && anchored[static_cast<size_t>(componentOf(v))]) index[static_cast<size_t>(v)] = n++;
+        Positions x = global;
+        for (Eigen::Index v = 0; v < V; ++v)
+            if (still[static_cast<size_t>(v)]) x.row(v) = alone.row(v);
+        if (n == 0) return x;
+        const Matrix3dList j = r.gradientOperator().gradientsFromFeatures(
+            Eigen::Map<const Features>(features.data(), T, 9), d.settings.stretch);
+        std::lock_guard<std::mutex> lock(heldMutex);
+        if (heldFor != still || !held) {
+            std::vector<Eigen::Triplet<double>> entries;
+            for (Eigen::Index f = 0; f < T; ++f) {
+                const Eigen::Matrix3d& w = r.weightedGradient(static_cast<int>(f));
+                const double area = r.area(static_cast<int>(f));
+                for (int a = 0; a < 3; ++a) {
+                    const int ia = index[static_cast<size_t>(d.faces(f, a))];
+                    if (ia < 0) continue;
+                    for (int b = 0; b < 3; ++b) {
+                        const int ib = index[static_cast<size_t>(d.faces(f, b))];
+                        if (ib >= 0) entries.emplace_back(ia, ib, w.row(a).dot(w.row(b)) / area);
+                    }
+                }
             }
-            if (m.size() >= 3) {
-                motions[static_cast<size_t>(c)] = kabsch(from, to);
-            } else {
-                motions[static_cast<size_t>(c)].translation = to.colwise().mean() - from.colwise().mean();
+            Eigen::SparseMatrix<double> l(n, n);
+            l.setFromTriplets(entries.begin(), entries.end());
+            held = std::make_unique<Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>>>(l);
+            heldFor = still;
+        }
+        // rhs_u = sum_f J_f w_f,k^T - sum over held neighbours of L_uv x_v.
+        Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(n, 3);
+        for (Eigen::Index f = 0; f < T; ++f) {
+            const Eigen::Matrix3d& w = r.weightedGradient(static_cast<int>(f));
+            const double area = r.area(static_cast<int>(f));
+            for (int a = 0; a < 3; ++a) {
+                const int ia = index[static_cast<size_t>(d.faces(f, a))];
+                if (ia < 0) continue;
+                rhs.row(ia) += (j[static_cast<size_t>(f)] * w.row(a).transpose()).transpose();
+                for (int b = 0; b < 3; ++b) {
+                    const Eigen::Index vb = d.faces(f, b);
+                    if (index[static_cast<size_t>(vb)] < 0) rhs.row(ia) -= (w.row(a).dot(w.row(b)) / area) * x.row(vb);
+                }
             }
         }
-        return motions;
+        const Eigen::MatrixXd solved = held->solve(rhs);
+        for (Eigen::Index v = 0; v < V; ++v)
+            if (index[static_cast<size_t>(v)] >= 0) x.row(v) = solved.row(index[static_cast<size_t>(v)]);
+        return x;
     }
 
-    void move(Positions& x, const std::vector<RigidMotion>& motions) const {
-        for (Eigen::Index v = 0; v < x.rows(); ++v) {
-            const RigidMotion& m = motions[static_cast<size_t>(componentOf(v))];
-            x.row(v) = x.row(v) * m.rotation.transpose() + m.translation;
-        }
+    // An edited pose's positions from its features (input units): vertex SPLOCS' as they are (the
+    // masked displacements are 0 where no edit reaches), deformation gradients' held as above.
+    Positions settle(const Eigen::RowVectorXd& features, const Positions& globalInput, const Eigen::VectorXd& weights,
+                     const std::vector<char>& still, bool preview) const {
+        if (d.method() == Method::Vertex) return globalInput;
+        const Positions alone = preview ? model.previewPoseNormalised(weights) : model.poseNormalised(weights);
+        return d.normalization.toInput(reconstructHeld(features, alone, d.normalization.toNormalised(globalInput), still));
     }
 
     // An edited pose: the features' pose with the untouched vertices kept where the weights alone
@@ -208,9 +252,7 @@ struct LocalEditor::Impl {
     Positions pose(const EditedPose& p, bool preview) const {
         Positions x = componentPose(p, preview);
         if (p.edits.empty()) return x;
-        const Positions alone = preview ? model.previewPose(p.weights) : model.pose(p.weights);
-        move(x, untouchedMotions(x, alone, untouched(p.edits)));
-        return x + offsets(p);
+        return settle(features(p), x, p.weights, untouched(p.edits), preview) + offsets(p);
     }
 
 };
@@ -225,8 +267,7 @@ struct LocalDrag::Impl {
     std::unique_ptr<WeightFit> weightFit;
     Positions earlier;       // the offsets of the edits before (every vertex, input units)
     std::vector<char> still;  // the vertices neither the edits before nor this one reach
-    Positions alonePreview, aloneSettled;  // the weights' pose alone (settled: made when first needed)
-    std::vector<RigidMotion> motions;  // the last update's untouchedMotions (the next one aims with them)
+    Positions correction;  // per centre: the held pose minus the fit's (global) one at the last update
     EditedPose beforeEdits;
     Eigen::MatrixXd spread;  // V x centres: this edit's offsets' falloffs
     Eigen::VectorXd last;    // the local model's weights of the last update (row 0 fixed at 1)
@@ -259,8 +300,7 @@ struct LocalDrag::Impl {
         beforePose = e.pose(before, true);
         beforeEdits = before;
         still = e.untouched(before.edits, &centres, radius);
-        alonePreview = e.model.previewPose(before.weights);
-        motions.assign(static_cast<size_t>(e.componentCount()), RigidMotion{});
+        correction = Positions::Zero(static_cast<Eigen::Index>(centres.size()), 3);
         spread = e.vertexFalloffs(centres, radius);
         last = Eigen::VectorXd::Zero(m + 1);
         last(0) = 1.0;
@@ -274,10 +314,9 @@ struct LocalDrag::Impl {
         VertexTargets aimed;
         aimed.vertices = centres;
         aimed.positions = targets;
-        for (int i = 0; i < n; ++i) {
-            const RigidMotion& m = motions[static_cast<size_t>(editor.componentOf(centres[i]))];
-            aimed.positions.row(i) = (targets.row(i) - earlier.row(centres[i]) - m.translation) * m.rotation;
-        }
+        // The fit models the global solve; the pose is held (LocalEditor::Impl::reconstructHeld):
+        // it aims short by the last update's difference between them at the centres.
+        for (int i = 0; i < n; ++i) aimed.positions.row(i) = targets.row(i) - earlier.row(centres[i]) - correction.row(i);
         weightFit->setTargets(aimed);
         WeightFitOptions o = options;
         const double inf = std::numeric_limits<double>::infinity();
@@ -289,10 +328,9 @@ struct LocalDrag::Impl {
         LocalEditFit out;
         out.fit = weightFit->solve(last, o);
         last = out.fit.weights;
-        out.pose = preview ? weightFit->previewPose(last) : weightFit->pose(last);
-        if (!preview && aloneSettled.rows() == 0) aloneSettled = editor.model.pose(beforeEdits.weights);
-        motions = editor.untouchedMotions(out.pose, preview ? alonePreview : aloneSettled, still);
-        editor.move(out.pose, motions);
+        const Positions global = preview ? weightFit->previewPose(last) : weightFit->pose(last);
+        out.pose = editor.settle(localModel->features(last), global, beforeEdits.weights, still, preview);
+        for (int i = 0; i < n; ++i) correction.row(i) = out.pose.row(centres[i]) - global.row(centres[i]);
         out.pose += earlier;
         out.edit.centres = centres;
         out.edit.radius = radius;
@@ -341,7 +379,7 @@ LocalEditFit LocalEditor::fit(const VertexTargets& targets, const EditedPose& be
                               const WeightFitOptions& options) const {
     if (targets.normalised) throw ParameterError("local edit targets are in input units");
     LocalDrag drag(*this, before, targets.vertices, radius);
-    // The second update aims with the first one's motion of the untouched region (Impl::motions).
+    // The second update aims with the first one's difference between the held and the global pose.
     drag.update(targets.positions, options);
     return drag.update(targets.positions, options);
 }

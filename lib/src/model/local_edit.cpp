@@ -53,6 +53,7 @@ struct LocalEditor::Impl {
     mutable std::mutex heldMutex;
     mutable std::vector<char> heldFor;
     mutable std::unique_ptr<Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>>> held;
+    mutable std::vector<int> heldFaces;
 
     explicit Impl(const PoseModel& m) : model(m), d(m.decomposition()) {
         if (d.reference.rows()) diagonal = (d.reference.colwise().maxCoeff() - d.reference.colwise().minCoeff()).norm();
@@ -195,12 +196,15 @@ struct LocalEditor::Impl {
         for (Eigen::Index v = 0; v < V; ++v)
             if (still[static_cast<size_t>(v)]) x.row(v) = alone.row(v);
         if (n == 0) return x;
-        const Matrix3dList j = r.gradientOperator().gradientsFromFeatures(
-            Eigen::Map<const Features>(features.data(), T, 9), d.settings.stretch);
         std::lock_guard<std::mutex> lock(heldMutex);
         if (heldFor != still || !held) {
+            heldFaces.clear();  // the triangles with a free corner: the only ones the solve reads
+            for (Eigen::Index f = 0; f < T; ++f)
+                if (index[static_cast<size_t>(d.faces(f, 0))] >= 0 || index[static_cast<size_t>(d.faces(f, 1))] >= 0 ||
+                    index[static_cast<size_t>(d.faces(f, 2))] >= 0)
+                    heldFaces.push_back(static_cast<int>(f));
             std::vector<Eigen::Triplet<double>> entries;
-            for (Eigen::Index f = 0; f < T; ++f) {
+            for (const int f : heldFaces) {
                 const Eigen::Matrix3d& w = r.weightedGradient(static_cast<int>(f));
                 const double area = r.area(static_cast<int>(f));
                 for (int a = 0; a < 3; ++a) {
@@ -217,9 +221,12 @@ struct LocalEditor::Impl {
             held = std::make_unique<Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>>>(l);
             heldFor = still;
         }
+        Matrix3dList j(static_cast<size_t>(T));
+        r.gradientOperator().updateGradientsFromFeatures(Eigen::Map<const Features>(features.data(), T, 9), heldFaces,
+                                                         d.settings.stretch, j);
         // rhs_u = sum_f J_f w_f,k^T - sum over held neighbours of L_uv x_v.
         Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(n, 3);
-        for (Eigen::Index f = 0; f < T; ++f) {
+        for (const int f : heldFaces) {
             const Eigen::Matrix3d& w = r.weightedGradient(static_cast<int>(f));
             const double area = r.area(static_cast<int>(f));
             for (int a = 0; a < 3; ++a) {
@@ -240,11 +247,15 @@ struct LocalEditor::Impl {
 
     // An edited pose's positions from its features (input units): vertex SPLOCS' as they are (the
     // masked displacements are 0 where no edit reaches), deformation gradients' held as above.
-    Positions settle(const Eigen::RowVectorXd& features, const Positions& globalInput, const Eigen::VectorXd& weights,
-                     const std::vector<char>& still, bool preview) const {
+    // `alone`: the weights' own pose, normalised (aloneOf).
+    Positions settle(const Eigen::RowVectorXd& features, const Positions& globalInput, const Positions& alone,
+                     const std::vector<char>& still) const {
         if (d.method() == Method::Vertex) return globalInput;
-        const Positions alone = preview ? model.previewPoseNormalised(weights) : model.poseNormalised(weights);
         return d.normalization.toInput(reconstructHeld(features, alone, d.normalization.toNormalised(globalInput), still));
+    }
+    Positions aloneOf(const Eigen::VectorXd& weights, bool preview) const {
+        if (d.method() == Method::Vertex) return Positions();
+        return preview ? model.previewPoseNormalised(weights) : model.poseNormalised(weights);
     }
 
     // An edited pose: the features' pose with the untouched vertices kept where the weights alone
@@ -252,7 +263,7 @@ struct LocalEditor::Impl {
     Positions pose(const EditedPose& p, bool preview) const {
         Positions x = componentPose(p, preview);
         if (p.edits.empty()) return x;
-        return settle(features(p), x, p.weights, untouched(p.edits), preview) + offsets(p);
+        return settle(features(p), x, aloneOf(p.weights, preview), untouched(p.edits)) + offsets(p);
     }
 
 };
@@ -267,6 +278,7 @@ struct LocalDrag::Impl {
     std::unique_ptr<WeightFit> weightFit;
     Positions earlier;       // the offsets of the edits before (every vertex, input units)
     std::vector<char> still;  // the vertices neither the edits before nor this one reach
+    Positions alonePreview, aloneSettled;  // the weights' own pose (LocalEditor::Impl::aloneOf), made when first needed
     Positions correction;  // per centre: the held pose minus the fit's (global) one at the last update
     EditedPose beforeEdits;
     Eigen::MatrixXd spread;  // V x centres: this edit's offsets' falloffs
@@ -329,7 +341,9 @@ struct LocalDrag::Impl {
         out.fit = weightFit->solve(last, o);
         last = out.fit.weights;
         const Positions global = preview ? weightFit->previewPose(last) : weightFit->pose(last);
-        out.pose = editor.settle(localModel->features(last), global, beforeEdits.weights, still, preview);
+        Positions& alone = preview ? alonePreview : aloneSettled;
+        if (alone.rows() == 0) alone = editor.aloneOf(beforeEdits.weights, preview);
+        out.pose = editor.settle(localModel->features(last), global, alone, still);
         for (int i = 0; i < n; ++i) correction.row(i) = out.pose.row(centres[i]) - global.row(centres[i]);
         out.pose += earlier;
         out.edit.centres = centres;

@@ -293,18 +293,25 @@ struct LocalDrag::Impl {
         const Eigen::VectorXd f = e.falloff(centres, radius);
         // Row 0: the pose before the edit (its weight fixed at 1); then every component that the
         // falloff leaves non-zero, masked.
+        // C is column-major (an element's blocks of all K components together): one pass over the
+        // elements the falloff reaches, in memory order, finds the components and fills their rows.
         const Eigen::MatrixXd& C = d.solution.components;
         const int b = d.blockSize();
-        for (int k = 0; k < K; ++k) {
-            bool any = false;
-            for (Eigen::Index el = 0; el < f.size() && !any; ++el)
-                any = f(el) > 0 && !(C.block(k, b * el, 1, b).array() == 0.0).all();
-            if (any) reached.push_back(k);
-        }
+        std::vector<int> inside;
+        for (Eigen::Index el = 0; el < f.size(); ++el)
+            if (f(el) > 0) inside.push_back(static_cast<int>(el));
+        std::vector<char> reaches(static_cast<size_t>(K), 0);
+        for (const int el : inside)
+            for (int k = 0; k < K; ++k)
+                if (!reaches[static_cast<size_t>(k)] && !(C.block(k, b * el, 1, b).array() == 0.0).all()) reaches[static_cast<size_t>(k)] = 1;
+        for (int k = 0; k < K; ++k)
+            if (reaches[static_cast<size_t>(k)]) reached.push_back(k);
         const int m = static_cast<int>(reached.size());
-        Eigen::MatrixXd rows(m + 1, C.cols());
+        Eigen::MatrixXd rows = Eigen::MatrixXd::Zero(m + 1, C.cols());
         rows.row(0) = e.features(before);
-        for (int i = 0; i < m; ++i) rows.row(i + 1) = e.masked(C.row(reached[i]), f);
+        for (const int el : inside)
+            for (int i = 0; i < m; ++i)
+                rows.block(i + 1, b * el, 1, b) = f(el) * C.block(reached[static_cast<size_t>(i)], b * el, 1, b);
         local = std::make_unique<Decomposition>(withComponents(d, std::move(rows)));
         localModel = std::make_unique<PoseModel>(*local, e.model);
         weightFit = std::make_unique<WeightFit>(*localModel);

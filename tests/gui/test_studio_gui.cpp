@@ -1604,7 +1604,8 @@ private:
         QCOMPARE(static_cast<int>(after.edits.size()), 1);
         QVERIFY(sameBits(after.weights, before.weights));  // the edit is on top of the weights
         const sdg::LocalEdit& edit = after.edits[0];
-        QCOMPARE(edit.centres, (std::vector<int>{handles[0].vertex, handles[1].vertex}));
+        QCOMPARE(edit.centres, (std::vector<int>{handles[1].vertex}));  // the dragged handle
+        QCOMPARE(edit.holds, (std::vector<int>{handles[0].vertex}));    // the pin holds
         QCOMPARE(edit.radius, sdg::kDragFalloff);
         QCOMPARE(stack->count(), steps + 1);
 

@@ -420,9 +420,9 @@ TEST_CASE("the poses' local edits are stored beside them and load bit for bit", 
     const std::string path = dir.file("edits.h5");
     PoseLibrary poses(3);
     poses.add("plain", Eigen::Vector3d(0.1, 0.2, 0.3));
-    LocalEdit one{{4}, 0.2, Eigen::Vector3d(value(1), -value(2), value(3)), Positions(1, 3)};
+    LocalEdit one{{4}, 0.2, Eigen::Vector3d(value(1), -value(2), value(3)), {}, Positions(1, 3)};
     one.offsets << value(4), value(5), -value(6);
-    LocalEdit two{{1, 7, 11}, 0.35, Eigen::Vector3d(-value(7), value(8), 0.0), Positions(3, 3)};
+    LocalEdit two{{1, 7}, 0.35, Eigen::Vector3d(-value(7), value(8), 0.0), {11}, Positions(3, 3)};  // 11 held
     two.offsets << value(9), 0, 0, 0, value(10), 0, 0, 0, -value(11);
     poses.add("one edit", EditedPose{Eigen::Vector3d(0.5, 0, -0.25), {one}});
     poses.add("plain too", Eigen::Vector3d(1, 1, 1));
@@ -432,10 +432,11 @@ TEST_CASE("the poses' local edits are stored beside them and load bit for bit", 
     requireSamePoses(poses, loaded);
     CHECK(loaded == poses);
     CHECK(loaded.at(3).edits.size() == 2);
+    CHECK(loaded.at(3).edits[0].holds == std::vector<int>{11});
     CHECK(loaded.at(0).edits.empty());
     // An edit around a vertex the mesh does not have is refused before anything is written.
     PoseLibrary outside(3);
-    outside.add("outside", EditedPose{Eigen::Vector3d(0, 0, 0), {LocalEdit{{12}, 0.2, Eigen::Vector3d(1, 0, 0), {}}}});
+    outside.add("outside", EditedPose{Eigen::Vector3d(0, 0, 0), {LocalEdit{{12}, 0.2, Eigen::Vector3d(1, 0, 0), {}, {}}}});
     CHECK_THROWS_WITH(saveDecomposition(path, d, outside), Catch::Contains("vertex 12") && Catch::Contains("12 vertices"));
     CHECK(loadDecomposition(path).poses == poses);
 }
@@ -508,7 +509,7 @@ TEST_CASE("a malformed /poses is an InputError naming the file and the dataset",
     }
     SECTION("local edits whose datasets disagree") {
         PoseLibrary poses = d.poses;
-        poses.setPose(1, EditedPose{poses.at(1).weights, {LocalEdit{{2, 3}, 0.2, Eigen::Vector3d(1, 0, 0), Positions::Zero(2, 3)}}});
+        poses.setPose(1, EditedPose{poses.at(1).weights, {LocalEdit{{2, 3}, 0.2, Eigen::Vector3d(1, 0, 0), {}, Positions::Zero(2, 3)}}});
         saveDecomposition(path, d, poses);
         REQUIRE(loadDecomposition(path).poses == poses);
         replaceWithDoubles(path, "/poses/edit_change", 1, 2);

@@ -189,8 +189,49 @@ TEST_CASE("bad local edits are refused with a message naming what is wrong", "[l
     CHECK_THROWS_WITH(editor.falloff({0}, 0.0), Catch::Contains("radius must be > 0"));
     EditedPose wrong{Eigen::VectorXd::Zero(d.componentCount() + 1), {}};
     CHECK_THROWS_WITH(editor.pose(wrong), Catch::Contains("expected " + std::to_string(d.componentCount()) + " weights"));
-    EditedPose edit{Eigen::VectorXd::Zero(d.componentCount()), {LocalEdit{{0, 1}, 0.2, Eigen::VectorXd::Zero(d.componentCount()), Positions::Zero(1, 3)}}};
-    CHECK_THROWS_WITH(editor.pose(edit), Catch::Contains("2 centres but 1 offsets"));
+    EditedPose edit{Eigen::VectorXd::Zero(d.componentCount()), {LocalEdit{{0, 1}, 0.2, Eigen::VectorXd::Zero(d.componentCount()), {}, Positions::Zero(1, 3)}}};
+    CHECK_THROWS_WITH(editor.pose(edit), Catch::Contains("2 centres and 0 holds but 1 offsets"));
     LocalDrag drag(editor, EditedPose{Eigen::VectorXd::Zero(d.componentCount()), {}}, {0}, 0.2);
-    CHECK_THROWS_WITH(drag.update(Positions::Zero(2, 3), handleFitOptions()), Catch::Contains("1 centres but 2 targets"));
+    CHECK_THROWS_WITH(drag.update(Positions::Zero(2, 3), handleFitOptions()), Catch::Contains("1 centres and 0 holds but 2 targets"));
+}
+
+TEST_CASE("a held vertex inside the falloff stays, and does not widen what the edit moves", "[localedit]") {
+    for (Method method : {Method::DeformationGradient, Method::Vertex}) {
+        INFO((method == Method::Vertex ? "vertex" : "dg"));
+        const Decomposition& d = tubeDecomposition(method);
+        const PoseModel model(d);
+        const LocalEditor editor(model);
+        const EditedPose rest{Eigen::VectorXd::Zero(d.componentCount()), {}};
+        const Positions before = editor.pose(rest);
+        const double diag = diagonal(before);
+        const int top = endVertex(before, true);
+        // A pin a fifth of the way down the tube: inside the top's falloff of 0.5.
+        Eigen::Index pin = 0;
+        (before.col(2).array() - (before(top, 2) - 0.2)).abs().minCoeff(&pin);
+        VertexTargets targets;
+        targets.vertices = {static_cast<int>(pin), top};  // the pin first: fit() sorts centres from holds
+        targets.positions.resize(2, 3);
+        targets.positions.row(0) = before.row(pin);
+        targets.positions.row(1) = before.row(top) + Eigen::RowVector3d(0, 0.05 * diag, 0);
+        const LocalEditFit fit = editor.fit(targets, rest, 0.5, handleFitOptions());
+        CHECK(fit.edit.centres == std::vector<int>{top});
+        CHECK(fit.edit.holds == std::vector<int>{static_cast<int>(pin)});
+        CHECK((fit.pose.row(pin) - before.row(pin)).norm() < 1e-9 * diag);
+        CHECK((fit.pose.row(top) - targets.positions.row(1)).norm() < 1e-9 * diag);
+        // Nothing the dragged handle's falloff does not reach moves, though the pin's own would.
+        const Eigen::VectorXd f = editor.vertexFalloffs({top}, 0.5).col(0);
+        const Eigen::VectorXd g = editor.vertexFalloffs({static_cast<int>(pin)}, 0.5).col(0);
+        double outside = 0;
+        int pinOnly = 0;
+        for (Eigen::Index v = 0; v < before.rows(); ++v)
+            if (f(v) == 0) {
+                outside = std::max(outside, (fit.pose.row(v) - before.row(v)).norm() / diag);
+                pinOnly += g(v) > 0;
+            }
+        REQUIRE(pinOnly > 0);
+        CHECK(outside < 1e-12);
+        EditedPose stored = rest;
+        stored.edits.push_back(fit.edit);
+        CHECK((editor.pose(stored) - fit.pose).cwiseAbs().maxCoeff() < 1e-9 * diag);
+    }
 }

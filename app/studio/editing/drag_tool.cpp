@@ -214,6 +214,7 @@ bool DragTool::onPress(QMouseEvent* event) {
     gestureLocal_ = falloff_ > 0;
     gestureBefore_ = document_->editedPose();
     gestureRadius_ = falloff_;
+    gestureMoving_ = h;
     ++gestureId_;
     emit gestureStarted();
     held_ = h;
@@ -289,6 +290,7 @@ void DragTool::requestSolve(Kind kind) {
         request.gesture = gestureId_;
         request.before = gestureBefore_;
         request.radius = gestureRadius_;
+        request.moving = gestureMoving_;
     }
     if (inFlight_) {
         // Superseded: always solve the newest (a waiting preparation is no position).
@@ -317,16 +319,22 @@ void DragTool::startSolve(const Request& request) {
         timer.start();
         Outcome outcome;
         if (request.local) {
-            std::vector<int> centres;
-            sdg::Positions targets(static_cast<Eigen::Index>(request.handles.size()), 3);
-            for (size_t i = 0; i < request.handles.size(); ++i) {
-                centres.push_back(request.handles[i].vertex);
-                targets.row(static_cast<Eigen::Index>(i)) = request.handles[i].target.transpose();
-            }
-            // The gesture's drag: the pose before it and the centres are fixed at its press.
-            if (!solver->drag || solver->dragGesture != request.gesture || solver->drag->centres() != centres) {
+            // The held handle is the edit's centre; the other handles hold where they are (pins:
+            // they do not widen the falloff). Without a held handle every handle is a centre.
+            std::vector<int> centres, holds;
+            std::vector<size_t> order;
+            for (size_t i = 0; i < request.handles.size(); ++i)
+                if (request.moving < 0 || static_cast<int>(i) == request.moving) centres.push_back(request.handles[i].vertex), order.push_back(i);
+            for (size_t i = 0; i < request.handles.size(); ++i)
+                if (request.moving >= 0 && static_cast<int>(i) != request.moving) holds.push_back(request.handles[i].vertex), order.push_back(i);
+            sdg::Positions targets(static_cast<Eigen::Index>(order.size()), 3);
+            for (size_t r = 0; r < order.size(); ++r) targets.row(static_cast<Eigen::Index>(r)) = request.handles[order[r]].target.transpose();
+            // The gesture's drag: the pose before it, the centres and the holds are fixed at its press.
+            if (!solver->drag || solver->dragGesture != request.gesture || solver->drag->centres() != centres ||
+                solver->drag->holds() != holds) {
                 solver->drag.reset();
-                solver->drag = std::make_unique<sdg::LocalDrag>(*solver->result->editor, request.before, centres, request.radius);
+                solver->drag =
+                    std::make_unique<sdg::LocalDrag>(*solver->result->editor, request.before, centres, request.radius, holds);
                 solver->dragGesture = request.gesture;
             }
             if (request.kind != Kind::Prepare) {

@@ -104,6 +104,7 @@ private:
         quint64 gesture = 0;
         sdg::EditedPose before;
         double radius = 0;
+        int moving = -1;  // the held handle (index into `handles`): the edit's centre; -1: all are
     };
 
     bool usable() const;
@@ -139,6 +140,7 @@ private:
     bool gestureLocal_ = false;      // a local edit (the falloff was > 0 at the press)
     sdg::EditedPose gestureBefore_;  // the edited pose when the gesture began
     double gestureRadius_ = 0;
+    int gestureMoving_ = -1;  // the handle the gesture drags (its local edit's centre; the others hold)
     quint64 gestureId_ = 0;          // counts presses: a local solve of an earlier gesture is dropped
     bool moved_ = false;
     bool awaitingFinal_ = false;

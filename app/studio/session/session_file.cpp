@@ -49,6 +49,11 @@ QJsonArray editsJson(const std::vector<sdg::LocalEdit>& edits) {
         QJsonArray centres;
         for (int c : e.centres) centres.append(c);
         edit[QStringLiteral("centres")] = centres;
+        if (!e.holds.empty()) {
+            QJsonArray holds;
+            for (int h : e.holds) holds.append(h);
+            edit[QStringLiteral("holds")] = holds;
+        }
         edit[QStringLiteral("radius")] = e.radius;
         edit[QStringLiteral("change")] = numbers(e.change.data(), e.change.size());
         QJsonArray offsets;
@@ -83,6 +88,15 @@ bool readEdits(const QJsonValue& value, Eigen::Index K, int vertices, std::vecto
             const double d = c.toDouble(-1);
             if (!c.isDouble() || d < 0 || d >= vertices || d != std::floor(d)) return false;
             e.centres.push_back(static_cast<int>(d));
+        }
+        const QJsonValue holds = edit.value(QStringLiteral("holds"));  // absent: none
+        if (!holds.isUndefined()) {
+            if (!holds.isArray()) return false;
+            for (const QJsonValue& h : holds.toArray()) {
+                const double d = h.toDouble(-1);
+                if (!h.isDouble() || d < 0 || d >= vertices || d != std::floor(d)) return false;
+                e.holds.push_back(static_cast<int>(d));
+            }
         }
         const QJsonValue radius = edit.value(QStringLiteral("radius"));
         if (!radius.isDouble()) return false;

@@ -57,6 +57,9 @@
 //   /poses/edit_centres          int32    N          changes and centre count; then all centres
 //   /poses/edit_offsets          float64  N x 3      (vertex indices) and their offsets (input units;
 //                                                    an edit without offsets is stored as zeros)
+//   /poses/edit_hold_counts      int32    L          optional (absent: none): how many held vertices
+//                                                    follow each edit's centres in edit_centres and
+//                                                    edit_offsets (N counts them too)
 //   /lambda_choice/lambda        float64  C          optional (absent: lambda was given, not chosen):
 //   /lambda_choice/validation_erms float64 C         lambda_choice "validation"'s candidates, each
 //   /lambda_choice/moving_share  float64  C          one's validation E_rms (x1000) and mean moving
@@ -354,11 +357,14 @@ std::string poseLibraryInconsistency(const PoseLibrary& poses, Eigen::Index K, E
     if (poses.componentCount() != K)
         return "/poses holds poses of " + std::to_string(poses.componentCount()) + " weights, expected K = " + std::to_string(K);
     for (const NamedPose& pose : poses.poses())
-        for (const LocalEdit& edit : pose.edits)
-            for (int c : edit.centres)
+        for (const LocalEdit& edit : pose.edits) {
+            std::vector<int> points = edit.centres;
+            points.insert(points.end(), edit.holds.begin(), edit.holds.end());
+            for (int c : points)
                 if (c >= V)
                     return "/poses: pose \"" + pose.name + "\" has a local edit around vertex " + std::to_string(c) +
                            ", the mesh has " + std::to_string(V) + " vertices";
+        }
     return {};
 }
 
@@ -578,14 +584,23 @@ std::vector<std::vector<LocalEdit>> readPoseEdits(const Reader& in, hsize_t P, h
     const std::vector<double> radius = in.doubles("/poses/edit_radius", &dims);
     const RowMatrix change = toMatrix(in.doubles("/poses/edit_change", &dims), L, K);
     const std::vector<int64_t> counts = in.integers("/poses/edit_centre_counts", &dims);
+    std::vector<int64_t> holdCounts(static_cast<size_t>(L), 0);
+    if (in.exists("/poses/edit_hold_counts")) {
+        in.expectShape("/poses/edit_hold_counts", in.shape("/poses/edit_hold_counts", H5T_INTEGER), {L}, "L");
+        holdCounts = in.integers("/poses/edit_hold_counts", &dims);
+    }
     hsize_t N = 0;
     for (hsize_t l = 0; l < L; ++l) {
         if (counts[l] < 1)
             in.fail("dataset /poses/edit_centre_counts: edit " + std::to_string(l) + " has " + std::to_string(counts[l]) +
                     " centres, expected at least 1");
-        N += static_cast<hsize_t>(counts[l]);
+        if (holdCounts[l] < 0)
+            in.fail("dataset /poses/edit_hold_counts: edit " + std::to_string(l) + " holds " + std::to_string(holdCounts[l]) +
+                    " vertices");
+        N += static_cast<hsize_t>(counts[l] + holdCounts[l]);
     }
-    in.expectShape("/poses/edit_centres", in.shape("/poses/edit_centres", H5T_INTEGER), {N}, "N (the sum of the centre counts)");
+    in.expectShape("/poses/edit_centres", in.shape("/poses/edit_centres", H5T_INTEGER), {N},
+                   "N (the sum of the centre and hold counts)");
     in.expectShape("/poses/edit_offsets", in.shape("/poses/edit_offsets", H5T_FLOAT), {N, 3}, "N x 3");
     const std::vector<int64_t> centres = in.integers("/poses/edit_centres", &dims);
     const RowMatrix offsets = toMatrix(in.doubles("/poses/edit_offsets", &dims), N, 3);
@@ -600,12 +615,12 @@ std::vector<std::vector<LocalEdit>> readPoseEdits(const Reader& in, hsize_t P, h
         LocalEdit edit;
         edit.radius = radius[l];
         edit.change = change.row(static_cast<Eigen::Index>(l)).transpose();
-        edit.offsets.resize(counts[l], 3);
-        for (int64_t j = 0; j < counts[l]; ++j, ++next) {
+        edit.offsets.resize(counts[l] + holdCounts[l], 3);
+        for (int64_t j = 0; j < counts[l] + holdCounts[l]; ++j, ++next) {
             const int64_t c = centres[next];
             if (c < 0 || static_cast<hsize_t>(c) >= V)
-                in.fail(which + ": centre " + std::to_string(c) + " is not one of the " + std::to_string(V) + " vertices");
-            edit.centres.push_back(static_cast<int>(c));
+                in.fail(which + ": vertex " + std::to_string(c) + " is not one of the " + std::to_string(V) + " vertices");
+            (j < counts[l] ? edit.centres : edit.holds).push_back(static_cast<int>(c));
             edit.offsets.row(j) = offsets.row(static_cast<Eigen::Index>(next));
         }
         const std::string problem = localEditProblem(edit, static_cast<Eigen::Index>(K));
@@ -860,7 +875,8 @@ Decomposition readDecomposition(const Id& file, const std::string& path) {
 
 // The poses' local edits as /poses/edit_* (nothing when no pose has any).
 void writePoseEdits(Writer& out, const PoseLibrary& poses, hsize_t K) {
-    std::vector<int32_t> owner, counts, centres;
+    std::vector<int32_t> owner, counts, holdCounts, centres;
+    bool anyHolds = false;
     std::vector<double> radius, change, offsets;
     for (int p = 0; p < poses.size(); ++p)
         for (const LocalEdit& edit : poses.at(p).edits) {
@@ -868,8 +884,12 @@ void writePoseEdits(Writer& out, const PoseLibrary& poses, hsize_t K) {
             radius.push_back(edit.radius);
             for (Eigen::Index k = 0; k < edit.change.size(); ++k) change.push_back(edit.change(k));
             counts.push_back(static_cast<int32_t>(edit.centres.size()));
-            for (size_t j = 0; j < edit.centres.size(); ++j) {
-                centres.push_back(edit.centres[j]);
+            holdCounts.push_back(static_cast<int32_t>(edit.holds.size()));
+            anyHolds = anyHolds || !edit.holds.empty();
+            std::vector<int> points = edit.centres;
+            points.insert(points.end(), edit.holds.begin(), edit.holds.end());
+            for (size_t j = 0; j < points.size(); ++j) {
+                centres.push_back(points[j]);
                 for (int axis = 0; axis < 3; ++axis)
                     offsets.push_back(edit.offsets.rows() ? edit.offsets(static_cast<Eigen::Index>(j), axis) : 0.0);
             }
@@ -882,6 +902,7 @@ void writePoseEdits(Writer& out, const PoseLibrary& poses, hsize_t K) {
     out.int32s("/poses/edit_centre_counts", {L}, counts.data());
     out.int32s("/poses/edit_centres", {N}, centres.data());
     out.doubles("/poses/edit_offsets", {N, 3}, offsets.data());
+    if (anyHolds) out.int32s("/poses/edit_hold_counts", {L}, holdCounts.data());
 }
 
 }  // namespace

@@ -14,9 +14,12 @@ std::string localEditProblem(const LocalEdit& edit, Eigen::Index K) {
     if (edit.centres.empty()) return "the local edit has no centre vertex";
     for (int c : edit.centres)
         if (c < 0) return "the local edit has a negative centre vertex (" + std::to_string(c) + ")";
-    if (edit.offsets.rows() && (edit.offsets.rows() != static_cast<Eigen::Index>(edit.centres.size()) || edit.offsets.cols() != 3))
-        return "the local edit has " + std::to_string(edit.centres.size()) + " centres but " + std::to_string(edit.offsets.rows()) +
-               " offsets";
+    for (int h : edit.holds)
+        if (h < 0) return "the local edit holds a negative vertex (" + std::to_string(h) + ")";
+    const size_t points = edit.centres.size() + edit.holds.size();
+    if (edit.offsets.rows() && (edit.offsets.rows() != static_cast<Eigen::Index>(points) || edit.offsets.cols() != 3))
+        return "the local edit has " + std::to_string(edit.centres.size()) + " centres and " + std::to_string(edit.holds.size()) +
+               " holds but " + std::to_string(edit.offsets.rows()) + " offsets";
     if (!edit.offsets.allFinite()) return "the local edit has an offset that is not a finite number";
     return {};
 }

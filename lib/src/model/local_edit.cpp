@@ -111,13 +111,23 @@ struct LocalEditor::Impl {
     void checkPose(const EditedPose& p) const {
         if (p.weights.size() != K())
             throw ParameterError("expected " + std::to_string(K()) + " weights, got " + std::to_string(p.weights.size()));
-        for (size_t i = 0; i < p.edits.size(); ++i)
-            if (p.edits[i].change.size() != K())
-                throw ParameterError("local edit " + std::to_string(i) + ": expected " + std::to_string(K()) +
-                                     " weight changes, got " + std::to_string(p.edits[i].change.size()));
-            else if (p.edits[i].offsets.rows() && p.edits[i].offsets.rows() != static_cast<Eigen::Index>(p.edits[i].centres.size()))
-                throw ParameterError("local edit " + std::to_string(i) + ": " + std::to_string(p.edits[i].centres.size()) +
-                                     " centres but " + std::to_string(p.edits[i].offsets.rows()) + " offsets");
+        for (size_t i = 0; i < p.edits.size(); ++i) {
+            const std::string problem = localEditProblem(p.edits[i], K());
+            if (!problem.empty()) throw ParameterError("local edit " + std::to_string(i) + ": " + problem);
+        }
+    }
+
+    // How an edit's offsets spread (V x (centres + holds)): a centre's own falloff; a hold's own
+    // falloff times the edit's (the nearest centre's), so that nothing outside the edit moves.
+    Eigen::MatrixXd spreads(const std::vector<int>& centres, const std::vector<int>& holds, double radius) const {
+        const Eigen::MatrixXd own = vertexFalloffs(centres, radius);
+        Eigen::MatrixXd out(own.rows(), own.cols() + static_cast<Eigen::Index>(holds.size()));
+        out.leftCols(own.cols()) = own;
+        if (!holds.empty()) {
+            const Eigen::VectorXd edit = own.rowwise().maxCoeff();
+            out.rightCols(static_cast<Eigen::Index>(holds.size())) = vertexFalloffs(holds, radius).array().colwise() * edit.array();
+        }
+        return out;
     }
 
     // Row = the features of change c masked by f (f per element, blockSize numbers each).
@@ -140,7 +150,7 @@ struct LocalEditor::Impl {
     Positions offsets(const EditedPose& p) const {
         Positions out = Positions::Zero(d.reference.rows(), 3);
         for (const LocalEdit& edit : p.edits)
-            if (edit.offsets.rows()) out += vertexFalloffs(edit.centres, edit.radius) * edit.offsets;
+            if (edit.offsets.rows()) out += spreads(edit.centres, edit.holds, edit.radius) * edit.offsets;
         return out;
     }
 
@@ -270,7 +280,10 @@ struct LocalEditor::Impl {
 
 struct LocalDrag::Impl {
     const LocalEditor::Impl& editor;
-    std::vector<int> centres;
+    std::vector<int> centres, holds;
+    std::vector<int> fitted;   // the vertices the weight fit aims: the centres, then the holds inside the falloff
+    std::vector<int> fittedRow;  // their rows in update()'s targets
+    std::vector<int> points;     // the centres, then the holds: the offsets' rows
     double radius = 0;
     std::vector<int> reached;  // the components the falloff leaves non-zero (rows 1.. of the local model)
     std::unique_ptr<Decomposition> local;
@@ -286,8 +299,8 @@ struct LocalDrag::Impl {
     Positions beforePose;    // the pose before (plain solve), for componentShare
     int K = 0;
 
-    Impl(const LocalEditor::Impl& e, const EditedPose& before, const std::vector<int>& c, double r)
-        : editor(e), centres(c), radius(r), K(e.K()) {
+    Impl(const LocalEditor::Impl& e, const EditedPose& before, const std::vector<int>& c, double r, const std::vector<int>& h)
+        : editor(e), centres(c), holds(h), radius(r), K(e.K()) {
         e.checkPose(before);
         const Decomposition& d = e.d;
         const Eigen::VectorXd f = e.falloff(centres, radius);
@@ -319,23 +332,36 @@ struct LocalDrag::Impl {
         beforePose = e.pose(before, true);
         beforeEdits = before;
         still = e.untouched(before.edits, &centres, radius);
-        correction = Positions::Zero(static_cast<Eigen::Index>(centres.size()), 3);
-        spread = e.vertexFalloffs(centres, radius);
+        for (int v : holds)
+            if (v < 0 || v >= static_cast<int>(d.reference.rows()))
+                throw ParameterError("the local edit's held vertex " + std::to_string(v) + " is out of range");
+        spread = e.spreads(centres, holds, radius);
+        const Eigen::VectorXd edit = spread.leftCols(static_cast<Eigen::Index>(centres.size())).rowwise().maxCoeff();
+        for (size_t i = 0; i < centres.size(); ++i) fitted.push_back(centres[i]), fittedRow.push_back(static_cast<int>(i));
+        // A hold outside the falloff cannot move: the fit need not aim it.
+        for (size_t i = 0; i < holds.size(); ++i)
+            if (edit(holds[i]) > 0) fitted.push_back(holds[i]), fittedRow.push_back(static_cast<int>(centres.size() + i));
+        correction = Positions::Zero(static_cast<Eigen::Index>(fitted.size()), 3);
+        points = centres;
+        points.insert(points.end(), holds.begin(), holds.end());
         last = Eigen::VectorXd::Zero(m + 1);
         last(0) = 1.0;
     }
 
     LocalEditFit update(const Positions& targets, const WeightFitOptions& options, bool preview) {
-        const int n = static_cast<int>(centres.size()), m = static_cast<int>(reached.size());
+        const int n = static_cast<int>(centres.size() + holds.size()), m = static_cast<int>(reached.size());
         if (targets.rows() != n)
-            throw InputError(std::to_string(n) + " centres but " + std::to_string(targets.rows()) + " targets");
+            throw InputError(std::to_string(centres.size()) + " centres and " + std::to_string(holds.size()) + " holds but " +
+                             std::to_string(targets.rows()) + " targets");
+        const int nf = static_cast<int>(fitted.size());
         // The earlier edits' offsets come on top of the features' pose: the features aim short of them.
         VertexTargets aimed;
-        aimed.vertices = centres;
-        aimed.positions = targets;
+        aimed.vertices = fitted;
+        aimed.positions.resize(nf, 3);
         // The fit models the global solve; the pose is held (LocalEditor::Impl::reconstructHeld):
         // it aims short by the last update's difference between them at the centres.
-        for (int i = 0; i < n; ++i) aimed.positions.row(i) = targets.row(i) - earlier.row(centres[i]) - correction.row(i);
+        for (int i = 0; i < nf; ++i)
+            aimed.positions.row(i) = targets.row(fittedRow[i]) - earlier.row(fitted[i]) - correction.row(i);
         weightFit->setTargets(aimed);
         WeightFitOptions o = options;
         const double inf = std::numeric_limits<double>::infinity();
@@ -351,9 +377,10 @@ struct LocalDrag::Impl {
         Positions& alone = preview ? alonePreview : aloneSettled;
         if (alone.rows() == 0) alone = editor.aloneOf(beforeEdits.weights, preview);
         out.pose = editor.settle(localModel->features(last), global, alone, still);
-        for (int i = 0; i < n; ++i) correction.row(i) = out.pose.row(centres[i]) - global.row(centres[i]);
+        for (int i = 0; i < nf; ++i) correction.row(i) = out.pose.row(fitted[i]) - global.row(fitted[i]);
         out.pose += earlier;
         out.edit.centres = centres;
+        out.edit.holds = holds;
         out.edit.radius = radius;
         out.edit.change = Eigen::VectorXd::Zero(K);
         for (int i = 0; i < m; ++i) out.edit.change(reached[i]) = last(i + 1);
@@ -363,8 +390,8 @@ struct LocalDrag::Impl {
         Eigen::MatrixXd a(n, n);
         Positions missing(n, 3);
         for (int i = 0; i < n; ++i) {
-            a.row(i) = spread.row(centres[i]);
-            missing.row(i) = targets.row(i) - out.pose.row(centres[i]);
+            a.row(i) = spread.row(points[i]);
+            missing.row(i) = targets.row(i) - out.pose.row(points[i]);
         }
         Eigen::MatrixXd normal = a.transpose() * a;
         normal.diagonal().array() += 1e-9;
@@ -373,8 +400,8 @@ struct LocalDrag::Impl {
         out.pose += added;
         double way = 0, offset = 0;
         for (int i = 0; i < n; ++i) {
-            way += (targets.row(i) - beforePose.row(centres[i])).norm();
-            offset += added.row(centres[i]).norm();
+            way += (targets.row(i) - beforePose.row(points[i])).norm();
+            offset += added.row(points[i]).norm();
         }
         out.componentShare = way > 0 ? 1.0 - offset / way : std::numeric_limits<double>::quiet_NaN();
         return out;
@@ -399,14 +426,36 @@ Positions LocalEditor::previewPose(const EditedPose& pose) const { return impl_-
 LocalEditFit LocalEditor::fit(const VertexTargets& targets, const EditedPose& before, double radius,
                               const WeightFitOptions& options) const {
     if (targets.normalised) throw ParameterError("local edit targets are in input units");
-    LocalDrag drag(*this, before, targets.vertices, radius);
+    // A target where its vertex already is holds it (a pin); the others are the edit's centres.
+    // (All of them centres when none moves.)
+    const Positions now = impl_->pose(before, false);
+    const double diagonal = (now.colwise().maxCoeff() - now.colwise().minCoeff()).norm();
+    std::vector<int> centres, holds;
+    std::vector<Eigen::Index> centreRows, holdRows;
+    for (size_t i = 0; i < targets.vertices.size(); ++i) {
+        const int v = targets.vertices[i];
+        if (v < 0 || v >= now.rows()) throw ParameterError("target vertex " + std::to_string(v) + " is out of range");
+        const bool still = (targets.positions.row(static_cast<Eigen::Index>(i)) - now.row(v)).norm() <= 1e-9 * diagonal;
+        (still ? holds : centres).push_back(v);
+        (still ? holdRows : centreRows).push_back(static_cast<Eigen::Index>(i));
+    }
+    if (centres.empty()) {
+        centres.swap(holds);
+        centreRows.swap(holdRows);
+    }
+    Positions ordered(targets.positions.rows(), 3);
+    Eigen::Index row = 0;
+    for (Eigen::Index r : centreRows) ordered.row(row++) = targets.positions.row(r);
+    for (Eigen::Index r : holdRows) ordered.row(row++) = targets.positions.row(r);
+    LocalDrag drag(*this, before, centres, radius, holds);
     // The second update aims with the first one's difference between the held and the global pose.
-    drag.update(targets.positions, options);
-    return drag.update(targets.positions, options);
+    drag.update(ordered, options);
+    return drag.update(ordered, options);
 }
 
-LocalDrag::LocalDrag(const LocalEditor& editor, const EditedPose& before, const std::vector<int>& centres, double radius)
-    : impl_(std::make_unique<Impl>(*editor.impl_, before, centres, radius)) {}
+LocalDrag::LocalDrag(const LocalEditor& editor, const EditedPose& before, const std::vector<int>& centres, double radius,
+                     const std::vector<int>& holds)
+    : impl_(std::make_unique<Impl>(*editor.impl_, before, centres, radius, holds)) {}
 LocalDrag::~LocalDrag() = default;
 LocalDrag::LocalDrag(LocalDrag&&) noexcept = default;
 LocalDrag& LocalDrag::operator=(LocalDrag&&) noexcept = default;
@@ -415,6 +464,7 @@ LocalEditFit LocalDrag::update(const Positions& targets, const WeightFitOptions&
     return impl_->update(targets, options, preview);
 }
 const std::vector<int>& LocalDrag::centres() const { return impl_->centres; }
+const std::vector<int>& LocalDrag::holds() const { return impl_->holds; }
 double LocalDrag::radius() const { return impl_->radius; }
 
 }  // namespace sdg

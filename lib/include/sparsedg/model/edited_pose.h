@@ -12,16 +12,20 @@ namespace sdg {
 // A change of the weights felt only near some vertices, fading out with the geodesic distance
 // from them (local_edit.h has the rule).
 struct LocalEdit {
-    std::vector<int> centres;  // 0-based vertices the distance is measured from (the handles)
+    std::vector<int> centres;  // 0-based vertices the distance is measured from (the moved handles)
     double radius = 0;         // share of the rest pose's bounding-box diagonal, > 0
     Eigen::VectorXd change;    // K weight changes, felt fully at the centres
-    // What the components cannot do: one offset per centre (input units; empty = none), spread
-    // over the vertices by that centre's own falloff and added to the pose: vertex v moves by
-    // sum_j f_j(v) offsets_j (soft selection in vertex space).
+    // Vertices the edit held where they were (pinned handles): they do not widen the falloff, and
+    // their offsets spread only inside it.
+    std::vector<int> holds;
+    // What the components cannot do: one offset per centre, then per hold (input units; empty =
+    // none), added to the pose: vertex v moves by sum_j s_j(v) offsets_j, s_j = the centre's own
+    // falloff, or the hold's own falloff times the edit's (soft selection in vertex space).
     Positions offsets;
 
     bool operator==(const LocalEdit& o) const {
-        return centres == o.centres && radius == o.radius && change.size() == o.change.size() && change == o.change &&
+        return centres == o.centres && holds == o.holds && radius == o.radius && change.size() == o.change.size() &&
+               change == o.change &&
                offsets.rows() == o.offsets.rows() && (offsets.rows() == 0 || offsets == o.offsets);
     }
     bool operator!=(const LocalEdit& o) const { return !(*this == o); }

@@ -67,7 +67,8 @@ public:
     // The edit around the targets' vertices with `radius` that brings them to their targets
     // (input units, reference placement) from `before`, fitted with `options`
     // (handleFitOptions() for a drag; its anchor and bounds are ignored: the change starts at 0).
-    // The same as one LocalDrag update.
+    // A target where its vertex already is (within 1e-9 of the diagonal) is a hold (a pin); the
+    // others are the centres. The same as LocalDrag updates.
     LocalEditFit fit(const VertexTargets& targets, const EditedPose& before, double radius,
                      const WeightFitOptions& options) const;
 
@@ -83,17 +84,21 @@ private:
 // the last one's change.
 class LocalDrag {
 public:
-    // ParameterError as LocalEditor::falloff, or for a pose of the wrong size.
-    LocalDrag(const LocalEditor& editor, const EditedPose& before, const std::vector<int>& centres, double radius);
+    // `holds`: vertices held where their targets are (pinned handles); they do not widen the
+    // falloff (a pin inside it is held by its offset, spread inside the falloff only; one
+    // outside it cannot move). ParameterError as LocalEditor::falloff, or for a pose of the wrong size.
+    LocalDrag(const LocalEditor& editor, const EditedPose& before, const std::vector<int>& centres, double radius,
+              const std::vector<int>& holds = {});
     ~LocalDrag();
     LocalDrag(LocalDrag&&) noexcept;
     LocalDrag& operator=(LocalDrag&&) noexcept;
 
-    // One row per centre, input units, reference placement (InputError for a wrong row count or a
-    // non-finite target). `preview`: the pose from the plain solve (PoseModel::previewPose), for
+    // One row per centre, then per hold, input units, reference placement (InputError for a wrong
+    // row count or a non-finite target). `preview`: the pose from the plain solve (PoseModel::previewPose), for
     // the updates while the handle moves; the settled pose otherwise.
     LocalEditFit update(const Positions& targets, const WeightFitOptions& options, bool preview = false);
     const std::vector<int>& centres() const;
+    const std::vector<int>& holds() const;
     double radius() const;
 
 private:

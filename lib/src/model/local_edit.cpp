@@ -206,6 +206,11 @@ struct LocalEditor::Impl {
         for (Eigen::Index v = 0; v < V; ++v)
             if (still[static_cast<size_t>(v)]) x.row(v) = alone.row(v);
         if (n == 0) return x;
+        // The Laplacian's entry for corners a, b of triangle f: A_f grad phi_a . grad phi_b.
+        const auto coupling = [&r](int f, int a, int b) {
+            const Eigen::Matrix3d& w = r.weightedGradient(f);
+            return w.row(a).dot(w.row(b)) / r.area(f);
+        };
         std::lock_guard<std::mutex> lock(heldMutex);
         if (heldFor != still || !held) {
             heldFaces.clear();  // the triangles with a free corner: the only ones the solve reads
@@ -214,18 +219,12 @@ struct LocalEditor::Impl {
                     index[static_cast<size_t>(d.faces(f, 2))] >= 0)
                     heldFaces.push_back(static_cast<int>(f));
             std::vector<Eigen::Triplet<double>> entries;
-            for (const int f : heldFaces) {
-                const Eigen::Matrix3d& w = r.weightedGradient(static_cast<int>(f));
-                const double area = r.area(static_cast<int>(f));
-                for (int a = 0; a < 3; ++a) {
-                    const int ia = index[static_cast<size_t>(d.faces(f, a))];
-                    if (ia < 0) continue;
+            for (const int f : heldFaces)
+                for (int a = 0; a < 3; ++a)
                     for (int b = 0; b < 3; ++b) {
-                        const int ib = index[static_cast<size_t>(d.faces(f, b))];
-                        if (ib >= 0) entries.emplace_back(ia, ib, w.row(a).dot(w.row(b)) / area);
+                        const int ia = index[static_cast<size_t>(d.faces(f, a))], ib = index[static_cast<size_t>(d.faces(f, b))];
+                        if (ia >= 0 && ib >= 0) entries.emplace_back(ia, ib, coupling(f, a, b));
                     }
-                }
-            }
             Eigen::SparseMatrix<double> l(n, n);
             l.setFromTriplets(entries.begin(), entries.end());
             held = std::make_unique<Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>>>(l);
@@ -237,15 +236,13 @@ struct LocalEditor::Impl {
         // rhs_u = sum_f J_f w_f,k^T - sum over held neighbours of L_uv x_v.
         Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(n, 3);
         for (const int f : heldFaces) {
-            const Eigen::Matrix3d& w = r.weightedGradient(static_cast<int>(f));
-            const double area = r.area(static_cast<int>(f));
             for (int a = 0; a < 3; ++a) {
                 const int ia = index[static_cast<size_t>(d.faces(f, a))];
                 if (ia < 0) continue;
-                rhs.row(ia) += (j[static_cast<size_t>(f)] * w.row(a).transpose()).transpose();
+                rhs.row(ia) += (j[static_cast<size_t>(f)] * r.weightedGradient(f).row(a).transpose()).transpose();
                 for (int b = 0; b < 3; ++b) {
                     const Eigen::Index vb = d.faces(f, b);
-                    if (index[static_cast<size_t>(vb)] < 0) rhs.row(ia) -= (w.row(a).dot(w.row(b)) / area) * x.row(vb);
+                    if (index[static_cast<size_t>(vb)] < 0) rhs.row(ia) -= coupling(f, a, b) * x.row(vb);
                 }
             }
         }

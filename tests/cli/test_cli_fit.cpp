@@ -121,8 +121,9 @@ TEST_CASE("cli fit: a held-out frame, handles, and bad input", "[cli][fit][slow]
         CHECK(withRigid < 0.5);  // percent of the diagonal
         const PolygonMesh written = readMeshFile(pose);
         CHECK((written.vertices - moved).rowwise().norm().maxCoeff() < 0.02 * diagonal);
-        // Without --rigid the markers cannot be met.
-        REQUIRE(test::runCli(base, &out) == 0);
+        // Without --rigid the weights alone cannot meet the markers (a local edit, the default,
+        // would reach them by its offsets: a bump, not the pose).
+        REQUIRE(test::runCli(base + " --falloff 0", &out) == 0);
         CHECK(numberAfter(out.substr(out.find("worst handle")), "), ") > 10 * withRigid);
         CHECK(test::runCli("fit " + quoted(result) + " --target " + quoted(dir.file("markers.txt")) + " --rigid -o " + quoted(pose), &out) == 2);
     }

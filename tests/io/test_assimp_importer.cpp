@@ -313,6 +313,27 @@ uint32_t word(const std::string& bytes, size_t at) {
 
 }  // namespace
 
+TEST_CASE("assimp importer: a glTF skin without inverse bind matrices is refused before Assimp reads it", "[assimp]") {
+    // Fuzzing renamed "inverseBindMatrices" in a Blender export (the seed skin-glb): Assimp 5.2.5's
+    // glTF 2 importer then read a null accessor and crashed. The key is optional in glTF 2.0.
+    const std::string seed = test::readText(test::sourcePath("tests/fuzz/corpus/scene_import/skin-no-inverse-bind-glb.seed"));
+    REQUIRE(seed.size() > 20);
+    const std::string glb = seed.substr(1);  // the fuzzer's format byte first
+    REQUIRE(glb.substr(0, 4) == "glTF");
+    CHECK_THAT(test::inputErrorOf([&] { loadAssimpAnimationFromMemory(glb.data(), glb.size(), "renamed.glb"); }),
+               Catch::Contains("renamed.glb") && Catch::Contains("glTF skin 0 has no inverseBindMatrices"));
+    // The seed it came from, with the key, still loads.
+    const std::string original = test::readText(test::sourcePath("tests/fuzz/corpus/scene_import/skin-glb.seed")).substr(1);
+    CHECK(loadAssimpAnimationFromMemory(original.data(), original.size(), "skin.glb").frameCount() > 1);
+    // Text glTF: the same rule (the skin's name holds escaped quotes, which the reader steps over).
+    std::string text = squareGltf();
+    const size_t open = text.find('{');
+    REQUIRE(open != std::string::npos);
+    const std::string withSkin = text.substr(0, open + 1) + "\"skins\":[{\"joints\":[0],\"name\":\"a \\\"quoted\\\" skin\"}]," + text.substr(open + 1);
+    CHECK_THAT(test::inputErrorOf([&] { loadAssimpAnimationFromMemory(withSkin.data(), withSkin.size(), "skin.gltf"); }),
+               Catch::Contains("glTF skin 0 has no inverseBindMatrices"));
+}
+
 TEST_CASE("assimp importer: an FBX curve that travels absurdly far, or an array its bytes cannot hold, is refused before Assimp reads it",
           "[assimp]") {
     // A fuzzed KeyValueFloat of -5.2e10 made Assimp 5.2.5's converter insert a key per 180 degrees:

@@ -17,6 +17,7 @@
 #include <tuple>
 
 #include "fbx_check.h"
+#include "gltf_check.h"
 #include "scene_animation.h"
 #include "sparsedg/core/errors.h"
 #include "sparsedg/geometry/vertex_welding.h"
@@ -436,11 +437,12 @@ std::string fileBytes(const std::string& path) {
 const aiScene* readScene(Assimp::Importer& importer, const std::string& path, const ProgressCallback& progress,
                          const void* data = nullptr, size_t size = 0) {
     const std::string extension = lowerCaseExtension(path);
-    if (extension == ".dae" || extension == ".fbx") {
+    if (extension == ".dae" || extension == ".fbx" || extension == ".gltf" || extension == ".glb") {
         const std::string file = data ? std::string() : fileBytes(path);
         const std::string_view bytes = data ? std::string_view(static_cast<const char*>(data), size) : std::string_view(file);
         if (extension == ".dae") checkColladaCounts(bytes, path);
-        else assimp::checkFbx(bytes, path);
+        else if (extension == ".fbx") assimp::checkFbx(bytes, path);
+        else assimp::checkGltf(bytes, path);
     }
     ProgressBridge bridge(progress, path);
     importer.SetProgressHandler(&bridge);

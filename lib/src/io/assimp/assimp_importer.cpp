@@ -483,15 +483,16 @@ MeshSequence sceneAnimation(const aiScene& scene, const std::string& path, const
         animation.setTime(times[f]);
         Positions frame(vertexCount, 3);
         for (const Piece& piece : pieces) deform(piece, choice.node, animation, &frame);
-        frames.push_back(std::move(frame));
-    }
-    // Finite positions before anything measures or welds them (a damaged file's vertices, bone
-    // matrices or morph targets can be NaN or infinite; they would reach the weld grid's indices).
-    for (size_t f = 0; f < frames.size(); ++f)
-        for (Eigen::Index v = 0; v < frames[f].rows(); ++v)
-            if (!frames[f].row(v).allFinite())
+        // Finite positions before anything measures or welds them (a damaged file's vertices, bone
+        // matrices or morph targets can be NaN or infinite; they would reach the weld grid's
+        // indices), checked as each frame is made: a damaged file with many keys fails at its
+        // first bad frame instead of after posing them all (a fuzzed glb: 4.3 s under ASan).
+        for (Eigen::Index v = 0; v < frame.rows(); ++v)
+            if (!frame.row(v).allFinite())
                 throw InputError(path, 0, "frame " + std::to_string(f) + ": vertex " + std::to_string(v) +
                                               " of mesh " + quoted(nameOf(choice.node)) + " has a NaN or infinite coordinate");
+        frames.push_back(std::move(frame));
+    }
     const double diagonal = (frames[0].colwise().maxCoeff() - frames[0].colwise().minCoeff()).norm();
     WeldedFrames welded = weldCoincidentVertices(faces, frames, std::max(kWeldTolerance * diagonal, 1e-300));
     std::vector<std::string> names;

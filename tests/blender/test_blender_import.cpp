@@ -109,7 +109,7 @@ TEST_CASE("blender: bad input is a clear error (truncated .glb, FBX without anim
     const std::string glb((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     REQUIRE(glb.size() > 1000);
     test::writeText(dir.file("cut.glb"), glb.substr(0, glb.size() * 2 / 3));
-    CHECK_THAT(test::inputErrorOf([&] { loadSequence(dir.file("cut.glb")); }), Catch::StartsWith(dir.file("cut.glb") + ": not a readable scene: "));
+    CHECK_THAT(test::inputErrorOf([&] { loadSequence(dir.file("cut.glb")); }), Catch::StartsWith(dir.file("cut.glb") + ": the glb header declares"));
     CHECK(test::inputErrorOf([&] { loadSequence(animation("still.fbx")); }) ==
           animation("still.fbx") + ": no animation (meshes 'Still' do not move)");
 }

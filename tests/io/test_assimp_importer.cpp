@@ -322,6 +322,11 @@ TEST_CASE("assimp importer: a glTF skin without inverse bind matrices is refused
     REQUIRE(glb.substr(0, 4) == "glTF");
     CHECK_THAT(test::inputErrorOf([&] { loadAssimpAnimationFromMemory(glb.data(), glb.size(), "renamed.glb"); }),
                Catch::Contains("renamed.glb") && Catch::Contains("glTF skin 0 has no inverseBindMatrices"));
+    // A chunk length the file cannot hold (fuzzing: 2.7e9, which Assimp allocates) is refused.
+    std::string longChunk = glb;
+    longChunk[15] = static_cast<char>(0xa1);
+    CHECK_THAT(test::inputErrorOf([&] { loadAssimpAnimationFromMemory(longChunk.data(), longChunk.size(), "long.glb"); }),
+               Catch::Contains("long.glb") && Catch::Contains("first chunk declares"));
     // The seed it came from, with the key, still loads.
     const std::string original = test::readText(test::sourcePath("tests/fuzz/corpus/scene_import/skin-glb.seed")).substr(1);
     CHECK(loadAssimpAnimationFromMemory(original.data(), original.size(), "skin.glb").frameCount() > 1);

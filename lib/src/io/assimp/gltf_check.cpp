@@ -103,8 +103,16 @@ uint32_t littleEndian32(std::string_view bytes, size_t at) {
 void checkGltf(std::string_view bytes, const std::string& path) {
     std::string_view json = bytes;
     if (bytes.size() >= 20 && bytes.substr(0, 4) == "glTF") {  // binary: header, then the JSON chunk
-        const uint32_t length = littleEndian32(bytes, 12);
-        if (bytes.substr(16, 4) != "JSON" || length > bytes.size() - 20) return;  // Assimp refuses it
+        // Assimp allocates what the header and the chunk declare before it reads them (a fuzzed
+        // chunk length of 2.7e9: 2.7 GB asked for), so lengths the file cannot hold are refused.
+        const uint32_t total = littleEndian32(bytes, 8), length = littleEndian32(bytes, 12);
+        if (total > bytes.size())
+            throw InputError(path, 0, "the glb header declares " + std::to_string(total) + " bytes, the file holds " +
+                                          std::to_string(bytes.size()) + " (a damaged or cut file)");
+        if (length > bytes.size() - 20)
+            throw InputError(path, 0, "the glb's first chunk declares " + std::to_string(length) + " bytes, the file holds " +
+                                          std::to_string(bytes.size() - 20) + " after it (a damaged or cut file)");
+        if (bytes.substr(16, 4) != "JSON") return;  // Assimp refuses it
         json = bytes.substr(20, length);
     }
     JsonScanner scan(json);

@@ -158,11 +158,8 @@ bool Document::setEditedPose(const sdg::EditedPose& pose) {
     if (!result_ || pose.weights.size() != pose_.weights.size()) return false;
     const Eigen::Index K = pose_.weights.size();
     const int vertices = static_cast<int>(result_->decomposition->reference.rows());
-    for (const sdg::LocalEdit& edit : pose.edits) {
-        if (!sdg::localEditProblem(edit, K).empty()) return false;
-        for (int c : edit.centres)
-            if (c >= vertices) return false;
-    }
+    for (const sdg::LocalEdit& edit : pose.edits)
+        if (!sdg::localEditProblem(edit, K, vertices).empty()) return false;
     const bool editsChanged = pose.edits != pose_.edits;
     // Bit for bit (undo restores -0.0 too).
     const bool weightsDiffer =

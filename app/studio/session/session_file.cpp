@@ -111,7 +111,7 @@ bool readEdits(const QJsonValue& value, Eigen::Index K, int vertices, std::vecto
             if (!readNumbers(rows[r], 3, row)) return false;
             e.offsets.row(r) = row.transpose();
         }
-        const std::string problem = sdg::localEditProblem(e, K);
+        const std::string problem = sdg::localEditProblem(e, K, vertices);
         if (!problem.empty()) {
             why = QStringLiteral("local edit %1: %2").arg(i).arg(QString::fromStdString(problem));
             return false;

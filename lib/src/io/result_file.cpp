@@ -358,12 +358,8 @@ std::string poseLibraryInconsistency(const PoseLibrary& poses, Eigen::Index K, E
         return "/poses holds poses of " + std::to_string(poses.componentCount()) + " weights, expected K = " + std::to_string(K);
     for (const NamedPose& pose : poses.poses())
         for (const LocalEdit& edit : pose.edits) {
-            std::vector<int> points = edit.centres;
-            points.insert(points.end(), edit.holds.begin(), edit.holds.end());
-            for (int c : points)
-                if (c >= V)
-                    return "/poses: pose \"" + pose.name + "\" has a local edit around vertex " + std::to_string(c) +
-                           ", the mesh has " + std::to_string(V) + " vertices";
+            const std::string problem = localEditProblem(edit, K, V);
+            if (!problem.empty()) return "/poses: pose \"" + pose.name + "\": " + problem;
         }
     return {};
 }
@@ -623,7 +619,7 @@ std::vector<std::vector<LocalEdit>> readPoseEdits(const Reader& in, hsize_t P, h
             (j < counts[l] ? edit.centres : edit.holds).push_back(static_cast<int>(c));
             edit.offsets.row(j) = offsets.row(static_cast<Eigen::Index>(next));
         }
-        const std::string problem = localEditProblem(edit, static_cast<Eigen::Index>(K));
+        const std::string problem = localEditProblem(edit, static_cast<Eigen::Index>(K), static_cast<Eigen::Index>(V));
         if (!problem.empty()) in.fail(which + ": " + problem);
         edits[static_cast<size_t>(owner[l])].push_back(std::move(edit));
     }

@@ -12,7 +12,6 @@
 
 #include "sparsedg/core/errors.h"
 #include "sparsedg/geometry/heat_geodesics.h"
-#include "sparsedg/geometry/preprocess.h"
 #include "sparsedg/model/decomposition.h"
 #include "sparsedg/model/pose_model.h"
 #include "sparsedg/model/pose_reconstructor.h"
@@ -154,10 +153,9 @@ struct LocalEditor::Impl {
         return out;
     }
 
-    // The pose of the features alone (no offsets).
-    Positions componentPose(const EditedPose& p, bool preview) const {
-        if (p.edits.empty()) return preview ? model.previewPose(p.weights) : model.pose(p.weights);
-        const Decomposition one = withComponents(d, features(p));
+    // The global solve of features q (input units, the edited pose's placement; no offsets).
+    Positions componentPose(const Eigen::RowVectorXd& q, bool preview) const {
+        const Decomposition one = withComponents(d, q);
         const PoseModel single(one, model);
         const Eigen::VectorXd unit = Eigen::VectorXd::Ones(1);
         return preview ? single.previewPose(unit) : single.pose(unit);
@@ -268,9 +266,12 @@ struct LocalEditor::Impl {
     // An edited pose: the features' pose with the untouched vertices kept where the weights alone
     // put them, then the offsets.
     Positions pose(const EditedPose& p, bool preview) const {
-        Positions x = componentPose(p, preview);
-        if (p.edits.empty()) return x;
-        return settle(features(p), x, aloneOf(p.weights, preview), untouched(p.edits)) + offsets(p);
+        if (p.edits.empty()) {
+            checkPose(p);
+            return preview ? model.previewPose(p.weights) : model.pose(p.weights);
+        }
+        const Eigen::RowVectorXd q = features(p);
+        return settle(q, componentPose(q, preview), aloneOf(p.weights, preview), untouched(p.edits)) + offsets(p);
     }
 
 };
@@ -289,9 +290,9 @@ struct LocalDrag::Impl {
     Positions earlier;       // the offsets of the edits before (every vertex, input units)
     std::vector<char> still;  // the vertices neither the edits before nor this one reach
     Positions alonePreview, aloneSettled;  // the weights' own pose (LocalEditor::Impl::aloneOf), made when first needed
-    Positions correction;  // per centre: the held pose minus the fit's (global) one at the last update
+    Positions correction;  // per fitted vertex: the held pose minus the fit's (global) one at the last update
     EditedPose beforeEdits;
-    Eigen::MatrixXd spread;  // V x centres: this edit's offsets' falloffs
+    Eigen::MatrixXd spread;  // V x points: how this edit's offsets spread (LocalEditor::Impl::spreads)
     Eigen::VectorXd last;    // the local model's weights of the last update (row 0 fixed at 1)
     Positions beforePose;    // the pose before (plain solve), for componentShare
     int K = 0;
@@ -300,6 +301,9 @@ struct LocalDrag::Impl {
         : editor(e), centres(c), holds(h), radius(r), K(e.K()) {
         e.checkPose(before);
         const Decomposition& d = e.d;
+        for (int v : holds)
+            if (v < 0 || v >= static_cast<int>(d.reference.rows()))
+                throw ParameterError("the local edit's held vertex " + std::to_string(v) + " is out of range");
         const Eigen::VectorXd f = e.falloff(centres, radius);
         // Row 0: the pose before the edit (its weight fixed at 1); then every component that the
         // falloff leaves non-zero, masked.
@@ -329,9 +333,6 @@ struct LocalDrag::Impl {
         beforePose = e.pose(before, true);
         beforeEdits = before;
         still = e.untouched(before.edits, &centres, radius);
-        for (int v : holds)
-            if (v < 0 || v >= static_cast<int>(d.reference.rows()))
-                throw ParameterError("the local edit's held vertex " + std::to_string(v) + " is out of range");
         spread = e.spreads(centres, holds, radius);
         const Eigen::VectorXd edit = spread.leftCols(static_cast<Eigen::Index>(centres.size())).rowwise().maxCoeff();
         for (size_t i = 0; i < centres.size(); ++i) fitted.push_back(centres[i]), fittedRow.push_back(static_cast<int>(i));

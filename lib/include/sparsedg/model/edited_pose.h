@@ -42,7 +42,8 @@ struct EditedPose {
 };
 
 // Why `edit` cannot be an edit of K components (empty if it can): the change's size, a
-// non-finite number, a radius not > 0, a negative centre, offsets that are not one per centre.
-std::string localEditProblem(const LocalEdit& edit, Eigen::Index K);
+// non-finite number, a radius not > 0, a negative centre or hold (or, given the mesh's vertex
+// count, one beyond it), offsets that are not one per centre and hold.
+std::string localEditProblem(const LocalEdit& edit, Eigen::Index K, Eigen::Index vertices = -1);
 
 }  // namespace sdg

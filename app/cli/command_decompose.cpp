@@ -6,7 +6,8 @@
 #include "sparsedg/core/errors.h"
 #include "sparsedg/io/result_file.h"
 #include "sparsedg/io/training_set.h"
-#include "sparsedg/model/sparsity_choice.h"
+#include "sparsedg/pipeline/lambda_choice.h"
+#include "sparsedg/pipeline/decompose.h"
 
 namespace sdg::cli {
 

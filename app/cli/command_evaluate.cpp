@@ -5,15 +5,15 @@
 #include <string>
 
 #include "commands.h"
-#include "sparsedg/model/local_edit.h"
+#include "sparsedg/fit/local_editor.h"
 #include "progress_printer.h"
 #include "sparsedg/core/errors.h"
-#include "sparsedg/evaluation/evaluation.h"
-#include "sparsedg/model/sparsity_choice.h"
+#include "sparsedg/pipeline/held_out_evaluation.h"
+#include "sparsedg/pipeline/lambda_choice.h"
 #include "sparsedg/io/atomic_file.h"
 #include "sparsedg/io/training_set.h"
-#include "sparsedg/model/settings_schema.h"
-#include "sparsedg/model/weight_fit.h"
+#include "sparsedg/decompose/settings_schema.h"
+#include "sparsedg/fit/weight_fit.h"
 
 namespace sdg::cli {
 

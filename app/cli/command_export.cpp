@@ -11,7 +11,7 @@
 #include "sparsedg/io/obj_surface.h"
 #include "sparsedg/io/result_file.h"
 #include "sparsedg/io/blend_shape_animation.h"
-#include "sparsedg/model/pose_model.h"
+#include "sparsedg/pose/pose_model.h"
 
 namespace sdg::cli {
 
@@ -114,7 +114,7 @@ int runExport(int argc, char** argv) {
     }
     const PoseModel model(d);
     if (args.has("--animation")) {
-        // The frame rule of model/frame_reproduction.h: input units and placement.
+        // The frame rule of pose/frame_reproduction.h: input units and placement.
         exportAnimation(out, model);
         std::printf("wrote %d frames to %s\n", d.frameCount(), out.c_str());
     } else {

@@ -15,11 +15,11 @@
 #include "sparsedg/io/mesh_io.h"
 #include "sparsedg/io/obj_surface.h"
 #include "sparsedg/io/result_file.h"
-#include "sparsedg/model/frame_fit.h"
-#include "sparsedg/model/pose_model.h"
-#include "sparsedg/model/handle_fit.h"
-#include "sparsedg/model/local_edit.h"
-#include "sparsedg/model/weight_fit.h"
+#include "sparsedg/fit/frame_fit.h"
+#include "sparsedg/pose/pose_model.h"
+#include "sparsedg/fit/handle_fit.h"
+#include "sparsedg/fit/local_editor.h"
+#include "sparsedg/fit/weight_fit.h"
 
 namespace sdg::cli {
 

@@ -7,9 +7,9 @@
 #include "sparsedg/evaluation/locality.h"
 #include "sparsedg/io/importer.h"
 #include "sparsedg/io/result_file.h"
-#include "sparsedg/model/sparsity_choice.h"
-#include "sparsedg/model/pose_model.h"
-#include "sparsedg/model/settings_schema.h"
+#include "sparsedg/pipeline/lambda_choice.h"
+#include "sparsedg/pose/pose_model.h"
+#include "sparsedg/decompose/settings_schema.h"
 
 namespace sdg::cli {
 

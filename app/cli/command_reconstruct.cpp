@@ -5,7 +5,7 @@
 #include "sparsedg/core/errors.h"
 #include "sparsedg/io/mesh_io.h"
 #include "sparsedg/io/obj_surface.h"
-#include "sparsedg/model/pose_model.h"
+#include "sparsedg/pose/pose_model.h"
 #include "sparsedg/io/result_file.h"
 
 namespace sdg::cli {

@@ -6,7 +6,7 @@
 #include <string>
 
 #include "arguments.h"
-#include "sparsedg/model/decomposition.h"
+#include "sparsedg/decompose/decomposition.h"
 #include "sparsedg/core/mesh.h"
 #include "sparsedg/core/progress.h"
 #include "sparsedg/io/importer.h"
@@ -23,7 +23,7 @@ int runConvert(int argc, char** argv);
 int runFit(int argc, char** argv);
 
 // The settings options shared by decompose and evaluate, from the settings table
-// (model/settings_schema.h): its flags and presets, its options taking a value, its short aliases.
+// (decompose/settings_schema.h): its flags and presets, its options taking a value, its short aliases.
 std::set<std::string> settingsFlags();
 std::set<std::string> settingsOptions();
 std::map<std::string, std::string> settingsAliases();

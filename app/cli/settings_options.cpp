@@ -1,8 +1,8 @@
 // The decomposition settings on the command line: every option, alias, default and help line
-// comes from the settings table (model/settings_schema.h).
+// comes from the settings table (decompose/settings_schema.h).
 #include "commands.h"
 #include "sparsedg/core/errors.h"
-#include "sparsedg/model/settings_schema.h"
+#include "sparsedg/decompose/settings_schema.h"
 
 namespace sdg::cli {
 

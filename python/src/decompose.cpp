@@ -9,8 +9,9 @@
 #include "sequence.h"
 #include "settings_keywords.h"
 #include "sparsedg/core/errors.h"
-#include "sparsedg/evaluation/evaluation.h"
-#include "sparsedg/model/decomposition.h"
+#include "sparsedg/pipeline/held_out_evaluation.h"
+#include "sparsedg/decompose/decomposition.h"
+#include "sparsedg/pipeline/decompose.h"
 
 namespace sdg::python {
 

@@ -15,12 +15,13 @@
 #include "sparsedg/core/errors.h"
 #include "sparsedg/io/result_file.h"
 #include "sparsedg/io/blend_shape_animation.h"
-#include "sparsedg/model/frame_fit.h"
-#include "sparsedg/model/frame_reproduction.h"
-#include "sparsedg/model/handle_fit.h"
-#include "sparsedg/model/local_edit.h"
-#include "sparsedg/model/settings_schema.h"
-#include "sparsedg/model/weight_fit.h"
+#include "sparsedg/fit/frame_fit.h"
+#include "sparsedg/pose/frame_reproduction.h"
+#include "sparsedg/fit/handle_fit.h"
+#include "sparsedg/fit/local_editor.h"
+#include "sparsedg/decompose/settings_schema.h"
+#include "sparsedg/fit/weight_fit.h"
+#include "sparsedg/pipeline/decompose.h"
 
 namespace sdg::python {
 
@@ -155,7 +156,7 @@ py::object fit(const py::object& self, const py::object& handles, const py::obje
             return fitHandles(model, fit, t, w, options);
         });
     }
-    // The worst handle as the CLI prints it (HandleFit, model/handle_fit.h).
+    // The worst handle as the CLI prints it (HandleFit, fit/handle_fit.h).
     out["weights"] = vectorArray(h.fit.weights);
     out["pose"] = positionsArray(h.pose);
     out["start"] = vectorArray(w);

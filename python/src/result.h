@@ -8,8 +8,8 @@
 #include <memory>
 #include <mutex>
 
-#include "sparsedg/model/decomposition.h"
-#include "sparsedg/model/pose_model.h"
+#include "sparsedg/decompose/decomposition.h"
+#include "sparsedg/pose/pose_model.h"
 
 namespace sdg::python {
 

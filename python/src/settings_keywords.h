@@ -1,6 +1,6 @@
 #pragma once
 // The decomposition settings as Python keywords, all from the settings table
-// (model/settings_schema.h): a setting's keyword is its CLI option without the dashes, '-' as '_'
+// (decompose/settings_schema.h): a setting's keyword is its CLI option without the dashes, '-' as '_'
 // (--dmin: dmin, --global-motion: global_motion); its short option is an alias (-K: K); a keyword
 // that Python reserves also takes a trailing '_' (lambda_); the presets are keywords too (paper,
 // compat). The values are checked by the table with the keyword named in the message, then the
@@ -11,7 +11,7 @@
 #include <set>
 #include <string>
 
-#include "sparsedg/model/settings_schema.h"
+#include "sparsedg/decompose/settings_schema.h"
 
 namespace sdg::python {
 

@@ -17,7 +17,7 @@
 #include "sparsedg/io/obj_surface.h"
 #include "sparsedg/io/pose_library_export.h"
 #include "sparsedg/io/result_file.h"
-#include "sparsedg/model/pose_model.h"
+#include "sparsedg/pose/pose_model.h"
 
 using namespace sdg;
 namespace fs = std::filesystem;

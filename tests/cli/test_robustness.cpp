@@ -10,7 +10,8 @@
 #include <filesystem>
 
 #include "sparsedg/io/frame_folder_importer.h"
-#include "sparsedg/model/decomposition.h"
+#include "sparsedg/decompose/decomposition.h"
+#include "sparsedg/pipeline/decompose.h"
 #include "sparsedg/core/errors.h"
 #include "sparsedg/io/sequence_loader.h"
 #include "../support.h"

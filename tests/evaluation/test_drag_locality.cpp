@@ -8,8 +8,9 @@
 
 #include "../support.h"
 #include "sparsedg/evaluation/drag_locality.h"
-#include "sparsedg/model/decomposition.h"
-#include "sparsedg/model/pose_model.h"
+#include "sparsedg/decompose/decomposition.h"
+#include "sparsedg/pipeline/decompose.h"
+#include "sparsedg/pose/pose_model.h"
 
 using namespace sdg;
 

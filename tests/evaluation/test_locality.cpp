@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "sparsedg/evaluation/locality.h"
-#include "sparsedg/model/pose_model.h"
+#include "sparsedg/pose/pose_model.h"
 #include "../support.h"
 
 using namespace sdg;

@@ -3,8 +3,9 @@
 
 #include <cmath>
 
-#include "sparsedg/model/decomposition.h"
-#include "sparsedg/model/pose_model.h"
+#include "sparsedg/decompose/decomposition.h"
+#include "sparsedg/pipeline/decompose.h"
+#include "sparsedg/pose/pose_model.h"
 #include "sparsedg/geometry/rotation_lifting.h"
 #include "sparsedg/io/sequence_loader.h"
 #include "../support.h"

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "sparsedg/core/mesh.h"
-#include "sparsedg/model/decomposition.h"
+#include "sparsedg/decompose/decomposition.h"
 
 namespace sdg::test {
 

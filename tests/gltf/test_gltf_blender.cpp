@@ -15,7 +15,7 @@
 #include "sparsedg/evaluation/metrics.h"
 #include "sparsedg/io/result_file.h"
 #include "sparsedg/io/blend_shape_animation.h"
-#include "sparsedg/model/frame_reproduction.h"
+#include "sparsedg/pose/frame_reproduction.h"
 
 using namespace sdg;
 using namespace sdg::test;

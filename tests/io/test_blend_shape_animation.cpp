@@ -1,5 +1,5 @@
 // A decomposition as blend shapes with animated weights and node motion
-// (model/blend_shape_animation.h), what the glTF export writes.
+// (io/blend_shape_animation.h), what the glTF export writes.
 #include <catch2/catch.hpp>
 
 #include <Eigen/Geometry>
@@ -8,10 +8,11 @@
 #include "sparsedg/core/errors.h"
 #include "sparsedg/evaluation/metrics.h"
 #include "sparsedg/io/blend_shape_animation.h"
-#include "sparsedg/model/decomposition.h"
-#include "sparsedg/model/frame_reproduction.h"
-#include "sparsedg/model/local_edit.h"
-#include "sparsedg/model/pose_model.h"
+#include "sparsedg/decompose/decomposition.h"
+#include "sparsedg/pipeline/decompose.h"
+#include "sparsedg/pose/frame_reproduction.h"
+#include "sparsedg/fit/local_editor.h"
+#include "sparsedg/pose/pose_model.h"
 #include "../support.h"
 
 using namespace sdg;

@@ -11,7 +11,8 @@
 #include "sparsedg/io/result_file.h"
 #include "sparsedg/io/sequence_loader.h"
 #include "sparsedg/io/splocs_animation_importer.h"
-#include "sparsedg/model/decomposition.h"
+#include "sparsedg/decompose/decomposition.h"
+#include "sparsedg/pipeline/decompose.h"
 #include "../support.h"
 
 using namespace sdg;

@@ -7,7 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "sparsedg/model/decomposition.h"
+#include "sparsedg/decompose/decomposition.h"
+#include "sparsedg/pipeline/decompose.h"
 #include "sparsedg/io/result_file.h"
 #include "../support.h"
 

@@ -9,7 +9,8 @@
 #include "sparsedg/core/errors.h"
 #include "sparsedg/io/result_file.h"
 #include "sparsedg/io/training_set.h"
-#include "sparsedg/model/decomposition.h"
+#include "sparsedg/decompose/decomposition.h"
+#include "sparsedg/pipeline/decompose.h"
 #include "../support.h"
 
 using namespace sdg;

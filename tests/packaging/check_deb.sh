@@ -8,7 +8,7 @@ deb="$(ls "$scratch"/*.deb | head -1)"
 info="$(dpkg-deb -I "$deb")"; contents="$(dpkg-deb -c "$deb")"
 echo "$info" | grep -q "Package: sparsedg" || { echo "no Package field"; exit 1; }
 echo "$info" | grep -q "Depends:.*libhdf5" || { echo "no shlibdeps dependency on HDF5:"; echo "$info"; exit 1; }
-for f in ./usr/bin/sparsedg ./usr/include/sparsedg/model/decomposition.h ./usr/lib/cmake/SparseDG/SparseDGConfig.cmake; do
+for f in ./usr/bin/sparsedg ./usr/include/sparsedg/decompose/decomposition.h ./usr/lib/cmake/SparseDG/SparseDGConfig.cmake; do
   echo "$contents" | grep -q " $f\$" || { echo "not in the package: $f"; exit 1; }
 done
 if [ -e "$build/python/sparsedg/__init__.py" ]; then  # the Python module was built

@@ -4,7 +4,7 @@ set -euo pipefail
 build="$1"; source="$2"
 scratch="$(mktemp -d)"; trap 'rm -rf "$scratch"' EXIT
 cmake --install "$build" --prefix "$scratch/prefix" > "$scratch/install.log"
-for f in bin/sparsedg include/sparsedg/model/decomposition.h lib/cmake/SparseDG/SparseDGConfig.cmake; do
+for f in bin/sparsedg include/sparsedg/decompose/decomposition.h lib/cmake/SparseDG/SparseDGConfig.cmake; do
   [ -e "$scratch/prefix/$f" ] || { echo "missing after install: $f"; exit 1; }
 done
 cmake -S "$source/tests/packaging/consumer" -B "$scratch/consumer" -DCMAKE_PREFIX_PATH="$scratch/prefix" \

@@ -12,7 +12,8 @@
 #include <random>
 
 #include "sparsedg/io/frame_folder_importer.h"
-#include "sparsedg/model/decomposition.h"
+#include "sparsedg/decompose/decomposition.h"
+#include "sparsedg/pipeline/decompose.h"
 #include "sparsedg/core/errors.h"
 #include "../support.h"
 // Private to the library.

@@ -9,10 +9,11 @@
 #include <sstream>
 
 #include "sparsedg/io/frame_folder_importer.h"
-#include "sparsedg/model/decomposition.h"
+#include "sparsedg/decompose/decomposition.h"
+#include "sparsedg/pipeline/decompose.h"
 #include "sparsedg/core/errors.h"
 #include "sparsedg/geometry/heat_geodesics.h"
-#include "sparsedg/model/pose_model.h"
+#include "sparsedg/pose/pose_model.h"
 #include "sparsedg/io/sequence_loader.h"
 #include "../support.h"
 

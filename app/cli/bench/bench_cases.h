@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "sparsedg/model/decomposition.h"
+#include "sparsedg/decompose/decomposition.h"
 
 namespace sdg::cli::bench {
 

@@ -20,7 +20,7 @@
 #include "docks/wheel_guard.h"
 #include "jobs/job_progress_widget.h"
 #include "sparsedg/core/errors.h"
-#include "sparsedg/model/settings_schema.h"
+#include "sparsedg/decompose/settings_schema.h"
 
 namespace studio {
 

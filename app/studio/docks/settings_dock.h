@@ -1,11 +1,11 @@
 #pragma once
-// The decomposition settings, one widget per row of the settings table (model/settings_schema.h)
+// The decomposition settings, one widget per row of the settings table (decompose/settings_schema.h)
 // in its group, persisted by the table's string forms; the Decompose button, the progress of the
 // running decomposition with its Cancel button, and whether the current result is up to date.
 #include <QDockWidget>
 #include <vector>
 
-#include "sparsedg/model/decomposition.h"
+#include "sparsedg/decompose/decomposition.h"
 
 class QComboBox;
 class QLabel;

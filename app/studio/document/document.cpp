@@ -3,7 +3,7 @@
 #include <cstring>
 
 #include "sparsedg/core/errors.h"
-#include "sparsedg/model/settings_schema.h"
+#include "sparsedg/decompose/settings_schema.h"
 
 namespace studio {
 

@@ -11,9 +11,9 @@
 
 #include "editing/pinned_handle.h"
 #include "document/result_bundle.h"
-#include "sparsedg/model/edited_pose.h"
-#include "sparsedg/model/pose_library.h"
-#include "sparsedg/model/decomposition.h"
+#include "sparsedg/core/edited_pose.h"
+#include "sparsedg/core/pose_library.h"
+#include "sparsedg/decompose/decomposition.h"
 #include "sparsedg/core/mesh.h"
 
 namespace studio {

@@ -19,7 +19,7 @@
 #include "sparsedg/io/result_file.h"
 #include "sparsedg/io/blend_shape_animation.h"
 #include "sparsedg/io/training_set.h"
-#include "sparsedg/model/local_edit.h"
+#include "sparsedg/fit/local_editor.h"
 
 namespace studio {
 

@@ -13,7 +13,7 @@
 #include <QStringList>
 
 #include "sparsedg/io/importer.h"
-#include "sparsedg/model/decomposition.h"
+#include "sparsedg/decompose/decomposition.h"
 
 namespace studio {
 

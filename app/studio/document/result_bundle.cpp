@@ -2,8 +2,8 @@
 
 #include "sparsedg/evaluation/locality.h"
 #include "sparsedg/evaluation/metrics.h"
-#include "sparsedg/model/local_edit.h"
-#include "sparsedg/model/frame_reproduction.h"
+#include "sparsedg/fit/local_editor.h"
+#include "sparsedg/pose/frame_reproduction.h"
 
 namespace studio {
 
@@ -42,7 +42,7 @@ std::shared_ptr<const ResultBundle> analyseResult(std::shared_ptr<const sdg::Dec
     std::vector<sdg::Positions> reconstructedNormalised;
     bundle->reconstruction.reserve(static_cast<size_t>(frames));
     for (int f = 0; f < frames; ++f) {
-        // The core's frame rule (model/frame_reproduction.h): the same frames as PoseModel::frame
+        // The core's frame rule (pose/frame_reproduction.h): the same frames as reproduceFrame
         // and `sparsedg export --animation`, placed at the sequence's frame when that matters.
         sdg::Positions normalised =
             sdg::reproduceFrameNormalised(*bundle->poses, f, compare ? &prepared.frames[static_cast<size_t>(f)] : nullptr);

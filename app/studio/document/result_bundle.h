@@ -7,13 +7,13 @@
 #include <memory>
 #include <vector>
 
-#include "sparsedg/model/decomposition.h"
+#include "sparsedg/decompose/decomposition.h"
 #include "sparsedg/core/mesh.h"
-#include "sparsedg/model/pose_model.h"
+#include "sparsedg/pose/pose_model.h"
 #include "sparsedg/core/progress.h"
 
 namespace sdg {
-class LocalEditor;  // model/local_edit.h
+class LocalEditor;  // fit/local_editor.h
 }
 
 namespace studio {

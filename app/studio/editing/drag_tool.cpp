@@ -11,8 +11,8 @@
 #include "document/document.h"
 #include "editing/edit_history.h"
 #include "view/scene_controller.h"
-#include "sparsedg/model/local_edit.h"
-#include "sparsedg/model/weight_fit.h"
+#include "sparsedg/fit/local_editor.h"
+#include "sparsedg/fit/weight_fit.h"
 #include "view/vtk_view_widget.h"
 
 namespace studio {

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "editing/pinned_handle.h"
-#include "sparsedg/model/edited_pose.h"
+#include "sparsedg/core/edited_pose.h"
 
 class QUndoStack;
 

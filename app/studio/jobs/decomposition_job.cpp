@@ -1,5 +1,7 @@
 #include "jobs/decomposition_job.h"
 
+#include "sparsedg/pipeline/decompose.h"
+
 namespace studio {
 
 DecompositionJob::DecompositionJob(QObject* parent) : BackgroundJob(parent) {}

@@ -6,7 +6,7 @@
 
 #include "jobs/background_job.h"
 #include "document/result_bundle.h"
-#include "sparsedg/model/decomposition.h"
+#include "sparsedg/decompose/decomposition.h"
 #include "sparsedg/core/mesh.h"
 
 namespace studio {

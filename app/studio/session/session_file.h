@@ -12,7 +12,7 @@
 #include <Eigen/Core>
 
 #include "editing/pinned_handle.h"
-#include "sparsedg/model/pose_library.h"
+#include "sparsedg/core/pose_library.h"
 
 namespace studio {
 

@@ -5,7 +5,7 @@
 #include <QElapsedTimer>
 #include <algorithm>
 
-#include "sparsedg/model/local_edit.h"
+#include "sparsedg/fit/local_editor.h"
 #include "view/vtk_view_widget.h"
 
 namespace studio {

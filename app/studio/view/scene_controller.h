@@ -11,7 +11,7 @@
 
 #include "document/result_bundle.h"
 #include "sparsedg/core/mesh.h"
-#include "sparsedg/model/edited_pose.h"
+#include "sparsedg/core/edited_pose.h"
 
 namespace studio {
 

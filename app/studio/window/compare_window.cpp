@@ -16,6 +16,7 @@
 #include "jobs/job_progress_widget.h"
 #include "view/scene_controller.h"
 #include "view/vtk_view_widget.h"
+#include "sparsedg/pipeline/decompose.h"
 
 namespace studio {
 

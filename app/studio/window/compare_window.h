@@ -7,7 +7,7 @@
 #include <memory>
 
 #include "document/result_bundle.h"
-#include "sparsedg/model/decomposition.h"
+#include "sparsedg/decompose/decomposition.h"
 
 class QComboBox;
 class QDoubleSpinBox;

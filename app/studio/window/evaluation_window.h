@@ -6,8 +6,8 @@
 #include <memory>
 #include <vector>
 
-#include "sparsedg/model/decomposition.h"
-#include "sparsedg/evaluation/evaluation.h"
+#include "sparsedg/decompose/decomposition.h"
+#include "sparsedg/pipeline/held_out_evaluation.h"
 #include "sparsedg/core/mesh.h"
 
 class QChart;

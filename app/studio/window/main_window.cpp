@@ -40,7 +40,7 @@
 #include "session/session_keeper.h"
 #include "docks/settings_dock.h"
 #include "sparsedg/core/sequence_ranges.h"
-#include "sparsedg/model/local_edit.h"
+#include "sparsedg/fit/local_editor.h"
 #include "docks/timeline_dock.h"
 #include "view/vtk_view_widget.h"
 

@@ -6,9 +6,9 @@
 
 #include "document/document.h"
 #include "document/result_bundle.h"
-#include "sparsedg/model/sparsity_choice.h"
+#include "sparsedg/pipeline/lambda_choice.h"
 #include "sparsedg/core/sequence_ranges.h"
-#include "sparsedg/model/decomposition.h"
+#include "sparsedg/decompose/decomposition.h"
 
 namespace studio {
 

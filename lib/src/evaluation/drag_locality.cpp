@@ -10,8 +10,8 @@
 #include "sparsedg/core/errors.h"
 #include "sparsedg/evaluation/locality.h"
 #include "sparsedg/geometry/element_adjacency.h"
-#include "sparsedg/model/local_edit.h"
-#include "sparsedg/model/pose_model.h"
+#include "sparsedg/fit/local_editor.h"
+#include "sparsedg/pose/pose_model.h"
 
 namespace sdg {
 

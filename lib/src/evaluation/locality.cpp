@@ -5,8 +5,8 @@
 #include <limits>
 
 #include "sparsedg/core/errors.h"
-#include "sparsedg/model/component_motion.h"
-#include "sparsedg/model/pose_model.h"
+#include "sparsedg/pose/component_motion.h"
+#include "sparsedg/pose/pose_model.h"
 
 namespace sdg {
 

@@ -5,7 +5,7 @@
 #include "sparsedg/core/errors.h"
 #include "sparsedg/io/mesh_io.h"
 #include "sparsedg/io/obj_surface.h"
-#include "sparsedg/model/frame_reproduction.h"
+#include "sparsedg/pose/frame_reproduction.h"
 
 namespace sdg {
 

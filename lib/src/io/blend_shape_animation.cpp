@@ -4,8 +4,8 @@
 
 #include "sparsedg/core/errors.h"
 #include "sparsedg/evaluation/metrics.h"
-#include "sparsedg/model/frame_reproduction.h"
-#include "sparsedg/model/local_edit.h"
+#include "sparsedg/pose/frame_reproduction.h"
+#include "sparsedg/fit/local_editor.h"
 
 namespace sdg {
 

@@ -8,7 +8,7 @@
 #include "sparsedg/core/errors.h"
 #include "sparsedg/io/mesh_io.h"
 #include "sparsedg/io/obj_surface.h"
-#include "sparsedg/model/local_edit.h"
+#include "sparsedg/fit/local_editor.h"
 
 namespace sdg {
 

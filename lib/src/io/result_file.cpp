@@ -6,7 +6,7 @@
 // vertices), b = 9 for "dg" (elements E = M triangles).
 //
 //   / (root) attributes (from method to lambda_scaling: one per parameter row of the settings
-//   table, model/settings_schema.h, which is what reads and writes them)
+//   table, decompose/settings_schema.h, which is what reads and writes them)
 //     format            string   "sparsedg-result"
 //     version           int32    4 (1 to 3 are read too)
 //     method            string   "dg" | "vertex"
@@ -52,7 +52,7 @@
 //                                                    and non-empty. Absent = an empty library.
 //   /poses/edit_pose             int32    L          optional (version 4; absent: no pose has
 //   /poses/edit_radius           float64  L          edits): the poses' local edits
-//   /poses/edit_change           float64  L x K      (model/edited_pose.h), in order: the pose each
+//   /poses/edit_change           float64  L x K      (core/edited_pose.h), in order: the pose each
 //   /poses/edit_centre_counts    int32    L          belongs to (non-decreasing), its radius, weight
 //   /poses/edit_centres          int32    N          changes and centre count; then all centres
 //   /poses/edit_offsets          float64  N x 3      (vertex indices) and their offsets (input units;
@@ -64,7 +64,7 @@
 //   /lambda_choice/validation_erms float64 C         lambda_choice "validation"'s candidates, each
 //   /lambda_choice/moving_share  float64  C          one's validation E_rms (x1000) and mean moving
 //   /lambda_choice/chosen        int32    scalar     share; the index chosen; the inner training and
-//   /lambda_choice/frames        int32    2          validation frame counts (model/sparsity_choice.h)
+//   /lambda_choice/frames        int32    2          validation frame counts (pipeline/lambda_choice.h)
 //   /surface/...                                     optional (version 3): what the input said about
 //                                                    the reference's surface (core/surface.h), for
 //                                                    the exports; absent = nothing (a file without
@@ -108,7 +108,7 @@
 #include "sparsedg/core/surface.h"
 #include "sparsedg/io/atomic_file.h"
 #include "sparsedg/io/sequence_loader.h"
-#include "sparsedg/model/settings_schema.h"
+#include "sparsedg/decompose/settings_schema.h"
 
 namespace sdg {
 

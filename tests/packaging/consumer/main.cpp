@@ -1,6 +1,7 @@
 // Decomposes a tiny two-frame grid through the installed library and prints the component count.
-#include <sparsedg/model/decomposition.h>
+#include <sparsedg/decompose/decomposition.h>
 #include <sparsedg/io/sequence_loader.h>
+#include <sparsedg/pipeline/decompose.h>
 
 #include <cstdio>
 

@@ -16,7 +16,7 @@
 #include <vector>
 
 #include "sparsedg/core/mesh.h"
-#include "sparsedg/model/weight_fit.h"
+#include "sparsedg/fit/weight_fit.h"
 
 namespace sdg {
 
@@ -56,7 +56,7 @@ DragOutcome measureDragOutcome(const Positions& rest, const Positions& pose, con
 
 // `drags` drags of the model's rest pose, each fitted from weights 0 with `fit` options
 // (handleFitOptions() by default: what `sparsedg fit --handles` and the studio's drag use).
-// falloff > 0: each drag is a local edit of that radius (model/local_edit.h, `fit --falloff`);
+// falloff > 0: each drag is a local edit of that radius (fit/local_editor.h, `fit --falloff`);
 // the weights changed are then the edit's changes.
 DragLocality measureDragLocality(const PoseModel& model, const DragLocalitySettings& settings = {},
                                  const WeightFitOptions& fit = handleFitOptions(), double falloff = 0);

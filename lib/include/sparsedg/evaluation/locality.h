@@ -8,8 +8,8 @@
 #include <Eigen/Core>
 #include <vector>
 
-#include "sparsedg/model/component_motion.h"  // componentDisplacement, restDiagonal
-#include "sparsedg/model/decomposition.h"
+#include "sparsedg/pose/component_motion.h"  // componentDisplacement, restDiagonal
+#include "sparsedg/decompose/decomposition.h"
 
 namespace sdg {
 

@@ -7,7 +7,7 @@
 #include "sparsedg/core/mesh.h"
 #include "sparsedg/core/surface.h"
 #include "sparsedg/core/progress.h"
-#include "sparsedg/model/pose_model.h"
+#include "sparsedg/pose/pose_model.h"
 
 namespace sdg {
 
@@ -19,7 +19,7 @@ void exportAnimation(const std::string& folder, const Triangles& faces, const Su
                      const ProgressCallback& progress = {});
 
 // Every frame of the model's decomposition reproduced by the frame rule without the sequence
-// (model/frame_reproduction.h), exported as above with the decomposition's surface.
+// (pose/frame_reproduction.h), exported as above with the decomposition's surface.
 void exportAnimation(const std::string& folder, const PoseModel& model, const ProgressCallback& progress = {});
 
 }  // namespace sdg

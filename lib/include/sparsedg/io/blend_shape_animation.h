@@ -7,10 +7,10 @@
 // motion_f(x) = x R^T + t (row vectors, RigidMotion), all in input units.
 //
 // - Components, vertex method: the targets are the components in input units; the blend is the
-//   frame rule's reconstruction itself (model/frame_reproduction.h), up to rounding.
+//   frame rule's reconstruction itself (pose/frame_reproduction.h), up to rounding.
 // - Components, deformation gradients: a reconstruction is not linear in the weights. Each
 //   target is the component's pose at weight 1 minus the rest, posed by the edited-pose rule
-//   (PoseModel::pose, model/pose_placement.h: undeformed regions stay in place), so that a
+//   (PoseModel::pose, pose/pose_placement.h: undeformed regions stay in place), so that a
 //   shape key alone looks as the studio's Edited pose shows it. Summing them is a linearisation;
 //   its cost is `linearisationErms`, the E_rms of the blended frames against the true
 //   reconstructions (frame rule).
@@ -29,11 +29,11 @@
 #include <vector>
 
 #include "sparsedg/core/mesh.h"
-#include "sparsedg/model/edited_pose.h"
+#include "sparsedg/core/edited_pose.h"
 #include "sparsedg/core/progress.h"
 #include "sparsedg/core/surface.h"
 #include "sparsedg/geometry/preprocess.h"
-#include "sparsedg/model/pose_model.h"
+#include "sparsedg/pose/pose_model.h"
 
 namespace sdg {
 
@@ -83,7 +83,7 @@ BlendShapeAnimation componentBlendShapes(const PoseModel& model, double framesPe
 // nothing to split: a pose's own negative component weights are in its target).
 BlendShapeAnimation poseBlendShapes(const PoseModel& model,
                                     const std::vector<std::pair<std::string, Eigen::VectorXd>>& poses);
-// The same with each pose's local edits (model/local_edit.h) on top of its weights.
+// The same with each pose's local edits (fit/local_editor.h) on top of its weights.
 BlendShapeAnimation poseBlendShapes(const PoseModel& model, const std::vector<std::pair<std::string, EditedPose>>& poses);
 
 // Every target whose weight goes below 0 in some frame gets its negation appended as a target,

@@ -6,7 +6,7 @@
 #include <string>
 #include <string_view>
 
-#include "sparsedg/model/weight_fit.h"
+#include "sparsedg/fit/weight_fit.h"
 
 namespace sdg {
 

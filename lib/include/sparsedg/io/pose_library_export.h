@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "sparsedg/model/pose_library.h"
-#include "sparsedg/model/pose_model.h"
+#include "sparsedg/core/pose_library.h"
+#include "sparsedg/pose/pose_model.h"
 
 namespace sdg {
 

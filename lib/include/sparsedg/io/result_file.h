@@ -3,7 +3,7 @@
 // reference SPLOCS tool's HDF5 layouts.
 #include <string>
 
-#include "sparsedg/model/decomposition.h"
+#include "sparsedg/decompose/decomposition.h"
 #include "sparsedg/core/mesh.h"
 
 namespace sdg {

@@ -1,5 +1,5 @@
 #pragma once
-// Writing a BlendShapeAnimation (model/blend_shape_animation.h) as glTF 2.0 through tinygltf: its
+// Writing a BlendShapeAnimation (io/blend_shape_animation.h) as glTF 2.0 through tinygltf: its
 // own library (sparsedg_gltf), so that the core does not depend on tinygltf; the CLI and the
 // studio link it.
 //

@@ -1,0 +1,109 @@
+#pragma once
+// Local edits: a change of the component weights that is felt only near some vertices.
+//
+// A drag confined to the K weights cannot be local where the components are broad: every
+// component that reaches the handle also reaches far from it, so meeting the handle deforms
+// the mesh far away (docs/quality.md, "Local control"). A local edit fades the change out with
+// the geodesic distance from its centres (the handles): element e of the pose gets the features
+//     sum_k (w_k + sum_edits f_e dw_k) c_e^(k),
+// f = smoothstep(1 - d_e / r) (1 at the centres, 0 from the radius r on, C1 in between), d_e the
+// heat-method geodesic distance at rest (mean over a triangle's corners for deformation
+// gradients). Beyond the radius nothing changes; inside it the pose is still a blend of the
+// components (a partial rotation in the fading band for deformation gradients). It is soft
+// selection, as in modelling tools, on the component space.
+//
+// The change is fitted like a drag (WeightFit, the stillness term and its relaxation) over the
+// model whose components are the masked ones f c^(k) plus one fixed component, the pose before
+// the edit; that model shares the factored reconstruction, so an edit costs a falloff (a few
+// back-substitutions per centre), the handles' adjoint solves and the fit. A deformation-gradient
+// blend restricted to a patch cannot always translate it (a rotated patch in a still
+// surrounding mostly twists), and no component may move the handle at all (a body no component
+// deforms): the offsets then take the handles the rest of the way, solved so that every centre
+// lands on its target (centres closer than the radius share the work: a small linear system).
+#include <Eigen/Core>
+#include <memory>
+#include <vector>
+
+#include "sparsedg/core/mesh.h"
+#include "sparsedg/core/edited_pose.h"
+#include "sparsedg/fit/weight_fit.h"
+
+namespace sdg {
+
+class PoseModel;
+
+// How far a drag reaches by default (`fit --handles`, the studio's Drag tool, `evaluate --drags`):
+// a fifth of the diagonal, a limb's part on a figure (docs/quality.md, "Local control").
+inline constexpr double kDragFalloff = 0.2;
+
+struct LocalEditFit {
+    LocalEdit edit;
+    WeightFitResult fit;  // over the masked components (weights = edit.change)
+    Positions pose;       // the pose with the edit, input units, reference placement (PoseModel::pose)
+    // How much of the way the components took the centres: 1 - sum |offset at the centre| /
+    // sum |target - position before| (1: the components alone; 0: the offsets did it all; NaN when
+    // no centre was asked to move).
+    double componentShare = 0;
+};
+
+class LocalEditor {
+public:
+    explicit LocalEditor(const PoseModel& model);  // keeps a reference: keep the model alive
+    ~LocalEditor();
+    LocalEditor(LocalEditor&&) noexcept;
+    LocalEditor& operator=(LocalEditor&&) noexcept;
+
+    // f per element (vertices for vertex SPLOCS, triangles for deformation gradients), from the
+    // nearest centre. ParameterError for no centre, a centre out of range or a radius that is not > 0.
+    Eigen::VectorXd falloff(const std::vector<int>& centres, double radius) const;
+    // f_j per vertex for each centre j (V x centres): how the offsets spread.
+    Eigen::MatrixXd vertexFalloffs(const std::vector<int>& centres, double radius) const;
+    // The pose's features (one row, the decomposition's feature units) and the pose itself
+    // (input units, reference placement; previewPose: the plain solve, as PoseModel's).
+    Eigen::RowVectorXd features(const EditedPose& pose) const;
+    Positions pose(const EditedPose& pose) const;
+    Positions previewPose(const EditedPose& pose) const;
+
+    // The edit around the targets' vertices with `radius` that brings them to their targets
+    // (input units, reference placement) from `before`, fitted with `options`
+    // (handleFitOptions() for a drag; its anchor and bounds are ignored: the change starts at 0).
+    // A target where its vertex already is (within 1e-9 of the diagonal) is a hold (a pin); the
+    // others are the centres. The same as LocalDrag updates.
+    LocalEditFit fit(const VertexTargets& targets, const EditedPose& before, double radius,
+                     const WeightFitOptions& options) const;
+
+private:
+    friend class LocalDrag;
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+// A drag gesture as a local edit: the pose before it, the centres (the handles, pins included)
+// and the radius are fixed at the press; the targets move many times. The masked model, its
+// WeightFit (the handles' adjoint solves) and the falloffs are made once; each update starts from
+// the last one's change.
+class LocalDrag {
+public:
+    // `holds`: vertices held where their targets are (pinned handles); they do not widen the
+    // falloff (a pin inside it is held by its offset, spread inside the falloff only; one
+    // outside it cannot move). ParameterError as LocalEditor::falloff, or for a pose of the wrong size.
+    LocalDrag(const LocalEditor& editor, const EditedPose& before, const std::vector<int>& centres, double radius,
+              const std::vector<int>& holds = {});
+    ~LocalDrag();
+    LocalDrag(LocalDrag&&) noexcept;
+    LocalDrag& operator=(LocalDrag&&) noexcept;
+
+    // One row per centre, then per hold, input units, reference placement (InputError for a wrong
+    // row count or a non-finite target). `preview`: the pose from the plain solve (PoseModel::previewPose), for
+    // the updates while the handle moves; the settled pose otherwise.
+    LocalEditFit update(const Positions& targets, const WeightFitOptions& options, bool preview = false);
+    const std::vector<int>& centres() const;
+    const std::vector<int>& holds() const;
+    double radius() const;
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace sdg

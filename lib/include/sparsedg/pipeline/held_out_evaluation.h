@@ -1,0 +1,79 @@
+#pragma once
+// The paper's held-out protocol (section 4.4, docs/method.md section 8): train on frames 0, n, 2n, ...,
+// fit the other frames, report E_rms, KG and STED per method and K.
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "sparsedg/decompose/decomposition.h"
+#include "sparsedg/core/mesh.h"
+#include "sparsedg/fit/local_editor.h"
+#include "sparsedg/fit/weight_fit.h"
+
+namespace sdg {
+
+// How an unseen frame's weights are fitted: least squares in the solver's scaled feature space
+// (the paper's), or that fit refined in vertex space, where the errors are measured (WeightFit:
+// unbounded, the translation free as the measurement's centring, never worse than its start).
+enum class HeldOutFit { Vertex, Features };
+const char* heldOutFitName(HeldOutFit fit);        // "vertex" / "features"
+HeldOutFit parseHeldOutFit(const std::string& name);  // throws ParameterError
+
+struct EvaluationSettings {
+    int trainEvery = 10;                 // n; frame 0 always trains
+    std::vector<int> componentCounts = {5, 10, 20, 50};
+    std::vector<Method> methods = {Method::DeformationGradient, Method::Vertex};
+    DecompositionSettings base;          // everything but method and K
+    HeldOutFit fit = HeldOutFit::Vertex;
+    // One-vertex drags of each training decomposition's rest pose (evaluation/drag_locality.h);
+    // 0: none, the drag columns are NaN.
+    int drags = 0;
+    unsigned dragSeed = 1;
+    double dragStillness = kHandleStillness;  // WeightFitOptions::stillness of the drags
+    double dragFalloff = kDragFalloff;  // > 0: the drags are local edits of this radius (fit/local_editor.h); 0: weights alone
+};
+
+// The errors on one sequence's test frames, when several sequences are evaluated as one set.
+struct SequenceErrors {
+    std::string name;
+    int frames = 0;  // test frames of this sequence
+    double erms = 0, kg = 0, sted = 0, stedSpatial = 0, stedTemporal = 0;
+};
+
+struct EvaluationRow {
+    Method method = Method::DeformationGradient;
+    int components = 0;
+    double erms = 0, kg = 0, sted = 0, stedSpatial = 0, stedTemporal = 0;
+    double support = 0;   // mean share of elements where a component is non-zero
+    // Locality of the training decomposition (sparsedg/evaluation/locality.h): mean share of
+    // elements at >= 1% of the component's peak; mean share of vertices a component alone at
+    // weight 1 moves by > 1% of the diagonal (live components; NaN when all are dead); the dead.
+    double support1pct = 0, movingShare = 0;
+    int dead = 0;
+    // Medians over the drags (EvaluationSettings::drags; NaN without): the far deformed and far
+    // moved shares, the handle's error (share of the diagonal), the weights that changed, the
+    // share of the handle's way the components made (local edits; NaN for the weights alone).
+    double dragFarDeformed, dragFarMoved, dragHandleError, dragWeightsChanged, dragByComponents;
+    double seconds = 0;   // decomposition time (with --lambda auto: the choice's included)
+    // The lambda the decomposition used, and how it was chosen (empty when it was given).
+    double lambda = 0;
+    SparsityChoiceReport lambdaChoice;
+    // Several sequences: each one's errors; the row's STED_s and STED_t are then their
+    // frame-weighted means (stedOfSequences in metrics.h), E_rms and KG are over all test frames.
+    std::vector<SequenceErrors> sequences;
+};
+
+// The frames that train and those that are measured: frames 0, n, 2n, ... of each sequence train
+// (counted from its own first frame; `ranges` empty: one sequence), the others are the test
+// frames; with n = 1 every frame trains and is measured. Ascending frame indices of the set.
+struct HeldOutSplit {
+    std::vector<int> train, test;
+};
+HeldOutSplit heldOutSplit(const std::vector<SequenceRange>& ranges, int frameCount, int trainEvery);
+
+// Calls `onRow` after each row (for progressive output); progress as in decompose().
+std::vector<EvaluationRow> evaluateHeldOut(const MeshSequence& sequence, const EvaluationSettings& settings,
+                                           const ProgressCallback& progress = {},
+                                           const std::function<void(const EvaluationRow&)>& onRow = {});
+
+}  // namespace sdg

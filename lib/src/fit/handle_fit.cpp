@@ -1,0 +1,101 @@
+// Handle fits, in the reference placement or with a rigid motion (see the header).
+#include "sparsedg/fit/handle_fit.h"
+
+#include "sparsedg/core/errors.h"
+#include "sparsedg/fit/local_editor.h"
+#include "sparsedg/pose/pose_model.h"
+
+namespace sdg {
+
+namespace {
+
+Positions rowsOf(const Positions& x, const std::vector<int>& vertices) {
+    Positions out(static_cast<Eigen::Index>(vertices.size()), 3);
+    for (size_t i = 0; i < vertices.size(); ++i) out.row(static_cast<Eigen::Index>(i)) = x.row(vertices[i]);
+    return out;
+}
+
+// Kabsch for three or more points; the mean offset alone for fewer.
+RigidMotion motionOnto(const Positions& from, const Positions& to) {
+    if (from.rows() >= 3) return kabsch(from, to);
+    RigidMotion m;
+    m.translation = to.colwise().mean() - from.colwise().mean();
+    return m;
+}
+
+void checkTargets(const VertexTargets& targets) {
+    if (targets.normalised) throw ParameterError("handle targets are in input units");
+    if (targets.vertices.empty()) throw InputError("no handles");
+}
+
+// The worst handle of out.pose, in input units and as a share of the reference's diagonal.
+void measureHandles(const PoseModel& model, const VertexTargets& targets, HandleFit& out) {
+    const Eigen::VectorXd distance = (rowsOf(out.pose, targets.vertices) - targets.positions).rowwise().norm();
+    Eigen::Index worst = 0;
+    out.worstDistance = distance.maxCoeff(&worst);
+    out.worstVertex = targets.vertices[static_cast<size_t>(worst)];
+    const Decomposition& d = model.decomposition();
+    const Positions reference = d.normalization.toInput(d.reference);
+    out.worstShare = out.worstDistance / (reference.colwise().maxCoeff() - reference.colwise().minCoeff()).norm();
+}
+
+}  // namespace
+
+HandleFit fitHandles(const PoseModel& model, WeightFit& fit, const VertexTargets& targets, const Eigen::VectorXd& start,
+                     const WeightFitOptions& options) {
+    checkTargets(targets);
+    HandleFit out;
+    fit.setTargets(targets);
+    out.fit = fit.solve(start, options);
+    out.pose = fit.pose(out.fit.weights);
+    measureHandles(model, targets, out);
+    return out;
+}
+
+HandleFit fitHandlesLocally(const PoseModel& model, const VertexTargets& targets, const Eigen::VectorXd& start,
+                            double falloff, const WeightFitOptions& options) {
+    checkTargets(targets);
+    HandleFit out;
+    const LocalEditFit edit = LocalEditor(model).fit(targets, EditedPose{start, {}}, falloff, options);
+    out.fit = edit.fit;
+    out.fit.weights = start;
+    out.localChange = edit.edit.change;
+    out.componentShare = edit.componentShare;
+    out.pose = edit.pose;
+    measureHandles(model, targets, out);
+    return out;
+}
+
+HandleFit fitHandlesRigidly(const PoseModel& model, WeightFit& fit, const VertexTargets& targets,
+                            const Eigen::VectorXd& start, const WeightFitOptions& options, int maxRounds) {
+    checkTargets(targets);
+    if (maxRounds < 1) throw ParameterError("at least one round");
+    HandleFit out;
+    out.fit.weights = start;
+    Positions pose = model.pose(start);
+    out.motion = motionOnto(rowsOf(pose, targets.vertices), targets.positions);
+    const double diagonal = (pose.colwise().maxCoeff() - pose.colwise().minCoeff()).norm();
+    for (out.rounds = 1; out.rounds <= maxRounds; ++out.rounds) {
+        VertexTargets local = targets;
+        local.positions = out.motion.applyInverse(targets.positions);
+        fit.setTargets(local);
+        WeightFitOptions o = options;
+        o.anchor = start;  // every round measures the change from where the user started
+        const WeightFitResult round = fit.solve(out.fit.weights, o);
+        out.fit.weights = round.weights;
+        out.fit.objective = round.objective;
+        out.fit.iterations += round.iterations;
+        out.fit.rejectedSteps += round.rejectedSteps;
+        pose = model.pose(out.fit.weights);
+        const RigidMotion next = motionOnto(rowsOf(pose, targets.vertices), targets.positions);
+        const double change = (next.apply(pose) - out.motion.apply(pose)).rowwise().norm().maxCoeff();
+        out.motion = next;
+        if (change < 1e-9 * diagonal) break;
+    }
+    out.rounds = std::min(out.rounds, maxRounds);
+    out.pose = out.motion.apply(pose);
+    measureHandles(model, targets, out);
+    return out;
+}
+
+}  // namespace sdg

@@ -1,0 +1,146 @@
+// The held-out protocol of the paper (section 4.4) as docs/method.md section 8 fixes it.
+#include "sparsedg/pipeline/held_out_evaluation.h"
+
+#include <algorithm>
+#include <chrono>
+#include <limits>
+
+#include "sparsedg/core/errors.h"
+#include "sparsedg/core/sequence_ranges.h"
+#include "sparsedg/evaluation/drag_locality.h"
+#include "sparsedg/evaluation/locality.h"
+#include "sparsedg/evaluation/metrics.h"
+#include "sparsedg/pose/pose_model.h"
+#include "sparsedg/fit/weight_fit.h"
+#include "sparsedg/pipeline/decompose.h"
+
+namespace sdg {
+
+const char* heldOutFitName(HeldOutFit fit) { return fit == HeldOutFit::Vertex ? "vertex" : "features"; }
+
+HeldOutFit parseHeldOutFit(const std::string& name) {
+    if (name == "vertex") return HeldOutFit::Vertex;
+    if (name == "features") return HeldOutFit::Features;
+    throw ParameterError("--fit expects vertex or features, got '" + name + "'");
+}
+
+HeldOutSplit heldOutSplit(const std::vector<SequenceRange>& ranges, int frameCount, int trainEvery) {
+    if (trainEvery < 1) throw ParameterError("--train-every must be at least 1 (1: all frames train and are measured)");
+    HeldOutSplit split;
+    for (const SequenceRange& r : sequenceRangesOrWhole(ranges, frameCount))
+        for (int f = 0; f < r.frameCount; ++f) (f % trainEvery == 0 ? split.train : split.test).push_back(r.firstFrame + f);
+    if (trainEvery == 1) split.test = split.train;  // training error of a set of poses
+    return split;
+}
+
+std::vector<EvaluationRow> evaluateHeldOut(const MeshSequence& sequence, const EvaluationSettings& settings,
+                                           const ProgressCallback& progress,
+                                           const std::function<void(const EvaluationRow&)>& onRow) {
+    if (settings.trainEvery < 1) throw ParameterError("--train-every must be at least 1 (1: all frames train and are measured)");
+    // Alignment and normalisation once on the whole sequence, before the split. The removed
+    // motion is the same for both methods (the base settings decide whether there is any), but
+    // its fit is the dominant part's for deformation gradients only: vertex displacements are
+    // not rotation-invariant, vertex SPLOCS aligns by the whole mesh (as --align).
+    const PreparedSequence all = prepareSequence(sequence, settings.base);
+    DecompositionSettings wholeFit = settings.base;
+    wholeFit.globalMotionFit = RigidMotionFit::Whole;
+    const bool hasVertex =
+        std::find(settings.methods.begin(), settings.methods.end(), Method::Vertex) != settings.methods.end();
+    const bool sameForVertex = settings.base.globalMotionFit == RigidMotionFit::Whole;
+    const PreparedSequence allWhole =
+        hasVertex && !sameForVertex ? prepareSequence(sequence, wholeFit) : PreparedSequence();
+    const HeldOutSplit split = heldOutSplit(sequence.sequences, static_cast<int>(all.frames.size()), settings.trainEvery);
+    const std::vector<int>& train = split.train;
+    const std::vector<int>& test = split.test;
+    // Several sequences: the test frames' ranges, for per-sequence errors and STED_t within each.
+    const std::vector<SequenceRange> testRanges = selectRanges(sequence.sequences, test);
+    if (train.size() < 2) throw InputError("too few frames to train on: every " + std::to_string(settings.trainEvery) +
+                                           "th frame of " + std::to_string(all.frames.size()) + " gives " +
+                                           std::to_string(train.size()));
+    if (test.empty()) throw InputError("no frames left to test on");
+    std::vector<EvaluationRow> rows;
+    for (Method method : settings.methods) {
+        const PreparedSequence& prepared = method == Method::Vertex && !sameForVertex ? allWhole : all;
+        const PreparedSequence training = selectFrames(prepared, train);
+        // Errors are measured where the decomposition's frames live: aligned with --align, in the
+        // input placement (normalised units) when global motion is re-applied.
+        std::vector<Positions> originals;
+        for (int f : test) originals.push_back(prepared.toInputPlacement(f, prepared.frames[f]));
+        for (int K : settings.componentCounts) {
+            DecompositionSettings s = settings.base;
+            s.method = method;
+            s.solver.components = K;
+            const auto start = std::chrono::steady_clock::now();
+            const Decomposition d = decomposePrepared(training, s, progress);
+            EvaluationRow row;
+            row.method = method;
+            row.components = K;
+            row.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+            row.lambda = d.settings.solver.lambda;
+            row.lambdaChoice = d.lambdaChoice;
+            const PoseModel model(d);
+            WeightFit vertexFit(model);
+            const WeightFitOptions fitOptions = wholeFrameFitOptions();
+            std::vector<Positions> reconstructed;
+            for (int f : test) {
+                // Both methods are translated to the centroid of the frame they reproduce.
+                const Positions& frame = prepared.frames[f];
+                Eigen::VectorXd w = model.fitWeights(frame);
+                if (settings.fit == HeldOutFit::Vertex) {
+                    // From the feature-space fit, minimising the centred error measured below.
+                    vertexFit.setWholeFrame(frame);
+                    w = vertexFit.solve(w, fitOptions).weights;
+                }
+                reconstructed.push_back(prepared.toInputPlacement(f, model.poseNormalised(w, &frame)));
+            }
+            row.erms = ermsError(originals, reconstructed);
+            row.kg = kgError(originals, reconstructed);
+            std::vector<StedResult> perSequence;
+            const StedResult st = stedOfSequences(originals, reconstructed, prepared.faces, testRanges, {}, &perSequence);
+            for (size_t i = 0; testRanges.size() > 1 && i < testRanges.size(); ++i) {
+                const SequenceRange& r = testRanges[i];
+                const auto first = originals.begin() + r.firstFrame;
+                const std::vector<Positions> o(first, first + r.frameCount);
+                const std::vector<Positions> x(reconstructed.begin() + r.firstFrame,
+                                               reconstructed.begin() + r.firstFrame + r.frameCount);
+                SequenceErrors e;
+                e.name = r.name;
+                e.frames = r.frameCount;
+                e.erms = ermsError(o, x);
+                e.kg = kgError(o, x);
+                e.sted = perSequence[i].sted;
+                e.stedSpatial = perSequence[i].spatial;
+                e.stedTemporal = perSequence[i].temporal;
+                row.sequences.push_back(e);
+            }
+            row.sted = st.sted;
+            row.stedSpatial = st.spatial;
+            row.stedTemporal = st.temporal;
+            const LocalityMeasures locality = measureLocality(model);
+            row.support = locality.meanSupport;
+            row.support1pct = locality.meanSupport1pct;
+            row.movingShare = locality.meanMovingShare;
+            row.dead = locality.deadCount;
+            row.dragFarDeformed = row.dragFarMoved = row.dragHandleError = row.dragWeightsChanged = row.dragByComponents =
+                std::numeric_limits<double>::quiet_NaN();
+            if (settings.drags > 0) {
+                DragLocalitySettings drag;
+                drag.drags = settings.drags;
+                drag.seed = settings.dragSeed;
+                WeightFitOptions dragFit = handleFitOptions();
+                dragFit.stillness = settings.dragStillness;
+                const DragLocality dl = measureDragLocality(model, drag, dragFit, settings.dragFalloff);
+                row.dragFarDeformed = dl.medianFarDeformedShare;
+                row.dragFarMoved = dl.medianFarMovedShare;
+                row.dragHandleError = dl.medianHandleError;
+                row.dragWeightsChanged = dl.medianWeightsChanged;
+                row.dragByComponents = dl.medianComponentShare;
+            }
+            rows.push_back(row);
+            if (onRow) onRow(row);
+        }
+    }
+    return rows;
+}
+
+}  // namespace sdg

@@ -1,0 +1,238 @@
+// Local edits (fit/local_editor.h): nothing beyond the falloff radius changes, the handles land on
+// their targets, a stored edit gives back its pose, a second edit keeps the first, a drag's
+// updates end where one fit ends, and bad edits are refused.
+#include <catch2/catch.hpp>
+#include <cstdio>
+
+#include "sparsedg/core/errors.h"
+#include "sparsedg/decompose/decomposition.h"
+#include "sparsedg/pipeline/decompose.h"
+#include "sparsedg/fit/local_editor.h"
+#include "sparsedg/pose/pose_model.h"
+#include "../support.h"
+
+using namespace sdg;
+
+namespace {
+
+const MeshSequence& tube() {
+    static const MeshSequence sequence = test::articulatedTube(24, 16, 40);
+    return sequence;
+}
+
+const Decomposition& tubeDecomposition(Method method) {
+    static const auto make = [](Method m) {
+        DecompositionSettings s;
+        s.method = m;
+        s.solver.components = 4;
+        s.solver.iterations = 10;
+        return decompose(tube(), s);
+    };
+    static const Decomposition dg = make(Method::DeformationGradient), vertex = make(Method::Vertex);
+    return method == Method::Vertex ? vertex : dg;
+}
+
+double diagonal(const Positions& x) { return (x.colwise().maxCoeff() - x.colwise().minCoeff()).norm(); }
+
+// The vertex at the tube's free end (largest z) and one at its other end (smallest z).
+int endVertex(const Positions& x, bool top) {
+    Eigen::Index v = 0;
+    if (top) x.col(2).maxCoeff(&v);
+    else x.col(2).minCoeff(&v);
+    return static_cast<int>(v);
+}
+
+VertexTargets dragOf(const Positions& pose, int vertex, const Eigen::RowVector3d& by) {
+    VertexTargets t;
+    t.vertices = {vertex};
+    t.positions = pose.row(vertex) + by;
+    return t;
+}
+
+}  // namespace
+
+TEST_CASE("a local edit puts the handle on its target and changes nothing beyond its radius", "[localedit]") {
+    // From the rest pose and from a bent frame's weights (no undeformed region: the placement
+    // alone would centre the whole mesh and let the edit slide it).
+    for (const bool posed : {false, true})
+    for (Method method : {Method::DeformationGradient, Method::Vertex}) {
+        const Decomposition& d = tubeDecomposition(method);
+        const PoseModel model(d);
+        const LocalEditor editor(model);
+        const int K = d.componentCount();
+        const EditedPose rest{posed ? Eigen::VectorXd(d.solution.weights.row(d.frameCount() / 2).transpose())
+                                    : Eigen::VectorXd::Zero(K),
+                              {}};
+        const Positions before = editor.pose(rest);
+        const double diag = diagonal(before);
+        const int handle = endVertex(before, true);
+        // The tube's upper joint (at two thirds of its length) lies inside the radius: the
+        // components can bend it.
+        const double radius = 0.5;
+        const VertexTargets target = dragOf(before, handle, Eigen::RowVector3d(0, 0.05 * diag, 0));  // in the bending plane
+        const LocalEditFit fit = editor.fit(target, rest, radius, handleFitOptions());
+        const double error = (fit.pose.row(handle) - target.positions.row(0)).norm() / diag;
+        // Beyond the radius: the vertices whose own falloff is 0 and whose triangles' are too.
+        const Eigen::VectorXd f = editor.vertexFalloffs({handle}, radius).col(0);
+        double outside = 0, inside = 0;
+        int outsideCount = 0;
+        for (Eigen::Index v = 0; v < before.rows(); ++v) {
+            const double moved = (fit.pose.row(v) - before.row(v)).norm() / diag;
+            if (f(v) == 0) outside = std::max(outside, moved), ++outsideCount;
+            else inside = std::max(inside, moved);
+        }
+        std::printf("%s from %s: handle error %.2e, largest motion beyond the radius %.2e, inside %.4f of the diagonal (%d of "
+                    "%d vertices beyond), components took %.1f%% of the way\n",
+                    method == Method::Vertex ? "vertex" : "dg", posed ? "a bent frame" : "rest", error, outside, inside, outsideCount,
+                    static_cast<int>(before.rows()), 100 * fit.componentShare);
+        INFO((method == Method::Vertex ? "vertex" : "dg") << (posed ? " from a bent frame" : " from rest"));
+        REQUIRE(outsideCount > before.rows() / 4);
+        CHECK(error < 1e-9);
+        CHECK(inside > 0.04);
+        // Vertex SPLOCS: the masked displacements are 0 there. Deformation gradients: the solve
+        // holds the untouched vertices where the weights alone put them.
+        CHECK(outside < 1e-12);
+        CHECK(fit.componentShare > (posed ? 0.2 : 0.5));
+        CHECK(fit.componentShare <= 1 + 1e-9);
+    }
+}
+
+TEST_CASE("a stored local edit gives back its pose, and a second edit keeps the first", "[localedit]") {
+    for (Method method : {Method::DeformationGradient, Method::Vertex}) {
+        INFO((method == Method::Vertex ? "vertex" : "dg"));
+        const Decomposition& d = tubeDecomposition(method);
+        const PoseModel model(d);
+        const LocalEditor editor(model);
+        const int K = d.componentCount();
+        EditedPose pose{Eigen::VectorXd::Constant(K, 0.2), {}};
+        const Positions start = editor.pose(pose);
+        const double diag = diagonal(start);
+        const int top = endVertex(start, true), bottom = endVertex(start, false);
+        const VertexTargets first = dragOf(start, top, Eigen::RowVector3d(0, 0.04 * diag, 0));
+        const LocalEditFit a = editor.fit(first, pose, 0.25, handleFitOptions());
+        pose.edits.push_back(a.edit);
+        CHECK((editor.pose(pose) - a.pose).cwiseAbs().maxCoeff() < 1e-9 * diag);
+
+        const VertexTargets second = dragOf(a.pose, bottom, Eigen::RowVector3d(0.04 * diag, 0, 0));
+        const LocalEditFit b = editor.fit(second, pose, 0.25, handleFitOptions());
+        pose.edits.push_back(b.edit);
+        CHECK((editor.pose(pose) - b.pose).cwiseAbs().maxCoeff() < 1e-9 * diag);
+        CHECK((b.pose.row(bottom) - second.positions.row(0)).norm() < 1e-9 * diag);
+        // The first handle, at the other end of the tube, stays where the first edit put it.
+        const double kept = (b.pose.row(top) - first.positions.row(0)).norm() / diag;
+        std::printf("%s: the first handle moved %.2e of the diagonal by the second edit\n",
+                    method == Method::Vertex ? "vertex" : "dg", kept);
+        CHECK(kept < 1e-9);
+        // The weights stay the user's: an edit is on top of them.
+        CHECK(pose.weights == Eigen::VectorXd::Constant(K, 0.2));
+    }
+}
+
+TEST_CASE("a local drag's updates end where one fit to the last target ends", "[localedit]") {
+    const Decomposition& d = tubeDecomposition(Method::DeformationGradient);
+    const PoseModel model(d);
+    const LocalEditor editor(model);
+    const EditedPose rest{Eigen::VectorXd::Zero(d.componentCount()), {}};
+    const Positions before = editor.pose(rest);
+    const double diag = diagonal(before);
+    const int handle = endVertex(before, true);
+    LocalDrag drag(editor, rest, {handle}, 0.3);
+    WeightFitOptions update = handleFitOptions();
+    update.rankOneUpdates = true;
+    update.reachStages = 1;
+    LocalEditFit last;
+    for (int step = 1; step <= 5; ++step) {
+        const Positions target = before.row(handle) + Eigen::RowVector3d(0.01 * step * diag, 0, 0);
+        last = drag.update(target, update, true);
+        CHECK((last.pose.row(handle) - target).norm() < 1e-9 * diag);
+    }
+    const Positions target = before.row(handle) + Eigen::RowVector3d(0.05 * diag, 0, 0);
+    const LocalEditFit settled = drag.update(target, handleFitOptions());
+    const LocalEditFit once = editor.fit(dragOf(before, handle, Eigen::RowVector3d(0.05 * diag, 0, 0)), rest, 0.3, handleFitOptions());
+    CHECK((settled.pose.row(handle) - target).norm() < 1e-9 * diag);
+    CHECK((settled.pose - once.pose).rowwise().norm().maxCoeff() < 0.01 * diag);
+}
+
+TEST_CASE("the falloff is 1 at its centres, 0 from the radius on, and falls with the distance", "[localedit]") {
+    const Decomposition& d = tubeDecomposition(Method::Vertex);
+    const PoseModel model(d);
+    const LocalEditor editor(model);
+    const Positions& x = d.reference;
+    const int top = endVertex(x, true);
+    const Eigen::VectorXd f = editor.falloff({top}, 0.3);
+    CHECK(f(top) == 1.0);
+    CHECK(f.minCoeff() == 0.0);
+    CHECK(f.maxCoeff() == 1.0);
+    // Along the tube's axis (the distance grows with z below the top), the falloff never rises.
+    std::vector<std::pair<double, double>> byHeight;
+    for (Eigen::Index v = 0; v < x.rows(); ++v)
+        if (std::abs(x(v, 0) - x(top, 0)) < 1e-9 && std::abs(x(v, 1) - x(top, 1)) < 1e-9) byHeight.emplace_back(-x(v, 2), f(v));
+    std::sort(byHeight.begin(), byHeight.end());
+    REQUIRE(byHeight.size() >= 10);
+    for (size_t i = 1; i < byHeight.size(); ++i) CHECK(byHeight[i].second <= byHeight[i - 1].second + 1e-12);
+    // Two centres: the nearer one counts.
+    const int bottom = endVertex(x, false);
+    const Eigen::VectorXd both = editor.falloff({top, bottom}, 0.3);
+    CHECK(both(top) == 1.0);
+    CHECK(both(bottom) == 1.0);
+    const Eigen::MatrixXd each = editor.vertexFalloffs({top, bottom}, 0.3);
+    CHECK(each(top, 0) == 1.0);
+    CHECK(each(top, 1) == 0.0);
+}
+
+TEST_CASE("bad local edits are refused with a message naming what is wrong", "[localedit]") {
+    const Decomposition& d = tubeDecomposition(Method::DeformationGradient);
+    const PoseModel model(d);
+    const LocalEditor editor(model);
+    const int V = static_cast<int>(d.reference.rows());
+    CHECK_THROWS_WITH(editor.falloff({}, 0.2), Catch::Contains("at least one centre"));
+    CHECK_THROWS_WITH(editor.falloff({V}, 0.2), Catch::Contains("vertex " + std::to_string(V) + " is out of range"));
+    CHECK_THROWS_WITH(editor.falloff({0}, 0.0), Catch::Contains("radius must be > 0"));
+    EditedPose wrong{Eigen::VectorXd::Zero(d.componentCount() + 1), {}};
+    CHECK_THROWS_WITH(editor.pose(wrong), Catch::Contains("expected " + std::to_string(d.componentCount()) + " weights"));
+    EditedPose edit{Eigen::VectorXd::Zero(d.componentCount()), {LocalEdit{{0, 1}, 0.2, Eigen::VectorXd::Zero(d.componentCount()), {}, Positions::Zero(1, 3)}}};
+    CHECK_THROWS_WITH(editor.pose(edit), Catch::Contains("2 centres and 0 holds but 1 offsets"));
+    LocalDrag drag(editor, EditedPose{Eigen::VectorXd::Zero(d.componentCount()), {}}, {0}, 0.2);
+    CHECK_THROWS_WITH(drag.update(Positions::Zero(2, 3), handleFitOptions()), Catch::Contains("1 centres and 0 holds but 2 targets"));
+}
+
+TEST_CASE("a held vertex inside the falloff stays, and does not widen what the edit moves", "[localedit]") {
+    for (Method method : {Method::DeformationGradient, Method::Vertex}) {
+        INFO((method == Method::Vertex ? "vertex" : "dg"));
+        const Decomposition& d = tubeDecomposition(method);
+        const PoseModel model(d);
+        const LocalEditor editor(model);
+        const EditedPose rest{Eigen::VectorXd::Zero(d.componentCount()), {}};
+        const Positions before = editor.pose(rest);
+        const double diag = diagonal(before);
+        const int top = endVertex(before, true);
+        // A pin a fifth of the way down the tube: inside the top's falloff of 0.5.
+        Eigen::Index pin = 0;
+        (before.col(2).array() - (before(top, 2) - 0.2)).abs().minCoeff(&pin);
+        VertexTargets targets;
+        targets.vertices = {static_cast<int>(pin), top};  // the pin first: fit() sorts centres from holds
+        targets.positions.resize(2, 3);
+        targets.positions.row(0) = before.row(pin);
+        targets.positions.row(1) = before.row(top) + Eigen::RowVector3d(0, 0.05 * diag, 0);
+        const LocalEditFit fit = editor.fit(targets, rest, 0.5, handleFitOptions());
+        CHECK(fit.edit.centres == std::vector<int>{top});
+        CHECK(fit.edit.holds == std::vector<int>{static_cast<int>(pin)});
+        CHECK((fit.pose.row(pin) - before.row(pin)).norm() < 1e-9 * diag);
+        CHECK((fit.pose.row(top) - targets.positions.row(1)).norm() < 1e-9 * diag);
+        // Nothing the dragged handle's falloff does not reach moves, though the pin's own would.
+        const Eigen::VectorXd f = editor.vertexFalloffs({top}, 0.5).col(0);
+        const Eigen::VectorXd g = editor.vertexFalloffs({static_cast<int>(pin)}, 0.5).col(0);
+        double outside = 0;
+        int pinOnly = 0;
+        for (Eigen::Index v = 0; v < before.rows(); ++v)
+            if (f(v) == 0) {
+                outside = std::max(outside, (fit.pose.row(v) - before.row(v)).norm() / diag);
+                pinOnly += g(v) > 0;
+            }
+        REQUIRE(pinOnly > 0);
+        CHECK(outside < 1e-12);
+        EditedPose stored = rest;
+        stored.edits.push_back(fit.edit);
+        CHECK((editor.pose(stored) - fit.pose).cwiseAbs().maxCoeff() < 1e-9 * diag);
+    }
+}

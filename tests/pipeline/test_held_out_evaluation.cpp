@@ -1,0 +1,54 @@
+// The held-out protocol on several sequences (docs/method.md section 8): every n-th frame counted
+// within each sequence, errors per sequence, pooled frame-weighted.
+#include <catch2/catch.hpp>
+
+#include "sparsedg/core/errors.h"
+#include "sparsedg/pipeline/held_out_evaluation.h"
+#include "sparsedg/io/training_set.h"
+#include "../support.h"
+
+using namespace sdg;
+using Catch::Matchers::WithinRel;
+
+TEST_CASE("held-out split: every n-th frame of each sequence trains, counted from its first frame", "[evaluation]") {
+    const std::vector<SequenceRange> ranges = {{"a", "a", 0, 25}, {"b", "b", 25, 17}};
+    const HeldOutSplit split = heldOutSplit(ranges, 42, 10);
+    // Counted over the concatenation, frames 30 and 40 would train instead of 25 and 35.
+    CHECK(split.train == std::vector<int>{0, 10, 20, 25, 35});
+    CHECK(split.test.size() == 37);
+    CHECK(std::find(split.test.begin(), split.test.end(), 30) != split.test.end());
+    // One sequence: frames 0, n, 2n, ... as before.
+    CHECK(heldOutSplit({}, 42, 10).train == std::vector<int>{0, 10, 20, 30, 40});
+    CHECK(heldOutSplit(ranges, 42, 1).test.size() == 42);
+}
+
+TEST_CASE("held-out evaluation of two sequences: per-sequence errors and frame-weighted pooled STED", "[evaluation]") {
+    const MeshSequence a = test::articulatedTube(13, 16, 20), b = test::articulatedTube(9, 16, 20);
+    const MeshSequence set = concatenateSequences({a, b}, {"a", "b"});
+    EvaluationSettings settings;
+    settings.trainEvery = 3;
+    settings.componentCounts = {3};
+    settings.methods = {Method::DeformationGradient};
+    settings.base.solver.iterations = 5;
+    settings.base.solver.tolerance = 0;
+    const std::vector<EvaluationRow> rows = evaluateHeldOut(set, settings);
+    REQUIRE(rows.size() == 1);
+    const EvaluationRow& row = rows[0];
+    REQUIRE(row.sequences.size() == 2);
+    CHECK(row.sequences[0].name == "a");
+    CHECK(row.sequences[1].name == "b");
+    // a: frames 0, 3, 6, 9, 12 train (8 test); b: 0, 3, 6 (6 test).
+    CHECK(row.sequences[0].frames == 8);
+    CHECK(row.sequences[1].frames == 6);
+    CHECK_THAT(row.stedTemporal,
+               WithinRel((8 * row.sequences[0].stedTemporal + 6 * row.sequences[1].stedTemporal) / 14, 1e-12));
+    CHECK_THAT(row.stedSpatial,
+               WithinRel((8 * row.sequences[0].stedSpatial + 6 * row.sequences[1].stedSpatial) / 14, 1e-12));
+    CHECK(row.sequences[0].stedTemporal > 0);
+    // E_rms over all test frames is the root of the frame-weighted mean of the squares.
+    const double squares = (8 * std::pow(row.sequences[0].erms, 2) + 6 * std::pow(row.sequences[1].erms, 2)) / 14;
+    CHECK_THAT(row.erms, WithinRel(std::sqrt(squares), 1e-12));
+
+    // One sequence: no per-sequence rows.
+    CHECK(evaluateHeldOut(a, settings).at(0).sequences.empty());
+}

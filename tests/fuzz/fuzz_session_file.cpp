@@ -1,4 +1,4 @@
-// libFuzzer target for the studio's session file (app/studio/session_file.h, Qt's JSON parser):
+// libFuzzer target for the studio's session file (app/studio/session/session_file.h, Qt's JSON parser):
 // parseSessionFile on the bytes, for the result "/fuzz/result.h5". Every input must give either
 // null with a reason or a session that keeps its contract (handles on existing vertices with
 // finite targets, finite weights, poses of the session's K); an exception, a sanitizer report or

@@ -13,6 +13,7 @@
 #include "sparsedg/pipeline/decompose.h"
 #include "sparsedg/core/errors.h"
 #include "sparsedg/geometry/heat_geodesics.h"
+#include "sparsedg/pose/frame_reproduction.h"
 #include "sparsedg/pose/pose_model.h"
 #include "sparsedg/io/sequence_loader.h"
 #include "../support.h"
@@ -175,7 +176,7 @@ TEST_CASE("vertex SPLOCS recovers planted local components one to one", "[splocs
     // The decomposition explains the data: every frame is reproduced closely.
     const PoseModel model(d);
     for (int f = 0; f < d.frameCount(); ++f)
-        CHECK((model.frame(f) - p.sequence.frames[f]).rowwise().norm().maxCoeff() < 1e-2);
+        CHECK((reproduceFrame(model, f) - p.sequence.frames[f]).rowwise().norm().maxCoeff() < 1e-2);
 }
 
 TEST_CASE("deformation-gradient SPLOCS on planted local rotations (IoU printed)", "[splocs][planted]") {

@@ -1,8 +1,6 @@
 // The decomposition pipeline, docs/method.md section 1: pre-process, geodesics, features, SPLOCS.
 #include "sparsedg/decompose/decomposition.h"
 
-#include "sparsedg/geometry/element_adjacency.h"
-
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <cmath>
@@ -31,25 +29,26 @@ SplocsParams defaultSolverParams() {
 SplocsParams DecompositionSettings::solverParams() const {
     // The settings keep the user's lambda; the solver gets the per-block one.
     SplocsParams p = solver;
-    const double b = method == Method::Vertex ? 3.0 : 9.0;
+    const Representation& representation = representationOf(method);
+    const double b = representation.blockSize();
     if (lambdaScaling == LambdaScaling::Sqrt) p.lambda *= std::sqrt(b / 3.0);
     if (lambdaScaling == LambdaScaling::Linear) p.lambda *= b / 3.0;
     p.connectedSupports = usesConnectedSupports();
     if (p.constraint == WeightConstraint::Automatic)
-        p.constraint = method == Method::DeformationGradient && !solver.compat ? WeightConstraint::Signed
-                                                                                 : WeightConstraint::NonNegative;
+        p.constraint = solver.compat ? WeightConstraint::NonNegative : representation.automaticConstraint();
     return p;
 }
 
 bool DecompositionSettings::usesConnectedSupports() const {
     if (solver.compat) return false;
     return connectedSupports == Toggle::On ||
-           (connectedSupports == Toggle::Auto && method == Method::DeformationGradient);
+           (connectedSupports == Toggle::Auto && representationOf(method).localUnderRotation());
 }
 
 bool DecompositionSettings::usesGlobalMotion() const {
     if (solver.compat) return false;
-    return globalMotion == Toggle::On || (globalMotion == Toggle::Auto && method == Method::DeformationGradient);
+    return globalMotion == Toggle::On ||
+           (globalMotion == Toggle::Auto && representationOf(method).localUnderRotation());
 }
 
 void DecompositionSettings::setPaperMode() {
@@ -70,9 +69,7 @@ Positions PreparedSequence::toInputPlacement(int f, const Positions& x) const {
     return normalization.toNormalised(frameMotions.at(f).applyInverse(normalization.toInput(x)));
 }
 
-int Decomposition::elementCount() const {
-    return settings.method == Method::Vertex ? static_cast<int>(reference.rows()) : static_cast<int>(faces.rows());
-}
+int Decomposition::elementCount() const { return representation().elementCount(reference, faces); }
 
 Eigen::VectorXd Decomposition::componentMagnitude(int k) const {
     const int b = blockSize(), n = elementCount();
@@ -91,7 +88,7 @@ double Decomposition::supportShare(int k) const {
 }
 
 SliverGuard Decomposition::sliverGuard() const {
-    if (settings.method == Method::Vertex || !(settings.sliverGuard > 0)) return {};
+    if (!representation().elementsAreTriangles() || !(settings.sliverGuard > 0)) return {};
     return SliverGuard(faces, triangleQualities(reference, faces), settings.sliverGuard);
 }
 
@@ -132,12 +129,6 @@ bool hasDominantPart(const std::vector<RigidMotion>& dominant, const std::vector
     return dominantShare >= 2.0 * wholeShare;
 }
 
-// Row f of X: the frame's data flattened (b numbers per element).
-template <typename RowMajorMatrix>
-void setRow(Eigen::MatrixXd& X, int f, const RowMajorMatrix& data) {
-    X.row(f) = Eigen::Map<const Eigen::RowVectorXd>(data.data(), data.size());
-}
-
 }  // namespace
 
 PreparedSequence prepareSequence(const MeshSequence& sequence, const DecompositionSettings& settings) {
@@ -154,9 +145,10 @@ PreparedSequence prepareSequence(const MeshSequence& sequence, const Decompositi
     const bool motionWanted = settings.usesGlobalMotion();
     if (settings.align || motionWanted) {
         prepared.frameMotions.resize(F);
-        // Vertex displacements are not rotation-invariant: vertex SPLOCS keeps the whole-mesh fit.
+        // Only a representation local under rotation gains from the dominant part's motion
+        // (Representation::localUnderRotation); vertex SPLOCS keeps the whole-mesh fit.
         bool robust = motionWanted && settings.globalMotionFit == RigidMotionFit::DominantPart &&
-                      settings.method == Method::DeformationGradient;
+                      representationOf(settings.method).localUnderRotation();
         const Positions& reference = sequence.frames[0];
         for (int f = 0; f < F; ++f) prepared.frameMotions[f] = kabsch(sequence.frames[f], reference);
         if (robust) {
@@ -220,9 +212,9 @@ Decomposition solveDecomposition(const PreparedSequence& prepared, const Decompo
     result.globalMotionApplied = prepared.globalMotionApplied;
     result.surface = prepared.surface;
     result.reference = prepared.frames[0];
-    const bool vertexMode = settings.method == Method::Vertex;
-    const int b = vertexMode ? 3 : 9;
-    const int elements = vertexMode ? V : static_cast<int>(prepared.faces.rows());
+    const Representation& representation = result.representation();
+    const int b = representation.blockSize();
+    const int elements = representation.elementCount(result.reference, result.faces);
     validate(result.settings.solver, elements);
     if (!(settings.heatTimeFactor > 0) || !std::isfinite(settings.heatTimeFactor))
         throw ParameterError("the heat time factor m must be a finite number > 0");
@@ -233,27 +225,12 @@ Decomposition solveDecomposition(const PreparedSequence& prepared, const Decompo
     HeatGeodesicsOptions geo;
     geo.timeFactor = settings.solver.compat ? 10.0 : settings.heatTimeFactor;
     geo.compat = settings.solver.compat;
-    std::unique_ptr<HeatGeodesics> vertexGeodesics;
-    std::unique_ptr<TriangleGeodesics> triangleGeodesics;
-    ElementDistances distances;
-    if (vertexMode) {
-        vertexGeodesics = std::make_unique<HeatGeodesics>(result.reference, result.faces, geo);
-        distances = [&](int i) -> const Eigen::VectorXd& { return vertexGeodesics->distancesFrom(i); };
-    } else {
-        triangleGeodesics = std::make_unique<TriangleGeodesics>(result.reference, result.faces, geo);
-        distances = [&](int i) -> const Eigen::VectorXd& { return triangleGeodesics->distancesFrom(i); };
-    }
+    const std::unique_ptr<SupportGeometry> support = representation.supportGeometry(result.reference, result.faces, geo);
+    const ElementDistances distances = [&](int i) -> const Eigen::VectorXd& { return support->distancesFrom(i); };
 
     // The data matrix: one row per frame, frame 0's zero row included (section 1, decision).
-    Eigen::MatrixXd X(F, static_cast<Eigen::Index>(b) * elements);
-    if (vertexMode) {
-        for (int f = 0; f < F; ++f) setRow(X, f, Positions(prepared.frames[f] - prepared.frames[0]));
-    } else {
-        const DeformationGradients gradients(result.reference, result.faces);
-        for (int f = 0; f < F; ++f) {
-            reportProgress(progress, {"features", f + 1, F, 0.0, {}});
-            setRow(X, f, gradients.features(prepared.frames[f], settings.stretch));
-        }
+    Eigen::MatrixXd X = representation.features(prepared.frames, result.reference, result.faces, settings.stretch, progress);
+    if (representation.hasRotations()) {
         const bool lift = settings.rotationLifting == Toggle::On ||
                           (settings.rotationLifting == Toggle::Auto && !settings.solver.compat &&
                            maxRotationAngle(X) > kAutoLiftingAngle);
@@ -270,7 +247,7 @@ Decomposition solveDecomposition(const PreparedSequence& prepared, const Decompo
 
     ElementAdjacency adjacency;
     if (params.connectedSupports)
-        adjacency = vertexMode ? vertexAdjacency(result.faces, V) : triangleAdjacency(result.faces);
+        adjacency = representation.adjacency(result.faces, V);
     result.solution = solveSplocs(X, b, distances, params, progress, &adjacency);
     return result;
 }

@@ -91,7 +91,7 @@ struct LocalEditor::Impl {
         checkCentres(centres, radius);
         Eigen::VectorXd distance = Eigen::VectorXd::Constant(d.reference.rows(), std::numeric_limits<double>::infinity());
         for (int c : centres) distance = distance.cwiseMin(distancesFrom(c));
-        if (d.method() == Method::Vertex) return vertexFalloff(distance, radius);
+        if (!d.representation().elementsAreTriangles()) return vertexFalloff(distance, radius);
         // A triangle's distance is the mean of its corners'.
         const Eigen::Index T = d.faces.rows();
         Eigen::VectorXd mean(T);
@@ -255,11 +255,11 @@ struct LocalEditor::Impl {
     // `alone`: the weights' own pose, normalised (aloneOf).
     Positions settle(const Eigen::RowVectorXd& features, const Positions& globalInput, const Positions& alone,
                      const std::vector<char>& still) const {
-        if (d.method() == Method::Vertex) return globalInput;
+        if (d.representation().posesAreDisplacements()) return globalInput;
         return d.normalization.toInput(reconstructHeld(features, alone, d.normalization.toNormalised(globalInput), still));
     }
     Positions aloneOf(const Eigen::VectorXd& weights, bool preview) const {
-        if (d.method() == Method::Vertex) return Positions();
+        if (d.representation().posesAreDisplacements()) return Positions();
         return preview ? model.previewPoseNormalised(weights) : model.poseNormalised(weights);
     }
 

@@ -44,11 +44,12 @@ std::vector<EvaluationRow> evaluateHeldOut(const MeshSequence& sequence, const E
     const PreparedSequence all = prepareSequence(sequence, settings.base);
     DecompositionSettings wholeFit = settings.base;
     wholeFit.globalMotionFit = RigidMotionFit::Whole;
-    const bool hasVertex =
-        std::find(settings.methods.begin(), settings.methods.end(), Method::Vertex) != settings.methods.end();
-    const bool sameForVertex = settings.base.globalMotionFit == RigidMotionFit::Whole;
+    // Representations not local under rotation fit the motion to the whole mesh.
+    const auto wantsWholeFit = [](Method m) { return !representationOf(m).localUnderRotation(); };
+    const bool anyWholeFit = std::any_of(settings.methods.begin(), settings.methods.end(), wantsWholeFit);
+    const bool sameForWholeFit = settings.base.globalMotionFit == RigidMotionFit::Whole;
     const PreparedSequence allWhole =
-        hasVertex && !sameForVertex ? prepareSequence(sequence, wholeFit) : PreparedSequence();
+        anyWholeFit && !sameForWholeFit ? prepareSequence(sequence, wholeFit) : PreparedSequence();
     const HeldOutSplit split = heldOutSplit(sequence.sequences, static_cast<int>(all.frames.size()), settings.trainEvery);
     const std::vector<int>& train = split.train;
     const std::vector<int>& test = split.test;
@@ -60,7 +61,7 @@ std::vector<EvaluationRow> evaluateHeldOut(const MeshSequence& sequence, const E
     if (test.empty()) throw InputError("no frames left to test on");
     std::vector<EvaluationRow> rows;
     for (Method method : settings.methods) {
-        const PreparedSequence& prepared = method == Method::Vertex && !sameForVertex ? allWhole : all;
+        const PreparedSequence& prepared = wantsWholeFit(method) && !sameForWholeFit ? allWhole : all;
         const PreparedSequence training = selectFrames(prepared, train);
         // Errors are measured where the decomposition's frames live: aligned with --align, in the
         // input placement (normalised units) when global motion is re-applied.

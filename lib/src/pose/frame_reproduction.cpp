@@ -12,12 +12,13 @@ Positions reproduceFrameNormalised(const PoseModel& model, int f, const Position
     const Decomposition& d = model.decomposition();
     if (f < 0 || f >= d.frameCount())
         throw ParameterError("frame " + std::to_string(f) + " is out of range (0.." + std::to_string(d.frameCount() - 1) + ")");
-    // Without motions or sequence a DG frame still goes to the reference's centroid (an edited
-    // pose's placement, pose_placement.h, is for edits, not frames); vertex poses stay as they are.
+    // Without motions or sequence a solved pose (no translation of its own) still goes to the
+    // reference's centroid (an edited pose's placement, pose_placement.h, is for edits, not
+    // frames); displacement poses keep the translation their weights give.
     const Positions* target = hasFrameMotions(d) ? &d.reference
                               : frameNormalised  ? frameNormalised
-                              : d.method() == Method::DeformationGradient ? &d.reference
-                                                                          : nullptr;
+                              : !d.representation().posesAreDisplacements() ? &d.reference
+                                                                            : nullptr;
     return model.poseNormalised(d.solution.weights.row(f).transpose(), target);
 }
 

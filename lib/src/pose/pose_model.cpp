@@ -43,7 +43,7 @@ struct PoseModel::Impl {
 
     Impl(const Decomposition& decomposition, std::shared_ptr<const PoseReconstructor> shared)
         : d(decomposition), reconstructor(std::move(shared)), sliverGuard(decomposition.sliverGuard()) {
-        if (d.method() == Method::DeformationGradient) {
+        if (!d.representation().posesAreDisplacements()) {
             if (!reconstructor) reconstructor = std::make_shared<const PoseReconstructor>(d.reference, d.faces);
             if (d.rotationsLifted) lifting.emplace(d.faces);
         }
@@ -177,7 +177,7 @@ Eigen::RowVectorXd PoseModel::features(const Eigen::VectorXd& weights) const { r
 
 Positions PoseModel::poseNormalised(const Eigen::VectorXd& weights, const Positions* target) const {
     const Decomposition& d = impl_->d;
-    if (d.method() == Method::Vertex) {
+    if (d.representation().posesAreDisplacements()) {
         const Eigen::RowVectorXd q = features(weights);
         Positions p = d.reference + Eigen::Map<const Positions>(q.data(), d.reference.rows(), 3);
         if (target) {
@@ -198,7 +198,7 @@ Positions PoseModel::previewPose(const Eigen::VectorXd& weights) const {
 }
 
 Positions PoseModel::previewPoseNormalised(const Eigen::VectorXd& weights) const {
-    if (impl_->d.method() == Method::Vertex) return poseNormalised(weights);
+    if (impl_->d.representation().posesAreDisplacements()) return poseNormalised(weights);
     return impl_->reconstruct(weights, nullptr, true);
 }
 
@@ -209,7 +209,7 @@ Eigen::RowVectorXd PoseModel::featuresOfFrame(const Positions& frame) const {
     if (frame.rows() != d.reference.rows())
         throw InputError("the frame has " + std::to_string(frame.rows()) + " vertices, the decomposition " +
                          std::to_string(d.reference.rows()));
-    if (d.method() == Method::Vertex) {
+    if (d.representation().posesAreDisplacements()) {
         const Positions disp = frame - d.reference;
         return Eigen::Map<const Eigen::RowVectorXd>(disp.data(), disp.size());
     }

@@ -1,5 +1,5 @@
 // The baseline build of the solver's kernels and the run-time choice between it and the AVX2
-// build (splocs_kernels.h).
+// build (kernels.h).
 #include "sparsedg/solver/kernels.h"
 
 #include <Eigen/Core>

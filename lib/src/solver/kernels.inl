@@ -1,5 +1,5 @@
-// The kernels of splocs_kernels.h. Included, inside namespace sdg::kernels::baseline or
-// sdg::kernels::avx2, by splocs_kernels.cpp and splocs_kernels_avx2.cpp; `Eigen` is the
+// The kernels of kernels.h. Included, inside namespace sdg::kernels::baseline or
+// sdg::kernels::avx2, by kernels.cpp and kernels_avx2.cpp; `Eigen` is the
 // including file's Eigen (a renamed copy in the AVX2 build). Not a header of its own.
 
 using Stride = Eigen::OuterStride<>;

@@ -1,4 +1,4 @@
-// The AVX2 + FMA build of the solver's kernels (splocs_kernels.h), used only when the CPU has
+// The AVX2 + FMA build of the solver's kernels (kernels.h), used only when the CPU has
 // both (checked at run time), so the library itself keeps the build's baseline instruction set.
 //
 // How it stays safe: every standard header is included before the target pragma, so no inline
@@ -50,7 +50,7 @@
 #define SDG_DEFINED_AVX2_MACROS 1
 #endif
 #ifdef EIGEN_CORE_H
-#error "splocs_kernels_avx2.cpp must not see the baseline Eigen"
+#error "kernels_avx2.cpp must not see the baseline Eigen"
 #endif
 #define Eigen SdgEigenAvx2
 #include <Eigen/Core>

@@ -10,7 +10,7 @@
 namespace sdg {
 
 // A change of the weights felt only near some vertices, fading out with the geodesic distance
-// from them (local_edit.h has the rule).
+// from them (fit/local_editor.h has the rule).
 struct LocalEdit {
     std::vector<int> centres;  // 0-based vertices the distance is measured from (the moved handles)
     double radius = 0;         // share of the rest pose's bounding-box diagonal, > 0

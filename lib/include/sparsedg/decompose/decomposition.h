@@ -11,14 +11,11 @@
 #include "sparsedg/core/pose_library.h"
 #include "sparsedg/decompose/lambda_choice_report.h"
 #include "sparsedg/core/progress.h"
+#include "sparsedg/representation/representation.h"
 #include "sparsedg/solver/splocs_solver.h"
 
 namespace sdg {
 
-enum class Method {
-    DeformationGradient,  // Huang et al. 2014: per-triangle q = [log U; P - I], block size 9
-    Vertex,               // Neumann et al. 2013: vertex displacements, block size 3
-};
 // "dg" / "vertex"; every enum's names are in settings_schema.h (enumName, parseEnum).
 const char* methodName(Method method);
 
@@ -116,7 +113,8 @@ struct Decomposition {
     SparsityChoiceReport lambdaChoice;
 
     Method method() const { return settings.method; }
-    int blockSize() const { return settings.method == Method::Vertex ? 3 : 9; }
+    const Representation& representation() const { return representationOf(settings.method); }
+    int blockSize() const { return representation().blockSize(); }
     int componentCount() const { return static_cast<int>(solution.weights.cols()); }
     int frameCount() const { return static_cast<int>(solution.weights.rows()); }
     int elementCount() const;  // vertices or triangles

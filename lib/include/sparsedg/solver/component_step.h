@@ -6,7 +6,7 @@
 // ADMM steps: C = (W^T W + rho I)^-1 (W^T X + rho (Z - U)), Z = shrink(C + U, Lambda/rho),
 // U += C - Z, with Z = C at the start and C = Z at the end, U kept across calls. Every step is
 // column-local, so a call runs all its steps on one cache-sized chunk of elements before the
-// next chunk (one pass over memory per call, no full-size temporaries; splocs_kernels.inl).
+// next chunk (one pass over memory per call, no full-size temporaries; kernels.inl).
 //
 // Two schedules of it (SplocsParams::componentSolver):
 // - Admm, the reference: admmIterations steps in double precision, exactly as the reference.
@@ -14,12 +14,14 @@
 //   alpha C + (1 - alpha) Z_old, alpha = 1.8), with the K x K by K x bN product in single
 //   precision. The same sub-problem and the same fixed point; together with the guarded centre
 //   update of the solver (splocs_solver.cpp, updateLambda) it ends with a lower objective than the
-//   reference schedule on every case measured (tests/test_component_step.cpp, README of issue 4).
+//   reference schedule on every case measured (tests/solver/test_component_step.cpp).
 #include <Eigen/Core>
 #include <cstdint>
 #include <functional>
 
-#include "sparsedg/solver/splocs_solver.h"
+#include "sparsedg/core/mesh.h"
+#include "sparsedg/core/progress.h"
+#include "sparsedg/solver/splocs_params.h"
 
 namespace sdg {
 

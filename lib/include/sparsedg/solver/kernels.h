@@ -1,6 +1,6 @@
 #pragma once
 // The solver's dense kernels, compiled twice: for the baseline instruction set of the build and,
-// in splocs_kernels_avx2.cpp, for AVX2 + FMA (used when the CPU has them; chosen at run time, so
+// in kernels_avx2.cpp, for AVX2 + FMA (used when the CPU has them; chosen at run time, so
 // the library still runs on any x86-64). Plain pointers and sizes only: this header includes no
 // Eigen, so that the AVX2 translation unit can use its own, renamed, copy of Eigen.
 // All matrices are column-major.
@@ -8,7 +8,7 @@
 
 namespace sdg::kernels {
 
-// The fused ADMM of the component step (splocs_component_step.h): for every chunk of elements,
+// The fused ADMM of the component step (component_step.h): for every chunk of elements,
 // `steps` iterations of T = Z - U; Cw = base + scaledInverse T; Z = shrink(Cw + U); U += Cw - Z,
 // with Z stored in C (Z = C at the start, C = Z at the end).
 struct AdmmArgs {

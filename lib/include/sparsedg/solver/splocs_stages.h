@@ -13,7 +13,9 @@
 #include <vector>
 
 #include "sparsedg/solver/component_step.h"
-#include "sparsedg/solver/splocs_solver.h"
+#include "sparsedg/core/mesh.h"
+#include "sparsedg/core/progress.h"
+#include "sparsedg/solver/splocs_params.h"
 
 namespace sdg {
 

@@ -6,9 +6,13 @@ find_package(HDF5 REQUIRED COMPONENTS C)
 find_path(OPENMESH_INCLUDE_DIR OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh REQUIRED)
 find_library(OPENMESH_CORE_LIBRARY NAMES OpenMeshCore REQUIRED)
 
-# Sources by layer, public headers mirror them. A layer includes only those before it:
-# core < geometry < solver < model < evaluation < io (io reads and writes what the others make).
-# src/io/assimp is a target of its own (below).
+# Sources by layer, public headers mirror them (lib/include/sparsedg/<layer>/, lib/src/<layer>/).
+# The layer order, lowest first, is written here only: a layer includes the layers before it and
+# its own, never one after it. tests/architecture/check_architecture.py checks it (CTest
+# "architecture: ..."), and tests/ mirrors the same folders. io reads and writes what the others
+# make; src/io/assimp is a target of its own (below).
+set(SPARSEDG_LAYERS core geometry solver representation decompose pose fit evaluation pipeline io
+    CACHE INTERNAL "the core library's layers, lowest first")
 file(GLOB_RECURSE SPARSEDG_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 list(FILTER SPARSEDG_SOURCES EXCLUDE REGEX "/src/io/assimp/")
 add_library(sparsedg STATIC ${SPARSEDG_SOURCES})

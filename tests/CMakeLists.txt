@@ -25,7 +25,7 @@ if(SPARSEDG_SANITIZE)
   set(test_layers core io geometry solver cli)
   list(APPEND TEST_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/decompose/test_settings_schema.cpp)
 else()
-  set(test_layers core geometry solver representation decompose pose fit evaluation pipeline io cli)
+  set(test_layers ${SPARSEDG_LAYERS} cli)
 endif()
 foreach(layer ${test_layers})
   file(GLOB layer_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/test_*.cpp)
@@ -71,6 +71,20 @@ endif()
 
 # The Python module (python/): pytest files, run with the build's package (tests/python).
 add_subdirectory(python)
+
+# The layout's own checks (issue 29): includes go down the layer order and form no circle, every
+# path named in a comment or a document exists, every lib source has its test file.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+set(architecture_check ${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_architecture.py)
+add_test(NAME "architecture: includes follow the layer order, no include circle"
+         COMMAND Python3::Interpreter ${architecture_check} layers ${PROJECT_SOURCE_DIR} ${SPARSEDG_LAYERS})
+add_test(NAME "architecture: every path named in a comment or a document exists"
+         COMMAND Python3::Interpreter ${architecture_check} paths ${PROJECT_SOURCE_DIR})
+add_test(NAME "architecture: every lib source has its test file"
+         COMMAND Python3::Interpreter ${architecture_check} tests ${PROJECT_SOURCE_DIR})
+set_tests_properties("architecture: includes follow the layer order, no include circle"
+                     "architecture: every path named in a comment or a document exists"
+                     "architecture: every lib source has its test file" PROPERTIES LABELS fast)
 
 # Packaging: validators, install + find_package consumer, the .deb (scripts in tests/packaging).
 add_test(NAME "packaging: desktop file, metainfo and icons validate"

@@ -7,6 +7,7 @@
 #include "sparsedg/core/errors.h"
 #include "sparsedg/decompose/decomposition.h"
 #include "sparsedg/pipeline/decompose.h"
+#include "sparsedg/fit/local_drag.h"
 #include "sparsedg/fit/local_editor.h"
 #include "sparsedg/pose/pose_model.h"
 #include "../support.h"

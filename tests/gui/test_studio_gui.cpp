@@ -76,6 +76,7 @@
 #include "sparsedg/io/mesh_io.h"
 #include "sparsedg/io/pose_library_export.h"
 #include "sparsedg/io/result_file.h"
+#include "sparsedg/fit/local_drag.h"
 #include "sparsedg/fit/local_editor.h"
 #include "sparsedg/pose/pose_model.h"
 #include "sparsedg/pipeline/decompose.h"

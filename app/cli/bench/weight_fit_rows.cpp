@@ -24,6 +24,7 @@
 #include "sparsedg/geometry/element_adjacency.h"
 #include "sparsedg/core/errors.h"
 #include "sparsedg/geometry/heat_geodesics.h"
+#include "sparsedg/fit/local_drag.h"
 #include "sparsedg/fit/local_editor.h"
 #include "sparsedg/pose/pose_model.h"
 #include "sparsedg/io/frame_folder_importer.h"

@@ -11,6 +11,7 @@
 #include "document/document.h"
 #include "editing/edit_history.h"
 #include "view/scene_controller.h"
+#include "sparsedg/fit/local_drag.h"
 #include "sparsedg/fit/local_editor.h"
 #include "sparsedg/fit/weight_fit.h"
 #include "view/vtk_view_widget.h"

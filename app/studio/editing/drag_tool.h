@@ -9,7 +9,7 @@
 // release is one undo step. The handles live in the Document.
 //
 // With a falloff (> 0, a share of the bounding-box diagonal; sdg::kDragFalloff by default) a
-// gesture is a local edit (sdg::LocalDrag, fit/local_editor.h): built at the press on the pool
+// gesture is a local edit (sdg::LocalDrag, fit/local_drag.h): built at the press on the pool
 // from the edited pose then and every handle (pins included, as centres whose targets are their
 // handles'), updated with each move (the plain solve), settled at the release, and appended to
 // the edited pose's local edits: nothing beyond the falloff moves, and the handles land on their

@@ -8,6 +8,7 @@
 #include "sparsedg/core/errors.h"
 #include "sparsedg/core/sequence_ranges.h"
 #include "sparsedg/evaluation/drag_locality.h"
+#include "sparsedg/evaluation/held_out_fit.h"
 #include "sparsedg/evaluation/locality.h"
 #include "sparsedg/evaluation/metrics.h"
 #include "sparsedg/pose/pose_model.h"
@@ -15,23 +16,6 @@
 #include "sparsedg/pipeline/decompose.h"
 
 namespace sdg {
-
-const char* heldOutFitName(HeldOutFit fit) { return fit == HeldOutFit::Vertex ? "vertex" : "features"; }
-
-HeldOutFit parseHeldOutFit(const std::string& name) {
-    if (name == "vertex") return HeldOutFit::Vertex;
-    if (name == "features") return HeldOutFit::Features;
-    throw ParameterError("--fit expects vertex or features, got '" + name + "'");
-}
-
-HeldOutSplit heldOutSplit(const std::vector<SequenceRange>& ranges, int frameCount, int trainEvery) {
-    if (trainEvery < 1) throw ParameterError("--train-every must be at least 1 (1: all frames train and are measured)");
-    HeldOutSplit split;
-    for (const SequenceRange& r : sequenceRangesOrWhole(ranges, frameCount))
-        for (int f = 0; f < r.frameCount; ++f) (f % trainEvery == 0 ? split.train : split.test).push_back(r.firstFrame + f);
-    if (trainEvery == 1) split.test = split.train;  // training error of a set of poses
-    return split;
-}
 
 std::vector<EvaluationRow> evaluateHeldOut(const MeshSequence& sequence, const EvaluationSettings& settings,
                                            const ProgressCallback& progress,
@@ -80,20 +64,9 @@ std::vector<EvaluationRow> evaluateHeldOut(const MeshSequence& sequence, const E
             row.lambda = d.settings.solver.lambda;
             row.lambdaChoice = d.lambdaChoice;
             const PoseModel model(d);
-            WeightFit vertexFit(model);
-            const WeightFitOptions fitOptions = wholeFrameFitOptions();
+            HeldOutFitter fitter(model, settings.fit);
             std::vector<Positions> reconstructed;
-            for (int f : test) {
-                // Both methods are translated to the centroid of the frame they reproduce.
-                const Positions& frame = prepared.frames[f];
-                Eigen::VectorXd w = model.fitWeights(frame);
-                if (settings.fit == HeldOutFit::Vertex) {
-                    // From the feature-space fit, minimising the centred error measured below.
-                    vertexFit.setWholeFrame(frame);
-                    w = vertexFit.solve(w, fitOptions).weights;
-                }
-                reconstructed.push_back(prepared.toInputPlacement(f, model.poseNormalised(w, &frame)));
-            }
+            for (int f : test) reconstructed.push_back(prepared.toInputPlacement(f, fitter.reproduce(prepared.frames[f])));
             row.erms = ermsError(originals, reconstructed);
             row.kg = kgError(originals, reconstructed);
             std::vector<StedResult> perSequence;

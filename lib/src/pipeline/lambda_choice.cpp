@@ -7,9 +7,9 @@
 #include <string>
 
 #include "sparsedg/core/errors.h"
-#include "sparsedg/pose/component_motion.h"
+#include "sparsedg/evaluation/held_out_fit.h"
+#include "sparsedg/evaluation/locality.h"
 #include "sparsedg/pose/pose_model.h"
-#include "sparsedg/fit/weight_fit.h"
 
 namespace sdg {
 
@@ -18,36 +18,23 @@ namespace {
 constexpr int kValidationEvery = 4;
 
 // E_rms (x1000) of the decomposition's reproduction of `frames` (decomposition space), each
-// fitted as evaluate fits a held-out frame: the feature-space least squares refined in vertex
-// space, the translation free.
+// fitted as evaluate fits a held-out frame (evaluation/held_out_fit.h).
 double validationErms(const PoseModel& model, const std::vector<Positions>& frames) {
-    WeightFit fit(model);
-    const WeightFitOptions options = wholeFrameFitOptions();
+    HeldOutFitter fitter(model, HeldOutFit::Vertex);
     double squared = 0, count = 0;
     for (const Positions& frame : frames) {
-        fit.setWholeFrame(frame);
-        const Eigen::VectorXd w = fit.solve(model.fitWeights(frame), options).weights;
-        squared += (model.poseNormalised(w, &frame) - frame).squaredNorm();
+        squared += (fitter.reproduce(frame) - frame).squaredNorm();
         count += 3.0 * static_cast<double>(frame.rows());
     }
     return count > 0 ? 1000.0 * std::sqrt(squared / count) : 0.0;
 }
 
-// The mean moving share of the live components (as LocalityMeasures::meanMovingShare); 0 when
-// every component is dead (nothing moves: as local as it gets, and the E_rms says the rest).
+// The mean moving share of the live components (evaluation/locality.h); 0 when every component
+// is dead (nothing moves: as local as it gets, and the E_rms says the rest), where the measure
+// itself says NaN.
 double meanMovingShare(const PoseModel& model) {
-    const int K = model.decomposition().componentCount();
-    const double threshold = 0.01 * restDiagonal(model);
-    double sum = 0;
-    int live = 0;
-    for (int k = 0; k < K; ++k) {
-        const double share = movedShare(componentDisplacement(model, k), threshold);
-        if (share > 0) {
-            sum += share;
-            ++live;
-        }
-    }
-    return live ? sum / live : 0.0;
+    const double share = measureLocality(model).meanMovingShare;
+    return std::isnan(share) ? 0.0 : share;
 }
 
 std::string lambdaText(double lambda) {

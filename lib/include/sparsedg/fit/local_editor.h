@@ -26,15 +26,12 @@
 
 #include "sparsedg/core/mesh.h"
 #include "sparsedg/core/edited_pose.h"
+#include "sparsedg/fit/handle_defaults.h"  // kDragFalloff
 #include "sparsedg/fit/weight_fit.h"
 
 namespace sdg {
 
 class PoseModel;
-
-// How far a drag reaches by default (`fit --handles`, the studio's Drag tool, `evaluate --drags`):
-// a fifth of the diagonal, a limb's part on a figure (docs/quality.md, "Local control").
-inline constexpr double kDragFalloff = 0.2;
 
 struct LocalEditFit {
     LocalEdit edit;
@@ -68,40 +65,12 @@ public:
     // (input units, reference placement) from `before`, fitted with `options`
     // (handleFitOptions() for a drag; its anchor and bounds are ignored: the change starts at 0).
     // A target where its vertex already is (within 1e-9 of the diagonal) is a hold (a pin); the
-    // others are the centres. The same as LocalDrag updates.
+    // others are the centres. The same as LocalDrag updates (fit/local_drag.h, which defines it).
     LocalEditFit fit(const VertexTargets& targets, const EditedPose& before, double radius,
                      const WeightFitOptions& options) const;
 
 private:
-    friend class LocalDrag;
-    struct Impl;
-    std::unique_ptr<Impl> impl_;
-};
-
-// A drag gesture as a local edit: the pose before it, the centres (the handles, pins included)
-// and the radius are fixed at the press; the targets move many times. The masked model, its
-// WeightFit (the handles' adjoint solves) and the falloffs are made once; each update starts from
-// the last one's change.
-class LocalDrag {
-public:
-    // `holds`: vertices held where their targets are (pinned handles); they do not widen the
-    // falloff (a pin inside it is held by its offset, spread inside the falloff only; one
-    // outside it cannot move). ParameterError as LocalEditor::falloff, or for a pose of the wrong size.
-    LocalDrag(const LocalEditor& editor, const EditedPose& before, const std::vector<int>& centres, double radius,
-              const std::vector<int>& holds = {});
-    ~LocalDrag();
-    LocalDrag(LocalDrag&&) noexcept;
-    LocalDrag& operator=(LocalDrag&&) noexcept;
-
-    // One row per centre, then per hold, input units, reference placement (InputError for a wrong
-    // row count or a non-finite target). `preview`: the pose from the plain solve (PoseModel::previewPose), for
-    // the updates while the handle moves; the settled pose otherwise.
-    LocalEditFit update(const Positions& targets, const WeightFitOptions& options, bool preview = false);
-    const std::vector<int>& centres() const;
-    const std::vector<int>& holds() const;
-    double radius() const;
-
-private:
+    friend class LocalDrag;  // fit/local_drag.h
     struct Impl;
     std::unique_ptr<Impl> impl_;
 };

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "sparsedg/core/mesh.h"
+#include "sparsedg/fit/handle_defaults.h"
 
 namespace sdg {
 
@@ -77,9 +78,7 @@ struct WeightFitOptions {
 
 // What a fit to a few handles uses (`sparsedg fit --handles`, the studio's drag tool, evaluate's
 // drag measure): the stillness term from kHandleStillness, relaxed until the handles are within
-// kHandleReach (0.1% of the bounding box's longest side); no pull towards the start otherwise.
-inline constexpr double kHandleStillness = 10.0;
-inline constexpr double kHandleReach = 1e-3;
+// kHandleReach (fit/handle_defaults.h); no pull towards the start otherwise.
 WeightFitOptions handleFitOptions();
 
 // What a whole unseen frame's fit uses where it is measured (evaluate's held-out frames, the

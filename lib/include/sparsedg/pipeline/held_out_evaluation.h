@@ -7,17 +7,11 @@
 
 #include "sparsedg/decompose/decomposition.h"
 #include "sparsedg/core/mesh.h"
+#include "sparsedg/evaluation/held_out_fit.h"  // HeldOutFit, heldOutSplit
 #include "sparsedg/fit/local_editor.h"
 #include "sparsedg/fit/weight_fit.h"
 
 namespace sdg {
-
-// How an unseen frame's weights are fitted: least squares in the solver's scaled feature space
-// (the paper's), or that fit refined in vertex space, where the errors are measured (WeightFit:
-// unbounded, the translation free as the measurement's centring, never worse than its start).
-enum class HeldOutFit { Vertex, Features };
-const char* heldOutFitName(HeldOutFit fit);        // "vertex" / "features"
-HeldOutFit parseHeldOutFit(const std::string& name);  // throws ParameterError
 
 struct EvaluationSettings {
     int trainEvery = 10;                 // n; frame 0 always trains
@@ -62,14 +56,6 @@ struct EvaluationRow {
     // frame-weighted means (stedOfSequences in metrics.h), E_rms and KG are over all test frames.
     std::vector<SequenceErrors> sequences;
 };
-
-// The frames that train and those that are measured: frames 0, n, 2n, ... of each sequence train
-// (counted from its own first frame; `ranges` empty: one sequence), the others are the test
-// frames; with n = 1 every frame trains and is measured. Ascending frame indices of the set.
-struct HeldOutSplit {
-    std::vector<int> train, test;
-};
-HeldOutSplit heldOutSplit(const std::vector<SequenceRange>& ranges, int frameCount, int trainEvery);
 
 // Calls `onRow` after each row (for progressive output); progress as in decompose().
 std::vector<EvaluationRow> evaluateHeldOut(const MeshSequence& sequence, const EvaluationSettings& settings,

@@ -1,0 +1,17 @@
+#pragma once
+// The defaults of a fit to a few handles, in one place: `sparsedg fit --handles`, the studio's
+// Drag tool, Python's Result.fit and evaluate's drag measure all start from these.
+
+namespace sdg {
+
+// The stillness term of a handle fit (WeightFitOptions::stillness), relaxed until the handles
+// are within kHandleReach (0.1% of the bounding box's longest side): handleFitOptions().
+inline constexpr double kHandleStillness = 10.0;
+inline constexpr double kHandleReach = 1e-3;
+
+// How far a drag reaches by default (a local edit's falloff, a share of the rest pose's
+// bounding-box diagonal): a fifth of the diagonal, a limb's part on a figure (docs/quality.md,
+// "Local control"). 0: the weights alone.
+inline constexpr double kDragFalloff = 0.2;
+
+}  // namespace sdg

@@ -35,10 +35,11 @@ public:
     }
 
     Eigen::MatrixXd features(const std::vector<Positions>& frames, const Positions& reference, const Triangles&,
-                             StretchRepresentation, const ProgressCallback&) const override {
+                             StretchRepresentation, const ProgressCallback& progress) const override {
         const int F = static_cast<int>(frames.size());
         Eigen::MatrixXd X(F, 3 * reference.rows());
         for (int f = 0; f < F; ++f) {
+            reportProgress(progress, {"features", f + 1, F, 0.0, {}});
             const Positions displacement = frames[static_cast<size_t>(f)] - reference;
             X.row(f) = Eigen::Map<const Eigen::RowVectorXd>(displacement.data(), displacement.size());
         }

@@ -55,7 +55,7 @@ void products(const ProductsArgs& args);
 // the baseline versions (tests and benchmarks compare them).
 bool simdEnabled();
 void setSimd(bool enabled);
-const char* instructionSet();  // "AVX2+FMA" or "baseline (SSE2)"
+const char* instructionSet();  // "AVX2+FMA" or "baseline" (SSE2)
 
 // The two builds of the kernels (dispatching above picks one).
 namespace baseline {

@@ -1,7 +1,7 @@
 // The component (C) step of SPLOCS: the fused ADMM kernel against the plain reference loop, the
-// Fast solver against a long ADMM on the same sub-problem, the AVX2 kernels against the baseline
-// ones, and the rule for any faster schedule: a final objective no higher than the reference
-// schedule's (10 ADMM steps per outer iteration) with the same outer iteration count.
+// Fast solver against a long ADMM on the same sub-problem, and the rule for any faster schedule: a
+// final objective no higher than the reference schedule's (10 ADMM steps per outer iteration)
+// with the same outer iteration count. The AVX2 kernels against the baseline: test_kernels.cpp.
 #include <catch2/catch.hpp>
 
 #include <Eigen/Cholesky>
@@ -182,49 +182,6 @@ TEST_CASE("default-mode ADMM keeps data that never moves at zero (no 0/0)", "[co
         CHECK(C.allFinite());
         CHECK(C.middleCols(0, 60).isZero(0));
     }
-}
-
-TEST_CASE("AVX2 and baseline kernels agree", "[component][simd]") {
-    const bool simd = kernels::simdEnabled();
-    if (!simd) {
-        WARN("no AVX2 + FMA on this CPU (or not compiled): only the baseline kernels are tested");
-        return;
-    }
-    const SubProblem p = subProblem(30, 12, 700, 9, 21);
-    auto runBoth = [&](ComponentSolver solver, Eigen::MatrixXd& C, Eigen::MatrixXd& U) {
-        ComponentStep step(params(solver));
-        step.run(p.X, 0.8, p.W, p.Lambda, 9, C, U);
-    };
-    for (ComponentSolver solver : {ComponentSolver::Admm, ComponentSolver::Fast}) {
-        Eigen::MatrixXd Cv = Eigen::MatrixXd::Zero(12, 6300), Uv = Cv, Cb = Cv, Ub = Cv;
-        kernels::setSimd(true);
-        runBoth(solver, Cv, Uv);
-        kernels::setSimd(false);
-        runBoth(solver, Cb, Ub);
-        kernels::setSimd(true);
-        // Double precision: round-off; the fast schedule's single-precision products: ~1e-7.
-        CHECK(relativeDifference(Cv, Cb) < (solver == ComponentSolver::Admm ? 1e-12 : 1e-5));
-    }
-    kernels::ProductsArgs pa;
-    Eigen::MatrixXd C = Eigen::MatrixXd::Zero(12, 6300);
-    C.middleCols(900, 1800).setRandom();
-    C.row(3).setZero();
-    Eigen::MatrixXd XCtV(30, 12), gramV(12, 12), XCtB(30, 12), gramB(12, 12);
-    pa.F = 30, pa.K = 12, pa.b = 9, pa.N = 700, pa.scale = 0.8, pa.X = p.X.data(), pa.C = C.data();
-    pa.XCt = XCtV.data(), pa.gram = gramV.data();
-    kernels::avx2::products(pa);
-    pa.XCt = XCtB.data(), pa.gram = gramB.data();
-    kernels::baseline::products(pa);
-    const Eigen::MatrixXd XCt = 0.8 * p.X * C.transpose(), gram = C * C.transpose();
-    CHECK(relativeDifference(XCtV, XCt) < 1e-13);
-    CHECK(relativeDifference(XCtB, XCt) < 1e-13);
-    CHECK(relativeDifference(gramV, gram) < 1e-13);
-    CHECK(relativeDifference(gramB, gram) < 1e-13);
-    Eigen::MatrixXd A = Eigen::MatrixXd::Random(37, 53), B = Eigen::MatrixXd::Random(53, 101), Ov(37, 101), Ob(37, 101);
-    kernels::avx2::gemm(false, false, 37, 101, 53, 1.5, A.data(), 37, B.data(), 53, 0.0, Ov.data(), 37);
-    kernels::baseline::gemm(false, false, 37, 101, 53, 1.5, A.data(), 37, B.data(), 53, 0.0, Ob.data(), 37);
-    CHECK(relativeDifference(Ov, 1.5 * A * B) < 1e-14);
-    CHECK(relativeDifference(Ob, 1.5 * A * B) < 1e-14);
 }
 
 TEST_CASE("compat trace on splocs-cyl5k with the baseline kernels too", "[component][reference]") {

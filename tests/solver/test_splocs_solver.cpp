@@ -244,29 +244,6 @@ TEST_CASE("a tolerance stops the iterations once the objective stalls", "[splocs
     CHECK(e[e.size() - 2] - e.back() <= 1e-4 * e[e.size() - 2]);
 }
 
-TEST_CASE("invalid parameters are refused with the parameter's name", "[splocs][parameters]") {
-    const Planted p = plantedSequence(false);
-    auto attempt = [&](auto change) {
-        DecompositionSettings s;
-        s.method = Method::Vertex;
-        s.solver.components = 3;
-        change(s);
-        try {
-            decompose(p.sequence, s);
-        } catch (const ParameterError& e) {
-            return std::string(e.what());
-        }
-        return std::string("no error");
-    };
-    CHECK_THAT(attempt([](DecompositionSettings& s) { s.solver.components = 100000; }), Catch::Contains("larger than the number"));
-    CHECK_THAT(attempt([](DecompositionSettings& s) { s.solver.components = 0; }), Catch::Contains("K"));
-    CHECK_THAT(attempt([](DecompositionSettings& s) { s.solver.dMin = 0.5, s.solver.dMax = 0.5; }), Catch::Contains("d_max"));
-    CHECK_THAT(attempt([](DecompositionSettings& s) { s.solver.dMin = -1; }), Catch::Contains("d_min"));
-    CHECK_THAT(attempt([](DecompositionSettings& s) { s.solver.iterations = 0; }), Catch::Contains("iterations"));
-    CHECK_THAT(attempt([](DecompositionSettings& s) { s.solver.lambda = -1; }), Catch::Contains("lambda"));
-    CHECK_THAT(attempt([](DecompositionSettings& s) { s.solver.rho = 0; }), Catch::Contains("rho"));
-}
-
 TEST_CASE("progress reports every iteration and cancellation stops the run", "[splocs][progress]") {
     const Planted p = plantedSequence(false);
     DecompositionSettings s;

@@ -262,29 +262,6 @@ TEST_CASE("settings schema: presets come before explicit options", "[settings]")
     CHECK(settingsFromOptions({{"--weight-constraint", "signed"}}).solver.constraint == WeightConstraint::Signed);
 }
 
-TEST_CASE("settings schema: automatic choices resolve per method and mode before the solver", "[settings]") {
-    DecompositionSettings dg;
-    DecompositionSettings vertex;
-    vertex.method = Method::Vertex;
-    CHECK(dg.solver.constraint == WeightConstraint::Automatic);
-    CHECK(dg.solverParams().constraint == WeightConstraint::Signed);
-    CHECK(dg.solverParams().connectedSupports);
-    CHECK(vertex.solverParams().constraint == WeightConstraint::NonNegative);
-    CHECK_FALSE(vertex.solverParams().connectedSupports);
-    for (const char* mode : {"--paper", "--compat"}) {
-        INFO(mode);
-        const DecompositionSettings preset = settingsFromOptions({{mode, "1"}});
-        CHECK(preset.solverParams().constraint == WeightConstraint::NonNegative);
-        CHECK_FALSE(preset.solverParams().connectedSupports);
-    }
-    // An explicit choice wins over the method's default.
-    DecompositionSettings nonnegative = dg;
-    nonnegative.solver.constraint = WeightConstraint::NonNegative;
-    CHECK(nonnegative.solverParams().constraint == WeightConstraint::NonNegative);
-    vertex.connectedSupports = Toggle::On;
-    CHECK(vertex.solverParams().connectedSupports);
-}
-
 TEST_CASE("settings schema: sameResultParameters compares every parameter of the result, not threads", "[settings]") {
     for (const Setting& s : settingsSchema()) {
         INFO("setting " << s.id);

@@ -1,5 +1,6 @@
 // Lambda chosen by validation (pipeline/lambda_choice.h): the inner split, the rule, and a whole
-// choice checked against an independent recomputation of one candidate and of the final solve.
+// choice checked against an independent recomputation of one candidate (the final solve at the
+// chosen lambda: test_decompose.cpp).
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -80,7 +81,7 @@ TEST_CASE("lambda auto in the settings table: the CLI spelling, the paper preset
     CHECK_FALSE(sameResultParameters(result, settingsFromOptions({{"--lambda", "8"}})));
 }
 
-TEST_CASE("a lambda chosen by validation: the report matches a recomputation, the result a fixed-lambda solve",
+TEST_CASE("a lambda chosen by validation: the report matches a recomputation and is kept in the result file",
           "[lambda-choice]") {
     const MeshSequence tube = noisyTube(12);
     DecompositionSettings settings = smallSettings();
@@ -103,17 +104,10 @@ TEST_CASE("a lambda chosen by validation: the report matches a recomputation, th
         CHECK(c.validationErms > 0);
     }
 
-    // The final solve is a plain decomposition with the chosen lambda, bit for bit.
-    DecompositionSettings fixed = smallSettings();
-    fixed.solver.lambda = report.chosenLambda();
-    const Decomposition plain = decompose(tube, fixed);
-    CHECK(plain.solution.weights == chosen.solution.weights);
-    CHECK(plain.solution.components == chosen.solution.components);
-    CHECK(plain.lambdaChoice.empty());
-
+    // (That the final solve is a plain decomposition with the chosen lambda: test_decompose.cpp.)
     // One candidate's validation error, recomputed from the public pieces: the inner frames
     // decomposed with lambda 4, each held-back frame fitted as `fit --target` fits it.
-    const PreparedSequence prepared = prepareSequence(tube, fixed);
+    const PreparedSequence prepared = prepareSequence(tube, smallSettings());
     const ValidationSplit split = validationSplit({}, tube.frameCount());
     DecompositionSettings four = smallSettings();
     four.solver.lambda = 4;

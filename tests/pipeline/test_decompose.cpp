@@ -1,0 +1,97 @@
+// The decomposition as users ask for it (pipeline/decompose.h): with a fixed lambda it is one
+// solveDecomposition; with LambdaChoice::Validation, the choice first, then solveDecomposition at
+// the chosen lambda, bit for bit, with the choice recorded in the result.
+#include <catch2/catch.hpp>
+
+#include <random>
+#include <string>
+#include <vector>
+
+#include "sparsedg/decompose/decomposition.h"
+#include "sparsedg/decompose/settings_schema.h"
+#include "sparsedg/pipeline/decompose.h"
+#include "sparsedg/pipeline/lambda_choice.h"
+#include "../support.h"
+
+using namespace sdg;
+
+namespace {
+
+// The articulated tube with capture-like noise on every vertex (seeded), as lambda's choice sees data.
+MeshSequence noisyTube(int frames) {
+    MeshSequence tube = test::articulatedTube(frames, 16, 20);
+    std::mt19937 random(3);
+    std::normal_distribution<double> noise(0.0, 0.002);
+    for (Positions& frame : tube.frames)
+        for (Eigen::Index i = 0; i < frame.size(); ++i) frame.data()[i] += noise(random);
+    return tube;
+}
+
+DecompositionSettings smallSettings() {
+    DecompositionSettings s;
+    s.solver.components = 3;
+    s.solver.iterations = 15;
+    s.globalMotion = Toggle::Off;
+    s.threads = 1;
+    return s;
+}
+
+void checkSameSolution(const Decomposition& a, const Decomposition& b) {
+    CHECK(a.solution.weights == b.solution.weights);
+    CHECK(a.solution.components == b.solution.components);
+    CHECK(a.solution.centres == b.solution.centres);
+    CHECK(a.solution.objective == b.solution.objective);
+    CHECK(a.reference == b.reference);
+}
+
+}  // namespace
+
+TEST_CASE("a fixed lambda: decomposePrepared is solveDecomposition, decompose prepares first", "[pipeline]") {
+    const MeshSequence tube = noisyTube(8);
+    const DecompositionSettings settings = smallSettings();
+    const PreparedSequence prepared = prepareSequence(tube, settings);
+    const Decomposition direct = solveDecomposition(prepared, settings);
+    const Decomposition viaPrepared = decomposePrepared(prepared, settings);
+    checkSameSolution(viaPrepared, direct);
+    CHECK(viaPrepared.lambdaChoice.empty());
+    CHECK(viaPrepared.settings.lambdaChoice == LambdaChoice::Fixed);
+    std::vector<std::string> stages;
+    const Decomposition whole = decompose(tube, settings, [&](const ProgressInfo& info) {
+        if (stages.empty() || stages.back() != info.stage) stages.push_back(info.stage);
+        return true;
+    });
+    checkSameSolution(whole, direct);
+    REQUIRE_FALSE(stages.empty());
+    CHECK(stages.front() == "preprocess");
+}
+
+TEST_CASE("lambda by validation: the result is solveDecomposition at the chosen lambda, bit for bit, and records the choice",
+          "[pipeline][lambda-choice]") {
+    const MeshSequence tube = noisyTube(12);
+    DecompositionSettings settings = smallSettings();
+    settings.lambdaChoice = LambdaChoice::Validation;
+    settings.solver.lambda = 1000;  // ignored on input
+    const PreparedSequence prepared = prepareSequence(tube, settings);
+    int lambdaReports = 0;
+    const Decomposition chosen = decomposePrepared(prepared, settings, [&](const ProgressInfo& info) {
+        lambdaReports += info.stage == "lambda";
+        return true;
+    });
+    const SparsityChoiceReport& report = chosen.lambdaChoice;
+    REQUIRE_FALSE(report.empty());
+    CHECK(lambdaReports == static_cast<int>(lambdaCandidates().size()));
+    CHECK(report.chosen == pickLambda(report.candidates));
+    CHECK(chosen.settings.lambdaChoice == LambdaChoice::Validation);
+    CHECK(chosen.settings.solver.lambda == report.chosenLambda());
+
+    DecompositionSettings fixed = settings;
+    fixed.lambdaChoice = LambdaChoice::Fixed;
+    fixed.solver.lambda = report.chosenLambda();
+    const Decomposition plain = solveDecomposition(prepared, fixed);
+    checkSameSolution(chosen, plain);
+    CHECK(plain.lambdaChoice.empty());
+    // Apart from how lambda came about, the settings are those of the fixed solve.
+    DecompositionSettings recorded = chosen.settings;
+    recorded.lambdaChoice = LambdaChoice::Fixed;
+    CHECK(sameResultParameters(recorded, fixed));
+}

@@ -227,10 +227,8 @@ TEST_CASE("solveDecomposition on planted bumps: the components reproduce the tra
             if (!info.pollOnly && std::find(stages.begin(), stages.end(), info.stage) == stages.end()) stages.push_back(info.stage);
             return true;
         });
-        // (Vertex features are reported by no step: VertexDisplacementRepresentation::features
-        // ignores the callback, which representation.h says reports stage "features".)
-        if (method == Method::Vertex) CHECK(stages == std::vector<std::string>{"geodesics", "init", "iteration"});
-        else CHECK(stages == std::vector<std::string>{"geodesics", "features", "init", "iteration"});
+        // Both representations report their features frame by frame (representation.h).
+        CHECK(stages == std::vector<std::string>{"geodesics", "features", "init", "iteration"});
         const Representation& r = representationOf(method);
         CHECK(d.method() == method);
         CHECK(d.blockSize() == r.blockSize());

@@ -283,7 +283,7 @@ decompose() or load_result(). Its arrays are read-only views of the result, not 
         .def_property_readonly(
             "lambda_choice",
             [](const py::object& self) -> py::object {
-                const SparsityChoiceReport& c = of(self).lambdaChoice;
+                const LambdaChoiceReport& c = of(self).lambdaChoice;
                 if (c.empty()) return py::none();
                 py::list candidates;
                 for (const LambdaCandidate& k : c.candidates)

@@ -77,7 +77,7 @@ TEST_CASE("lambda by validation: the result is solveDecomposition at the chosen 
         lambdaReports += info.stage == "lambda";
         return true;
     });
-    const SparsityChoiceReport& report = chosen.lambdaChoice;
+    const LambdaChoiceReport& report = chosen.lambdaChoice;
     REQUIRE_FALSE(report.empty());
     CHECK(lambdaReports == static_cast<int>(lambdaCandidates().size()));
     CHECK(report.chosen == pickLambda(report.candidates));

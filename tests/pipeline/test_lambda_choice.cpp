@@ -91,7 +91,7 @@ TEST_CASE("a lambda chosen by validation: the report matches a recomputation and
         if (info.stage == "lambda") ++candidatesTried;
         return true;
     });
-    const SparsityChoiceReport& report = chosen.lambdaChoice;
+    const LambdaChoiceReport& report = chosen.lambdaChoice;
     REQUIRE(report.candidates.size() == lambdaCandidates().size());
     CHECK(candidatesTried == static_cast<int>(lambdaCandidates().size()));
     CHECK(report.trainingFrames == 9);

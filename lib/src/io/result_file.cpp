@@ -674,8 +674,8 @@ Triangles toTriangles(const std::vector<int>& values, hsize_t rows) {
 }
 
 // The optional group /lambda_choice (absent: no choice was made).
-SparsityChoiceReport readLambdaChoice(const Reader& in) {
-    SparsityChoiceReport choice;
+LambdaChoiceReport readLambdaChoice(const Reader& in) {
+    LambdaChoiceReport choice;
     if (!in.exists("/lambda_choice")) return choice;
     std::vector<hsize_t> dims;
     const std::vector<double> lambdas = in.doubles("/lambda_choice/lambda", &dims);
@@ -986,7 +986,7 @@ void saveDecomposition(const std::string& path, const Decomposition& d, const Po
         out.int32s("/centres", {K}, centres.data());
         out.doubles("/objective", {d.solution.objective.size()}, d.solution.objective.data());
 
-        const SparsityChoiceReport& choice = d.lambdaChoice;
+        const LambdaChoiceReport& choice = d.lambdaChoice;
         if (!choice.empty()) {
             out.group("/lambda_choice");
             std::vector<double> lambdas, erms, moving;

@@ -11,7 +11,7 @@ Decomposition decomposePrepared(const PreparedSequence& prepared, const Decompos
                                 const ProgressCallback& progress) {
     if (settings.lambdaChoice != LambdaChoice::Validation) return solveDecomposition(prepared, settings, progress);
     ThreadScope threads(settings.threads);  // the candidates' fits too
-    SparsityChoiceReport choice = chooseLambda(prepared, settings, progress);
+    LambdaChoiceReport choice = chooseLambda(prepared, settings, progress);
     DecompositionSettings chosen = settings;
     chosen.lambdaChoice = LambdaChoice::Fixed;
     chosen.solver.lambda = choice.chosenLambda();

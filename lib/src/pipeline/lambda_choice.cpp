@@ -78,7 +78,7 @@ int pickLambda(const std::vector<LambdaCandidate>& candidates) {
     return chosen;
 }
 
-SparsityChoiceReport chooseLambda(const PreparedSequence& prepared, const DecompositionSettings& settings,
+LambdaChoiceReport chooseLambda(const PreparedSequence& prepared, const DecompositionSettings& settings,
                                   const ProgressCallback& progress) {
     const int F = static_cast<int>(prepared.frames.size());
     const ValidationSplit split = validationSplit(prepared.sequences, F);
@@ -91,7 +91,7 @@ SparsityChoiceReport chooseLambda(const PreparedSequence& prepared, const Decomp
     std::vector<Positions> heldBack;
     for (int f : split.validation) heldBack.push_back(prepared.frames[static_cast<size_t>(f)]);
 
-    SparsityChoiceReport report;
+    LambdaChoiceReport report;
     report.trainingFrames = static_cast<int>(split.train.size());
     report.validationFrames = static_cast<int>(split.validation.size());
     const std::vector<double>& lambdas = lambdaCandidates();
@@ -119,7 +119,7 @@ SparsityChoiceReport chooseLambda(const PreparedSequence& prepared, const Decomp
     return report;
 }
 
-std::string lambdaChoiceText(const SparsityChoiceReport& report, bool table) {
+std::string lambdaChoiceText(const LambdaChoiceReport& report, bool table) {
     if (report.empty() || report.chosen < 0) return {};
     std::string text = "lambda " + lambdaText(report.chosenLambda()) + ", chosen by validation on " +
                        std::to_string(report.validationFrames) + " of " +

@@ -110,7 +110,7 @@ struct Decomposition {
     PoseLibrary poses;
     // How lambda was chosen, when settings.lambdaChoice is Validation (empty otherwise; result
     // file group /lambda_choice).
-    SparsityChoiceReport lambdaChoice;
+    LambdaChoiceReport lambdaChoice;
 
     Method method() const { return settings.method; }
     const Representation& representation() const { return representationOf(settings.method); }

@@ -12,7 +12,7 @@ struct LambdaCandidate {
     double movingShare = 0;     // mean share of vertices a live component moves by > 1% of the diagonal
 };
 
-struct SparsityChoiceReport {
+struct LambdaChoiceReport {
     std::vector<LambdaCandidate> candidates;  // in the order tried (ascending lambda)
     int chosen = -1;                          // index into candidates; -1: no choice was made
     int trainingFrames = 0;                   // frames the candidates were decomposed on

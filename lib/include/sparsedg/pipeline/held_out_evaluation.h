@@ -51,7 +51,7 @@ struct EvaluationRow {
     double seconds = 0;   // decomposition time (with --lambda auto: the choice's included)
     // The lambda the decomposition used, and how it was chosen (empty when it was given).
     double lambda = 0;
-    SparsityChoiceReport lambdaChoice;
+    LambdaChoiceReport lambdaChoice;
     // Several sequences: each one's errors; the row's STED_s and STED_t are then their
     // frame-weighted means (stedOfSequences in metrics.h), E_rms and KG are over all test frames.
     std::vector<SequenceErrors> sequences;

@@ -40,12 +40,12 @@ int pickLambda(const std::vector<LambdaCandidate>& candidates);
 // Progress: stage "lambda", step i of the candidates, then each candidate's own stages. Throws
 // InputError when the frames are too few to hold any back (fewer than 4 in every sequence), and
 // Cancelled.
-SparsityChoiceReport chooseLambda(const PreparedSequence& prepared, const DecompositionSettings& settings,
+LambdaChoiceReport chooseLambda(const PreparedSequence& prepared, const DecompositionSettings& settings,
                                   const ProgressCallback& progress = {});
 
 // What was chosen and why, for people: "lambda 8, chosen by validation on 10 of 40 training
 // frames" and, with `table`, one line per candidate (lambda, validation E_rms, moving share, the
 // chosen marked). Empty for an empty report.
-std::string lambdaChoiceText(const SparsityChoiceReport& report, bool table = true);
+std::string lambdaChoiceText(const LambdaChoiceReport& report, bool table = true);
 
 }  // namespace sdg

@@ -4,7 +4,8 @@ The core library's pipeline on NumPy arrays (docs/python.md): load_sequence() or
 make a mesh animation, decompose() turns it into a Result (components, weights, objectives,
 settings), whose reconstruct() and fit() give poses; load_result() reads a result file that
 `sparsedg decompose` or Result.save() wrote; evaluate() runs the held-out experiment. The
-settings are the keywords of the settings table (settings_table()), named as the CLI's options.
+settings are the keywords of the settings table (settings_table()), named as the CLI's options;
+check_settings() checks them as decompose() does, without decomposing.
 """
 import sys
 
@@ -18,6 +19,7 @@ try:
         Cancelled,
         Result,
         Sequence,
+        check_settings,
         decompose,
         evaluate,
         load_result,
@@ -33,6 +35,7 @@ __all__ = [
     "Cancelled",
     "Result",
     "Sequence",
+    "check_settings",
     "decompose",
     "evaluate",
     "load_result",

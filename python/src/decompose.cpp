@@ -1,16 +1,11 @@
-// sparsedg.decompose and sparsedg.evaluate: the core's decompose() and evaluateHeldOut(), with
-// the settings of the settings table as keywords, the GIL released while they run.
-#include <pybind11/stl.h>
+// sparsedg.decompose: the core's decompose() with the settings of the settings table as
+// keywords, checked before the input is read, the GIL released while it runs.
+#include "decompose.h"
 
-#include "errors.h"
-#include "functions.h"
 #include "progress_bridge.h"
 #include "result.h"
 #include "sequence.h"
 #include "settings_keywords.h"
-#include "sparsedg/core/errors.h"
-#include "sparsedg/pipeline/held_out_evaluation.h"
-#include "sparsedg/decompose/decomposition.h"
 #include "sparsedg/pipeline/decompose.h"
 
 namespace sdg::python {
@@ -19,74 +14,15 @@ namespace {
 
 Result decomposeBinding(py::handle sequenceIn, const py::object& progress, const py::kwargs& keywords) {
     const DecompositionSettings settings = settingsFromKeywords(keywords, "decompose");
+    checkSettings(settings);  // before a file is read: a bad combination fails at once
     const Sequence sequence = sequenceArgument(sequenceIn, progress);
     const MeshSequence input = sequence.toMeshSequence();
     return withProgress(progress, [&](const ProgressCallback& callback) { return Result(decompose(input, settings, callback)); });
 }
 
-// A list of ints or names from one value or a sequence of them.
-template <typename T>
-std::vector<T> listArgument(const py::object& value) {
-    if (py::isinstance<py::str>(value) || !py::isinstance<py::sequence>(value)) return {value.cast<T>()};
-    return value.cast<std::vector<T>>();
-}
-
-py::list evaluateBinding(py::handle sequenceIn, int trainEvery, const py::object& components, const py::object& methods,
-                         const py::object& fit, const py::object& progress, const py::kwargs& keywords) {
-    // As the CLI's evaluate: K and the method are lists here, the other settings are the base.
-    EvaluationSettings settings;
-    settings.trainEvery = trainEvery;
-    if (trainEvery < 1) throw py::value_error("train_every must be at least 1, got " + std::to_string(trainEvery));
-    settings.componentCounts = listArgument<int>(components);
-    settings.methods.clear();
-    for (const std::string& name : listArgument<std::string>(methods))
-        settings.methods.push_back(parseEnum<Method>(name, "method"));
-    if (settings.componentCounts.empty() || settings.methods.empty()) throw py::value_error("K and method need at least one value");
-    settings.base = settingsFromKeywords(keywords, "evaluate", {"method", "components"});
-    // The paper fits in feature space; an explicit fit wins.
-    const auto given = [&](const char* name) { return keywords.contains(name) && PyObject_IsTrue(keywords[name].ptr()); };
-    if (given("paper") || given("compat")) settings.fit = HeldOutFit::Features;
-    if (!fit.is_none()) settings.fit = parseHeldOutFit(fit.cast<std::string>());
-    for (int K : settings.componentCounts) {
-        SplocsParams check = settings.base.solver;
-        check.components = K;
-        validate(check, 1 << 30);  // the element count is checked per method later
-    }
-    const Sequence sequence = sequenceArgument(sequenceIn, progress);
-    const MeshSequence input = sequence.toMeshSequence();
-    const std::vector<EvaluationRow> rows = withProgress(
-        progress, [&](const ProgressCallback& callback) { return evaluateHeldOut(input, settings, callback); });
-    py::list out;
-    for (const EvaluationRow& r : rows) {
-        py::dict row;
-        // The CLI's CSV columns.
-        row["method"] = methodName(r.method);
-        row["K"] = r.components;
-        row["E_rms"] = r.erms;
-        row["KG"] = r.kg;
-        row["STED"] = r.sted;
-        row["STED_s"] = r.stedSpatial;
-        row["STED_t"] = r.stedTemporal;
-        row["support"] = r.support;
-        row["support_1pct"] = r.support1pct;
-        row["moving_share"] = r.movingShare;
-        row["dead"] = r.dead;
-        row["seconds"] = r.seconds;
-        row["lambda"] = r.lambda;
-        py::list sequences;
-        for (const SequenceErrors& e : r.sequences)
-            sequences.append(py::dict(py::arg("name") = e.name, py::arg("test_frames") = e.frames, py::arg("E_rms") = e.erms,
-                                      py::arg("KG") = e.kg, py::arg("STED") = e.sted, py::arg("STED_s") = e.stedSpatial,
-                                      py::arg("STED_t") = e.stedTemporal));
-        row["sequences"] = sequences;
-        out.append(row);
-    }
-    return out;
-}
-
 }  // namespace
 
-void bindFunctions(py::module_& m) {
+void bindDecompose(py::module_& m) {
     m.def("decompose", &decomposeBinding, py::arg("sequence"), py::kw_only(), py::arg("progress") = py::none(),
           R"doc(
 decompose(sequence, *, progress=None, method="dg", K=50, dmin=0.1, dmax=0.7, ...) -> Result
@@ -97,24 +33,8 @@ named as its CLI option (--dmin: dmin, --global-motion: global_motion, -K / --co
 components, lambda_ or lambda; the presets paper=True and compat=True), with the CLI's default;
 settings_table() lists them. progress(stage, step, objective) is called as the work goes on;
 returning False stops it (sparsedg.Cancelled), an exception it raises stops it and propagates;
-Ctrl-C raises KeyboardInterrupt. The GIL is released while the core works.)doc");
-
-    m.def("evaluate", &evaluateBinding, py::arg("sequence"), py::kw_only(), py::arg("train_every") = 10,
-          py::arg("K") = std::vector<int>{5, 10, 20, 50}, py::arg("method") = std::vector<std::string>{"dg", "vertex"},
-          py::arg("fit") = py::none(), py::arg("progress") = py::none(),
-          R"doc(
-The paper's held-out experiment, as `sparsedg evaluate`: trains on frames 0, n, 2n, ... (n =
-train_every) of each sequence and fits the others, per method and K (each a value or a list).
-fit: "vertex" or "features" (default vertex; features with paper or compat). Other keywords
-are the settings, as for decompose(). Returns one dict per row with the CLI's CSV columns
-(method, K, E_rms, KG, STED, STED_s, STED_t, support, support_1pct, moving_share, dead,
-seconds) and sequences (per sequence of a set: name, test_frames, E_rms, KG, STED, STED_s,
-STED_t).)doc");
-
-    m.def("settings_table", &settingsTable, R"doc(
-The settings table: one dict per keyword of decompose() (keyword, aliases, option, type:
-int / float / bool / choice / preset, default, choices as (name, label), minimum, maximum,
-label, group, help), in the table's order.)doc");
+Ctrl-C raises KeyboardInterrupt. The GIL is released while the core works. Bad settings
+(check_settings) raise ValueError before the input is read.)doc");
 }
 
 }  // namespace sdg::python

@@ -1,10 +1,12 @@
 #include "settings_keywords.h"
 
 #include <cmath>
+#include <limits>
 #include <map>
 #include <vector>
 
 #include "sparsedg/core/errors.h"
+#include "sparsedg/solver/splocs_solver.h"
 
 namespace sdg::python {
 
@@ -213,6 +215,33 @@ py::list settingsTable() {
         rows.append(row);
     }
     return rows;
+}
+
+void checkSettings(const DecompositionSettings& settings) {
+    validate(settings.solver, std::numeric_limits<int>::max());
+}
+
+void bindSettings(py::module_& m) {
+    m.def("settings_table", &settingsTable, R"doc(
+The settings table: one dict per keyword of decompose() (keyword, aliases, option, type:
+int / float / bool / choice / preset, default, choices as (name, label), minimum, maximum,
+label, group, help), in the table's order.)doc");
+
+    m.def(
+        "check_settings",
+        [](const py::kwargs& keywords) {
+            const DecompositionSettings settings = settingsFromKeywords(keywords, "check_settings");
+            checkSettings(settings);
+            return settingsDict(settings);
+        },
+        R"doc(
+check_settings(**settings) -> dict
+
+The settings that decompose() makes of these keywords (every setting, keyword -> value, as
+Result.settings), checked as decompose() checks them before it reads its input: each value by
+the settings table (range, type, choice) and the values together (d_min < d_max, compat without
+the fast component solver, ...). ValueError with decompose()'s message otherwise; K larger than
+the mesh's element count is found by decompose() only.)doc");
 }
 
 }  // namespace sdg::python

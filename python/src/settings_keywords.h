@@ -30,6 +30,14 @@ py::dict settingsDict(const DecompositionSettings& settings);
 // minimum, maximum, label, group, help), in table order; then the presets (type "preset").
 py::list settingsTable();
 
+// The checks of the settings together that a decomposition makes before it reads its input
+// (validate(SplocsParams): K >= 1, d_min < d_max, compat without the fast solver, ...), with the
+// core's message (ParameterError). The element count is not known here: K > elements is not checked.
+void checkSettings(const DecompositionSettings& settings);
+
+// sparsedg.settings_table and sparsedg.check_settings.
+void bindSettings(py::module_& m);
+
 // The keyword of a CLI option ("--global-motion" -> "global_motion").
 std::string keywordOf(const std::string& option);
 

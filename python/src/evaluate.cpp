@@ -1,0 +1,92 @@
+// sparsedg.evaluate: the core's evaluateHeldOut() as `sparsedg evaluate`, K and the method as
+// lists, the other settings as decompose()'s keywords.
+#include "evaluate.h"
+
+#include <pybind11/stl.h>
+
+#include "progress_bridge.h"
+#include "sequence.h"
+#include "settings_keywords.h"
+#include "sparsedg/pipeline/held_out_evaluation.h"
+
+namespace sdg::python {
+
+namespace {
+
+// A list of ints or names from one value or a sequence of them.
+template <typename T>
+std::vector<T> listArgument(const py::object& value) {
+    if (py::isinstance<py::str>(value) || !py::isinstance<py::sequence>(value)) return {value.cast<T>()};
+    return value.cast<std::vector<T>>();
+}
+
+py::list evaluateBinding(py::handle sequenceIn, int trainEvery, const py::object& components, const py::object& methods,
+                         const py::object& fit, const py::object& progress, const py::kwargs& keywords) {
+    // As the CLI's evaluate: K and the method are lists here, the other settings are the base.
+    EvaluationSettings settings;
+    settings.trainEvery = trainEvery;
+    if (trainEvery < 1) throw py::value_error("train_every must be at least 1, got " + std::to_string(trainEvery));
+    settings.componentCounts = listArgument<int>(components);
+    settings.methods.clear();
+    for (const std::string& name : listArgument<std::string>(methods))
+        settings.methods.push_back(parseEnum<Method>(name, "method"));
+    if (settings.componentCounts.empty() || settings.methods.empty()) throw py::value_error("K and method need at least one value");
+    settings.base = settingsFromKeywords(keywords, "evaluate", {"method", "components"});
+    // The paper fits in feature space; an explicit fit wins.
+    const auto given = [&](const char* name) { return keywords.contains(name) && PyObject_IsTrue(keywords[name].ptr()); };
+    if (given("paper") || given("compat")) settings.fit = HeldOutFit::Features;
+    if (!fit.is_none()) settings.fit = parseHeldOutFit(fit.cast<std::string>());
+    for (int K : settings.componentCounts) {
+        DecompositionSettings check = settings.base;
+        check.solver.components = K;
+        checkSettings(check);  // the element count is checked per method later
+    }
+    const Sequence sequence = sequenceArgument(sequenceIn, progress);
+    const MeshSequence input = sequence.toMeshSequence();
+    const std::vector<EvaluationRow> rows = withProgress(
+        progress, [&](const ProgressCallback& callback) { return evaluateHeldOut(input, settings, callback); });
+    py::list out;
+    for (const EvaluationRow& r : rows) {
+        py::dict row;
+        // The CLI's CSV columns.
+        row["method"] = methodName(r.method);
+        row["K"] = r.components;
+        row["E_rms"] = r.erms;
+        row["KG"] = r.kg;
+        row["STED"] = r.sted;
+        row["STED_s"] = r.stedSpatial;
+        row["STED_t"] = r.stedTemporal;
+        row["support"] = r.support;
+        row["support_1pct"] = r.support1pct;
+        row["moving_share"] = r.movingShare;
+        row["dead"] = r.dead;
+        row["seconds"] = r.seconds;
+        row["lambda"] = r.lambda;
+        py::list sequences;
+        for (const SequenceErrors& e : r.sequences)
+            sequences.append(py::dict(py::arg("name") = e.name, py::arg("test_frames") = e.frames, py::arg("E_rms") = e.erms,
+                                      py::arg("KG") = e.kg, py::arg("STED") = e.sted, py::arg("STED_s") = e.stedSpatial,
+                                      py::arg("STED_t") = e.stedTemporal));
+        row["sequences"] = sequences;
+        out.append(row);
+    }
+    return out;
+}
+
+}  // namespace
+
+void bindEvaluate(py::module_& m) {
+    m.def("evaluate", &evaluateBinding, py::arg("sequence"), py::kw_only(), py::arg("train_every") = 10,
+          py::arg("K") = std::vector<int>{5, 10, 20, 50}, py::arg("method") = std::vector<std::string>{"dg", "vertex"},
+          py::arg("fit") = py::none(), py::arg("progress") = py::none(),
+          R"doc(
+The paper's held-out experiment, as `sparsedg evaluate`: trains on frames 0, n, 2n, ... (n =
+train_every) of each sequence and fits the others, per method and K (each a value or a list).
+fit: "vertex" or "features" (default vertex; features with paper or compat). Other keywords
+are the settings, as for decompose(). Returns one dict per row with the CLI's CSV columns
+(method, K, E_rms, KG, STED, STED_s, STED_t, support, support_1pct, moving_share, dead,
+seconds) and sequences (per sequence of a set: name, test_frames, E_rms, KG, STED, STED_s,
+STED_t).)doc");
+}
+
+}  // namespace sdg::python

@@ -1,19 +1,36 @@
-"""The example of docs/python.md runs as it stands (its first python block), in a scratch folder."""
+"""Every python block of docs/python.md runs as it stands, in order and in one namespace (a later
+block continues the example of an earlier one), in a scratch folder that sees the checkout's
+data/ as ./data; and what the text says of their output holds."""
 import os
 import re
-import runpy
+
+import numpy as np
 
 from conftest import SOURCE_DIR
 
 
-def test_the_docs_example_runs(tmp_path, capsys, monkeypatch):
-    with open(os.path.join(SOURCE_DIR, "docs", "python.md")) as f:
-        block = re.search(r"```python\n(.*?)```", f.read(), re.S).group(1)
-    script = tmp_path / "example.py"
-    script.write_text(block)
+def python_blocks(doc):
+    with open(os.path.join(SOURCE_DIR, "docs", doc)) as f:
+        return re.findall(r"```python\n(.*?)```", f.read(), re.S)
+
+
+def test_every_docs_example_runs(tmp_path, capsys, monkeypatch):
+    blocks = python_blocks("python.md")
+    assert len(blocks) >= 3, "the example, the handles example and the files example"
+    (tmp_path / "data").symlink_to(os.path.join(SOURCE_DIR, "data"), target_is_directory=True)
     monkeypatch.chdir(tmp_path)
-    runpy.run_path(str(script), run_name="__main__")
+    namespace = {"__name__": "__main__"}
+    for i, block in enumerate(blocks):
+        exec(compile(block, "docs/python.md, python block %d" % (i + 1), "exec"), namespace)
     out = capsys.readouterr().out
     print(out)
     assert "iteration 000, E=" in out and "<sparsedg.Result: dg, K = 3, 12 frames, 105 vertices>" in out
     assert (tmp_path / "strip.h5").exists()
+    # The handles example: the local edit leaves the weights as they started, its change is in
+    # local_change and moves the handle towards its target; falloff=0 changes the weights.
+    edit, alone = namespace["edit"], namespace["alone"]
+    assert np.array_equal(edit.weights, edit.start) and np.abs(edit.local_change).max() > 0
+    assert 0 < edit.component_share <= 1 and alone.local_change is None
+    assert np.abs(alone.weights - alone.start).max() > 0
+    # The files example: the reference SPLOCS tool's trace.
+    assert abs(namespace["cyl"].objectives[-1] - 2311.259752) < 1e-5

@@ -10,9 +10,15 @@
 # (components=4) saves a result next to the .blend; the input is Blender's evaluated mesh; with
 # weight 1 on one component the pose object's evaluated mesh equals `sparsedg reconstruct
 # --weights k=1` of that result (object space) to 1e-4 of the diagonal; the buttons (reset, weights
-# from a frame, bake pose, bake components); a keyed slider animates the mesh; the worker-thread
-# job of the modal operator runs and cancels.
+# from a frame, bake pose, bake components); a weight set from a script updates the mesh at once;
+# set_weights changes nothing when one value is bad; a keyed slider animates the mesh; the
+# worker-thread job of the modal operator runs and cancels; bad settings are refused with the
+# Python module's message and change nothing; a second decompose with the pose object active;
+# the python block of docs/blender.md runs.
+import math
 import os
+import re
+import types
 import shutil
 import subprocess
 import sys
@@ -134,18 +140,40 @@ keys[blend.names[k]].data.foreach_get("co", baked)
 alone = cli_pose(path, {k: 1.0}, "component%d" % k)
 check(np.abs(baked.reshape(-1, 3) - alone).max() <= 1e-4 * d, "the shape key %s is component %d at weight 1" % (blend.names[k], k))
 
+# A weight set from a script (no frame change, no update_tag): the mesh follows at once.
+sparsedg_blender.set_weights(pose, [0.0] * result.K)
+pose.sparsedg.weights[k].value = 1.0
+check(np.abs(mesh_positions(pose) - alone).max() <= 1e-4 * d,
+      "pose.sparsedg.weights[%d].value = 1: the mesh is component %d's at once" % (k, k))
+pose.sparsedg.weights[k].value = 0.0
+check(np.abs(mesh_positions(pose) - rest).max() <= 1e-4 * d, "and back to 0: the rest pose")
+
+# set_weights checks every value before it changes one.
+sparsedg_blender.set_weights(pose, {k: 0.25})
+before, shown = sparsedg_blender.live_pose.read_weights(pose), mesh_positions(pose)
+for bad in ({(k + 1) % result.K: 0.3, k: math.nan}, {k: 0.5, result.K: 1.0}, {k: 0.5, "1": 1.0},
+            {k: 0.5, 0 if k else 1: "heavy"}, [0.5] * (result.K + 1), {k: math.inf}):
+    try:
+        sparsedg_blender.set_weights(pose, bad)
+        refused = ""
+    except ValueError as error:
+        refused = str(error)
+    check(refused and np.array_equal(sparsedg_blender.live_pose.read_weights(pose), before)
+          and np.array_equal(mesh_positions(pose), shown),
+          "set_weights(pose, %r) refused (%s), no weight and not the mesh changed" % (bad, refused))
+
 # A keyed slider animates the pose.
 sparsedg_blender.set_weights(pose, [0.0] * result.K)
-name = '["component_%02d"]' % k
+name = sparsedg_blender.weight_path(k)
 scene.frame_set(2)
 pose.keyframe_insert(name, frame=2)
-pose[name[2:-2]] = 1.0
+pose.sparsedg.weights[k].value = 1.0
 pose.keyframe_insert(name, frame=12)
 scene.frame_set(12)
 at12 = mesh_positions(pose)
 scene.frame_set(7)
 at7 = mesh_positions(pose)
-w7 = float(pose[name[2:-2]])
+w7 = pose.sparsedg.weights[k].value
 half = result.reconstruct({k: w7})
 scene.frame_set(2)
 at2 = mesh_positions(pose)
@@ -153,6 +181,7 @@ check(np.abs(at12 - alone).max() <= 1e-4 * d, "keyed: at frame 12 (weight 1) the
 check(np.abs(at2 - rest).max() <= 1e-4 * d, "keyed: at frame 2 (weight 0) the rest pose")
 check(0 < w7 < 1 and 0.01 * d < np.abs(at7 - rest).max() and np.abs(at7 - half).max() <= 1e-4 * d,
       "keyed: at frame 7 the pose of the interpolated weight %.3f" % w7)
+pose.animation_data_clear()
 
 # The modal operator's worker thread: runs to the end, and cancels.
 frames, faces, numbers, first_mesh = sparsedg_blender.frame_sampling.sample_frames(bpy.context, tube)
@@ -170,6 +199,116 @@ while job.stage != "iteration" and not job.done:
 job.cancel()
 job.wait(60)
 check(job.done and job.cancelled, "Esc's cancel stops the worker thread (at iteration %d)" % job.step)
+
+# Bad settings: refused with the Python module's message (sparsedg.decompose's, from the one
+# settings table), nothing sampled, saved or changed.
+with open(path, "rb") as f:
+    saved = f.read()
+objects, meshes, active = len(bpy.data.objects), len(bpy.data.meshes), bpy.context.view_layer.objects.active
+for bad in ({"components": 0}, {"dmin": 0.8, "dmax": 0.7}, {"dmin": 0.5, "dmax": 0.5}, {"iterations": 0},
+            {"lambda_": -1.0}, {"sliver_guard": 2.0}, {"compat": True, "component_solver": "fast"}):
+    try:
+        sparsedg.decompose(sequence, **bad)
+        python = "(Python decomposed)"
+    except ValueError as error:
+        python = str(error)
+    try:
+        done = bpy.ops.sparsedg.decompose(**bad)
+        said = "(it returned %s)" % done
+    except RuntimeError as error:  # an operator's ERROR report, as a script sees it
+        said = str(error)
+    with open(path, "rb") as f:
+        same_file = f.read() == saved
+    check(("SparseDG: " + python) in said and same_file and len(bpy.data.objects) == objects
+          and len(bpy.data.meshes) == meshes and bpy.context.view_layer.objects.active == active
+          and pose.sparsedg.components == result.K,
+          "decompose(%s) refused as Python refuses it (%s) and changed nothing" % (
+              ", ".join("%s=%r" % kv for kv in bad.items()), python))
+
+# A second decompose from a script with the pose object active (its source is decomposed again).
+check(bpy.context.view_layer.objects.active == pose, "the pose object is active")
+done = bpy.ops.sparsedg.decompose(components=3)
+check(done == {"FINISHED"} and tube.sparsedg.pose == pose and pose.sparsedg.components == 3
+      and len(pose.sparsedg.weights) == 3 and sparsedg.load_result(path).K == 3,
+      "a second decompose with the pose active: K = 3 on the same pose object %s" % pose.name)
+
+# The python block of docs/blender.md, as it stands.
+docs = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "docs", "blender.md")
+with open(docs) as f:
+    blocks = re.findall(r"```python\n(.*?)```", f.read(), re.S)
+check(len(blocks) == 1, "docs/blender.md has one python block")
+namespace = {}
+exec(compile(blocks[0], "docs/blender.md", "exec"), namespace)
+result = sparsedg.load_result(path)
+weights = np.array([0.0, 1.0, 0.5, -0.5])
+curve = pose.animation_data.action.fcurves.find(sparsedg_blender.weight_path(1)) if pose.animation_data else None
+check(namespace["pose"] == pose and namespace["path"] == path and result.K == 4 and result.settings["dmax"] == 0.5,
+      "docs/blender.md: decomposed again on the same pose object, K = 4, dmax = %r" % result.settings["dmax"])
+check(np.allclose(sparsedg_blender.live_pose.read_weights(pose), weights)
+      and np.abs(mesh_positions(pose) - result.reconstruct(weights)).max() <= 1e-4 * d,
+      "docs/blender.md: the weights set and the mesh their pose")
+check(curve is not None and len(curve.keyframe_points) == 1, "docs/blender.md: the weight keyed")
+
+# The panel (drawn into a layout that records what it is given: background mode draws no panel):
+# the settings table's every row, the method and K on top and the others under Advanced; its
+# Decompose Again button names the active pose object's source and passes the settings changed.
+class Layout:
+    def __init__(self):
+        self.props, self.ops = [], []
+
+    def column(self, **kw):
+        return self
+
+    row = column
+
+    def box(self):
+        return self
+
+    def label(self, **kw):
+        pass
+
+    def prop(self, data, name, **kw):
+        self.props.append((data, name))
+
+    def operator(self, idname, **kw):
+        op = types.SimpleNamespace()
+        self.ops.append((idname, kw.get("text"), op))
+        return op
+
+
+table = [sparsedg_blender.settings_properties.property_name(row) for row in sparsedg.settings_table()]
+settings = scene.sparsedg
+settings.property_unset("show_advanced")
+layout = Layout()
+sparsedg_blender.panel.VIEW3D_PT_sparsedg.draw(types.SimpleNamespace(layout=layout), bpy.context)
+closed = [name for data, name in layout.props if data == settings]
+settings.show_advanced = True
+settings.dmax = 0.45
+layout = Layout()
+sparsedg_blender.panel.VIEW3D_PT_sparsedg.draw(types.SimpleNamespace(layout=layout), bpy.context)
+shown = [name for data, name in layout.props if data == settings and name != "show_advanced"]
+check(closed == ["method", "components", "show_advanced"], "the panel, Advanced closed: %s" % ", ".join(closed))
+check(sorted(shown) == sorted(table) and len(shown) == len(table),
+      "the panel, Advanced open: every setting of the table (%d)" % len(table))
+decompose = [(text, vars(op)) for idname, text, op in layout.ops if idname == "sparsedg.decompose"]
+check(decompose == [("Decompose Again", {"source": tube.name, "dmax": 0.45})],
+      "the pose object's panel: %s" % decompose)
+sliders = [data for data, name in layout.props if name == "value"]
+check(sliders == list(pose.sparsedg.weights), "the panel: one slider per weight (%d)" % len(sliders))
+
+# A pose object of the earlier add-on (weights as custom properties component_00, ..., one keyed)
+# takes them as its weights when a .blend is loaded.
+pose.animation_data_clear()
+pose.sparsedg.weights.clear()
+old = [0.25, -0.5, 0.0, 1.0]
+for j, w in enumerate(old):
+    pose["component_%02d" % j] = w
+pose.keyframe_insert('["component_01"]', frame=3)
+sparsedg_blender.live_pose.on_load()
+curve = pose.animation_data.action.fcurves[0]
+check(np.array_equal(sparsedg_blender.live_pose.read_weights(pose), old) and "component_00" not in pose.keys()
+      and curve.data_path == sparsedg_blender.weight_path(1) and len(pose.animation_data.action.fcurves) == 1,
+      "an earlier add-on's custom properties became the weights, the keyed one's curve with them")
 
 print("test_blender_addon: %d failure(s)" % len(failures))
 sys.exit(1 if failures else 0)

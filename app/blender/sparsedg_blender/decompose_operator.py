@@ -1,19 +1,22 @@
-"""bpy.ops.sparsedg.decompose: decomposes the active mesh object's animation over the scene's
-frame range (frame_sampling.py) with the settings table's keywords as operator properties
-(components, method, dmin, ...), saves the result file next to the .blend (or in a temporary
-folder) and makes the pose object (live_pose.py).
+"""bpy.ops.sparsedg.decompose: decomposes a mesh object's animation over the scene's frame range
+(frame_sampling.py) with the settings table's keywords as operator properties (components,
+method, dmin, ...; settings_properties.py), saves the result file next to the .blend (or in a
+temporary folder) and makes the pose object (live_pose.py). The mesh: the object named by
+`source`, else the active object, or the source of the active pose object (so that it can
+decompose again from a script after the pose object became active). The settings are checked
+by sparsedg.check_settings first: bad ones are refused with the module's message, and nothing is
+sampled, saved or changed.
 
 From a script (EXEC_DEFAULT) or in background mode it runs to the end before it returns. From
 the UI (INVOKE_DEFAULT) it runs on a worker thread with Blender's progress bar and a status line;
 Esc cancels, and nothing is saved or changed then."""
-import keyword
 import os
 import re
 import tempfile
 
 import bpy
 
-from . import frame_sampling, live_pose, module_loader
+from . import frame_sampling, live_pose, module_loader, settings_properties
 from .decomposition_job import DecompositionJob
 
 
@@ -23,37 +26,6 @@ _running = []  # the modal decompositions under way (DecompositionJob), oldest f
 def running_job():
     """The modal decomposition under way (its stage, step and objective), or None."""
     return _running[0] if _running else None
-
-
-def property_name(row):
-    """The operator property of a settings-table row: its keyword (lambda_ for Python's own)."""
-    name = row["keyword"]
-    return name + "_" if keyword.iskeyword(name) else name
-
-
-def settings_properties(sparsedg):
-    """One Blender property per keyword of the settings table, with its default and help."""
-    props = {}
-    for row in sparsedg.settings_table():
-        common = dict(name=row["label"], description=row["help"])
-        kind = row["type"]
-        if kind in ("bool", "preset"):
-            prop = bpy.props.BoolProperty(default=bool(row["default"]), **common)
-        elif kind == "int":
-            limits = {}
-            if row["minimum"] > -2**31:
-                limits["min"] = int(row["minimum"])
-            if row["maximum"] < 2**31:
-                limits["max"] = int(row["maximum"])
-            prop = bpy.props.IntProperty(default=int(row["default"]), **limits, **common)
-        elif kind == "float":
-            limits = {"min": row["minimum"]} if row["minimum"] > -1e300 else {}
-            prop = bpy.props.FloatProperty(default=float(row["default"]), precision=4, **limits, **common)
-        else:  # choice
-            items = [(name, label, "") for name, label in row["choices"]]
-            prop = bpy.props.EnumProperty(items=items, default=row["default"], **common)
-        props[property_name(row)] = prop
-    return props
 
 
 def result_file_for(obj):
@@ -89,7 +61,7 @@ def make_pose_object(context, source, mesh, result, path, numbers):
     p.components, p.method = result.K, result.method
     p.signed = result.settings["weight_constraint"] == "signed" or bool((result.weights < 0).any())
     state.role, state.pose, state.result_path = "SOURCE", pose, path
-    live_pose.make_weight_properties(pose, result.K, p.signed)
+    live_pose.make_weight_properties(pose, result.K)
     live_pose.remember(pose, result)
     live_pose.show(pose, force=True)
     source.hide_set(True)
@@ -105,41 +77,54 @@ class DecomposeOperatorBase:
 
     bl_idname = "sparsedg.decompose"
     bl_label = "Decompose Animation"
-    bl_description = ("Decompose the active mesh's animation over the scene's frame range into sparse localized "
-                      "deformation components (SparseDG), and pose it with one slider per component")
+    bl_description = ("Decompose the active mesh's animation (or the named source's) over the scene's frame range "
+                      "into sparse localized deformation components (SparseDG), and pose it with one slider per component")
     bl_options = {"REGISTER", "UNDO"}
+
+    source: bpy.props.StringProperty(
+        name="Source", description="the mesh object to decompose, by name (empty: the active object, or the source "
+        "of the active pose object)", options={"SKIP_SAVE"})
 
     @classmethod
     def poll(cls, context):
-        obj = context.active_object
-        return obj is not None and obj.type == "MESH" and obj.sparsedg.role in ("NONE", "SOURCE")
+        # Any context with a scene: the object (by name, active, or the active pose's source) is
+        # found and checked in execute, which says what is wrong.
+        return context.scene is not None
+
+    def source_object(self, context):
+        """The mesh to decompose; ValueError saying why there is none."""
+        if self.source:
+            obj = bpy.data.objects.get(self.source)
+            if obj is None:
+                raise ValueError("there is no object '%s'" % self.source)
+        else:
+            obj = context.active_object
+            if obj is not None and obj.sparsedg.role == "POSE" and obj.sparsedg.source is not None:
+                obj = obj.sparsedg.source
+        if obj is None or obj.type != "MESH":
+            raise ValueError("select a mesh object or give source='name' (the object is %s)" % (
+                "none" if obj is None else "%s, a %s" % (obj.name, obj.type.lower())))
+        if obj.sparsedg.role not in ("NONE", "SOURCE"):
+            raise ValueError("%s is a SparseDG %s object, not an animation to decompose" % (obj.name, obj.sparsedg.role.lower()))
+        return obj
 
     def settings(self):
-        """The keywords for sparsedg.decompose: only the properties that were set, so that
-        presets (compat, paper) keep their values as on the command line."""
-        out = {}
-        for name in self.settings_names:
-            if self.properties.is_property_set(name):
-                out[name] = getattr(self, name)
-        return out
-
-    def most_iterations(self, settings):
-        if "iterations" in settings:
-            return settings["iterations"]
-        return 10 if settings.get("compat") or settings.get("paper") else self.default_iterations
+        """The keywords for sparsedg.decompose: only the properties that were set."""
+        return settings_properties.given_settings(self.properties, self.settings_names)
 
     def prepare(self, context):
         self.sparsedg = module_loader.import_sparsedg()
-        self.source = context.active_object
-        frames, faces, self.numbers, self.mesh = frame_sampling.sample_frames(context, self.source)
+        settings = self.settings()
+        checked = self.sparsedg.check_settings(**settings)  # ValueError before anything is sampled
+        self.source_mesh = self.source_object(context)
+        frames, faces, self.numbers, self.mesh = frame_sampling.sample_frames(context, self.source_mesh)
         names = ["frame %d" % n for n in self.numbers]
         try:
             sequence = self.sparsedg.Sequence(frames, faces, names=names, fps=context.scene.render.fps / context.scene.render.fps_base)
         except ValueError:
             bpy.data.meshes.remove(self.mesh)
             raise
-        settings = self.settings()
-        return DecompositionJob(self.sparsedg, sequence, settings, self.most_iterations(settings))
+        return DecompositionJob(self.sparsedg, sequence, settings, checked["iterations"])
 
     def finish(self, context, job):
         if job.error is not None:
@@ -150,14 +135,14 @@ class DecomposeOperatorBase:
             self.report({"ERROR"}, "SparseDG: %s" % job.error)
             return {"CANCELLED"}
         result = job.result
-        path = result_file_for(self.source)
+        path = result_file_for(self.source_mesh)
         try:
             result.save(bpy.path.abspath(path))
         except OSError as error:
             bpy.data.meshes.remove(self.mesh)
             self.report({"ERROR"}, "SparseDG: %s" % error)
             return {"CANCELLED"}
-        pose = make_pose_object(context, self.source, self.mesh, result, path, self.numbers)
+        pose = make_pose_object(context, self.source_mesh, self.mesh, result, path, self.numbers)
         self.report({"INFO"}, "SparseDG: %s, K = %d, %d iterations, objective %.6f; saved %s; pose: %s" % (
             result.method, result.K, len(result.objectives), result.objectives[-1], bpy.path.abspath(path), pose.name))
         return {"FINISHED"}
@@ -210,12 +195,10 @@ class DecomposeOperatorBase:
 
 def make_operator(sparsedg):
     """The operator class with one property per keyword of the settings table."""
-    props = settings_properties(sparsedg)
-    defaults = {row["keyword"]: row["default"] for row in sparsedg.settings_table()}
+    props = settings_properties.settings_properties(sparsedg, hard_limits=False)
     return type("SPARSEDG_OT_decompose", (DecomposeOperatorBase, bpy.types.Operator), {
-        "__annotations__": props,
+        "__annotations__": {**DecomposeOperatorBase.__annotations__, **props},
         "settings_names": list(props),
-        "default_iterations": defaults.get("iterations", 100),
     })
 
 

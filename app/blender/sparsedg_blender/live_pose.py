@@ -1,8 +1,9 @@
 """The pose object: its mesh is the deformation-gradient reconstruction (Result.reconstruct, the
 settled pose that `sparsedg reconstruct` writes) of its component weights, recomputed whenever a
-weight changes: a slider dragged, a keyed weight at a new frame, set_weights() from a script.
-The weights are custom properties "component_00", ... (keyable); depsgraph and frame-change
-handlers notice their changes."""
+weight changes: a slider dragged or a weight set from a script (the weight property's update
+callback), a keyed weight at a new frame (the frame-change handler), set_weights().
+The weights are pose.sparsedg.weights[k].value (object_state.py; keyable, weight_path(k))."""
+import contextlib
 import os
 
 import numpy as np
@@ -14,6 +15,11 @@ from . import module_loader
 
 def weight_name(k):
     return "component_%02d" % k
+
+
+def weight_path(k):
+    """The data path of component k's weight on the pose object (keyframe_insert, fcurves)."""
+    return "sparsedg.weights[%d].value" % k
 
 
 def result_path(obj):
@@ -70,22 +76,53 @@ def result_of(pose):
 
 
 def read_weights(pose):
+    weights = pose.sparsedg.weights
+    return np.array([weights[k].value if k < len(weights) else 0.0 for k in range(pose.sparsedg.components)])
+
+
+_quiet = 0  # > 0: weight changes do not update the mesh (the caller shows the pose once)
+
+
+@contextlib.contextmanager
+def quiet():
+    global _quiet
+    _quiet += 1
+    try:
+        yield
+    finally:
+        _quiet -= 1
+
+
+def make_weight_properties(pose, K):
+    """One weight per component, all 0 (those of an earlier decomposition removed)."""
+    with quiet():
+        weights = pose.sparsedg.weights
+        weights.clear()
+        for k in range(K):
+            weight = weights.add()
+            weight.name = weight_name(k)
+            weight.value = 0.0
+
+
+def adopt_custom_properties(pose):
+    """A pose object of an earlier add-on kept its weights as custom properties "component_00",
+    ...: they become its weights (values and keyed curves), and the custom properties go."""
     K = pose.sparsedg.components
-    return np.array([float(pose.get(weight_name(k), 0.0)) for k in range(K)])
-
-
-def make_weight_properties(pose, K, signed):
-    """One custom property per component (0 each), with the slider range of the weights the
-    decomposition allowed; properties of an earlier, larger decomposition are removed."""
-    for key in list(pose.keys()):
-        if key.startswith("component_") and key[len("component_"):].isdigit() and int(key[len("component_"):]) >= K:
-            del pose[key]
+    if len(pose.sparsedg.weights) or not K or weight_name(0) not in pose.keys():
+        return False
+    values = [float(pose.get(weight_name(k), 0.0)) for k in range(K)]
+    make_weight_properties(pose, K)
+    with quiet():
+        for k, value in enumerate(values):
+            pose.sparsedg.weights[k].value = value
+    action = pose.animation_data.action if pose.animation_data else None
     for k in range(K):
-        name = weight_name(k)
-        pose[name] = 0.0
-        ui = pose.id_properties_ui(name)
-        ui.update(min=-10.0, max=10.0, soft_min=-1.0 if signed else 0.0, soft_max=1.0, step=1, precision=3,
-                  description="weight of component %d (keyable)" % k)
+        curve = action.fcurves.find('["%s"]' % weight_name(k)) if action else None
+        if curve is not None:
+            curve.data_path = weight_path(k)
+        if weight_name(k) in pose.keys():
+            del pose[weight_name(k)]
+    return True
 
 
 def show(pose, force=False):
@@ -104,29 +141,73 @@ def show(pose, force=False):
     return True
 
 
+def weight_arguments(weights, K):
+    """{component: weight} from a dict or K weights, every one checked before any is set:
+    ValueError naming the first that is not a component or not a finite number."""
+    if isinstance(weights, dict):
+        items = list(weights.items())
+    else:
+        items = list(enumerate(weights))
+        if len(items) != K:
+            raise ValueError("%d weights for %d components" % (len(items), K))
+    values = {}
+    for k, w in items:
+        if isinstance(k, bool) or not isinstance(k, (int, np.integer)):
+            raise ValueError("a component is a whole number, got %r" % (k,))
+        if not 0 <= k < K:
+            raise ValueError("component %d does not exist (0..%d)" % (k, K - 1))
+        try:
+            value = float(w)
+        except (TypeError, ValueError):
+            raise ValueError("component %d: the weight %r is not a number" % (k, w)) from None
+        if not np.isfinite(value):
+            raise ValueError("component %d: the weight %r is not finite" % (k, w))
+        values[int(k)] = value
+    return values
+
+
 def set_weights(obj, weights):
     """Sets the weights of the pose of `obj` ({component: weight}, or K weights) and shows the
-    reconstruction at once. Returns the pose object."""
+    reconstruction at once. All are checked first: on a ValueError none is changed. Returns the
+    pose object."""
     pose = pose_object(obj)
     if pose is None:
         raise ValueError("%s has no SparseDG pose (decompose it first: bpy.ops.sparsedg.decompose)" % obj.name)
     K = pose.sparsedg.components
-    items = weights.items() if isinstance(weights, dict) else enumerate(weights)
-    values = dict(items)
-    if not isinstance(weights, dict) and len(values) != K:
-        raise ValueError("%d weights for %d components" % (len(values), K))
-    for k, w in values.items():
-        if not 0 <= int(k) < K:
-            raise ValueError("component %d does not exist (0..%d)" % (k, K - 1))
-        pose[weight_name(int(k))] = float(w)
+    values = weight_arguments(weights, K)
+    if len(pose.sparsedg.weights) < K:
+        raise ValueError("%s has %d weights for %d components" % (pose.name, len(pose.sparsedg.weights), K))
+    result_of(pose)  # a missing result file fails here, before a weight changes
+    with quiet():
+        for k, w in values.items():
+            pose.sparsedg.weights[k].value = w
     show(pose)
     return pose
+
+
+def weight_changed(pose):
+    """A weight of `pose` was set (a slider, a script): the mesh follows, once per change."""
+    if _quiet or pose is None or pose.sparsedg.role != "POSE":
+        return
+    show_reporting(pose)
 
 
 _busy = False
 
 
 _reported = {}  # pose object -> the error last printed for it (printed once, not at every update)
+
+
+def show_reporting(obj):
+    """show(obj); an error is printed (once, not at every update), not raised: the callers are
+    handlers and property updates."""
+    try:
+        show(obj)
+        _reported.pop(obj.as_pointer(), None)
+    except (OSError, RuntimeError, ValueError) as error:
+        if _reported.get(obj.as_pointer()) != str(error):
+            print("SparseDG: %s: %s" % (obj.name, error))
+            _reported[obj.as_pointer()] = str(error)
 
 
 def show_all(scene):
@@ -138,13 +219,7 @@ def show_all(scene):
     try:
         for obj in scene.objects:
             if obj.type == "MESH" and obj.sparsedg.role == "POSE":
-                try:
-                    show(obj)
-                    _reported.pop(obj.as_pointer(), None)
-                except (OSError, RuntimeError, ValueError) as error:
-                    if _reported.get(obj.as_pointer()) != str(error):
-                        print("SparseDG: %s: %s" % (obj.name, error))
-                        _reported[obj.as_pointer()] = str(error)
+                show_reporting(obj)
     finally:
         _busy = False
 
@@ -162,6 +237,9 @@ def on_frame_change(scene, depsgraph=None):
 @bpy.app.handlers.persistent
 def on_load(*args):
     clear_cache()
+    for obj in bpy.data.objects:
+        if obj.type == "MESH" and obj.sparsedg.role == "POSE":
+            adopt_custom_properties(obj)
 
 
 HANDLERS = [

@@ -1,9 +1,10 @@
 """What the add-on stores on objects (saved in the .blend): Object.sparsedg.
 
 A decomposed mesh (role SOURCE) points to its pose object; the pose object (role POSE) shows the
-deformation-gradient reconstruction of its weights, one keyable custom property per component
-("component_00", ...), and knows its result file, source and sampled frames; a baked object
-(role SHAPES) holds shape keys made from the pose object."""
+deformation-gradient reconstruction of its weights, Object.sparsedg.weights[k].value, one keyable
+property per component whose change updates the mesh at once (its update callback), and knows its
+result file, source and sampled frames; a baked object (role SHAPES) holds shape keys made from
+the pose object."""
 import bpy
 
 ROLES = [
@@ -12,6 +13,20 @@ ROLES = [
     ("POSE", "Pose", "shows the reconstruction of its component weights"),
     ("SHAPES", "Shapes", "shape keys baked from a pose object"),
 ]
+
+
+def weight_changed(weight, context):
+    from . import live_pose  # registered after this module; imported here, not at load
+
+    live_pose.weight_changed(weight.id_data)
+
+
+class SparseDGWeight(bpy.types.PropertyGroup):
+    """One component's weight (its name: component_00, ...)."""
+
+    value: bpy.props.FloatProperty(name="Weight", default=0.0, soft_min=-1.0, soft_max=1.0,
+                                   step=1, precision=3, update=weight_changed,
+                                   description="the weight of the component (keyable); the mesh follows")
 
 
 class SparseDGObject(bpy.types.PropertyGroup):
@@ -26,9 +41,11 @@ class SparseDGObject(bpy.types.PropertyGroup):
     components: bpy.props.IntProperty(name="Components", description="K, the number of components")
     method: bpy.props.StringProperty(name="Method")
     signed: bpy.props.BoolProperty(name="Signed weights", description="weights in [-1, 1] rather than [0, 1]")
+    weights: bpy.props.CollectionProperty(type=SparseDGWeight, name="Weights",
+                                          description="the pose object's component weights, one per component")
 
 
-CLASSES = [SparseDGObject]
+CLASSES = [SparseDGWeight, SparseDGObject]
 
 
 def register():

@@ -1,22 +1,80 @@
-"""The 3D view's sidebar tab "SparseDG": decompose the active mesh, then one slider per
-component on its pose object (keyable: hover and press I), and the buttons of pose_operators.py."""
+"""The 3D view's sidebar tab "SparseDG": decompose the active mesh (or decompose again the source
+of the active pose object) with every setting of the settings table (the method and K on top,
+the others in the collapsible Advanced section, grouped as the table groups them), then one slider
+per component on its pose object (keyable: hover and press I), and the buttons of
+pose_operators.py."""
 import os
 
 import bpy
 
-from . import live_pose, module_loader
+from . import live_pose, module_loader, settings_properties
+
+# Shown above the Advanced section; every other row of the table is shown inside it.
+ON_TOP = ("method", "components")
+
+_rows = []  # the settings table (sparsedg.settings_table()), read at registration
 
 
-class SparseDGSceneSettings(bpy.types.PropertyGroup):
-    """What the panel's Decompose button passes (every other setting keeps the table's default;
-    bpy.ops.sparsedg.decompose takes them all)."""
+def settings_names():
+    return [settings_properties.property_name(row) for row in _rows]
 
-    components: bpy.props.IntProperty(name="Components", default=10, min=1, max=1000,
-                                      description="K, the number of components")
-    method: bpy.props.EnumProperty(name="Method", default="dg", items=[
-        ("dg", "Deformation gradients", "Huang et al. 2014: per triangle, rotations and stretch"),
-        ("vertex", "Vertex SPLOCS", "Neumann et al. 2013: vertex displacements"),
-    ])
+
+def make_scene_settings(sparsedg):
+    """What the panel's Decompose button passes: one property per row of the settings table
+    (its range enforced), and whether the Advanced section is open. Only the settings that were
+    set are passed (given_settings), so that the others keep the table's default or a preset's."""
+    props = settings_properties.settings_properties(sparsedg, hard_limits=True) if sparsedg else {}
+    props["show_advanced"] = bpy.props.BoolProperty(name="Advanced", default=False,
+                                                    description="every other setting of the settings table")
+    return type("SparseDGSceneSettings", (bpy.types.PropertyGroup,), {"__annotations__": props})
+
+
+def decomposable(obj):
+    """The mesh the Decompose button decomposes for the active object `obj`, or None."""
+    if obj is None or obj.type != "MESH":
+        return None
+    if obj.sparsedg.role in ("NONE", "SOURCE"):
+        return obj
+    source = obj.sparsedg.source if obj.sparsedg.role == "POSE" else None
+    return source if source is not None and source.sparsedg.role == "SOURCE" else None
+
+
+class SPARSEDG_OT_reset_settings(bpy.types.Operator):
+    bl_idname = "sparsedg.reset_settings"
+    bl_label = "Defaults"
+    bl_description = "Every setting of the panel back to the settings table's default (presets apply again)"
+    bl_options = {"REGISTER", "UNDO"}
+
+    def execute(self, context):
+        settings = context.scene.sparsedg
+        for name in settings_names():
+            settings.property_unset(name)
+        return {"FINISHED"}
+
+
+def draw_decompose(layout, context, source, again):
+    settings = context.scene.sparsedg
+    col = layout.column()
+    col.label(text="%s, frames %d-%d" % (source.name, context.scene.frame_start, context.scene.frame_end))
+    for name in ON_TOP:
+        col.prop(settings, name)
+    col.prop(settings, "show_advanced", icon="TRIA_DOWN" if settings.show_advanced else "TRIA_RIGHT", emboss=False)
+    if settings.show_advanced:
+        box = col.box()
+        group = None
+        for row in _rows:
+            name = settings_properties.property_name(row)
+            if name in ON_TOP:
+                continue
+            if row["group"] != group:
+                group = row["group"]
+                box.label(text=group)
+            box.prop(settings, name)
+        box.operator("sparsedg.reset_settings", icon="LOOP_BACK")
+    op = col.operator("sparsedg.decompose", text="Decompose Again" if again else "Decompose Animation", icon="MOD_ARMATURE")
+    op.source = source.name
+    for name, value in settings_properties.given_settings(settings, settings_names()).items():
+        setattr(op, name, value)
 
 
 class VIEW3D_PT_sparsedg(bpy.types.Panel):
@@ -35,15 +93,9 @@ class VIEW3D_PT_sparsedg(bpy.types.Panel):
             return
         obj = context.active_object
         pose = live_pose.pose_object(obj)
-        settings = context.scene.sparsedg
-        if obj is not None and obj.type == "MESH" and obj.sparsedg.role in ("NONE", "SOURCE"):
-            col = layout.column()
-            col.label(text="%s, frames %d-%d" % (obj.name, context.scene.frame_start, context.scene.frame_end))
-            col.prop(settings, "components")
-            col.prop(settings, "method", text="")
-            op = col.operator("sparsedg.decompose", text="Decompose Again" if pose else "Decompose Animation", icon="MOD_ARMATURE")
-            op.components = settings.components
-            op.method = settings.method
+        source = decomposable(obj)
+        if source is not None:
+            draw_decompose(layout, context, source, again=pose is not None)
         if pose is None:
             if obj is None or obj.type != "MESH":
                 layout.label(text="Select an animated mesh")
@@ -58,7 +110,8 @@ class VIEW3D_PT_sparsedg(bpy.types.Panel):
         row.operator("sparsedg.weights_from_frame", text="From Frame")
         col = layout.column(align=True)
         for k in range(p.components):
-            col.prop(pose, '["%s"]' % live_pose.weight_name(k), text="Component %d" % k, slider=True)
+            if k < len(p.weights):
+                col.prop(p.weights[k], "value", text="Component %d" % k, slider=True)
         col = layout.column(align=True)
         col.label(text="As shape keys:")
         col.operator("sparsedg.bake_pose", text="Bake Pose", icon="SHAPEKEY_DATA")
@@ -67,16 +120,23 @@ class VIEW3D_PT_sparsedg(bpy.types.Panel):
             col.operator("sparsedg.toggle_source", text="Hide Source" if not p.source.hide_get() else "Show Source",
                          icon="HIDE_OFF")
 
-CLASSES = [SparseDGSceneSettings, VIEW3D_PT_sparsedg]
+_registered = []
 
 
 def register():
-    for c in CLASSES:
+    try:
+        sparsedg = module_loader.import_sparsedg()
+        _rows[:] = sparsedg.settings_table()
+    except ImportError:
+        sparsedg = None  # the panel says so; no settings
+    for c in (make_scene_settings(sparsedg), SPARSEDG_OT_reset_settings, VIEW3D_PT_sparsedg):
         bpy.utils.register_class(c)
-    bpy.types.Scene.sparsedg = bpy.props.PointerProperty(type=SparseDGSceneSettings)
+        _registered.append(c)
+    bpy.types.Scene.sparsedg = bpy.props.PointerProperty(type=_registered[0])
 
 
 def unregister():
     del bpy.types.Scene.sparsedg
-    for c in reversed(CLASSES):
-        bpy.utils.unregister_class(c)
+    while _registered:
+        bpy.utils.unregister_class(_registered.pop())
+    _rows.clear()

@@ -26,7 +26,7 @@ def key_weights(pose, weights):
     live_pose.set_weights(pose, {k: w for k, w in enumerate(weights)})
     if animated:
         for k in range(len(weights)):
-            path = '["%s"]' % live_pose.weight_name(k)
+            path = live_pose.weight_path(k)
             if pose.animation_data.action.fcurves.find(path):
                 pose.keyframe_insert(path)
 

@@ -14,7 +14,8 @@
 # set_weights changes nothing when one value is bad; a keyed slider animates the mesh; the
 # worker-thread job of the modal operator runs and cancels; bad settings are refused with the
 # Python module's message and change nothing; a second decompose with the pose object active;
-# the python block of docs/blender.md runs.
+# the python block of docs/blender.md runs; the panel shows every setting of the table; an
+# earlier add-on's custom-property weights are adopted on load.
 import math
 import os
 import re

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "sparsedg/core/errors.h"
-#include "sparsedg/solver/splocs_solver.h"
+#include "sparsedg/solver/splocs_params.h"
 
 namespace sdg::python {
 

@@ -243,7 +243,7 @@ exec(compile(blocks[0], "docs/blender.md", "exec"), namespace)
 result = sparsedg.load_result(path)
 weights = np.array([0.0, 1.0, 0.5, -0.5])
 curve = pose.animation_data.action.fcurves.find(sparsedg_blender.weight_path(1)) if pose.animation_data else None
-check(namespace["pose"] == pose and namespace["path"] == path and result.K == 4 and result.settings["dmax"] == 0.5,
+check(namespace["pose"] == pose and namespace["path"] == path and result.K == 4 and result.settings["dmax"] == 0.45,
       "docs/blender.md: decomposed again on the same pose object, K = 4, dmax = %r" % result.settings["dmax"])
 check(np.allclose(sparsedg_blender.live_pose.read_weights(pose), weights)
       and np.abs(mesh_positions(pose) - result.reconstruct(weights)).max() <= 1e-4 * d,

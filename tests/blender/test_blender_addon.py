@@ -296,6 +296,10 @@ check(decompose == [("Decompose Again", {"source": tube.name, "dmax": 0.45})],
       "the pose object's panel: %s" % decompose)
 sliders = [data for data, name in layout.props if name == "value"]
 check(sliders == list(pose.sparsedg.weights), "the panel: one slider per weight (%d)" % len(sliders))
+done = bpy.ops.sparsedg.reset_settings()
+defaults = {row["keyword"]: row["default"] for row in sparsedg.settings_table()}
+check(done == {"FINISHED"} and not any(settings.is_property_set(name) for name in table)
+      and abs(settings.dmax - defaults["dmax"]) < 1e-6, "the panel's Defaults: no setting given, d_max %.4f" % settings.dmax)
 
 # A pose object of the earlier add-on (weights as custom properties component_00, ..., one keyed)
 # takes them as its weights when a .blend is loaded.

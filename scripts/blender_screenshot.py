@@ -86,11 +86,17 @@ def step():
             chosen = {int(k): 1.0 for k in np.argsort(moves)[::-1][:int(args[2][5:])]}
         print("SPARSEDG_SCREENSHOT weights", chosen, flush=True)
         sparsedg_blender.set_weights(pose, chosen)
-        # The sidebar's SparseDG tab: Ctrl+wheel over the tabs cycles them (Item, Tool, View, SparseDG).
+        # The sidebar's SparseDG tab: Ctrl+wheel over the tabs cycles them (Item, Tool, View,
+        # SparseDG). The pointer is moved there first and the wheel turned at the next step: sent
+        # at once, the wheel events came before the pointer was over the tabs and were lost.
         ui = next(r for r in area.regions if r.type == "UI")
-        x, y = ui.x + ui.width - 8, ui.y + ui.height - 60
+        state["tabs"] = ui.x + ui.width - 8, ui.y + ui.height - 60
         print("SPARSEDG_SCREENSHOT ui region", ui.x, ui.y, ui.width, ui.height, flush=True)
-        win.event_simulate(type="MOUSEMOVE", value="NOTHING", x=x, y=y)
+        win.event_simulate(type="MOUSEMOVE", value="NOTHING", x=state["tabs"][0], y=state["tabs"][1])
+        state["phase"] = "tab"
+        return 0.5
+    if phase == "tab":
+        x, y = state["tabs"]
         for _ in range(3):
             win.event_simulate(type="WHEELDOWNMOUSE", value="PRESS", x=x, y=y, ctrl=True)
         region = next(r for r in area.regions if r.type == "WINDOW")

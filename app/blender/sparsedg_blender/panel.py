@@ -57,7 +57,7 @@ def draw_decompose(layout, context, source, again):
     col = layout.column()
     col.label(text="%s, frames %d-%d" % (source.name, context.scene.frame_start, context.scene.frame_end))
     for name in ON_TOP:
-        col.prop(settings, name)
+        col.prop(settings, name, **({"text": ""} if name == "method" else {}))  # a choice names itself
     col.prop(settings, "show_advanced", icon="TRIA_DOWN" if settings.show_advanced else "TRIA_RIGHT", emboss=False)
     if settings.show_advanced:
         box = col.box()

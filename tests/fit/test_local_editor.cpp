@@ -1,56 +1,20 @@
 // Local edits (fit/local_editor.h): nothing beyond the falloff radius changes, the handles land on
-// their targets, a stored edit gives back its pose, a second edit keeps the first, a drag's
-// updates end where one fit ends, and bad edits are refused.
+// their targets, a stored edit gives back its pose, a second edit keeps the first, and bad edits
+// are refused (the drag gesture: test_local_drag).
 #include <catch2/catch.hpp>
 #include <cstdio>
 
 #include "sparsedg/core/errors.h"
 #include "sparsedg/decompose/decomposition.h"
 #include "sparsedg/pipeline/decompose.h"
-#include "sparsedg/fit/local_drag.h"
 #include "sparsedg/fit/local_editor.h"
 #include "sparsedg/pose/pose_model.h"
 #include "../support.h"
+#include "tube_edits.h"
 
 using namespace sdg;
 
-namespace {
-
-const MeshSequence& tube() {
-    static const MeshSequence sequence = test::articulatedTube(24, 16, 40);
-    return sequence;
-}
-
-const Decomposition& tubeDecomposition(Method method) {
-    static const auto make = [](Method m) {
-        DecompositionSettings s;
-        s.method = m;
-        s.solver.components = 4;
-        s.solver.iterations = 10;
-        return decompose(tube(), s);
-    };
-    static const Decomposition dg = make(Method::DeformationGradient), vertex = make(Method::Vertex);
-    return method == Method::Vertex ? vertex : dg;
-}
-
-double diagonal(const Positions& x) { return (x.colwise().maxCoeff() - x.colwise().minCoeff()).norm(); }
-
-// The vertex at the tube's free end (largest z) and one at its other end (smallest z).
-int endVertex(const Positions& x, bool top) {
-    Eigen::Index v = 0;
-    if (top) x.col(2).maxCoeff(&v);
-    else x.col(2).minCoeff(&v);
-    return static_cast<int>(v);
-}
-
-VertexTargets dragOf(const Positions& pose, int vertex, const Eigen::RowVector3d& by) {
-    VertexTargets t;
-    t.vertices = {vertex};
-    t.positions = pose.row(vertex) + by;
-    return t;
-}
-
-}  // namespace
+using namespace sdg::test;
 
 TEST_CASE("a local edit puts the handle on its target and changes nothing beyond its radius", "[localedit]") {
     // From the rest pose and from a bent frame's weights (no undeformed region: the placement
@@ -129,31 +93,6 @@ TEST_CASE("a stored local edit gives back its pose, and a second edit keeps the 
     }
 }
 
-TEST_CASE("a local drag's updates end where one fit to the last target ends", "[localedit]") {
-    const Decomposition& d = tubeDecomposition(Method::DeformationGradient);
-    const PoseModel model(d);
-    const LocalEditor editor(model);
-    const EditedPose rest{Eigen::VectorXd::Zero(d.componentCount()), {}};
-    const Positions before = editor.pose(rest);
-    const double diag = diagonal(before);
-    const int handle = endVertex(before, true);
-    LocalDrag drag(editor, rest, {handle}, 0.3);
-    WeightFitOptions update = handleFitOptions();
-    update.rankOneUpdates = true;
-    update.reachStages = 1;
-    LocalEditFit last;
-    for (int step = 1; step <= 5; ++step) {
-        const Positions target = before.row(handle) + Eigen::RowVector3d(0.01 * step * diag, 0, 0);
-        last = drag.update(target, update, true);
-        CHECK((last.pose.row(handle) - target).norm() < 1e-9 * diag);
-    }
-    const Positions target = before.row(handle) + Eigen::RowVector3d(0.05 * diag, 0, 0);
-    const LocalEditFit settled = drag.update(target, handleFitOptions());
-    const LocalEditFit once = editor.fit(dragOf(before, handle, Eigen::RowVector3d(0.05 * diag, 0, 0)), rest, 0.3, handleFitOptions());
-    CHECK((settled.pose.row(handle) - target).norm() < 1e-9 * diag);
-    CHECK((settled.pose - once.pose).rowwise().norm().maxCoeff() < 0.01 * diag);
-}
-
 TEST_CASE("the falloff is 1 at its centres, 0 from the radius on, and falls with the distance", "[localedit]") {
     const Decomposition& d = tubeDecomposition(Method::Vertex);
     const PoseModel model(d);
@@ -193,8 +132,6 @@ TEST_CASE("bad local edits are refused with a message naming what is wrong", "[l
     CHECK_THROWS_WITH(editor.pose(wrong), Catch::Contains("expected " + std::to_string(d.componentCount()) + " weights"));
     EditedPose edit{Eigen::VectorXd::Zero(d.componentCount()), {LocalEdit{{0, 1}, 0.2, Eigen::VectorXd::Zero(d.componentCount()), {}, Positions::Zero(1, 3)}}};
     CHECK_THROWS_WITH(editor.pose(edit), Catch::Contains("2 centres and 0 holds but 1 offsets"));
-    LocalDrag drag(editor, EditedPose{Eigen::VectorXd::Zero(d.componentCount()), {}}, {0}, 0.2);
-    CHECK_THROWS_WITH(drag.update(Positions::Zero(2, 3), handleFitOptions()), Catch::Contains("1 centres and 0 holds but 2 targets"));
 }
 
 TEST_CASE("a held vertex inside the falloff stays, and does not widen what the edit moves", "[localedit]") {

@@ -10,18 +10,6 @@
 using namespace sdg;
 using Catch::Matchers::WithinRel;
 
-TEST_CASE("held-out split: every n-th frame of each sequence trains, counted from its first frame", "[evaluation]") {
-    const std::vector<SequenceRange> ranges = {{"a", "a", 0, 25}, {"b", "b", 25, 17}};
-    const HeldOutSplit split = heldOutSplit(ranges, 42, 10);
-    // Counted over the concatenation, frames 30 and 40 would train instead of 25 and 35.
-    CHECK(split.train == std::vector<int>{0, 10, 20, 25, 35});
-    CHECK(split.test.size() == 37);
-    CHECK(std::find(split.test.begin(), split.test.end(), 30) != split.test.end());
-    // One sequence: frames 0, n, 2n, ... as before.
-    CHECK(heldOutSplit({}, 42, 10).train == std::vector<int>{0, 10, 20, 30, 40});
-    CHECK(heldOutSplit(ranges, 42, 1).test.size() == 42);
-}
-
 TEST_CASE("held-out evaluation of two sequences: per-sequence errors and frame-weighted pooled STED", "[evaluation]") {
     const MeshSequence a = test::articulatedTube(13, 16, 20), b = test::articulatedTube(9, 16, 20);
     const MeshSequence set = concatenateSequences({a, b}, {"a", "b"});

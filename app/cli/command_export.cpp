@@ -3,6 +3,7 @@
 #include <string>
 
 #include "commands.h"
+#include "result_arguments.h"
 #include "progress_printer.h"
 #include "sparsedg/core/errors.h"
 #include "sparsedg/gltf/gltf_export.h"
@@ -96,17 +97,16 @@ int runExport(int argc, char** argv) {
         std::fputs(kHelp, stdout);
         return 0;
     }
-    if (args.positional().size() != 1) throw ParameterError("expected one RESULT.h5 (see --help)");
-    if (!args.has("--output")) throw ParameterError("the output is missing: -o OUT");
+    const ResultArguments files = resultArguments(args, "OUT");
     const int modes = args.has("--animation") + args.has("--components") + args.has("--splocs");
     if (modes != 1) throw ParameterError("choose exactly one of --animation, --components, --splocs");
-    const std::string out = args.text("--output");
+    const std::string& out = files.output;
     if (isGltfPath(out)) {
         const double fps = checkGltfOptions(args);
-        return exportGltf(args, loadDecomposition(args.positional()[0]), out, fps);
+        return exportGltf(args, loadDecomposition(files.result), out, fps);
     }
     if (args.has("--fps")) throw ParameterError("--fps is for glTF output (-o OUT.glb or OUT.gltf)");
-    const Decomposition d = loadDecomposition(args.positional()[0]);
+    const Decomposition d = loadDecomposition(files.result);
     if (args.has("--splocs")) {
         saveSplocsComponents(out, d);
         std::printf("wrote %s (%d components)\n", out.c_str(), d.componentCount());

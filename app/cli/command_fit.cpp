@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "commands.h"
+#include "result_arguments.h"
 #include "sparsedg/core/errors.h"
 #include "sparsedg/io/atomic_file.h"
 #include "sparsedg/io/frame_folder_importer.h"
@@ -84,8 +85,7 @@ int runFit(int argc, char** argv) {
         std::fputs(kHelp, stdout);
         return 0;
     }
-    if (args.positional().size() != 1) throw ParameterError("expected one RESULT.h5 (see --help)");
-    if (!args.has("--output")) throw ParameterError("the output file is missing: -o POSE.obj");
+    const ResultArguments files = resultArguments(args, "POSE.obj");
     if (args.has("--target") == args.has("--handles")) throw ParameterError("give either --target FRAME or --handles FILE");
     // A whole frame is every vertex: nothing else to keep still. Handles: the rest of the mesh.
     WeightFitOptions options = args.has("--handles") ? handleFitOptions() : WeightFitOptions{};
@@ -103,7 +103,7 @@ int runFit(int argc, char** argv) {
     if (args.has("--falloff") && !args.has("--handles")) throw ParameterError("--falloff goes with --handles");
     if (falloff > 0 && args.has("--rigid")) throw ParameterError("--rigid fits the weights alone: leave out --falloff");
 
-    const Decomposition d = loadDecomposition(args.positional()[0]);
+    const Decomposition d = loadDecomposition(files.result);
     const int V = static_cast<int>(d.reference.rows());
     const bool startGiven = args.has("--frame") || args.has("--weights");
     Eigen::VectorXd w = startWeights(args, d);
@@ -154,10 +154,10 @@ int runFit(int argc, char** argv) {
             report += buf;
         }
     }
-    writeObj(args.text("--output"), output, d.faces, d.surface, "pose fitted by sparsedg");
+    writeObj(files.output, output, d.faces, d.surface, "pose fitted by sparsedg");
     if (args.has("--weights-out")) writeFileAtomically(args.text("--weights-out"), weightsCsv(result.weights, localChange));
     std::fputs(report.c_str(), stdout);
-    std::printf("wrote %s%s%s\n", args.text("--output").c_str(), args.has("--weights-out") ? " and " : "",
+    std::printf("wrote %s%s%s\n", files.output.c_str(), args.has("--weights-out") ? " and " : "",
                 args.has("--weights-out") ? args.text("--weights-out").c_str() : "");
     return 0;
 }

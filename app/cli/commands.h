@@ -21,6 +21,7 @@ int runExport(int argc, char** argv);
 int runBench(int argc, char** argv);
 int runConvert(int argc, char** argv);
 int runFit(int argc, char** argv);
+// (The arguments that reconstruct, fit and export share: result_arguments.h.)
 
 // The settings options shared by decompose and evaluate, from the settings table
 // (decompose/settings_schema.h): its flags and presets, its options taking a value, its short aliases.
@@ -38,8 +39,5 @@ std::string settingsHelp(const std::set<std::string>& handledByCommand = {});
 std::set<std::string> importOptionNames();
 ImportOptions parseImportOptions(const Arguments& args);
 const char* importOptionsHelp();
-
-// The weights of `reconstruct` and `fit`: all 0, frame F's with --frame, then --weights applied.
-Eigen::VectorXd startWeights(const Arguments& args, const Decomposition& d);
 
 }  // namespace sdg::cli

@@ -144,6 +144,23 @@ TEST_CASE("cli: decompose, info, reconstruct and export on a small sequence", "[
     }
 }
 
+TEST_CASE("cli: the result-file commands check their result and output alike, with one wording", "[cli][parameters]") {
+    // reconstruct, fit and export share the check (app/cli/result_arguments.h): it comes before the
+    // result is read, so a missing file is never opened.
+    std::string out;
+    for (const char* name : {"reconstruct", "fit", "export"}) {
+        const std::string command = name;
+        INFO(command);
+        CHECK(test::runCli(command, &out) == 2);
+        CHECK_THAT(out, Catch::Contains("sparsedg " + command + ": expected one RESULT.h5 (see --help)"));
+        CHECK(test::runCli(command + " a.h5 b.h5 -o out", &out) == 2);
+        CHECK_THAT(out, Catch::Contains("expected one RESULT.h5"));
+        CHECK(test::runCli(command + " missing.h5", &out) == 2);
+        CHECK_THAT(out, Catch::Contains("sparsedg " + command + ": the output is missing: -o " +
+                                        (command == "export" ? "OUT" : "POSE.obj")));
+    }
+}
+
 TEST_CASE("cli: bad parameters are refused before any work", "[cli][parameters]") {
     test::TempDir dir;
     fs::create_directory(dir.file("seq"));

@@ -11,7 +11,7 @@
 #include <stdexcept>
 
 #include "sparsedg/io/atomic_file.h"
-#include "sparsedg/io/mesh_io.h"
+#include "sparsedg/io/obj_file.h"
 
 namespace sdg::test {
 

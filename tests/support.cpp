@@ -1,8 +1,8 @@
 #include "support.h"
 
-#include "sparsedg/io/mesh_io.h"
+#include "sparsedg/io/obj_file.h"
 #include "sparsedg/io/result_file.h"
-#include "sparsedg/io/sequence_loader.h"
+#include "sparsedg/io/make_sequence.h"
 
 #include <algorithm>
 #include <array>

@@ -12,7 +12,7 @@
 #include "progress_printer.h"
 #include "sparsedg/io/importer.h"
 #include "sparsedg/core/errors.h"
-#include "sparsedg/io/mesh_io.h"
+#include "sparsedg/io/obj_file.h"
 #include "sparsedg/io/obj_surface.h"
 #include "sparsedg/io/result_file.h"
 

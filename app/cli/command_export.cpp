@@ -8,7 +8,7 @@
 #include "sparsedg/core/errors.h"
 #include "sparsedg/gltf/gltf_export.h"
 #include "sparsedg/io/animation_export.h"
-#include "sparsedg/io/mesh_io.h"
+#include "sparsedg/io/obj_file.h"
 #include "sparsedg/io/obj_surface.h"
 #include "sparsedg/io/result_file.h"
 #include "sparsedg/io/blend_shape_animation.h"

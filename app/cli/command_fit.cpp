@@ -13,7 +13,7 @@
 #include "sparsedg/io/atomic_file.h"
 #include "sparsedg/io/frame_folder_importer.h"
 #include "sparsedg/io/handles_file.h"
-#include "sparsedg/io/mesh_io.h"
+#include "sparsedg/io/obj_file.h"
 #include "sparsedg/io/obj_surface.h"
 #include "sparsedg/io/result_file.h"
 #include "sparsedg/fit/frame_fit.h"

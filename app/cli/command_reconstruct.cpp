@@ -3,7 +3,7 @@
 #include "commands.h"
 #include "result_arguments.h"
 #include "sparsedg/core/errors.h"
-#include "sparsedg/io/mesh_io.h"
+#include "sparsedg/io/obj_file.h"
 #include "sparsedg/io/obj_surface.h"
 #include "sparsedg/pose/pose_model.h"
 #include "sparsedg/io/result_file.h"

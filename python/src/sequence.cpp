@@ -6,7 +6,7 @@
 #include "errors.h"
 #include "paths.h"
 #include "progress_bridge.h"
-#include "sparsedg/io/sequence_loader.h"
+#include "sparsedg/io/make_sequence.h"
 #include "sparsedg/io/training_set.h"
 
 namespace sdg::python {

@@ -13,7 +13,7 @@
 #include <sstream>
 
 #include "sparsedg/io/importer.h"
-#include "sparsedg/io/mesh_io.h"
+#include "sparsedg/io/polygon_mesh.h"
 #include "../support.h"
 
 using namespace sdg;

@@ -8,7 +8,7 @@
 
 #include "sparsedg/io/frame_folder_importer.h"
 #include "sparsedg/io/importer.h"
-#include "sparsedg/io/mesh_io.h"
+#include "sparsedg/io/polygon_mesh.h"
 #include "sparsedg/pose/pose_model.h"
 #include "sparsedg/io/result_file.h"
 #include "../support.h"

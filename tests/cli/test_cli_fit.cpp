@@ -11,7 +11,7 @@
 
 #include "sparsedg/geometry/preprocess.h"
 #include "sparsedg/io/frame_folder_importer.h"
-#include "sparsedg/io/mesh_io.h"
+#include "sparsedg/io/obj_file.h"
 #include "sparsedg/io/result_file.h"
 #include "sparsedg/pose/pose_model.h"
 #include "../support.h"

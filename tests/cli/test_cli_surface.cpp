@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "../support.h"
-#include "sparsedg/io/mesh_io.h"
+#include "sparsedg/io/obj_file.h"
 #include "sparsedg/io/obj_surface.h"
 #include "sparsedg/io/pose_library_export.h"
 #include "sparsedg/io/result_file.h"
@@ -217,7 +217,7 @@ TEST_CASE("cli surface: without vt, vn or materials the exports and the result f
     CHECK(out.find("surface ") == std::string::npos);
     const PoseModel model(d);
     REQUIRE(test::runCli("reconstruct " + quoted(result) + " -o " + quoted(dir.file("pose.obj")) + " --frame 2", &out) == 0);
-    // The plain writer's bytes (io/mesh_io.h), as before surfaces existed.
+    // The plain writer's bytes (io/obj_file.h), as before surfaces existed.
     writeObj(dir.file("plain.obj"), model.pose(d.solution.weights.row(2).transpose()), d.faces, "pose reconstructed by sparsedg");
     CHECK(test::readText(dir.file("pose.obj")) == test::readText(dir.file("plain.obj")));
     REQUIRE(test::runCli("export " + quoted(result) + " -o " + quoted(dir.file("animation")) + " --animation", &out) == 0);

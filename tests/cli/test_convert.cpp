@@ -6,7 +6,7 @@
 
 #include "sparsedg/io/frame_folder_importer.h"
 #include "sparsedg/io/result_file.h"
-#include "sparsedg/io/sequence_loader.h"
+#include "sparsedg/io/make_sequence.h"
 #include "../support.h"
 
 using namespace sdg;

@@ -13,7 +13,7 @@
 #include "sparsedg/decompose/decomposition.h"
 #include "sparsedg/pipeline/decompose.h"
 #include "sparsedg/core/errors.h"
-#include "sparsedg/io/sequence_loader.h"
+#include "sparsedg/io/make_sequence.h"
 #include "../support.h"
 
 using namespace sdg;

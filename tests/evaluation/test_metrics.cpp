@@ -9,7 +9,7 @@
 
 #include "sparsedg/io/frame_folder_importer.h"
 #include "sparsedg/core/errors.h"
-#include "sparsedg/io/mesh_io.h"
+#include "sparsedg/io/polygon_mesh.h"
 #include "sparsedg/evaluation/metrics.h"
 #include "../support.h"
 

@@ -7,7 +7,7 @@
 
 #include "sparsedg/evaluation/metrics.h"
 #include "sparsedg/io/frame_folder_importer.h"
-#include "sparsedg/io/sequence_loader.h"
+#include "sparsedg/io/make_sequence.h"
 #include "sparsedg/decompose/decomposition.h"
 #include "sparsedg/pipeline/decompose.h"
 #include "sparsedg/pose/pose_model.h"

@@ -1,7 +1,7 @@
 // libFuzzer target for the strict frame readers: every input must either parse into a mesh that
 // satisfies the reader's contract or throw sdg::Error; an OBJ the geometry parser accepts must
-// give a surface (io/obj_surface.h) that fits its triangles, or an InputError. Any other
-// exception, a sanitizer report or a broken invariant is a bug. Build and run with
+// give a surface (io/obj_file.h: parseObjWithSurface) that fits its triangles, or an InputError.
+// Any other exception, a sanitizer report or a broken invariant is a bug. Build and run with
 // tests/fuzz/run_fuzz.sh.
 #include <cmath>
 #include <cstdint>
@@ -11,7 +11,9 @@
 
 #include "sparsedg/core/errors.h"
 #include "sparsedg/core/surface.h"
-#include "sparsedg/io/mesh_io.h"
+#include "sparsedg/io/obj_file.h"
+#include "sparsedg/io/off_file.h"
+#include "sparsedg/io/ply_file.h"
 #include "sparsedg/io/obj_surface.h"
 
 namespace {
@@ -45,16 +47,20 @@ void run(Parser parse, std::string_view text, const char* name) {
 }  // namespace
 
 // The surface of an OBJ whose geometry parsed: it fits the triangles (the table sizes and
-// ranges surfaceInconsistency checks), or it is an InputError.
+// ranges surfaceInconsistency checks), or it is an InputError; the geometry read in the same
+// pass (parseObjWithSurface) is parseObj's, and a file parseObj refuses is refused with it too.
 void runObjSurface(std::string_view text) {
     sdg::PolygonMesh mesh;
+    bool geometry = true;
     try {
         mesh = sdg::parseObj(text, "fuzz.obj");
     } catch (const sdg::Error&) {
-        return;
+        geometry = false;
     }
     try {
-        const sdg::Surface surface = sdg::parseObjSurface(text, "fuzz.obj");
+        sdg::Surface surface;
+        const sdg::PolygonMesh same = sdg::parseObjWithSurface(text, "fuzz.obj", &surface);
+        if (!geometry || same.vertices != mesh.vertices || same.polygons != mesh.polygons) std::abort();
         if (!sdg::surfaceInconsistency(surface, mesh.vertices.rows(), sdg::triangulate(mesh.polygons)).empty()) std::abort();
     } catch (const sdg::InputError&) {
     }

@@ -16,7 +16,7 @@
 #include "sparsedg/io/frame_folder_importer.h"
 #include "sparsedg/core/errors.h"
 #include "sparsedg/geometry/heat_geodesics.h"
-#include "sparsedg/io/mesh_io.h"
+#include "sparsedg/io/polygon_mesh.h"
 #include "../support.h"
 
 using namespace sdg;

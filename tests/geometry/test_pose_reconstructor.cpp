@@ -11,7 +11,7 @@
 
 #include "sparsedg/io/frame_folder_importer.h"
 #include "sparsedg/geometry/deformation_gradient.h"
-#include "sparsedg/io/mesh_io.h"
+#include "sparsedg/io/polygon_mesh.h"
 #include "sparsedg/geometry/pose_reconstructor.h"
 #include "../support.h"
 

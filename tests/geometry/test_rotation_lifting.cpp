@@ -7,7 +7,7 @@
 #include "sparsedg/pipeline/decompose.h"
 #include "sparsedg/pose/pose_model.h"
 #include "sparsedg/geometry/rotation_lifting.h"
-#include "sparsedg/io/sequence_loader.h"
+#include "sparsedg/io/make_sequence.h"
 #include "../support.h"
 
 using namespace sdg;

@@ -73,7 +73,7 @@
 #include "scripted/slider_benchmark.h"
 #include "sparsedg/evaluation/locality.h"
 #include "sparsedg/io/frame_folder_importer.h"
-#include "sparsedg/io/mesh_io.h"
+#include "sparsedg/io/obj_file.h"
 #include "sparsedg/io/pose_library_export.h"
 #include "sparsedg/io/result_file.h"
 #include "sparsedg/fit/local_drag.h"

@@ -11,7 +11,7 @@
 #include "sparsedg/core/errors.h"
 #include "sparsedg/core/surface.h"
 #include "sparsedg/io/frame_folder_importer.h"
-#include "sparsedg/io/mesh_io.h"
+#include "sparsedg/io/obj_file.h"
 #include "sparsedg/io/obj_surface.h"
 
 using namespace sdg;

@@ -5,7 +5,7 @@
 #include <filesystem>
 
 #include "sparsedg/io/frame_folder_importer.h"
-#include "sparsedg/io/mesh_io.h"
+#include "sparsedg/io/polygon_mesh.h"
 #include "sparsedg/io/pose_library_export.h"
 #include "sparsedg/decompose/decomposition.h"
 #include "sparsedg/pipeline/decompose.h"

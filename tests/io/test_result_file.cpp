@@ -15,9 +15,9 @@
 
 #include "sparsedg/io/frame_folder_importer.h"
 #include "sparsedg/core/errors.h"
-#include "sparsedg/io/mesh_io.h"
+#include "sparsedg/io/polygon_mesh.h"
 #include "sparsedg/io/result_file.h"
-#include "sparsedg/io/sequence_loader.h"
+#include "sparsedg/io/make_sequence.h"
 #include "../support.h"
 
 // The library links HDF5 privately; Debian's serial headers are reachable from /usr/include.

@@ -15,7 +15,7 @@
 #include "sparsedg/geometry/heat_geodesics.h"
 #include "sparsedg/pose/frame_reproduction.h"
 #include "sparsedg/pose/pose_model.h"
-#include "sparsedg/io/sequence_loader.h"
+#include "sparsedg/io/make_sequence.h"
 #include "../support.h"
 
 using namespace sdg;

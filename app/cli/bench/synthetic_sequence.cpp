@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "sparsedg/core/errors.h"
-#include "sparsedg/io/sequence_loader.h"
+#include "sparsedg/io/make_sequence.h"
 
 namespace sdg::cli::bench {
 

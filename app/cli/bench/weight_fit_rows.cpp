@@ -31,7 +31,7 @@
 #include "sparsedg/decompose/settings_schema.h"
 #include "sparsedg/geometry/pose_reconstructor.h"
 #include "sparsedg/fit/weight_fit.h"
-#include "sparsedg/io/sequence_loader.h"
+#include "sparsedg/io/make_sequence.h"
 // The solver's stages and kernels (public staged API); the benchmark times them one by one.
 #include "sparsedg/solver/kernels.h"
 #include "sparsedg/solver/splocs_stages.h"

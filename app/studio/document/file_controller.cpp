@@ -13,7 +13,7 @@
 #include "sparsedg/gltf/gltf_export.h"
 #include "sparsedg/io/animation_export.h"
 #include "sparsedg/io/importer.h"
-#include "sparsedg/io/mesh_io.h"
+#include "sparsedg/io/obj_file.h"
 #include "sparsedg/io/obj_surface.h"
 #include "sparsedg/io/pose_library_export.h"
 #include "sparsedg/io/result_file.h"

@@ -15,7 +15,7 @@
 #include "document/document.h"
 #include "document/file_controller.h"
 #include "jobs/background_job.h"
-#include "sparsedg/io/mesh_io.h"
+#include "sparsedg/io/obj_file.h"
 #include "sparsedg/io/result_file.h"
 #include "window/sequence_folder_dialog.h"
 

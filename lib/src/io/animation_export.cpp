@@ -3,7 +3,7 @@
 #include <filesystem>
 
 #include "sparsedg/core/errors.h"
-#include "sparsedg/io/mesh_io.h"
+#include "sparsedg/io/obj_file.h"
 #include "sparsedg/io/obj_surface.h"
 #include "sparsedg/pose/frame_reproduction.h"
 

@@ -9,8 +9,11 @@
 #include <sstream>
 
 #include "sparsedg/core/errors.h"
+#include "sparsedg/io/obj_file.h"
 #include "sparsedg/io/obj_surface.h"
-#include "sparsedg/io/sequence_loader.h"
+#include "sparsedg/io/off_file.h"
+#include "sparsedg/io/ply_file.h"
+#include "sparsedg/io/make_sequence.h"
 
 namespace sdg {
 
@@ -52,6 +55,8 @@ std::string polygonText(const std::vector<int>& polygon) {
 }
 
 std::string fileName(const std::string& path) { return fs::path(path).filename().string(); }
+
+bool isDigit(char c) { return c >= '0' && c <= '9'; }
 
 bool isFolder(const std::string& path) {
     std::error_code ec;
@@ -121,13 +126,40 @@ PolygonMesh readMeshFile(const std::string& path, Surface* surface) {
         long line = 1 + static_cast<long>(std::count(text.begin(), text.begin() + static_cast<long>(nul), '\n'));
         throw InputError(path, line, "binary data in a text mesh file");
     }
-    PolygonMesh mesh = format->parse(text, path);
-    // The surface after the geometry: the strict parser has accepted the file's grammar.
-    if (surface && format->parse == parseObj) {
-        *surface = parseObjSurface(text, path);
-        readMaterialLibraries(*surface, path);
-    }
+    if (!surface || format->parse != parseObj) return format->parse(text, path);
+    // An OBJ's geometry and surface from one pass.
+    PolygonMesh mesh = parseObjWithSurface(text, path, surface);
+    readMaterialLibraries(*surface, path);
     return mesh;
+}
+
+bool naturalLess(const std::string& a, const std::string& b) {
+    size_t i = 0, j = 0;
+    int tieBreak = 0;  // first difference in leading zeros: "frame01" and "frame1" are still distinct
+    while (i < a.size() && j < b.size()) {
+        if (isDigit(a[i]) && isDigit(b[j])) {
+            size_t ie = i, je = j;
+            while (ie < a.size() && isDigit(a[ie])) ++ie;
+            while (je < b.size() && isDigit(b[je])) ++je;
+            size_t iz = i, jz = j;
+            while (iz + 1 < ie && a[iz] == '0') ++iz;
+            while (jz + 1 < je && b[jz] == '0') ++jz;
+            // Compare by value without converting (runs can be longer than any integer type).
+            const size_t la = ie - iz, lb = je - jz;
+            if (la != lb) return la < lb;
+            const int c = a.compare(iz, la, b, jz, lb);
+            if (c != 0) return c < 0;
+            if (tieBreak == 0 && (ie - i) != (je - j)) tieBreak = (ie - i) > (je - j) ? -1 : 1;
+            i = ie;
+            j = je;
+        } else {
+            if (a[i] != b[j]) return static_cast<unsigned char>(a[i]) < static_cast<unsigned char>(b[j]);
+            ++i;
+            ++j;
+        }
+    }
+    if (i < a.size() || j < b.size()) return j < b.size();  // the shorter remainder (a prefix) first
+    return tieBreak < 0;
 }
 
 std::vector<std::string> listFrameFiles(const std::string& folder) {

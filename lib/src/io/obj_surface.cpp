@@ -6,63 +6,19 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
-#include <limits>
-#include <map>
 #include <sstream>
 
 #include "sparsedg/core/errors.h"
 #include "sparsedg/io/atomic_file.h"
-#include "sparsedg/io/mesh_io.h"
-#include "text_tokens.h"
+#include "sparsedg/io/obj_file.h"
 
 namespace sdg {
 
 namespace {
 
-using namespace text;
 namespace fs = std::filesystem;
 
 constexpr size_t kMaxMaterialLibraryBytes = 1u << 20;
-
-// The rest of `line` after its first token, without surrounding blanks: names may hold spaces.
-std::string_view restOfLine(std::string_view content) {
-    size_t p = 0;
-    while (p < content.size() && isSpace(content[p])) ++p;
-    while (p < content.size() && !isSpace(content[p])) ++p;
-    while (p < content.size() && isSpace(content[p])) ++p;
-    size_t end = content.size();
-    while (end > p && isSpace(content[end - 1])) --end;
-    return content.substr(p, end - p);
-}
-
-struct PendingCorner {
-    long texcoord = 0;  // 1-based as resolved, 0: none
-    long normal = 0;
-};
-
-struct PendingFace {
-    size_t begin, end;  // corners
-    int material;
-    long line;
-};
-
-// "v", "v/vt", "v/vt/vn", "v//vn": the vt and vn parts (0: absent). False when malformed (the
-// geometry parser reports those; here they cannot occur after it accepted the file).
-bool cornerIndices(std::string_view corner, long& vt, long& vn) {
-    vt = vn = 0;
-    const size_t slash = corner.find('/');
-    if (slash == std::string_view::npos) return true;
-    const std::string_view rest = corner.substr(slash + 1);
-    const size_t slash2 = rest.find('/');
-    const std::string_view vtPart = rest.substr(0, slash2);
-    if (slash2 == std::string_view::npos) return parseInt(vtPart, vt) && vt != 0;
-    if (!vtPart.empty() && (!parseInt(vtPart, vt) || vt == 0)) return false;
-    return parseInt(rest.substr(slash2 + 1), vn) && vn != 0;
-}
-
-// Resolves a relative (negative) OBJ index against the `count` lines so far; 0 when it refers
-// before the first. Positive indices are returned as they are (checked at the end).
-long resolved(long index, long count) { return index < 0 ? (index < -count ? 0 : count + index + 1) : index; }
 
 void appendShortest(std::string& out, double value) {
     char buf[32];
@@ -79,116 +35,8 @@ void appendFull(std::string& out, double value) {
 }  // namespace
 
 Surface parseObjSurface(std::string_view text, const std::string& name) {
-    std::vector<double> uv;
-    long normals = 0;
-    std::vector<PendingCorner> corners;
-    std::vector<PendingFace> faces;
-    std::vector<std::string> materials;
-    std::map<std::string, int, std::less<>> materialIndex;
-    std::vector<MaterialLibrary> libraries;
-    int material = -1;
-    bool anyTexcoord = false, anyNormal = false, anyPolygon = false;
-    std::vector<std::string_view> tok;
-    LineReader lines(text);
-    std::string_view line;
-    while (lines.next(line)) {
-        const long ln = lines.number();
-        const std::string_view content = withoutComment(line);
-        splitTokens(content, tok);
-        if (tok.empty()) continue;
-        const std::string_view key = tok[0];
-        if (key == "vt") {
-            if (tok.size() < 2 || tok.size() > 4)
-                throw InputError(name, ln, "texture coordinate line needs 1 to 3 values, found " + std::to_string(tok.size() - 1));
-            double u = 0, v = 0, w = 0;
-            if (!parseDouble(tok[1], u) || (tok.size() > 2 && !parseDouble(tok[2], v)) || (tok.size() > 3 && !parseDouble(tok[3], w)))
-                throw InputError(name, ln, "invalid or non-finite texture coordinate");
-            uv.push_back(u);
-            uv.push_back(v);
-        } else if (key == "vn") {
-            double n = 0;
-            if (tok.size() != 4 || !parseDouble(tok[1], n) || !parseDouble(tok[2], n) || !parseDouble(tok[3], n))
-                throw InputError(name, ln, "normal line needs 3 finite numbers");
-            ++normals;
-        } else if (key == "f") {
-            PendingFace face{corners.size(), corners.size(), material, ln};
-            const long texcoordCount = static_cast<long>(uv.size() / 2);
-            for (size_t i = 1; i < tok.size(); ++i) {
-                long vt = 0, vn = 0;
-                if (!cornerIndices(tok[i], vt, vn)) throw InputError(name, ln, "invalid face corner " + quoted(tok[i]));
-                PendingCorner c{resolved(vt, texcoordCount), resolved(vn, normals)};
-                if (vt != 0 && c.texcoord == 0)
-                    throw InputError(name, ln, "relative texture coordinate index " + std::to_string(vt) + " refers before the first");
-                if (vn != 0 && c.normal == 0)
-                    throw InputError(name, ln, "relative normal index " + std::to_string(vn) + " refers before the first");
-                anyTexcoord = anyTexcoord || c.texcoord != 0;
-                anyNormal = anyNormal || c.normal != 0;
-                corners.push_back(c);
-            }
-            face.end = corners.size();
-            if (face.end - face.begin < 3)
-                throw InputError(name, ln, "face has " + std::to_string(face.end - face.begin) + " vertices (at least 3 needed)");
-            anyPolygon = anyPolygon || face.end - face.begin > 3;
-            faces.push_back(face);
-        } else if (key == "usemtl") {
-            const std::string_view material_name = restOfLine(content);
-            if (material_name.empty()) throw InputError(name, ln, "usemtl without a material name");
-            auto it = materialIndex.find(material_name);
-            if (it == materialIndex.end()) {
-                it = materialIndex.emplace(std::string(material_name), static_cast<int>(materials.size())).first;
-                materials.emplace_back(material_name);
-            }
-            material = it->second;
-        } else if (key == "mtllib") {
-            const std::string_view library = restOfLine(content);
-            if (library.empty()) throw InputError(name, ln, "mtllib without a file name");
-            libraries.push_back({std::string(library), {}});
-        }
-    }
-    const long texcoordCount = static_cast<long>(uv.size() / 2);
     Surface surface;
-    size_t triangles = 0;
-    for (const PendingFace& f : faces) {
-        triangles += f.end - f.begin - 2;
-        for (size_t c = f.begin; c < f.end; ++c) {
-            if (corners[c].texcoord > texcoordCount)
-                throw InputError(name, f.line, "texture coordinate index " + std::to_string(corners[c].texcoord) + " out of range (" +
-                                                   std::to_string(texcoordCount) + " vt lines)");
-            if (corners[c].normal > normals)
-                throw InputError(name, f.line, "normal index " + std::to_string(corners[c].normal) + " out of range (" +
-                                                   std::to_string(normals) + " vn lines)");
-        }
-    }
-    const Eigen::Index M = static_cast<Eigen::Index>(triangles);
-    if (anyTexcoord) {
-        surface.texcoords.resize(texcoordCount, 2);
-        std::copy(uv.begin(), uv.end(), surface.texcoords.data());
-        surface.cornerTexcoords.resize(M, 3);
-    }
-    if (anyNormal) {
-        surface.normalCount = static_cast<int>(std::min<long>(normals, std::numeric_limits<int>::max()));
-        surface.cornerNormals.resize(M, 3);
-    }
-    const bool anyMaterial = std::any_of(faces.begin(), faces.end(), [](const PendingFace& f) { return f.material >= 0; });
-    if (anyMaterial) {
-        surface.materials = materials;
-        surface.triangleMaterials.reserve(triangles);
-    }
-    Eigen::Index t = 0;
-    for (const PendingFace& f : faces) {
-        // Fan triangles (c0, ci, ci+1), as triangulate() makes them.
-        for (size_t c = f.begin + 1; c + 1 < f.end; ++c, ++t) {
-            const size_t corner[3] = {f.begin, c, c + 1};
-            for (int k = 0; k < 3; ++k) {
-                if (anyTexcoord) surface.cornerTexcoords(t, k) = static_cast<int>(corners[corner[k]].texcoord) - 1;
-                if (anyNormal) surface.cornerNormals(t, k) = static_cast<int>(corners[corner[k]].normal) - 1;
-            }
-            if (anyMaterial) surface.triangleMaterials.push_back(f.material);
-        }
-    }
-    surface.materialLibraries = libraries;
-    if (anyPolygon && (anyTexcoord || anyNormal || anyMaterial || !libraries.empty()))
-        for (const PendingFace& f : faces) surface.polygonSizes.push_back(static_cast<int>(f.end - f.begin));
+    parseObjWithSurface(text, name, &surface);
     return surface;
 }
 

@@ -6,7 +6,7 @@
 #include <set>
 
 #include "sparsedg/core/errors.h"
-#include "sparsedg/io/mesh_io.h"
+#include "sparsedg/io/obj_file.h"
 #include "sparsedg/io/obj_surface.h"
 #include "sparsedg/fit/local_editor.h"
 

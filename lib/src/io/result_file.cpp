@@ -107,7 +107,7 @@
 #include "sparsedg/core/sequence_ranges.h"
 #include "sparsedg/core/surface.h"
 #include "sparsedg/io/atomic_file.h"
-#include "sparsedg/io/sequence_loader.h"
+#include "sparsedg/io/make_sequence.h"
 #include "sparsedg/decompose/settings_schema.h"
 
 namespace sdg {

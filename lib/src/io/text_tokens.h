@@ -1,6 +1,6 @@
 #pragma once
 // Internal to the io layer: the locale-independent text helpers of the strict readers (the frame
-// parsers of mesh_io.cpp and the OBJ surface reader of obj_surface.cpp).
+// parsers obj_file.cpp, off_file.cpp and ply_file.cpp, the OBJ reading the surface too).
 #include <cctype>
 #include <charconv>
 #include <cmath>

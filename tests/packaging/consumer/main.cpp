@@ -1,6 +1,6 @@
 // Decomposes a tiny two-frame grid through the installed library and prints the component count.
 #include <sparsedg/decompose/decomposition.h>
-#include <sparsedg/io/sequence_loader.h>
+#include <sparsedg/io/make_sequence.h>
 #include <sparsedg/pipeline/decompose.h>
 
 #include <cstdio>

@@ -12,7 +12,7 @@
 
 namespace sdg {
 
-// What the OBJ text says beyond positions and faces (the geometry is parseObj's, io/mesh_io.h):
+// What the OBJ text says beyond positions and faces (the geometry is parseObj's, io/obj_file.h):
 // vt lines (u [v [w]], finite; w dropped), each face corner's vt and vn index (v/vt, v//vn,
 // v/vt/vn; negative indices relative to the lines so far; 0 or out of range is an InputError
 // naming the line), the number of vn lines (each 3 finite numbers), usemtl groups (the rest of
@@ -21,7 +21,9 @@ namespace sdg {
 // parseObj's triangles row for row. The polygon sizes are kept when some face has more than 3
 // corners and there is something else to keep (vt, vn or usemtl): a file with none of those
 // gives an empty Surface, and its exports stay exactly what they were. vt lines that no face
-// uses are dropped with the rest when no corner has a vt; normals the same.
+// uses are dropped with the rest when no corner has a vt; normals the same. The text is read
+// by the one OBJ parser (io/obj_file.h: parseObjWithSurface, which gives the geometry from the
+// same pass), so a file whose geometry is refused fails with the geometry's error.
 Surface parseObjSurface(std::string_view text, const std::string& name);
 
 // Reads the texts of the surface's material libraries that lie beside `objPath` (a plain file
@@ -35,7 +37,7 @@ void readMaterialLibraries(Surface& surface, const std::string& objPath);
 // faces as the input's polygons with the input's corner indices (v/vt/vn, v//vn, v/vt or v as
 // the corner had them) and a usemtl line wherever the material changes. Then
 // writeMaterialLibraries(next to `path`). An empty surface writes exactly what the plain
-// writeObj (io/mesh_io.h) writes. Throws Error naming the file.
+// writeObj (io/obj_file.h) writes. Throws Error naming the file.
 void writeObj(const std::string& path, const Positions& vertices, const Triangles& faces, const Surface& surface,
               const std::string& comment = {});
 

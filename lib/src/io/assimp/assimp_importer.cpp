@@ -22,7 +22,7 @@
 #include "scene_animation.h"
 #include "sparsedg/core/errors.h"
 #include "sparsedg/geometry/vertex_welding.h"
-#include "sparsedg/io/sequence_loader.h"
+#include "sparsedg/io/make_sequence.h"
 
 namespace sdg {
 

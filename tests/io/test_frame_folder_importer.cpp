@@ -1,4 +1,5 @@
 // Loading folders of frames: natural order, filtering, and the same-connectivity contract.
+// (The checks of any sequence built in memory: tests/io/test_make_sequence.cpp.)
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -7,8 +8,7 @@
 
 #include "sparsedg/io/frame_folder_importer.h"
 #include "sparsedg/core/errors.h"
-#include "sparsedg/io/mesh_io.h"
-#include "sparsedg/io/sequence_loader.h"
+#include "sparsedg/io/obj_file.h"
 #include "../support.h"
 
 using namespace sdg;
@@ -35,7 +35,7 @@ std::vector<std::string> fileNames(const std::vector<std::string>& paths) {
 
 }  // namespace
 
-TEST_CASE("naturalLess compares digit runs by value", "[sequence_loader]") {
+TEST_CASE("naturalLess compares digit runs by value", "[frame_folder_importer]") {
     REQUIRE(naturalLess("frame2", "frame10"));
     REQUIRE_FALSE(naturalLess("frame10", "frame2"));
     REQUIRE(naturalLess("a1b2", "a1b10"));
@@ -51,7 +51,7 @@ TEST_CASE("naturalLess compares digit runs by value", "[sequence_loader]") {
     REQUIRE(names == std::vector<std::string>{"f", "f1", "f1a", "f1b2", "f1b10", "f002", "f2", "f10", "g"});
 }
 
-TEST_CASE("listFrameFiles keeps mesh files in natural order and ignores the rest", "[sequence_loader]") {
+TEST_CASE("listFrameFiles keeps mesh files in natural order and ignores the rest", "[frame_folder_importer]") {
     test::TempDir dir;
     for (const char* name : {"frame10.obj", "frame2.OBJ", "frame1.off", "frame3.Ply"}) test::writeText(dir.file(name), "x");
     for (const char* name : {"notes.txt", "frame4.obj.bak", "LICENSE", ".hidden5.obj", "._frame6.obj"}) test::writeText(dir.file(name), "x");
@@ -60,7 +60,7 @@ TEST_CASE("listFrameFiles keeps mesh files in natural order and ignores the rest
     REQUIRE(listFrameFiles(dir.path()).front() == (fs::path(dir.path()) / "frame1.off").string());
 }
 
-TEST_CASE("listFrameFiles: missing, not a folder, no mesh files", "[sequence_loader]") {
+TEST_CASE("listFrameFiles: missing, not a folder, no mesh files", "[frame_folder_importer]") {
     test::TempDir dir;
     REQUIRE(test::inputErrorOf([&] { listFrameFiles(dir.path()); }).find("no mesh files") != std::string::npos);
     test::writeText(dir.file("readme.txt"), "x");
@@ -70,7 +70,7 @@ TEST_CASE("listFrameFiles: missing, not a folder, no mesh files", "[sequence_loa
     REQUIRE_THROWS_AS(loadSequenceFolder(dir.path()), InputError);
 }
 
-TEST_CASE("an articulated limb's frames load bit for bit, with one progress report per frame", "[sequence_loader]") {
+TEST_CASE("an articulated limb's frames load bit for bit, with one progress report per frame", "[frame_folder_importer]") {
     test::TempDir dir;
     const MeshSequence written = test::articulatedTube(19, 48, 60);
     test::writeObjFrames(written, dir.path());
@@ -97,7 +97,7 @@ TEST_CASE("an articulated limb's frames load bit for bit, with one progress repo
     }
 }
 
-TEST_CASE("loading can be cancelled from the progress callback", "[sequence_loader]") {
+TEST_CASE("loading can be cancelled from the progress callback", "[frame_folder_importer]") {
     test::TempDir dir;
     writeFrames(dir, 3);
     int calls = 0;
@@ -105,7 +105,7 @@ TEST_CASE("loading can be cancelled from the progress callback", "[sequence_load
     REQUIRE(calls == 2);
 }
 
-TEST_CASE("frames come in natural order, a non-mesh file is ignored", "[sequence_loader]") {
+TEST_CASE("frames come in natural order, a non-mesh file is ignored", "[frame_folder_importer]") {
     test::TempDir dir;
     writeFrames(dir, 12);
     test::writeText(dir.file("info.json"), "{}");
@@ -117,13 +117,13 @@ TEST_CASE("frames come in natural order, a non-mesh file is ignored", "[sequence
     }
 }
 
-TEST_CASE("a folder with one frame is valid for loading", "[sequence_loader]") {
+TEST_CASE("a folder with one frame is valid for loading", "[frame_folder_importer]") {
     test::TempDir dir;
     writeFrames(dir, 1);
     REQUIRE(loadSequenceFolder(dir.path()).frameCount() == 1);
 }
 
-TEST_CASE("paths with spaces and unicode", "[sequence_loader]") {
+TEST_CASE("paths with spaces and unicode", "[frame_folder_importer]") {
     test::TempDir root;
     const fs::path folder = fs::path(root.path()) / "my frames – ünïcode 形状";
     fs::create_directory(folder);
@@ -135,7 +135,7 @@ TEST_CASE("paths with spaces and unicode", "[sequence_loader]") {
     REQUIRE(s.frames[1] == mesh.vertices * 2.0);
 }
 
-TEST_CASE("mixed vertex counts name the second file", "[sequence_loader]") {
+TEST_CASE("mixed vertex counts name the second file", "[frame_folder_importer]") {
     test::TempDir dir;
     TriangleMesh mesh = writeFrames(dir, 3);
     Positions more(mesh.vertices.rows() + 1, 3);
@@ -146,7 +146,7 @@ TEST_CASE("mixed vertex counts name the second file", "[sequence_loader]") {
     REQUIRE(msg.find(dir.file("frame1.obj") + ": has 43 vertices but frame0.obj has 42") == 0);
 }
 
-TEST_CASE("a changed face list names the file and the face", "[sequence_loader]") {
+TEST_CASE("a changed face list names the file and the face", "[frame_folder_importer]") {
     test::TempDir dir;
     TriangleMesh mesh = writeFrames(dir, 3);
     Triangles changed = mesh.faces;
@@ -164,7 +164,7 @@ TEST_CASE("a changed face list names the file and the face", "[sequence_loader]"
     REQUIRE(msg.find(dir.file("frame2.obj") + ": has 70 faces but frame0.obj has 80 (first extra or missing face: 70)") == 0);
 }
 
-TEST_CASE("NaN and truncated frames name file and line", "[sequence_loader]") {
+TEST_CASE("NaN and truncated frames name file and line", "[frame_folder_importer]") {
     test::TempDir dir;
     writeFrames(dir, 3);
     std::string text = test::readText(dir.file("frame1.obj"));
@@ -184,7 +184,7 @@ TEST_CASE("NaN and truncated frames name file and line", "[sequence_loader]") {
     REQUIRE(test::inputErrorOf([&] { loadSequenceFolder(dir.path()); }).find(dir.file("frame3.off") + ":12: truncated: found 10 of 42") == 0);
 }
 
-TEST_CASE("the reference mesh is validated", "[sequence_loader]") {
+TEST_CASE("the reference mesh is validated", "[frame_folder_importer]") {
     test::TempDir dir;
     TriangleMesh mesh = writeFrames(dir, 2);
     Positions bad = mesh.vertices;
@@ -193,22 +193,32 @@ TEST_CASE("the reference mesh is validated", "[sequence_loader]") {
     REQUIRE(test::inputErrorOf([&] { loadSequenceFolder(dir.path()); }).find(dir.file("frame0.obj") + ": face 0 ") == 0);
 }
 
-TEST_CASE("makeSequence applies the same checks to in-memory data", "[sequence_loader]") {
-    TriangleMesh mesh = test::icosphere(0);
-    MeshSequence s = makeSequence(mesh.faces, {mesh.vertices, mesh.vertices * 2.0}, {"a", "b"});
-    REQUIRE(s.frameCount() == 2);
-    REQUIRE(s.frameNames == std::vector<std::string>{"a", "b"});
-    REQUIRE(makeSequence(mesh.faces, {mesh.vertices}, {}).frameNames == std::vector<std::string>{"frame 0"});
+TEST_CASE("readMeshFile: extensions, unreadable, empty and binary files", "[frame_folder_importer]") {
+    test::TempDir dir;
+    const std::string tri = "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+    test::writeText(dir.file("UPPER.OBJ"), tri);
+    REQUIRE(readMeshFile(dir.file("UPPER.OBJ")).polygons.size() == 1);
+    test::writeText(dir.file("mixed.Off"), "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
+    REQUIRE(readMeshFile(dir.file("mixed.Off")).vertices.rows() == 3);
 
-    Positions nan = mesh.vertices;
-    nan(3, 0) = std::numeric_limits<double>::quiet_NaN();
-    REQUIRE(test::inputErrorOf([&] { makeSequence(mesh.faces, {mesh.vertices, nan}, {"a", "b"}); }) ==
-            "b: vertex 3 has a NaN or infinite coordinate");
-    REQUIRE(test::inputErrorOf([&] { makeSequence(mesh.faces, {mesh.vertices, mesh.vertices.topRows(11)}, {"a", "b"}); })
-                .find("b: has 11 vertices but a has 12") == 0);
-    REQUIRE_THROWS_AS(makeSequence(mesh.faces, {}, {}), InputError);
-    REQUIRE_THROWS_AS(makeSequence(mesh.faces, {mesh.vertices}, {"a", "b"}), InputError);
-    Triangles outOfRange = mesh.faces;
-    outOfRange(0, 0) = 12;
-    REQUIRE(test::inputErrorOf([&] { makeSequence(outOfRange, {mesh.vertices}, {"a"}); }).find("a: face 0 ") == 0);
+    auto msg = test::inputErrorOf([&] { readMeshFile(dir.file("missing.obj")); });
+    REQUIRE(msg.find("missing.obj") != std::string::npos);
+    REQUIRE(msg.find("cannot open") != std::string::npos);
+
+    test::writeText(dir.file("empty.obj"), "");
+    REQUIRE(test::inputErrorOf([&] { readMeshFile(dir.file("empty.obj")); }).find("empty.obj: empty file") != std::string::npos);
+
+    std::string junk = "v 0 0 0\nv 1 0 0\n";
+    for (int i = 0; i < 256; ++i) junk += static_cast<char>((i * 37) & 0xff);
+    test::writeText(dir.file("junk.obj"), junk);
+    msg = test::inputErrorOf([&] { readMeshFile(dir.file("junk.obj")); });
+    REQUIRE(msg.find("junk.obj:3: binary data") != std::string::npos);
+    test::writeText(dir.file("junk.ply"), junk);
+    REQUIRE(test::inputErrorOf([&] { readMeshFile(dir.file("junk.ply")); }).find("junk.ply:1: not a PLY") != std::string::npos);
+
+    test::writeText(dir.file("mesh.stl"), tri);
+    REQUIRE(test::inputErrorOf([&] { readMeshFile(dir.file("mesh.stl")); }).find("unsupported file type '.stl'") != std::string::npos);
+
+    fs::create_directory(dir.file("folder.obj"));
+    REQUIRE(test::inputErrorOf([&] { readMeshFile(dir.file("folder.obj")); }).find("folder") != std::string::npos);
 }

@@ -2,6 +2,7 @@
 
 #include "sparsedg/io/obj_file.h"
 #include "sparsedg/io/result_file.h"
+#include "sparsedg/io/splocs_files.h"
 #include "sparsedg/io/make_sequence.h"
 
 #include <algorithm>

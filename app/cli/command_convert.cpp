@@ -15,6 +15,7 @@
 #include "sparsedg/io/obj_file.h"
 #include "sparsedg/io/obj_surface.h"
 #include "sparsedg/io/result_file.h"
+#include "sparsedg/io/splocs_files.h"
 
 namespace sdg::cli {
 

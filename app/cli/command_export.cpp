@@ -11,6 +11,7 @@
 #include "sparsedg/io/obj_file.h"
 #include "sparsedg/io/obj_surface.h"
 #include "sparsedg/io/result_file.h"
+#include "sparsedg/io/splocs_files.h"
 #include "sparsedg/io/blend_shape_animation.h"
 #include "sparsedg/pose/pose_model.h"
 

@@ -6,6 +6,7 @@
 
 #include "sparsedg/io/frame_folder_importer.h"
 #include "sparsedg/io/result_file.h"
+#include "sparsedg/io/splocs_files.h"
 #include "sparsedg/io/make_sequence.h"
 #include "../support.h"
 

@@ -77,6 +77,7 @@
 #include "sparsedg/io/pose_library_export.h"
 #include "sparsedg/io/result_file.h"
 #include "sparsedg/fit/local_drag.h"
+#include "sparsedg/io/splocs_files.h"
 #include "sparsedg/fit/local_editor.h"
 #include "sparsedg/pose/pose_model.h"
 #include "sparsedg/pipeline/decompose.h"

@@ -10,7 +10,7 @@
 #include "sparsedg/io/polygon_mesh.h"
 #include "sparsedg/io/result_file.h"
 #include "sparsedg/io/make_sequence.h"
-#include "sparsedg/io/splocs_animation_importer.h"
+#include "sparsedg/io/splocs_files.h"
 #include "sparsedg/decompose/decomposition.h"
 #include "sparsedg/pipeline/decompose.h"
 #include "../support.h"

@@ -1,5 +1,5 @@
-// Result files (HDF5): round trip, atomic saving, damaged and foreign files, and the reference
-// SPLOCS tool's layouts.
+// Result files (HDF5): round trip, atomic saving, damaged and foreign files. (The reference
+// SPLOCS tool's files: tests/io/test_splocs_files.cpp.)
 #include <catch2/catch.hpp>
 
 #include <Eigen/Geometry>
@@ -9,15 +9,12 @@
 #include <cstring>
 #include <filesystem>
 #include <limits>
-#include <random>
-#include <tuple>
 #include <unistd.h>
 
 #include "sparsedg/io/frame_folder_importer.h"
 #include "sparsedg/core/errors.h"
 #include "sparsedg/io/polygon_mesh.h"
 #include "sparsedg/io/result_file.h"
-#include "sparsedg/io/make_sequence.h"
 #include "../support.h"
 
 // The library links HDF5 privately; Debian's serial headers are reachable from /usr/include.
@@ -526,133 +523,6 @@ TEST_CASE("a malformed /poses is an InputError naming the file and the dataset",
     }
 }
 #endif
-
-TEST_CASE("the reference tool's animation file loads as a sequence", "[result_file][splocs]") {
-    const std::string folder = test::dataPath("splocs-cyl5k");
-    const MeshSequence s = loadSplocsAnimation(folder + "/reference-tool-files/animation_input.h5");
-    REQUIRE(s.frameCount() == 40);
-    REQUIRE(s.vertexCount() == 5120);
-    REQUIRE(s.triangleCount() == 10112);
-    CHECK(s.frameNames.at(3) == "animation_input.h5 frame 3");
-
-    // The same frames as the float64 copy of the OBJ frames the tool was run on (float32 here).
-    const MeshSequence& frames = test::dataSequence("splocs-cyl5k");
-    REQUIRE(frames.vertexCount() == 5120);
-    CHECK((s.frames[0] - frames.frames[0]).cwiseAbs().maxCoeff() < 1e-6);
-    CHECK(s.faces == frames.faces);
-    CHECK((s.frames[39] - frames.frames[39]).cwiseAbs().maxCoeff() < 1e-6);
-
-    CHECK_THAT(inputErrorMessage([&] { loadSplocsAnimation(folder + "/reference-tool-files/no-such.h5"); }),
-               Catch::Contains("no-such.h5"));
-}
-
-TEST_CASE("vertex results export in the reference tool's components layout", "[result_file][splocs]") {
-    test::TempDir dir;
-    const Decomposition d = handBuilt(Method::Vertex, true);
-    const std::string path = dir.file("components.h5");
-    saveSplocsComponents(path, d);
-    CHECK(folderEntries(dir.path()) == std::vector<std::string>{"components.h5"});
-
-    // Not a result file, and refused for deformation-gradient results.
-    CHECK_THAT(inputErrorMessage([&] { loadDecomposition(path); }), Catch::Contains("not a SparseDG result"));
-    CHECK_THROWS_AS(saveSplocsComponents(dir.file("dg.h5"), handBuilt(Method::DeformationGradient, false)),
-                    ParameterError);
-    CHECK_FALSE(fs::exists(dir.file("dg.h5")));
-
-#ifdef SPARSEDG_TEST_HDF5
-    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
-    const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
-    REQUIRE(file >= 0);
-    auto read = [&](const char* name, hid_t memType, void* buffer, hid_t expectedFileType) {
-        const hid_t ds = H5Dopen2(file, name, H5P_DEFAULT);
-        REQUIRE(ds >= 0);
-        const hid_t type = H5Dget_type(ds);
-        CHECK(H5Tequal(type, expectedFileType) > 0);
-        const hid_t space = H5Dget_space(ds);
-        hsize_t dims[2] = {0, 0};
-        CHECK(H5Sget_simple_extent_ndims(space) == 2);
-        H5Sget_simple_extent_dims(space, dims, nullptr);
-        CHECK(dims[1] == 3);
-        REQUIRE(H5Dread(ds, memType, H5S_ALL, H5S_ALL, H5P_DEFAULT, buffer) >= 0);
-        H5Sclose(space);
-        H5Tclose(type);
-        H5Dclose(ds);
-    };
-    const Eigen::Index V = d.reference.rows();
-    Positions rest(V, 3), comp1(V, 3);
-    Eigen::Matrix<int64_t, Eigen::Dynamic, 3, Eigen::RowMajor> tris(d.faces.rows(), 3);
-    read("default", H5T_NATIVE_DOUBLE, rest.data(), H5T_IEEE_F64LE);
-    read("tris", H5T_NATIVE_INT64, tris.data(), H5T_STD_I64LE);
-    read("comp001", H5T_NATIVE_DOUBLE, comp1.data(), H5T_IEEE_F64LE);
-    CHECK(H5Lexists(file, "comp002", H5P_DEFAULT) > 0);
-    CHECK(H5Lexists(file, "comp003", H5P_DEFAULT) == 0);
-    H5Fclose(file);
-
-    const Positions expectedRest = d.normalization.toInput(d.reference);
-    CHECK(rest == expectedRest);
-    CHECK(tris == d.faces.cast<int64_t>());
-    for (Eigen::Index v = 0; v < V; ++v)
-        for (int j = 0; j < 3; ++j)
-            CHECK(comp1(v, j) - rest(v, j) ==
-                  Approx(d.solution.components(1, 3 * v + j) * d.normalization.scale).margin(1e-9));
-#endif
-}
-
-TEST_CASE("an animation file keeps every bit of every coordinate", "[result_file][splocs]") {
-    // Awkward doubles: random bit patterns (finite), subnormals, negative zero, huge and tiny.
-    const TriangleMesh mesh = test::grid(1.0, 1.0, 6, 5);
-    std::mt19937_64 bits(12345);
-    std::vector<Positions> frames;
-    for (int f = 0; f < 7; ++f) {
-        Positions p = mesh.vertices;
-        for (Eigen::Index i = 0; i < p.size(); ++i) {
-            double v;
-            do {
-                const std::uint64_t b = bits();
-                std::memcpy(&v, &b, sizeof v);
-            } while (!std::isfinite(v));
-            if (f > 0) p.data()[i] = v;  // frame 0 stays the valid reference mesh
-        }
-        frames.push_back(p);
-    }
-    frames[3](0, 0) = -0.0;
-    frames[3](1, 1) = std::numeric_limits<double>::denorm_min();
-    frames[3](2, 2) = std::numeric_limits<double>::max();
-    const MeshSequence s = makeSequence(mesh.faces, frames, std::vector<std::string>(7, "f"));
-
-    test::TempDir dir;
-    const std::string path = dir.file("animation.h5");
-    saveSplocsAnimation(path, s);
-    const MeshSequence back = loadSplocsAnimation(path);
-    REQUIRE(back.frameCount() == 7);
-    CHECK(back.faces == s.faces);
-    for (int f = 0; f < 7; ++f)
-        CHECK(std::memcmp(back.frames[f].data(), s.frames[f].data(), sizeof(double) * s.frames[f].size()) == 0);
-    CHECK(std::signbit(back.frames[3](0, 0)));
-    for (const auto& entry : fs::directory_iterator(dir.path()))  // written atomically: no temporary left
-        CHECK(entry.path().filename() == "animation.h5");
-#ifdef SPARSEDG_TEST_HDF5
-    // The reference tool's layout and types: verts float64 F x V x 3, tris int64 M x 3.
-    const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
-    REQUIRE(file >= 0);
-    for (const auto& [name, type, rank, first] :
-         {std::tuple<const char*, hid_t, int, hsize_t>{"verts", H5T_IEEE_F64LE, 3, 7},
-          std::tuple<const char*, hid_t, int, hsize_t>{"tris", H5T_STD_I64LE, 2, 60}}) {
-        const hid_t ds = H5Dopen2(file, name, H5P_DEFAULT);
-        REQUIRE(ds >= 0);
-        const hid_t t = H5Dget_type(ds), space = H5Dget_space(ds);
-        CHECK(H5Tequal(t, type) > 0);
-        hsize_t dims[3] = {0, 0, 0};
-        CHECK(H5Sget_simple_extent_ndims(space) == rank);
-        H5Sget_simple_extent_dims(space, dims, nullptr);
-        CHECK(dims[0] == first);
-        H5Sclose(space);
-        H5Tclose(t);
-        H5Dclose(ds);
-    }
-    H5Fclose(file);
-#endif
-}
 
 TEST_CASE("the input's surface is stored in /surface (version 3) and loads bit for bit, and without one there is no group", "[result_file][surface]") {
     test::TempDir dir;

@@ -10,6 +10,7 @@
 #include "sparsedg/decompose/decomposition.h"
 #include "sparsedg/pipeline/decompose.h"
 #include "sparsedg/io/result_file.h"
+#include "sparsedg/io/splocs_files.h"
 #include "../support.h"
 
 using namespace sdg;

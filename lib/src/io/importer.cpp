@@ -8,7 +8,7 @@
 #include "sparsedg/core/errors.h"
 #include "sparsedg/io/assimp_importer.h"
 #include "sparsedg/io/frame_folder_importer.h"
-#include "sparsedg/io/splocs_animation_importer.h"
+#include "sparsedg/io/splocs_files.h"
 
 namespace sdg {
 

@@ -1,4 +1,5 @@
-// Decomposition results as one HDF5 file, and the reference SPLOCS tool's HDF5 files.
+// Decomposition results as one HDF5 file (the HDF5 calls: io/hdf5/hdf5_file.h; the reference
+// SPLOCS tool's HDF5 files: io/splocs_files.h).
 //
 // Result file layout, format "sparsedg-result" version 4 (version 1 to 3 files still load: versions
 // 2 to 4 only add optional groups and datasets, each listed below with what its absence means). Arrays are row-major (C order), so h5py
@@ -91,478 +92,35 @@
 // renamed over the target), so a failed save never damages an existing file.
 #include "sparsedg/io/result_file.h"
 
-#include <hdf5.h>
-
-#include <algorithm>
 #include <cstdint>
-#include <cstdio>
-#include <cstring>
-#include <filesystem>
 #include <mutex>
 #include <new>
 #include <string>
 #include <vector>
 
+#include "hdf5/hdf5_file.h"
+#include "result_consistency.h"
 #include "sparsedg/core/errors.h"
 #include "sparsedg/core/sequence_ranges.h"
 #include "sparsedg/core/surface.h"
-#include "sparsedg/io/atomic_file.h"
-#include "sparsedg/io/make_sequence.h"
 #include "sparsedg/decompose/settings_schema.h"
 
 namespace sdg {
 
 namespace {
 
+using hdf5::Id;
+using hdf5::Reader;
+using hdf5::RowMatrix;
+using hdf5::shapeText;
+using hdf5::toMatrix;
+using hdf5::Writer;
+
 constexpr const char* kFormat = "sparsedg-result";
 constexpr int kVersion = 4;
 // Oldest version this build reads: versions 2 to 4 added only optional groups and datasets
 // (/poses, /surface, /poses/edit_*), so version 1 files load as-is.
 constexpr int kOldestReadableVersion = 1;
-
-// HDF5 may not be thread-safe in every build; all our calls into it go through one lock.
-std::mutex& hdf5Mutex() {
-    static std::mutex m;
-    return m;
-}
-
-// Errors become exceptions with our own messages; HDF5's stack dump on stderr is only noise.
-void silenceHdf5() { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
-
-// Owns one HDF5 identifier.
-class Id {
-public:
-    using Closer = herr_t (*)(hid_t);
-    Id() = default;
-    Id(hid_t id, Closer closer) : id_(id), closer_(closer) {}
-    Id(const Id&) = delete;
-    Id& operator=(const Id&) = delete;
-    Id(Id&& other) noexcept : id_(other.id_), closer_(other.closer_) { other.id_ = H5I_INVALID_HID; }
-    Id& operator=(Id&& other) noexcept {
-        if (this != &other) {
-            close();
-            id_ = other.id_;
-            closer_ = other.closer_;
-            other.id_ = H5I_INVALID_HID;
-        }
-        return *this;
-    }
-    ~Id() { close(); }
-    hid_t get() const { return id_; }
-    bool valid() const { return id_ >= 0; }
-    // Returns false if closing failed (for files: data may not have reached the disk).
-    bool close() {
-        bool ok = true;
-        if (id_ >= 0 && closer_) ok = closer_(id_) >= 0;
-        id_ = H5I_INVALID_HID;
-        return ok;
-    }
-
-private:
-    hid_t id_ = H5I_INVALID_HID;
-    Closer closer_ = nullptr;
-};
-
-std::string fileName(const std::string& path) { return std::filesystem::path(path).filename().string(); }
-
-std::string shapeText(const std::vector<hsize_t>& dims) {
-    if (dims.empty()) return "scalar";
-    std::string s;
-    for (size_t i = 0; i < dims.size(); ++i) s += (i ? " x " : "") + std::to_string(dims[i]);
-    return s;
-}
-
-using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
-
-// ---------------------------------------------------------------------------------------------
-// Writing
-
-class Writer {
-public:
-    Writer(hid_t file, std::string path) : file_(file), path_(std::move(path)) {}
-
-    Id group(const std::string& name) {
-        Id g(H5Gcreate2(file_, name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
-        if (!g.valid()) fail("group " + name);
-        return g;
-    }
-
-    void attribute(const std::string& name, const std::string& value) {
-        Id type = stringType(value.size());
-        std::vector<char> text(std::max<size_t>(value.size(), 1), '\0');
-        std::copy(value.begin(), value.end(), text.begin());
-        writeAttribute(name, type.get(), type.get(), text.data());
-    }
-    void attribute(const std::string& name, int value) {
-        const int32_t v = value;
-        writeAttribute(name, H5T_STD_I32LE, H5T_NATIVE_INT32, &v);
-    }
-    void attribute(const std::string& name, double value) {
-        writeAttribute(name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, &value);
-    }
-
-    void doubles(const std::string& name, const std::vector<hsize_t>& dims, const double* data, bool compress = false) {
-        dataset(name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, dims, data, compress);
-    }
-    void int32s(const std::string& name, const std::vector<hsize_t>& dims, const int32_t* data) {
-        dataset(name, H5T_STD_I32LE, H5T_NATIVE_INT32, dims, data, false);
-    }
-    void int64s(const std::string& name, const std::vector<hsize_t>& dims, const int64_t* data, bool compress = false) {
-        dataset(name, H5T_STD_I64LE, H5T_NATIVE_INT64, dims, data, compress);
-    }
-    // Deflate level of compressed datasets: 1 (fast) for results, 9 for archived animations.
-    void setDeflateLevel(unsigned level) { deflateLevel_ = level; }
-    void strings(const std::string& name, const std::vector<std::string>& values) {
-        size_t width = 1;
-        for (const auto& v : values) width = std::max(width, v.size());
-        std::vector<char> packed(values.size() * width, '\0');
-        for (size_t i = 0; i < values.size(); ++i) std::copy(values[i].begin(), values[i].end(), packed.begin() + i * width);
-        Id type = stringType(width);
-        dataset(name, type.get(), type.get(), {values.size()}, packed.data(), false);
-    }
-
-    [[noreturn]] void fail(const std::string& what) const {
-        throw Error("cannot save " + path_ + ": writing " + what + " failed");
-    }
-
-private:
-    // Fixed-length, null-padded UTF-8 (numpy "S" in h5py). Not variable-length: those live in
-    // HDF5's global heap, and libhdf5 1.10 crashes on a damaged global heap instead of failing.
-    static Id stringType(size_t width) {
-        Id t(H5Tcopy(H5T_C_S1), H5Tclose);
-        H5Tset_size(t.get(), std::max<size_t>(width, 1));
-        H5Tset_strpad(t.get(), H5T_STR_NULLPAD);
-        H5Tset_cset(t.get(), H5T_CSET_UTF8);
-        return t;
-    }
-
-    void writeAttribute(const std::string& name, hid_t fileType, hid_t memType, const void* value) {
-        Id space(H5Screate(H5S_SCALAR), H5Sclose);
-        Id a(H5Acreate2(file_, name.c_str(), fileType, space.get(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
-        if (!a.valid() || H5Awrite(a.get(), memType, value) < 0) fail("attribute " + name);
-    }
-
-    static bool filterAvailable(H5Z_filter_t filter) {
-        unsigned config = 0;
-        return H5Zfilter_avail(filter) > 0 && H5Zget_filter_info(filter, &config) >= 0 &&
-               (config & H5Z_FILTER_CONFIG_ENCODE_ENABLED);
-    }
-
-    void dataset(const std::string& name, hid_t fileType, hid_t memType, const std::vector<hsize_t>& dims,
-                 const void* data, bool compress) {
-        hsize_t count = 1;
-        for (hsize_t d : dims) count *= d;
-        Id space(dims.empty() ? H5Screate(H5S_SCALAR)
-                              : H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr),
-                 H5Sclose);
-        Id create(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
-        if (!space.valid() || !create.valid()) fail("dataset " + name);
-        // Chunked (about 1 MiB per chunk) so that every non-empty array carries a Fletcher-32
-        // checksum: a damaged file fails to load instead of loading wrong numbers. Zero-sized
-        // and scalar datasets cannot be chunked.
-        if (!dims.empty() && count > 0 && filterAvailable(H5Z_FILTER_FLETCHER32)) {
-            const hsize_t limit = 131072;
-            std::vector<hsize_t> chunk = dims;
-            hsize_t tail = 1;
-            for (size_t i = 1; i < dims.size(); ++i) tail *= dims[i];
-            if (dims.size() == 2 && tail > limit) {
-                chunk[0] = 1;
-                chunk[1] = limit;
-            } else {
-                chunk[0] = std::max<hsize_t>(1, std::min<hsize_t>(dims[0], limit / std::max<hsize_t>(tail, 1)));
-            }
-            const bool deflate = compress && count >= 4096 && filterAvailable(H5Z_FILTER_DEFLATE);
-            if (H5Pset_chunk(create.get(), static_cast<int>(chunk.size()), chunk.data()) < 0 ||
-                (deflate && (H5Pset_shuffle(create.get()) < 0 || H5Pset_deflate(create.get(), deflateLevel_) < 0)) ||
-                H5Pset_fletcher32(create.get()) < 0)
-                fail("dataset " + name + " (filters)");
-        } else if (dims.empty() && H5Pset_layout(create.get(), H5D_COMPACT) < 0) {
-            // A scalar lives inside the (checksummed) object header.
-            fail("dataset " + name);
-        }
-        Id ds(H5Dcreate2(file_, name.c_str(), fileType, space.get(), H5P_DEFAULT, create.get(), H5P_DEFAULT),
-              H5Dclose);
-        if (!ds.valid()) fail("dataset " + name);
-        if (count > 0 && H5Dwrite(ds.get(), memType, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0)
-            fail("dataset " + name);
-        if (!ds.close()) fail("dataset " + name);
-    }
-
-    hid_t file_;
-    std::string path_;
-    unsigned deflateLevel_ = 1;
-};
-
-// Runs `write` on a fresh HDF5 file at the temporary path of an AtomicFile, then commits it.
-template <typename WriteFn>
-void writeHdf5Atomically(const std::string& path, WriteFn write) {
-    AtomicFile target(path);
-    {
-        Id fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
-        // The 1.10 file format: superblock, object headers and chunk indexes carry checksums,
-        // so a damaged file is reported instead of misread (readable by HDF5 >= 1.10, h5py).
-        H5Pset_libver_bounds(fapl.get(), H5F_LIBVER_V110, H5F_LIBVER_LATEST);
-        Id file(H5Fcreate(target.temporaryPath().c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.get()), H5Fclose);
-        if (!file.valid()) throw Error("cannot save " + path + ": HDF5 cannot create " + target.temporaryPath());
-        Writer writer(file.get(), path);
-        write(writer);
-        if (H5Fflush(file.get(), H5F_SCOPE_LOCAL) < 0 || !file.close())
-            throw Error("cannot save " + path + ": closing the HDF5 file failed (disk full?)");
-    }
-    target.commit();
-}
-
-// ---------------------------------------------------------------------------------------------
-// Consistency of a Decomposition (shared by save and load so both enforce the same contract)
-
-// Returns an empty string if consistent, else what is wrong, naming the dataset.
-std::string inconsistency(const Decomposition& d) {
-    const Eigen::Index V = d.reference.rows(), M = d.faces.rows();
-    const Eigen::Index E = d.elementCount(), b = d.blockSize();
-    const Eigen::Index F = d.solution.weights.rows(), K = d.solution.weights.cols();
-    for (Eigen::Index t = 0; t < M; ++t)
-        for (int j = 0; j < 3; ++j)
-            if (d.faces(t, j) < 0 || d.faces(t, j) >= V)
-                return "/mesh/faces: triangle " + std::to_string(t) + " refers to vertex " + std::to_string(d.faces(t, j)) +
-                       " of " + std::to_string(V);
-    if (d.settings.solver.components != K)
-        return "attribute K = " + std::to_string(d.settings.solver.components) + " but /weights has " +
-               std::to_string(K) + " columns";
-    if (d.solution.components.rows() != K || d.solution.components.cols() != b * E)
-        return "/components is " + std::to_string(d.solution.components.rows()) + " x " +
-               std::to_string(d.solution.components.cols()) + ", expected K x (b * elements) = " + std::to_string(K) +
-               " x " + std::to_string(b * E);
-    if (d.solution.penalties.rows() != K || d.solution.penalties.cols() != E)
-        return "/lambda is " + std::to_string(d.solution.penalties.rows()) + " x " + std::to_string(d.solution.penalties.cols()) +
-               ", expected K x elements = " + std::to_string(K) + " x " + std::to_string(E);
-    if (static_cast<Eigen::Index>(d.solution.centres.size()) != K)
-        return "/centres has " + std::to_string(d.solution.centres.size()) + " entries, expected K = " + std::to_string(K);
-    for (size_t k = 0; k < d.solution.centres.size(); ++k)
-        if (d.solution.centres[k] < 0 || d.solution.centres[k] >= E)
-            return "/centres: centre " + std::to_string(d.solution.centres[k]) + " of component " + std::to_string(k) +
-                   " is not one of the " + std::to_string(E) + " elements";
-    if (!d.frameNames.empty() && static_cast<Eigen::Index>(d.frameNames.size()) != F)
-        return "/frames/names has " + std::to_string(d.frameNames.size()) + " entries, expected F = " + std::to_string(F);
-    if (!d.frameMotions.empty() && static_cast<Eigen::Index>(d.frameMotions.size()) != F)
-        return "/frames/motions has " + std::to_string(d.frameMotions.size()) + " frames, expected F = " +
-               std::to_string(F);
-    const std::string sequences = rangeInconsistency(d.sequences, static_cast<int>(F));
-    if (!sequences.empty()) return "/sequences: " + sequences;
-    return surfaceInconsistency(d.surface, V, d.faces);
-}
-
-// Empty if `poses` can be stored with a decomposition of K components.
-std::string poseLibraryInconsistency(const PoseLibrary& poses, Eigen::Index K, Eigen::Index V) {
-    if (poses.empty()) return {};
-    if (poses.componentCount() != K)
-        return "/poses holds poses of " + std::to_string(poses.componentCount()) + " weights, expected K = " + std::to_string(K);
-    for (const NamedPose& pose : poses.poses())
-        for (const LocalEdit& edit : pose.edits) {
-            const std::string problem = localEditProblem(edit, K, V);
-            if (!problem.empty()) return "/poses: pose \"" + pose.name + "\": " + problem;
-        }
-    return {};
-}
-
-// ---------------------------------------------------------------------------------------------
-// Reading
-
-class Reader {
-public:
-    Reader(hid_t file, std::string path) : file_(file), path_(std::move(path)) {}
-
-    [[noreturn]] void fail(const std::string& message) const { throw InputError(path_, 0, message); }
-
-    // True if every component of the absolute `name` exists.
-    bool exists(const std::string& name) const {
-        size_t pos = 0;
-        while ((pos = name.find('/', pos + 1)) != std::string::npos)
-            if (H5Lexists(file_, name.substr(0, pos).c_str(), H5P_DEFAULT) <= 0) return false;
-        return H5Lexists(file_, name.c_str(), H5P_DEFAULT) > 0;
-    }
-
-    // Opens a dataset and checks its element class; `dims` receives its shape.
-    Id open(const std::string& name, H5T_class_t expectedClass, std::vector<hsize_t>* dims) const {
-        if (!exists(name)) fail("dataset " + name + " is missing");
-        Id ds(H5Dopen2(file_, name.c_str(), H5P_DEFAULT), H5Dclose);
-        if (!ds.valid()) fail(name + " is not a readable dataset");
-        Id type(H5Dget_type(ds.get()), H5Tclose);
-        const H5T_class_t cls = H5Tget_class(type.get());
-        if (cls != expectedClass) fail("dataset " + name + " has the wrong element type (" + className(expectedClass) + " expected)");
-        Id space(H5Dget_space(ds.get()), H5Sclose);
-        const int rank = H5Sget_simple_extent_ndims(space.get());
-        if (rank < 0) fail("dataset " + name + " has an unreadable shape");
-        dims->assign(static_cast<size_t>(rank), 0);
-        if (rank > 0) H5Sget_simple_extent_dims(space.get(), dims->data(), nullptr);
-        return ds;
-    }
-
-    std::vector<hsize_t> shape(const std::string& name, H5T_class_t cls) const {
-        std::vector<hsize_t> dims;
-        open(name, cls, &dims);
-        return dims;
-    }
-
-    void expectShape(const std::string& name, const std::vector<hsize_t>& actual, const std::vector<hsize_t>& expected,
-                     const std::string& meaning) const {
-        if (actual != expected)
-            fail("dataset " + name + " has shape " + shapeText(actual) + ", expected " + meaning + " = " +
-                 shapeText(expected));
-    }
-
-    // Whole dataset converted to double (float32 or float64 on disk).
-    std::vector<double> doubles(const std::string& name, std::vector<hsize_t>* dims) const {
-        Id ds = open(name, H5T_FLOAT, dims);
-        std::vector<double> values(count(*dims));
-        read(name, ds.get(), H5T_NATIVE_DOUBLE, values.data(), values.size());
-        return values;
-    }
-    std::vector<int64_t> integers(const std::string& name, std::vector<hsize_t>* dims) const {
-        Id ds = open(name, H5T_INTEGER, dims);
-        std::vector<int64_t> values(count(*dims));
-        read(name, ds.get(), H5T_NATIVE_INT64, values.data(), values.size());
-        return values;
-    }
-
-    std::vector<std::string> strings(const std::string& name, std::vector<hsize_t>* dims) const {
-        Id ds = open(name, H5T_STRING, dims);
-        if (dims->size() != 1) fail("dataset " + name + " must be one-dimensional");
-        const size_t n = static_cast<size_t>((*dims)[0]);
-        std::vector<std::string> out;
-        if (n == 0) return out;
-        Id fileType(H5Dget_type(ds.get()), H5Tclose);
-        Id memType(H5Tcopy(H5T_C_S1), H5Tclose);
-        H5Tset_cset(memType.get(), H5Tget_cset(fileType.get()));
-        if (H5Tis_variable_str(fileType.get()) > 0) {
-            H5Tset_size(memType.get(), H5T_VARIABLE);
-            std::vector<char*> buffer(n, nullptr);
-            if (H5Dread(ds.get(), memType.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, buffer.data()) < 0)
-                fail("cannot read dataset " + name + " (truncated or damaged file)");
-            for (char* s : buffer) out.emplace_back(s ? s : "");
-            Id space(H5Dget_space(ds.get()), H5Sclose);
-#if H5_VERSION_GE(1, 12, 0)
-            H5Treclaim(memType.get(), space.get(), H5P_DEFAULT, buffer.data());
-#else
-            H5Dvlen_reclaim(memType.get(), space.get(), H5P_DEFAULT, buffer.data());
-#endif
-        } else {
-            const size_t size = H5Tget_size(fileType.get());
-            // The file's own padding: a null-terminated memory type would drop the last character.
-            H5Tset_size(memType.get(), size);
-            H5Tset_strpad(memType.get(), H5T_STR_NULLPAD);
-            std::vector<char> buffer(n * size);
-            if (H5Dread(ds.get(), memType.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, buffer.data()) < 0)
-                fail("cannot read dataset " + name + " (truncated or damaged file)");
-            for (size_t i = 0; i < n; ++i) out.emplace_back(&buffer[i * size], strnlen(&buffer[i * size], size));
-        }
-        return out;
-    }
-
-    bool hasAttribute(const std::string& name) const { return H5Aexists(file_, name.c_str()) > 0; }
-
-    std::string stringAttribute(const std::string& name) const {
-        Id a = openAttribute(name, H5T_STRING);
-        Id fileType(H5Aget_type(a.get()), H5Tclose);
-        Id memType(H5Tcopy(H5T_C_S1), H5Tclose);
-        H5Tset_cset(memType.get(), H5Tget_cset(fileType.get()));
-        if (H5Tis_variable_str(fileType.get()) > 0) {
-            H5Tset_size(memType.get(), H5T_VARIABLE);
-            char* text = nullptr;
-            if (H5Aread(a.get(), memType.get(), &text) < 0 || !text) fail("cannot read attribute " + name);
-            std::string value(text);
-            H5free_memory(text);
-            return value;
-        }
-        const size_t size = H5Tget_size(fileType.get());
-        H5Tset_size(memType.get(), size);
-        H5Tset_strpad(memType.get(), H5T_STR_NULLPAD);
-        std::vector<char> buffer(size + 1, '\0');
-        if (H5Aread(a.get(), memType.get(), buffer.data()) < 0) fail("cannot read attribute " + name);
-        return std::string(buffer.data(), strnlen(buffer.data(), size));
-    }
-    int intAttribute(const std::string& name) const {
-        Id a = openAttribute(name, H5T_INTEGER);
-        int64_t v = 0;
-        if (H5Aread(a.get(), H5T_NATIVE_INT64, &v) < 0) fail("cannot read attribute " + name);
-        if (v < INT32_MIN || v > INT32_MAX) fail("attribute " + name + " is out of range");
-        return static_cast<int>(v);
-    }
-    double doubleAttribute(const std::string& name) const {
-        Id a = openAttribute(name, H5T_FLOAT);
-        double v = 0;
-        if (H5Aread(a.get(), H5T_NATIVE_DOUBLE, &v) < 0) fail("cannot read attribute " + name);
-        return v;
-    }
-
-private:
-    static std::string className(H5T_class_t cls) {
-        switch (cls) {
-            case H5T_FLOAT: return "floating point";
-            case H5T_INTEGER: return "integer";
-            case H5T_STRING: return "string";
-            default: return "other";
-        }
-    }
-    static size_t count(const std::vector<hsize_t>& dims) {
-        hsize_t n = 1;
-        for (hsize_t d : dims) n *= d;
-        return static_cast<size_t>(n);
-    }
-    void read(const std::string& name, hid_t ds, hid_t memType, void* buffer, size_t n) const {
-        if (n > 0 && H5Dread(ds, memType, H5S_ALL, H5S_ALL, H5P_DEFAULT, buffer) < 0)
-            fail("cannot read dataset " + name + " (truncated or damaged file)");
-    }
-    Id openAttribute(const std::string& name, H5T_class_t cls) const {
-        if (!hasAttribute(name)) fail("attribute " + name + " is missing");
-        Id a(H5Aopen(file_, name.c_str(), H5P_DEFAULT), H5Aclose);
-        if (!a.valid()) fail("cannot open attribute " + name);
-        Id type(H5Aget_type(a.get()), H5Tclose);
-        if (H5Tget_class(type.get()) != cls) fail("attribute " + name + " has the wrong type (" + className(cls) + " expected)");
-        Id space(H5Aget_space(a.get()), H5Sclose);
-        if (H5Sget_simple_extent_npoints(space.get()) != 1) fail("attribute " + name + " must be a single value");
-        return a;
-    }
-
-    hid_t file_;
-    std::string path_;
-};
-
-// Opens an existing file read-only, with the checks every loader needs.
-Id openForReading(const std::string& path) {
-    silenceHdf5();
-    std::error_code ec;
-    if (!std::filesystem::is_regular_file(path, ec)) throw InputError(path, 0, "no such file");
-    if (H5Fis_hdf5(path.c_str()) <= 0) throw InputError(path, 0, "not an HDF5 file");
-    Id fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
-#if H5_VERSION_GE(1, 10, 7)
-    // Read-only opens need no lock; file systems without locking must still work.
-    H5Pset_file_locking(fapl.get(), false, true);
-#endif
-    Id file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, fapl.get()), H5Fclose);
-    if (!file.valid()) throw InputError(path, 0, "cannot open the HDF5 file (truncated or damaged)");
-    return file;
-}
-
-// Opens the `size` bytes at `data` as an HDF5 file held in memory (the core driver with a file
-// image: nothing is read from or written to disk); `name` names it in messages.
-Id openImageForReading(const void* data, size_t size, const std::string& name) {
-    silenceHdf5();
-    if (!data || size == 0) throw InputError(name, 0, "empty file");
-    Id fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
-    // The image is copied into the property list; no backing store.
-    if (!fapl.valid() || H5Pset_fapl_core(fapl.get(), 1 << 16, false) < 0 ||
-        H5Pset_file_image(fapl.get(), const_cast<void*>(data), size) < 0)
-        throw InputError(name, 0, "cannot hold the HDF5 file in memory");
-    Id file(H5Fopen(name.c_str(), H5F_ACC_RDONLY, fapl.get()), H5Fclose);
-    if (!file.valid()) throw InputError(name, 0, "not an HDF5 file, or a truncated or damaged one");
-    return file;
-}
-
-RowMatrix toMatrix(const std::vector<double>& values, hsize_t rows, hsize_t cols) {
-    RowMatrix m(static_cast<Eigen::Index>(rows), static_cast<Eigen::Index>(cols));
-    if (!values.empty()) std::copy(values.begin(), values.end(), m.data());
-    return m;
-}
 
 // The optional /poses/edit_* datasets: each pose's local edits (absent: none), checked against the
 // P poses, K components and V vertices.
@@ -863,7 +421,7 @@ Decomposition readDecomposition(const Id& file, const std::string& path) {
     d.poses = readPoseLibrary(in, K, static_cast<hsize_t>(d.reference.rows()));
     d.lambdaChoice = readLambdaChoice(in);
     d.surface = readSurface(in, M);
-    const std::string problem = inconsistency(d);
+    const std::string problem = resultInconsistency(d);
     if (!problem.empty()) in.fail(problem);
     return d;
 }
@@ -906,16 +464,16 @@ void writePoseEdits(Writer& out, const PoseLibrary& poses, hsize_t K) {
 void saveDecomposition(const std::string& path, const Decomposition& d) { saveDecomposition(path, d, d.poses); }
 
 void saveDecomposition(const std::string& path, const Decomposition& d, const PoseLibrary& poses) {
-    std::string problem = inconsistency(d);
-    if (problem.empty()) problem = poseLibraryInconsistency(poses, d.componentCount(), d.reference.rows());
+    std::string problem = resultInconsistency(d);
+    if (problem.empty()) problem = resultPoseLibraryInconsistency(poses, d.componentCount(), d.reference.rows());
     if (!problem.empty()) throw ParameterError("cannot save " + path + ": inconsistent decomposition: " + problem);
     const hsize_t V = static_cast<hsize_t>(d.reference.rows()), M = static_cast<hsize_t>(d.faces.rows());
     const hsize_t F = static_cast<hsize_t>(d.solution.weights.rows()), K = static_cast<hsize_t>(d.solution.weights.cols());
     const hsize_t E = static_cast<hsize_t>(d.elementCount());
 
-    std::lock_guard<std::mutex> lock(hdf5Mutex());
-    silenceHdf5();
-    writeHdf5Atomically(path, [&](Writer& out) {
+    std::lock_guard<std::mutex> lock(hdf5::mutex());
+    hdf5::silenceErrors();
+    hdf5::writeAtomically(path, [&](Writer& out) {
         const DecompositionSettings& s = d.settings;
         out.attribute("format", std::string(kFormat));
         out.attribute("version", kVersion);
@@ -1052,9 +610,9 @@ void saveDecomposition(const std::string& path, const Decomposition& d, const Po
 }
 
 Decomposition loadDecomposition(const std::string& path) {
-    std::lock_guard<std::mutex> lock(hdf5Mutex());
+    std::lock_guard<std::mutex> lock(hdf5::mutex());
     try {
-        return readDecomposition(openForReading(path), path);
+        return readDecomposition(hdf5::openForReading(path), path);
     } catch (const std::bad_alloc&) {
         throw InputError(path, 0, "the datasets are too large to load (damaged file?)");
     } catch (const std::length_error&) {
@@ -1063,9 +621,9 @@ Decomposition loadDecomposition(const std::string& path) {
 }
 
 Decomposition loadDecompositionFromMemory(const void* data, size_t size, const std::string& name) {
-    std::lock_guard<std::mutex> lock(hdf5Mutex());
+    std::lock_guard<std::mutex> lock(hdf5::mutex());
     try {
-        return readDecomposition(openImageForReading(data, size, name), name);
+        return readDecomposition(hdf5::openImageForReading(data, size, name), name);
     } catch (const std::bad_alloc&) {
         throw InputError(name, 0, "the datasets are too large to load (damaged file?)");
     } catch (const std::length_error&) {
@@ -1073,119 +631,18 @@ Decomposition loadDecompositionFromMemory(const void* data, size_t size, const s
     }
 }
 
-bool isHdf5File(const std::string& path) {
-    std::error_code ec;
-    if (!std::filesystem::is_regular_file(path, ec)) return false;
-    std::lock_guard<std::mutex> lock(hdf5Mutex());
-    silenceHdf5();
-    return H5Fis_hdf5(path.c_str()) > 0;
-}
+bool isHdf5File(const std::string& path) { return hdf5::isHdf5(path); }
 
 bool isResultFile(const std::string& path) {
     if (!isHdf5File(path)) return false;
-    std::lock_guard<std::mutex> lock(hdf5Mutex());
+    std::lock_guard<std::mutex> lock(hdf5::mutex());
     try {
-        Id file = openForReading(path);
+        Id file = hdf5::openForReading(path);
         const Reader in(file.get(), path);
         return in.hasAttribute("format") && in.stringAttribute("format") == kFormat;
     } catch (const InputError&) {
         return false;  // damaged: whatever it is, it cannot be opened as a result
     }
-}
-
-MeshSequence loadSplocsAnimation(const std::string& path) {
-    std::vector<Positions> frames;
-    Triangles faces;
-    {
-        std::lock_guard<std::mutex> lock(hdf5Mutex());
-        Id file = openForReading(path);
-        Reader in(file.get(), path);
-        try {
-            std::vector<hsize_t> vertDims, triDims;
-            in.shape("/verts", H5T_FLOAT).swap(vertDims);
-            if (vertDims.size() != 3 || vertDims[2] != 3)
-                in.fail("dataset /verts has shape " + shapeText(vertDims) + ", expected F x N x 3");
-            in.shape("/tris", H5T_INTEGER).swap(triDims);
-            if (triDims.size() != 2 || triDims[1] != 3)
-                in.fail("dataset /tris has shape " + shapeText(triDims) + ", expected M x 3");
-            const hsize_t F = vertDims[0], N = vertDims[1];
-            if (F == 0 || N == 0) in.fail("dataset /verts is empty");
-            const std::vector<double> verts = in.doubles("/verts", &vertDims);
-            const std::vector<int64_t> tris = in.integers("/tris", &triDims);
-            faces.resize(static_cast<Eigen::Index>(triDims[0]), 3);
-            for (size_t i = 0; i < tris.size(); ++i) {
-                if (tris[i] < 0 || static_cast<hsize_t>(tris[i]) >= N)
-                    in.fail("dataset /tris: triangle " + std::to_string(i / 3) + " refers to vertex " +
-                            std::to_string(tris[i]) + " but there are " + std::to_string(N) + " vertices");
-                faces.data()[i] = static_cast<int>(tris[i]);
-            }
-            const size_t frameSize = static_cast<size_t>(N) * 3;
-            for (hsize_t f = 0; f < F; ++f) {
-                Positions p(static_cast<Eigen::Index>(N), 3);
-                std::copy(verts.begin() + f * frameSize, verts.begin() + (f + 1) * frameSize, p.data());
-                frames.push_back(std::move(p));
-            }
-        } catch (const std::bad_alloc&) {
-            in.fail("the datasets are too large to load (damaged file?)");
-        }
-    }
-    std::vector<std::string> names;
-    const std::string base = fileName(path);
-    for (size_t f = 0; f < frames.size(); ++f) names.push_back(base + " frame " + std::to_string(f));
-    // The same checks as a folder of frames (NaN, reference mesh validity).
-    return makeSequence(std::move(faces), std::move(frames), std::move(names));
-}
-
-void saveSplocsComponents(const std::string& path, const Decomposition& d) {
-    if (d.method() != Method::Vertex)
-        throw ParameterError("cannot save " + path +
-                             ": the SPLOCS components format holds vertex displacements; this is a deformation-gradient "
-                             "result (method dg)");
-    const std::string problem = inconsistency(d);
-    if (!problem.empty()) throw ParameterError("cannot save " + path + ": inconsistent decomposition: " + problem);
-    const Eigen::Index V = d.reference.rows();
-    // Frame 0 is the rest placement (its motion, if any, is the identity).
-    const Positions rest = d.normalization.toInput(d.reference);
-    const Eigen::Matrix<int64_t, Eigen::Dynamic, 3, Eigen::RowMajor> tris = d.faces.cast<int64_t>();
-
-    std::lock_guard<std::mutex> lock(hdf5Mutex());
-    silenceHdf5();
-    writeHdf5Atomically(path, [&](Writer& out) {
-        const hsize_t dims[2] = {static_cast<hsize_t>(V), 3};
-        out.doubles("/default", {dims[0], dims[1]}, rest.data());
-        out.int64s("/tris", {static_cast<hsize_t>(tris.rows()), 3}, tris.data());
-        for (int k = 0; k < d.componentCount(); ++k) {
-            Positions shape = rest;
-            for (Eigen::Index v = 0; v < V; ++v)
-                for (int j = 0; j < 3; ++j) shape(v, j) += d.solution.components(k, 3 * v + j) * d.normalization.scale;
-            char name[32];
-            std::snprintf(name, sizeof(name), "/comp%03d", k);
-            out.doubles(name, {dims[0], dims[1]}, shape.data());
-        }
-    });
-}
-
-void saveSplocsAnimation(const std::string& path, const MeshSequence& sequence) {
-    const Eigen::Index F = sequence.frameCount(), N = sequence.vertexCount();
-    if (F == 0 || N == 0) throw ParameterError("cannot save " + path + ": the sequence has no frames or no vertices");
-    // F x N x 3 row-major: frame after frame, each N x 3 row-major like Positions.
-    std::vector<double> verts(static_cast<size_t>(F) * static_cast<size_t>(N) * 3);
-    for (Eigen::Index f = 0; f < F; ++f) {
-        const Positions& p = sequence.frames[static_cast<size_t>(f)];
-        if (p.rows() != N)
-            throw ParameterError("cannot save " + path + ": frame " + std::to_string(f) + " has " + std::to_string(p.rows()) +
-                                 " vertices, frame 0 has " + std::to_string(N));
-        std::copy(p.data(), p.data() + N * 3, verts.begin() + f * N * 3);
-    }
-    const Eigen::Matrix<int64_t, Eigen::Dynamic, 3, Eigen::RowMajor> tris = sequence.faces.cast<int64_t>();
-
-    std::lock_guard<std::mutex> lock(hdf5Mutex());
-    silenceHdf5();
-    writeHdf5Atomically(path, [&](Writer& out) {
-        out.setDeflateLevel(9);  // archived data: size matters more than the seconds of writing
-        out.doubles("/verts", {static_cast<hsize_t>(F), static_cast<hsize_t>(N), 3}, verts.data(), true);
-        out.int64s("/tris", {static_cast<hsize_t>(tris.rows()), 3}, tris.data(), true);
-    });
 }
 
 }  // namespace sdg

@@ -6,7 +6,7 @@
 //
 // Built in, in this order (builtInImporters() in importer.cpp):
 //   frameFolderImporter()      a folder of OBJ/OFF/PLY frames (io/frame_folder_importer.h)
-//   splocsAnimationImporter()  the reference SPLOCS tool's .h5 animation (io/splocs_animation_importer.h)
+//   splocsAnimationImporter()  the reference SPLOCS tool's .h5 animation (io/splocs_files.h)
 //   assimpImporter()           FBX, glTF 2.0 and Collada scenes through Assimp (io/assimp_importer.h)
 // Adding a format is one registration: an importer in its own file (and, for a third-party
 // dependency such as Assimp, its own CMake target whose objects join the library) and one line

@@ -1,6 +1,7 @@
 #pragma once
-// Saving and loading a decomposition as one HDF5 file (layout documented in the README), and the
-// reference SPLOCS tool's HDF5 layouts.
+// Saving and loading a decomposition as one HDF5 file (the layout: lib/src/io/result_file.cpp), and
+// telling HDF5 files and result files apart by content. The reference SPLOCS tool's HDF5 files:
+// io/splocs_files.h.
 #include <string>
 
 #include "sparsedg/decompose/decomposition.h"
@@ -27,13 +28,5 @@ bool isHdf5File(const std::string& path);
 // By content: an HDF5 file whose root attribute `format` is "sparsedg-result" (a reference-tool
 // animation .h5 is not). False for other or unreadable files; never throws InputError.
 bool isResultFile(const std::string& path);
-
-// Reference SPLOCS tool: animation file (`verts` F x N x 3, `tris` M x 3). The registry's
-// importer for it is io/splocs_animation_importer.h.
-MeshSequence loadSplocsAnimation(const std::string& path);
-// Writes that layout: `verts` float64 (bit for bit, shuffle + deflate), `tris` int64; atomic.
-void saveSplocsAnimation(const std::string& path, const MeshSequence& sequence);
-// Reference SPLOCS tool: components file (`default`, `tris`, `comp000`...), vertex-mode results only.
-void saveSplocsComponents(const std::string& path, const Decomposition& decomposition);
 
 }  // namespace sdg

@@ -1,4 +1,5 @@
-// The importer registry: one place that says which paths load as sequences and how.
+// The importer registry: one place that says which paths load as sequences and how. (Which
+// importers it starts with: tests/io/test_built_in_importers.cpp.)
 #include <catch2/catch.hpp>
 
 #include <filesystem>
@@ -54,23 +55,6 @@ MeshSequence smallSequence() {
 }
 
 }  // namespace
-
-TEST_CASE("the built-in importers, their extensions and the file-dialog filter", "[importer]") {
-    const ImporterRegistry registry;
-    REQUIRE(registry.importers().size() == 3);
-    CHECK(registry.importers()[0].readsFolders);
-    CHECK_FALSE(registry.importers()[1].readsFolders);
-    CHECK(registry.importers()[2].readsScenes);
-    CHECK(registry.supportedExtensions() ==
-          std::vector<std::string>{".obj", ".off", ".ply", ".h5", ".hdf5", ".fbx", ".gltf", ".glb", ".dae"});
-    CHECK(registry.fileDialogFilter("All") ==
-          "All (*.obj *.off *.ply *.h5 *.hdf5 *.fbx *.gltf *.glb *.dae);;OBJ, OFF or PLY frames (*.obj *.off *.ply);;"
-          "Reference SPLOCS animation (*.h5 *.hdf5);;FBX, glTF or Collada scene (*.fbx *.gltf *.glb *.dae)");
-    CHECK(registry.hasExtension("x/FRAME.OBJ"));
-    CHECK(registry.hasExtension("a.hdf5"));
-    CHECK_FALSE(registry.hasExtension("notes.txt"));
-    CHECK_FALSE(registry.hasExtension("noextension"));
-}
 
 TEST_CASE("a folder, or one of its frame files, loads as the folder's sequence", "[importer]") {
     const std::string example = test::sourcePath("resources/example");

@@ -6,19 +6,12 @@
 #include <filesystem>
 
 #include "sparsedg/core/errors.h"
-#include "sparsedg/io/assimp_importer.h"
-#include "sparsedg/io/frame_folder_importer.h"
-#include "sparsedg/io/splocs_files.h"
 
 namespace sdg {
 
 namespace fs = std::filesystem;
 
 namespace {
-
-// The built-in importers, in the order the registry asks them. A new format is one entry here
-// (its importer in its own file).
-std::vector<Importer> builtInImporters() { return {frameFolderImporter(), splocsAnimationImporter(), assimpImporter()}; }
 
 bool lists(const Importer& importer, const std::string& extension) {
     return !extension.empty() &&
@@ -43,8 +36,6 @@ std::string lowerCaseExtension(const std::string& path) {
     std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
     return ext;
 }
-
-ImporterRegistry::ImporterRegistry() : importers_(builtInImporters()) {}
 
 ImporterRegistry& ImporterRegistry::global() {
     static ImporterRegistry registry;

@@ -4,13 +4,13 @@
 // turns a path into a MeshSequence; the registry picks the importer for a path (by extension,
 // then by content), lists the extensions and builds the file-dialog filter.
 //
-// Built in, in this order (builtInImporters() in importer.cpp):
+// Built in, in this order (the registry's constructor, in lib/src/io/built_in_importers.cpp):
 //   frameFolderImporter()      a folder of OBJ/OFF/PLY frames (io/frame_folder_importer.h)
 //   splocsAnimationImporter()  the reference SPLOCS tool's .h5 animation (io/splocs_files.h)
 //   assimpImporter()           FBX, glTF 2.0 and Collada scenes through Assimp (io/assimp_importer.h)
 // Adding a format is one registration: an importer in its own file (and, for a third-party
 // dependency such as Assimp, its own CMake target whose objects join the library) and one line
-// in builtInImporters(); or, at run time, ImporterRegistry::global().add(...) before any load.
+// in that constructor; or, at run time, ImporterRegistry::global().add(...) before any load.
 #include <functional>
 #include <optional>
 #include <string>

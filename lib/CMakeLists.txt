@@ -20,6 +20,11 @@ target_include_directories(sparsedg PUBLIC
 # Third-party headers are SYSTEM so that their warnings do not count as ours.
 target_include_directories(sparsedg SYSTEM PRIVATE ${OPENMESH_INCLUDE_DIR} ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})
 target_compile_definitions(sparsedg PRIVATE _USE_MATH_DEFINES ${HDF5_C_DEFINITIONS})
+# Eigen's own OpenMP threading of matrix products blocks the inner dimension differently with one
+# thread than with several, so results changed with the thread count (issue 30, item 5); the
+# library threads its big products itself (solver/kernels.inl: fixed panels of output columns).
+# PUBLIC: every translation unit that instantiates Eigen's products must see the same setting.
+target_compile_definitions(sparsedg PUBLIC EIGEN_DONT_PARALLELIZE)
 target_link_libraries(sparsedg
   PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX
   PRIVATE ${OPENMESH_CORE_LIBRARY} ${HDF5_C_LIBRARIES} $<BUILD_INTERFACE:sparsedg_warnings>)
@@ -33,6 +38,7 @@ set_target_properties(sparsedg_assimp PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(sparsedg_assimp PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
 # zlib: the FBX check (src/io/assimp/fbx_check.h) inflates animation curves before Assimp reads them.
 find_package(ZLIB REQUIRED)
+target_compile_definitions(sparsedg_assimp PRIVATE EIGEN_DONT_PARALLELIZE)
 target_link_libraries(sparsedg_assimp PRIVATE Eigen3::Eigen assimp::assimp ZLIB::ZLIB sparsedg_warnings)
 target_sources(sparsedg PRIVATE $<TARGET_OBJECTS:sparsedg_assimp>)
 target_link_libraries(sparsedg PRIVATE assimp::assimp ZLIB::ZLIB)

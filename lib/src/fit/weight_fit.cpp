@@ -9,6 +9,7 @@
 #include <string>
 
 #include "sparsedg/core/errors.h"
+#include "sparsedg/core/ordered_sum.h"
 #include "sparsedg/geometry/deformation_gradient.h"
 #include "sparsedg/geometry/element_adjacency.h"
 #include "sparsedg/geometry/rotation.h"
@@ -404,35 +405,33 @@ struct WeightFit::Impl {
         Eigen::MatrixXd z = Eigen::MatrixXd::Zero(V, C);
         for (int u = 0; u < V; ++u) z(u, component[u]) = a(u) / total(component[u]) - 1.0 / componentSize[component[u]];
         reconstructor->solveLaplacian(z);
-        Eigen::MatrixXd dshift = Eigen::MatrixXd::Zero(3 * C, K);
         const StretchRepresentation stretch = d.settings.stretch;
-#pragma omp parallel
-        {
-            Eigen::MatrixXd partial = Eigen::MatrixXd::Zero(3 * C, K);
-            Eigen::Matrix3d decoded;
-            Matrix9d dj;
-#pragma omp for schedule(static)
-            for (int i = 0; i < T; ++i) {
-                const int first = pairStart[i], count = pairStart[i + 1] - first;
-                if (count == 0) continue;
-                const int c = component[d.faces(i, 0)];
-                Eigen::Vector3d mi = Eigen::Vector3d::Zero(), g = Eigen::Vector3d::Zero();
-                for (int corner = 0; corner < 3; ++corner) {
-                    const int v = d.faces(i, corner);
-                    mi += m.row(v).transpose();
-                    g += z(v, c) * reconstructor->weightedGradient(i).row(corner).transpose();
+        // Summed in fixed order (core/ordered_sum.h): the same bits for any thread count.
+        const Eigen::MatrixXd dshift = orderedSum<Eigen::MatrixXd>(
+            T, orderedBlockCount(T, 1024, 64), [&] { return Eigen::MatrixXd::Zero(3 * C, K).eval(); },
+            [&](std::int64_t i0, std::int64_t i1, Eigen::MatrixXd& partial) {
+                Eigen::Matrix3d decoded;
+                Matrix9d dj;
+                for (int i = static_cast<int>(i0); i < static_cast<int>(i1); ++i) {
+                    const int first = pairStart[i], count = pairStart[i + 1] - first;
+                    if (count == 0) continue;
+                    const int c = component[d.faces(i, 0)];
+                    Eigen::Vector3d mi = Eigen::Vector3d::Zero(), g = Eigen::Vector3d::Zero();
+                    for (int corner = 0; corner < 3; ++corner) {
+                        const int v = d.faces(i, corner);
+                        mi += m.row(v).transpose();
+                        g += z(v, c) * reconstructor->weightedGradient(i).row(corner).transpose();
+                    }
+                    decodeTriangle(q.row(i).data(), stretch, decoded, &dj);
+                    const Eigen::Matrix<double, 3, 9> dg =
+                        g(0) * dj.middleRows<3>(0) + g(1) * dj.middleRows<3>(3) + g(2) * dj.middleRows<3>(6);
+                    for (int p = 0; p < count; ++p) {
+                        const Eigen::Map<const Vector9d> cp(&pairValue[9 * (first + p)]);
+                        const int k = pairComponent[first + p];
+                        partial.block<3, 1>(3 * c, k) += 2.0 * q.row(i).dot(cp.transpose()) * mi - dg * cp;
+                    }
                 }
-                decodeTriangle(q.row(i).data(), stretch, decoded, &dj);
-                const Eigen::Matrix<double, 3, 9> dg = g(0) * dj.middleRows<3>(0) + g(1) * dj.middleRows<3>(3) + g(2) * dj.middleRows<3>(6);
-                for (int p = 0; p < count; ++p) {
-                    const Eigen::Map<const Vector9d> cp(&pairValue[9 * (first + p)]);
-                    const int k = pairComponent[first + p];
-                    partial.block<3, 1>(3 * c, k) += 2.0 * q.row(i).dot(cp.transpose()) * mi - dg * cp;
-                }
-            }
-#pragma omp critical
-            dshift += partial;
-        }
+            });
         for (int t = 0; t < n; ++t) jacobian->middleRows<3>(3 * t) += dshift.middleRows<3>(3 * group[t]);
     }
 
@@ -459,36 +458,44 @@ struct WeightFit::Impl {
         j.resize(T);
         lastFeatures.resize(T, 9);
         if (adjoint) {
-            Eigen::VectorXd sum = Eigen::VectorXd::Zero(3 * n);
-            Eigen::MatrixXd jac = jacobian ? Eigen::MatrixXd::Zero(3 * n, K) : Eigen::MatrixXd();
-#pragma omp parallel
-            {
-                Eigen::VectorXd partial = Eigen::VectorXd::Zero(3 * n);
-                Eigen::MatrixXd partialJac = jacobian ? Eigen::MatrixXd::Zero(3 * n, K) : Eigen::MatrixXd();
-                Eigen::MatrixXd g(3 * n, 9), product;
-                Matrix9d m;
-#pragma omp for schedule(static)
-                for (int i = 0; i < T; ++i) {
-                    lastFeatures.row(i) = featuresOf(i, w).transpose();
-                    decodeTriangle(lastFeatures.row(i).data(), stretch, j[i], jacobian ? &m : nullptr);
-                    const auto h = adjointWeights.col(i);
-                    for (int t = 0; t < n; ++t) partial.segment<3>(3 * t) += j[i] * h.segment<3>(3 * t);
-                    if (!jacobian || pairStart[i] == pairStart[i + 1]) continue;
-                    // d(J_i h_t)/dq_i = sum_a h_t(a) dJ(:, a)/dq.
-                    for (int t = 0; t < n; ++t)
-                        g.middleRows<3>(3 * t) = h(3 * t) * m.middleRows<3>(0) + h(3 * t + 1) * m.middleRows<3>(3) +
-                                                 h(3 * t + 2) * m.middleRows<3>(6);
-                    // All components of the triangle in one product (9 x P blocks are contiguous).
-                    const int first = pairStart[i], count = pairStart[i + 1] - first;
-                    product.noalias() = g * Eigen::Map<const Eigen::Matrix<double, 9, Eigen::Dynamic>>(&pairValue[9 * first], 9, count);
-                    for (int p = 0; p < count; ++p) partialJac.col(pairComponent[first + p]) += product.col(p);
+            // Summed in fixed order (core/ordered_sum.h): the same bits for any thread count.
+            struct Sums {
+                Eigen::VectorXd x;
+                Eigen::MatrixXd jac;
+                Sums& operator+=(const Sums& o) {
+                    x += o.x;
+                    if (jac.size() > 0) jac += o.jac;
+                    return *this;
                 }
-#pragma omp critical
-                {
-                    sum += partial;
-                    if (jacobian) jac += partialJac;
-                }
-            }
+            };
+            Sums total = orderedSum<Sums>(
+                T, orderedBlockCount(T, 1024, 64),
+                [&] {
+                    return Sums{Eigen::VectorXd::Zero(3 * n),
+                                jacobian ? Eigen::MatrixXd::Zero(3 * n, K).eval() : Eigen::MatrixXd()};
+                },
+                [&](std::int64_t i0, std::int64_t i1, Sums& partial) {
+                    Eigen::MatrixXd g(3 * n, 9), product;
+                    Matrix9d m;
+                    for (int i = static_cast<int>(i0); i < static_cast<int>(i1); ++i) {
+                        lastFeatures.row(i) = featuresOf(i, w).transpose();
+                        decodeTriangle(lastFeatures.row(i).data(), stretch, j[i], jacobian ? &m : nullptr);
+                        const auto h = adjointWeights.col(i);
+                        for (int t = 0; t < n; ++t) partial.x.segment<3>(3 * t) += j[i] * h.segment<3>(3 * t);
+                        if (!jacobian || pairStart[i] == pairStart[i + 1]) continue;
+                        // d(J_i h_t)/dq_i = sum_a h_t(a) dJ(:, a)/dq.
+                        for (int t = 0; t < n; ++t)
+                            g.middleRows<3>(3 * t) = h(3 * t) * m.middleRows<3>(0) + h(3 * t + 1) * m.middleRows<3>(3) +
+                                                     h(3 * t + 2) * m.middleRows<3>(6);
+                        // All components of the triangle in one product (9 x P blocks are contiguous).
+                        const int first = pairStart[i], count = pairStart[i + 1] - first;
+                        product.noalias() =
+                            g * Eigen::Map<const Eigen::Matrix<double, 9, Eigen::Dynamic>>(&pairValue[9 * first], 9, count);
+                        for (int p = 0; p < count; ++p) partial.jac.col(pairComponent[first + p]) += product.col(p);
+                    }
+                });
+            const Eigen::VectorXd& sum = total.x;
+            Eigen::MatrixXd& jac = total.jac;
             for (int t = 0; t < n; ++t) x.row(t) = sum.segment<3>(3 * t).transpose() + referenceCentroid.row(group[t]);
             if (jacobian) *jacobian = std::move(jac);
             return x;

@@ -6,11 +6,13 @@ using Stride = Eigen::OuterStride<>;
 using ConstMap = Eigen::Map<const Eigen::MatrixXd, 0, Stride>;
 using MutableMap = Eigen::Map<Eigen::MatrixXd, 0, Stride>;
 
-void gemm(bool transposeA, bool transposeB, std::int64_t m, std::int64_t n, std::int64_t k, double alpha,
-          const double* A, std::int64_t lda, const double* B, std::int64_t ldb, double beta, double* out, std::int64_t ldc) {
-    MutableMap O(out, m, n, Stride(ldc));
+// One product on columns [c0, c0 + w) of out: Eigen, on the calling thread.
+static void gemmPanel(bool transposeA, bool transposeB, std::int64_t m, std::int64_t w, std::int64_t k, double alpha,
+                      const double* A, std::int64_t lda, const double* B, std::int64_t ldb, double beta, double* out,
+                      std::int64_t ldc) {
+    MutableMap O(out, m, w, Stride(ldc));
     const ConstMap a(A, transposeA ? k : m, transposeA ? m : k, Stride(lda));
-    const ConstMap bm(B, transposeB ? n : k, transposeB ? k : n, Stride(ldb));
+    const ConstMap bm(B, transposeB ? w : k, transposeB ? k : w, Stride(ldb));
     if (beta == 0.0)
         O.setZero();
     else if (beta != 1.0)
@@ -23,6 +25,24 @@ void gemm(bool transposeA, bool transposeB, std::int64_t m, std::int64_t n, std:
         O.noalias() += alpha * a * bm.transpose();
     else
         O.noalias() += alpha * a * bm;
+}
+
+// Output columns in panels whose width depends on the sizes only, one thread per panel. Eigen's
+// own threading (off: EIGEN_DONT_PARALLELIZE) blocks the inner dimension differently with one
+// thread than with several, so its sums changed with the thread count (issue 30, item 5); a
+// panel's columns get the same blocking, hence the same bits, whoever computes them.
+void gemm(bool transposeA, bool transposeB, std::int64_t m, std::int64_t n, std::int64_t k, double alpha,
+          const double* A, std::int64_t lda, const double* B, std::int64_t ldb, double beta, double* out, std::int64_t ldc) {
+    std::int64_t width = std::max<std::int64_t>(256, (n + 63) / 64);
+    width = (width + 7) / 8 * 8;  // whole groups of Eigen's register-blocked columns
+    const std::int64_t panels = n > 0 ? (n + width - 1) / width : 0;
+    const bool threaded = panels > 1 && static_cast<double>(m) * static_cast<double>(n) * static_cast<double>(k) > 1e6;
+#pragma omp parallel for schedule(dynamic, 1) if (threaded)
+    for (std::int64_t p = 0; p < panels; ++p) {
+        const std::int64_t c0 = p * width, w = std::min(width, n - c0);
+        gemmPanel(transposeA, transposeB, m, w, k, alpha, A, lda, transposeB ? B + c0 : B + c0 * ldb, ldb, beta, out + c0 * ldc,
+                  ldc);
+    }
 }
 
 // One element of the ADMM step: z = v max(0, 1 - lambda scale / |v|) per row of the K x b
@@ -147,54 +167,65 @@ void admm(const AdmmArgs& args) {
     }
 }
 
+// Fixed-order sums (issue 30, item 5): the elements fall into blocks whose boundaries depend on
+// N only; one thread forms a block's partial products in element order, and the partials are
+// added to the totals in block order (the ordered region), so the bits do not depend on the
+// thread count or on timing. Per thread one F x K partial, as before.
 void products(const ProductsArgs& args) {
     const int F = args.F, K = args.K, b = args.b, N = args.N;
     MutableMap XCt(args.XCt, F, K, Stride(F)), gram(args.gram, K, K, Stride(K));
     XCt.setZero();
     gram.setZero();
-#pragma omp parallel
+    const int blocks = std::clamp(N / 64, 1, 64);
+#pragma omp parallel if (blocks > 1)
     {
-        Eigen::MatrixXd xc = Eigen::MatrixXd::Zero(F, K), gc = Eigen::MatrixXd::Zero(K, K);
+        Eigen::MatrixXd xc(F, K), gc(K, K);
         std::vector<int> rows;
         rows.reserve(K);
         std::vector<char> nonzero(K);
         std::vector<double> cm(static_cast<size_t>(K) * b);  // the non-zero rows, row-major m x b
-#pragma omp for schedule(dynamic, 64) nowait
-        for (int i = 0; i < N; ++i) {
-            const double* Ci = args.C + static_cast<std::int64_t>(i) * b * K;
-            for (int k = 0; k < K; ++k) nonzero[k] = 0;
-            for (int j = 0; j < b; ++j)
-                for (int k = 0; k < K; ++k) nonzero[k] |= Ci[j * K + k] != 0.0;
-            rows.clear();
-            for (int k = 0; k < K; ++k)
-                if (nonzero[k]) rows.push_back(k);
-            if (rows.empty()) continue;
-            const int m = static_cast<int>(rows.size());
-            for (int q = 0; q < m; ++q)
-                for (int j = 0; j < b; ++j) cm[static_cast<size_t>(q) * b + j] = Ci[j * K + rows[q]];
-            const double* Xi = args.X + static_cast<std::int64_t>(i) * b * F;
-            for (int q = 0; q < m; ++q) {
-                double* out = xc.data() + static_cast<std::int64_t>(rows[q]) * F;
-                const double* cq = &cm[static_cast<size_t>(q) * b];
-                for (int j = 0; j < b; ++j) {
-                    const double v = cq[j];
-                    if (v == 0.0) continue;
-                    const double* xj = Xi + static_cast<std::int64_t>(j) * F;
-                    for (int f = 0; f < F; ++f) out[f] += v * xj[f];
-                }
-                double* g = gc.data() + static_cast<std::int64_t>(rows[q]) * K;
-                for (int q2 = 0; q2 <= q; ++q2) {
-                    const double* c2 = &cm[static_cast<size_t>(q2) * b];
-                    double sum = 0;
-                    for (int j = 0; j < b; ++j) sum += cq[j] * c2[j];
-                    g[rows[q2]] += sum;  // upper triangle of column rows[q] (rows[q2] <= rows[q])
+#pragma omp for ordered schedule(dynamic, 1)
+        for (int block = 0; block < blocks; ++block) {
+            xc.setZero();
+            gc.setZero();
+            const int i0 = static_cast<int>(static_cast<std::int64_t>(N) * block / blocks);
+            const int i1 = static_cast<int>(static_cast<std::int64_t>(N) * (block + 1) / blocks);
+            for (int i = i0; i < i1; ++i) {
+                const double* Ci = args.C + static_cast<std::int64_t>(i) * b * K;
+                for (int k = 0; k < K; ++k) nonzero[k] = 0;
+                for (int j = 0; j < b; ++j)
+                    for (int k = 0; k < K; ++k) nonzero[k] |= Ci[j * K + k] != 0.0;
+                rows.clear();
+                for (int k = 0; k < K; ++k)
+                    if (nonzero[k]) rows.push_back(k);
+                if (rows.empty()) continue;
+                const int m = static_cast<int>(rows.size());
+                for (int q = 0; q < m; ++q)
+                    for (int j = 0; j < b; ++j) cm[static_cast<size_t>(q) * b + j] = Ci[j * K + rows[q]];
+                const double* Xi = args.X + static_cast<std::int64_t>(i) * b * F;
+                for (int q = 0; q < m; ++q) {
+                    double* out = xc.data() + static_cast<std::int64_t>(rows[q]) * F;
+                    const double* cq = &cm[static_cast<size_t>(q) * b];
+                    for (int j = 0; j < b; ++j) {
+                        const double v = cq[j];
+                        if (v == 0.0) continue;
+                        const double* xj = Xi + static_cast<std::int64_t>(j) * F;
+                        for (int f = 0; f < F; ++f) out[f] += v * xj[f];
+                    }
+                    double* g = gc.data() + static_cast<std::int64_t>(rows[q]) * K;
+                    for (int q2 = 0; q2 <= q; ++q2) {
+                        const double* c2 = &cm[static_cast<size_t>(q2) * b];
+                        double sum = 0;
+                        for (int j = 0; j < b; ++j) sum += cq[j] * c2[j];
+                        g[rows[q2]] += sum;  // upper triangle of column rows[q] (rows[q2] <= rows[q])
+                    }
                 }
             }
-        }
-#pragma omp critical(sdg_kernels_products)
-        {
-            XCt += xc;
-            gram += gc;
+#pragma omp ordered
+            {
+                XCt += xc;
+                gram += gc;
+            }
         }
     }
     XCt *= args.scale;

@@ -15,6 +15,7 @@
 #include <string>
 
 #include "sparsedg/core/errors.h"
+#include "sparsedg/core/ordered_sum.h"
 #include "sparsedg/solver/kernels.h"
 #include "sparsedg/solver/splocs_stages.h"
 
@@ -371,16 +372,20 @@ void SplocsSolver::updateComponents() {
 
 double SplocsSolver::objective() const {
     const int K = k_, b = b_;
-    double sparsity = 0;
-#pragma omp parallel for reduction(+ : sparsity) schedule(static)
-    for (int i = 0; i < n_; ++i) {
-        const double* Ci = C_.data() + static_cast<Eigen::Index>(i) * b * K;
-        for (int k = 0; k < K; ++k) {
-            double e = 0;
-            for (int j = 0; j < b; ++j) e += Ci[j * K + k] * Ci[j * K + k];
-            sparsity += Lambda_(k, i) * std::sqrt(e);
-        }
-    }
+    // In fixed order (core/ordered_sum.h): a reduction clause sums in an order that depends on
+    // the thread count, and the objective decides convergence.
+    const double sparsity = orderedSum<double>(
+        n_, orderedBlockCount(n_, 1024, 64), [] { return 0.0; },
+        [&](std::int64_t i0, std::int64_t i1, double& sum) {
+            for (std::int64_t i = i0; i < i1; ++i) {
+                const double* Ci = C_.data() + static_cast<Eigen::Index>(i) * b * K;
+                for (int k = 0; k < K; ++k) {
+                    double e = 0;
+                    for (int j = 0; j < b; ++j) e += Ci[j * K + k] * Ci[j * K + k];
+                    sum += Lambda_(k, i) * std::sqrt(e);
+                }
+            }
+        });
     // ||sX - WC||^2 = ||sX||^2 - 2 <W, sX C^T> + <W^T W, C C^T>
     const Eigen::MatrixXd WtW = W_.transpose() * W_;
     const double data = dataNormSq_ - 2.0 * W_.cwiseProduct(XCt_).sum() + WtW.cwiseProduct(gramC_).sum();

@@ -168,26 +168,30 @@ void admm(const AdmmArgs& args) {
 }
 
 // Fixed-order sums (issue 30, item 5): the elements fall into blocks whose boundaries depend on
-// N only; one thread forms a block's partial products in element order, and the partials are
-// added to the totals in block order (the ordered region), so the bits do not depend on the
-// thread count or on timing. Per thread one F x K partial, as before.
+// N, F and K only; one thread forms a block's partial products in element order, and the
+// partials are added in block order afterwards, so the bits do not depend on the thread count or
+// on timing. (Adding them in an ordered region instead made every hand-over a wake-up: 50 times
+// slower on a loaded machine.)
 void products(const ProductsArgs& args) {
     const int F = args.F, K = args.K, b = args.b, N = args.N;
     MutableMap XCt(args.XCt, F, K, Stride(F)), gram(args.gram, K, K, Stride(K));
-    XCt.setZero();
-    gram.setZero();
-    const int blocks = std::clamp(N / 64, 1, 64);
+    // At most 64 blocks of at least 64 elements, their partials (F x K and K x K) within about
+    // 128 MB, but at least 4 (the per-thread partials this replaces took threads x F x K).
+    const std::int64_t partialSize = std::max<std::int64_t>(1, static_cast<std::int64_t>(F + K) * K);
+    const int blocks = std::max(1, std::min({N / 64, 64, static_cast<int>(std::max<std::int64_t>(4, (std::int64_t{1} << 24) / partialSize))}));
+    std::vector<Eigen::MatrixXd> xcs(static_cast<size_t>(blocks)), gcs(static_cast<size_t>(blocks));
 #pragma omp parallel if (blocks > 1)
     {
-        Eigen::MatrixXd xc(F, K), gc(K, K);
         std::vector<int> rows;
         rows.reserve(K);
         std::vector<char> nonzero(K);
         std::vector<double> cm(static_cast<size_t>(K) * b);  // the non-zero rows, row-major m x b
-#pragma omp for ordered schedule(dynamic, 1)
+#pragma omp for schedule(dynamic, 1)
         for (int block = 0; block < blocks; ++block) {
-            xc.setZero();
-            gc.setZero();
+            Eigen::MatrixXd& xc = xcs[static_cast<size_t>(block)];
+            Eigen::MatrixXd& gc = gcs[static_cast<size_t>(block)];
+            xc.setZero(F, K);
+            gc.setZero(K, K);
             const int i0 = static_cast<int>(static_cast<std::int64_t>(N) * block / blocks);
             const int i1 = static_cast<int>(static_cast<std::int64_t>(N) * (block + 1) / blocks);
             for (int i = i0; i < i1; ++i) {
@@ -221,12 +225,16 @@ void products(const ProductsArgs& args) {
                     }
                 }
             }
-#pragma omp ordered
-            {
-                XCt += xc;
-                gram += gc;
-            }
         }
+    }
+    // In block order. On the calling thread: a second worksharing loop would make every thread wait
+    // for the slowest at one more barrier (tens of ms on a loaded machine), for at most
+    // blocks x (F + K) x K additions.
+    XCt = xcs[0];
+    gram = gcs[0];
+    for (int block = 1; block < blocks; ++block) {
+        XCt += xcs[static_cast<size_t>(block)];
+        gram += gcs[static_cast<size_t>(block)];
     }
     XCt *= args.scale;
     gram.template triangularView<Eigen::StrictlyLower>() = gram.transpose();

@@ -178,7 +178,8 @@ void products(const ProductsArgs& args) {
     // At most 64 blocks of at least 64 elements, their partials (F x K and K x K) within about
     // 128 MB, but at least 4 (the per-thread partials this replaces took threads x F x K).
     const std::int64_t partialSize = std::max<std::int64_t>(1, static_cast<std::int64_t>(F + K) * K);
-    const int blocks = std::max(1, std::min({N / 64, 64, static_cast<int>(std::max<std::int64_t>(4, (std::int64_t{1} << 24) / partialSize))}));
+    const int byMemory = static_cast<int>(std::max<std::int64_t>(4, (std::int64_t{1} << 24) / partialSize));
+    const int blocks = std::max(1, std::min({N / 64, 64, byMemory}));
     std::vector<Eigen::MatrixXd> xcs(static_cast<size_t>(blocks)), gcs(static_cast<size_t>(blocks));
 #pragma omp parallel if (blocks > 1)
     {

@@ -37,6 +37,7 @@ set(STUDIO_LIB_SOURCES
   view/sequence_slider.cpp
   view/vtk_view_widget.cpp
   window/compare_window.cpp
+  window/edit_actions.cpp
   window/evaluation_window.cpp
   window/file_actions.cpp
   window/main_window.cpp

@@ -17,6 +17,7 @@
 #include "docks/component_model.h"
 #include "docks/wheel_guard.h"
 #include "document/document.h"
+#include "document/weight_range.h"
 
 namespace studio {
 
@@ -43,13 +44,13 @@ ComponentDock::ComponentDock(Document* document, ComponentModel* model, QWidget*
     current_ = new QLabel(tr("No component selected"), body);
     slider_ = new QSlider(Qt::Horizontal, body);
     slider_->setObjectName(QStringLiteral("weightSlider"));
-    slider_->setRange(static_cast<int>(ComponentModel::kMinWeight * kSliderScale),
-                      static_cast<int>(ComponentModel::kMaxWeight * kSliderScale));
+    slider_->setRange(static_cast<int>(kMinWeight * kSliderScale),
+                      static_cast<int>(kMaxWeight * kSliderScale));
     slider_->setTickPosition(QSlider::TicksBelow);
     slider_->setTickInterval(kSliderScale / 2);
     spin_ = new QDoubleSpinBox(body);
     spin_->setObjectName(QStringLiteral("weightSpin"));
-    spin_->setRange(ComponentModel::kMinWeight, ComponentModel::kMaxWeight);
+    spin_->setRange(kMinWeight, kMaxWeight);
     spin_->setDecimals(2);
     spin_->setSingleStep(0.05);
     spin_->setKeyboardTracking(false);  // a typed value is one edit (one undo step), not one per key

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "document/document.h"
+#include "document/weight_range.h"
 
 namespace studio {
 

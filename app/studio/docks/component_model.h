@@ -2,7 +2,8 @@
 // One row per component of the document's result: index, support (share of the mesh), support at
 // 1% of the peak, moving share (vertices the component alone moves by > 1% of the diagonal; "dead"
 // when none), peak magnitude (|q| per triangle for deformation gradients, |d| per vertex for vertex
-// SPLOCS), and the component's weight in the edited pose (editable; edits go to the Document).
+// SPLOCS), and the component's weight in the edited pose (editable within document/weight_range.h;
+// edits go to the Document).
 #include <QAbstractTableModel>
 
 namespace studio {
@@ -22,10 +23,6 @@ public:
     QVariant headerData(int section, Qt::Orientation orientation, int role = Qt::DisplayRole) const override;
     Qt::ItemFlags flags(const QModelIndex& index) const override;
     bool setData(const QModelIndex& index, const QVariant& value, int role = Qt::EditRole) override;
-
-    // The range offered for weights (the decomposition's own weights lie in [0, 1] or [-1, 1]).
-    static constexpr double kMinWeight = -1.0;
-    static constexpr double kMaxWeight = 2.0;
 
 private:
     void onWeightsChanged(int component);

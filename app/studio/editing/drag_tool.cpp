@@ -7,7 +7,7 @@
 #include <omp.h>
 
 #include "jobs/background_job.h"
-#include "docks/component_model.h"
+#include "document/weight_range.h"
 #include "document/document.h"
 #include "editing/edit_history.h"
 #include "view/scene_controller.h"
@@ -33,8 +33,8 @@ qint64 nowNs() {
 sdg::WeightFitOptions solveOptions(int components, bool final, bool prepare) {
     sdg::WeightFitOptions options = sdg::handleFitOptions();
     options.mu = DragTool::kPull;
-    options.lower = Eigen::VectorXd::Constant(components, ComponentModel::kMinWeight);
-    options.upper = Eigen::VectorXd::Constant(components, ComponentModel::kMaxWeight);
+    options.lower = Eigen::VectorXd::Constant(components, kMinWeight);
+    options.upper = Eigen::VectorXd::Constant(components, kMaxWeight);
     options.maxIterations = prepare ? 0 : final ? 12 : 1;
     // An update relaxes the stillness once at most; the gesture carries it on to the next.
     if (!final) options.reachStages = 1;

@@ -5,7 +5,6 @@
 #include <QApplication>
 #include <QCloseEvent>
 #include <QComboBox>
-#include <QDoubleSpinBox>
 #include <QDir>
 #include <QDragEnterEvent>
 #include <QDropEvent>
@@ -16,10 +15,8 @@
 #include <QMessageBox>
 #include <QMimeData>
 #include <QSettings>
-#include <QSignalBlocker>
 #include <QStatusBar>
 #include <QToolBar>
-#include <QUndoStack>
 #include <QUrl>
 #include <QVBoxLayout>
 
@@ -31,6 +28,7 @@
 #include "document/document.h"
 #include "editing/drag_tool.h"
 #include "editing/edit_history.h"
+#include "window/edit_actions.h"
 #include "window/evaluation_window.h"
 #include "document/file_controller.h"
 #include "window/file_actions.h"
@@ -99,12 +97,18 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     updateStatus();
     updateModeBox();
     updateFrameControls();
-    updateUndoActions();
 }
 
 BackgroundJob* MainWindow::fileJob() const { return files_->job(); }
 CompareWindow* MainWindow::compareWindow() const { return compareWindow_.data(); }
 EvaluationWindow* MainWindow::evaluationWindow() const { return evaluationWindow_.data(); }
+QAction* MainWindow::dragToolAction() const { return editActions_->dragTool(); }
+QDoubleSpinBox* MainWindow::dragFalloffBox() const { return editActions_->falloffBox(); }
+QAction* MainWindow::clearLocalEditsAction() const { return editActions_->clearLocalEdits(); }
+QAction* MainWindow::resetPoseAction() const { return editActions_->resetPose(); }
+QAction* MainWindow::undoAction() const { return editActions_->undo(); }
+QAction* MainWindow::weightsFromFrameAction() const { return editActions_->weightsFromFrame(); }
+QAction* MainWindow::redoAction() const { return editActions_->redo(); }
 
 MainWindow::~MainWindow() {
     decompositionJob_->cancel();
@@ -139,78 +143,10 @@ void MainWindow::createActions() {
     cancelDecompositionAction_->setToolTip(tr("Stop the running decomposition; the previous result is kept (Ctrl+.)"));
     connect(cancelDecompositionAction_, &QAction::triggered, this, &MainWindow::cancelDecomposition);
 
-    resetWeightsAction_ = new QAction(tr("&Reset Pose"), this);
-    resetWeightsAction_->setObjectName(QStringLiteral("resetPoseAction"));
-    resetWeightsAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_R));
-    resetWeightsAction_->setToolTip(tr("The rest pose: every weight 0 and no local edits (Ctrl+R)"));
-    connect(resetWeightsAction_, &QAction::triggered, this,
-            [this]() { history_->perform(tr("reset pose"), [this]() { document_->resetPose(); }); });
-    clearEditsAction_ = new QAction(tr("Clear &Local Edits"), this);
-    clearEditsAction_->setObjectName(QStringLiteral("clearLocalEditsAction"));
-    clearEditsAction_->setToolTip(tr("Remove the Drag tool's local edits from the edited pose; the weights stay"));
-    connect(clearEditsAction_, &QAction::triggered, this,
-            [this]() { history_->perform(tr("clear local edits"), [this]() { document_->clearLocalEdits(); }); });
-    weightsFromFrameAction_ = new QAction(tr("Weights from Current &Frame"), this);
-    weightsFromFrameAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_F));
-    connect(weightsFromFrameAction_, &QAction::triggered, this, [this]() {
-        const int frame = scene_->frame();
-        history_->perform(tr("weights from frame %1").arg(frame), [this, frame]() { document_->setWeightsFromFrame(frame); });
-    });
-
-    undoAction_ = new QAction(tr("&Undo"), this);
-    undoAction_->setObjectName(QStringLiteral("undoAction"));
-    undoAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_Z));
-    connect(undoAction_, &QAction::triggered, this, [this]() {
-        if (!history_->inGesture()) history_->stack()->undo();
-    });
-    redoAction_ = new QAction(tr("&Redo"), this);
-    redoAction_->setObjectName(QStringLiteral("redoAction"));
-    redoAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z));
-    connect(redoAction_, &QAction::triggered, this, [this]() {
-        if (!history_->inGesture()) history_->stack()->redo();
-    });
-    connect(history_->stack(), &QUndoStack::indexChanged, this, &MainWindow::updateUndoActions);
-    connect(history_, &EditHistory::gestureChanged, this, &MainWindow::updateUndoActions);
-
-    dragToolAction_ = new QAction(tr("&Drag Tool"), this);
-    dragToolAction_->setObjectName(QStringLiteral("dragToolAction"));
-    dragToolAction_->setCheckable(true);
-    dragToolAction_->setIconText(tr("Drag"));  // the button beside the view-mode box
-    dragToolAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_D));
-    dragToolAction_->setToolTip(tr("Drag tool (Ctrl+D): in the edited pose, press on the mesh to pin a vertex and drag it; "
-                                   "a local edit within the falloff follows (or the weights, with falloff 0). "
-                                   "Shift+click pins a vertex; right-click a handle to remove it."));
-    connect(dragToolAction_, &QAction::toggled, this, [this](bool on) {
-        if (on && document_->hasResult()) setViewMode(ViewMode::EditedPose);
-        dragTool_->setActive(on && scene_->mode() == ViewMode::EditedPose);
-    });
-    connect(dragTool_, &DragTool::activeChanged, this, [this](bool on) {
-        const QSignalBlocker block(dragToolAction_);
-        dragToolAction_->setChecked(on);
-    });
+    editActions_ = new EditActions(document_, history_, dragTool_, scene_, this);
+    connect(editActions_, &EditActions::editedPoseRequested, this, [this]() { setViewMode(ViewMode::EditedPose); });
     connect(dragTool_, &DragTool::errorReported, this, &MainWindow::reportError);
-    frameControls_->setDragAction(dragToolAction_);
-    falloffBox_ = new QDoubleSpinBox(this);
-    falloffBox_->setObjectName(QStringLiteral("dragFalloffBox"));
-    falloffBox_->setRange(0.0, DragTool::kMaxFalloff);
-    falloffBox_->setDecimals(2);
-    falloffBox_->setSingleStep(0.05);
-    falloffBox_->setSpecialValueText(tr("weights only"));  // at 0
-    falloffBox_->setKeyboardTracking(false);
-    falloffBox_->setValue(dragTool_->falloff());
-    falloffBox_->setToolTip(tr("How far a drag reaches, as a share of the mesh's bounding-box diagonal: a drag is a local "
-                               "edit that fades out with the distance from the handles, nothing beyond it moves "
-                               "(default %1). 0: weights only, the drag changes the component weights (the whole mesh).")
-                                .arg(sdg::kDragFalloff));
-    connect(falloffBox_, &QDoubleSpinBox::valueChanged, dragTool_, &DragTool::setFalloff);
-    connect(dragTool_, &DragTool::falloffChanged, this, [this](double share) {
-        const QSignalBlocker block(falloffBox_);
-        falloffBox_->setValue(share);
-        QSettings().setValue(QStringLiteral("dragTool/falloff"), share);
-    });
-    clearHandlesAction_ = new QAction(tr("Remove All &Handles"), this);
-    connect(clearHandlesAction_, &QAction::triggered, this,
-            [this]() { history_->perform(tr("remove all handles"), [this]() { document_->setHandles({}); }); });
+    frameControls_->setDragAction(editActions_->dragTool());
 
     compareAction_ = new QAction(tr("&Compare Methods..."), this);
     compareAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_M));
@@ -241,16 +177,7 @@ void MainWindow::createActions() {
 void MainWindow::createMenus() {
     fileActions_->addTo(menuBar()->addMenu(tr("&File")));
 
-    QMenu* edit = menuBar()->addMenu(tr("&Edit"));
-    edit->addAction(undoAction_);
-    edit->addAction(redoAction_);
-    edit->addSeparator();
-    edit->addAction(dragToolAction_);
-    edit->addAction(clearHandlesAction_);
-    edit->addSeparator();
-    edit->addAction(resetWeightsAction_);
-    edit->addAction(clearEditsAction_);
-    edit->addAction(weightsFromFrameAction_);
+    editActions_->addTo(menuBar()->addMenu(tr("&Edit")));
 
     QMenu* viewMenu = menuBar()->addMenu(tr("&View"));
     for (QAction* action : modeActions_) viewMenu->addAction(action);
@@ -283,11 +210,7 @@ void MainWindow::createToolBar() {
     toolBar_->addAction(decomposeAction_);
     toolBar_->addAction(cancelDecompositionAction_);
     toolBar_->addSeparator();
-    toolBar_->addAction(dragToolAction_);
-    auto* falloffLabel = new QLabel(tr(" Falloff "), toolBar_);
-    falloffLabel->setToolTip(falloffBox_->toolTip());
-    toolBar_->addWidget(falloffLabel);
-    toolBar_->addWidget(falloffBox_);
+    editActions_->addDragControlsTo(toolBar_);
 }
 
 void MainWindow::connectDocument() {
@@ -401,9 +324,9 @@ void MainWindow::connectDocument() {
         if (k >= 0 && scene_->mode() != ViewMode::EditedPose) setViewMode(ViewMode::Component);
     });
     connect(componentDock_, &ComponentDock::selectionChanged, timelineDock_, &TimelineDock::setSelectedComponents);
-    connect(componentDock_, &ComponentDock::weightsFromFrameRequested, weightsFromFrameAction_, &QAction::trigger);
-    connect(componentDock_, &ComponentDock::resetWeightsRequested, resetWeightsAction_, &QAction::trigger);
-    connect(componentDock_, &ComponentDock::clearLocalEditsRequested, clearEditsAction_, &QAction::trigger);
+    connect(componentDock_, &ComponentDock::weightsFromFrameRequested, editActions_->weightsFromFrame(), &QAction::trigger);
+    connect(componentDock_, &ComponentDock::resetWeightsRequested, editActions_->resetPose(), &QAction::trigger);
+    connect(componentDock_, &ComponentDock::clearLocalEditsRequested, editActions_->clearLocalEdits(), &QAction::trigger);
     // A slider drag is one undo step: the gesture spans press to release.
     connect(componentDock_->weightSlider(), &QSlider::sliderPressed, history_, &EditHistory::beginGesture);
     connect(componentDock_->weightSlider(), &QSlider::sliderReleased, this,
@@ -557,11 +480,7 @@ void MainWindow::updateActions() {
     const bool result = document_->hasResult();
     const bool sequence = document_->hasSequence();
     fileActions_->updateEnabled(sequence, result, !document_->poseLibrary().empty());
-    resetWeightsAction_->setEnabled(result);
-    weightsFromFrameAction_->setEnabled(result);
-    dragToolAction_->setEnabled(result);
-    clearHandlesAction_->setEnabled(result && !document_->handles().empty());
-    clearEditsAction_->setEnabled(result && !document_->localEdits().empty());
+    editActions_->updateEnabled(result);
     componentDock_->setClearLocalEditsEnabled(result && !document_->localEdits().empty());
     compareAction_->setEnabled(sequence);
     materialsAction_->setEnabled(scene_->hasMaterials());
@@ -608,15 +527,6 @@ std::vector<sdg::SequenceRange> MainWindow::shownSequences() const {
     if (document_->hasSequence()) return document_->sequence()->sequences;
     if (document_->hasResult()) return document_->result()->decomposition->sequences;
     return {};
-}
-
-void MainWindow::updateUndoActions() {
-    const QUndoStack* stack = history_->stack();
-    const bool free = !history_->inGesture();
-    undoAction_->setEnabled(free && stack->canUndo());
-    redoAction_->setEnabled(free && stack->canRedo());
-    undoAction_->setText(stack->canUndo() ? tr("&Undo %1").arg(stack->undoText()) : tr("&Undo"));
-    redoAction_->setText(stack->canRedo() ? tr("&Redo %1").arg(stack->redoText()) : tr("&Redo"));
 }
 
 QString MainWindow::localPathOf(const QMimeData* mime) {

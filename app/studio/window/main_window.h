@@ -1,7 +1,7 @@
 #pragma once
 // The main window of SparseDG Studio: menus, toolbar and the wiring of its parts. The 3D view
-// with its bar (FrameControls), the docks, the File menu (FileActions), the Drag tool and
-// undo/redo (EditHistory), the session restore offer (SessionRestorePrompt). Every core
+// with its bar (FrameControls), the docks, the File menu (FileActions), the Edit menu with the
+// Drag tool and undo/redo (EditActions), the session restore offer (SessionRestorePrompt). Every core
 // operation runs on the thread pool (BackgroundJob); file jobs go through the FileController.
 // Errors are reported through errorReported and a non-modal box.
 // The public slots are what the menus call after their file dialogs, and what tests call.
@@ -34,6 +34,7 @@ class ComponentModel;
 class DecompositionJob;
 class Document;
 class DragTool;
+class EditActions;
 class EditHistory;
 class EvaluationWindow;
 class FileActions;
@@ -65,13 +66,14 @@ public:
     FileController* files() const { return files_; }
     EditHistory* history() const { return history_; }
     DragTool* dragTool() const { return dragTool_; }
-    QAction* dragToolAction() const { return dragToolAction_; }
-    QDoubleSpinBox* dragFalloffBox() const { return falloffBox_; }  // beside the Drag button of the toolbar
-    QAction* clearLocalEditsAction() const { return clearEditsAction_; }
-    QAction* resetPoseAction() const { return resetWeightsAction_; }
-    QAction* undoAction() const { return undoAction_; }
-    QAction* weightsFromFrameAction() const { return weightsFromFrameAction_; }
-    QAction* redoAction() const { return redoAction_; }
+    EditActions* editActions() const { return editActions_; }
+    QAction* dragToolAction() const;
+    QDoubleSpinBox* dragFalloffBox() const;  // beside the Drag button of the toolbar
+    QAction* clearLocalEditsAction() const;
+    QAction* resetPoseAction() const;
+    QAction* undoAction() const;
+    QAction* weightsFromFrameAction() const;
+    QAction* redoAction() const;
     QAction* decomposeAction() const { return decomposeAction_; }
     QAction* materialsAction() const { return materialsAction_; }
     QAction* cancelDecompositionAction() const { return cancelDecompositionAction_; }
@@ -146,7 +148,6 @@ private:
     void updateFrameControls();
     // The sequences of what is shown: the open set's, else the result's (empty: one sequence).
     std::vector<sdg::SequenceRange> shownSequences() const;
-    void updateUndoActions();
     static QString localPathOf(const QMimeData* mime);
 
     Document* document_;
@@ -164,6 +165,7 @@ private:
     DragTool* dragTool_;
     JobProgressWidget* fileProgress_;
     FileActions* fileActions_;
+    EditActions* editActions_ = nullptr;
     SessionRestorePrompt* restorePrompt_;
     QPointer<CompareWindow> compareWindow_;
     QPointer<EvaluationWindow> evaluationWindow_;
@@ -174,14 +176,6 @@ private:
 
     QAction* decomposeAction_ = nullptr;
     QAction* cancelDecompositionAction_ = nullptr;
-    QAction* resetWeightsAction_ = nullptr;
-    QAction* weightsFromFrameAction_ = nullptr;
-    QAction* undoAction_ = nullptr;
-    QAction* redoAction_ = nullptr;
-    QAction* dragToolAction_ = nullptr;
-    QAction* clearHandlesAction_ = nullptr;
-    QAction* clearEditsAction_ = nullptr;
-    QDoubleSpinBox* falloffBox_ = nullptr;
     QAction* compareAction_ = nullptr;
     QAction* evaluateAction_ = nullptr;
     QAction* resetCameraAction_ = nullptr;

@@ -1,0 +1,306 @@
+// GUI tests of SparseDG Studio: Main window: opening, the Decompose action, errors, drag and drop, settings, the compare and evaluation windows, the file dialogs (app/studio/window).
+// They drive the real main window on an X display; run one with `test_window <function>`.
+#include <QApplication>
+#include <QComboBox>
+#include <QDir>
+#include <QElapsedTimer>
+#include <QFile>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QFileSystemModel>
+#include <QImage>
+#include <QMessageBox>
+#include <QMimeData>
+#include <QPushButton>
+#include <QSignalSpy>
+#include <QSpinBox>
+#include <QTableWidget>
+#include <QTemporaryDir>
+#include <QTimer>
+#include <QToolBar>
+#include <QUrl>
+#include <functional>
+#include <memory>
+#include <vtkCamera.h>
+#include <vtkRenderer.h>
+
+#include "docks/component_model.h"
+#include "docks/settings_dock.h"
+#include "document/document.h"
+#include "jobs/background_job.h"
+#include "jobs/decomposition_job.h"
+#include "view/vtk_view_widget.h"
+#include "window/compare_window.h"
+#include "window/evaluation_window.h"
+#include "window/file_actions.h"
+#include "window/main_window.h"
+#include "window/sequence_folder_dialog.h"
+
+#include "gui_test_support.h"
+
+using namespace studio;
+using namespace guitest;
+
+namespace {
+
+// What the first file dialog that `open` shows starts with; the dialog is cancelled.
+struct FileDialogSeen {
+    bool shown = false;
+    QString directory, selected;
+};
+
+FileDialogSeen whileFileDialogOpens(const std::function<void()>& open) {
+    FileDialogSeen seen;
+    QTimer poll;
+    poll.setInterval(50);
+    QElapsedTimer waited;
+    waited.start();
+    QObject::connect(&poll, &QTimer::timeout, [&]() {
+        auto* dialog = qobject_cast<QFileDialog*>(QApplication::activeModalWidget());
+        if (dialog && dialog->isVisible()) {
+            seen.shown = true;
+            seen.directory = dialog->directory().absolutePath();
+            seen.selected = dialog->selectedFiles().value(0);
+            dialog->reject();
+        } else if (waited.elapsed() > 20000 && QApplication::activeModalWidget()) {
+            QApplication::activeModalWidget()->close();  // not a Qt file dialog: do not hang
+        }
+    });
+    poll.start();
+    open();
+    return seen;
+}
+
+}  // namespace
+
+class TestWindow : public StudioGuiTest {
+    Q_OBJECT
+private slots:
+    void openSequenceAndDecompose() {
+        auto window = newWindow();
+        QVERIFY(openFolder(*window, kExample));
+        QVERIFY(window->document()->hasSequence());
+        QCOMPARE(window->document()->sequence()->frameCount(), 40);
+        QCOMPARE(window->document()->sequence()->vertexCount(), 754);
+        QCOMPARE(window->scene()->mode(), ViewMode::Original);
+        QVERIFY(window->settingsDock()->decomposeButton()->isEnabled());
+
+        QVERIFY(decompose(*window, 5, 3));
+        QCOMPARE(window->componentModel()->rowCount(), 5);
+        QCOMPARE(window->document()->result()->componentCount(), 5);
+        QCOMPARE(window->document()->result()->decomposition->solution.iterationsRun, 3);
+        QVERIFY(!window->document()->isOutOfDate());
+        QVERIFY(window->settingsDock()->status().contains(QStringLiteral("up to date")));
+        QCOMPARE(window->scene()->mode(), ViewMode::Reconstruction);
+        // Per-frame errors exist and the reconstruction of frame 0 is (nearly) exact.
+        QCOMPARE(static_cast<int>(window->document()->result()->ermsPerFrame.size()), 40);
+        QVERIFY(window->document()->result()->ermsPerFrame[0] < 1e-3);
+        // Model contents: support shares in (0, 1], positive peaks, weights 0.
+        for (int k = 0; k < 5; ++k) {
+            const double support = window->componentModel()->index(k, ComponentModel::SupportColumn).data(Qt::UserRole).toDouble();
+            QVERIFY(support > 0.0 && support <= 1.0);
+            QVERIFY(window->componentModel()->index(k, ComponentModel::PeakColumn).data(Qt::UserRole).toDouble() > 0.0);
+            QCOMPARE(window->componentModel()->index(k, ComponentModel::WeightColumn).data(Qt::EditRole).toDouble(), 0.0);
+        }
+    }
+
+    // Decompose is in the Decomposition menu and the toolbar with Ctrl+Return; Cancel likewise.
+    void ctrlReturnStartsDecomposition() {
+        auto window = newWindow();
+        QVERIFY(openFolder(*window, kExample));
+        QVERIFY(window->decomposeAction()->isEnabled());
+        QVERIFY(!window->cancelDecompositionAction()->isEnabled());
+        QVERIFY(window->mainToolBar()->actions().contains(window->decomposeAction()));
+        QVERIFY(window->mainToolBar()->actions().contains(window->cancelDecompositionAction()));
+        window->settingsDock()->componentsBox()->setValue(3);
+        window->settingsDock()->iterationsBox()->setValue(2);
+        window->activateWindow();
+        QVERIFY(QTest::qWaitForWindowActive(window.get()));
+        QSignalSpy started(window->decompositionJob(), &BackgroundJob::started);
+        QSignalSpy done(window->decompositionJob(), &BackgroundJob::succeeded);
+        QTest::keyClick(window.get(), Qt::Key_Return, Qt::ControlModifier);
+        QTRY_COMPARE(started.count(), 1);
+        QVERIFY(!window->decomposeAction()->isEnabled());
+        QVERIFY(done.wait(kLong));
+        QCOMPARE(window->document()->result()->componentCount(), 3);
+        QVERIFY(window->decomposeAction()->isEnabled());
+        QVERIFY(!window->cancelDecompositionAction()->isEnabled());
+    }
+
+    void errorDialogIsNotModal() {
+        auto window = newWindow();
+        window->setErrorDialogsEnabled(true);
+        QSignalSpy errors(window.get(), &MainWindow::errorReported);
+        window->openSequenceFolder(QStringLiteral("/nonexistent/again"));
+        QVERIFY(errors.wait(kLong));
+        auto* box = window->findChild<QMessageBox*>(QStringLiteral("errorBox"));
+        QVERIFY(box);
+        QTRY_VERIFY(box->isVisible());
+        QVERIFY(!box->isModal());
+        QVERIFY(box->text().contains(QStringLiteral("/nonexistent/again")));
+        box->close();  // deletes itself
+        QTRY_VERIFY(!window->findChild<QMessageBox*>(QStringLiteral("errorBox")));
+    }
+
+    void dragAndDropFolder() {
+        auto window = newWindow();
+        QSignalSpy opened(window.get(), &MainWindow::sequenceOpened);
+        QVERIFY(dropOnWindow(*window, kExample));
+        QVERIFY(opened.wait(kLong));
+        QCOMPARE(QDir(opened.last().value(0).toString()), QDir(kExample));
+
+        // Something that is neither a folder nor a result is refused.
+        QTemporaryDir dir;
+        QFile text(dir.filePath(QStringLiteral("notes.txt")));
+        QVERIFY(text.open(QIODevice::WriteOnly));
+        text.close();
+        QMimeData other;
+        other.setUrls({QUrl::fromLocalFile(text.fileName())});
+        QDragEnterEvent refused(QPoint(100, 100), Qt::CopyAction, &other, Qt::LeftButton, Qt::NoModifier);
+        refused.setAccepted(false);
+        QApplication::sendEvent(window.get(), &refused);
+        QVERIFY(!refused.isAccepted());
+    }
+
+    void settingsAndRecentFilesPersist() {
+        {
+            auto window = newWindow();
+            QVERIFY(openFolder(*window, kExample));
+            window->settingsDock()->componentsBox()->setValue(7);
+            window->settingsDock()->methodBox()->setCurrentIndex(1);
+            auto* threads = window->settingsDock()->findChild<QSpinBox*>(QStringLiteral("threadsBox"));
+            QVERIFY(threads);
+            threads->setValue(1);
+            QCOMPARE(window->settingsDock()->settings().threads, 1);
+            window->resize(1111, 777);
+            window->close();
+        }
+        auto window = std::make_unique<MainWindow>();
+        QCOMPARE(window->settingsDock()->settings().solver.components, 7);
+        QCOMPARE(window->settingsDock()->settings().method, sdg::Method::Vertex);
+        QCOMPARE(window->settingsDock()->settings().threads, 1);
+        QCOMPARE(window->size(), QSize(1111, 777));
+        QVERIFY(window->recentFiles().value(0) == QDir::cleanPath(kExample));
+    }
+
+    // Export Pose as OBJ opens next to the input, named after it; then in the folder last used.
+    void exportDialogStartsNextToInput() {
+        QTemporaryDir dir;
+        const QString frames = dir.filePath(QStringLiteral("walk"));
+        QVERIFY(QDir().mkpath(frames));
+        for (int f = 0; f < 3; ++f) {
+            const QString name = QStringLiteral("frame_%1.obj").arg(f * 10, 3, 10, QLatin1Char('0'));
+            QVERIFY(QFile::copy(QDir(kExample).filePath(name), QDir(frames).filePath(name)));
+        }
+        auto window = newWindow();
+        QVERIFY(openFolder(*window, frames));
+        QVERIFY(decompose(*window, 2, 1));
+        FileDialogSeen seen = whileFileDialogOpens([&]() { window->fileActions()->exportPoseAction()->trigger(); });
+        QVERIFY(seen.shown);
+        QCOMPARE(QDir::cleanPath(seen.directory), QDir::cleanPath(dir.path()));
+        QCOMPARE(QFileInfo(seen.selected).fileName(), QStringLiteral("walk-pose.obj"));
+        seen = whileFileDialogOpens([&]() { window->fileActions()->exportGltfComponentsAction()->trigger(); });
+        QVERIFY(seen.shown);
+        QCOMPARE(QFileInfo(seen.selected).fileName(), QStringLiteral("walk-components.glb"));
+
+        // A folder used for an export is where the next dialog starts.
+        const QString elsewhere = dir.filePath(QStringLiteral("exports"));
+        QVERIFY(QDir().mkpath(elsewhere));
+        window->fileActions()->exportPaths().used(QDir(elsewhere).filePath(QStringLiteral("x.obj")));
+        seen = whileFileDialogOpens([&]() { window->fileActions()->exportPoseAction()->trigger(); });
+        QVERIFY(seen.shown);
+        QCOMPARE(QDir::cleanPath(seen.directory), QDir::cleanPath(elsewhere));
+    }
+
+    void compareRunsBothMethods() {
+        auto window = newWindow();
+        QVERIFY(openFolder(*window, kExample));
+        window->settingsDock()->componentsBox()->setValue(3);
+        window->settingsDock()->iterationsBox()->setValue(2);
+        window->showCompareWindow();
+        CompareWindow* compare = window->compareWindow();
+        QVERIFY(compare);
+        QSignalSpy ready(compare, &CompareWindow::resultsReady);
+        QVERIFY(ready.wait(kLong));
+        QCOMPARE(compare->result(0)->decomposition->method(), sdg::Method::DeformationGradient);
+        QCOMPARE(compare->result(1)->decomposition->method(), sdg::Method::Vertex);
+        QCOMPARE(compare->result(0)->componentCount(), 3);
+        QCOMPARE(compare->result(1)->componentCount(), 3);
+        QCOMPARE(compare->scene(0)->mode(), ViewMode::Component);
+        // One camera: interacting with one view moves the other.
+        QCOMPARE(compare->view(0)->renderer()->GetActiveCamera(), compare->view(1)->renderer()->GetActiveCamera());
+        QCoreApplication::processEvents();
+        for (int side = 0; side < 2; ++side) {
+            const QImage image = compare->view(side)->grabFramebuffer();
+            QVERIFY(meshPixels(image, compare->view(side)->backgroundColor()) > image.width() * image.height() / 100);
+        }
+    }
+
+    void evaluationPlotsBothMethods() {
+        auto window = newWindow();
+        QVERIFY(openFolder(*window, kExample));
+        window->settingsDock()->iterationsBox()->setValue(2);
+        EvaluationWindow* evaluation = evaluate(*window, QStringLiteral("2, 3"));
+        QVERIFY(evaluation);
+        QCOMPARE(static_cast<int>(evaluation->rows().size()), 4);
+        for (const sdg::EvaluationRow& row : evaluation->rows()) {
+            QVERIFY(row.erms > 0);
+            QVERIFY(row.sted > 0);
+            QVERIFY(row.support1pct > 0 && row.support1pct <= row.support);
+            QVERIFY(row.dead >= 0 && row.dead <= row.components);
+            QVERIFY(row.seconds > 0);
+        }
+        // The table shows the locality columns, and seconds that are not rounded to 0.0.
+        auto* table = evaluation->findChild<QTableWidget*>(QStringLiteral("evaluationTable"));
+        QVERIFY(table);
+        QCOMPARE(table->columnCount(), 12);
+        QCOMPARE(table->horizontalHeaderItem(8)->text(), QStringLiteral("Support 1%"));
+        QCOMPARE(table->horizontalHeaderItem(9)->text(), QStringLiteral("Moving"));
+        QCOMPARE(table->horizontalHeaderItem(10)->text(), QStringLiteral("Dead"));
+        QCOMPARE(table->horizontalHeaderItem(11)->text(), QStringLiteral("Seconds"));
+        for (int r = 0; r < table->rowCount(); ++r) {
+            const QString seconds = table->item(r, 11)->text();
+            qInfo("row %d: %s s (%.6f)", r, qPrintable(seconds), evaluation->rows()[static_cast<size_t>(r)].seconds);
+            QVERIFY(seconds.toDouble() > 0);
+            QCOMPARE(table->item(r, 10)->text().toInt(), evaluation->rows()[static_cast<size_t>(r)].dead);
+        }
+        QCOMPARE(parseComponentList(QStringLiteral("10, 5;5 20")), (std::vector<int>{5, 10, 20}));
+        QVERIFY(parseComponentList(QStringLiteral("5, x")).empty());
+    }
+
+    void sequenceFolderDialogListsFrames() {
+        // A folder of frames next to an empty one: the dialog must show the frames (but not the
+        // other files) and still return a folder.
+        QTemporaryDir dir;
+        QVERIFY(dir.isValid());
+        const QString frames = QDir(dir.path()).filePath(QStringLiteral("frames"));
+        QVERIFY(QDir().mkpath(frames));
+        QVERIFY(QDir().mkpath(QDir(dir.path()).filePath(QStringLiteral("empty"))));
+        for (const char* name : {"frame_000.obj", "frame_001.OFF", "frame_002.ply", "notes.txt"}) {
+            QFile file(QDir(frames).filePath(QString::fromLatin1(name)));
+            QVERIFY(file.open(QIODevice::WriteOnly));
+        }
+        QFileDialog dialog(nullptr, QStringLiteral("test"), frames);
+        configureSequenceFolderDialog(dialog);
+        QCOMPARE(dialog.fileMode(), QFileDialog::Directory);
+        QVERIFY(!dialog.testOption(QFileDialog::ShowDirsOnly));
+        auto* model = dialog.findChild<QFileSystemModel*>();
+        QVERIFY(model);
+        const QModelIndex root = model->index(frames);
+        QTRY_COMPARE_WITH_TIMEOUT(model->rowCount(root), 3, kLong);  // the three frames, not notes.txt
+        QStringList shown;
+        for (int r = 0; r < model->rowCount(root); ++r) shown << model->fileName(model->index(r, 0, root));
+        shown.sort();
+        QCOMPARE(shown, (QStringList{QStringLiteral("frame_000.obj"), QStringLiteral("frame_001.OFF"),
+                                     QStringLiteral("frame_002.ply")}));
+        dialog.setDirectory(dir.path());
+        dialog.selectFile(frames);
+        static_cast<QDialog&>(dialog).accept();  // QFileDialog::accept is protected; it still runs
+        QCOMPARE(dialog.result(), static_cast<int>(QDialog::Accepted));
+        QCOMPARE(dialog.selectedFiles(), QStringList{frames});
+    }
+};
+
+STUDIO_GUI_TEST_MAIN(TestWindow)
+
+#include "test_window.moc"

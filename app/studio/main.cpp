@@ -12,6 +12,7 @@
 #include "window/main_window.h"
 #include "startup/opengl_setup.h"
 #include "scripted/screenshot_runner.h"
+#include "window/unsaved_work_guard.h"
 #include "scripted/slider_benchmark.h"
 #include "startup/startup_options.h"
 
@@ -52,7 +53,12 @@ int main(int argc, char** argv) {
     }
 
     studio::MainWindow window;
-    if (scripted) window.setRestorePolicy(studio::MainWindow::RestorePolicy::Skip);
+    if (scripted) {
+        window.setRestorePolicy(studio::MainWindow::RestorePolicy::Skip);
+        // A scripted run's work is its output: it quits without asking about it.
+        window.unsavedWork()->setQuestion(
+            [](const QString&, const QString&) { return studio::UnsavedWorkGuard::Answer::Discard; });
+    }
     if (!options.benchmarkFolder.isEmpty()) {
         auto* benchmark = new studio::SliderBenchmark(&window, options.components, options.iterations, options.benchmarkSteps,
                                                       options.method, &window);

@@ -36,6 +36,9 @@ endfunction()
 
 studio_gui_tests(test_window
   openSequenceAndDecompose
+  openWithUnsavedPosesAsksAndCancelKeepsThem
+  openWithLocalEditsAsksAndSaveKeepsThem
+  quitWithUnsavedWorkAsks
   ctrlReturnStartsDecomposition
   errorDialogIsNotModal
   dragAndDropFolder

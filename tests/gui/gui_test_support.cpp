@@ -44,10 +44,21 @@ int meshPixels(const QImage& image, const QColor& background) {
 std::unique_ptr<MainWindow> newWindow() {
     auto window = std::make_unique<MainWindow>();
     window->setErrorDialogsEnabled(false);
+    window->unsavedWork()->setQuestion([](const QString&, const QString& text) {
+        qWarning("unexpected unsaved-work question, answered Cancel: %s", qPrintable(text));
+        return UnsavedWorkGuard::Answer::Cancel;
+    });
     window->resize(1200, 800);
     window->show();
     if (!QTest::qWaitForWindowExposed(window.get())) qWarning("window not exposed");
     return window;
+}
+
+void answerUnsavedWork(MainWindow& window, UnsavedWorkGuard::Answer answer, QStringList* asked) {
+    window.unsavedWork()->setQuestion([answer, asked](const QString&, const QString& text) {
+        asked->append(text);
+        return answer;
+    });
 }
 
 bool openFolder(MainWindow& window, const QString& folder) {

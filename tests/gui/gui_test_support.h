@@ -8,6 +8,7 @@
 #include <QImage>
 #include <QObject>
 #include <QString>
+#include <QStringList>
 #include <QTemporaryDir>
 #include <QTest>
 #include <memory>
@@ -15,6 +16,7 @@
 #include "sparsedg/core/mesh.h"
 #include "sparsedg/model/edited_pose.h"
 #include "sparsedg/model/local_edit.h"
+#include "window/unsaved_work_guard.h"
 
 namespace studio {
 class EvaluationWindow;
@@ -31,8 +33,12 @@ using studio::ResultBundle;
 const QString kExample = QStringLiteral(SPARSEDG_EXAMPLE_DIR);
 constexpr int kLong = 300000;  // ms: generous limits for a shared, loaded machine
 
-// A shown main window (1200 x 800) that reports errors without dialogs.
+// A shown main window (1200 x 800) that reports errors without dialogs and answers the
+// unsaved-work question with Cancel (with a warning: a test that expects it sets its own answer).
 std::unique_ptr<MainWindow> newWindow();
+// From now on `window`'s unsaved-work question is answered with `answer`; each text asked is
+// appended to `asked` (which must outlive the window's questions).
+void answerUnsavedWork(MainWindow& window, studio::UnsavedWorkGuard::Answer answer, QStringList* asked);
 // Opens a sequence folder in `window` and waits until it is open.
 bool openFolder(MainWindow& window, const QString& folder);
 // Drags `path` onto the window and drops it, as a file manager does; false if the drag is refused.

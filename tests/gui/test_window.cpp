@@ -9,6 +9,12 @@
 #include <QFileInfo>
 #include <QFileSystemModel>
 #include <QImage>
+#include <QGuiApplication>
+#include <QMenu>
+#include <QProcess>
+#include <QScreen>
+#include <QStatusBar>
+#include <QTableView>
 #include <QMessageBox>
 #include <QMimeData>
 #include <QPushButton>
@@ -30,11 +36,16 @@
 #include "jobs/background_job.h"
 #include "jobs/decomposition_job.h"
 #include "view/vtk_view_widget.h"
+#include "docks/component_dock.h"
+#include "docks/timeline_dock.h"
 #include "window/compare_window.h"
 #include "window/evaluation_window.h"
 #include "window/file_actions.h"
 #include "window/main_window.h"
 #include "window/sequence_folder_dialog.h"
+#include "window/unsaved_work_guard.h"
+#include "editing/pinned_handle.h"
+#include "sparsedg/io/result_file.h"
 
 #include "gui_test_support.h"
 
@@ -71,6 +82,18 @@ FileDialogSeen whileFileDialogOpens(const std::function<void()>& open) {
     return seen;
 }
 
+// A folder of the example's first two frames: the example's mesh, but a result of the example
+// (40 frames) does not fit it, so opening it replaces the result.
+QString twoFrameFolder(const QTemporaryDir& dir) {
+    const QString folder = dir.filePath(QStringLiteral("two-frames"));
+    QDir().mkpath(folder);
+    const QStringList frames = QDir(kExample).entryList({QStringLiteral("*.obj")}, QDir::Files, QDir::Name);
+    for (int i = 0; i < 2; ++i) QFile::copy(QDir(kExample).filePath(frames[i]), QDir(folder).filePath(frames[i]));
+    return folder;
+}
+
+bool starred(const MainWindow& window) { return window.windowTitle().startsWith(QLatin1Char('*')); }
+
 }  // namespace
 
 class TestWindow : public StudioGuiTest {
@@ -102,6 +125,113 @@ private slots:
             QVERIFY(window->componentModel()->index(k, ComponentModel::PeakColumn).data(Qt::UserRole).toDouble() > 0.0);
             QCOMPARE(window->componentModel()->index(k, ComponentModel::WeightColumn).data(Qt::EditRole).toDouble(), 0.0);
         }
+    }
+
+    // The unsaved-work rule, pose library: with a saved result and an unsaved pose ("*" title), a
+    // drop, Open Recent and New ask; Cancel keeps the result, the library and the "*"; Discard goes
+    // on (the other folder replaces the result). Without unsaved work nothing asks.
+    void openWithUnsavedPosesAsksAndCancelKeepsThem() {
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("poses.h5"));
+        QVERIFY(saveExampleResult(path, 3));
+        const QString other = twoFrameFolder(dir);
+        QStringList asked;
+        auto window = newWindow();
+        QVERIFY(openResult(*window, path));
+        QVERIFY(!starred(*window));
+        QVERIFY(window->document()->savePose(QStringLiteral("kept")).isEmpty());
+        QVERIFY(starred(*window));
+        answerUnsavedWork(*window, UnsavedWorkGuard::Answer::Cancel, &asked);
+        const auto result = window->document()->result();
+        QSignalSpy opened(window.get(), &MainWindow::sequenceOpened);
+
+        QVERIFY(dropOnWindow(*window, other));
+        QCOMPARE(asked.size(), 1);
+        QVERIFY2(asked[0].contains(QStringLiteral("pose library")), qPrintable(asked[0]));
+        window->fileActions()->addRecentFile(other);
+        QMenu* recent = window->fileActions()->recentMenu();
+        QVERIFY(recent && !recent->actions().isEmpty());
+        recent->actions().first()->trigger();
+        QCOMPARE(asked.size(), 2);
+        window->fileActions()->newAction()->trigger();
+        QCOMPARE(asked.size(), 3);
+        QTest::qWait(300);
+        QCOMPARE(opened.count(), 0);
+        QVERIFY(!window->fileJob()->isRunning());
+        QCOMPARE(window->document()->result(), result);
+        QCOMPARE(window->document()->poseLibrary().size(), 1);
+        QVERIFY(window->document()->posesUnsaved());
+        QVERIFY(starred(*window));
+
+        answerUnsavedWork(*window, UnsavedWorkGuard::Answer::Discard, &asked);
+        QVERIFY(dropOnWindow(*window, other));
+        QVERIFY(opened.wait(kLong));
+        QCOMPARE(asked.size(), 4);
+        QVERIFY(!window->document()->hasResult());
+        QVERIFY(!starred(*window));
+        window->fileActions()->newAction()->trigger();  // nothing unsaved: no question
+        QCOMPARE(asked.size(), 4);
+        QVERIFY(!window->document()->hasSequence());
+    }
+
+    // Local edits and handles are unsaved work too (the result file has no place for them): the
+    // title has "*", a drop asks and Cancel keeps them bit for bit; Save keeps the edited pose in
+    // the pose library, saves the result file, then opens the other folder.
+    void openWithLocalEditsAsksAndSaveKeepsThem() {
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("edits.h5"));
+        QVERIFY(saveExampleResult(path, 3));
+        const QString other = twoFrameFolder(dir);
+        QStringList asked;
+        auto window = newWindow();
+        QVERIFY(openResult(*window, path));
+        QVERIFY(!starred(*window));
+        const sdg::EditedPose edited = withLocalEdit(*window, 100, 0.02);
+        QVERIFY(window->document()->setEditedPose(edited));
+        QVERIFY(starred(*window));
+        window->document()->setHandles({PinnedHandle{100, Eigen::Vector3d(0.1, 0.2, 0.3)}});
+        answerUnsavedWork(*window, UnsavedWorkGuard::Answer::Cancel, &asked);
+        QSignalSpy opened(window.get(), &MainWindow::sequenceOpened);
+        QVERIFY(dropOnWindow(*window, other));
+        QCOMPARE(asked.size(), 1);
+        QVERIFY2(asked[0].contains(QStringLiteral("1 local edit")) && asked[0].contains(QStringLiteral("1 handle")),
+                 qPrintable(asked[0]));
+        QTest::qWait(300);
+        QCOMPARE(opened.count(), 0);
+        QVERIFY(sameBits(window->document()->editedPose(), edited));
+        QCOMPARE(static_cast<int>(window->document()->handles().size()), 1);
+        QVERIFY(starred(*window));
+
+        answerUnsavedWork(*window, UnsavedWorkGuard::Answer::Save, &asked);
+        QSignalSpy saved(window.get(), &MainWindow::resultSaved);
+        QVERIFY(dropOnWindow(*window, other));
+        QVERIFY(opened.wait(kLong));
+        QCOMPARE(saved.count(), 1);
+        const sdg::Decomposition file = sdg::loadDecomposition(path.toStdString());
+        QCOMPARE(file.poses.size(), 1);
+        QCOMPARE(QString::fromStdString(file.poses.at(0).name), window->unsavedWork()->editedPoseName());
+        QVERIFY(sameBits(file.poses.at(0).pose(), edited));
+    }
+
+    // Quit with a "*" title (a new result, no poses) asks; Cancel keeps the window open with its
+    // result, Discard closes it.
+    void quitWithUnsavedWorkAsks() {
+        auto window = decomposedExample(3, 2);
+        QVERIFY(window);
+        QVERIFY(starred(*window));
+        QVERIFY(window->document()->poseLibrary().empty());
+        QStringList asked;
+        answerUnsavedWork(*window, UnsavedWorkGuard::Answer::Cancel, &asked);
+        window->close();
+        QCOMPARE(asked.size(), 1);
+        QVERIFY2(asked[0].contains(QStringLiteral("not saved")), qPrintable(asked[0]));
+        QTest::qWait(100);
+        QVERIFY(window->isVisible());
+        QVERIFY(window->document()->hasResult());
+        answerUnsavedWork(*window, UnsavedWorkGuard::Answer::Discard, &asked);
+        window->close();
+        QCOMPARE(asked.size(), 2);
+        QTRY_VERIFY(!window->isVisible());
     }
 
     // Decompose is in the Decomposition menu and the toolbar with Ctrl+Return; Cancel likewise.

@@ -11,7 +11,11 @@ bool sameParameters(const sdg::DecompositionSettings& a, const sdg::Decompositio
     return sdg::sameResultParameters(a, b);
 }
 
-Document::Document(QObject* parent) : QObject(parent) {}
+Document::Document(QObject* parent) : QObject(parent) {
+    // Local edits and handles are unsaved work too (isUnsaved).
+    connect(this, &Document::localEditsChanged, this, &Document::stateChanged);
+    connect(this, &Document::handlesChanged, this, &Document::stateChanged);
+}
 
 void Document::setSequence(std::shared_ptr<const sdg::MeshSequence> sequence, const QString& folder) {
     sequence_ = std::move(sequence);

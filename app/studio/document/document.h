@@ -1,8 +1,8 @@
 #pragma once
 // What the user has open: the sequence (and the folder it came from), the current result, the
 // edited pose (the weights and the local edits on top of them: sdg::EditedPose), the Drag tool's handles, the result's pose library, whether the
-// result is out of date with respect to the settings, and whether it has unsaved changes (a new
-// result, or pose library changes). Only the GUI thread touches it.
+// result is out of date with respect to the settings, and whether it holds unsaved work (isUnsaved).
+// Only the GUI thread touches it.
 #include <Eigen/Core>
 #include <QObject>
 #include <QString>
@@ -40,7 +40,11 @@ public:
     // The result as of poseRevision `revision` is in `path`: unsaved only if the library changed since.
     void markSaved(const QString& path, int poseRevision);
     void markSaved(const QString& path) { markSaved(path, poseRevision_); }
-    bool isUnsaved() const { return unsaved_ || posesUnsaved_; }
+    // Unsaved work, what the window asks about before it is replaced or closed (and its title's
+    // *): a result not saved, pose library changes, local edits or handles (the edited pose's
+    // local edits and the handles are never in the result file).
+    bool isUnsaved() const { return unsaved_ || posesUnsaved_ || !pose_.edits.empty() || !handles_.empty(); }
+    bool resultUnsaved() const { return unsaved_; }  // a new result not written to a file
     bool posesUnsaved() const { return posesUnsaved_; }
 
     // The settings the user has chosen now; the result is out of date when they differ from the
@@ -88,7 +92,7 @@ signals:
     void localEditsChanged();            // the edited pose's local edits changed
     void handlesChanged();
     void poseLibraryChanged();
-    void stateChanged();                 // out-of-date or unsaved flags
+    void stateChanged();                 // out-of-date or unsaved flags (also after local edit and handle changes)
 
 private:
     std::shared_ptr<const sdg::MeshSequence> sequence_;

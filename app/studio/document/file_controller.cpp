@@ -101,12 +101,18 @@ void FileController::openExample() {
     openSequence(folder);
 }
 
+void FileController::closeDocument() {
+    job_->cancel();
+    emit aboutToOpen();
+    document_->setSequence(nullptr, QString());  // drops the result too
+}
+
 void FileController::openSequence(const QString& path, const sdg::ImportOptions& options) {
     const QString absolute = QDir::cleanPath(QFileInfo(path).absoluteFilePath());
     emit aboutToOpen();  // a running decomposition's result would belong to the previous sequence
     std::shared_ptr<const ResultBundle> current = document_->result();
     const QString resultPath = document_->resultPath();
-    const bool saved = !document_->isUnsaved();
+    const bool saved = !document_->resultUnsaved();
     errorTitle_ = tr("Could not open the sequence");
     errorText_ = QFileInfo(absolute).isDir() ? tr("Could not open the sequence folder %1:").arg(displayName(absolute))
                                              : tr("Could not open the sequence %1:").arg(displayName(absolute));

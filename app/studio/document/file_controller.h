@@ -50,6 +50,8 @@ public slots:
     // the open training set; the next decomposition runs on all of them. Opens it when none is.
     void addSequence(const QString& path);
     void openExample();
+    // File > New: the sequence and the result closed (an empty document); a running file job is cancelled.
+    void closeDocument();
     void openResultFile(const QString& path);
     void saveResultFile(const QString& path);
     bool exportPoseObj(const QString& path);         // synchronous: one pose

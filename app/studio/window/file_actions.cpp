@@ -18,6 +18,7 @@
 #include "sparsedg/io/mesh_io.h"
 #include "sparsedg/io/result_file.h"
 #include "window/sequence_folder_dialog.h"
+#include "window/unsaved_work_guard.h"
 
 namespace studio {
 
@@ -32,15 +33,21 @@ QString glbFilter() { return FileActions::tr("glTF binary (*.glb);;glTF JSON + .
 
 }  // namespace
 
-FileActions::FileActions(Document* document, FileController* files, QWidget* dialogParent)
-    : QObject(dialogParent), document_(document), files_(files), parent_(dialogParent) {
+FileActions::FileActions(Document* document, FileController* files, UnsavedWorkGuard* guard, QWidget* dialogParent)
+    : QObject(dialogParent), document_(document), files_(files), guard_(guard), parent_(dialogParent) {
+    new_ = new QAction(tr("&New"), this);
+    new_->setShortcut(QKeySequence::New);
+    new_->setToolTip(tr("Close the sequence and the result (asks about unsaved work first)"));
+    connect(new_, &QAction::triggered, this,
+            [this]() { guard_->proceedWhenSafe(tr("closing it"), [this]() { files_->closeDocument(); }); });
     openSequence_ = action(tr("Open &Sequence Folder..."), QKeySequence::Open, &FileActions::openSequenceFolderDialog);
     addSequence_ = action(tr("&Add Sequence Folder..."), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_A),
                           &FileActions::addSequenceFolderDialog);
     addSequence_->setToolTip(tr("Add a sequence with the same mesh to the training set; the decomposition runs on all"));
     openExample_ = new QAction(tr("Open &Example"), this);
     openExample_->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_X));
-    connect(openExample_, &QAction::triggered, files_, &FileController::openExample);
+    connect(openExample_, &QAction::triggered, this,
+            [this]() { guard_->proceedWhenSafe(tr("opening the example"), [this]() { files_->openExample(); }); });
     openFile_ = action(tr("Open &File..."), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_O), &FileActions::openFileDialog);
     openFile_->setToolTip(tr("Open a result, an animation file or a frame file (its folder)"));
     save_ = action(tr("&Save Result"), QKeySequence::Save, &FileActions::saveResult);
@@ -72,6 +79,7 @@ FileActions::FileActions(Document* document, FileController* files, QWidget* dia
     connect(files_, &FileController::resultOpened, this, followResult);
     connect(files_, &FileController::resultSaved, this, followResult);
     connect(files_, &FileController::importChoiceNeeded, this, &FileActions::askImportChoice);
+    connect(guard_, &UnsavedWorkGuard::saveRequested, this, &FileActions::saveResult);
 
     connect(files_, &FileController::poseExported, this,
             [this](const QString& path) { emit notice(tr("Exported the pose to %1").arg(displayName(path)), 5000); });
@@ -99,6 +107,7 @@ QAction* FileActions::action(const QString& text, const QKeySequence& shortcut, 
 }
 
 void FileActions::addTo(QMenu* file) {
+    file->addAction(new_);
     file->addAction(openSequence_);
     file->addAction(addSequence_);
     file->addAction(openExample_);
@@ -130,8 +139,17 @@ void FileActions::updateEnabled(bool hasSequence, bool hasResult, bool hasPoses)
 void FileActions::openSequenceFolderDialog() {
     QFileDialog dialog(parent_, FileController::frameFolderDialogTitle(), document_->sequenceFolder());
     configureSequenceFolderDialog(dialog);
-    if (dialog.exec() == QDialog::Accepted && !dialog.selectedFiles().isEmpty())
-        files_->openSequence(dialog.selectedFiles().constFirst());
+    if (dialog.exec() == QDialog::Accepted && !dialog.selectedFiles().isEmpty()) openWhenSafe(dialog.selectedFiles().constFirst(), true);
+}
+
+void FileActions::openWhenSafe(const QString& path, bool asSequence) {
+    guard_->proceedWhenSafe(tr("opening %1").arg(displayName(QFileInfo(path).fileName())), [this, path, asSequence]() {
+        if (asSequence) {
+            files_->openSequence(path);
+        } else {
+            files_->openPath(path);
+        }
+    });
 }
 
 void FileActions::addSequenceFolderDialog() {
@@ -144,7 +162,7 @@ void FileActions::addSequenceFolderDialog() {
 void FileActions::openFileDialog() {
     const QString path = QFileDialog::getOpenFileName(parent_, tr("Open a result or an animation"), exportPaths_.startFolder(),
                                                       FileController::openFileFilter());
-    if (!path.isEmpty()) files_->openPath(path);
+    if (!path.isEmpty()) openWhenSafe(path);
 }
 
 QString FileActions::askSavePath(const QString& title, const QString& what, const QString& extension, const QString& filter) {
@@ -255,7 +273,7 @@ void FileActions::rebuildRecentMenu() {
         const QString path = files[i];
         QAction* a = recentMenu_->addAction(QStringLiteral("&%1 %2").arg(i + 1).arg(displayName(path)));
         if (i < 9) a->setShortcut(QKeySequence(Qt::ALT | Qt::SHIFT | static_cast<Qt::Key>(Qt::Key_1 + i)));
-        connect(a, &QAction::triggered, files_, [this, path]() { files_->openPath(path); });
+        connect(a, &QAction::triggered, this, [this, path]() { openWhenSafe(path); });
     }
     if (files.isEmpty()) recentMenu_->addAction(tr("(none)"))->setEnabled(false);
     recentMenu_->addSeparator();

@@ -1,7 +1,8 @@
 #pragma once
-// The File menu: open (folder, file, example, recent), add a sequence, save, the OBJ and glTF
+// The File menu: new, open (folder, file, example, recent), add a sequence, save, the OBJ and glTF
 // exports and quit, with their file dialogs. The dialogs start next to the input with a name
-// from it (ExportPaths); the work itself is the FileController's.
+// from it (ExportPaths); what would replace the document asks first about unsaved work
+// (UnsavedWorkGuard); the work itself is the FileController's.
 #include <QObject>
 #include <QString>
 #include <QStringList>
@@ -16,12 +17,13 @@ namespace studio {
 
 class Document;
 class FileController;
+class UnsavedWorkGuard;
 
 class FileActions : public QObject {
     Q_OBJECT
 public:
     // `dialogParent`: the window the dialogs belong to (also what Quit closes).
-    FileActions(Document* document, FileController* files, QWidget* dialogParent);
+    FileActions(Document* document, FileController* files, UnsavedWorkGuard* guard, QWidget* dialogParent);
 
     void addTo(QMenu* fileMenu);
     void updateEnabled(bool hasSequence, bool hasResult, bool hasPoses);
@@ -31,6 +33,8 @@ public:
     QStringList recentFiles() const;
     QAction* exportPoseAction() const { return exportPose_; }
     QAction* exportGltfComponentsAction() const { return exportGltfComponents_; }
+    QAction* newAction() const { return new_; }
+    QMenu* recentMenu() const { return recentMenu_; }
     void addRecentFile(const QString& path);
 
 signals:
@@ -57,14 +61,19 @@ private:
     QString askSavePath(const QString& title, const QString& what, const QString& extension, const QString& filter);
     QString askFolder(const QString& title);
     void rebuildRecentMenu();
+    // Opens `path` (FileController::openPath; openSequence when `asSequence`) once unsaved work
+    // is saved or discarded.
+    void openWhenSafe(const QString& path, bool asSequence = false);
     // Which mesh or animation of a scene file to open: a non-modal chooser ("importChoiceDialog").
     void askImportChoice(const QString& path, const QString& what, const QStringList& choices);
 
     Document* document_;
     FileController* files_;
+    UnsavedWorkGuard* guard_;
     QWidget* parent_;
     ExportPaths exportPaths_;
 
+    QAction* new_;
     QAction* openSequence_;
     QAction* addSequence_;
     QAction* openExample_;

@@ -15,6 +15,7 @@
 #include <QMessageBox>
 #include <QMimeData>
 #include <QSettings>
+#include <QTimer>
 #include <QStatusBar>
 #include <QToolBar>
 #include <QUrl>
@@ -32,6 +33,7 @@
 #include "window/evaluation_window.h"
 #include "document/file_controller.h"
 #include "window/file_actions.h"
+#include "window/unsaved_work_guard.h"
 #include "window/window_status.h"
 #include "jobs/job_progress_widget.h"
 #include "docks/pose_library_dock.h"
@@ -60,7 +62,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     componentModel_ = new ComponentModel(document_, this);
     decompositionJob_ = new DecompositionJob(this);
     files_ = new FileController(document_, this);
-    fileActions_ = new FileActions(document_, files_, this);
+    unsavedWork_ = new UnsavedWorkGuard(document_, files_, this);
+    fileActions_ = new FileActions(document_, files_, unsavedWork_, this);
     history_ = new EditHistory(document_, this);
 
     setCentralWidget(createCentralArea());
@@ -306,10 +309,7 @@ void MainWindow::connectDocument() {
         fileActions_->addRecentFile(path);
         statusBar()->showMessage(tr("Saved %1").arg(displayName(path)), 5000);
         emit resultSaved(path);
-        if (closeAfterSave_ && !document_->posesUnsaved()) close();
-        closeAfterSave_ = false;
     });
-    connect(files_->job(), &BackgroundJob::failed, this, [this]() { closeAfterSave_ = false; });
     connect(poseLibraryDock_, &PoseLibraryDock::exportRequested, fileActions_, &FileActions::exportPoseLibraryToChosenFolder);
     const auto showNotice = [this](const QString& message, int milliseconds) { statusBar()->showMessage(message, milliseconds); };
     connect(fileActions_, &FileActions::notice, this, showNotice);
@@ -358,23 +358,13 @@ void MainWindow::saveSettings() const {
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
-    if (document_->posesUnsaved() && !closeAfterSave_) {
-        const auto answer = QMessageBox::question(
-            this, tr("Unsaved poses"),
-            tr("The pose library of %1 has changes that are not saved in the result file.")
-                .arg(document_->resultPath().isEmpty() ? tr("the result") : displayName(document_->resultPath())),
-            QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
-        if (answer == QMessageBox::Cancel) {
-            event->ignore();
-            return;
-        }
-        if (answer == QMessageBox::Save) {
-            event->ignore();  // closes once saved (resultSaved)
-            closeAfterSave_ = true;
-            saveResult();
-            if (!files_->job()->isRunning()) closeAfterSave_ = false;  // no file chosen
-            return;
-        }
+    // Save: closes again once the result is saved (not from inside this event).
+    if (!closeConfirmed_ && !unsavedWork_->safeNow(tr("quitting"), [this]() {
+            closeConfirmed_ = true;
+            QTimer::singleShot(0, this, &QWidget::close);
+        })) {
+        event->ignore();
+        return;
     }
     sessionKeeper_->finish();  // a clean close: nothing to restore
     saveSettings();
@@ -546,7 +536,7 @@ void MainWindow::dropEvent(QDropEvent* event) {
     const QString path = localPathOf(event->mimeData());
     if (path.isEmpty()) return;
     event->acceptProposedAction();
-    openPath(path);
+    unsavedWork_->proceedWhenSafe(tr("opening %1").arg(displayName(QFileInfo(path).fileName())), [this, path]() { openPath(path); });
 }
 
 }  // namespace studio

@@ -4,7 +4,8 @@
 // Drag tool and undo/redo (EditActions), the session restore offer (SessionRestorePrompt). Every core
 // operation runs on the thread pool (BackgroundJob); file jobs go through the FileController.
 // Errors are reported through errorReported and a non-modal box.
-// The public slots are what the menus call after their file dialogs, and what tests call.
+// The public slots are what the menus call after their file dialogs and the unsaved-work question
+// (UnsavedWorkGuard; the slots do not ask), and what tests call.
 #include <QMainWindow>
 #include <QPointer>
 #include <QString>
@@ -45,6 +46,7 @@ class PoseLibraryDock;
 class SessionKeeper;
 class SettingsDock;
 class TimelineDock;
+class UnsavedWorkGuard;
 class VtkViewWidget;
 
 class MainWindow : public QMainWindow {
@@ -79,6 +81,8 @@ public:
     QAction* cancelDecompositionAction() const { return cancelDecompositionAction_; }
     QToolBar* mainToolBar() const { return toolBar_; }
     FileActions* fileActions() const { return fileActions_; }
+    // Asks Save / Discard / Cancel before unsaved work is replaced or closed (tests answer it).
+    UnsavedWorkGuard* unsavedWork() const { return unsavedWork_; }
     BackgroundJob* fileJob() const;
     CompareWindow* compareWindow() const;
     EvaluationWindow* evaluationWindow() const;
@@ -165,6 +169,7 @@ private:
     DragTool* dragTool_;
     JobProgressWidget* fileProgress_;
     FileActions* fileActions_;
+    UnsavedWorkGuard* unsavedWork_;
     EditActions* editActions_ = nullptr;
     SessionRestorePrompt* restorePrompt_;
     QPointer<CompareWindow> compareWindow_;
@@ -184,7 +189,7 @@ private:
     QAction* modeActions_[kViewModeCount] = {};
 
     bool errorDialogs_ = true;
-    bool closeAfterSave_ = false;  // the close prompt's Save: close once the save succeeded
+    bool closeConfirmed_ = false;  // the unsaved work was saved or discarded: the next close goes through
     QString lastError_;
 };
 

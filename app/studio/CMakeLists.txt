@@ -42,6 +42,7 @@ set(STUDIO_LIB_SOURCES
   window/file_actions.cpp
   window/main_window.cpp
   window/sequence_folder_dialog.cpp
+  window/shortcut_router.cpp
   window/unsaved_work_guard.cpp
   window/window_status.cpp
 )

@@ -39,6 +39,7 @@ studio_gui_tests(test_window
   openWithUnsavedPosesAsksAndCancelKeepsThem
   openWithLocalEditsAsksAndSaveKeepsThem
   quitWithUnsavedWorkAsks
+  undoFromSpinBoxUndoesTheLastWeightChange
   ctrlReturnStartsDecomposition
   errorDialogIsNotModal
   dragAndDropFolder
@@ -85,6 +86,7 @@ studio_gui_tests(test_editing
   shiftClickPinHoldsWhileAnotherIsDragged
   localDragStaysWithinFalloffVertex
   localDragStaysWithinFalloffDeformationGradient
+  viewShortcutsKeepTheDragTool
   dragFalloffPersistsAndZeroIsWeightsOnly
   clearLocalEditsIsUndoable
   sliderDragIsOneUndoStep)

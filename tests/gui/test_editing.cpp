@@ -414,6 +414,37 @@ private slots:
 
     void localDragStaysWithinFalloffDeformationGradient() { checkLocalDrag(0, 1e-9); }
 
+    // Ctrl+1..4 keep the tool the user chose: with the Drag tool on, Ctrl+1 (Original) leaves it
+    // on but idle (a press moves the camera, pins nothing), Ctrl+4 (Edited pose) finds it acting.
+    void viewShortcutsKeepTheDragTool() {
+        auto window = exampleReadyToDrag(3, 5);
+        QVERIFY(window);
+        window->activateWindow();
+        QVERIFY(QTest::qWaitForWindowActive(window.get()));
+        QVERIFY(window->dragToolAction()->isChecked());
+        QCOMPARE(window->scene()->mode(), ViewMode::EditedPose);
+        QTest::keyClick(window->view(), Qt::Key_1, Qt::ControlModifier);
+        QCOMPARE(window->scene()->mode(), ViewMode::Original);
+        QVERIFY(window->dragTool()->isActive());
+        QVERIFY(window->dragToolAction()->isChecked());
+        QCOMPARE(window->view()->cursor().shape(), Qt::ArrowCursor);
+        const QPoint centre = window->view()->rect().center();
+        QTest::mouseClick(window->view(), Qt::LeftButton, Qt::ShiftModifier, centre);
+        QTest::qWait(100);
+        QVERIFY(window->document()->handles().empty());
+        QTest::keyClick(window->view(), Qt::Key_4, Qt::ControlModifier);
+        QCOMPARE(window->scene()->mode(), ViewMode::EditedPose);
+        QVERIFY(window->dragTool()->isActive());
+        QVERIFY(window->dragToolAction()->isChecked());
+        QCOMPARE(window->view()->cursor().shape(), Qt::CrossCursor);
+        // Off is off in every view.
+        window->dragToolAction()->trigger();
+        QVERIFY(!window->dragTool()->isActive());
+        QTest::keyClick(window->view(), Qt::Key_3, Qt::ControlModifier);
+        QTest::keyClick(window->view(), Qt::Key_4, Qt::ControlModifier);
+        QVERIFY(!window->dragTool()->isActive());
+    }
+
     // The falloff control: 0 shows "weights only" and the drag changes the weights alone; the
     // value persists in the settings.
     void dragFalloffPersistsAndZeroIsWeightsOnly() {

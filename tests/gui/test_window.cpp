@@ -234,6 +234,38 @@ private slots:
         QTRY_VERIFY(!window->isVisible());
     }
 
+    // Undo and redo reach the window from a dock's spin box: with focus in K (clicked, as a user
+    // does), Ctrl+Z undoes the last weight change and Ctrl+Shift+Z redoes it; Space plays.
+    void undoFromSpinBoxUndoesTheLastWeightChange() {
+        auto window = decomposedExample(3, 2);
+        QVERIFY(window);
+        window->activateWindow();
+        QVERIFY(QTest::qWaitForWindowActive(window.get()));
+        window->document()->setWeight(1, 0.5);
+        QVERIFY(window->undoAction()->isEnabled());
+        QSpinBox* k = window->settingsDock()->componentsBox();
+        QTest::mouseClick(k, Qt::LeftButton, {}, QPoint(8, k->height() / 2));
+        QTRY_VERIFY(k->hasFocus());
+        const int kBefore = k->value();
+        QTest::keyClick(k, Qt::Key_Z, Qt::ControlModifier);
+        QCOMPARE(window->document()->weights()[1], 0.0);
+        QTest::keyClick(k, Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
+        QCOMPARE(window->document()->weights()[1], 0.5);
+        QCOMPARE(k->value(), kBefore);
+        QVERIFY(k->hasFocus());
+        // The weight's own spin box too (Ctrl+Z there is the window's, not the text's).
+        QDoubleSpinBox* weight = window->componentDock()->weightSpin();
+        window->componentDock()->selectComponent(1);
+        QTRY_VERIFY(weight->isEnabled());
+        weight->setFocus();
+        QTRY_VERIFY(weight->hasFocus());
+        QTest::keyClick(weight, Qt::Key_Z, Qt::ControlModifier);
+        QCOMPARE(window->document()->weights()[1], 0.0);
+        QVERIFY(!window->isPlaying());
+        QTest::keyClick(k, Qt::Key_Space);
+        QTRY_VERIFY(window->isPlaying());
+    }
+
     // Decompose is in the Decomposition menu and the toolbar with Ctrl+Return; Cancel likewise.
     void ctrlReturnStartsDecomposition() {
         auto window = newWindow();

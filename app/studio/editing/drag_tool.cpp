@@ -96,8 +96,10 @@ DragTool::DragTool(Document* document, SceneController* scene, EditHistory* hist
         updateMarkers();
     });
     connect(scene_, &SceneController::shownChanged, this, &DragTool::updateMarkers);
-    connect(scene_, &SceneController::modeChanged, this, [this](ViewMode mode) {
-        if (mode != ViewMode::EditedPose) setActive(false);
+    // The tool stays chosen in the other views (it acts in the edited pose only): Ctrl+1 and
+    // back with Ctrl+4 find it as the user left it.
+    connect(scene_, &SceneController::modeChanged, this, [this]() {
+        updateCursor();
         updateMarkers();
     });
     connect(job_, &BackgroundJob::finished, this, &DragTool::onJobFinished);
@@ -121,8 +123,12 @@ void DragTool::setActive(bool on) {
     if (on == active_) return;
     active_ = on;
     if (on && falloff_ == 0) prepareSolver();  // a local drag builds its own at the press
-    scene_->view()->setCursor(on ? Qt::CrossCursor : Qt::ArrowCursor);
+    updateCursor();
     emit activeChanged(on);
+}
+
+void DragTool::updateCursor() {
+    scene_->view()->setCursor(active_ && scene_->mode() == ViewMode::EditedPose ? Qt::CrossCursor : Qt::ArrowCursor);
 }
 
 // The solver's set-up (the components per triangle) on the pool once the tool is on, not at the

@@ -54,6 +54,8 @@ public:
     DragTool(Document* document, SceneController* scene, EditHistory* history, QObject* parent = nullptr);
     ~DragTool() override;
 
+    // On: the tool the user chose. It acts in the Edited pose view only and stays on while another
+    // view is shown (usable() says whether it acts now).
     void setActive(bool on);
     bool isActive() const { return active_; }
     // How far a drag reaches: a share of the rest pose's bounding-box diagonal (> 0: a local
@@ -108,6 +110,7 @@ private:
     };
 
     bool usable() const;
+    void updateCursor();  // the cross while the tool acts on the view
     void prepareSolver();
     bool onPress(QMouseEvent* event);
     bool onMove(QMouseEvent* event);

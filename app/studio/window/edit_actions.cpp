@@ -63,7 +63,7 @@ EditActions::EditActions(Document* document, EditHistory* history, DragTool* dra
                              "Shift+click pins a vertex; right-click a handle to remove it."));
     connect(dragTool_, &QAction::toggled, this, [this](bool on) {
         if (on && document_->hasResult()) emit editedPoseRequested();
-        drag_->setActive(on && scene_->mode() == ViewMode::EditedPose);
+        drag_->setActive(on);  // kept while another view is shown; it acts in the edited pose
     });
     connect(drag_, &DragTool::activeChanged, this, [this](bool on) {
         const QSignalBlocker block(dragTool_);

@@ -33,6 +33,7 @@
 #include "window/evaluation_window.h"
 #include "document/file_controller.h"
 #include "window/file_actions.h"
+#include "window/shortcut_router.h"
 #include "window/unsaved_work_guard.h"
 #include "window/window_status.h"
 #include "jobs/job_progress_widget.h"
@@ -90,6 +91,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     statusBar()->addWidget(statusLabel_, 1);
     statusBar()->addPermanentWidget(fileProgress_);
 
+    new ShortcutRouter(this);  // undo, redo and the view's keys from any dock widget
     createActions();
     createMenus();
     createToolBar();

@@ -35,6 +35,7 @@ set(STUDIO_LIB_SOURCES
   view/frame_controls.cpp
   view/scene_controller.cpp
   view/sequence_slider.cpp
+  view/view_annotations.cpp
   view/vtk_view_widget.cpp
   window/compare_window.cpp
   window/edit_actions.cpp
@@ -44,6 +45,7 @@ set(STUDIO_LIB_SOURCES
   window/sequence_folder_dialog.cpp
   window/shortcut_router.cpp
   window/unsaved_work_guard.cpp
+  window/window_geometry.cpp
   window/window_status.cpp
 )
 add_library(sparsedg_studio_lib STATIC ${STUDIO_LIB_SOURCES})

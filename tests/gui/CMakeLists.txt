@@ -40,6 +40,7 @@ studio_gui_tests(test_window
   openWithLocalEditsAsksAndSaveKeepsThem
   quitWithUnsavedWorkAsks
   undoFromSpinBoxUndoesTheLastWeightChange
+  firstStartFitsSmallScreens
   ctrlReturnStartsDecomposition
   errorDialogIsNotModal
   dragAndDropFolder
@@ -76,6 +77,7 @@ studio_gui_tests(test_jobs
 studio_gui_tests(test_view
   viewShowsMeshAndChangesWithWeight
   logColoursShowSmallMagnitudes
+  legendAndCaptionBesideTheMesh
   playbackAdvancesFrames
   showWhatMovedColoursTheEditedPose
   materialGroupsColourTheView)

@@ -10,6 +10,7 @@
 
 #include "docks/component_dock.h"
 #include "document/document.h"
+#include "view/scene_controller.h"
 #include "view/vtk_view_widget.h"
 #include "window/main_window.h"
 
@@ -133,6 +134,45 @@ private slots:
         QCOMPARE(view->legendMinimum(), 0.0);
         QVERIFY(!view->legendTitle().contains(QStringLiteral("log")));
         QCOMPARE(warmPixels(viewImage(*window)), 0);
+    }
+
+    // The legend and the caption sit beside the mesh: inside the view, apart from each other and
+    // from the mesh's screen box, at a wide and at a narrow view; the caption is wrapped to the
+    // view's width.
+    void legendAndCaptionBesideTheMesh() {
+        auto window = decomposedExample(4, 2);
+        QVERIFY(window);
+        window->componentDock()->selectComponent(0);
+        QCOMPARE(window->scene()->mode(), ViewMode::Component);
+        for (const QSize& size : {QSize(1280, 800), QSize(900, 700)}) {
+            window->resize(size);
+            QTest::qWait(100);
+            viewImage(*window);
+            VtkViewWidget* view = window->view();
+            view->resetCamera();
+            viewImage(*window);
+            const QRect legend = view->legendRect(), caption = view->captionRect();
+            QRectF mesh;
+            const sdg::Positions shown = window->scene()->shownPositions();
+            for (Eigen::Index v = 0; v < shown.rows(); ++v) {
+                const QPointF p = view->project(shown.row(v).transpose());
+                mesh = mesh.isNull() ? QRectF(p, QSizeF(1, 1)) : mesh.united(QRectF(p, QSizeF(1, 1)));
+            }
+            qInfo("view %dx%d: legend %d,%d %dx%d, caption %d,%d %dx%d, mesh %.0f,%.0f %.0fx%.0f", view->width(), view->height(),
+                  legend.x(), legend.y(), legend.width(), legend.height(), caption.x(), caption.y(), caption.width(), caption.height(),
+                  mesh.x(), mesh.y(), mesh.width(), mesh.height());
+            QVERIFY(!legend.isEmpty() && !caption.isEmpty());
+            QVERIFY(view->rect().contains(legend));
+            QVERIFY(view->rect().contains(caption));
+            QVERIFY(!legend.intersects(caption));
+            QVERIFY(!mesh.intersects(legend));
+            QVERIFY(!mesh.intersects(caption));
+            QVERIFY(view->rect().contains(mesh.toAlignedRect()));
+            // What is drawn there: the colour bar in the legend's rectangle, text in the caption's.
+            const QImage image = viewImage(*window);
+            QVERIFY(meshPixels(image.copy(legend), view->backgroundColor()) > legend.width() * legend.height() / 10);
+            QVERIFY(meshPixels(image.copy(caption), view->backgroundColor()) > 0);
+        }
     }
 
     void playbackAdvancesFrames() {

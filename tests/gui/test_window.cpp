@@ -94,6 +94,38 @@ QString twoFrameFolder(const QTemporaryDir& dir) {
 
 bool starred(const MainWindow& window) { return window.windowTitle().startsWith(QLatin1Char('*')); }
 
+// On a screen of the size in SPARSEDG_GUI_SMALL_SCREEN ("1280x800"): a first start with fresh
+// settings shows the window inside the screen's available geometry, the status bar and the
+// timeline in it, and at least 6 rows of the Components table (K = 8) fully in its viewport.
+void checkFirstStartFits() {
+    const QStringList size = qEnvironmentVariable("SPARSEDG_GUI_SMALL_SCREEN").split(QLatin1Char('x'));
+    const QRect screen = QGuiApplication::primaryScreen()->availableGeometry();
+    QCOMPARE(screen.size(), QSize(size.value(0).toInt(), size.value(1).toInt()));
+    MainWindow window;
+    window.setErrorDialogsEnabled(false);
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    QVERIFY(openFolder(window, kExample));
+    QVERIFY(decompose(window, 8, 2));
+    QTest::qWait(200);
+    const auto onScreen = [&screen](const QWidget* w) {
+        const QRect r(w->mapToGlobal(QPoint(0, 0)), w->size());
+        qInfo("%s: %d,%d %dx%d on a screen of %dx%d", qPrintable(w->objectName()), r.x(), r.y(), r.width(), r.height(),
+              screen.width(), screen.height());
+        return w->isVisible() && screen.contains(r);
+    };
+    QVERIFY(onScreen(&window));
+    QVERIFY(onScreen(window.statusBar()));
+    QVERIFY(onScreen(window.timelineDock()));
+    QVERIFY(onScreen(window.componentDock()));
+    QTableView* table = window.componentDock()->table();
+    int rows = 0;
+    for (int r = 0; r < table->model()->rowCount(); ++r)
+        if (table->viewport()->rect().contains(table->visualRect(table->model()->index(r, 0)))) ++rows;
+    qInfo("%d component rows shown whole", rows);
+    QVERIFY(rows >= 6);
+}
+
 }  // namespace
 
 class TestWindow : public StudioGuiTest {
@@ -264,6 +296,29 @@ private slots:
         QVERIFY(!window->isPlaying());
         QTest::keyClick(k, Qt::Key_Space);
         QTRY_VERIFY(window->isPlaying());
+    }
+
+    // A first start on a 1280 x 800 and a 1366 x 768 screen fits (checkFirstStartFits): the test
+    // runs itself again on an Xvfb of each size.
+    void firstStartFitsSmallScreens() {
+        if (qEnvironmentVariableIsSet("SPARSEDG_GUI_SMALL_SCREEN")) {
+            checkFirstStartFits();
+            return;
+        }
+        for (const QString& size : {QStringLiteral("1280x800"), QStringLiteral("1366x768")}) {
+            QProcess child;
+            QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+            env.insert(QStringLiteral("SPARSEDG_GUI_SMALL_SCREEN"), size);
+            env.insert(QStringLiteral("QT_QPA_PLATFORM"), QStringLiteral("xcb"));
+            child.setProcessEnvironment(env);
+            child.setProcessChannelMode(QProcess::MergedChannels);
+            child.start(QStringLiteral("xvfb-run"), {QStringLiteral("-a"), QStringLiteral("-s"), QStringLiteral("-screen 0 %1x24").arg(size),
+                                                     QCoreApplication::applicationFilePath(), QStringLiteral("firstStartFitsSmallScreens")});
+            QVERIFY(child.waitForFinished(kLong));
+            const QString output = QString::fromLocal8Bit(child.readAll());
+            qInfo("%s: %s", qPrintable(size), qPrintable(output.right(1500)));
+            QVERIFY2(child.exitStatus() == QProcess::NormalExit && child.exitCode() == 0, qPrintable(size));
+        }
     }
 
     // Decompose is in the Decomposition menu and the toolbar with Ctrl+Return; Cancel likewise.

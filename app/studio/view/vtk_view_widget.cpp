@@ -30,10 +30,9 @@
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
-#include <vtkScalarBarActor.h>
-#include <vtkTextActor.h>
-#include <vtkTextProperty.h>
 #include <vtkUnsignedCharArray.h>
+
+#include "view/view_annotations.h"
 
 namespace studio {
 
@@ -82,6 +81,9 @@ VtkViewWidget::VtkViewWidget(QWidget* parent) : QOpenGLWidget(parent) {
     renderWindow_->SetMultiSamples(0);
     renderWindow_->SetReadyForRendering(false);
 
+    annotations_ = std::make_unique<ViewAnnotations>();  // first: it clears the window around the mesh
+    annotations_->renderer()->SetBackground(background_.redF(), background_.greenF(), background_.blueF());
+    renderWindow_->AddRenderer(annotations_->renderer());
     renderer_ = vtkSmartPointer<vtkRenderer>::New();
     renderer_->SetBackground(background_.redF(), background_.greenF(), background_.blueF());
     renderWindow_->AddRenderer(renderer_);
@@ -138,36 +140,6 @@ VtkViewWidget::VtkViewWidget(QWidget* parent) : QOpenGLWidget(parent) {
     actor_->SetVisibility(false);
     renderer_->AddActor(actor_);
 
-    scalarBar_ = vtkSmartPointer<vtkScalarBarActor>::New();
-    scalarBar_->SetLookupTable(lookupTable_);
-    scalarBar_->SetNumberOfLabels(5);
-    scalarBar_->SetLabelFormat("%.3g");
-    scalarBar_->SetOrientationToVertical();
-    scalarBar_->SetPosition(0.88, 0.1);
-    scalarBar_->SetWidth(0.09);
-    scalarBar_->SetHeight(0.8);
-    scalarBar_->UnconstrainedFontSizeOn();
-    // The log scale's below-range swatch: values under 1/1000 of the peak, shown grey.
-    scalarBar_->SetBelowRangeAnnotation("less");
-    for (vtkTextProperty* text :
-         {scalarBar_->GetTitleTextProperty(), scalarBar_->GetLabelTextProperty(), scalarBar_->GetAnnotationTextProperty()}) {
-        text->SetColor(0.15, 0.15, 0.2);
-        text->ShadowOff();
-        text->ItalicOff();
-        text->SetFontSize(13);
-    }
-    scalarBar_->SetVisibility(false);
-    renderer_->AddActor2D(scalarBar_);
-
-    caption_ = vtkSmartPointer<vtkTextActor>::New();
-    caption_->GetTextProperty()->SetColor(0.15, 0.15, 0.2);
-    caption_->GetTextProperty()->SetFontSize(15);
-    caption_->GetTextProperty()->SetVerticalJustificationToTop();
-    caption_->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
-    caption_->GetPositionCoordinate()->SetValue(0.02, 0.97);
-    caption_->SetVisibility(false);
-    renderer_->AddActor2D(caption_);
-
     // Layer 1 keeps layer 0's colours and clears only the depth: the markers are drawn over the mesh.
     renderWindow_->SetNumberOfLayers(2);
     overlay_ = vtkSmartPointer<vtkRenderer>::New();
@@ -175,6 +147,7 @@ VtkViewWidget::VtkViewWidget(QWidget* parent) : QOpenGLWidget(parent) {
     overlay_->InteractiveOff();
     overlay_->SetActiveCamera(renderer_->GetActiveCamera());
     renderWindow_->AddRenderer(overlay_);
+    annotations_->setLookupTable(lookupTable_);
     handlePoints_ = vtkSmartPointer<vtkPolyData>::New();
     auto handleMapper = vtkSmartPointer<vtkPolyDataMapper>::New();
     handleMapper->SetInputData(handlePoints_);
@@ -276,6 +249,7 @@ void VtkViewWidget::finalizeVtk() {
 void VtkViewWidget::resizeGL(int, int) {
     const double dpr = devicePixelRatioF();
     interactor_->UpdateSize(static_cast<int>(width() * dpr), static_cast<int>(height() * dpr));
+    relayout();
 }
 
 void VtkViewWidget::paintGL() {
@@ -540,8 +514,6 @@ void VtkViewWidget::setScalars(const Eigen::VectorXd& values, ScalarLocation loc
         fillGreyToBlue(*lookupTable_);
     }
     lookupTable_->SetUseBelowRangeColor(logarithmic);
-    scalarBar_->SetNumberOfLabels(logarithmic ? kLogDecades + 1 : 5);  // one label per decade
-    scalarBar_->SetDrawBelowRangeSwatch(logarithmic);
     colourScale_ = scale;
     scalarsShown_ = true;
     lookupTable_->SetTableRange(bottom, top);
@@ -552,8 +524,8 @@ void VtkViewWidget::setScalars(const Eigen::VectorXd& values, ScalarLocation loc
         mapper_->SetScalarModeToUsePointData();
     }
     mapper_->ScalarVisibilityOn();
-    scalarBar_->SetTitle(title.toUtf8().constData());
-    scalarBar_->SetVisibility(true);
+    annotations_->showLegend(title, logarithmic ? kLogDecades + 1 : 5, logarithmic);  // log: one label per decade
+    relayout();
     update();
 }
 
@@ -561,23 +533,38 @@ void VtkViewWidget::clearScalars() {
     polyData_->GetCellData()->SetScalars(nullptr);
     polyData_->GetPointData()->SetScalars(nullptr);
     mapper_->ScalarVisibilityOff();
-    scalarBar_->SetVisibility(false);
+    annotations_->hideLegend();
     scalarsShown_ = false;
+    relayout();
     update();
 }
 
 double VtkViewWidget::legendMinimum() const { return lookupTable_->GetTableRange()[0]; }
 double VtkViewWidget::legendMaximum() const { return lookupTable_->GetTableRange()[1]; }
-QString VtkViewWidget::legendTitle() const {
-    const char* title = scalarBar_->GetTitle();
-    return title ? QString::fromUtf8(title) : QString();
+QString VtkViewWidget::legendTitle() const { return annotations_->legendTitle(); }
+QString VtkViewWidget::caption() const { return annotations_->caption(); }
+QRect VtkViewWidget::legendRect() const { return scaledRect(annotations_->legendRect()); }
+QRect VtkViewWidget::captionRect() const { return scaledRect(annotations_->captionRect()); }
+
+QRect VtkViewWidget::scaledRect(const QRect& pixels) const {
+    const double dpr = devicePixelRatioF();
+    return QRectF(pixels.x() / dpr, pixels.y() / dpr, pixels.width() / dpr, pixels.height() / dpr).toAlignedRect();
 }
 
 void VtkViewWidget::setCaption(const QString& text) {
-    if (text == caption_->GetInput() || (text.isEmpty() && !caption_->GetVisibility())) return;
-    caption_->SetInput(text.toUtf8().constData());
-    caption_->SetVisibility(!text.isEmpty());
+    if (text == annotations_->caption()) return;
+    annotations_->setCaption(text);
+    relayout();
     update();
+}
+
+// The legend and the caption take their room; the mesh (and the handles over it) get the rest.
+void VtkViewWidget::relayout() {
+    const double dpr = devicePixelRatioF();
+    const std::array<double, 4> mesh =
+        annotations_->layout(static_cast<int>(width() * dpr), static_cast<int>(height() * dpr));
+    renderer_->SetViewport(mesh[0], mesh[1], mesh[2], mesh[3]);
+    overlay_->SetViewport(mesh[0], mesh[1], mesh[2], mesh[3]);
 }
 
 void VtkViewWidget::resetCamera() {

@@ -10,7 +10,9 @@
 #include <QColor>
 #include <QImage>
 #include <QOpenGLWidget>
+#include <QRect>
 #include <QString>
+#include <memory>
 #include <vtkSmartPointer.h>
 
 #include "sparsedg/core/mesh.h"
@@ -27,10 +29,10 @@ class vtkPoints;
 class vtkPolyData;
 class vtkPolyDataMapper;
 class vtkRenderer;
-class vtkScalarBarActor;
-class vtkTextActor;
 
 namespace studio {
+
+class ViewAnnotations;
 
 class VtkViewWidget : public QOpenGLWidget {
     Q_OBJECT
@@ -63,6 +65,11 @@ public:
     double legendMinimum() const;
     double legendMaximum() const;
     QString legendTitle() const;
+    QString caption() const;
+    // Where the legend and the caption are drawn (widget pixels; empty: hidden): beside the mesh,
+    // whose renderer has the rest of the view (ViewAnnotations).
+    QRect legendRect() const;
+    QRect captionRect() const;
     // A line of text in the top left corner ("" hides it).
     void setCaption(const QString& text);
 
@@ -114,6 +121,8 @@ private slots:
     void onContextAboutToBeDestroyed();
 
 private:
+    void relayout();
+    QRect scaledRect(const QRect& pixels) const;
     static void onRenderWindowEvent(vtkObject* caller, unsigned long eventId, void* clientData, void* callData);
     static void onStyleEvent(vtkObject* caller, unsigned long eventId, void* clientData, void* callData);
     void finalizeVtk();
@@ -133,8 +142,7 @@ private:
     vtkSmartPointer<vtkPolyDataMapper> mapper_;
     vtkSmartPointer<vtkActor> actor_;
     vtkSmartPointer<vtkLookupTable> lookupTable_;
-    vtkSmartPointer<vtkScalarBarActor> scalarBar_;
-    vtkSmartPointer<vtkTextActor> caption_;
+    std::unique_ptr<ViewAnnotations> annotations_;
     // The handle markers, in a renderer of the layer above the mesh's (same camera): never hidden.
     vtkSmartPointer<vtkRenderer> overlay_;
     vtkSmartPointer<vtkPolyData> handlePoints_;

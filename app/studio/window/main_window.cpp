@@ -35,6 +35,7 @@
 #include "window/file_actions.h"
 #include "window/shortcut_router.h"
 #include "window/unsaved_work_guard.h"
+#include "window/window_geometry.h"
 #include "window/window_status.h"
 #include "jobs/job_progress_widget.h"
 #include "docks/pose_library_dock.h"
@@ -347,8 +348,8 @@ void MainWindow::restoreSettings() {
     QSettings store;
     settingsDock_->restore(store);
     dragTool_->setFalloff(store.value(QStringLiteral("dragTool/falloff"), sdg::kDragFalloff).toDouble());
-    if (!restoreGeometry(store.value(QStringLiteral("window/geometry")).toByteArray())) resize(1280, 860);
-    restoreState(store.value(QStringLiteral("window/state")).toByteArray());
+    firstStart_ = restoreWindowLayout(*this, store.value(QStringLiteral("window/geometry")).toByteArray(),
+                                      store.value(QStringLiteral("window/state")).toByteArray());
 }
 
 void MainWindow::saveSettings() const {
@@ -357,6 +358,16 @@ void MainWindow::saveSettings() const {
     store.setValue(QStringLiteral("dragTool/falloff"), dragTool_->falloff());
     store.setValue(QStringLiteral("window/geometry"), saveGeometry());
     store.setValue(QStringLiteral("window/state"), saveState());
+}
+
+void MainWindow::showEvent(QShowEvent* event) {
+    QMainWindow::showEvent(event);
+    if (shown_) return;
+    shown_ = true;
+    QTimer::singleShot(0, this, [this]() {  // the frame and the layout are known once shown
+        keepFrameOnScreen(*this);
+        if (firstStart_) sizeFirstStartDocks(*this, {componentDock_, poseLibraryDock_, timelineDock_});
+    });
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {

@@ -132,6 +132,7 @@ signals:
 
 protected:
     void closeEvent(QCloseEvent* event) override;
+    void showEvent(QShowEvent* event) override;
     void dragEnterEvent(QDragEnterEvent* event) override;
     void dropEvent(QDropEvent* event) override;
 
@@ -189,6 +190,8 @@ private:
     QAction* modeActions_[kViewModeCount] = {};
 
     bool errorDialogs_ = true;
+    bool shown_ = false;
+    bool firstStart_ = false;  // no saved geometry: the docks are sized once shown
     bool closeConfirmed_ = false;  // the unsaved work was saved or discarded: the next close goes through
     QString lastError_;
 };

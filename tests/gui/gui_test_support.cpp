@@ -19,7 +19,7 @@
 #include "document/document.h"
 #include "jobs/background_job.h"
 #include "jobs/decomposition_job.h"
-#include "sparsedg/model/local_edit.h"
+#include "sparsedg/fit/local_editor.h"
 #include "startup/gui_thread_setup.h"
 #include "startup/opengl_setup.h"
 #include "startup/startup_options.h"

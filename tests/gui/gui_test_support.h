@@ -14,8 +14,8 @@
 #include <memory>
 
 #include "sparsedg/core/mesh.h"
-#include "sparsedg/model/edited_pose.h"
-#include "sparsedg/model/local_edit.h"
+#include "sparsedg/core/edited_pose.h"
+#include "sparsedg/fit/local_editor.h"
 #include "window/unsaved_work_guard.h"
 
 namespace studio {

@@ -27,7 +27,7 @@
 #include "sparsedg/io/frame_folder_importer.h"
 #include "sparsedg/io/mesh_io.h"
 #include "sparsedg/io/result_file.h"
-#include "sparsedg/model/pose_model.h"
+#include "sparsedg/pose/pose_model.h"
 #include "window/main_window.h"
 
 #include "gui_test_support.h"

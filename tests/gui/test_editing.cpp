@@ -20,8 +20,8 @@
 #include "document/weight_range.h"
 #include "editing/drag_tool.h"
 #include "editing/edit_history.h"
-#include "sparsedg/model/local_edit.h"
-#include "sparsedg/model/pose_model.h"
+#include "sparsedg/fit/local_editor.h"
+#include "sparsedg/pose/pose_model.h"
 #include "view/vtk_view_widget.h"
 #include "window/main_window.h"
 

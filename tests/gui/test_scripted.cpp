@@ -8,7 +8,7 @@
 #include "scripted/slider_benchmark.h"
 #include "sparsedg/io/mesh_io.h"
 #include "sparsedg/io/result_file.h"
-#include "sparsedg/model/pose_model.h"
+#include "sparsedg/pose/pose_model.h"
 #include "view/vtk_view_widget.h"
 #include "window/main_window.h"
 

@@ -13,7 +13,7 @@
 #include "document/document.h"
 #include "editing/drag_tool.h"
 #include "editing/edit_history.h"
-#include "sparsedg/model/local_edit.h"
+#include "sparsedg/fit/local_editor.h"
 #include "view/scene_controller.h"
 
 namespace studio {

@@ -13,7 +13,7 @@
 #include <functional>
 #include <optional>
 
-#include "sparsedg/model/pose_library.h"
+#include "sparsedg/core/pose_library.h"
 
 class QWidget;
 

@@ -1,10 +1,11 @@
 #pragma once
 // The main window of SparseDG Studio: menus, toolbar and the wiring of its parts. The 3D view
-// with its bar (FrameControls), the docks, the File menu (FileActions), the Drag tool and
-// undo/redo (EditHistory), the session restore offer (SessionRestorePrompt). Every core
+// with its bar (FrameControls), the docks, the File menu (FileActions), the Edit menu with the
+// Drag tool and undo/redo (EditActions), the session restore offer (SessionRestorePrompt). Every core
 // operation runs on the thread pool (BackgroundJob); file jobs go through the FileController.
 // Errors are reported through errorReported and a non-modal box.
-// The public slots are what the menus call after their file dialogs, and what tests call.
+// The public slots are what the menus call after their file dialogs and the unsaved-work question
+// (UnsavedWorkGuard; the slots do not ask), and what tests call.
 #include <QMainWindow>
 #include <QPointer>
 #include <QString>
@@ -34,6 +35,7 @@ class ComponentModel;
 class DecompositionJob;
 class Document;
 class DragTool;
+class EditActions;
 class EditHistory;
 class EvaluationWindow;
 class FileActions;
@@ -44,6 +46,7 @@ class PoseLibraryDock;
 class SessionKeeper;
 class SettingsDock;
 class TimelineDock;
+class UnsavedWorkGuard;
 class VtkViewWidget;
 
 class MainWindow : public QMainWindow {
@@ -65,18 +68,21 @@ public:
     FileController* files() const { return files_; }
     EditHistory* history() const { return history_; }
     DragTool* dragTool() const { return dragTool_; }
-    QAction* dragToolAction() const { return dragToolAction_; }
-    QDoubleSpinBox* dragFalloffBox() const { return falloffBox_; }  // beside the Drag button of the toolbar
-    QAction* clearLocalEditsAction() const { return clearEditsAction_; }
-    QAction* resetPoseAction() const { return resetWeightsAction_; }
-    QAction* undoAction() const { return undoAction_; }
-    QAction* weightsFromFrameAction() const { return weightsFromFrameAction_; }
-    QAction* redoAction() const { return redoAction_; }
+    EditActions* editActions() const { return editActions_; }
+    QAction* dragToolAction() const;
+    QDoubleSpinBox* dragFalloffBox() const;  // beside the Drag button of the toolbar
+    QAction* clearLocalEditsAction() const;
+    QAction* resetPoseAction() const;
+    QAction* undoAction() const;
+    QAction* weightsFromFrameAction() const;
+    QAction* redoAction() const;
     QAction* decomposeAction() const { return decomposeAction_; }
     QAction* materialsAction() const { return materialsAction_; }
     QAction* cancelDecompositionAction() const { return cancelDecompositionAction_; }
     QToolBar* mainToolBar() const { return toolBar_; }
     FileActions* fileActions() const { return fileActions_; }
+    // Asks Save / Discard / Cancel before unsaved work is replaced or closed (tests answer it).
+    UnsavedWorkGuard* unsavedWork() const { return unsavedWork_; }
     BackgroundJob* fileJob() const;
     CompareWindow* compareWindow() const;
     EvaluationWindow* evaluationWindow() const;
@@ -126,6 +132,7 @@ signals:
 
 protected:
     void closeEvent(QCloseEvent* event) override;
+    void showEvent(QShowEvent* event) override;
     void dragEnterEvent(QDragEnterEvent* event) override;
     void dropEvent(QDropEvent* event) override;
 
@@ -146,7 +153,6 @@ private:
     void updateFrameControls();
     // The sequences of what is shown: the open set's, else the result's (empty: one sequence).
     std::vector<sdg::SequenceRange> shownSequences() const;
-    void updateUndoActions();
     static QString localPathOf(const QMimeData* mime);
 
     Document* document_;
@@ -164,6 +170,8 @@ private:
     DragTool* dragTool_;
     JobProgressWidget* fileProgress_;
     FileActions* fileActions_;
+    UnsavedWorkGuard* unsavedWork_;
+    EditActions* editActions_ = nullptr;
     SessionRestorePrompt* restorePrompt_;
     QPointer<CompareWindow> compareWindow_;
     QPointer<EvaluationWindow> evaluationWindow_;
@@ -174,14 +182,6 @@ private:
 
     QAction* decomposeAction_ = nullptr;
     QAction* cancelDecompositionAction_ = nullptr;
-    QAction* resetWeightsAction_ = nullptr;
-    QAction* weightsFromFrameAction_ = nullptr;
-    QAction* undoAction_ = nullptr;
-    QAction* redoAction_ = nullptr;
-    QAction* dragToolAction_ = nullptr;
-    QAction* clearHandlesAction_ = nullptr;
-    QAction* clearEditsAction_ = nullptr;
-    QDoubleSpinBox* falloffBox_ = nullptr;
     QAction* compareAction_ = nullptr;
     QAction* evaluateAction_ = nullptr;
     QAction* resetCameraAction_ = nullptr;
@@ -190,7 +190,9 @@ private:
     QAction* modeActions_[kViewModeCount] = {};
 
     bool errorDialogs_ = true;
-    bool closeAfterSave_ = false;  // the close prompt's Save: close once the save succeeded
+    bool shown_ = false;
+    bool firstStart_ = false;  // no saved geometry: the docks are sized once shown
+    bool closeConfirmed_ = false;  // the unsaved work was saved or discarded: the next close goes through
     QString lastError_;
 };
 

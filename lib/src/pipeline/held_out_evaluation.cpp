@@ -58,6 +58,7 @@ std::vector<EvaluationRow> evaluateHeldOut(const MeshSequence& sequence, const E
                                            "th frame of " + std::to_string(all.frames.size()) + " gives " +
                                            std::to_string(train.size()));
     if (test.empty()) throw InputError("no frames left to test on");
+    if (settings.markers.enabled()) validate(settings.markers);
     std::vector<EvaluationRow> rows;
     for (Method method : settings.methods) {
         const PreparedSequence& prepared = method == Method::Vertex && !sameForVertex ? allWhole : all;
@@ -136,6 +137,7 @@ std::vector<EvaluationRow> evaluateHeldOut(const MeshSequence& sequence, const E
                 row.dragWeightsChanged = dl.medianWeightsChanged;
                 row.dragByComponents = dl.medianComponentShare;
             }
+            if (settings.markers.enabled()) row.markers = measureHeldOutMarkers(model, sequence, test, settings.markers);
             rows.push_back(row);
             if (onRow) onRow(row);
         }

@@ -9,6 +9,7 @@
 #include "sparsedg/core/mesh.h"
 #include "sparsedg/fit/local_editor.h"
 #include "sparsedg/fit/weight_fit.h"
+#include "sparsedg/pipeline/held_out_markers.h"
 
 namespace sdg {
 
@@ -31,6 +32,8 @@ struct EvaluationSettings {
     unsigned dragSeed = 1;
     double dragStillness = kHandleStillness;  // WeightFitOptions::stillness of the drags
     double dragFalloff = kDragFalloff;  // > 0: the drags are local edits of this radius (fit/local_editor.h); 0: weights alone
+    // Test frames posed from markers (pipeline/held_out_markers.h); none when not enabled().
+    HeldOutMarkers markers;
 };
 
 // The errors on one sequence's test frames, when several sequences are evaluated as one set.
@@ -61,6 +64,8 @@ struct EvaluationRow {
     // Several sequences: each one's errors; the row's STED_s and STED_t are then their
     // frame-weighted means (stedOfSequences in metrics.h), E_rms and KG are over all test frames.
     std::vector<SequenceErrors> sequences;
+    // EvaluationSettings::markers: one per marker set (each count in order, or the file's vertices).
+    std::vector<MarkerFit> markers;
 };
 
 // The frames that train and those that are measured: frames 0, n, 2n, ... of each sequence train

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "commands.h"
+#include "marker_table.h"
 #include "sparsedg/fit/local_editor.h"
 #include "progress_printer.h"
 #include "sparsedg/core/errors.h"
@@ -84,11 +85,13 @@ int runEvaluate(int argc, char** argv) {
     auto options = settingsOptions();
     options.insert({"--train-every", "--csv", "--fit", "--drags", "--drag-seed", "--drag-stillness", "--drag-falloff"});
     for (const std::string& o : importOptionNames()) options.insert(o);
+    for (const std::string& o : markerOptionNames()) options.insert(o);
     auto aliases = settingsAliases();
     aliases.insert({{"-h", "--help"}, {"-q", "--quiet"}});
     const Arguments args(argc, argv, 2, flags, options, aliases);
     if (args.has("--help")) {
         std::fputs(kHelp, stdout);
+        std::fputs(markerOptionsHelp(), stdout);
         std::fputs(importOptionsHelp(), stdout);
         std::fputs(settingsHelp(kListOptions).c_str(), stdout);
         return 0;
@@ -118,6 +121,7 @@ int runEvaluate(int argc, char** argv) {
     if (!(settings.dragFalloff >= 0) || !std::isfinite(settings.dragFalloff))
         throw ParameterError("--drag-falloff must be finite and >= 0");
     const bool drags = settings.drags > 0;
+    settings.markers = parseMarkerOptions(args);
     const DecompositionSettings& base = settings.base;
     for (int K : settings.componentCounts) {
         SplocsParams check = base.solver;
@@ -128,6 +132,8 @@ int runEvaluate(int argc, char** argv) {
     ProgressPrinter printer(args.has("--quiet"));
     const MeshSequence sequence = loadTrainingSet(args.positional(), printer.callback(), parseImportOptions(args));
     printer.finishLine();
+    readMarkerVertices(args, sequence.vertexCount(), settings.markers);
+    const bool markers = settings.markers.enabled();
     const HeldOutSplit split = heldOutSplit(sequence.sequences, sequence.frameCount(), settings.trainEvery);
     const int trainCount = static_cast<int>(split.train.size()), testCount = static_cast<int>(split.test.size());
     const bool several = !sequence.sequences.empty();
@@ -147,12 +153,15 @@ int runEvaluate(int argc, char** argv) {
                 "STED_t", "support", "sup_1pct", "moving", "dead", "seconds", "lambda");
     std::printf(drags ? " %8s %8s %7s %5s %7s\n" : "\n", "far_def", "far_mov", "h_err", "w_chg", "by_comp");
     if (several) std::printf("  then per sequence: name, E_rms, KG, STED, STED_s, STED_t on its test frames\n");
+    if (markers) std::fputs(markerLegend(settings.markers).c_str(), stdout);
     std::fflush(stdout);
     std::ostringstream csv;
     // Several sequences: two more columns, "all" for the row over the set, then one row per sequence.
     csv << "method,K,E_rms,KG,STED,STED_s,STED_t,support,support_1pct,moving_share,dead,seconds,lambda"
         << (drags ? ",drag_far_deformed,drag_far_moved,drag_handle_error,drag_weights_changed,drag_by_components" : "")
-        << (several ? ",sequence,test_frames\n" : "\n");
+        << (several ? ",sequence,test_frames" : "") << (markers ? markerCsvHeader() : "") << "\n";
+    // The marker rows leave the columns between K and theirs empty.
+    const int markerBlanks = 11 + (drags ? 5 : 0) + (several ? 2 : 0);
     const auto rows = evaluateHeldOut(sequence, settings, printer.callback(), [&](const EvaluationRow& r) {
         printer.finishLine();
         std::printf("%-7s %4d %9.4f %9.4f %9.6f %9.6f %9.4f %7.1f%% %7.1f%% %7.1f%% %4d %8.2f %6g", methodName(r.method),
@@ -179,13 +188,21 @@ int runEvaluate(int argc, char** argv) {
             text.pop_back();  // the newline
             text += ",all," + std::to_string(testCount) + "\n";
         }
+        if (markers) {
+            text.pop_back();
+            text += markerCsvBlanks() + "\n";
+        }
         csv << text;
         for (const SequenceErrors& e : r.sequences) {
             std::printf("  %-10s %9.4f %9.4f %9.6f %9.6f %9.4f  (%d test frames)\n", e.name.c_str(), e.erms, e.kg, e.sted,
                         e.stedSpatial, e.stedTemporal, e.frames);
             std::snprintf(line, sizeof line, "%s,%d,%.10g,%.10g,%.10g,%.10g,%.10g,,,,,,,", methodName(r.method), r.components,
                           e.erms, e.kg, e.sted, e.stedSpatial, e.stedTemporal);
-            csv << line << (drags ? ",,,,," : "") << csvField(e.name) << ',' << e.frames << '\n';
+            csv << line << (drags ? ",,,,," : "") << csvField(e.name) << ',' << e.frames << (markers ? markerCsvBlanks() : "") << '\n';
+        }
+        if (markers) {
+            std::fputs(markerLines(r).c_str(), stdout);
+            csv << markerCsvRows(r, markerBlanks);
         }
         std::fflush(stdout);
     });

@@ -32,7 +32,8 @@ std::vector<T> listArgument(const py::object& value) {
 }
 
 py::list evaluateBinding(py::handle sequenceIn, int trainEvery, const py::object& components, const py::object& methods,
-                         const py::object& fit, const py::object& progress, const py::kwargs& keywords) {
+                         const py::object& fit, const py::object& markers, const py::object& markerVertices,
+                         double markerFalloff, int markerFrames, const py::object& progress, const py::kwargs& keywords) {
     // As the CLI's evaluate: K and the method are lists here, the other settings are the base.
     EvaluationSettings settings;
     settings.trainEvery = trainEvery;
@@ -52,6 +53,12 @@ py::list evaluateBinding(py::handle sequenceIn, int trainEvery, const py::object
         check.components = K;
         validate(check, 1 << 30);  // the element count is checked per method later
     }
+    // As evaluate --markers / --marker-file (pipeline/held_out_markers.h).
+    if (!markers.is_none()) settings.markers.counts = listArgument<int>(markers);
+    if (!markerVertices.is_none()) settings.markers.vertices = markerVertices.cast<std::vector<int>>();
+    settings.markers.fit.falloff = markerFalloff;
+    settings.markers.frames = markerFrames;
+    if (settings.markers.enabled()) validate(settings.markers);
     const Sequence sequence = sequenceArgument(sequenceIn, progress);
     const MeshSequence input = sequence.toMeshSequence();
     const std::vector<EvaluationRow> rows = withProgress(
@@ -79,6 +86,18 @@ py::list evaluateBinding(py::handle sequenceIn, int trainEvery, const py::object
                                       py::arg("KG") = e.kg, py::arg("STED") = e.sted, py::arg("STED_s") = e.stedSpatial,
                                       py::arg("STED_t") = e.stedTemporal));
         row["sequences"] = sequences;
+        if (settings.markers.enabled()) {
+            py::list markerRows;
+            for (const MarkerFit& m : r.markers) {
+                py::dict d;
+                for (const auto& [name, value] : markerColumns(m)) d[py::str(name)] = value;
+                d["markers"] = static_cast<int>(m.markers.size());
+                d["marker_frames"] = static_cast<int>(m.frames.size());
+                d["marker_vertices"] = m.markers;
+                markerRows.append(d);
+            }
+            row["markers"] = markerRows;
+        }
         out.append(row);
     }
     return out;
@@ -101,7 +120,8 @@ Ctrl-C raises KeyboardInterrupt. The GIL is released while the core works.)doc")
 
     m.def("evaluate", &evaluateBinding, py::arg("sequence"), py::kw_only(), py::arg("train_every") = 10,
           py::arg("K") = std::vector<int>{5, 10, 20, 50}, py::arg("method") = std::vector<std::string>{"dg", "vertex"},
-          py::arg("fit") = py::none(), py::arg("progress") = py::none(),
+          py::arg("fit") = py::none(), py::arg("markers") = py::none(), py::arg("marker_vertices") = py::none(),
+          py::arg("marker_falloff") = kDragFalloff, py::arg("marker_frames") = 10, py::arg("progress") = py::none(),
           R"doc(
 The paper's held-out experiment, as `sparsedg evaluate`: trains on frames 0, n, 2n, ... (n =
 train_every) of each sequence and fits the others, per method and K (each a value or a list).
@@ -109,7 +129,12 @@ fit: "vertex" or "features" (default vertex; features with paper or compat). Oth
 are the settings, as for decompose(). Returns one dict per row with the CLI's CSV columns
 (method, K, E_rms, KG, STED, STED_s, STED_t, support, support_1pct, moving_share, dead,
 seconds) and sequences (per sequence of a set: name, test_frames, E_rms, KG, STED, STED_s,
-STED_t).)doc");
+STED_t).
+markers (a count or a list of counts; or marker_vertices, a list of vertex ids) also poses
+marker_frames test frames (spread evenly; 0: all) from markers, as `evaluate --markers`: each row
+then has markers, one dict per marker set with the CLI's CSV columns (markers, marker_frames,
+rest_rms, arap_rms, weights_rms, fit_rms, floor_rms, ..._vertex, ..._handle and the same with
+_worst) and marker_vertices; marker_falloff is the fit column's falloff (default 0.2).)doc");
 
     m.def("settings_table", &settingsTable, R"doc(
 The settings table: one dict per keyword of decompose() (keyword, aliases, option, type:

@@ -43,6 +43,7 @@ std::vector<EvaluationRow> evaluateHeldOut(const MeshSequence& sequence, const E
                                            "th frame of " + std::to_string(all.frames.size()) + " gives " +
                                            std::to_string(train.size()));
     if (test.empty()) throw InputError("no frames left to test on");
+    if (settings.markers.enabled()) validate(settings.markers);
     std::vector<EvaluationRow> rows;
     for (Method method : settings.methods) {
         const PreparedSequence& prepared = wantsWholeFit(method) && !sameForWholeFit ? allWhole : all;
@@ -110,6 +111,7 @@ std::vector<EvaluationRow> evaluateHeldOut(const MeshSequence& sequence, const E
                 row.dragWeightsChanged = dl.medianWeightsChanged;
                 row.dragByComponents = dl.medianComponentShare;
             }
+            if (settings.markers.enabled()) row.markers = measureHeldOutMarkers(model, sequence, test, settings.markers);
             rows.push_back(row);
             if (onRow) onRow(row);
         }

@@ -19,6 +19,7 @@
 #include "sparsedg/pose/pose_model.h"
 #include "sparsedg/fit/handle_fit.h"
 #include "sparsedg/fit/local_editor.h"
+#include "sparsedg/fit/mesh_ik.h"
 #include "sparsedg/fit/weight_fit.h"
 
 namespace sdg::cli {
@@ -49,12 +50,18 @@ const char* kHelp =
     "                       the fourth power of the distance from the handles (default 10, relaxed\n"
     "                       by quarters until the handles are within 0.1% of the longest side; 0: only\n"
     "                       the handles count, the smallest change of weights)\n"
-    "  --falloff R          --handles: how far the drag reaches (default 0.2): the change of weights\n"
-    "                       is a local edit, felt fully at the handles and fading out to nothing at\n"
-    "                       geodesic distance R (a share of the diagonal) from them, so nothing\n"
-    "                       farther deforms or moves; what the components cannot reach there is\n"
-    "                       made up by offsets spread the same way (printed); 0: the weights alone,\n"
-    "                       as --rigid always fits\n"
+    "                       Default: mesh-based inverse kinematics (Sumner et al. 2005): the pose\n"
+    "                       whose deformation gradients come closest to a blend of the components,\n"
+    "                       with the handles exactly on their targets, the weights under a prior from\n"
+    "                       the training frames' weights, the whole pose's rotation free (3 handles or\n"
+    "                       more), started from the prior's mean and the training frames whose\n"
+    "                       handles fit best; what the components cannot reach is carried smoothly by\n"
+    "                       the gradient-domain solve (no falloff)\n"
+    "  --prior P            --handles, mesh IK: the weight of the prior (default 1e-4)\n"
+    "  --falloff R          --handles: instead a local edit of the weights (felt fully at the handles,\n"
+    "                       fading out to nothing at geodesic distance R, a share of the diagonal),\n"
+    "                       offsets spread the same way taking the handles the rest of the way\n"
+    "                       (printed); 0: the weights alone, as --rigid always fits\n"
     "  --weights-out FILE   also write the weights as CSV (component,weight; K rows; for a local edit\n"
     "                       a third column, local_change: the change felt at the handles; the pose\n"
     "                       also has the offsets, so the OBJ is the result)\n";
@@ -78,7 +85,7 @@ std::string weightsCsv(const Eigen::VectorXd& w, const Eigen::VectorXd& local) {
 
 int runFit(int argc, char** argv) {
     const Arguments args(argc, argv, 2, {"--help", "--rigid"},
-                         {"--output", "--target", "--handles", "--frame", "--weights", "--weights-out", "--mu", "--stillness", "--falloff"},
+                         {"--output", "--target", "--handles", "--frame", "--weights", "--weights-out", "--mu", "--stillness", "--falloff", "--prior"},
                          {{"-o", "--output"}, {"-h", "--help"}});
     if (args.has("--help")) {
         std::fputs(kHelp, stdout);
@@ -98,7 +105,15 @@ int runFit(int argc, char** argv) {
     }
 
     // Markers or a scan (--rigid) cover the whole body: the weights alone fit them.
-    const double falloff = args.number("--falloff", args.has("--rigid") ? 0.0 : kDragFalloff);
+    const double falloff = args.number("--falloff", 0.0);
+    // Neither --falloff nor --rigid: mesh IK (the default of --handles).
+    const bool meshIk = args.has("--handles") && !args.has("--falloff") && !args.has("--rigid");
+    MeshIkOptions ikOptions;
+    if (args.has("--prior")) {
+        if (!meshIk) throw ParameterError("--prior goes with --handles (mesh IK: without --falloff or --rigid)");
+        ikOptions.prior = args.number("--prior", ikOptions.prior);
+        if (!(ikOptions.prior >= 0) || !std::isfinite(ikOptions.prior)) throw ParameterError("--prior must be finite and >= 0");
+    }
     if (!(falloff >= 0) || !std::isfinite(falloff)) throw ParameterError("--falloff must be finite and >= 0");
     if (args.has("--falloff") && !args.has("--handles")) throw ParameterError("--falloff goes with --handles");
     if (falloff > 0 && args.has("--rigid")) throw ParameterError("--rigid fits the weights alone: leave out --falloff");
@@ -133,7 +148,8 @@ int runFit(int argc, char** argv) {
         const VertexTargets handles = readHandlesFile(path, V);
         WeightFit fit(model);
         const bool rigid = args.has("--rigid");
-        const HandleFit h = falloff > 0 ? fitHandlesLocally(model, handles, w, falloff, options)
+        const HandleFit h = meshIk      ? fitHandlesMeshIk(model, handles, ikOptions, startGiven ? &w : nullptr)
+                            : falloff > 0 ? fitHandlesLocally(model, handles, w, falloff, options)
                             : rigid     ? fitHandlesRigidly(model, fit, handles, w, options)
                                         : fitHandles(model, fit, handles, w, options);
         localChange = h.localChange;
@@ -148,6 +164,12 @@ int runFit(int argc, char** argv) {
         std::snprintf(buf, sizeof buf, "worst handle distance %.6g (vertex %d), %.4f%% of the diagonal (%zu handle(s), %d Jacobians)\n",
                       h.worstDistance, h.worstVertex, 100 * h.worstShare, handles.vertices.size(), result.iterations);
         report = rigidReport + buf;
+        if (meshIk) {
+            const double angle = std::acos(std::clamp((h.motion.rotation.trace() - 1.0) / 2.0, -1.0, 1.0)) * 180.0 / M_PI;
+            std::snprintf(buf, sizeof buf, "mesh IK: the pose rotated %.4g degrees, objective %.6g, %d linearisations\n", angle,
+                          h.fit.objective, h.fit.iterations);
+            report += buf;
+        }
         if (falloff > 0) {
             std::snprintf(buf, sizeof buf, "local edit, falloff %.3g of the diagonal: the components took the handles %.1f%% of the way, offsets the rest\n",
                           falloff, 100 * h.componentShare);

@@ -11,6 +11,7 @@
 #include "sparsedg/core/errors.h"
 #include "sparsedg/geometry/deformation_gradient.h"
 #include "sparsedg/geometry/element_adjacency.h"
+#include "sparsedg/geometry/gradient_derivative.h"
 #include "sparsedg/geometry/rotation.h"
 #include "sparsedg/pose/pose_model.h"
 #include "sparsedg/pose/pose_placement.h"
@@ -20,97 +21,7 @@ namespace sdg {
 
 namespace {
 
-using Matrix9d = Eigen::Matrix<double, 9, 9>;
 using Vector9d = Eigen::Matrix<double, 9, 1>;
-using Vector6d = Eigen::Matrix<double, 6, 1>;
-
-Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
-    Eigen::Matrix3d s;
-    s << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
-    return s;
-}
-
-// Right Jacobian of the SO(3) exponential: exp(w + dw) = exp(w) exp([J_r(w) dw]x) to first order,
-// J_r = I - (1 - cos t)/t^2 [w]x + (t - sin t)/t^3 [w]x^2, with series below t = 1e-2.
-Eigen::Matrix3d rotationRightJacobian(const Eigen::Vector3d& w) {
-    const double t2 = w.squaredNorm();
-    double b, c;
-    if (t2 < 1e-4) {
-        b = 0.5 - t2 / 24.0 + t2 * t2 / 720.0;
-        c = 1.0 / 6.0 - t2 / 120.0 + t2 * t2 / 5040.0;
-    } else {
-        const double t = std::sqrt(t2), sh = std::sin(0.5 * t);
-        b = 2.0 * sh * sh / t2;
-        c = (t - std::sin(t)) / (t2 * t);
-    }
-    const Eigen::Matrix3d k = skew(w);
-    return Eigen::Matrix3d::Identity() - b * k + c * (k * k);
-}
-
-// sinh(x)/x without cancellation near 0.
-double sinhc(double x) {
-    if (std::abs(x) < 1e-3) {
-        const double x2 = x * x;
-        return 1.0 + x2 / 6.0 + x2 * x2 / 120.0;
-    }
-    return std::sinh(x) / x;
-}
-
-// The symmetric basis matrix of stretch feature m (dP/dp_m; p = (a, b, c, d, e, f) as stretchVector).
-Eigen::Matrix3d stretchBasis(int m) {
-    Vector6d e = Vector6d::Zero();
-    e(m) = 1.0;
-    return stretchMatrix(e) - Eigen::Matrix3d::Identity();
-}
-
-// J = exp(u) P(p) of one triangle's features and, when asked, dvec(J)/dq (9 x 9, vec column-major).
-// The log stretch P = exp(A) has the Daleckii-Krein derivative Q (F o (Q^T dA Q)) Q^T with
-// F_ij = (e^li - e^lj)/(li - lj), for close eigenvalues e^((li+lj)/2) sinhc((li-lj)/2): exact
-// for repeated eigenvalues (the rest pose, A = 0, has F = 1 everywhere).
-void decodeTriangle(const double* q, StretchRepresentation stretch, Eigen::Matrix3d& j, Matrix9d* derivative) {
-    const Eigen::Vector3d u(q[0], q[1], q[2]);
-    const Vector6d p = Eigen::Map<const Vector6d>(q + 3);
-    const Eigen::Matrix3d r = rotationExp(u);
-    Eigen::Matrix3d s, eigenvectors, f;
-    if (stretch == StretchRepresentation::Linear) {
-        s = stretchMatrix(p);
-    } else {
-        Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig;
-        eig.computeDirect(stretchMatrix(p) - Eigen::Matrix3d::Identity());
-        const Eigen::Vector3d l = eig.eigenvalues();
-        eigenvectors = eig.eigenvectors();
-        const Eigen::Vector3d e = l.array().exp();
-        s = eigenvectors * e.asDiagonal() * eigenvectors.transpose();
-        if (derivative)
-            for (int a = 0; a < 3; ++a)
-                for (int b = 0; b < 3; ++b) {
-                    // The divided difference loses at most eps / |la - lb| where it is used.
-                    const double gap = l(a) - l(b);
-                    f(a, b) = std::abs(gap) > 1e-3 ? (e(a) - e(b)) / gap : std::sqrt(e(a) * e(b)) * sinhc(0.5 * gap);
-                }
-    }
-    j = r * s;
-    if (!derivative) return;
-    // Rotation: dJ/du_m = R [J_r dw_m]x S with dw_m = paperToAxisAngle(e_m).
-    const Eigen::Matrix3d jr = rotationRightJacobian(paperToAxisAngle(u));
-    for (int m = 0; m < 3; ++m) {
-        const Eigen::Matrix3d dj = r * skew(jr * paperToAxisAngle(Eigen::Vector3d::Unit(m))) * s;
-        derivative->col(m) = Eigen::Map<const Vector9d>(dj.data());
-    }
-    if (stretch == StretchRepresentation::Linear) {
-        for (int m = 0; m < 6; ++m) {
-            const Eigen::Matrix3d dj = r * stretchBasis(m);
-            derivative->col(3 + m) = Eigen::Map<const Vector9d>(dj.data());
-        }
-        return;
-    }
-    const Eigen::Matrix3d rq = r * eigenvectors;
-    for (int m = 0; m < 6; ++m) {
-        const Eigen::Matrix3d x = (eigenvectors.transpose() * stretchBasis(m) * eigenvectors).cwiseProduct(f);
-        const Eigen::Matrix3d dj = rq * x * eigenvectors.transpose();
-        derivative->col(3 + m) = Eigen::Map<const Vector9d>(dj.data());
-    }
-}
 
 // min 1/2 x^T A x + b^T x subject to lo <= x <= hi (lo <= 0 <= hi), A symmetric positive
 // definite: a primal active set started from x = 0 (feasible).
@@ -422,7 +333,7 @@ struct WeightFit::Impl {
                     mi += m.row(v).transpose();
                     g += z(v, c) * reconstructor->weightedGradient(i).row(corner).transpose();
                 }
-                decodeTriangle(q.row(i).data(), stretch, decoded, &dj);
+                decodeGradient(q.row(i).data(), stretch, decoded, &dj);
                 const Eigen::Matrix<double, 3, 9> dg = g(0) * dj.middleRows<3>(0) + g(1) * dj.middleRows<3>(3) + g(2) * dj.middleRows<3>(6);
                 for (int p = 0; p < count; ++p) {
                     const Eigen::Map<const Vector9d> cp(&pairValue[9 * (first + p)]);
@@ -470,7 +381,7 @@ struct WeightFit::Impl {
 #pragma omp for schedule(static)
                 for (int i = 0; i < T; ++i) {
                     lastFeatures.row(i) = featuresOf(i, w).transpose();
-                    decodeTriangle(lastFeatures.row(i).data(), stretch, j[i], jacobian ? &m : nullptr);
+                    decodeGradient(lastFeatures.row(i).data(), stretch, j[i], jacobian ? &m : nullptr);
                     const auto h = adjointWeights.col(i);
                     for (int t = 0; t < n; ++t) partial.segment<3>(3 * t) += j[i] * h.segment<3>(3 * t);
                     if (!jacobian || pairStart[i] == pairStart[i + 1]) continue;
@@ -499,7 +410,7 @@ struct WeightFit::Impl {
         for (int i = 0; i < T; ++i) {
             Matrix9d m;
             lastFeatures.row(i) = featuresOf(i, w).transpose();
-            decodeTriangle(lastFeatures.row(i).data(), stretch, j[i], jacobian ? &m : nullptr);
+            decodeGradient(lastFeatures.row(i).data(), stretch, j[i], jacobian ? &m : nullptr);
             if (jacobian && pairStart[i + 1] > pairStart[i]) {
                 const int first = pairStart[i], count = pairStart[i + 1] - first;
                 Eigen::Map<Eigen::Matrix<double, 9, Eigen::Dynamic>>(&dj[9 * first], 9, count).noalias() =

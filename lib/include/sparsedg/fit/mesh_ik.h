@@ -1,0 +1,92 @@
+#pragma once
+// Mesh-based inverse kinematics (Sumner, Zwicker, Gotsman & Popovic 2005) in the space of a
+// decomposition's components: the pose that puts handle vertices exactly on their targets and
+// whose deformation gradients come as close as they can to a blend of the components.
+//
+// Unknowns: the vertex positions x, the weights w and a rotation R of the whole blend. Objective
+//     (1/A) sum_f A_f |(grad_f x - R J_f(w)) P_f|_F^2  +  prior (w - m)^T S^-1 (w - m)
+// subject to x_h = target_h for every handle h (hard constraints). J_f(w) is the blend's gradient
+// of triangle f: exp(u) P(p) of q_f = sum_k w_k c_f^k for deformation gradients, the gradient of
+// reference + sum_k w_k c^k for vertex SPLOCS (linear); P_f = I - n_f n_f^T keeps the tangent part
+// (the only part a mesh's gradient has). m and S are the mean and covariance of the training
+// frames' weights (a Gaussian prior: the weights vary as they varied together in the data).
+//
+// For given w and R, x is the prefactored reconstruction (geometry/pose_reconstructor.h) with the
+// handles added as constraints: one plain solve plus a correction from one adjoint solve per
+// handle, made once per handle set. The pose is not confined to the components' span: where the
+// blend is not integrable or does not reach the handles, the gradient-domain solve carries the
+// difference smoothly over the whole surface (no falloff, no bulge), and the handles land exactly.
+// w and R are fitted by Levenberg-Marquardt on the objective with x eliminated (variable
+// projection: the Gauss-Newton matrix is D^T A D - B^T L_c^-1 B, D the blend's derivative, B the
+// right-hand sides it makes, L_c the constrained Laplacian). Starts: the prior's mean and the
+// training frames whose handle vertices fit the targets best (after a rigid fit); the lowest
+// objective wins, ties to the earlier candidate. Every sum is in fixed chunks: the same bits at
+// any thread count.
+#include <Eigen/Core>
+#include <memory>
+#include <vector>
+
+#include "sparsedg/core/mesh.h"
+#include "sparsedg/fit/handle_fit.h"
+#include "sparsedg/fit/weight_fit.h"
+
+namespace sdg {
+
+class PoseModel;
+
+struct MeshIkOptions {
+    // The prior's weight (per unit of squared Mahalanobis distance, over K).
+    double prior = 1e-4;
+    // The whole blend's rotation R is fitted too (needs 3 handles or more; fewer: R = I). Markers
+    // on a frame laid rigidly onto the reference; off for a drag in the reference placement.
+    bool freeRotation = true;
+    // Candidate starts: the prior's mean, then the training frames whose handles fit best.
+    int starts = 3;
+    int maxIterations = 40;      // Gauss-Newton linearisations per start
+    double tolerance = 1e-9;     // stop when an accepted step lowers the objective by less, relative
+};
+
+struct MeshIkResult {
+    Eigen::VectorXd weights;
+    Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();  // R (normalised space = input's orientation)
+    Positions pose;              // input units, the targets' placement (the handles exactly on them)
+    double objective = 0;        // data + prior at the result
+    double dataTerm = 0;         // the gradient misfit (mean squared, area-weighted)
+    int iterations = 0;          // linearisations, over all starts
+    int start = -1;              // the winning start: -1 the prior's mean, else a training frame
+    double worstHandleDistance = 0;  // input units (0 up to rounding: the constraints are hard)
+};
+
+class MeshIk {
+public:
+    explicit MeshIk(const PoseModel& model);  // keeps a reference: keep the model alive
+    ~MeshIk();
+    MeshIk(MeshIk&&) noexcept;
+    MeshIk& operator=(MeshIk&&) noexcept;
+
+    // The handle vertices (0-based, distinct): one adjoint solve each. InputError for a vertex out
+    // of range or repeated, or none.
+    void setHandles(const std::vector<int>& vertices);
+    // The handles' targets (one row per handle, input units): the candidates' starts, each fitted.
+    MeshIkResult solve(const Positions& targets, const MeshIkOptions& options = {}) const;
+    // From one start (weights, rotation).
+    MeshIkResult solveFrom(const Positions& targets, const Eigen::VectorXd& weights, const Eigen::Matrix3d& rotation,
+                           const MeshIkOptions& options = {}) const;
+    // The objective at (w, R) with x solved, for the current handles.
+    double objective(const Positions& targets, const Eigen::VectorXd& weights, const Eigen::Matrix3d& rotation,
+                     const MeshIkOptions& options = {}) const;
+
+    const Eigen::VectorXd& priorMean() const;
+    const Eigen::MatrixXd& priorPrecision() const;  // S^-1 (K x K), S with a small ridge
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+// `sparsedg fit --handles`' default: MeshIk with `options`; `start` (optional) replaces the
+// candidate starts. targets.normalised must be false; targets.weights are ignored.
+HandleFit fitHandlesMeshIk(const PoseModel& model, const VertexTargets& targets, const MeshIkOptions& options = {},
+                           const Eigen::VectorXd* start = nullptr);
+
+}  // namespace sdg

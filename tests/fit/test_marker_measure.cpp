@@ -1,0 +1,143 @@
+// A measurement, not a test (hidden: run `test_marker_measure "[.markers]"`): unseen frames posed
+// from N markers, the protocol of issue 30 until evaluation/ has its marker measure. Every 10th
+// frame trains (DG, K from SPARSEDG_MARKER_K, default 10, --align); each unseen frame is laid
+// rigidly onto frame 0 (Kabsch over all vertices); N farthest-point markers from vertex 0 take
+// its positions; the pose from them is compared with the frame after the best rigid fit: rms as
+// a share of the rest diagonal (percent). Methods: mesh IK (the new default of fit --handles),
+// the old default (local edit, falloff 0.2), the weights alone (--falloff 0), the rest pose and
+// the floor (fit --target: every vertex given). Data sets: SPARSEDG_MARKER_SETS (comma list,
+// default dembones-bone); decompositions cached in /tmp/meshik-cache-<set>-K<K>.h5.
+#include <catch2/catch.hpp>
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <sstream>
+
+#include "sparsedg/decompose/decomposition.h"
+#include "sparsedg/fit/frame_fit.h"
+#include "sparsedg/fit/handle_fit.h"
+#include "sparsedg/fit/mesh_ik.h"
+#include "sparsedg/io/result_file.h"
+#include "sparsedg/pipeline/decompose.h"
+#include "sparsedg/pose/pose_model.h"
+#include "../support.h"
+
+using namespace sdg;
+
+namespace {
+
+std::string env(const char* name, const std::string& fallback) {
+    const char* v = std::getenv(name);
+    return v && *v ? std::string(v) : fallback;
+}
+
+std::vector<int> farthestPoints(const Positions& x, int count) {
+    std::vector<int> out{0};
+    Eigen::VectorXd nearest = (x.rowwise() - x.row(0)).rowwise().norm();
+    while (static_cast<int>(out.size()) < count) {
+        Eigen::Index next = 0;
+        nearest.maxCoeff(&next);
+        out.push_back(static_cast<int>(next));
+        nearest = nearest.cwiseMin((x.rowwise() - x.row(next)).rowwise().norm());
+    }
+    return out;
+}
+
+// rms of `pose` after its best rigid fit onto `frame`.
+double rigidRms(const Positions& pose, const Positions& frame) {
+    const Positions moved = kabsch(pose, frame).apply(pose);
+    return std::sqrt((moved - frame).squaredNorm() / static_cast<double>(frame.rows()));
+}
+
+double median(std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    const size_t n = v.size();
+    return n == 0 ? NAN : n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+}  // namespace
+
+TEST_CASE("marker measure: unseen frames from N markers", "[.markers]") {
+    const int K = std::stoi(env("SPARSEDG_MARKER_K", "10"));
+    const double prior = std::stod(env("SPARSEDG_MARKER_PRIOR", "1e-4"));
+    const int starts = std::stoi(env("SPARSEDG_MARKER_STARTS", "3"));
+    const int unseenCount = std::stoi(env("SPARSEDG_MARKER_FRAMES", "4"));
+    const bool others = env("SPARSEDG_MARKER_OTHERS", "1") == "1";
+    std::stringstream sets(env("SPARSEDG_MARKER_SETS", "dembones-bone"));
+    std::string name;
+    std::printf("set,markers,method,median_rms_pct,worst_rms_pct,median_seconds\n");
+    while (std::getline(sets, name, ',')) {
+        const MeshSequence& all = test::dataSequence(name);
+        const std::string cache = "/tmp/meshik-cache-" + name + "-K" + std::to_string(K) + ".h5";
+        Decomposition d;
+        if (std::filesystem::exists(cache)) {
+            d = loadDecomposition(cache);
+        } else {
+            MeshSequence train;
+            train.faces = all.faces;
+            for (int f = 0; f < all.frameCount(); f += 10) {
+                train.frames.push_back(all.frames[f]);
+                train.frameNames.push_back(all.frameNames.empty() ? std::to_string(f) : all.frameNames[f]);
+            }
+            DecompositionSettings s;
+            s.solver.components = K;
+            s.align = true;
+            s.threads = 2;
+            d = decompose(train, s);
+            saveDecomposition(cache, d);
+        }
+        const PoseModel model(d);
+        const Positions& rest = all.frames[0];
+        const double diag = (rest.colwise().maxCoeff() - rest.colwise().minCoeff()).norm();
+        // Unseen frames spread over the sequence, each between two training frames.
+        std::vector<int> unseen;
+        const int tens = (all.frameCount() - 1) / 10;
+        for (int i = 0; i < unseenCount; ++i) unseen.push_back(std::min(all.frameCount() - 1, 10 * ((2 * i + 1) * tens / (2 * unseenCount)) + 5));
+        for (int markers : {4, 12}) {
+            const std::vector<int> vertices = farthestPoints(rest, markers);
+            struct Method {
+                std::string name;
+                std::vector<double> rms, seconds;
+            };
+            std::vector<Method> methods = {{"meshik", {}, {}}, {"local-0.2", {}, {}}, {"weights-alone", {}, {}}, {"rest", {}, {}}, {"floor", {}, {}}};
+            for (int f : unseen) {
+                const Positions frame = kabsch(all.frames[f], rest).apply(all.frames[f]);
+                VertexTargets targets;
+                targets.vertices = vertices;
+                targets.positions.resize(markers, 3);
+                for (int t = 0; t < markers; ++t) targets.positions.row(t) = frame.row(vertices[t]);
+                const Eigen::VectorXd zero = Eigen::VectorXd::Zero(d.componentCount());
+                for (Method& m : methods) {
+                    if (!others && m.name != "meshik") continue;
+                    const auto t0 = std::chrono::steady_clock::now();
+                    Positions pose;
+                    if (m.name == "meshik") {
+                        MeshIkOptions o;
+                        o.prior = prior;
+                        o.starts = starts;
+                        pose = fitHandlesMeshIk(model, targets, o).pose;
+                    } else if (m.name == "local-0.2") {
+                        pose = fitHandlesLocally(model, targets, zero, 0.2, handleFitOptions()).pose;
+                    } else if (m.name == "weights-alone") {
+                        WeightFit fit(model);
+                        pose = fitHandles(model, fit, targets, zero, handleFitOptions()).pose;
+                    } else if (m.name == "rest") {
+                        pose = model.pose(zero);
+                    } else {
+                        pose = fitFrame(model, frame, nullptr, wholeFrameFitOptions()).pose;
+                    }
+                    m.seconds.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+                    m.rms.push_back(100 * rigidRms(pose, frame) / diag);
+                }
+            }
+            for (const Method& m : methods) {
+                if (m.rms.empty()) continue;
+                std::printf("%s,%d,%s,%.3f,%.3f,%.3f\n", name.c_str(), markers, m.name.c_str(), median(m.rms),
+                            *std::max_element(m.rms.begin(), m.rms.end()), median(m.seconds));
+                std::fflush(stdout);
+            }
+        }
+    }
+}

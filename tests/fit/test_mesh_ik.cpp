@@ -1,0 +1,176 @@
+// MeshIk: known answers (planted blends that markers determine, for deformation gradients and
+// vertex SPLOCS), handles exactly on their targets, no bulge where handles overlap, the same
+// bits at 1 and 2 threads.
+#include <catch2/catch.hpp>
+#include <Eigen/Geometry>
+#include <cmath>
+
+#include "sparsedg/core/thread_scope.h"
+#include "sparsedg/decompose/decomposition.h"
+#include "sparsedg/fit/mesh_ik.h"
+#include "sparsedg/io/frame_folder_importer.h"
+#include "sparsedg/io/sequence_loader.h"
+#include "sparsedg/pipeline/decompose.h"
+#include "sparsedg/pose/pose_model.h"
+#include "../support.h"
+
+using namespace sdg;
+
+namespace {
+
+double diagonal(const Positions& x) { return (x.colwise().maxCoeff() - x.colwise().minCoeff()).norm(); }
+
+// Farthest-point samples from vertex 0 (Euclidean, at rest).
+std::vector<int> farthestPoints(const Positions& x, int count) {
+    std::vector<int> out{0};
+    Eigen::VectorXd nearest = (x.rowwise() - x.row(0)).rowwise().norm();
+    while (static_cast<int>(out.size()) < count) {
+        Eigen::Index next = 0;
+        nearest.maxCoeff(&next);
+        out.push_back(static_cast<int>(next));
+        nearest = nearest.cwiseMin((x.rowwise() - x.row(next)).rowwise().norm());
+    }
+    return out;
+}
+
+VertexTargets targetsOf(const Positions& pose, const std::vector<int>& vertices) {
+    VertexTargets t;
+    t.vertices = vertices;
+    t.positions.resize(static_cast<Eigen::Index>(vertices.size()), 3);
+    for (size_t i = 0; i < vertices.size(); ++i) t.positions.row(static_cast<Eigen::Index>(i)) = pose.row(vertices[i]);
+    return t;
+}
+
+// A hand-made deformation-gradient decomposition of an icosphere whose components are constant
+// stretches of the whole surface (xx, yy and yz): every blend is a linear map of the sphere, so it
+// is integrable, and markers of a blended, rotated, moved sphere determine the weights.
+Decomposition stretchDecomposition() {
+    const TriangleMesh sphere = test::icosphere(3);
+    Decomposition d;
+    d.settings.method = Method::DeformationGradient;
+    d.settings.stretch = StretchRepresentation::Linear;
+    d.faces = sphere.faces;
+    d.reference = sphere.vertices;
+    const int T = static_cast<int>(d.faces.rows());
+    d.solution.components = Eigen::MatrixXd::Zero(3, 9 * T);
+    for (int f = 0; f < T; ++f) {
+        d.solution.components(0, 9 * f + 3) = 1.0;  // p_a: xx
+        d.solution.components(1, 9 * f + 4) = 1.0;  // p_b: yy
+        d.solution.components(2, 9 * f + 8) = 1.0;  // p_f: yz
+    }
+    d.solution.weights = Eigen::MatrixXd(4, 3);
+    d.solution.weights << 0, 0, 0, 0.2, 0.1, 0.0, -0.1, 0.2, 0.1, 0.1, -0.1, -0.1;
+    d.frameNames = {"0", "1", "2", "3"};
+    return d;
+}
+
+}  // namespace
+
+TEST_CASE("markers of an integrable deformation-gradient blend give back its weights and rotation", "[meshik]") {
+    const Decomposition d = stretchDecomposition();
+    const PoseModel model(d);
+    const Eigen::Vector3d planted(0.3, -0.2, 0.15);
+    Eigen::Matrix3d p = Eigen::Matrix3d::Identity();
+    p(0, 0) += planted(0);
+    p(1, 1) += planted(1);
+    p(1, 2) = p(2, 1) = planted(2);
+    const Eigen::Matrix3d rotation = Eigen::AngleAxisd(0.4, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+    Positions truth = d.reference * (rotation * p).transpose();
+    truth.rowwise() += Eigen::RowVector3d(0.5, -1.0, 2.0);
+    const VertexTargets targets = targetsOf(truth, farthestPoints(d.reference, 12));
+    MeshIkOptions options;
+    options.prior = 0;
+    const HandleFit fit = fitHandlesMeshIk(model, targets, options);
+    CHECK((fit.fit.weights - planted).cwiseAbs().maxCoeff() < 1e-6);
+    CHECK((fit.motion.rotation - rotation).cwiseAbs().maxCoeff() < 1e-6);
+    CHECK((fit.pose - truth).rowwise().norm().maxCoeff() < 1e-6 * diagonal(truth));
+    CHECK(fit.worstDistance < 1e-9 * diagonal(truth));
+}
+
+TEST_CASE("markers of a vertex-SPLOCS training frame give back its weights", "[meshik]") {
+    const MeshSequence example = loadSequenceFolder(test::sourcePath("resources/example"));
+    DecompositionSettings s;
+    s.method = Method::Vertex;
+    s.solver.components = 6;
+    s.solver.iterations = 4;
+    s.globalMotion = Toggle::Off;
+    const Decomposition d = decompose(example, s);
+    const PoseModel model(d);
+    const int frame = d.frameCount() / 2;
+    const Eigen::VectorXd planted = d.solution.weights.row(frame).transpose();
+    const Positions truth = model.pose(planted);  // reference + C w, input units
+    // 12 markers: 36 coordinates for 6 weights and the rotation (the translation is the markers').
+    const VertexTargets targets = targetsOf(truth, farthestPoints(d.reference, 12));
+    MeshIkOptions options;
+    options.prior = 0;
+    const HandleFit fit = fitHandlesMeshIk(model, targets, options);
+    CHECK((fit.fit.weights - planted).cwiseAbs().maxCoeff() < 1e-6 * std::max(1.0, planted.cwiseAbs().maxCoeff()));
+    CHECK((fit.pose - truth).rowwise().norm().maxCoeff() < 1e-6 * diagonal(truth));
+    CHECK(fit.worstDistance < 1e-9 * diagonal(truth));
+}
+
+TEST_CASE("overlapping handles moved together never move a vertex farther than they moved", "[meshik]") {
+    // No live component: the pose is the gradient-domain solve alone (the rest's gradients with
+    // the handles as constraints), a harmonic carry of the handles' motion: no overshoot, no bulge,
+    // at any spacing of the handles (the local edit's kernels bulged where their falloffs overlapped).
+    Decomposition d = stretchDecomposition();
+    d.solution.components.setZero();
+    const PoseModel model(d);
+    const Positions& rest = d.reference;
+    const Eigen::RowVector3d shift(0.05, 0.2, -0.1);
+    for (double spacing : {0.1, 0.2, 0.3, 0.5, 0.8}) {
+        // Two handles `spacing` of the diagonal apart (the nearest vertex to that distance from
+        // vertex 0) moved by `shift`, the vertex farthest from both pinned.
+        const double diag = diagonal(rest);
+        const Eigen::VectorXd from0 = (rest.rowwise() - rest.row(0)).rowwise().norm();
+        Eigen::Index second = 0;
+        (from0.array() - spacing * diag).abs().minCoeff(&second);
+        Eigen::Index pin = 0;
+        (from0 + (rest.rowwise() - rest.row(second)).rowwise().norm()).maxCoeff(&pin);
+        VertexTargets targets = targetsOf(rest, {0, static_cast<int>(second), static_cast<int>(pin)});
+        targets.positions.row(0) += shift;
+        targets.positions.row(1) += shift;
+        MeshIkOptions options;
+        options.freeRotation = false;  // a drag in the reference placement
+        const HandleFit fit = fitHandlesMeshIk(model, targets, options);
+        const double moved = (fit.pose - rest).rowwise().norm().maxCoeff();
+        INFO("spacing " << spacing);
+        CHECK(moved <= shift.norm() * (1 + 1e-9));
+        CHECK((fit.pose.row(pin) - rest.row(pin)).norm() < 1e-9);
+        CHECK(fit.worstDistance < 1e-9 * diag);
+    }
+}
+
+TEST_CASE("mesh IK on 12 markers of an unseen frame: the same bits at 1 and 2 threads, handles within 1e-9", "[meshik]") {
+    const MeshSequence example = loadSequenceFolder(test::sourcePath("resources/example"));
+    MeshSequence train;
+    train.faces = example.faces;
+    for (int f = 0; f < example.frameCount(); f += 2) {
+        train.frames.push_back(example.frames[f]);
+        train.frameNames.push_back(example.frameNames[f]);
+    }
+    DecompositionSettings s;
+    s.solver.components = 8;
+    s.solver.iterations = 4;
+    s.globalMotion = Toggle::Off;
+    const Decomposition d = decompose(train, s);
+    const PoseModel model(d);
+    const Positions& unseen = example.frames[1];
+    const VertexTargets targets = targetsOf(unseen, farthestPoints(d.reference, 12));
+    HandleFit one, two;
+    {
+        ThreadScope threads(1);
+        one = fitHandlesMeshIk(model, targets);
+    }
+    {
+        ThreadScope threads(2);
+        two = fitHandlesMeshIk(model, targets);
+    }
+    CHECK(one.fit.weights == two.fit.weights);
+    CHECK(one.pose == two.pose);
+    CHECK(one.fit.objective == two.fit.objective);
+    CHECK(one.worstDistance < 1e-9 * diagonal(unseen));
+    // The data term counts: the fit is closer to the frame than the rest pose.
+    const double restRms = (d.normalization.toInput(d.reference) - unseen).norm();
+    CHECK((one.pose - unseen).norm() < restRms);
+}

@@ -63,6 +63,8 @@ TEST_CASE("marker measure: unseen frames from N markers", "[.markers]") {
     const int K = std::stoi(env("SPARSEDG_MARKER_K", "10"));
     const double prior = std::stod(env("SPARSEDG_MARKER_PRIOR", "1e-4"));
     const int starts = std::stoi(env("SPARSEDG_MARKER_STARTS", "3"));
+    const double carryWeight = std::stod(env("SPARSEDG_MARKER_CARRY_WEIGHT", std::to_string(MeshIkOptions{}.carryWeight)));
+    const std::string carry = env("SPARSEDG_MARKER_CARRY", "biharmonic");
     const int unseenCount = std::stoi(env("SPARSEDG_MARKER_FRAMES", "4"));
     const bool others = env("SPARSEDG_MARKER_OTHERS", "1") == "1";
     std::stringstream sets(env("SPARSEDG_MARKER_SETS", "dembones-bone"));
@@ -117,6 +119,8 @@ TEST_CASE("marker measure: unseen frames from N markers", "[.markers]") {
                         MeshIkOptions o;
                         o.prior = prior;
                         o.starts = starts;
+                        o.carryWeight = carryWeight;
+                        o.carry = carry == "harmonic" ? MeshIkCarry::Harmonic : MeshIkCarry::Biharmonic;
                         pose = fitHandlesMeshIk(model, targets, o).pose;
                     } else if (m.name == "local-0.2") {
                         pose = fitHandlesLocally(model, targets, zero, 0.2, handleFitOptions()).pose;

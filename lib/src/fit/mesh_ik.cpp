@@ -69,13 +69,18 @@ struct MeshIk::Impl {
     Eigen::VectorXd mean;
     Eigen::MatrixXd precision;
 
-    // Handles: z = L^-1 e_h (one column each), the constraint system's inverse, and for the
-    // starts' ranking the handles' positions as linear functions of the gradients.
+    Eigen::VectorXd mass;  // lumped vertex areas (a third of each incident triangle's)
+
+    // Handles: z = L^-1 e_h (one column each); the carry's basis (z itself for the harmonic
+    // carry, L^-1 M (z + a) for the biharmonic one), its constraint system's inverse and the
+    // carry's energy matrix S (d^T Q d = d_h^T S d_h); for the starts' ranking the handles'
+    // positions as linear functions of the gradients.
     std::vector<int> handles;
-    Eigen::MatrixXd z;
+    MeshIkCarry carry = MeshIkCarry::Biharmonic;
+    Eigen::MatrixXd z, basis;
     std::vector<int> tauOf;  // per connected component: its translation's unknown, -1 without handles
     int tauCount = 0;
-    Eigen::MatrixXd constraintInverse;
+    Eigen::MatrixXd constraintInverse, carryEnergy;
     Eigen::MatrixXd adjoint;  // 3n x T: y_t = sum_f J_f h_ft (up to a translation per component)
 
     // The blend at (w, R): J_f = R J0_f, and R dJ0_f/dw_k per (triangle, component) pair.
@@ -97,7 +102,11 @@ struct MeshIk::Impl {
         T = static_cast<int>(d.faces.rows());
         K = d.componentCount();
         stretch = d.settings.stretch;
-        for (int f = 0; f < T; ++f) totalArea += rec->area(f);
+        mass = Eigen::VectorXd::Zero(V);
+        for (int f = 0; f < T; ++f) {
+            totalArea += rec->area(f);
+            for (int corner = 0; corner < 3; ++corner) mass(d.faces(f, corner)) += rec->area(f) / 3.0;
+        }
         if (!(totalArea > 0)) throw InputError("mesh IK: the reference has no area");
 
         const Eigen::MatrixXd& c = d.solution.components;
@@ -139,7 +148,7 @@ struct MeshIk::Impl {
 
     int n() const { return static_cast<int>(handles.size()); }
 
-    void setHandles(const std::vector<int>& vertices) {
+    void setHandles(const std::vector<int>& vertices, MeshIkCarry how) {
         if (vertices.empty()) throw InputError("mesh IK: no handles");
         std::vector<char> seen(V, 0);
         for (size_t i = 0; i < vertices.size(); ++i) {
@@ -151,6 +160,7 @@ struct MeshIk::Impl {
             seen[v] = 1;
         }
         handles = vertices;
+        carry = how;
         const int count = n();
         z = Eigen::MatrixXd::Zero(V, count);
         for (int t = 0; t < count; ++t) z(handles[t], t) = 1.0;
@@ -160,15 +170,35 @@ struct MeshIk::Impl {
         tauCount = 0;
         for (int h : handles)
             if (tauOf[component[h]] < 0) tauOf[component[h]] = tauCount++;
-        // [S E; E^T 0] [lambda; tau] = [wanted - y_h; 0]: x = y + z lambda + tau per component,
-        // with the multipliers of each component summing to 0 (the gradients fix no translation).
+        // The carry d of the handles' misfit: harmonic, L d = E^T mu, d = z mu + tau; or
+        // biharmonic, L M^-1 L d = E^T mu: with s = M^-1 L d, L s = E^T mu, s = z mu + a (a per
+        // component, so that 1^T M s = 0 and L d = M s is solvable), d = L^-1 M s + tau. Either
+        // way d = basis mu + tau, the multipliers of each component summing to 0.
+        basis = z;
+        if (carry == MeshIkCarry::Biharmonic) {
+            const int C = rec->componentCount();
+            Eigen::VectorXd componentMass = Eigen::VectorXd::Zero(C);
+            for (int v = 0; v < V; ++v) componentMass(component[v]) += mass(v);
+            for (int t = 0; t < count; ++t) {
+                const int c = component[handles[t]];
+                double moment = 0;
+                for (int v = 0; v < V; ++v)
+                    if (component[v] == c) moment += mass(v) * z(v, t);
+                const double a = -moment / componentMass(c);
+                for (int v = 0; v < V; ++v) basis(v, t) = component[v] == c ? mass(v) * (z(v, t) + a) : 0.0;
+            }
+            rec->solveLaplacian(basis);
+        }
+        // [D E; E^T 0] [mu; tau] = [wanted - y_h; 0], D = basis at the handles.
         Eigen::MatrixXd m = Eigen::MatrixXd::Zero(count + tauCount, count + tauCount);
         for (int t = 0; t < count; ++t) {
-            for (int s = 0; s < count; ++s) m(t, s) = z(handles[t], s);
+            for (int s = 0; s < count; ++s) m(t, s) = 0.5 * (basis(handles[t], s) + basis(handles[s], t));
             const int tau = count + tauOf[component[handles[t]]];
             m(t, tau) = m(tau, t) = 1.0;
         }
         constraintInverse = m.fullPivLu().inverse();
+        // The carry's energy d^T Q d = mu^T d_h = d_h^T S d_h (Q = L, or L M^-1 L).
+        carryEnergy = 0.5 * (constraintInverse.topLeftCorner(count, count) + constraintInverse.topLeftCorner(count, count).transpose());
         adjoint = Eigen::MatrixXd::Zero(3 * count, T);
 #pragma omp parallel for schedule(static)
         for (int f = 0; f < T; ++f)
@@ -191,7 +221,7 @@ struct MeshIk::Impl {
         return d.normalization.toNormalised(targets);
     }
 
-    // y += z lambda + tau so that y's handle rows become `wanted` (one column of y per coordinate
+    // y += basis mu + tau so that y's handle rows become `wanted` (one column of y per coordinate
     // of each right-hand side; wanted n x cols).
     template <typename Matrix>
     void constrain(Matrix& y, const Eigen::MatrixXd& wanted) const {
@@ -203,7 +233,7 @@ struct MeshIk::Impl {
         const std::vector<int>& component = rec->vertexComponentIds();
 #pragma omp parallel for schedule(static)
         for (int v = 0; v < V; ++v) {
-            Eigen::RowVectorXd add = z.row(v).lazyProduct(lambda);
+            Eigen::RowVectorXd add = basis.row(v).lazyProduct(lambda);
             const int tau = tauOf[component[v]];
             if (tau >= 0) add += solution.row(count + tau);
             y.row(v) += add;
@@ -252,11 +282,11 @@ struct MeshIk::Impl {
         }
     }
 
-    // The positions for the gradients j with the handles on `wanted` (normalised).
-    Positions positions(const Matrix3dList& j, const Positions& wanted) const {
-        Positions x = rec->fromGradients(j, d.reference);
-        constrain(x, wanted);
-        return x;
+    // The carry's energy of the handles' misfit (n x 3, per coordinate), over the area.
+    double carryTerm(const Eigen::MatrixXd& gap, const MeshIkOptions& o) const {
+        double e = 0;
+        for (int a = 0; a < 3; ++a) e += gap.col(a).dot(carryEnergy * gap.col(a));
+        return o.carryWeight * e / totalArea;
     }
 
     // (grad_f x - J_f) P_f.
@@ -293,7 +323,8 @@ struct MeshIk::Impl {
 
     // The Gauss-Newton system of the data term at (b, x): half-gradient g and matrix h over the
     // parameters [w; theta] (theta: the rotation's increment R exp([theta]x), when `rotation`).
-    void gaussNewton(const Blend& b, const Positions& x, bool rotation, Eigen::MatrixXd& h, Eigen::VectorXd& g) const {
+    void gaussNewton(const Blend& b, const Positions& x, const Eigen::MatrixXd& gap, bool rotation, double carryWeight,
+                     Eigen::MatrixXd& h, Eigen::VectorXd& g) const {
         const int P = K + (rotation ? 3 : 0);
         const int chunks = chunkCount(T);
         std::vector<Eigen::MatrixXd> hPart(chunks);
@@ -345,8 +376,8 @@ struct MeshIk::Impl {
             g += gPart[c];
         }
 
-        // - B^T L_c^-1 B: the right-hand sides the derivatives make (V x 3P), solved with the
-        // handles held (homogeneous constraints).
+        // - B^T L^-1 B: the right-hand sides the derivatives make (V x 3P), solved: the
+        // derivatives of the plain solve's positions (up to a translation, which no term sees).
         const VertexCorners& incident = rec->vertexCorners();
         Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(V, 3 * P);
 #pragma omp parallel for schedule(static)
@@ -366,7 +397,6 @@ struct MeshIk::Impl {
             }
         Eigen::MatrixXd solved = rhs;
         rec->solveLaplacian(solved);
-        constrain(solved, Eigen::MatrixXd::Zero(n(), 3 * P));
         const int vChunks = chunkCount(V);
         std::vector<Eigen::MatrixXd> part(vChunks);
 #pragma omp parallel for schedule(static)
@@ -382,6 +412,17 @@ struct MeshIk::Impl {
             part[c] = std::move(hc);
         }
         for (int c = 0; c < vChunks; ++c) h -= part[c];
+        // The carry: the handles' misfit moves by - dy_h/dp_j.
+        const int count = n();
+        Eigen::MatrixXd moved(count, 3 * P);
+        for (int t = 0; t < count; ++t) moved.row(t) = solved.row(handles[t]);
+        const Eigen::MatrixXd weighted = carryEnergy.lazyProduct(moved);
+        const Eigen::MatrixXd pull = carryEnergy.lazyProduct(gap);
+        for (int j = 0; j < P; ++j)
+            for (int a = 0; a < 3; ++a) {
+                g(j) -= carryWeight * moved.col(3 * j + a).dot(pull.col(a));
+                for (int k = 0; k < P; ++k) h(j, k) += carryWeight * moved.col(3 * j + a).dot(weighted.col(3 * k + a));
+            }
         h = 0.5 * (h + h.transpose()).eval();
         h /= totalArea;
         g /= totalArea;
@@ -394,7 +435,8 @@ struct MeshIk::Impl {
     struct Run {
         Eigen::VectorXd w;
         Eigen::Matrix3d r = Eigen::Matrix3d::Identity();
-        Positions x;
+        Positions y;           // the plain solve's positions
+        Eigen::MatrixXd gap;   // wanted - y at the handles
         double objective = 0, data = 0;
         int iterations = 0;
     };
@@ -405,9 +447,11 @@ struct MeshIk::Impl {
         out.w = w;
         out.r = r;
         decode(w, r, derivatives, b);
-        out.x = positions(b.j, wanted);
-        out.data = dataTerm(out.x, b);
-        out.objective = out.data + priorTerm(w, o);
+        out.y = rec->fromGradients(b.j, d.reference);
+        out.gap.resize(n(), 3);
+        for (int t = 0; t < n(); ++t) out.gap.row(t) = wanted.row(t) - out.y.row(handles[t]);
+        out.data = dataTerm(out.y, b);
+        out.objective = out.data + carryTerm(out.gap, o) + priorTerm(w, o);
         return out;
     }
 
@@ -415,6 +459,7 @@ struct MeshIk::Impl {
     Run run(const Positions& wanted, const Eigen::VectorXd& w0, const Eigen::Matrix3d& r0, const MeshIkOptions& o) const {
         if (w0.size() != K) throw ParameterError("expected " + std::to_string(K) + " weights, got " + std::to_string(w0.size()));
         if (!(o.prior >= 0) || !std::isfinite(o.prior)) throw ParameterError("the prior's weight must be finite and >= 0");
+        if (!(o.carryWeight > 0) || !std::isfinite(o.carryWeight)) throw ParameterError("the carry's weight must be finite and > 0");
         const bool rotation = o.freeRotation && n() >= 3;
         const int P = K + (rotation ? 3 : 0);
         Blend b, trialBlend;
@@ -424,7 +469,7 @@ struct MeshIk::Impl {
         for (int iteration = 0; iteration < o.maxIterations && P > 0 && current.objective > 0; ++iteration) {
             Eigen::MatrixXd h;
             Eigen::VectorXd g;
-            gaussNewton(b, current.x, rotation, h, g);
+            gaussNewton(b, current.y, current.gap, rotation, o.carryWeight, h, g);
             if (o.prior > 0 && K > 0) {
                 h.topLeftCorner(K, K) += (o.prior / K) * precision;
                 g.head(K) += (o.prior / K) * (precision * (current.w - mean));
@@ -512,11 +557,13 @@ struct MeshIk::Impl {
         return out;
     }
 
-    MeshIkResult result(const Run& best, int start, int iterations, const Positions& targets) const {
+    MeshIkResult result(const Run& best, int start, int iterations, const Positions& targets, const Positions& wanted) const {
+        Positions x = best.y;
+        constrain(x, wanted);
         MeshIkResult out;
         out.weights = best.w;
         out.rotation = best.r;
-        out.pose = d.normalization.toInput(best.x);
+        out.pose = d.normalization.toInput(x);
         out.objective = best.objective;
         out.dataTerm = best.data;
         out.iterations = iterations;
@@ -532,7 +579,7 @@ MeshIk::~MeshIk() = default;
 MeshIk::MeshIk(MeshIk&&) noexcept = default;
 MeshIk& MeshIk::operator=(MeshIk&&) noexcept = default;
 
-void MeshIk::setHandles(const std::vector<int>& vertices) { impl_->setHandles(vertices); }
+void MeshIk::setHandles(const std::vector<int>& vertices, MeshIkCarry carry) { impl_->setHandles(vertices, carry); }
 
 MeshIkResult MeshIk::solve(const Positions& targets, const MeshIkOptions& options) const {
     const Positions wanted = impl_->normalisedTargets(targets);
@@ -548,14 +595,14 @@ MeshIkResult MeshIk::solve(const Positions& targets, const MeshIkOptions& option
             have = true;
         }
     }
-    return impl_->result(best, start, iterations, targets);
+    return impl_->result(best, start, iterations, targets, wanted);
 }
 
 MeshIkResult MeshIk::solveFrom(const Positions& targets, const Eigen::VectorXd& weights, const Eigen::Matrix3d& rotation,
                                const MeshIkOptions& options) const {
     const Positions wanted = impl_->normalisedTargets(targets);
     const Impl::Run r = impl_->run(wanted, weights, rotation, options);
-    return impl_->result(r, -1, r.iterations, targets);
+    return impl_->result(r, -1, r.iterations, targets, wanted);
 }
 
 double MeshIk::objective(const Positions& targets, const Eigen::VectorXd& weights, const Eigen::Matrix3d& rotation,
@@ -577,7 +624,7 @@ HandleFit fitHandlesMeshIk(const PoseModel& model, const VertexTargets& targets,
         throw InputError(std::to_string(targets.vertices.size()) + " handles but " + std::to_string(targets.positions.rows()) +
                          " target positions");
     MeshIk ik(model);
-    ik.setHandles(targets.vertices);
+    ik.setHandles(targets.vertices, options.carry);
     MeshIkResult r;
     if (start) {
         const Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();

@@ -34,7 +34,16 @@ namespace sdg {
 
 class PoseModel;
 
+// How the handles' misfit (what the blend's own pose leaves between the handles and their
+// targets) is carried over the surface: harmonically (MeshIK's own: the Dirichlet energy, whose
+// point constraints cost little and pull narrow tents) or biharmonically (L M^-1 L: a smooth
+// carry, whose energy makes the weights reach the handles as far as the components allow).
+enum class MeshIkCarry { Harmonic, Biharmonic };
+
 struct MeshIkOptions {
+    MeshIkCarry carry = MeshIkCarry::Biharmonic;
+    // The carry's energy weight (Harmonic at 1 is MeshIK's objective exactly).
+    double carryWeight = 1e-3;
     // The prior's weight (per unit of squared Mahalanobis distance, over K).
     double prior = 1e-4;
     // The whole blend's rotation R is fitted too (needs 3 handles or more; fewer: R = I). Markers
@@ -66,7 +75,7 @@ public:
 
     // The handle vertices (0-based, distinct): one adjoint solve each. InputError for a vertex out
     // of range or repeated, or none.
-    void setHandles(const std::vector<int>& vertices);
+    void setHandles(const std::vector<int>& vertices, MeshIkCarry carry = MeshIkCarry::Biharmonic);
     // The handles' targets (one row per handle, input units): the candidates' starts, each fitted.
     MeshIkResult solve(const Positions& targets, const MeshIkOptions& options = {}) const;
     // From one start (weights, rotation).

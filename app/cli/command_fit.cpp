@@ -57,7 +57,7 @@ const char* kHelp =
     "                       more), started from the prior's mean and the training frames whose\n"
     "                       handles fit best; what the components cannot reach is carried smoothly by\n"
     "                       the gradient-domain solve (no falloff)\n"
-    "  --prior P            --handles, mesh IK: the weight of the prior (default 1e-4)\n"
+    "  --prior P            --handles, mesh IK: the weight of the prior (default 1e-3)\n"
     "  --falloff R          --handles: instead a local edit of the weights (felt fully at the handles,\n"
     "                       fading out to nothing at geodesic distance R, a share of the diagonal),\n"
     "                       offsets spread the same way taking the handles the rest of the way\n"

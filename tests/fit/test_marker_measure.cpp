@@ -5,7 +5,7 @@
 // its positions; the pose from them is compared with the frame after the best rigid fit: rms as
 // a share of the rest diagonal (percent). Methods: mesh IK (the new default of fit --handles),
 // the old default (local edit, falloff 0.2), the weights alone (--falloff 0), the rest pose and
-// the floor (fit --target: every vertex given). Data sets: SPARSEDG_MARKER_SETS (comma list,
+// the floor (fit --target: every vertex given) and ARAP from the rest (geometry/arap.h). Data sets: SPARSEDG_MARKER_SETS (comma list,
 // default dembones-bone); decompositions cached in /tmp/meshik-cache-<set>-K<K>.h5.
 #include <catch2/catch.hpp>
 #include <algorithm>
@@ -17,6 +17,7 @@
 
 #include "sparsedg/decompose/decomposition.h"
 #include "sparsedg/fit/frame_fit.h"
+#include "sparsedg/geometry/arap.h"
 #include "sparsedg/fit/handle_fit.h"
 #include "sparsedg/fit/mesh_ik.h"
 #include "sparsedg/io/result_file.h"
@@ -86,7 +87,7 @@ TEST_CASE("marker measure: unseen frames from N markers", "[.markers]") {
             DecompositionSettings s;
             s.solver.components = K;
             s.align = true;
-            s.threads = 2;
+            s.threads = 1;
             d = decompose(train, s);
             saveDecomposition(cache, d);
         }
@@ -103,7 +104,8 @@ TEST_CASE("marker measure: unseen frames from N markers", "[.markers]") {
                 std::string name;
                 std::vector<double> rms, seconds;
             };
-            std::vector<Method> methods = {{"meshik", {}, {}}, {"local-0.2", {}, {}}, {"weights-alone", {}, {}}, {"rest", {}, {}}, {"floor", {}, {}}};
+            std::vector<Method> methods = {{"meshik", {}, {}}, {"local-0.2", {}, {}}, {"weights-alone", {}, {}}, {"rest", {}, {}}, {"floor", {}, {}}, {"arap", {}, {}}};
+            const ArapDeformer arap(rest, all.faces, vertices);
             for (int f : unseen) {
                 const Positions frame = kabsch(all.frames[f], rest).apply(all.frames[f]);
                 VertexTargets targets;
@@ -120,13 +122,20 @@ TEST_CASE("marker measure: unseen frames from N markers", "[.markers]") {
                         o.prior = prior;
                         o.starts = starts;
                         o.carryWeight = carryWeight;
+                        o.reachWeight = std::stod(env("SPARSEDG_MARKER_REACH", std::to_string(MeshIkOptions{}.reachWeight)));
                         o.carry = carry == "harmonic" ? MeshIkCarry::Harmonic : MeshIkCarry::Biharmonic;
-                        pose = fitHandlesMeshIk(model, targets, o).pose;
+                        const HandleFit h = fitHandlesMeshIk(model, targets, o);
+                        pose = h.pose;
+                        if (env("SPARSEDG_MARKER_VERBOSE", "0") == "1")
+                            std::fprintf(stderr, "%s frame %d, %d markers: %d linearisations, objective %.6g\n", name.c_str(), f, markers,
+                                         h.fit.iterations, h.fit.objective);
                     } else if (m.name == "local-0.2") {
                         pose = fitHandlesLocally(model, targets, zero, 0.2, handleFitOptions()).pose;
                     } else if (m.name == "weights-alone") {
                         WeightFit fit(model);
                         pose = fitHandles(model, fit, targets, zero, handleFitOptions()).pose;
+                    } else if (m.name == "arap") {
+                        pose = arap.deform(targets.positions);
                     } else if (m.name == "rest") {
                         pose = model.pose(zero);
                     } else {

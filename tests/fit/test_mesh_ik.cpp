@@ -109,35 +109,48 @@ TEST_CASE("markers of a vertex-SPLOCS training frame give back its weights", "[m
     CHECK(fit.worstDistance < 1e-9 * diagonal(truth));
 }
 
-TEST_CASE("overlapping handles moved together never move a vertex farther than they moved", "[meshik]") {
-    // No live component: the pose is the gradient-domain solve alone (the rest's gradients with
-    // the handles as constraints), a harmonic carry of the handles' motion: no overshoot, no bulge,
-    // at any spacing of the handles (the local edit's kernels bulged where their falloffs overlapped).
+TEST_CASE("overlapping handles moved together: no bulge at any spacing", "[meshik]") {
+    // No live component: the pose is the carry alone (the rest's gradients with the handles as
+    // constraints). The local edit's kernels added up where their falloffs overlapped (a bulge
+    // of up to twice the handles' motion); the harmonic carry obeys the maximum principle (no
+    // vertex moves farther than the handles: the icosphere's cotangent weights are positive), the
+    // biharmonic one is smooth (C1 at the handles) and overshoots a little, by 26% at most here
+    // and less the closer the handles are (two close handles act as one).
     Decomposition d = stretchDecomposition();
     d.solution.components.setZero();
     const PoseModel model(d);
     const Positions& rest = d.reference;
     const Eigen::RowVector3d shift(0.05, 0.2, -0.1);
-    for (double spacing : {0.1, 0.2, 0.3, 0.5, 0.8}) {
-        // Two handles `spacing` of the diagonal apart (the nearest vertex to that distance from
-        // vertex 0) moved by `shift`, the vertex farthest from both pinned.
-        const double diag = diagonal(rest);
-        const Eigen::VectorXd from0 = (rest.rowwise() - rest.row(0)).rowwise().norm();
-        Eigen::Index second = 0;
-        (from0.array() - spacing * diag).abs().minCoeff(&second);
-        Eigen::Index pin = 0;
-        (from0 + (rest.rowwise() - rest.row(second)).rowwise().norm()).maxCoeff(&pin);
-        VertexTargets targets = targetsOf(rest, {0, static_cast<int>(second), static_cast<int>(pin)});
-        targets.positions.row(0) += shift;
-        targets.positions.row(1) += shift;
-        MeshIkOptions options;
-        options.freeRotation = false;  // a drag in the reference placement
-        const HandleFit fit = fitHandlesMeshIk(model, targets, options);
-        const double moved = (fit.pose - rest).rowwise().norm().maxCoeff();
-        INFO("spacing " << spacing);
-        CHECK(moved <= shift.norm() * (1 + 1e-9));
-        CHECK((fit.pose.row(pin) - rest.row(pin)).norm() < 1e-9);
-        CHECK(fit.worstDistance < 1e-9 * diag);
+    for (MeshIkCarry carry : {MeshIkCarry::Harmonic, MeshIkCarry::Biharmonic}) {
+        double previous = 0;
+        for (double spacing : {0.1, 0.2, 0.3, 0.5, 0.8}) {
+            // Two handles `spacing` of the diagonal apart (the nearest vertex to that distance
+            // from vertex 0) moved by `shift`, the vertex farthest from both pinned.
+            const double diag = diagonal(rest);
+            const Eigen::VectorXd from0 = (rest.rowwise() - rest.row(0)).rowwise().norm();
+            Eigen::Index second = 0;
+            (from0.array() - spacing * diag).abs().minCoeff(&second);
+            Eigen::Index pin = 0;
+            (from0 + (rest.rowwise() - rest.row(second)).rowwise().norm()).maxCoeff(&pin);
+            VertexTargets targets = targetsOf(rest, {0, static_cast<int>(second), static_cast<int>(pin)});
+            targets.positions.row(0) += shift;
+            targets.positions.row(1) += shift;
+            MeshIkOptions options;
+            options.carry = carry;
+            options.freeRotation = false;  // a drag in the reference placement
+            const HandleFit fit = fitHandlesMeshIk(model, targets, options);
+            const double moved = (fit.pose - rest).rowwise().norm().maxCoeff();
+            INFO("spacing " << spacing << (carry == MeshIkCarry::Harmonic ? ", harmonic" : ", biharmonic"));
+            if (carry == MeshIkCarry::Harmonic) {
+                CHECK(moved <= shift.norm() * (1 + 1e-9));
+            } else {
+                CHECK(moved <= 1.3 * shift.norm());
+                CHECK(moved >= previous);  // the overshoot grows with the spacing: no doubling where they overlap
+                previous = moved;
+            }
+            CHECK((fit.pose.row(pin) - rest.row(pin)).norm() < 1e-9);
+            CHECK(fit.worstDistance < 1e-9 * diag);
+        }
     }
 }
 

@@ -286,7 +286,7 @@ struct MeshIk::Impl {
     double carryTerm(const Eigen::MatrixXd& gap, const MeshIkOptions& o) const {
         double e = 0;
         for (int a = 0; a < 3; ++a) e += gap.col(a).dot(carryEnergy * gap.col(a));
-        return o.carryWeight * e / totalArea;
+        return o.carryWeight * e / totalArea + o.reachWeight * gap.squaredNorm() / n();
     }
 
     // (grad_f x - J_f) P_f.
@@ -323,7 +323,7 @@ struct MeshIk::Impl {
 
     // The Gauss-Newton system of the data term at (b, x): half-gradient g and matrix h over the
     // parameters [w; theta] (theta: the rotation's increment R exp([theta]x), when `rotation`).
-    void gaussNewton(const Blend& b, const Positions& x, const Eigen::MatrixXd& gap, bool rotation, double carryWeight,
+    void gaussNewton(const Blend& b, const Positions& x, const Eigen::MatrixXd& gap, bool rotation, const MeshIkOptions& o,
                      Eigen::MatrixXd& h, Eigen::VectorXd& g) const {
         const int P = K + (rotation ? 3 : 0);
         const int chunks = chunkCount(T);
@@ -416,16 +416,20 @@ struct MeshIk::Impl {
         const int count = n();
         Eigen::MatrixXd moved(count, 3 * P);
         for (int t = 0; t < count; ++t) moved.row(t) = solved.row(handles[t]);
-        const Eigen::MatrixXd weighted = carryEnergy.lazyProduct(moved);
-        const Eigen::MatrixXd pull = carryEnergy.lazyProduct(gap);
+        // The handles' metric: the carry's energy over the area and the reach's mean square.
+        Eigen::MatrixXd metric = (o.carryWeight / totalArea) * carryEnergy;
+        metric.diagonal().array() += o.reachWeight / count;
+        const Eigen::MatrixXd weighted = metric.lazyProduct(moved);
+        const Eigen::MatrixXd pull = metric.lazyProduct(gap);
+        Eigen::MatrixXd hHandles = Eigen::MatrixXd::Zero(P, P);
+        Eigen::VectorXd gHandles = Eigen::VectorXd::Zero(P);
         for (int j = 0; j < P; ++j)
             for (int a = 0; a < 3; ++a) {
-                g(j) -= carryWeight * moved.col(3 * j + a).dot(pull.col(a));
-                for (int k = 0; k < P; ++k) h(j, k) += carryWeight * moved.col(3 * j + a).dot(weighted.col(3 * k + a));
+                gHandles(j) -= moved.col(3 * j + a).dot(pull.col(a));
+                for (int k = 0; k < P; ++k) hHandles(j, k) += moved.col(3 * j + a).dot(weighted.col(3 * k + a));
             }
-        h = 0.5 * (h + h.transpose()).eval();
-        h /= totalArea;
-        g /= totalArea;
+        h = 0.5 * (h + h.transpose()).eval() / totalArea + 0.5 * (hHandles + hHandles.transpose());
+        g = g / totalArea + gHandles;
     }
 
     // d(R exp([theta]x) J0_f)/dtheta_a at theta = 0: R [e_a]x J0_f.
@@ -459,7 +463,8 @@ struct MeshIk::Impl {
     Run run(const Positions& wanted, const Eigen::VectorXd& w0, const Eigen::Matrix3d& r0, const MeshIkOptions& o) const {
         if (w0.size() != K) throw ParameterError("expected " + std::to_string(K) + " weights, got " + std::to_string(w0.size()));
         if (!(o.prior >= 0) || !std::isfinite(o.prior)) throw ParameterError("the prior's weight must be finite and >= 0");
-        if (!(o.carryWeight > 0) || !std::isfinite(o.carryWeight)) throw ParameterError("the carry's weight must be finite and > 0");
+        if (!(o.carryWeight >= 0) || !std::isfinite(o.carryWeight) || !(o.reachWeight >= 0) || !std::isfinite(o.reachWeight))
+            throw ParameterError("the carry's and the reach's weights must be finite and >= 0");
         const bool rotation = o.freeRotation && n() >= 3;
         const int P = K + (rotation ? 3 : 0);
         Blend b, trialBlend;
@@ -469,7 +474,7 @@ struct MeshIk::Impl {
         for (int iteration = 0; iteration < o.maxIterations && P > 0 && current.objective > 0; ++iteration) {
             Eigen::MatrixXd h;
             Eigen::VectorXd g;
-            gaussNewton(b, current.y, current.gap, rotation, o.carryWeight, h, g);
+            gaussNewton(b, current.y, current.gap, rotation, o, h, g);
             if (o.prior > 0 && K > 0) {
                 h.topLeftCorner(K, K) += (o.prior / K) * precision;
                 g.head(K) += (o.prior / K) * (precision * (current.w - mean));

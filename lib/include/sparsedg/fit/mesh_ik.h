@@ -44,15 +44,18 @@ struct MeshIkOptions {
     MeshIkCarry carry = MeshIkCarry::Biharmonic;
     // The carry's energy weight (Harmonic at 1 is MeshIK's objective exactly).
     double carryWeight = 1e-3;
+    // The weights' reach: reachWeight |y_h - target|^2 / n (normalised units), y the blend's own
+    // pose: the components take the handles as far as they can before the carry does the rest.
+    double reachWeight = 30.0;
     // The prior's weight (per unit of squared Mahalanobis distance, over K).
-    double prior = 1e-4;
+    double prior = 1e-3;
     // The whole blend's rotation R is fitted too (needs 3 handles or more; fewer: R = I). Markers
     // on a frame laid rigidly onto the reference; off for a drag in the reference placement.
     bool freeRotation = true;
     // Candidate starts: the prior's mean, then the training frames whose handles fit best.
     int starts = 3;
     int maxIterations = 40;      // Gauss-Newton linearisations per start
-    double tolerance = 1e-9;     // stop when an accepted step lowers the objective by less, relative
+    double tolerance = 1e-6;     // stop when an accepted step lowers the objective by less, relative
 };
 
 struct MeshIkResult {

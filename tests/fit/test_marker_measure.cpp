@@ -122,6 +122,8 @@ TEST_CASE("marker measure: unseen frames from N markers", "[.markers]") {
                         o.prior = prior;
                         o.starts = starts;
                         o.carryWeight = carryWeight;
+                        o.freeRotation = env("SPARSEDG_MARKER_ROTATION", "0") != "0";
+                        o.refineRotation = env("SPARSEDG_MARKER_ROTATION", "0") == "1";
                         o.reachWeight = std::stod(env("SPARSEDG_MARKER_REACH", std::to_string(MeshIkOptions{}.reachWeight)));
                         o.carry = carry == "harmonic" ? MeshIkCarry::Harmonic : MeshIkCarry::Biharmonic;
                         const HandleFit h = fitHandlesMeshIk(model, targets, o);

@@ -80,7 +80,9 @@ TEST_CASE("markers of an integrable deformation-gradient blend give back its wei
     const VertexTargets targets = targetsOf(truth, farthestPoints(d.reference, 12));
     MeshIkOptions options;
     options.prior = 0;
+    options.freeRotation = true;
     const HandleFit fit = fitHandlesMeshIk(model, targets, options);
+    INFO("objective " << fit.fit.objective << ", " << fit.fit.iterations << " linearisations, weights " << fit.fit.weights.transpose());
     CHECK((fit.fit.weights - planted).cwiseAbs().maxCoeff() < 1e-6);
     CHECK((fit.motion.rotation - rotation).cwiseAbs().maxCoeff() < 1e-6);
     CHECK((fit.pose - truth).rowwise().norm().maxCoeff() < 1e-6 * diagonal(truth));
@@ -103,6 +105,7 @@ TEST_CASE("markers of a vertex-SPLOCS training frame give back its weights", "[m
     const VertexTargets targets = targetsOf(truth, farthestPoints(d.reference, 12));
     MeshIkOptions options;
     options.prior = 0;
+    options.freeRotation = true;
     const HandleFit fit = fitHandlesMeshIk(model, targets, options);
     CHECK((fit.fit.weights - planted).cwiseAbs().maxCoeff() < 1e-6 * std::max(1.0, planted.cwiseAbs().maxCoeff()));
     CHECK((fit.pose - truth).rowwise().norm().maxCoeff() < 1e-6 * diagonal(truth));
@@ -168,7 +171,11 @@ TEST_CASE("mesh IK on 12 markers of an unseen frame: the same bits at 1 and 2 th
     s.globalMotion = Toggle::Off;
     const Decomposition d = decompose(train, s);
     const PoseModel model(d);
-    const Positions& unseen = example.frames[1];
+    // The unseen frame that moves farthest from the rest.
+    int farthest = 1;
+    for (int f = 1; f < example.frameCount(); f += 2)
+        if ((example.frames[f] - example.frames[0]).norm() > (example.frames[farthest] - example.frames[0]).norm()) farthest = f;
+    const Positions& unseen = example.frames[farthest];
     const VertexTargets targets = targetsOf(unseen, farthestPoints(d.reference, 12));
     HandleFit one, two;
     {
@@ -183,7 +190,13 @@ TEST_CASE("mesh IK on 12 markers of an unseen frame: the same bits at 1 and 2 th
     CHECK(one.pose == two.pose);
     CHECK(one.fit.objective == two.fit.objective);
     CHECK(one.worstDistance < 1e-9 * diagonal(unseen));
-    // The data term counts: the fit is closer to the frame than the rest pose.
+    // The data count: the fit is much closer to the frame than the rest pose, and closer than the
+    // weights alone (the weight fit's old default, fit --falloff 0).
     const double restRms = (d.normalization.toInput(d.reference) - unseen).norm();
-    CHECK((one.pose - unseen).norm() < restRms);
+    WeightFit weightFit(model);
+    const HandleFit alone = fitHandles(model, weightFit, targets, Eigen::VectorXd::Zero(d.componentCount()), handleFitOptions());
+    CHECK((one.pose - unseen).norm() < (alone.pose - unseen).norm());
+    INFO("frame " << farthest << ", rest " << restRms << ", weights alone " << (alone.pose - unseen).norm() << ", objective " << one.fit.objective << ", " << one.fit.iterations << " linearisations, weights " << one.fit.weights.transpose()
+         << ", worst vertex " << (one.pose - unseen).rowwise().norm().maxCoeff() << ", rotation " << one.motion.rotation);
+    CHECK((one.pose - unseen).norm() < 0.5 * restRms);
 }

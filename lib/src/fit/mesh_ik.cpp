@@ -24,6 +24,8 @@ namespace {
 using Vector9d = Eigen::Matrix<double, 9, 1>;
 // Reductions run over fixed blocks summed in order, so no sum depends on the thread count.
 constexpr int kChunk = 512;
+// Iterations every candidate start gets before the best one goes on.
+constexpr int kTrialIterations = 4;
 
 int chunkCount(int n) { return (n + kChunk - 1) / kChunk; }
 
@@ -253,8 +255,10 @@ struct MeshIk::Impl {
         return Eigen::Matrix3d::Identity() - normal * normal.transpose();
     }
 
-    // J0_f and, when asked, dvec(J0_f)/dq.
+    // J0_f and, when asked, dvec(J0_f)/dq (not for a triangle no component reaches: no pair
+    // reads it, and its J0 is the rest's).
     Eigen::Matrix3d decodeOne(int f, const Vector9d& q, Matrix9d* derivative) const {
+        if (pairStart[f] == pairStart[f + 1]) return linear ? tangentProjector(f) : Eigen::Matrix3d::Identity();
         if (linear) {
             if (derivative) derivative->setIdentity();
             return tangentProjector(f) + Eigen::Map<const Eigen::Matrix3d>(q.data());
@@ -282,11 +286,30 @@ struct MeshIk::Impl {
         }
     }
 
-    // The carry's energy of the handles' misfit (n x 3, per coordinate), over the area.
+    // The handles' metric: the carry's energy over the area, and the reach's mean square of the
+    // misfit with each component's mean removed (no term sees a translation: the plain solve has
+    // none of its own).
+    Eigen::MatrixXd handleMetric(const MeshIkOptions& o) const {
+        const int count = n();
+        const std::vector<int>& component = rec->vertexComponentIds();
+        Eigen::MatrixXd metric = (o.carryWeight / totalArea) * carryEnergy;
+        std::vector<int> size(tauCount, 0);
+        for (int h : handles) ++size[tauOf[component[h]]];
+        for (int t = 0; t < count; ++t)
+            for (int u = 0; u < count; ++u) {
+                const int c = tauOf[component[handles[t]]];
+                const double centred = (t == u ? 1.0 : 0.0) - (c == tauOf[component[handles[u]]] ? 1.0 / size[c] : 0.0);
+                metric(t, u) += o.reachWeight / count * centred;
+            }
+        return metric;
+    }
+
+    // The handles' term of the handles' misfit (n x 3, per coordinate).
     double carryTerm(const Eigen::MatrixXd& gap, const MeshIkOptions& o) const {
+        const Eigen::MatrixXd metric = handleMetric(o);
         double e = 0;
-        for (int a = 0; a < 3; ++a) e += gap.col(a).dot(carryEnergy * gap.col(a));
-        return o.carryWeight * e / totalArea + o.reachWeight * gap.squaredNorm() / n();
+        for (int a = 0; a < 3; ++a) e += gap.col(a).dot(metric * gap.col(a));
+        return e;
     }
 
     // (grad_f x - J_f) P_f.
@@ -416,9 +439,7 @@ struct MeshIk::Impl {
         const int count = n();
         Eigen::MatrixXd moved(count, 3 * P);
         for (int t = 0; t < count; ++t) moved.row(t) = solved.row(handles[t]);
-        // The handles' metric: the carry's energy over the area and the reach's mean square.
-        Eigen::MatrixXd metric = (o.carryWeight / totalArea) * carryEnergy;
-        metric.diagonal().array() += o.reachWeight / count;
+        const Eigen::MatrixXd metric = handleMetric(o);
         const Eigen::MatrixXd weighted = metric.lazyProduct(moved);
         const Eigen::MatrixXd pull = metric.lazyProduct(gap);
         Eigen::MatrixXd hHandles = Eigen::MatrixXd::Zero(P, P);
@@ -465,7 +486,7 @@ struct MeshIk::Impl {
         if (!(o.prior >= 0) || !std::isfinite(o.prior)) throw ParameterError("the prior's weight must be finite and >= 0");
         if (!(o.carryWeight >= 0) || !std::isfinite(o.carryWeight) || !(o.reachWeight >= 0) || !std::isfinite(o.reachWeight))
             throw ParameterError("the carry's and the reach's weights must be finite and >= 0");
-        const bool rotation = o.freeRotation && n() >= 3;
+        const bool rotation = o.freeRotation && o.refineRotation && n() >= 3;
         const int P = K + (rotation ? 3 : 0);
         Blend b, trialBlend;
         Run current = evaluate(wanted, w0, r0, o, true, b);
@@ -591,14 +612,23 @@ MeshIkResult MeshIk::solve(const Positions& targets, const MeshIkOptions& option
     int iterations = 0, start = -1;
     Impl::Run best;
     bool have = false;
+    // A few iterations from every candidate, then the best one on to convergence.
+    MeshIkOptions trial = options;
+    trial.maxIterations = std::min(options.maxIterations, kTrialIterations);
     for (const Impl::Candidate& c : impl_->candidates(wanted, options)) {
-        Impl::Run r = impl_->run(wanted, c.w, c.r, options);
+        Impl::Run r = impl_->run(wanted, c.w, c.r, trial);
         iterations += r.iterations;
         if (!have || r.objective < best.objective) {  // ties: the earlier candidate
             best = std::move(r);
             start = c.frame;
             have = true;
         }
+    }
+    if (options.maxIterations > trial.maxIterations) {
+        MeshIkOptions rest = options;
+        rest.maxIterations = options.maxIterations - trial.maxIterations;
+        best = impl_->run(wanted, best.w, best.r, rest);
+        iterations += best.iterations;
     }
     return impl_->result(best, start, iterations, targets, wanted);
 }

@@ -49,9 +49,16 @@ struct MeshIkOptions {
     double reachWeight = 30.0;
     // The prior's weight (per unit of squared Mahalanobis distance, over K).
     double prior = 1e-3;
-    // The whole blend's rotation R is fitted too (needs 3 handles or more; fewer: R = I). Markers
-    // on a frame laid rigidly onto the reference; off for a drag in the reference placement.
-    bool freeRotation = true;
+    // The whole blend's rotation R is fitted too (needs 3 handles or more; fewer: R = I). Off by
+    // default: handles are in the reference placement (a drag, markers of a frame laid rigidly
+    // onto the reference), where the rotation only trades off against components that turn large
+    // parts (on the marker measure, 12 markers: cloth-figure 1.01% free against 0.78% fixed,
+    // creature-noisy 0.61% against 0.59%; tests/fit/test_marker_measure.cpp). The translation is
+    // always free: the handles set it.
+    bool freeRotation = false;
+    // With freeRotation: R is fitted with the weights (true), or stays each start's rotation, the
+    // one that takes the start's own handles onto the targets (Kabsch).
+    bool refineRotation = true;
     // Candidate starts: the prior's mean, then the training frames whose handles fit best.
     int starts = 3;
     int maxIterations = 40;      // Gauss-Newton linearisations per start

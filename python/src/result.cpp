@@ -19,6 +19,7 @@
 #include "sparsedg/pose/frame_reproduction.h"
 #include "sparsedg/fit/handle_fit.h"
 #include "sparsedg/fit/local_editor.h"
+#include "sparsedg/fit/mesh_ik.h"
 #include "sparsedg/decompose/settings_schema.h"
 #include "sparsedg/fit/weight_fit.h"
 #include "sparsedg/pipeline/decompose.h"
@@ -115,7 +116,9 @@ py::object fit(const py::object& self, const py::object& handles, const py::obje
     if (!(mu >= 0) || !std::isfinite(mu)) throw py::value_error("mu must be >= 0");
     if (!stillness.is_none() && handles.is_none()) throw py::value_error("stillness goes with handles=");
     if (!falloffArgument.is_none() && handles.is_none()) throw py::value_error("falloff goes with handles=");
-    const double falloff = falloffArgument.is_none() ? kDragFalloff : falloffArgument.cast<double>();
+    // No falloff: mesh IK, as `fit --handles` without --falloff (fit/mesh_ik.h).
+    const bool meshIk = !handles.is_none() && falloffArgument.is_none();
+    const double falloff = falloffArgument.is_none() ? 0.0 : falloffArgument.cast<double>();
     if (!(falloff >= 0) || !std::isfinite(falloff)) throw py::value_error("falloff must be finite and >= 0");
     WeightFitOptions options;
     options.mu = mu;
@@ -151,6 +154,7 @@ py::object fit(const py::object& self, const py::object& handles, const py::obje
     {
         py::gil_scoped_release release;
         h = r.withModel([&](const PoseModel& model) {
+            if (meshIk) return fitHandlesMeshIk(model, t, MeshIkOptions{}, startGiven ? &w : nullptr);
             if (falloff > 0) return fitHandlesLocally(model, t, w, falloff, options);
             WeightFit fit(model);
             return fitHandles(model, fit, t, w, options);
@@ -334,7 +338,9 @@ target=V x 3 (an unseen frame, input units; its rigid motion removed as decompos
 or handles={vertex: (x, y, z)} / (vertices, positions) (input units, reference placement).
 The start: weights / frame as for reconstruct(), else the feature-space fit (target) or all 0
 (handles); mu pulls towards it; stillness (handles only, default 10 as `fit --stillness`)
-keeps the mesh away from the handles in shape; falloff (handles only, default 0.2 as
+keeps the mesh away from the handles in shape (with falloff); handles without falloff are
+mesh IK as `fit --handles` (the handles met exactly, the weights from the components and a
+prior from the training weights, the rest carried smoothly); falloff (handles only, as
 `fit --falloff`: a share of the diagonal) makes the drag a local edit that nothing beyond that
 geodesic distance from the handles feels, 0 fits the weights alone. Returns a namespace: weights
 (a local edit leaves them as they started), pose (V x 3, input units), start, objective,

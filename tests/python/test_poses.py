@@ -66,10 +66,16 @@ def test_fit_handles_equals_the_cli(result, tube_files):
     assert ("%.4f%% of the diagonal" % (100 * fit.worst_share)) in printed
     pair = result.fit(handles=(np.array(list(handles)), np.array(list(handles.values()))))
     assert np.array_equal(pair.weights, fit.weights)
-    # The default drag is a local edit (falloff 0.2): the weights stay at the start, the change is
+    # The default is mesh IK (fit/mesh_ik.h): the handles met, no local edit.
+    assert fit.local_change is None and "mesh IK" in printed and fit.worst_share < 1e-9
+    # falloff=0.2: a local edit, as `--falloff 0.2`: the weights stay at the start, the change is
     # local_change, and how far the components took the handles is printed alike.
-    assert np.array_equal(fit.weights, np.zeros(result.K)) and fit.local_change.shape == (result.K,)
-    assert ("took the handles %.1f%% of the way" % (100 * fit.component_share)) in printed
+    out2 = tube_files / "fit-handles-local.obj"
+    printed2 = run_cli("fit", tube_files / "cli.h5", "--handles", path, "--falloff", "0.2", "-o", out2)
+    local = result.fit(handles=handles, falloff=0.2)
+    assert np.abs(local.pose - read_obj_vertices(out2)).max() <= 1e-9 * diagonal(expected)
+    assert np.array_equal(local.weights, np.zeros(result.K)) and local.local_change.shape == (result.K,)
+    assert ("took the handles %.1f%% of the way" % (100 * local.component_share)) in printed2
     # falloff=0: the weights alone, as `--falloff 0`.
     out0 = tube_files / "fit-handles-weights.obj"
     printed0 = run_cli("fit", tube_files / "cli.h5", "--handles", path, "--falloff", "0", "-o", out0)

@@ -12,6 +12,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <filesystem>
 #include <sstream>
 
@@ -65,12 +66,12 @@ TEST_CASE("marker measure: unseen frames from N markers", "[.markers]") {
     const double prior = std::stod(env("SPARSEDG_MARKER_PRIOR", "1e-4"));
     const int starts = std::stoi(env("SPARSEDG_MARKER_STARTS", "3"));
     const double carryWeight = std::stod(env("SPARSEDG_MARKER_CARRY_WEIGHT", std::to_string(MeshIkOptions{}.carryWeight)));
-    const std::string carry = env("SPARSEDG_MARKER_CARRY", "biharmonic");
+    const std::string carry = env("SPARSEDG_MARKER_CARRY", MeshIkOptions{}.carry == MeshIkCarry::Harmonic ? "harmonic" : "biharmonic");
     const int unseenCount = std::stoi(env("SPARSEDG_MARKER_FRAMES", "4"));
     const bool others = env("SPARSEDG_MARKER_OTHERS", "1") == "1";
     std::stringstream sets(env("SPARSEDG_MARKER_SETS", "dembones-bone"));
     std::string name;
-    std::printf("set,markers,method,median_rms_pct,worst_rms_pct,median_seconds\n");
+    std::printf("set,markers,method,median_rms_pct,worst_rms_pct,median_seconds,median_cpu_seconds\n");
     while (std::getline(sets, name, ',')) {
         const MeshSequence& all = test::dataSequence(name);
         const std::string cache = "/tmp/meshik-cache-" + name + "-K" + std::to_string(K) + ".h5";
@@ -102,9 +103,9 @@ TEST_CASE("marker measure: unseen frames from N markers", "[.markers]") {
             const std::vector<int> vertices = farthestPoints(rest, markers);
             struct Method {
                 std::string name;
-                std::vector<double> rms, seconds;
+                std::vector<double> rms, seconds, cpu;
             };
-            std::vector<Method> methods = {{"meshik", {}, {}}, {"local-0.2", {}, {}}, {"weights-alone", {}, {}}, {"rest", {}, {}}, {"floor", {}, {}}, {"arap", {}, {}}};
+            std::vector<Method> methods = {{"meshik", {}, {}, {}}, {"local-0.2", {}, {}, {}}, {"weights-alone", {}, {}, {}}, {"rest", {}, {}, {}}, {"floor", {}, {}, {}}, {"arap", {}, {}, {}}};
             const ArapDeformer arap(rest, all.faces, vertices);
             for (int f : unseen) {
                 const Positions frame = kabsch(all.frames[f], rest).apply(all.frames[f]);
@@ -116,12 +117,14 @@ TEST_CASE("marker measure: unseen frames from N markers", "[.markers]") {
                 for (Method& m : methods) {
                     if (!others && m.name != "meshik") continue;
                     const auto t0 = std::chrono::steady_clock::now();
+                    const std::clock_t c0 = std::clock();
                     Positions pose;
                     if (m.name == "meshik") {
                         MeshIkOptions o;
                         o.prior = prior;
                         o.starts = starts;
                         o.carryWeight = carryWeight;
+                        o.priorAtRest = env("SPARSEDG_MARKER_AT_REST", "0") == "1";
                         o.freeRotation = env("SPARSEDG_MARKER_ROTATION", "0") != "0";
                         o.refineRotation = env("SPARSEDG_MARKER_ROTATION", "0") == "1";
                         o.reachWeight = std::stod(env("SPARSEDG_MARKER_REACH", std::to_string(MeshIkOptions{}.reachWeight)));
@@ -144,13 +147,14 @@ TEST_CASE("marker measure: unseen frames from N markers", "[.markers]") {
                         pose = fitFrame(model, frame, nullptr, wholeFrameFitOptions()).pose;
                     }
                     m.seconds.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+                    m.cpu.push_back(static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC);
                     m.rms.push_back(100 * rigidRms(pose, frame) / diag);
                 }
             }
             for (const Method& m : methods) {
                 if (m.rms.empty()) continue;
-                std::printf("%s,%d,%s,%.3f,%.3f,%.3f\n", name.c_str(), markers, m.name.c_str(), median(m.rms),
-                            *std::max_element(m.rms.begin(), m.rms.end()), median(m.seconds));
+                std::printf("%s,%d,%s,%.3f,%.3f,%.3f,%.3f\n", name.c_str(), markers, m.name.c_str(), median(m.rms),
+                            *std::max_element(m.rms.begin(), m.rms.end()), median(m.seconds), median(m.cpu));
                 std::fflush(stdout);
             }
         }

@@ -68,8 +68,8 @@ struct MeshIk::Impl {
     // gradient of the displacement c^k (vertex SPLOCS, vec column-major).
     std::vector<int> pairStart, pairComponent;
     std::vector<double> pairValue;
-    Eigen::VectorXd mean;
-    Eigen::MatrixXd precision;
+    Eigen::VectorXd mean, zero;
+    Eigen::MatrixXd precision, restPrecision;  // about the mean / about the rest (second moments)
 
     Eigen::VectorXd mass;  // lumped vertex areas (a third of each incident triangle's)
 
@@ -137,18 +137,26 @@ struct MeshIk::Impl {
         const Eigen::MatrixXd& w = d.solution.weights;
         const int F = static_cast<int>(w.rows());
         mean = F > 0 ? Eigen::VectorXd(w.colwise().mean().transpose()) : Eigen::VectorXd::Zero(K);
-        Eigen::MatrixXd cov = Eigen::MatrixXd::Zero(K, K);
+        zero = Eigen::VectorXd::Zero(K);
+        const auto inverse = [this](Eigen::MatrixXd cov) {
+            const double ridge = 1e-3 * std::max(cov.trace() / std::max(K, 1), 1e-12);
+            cov.diagonal().array() += ridge;
+            Eigen::MatrixXd p = cov.ldlt().solve(Eigen::MatrixXd::Identity(K, K));
+            return Eigen::MatrixXd(0.5 * (p + p.transpose()));
+        };
+        Eigen::MatrixXd cov = Eigen::MatrixXd::Zero(K, K), moments = Eigen::MatrixXd::Zero(K, K);
         if (F > 0) {
             const Eigen::MatrixXd centred = w.rowwise() - mean.transpose();
             cov = centred.transpose().lazyProduct(centred) / F;
+            moments = w.transpose().lazyProduct(w) / F;
         }
-        const double ridge = 1e-3 * std::max(cov.trace() / std::max(K, 1), 1e-12);
-        cov.diagonal().array() += ridge;
-        precision = cov.ldlt().solve(Eigen::MatrixXd::Identity(K, K));
-        precision = 0.5 * (precision + precision.transpose()).eval();
+        precision = inverse(cov);
+        restPrecision = inverse(moments);
     }
 
     int n() const { return static_cast<int>(handles.size()); }
+    const Eigen::VectorXd& centre(const MeshIkOptions& o) const { return o.priorAtRest ? zero : mean; }
+    const Eigen::MatrixXd& precisionOf(const MeshIkOptions& o) const { return o.priorAtRest ? restPrecision : precision; }
 
     void setHandles(const std::vector<int>& vertices, MeshIkCarry how) {
         if (vertices.empty()) throw InputError("mesh IK: no handles");
@@ -340,8 +348,8 @@ struct MeshIk::Impl {
 
     double priorTerm(const Eigen::VectorXd& w, const MeshIkOptions& o) const {
         if (!(o.prior > 0) || K == 0) return 0.0;
-        const Eigen::VectorXd e = w - mean;
-        return o.prior / K * e.dot(precision * e);
+        const Eigen::VectorXd e = w - centre(o);
+        return o.prior / K * e.dot(precisionOf(o) * e);
     }
 
     // The Gauss-Newton system of the data term at (b, x): half-gradient g and matrix h over the
@@ -497,8 +505,8 @@ struct MeshIk::Impl {
             Eigen::VectorXd g;
             gaussNewton(b, current.y, current.gap, rotation, o, h, g);
             if (o.prior > 0 && K > 0) {
-                h.topLeftCorner(K, K) += (o.prior / K) * precision;
-                g.head(K) += (o.prior / K) * (precision * (current.w - mean));
+                h.topLeftCorner(K, K) += (o.prior / K) * precisionOf(o);
+                g.head(K) += (o.prior / K) * (precisionOf(o) * (current.w - centre(o)));
             }
             const double scale = std::max(h.diagonal().maxCoeff(), 1e-300);
             bool accepted = false, converged = false;
@@ -557,8 +565,8 @@ struct MeshIk::Impl {
         const bool rotation = o.freeRotation && n() >= 3;
         std::vector<Candidate> out;
         Candidate first;
-        first.w = mean;
-        if (rotation) first.r = rotationOnto(handlePositions(mean), wanted);
+        first.w = centre(o);
+        if (rotation) first.r = rotationOnto(handlePositions(first.w), wanted);
         out.push_back(first);
         const Eigen::MatrixXd& weights = d.solution.weights;
         const int F = static_cast<int>(weights.rows());

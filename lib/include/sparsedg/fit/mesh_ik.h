@@ -12,16 +12,18 @@
 // frames' weights (a Gaussian prior: the weights vary as they varied together in the data).
 //
 // For given w and R, x is the prefactored reconstruction (geometry/pose_reconstructor.h) with the
-// handles added as constraints: one plain solve plus a correction from one adjoint solve per
-// handle, made once per handle set. The pose is not confined to the components' span: where the
-// blend is not integrable or does not reach the handles, the gradient-domain solve carries the
-// difference smoothly over the whole surface (no falloff, no bulge), and the handles land exactly.
-// w and R are fitted by Levenberg-Marquardt on the objective with x eliminated (variable
-// projection: the Gauss-Newton matrix is D^T A D - B^T L_c^-1 B, D the blend's derivative, B the
-// right-hand sides it makes, L_c the constrained Laplacian). Starts: the prior's mean and the
-// training frames whose handle vertices fit the targets best (after a rigid fit); the lowest
-// objective wins, ties to the earlier candidate. Every sum is in fixed chunks: the same bits at
-// any thread count.
+// handles added as constraints: x = y + d, y the plain solve of R J(w), d the carry of the
+// handles' misfit g = target - y_h (d = g at the handles; one adjoint solve per handle, made once
+// per handle set). Since y's residual is orthogonal to every mesh gradient, the objective splits
+// into y's gradient misfit and the carry's energy d^T L d / A = g^T S g / A (the Dirichlet
+// energy; a biharmonic carry is an option). The pose is not confined to the components' span:
+// what the blend does not reach is carried smoothly over the whole surface (no falloff, no
+// bulge), and the handles land exactly. w (and R) are fitted by Levenberg-Marquardt with x
+// eliminated (variable projection: the Gauss-Newton matrix of y's misfit is D^T A D - B^T L^-1 B,
+// D the blend's derivative, B the right-hand sides it makes). Starts: the prior's mean and the
+// training frames whose handle vertices fit the targets best (after a rigid fit), a few
+// iterations each; the lowest objective goes on (ties to the earlier candidate). Every sum is in
+// fixed chunks: the same bits at any thread count.
 #include <Eigen/Core>
 #include <memory>
 #include <vector>
@@ -35,26 +37,32 @@ namespace sdg {
 class PoseModel;
 
 // How the handles' misfit (what the blend's own pose leaves between the handles and their
-// targets) is carried over the surface: harmonically (MeshIK's own: the Dirichlet energy, whose
-// point constraints cost little and pull narrow tents) or biharmonically (L M^-1 L: a smooth
-// carry, whose energy makes the weights reach the handles as far as the components allow).
+// targets) is carried over the surface: harmonically (MeshIK's own: x free, the Dirichlet energy;
+// no vertex moves farther than the handles where the cotangent weights are positive) or
+// biharmonically (L M^-1 L: smoother, C1 at the handles, overshoots a little). Measured on the
+// marker measure (docs/method.md section 9): harmonic at weight 1 without reach is the default.
 enum class MeshIkCarry { Harmonic, Biharmonic };
 
 struct MeshIkOptions {
-    MeshIkCarry carry = MeshIkCarry::Biharmonic;
-    // The carry's energy weight (Harmonic at 1 is MeshIK's objective exactly).
-    double carryWeight = 1e-3;
-    // The weights' reach: reachWeight |y_h - target|^2 / n (normalised units), y the blend's own
-    // pose: the components take the handles as far as they can before the carry does the rest.
-    double reachWeight = 30.0;
+    MeshIkCarry carry = MeshIkCarry::Harmonic;
+    // The carry's energy weight (Harmonic at 1 is MeshIK's objective exactly; the biharmonic carry
+    // measured best at about 1e-3 with reachWeight 30).
+    double carryWeight = 1.0;
+    // The weights' reach: reachWeight |y_h - target|^2 / n (normalised units, each component's
+    // mean removed), y the blend's own pose: the components take the handles as far as they can
+    // before the carry does the rest. 0: the carry's energy alone (MeshIK).
+    double reachWeight = 0.0;
     // The prior's weight (per unit of squared Mahalanobis distance, over K).
     double prior = 1e-3;
+    // The prior's centre: the rest (w = 0, the second moments of the training weights about it)
+    // or the training weights' mean (their covariance).
+    bool priorAtRest = false;
     // The whole blend's rotation R is fitted too (needs 3 handles or more; fewer: R = I). Off by
     // default: handles are in the reference placement (a drag, markers of a frame laid rigidly
     // onto the reference), where the rotation only trades off against components that turn large
-    // parts (on the marker measure, 12 markers: cloth-figure 1.01% free against 0.78% fixed,
-    // creature-noisy 0.61% against 0.59%; tests/fit/test_marker_measure.cpp). The translation is
-    // always free: the handles set it.
+    // parts (on the marker measure with the biharmonic carry, 12 markers: cloth-figure 1.01%
+    // free against 0.78% fixed; dembones-bone, 4 markers, 0.99% against 0.54%). The translation
+    // is always free: the handles set it.
     bool freeRotation = false;
     // With freeRotation: R is fitted with the weights (true), or stays each start's rotation, the
     // one that takes the start's own handles onto the targets (Kabsch).
@@ -85,7 +93,7 @@ public:
 
     // The handle vertices (0-based, distinct): one adjoint solve each. InputError for a vertex out
     // of range or repeated, or none.
-    void setHandles(const std::vector<int>& vertices, MeshIkCarry carry = MeshIkCarry::Biharmonic);
+    void setHandles(const std::vector<int>& vertices, MeshIkCarry carry = MeshIkCarry::Harmonic);
     // The handles' targets (one row per handle, input units): the candidates' starts, each fitted.
     MeshIkResult solve(const Positions& targets, const MeshIkOptions& options = {}) const;
     // From one start (weights, rotation).

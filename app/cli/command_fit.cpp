@@ -36,7 +36,12 @@ const char* kHelp =
     "                       normalised units, each connected component centred: evaluate's measure)\n"
     "  --handles FILE       lines 'vertex x y z' (0-based vertex, input units, reference placement;\n"
     "                       '#' starts a comment); the output is in the reference placement; prints\n"
-    "                       the worst handle distance in input units and as a share of the diagonal\n"
+    "                       the worst handle distance in input units and as a share of the diagonal\n"    "                       By default mesh-based inverse kinematics (Sumner et al. 2005): the pose\n"
+    "                       whose deformation gradients come closest to a blend of the components,\n"
+    "                       the handles exactly on their targets, the weights under a prior from the\n"
+    "                       training frames' weights, started from their mean and the training\n"
+    "                       frames whose handles fit best; what the components cannot reach is\n"
+    "                       carried over the surface by the gradient-domain solve (no falloff)\n"
     "  --frame F            start from the weights of frame F (0-based); default: the feature-space\n"
     "                       least-squares fit for --target, all 0 for --handles\n"
     "  --weights LIST       set start weights, e.g. 0=0.8,3=-0.5 (onto --frame's or all 0)\n"
@@ -45,18 +50,13 @@ const char* kHelp =
     "                       markers, a scan): also fit a rigid motion of the whole pose (alternating\n"
     "                       with the weights; a translation only for fewer than 3 handles), print\n"
     "                       it, and write the pose in the targets' placement\n"
-    "  --stillness S        --handles: how strongly the mesh away from the handles keeps its shape:\n"
+    "  --stillness S        --handles with --falloff or --rigid: how strongly the mesh away from the\n"
+    "                       handles keeps its shape:\n"
     "                       S (w - w0)^T M (w - w0), M the deformation per weight change weighted by\n"
     "                       the fourth power of the distance from the handles (default 10, relaxed\n"
     "                       by quarters until the handles are within 0.1% of the longest side; 0: only\n"
     "                       the handles count, the smallest change of weights)\n"
-    "                       Default: mesh-based inverse kinematics (Sumner et al. 2005): the pose\n"
-    "                       whose deformation gradients come closest to a blend of the components,\n"
-    "                       with the handles exactly on their targets, the weights under a prior from\n"
-    "                       the training frames' weights, the whole pose's rotation free (3 handles or\n"
-    "                       more), started from the prior's mean and the training frames whose\n"
-    "                       handles fit best; what the components cannot reach is carried smoothly by\n"
-    "                       the gradient-domain solve (no falloff)\n"
+
     "  --prior P            --handles, mesh IK: the weight of the prior (default 1e-3)\n"
     "  --falloff R          --handles: instead a local edit of the weights (felt fully at the handles,\n"
     "                       fading out to nothing at geodesic distance R, a share of the diagonal),\n"
@@ -108,6 +108,8 @@ int runFit(int argc, char** argv) {
     const double falloff = args.number("--falloff", 0.0);
     // Neither --falloff nor --rigid: mesh IK (the default of --handles).
     const bool meshIk = args.has("--handles") && !args.has("--falloff") && !args.has("--rigid");
+    if (meshIk && (args.has("--stillness") || args.has("--mu")))
+        throw ParameterError("--stillness and --mu go with --falloff or --rigid (mesh IK, the default of --handles, has a prior: --prior)");
     MeshIkOptions ikOptions;
     if (args.has("--prior")) {
         if (!meshIk) throw ParameterError("--prior goes with --handles (mesh IK: without --falloff or --rigid)");

@@ -119,6 +119,8 @@ py::object fit(const py::object& self, const py::object& handles, const py::obje
     // No falloff: mesh IK, as `fit --handles` without --falloff (fit/mesh_ik.h).
     const bool meshIk = !handles.is_none() && falloffArgument.is_none();
     const double falloff = falloffArgument.is_none() ? 0.0 : falloffArgument.cast<double>();
+    if (meshIk && (!stillness.is_none() || mu != 0))
+        throw py::value_error("stillness and mu go with falloff= (mesh IK, the default for handles, has a prior of its own)");
     if (!(falloff >= 0) || !std::isfinite(falloff)) throw py::value_error("falloff must be finite and >= 0");
     WeightFitOptions options;
     options.mu = mu;

@@ -57,7 +57,7 @@ const char* kHelp =
     "                       by quarters until the handles are within 0.1% of the longest side; 0: only\n"
     "                       the handles count, the smallest change of weights)\n"
 
-    "  --prior P            --handles, mesh IK: the weight of the prior (default 1e-3)\n"
+    "  --prior P            --handles, mesh IK: the weight of the prior (default 1e-4)\n"
     "  --falloff R          --handles: instead a local edit of the weights (felt fully at the handles,\n"
     "                       fading out to nothing at geodesic distance R, a share of the diagonal),\n"
     "                       offsets spread the same way taking the handles the rest of the way\n"

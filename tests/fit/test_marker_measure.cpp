@@ -63,7 +63,7 @@ double median(std::vector<double> v) {
 
 TEST_CASE("marker measure: unseen frames from N markers", "[.markers]") {
     const int K = std::stoi(env("SPARSEDG_MARKER_K", "10"));
-    const double prior = std::stod(env("SPARSEDG_MARKER_PRIOR", "1e-4"));
+    const double prior = std::stod(env("SPARSEDG_MARKER_PRIOR", std::to_string(MeshIkOptions{}.prior)));
     const int starts = std::stoi(env("SPARSEDG_MARKER_STARTS", "3"));
     const double carryWeight = std::stod(env("SPARSEDG_MARKER_CARRY_WEIGHT", std::to_string(MeshIkOptions{}.carryWeight)));
     const std::string carry = env("SPARSEDG_MARKER_CARRY", MeshIkOptions{}.carry == MeshIkCarry::Harmonic ? "harmonic" : "biharmonic");

@@ -53,7 +53,7 @@ struct MeshIkOptions {
     // before the carry does the rest. 0: the carry's energy alone (MeshIK).
     double reachWeight = 0.0;
     // The prior's weight (per unit of squared Mahalanobis distance, over K).
-    double prior = 1e-3;
+    double prior = 1e-4;
     // The prior's centre: the rest (w = 0, the second moments of the training weights about it)
     // or the training weights' mean (their covariance).
     bool priorAtRest = false;

@@ -25,6 +25,7 @@
 #include "sparsedg/core/errors.h"
 #include "sparsedg/geometry/heat_geodesics.h"
 #include "sparsedg/fit/local_editor.h"
+#include "sparsedg/fit/mesh_ik.h"
 #include "sparsedg/pose/pose_model.h"
 #include "sparsedg/io/frame_folder_importer.h"
 #include "sparsedg/decompose/settings_schema.h"
@@ -160,6 +161,30 @@ void benchWeightFit(const RowInfo& info, const Decomposition& d, const MeshSeque
                          "%.2f rejected steps; after the last the components took the handles %.1f%% of the way",
                          updates, double(jacobians) / updates, double(rejected) / updates, 100 * edit.componentShare);
         printRow(r, local);
+    }
+    // Mesh IK from 12 markers (fit --handles' default): farthest-point samples from vertex 0 at
+    // rest, placed where the middle training frame's pose has them.
+    {
+        const Positions goal = model.pose(d.solution.weights.row(d.frameCount() / 2).transpose());
+        const Positions rest = model.pose(Eigen::VectorXd::Zero(d.componentCount()));
+        VertexTargets markers;
+        Eigen::VectorXd nearest = (rest.rowwise() - rest.row(0)).rowwise().norm();
+        markers.vertices.push_back(0);
+        while (static_cast<int>(markers.vertices.size()) < std::min(12, V)) {
+            Eigen::Index next = 0;
+            nearest.maxCoeff(&next);
+            markers.vertices.push_back(static_cast<int>(next));
+            nearest = nearest.cwiseMin((rest.rowwise() - rest.row(next)).rowwise().norm());
+        }
+        markers.positions.resize(static_cast<Eigen::Index>(markers.vertices.size()), 3);
+        for (size_t i = 0; i < markers.vertices.size(); ++i) markers.positions.row(static_cast<Eigen::Index>(i)) = goal.row(markers.vertices[i]);
+        HandleFit ik;
+        RowInfo r = info;
+        r.stage = "mesh IK, 12 markers";
+        const Timing t = measure(repeats, [&](int) { ik = fitHandlesMeshIk(model, markers); });
+        r.notes = format("fitHandlesMeshIk (fit --handles' default): %.0f linearisations over the starts; worst handle %.1e of the diagonal",
+                         double(ik.fit.iterations), ik.worstShare);
+        printRow(r, t);
     }
     // A whole frame: the middle input frame, its rigid motion removed as decompose removed it.
     const int f = sequence.frameCount() / 2;

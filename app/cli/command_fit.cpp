@@ -20,6 +20,7 @@
 #include "sparsedg/pose/pose_model.h"
 #include "sparsedg/fit/handle_fit.h"
 #include "sparsedg/fit/local_editor.h"
+#include "sparsedg/fit/mesh_ik.h"
 #include "sparsedg/fit/weight_fit.h"
 
 namespace sdg::cli {
@@ -36,7 +37,12 @@ const char* kHelp =
     "                       normalised units, each connected component centred: evaluate's measure)\n"
     "  --handles FILE       lines 'vertex x y z' (0-based vertex, input units, reference placement;\n"
     "                       '#' starts a comment); the output is in the reference placement; prints\n"
-    "                       the worst handle distance in input units and as a share of the diagonal\n"
+    "                       the worst handle distance in input units and as a share of the diagonal\n"    "                       By default mesh-based inverse kinematics (Sumner et al. 2005): the pose\n"
+    "                       whose deformation gradients come closest to a blend of the components,\n"
+    "                       the handles exactly on their targets, the weights under a prior from the\n"
+    "                       training frames' weights, started from their mean and the training\n"
+    "                       frames whose handles fit best; what the components cannot reach is\n"
+    "                       carried over the surface by the gradient-domain solve (no falloff)\n"
     "  --frame F            start from the weights of frame F (0-based); default: the feature-space\n"
     "                       least-squares fit for --target, all 0 for --handles\n"
     "  --weights LIST       set start weights, e.g. 0=0.8,3=-0.5 (onto --frame's or all 0)\n"
@@ -45,17 +51,18 @@ const char* kHelp =
     "                       markers, a scan): also fit a rigid motion of the whole pose (alternating\n"
     "                       with the weights; a translation only for fewer than 3 handles), print\n"
     "                       it, and write the pose in the targets' placement\n"
-    "  --stillness S        --handles: how strongly the mesh away from the handles keeps its shape:\n"
+    "  --stillness S        --handles with --falloff or --rigid: how strongly the mesh away from the\n"
+    "                       handles keeps its shape:\n"
     "                       S (w - w0)^T M (w - w0), M the deformation per weight change weighted by\n"
     "                       the fourth power of the distance from the handles (default 10, relaxed\n"
     "                       by quarters until the handles are within 0.1% of the longest side; 0: only\n"
     "                       the handles count, the smallest change of weights)\n"
-    "  --falloff R          --handles: how far the drag reaches (default 0.2): the change of weights\n"
-    "                       is a local edit, felt fully at the handles and fading out to nothing at\n"
-    "                       geodesic distance R (a share of the diagonal) from them, so nothing\n"
-    "                       farther deforms or moves; what the components cannot reach there is\n"
-    "                       made up by offsets spread the same way (printed); 0: the weights alone,\n"
-    "                       as --rigid always fits\n"
+
+    "  --prior P            --handles, mesh IK: the weight of the prior (default 1e-4)\n"
+    "  --falloff R          --handles: instead a local edit of the weights (felt fully at the handles,\n"
+    "                       fading out to nothing at geodesic distance R, a share of the diagonal),\n"
+    "                       offsets spread the same way taking the handles the rest of the way\n"
+    "                       (printed); 0: the weights alone, as --rigid always fits\n"
     "  --weights-out FILE   also write the weights as CSV (component,weight; K rows; for a local edit\n"
     "                       a third column, local_change: the change felt at the handles; the pose\n"
     "                       also has the offsets, so the OBJ is the result)\n";
@@ -79,7 +86,7 @@ std::string weightsCsv(const Eigen::VectorXd& w, const Eigen::VectorXd& local) {
 
 int runFit(int argc, char** argv) {
     const Arguments args(argc, argv, 2, {"--help", "--rigid"},
-                         {"--output", "--target", "--handles", "--frame", "--weights", "--weights-out", "--mu", "--stillness", "--falloff"},
+                         {"--output", "--target", "--handles", "--frame", "--weights", "--weights-out", "--mu", "--stillness", "--falloff", "--prior"},
                          {{"-o", "--output"}, {"-h", "--help"}});
     if (args.has("--help")) {
         std::fputs(kHelp, stdout);
@@ -98,7 +105,17 @@ int runFit(int argc, char** argv) {
     }
 
     // Markers or a scan (--rigid) cover the whole body: the weights alone fit them.
-    const double falloff = args.number("--falloff", args.has("--rigid") ? 0.0 : kDragFalloff);
+    const double falloff = args.number("--falloff", 0.0);
+    // Neither --falloff nor --rigid: mesh IK (the default of --handles).
+    const bool meshIk = args.has("--handles") && !args.has("--falloff") && !args.has("--rigid");
+    if (meshIk && (args.has("--stillness") || args.has("--mu")))
+        throw ParameterError("--stillness and --mu go with --falloff or --rigid (mesh IK, the default of --handles, has a prior: --prior)");
+    MeshIkOptions ikOptions;
+    if (args.has("--prior")) {
+        if (!meshIk) throw ParameterError("--prior goes with --handles (mesh IK: without --falloff or --rigid)");
+        ikOptions.prior = args.number("--prior", ikOptions.prior);
+        if (!(ikOptions.prior >= 0) || !std::isfinite(ikOptions.prior)) throw ParameterError("--prior must be finite and >= 0");
+    }
     if (!(falloff >= 0) || !std::isfinite(falloff)) throw ParameterError("--falloff must be finite and >= 0");
     if (args.has("--falloff") && !args.has("--handles")) throw ParameterError("--falloff goes with --handles");
     if (falloff > 0 && args.has("--rigid")) throw ParameterError("--rigid fits the weights alone: leave out --falloff");
@@ -133,7 +150,8 @@ int runFit(int argc, char** argv) {
         const VertexTargets handles = readHandlesFile(path, V);
         WeightFit fit(model);
         const bool rigid = args.has("--rigid");
-        const HandleFit h = falloff > 0 ? fitHandlesLocally(model, handles, w, falloff, options)
+        const HandleFit h = meshIk      ? fitHandlesMeshIk(model, handles, ikOptions, startGiven ? &w : nullptr)
+                            : falloff > 0 ? fitHandlesLocally(model, handles, w, falloff, options)
                             : rigid     ? fitHandlesRigidly(model, fit, handles, w, options)
                                         : fitHandles(model, fit, handles, w, options);
         localChange = h.localChange;
@@ -148,6 +166,12 @@ int runFit(int argc, char** argv) {
         std::snprintf(buf, sizeof buf, "worst handle distance %.6g (vertex %d), %.4f%% of the diagonal (%zu handle(s), %d Jacobians)\n",
                       h.worstDistance, h.worstVertex, 100 * h.worstShare, handles.vertices.size(), result.iterations);
         report = rigidReport + buf;
+        if (meshIk) {
+            const double angle = std::acos(std::clamp((h.motion.rotation.trace() - 1.0) / 2.0, -1.0, 1.0)) * 180.0 / M_PI;
+            std::snprintf(buf, sizeof buf, "mesh IK: the pose rotated %.4g degrees, objective %.6g, %d linearisations\n", angle,
+                          h.fit.objective, h.fit.iterations);
+            report += buf;
+        }
         if (falloff > 0) {
             std::snprintf(buf, sizeof buf, "local edit, falloff %.3g of the diagonal: the components took the handles %.1f%% of the way, offsets the rest\n",
                           falloff, 100 * h.componentShare);

@@ -12,29 +12,11 @@
 #include "sparsedg/pipeline/decompose.h"
 #include "sparsedg/pipeline/lambda_choice.h"
 #include "../support.h"
+#include "noisy_tube.h"
 
 using namespace sdg;
 
 namespace {
-
-// The articulated tube with capture-like noise on every vertex (seeded), as lambda's choice sees data.
-MeshSequence noisyTube(int frames) {
-    MeshSequence tube = test::articulatedTube(frames, 16, 20);
-    std::mt19937 random(3);
-    std::normal_distribution<double> noise(0.0, 0.002);
-    for (Positions& frame : tube.frames)
-        for (Eigen::Index i = 0; i < frame.size(); ++i) frame.data()[i] += noise(random);
-    return tube;
-}
-
-DecompositionSettings smallSettings() {
-    DecompositionSettings s;
-    s.solver.components = 3;
-    s.solver.iterations = 15;
-    s.globalMotion = Toggle::Off;
-    s.threads = 1;
-    return s;
-}
 
 void checkSameSolution(const Decomposition& a, const Decomposition& b) {
     CHECK(a.solution.weights == b.solution.weights);
@@ -47,8 +29,8 @@ void checkSameSolution(const Decomposition& a, const Decomposition& b) {
 }  // namespace
 
 TEST_CASE("a fixed lambda: decomposePrepared is solveDecomposition, decompose prepares first", "[pipeline]") {
-    const MeshSequence tube = noisyTube(8);
-    const DecompositionSettings settings = smallSettings();
+    const MeshSequence tube = test::noisyTube(8, 3);
+    const DecompositionSettings settings = test::smallNoisyTubeSettings();
     const PreparedSequence prepared = prepareSequence(tube, settings);
     const Decomposition direct = solveDecomposition(prepared, settings);
     const Decomposition viaPrepared = decomposePrepared(prepared, settings);
@@ -67,8 +49,8 @@ TEST_CASE("a fixed lambda: decomposePrepared is solveDecomposition, decompose pr
 
 TEST_CASE("lambda by validation: the result is solveDecomposition at the chosen lambda, bit for bit, and records the choice",
           "[pipeline][lambda-choice]") {
-    const MeshSequence tube = noisyTube(12);
-    DecompositionSettings settings = smallSettings();
+    const MeshSequence tube = test::noisyTube(12, 3);
+    DecompositionSettings settings = test::smallNoisyTubeSettings();
     settings.lambdaChoice = LambdaChoice::Validation;
     settings.solver.lambda = 1000;  // ignored on input
     const PreparedSequence prepared = prepareSequence(tube, settings);

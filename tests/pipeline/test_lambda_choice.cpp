@@ -15,31 +15,10 @@
 #include "sparsedg/decompose/settings_schema.h"
 #include "sparsedg/pipeline/lambda_choice.h"
 #include "../support.h"
+#include "noisy_tube.h"
 
 using namespace sdg;
 
-namespace {
-
-// The articulated tube with capture-like noise on every vertex of every frame (seeded).
-MeshSequence noisyTube(int frames) {
-    MeshSequence tube = test::articulatedTube(frames, 16, 20);
-    std::mt19937 random(7);
-    std::normal_distribution<double> noise(0.0, 0.002);
-    for (Positions& frame : tube.frames)
-        for (Eigen::Index i = 0; i < frame.size(); ++i) frame.data()[i] += noise(random);
-    return tube;
-}
-
-DecompositionSettings smallSettings() {
-    DecompositionSettings s;
-    s.solver.components = 3;
-    s.solver.iterations = 15;
-    s.globalMotion = Toggle::Off;
-    s.threads = 1;
-    return s;
-}
-
-}  // namespace
 
 TEST_CASE("the validation split holds back every fourth frame of each sequence, never its first", "[lambda-choice]") {
     const ValidationSplit one = validationSplit({}, 9);
@@ -83,8 +62,8 @@ TEST_CASE("lambda auto in the settings table: the CLI spelling, the paper preset
 
 TEST_CASE("a lambda chosen by validation: the report matches a recomputation and is kept in the result file",
           "[lambda-choice]") {
-    const MeshSequence tube = noisyTube(12);
-    DecompositionSettings settings = smallSettings();
+    const MeshSequence tube = test::noisyTube(12, 7);
+    DecompositionSettings settings = test::smallNoisyTubeSettings();
     settings.lambdaChoice = LambdaChoice::Validation;
     int candidatesTried = 0;
     const Decomposition chosen = decompose(tube, settings, [&](const ProgressInfo& info) {
@@ -107,9 +86,9 @@ TEST_CASE("a lambda chosen by validation: the report matches a recomputation and
     // (That the final solve is a plain decomposition with the chosen lambda: test_decompose.cpp.)
     // One candidate's validation error, recomputed from the public pieces: the inner frames
     // decomposed with lambda 4, each held-back frame fitted as `fit --target` fits it.
-    const PreparedSequence prepared = prepareSequence(tube, smallSettings());
+    const PreparedSequence prepared = prepareSequence(tube, test::smallNoisyTubeSettings());
     const ValidationSplit split = validationSplit({}, tube.frameCount());
-    DecompositionSettings four = smallSettings();
+    DecompositionSettings four = test::smallNoisyTubeSettings();
     four.solver.lambda = 4;
     const Decomposition inner = decomposePrepared(selectFrames(prepared, split.train), four);
     const PoseModel model(inner);
@@ -143,9 +122,9 @@ TEST_CASE("a lambda chosen by validation: the report matches a recomputation and
 }
 
 TEST_CASE("too few frames to hold any back: a clear error, no guess", "[lambda-choice]") {
-    DecompositionSettings settings = smallSettings();
+    DecompositionSettings settings = test::smallNoisyTubeSettings();
     settings.lambdaChoice = LambdaChoice::Validation;
-    const std::string message = test::inputErrorOf([&] { decompose(noisyTube(3), settings); });
+    const std::string message = test::inputErrorOf([&] { decompose(test::noisyTube(3, 7), settings); });
     CHECK_THAT(message, Catch::Contains("--lambda auto"));
     CHECK_THAT(message, Catch::Contains("there are 3"));
 }

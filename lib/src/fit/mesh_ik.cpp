@@ -94,7 +94,7 @@ struct MeshIk::Impl {
     };
 
     explicit Impl(const PoseModel& m) : model(m), d(m.decomposition()) {
-        linear = d.method() == Method::Vertex;
+        linear = d.representation().posesAreDisplacements();
         if (linear) {
             own = std::make_unique<PoseReconstructor>(d.reference, d.faces);
             rec = own.get();

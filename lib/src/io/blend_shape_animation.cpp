@@ -90,7 +90,7 @@ BlendShapeAnimation componentBlendShapes(const PoseModel& model, double framesPe
     a.framesPerSecond = framesPerSecond;
     for (int k = 0; k < K; ++k) {
         BlendShape target{numberedName("component", k, K, 2), {}};
-        if (d.method() == Method::Vertex) {
+        if (d.representation().posesAreDisplacements()) {
             const Eigen::RowVectorXd c = d.solution.components.row(k);
             target.delta = Eigen::Map<const Positions>(c.data(), V, 3) * d.normalization.scale;
         } else {
@@ -128,7 +128,7 @@ BlendShapeAnimation componentBlendShapes(const PoseModel& model, double framesPe
     }
     if (!moves) a.motions.clear();
 
-    a.exact = d.method() == Method::Vertex;
+    a.exact = d.representation().posesAreDisplacements();  // morph targets are exact for displacements
     a.linearisationErms = blendErms(a, reconstruction, d.normalization);
     a.description = a.exact
         ? "SparseDG vertex components as morph targets (input units); frames = rest + weighted targets, "
@@ -168,7 +168,7 @@ BlendShapeAnimation poseBlendShapes(const PoseModel& model, const std::vector<st
         a.targets.push_back({name, editor.pose(pose) - a.rest});
     }
     a.weights = Eigen::MatrixXd::Zero(1, static_cast<Eigen::Index>(poses.size()));
-    a.exact = d.method() == Method::Vertex;
+    a.exact = d.representation().posesAreDisplacements();  // morph targets are exact for displacements
     a.description = "SparseDG pose library as morph targets: target = the pose (edited-pose placement) minus the rest";
     return a;
 }

@@ -348,8 +348,10 @@ Decomposition readDecomposition(const Id& file, const std::string& path) {
     if (K != static_cast<hsize_t>(s.solver.components))
         in.fail("dataset /weights has " + std::to_string(K) + " columns but attribute K is " +
                 std::to_string(s.solver.components));
-    const hsize_t E = s.method == Method::Vertex ? V : M, b = s.method == Method::Vertex ? 3 : 9;
-    const std::string elements = s.method == Method::Vertex ? "V" : "M";
+    const Representation& representation = representationOf(s.method);
+    const bool perTriangle = representation.elementsAreTriangles();
+    const hsize_t E = perTriangle ? M : V, b = static_cast<hsize_t>(representation.blockSize());
+    const std::string elements = perTriangle ? "M" : "V";
     in.expectShape("/components", in.shape("/components", H5T_FLOAT), {K, b * E},
                    "K x (" + std::to_string(b) + " " + elements + ")");
     in.expectShape("/lambda", in.shape("/lambda", H5T_FLOAT), {K, E}, "K x " + elements);

@@ -69,7 +69,8 @@ MeshSequence loadSplocsAnimation(const std::string& path) {
 }
 
 void saveSplocsComponents(const std::string& path, const Decomposition& d) {
-    if (d.method() != Method::Vertex)
+    // The reference tool's components are displacements: only a displacement representation has them.
+    if (!d.representation().posesAreDisplacements())
         throw ParameterError("cannot save " + path +
                              ": the SPLOCS components format holds vertex displacements; this is a deformation-gradient "
                              "result (method dg)");

@@ -136,7 +136,8 @@ def check_paths(root):
     for path in files:
         name = os.path.basename(path)
         if path.endswith(".md"):
-            if path.startswith("tests/gltf/validator/"):
+            # A data set's SOURCE.md names files of the repository it came from, not of ours.
+            if path.startswith("tests/gltf/validator/") or (path.startswith("data/") and name == "SOURCE.md"):
                 continue
             text = open(os.path.join(root, path), encoding="utf-8", errors="replace").read()
             text = re.sub(r"https?://\S+", "", text)

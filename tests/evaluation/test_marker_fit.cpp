@@ -3,7 +3,7 @@
 // that 12 markers determine the K = 3 weights) are reached from the markers as closely as from
 // every vertex; the rest pose and ARAP, which know nothing of the data, stay away; a rigid
 // motion of the frame changes nothing; farthest-point markers and the spread of test frames are
-// what their definitions give.
+// what its definition gives (the held-out protocol with markers: test_held_out_markers).
 #include <catch2/catch.hpp>
 
 #include <Eigen/Geometry>
@@ -15,8 +15,6 @@
 #include "sparsedg/decompose/decomposition.h"
 #include "sparsedg/evaluation/marker_fit.h"
 #include "sparsedg/pipeline/decompose.h"
-#include "sparsedg/pipeline/held_out_evaluation.h"
-#include "sparsedg/pipeline/held_out_markers.h"
 #include "sparsedg/pose/pose_model.h"
 
 using namespace sdg;
@@ -89,14 +87,6 @@ TEST_CASE("farthest-point markers: vertex 0, then the farthest each time, the lo
     CHECK(farthestPointMarkers(line, 1) == std::vector<int>{0});
     CHECK_THROWS_AS(farthestPointMarkers(line, 0), ParameterError);
     CHECK_THROWS_AS(farthestPointMarkers(line, 12), ParameterError);
-}
-
-TEST_CASE("test frames spread evenly", "[markers]") {
-    const std::vector<int> test = {1, 2, 3, 4, 5, 6, 7, 8, 9};
-    CHECK(spreadTestFrames(test, 3) == std::vector<int>{2, 5, 8});
-    CHECK(spreadTestFrames(test, 1) == std::vector<int>{5});
-    CHECK(spreadTestFrames(test, 0) == test);
-    CHECK(spreadTestFrames(test, 20) == test);
 }
 
 TEST_CASE("markers that determine the weights reach a planted frame; rest and ARAP do not", "[markers]") {
@@ -181,27 +171,3 @@ TEST_CASE("marker measure: bad markers and frames are clear errors", "[markers]"
     CHECK_THROWS_AS(validate(both), ParameterError);
     CHECK_THROWS_AS(validate(HeldOutMarkers{}), ParameterError);
 }
-
-TEST_CASE("evaluate with markers: one marker fit per count under each row, on the spread test frames", "[markers]") {
-    EvaluationSettings settings;
-    settings.trainEvery = 4;
-    settings.componentCounts = {3};
-    settings.methods = {Method::Vertex};
-    settings.base.solver.iterations = 5;
-    settings.markers.counts = {4, 12};
-    settings.markers.frames = 3;
-    const auto rows = evaluateHeldOut(tube(), settings);
-    REQUIRE(rows.size() == 1u);
-    REQUIRE(rows[0].markers.size() == 2u);
-    const MarkerFit& twelve = rows[0].markers[1];
-    CHECK(twelve.markers.size() == 12u);
-    const HeldOutSplit split = heldOutSplit({}, tube().frameCount(), 4);
-    const std::vector<int> spread = spreadTestFrames(split.test, 3);
-    REQUIRE(twelve.frames.size() == 3u);
-    for (size_t i = 0; i < 3; ++i) CHECK(twelve.frames[i].frame == spread[i]);
-    // Twelve markers hold the shape better than four without data; the components beat the rest.
-    CHECK(twelve.arap.median.rms < rows[0].markers[0].arap.median.rms);
-    CHECK(twelve.weights.median.rms < twelve.rest.median.rms);
-    CHECK(twelve.floor.median.rms < twelve.rest.median.rms);
-}
-

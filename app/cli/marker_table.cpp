@@ -19,7 +19,8 @@ struct Column {
 const Column kColumns[] = {{"rest", &MarkerFit::rest},
                            {"arap", &MarkerFit::arap},
                            {"weights", &MarkerFit::weights},
-                           {"fit", &MarkerFit::edit},
+                           {"edit", &MarkerFit::edit},
+                           {"fit", &MarkerFit::ik},
                            {"floor", &MarkerFit::floor}};
 
 std::string percent(double share) {
@@ -42,14 +43,15 @@ const char* markerOptionsHelp() {
            "                           worst vertex and the worst marker's distance, in % of the rest\n"
            "                           diagonal, for: rest (the rest pose), arap (as-rigid-as-possible from\n"
            "                           the rest, the markers as handles, 50 iterations: no data), weights\n"
-           "                           (`fit --handles --falloff 0`), fit (`fit --handles`, the local edit\n"
-           "                           of --marker-falloff) and floor (`fit --target`: every vertex given)\n"
+           "                           (`fit --handles --falloff 0`), edit (the local edit of --marker-falloff,\n"
+           "                           `fit --handles --falloff R`), fit (`fit --handles`: mesh IK) and floor\n"
+           "                           (`fit --target`: every vertex given)\n"
            "  --marker-file FILE       the markers' vertices instead: one 0-based vertex per line (a\n"
            "                           handles file works too: its coordinates are not used)\n"
-           "  --marker-falloff R       the fit column's falloff (default 0.2, fit --falloff's)\n"
+           "  --marker-falloff R       the edit column's falloff (default 0.2)\n"
            "  --marker-frames N        test frames posed, spread evenly (default 10; 0: all)\n"
            "                           The CSV gets columns markers, marker_frames and, for each of rest,\n"
-           "                           arap, weights, fit, floor, NAME_rms, NAME_vertex, NAME_handle (medians)\n"
+           "                           arap, weights, edit, fit, floor, NAME_rms, NAME_vertex, NAME_handle (medians)\n"
            "                           and the same with _worst (shares of the diagonal), in rows of their\n"
            "                           own after the row they belong to (the other columns empty)\n";
 }
@@ -88,8 +90,8 @@ std::string markerLegend(const HeldOutMarkers& markers) {
     std::string text = "then per marker set (" +
                        std::string(markers.vertices.empty() ? "farthest-point samples" : "the marker file's vertices") +
                        ", test frames laid rigidly onto frame 0): median (worst) over the frames, % of the rest diagonal,\n"
-                       "  of the rms vertex error after the best rigid fit for rest, arap, weights (falloff 0), fit (falloff " +
-                       falloff + ") and floor (every vertex given);\n"
+                       "  of the rms vertex error after the best rigid fit for rest, arap, weights (falloff 0), edit (falloff " +
+                       falloff + "), fit (mesh IK, fit --handles) and floor (every vertex given);\n"
                        "  then the medians of the worst vertex and of the worst marker's distance\n";
     return text;
 }

@@ -124,6 +124,11 @@ TEST_CASE("markers that determine the weights reach a planted frame; rest and AR
         // The local edit lands its handles (offsets make up the rest) and stays nearer than the rest.
         CHECK(f.edit.handle < 1e-3);
         CHECK(f.edit.rms < f.rest.rms);
+        // Mesh IK (the default of fit --handles) puts the markers exactly and, the markers
+        // determining the weights, comes near the frame: nearer than ARAP, far nearer than rest.
+        CHECK(f.ik.handle < 1e-9);
+        CHECK(f.ik.rms < f.arap.rms);
+        CHECK(f.ik.rms < 0.2 * f.rest.rms);
         CHECK(f.rest.worst >= f.rest.rms);
         CHECK(f.arap.worst >= f.arap.rms);
     }
@@ -151,6 +156,7 @@ TEST_CASE("a rigid motion of the unseen frame changes nothing: it is laid onto f
     CHECK(a.arap.rms == Approx(b.arap.rms).epsilon(1e-9));
     CHECK(a.weights.rms == Approx(b.weights.rms).epsilon(1e-6).margin(1e-12));
     CHECK(a.edit.rms == Approx(b.edit.rms).epsilon(1e-6).margin(1e-12));
+    CHECK(a.ik.rms == Approx(b.ik.rms).epsilon(1e-6).margin(1e-12));
 }
 
 TEST_CASE("marker measure: bad markers and frames are clear errors", "[markers]") {

@@ -1,4 +1,5 @@
 // Posing unseen frames from markers, against ARAP, the rest and the whole-frame fit (see the header).
+#include "sparsedg/fit/mesh_ik.h"
 #include "sparsedg/evaluation/marker_fit.h"
 
 #include <algorithm>
@@ -158,6 +159,7 @@ MarkerFit MarkerMeasure::measure(const std::vector<int>& markers) const {
         // fitHandlesLocally's solve, on one editor for every frame (its falloffs are cached).
         const LocalEditFit edit = m.editor.fit(targets, EditedPose{zero, {}}, m.settings.falloff, m.settings.handleOptions);
         r.edit = poseError(edit.pose, frame, markers, m.diagonal);
+        r.ik = poseError(fitHandlesMeshIk(*m.model, targets).pose, frame, markers, m.diagonal);
         r.floor = poseError(m.floors[i], frame, markers, m.diagonal);
         out.frames.push_back(r);
     }
@@ -165,6 +167,7 @@ MarkerFit MarkerMeasure::measure(const std::vector<int>& markers) const {
     out.arap = summarise(out.frames, &MarkerFrameFit::arap);
     out.weights = summarise(out.frames, &MarkerFrameFit::weights);
     out.edit = summarise(out.frames, &MarkerFrameFit::edit);
+    out.ik = summarise(out.frames, &MarkerFrameFit::ik);
     out.floor = summarise(out.frames, &MarkerFrameFit::floor);
     return out;
 }

@@ -5,14 +5,15 @@
 // Each unseen frame (input units, the decomposition's vertex order) is first laid onto frame 0
 // by its best rigid fit (Kabsch of the whole frame onto the reference in input units): the
 // reference placement, where `fit --handles` takes its targets. The markers' targets are that
-// frame's marker vertices. Five poses are then measured against the laid frame:
+// frame's marker vertices. Six poses are then measured against the laid frame:
 //   rest     the rest pose (the reference, input units): the error of doing nothing;
 //   arap     as-rigid-as-possible deformation of the rest with the markers as handles
 //            (geometry/arap.h; no data);
 //   weights  the handle fit of the weights alone (fitHandles from weights 0: `fit --handles
 //            --falloff 0`);
-//   edit     the default handle fit, the local edit of radius `falloff` (LocalEditor::fit from
-//            weights 0: `fit --handles`);
+//   edit     the local edit of radius `falloff` (LocalEditor::fit from weights 0: `fit --handles
+//            --falloff R`);
+//   ik       the default handle fit, mesh IK (fit/mesh_ik.h, fitHandlesMeshIk: `fit --handles`);
 //   floor    the fit to the whole frame, every vertex given (fitFrame: `fit --target`): what the
 //            components can hold at best.
 // Per pose and frame: rms, the root mean square vertex distance after the pose's best rigid fit
@@ -55,7 +56,7 @@ struct PoseError {
 
 struct MarkerFrameFit {
     int frame = -1;  // the caller's frame index
-    PoseError rest, arap, weights, edit, floor;
+    PoseError rest, arap, weights, edit, ik, floor;
 };
 
 // Median and worst over the frames, per measure.
@@ -66,7 +67,7 @@ struct MarkerSummary {
 struct MarkerFit {
     std::vector<int> markers;
     std::vector<MarkerFrameFit> frames;
-    MarkerSummary rest, arap, weights, edit, floor;
+    MarkerSummary rest, arap, weights, edit, ik, floor;
 };
 
 // The frames are laid onto frame 0 and fitted whole (the floor, which needs no markers) once;

@@ -35,7 +35,9 @@ def lib_files(files):
     for path in files:
         m = re.match(r"lib/(?:include/sparsedg|src)/([^/]+)/(.+)\.(h|cpp|inl)$", path)
         if m:
-            result.append((path, m.group(1), m.group(1) + "/" + m.group(2)))
+            # A private header <name>_impl (a class's state shared by its sources) is part of <name>.
+            concept = re.sub(r"_impl$", "", m.group(2))
+            result.append((path, m.group(1), m.group(1) + "/" + concept))
     return result
 
 

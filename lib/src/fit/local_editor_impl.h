@@ -2,6 +2,8 @@
 // LocalEditor's state, shared by the editor (local_editor.cpp) and its drags (local_drag.cpp).
 // Internal: not a public header.
 
+#include "sparsedg/fit/local_editor.h"
+
 #include <Eigen/Cholesky>
 #include <Eigen/SparseCholesky>
 #include <algorithm>

@@ -9,7 +9,6 @@
 #include "sparsedg/decompose/decomposition.h"
 #include "sparsedg/fit/mesh_ik.h"
 #include "sparsedg/io/frame_folder_importer.h"
-#include "sparsedg/io/sequence_loader.h"
 #include "sparsedg/pipeline/decompose.h"
 #include "sparsedg/pose/pose_model.h"
 #include "../support.h"

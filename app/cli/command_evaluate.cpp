@@ -47,6 +47,11 @@ const char* kHelp =
     "a component's peak; moving, the mean share of vertices that a component alone at weight 1\n"
     "(the studio's edited pose) moves by more than 1% of the rest mesh's diagonal, over the live\n"
     "components; dead, the components that move no vertex that far.\n"
+    "The same two above the data's noise floor (sup_nf, mov_nf; CSV support_1pct_above_noise and\n"
+    "moving_share_above_noise): an element counts where the component is at least its noise floor as\n"
+    "well, a vertex where it moves farther than its own jitter as well (the robust frame-to-frame\n"
+    "jitter of every frame, evaluation/noise_floor.h); equal to the 1% figures on clean data, lower\n"
+    "where a broad component is within the data's noise.\n"
     "\n"
     "  --train-every N          n (default 10)\n"
     "  -K, --components LIST    component counts (default 5,10,20,50)\n"
@@ -71,7 +76,30 @@ const char* kHelp =
     "                           columns drag_far_deformed, drag_far_moved, drag_handle_error (share\n"
     "                           of the diagonal), drag_weights_changed and drag_by_components (the\n"
     "                           share of the handle's way the components made) follow 'lambda'\n"
+    "  --noise-report           after each row, the noise floors and, per component, where its\n"
+    "                           support_1pct lies: below the noise floor, on slivers (quality < 0.3),\n"
+    "                           on elements the data barely moves (still), on elements that move\n"
+    "  --support-above-noise    experiment (issue 31): set each component to zero on the elements\n"
+    "                           where it is below the data's noise floor before the held-out fit\n"
     "  -q, --quiet              no progress output\n";
+
+// The noise floors of a row's data and where each component's support_1pct lies.
+void printNoiseReport(const EvaluationRow& r) {
+    const NoiseFloor& f = r.featureNoise;
+    const NoiseFloor& v = r.vertexNoise;
+    std::printf("  noise floor: features median %.4g (motion %.4g, noise/motion %.3f, %.1f%% of elements move < %g floors); "
+                "vertices median %.4g input units (motion %.4g, noise/motion %.3f, %.1f%%)%s\n",
+                f.medianNoise, f.medianMotion, f.medianRatio, 100 * f.noisyShare, kNoisyMotion, v.medianNoise, v.medianMotion,
+                v.medianRatio, 100 * v.noisyShare, looksLikeCapture(v) ? ": looks like a capture" : "");
+    const NoiseLocality& n = r.aboveNoise;
+    std::printf("  %4s %8s %8s %8s %8s %8s %8s   support_1pct of each component: share below noise, on slivers, still, moving\n",
+                "k", "sup_nf", "mov_nf", "below", "sliver", "still", "moving");
+    for (size_t k = 0; k < n.support1pct.size(); ++k)
+        std::printf("  %4zu %7.1f%% %7.1f%% %7.1f%% %7.1f%% %7.1f%% %7.1f%%\n", k, 100 * n.support1pct[k], 100 * n.movingShare[k],
+                    100 * n.belowNoise[k], 100 * n.onSlivers[k], 100 * n.onStill[k], 100 * n.onMoving[k]);
+    std::printf("  %4s %7.1f%% %7.1f%% %7.1f%% %7.1f%% %7.1f%% %7.1f%%\n", "mean", 100 * n.meanSupport1pct, 100 * n.meanMovingShare,
+                100 * n.meanBelowNoise, 100 * n.meanOnSlivers, 100 * n.meanOnStill, 100 * n.meanOnMoving);
+}
 
 // K and the method are lists here; the command reads them itself.
 const std::set<std::string> kListOptions = {"--method", "--components"};
@@ -80,7 +108,7 @@ const std::set<std::string> kListOptions = {"--method", "--components"};
 
 int runEvaluate(int argc, char** argv) {
     auto flags = settingsFlags();
-    flags.insert({"--help", "--quiet"});
+    flags.insert({"--help", "--quiet", "--noise-report", "--support-above-noise"});
     auto options = settingsOptions();
     options.insert({"--train-every", "--csv", "--fit", "--drags", "--drag-seed", "--drag-stillness", "--drag-falloff"});
     for (const std::string& o : importOptionNames()) options.insert(o);
@@ -106,6 +134,7 @@ int runEvaluate(int argc, char** argv) {
     // The paper fits in feature space; an explicit --fit wins.
     if (args.has("--paper") || args.has("--compat")) settings.fit = HeldOutFit::Features;
     if (args.has("--fit")) settings.fit = parseHeldOutFit(args.text("--fit"));
+    settings.supportAboveNoise = args.has("--support-above-noise");
     settings.drags = args.integer("--drags", 0);
     if (settings.drags < 0) throw ParameterError("--drags must be 0 (none) or more");
     const int seed = args.integer("--drag-seed", 1);
@@ -143,14 +172,15 @@ int runEvaluate(int argc, char** argv) {
     std::printf("errors on the %s frames, normalised units (longest bounding-box side = 1); weights fitted in %s space\n",
                 trainCount == sequence.frameCount() ? "training" : "test",
                 settings.fit == HeldOutFit::Vertex ? "vertex" : "feature");
-    std::printf("%-7s %4s %9s %9s %9s %9s %9s %8s %8s %8s %4s %8s %6s", "method", "K", "E_rms", "KG", "STED", "STED_s",
-                "STED_t", "support", "sup_1pct", "moving", "dead", "seconds", "lambda");
+    std::printf("%-7s %4s %9s %9s %9s %9s %9s %8s %8s %8s %4s %8s %6s %7s %7s", "method", "K", "E_rms", "KG", "STED", "STED_s",
+                "STED_t", "support", "sup_1pct", "moving", "dead", "seconds", "lambda", "sup_nf", "mov_nf");
     std::printf(drags ? " %8s %8s %7s %5s %7s\n" : "\n", "far_def", "far_mov", "h_err", "w_chg", "by_comp");
     if (several) std::printf("  then per sequence: name, E_rms, KG, STED, STED_s, STED_t on its test frames\n");
     std::fflush(stdout);
     std::ostringstream csv;
     // Several sequences: two more columns, "all" for the row over the set, then one row per sequence.
-    csv << "method,K,E_rms,KG,STED,STED_s,STED_t,support,support_1pct,moving_share,dead,seconds,lambda"
+    csv << "method,K,E_rms,KG,STED,STED_s,STED_t,support,support_1pct,moving_share,dead,seconds,lambda,"
+           "support_1pct_above_noise,moving_share_above_noise"
         << (drags ? ",drag_far_deformed,drag_far_moved,drag_handle_error,drag_weights_changed,drag_by_components" : "")
         << (several ? ",sequence,test_frames\n" : "\n");
     const auto rows = evaluateHeldOut(sequence, settings, printer.callback(), [&](const EvaluationRow& r) {
@@ -158,16 +188,19 @@ int runEvaluate(int argc, char** argv) {
         std::printf("%-7s %4d %9.4f %9.4f %9.6f %9.6f %9.4f %7.1f%% %7.1f%% %7.1f%% %4d %8.2f %6g", methodName(r.method),
                     r.components, r.erms, r.kg, r.sted, r.stedSpatial, r.stedTemporal, 100 * r.support, 100 * r.support1pct,
                     100 * r.movingShare, r.dead, r.seconds, r.lambda);
+        std::printf(" %6.1f%% %6.1f%%", 100 * r.aboveNoise.meanSupport1pct, 100 * r.aboveNoise.meanMovingShare);
         if (drags)
             std::printf(" %7.1f%% %7.1f%% %6.2f%% %5.1f %6.1f%%", 100 * r.dragFarDeformed, 100 * r.dragFarMoved,
                         100 * r.dragHandleError, r.dragWeightsChanged, 100 * r.dragByComponents);
         std::printf("\n");
         if (!r.lambdaChoice.empty()) std::printf("  %s\n", lambdaChoiceText(r.lambdaChoice).c_str());
+        if (args.has("--noise-report")) printNoiseReport(r);
         std::fflush(stdout);
         char line[512];
-        std::snprintf(line, sizeof line, "%s,%d,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%d,%.4f,%.10g\n",
+        std::snprintf(line, sizeof line, "%s,%d,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%d,%.4f,%.10g,%.10g,%.10g\n",
                       methodName(r.method), r.components, r.erms, r.kg, r.sted, r.stedSpatial, r.stedTemporal, r.support,
-                      r.support1pct, r.movingShare, r.dead, r.seconds, r.lambda);
+                      r.support1pct, r.movingShare, r.dead, r.seconds, r.lambda, r.aboveNoise.meanSupport1pct,
+                      r.aboveNoise.meanMovingShare);
         std::string text = line;
         if (drags) {
             text.pop_back();
@@ -183,7 +216,7 @@ int runEvaluate(int argc, char** argv) {
         for (const SequenceErrors& e : r.sequences) {
             std::printf("  %-10s %9.4f %9.4f %9.6f %9.6f %9.4f  (%d test frames)\n", e.name.c_str(), e.erms, e.kg, e.sted,
                         e.stedSpatial, e.stedTemporal, e.frames);
-            std::snprintf(line, sizeof line, "%s,%d,%.10g,%.10g,%.10g,%.10g,%.10g,,,,,,,", methodName(r.method), r.components,
+            std::snprintf(line, sizeof line, "%s,%d,%.10g,%.10g,%.10g,%.10g,%.10g,,,,,,,,,", methodName(r.method), r.components,
                           e.erms, e.kg, e.sted, e.stedSpatial, e.stedTemporal);
             csv << line << (drags ? ",,,,," : "") << csvField(e.name) << ',' << e.frames << '\n';
         }

@@ -64,7 +64,9 @@ const char* kHelp =
     "\n"
     "Prints the parameters and components of a saved decomposition; for any other input (a folder of\n"
     "frames, a reference SPLOCS .h5, an FBX/glTF/Collada scene: told apart by content) what the\n"
-    "commands read from it: frames, vertices, triangles, frame rate and extent.\n";
+    "commands read from it: frames, vertices, triangles, frame rate and extent, and its noise floor\n"
+    "(the robust frame-to-frame jitter of its vertices and deformation gradients against their\n"
+    "motion, evaluation/noise_floor.h) with whether that looks like a capture.\n";
 
 // The sequence an input loads as (what decompose would read).
 int printInput(const std::string& path, const ImportOptions& options) {
@@ -82,6 +84,7 @@ int printInput(const std::string& path, const ImportOptions& options) {
                 high(0), high(1), high(2), (high - low).norm());
     std::printf("  first frame   %s\n", s.frameNames.front().c_str());
     printSurface(s.surface, "");
+    printNoiseSummary(s);
     return 0;
 }
 

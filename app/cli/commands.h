@@ -39,6 +39,9 @@ std::set<std::string> importOptionNames();
 ImportOptions parseImportOptions(const Arguments& args);
 const char* importOptionsHelp();
 
+// `info INPUT`'s noise floor lines (noise_summary.cpp).
+void printNoiseSummary(const MeshSequence& sequence);
+
 // The weights of `reconstruct` and `fit`: all 0, frame F's with --frame, then --weights applied.
 Eigen::VectorXd startWeights(const Arguments& args, const Decomposition& d);
 

@@ -175,7 +175,8 @@ TEST_CASE("cli: evaluate prints and writes the locality columns", "[cli][evaluat
                          &out) == 0);
     CHECK_THAT(out, Catch::Contains("sup_1pct") && Catch::Contains("moving") && Catch::Contains("dead"));
     const std::string table = test::readText(csv);
-    REQUIRE_THAT(table, Catch::StartsWith("method,K,E_rms,KG,STED,STED_s,STED_t,support,support_1pct,moving_share,dead,seconds,lambda\n"));
+    REQUIRE_THAT(table, Catch::StartsWith("method,K,E_rms,KG,STED,STED_s,STED_t,support,support_1pct,moving_share,dead,seconds,lambda,"
+                                          "support_1pct_above_noise,moving_share_above_noise\n"));
     // One row per method; the shares lie in [0, 1], support_1pct within the support.
     std::istringstream lines(table.substr(table.find('\n') + 1));
     std::string line;
@@ -184,7 +185,7 @@ TEST_CASE("cli: evaluate prints and writes the locality columns", "[cli][evaluat
         std::vector<std::string> cells;
         std::istringstream fields(line);
         for (std::string cell; std::getline(fields, cell, ',');) cells.push_back(cell);
-        REQUIRE(cells.size() == 13);
+        REQUIRE(cells.size() == 15);
         CHECK(std::stod(cells[12]) == 2.0);  // the lambda used: the default, given
         const double support = std::stod(cells[7]), support1pct = std::stod(cells[8]), moving = std::stod(cells[9]);
         CHECK(support1pct > 0);
@@ -193,6 +194,9 @@ TEST_CASE("cli: evaluate prints and writes the locality columns", "[cli][evaluat
         CHECK(moving <= 1);
         CHECK(std::stoi(cells[10]) >= 0);
         CHECK(std::stod(cells[11]) > 0);  // the decomposition took some time
+        // Above the noise floor: never more than at the 1% thresholds alone.
+        CHECK(std::stod(cells[13]) <= support1pct);
+        CHECK(std::stod(cells[14]) <= moving);
         ++rows;
     }
     CHECK(rows == 2);

@@ -11,11 +11,25 @@
 #include "sparsedg/evaluation/held_out_fit.h"
 #include "sparsedg/evaluation/locality.h"
 #include "sparsedg/evaluation/metrics.h"
+#include "sparsedg/evaluation/noise_floor.h"
 #include "sparsedg/pose/pose_model.h"
 #include "sparsedg/fit/weight_fit.h"
 #include "sparsedg/pipeline/decompose.h"
 
 namespace sdg {
+
+namespace {
+
+// Every block of every component whose length is below its element's noise floor set to zero.
+void zeroBelowNoise(Decomposition& d, const NoiseFloor& floor) {
+    const int b = d.blockSize();
+    Eigen::MatrixXd& C = d.solution.components;
+    for (int k = 0; k < C.rows(); ++k)
+        for (int i = 0; i < floor.elementCount(); ++i)
+            if (C.row(k).segment(b * i, b).norm() < floor.noise(i)) C.row(k).segment(b * i, b).setZero();
+}
+
+}  // namespace
 
 std::vector<EvaluationRow> evaluateHeldOut(const MeshSequence& sequence, const EvaluationSettings& settings,
                                            const ProgressCallback& progress,
@@ -51,12 +65,18 @@ std::vector<EvaluationRow> evaluateHeldOut(const MeshSequence& sequence, const E
         // input placement (normalised units) when global motion is re-applied.
         std::vector<Positions> originals;
         for (int f : test) originals.push_back(prepared.toInputPlacement(f, prepared.frames[f]));
+        // The noise floors from every frame: the training frames alone are n frames apart.
+        DecompositionSettings noiseSettings = settings.base;
+        noiseSettings.method = method;
+        const NoiseFloor featureNoise = featureNoiseFloor(prepared, noiseSettings);
+        const NoiseFloor vertexNoise = vertexNoiseFloor(prepared);
         for (int K : settings.componentCounts) {
             DecompositionSettings s = settings.base;
             s.method = method;
             s.solver.components = K;
             const auto start = std::chrono::steady_clock::now();
-            const Decomposition d = decomposePrepared(training, s, progress);
+            Decomposition d = decomposePrepared(training, s, progress);
+            if (settings.supportAboveNoise) zeroBelowNoise(d, featureNoise);
             EvaluationRow row;
             row.method = method;
             row.components = K;
@@ -95,6 +115,9 @@ std::vector<EvaluationRow> evaluateHeldOut(const MeshSequence& sequence, const E
             row.support1pct = locality.meanSupport1pct;
             row.movingShare = locality.meanMovingShare;
             row.dead = locality.deadCount;
+            row.aboveNoise = measureLocalityAboveNoise(model, featureNoise, vertexNoise);
+            row.featureNoise = featureNoise;
+            row.vertexNoise = vertexNoise;
             row.dragFarDeformed = row.dragFarMoved = row.dragHandleError = row.dragWeightsChanged = row.dragByComponents =
                 std::numeric_limits<double>::quiet_NaN();
             if (settings.drags > 0) {

@@ -8,6 +8,7 @@
 #include "sparsedg/decompose/decomposition.h"
 #include "sparsedg/core/mesh.h"
 #include "sparsedg/evaluation/held_out_fit.h"  // HeldOutFit, heldOutSplit
+#include "sparsedg/evaluation/noise_locality.h"
 #include "sparsedg/fit/local_editor.h"
 #include "sparsedg/fit/weight_fit.h"
 
@@ -24,6 +25,11 @@ struct EvaluationSettings {
     int drags = 0;
     unsigned dragSeed = 1;
     double dragStillness = kHandleStillness;  // WeightFitOptions::stillness of the drags
+    // Experiment of issue 31 (evaluate --support-above-noise): each component's blocks below the
+    // element's feature noise floor (the floor of all frames) set to zero after the
+    // decomposition, before the held-out fit and the measures. Off by default: see
+    // docs/quality.md "Noise on captures" for what it did.
+    bool supportAboveNoise = false;
     double dragFalloff = kDragFalloff;  // > 0: the drags are local edits of this radius (fit/local_editor.h); 0: weights alone
 };
 
@@ -44,6 +50,11 @@ struct EvaluationRow {
     // weight 1 moves by > 1% of the diagonal (live components; NaN when all are dead); the dead.
     double support1pct = 0, movingShare = 0;
     int dead = 0;
+    // The same two counted above the data's noise floor where it is higher than the 1% thresholds
+    // (evaluation/noise_locality.h; the floor of all frames, train and test, in time order), with
+    // where each component's support lies; and the noise floors themselves.
+    NoiseLocality aboveNoise;
+    NoiseFloor featureNoise, vertexNoise;
     // Medians over the drags (EvaluationSettings::drags; NaN without): the far deformed and far
     // moved shares, the handle's error (share of the diagonal), the weights that changed, the
     // share of the handle's way the components made (local edits; NaN for the weights alone).

@@ -90,7 +90,7 @@ void printNoiseReport(const EvaluationRow& r) {
     std::printf("  noise floor: features median %.4g (motion %.4g, noise/motion %.3f, %.1f%% of elements move < %g floors); "
                 "vertices median %.4g input units (motion %.4g, noise/motion %.3f, %.1f%%)%s\n",
                 f.medianNoise, f.medianMotion, f.medianRatio, 100 * f.noisyShare, kNoisyMotion, v.medianNoise, v.medianMotion,
-                v.medianRatio, 100 * v.noisyShare, looksLikeCapture(v) ? ": looks like a capture" : "");
+                v.medianRatio, 100 * v.noisyShare, looksLikeCapture(v) ? ": noisy, as captures can be" : "");
     const NoiseLocality& n = r.aboveNoise;
     std::printf("  %4s %8s %8s %8s %8s %8s %8s   support_1pct of each component: share below noise, on slivers, still, moving\n",
                 "k", "sup_nf", "mov_nf", "below", "sliver", "still", "moving");

@@ -1,5 +1,6 @@
 #include <cmath>
 #include <cstdio>
+#include <exception>
 #include <optional>
 
 #include "commands.h"
@@ -84,7 +85,11 @@ int printInput(const std::string& path, const ImportOptions& options) {
                 high(0), high(1), high(2), (high - low).norm());
     std::printf("  first frame   %s\n", s.frameNames.front().c_str());
     printSurface(s.surface, "");
-    printNoiseSummary(s);
+    try {
+        printNoiseSummary(s);
+    } catch (const std::exception& e) {  // the floor needs frames decompose could read; info does not
+        std::printf("  noise floor   - (%s)\n", e.what());
+    }
     return 0;
 }
 

@@ -28,10 +28,12 @@ void printNoiseSummary(const MeshSequence& sequence) {
     std::printf("                deformation gradients: jitter %.3g, motion %.3g (medians; noise/motion %.3f);\n"
                 "                %.1f%% of the triangles move less than %g times their jitter\n",
                 f.medianNoise, f.medianMotion, f.medianRatio, 100 * f.noisyShare, kNoisyMotion);
-    std::printf("                %s\n", looksLikeCapture(v) || looksLikeCapture(f)
-                                          ? "noisy, as a capture: jitter above 1% of the motion, so the 1% locality measures\n"
-                                            "                count noise; evaluate's sup_nf and mov_nf count above the noise floor"
-                                          : "clean: jitter below 1% of the motion");
+    // The verdict reads the vertices: their jitter is what a capture adds, while the features'
+    // also grow with coarse sampling in time and with small triangles.
+    std::printf("                %s\n", looksLikeCapture(v)
+                                          ? "noisy, as captures can be: vertex jitter above 1% of the motion, so the 1% locality\n"
+                                            "                measures count noise; evaluate's sup_nf and mov_nf count above the noise floor"
+                                          : "clean: vertex jitter below 1% of the motion");
 }
 
 }  // namespace sdg::cli

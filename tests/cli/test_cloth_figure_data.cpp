@@ -16,6 +16,7 @@ TEST_CASE("data/cloth-figure: 120 frames of one closed connected surface, as its
     REQUIRE(test::runCli("info '" + test::dataPath("cloth-figure/cloth-figure.h5") + "'", &out) == 0);
     CHECK_THAT(out, Catch::Contains("frames        120,"));
     CHECK_THAT(out, Catch::Contains("mesh          2890 vertices, 5776 triangles"));
+    CHECK_THAT(out, Catch::Contains("noisy, as captures can be"));  // the planted noise (issue 31)
 
     const MeshSequence& cloth = test::dataSequence("cloth-figure");
     REQUIRE(cloth.frameCount() == 120);

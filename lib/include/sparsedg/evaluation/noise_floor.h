@@ -60,12 +60,14 @@ NoiseFloor featureNoiseFloor(const PreparedSequence& prepared, const Decompositi
 // an edge), in input units (the units of componentDisplacement in pose/component_motion.h).
 NoiseFloor vertexNoiseFloor(const PreparedSequence& prepared);
 
-// Noisy, as a capture is, when the median element's jitter is above 1% of its motion
+// Noisy, as captures can be, when the median element's jitter is above 1% of its motion
 // (medianRatio > kLocalityFraction): the 1% thresholds of the locality measures
 // (evaluation/locality.h) then lie within the data's own noise, and only the measures above the
-// noise floor (evaluation/noise_locality.h) tell motion from noise. Measured (`sparsedg info`,
-// docs/quality.md "Noise on captures"): skinned dembones-bone 0.006 (vertices and deformation
-// gradients), captured-jump 0.087 / 0.135, creature-noisy and cloth-figure (noise added) 0.08-0.49.
+// noise floor (evaluation/noise_locality.h) tell motion from noise. `sparsedg info` asks it of the
+// vertex floor: measured there (docs/quality.md "Noise on captures"), skinned dembones-bone 0.000
+// (every 10th frame of it 0.006), captured-jump 0.002, creature-noisy and cloth-figure (noise
+// added) 0.068 and 0.090. The deformation gradients' floor grows with coarse sampling in time and
+// small triangles as well (0.026 for every 10th frame of dembones-bone, 0.036 for captured-jump).
 bool looksLikeCapture(const NoiseFloor& floor);
 
 }  // namespace sdg

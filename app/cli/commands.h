@@ -40,4 +40,7 @@ std::set<std::string> importOptionNames();
 ImportOptions parseImportOptions(const Arguments& args);
 const char* importOptionsHelp();
 
+// `info INPUT`'s noise floor lines (noise_summary.cpp).
+void printNoiseSummary(const MeshSequence& sequence);
+
 }  // namespace sdg::cli

@@ -171,9 +171,4 @@ TEST_CASE("marker measure: bad markers and frames are clear errors", "[markers]"
     MarkerFitSettings noFalloff;
     noFalloff.falloff = 0;
     CHECK_THROWS_AS(MarkerMeasure(model, plantedFrames(model, {3}), {}, noFalloff), ParameterError);
-    HeldOutMarkers both;
-    both.counts = {4};
-    both.vertices = {1, 2};
-    CHECK_THROWS_AS(validate(both), ParameterError);
-    CHECK_THROWS_AS(validate(HeldOutMarkers{}), ParameterError);
 }

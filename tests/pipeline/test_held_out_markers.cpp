@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include "../support.h"
+#include "sparsedg/core/errors.h"
 #include "sparsedg/pipeline/held_out_evaluation.h"
 #include "sparsedg/pipeline/held_out_markers.h"
 
@@ -46,4 +47,15 @@ TEST_CASE("evaluate with markers: one marker fit per count under each row, on th
     CHECK(twelve.arap.median.rms < rows[0].markers[0].arap.median.rms);
     CHECK(twelve.weights.median.rms < twelve.rest.median.rms);
     CHECK(twelve.floor.median.rms < twelve.rest.median.rms);
+}
+
+TEST_CASE("held-out markers: counts or vertices, not both and not neither", "[markers]") {
+    HeldOutMarkers both;
+    both.counts = {4};
+    both.vertices = {1, 2};
+    CHECK_THROWS_AS(validate(both), ParameterError);
+    CHECK_THROWS_AS(validate(HeldOutMarkers{}), ParameterError);
+    HeldOutMarkers zero;
+    zero.counts = {0};
+    CHECK_THROWS_AS(validate(zero), ParameterError);
 }

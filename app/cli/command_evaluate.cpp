@@ -190,8 +190,9 @@ int runEvaluate(int argc, char** argv) {
            "support_1pct_above_noise,moving_share_above_noise"
         << (drags ? ",drag_far_deformed,drag_far_moved,drag_handle_error,drag_weights_changed,drag_by_components" : "")
         << (several ? ",sequence,test_frames" : "") << (markers ? markerCsvHeader() : "") << "\n";
-    // The marker rows leave the columns between K and theirs empty.
-    const int markerBlanks = 11 + (drags ? 5 : 0) + (several ? 2 : 0);
+    // The marker rows leave the columns between K and theirs empty (E_rms .. lambda, the two above
+    // the noise floor, the drags', the sequences').
+    const int markerBlanks = 13 + (drags ? 5 : 0) + (several ? 2 : 0);
     const auto rows = evaluateHeldOut(sequence, settings, printer.callback(), [&](const EvaluationRow& r) {
         printer.finishLine();
         std::printf("%-7s %4d %9.4f %9.4f %9.6f %9.6f %9.4f %7.1f%% %7.1f%% %7.1f%% %4d %8.2f %6g", methodName(r.method),

@@ -89,14 +89,14 @@ TEST_CASE("cli: decompose and evaluate two folders as one training set", "[cli][
     const auto rows = csvRows(test::readText(csv));
     REQUIRE(rows.size() == 4);
     CHECK(rows[0].back() == "test_frames");
-    CHECK(rows[0][13] == "sequence");
-    REQUIRE(rows[1].size() == 15);
-    CHECK(rows[1][13] == "all");
-    CHECK(rows[1][14] == "7");
-    CHECK(rows[2][13] == "walk");
-    CHECK(rows[2][14] == "4");
-    CHECK(rows[3][13] == "run");
-    CHECK(rows[3][14] == "3");
+    CHECK(rows[0][15] == "sequence");
+    REQUIRE(rows[1].size() == 17);
+    CHECK(rows[1][15] == "all");
+    CHECK(rows[1][16] == "7");
+    CHECK(rows[2][15] == "walk");
+    CHECK(rows[2][16] == "4");
+    CHECK(rows[3][15] == "run");
+    CHECK(rows[3][16] == "3");
     // The pooled STED_t is the frame-weighted mean of the two.
     const double pooled = std::stod(rows[1][6]), walkT = std::stod(rows[2][6]), runT = std::stod(rows[3][6]);
     CHECK(pooled == Approx((4 * walkT + 3 * runT) / 7).epsilon(1e-8));
@@ -116,9 +116,9 @@ TEST_CASE("cli: evaluate's CSV quotes a sequence name that holds a comma or a qu
     CHECK_THAT(text, Catch::Contains(",\"walk, slow\",2\n") && Catch::Contains(",\"run \"\"fast\"\"\",2\n"));
     const auto rows = csvRows(text);
     REQUIRE(rows.size() == 4);
-    for (const auto& row : rows) CHECK(row.size() == 15);  // no name splits a row
-    CHECK(rows[2][13] == "walk, slow");
-    CHECK(rows[3][13] == "run \"fast\"");
+    for (const auto& row : rows) CHECK(row.size() == 17);  // no name splits a row
+    CHECK(rows[2][15] == "walk, slow");
+    CHECK(rows[3][15] == "run \"fast\"");
 }
 
 TEST_CASE("cli: a second input with another mesh is an error naming it", "[cli][sequences]") {

@@ -89,7 +89,7 @@ TEST_CASE("farthest-point markers: vertex 0, then the farthest each time, the lo
     CHECK_THROWS_AS(farthestPointMarkers(line, 12), ParameterError);
 }
 
-TEST_CASE("markers that determine the weights reach a planted frame; rest and ARAP do not", "[markers]") {
+TEST_CASE("markers that determine the weights reach a planted frame, rest and ARAP do not", "[markers]") {
     const Decomposition d = balanced(tubeDecomposition(Method::Vertex));
     const PoseModel model(d);
     const std::vector<int> frames = {7, 15, 21};

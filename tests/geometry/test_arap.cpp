@@ -167,7 +167,7 @@ TEST_CASE("ARAP holds a part without handles where it starts", "[arap]") {
     CHECK((x.topRows(n) - two.vertices.topRows(n)).cwiseAbs().maxCoeff() > 0.1);
 }
 
-TEST_CASE("ARAP: bad handles and targets are clear errors; the same input gives the same bits", "[arap]") {
+TEST_CASE("ARAP: bad handles and targets are clear errors, and the same input gives the same bits", "[arap]") {
     const TriangleMesh s = test::icosphere(1);
     CHECK_THROWS_AS(ArapDeformer(s.vertices, s.faces, {}), ParameterError);
     CHECK_THROWS_AS(ArapDeformer(s.vertices, s.faces, {1, 1}), ParameterError);

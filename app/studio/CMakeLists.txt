@@ -8,6 +8,7 @@ find_package(VTK REQUIRED COMPONENTS
   RenderingFreeType RenderingAnnotation)
 
 set(STUDIO_LIB_SOURCES
+  docks/axis_ticks.cpp
   docks/component_dock.cpp
   docks/component_model.cpp
   docks/pose_library_dock.cpp
@@ -37,13 +38,17 @@ set(STUDIO_LIB_SOURCES
   view/sequence_slider.cpp
   view/view_annotations.cpp
   view/vtk_view_widget.cpp
+  window/about_text.cpp
   window/compare_window.cpp
   window/edit_actions.cpp
   window/evaluation_window.cpp
   window/file_actions.cpp
+  window/help_menu.cpp
   window/main_window.cpp
   window/sequence_folder_dialog.cpp
+  window/shortcut_table.cpp
   window/shortcut_router.cpp
+  window/tooltip_wrapper.cpp
   window/unsaved_work_guard.cpp
   window/window_geometry.cpp
   window/window_status.cpp
@@ -62,7 +67,9 @@ target_compile_definitions(sparsedg_studio_lib PRIVATE
   SPARSEDG_EXAMPLE_INSTALL_DIR="${CMAKE_INSTALL_FULL_DATADIR}/sparsedg/example"
   SPARSEDG_BUILD_BIN_DIR="${CMAKE_BINARY_DIR}/bin"
   SPARSEDG_INSTALL_BIN_TO_DATA="../${CMAKE_INSTALL_DATADIR}/sparsedg/example"
-  SPARSEDG_VERSION="${PROJECT_VERSION}")
+  SPARSEDG_VERSION="${PROJECT_VERSION}"
+  SPARSEDG_DOCS_SOURCE_DIR="${PROJECT_SOURCE_DIR}/docs"
+  SPARSEDG_DOCS_INSTALL_DIR="${CMAKE_INSTALL_FULL_DOCDIR}")
 # Without this the OpenGL factory overrides are missing and nothing renders.
 vtk_module_autoinit(TARGETS sparsedg_studio_lib MODULES ${VTK_LIBRARIES})
 
@@ -74,5 +81,7 @@ target_link_libraries(sparsedg_studio PRIVATE sparsedg_studio_lib sparsedg_warni
 vtk_module_autoinit(TARGETS sparsedg_studio MODULES ${VTK_LIBRARIES})
 
 install(TARGETS sparsedg_studio RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# Help > User Guide and Documentation Folder open these.
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR})
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/resources/example/
         DESTINATION ${CMAKE_INSTALL_DATADIR}/sparsedg/example)

@@ -13,6 +13,8 @@ target_include_directories(studio_gui_test_support PUBLIC ${CMAKE_CURRENT_SOURCE
 target_compile_definitions(studio_gui_test_support PUBLIC
   SPARSEDG_EXAMPLE_DIR="${PROJECT_SOURCE_DIR}/resources/example"
   SPARSEDG_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
+  SPARSEDG_DOCS_DIR_FOR_TESTS="${PROJECT_SOURCE_DIR}/docs"
+  SPARSEDG_PROJECT_VERSION="${PROJECT_VERSION}"
   SPARSEDG_CLI="$<TARGET_FILE:sparsedg_cli>"
   SPARSEDG_STUDIO="$<TARGET_FILE:sparsedg_studio>")
 add_dependencies(studio_gui_test_support sparsedg_cli sparsedg_studio)
@@ -48,7 +50,11 @@ studio_gui_tests(test_window
   exportDialogStartsNextToInput
   compareRunsBothMethods
   evaluationPlotsBothMethods
-  sequenceFolderDialogListsFrames)
+  sequenceFolderDialogListsFrames
+  tooltipsAreWrapped
+  helpShortcutsListEveryAction
+  shortcutTableInDocsIsCurrent
+  helpDocumentationAndAbout)
 
 studio_gui_tests(test_docks
   selectComponentSetWeightsExportPose
@@ -56,6 +62,7 @@ studio_gui_tests(test_docks
   lambdaChosenByValidationIsReportedAndUpToDate
   wheelOverUnfocusedSpinBoxScrollsDock
   timelineClickMovesFrame
+  timelineAxesTickAtRoundValues
   poseLibrarySavedWithResult
   poseLibraryKeepsLocalEdits)
 
@@ -72,7 +79,8 @@ studio_gui_tests(test_document
   addSequenceFolder)
 
 studio_gui_tests(test_jobs
-  cancelKeepsPreviousResult)
+  cancelKeepsPreviousResult
+  statusLineFollowsTheRun)
 
 studio_gui_tests(test_view
   viewShowsMeshAndChangesWithWeight

@@ -14,6 +14,7 @@
 #include <QSpinBox>
 #include <QTableView>
 #include <QTemporaryDir>
+#include <QValueAxis>
 #include <QWheelEvent>
 #include <cmath>
 
@@ -192,6 +193,41 @@ private slots:
         QTest::mouseClick(view->viewport(), Qt::LeftButton, {}, inView);
         QCOMPARE(window->scene()->frame(), 23);
         QCOMPARE(window->frameSlider()->value(), 23);
+    }
+
+    // The timeline's value axes tick at round values (1, 0.5, 0, ... not 1.11, 0.74): a step of 1, 2
+    // or 5 times a power of ten, the range in whole steps, each label the exact tick value.
+    void timelineAxesTickAtRoundValues() {
+        auto window = decomposedExample(3, 2);
+        QVERIFY(window);
+        window->componentDock()->selectComponent(1);
+        window->document()->setWeight(1, 1.37);  // the edited-pose line widens the weight axis
+        QTest::qWait(TimelineDock::kEditedRefreshMs * 3);
+        QList<QAbstractAxis*> axes = window->timelineDock()->weightsView()->chart()->axes(Qt::Vertical);
+        axes += window->timelineDock()->errorsView()->chart()->axes(Qt::Vertical);
+        QCOMPARE(axes.size(), 3);  // weight, E_rms, STED_s
+        for (QAbstractAxis* a : axes) {
+            auto* axis = qobject_cast<QValueAxis*>(a);
+            QVERIFY(axis);
+            QCOMPARE(axis->tickType(), QValueAxis::TicksDynamic);
+            const double step = axis->tickInterval();
+            const double mantissa = step / std::pow(10.0, std::floor(std::log10(step)));
+            QVERIFY2(std::abs(mantissa - 1) < 1e-9 || std::abs(mantissa - 2) < 1e-9 || std::abs(mantissa - 5) < 1e-9,
+                     qPrintable(QString::number(step)));
+            QCOMPARE(axis->tickAnchor(), 0.0);
+            QStringList labels;
+            for (double v = axis->min(); v <= axis->max() + step * 1e-6; v += step) {
+                const double n = v / step;
+                QVERIFY(std::abs(n - std::round(n)) < 1e-6);  // every tick a whole number of steps from 0
+                const QString label = QString::asprintf(qPrintable(axis->labelFormat()), v);
+                QVERIFY(std::abs(label.toDouble() - std::round(n) * step) < 1e-9 * std::max(1.0, std::abs(v)));
+                labels << label;
+            }
+            qInfo("%s: %s", qPrintable(axis->titleText()), qPrintable(labels.join(QStringLiteral(", "))));
+            QVERIFY(labels.size() >= 2 && labels.size() <= 8);
+        }
+        auto* weight = qobject_cast<QValueAxis*>(axes[0]);
+        QVERIFY(weight->max() >= 1.37 && weight->min() <= 0.0);
     }
 
     // The pose library dock: save, replace, rename, apply, delete, export all; the library reaches

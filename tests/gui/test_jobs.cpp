@@ -69,6 +69,40 @@ private slots:
         QCOMPARE(window->document()->weights()[1], 0.5);
         QVERIFY(window->document()->isOutOfDate());  // the settings now differ from the result's
     }
+
+    // The settings dock's line under the progress bar follows the run: while decomposing it does
+    // not say "No result yet: press Decompose"; after a cancel it says cancelled, after a run done.
+    void statusLineFollowsTheRun() {
+        auto window = newWindow();
+        QVERIFY(openFolder(*window, kExample));
+        SettingsDock* settings = window->settingsDock();
+        QVERIFY(settings->status().startsWith(QStringLiteral("No result yet")));
+        settings->componentsBox()->setValue(40);
+        settings->iterationsBox()->setValue(5000);
+        QSignalSpy cancelled(window->decompositionJob(), &BackgroundJob::cancelled);
+        QTest::mouseClick(settings->decomposeButton(), Qt::LeftButton);
+        QVERIFY(window->decompositionJob()->isRunning());
+        qInfo("running: %s", qPrintable(settings->status()));
+        QVERIFY(!settings->status().contains(QStringLiteral("No result yet")));
+        QVERIFY(settings->status().startsWith(QStringLiteral("Decomposing")));
+
+        QTest::mouseClick(settings->progress()->cancelButton(), Qt::LeftButton);
+        QVERIFY(cancelled.wait(kLong));
+        qInfo("cancelled: %s", qPrintable(settings->status()));
+        QVERIFY(settings->status().startsWith(QStringLiteral("Decomposition cancelled")));
+
+        QVERIFY(decompose(*window, 3, 2));
+        qInfo("done: %s", qPrintable(settings->status()));
+        QVERIFY(settings->status().startsWith(QStringLiteral("Decomposition finished: result up to date")));
+        // A second run keeps the result and says so while it runs.
+        settings->iterationsBox()->setValue(5000);
+        QTest::mouseClick(settings->decomposeButton(), Qt::LeftButton);
+        QVERIFY(settings->status().startsWith(QStringLiteral("Decomposing")));
+        QVERIFY(settings->status().contains(QStringLiteral("kept until it finishes")));
+        QTest::mouseClick(settings->progress()->cancelButton(), Qt::LeftButton);
+        QVERIFY(cancelled.wait(kLong));
+        QVERIFY(settings->status().startsWith(QStringLiteral("Decomposition cancelled; the previous result is kept")));
+    }
 };
 
 STUDIO_GUI_TEST_MAIN(TestJobs)

@@ -24,6 +24,10 @@
 #include <QTemporaryDir>
 #include <QTimer>
 #include <QToolBar>
+#include <QToolTip>
+#include <QTextBrowser>
+#include <QTextDocument>
+#include <QMenuBar>
 #include <QUrl>
 #include <functional>
 #include <memory>
@@ -41,8 +45,11 @@
 #include "window/compare_window.h"
 #include "window/evaluation_window.h"
 #include "window/file_actions.h"
+#include "window/help_menu.h"
+#include "window/shortcut_table.h"
 #include "window/main_window.h"
 #include "window/sequence_folder_dialog.h"
+#include "window/tooltip_wrapper.h"
 #include "window/unsaved_work_guard.h"
 #include "editing/pinned_handle.h"
 #include "sparsedg/io/result_file.h"
@@ -515,6 +522,134 @@ private slots:
         static_cast<QDialog&>(dialog).accept();  // QFileDialog::accept is protected; it still runs
         QCOMPARE(dialog.result(), static_cast<int>(QDialog::Accepted));
         QCOMPARE(dialog.selectedFiles(), QStringList{frames});
+    }
+
+    // Every tooltip the window shows (widgets, toolbar buttons, the component table's cells) comes
+    // in lines of at most kToolTipLineLength characters (a longer word alone on its line).
+    void tooltipsAreWrapped() {
+        auto window = decomposedExample(3, 2);
+        QVERIFY(window);
+        int shown = 0, wrapped = 0;
+        const auto check = [&](QWidget* widget, const QPoint& at, const QString& tip) {
+            QToolTip::hideText();
+            QHelpEvent help(QEvent::ToolTip, at, widget->mapToGlobal(at));
+            QApplication::sendEvent(widget, &help);
+            const QString text = QToolTip::text();
+            QVERIFY2(text.simplified() == tip.simplified(), qPrintable(widget->objectName() + QStringLiteral(": ") + text));
+            for (const QString& line : text.split(QLatin1Char('\n')))
+                QVERIFY2(line.size() <= kToolTipLineLength || !line.contains(QLatin1Char(' ')), qPrintable(line));
+            ++shown;
+            if (text.contains(QLatin1Char('\n'))) ++wrapped;
+        };
+        for (QWidget* widget : window->findChildren<QWidget*>()) {
+            const QString tip = widget->toolTip();
+            if (tip.isEmpty() || Qt::mightBeRichText(tip)) continue;
+            check(widget, widget->rect().center(), tip);
+            if (QTest::currentTestFailed()) return;
+        }
+        auto* table = window->componentDock()->findChild<QTableView*>();
+        QVERIFY(table);
+        for (int c = 0; c < table->model()->columnCount(); ++c) {
+            const QModelIndex index = table->model()->index(0, c);
+            const QString tip = index.data(Qt::ToolTipRole).toString();
+            if (tip.isEmpty()) continue;
+            check(table->viewport(), table->visualRect(index).center(), tip);
+            if (QTest::currentTestFailed()) return;
+        }
+        qInfo("%d tooltips shown, %d of them wrapped", shown, wrapped);
+        QVERIFY(shown >= 20);
+        QVERIFY(wrapped >= 5);  // the long ones (Drag tool, settings) are wrapped, not one line
+        QToolTip::hideText();
+    }
+
+    // Help > Keyboard Shortcuts lists every action of the window that has a shortcut, with it (the
+    // recent files' actions as their menu's one row).
+    void helpShortcutsListEveryAction() {
+        auto window = newWindow();
+        QVERIFY(openFolder(*window, kExample));  // a recent file: the Open Recent menu has an action
+        QMenu* help = nullptr;
+        for (QAction* a : window->menuBar()->actions())
+            if (a->menu() && a->text() == QStringLiteral("&Help")) help = a->menu();
+        QVERIFY(help);
+        QVERIFY(help->actions().contains(window->helpMenu()->shortcutsAction()));
+        window->helpMenu()->shortcutsAction()->trigger();
+        QDialog* dialog = window->helpMenu()->shortcutsDialog();
+        QVERIFY(dialog && dialog->isVisible() && !dialog->isModal());
+        auto* table = dialog->findChild<QTableWidget*>(QStringLiteral("shortcutTable"));
+        QVERIFY(table);
+        QStringList rows;
+        for (int r = 0; r < table->rowCount(); ++r)
+            rows << table->item(r, 1)->text() + QStringLiteral(" = ") + table->item(r, 2)->text();
+        int checked = 0;
+        for (QAction* action : window->findChildren<QAction*>()) {
+            if (action->shortcuts().isEmpty()) continue;
+            QStringList keys;
+            for (const QKeySequence& k : action->shortcuts()) keys << k.toString(QKeySequence::PortableText);
+            QString expected = action->text().remove(QLatin1Char('&')) + QStringLiteral(" = ") + keys.join(QStringLiteral(", "));
+            for (QObject* o : action->associatedObjects()) {
+                auto* menu = qobject_cast<QMenu*>(o);
+                const QString summary = menu ? menu->menuAction()->property(kShortcutSummary).toString() : QString();
+                if (!summary.isEmpty()) {
+                    expected = menu->title().remove(QLatin1Char('&')) + QStringLiteral(" = ") + summary;
+                    QVERIFY(summary.contains(keys.value(0).right(1)));  // Alt+Shift+1 in "Alt+Shift+1..8"
+                }
+            }
+            QVERIFY2(rows.contains(expected), qPrintable(expected + QStringLiteral(" not in:\n") + rows.join(QLatin1Char('\n'))));
+            ++checked;
+        }
+        qInfo("%d actions with shortcuts, %lld rows", checked, static_cast<long long>(rows.size()));
+        QVERIFY(checked >= 25);
+        dialog->close();
+    }
+
+    // docs/studio.md holds the table Help > Keyboard Shortcuts shows (made from the same menus).
+    void shortcutTableInDocsIsCurrent() {
+        auto window = newWindow();
+        const QString markdown = shortcutMarkdown(shortcutRows(window->menuBar()));
+        QFile doc(QStringLiteral(SPARSEDG_DOCS_DIR_FOR_TESTS "/studio.md"));
+        QVERIFY(doc.open(QIODevice::ReadOnly));
+        const QString text = QString::fromUtf8(doc.readAll());
+        if (!text.contains(markdown)) {  // the table to paste, whole (a failure message is cut short)
+            QFile out(QDir::temp().filePath(QStringLiteral("studio-shortcuts.md")));
+            QVERIFY(out.open(QIODevice::WriteOnly));
+            out.write(markdown.toUtf8());
+            QFAIL(qPrintable(QStringLiteral("docs/studio.md should hold the table in ") + out.fileName()));
+        }
+    }
+
+    // Help > User Guide and Documentation Folder open docs/studio.md and docs/ (the opener is the
+    // test's); About names the version, the libraries and every bundled data set's licence.
+    void helpDocumentationAndAbout() {
+        auto window = newWindow();
+        QList<QUrl> opened;
+        window->helpMenu()->setUrlOpener([&opened](const QUrl& url) {
+            opened << url;
+            return true;
+        });
+        window->helpMenu()->guideAction()->trigger();
+        window->helpMenu()->docsFolderAction()->trigger();
+        QCOMPARE(opened.size(), 2);
+        const QString docs = QFileInfo(QStringLiteral(SPARSEDG_DOCS_DIR_FOR_TESTS)).canonicalFilePath();
+        QCOMPARE(QFileInfo(opened[0].toLocalFile()).canonicalFilePath(), QDir(docs).filePath(QStringLiteral("studio.md")));
+        QCOMPARE(QFileInfo(opened[1].toLocalFile()).canonicalFilePath(), docs);
+
+        window->helpMenu()->aboutAction()->trigger();
+        QDialog* about = window->helpMenu()->aboutDialog();
+        QVERIFY(about && about->isVisible() && !about->isModal());
+        const QString text = about->findChild<QTextBrowser*>(QStringLiteral("aboutText"))->toPlainText();
+        QVERIFY(text.contains(QStringLiteral("SparseDG Studio " SPARSEDG_PROJECT_VERSION)));
+        for (const char* library : {"Qt ", "VTK ", "Eigen ", "OpenMesh", "HDF5", "Assimp", "tinygltf"})
+            QVERIFY2(text.contains(QLatin1String(library)), library);
+        QVERIFY(text.contains(QStringLiteral("resources/example")));
+        const QDir data(QStringLiteral(SPARSEDG_DATA_DIR));
+        int sets = 0;
+        for (const QString& folder : data.entryList(QDir::Dirs | QDir::NoDotAndDotDot)) {
+            if (!QFileInfo(data.filePath(folder + QStringLiteral("/SOURCE.md"))).isFile()) continue;
+            QVERIFY2(text.contains(QStringLiteral("data/") + folder + QLatin1Char(':')), qPrintable(folder));
+            ++sets;
+        }
+        QVERIFY(sets >= 8);
+        about->close();
     }
 };
 

@@ -1,5 +1,7 @@
 #include "docks/timeline_dock.h"
 
+#include "docks/axis_ticks.h"
+
 #include <QChart>
 #include <QChartView>
 #include <QLegendMarker>
@@ -253,7 +255,7 @@ void TimelineDock::rebuildWeights() {
     }
     trainedLow_ = low;
     trainedHigh_ = high;
-    weightsY_->setRange(low, high);
+    setRoundTicks(weightsY_, low, high);
     addBoundaryLines(weightsChart_, weightsX_, weightsY_);
     weightsChart_->setTitle(components_.isEmpty() ? tr("Weights (select components in the list)")
                                                   : tr("Weights of the selected components (dashed: edited pose)"));
@@ -280,7 +282,8 @@ void TimelineDock::moveEditedLines() {
         low = std::min(low, w);
         high = std::max(high, w);
     }
-    if (low != weightsY_->min() || high != weightsY_->max()) weightsY_->setRange(low, high);
+    const RoundTicks ticks = roundTicks(low, high);
+    if (ticks.low != weightsY_->min() || ticks.high != weightsY_->max()) setRoundTicks(weightsY_, low, high);
 }
 
 double TimelineDock::editedWeightLine(int component) const {
@@ -329,8 +332,8 @@ void TimelineDock::rebuildErrors() {
         errorsChart_->setTitle(result_ ? tr("Reconstruction error (open the result's sequence to see it)")
                                        : tr("Reconstruction error per frame"));
     }
-    ermsY_->setRange(0, ermsMax * 1.05);
-    stedY_->setRange(0, stedMax * 1.05);
+    setRoundTicks(ermsY_, 0, ermsMax);
+    setRoundTicks(stedY_, 0, stedMax);
     addBoundaryLines(errorsChart_, errorsX_, ermsY_);
     moveMarkers();
 }

@@ -18,6 +18,7 @@
 #include "sparsedg/io/mesh_io.h"
 #include "sparsedg/io/result_file.h"
 #include "window/sequence_folder_dialog.h"
+#include "window/shortcut_table.h"
 #include "window/unsaved_work_guard.h"
 
 namespace studio {
@@ -52,7 +53,8 @@ FileActions::FileActions(Document* document, FileController* files, UnsavedWorkG
     openFile_->setToolTip(tr("Open a result, an animation file or a frame file (its folder)"));
     save_ = action(tr("&Save Result"), QKeySequence::Save, &FileActions::saveResult);
     save_->setToolTip(tr("Save the result and its pose library to its file"));
-    saveAs_ = action(tr("Sa&ve Result As..."), QKeySequence::SaveAs, &FileActions::saveResultAs);
+    saveAs_ = action(tr("Sa&ve Result As..."), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_S),  // QKeySequence::SaveAs is none without a desktop
+                      &FileActions::saveResultAs);
     exportPose_ = action(tr("&Export Pose as OBJ..."), QKeySequence(Qt::CTRL | Qt::Key_E), &FileActions::exportPoseDialog);
     exportAnimation_ = action(tr("Export &Animation as OBJ sequence..."), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_E),
                               &FileActions::exportAnimationDialog);
@@ -113,6 +115,8 @@ void FileActions::addTo(QMenu* file) {
     file->addAction(openExample_);
     file->addAction(openFile_);
     recentMenu_ = file->addMenu(tr("Open &Recent"));
+    // Help > Keyboard Shortcuts lists the recent files' shortcuts as one row (shortcut_table.h).
+    recentMenu_->menuAction()->setProperty(kShortcutSummary, tr("Alt+Shift+1..%1 (the recent files, newest first)").arg(kMaxRecentFiles));
     connect(recentMenu_, &QMenu::aboutToShow, this, &FileActions::rebuildRecentMenu);
     file->addSeparator();
     file->addAction(save_);

@@ -33,7 +33,9 @@
 #include "window/evaluation_window.h"
 #include "document/file_controller.h"
 #include "window/file_actions.h"
+#include "window/help_menu.h"
 #include "window/shortcut_router.h"
+#include "window/tooltip_wrapper.h"
 #include "window/unsaved_work_guard.h"
 #include "window/window_geometry.h"
 #include "window/window_status.h"
@@ -93,6 +95,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     statusBar()->addPermanentWidget(fileProgress_);
 
     new ShortcutRouter(this);  // undo, redo and the view's keys from any dock widget
+    ToolTipWrapper::install();
     createActions();
     createMenus();
     createToolBar();
@@ -206,6 +209,10 @@ void MainWindow::createMenus() {
     QMenu* compare = menuBar()->addMenu(tr("&Compare"));
     compare->addAction(compareAction_);
     compare->addAction(evaluateAction_);
+
+    helpMenu_ = new HelpMenu(this);
+    helpMenu_->addTo(menuBar()->addMenu(tr("&Help")));
+    connect(helpMenu_, &HelpMenu::notice, this, [this](const QString& m, int ms) { statusBar()->showMessage(m, ms); });
 }
 
 void MainWindow::createToolBar() {
@@ -221,6 +228,7 @@ void MainWindow::createToolBar() {
 
 void MainWindow::connectDocument() {
     connect(document_, &Document::sequenceChanged, this, [this]() {
+        lastRun_ = RunState::Idle;
         scene_->setSequence(document_->sequence());
         updateFrameControls();
         updateActions();
@@ -266,18 +274,30 @@ void MainWindow::connectDocument() {
         settingsDock_->save(store);
     });
     connect(settingsDock_, &SettingsDock::decomposeRequested, this, &MainWindow::startDecomposition);
-    connect(decompositionJob_, &DecompositionJob::resultReady, this, [this](std::shared_ptr<const ResultBundle> result) {
+    const auto followRun = [this](RunState state) {
+        lastRun_ = state;
+        updateStatus();
+    };
+    connect(decompositionJob_, &DecompositionJob::resultReady, this, [this, followRun](std::shared_ptr<const ResultBundle> result) {
+        followRun(RunState::Finished);
         document_->setResult(std::move(result), QString(), false);
         if (scene_->mode() == ViewMode::Original) setViewMode(ViewMode::Reconstruction);
         statusBar()->showMessage(tr("Decomposition finished"), 5000);
     });
     connect(decompositionJob_, &BackgroundJob::cancelled, this,
-            [this]() { statusBar()->showMessage(tr("Decomposition cancelled; the previous result is kept"), 8000); });
-    connect(decompositionJob_, &BackgroundJob::failed, this, [this](const QString& message) {
+            [this, followRun]() {
+                followRun(RunState::Cancelled);
+                statusBar()->showMessage(tr("Decomposition cancelled; the previous result is kept"), 8000);
+            });
+    connect(decompositionJob_, &BackgroundJob::failed, this, [this, followRun](const QString& message) {
+        followRun(RunState::Failed);
         reportError(tr("Decomposition failed"), tr("The decomposition of %1 failed:\n%2\n\nThe previous result is kept.")
                                                     .arg(displayName(document_->sequenceFolder()), message));
     });
-    connect(decompositionJob_, &BackgroundJob::started, this, [this]() { updateActions(); });
+    connect(decompositionJob_, &BackgroundJob::started, this, [this, followRun]() {
+        followRun(RunState::Running);
+        updateActions();
+    });
     connect(decompositionJob_, &BackgroundJob::finished, this, [this]() { updateActions(); });
     connect(files_->job(), &BackgroundJob::started, this, [this]() { updateActions(); });
     connect(files_->job(), &BackgroundJob::finished, this, [this]() { updateActions(); });
@@ -496,7 +516,7 @@ void MainWindow::updateActions() {
 }
 
 void MainWindow::updateStatus() {
-    const WindowStatus status = describeWindowStatus(*document_, scene_->frame());
+    const WindowStatus status = describeWindowStatus(*document_, scene_->frame(), lastRun_);
     setWindowTitle(status.title);
     statusLabel_->setText(status.statusLine);
     settingsDock_->setStatus(status.resultLine, status.resultOutOfDate);

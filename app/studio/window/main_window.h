@@ -17,6 +17,7 @@
 #include "view/frame_controls.h"
 #include "view/scene_controller.h"
 #include "view/sequence_slider.h"
+#include "window/window_status.h"
 
 class QAction;
 class QComboBox;
@@ -40,6 +41,7 @@ class EditHistory;
 class EvaluationWindow;
 class FileActions;
 class FileController;
+class HelpMenu;
 enum class GltfContent;  // file_controller.h
 class JobProgressWidget;
 class PoseLibraryDock;
@@ -81,6 +83,7 @@ public:
     QAction* cancelDecompositionAction() const { return cancelDecompositionAction_; }
     QToolBar* mainToolBar() const { return toolBar_; }
     FileActions* fileActions() const { return fileActions_; }
+    HelpMenu* helpMenu() const { return helpMenu_; }
     // Asks Save / Discard / Cancel before unsaved work is replaced or closed (tests answer it).
     UnsavedWorkGuard* unsavedWork() const { return unsavedWork_; }
     BackgroundJob* fileJob() const;
@@ -170,6 +173,7 @@ private:
     DragTool* dragTool_;
     JobProgressWidget* fileProgress_;
     FileActions* fileActions_;
+    HelpMenu* helpMenu_ = nullptr;
     UnsavedWorkGuard* unsavedWork_;
     EditActions* editActions_ = nullptr;
     SessionRestorePrompt* restorePrompt_;
@@ -189,6 +193,7 @@ private:
     QAction* playAction_ = nullptr;
     QAction* modeActions_[kViewModeCount] = {};
 
+    RunState lastRun_ = RunState::Idle;  // what the settings dock's result line says about the last run
     bool errorDialogs_ = true;
     bool shown_ = false;
     bool firstStart_ = false;  // no saved geometry: the docks are sized once shown

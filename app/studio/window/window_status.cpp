@@ -23,7 +23,7 @@ QString sequenceName(const std::vector<sdg::SequenceRange>& ranges, int frame) {
 
 }  // namespace
 
-WindowStatus describeWindowStatus(const Document& document, int frame) {
+WindowStatus describeWindowStatus(const Document& document, int frame, RunState run) {
     WindowStatus s;
     s.title = tr("SparseDG Studio");
     if (document.hasSequence()) {
@@ -56,10 +56,21 @@ WindowStatus describeWindowStatus(const Document& document, int frame) {
     }
     if (document.isUnsaved()) s.title = QStringLiteral("*") + s.title;
 
+    // While a run is going, or after one that gave nothing, the line says so first.
+    QString runText;
+    if (run == RunState::Running)
+        runText = document.hasResult() ? tr("Decomposing... (the result below is kept until it finishes; Cancel: Ctrl+.)")
+                                       : tr("Decomposing... (the result appears when it finishes; Cancel: Ctrl+.)");
+    else if (run == RunState::Cancelled)
+        runText = document.hasResult() ? tr("Decomposition cancelled; the previous result is kept.")
+                                       : tr("Decomposition cancelled: no result. Press Decompose (Ctrl+Return) to run it again.");
+    else if (run == RunState::Failed)
+        runText = document.hasResult() ? tr("Decomposition failed; the previous result is kept.")
+                                       : tr("Decomposition failed: no result (the error is in the status bar).");
     if (!document.hasSequence() && !document.hasResult()) {
         s.resultLine = tr("No sequence open.");
     } else if (!document.hasResult()) {
-        s.resultLine = tr("No result yet: press Decompose (Ctrl+Return).");
+        s.resultLine = runText.isEmpty() ? tr("No result yet: press Decompose (Ctrl+Return).") : runText;
     } else {
         const sdg::Decomposition& d = *document.result()->decomposition;
         QString summary = tr("%1, K = %2, %3 iterations")
@@ -71,7 +82,9 @@ WindowStatus describeWindowStatus(const Document& document, int frame) {
         s.resultOutOfDate = document.isOutOfDate();
         s.resultLine = s.resultOutOfDate
             ? tr("Out of date: the parameters differ from those of the result (%1). Decompose again to update it.").arg(summary)
-            : tr("Result up to date (%1).").arg(summary);
+            : (run == RunState::Finished ? tr("Decomposition finished: result up to date (%1).")
+                                         : tr("Result up to date (%1).")).arg(summary);
+        if (!runText.isEmpty()) s.resultLine = runText + QLatin1Char(' ') + s.resultLine;
     }
     return s;
 }

@@ -33,7 +33,9 @@ set(STUDIO_LIB_SOURCES
   startup/gui_thread_setup.cpp
   startup/opengl_setup.cpp
   startup/startup_options.cpp
+  view/colour_tables.cpp
   view/frame_controls.cpp
+  view/material_palette.cpp
   view/scene_controller.cpp
   view/sequence_slider.cpp
   view/view_annotations.cpp

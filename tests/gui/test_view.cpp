@@ -221,9 +221,15 @@ private slots:
             QVERIFY(first >= 0);
             lines.insert(first + faces / 2, QStringLiteral("usemtl cloth"));
             lines.insert(first, QStringLiteral("usemtl skin"));
+            lines.prepend(QStringLiteral("mtllib dressed.mtl"));
             QFile out(QDir(frames).filePath(name));
             QVERIFY(out.open(QIODevice::WriteOnly));
             out.write(lines.join(QLatin1Char('\n')).toUtf8());
+        }
+        {  // skin has a diffuse colour, cloth none (it gets the palette's first)
+            QFile mtl(QDir(frames).filePath(QStringLiteral("dressed.mtl")));
+            QVERIFY(mtl.open(QIODevice::WriteOnly));
+            mtl.write("newmtl skin\nKd 0.9 0.6 0.5\n\nnewmtl cloth\nNs 10\n");
         }
         auto window = newWindow();
         QVERIFY(openFolder(*window, kExample));
@@ -235,11 +241,39 @@ private slots:
         QVERIFY(window->scene()->showMaterials());
         QVERIFY(window->view()->hasScalars());
         QVERIFY(differingPixels(plain, viewImage(*window)) > 100);
+        // Discrete colours with a categorical legend: its entries are the groups, in order.
+        QCOMPARE(window->view()->colourScale(), VtkViewWidget::ColourScale::Categorical);
+        QCOMPARE(window->view()->legendEntries(), (QStringList{QStringLiteral("skin"), QStringLiteral("cloth")}));
+        QCOMPARE(window->view()->legendColours().size(), 2);
+        QCOMPARE(window->view()->legendColours()[0].rgb(), QColor::fromRgbF(0.9f, 0.6f, 0.5f).rgb());  // the Kd
+        QVERIFY(window->view()->legendColours()[1] != window->view()->legendColours()[0]);
+        QVERIFY(window->view()->caption().contains(QStringLiteral("Kd")));
+        QVERIFY(window->view()->legendRect().isValid());
         QVERIFY(decompose(*window, 2, 1));
         window->setViewMode(ViewMode::EditedPose);
         QVERIFY(window->view()->hasScalars());
         window->materialsAction()->trigger();
         QVERIFY(!window->view()->hasScalars());
+
+        // One colouring at a time, the caption naming the one shown: Show what moved before
+        // Colour by Material before the selected component's magnitude.
+        using Colouring = SceneController::Colouring;
+        window->materialsAction()->trigger();
+        window->componentDock()->selectComponent(1);
+        window->setViewMode(ViewMode::EditedPose);
+        QCOMPARE(window->scene()->colouring(), Colouring::Materials);
+        QVERIFY(window->view()->caption().contains(QStringLiteral("colour: material groups")));
+        QVERIFY(!window->view()->caption().contains(QStringLiteral("of component 1")));
+        window->componentDock()->showMotionBox()->setChecked(true);
+        QCOMPARE(window->scene()->colouring(), Colouring::Motion);
+        QVERIFY(window->view()->caption().contains(QStringLiteral("colour: distance moved")));
+        QVERIFY(!window->view()->caption().contains(QStringLiteral("material groups")));
+        QCOMPARE(window->view()->caption().count(QStringLiteral("colour:")), 1);
+        window->componentDock()->showMotionBox()->setChecked(false);
+        window->materialsAction()->trigger();
+        QCOMPARE(window->scene()->colouring(), Colouring::Magnitude);
+        QVERIFY(window->view()->caption().contains(QStringLiteral("| of component 1")));
+        QCOMPARE(window->view()->caption().count(QStringLiteral("colour:")), 1);
     }
 };
 

@@ -6,6 +6,8 @@
 #include <algorithm>
 
 #include "sparsedg/fit/local_editor.h"
+#include "view/colour_tables.h"
+#include "view/material_palette.h"
 #include "view/vtk_view_widget.h"
 
 namespace studio {
@@ -160,11 +162,21 @@ bool SceneController::hasMaterials() const {
 
 void SceneController::showMaterialColours() {
     const sdg::Surface& s = *surface();
-    Eigen::VectorXd group(static_cast<Eigen::Index>(s.triangleMaterials.size()));
-    for (size_t i = 0; i < s.triangleMaterials.size(); ++i) group(static_cast<Eigen::Index>(i)) = std::max(0, s.triangleMaterials[i]);
+    // Triangles before the first usemtl (group -1) get a group of their own, "(none)".
+    const bool ungrouped = std::find(s.triangleMaterials.begin(), s.triangleMaterials.end(), -1) != s.triangleMaterials.end();
+    Eigen::VectorXi group(static_cast<Eigen::Index>(s.triangleMaterials.size()));
     const int groups = static_cast<int>(s.materials.size());
-    view_->setScalars(group, VtkViewWidget::ScalarLocation::PerTriangle, std::max(1, groups - 1), tr("material"),
-                      VtkViewWidget::ColourScale::Linear);
+    for (size_t i = 0; i < s.triangleMaterials.size(); ++i)
+        group(static_cast<Eigen::Index>(i)) = s.triangleMaterials[i] < 0 ? groups : s.triangleMaterials[i];
+    const MaterialColours look = materialColours(s);
+    QStringList names;
+    for (const std::string& name : s.materials) names << QString::fromStdString(name);
+    QList<QColor> colours = look.colours;
+    if (ungrouped) {
+        names << tr("(none)");
+        colours << QColor::fromRgbF(static_cast<float>(kMeshGrey), static_cast<float>(kMeshGrey), static_cast<float>(kMeshGrey));
+    }
+    view_->setCategories(group, names, colours, tr("material"));
     coloured_ = true;
 }
 
@@ -232,38 +244,52 @@ void SceneController::refresh(bool geometryOnly) {
             lastPoseMs_ = static_cast<double>(timer.nsecsElapsed()) * 1e-6;
             caption = tr("Edited pose (all %1 components at their weights)").arg(pose_.weights.size());
             if (!pose_.edits.empty()) caption += tr(", %n local edit(s) on top", nullptr, static_cast<int>(pose_.edits.size()));
-            if (showMotion_) caption += tr("\ncolour: distance moved from the rest pose");
-            else if (component_ >= 0) caption += tr("\ncolour: %1 of component %2").arg(result_->perTriangle() ? QStringLiteral("|q|") : QStringLiteral("|d|")).arg(component_);
             break;
         }
     }
     const bool wasShown = view_->hasMesh();
     view_->setMesh(shown_, faces);
     if (!wasShown) view_->resetCamera();
-    view_->setCaption(caption);
 
-    // Colours: the selected component's magnitude |q| (|d| for vertices), in the component view
-    // and in the edited pose (where it shows the region the selected slider acts on). Set once per
-    // selection, not per weight change: a drag only moves vertices.
-    const bool materials = showMaterials_ && mode_ != ViewMode::Component && hasMaterials() &&
-                           surface()->triangleMaterials.size() == static_cast<size_t>(faces.rows());
-    if (materials) {
-        QStringList names;
-        for (size_t g = 0; g < surface()->materials.size(); ++g)
-            names << QStringLiteral("%1 %2").arg(g).arg(QString::fromStdString(surface()->materials[g]));
-        view_->setCaption(caption + tr("\ncolour: material groups (%1)").arg(names.join(QStringLiteral(", "))));
+    // One colouring at a time, the caption naming it. Precedence: Show what moved (edited pose),
+    // then Colour by Material, then the selected component's magnitude |q| (|d| for vertices) in
+    // the component view and the edited pose (the region its slider acts on). Materials and
+    // magnitudes are set once per selection, not per weight change: a drag only moves vertices.
+    const Colouring colouring = currentColouring(faces.rows());
+    if (colouring == Colouring::Motion) {
+        caption += tr("\ncolour: distance moved from the rest pose");
+        if (showMaterials_ && hasMaterials()) caption += tr(" (before Colour by Material)");
+    } else if (colouring == Colouring::Materials) {
+        const QList<bool> fromKd = materialColours(*surface()).fromKd;
+        caption += fromKd.contains(true) ? tr("\ncolour: material groups (the .mtl's Kd where it has one)")
+                                         : tr("\ncolour: material groups");
+    } else if (colouring == Colouring::Magnitude && mode_ == ViewMode::EditedPose) {
+        caption += tr("\ncolour: %1 of component %2").arg(result_->perTriangle() ? QStringLiteral("|q|") : QStringLiteral("|d|")).arg(component_);
     }
-    if (mode_ == ViewMode::EditedPose && showMotion_) {
+    view_->setCaption(caption);
+    const bool recolour = !geometryOnly || !coloured_ || shownColouring_ != colouring;
+    shownColouring_ = colouring;
+    if (colouring == Colouring::Motion) {
         showMotionColours();  // every pose: the colours are the motion itself
-    } else if (materials) {
-        if (!geometryOnly || !coloured_) showMaterialColours();
-    } else if (posesUsed() && component_ >= 0) {
-        if (!geometryOnly || !coloured_) showColours();
+    } else if (colouring == Colouring::Materials) {
+        if (recolour) showMaterialColours();
+    } else if (colouring == Colouring::Magnitude) {
+        if (recolour) showColours();
     } else if (coloured_ || !geometryOnly) {
         view_->clearScalars();
         coloured_ = false;
     }
     emit shownChanged();
+}
+
+SceneController::Colouring SceneController::currentColouring(Eigen::Index triangles) const {
+    if (!isAvailable(mode_)) return Colouring::None;
+    if (mode_ == ViewMode::EditedPose && showMotion_) return Colouring::Motion;
+    if (showMaterials_ && mode_ != ViewMode::Component && hasMaterials() &&
+        surface()->triangleMaterials.size() == static_cast<size_t>(triangles))
+        return Colouring::Materials;
+    if (posesUsed() && component_ >= 0) return Colouring::Magnitude;
+    return Colouring::None;
 }
 
 void SceneController::showColours() {

@@ -53,6 +53,11 @@ public:
     void setShowMaterials(bool on);
     bool showMaterials() const { return showMaterials_; }
     bool hasMaterials() const;
+    // What the mesh's colours show: one colouring at a time, by precedence Motion (Show what
+    // moved, in the edited pose) > Materials (Colour by Material) > Magnitude (the selected
+    // component's, in the component view and the edited pose); the caption names it.
+    enum class Colouring { None, Motion, Materials, Magnitude };
+    Colouring colouring() const { return coloured_ ? shownColouring_ : Colouring::None; }
     // The largest distance from the rest shown by the motion colours (share of the diagonal).
     double shownMotionPeak() const { return motionPeak_; }
     // While a slider or a handle is dragged, edited poses come from the plain solve
@@ -84,6 +89,7 @@ private:
     void showColours();
     void showMotionColours();
     void showMaterialColours();
+    Colouring currentColouring(Eigen::Index triangles) const;
     const sdg::Surface* surface() const;
     // The pose as the view shows it: the preview while interacting, else settled.
     sdg::Positions editedPose(const sdg::EditedPose& pose) const;
@@ -107,6 +113,7 @@ private:
     bool logColours_ = false;
     bool showMotion_ = false;
     bool showMaterials_ = false;
+    Colouring shownColouring_ = Colouring::None;
     double motionPeak_ = 0;
     sdg::Positions rest_;  // the edited pose at weights 0 without edits, for the motion colours
     double restDiagonal_ = 0;

@@ -91,8 +91,17 @@ void ViewAnnotations::setLookupTable(vtkLookupTable* table) { bar_->SetLookupTab
 
 void ViewAnnotations::showLegend(const QString& title, int labels, bool belowRange) {
     title_ = title;
+    entries_.clear();
     bar_->SetNumberOfLabels(labels);
     bar_->SetDrawBelowRangeSwatch(belowRange);
+    bar_->SetVisibility(true);
+}
+
+void ViewAnnotations::showCategories(const QString& title, const QStringList& names) {
+    title_ = title;
+    entries_ = names;
+    bar_->SetNumberOfLabels(0);  // the swatches' names only, no numbers
+    bar_->SetDrawBelowRangeSwatch(false);
     bar_->SetVisibility(true);
 }
 
@@ -125,6 +134,7 @@ std::array<double, 4> ViewAnnotations::layout(int width, int height) {
         vtkTextProperty* labels = bar_->GetLabelTextProperty();
         int labelWidth = 0;
         for (const char* sample : {"-8.88e-05", "0.0698", "less"}) labelWidth = std::max(labelWidth, textSize(labels, QString::fromLatin1(sample)).width());
+        for (const QString& entry : entries_) labelWidth = std::max(labelWidth, textSize(bar_->GetAnnotationTextProperty(), entry).width() + kMargin);
         int column = labelWidth + kBarPixels + kMargin;
         for (const QString& word : title_.split(QLatin1Char(' '), Qt::SkipEmptyParts))
             column = std::max(column, textSize(bar_->GetTitleTextProperty(), word).width() + 4);

@@ -7,6 +7,7 @@
 // the column is as wide as its title's longest word and its labels need.
 #include <QRect>
 #include <QString>
+#include <QStringList>
 #include <array>
 #include <vtkSmartPointer.h>
 
@@ -28,6 +29,8 @@ public:
 
     // The legend with `labels` labels; `belowRange`: a swatch for values under the range.
     void showLegend(const QString& title, int labels, bool belowRange);
+    // A categorical legend: one swatch per name (the lookup table is indexed, fillCategories).
+    void showCategories(const QString& title, const QStringList& names);
     void hideLegend();
     bool legendVisible() const;
     QString legendTitle() const { return title_; }
@@ -46,6 +49,7 @@ private:
     vtkSmartPointer<vtkScalarBarActor> bar_;
     vtkSmartPointer<vtkTextActor> captionActor_;
     QString title_;
+    QStringList entries_;  // a categorical legend's names (its column fits them)
     QString caption_;
     QRect legendRect_;
     QRect captionRect_;

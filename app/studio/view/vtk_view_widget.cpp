@@ -32,42 +32,15 @@
 #include <vtkRenderer.h>
 #include <vtkUnsignedCharArray.h>
 
+#include "view/colour_tables.h"
 #include "view/view_annotations.h"
 
 namespace studio {
 
 namespace {
 
-constexpr double kMeshGrey = 0.74;
-const double kBlue[3] = {0.05, 0.25, 0.85};
 const unsigned char kHandleColour[3] = {245, 140, 20};        // orange
 const unsigned char kHighlightedHandleColour[3] = {215, 25, 60};  // red: the handle being dragged
-
-void fillGreyToBlue(vtkLookupTable& table) {
-    const int n = 256;
-    table.SetNumberOfTableValues(n);
-    table.Build();
-    for (int i = 0; i < n; ++i) {
-        const double t = static_cast<double>(i) / (n - 1);
-        table.SetTableValue(i, kMeshGrey + t * (kBlue[0] - kMeshGrey), kMeshGrey + t * (kBlue[1] - kMeshGrey),
-                            kMeshGrey + t * (kBlue[2] - kMeshGrey), 1.0);
-    }
-}
-
-// Yellow (the lowest decade) through red (1% of the maximum, a third up the log scale) to blue.
-void fillLeakRamp(vtkLookupTable& table) {
-    const int n = 256;
-    const double yellow[3] = {0.98, 0.86, 0.25}, red[3] = {0.86, 0.22, 0.16};
-    table.SetNumberOfTableValues(n);
-    table.Build();
-    for (int i = 0; i < n; ++i) {
-        const double t = static_cast<double>(i) / (n - 1);
-        const double* from = t < 1.0 / 3 ? yellow : red;
-        const double* to = t < 1.0 / 3 ? red : kBlue;
-        const double u = t < 1.0 / 3 ? 3 * t : (t - 1.0 / 3) * 1.5;
-        table.SetTableValue(i, from[0] + u * (to[0] - from[0]), from[1] + u * (to[1] - from[1]), from[2] + u * (to[2] - from[2]), 1.0);
-    }
-}
 
 }  // namespace
 
@@ -506,6 +479,7 @@ void VtkViewWidget::setScalars(const Eigen::VectorXd& values, ScalarLocation loc
         array->SetValue(i, static_cast<float>(logarithmic && values[i] < bottom ? 0.1 * bottom : values[i]));
     polyData_->GetCellData()->SetScalars(perTriangle ? array.Get() : nullptr);
     polyData_->GetPointData()->SetScalars(perTriangle ? nullptr : array.Get());
+    clearCategories(*lookupTable_);
     if (logarithmic) {
         fillLeakRamp(*lookupTable_);
         lookupTable_->SetScaleToLog10();
@@ -529,10 +503,39 @@ void VtkViewWidget::setScalars(const Eigen::VectorXd& values, ScalarLocation loc
     update();
 }
 
+void VtkViewWidget::setCategories(const Eigen::VectorXi& perTriangle, const QStringList& names, const QList<QColor>& colours,
+                                  const QString& title) {
+    if (perTriangle.size() != faces_.rows() || faces_.rows() == 0 || names.isEmpty()) {
+        clearScalars();
+        return;
+    }
+    auto array = vtkSmartPointer<vtkFloatArray>::New();
+    array->SetName("category");
+    array->SetNumberOfValues(perTriangle.size());
+    for (Eigen::Index i = 0; i < perTriangle.size(); ++i) array->SetValue(i, static_cast<float>(perTriangle[i]));
+    polyData_->GetCellData()->SetScalars(array);
+    polyData_->GetPointData()->SetScalars(nullptr);
+    fillCategories(*lookupTable_, names, colours);
+    lookupTable_->SetUseBelowRangeColor(false);
+    colourScale_ = ColourScale::Categorical;
+    scalarsShown_ = true;
+    categories_ = names;
+    categoryColours_ = colours;
+    mapper_->SetScalarRange(0, std::max<qsizetype>(1, names.size() - 1));
+    mapper_->SetScalarModeToUseCellData();
+    mapper_->ScalarVisibilityOn();
+    annotations_->showCategories(title, names);
+    relayout();
+    update();
+}
+
 void VtkViewWidget::clearScalars() {
     polyData_->GetCellData()->SetScalars(nullptr);
     polyData_->GetPointData()->SetScalars(nullptr);
     mapper_->ScalarVisibilityOff();
+    clearCategories(*lookupTable_);
+    categories_.clear();
+    categoryColours_.clear();
     annotations_->hideLegend();
     scalarsShown_ = false;
     relayout();

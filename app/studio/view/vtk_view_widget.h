@@ -9,6 +9,8 @@
 #include <Eigen/Core>
 #include <QColor>
 #include <QImage>
+#include <QList>
+#include <QStringList>
 #include <QOpenGLWidget>
 #include <QRect>
 #include <QString>
@@ -41,7 +43,8 @@ public:
     // Linear: grey (0) to blue (maximum). Logarithmic: the kLogDecades decades below the maximum,
     // yellow through red (1% of the maximum) to blue, so that small magnitudes (a component's
     // leaks) are visible; smaller values (and zeros) keep the mesh's grey.
-    enum class ColourScale { Linear, Logarithmic };
+    // Categorical (setCategories): one colour per group and its name in the legend.
+    enum class ColourScale { Linear, Logarithmic, Categorical };
     static constexpr int kLogDecades = 3;
 
     explicit VtkViewWidget(QWidget* parent = nullptr);
@@ -58,6 +61,12 @@ public:
     // Colours the mesh by `values` (one per triangle or per vertex) on `scale` up to `maximum`.
     void setScalars(const Eigen::VectorXd& values, ScalarLocation location, double maximum, const QString& title,
                     ColourScale scale = ColourScale::Linear);
+    // Colours triangle t by `colours[perTriangle[t]]`, the legend one swatch per name (material groups).
+    void setCategories(const Eigen::VectorXi& perTriangle, const QStringList& names, const QList<QColor>& colours,
+                       const QString& title);
+    // The categorical legend's entries and colours (empty unless setCategories is shown).
+    const QStringList& legendEntries() const { return categories_; }
+    const QList<QColor>& legendColours() const { return categoryColours_; }
     void clearScalars();
     bool hasScalars() const { return scalarsShown_; }
     ColourScale colourScale() const { return colourScale_; }
@@ -160,6 +169,8 @@ private:
     int paintCount_ = 0;
     double lastPaintMs_ = 0;
     QColor background_{QColor(250, 250, 252)};
+    QStringList categories_;
+    QList<QColor> categoryColours_;
     ColourScale colourScale_ = ColourScale::Linear;
     bool scalarsShown_ = false;
 };

@@ -25,6 +25,7 @@ constexpr Entry kData[] = {
     {"cloth-figure", "made by this project"},
     {"creature-slivers", "made by this project"},
     {"dg-features", "derived from dembones-bone (BSD-3-Clause)"},
+    {"captured-jump", "a captured jump whose licence is not known: for measurement and tests only, not shipped"},
 };
 
 }  // namespace

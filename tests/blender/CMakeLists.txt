@@ -34,6 +34,16 @@ if(TARGET sparsedg_blender_addon)
   set_tests_properties("${addon_test}" PROPERTIES
     ENVIRONMENT "BLENDER_USER_SCRIPTS=${addon_scratch}/scripts;BLENDER_USER_CONFIG=${addon_scratch}/config"
     FIXTURES_REQUIRED blender_animations RESOURCE_LOCK blender TIMEOUT 300)
+  # The posing rig of empties (test_blender_markers.py says what it checks).
+  set(markers_test "blender: marker empties pose the mesh live with mesh IK and bake as keys")
+  set(markers_scratch ${CMAKE_CURRENT_BINARY_DIR}/markers)
+  add_test(NAME "${markers_test}"
+           COMMAND ${BLENDER_PROGRAM} -b --factory-startup --python-exit-code 1
+                   --python ${CMAKE_CURRENT_SOURCE_DIR}/test_blender_markers.py --
+                   ${SPARSEDG_BLENDER_ADDON_ZIP} ${BLENDER_ANIMATIONS}/skin.fbx ${markers_scratch}/output)
+  set_tests_properties("${markers_test}" PROPERTIES
+    ENVIRONMENT "BLENDER_USER_SCRIPTS=${markers_scratch}/scripts;BLENDER_USER_CONFIG=${markers_scratch}/config"
+    FIXTURES_REQUIRED blender_animations RESOURCE_LOCK blender TIMEOUT 300)
 endif()
 
 # The surface round trip: our glTF of the textured tube imported into Blender again has the

@@ -40,11 +40,36 @@ def result_file_for(obj):
     return os.path.join(folder, "%s.sparsedg.h5" % name)
 
 
+def pose_curve(curve):
+    """A curve of the pose's weights or offset: it belongs to one decomposition."""
+    return curve.data_path.startswith("sparsedg.weights[") or curve.data_path == live_pose.OFFSET_PATH
+
+
+def set_aside_pose_curves(pose):
+    """The keyed weights and offset of an earlier decomposition would drive other components:
+    they leave the pose object's action and are kept, nothing lost, in an action of their own
+    ("<pose> weights of an earlier decomposition", with a fake user so that it is saved).
+    Returns that action, or None when nothing was keyed."""
+    action = pose.animation_data.action if pose.animation_data else None
+    if action is None or not any(pose_curve(c) for c in action.fcurves):
+        return None
+    kept = action.copy()
+    kept.name = "%s weights of an earlier decomposition" % pose.name
+    kept.use_fake_user = True
+    for curve in [c for c in kept.fcurves if not pose_curve(c)]:
+        kept.fcurves.remove(curve)
+    for curve in [c for c in action.fcurves if pose_curve(c)]:
+        action.fcurves.remove(curve)
+    return kept
+
+
 def make_pose_object(context, source, mesh, result, path, numbers):
     """The pose object of `source` (made, or reused from an earlier decomposition) with `mesh`,
-    its weights at 0, the source hidden."""
+    its weights at 0, the source hidden; and the action that keeps the earlier decomposition's
+    keyed weights (set_aside_pose_curves), or None."""
     state = source.sparsedg
     pose = state.pose if state.pose and state.pose.sparsedg.role == "POSE" else None
+    kept = set_aside_pose_curves(pose) if pose is not None else None
     if pose is None:
         pose = bpy.data.objects.new(source.name + " SparseDG", mesh)
         collection = source.users_collection[0] if source.users_collection else context.scene.collection
@@ -69,7 +94,7 @@ def make_pose_object(context, source, mesh, result, path, numbers):
         o.select_set(False)
     pose.select_set(True)
     context.view_layer.objects.active = pose
-    return pose
+    return pose, kept
 
 
 class DecomposeOperatorBase:
@@ -142,9 +167,10 @@ class DecomposeOperatorBase:
             bpy.data.meshes.remove(self.mesh)
             self.report({"ERROR"}, "SparseDG: %s" % error)
             return {"CANCELLED"}
-        pose = make_pose_object(context, self.source_mesh, self.mesh, result, path, self.numbers)
-        self.report({"INFO"}, "SparseDG: %s, K = %d, %d iterations, objective %.6f; saved %s; pose: %s" % (
-            result.method, result.K, len(result.objectives), result.objectives[-1], bpy.path.abspath(path), pose.name))
+        pose, kept = make_pose_object(context, self.source_mesh, self.mesh, result, path, self.numbers)
+        self.report({"INFO"}, "SparseDG: %s, K = %d, %d iterations, objective %.6f; saved %s; pose: %s%s" % (
+            result.method, result.K, len(result.objectives), result.objectives[-1], bpy.path.abspath(path), pose.name,
+            "; the earlier keyed weights are kept in the action '%s'" % kept.name if kept else ""))
         return {"FINISHED"}
 
     def execute(self, context):

@@ -2,7 +2,9 @@
 settled pose that `sparsedg reconstruct` writes) of its component weights, recomputed whenever a
 weight changes: a slider dragged or a weight set from a script (the weight property's update
 callback), a keyed weight at a new frame (the frame-change handler), set_weights().
-The weights are pose.sparsedg.weights[k].value (object_state.py; keyable, weight_path(k))."""
+The weights are pose.sparsedg.weights[k].value (object_state.py; keyable, weight_path(k)); the
+pose is moved by pose.sparsedg.offset (keyable, OFFSET_PATH: a marker fit's translation, 0 else).
+A marker fit shows its own pose (mesh IK's, with its carry) through show_fitted()."""
 import contextlib
 import os
 
@@ -22,23 +24,27 @@ def weight_path(k):
     return "sparsedg.weights[%d].value" % k
 
 
+OFFSET_PATH = "sparsedg.offset"
+
+
 def result_path(obj):
     """The absolute path of the result file of `obj` (a decomposed object, its pose object or its
     baked object), or None when it has none."""
     state = obj.sparsedg
-    if not state.result_path and state.role in ("SOURCE", "SHAPES") and state.pose:
+    if not state.result_path and state.role in ("SOURCE", "SHAPES", "MARKER") and state.pose:
         state = state.pose.sparsedg
     return bpy.path.abspath(state.result_path) if state.result_path else None
 
 
 def pose_object(obj):
-    """The pose object of `obj`: itself, its pose, or the pose it was baked from; else None."""
+    """The pose object of `obj`: itself, its pose, the pose it was baked from or the pose of a
+    marker; else None."""
     if obj is None:
         return None
     role = obj.sparsedg.role
     if role == "POSE":
         return obj
-    if role in ("SOURCE", "SHAPES") and obj.sparsedg.pose and obj.sparsedg.pose.sparsedg.role == "POSE":
+    if role in ("SOURCE", "SHAPES", "MARKER") and obj.sparsedg.pose and obj.sparsedg.pose.sparsedg.role == "POSE":
         return obj.sparsedg.pose
     return None
 
@@ -80,6 +86,11 @@ def read_weights(pose):
     return np.array([weights[k].value if k < len(weights) else 0.0 for k in range(pose.sparsedg.components)])
 
 
+def read_state(pose):
+    """What the mesh shows: the weights, then the offset."""
+    return np.concatenate([read_weights(pose), np.array(pose.sparsedg.offset[:], dtype=np.float64)])
+
+
 _quiet = 0  # > 0: weight changes do not update the mesh (the caller shows the pose once)
 
 
@@ -102,6 +113,7 @@ def make_weight_properties(pose, K):
             weight = weights.add()
             weight.name = weight_name(k)
             weight.value = 0.0
+        pose.sparsedg.offset = (0.0, 0.0, 0.0)
 
 
 def adopt_custom_properties(pose):
@@ -125,20 +137,37 @@ def adopt_custom_properties(pose):
     return True
 
 
-def show(pose, force=False):
-    """Recomputes the pose object's mesh when its weights changed (or `force`)."""
-    weights = read_weights(pose)
-    key = pose.as_pointer()
-    if not force and key in _shown and np.array_equal(_shown[key], weights):
-        return False
-    x = result_of(pose).reconstruct(weights)
+def write_mesh(pose, x):
     mesh = pose.data
     if len(mesh.vertices) != len(x):
         raise RuntimeError("%s has %d vertices, its result %d" % (pose.name, len(mesh.vertices), len(x)))
     mesh.vertices.foreach_set("co", x.astype(np.float32).ravel())
     mesh.update()
-    _shown[key] = weights
+
+
+def show(pose, force=False):
+    """Recomputes the pose object's mesh when its weights or offset changed (or `force`): the
+    reconstruction of the weights, moved by the offset."""
+    state = read_state(pose)
+    key = pose.as_pointer()
+    if not force and key in _shown and np.array_equal(_shown[key], state):
+        return False
+    K = pose.sparsedg.components
+    x = result_of(pose).reconstruct(state[:K]) + state[K:]
+    write_mesh(pose, x)
+    _shown[key] = state
     return True
+
+
+def show_fitted(pose, weights, offset, x):
+    """Shows the pose `x` of a marker fit (mesh IK's, with what its carry adds to the weights'
+    pose) and sets its weights and offset, without recomputing the mesh from them."""
+    with quiet():
+        for k, w in enumerate(weights):
+            pose.sparsedg.weights[k].value = w
+        pose.sparsedg.offset = tuple(offset)
+    write_mesh(pose, x)
+    _shown[pose.as_pointer()] = read_state(pose)  # as stored (float32): no recompute from them
 
 
 def weight_arguments(weights, K):

@@ -4,7 +4,8 @@ A decomposed mesh (role SOURCE) points to its pose object; the pose object (role
 deformation-gradient reconstruction of its weights, Object.sparsedg.weights[k].value, one keyable
 property per component whose change updates the mesh at once (its update callback), and knows its
 result file, source and sampled frames; a baked object (role SHAPES) holds shape keys made from
-the pose object."""
+the pose object; a marker (role MARKER) is an empty in the pose object's marker collection
+that holds one vertex of the pose where the empty is (marker_rig.py)."""
 import bpy
 
 ROLES = [
@@ -12,6 +13,7 @@ ROLES = [
     ("SOURCE", "Source", "an animated mesh that was decomposed"),
     ("POSE", "Pose", "shows the reconstruction of its component weights"),
     ("SHAPES", "Shapes", "shape keys baked from a pose object"),
+    ("MARKER", "Marker", "an empty that holds a vertex of its pose object where the empty is"),
 ]
 
 
@@ -43,6 +45,15 @@ class SparseDGObject(bpy.types.PropertyGroup):
     signed: bpy.props.BoolProperty(name="Signed weights", description="weights in [-1, 1] rather than [0, 1]")
     weights: bpy.props.CollectionProperty(type=SparseDGWeight, name="Weights",
                                           description="the pose object's component weights, one per component")
+    offset: bpy.props.FloatVectorProperty(name="Offset", size=3, subtype="TRANSLATION", update=weight_changed,
+                                          description="a translation of the pose in its object's coordinates (keyable): "
+                                          "a marker fit's, which the weights do not hold")
+    markers: bpy.props.PointerProperty(name="Markers", type=bpy.types.Collection,
+                                       description="the collection of the pose object's marker empties")
+    follow_markers: bpy.props.BoolProperty(name="Follow Markers", default=True,
+                                           description="moving a marker empty fits the pose to the markers (mesh IK)")
+    marker_vertex: bpy.props.IntProperty(name="Vertex", default=-1,
+                                         description="a marker's vertex of its pose object (0-based)")
 
 
 CLASSES = [SparseDGWeight, SparseDGObject]

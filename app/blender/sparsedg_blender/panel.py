@@ -1,13 +1,14 @@
 """The 3D view's sidebar tab "SparseDG": decompose the active mesh (or decompose again the source
 of the active pose object) with every setting of the settings table (the method and K on top,
 the others in the collapsible Advanced section, grouped as the table groups them), then one slider
-per component on its pose object (keyable: hover and press I), and the buttons of
-pose_operators.py."""
+per component on its pose object (keyable: hover and press I), its markers (marker_rig.py,
+marker_bake.py) and the buttons of pose_operators.py. Labels stand above their fields, so that
+the narrow default sidebar does not cut them."""
 import os
 
 import bpy
 
-from . import live_pose, module_loader, settings_properties
+from . import live_pose, marker_rig, module_loader, settings_properties
 
 # Shown above the Advanced section; every other row of the table is shown inside it.
 ON_TOP = ("method", "components")
@@ -69,12 +70,34 @@ def draw_decompose(layout, context, source, again):
             if row["group"] != group:
                 group = row["group"]
                 box.label(text=group)
-            box.prop(settings, name)
+            if row["type"] in ("bool", "preset"):
+                box.prop(settings, name)  # a check box beside its label
+            else:
+                # The label above its field, both at the sidebar's width: inside a field a label
+                # is cut in the narrow default sidebar ("Heat time fa...").
+                field = box.column(align=True)
+                field.label(text=row["label"])
+                field.prop(settings, name, text="")
         box.operator("sparsedg.reset_settings", icon="LOOP_BACK")
     op = col.operator("sparsedg.decompose", text="Decompose Again" if again else "Decompose Animation", icon="MOD_ARMATURE")
     op.source = source.name
     for name, value in settings_properties.given_settings(settings, settings_names()).items():
         setattr(op, name, value)
+
+
+def draw_markers(layout, pose):
+    """The posing rig: marker empties on vertices (marker_rig.py), their fit baked as keys
+    (marker_bake.py)."""
+    p = pose.sparsedg
+    box = layout.box()
+    count = len(marker_rig.marker_empties(pose))
+    box.label(text="Markers: %d%s" % (count, " in %s" % p.markers.name if p.markers else ""), icon="EMPTY_AXIS")
+    box.operator("sparsedg.add_markers", text="Add Markers from Selection", icon="EMPTY_DATA")
+    box.prop(p, "follow_markers")
+    box.operator("sparsedg.bake_markers", text="Bake Marker Pose", icon="KEYINGSET")
+    field = box.column(align=True)
+    field.label(text="Offset")
+    field.prop(p, "offset", text="")
 
 
 class VIEW3D_PT_sparsedg(bpy.types.Panel):
@@ -112,6 +135,7 @@ class VIEW3D_PT_sparsedg(bpy.types.Panel):
         for k in range(p.components):
             if k < len(p.weights):
                 col.prop(p.weights[k], "value", text="Component %d" % k, slider=True)
+        draw_markers(layout, pose)
         col = layout.column(align=True)
         col.label(text="As shape keys:")
         col.operator("sparsedg.bake_pose", text="Bake Pose", icon="SHAPEKEY_DATA")

@@ -20,21 +20,27 @@ class PoseOperator:
 
 
 def key_weights(pose, weights):
-    """Sets the weights and, where the weights were keyed, keys them at the current frame (so
-    that a button's pose is not replaced by the animation at the next frame change)."""
+    """Sets the weights (the offset 0) and, where the weights were keyed, keys them at the
+    current frame (so that a button's pose is not replaced by the animation at the next frame
+    change)."""
     animated = pose.animation_data is not None and pose.animation_data.action is not None
+    with live_pose.quiet():
+        pose.sparsedg.offset = (0.0, 0.0, 0.0)
     live_pose.set_weights(pose, {k: w for k, w in enumerate(weights)})
     if animated:
+        fcurves = pose.animation_data.action.fcurves
         for k in range(len(weights)):
             path = live_pose.weight_path(k)
-            if pose.animation_data.action.fcurves.find(path):
+            if fcurves.find(path):
                 pose.keyframe_insert(path)
+        if any(fcurves.find(live_pose.OFFSET_PATH, index=i) for i in range(3)):
+            pose.keyframe_insert(live_pose.OFFSET_PATH)
 
 
 class SPARSEDG_OT_reset_weights(PoseOperator, bpy.types.Operator):
     bl_idname = "sparsedg.reset_weights"
     bl_label = "Reset"
-    bl_description = "All component weights 0: the rest pose (frame 0)"
+    bl_description = "All component weights 0 and no offset: the rest pose (frame 0)"
 
     def execute(self, context):
         pose = active_pose(context)

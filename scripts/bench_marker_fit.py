@@ -4,17 +4,21 @@ empties"): for a result file and N markers (Euclidean farthest-point samples fro
 targets from input frames laid rigidly onto frame 0 (Kabsch, the reference placement), times
 
   full      Result.fit(handles=...): mesh IK from its candidate starts (what a settled empty gets)
-  warm      Result.fit(handles=..., weights=w): mesh IK from the last fit's weights only (the
-            preview while an empty moves)
+  preview   Result.fit(handles=..., weights=w): mesh IK from the weights shown only (the preview
+            while an empty moves): one marker moved by 1% of the diagonal from the full fit's
+            targets, w that fit's weights
   show      Result.reconstruct(w): the pose of the weights alone (what a keyed frame shows)
 
-and the error of the weights alone against the fit's pose (mesh IK's carry, which keys of the
-weights do not hold): rms and worst vertex distance over the diagonal of the reference.
+then how far the preview's pose is from the full fit of the same targets (worst vertex), and
+what keys hold of the fit's pose (mesh IK's carry is not in the weights): the weights alone,
+and the weights with the offset (the mean of fit pose - weights' pose: what Bake Marker Pose
+keys), rms and worst vertex distance; all over the diagonal of the reference, in %.
 
     OMP_NUM_THREADS=1 PYTHONPATH=build/python scripts/bench_marker_fit.py RESULT.h5 INPUT \
         [--markers 4,12] [--frames 3] [--repeats 3]
 
-INPUT is what was decomposed (a folder or file that sparsedg.load_sequence reads).
+Times are the fastest of --repeats calls, in CPU seconds of the process (with one thread the
+call's own; wall time is that on an idle core). INPUT is what was decomposed (a folder or file that sparsedg.load_sequence reads).
 """
 import argparse
 import time
@@ -45,9 +49,9 @@ def laid_onto(frame, reference):
 def fastest(call, repeats):
     best, value = float("inf"), None
     for _ in range(repeats):
-        start = time.perf_counter()
+        start = time.process_time()  # CPU time: one thread (OMP_NUM_THREADS=1), steadier on a shared machine
         value = call()
-        best = min(best, time.perf_counter() - start)
+        best = min(best, time.process_time() - start)
     return best, value
 
 
@@ -66,24 +70,26 @@ def main():
     result.reconstruct()  # the factorisation, made once (the add-on keeps it too)
     picks = np.linspace(0, len(frames) - 1, args.frames + 2)[1:-1].astype(int)
     print("%s: %d vertices, K = %d, frames %s" % (args.result, len(reference), result.K, list(picks)))
-    print("markers  full_s  warm_s  show_s  weights_only_rms_%  weights_only_worst_%  warm_vs_full_worst_%")
+    print("markers  full_s  preview_s  show_s  preview_vs_full_worst  weights_rms  weights_worst  keyed_rms  keyed_worst")
     for n in [int(m) for m in args.markers.split(",")]:
         vertices = farthest_points(reference, n)
         rows = []
         for f in picks:
             targets = laid_onto(frames[f], reference)[vertices]
-            handles = (vertices, targets)
-            full_s, full = fastest(lambda: result.fit(handles=handles), args.repeats)
-            # The preview starts from the weights of a nearby pose: the fit of the targets a little
-            # back along the drag (here: halfway from the rest).
-            nearby = result.fit(handles=(vertices, 0.5 * (targets + reference[vertices]))).weights
-            warm_s, warm = fastest(lambda: result.fit(handles=handles, weights=nearby), args.repeats)
+            full_s, full = fastest(lambda: result.fit(handles=(vertices, targets)), args.repeats)
+            dragged = targets.copy()
+            dragged[0, 0] += 0.01 * diagonal
+            preview_s, preview = fastest(lambda: result.fit(handles=(vertices, dragged), weights=full.weights), args.repeats)
+            settled = result.fit(handles=(vertices, dragged))
             show_s, alone = fastest(lambda: result.reconstruct(full.weights), args.repeats)
+            apart = np.linalg.norm(preview.pose - settled.pose, axis=1).max() / diagonal
             miss = np.linalg.norm(alone - full.pose, axis=1) / diagonal
-            apart = np.linalg.norm(warm.pose - full.pose, axis=1).max() / diagonal
-            rows.append((full_s, warm_s, show_s, 100 * np.sqrt(np.mean(miss ** 2)), 100 * miss.max(), 100 * apart))
+            keyed = alone + (full.pose - alone).mean(axis=0)
+            keyed_miss = np.linalg.norm(keyed - full.pose, axis=1) / diagonal
+            rows.append((full_s, preview_s, show_s, 100 * apart, 100 * np.sqrt(np.mean(miss ** 2)), 100 * miss.max(),
+                         100 * np.sqrt(np.mean(keyed_miss ** 2)), 100 * keyed_miss.max()))
         median = np.median(np.array(rows), axis=0)
-        print("%7d  %6.3f  %6.3f  %6.3f  %18.3f  %20.3f  %20.3f" % (n, *median))
+        print("%7d  %6.3f  %9.3f  %6.3f  %21.4f  %11.3f  %13.3f  %9.3f  %11.3f" % (n, *median))
 
 
 if __name__ == "__main__":

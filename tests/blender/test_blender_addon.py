@@ -14,7 +14,7 @@
 # set_weights changes nothing when one value is bad; a keyed slider animates the mesh; the
 # worker-thread job of the modal operator runs and cancels; bad settings are refused with the
 # Python module's message and change nothing; a second decompose with the pose object active;
-# the python block of docs/blender.md runs; the panel shows every setting of the table; an
+# the python blocks of docs/blender.md run (the second: markers, baked); the panel shows every setting of the table; an
 # earlier add-on's custom-property weights are adopted on load.
 import math
 import os
@@ -237,7 +237,7 @@ check(done == {"FINISHED"} and tube.sparsedg.pose == pose and pose.sparsedg.comp
 docs = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "docs", "blender.md")
 with open(docs) as f:
     blocks = re.findall(r"```python\n(.*?)```", f.read(), re.S)
-check(len(blocks) == 1, "docs/blender.md has one python block")
+check(len(blocks) == 2, "docs/blender.md has two python blocks (scripts, markers)")
 namespace = {}
 exec(compile(blocks[0], "docs/blender.md", "exec"), namespace)
 result = sparsedg.load_result(path)
@@ -249,6 +249,22 @@ check(np.allclose(sparsedg_blender.live_pose.read_weights(pose), weights)
       and np.abs(mesh_positions(pose) - result.reconstruct(weights)).max() <= 1e-4 * d,
       "docs/blender.md: the weights set and the mesh their pose")
 check(curve is not None and len(curve.keyframe_points) == 1, "docs/blender.md: the weight keyed")
+
+# Its second block, the markers: three empties, the fit of frames 1-10 keyed, playback the keys.
+exec(compile(blocks[1], "docs/blender.md (markers)", "exec"), namespace)
+markers = sparsedg_blender.marker_rig.marker_empties(pose)
+check(sorted(m.sparsedg.marker_vertex for m in markers) == [0, 100, 193], "docs/blender.md: markers on vertices %s"
+      % sorted(m.sparsedg.marker_vertex for m in markers))
+paths = [(sparsedg_blender.weight_path(j), 0) for j in range(result.K)] + [("sparsedg.offset", i) for i in range(3)]
+keyed = [sorted(int(round(p.co[0])) for p in pose.animation_data.action.fcurves.find(path, index=i).keyframe_points)
+         for path, i in paths]
+check(all(frames == list(range(1, 11)) for frames in keyed) and not pose.sparsedg.follow_markers,
+      "docs/blender.md: every weight and the offset keyed at frames 1-10, Follow Markers off")
+scene.frame_set(10)
+vertices, targets = sparsedg_blender.marker_rig.marker_handles(pose)
+fit = sparsedg_blender.marker_rig.MarkerFit(result, vertices, targets)
+check(np.abs(mesh_positions(pose) - fit.keyed_pose()).max() <= 1e-4 * d,
+      "docs/blender.md: at frame 10 the keyed fit of the empties there")
 
 # The panel (drawn into a layout that records what it is given: background mode draws no panel):
 # the settings table's every row, the method and K on top and the others under Advanced; its

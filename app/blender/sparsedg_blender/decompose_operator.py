@@ -2,7 +2,7 @@
 (frame_sampling.py) with the settings table's keywords as operator properties (components,
 method, dmin, ...; settings_properties.py), saves the result file next to the .blend (or in a
 temporary folder) and makes the pose object (live_pose.py). The mesh: the object named by
-`source`, else the active object, or the source of the active pose object (so that it can
+`source`, else the active object, or the source of the active pose object or marker (so that it can
 decompose again from a script after the pose object became active). The settings are checked
 by sparsedg.check_settings first: bad ones are refused with the module's message, and nothing is
 sampled, saved or changed.
@@ -124,6 +124,8 @@ class DecomposeOperatorBase:
                 raise ValueError("there is no object '%s'" % self.source)
         else:
             obj = context.active_object
+            if obj is not None and obj.sparsedg.role == "MARKER" and live_pose.pose_object(obj) is not None:
+                obj = live_pose.pose_object(obj)
             if obj is not None and obj.sparsedg.role == "POSE" and obj.sparsedg.source is not None:
                 obj = obj.sparsedg.source
         if obj is None or obj.type != "MESH":

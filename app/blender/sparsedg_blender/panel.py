@@ -32,6 +32,8 @@ def make_scene_settings(sparsedg):
 
 def decomposable(obj):
     """The mesh the Decompose button decomposes for the active object `obj`, or None."""
+    if obj is not None and obj.sparsedg.role == "MARKER":
+        obj = live_pose.pose_object(obj)  # a marker's panel is its pose's
     if obj is None or obj.type != "MESH":
         return None
     if obj.sparsedg.role in ("NONE", "SOURCE"):

@@ -267,11 +267,18 @@ for i, item in enumerate(layout.items):
     if item[0] != "prop" or item[1] != scene.sparsedg or item[2] not in rows or item[2] in sparsedg_blender.panel.ON_TOP:
         continue
     row = rows[item[2]]
-    if row["type"] in ("bool", "preset"):
-        continue
-    if item[3].get("text") != "" or layout.items[i - 1] != ("label", row["label"]):
+    if row["type"] in ("bool", "preset"):  # its text, then the rest of its label under it, each fits
+        text = [item[3].get("text", row["label"])]
+        for following in layout.items[i + 1:]:
+            if following[0] != "label" or " ".join(text) == row["label"]:
+                break
+            text.append(following[1])
+        if " ".join(text) != row["label"] or max(map(len, text)) > sparsedg_blender.panel.LINE_CHARS:
+            cut.append(item[2])
+    elif item[3].get("text") != "" or layout.items[i - 1] != ("label", row["label"]):
         cut.append(item[2])
-check(not cut, "the Advanced section's labels stand above their fields (not inside them: %s)" % cut)
+check(not cut, "the Advanced section's labels stand above their fields, a check box's wrapped to the sidebar's "
+      "width (not so: %s)" % cut)
 
 print("test_blender_markers: %d failure(s)" % len(failures))
 sys.exit(1 if failures else 0)

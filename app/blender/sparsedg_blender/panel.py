@@ -5,6 +5,7 @@ per component on its pose object (keyable: hover and press I), its markers (mark
 marker_bake.py) and the buttons of pose_operators.py. Labels stand above their fields, so that
 the narrow default sidebar does not cut them."""
 import os
+import textwrap
 
 import bpy
 
@@ -12,6 +13,9 @@ from . import live_pose, marker_rig, module_loader, settings_properties
 
 # Shown above the Advanced section; every other row of the table is shown inside it.
 ON_TOP = ("method", "components")
+# What a line of the default sidebar (at the default resolution scale) shows of a check box's
+# label uncut: "Reference compatibility" (23) is whole, "Rigid alignment onto fr..." is cut.
+LINE_CHARS = 22
 
 _rows = []  # the settings table (sparsedg.settings_table()), read at registration
 
@@ -73,7 +77,11 @@ def draw_decompose(layout, context, source, again):
                 group = row["group"]
                 box.label(text=group)
             if row["type"] in ("bool", "preset"):
-                box.prop(settings, name)  # a check box beside its label
+                # A check box beside its label, a long label wrapped under it.
+                lines = textwrap.wrap(row["label"], LINE_CHARS) or [""]
+                box.prop(settings, name, text=lines[0])
+                for line in lines[1:]:
+                    box.label(text=line)
             else:
                 # The label above its field, both at the sidebar's width: inside a field a label
                 # is cut in the narrow default sidebar ("Heat time fa...").
@@ -93,8 +101,9 @@ def draw_markers(layout, pose):
     p = pose.sparsedg
     box = layout.box()
     count = len(marker_rig.marker_empties(pose))
-    box.label(text="Markers: %d%s" % (count, " in %s" % p.markers.name if p.markers else ""), icon="EMPTY_AXIS")
-    box.operator("sparsedg.add_markers", text="Add Markers from Selection", icon="EMPTY_DATA")
+    # Short texts: the default sidebar cuts longer ones (the tooltips say the rest).
+    box.label(text="Markers: %d" % count, icon="EMPTY_AXIS")
+    box.operator("sparsedg.add_markers", text="Add from Selection", icon="EMPTY_DATA")
     box.prop(p, "follow_markers")
     box.operator("sparsedg.bake_markers", text="Bake Marker Pose", icon="KEYINGSET")
     field = box.column(align=True)

@@ -14,8 +14,9 @@ from . import live_pose, marker_rig, module_loader, settings_properties
 # Shown above the Advanced section; every other row of the table is shown inside it.
 ON_TOP = ("method", "components")
 # What a line of the default sidebar (at the default resolution scale) shows of a check box's
-# label uncut: "Reference compatibility" (23) is whole, "Rigid alignment onto fr..." is cut.
-LINE_CHARS = 22
+# label uncut (seen under Xvfb at 1600 x 1000): "Reference compatibility" (23) is whole,
+# "Rigid alignment onto fr..." (28) is cut.
+LINE_CHARS = 23
 
 _rows = []  # the settings table (sparsedg.settings_table()), read at registration
 

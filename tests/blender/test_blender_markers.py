@@ -219,6 +219,18 @@ check(worst_fit < worst_alone and all(a < b for a, b in zip(rms_keyed, rms_alone
       "the keyed pose is closer to mesh IK's than the weights alone: rms %s against %s, worst vertex %.4f against "
       "%.4f of the diagonal" % (np.round(rms_keyed, 4), np.round(rms_alone, 4), worst_fit, worst_alone))
 
+# Follow Markers on again: the markers' fit replaces the keyed pose at the next update, even when
+# the empties stand where they stood at the last fit (as unanimated empties do after a bake).
+scene.frame_set(last)
+marker_rig._fitted[pose.as_pointer()] = marker_rig.marker_handles(pose)
+pose.sparsedg.follow_markers = True
+bpy.context.view_layer.update()
+vertices, targets = marker_rig.marker_handles(pose)
+full = result.fit(handles=(vertices, targets))
+check(np.abs(mesh_positions(pose) - full.pose).max() <= 1e-4 * d,
+      "Follow Markers on again: the pose is the markers' fit at frame %d, not the keys'" % last)
+pose.sparsedg.follow_markers = False
+
 # 4. Decompose Again: the earlier keyed weights leave the pose, kept in an action of their own.
 keyed_before = len([c for c in action.fcurves if c.data_path.startswith("sparsedg.")])
 check(bpy.ops.sparsedg.decompose(source=tube.name, components=3) == {"FINISHED"}, "decompose again, K = 3")

@@ -236,6 +236,12 @@ def on_frame_change(scene, depsgraph=None):
     markers_moved(scene)  # animated empties
 
 
+def follow_changed(pose):
+    """Follow Markers turned on: the markers' fit is shown at the next update, whatever was fitted
+    before (the keys may have shown another pose meanwhile)."""
+    _fitted.pop(pose.as_pointer(), None)
+
+
 def forget():
     _fitted.clear()
     _live.clear()

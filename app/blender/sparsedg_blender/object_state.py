@@ -23,6 +23,12 @@ def weight_changed(weight, context):
     live_pose.weight_changed(weight.id_data)
 
 
+def follow_changed(state, context):
+    from . import marker_rig  # registered after this module
+
+    marker_rig.follow_changed(state.id_data)
+
+
 class SparseDGWeight(bpy.types.PropertyGroup):
     """One component's weight (its name: component_00, ...)."""
 
@@ -50,7 +56,7 @@ class SparseDGObject(bpy.types.PropertyGroup):
                                           "a marker fit's, which the weights do not hold")
     markers: bpy.props.PointerProperty(name="Markers", type=bpy.types.Collection,
                                        description="the collection of the pose object's marker empties")
-    follow_markers: bpy.props.BoolProperty(name="Follow Markers", default=True,
+    follow_markers: bpy.props.BoolProperty(name="Follow Markers", default=True, update=follow_changed,
                                            description="moving a marker empty fits the pose to the markers (mesh IK)")
     marker_vertex: bpy.props.IntProperty(name="Vertex", default=-1,
                                          description="a marker's vertex of its pose object (0-based)")

@@ -84,7 +84,7 @@ class BakeJob:
         return rms, worst, at
 
 
-def fcurve(action, path, index, pose):
+def fcurve(action, path, index):
     curve = action.fcurves.find(path, index=index)
     return curve if curve is not None else action.fcurves.new(path, index=index, action_group="SparseDG")
 
@@ -99,9 +99,9 @@ def write_keys(pose, frames, fits):
     channels = [(live_pose.weight_path(k), 0, [fit.weights[k] for fit in fits]) for k in range(pose.sparsedg.components)]
     channels += [(live_pose.OFFSET_PATH, i, [fit.offset[i] for fit in fits]) for i in range(3)]
     for path, index, values in channels:
-        curve = fcurve(action, path, index, pose)
+        curve = fcurve(action, path, index)
         for f, value in zip(frames, values):
-            curve.keyframe_points.insert(f, float(value), options={"FAST", "REPLACE"})
+            curve.keyframe_points.insert(f, float(value), options={"FAST"})
         curve.update()
 
 

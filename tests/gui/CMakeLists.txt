@@ -99,7 +99,9 @@ studio_gui_tests(test_editing
   viewShortcutsKeepTheDragTool
   dragFalloffPersistsAndZeroIsWeightsOnly
   clearLocalEditsIsUndoable
-  sliderDragIsOneUndoStep)
+  sliderDragIsOneUndoStep
+  secondDragKeepsTheFirstHandleAtItsTarget
+  autoReachComesFromTheData)
 
 studio_gui_tests(test_session
   sessionKeepsLocalEdits

@@ -4,6 +4,7 @@
 #include <QPushButton>
 #include <QSignalSpy>
 #include <QSlider>
+#include <QStatusBar>
 #include <QStyle>
 #include <QStyleOptionSlider>
 #include <QUndoStack>
@@ -20,9 +21,12 @@
 #include "document/weight_range.h"
 #include "editing/drag_tool.h"
 #include "editing/edit_history.h"
+#include "sparsedg/fit/data_reach.h"
+#include "sparsedg/fit/handle_defaults.h"
 #include "sparsedg/fit/local_editor.h"
 #include "sparsedg/pose/pose_model.h"
 #include "view/vtk_view_widget.h"
+#include "window/edit_actions.h"
 #include "window/main_window.h"
 
 #include "gui_test_support.h"
@@ -45,7 +49,8 @@ struct DragPlan {
     QPoint from, to;
 };
 
-DragPlan planDrag(MainWindow& window, int excludedFrame, int onlyFrame = -1, double minimumPixels = 40) {
+DragPlan planDrag(MainWindow& window, int excludedFrame, int onlyFrame = -1, double minimumPixels = 40,
+                  const std::vector<QPointF>& avoid = {}) {
     VtkViewWidget* view = window.view();
     const ResultBundle& result = *window.document()->result();
     const sdg::Positions shown = window.scene()->shownPositions();
@@ -67,6 +72,10 @@ DragPlan planDrag(MainWindow& window, int excludedFrame, int onlyFrame = -1, dou
             const Eigen::Vector3d a = shown.row(v).transpose(), b = goal.row(v).transpose();
             const QPointF from = view->project(a), to = view->project(b);
             if (pixelDistance(from, to) < minimumPixels || !inside.contains(from) || !inside.contains(to)) continue;
+            // Far from what must stay clear (other handles): 80 px from both ends of the drag.
+            if (std::any_of(avoid.begin(), avoid.end(),
+                            [&](const QPointF& p) { return pixelDistance(p, from) < 80 || pixelDistance(p, to) < 80; }))
+                continue;
             candidates.push_back({std::abs(n.dot(b - a)) / (b - a).norm(), DragPlan{v, f, from.toPoint(), to.toPoint()}});
         }
     }
@@ -282,6 +291,106 @@ private slots:
         QVERIFY(draggedOff <= 3.0);
     }
 
+    // Several handles at once: a drag leaves its handle at its target, a second drag of another
+    // vertex moves that one while the first holds its target (read from the Document: the edited
+    // pose posed by the result's LocalEditor); the markers say which is a dragged target, which a
+    // pin and which is held; undo of the second drag restores the state after the first bit for bit.
+    void secondDragKeepsTheFirstHandleAtItsTarget() {
+        const int startFrame = 5;
+        auto window = exampleReadyToDrag(4, startFrame, sdg::kDragFalloff);
+        QVERIFY(window);
+        VtkViewWidget* view = window->view();
+        Document* document = window->document();
+        QUndoStack* stack = window->history()->stack();
+        const auto posed = [&]() { return document->result()->editor->pose(document->editedPose()); };
+        const double diagonal = diagonalOf(document->result()->decomposition->reference);
+        const DragPlan first = planDrag(*window, startFrame);
+        QVERIFY2(first.vertex >= 0, "no vertex to drag");
+        mouseDrag(view, first.from, first.to, 12);
+        QTRY_VERIFY_WITH_TIMEOUT(!window->dragTool()->isBusy(), kLong);
+        QCOMPARE(static_cast<int>(document->handles().size()), 1);
+        const PinnedHandle firstHandle = document->handles()[0];
+        QCOMPARE(firstHandle.vertex, first.vertex);
+        QVERIFY(!firstHandle.pin);  // a target a drag set
+        const double firstOff = (posed().row(first.vertex).transpose() - firstHandle.target).norm() / diagonal;
+        const sdg::EditedPose afterFirst = document->editedPose();
+        const int steps = stack->count();
+
+        // A Shift+click pin, drawn apart from the dragged target.
+        viewImage(*window);
+        const DragPlan second = planDrag(*window, -1, -1, 40, {view->project(firstHandle.target)});
+        QVERIFY2(second.vertex >= 0 && second.vertex != first.vertex, "no second vertex to drag");
+        mouseDrag(view, second.from, second.to, 12);
+        QTRY_VERIFY_WITH_TIMEOUT(!window->dragTool()->isBusy(), kLong);
+        QCOMPARE(stack->count(), steps + 1);
+        QCOMPARE(static_cast<int>(document->handles().size()), 2);
+        QVERIFY(document->handles()[0] == firstHandle);  // its target kept
+        const sdg::Positions pose = posed();
+        const double firstStays = (pose.row(first.vertex).transpose() - firstHandle.target).norm() / diagonal;
+        const double secondOff = (pose.row(second.vertex).transpose() - document->handles()[1].target).norm() / diagonal;
+        qInfo("first handle (vertex %d): %.2e of the diagonal from its target after its drag, %.2e after the second drag "
+              "(vertex %d, %.2e from its target)", first.vertex, firstOff, firstStays, second.vertex, secondOff);
+        QVERIFY(firstOff < 1e-4);
+        QVERIFY(firstStays < 1e-4);
+        QVERIFY(secondOff < 1e-4);
+        QCOMPARE(view->handleMarkerCount(), 2);
+        QVERIFY(view->handleMarkerColour(0) == view->handleMarkerColour(1));  // both dragged targets
+
+        stack->undo();
+        QVERIFY(sameBits(document->editedPose(), afterFirst));
+        QCOMPARE(static_cast<int>(document->handles().size()), 1);
+        QVERIFY(document->handles()[0] == firstHandle);
+        QVERIFY((posed().row(first.vertex).transpose() - firstHandle.target).norm() / diagonal < 1e-4);
+
+        // A pin is drawn in its own colour; Edit > Remove All Handles clears both in one step.
+        viewImage(*window);
+        QPoint stillPixel;
+        const int still = vertexAwayFromDrag(*window, DragPlan{first.vertex, -1, view->project(firstHandle.target).toPoint(),
+                                                               view->project(firstHandle.target).toPoint()}, &stillPixel);
+        QVERIFY(still >= 0);
+        QTest::mouseClick(view, Qt::LeftButton, Qt::ShiftModifier, stillPixel);
+        QCOMPARE(static_cast<int>(document->handles().size()), 2);
+        QVERIFY(document->handles()[1].pin);
+        QVERIFY(view->handleMarkerColour(1) != view->handleMarkerColour(0));
+        window->editActions()->clearHandles()->trigger();
+        QVERIFY(document->handles().empty());
+        QCOMPARE(view->handleMarkerCount(), 0);
+    }
+
+    // Auto reach (the default): once the result's DataReach is made on the pool, a drag's local
+    // edit has the radius DataReach gives at the pressed vertex, and the status bar says so; an
+    // override in the Falloff box is used as it is.
+    void autoReachComesFromTheData() {
+        auto window = exampleReadyToDrag(4, 5, DragTool::kAutoFalloff);
+        QVERIFY(window);
+        QVERIFY(window->dragTool()->isAutoFalloff());
+        QTRY_VERIFY_WITH_TIMEOUT(window->dragTool()->hasDataReach(), kLong);
+        const DragPlan plan = planDrag(*window, 5);
+        QVERIFY2(plan.vertex >= 0, "no vertex to drag");
+        const sdg::DataReach reach(*window->document()->result()->poses);
+        const double expected = reach.radius(plan.vertex);
+        QVERIFY(std::isfinite(expected) && expected > 0);
+        mouseDrag(window->view(), plan.from, plan.to, 8);
+        QTRY_VERIFY_WITH_TIMEOUT(!window->dragTool()->isBusy(), kLong);
+        QCOMPARE(static_cast<int>(window->document()->localEdits().size()), 1);
+        const double used = window->document()->localEdits().back().radius;
+        qInfo("vertex %d: Auto reach %.4f of the diagonal (the default falloff is %.2f); status: %s", plan.vertex, used,
+              sdg::kDragFalloff, qPrintable(window->statusBar()->currentMessage()));
+        QCOMPARE(used, std::min(expected, DragTool::kMaxFalloff));
+        QVERIFY(window->dragTool()->lastReach().source == DragReach::Source::Data);
+        QVERIFY(window->statusBar()->currentMessage().contains(QStringLiteral("Auto")));
+        QVERIFY(window->dragTool()->statistics().presses >= 1);
+
+        window->undoAction()->trigger();
+        window->dragFalloffBox()->setValue(0.3);
+        viewImage(*window);
+        mouseDrag(window->view(), plan.from, plan.to, 8);
+        QTRY_VERIFY_WITH_TIMEOUT(!window->dragTool()->isBusy(), kLong);
+        QCOMPARE(static_cast<int>(window->document()->localEdits().size()), 1);
+        QCOMPARE(window->document()->localEdits().back().radius, 0.3);
+        QVERIFY(window->dragTool()->lastReach().source == DragReach::Source::Override);
+    }
+
     // Shift+click pins a vertex where it is (no drag, no weight change, one undo step); a drag of
     // another vertex then leaves it within a pixel, changes a few weights, and undo restores the
     // weights bit for bit, then removes the pin.
@@ -450,8 +559,10 @@ private slots:
     void dragFalloffPersistsAndZeroIsWeightsOnly() {
         {
             auto window = newWindow();
-            QCOMPARE(window->dragTool()->falloff(), sdg::kDragFalloff);
-            QCOMPARE(window->dragFalloffBox()->value(), sdg::kDragFalloff);
+            QVERIFY(window->dragTool()->isAutoFalloff());  // the default: the reach from the data
+            QCOMPARE(window->dragFalloffBox()->text(), QStringLiteral("Auto"));
+            window->dragFalloffBox()->stepUp();  // one step up from Auto: weights only
+            QCOMPARE(window->dragTool()->falloff(), 0.0);
             window->dragFalloffBox()->setValue(0.35);
             QCOMPARE(window->dragTool()->falloff(), 0.35);
         }

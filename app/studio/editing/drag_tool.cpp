@@ -11,6 +11,8 @@
 #include "document/document.h"
 #include "editing/edit_history.h"
 #include "view/scene_controller.h"
+#include "sparsedg/fit/data_reach.h"
+#include "sparsedg/fit/handle_defaults.h"
 #include "sparsedg/fit/local_drag.h"
 #include "sparsedg/fit/local_editor.h"
 #include "sparsedg/fit/weight_fit.h"
@@ -58,6 +60,29 @@ sdg::WeightFitOptions localOptions(bool final, double stillness) {
     return options;
 }
 
+QString describeReach(const DragReach& reach) {
+    const QString radius = QString::number(reach.radius, 'f', 2);
+    switch (reach.source) {
+        case DragReach::Source::Override:
+            return DragTool::tr("Drag reach %1 of the diagonal (the toolbar's falloff)").arg(radius);
+        case DragReach::Source::Data:
+            return DragTool::tr("Drag reach %1 of the diagonal (Auto: as far as the components that move vertex %2 move)")
+                .arg(radius)
+                .arg(reach.vertex);
+        case DragReach::Source::DefaultUntilReady:
+            return DragTool::tr("Drag reach %1 of the diagonal (Auto: the data reach is still being computed; the default until then)")
+                .arg(radius);
+        case DragReach::Source::DefaultNoComponent:
+            return DragTool::tr("Drag reach %1 of the diagonal (Auto: no component moves vertex %2; the default)")
+                .arg(radius)
+                .arg(reach.vertex);
+    }
+    return {};
+}
+
+// A running mean over `count` values (count includes `value`).
+void addToMean(double& mean, int count, double value) { mean += (value - mean) / count; }
+
 }  // namespace
 
 struct DragTool::Solver {
@@ -65,6 +90,8 @@ struct DragTool::Solver {
     std::unique_ptr<sdg::WeightFit> fit;         // built by the first solve, on the worker
     std::unique_ptr<sdg::LocalDrag> drag;        // the local gesture's, built by its first solve
     quint64 dragGesture = 0;                     // the gesture `drag` belongs to
+    DragReach dragReach;                         // the radius `drag` was made with, and why
+    std::shared_ptr<const sdg::DataReach> reach;  // the result's, once made (GUI thread: set and read)
 };
 
 struct DragTool::Outcome {
@@ -73,11 +100,13 @@ struct DragTool::Outcome {
     sdg::Positions positions;  // ... and its positions (the preview for an update)
     double stillness = 0;
     double ms = 0;
+    DragReach reach;      // a local edit: the radius of its drag
+    double reachMs = 0;   // of `ms`: DataReach::radius at the press
 };
 
 DragTool::DragTool(Document* document, SceneController* scene, EditHistory* history, QObject* parent)
     : QObject(parent), document_(document), scene_(scene), history_(history), job_(new BackgroundJob(this)),
-      falloff_(sdg::kDragFalloff) {
+      reachJob_(new BackgroundJob(this)), falloff_(kAutoFalloff) {
     scene_->view()->installEventFilter(this);
     connect(document_, &Document::resultChanged, this, &DragTool::onResultChanged);
     const auto stale = [this]() {
@@ -112,10 +141,11 @@ DragTool::DragTool(Document* document, SceneController* scene, EditHistory* hist
 DragTool::~DragTool() = default;
 
 void DragTool::setFalloff(double share) {
-    share = std::isfinite(share) ? std::clamp(share, 0.0, kMaxFalloff) : sdg::kDragFalloff;
+    share = !std::isfinite(share) || share < 0 ? kAutoFalloff : std::min(share, kMaxFalloff);
     if (share == falloff_) return;
     falloff_ = share;
     if (active_ && falloff_ == 0) prepareSolver();
+    if (active_ && isAutoFalloff()) prepareReach();
     emit falloffChanged(falloff_);
 }
 
@@ -123,6 +153,7 @@ void DragTool::setActive(bool on) {
     if (on == active_) return;
     active_ = on;
     if (on && falloff_ == 0) prepareSolver();  // a local drag builds its own at the press
+    if (on && isAutoFalloff()) prepareReach();
     updateCursor();
     emit activeChanged(on);
 }
@@ -141,6 +172,23 @@ void DragTool::prepareSolver() {
     job_->start(tr("Drag"), [solver](const sdg::ProgressCallback&) -> BackgroundJob::Continuation {
         if (!solver->fit) solver->fit = std::make_unique<sdg::WeightFit>(*solver->result->poses);
         return {};
+    });
+}
+
+bool DragTool::hasDataReach() const { return solver_ && solver_->reach; }
+
+// The result's DataReach (a pose per component and the geodesic factorisation) on the pool, on
+// a job of its own so that drags go on meanwhile; the presses use it once it is there.
+void DragTool::prepareReach() {
+    if (!solver_ || solver_->reach || reachJob_->isRunning()) return;
+    const std::shared_ptr<Solver> solver = solver_;
+    reachJob_->start(tr("Data reach"), [this, solver](const sdg::ProgressCallback&) -> BackgroundJob::Continuation {
+        auto reach = std::make_shared<const sdg::DataReach>(*solver->result->poses);
+        return [this, solver, reach]() {
+            if (solver != solver_) return;  // another result by now
+            solver->reach = reach;
+            emit dataReachReady();
+        };
     });
 }
 
@@ -193,6 +241,7 @@ bool DragTool::onPress(QMouseEvent* event) {
         return true;
     }
     if (event->button() != Qt::LeftButton || held_ >= 0) return held_ >= 0;
+    pressStartedNs_ = nowNs();
     // A gesture still waiting for its last solve ends here: its step comes first.
     if (gestureOpen_) finishGesture();
     if (event->modifiers() & Qt::ShiftModifier) return pinAt(position);
@@ -209,7 +258,8 @@ bool DragTool::onPress(QMouseEvent* event) {
         } else {
             const sdg::Positions& shown = scene_->shownPositions();
             if (vertex >= shown.rows()) return false;
-            handles.push_back(PinnedHandle{vertex, shown.row(vertex).transpose()});
+            // A pin until it moves (a click without a drag leaves it one).
+            handles.push_back(PinnedHandle{vertex, shown.row(vertex).transpose(), true});
             h = static_cast<int>(handles.size()) - 1;
             pinnedNew_ = true;
         }
@@ -218,9 +268,9 @@ bool DragTool::onPress(QMouseEvent* event) {
     gestureOpen_ = true;
     gestureAnchor_ = document_->weights();
     gestureStillness_ = sdg::kHandleStillness;
-    gestureLocal_ = falloff_ > 0;
+    gestureLocal_ = falloff_ != 0;
     gestureBefore_ = document_->editedPose();
-    gestureRadius_ = falloff_;
+    gestureRadius_ = std::max(falloff_, 0.0);  // 0: Auto, resolved by the preparation
     gestureMoving_ = h;
     ++gestureId_;
     emit gestureStarted();
@@ -248,7 +298,7 @@ bool DragTool::pinAt(const QPointF& position) {
     std::vector<PinnedHandle> handles = document_->handles();
     if (vertex >= shown.rows()) return false;
     if (std::any_of(handles.begin(), handles.end(), [vertex](const PinnedHandle& p) { return p.vertex == vertex; })) return true;
-    handles.push_back(PinnedHandle{vertex, shown.row(vertex).transpose()});
+    handles.push_back(PinnedHandle{vertex, shown.row(vertex).transpose(), true});
     history_->perform(tr("pin a vertex"), [&]() { setOwnHandles(handles); });
     // The new handle set's adjoint solves, before the next drag (a local drag builds its own).
     if (falloff_ == 0) requestSolve(Kind::Prepare);
@@ -259,7 +309,9 @@ bool DragTool::onMove(QMouseEvent* event) {
     if (held_ < 0) return false;
     std::vector<PinnedHandle> handles = document_->handles();
     if (held_ >= static_cast<int>(handles.size())) return true;
-    handles[static_cast<size_t>(held_)].target = scene_->view()->pointInViewPlane(event->position() + grabOffset_, planePoint_);
+    PinnedHandle& moving = handles[static_cast<size_t>(held_)];
+    moving.target = scene_->view()->pointInViewPlane(event->position() + grabOffset_, planePoint_);
+    moving.pin = false;  // a target the drag sets; it holds there from now on
     setOwnHandles(handles);
     moved_ = true;
     requestSolve(Kind::Update);
@@ -297,7 +349,9 @@ void DragTool::requestSolve(Kind kind) {
         request.gesture = gestureId_;
         request.before = gestureBefore_;
         request.radius = gestureRadius_;
+        request.reach = solver_->reach;
         request.moving = gestureMoving_;
+        if (kind == Kind::Prepare) request.pressGuiNs = request.requestedNs - pressStartedNs_;
     }
     if (inFlight_) {
         // Superseded: always solve the newest (a waiting preparation is no position).
@@ -340,10 +394,31 @@ void DragTool::startSolve(const Request& request) {
             if (!solver->drag || solver->dragGesture != request.gesture || solver->drag->centres() != centres ||
                 solver->drag->holds() != holds) {
                 solver->drag.reset();
+                // Auto: the data's reach at the dragged vertex (the default until it is ready,
+                // or where no component moves the vertex).
+                DragReach reach{DragReach::Source::Override, request.radius, centres.empty() ? -1 : centres.front()};
+                if (!(request.radius > 0)) {
+                    reach.radius = sdg::kDragFalloff;
+                    reach.source = DragReach::Source::DefaultUntilReady;
+                    if (request.reach && reach.vertex >= 0) {
+                        QElapsedTimer reachTimer;
+                        reachTimer.start();
+                        const double fromData = request.reach->radius(reach.vertex);
+                        outcome.reachMs = static_cast<double>(reachTimer.nsecsElapsed()) * 1e-6;
+                        if (std::isfinite(fromData) && fromData > 0) {
+                            reach.radius = std::min(fromData, kMaxFalloff);
+                            reach.source = DragReach::Source::Data;
+                        } else {
+                            reach.source = DragReach::Source::DefaultNoComponent;
+                        }
+                    }
+                }
                 solver->drag =
-                    std::make_unique<sdg::LocalDrag>(*solver->result->editor, request.before, centres, request.radius, holds);
+                    std::make_unique<sdg::LocalDrag>(*solver->result->editor, request.before, centres, reach.radius, holds);
                 solver->dragGesture = request.gesture;
+                solver->dragReach = reach;
             }
+            outcome.reach = solver->dragReach;
             if (request.kind != Kind::Prepare) {
                 const bool final = request.kind == Kind::Final;
                 sdg::LocalEditFit fit = solver->drag->update(targets, localOptions(final, request.stillness), !final);
@@ -380,7 +455,24 @@ void DragTool::startSolve(const Request& request) {
 }
 
 void DragTool::onSolved(quint64 generation, const Outcome& outcome, const Request& request) {
-    if (request.kind == Kind::Prepare) return;  // the pose stays as it is
+    if (request.kind == Kind::Prepare) {  // the pose stays as it is
+        if (request.local && request.gesture == gestureId_ && generation == generation_) {
+            DragStatistics& s = statistics_;
+            const int n = ++s.presses;
+            const double guiMs = static_cast<double>(request.pressGuiNs) * 1e-6;
+            const double latencyMs = static_cast<double>(nowNs() - request.requestedNs + request.pressGuiNs) * 1e-6;
+            addToMean(s.pressGuiMeanMs, n, guiMs);
+            addToMean(s.pressReachMeanMs, n, outcome.reachMs);
+            addToMean(s.pressPrepareMeanMs, n, outcome.ms);
+            addToMean(s.pressLatencyMeanMs, n, latencyMs);
+            s.pressGuiMaxMs = std::max(s.pressGuiMaxMs, guiMs);
+            s.pressPrepareMaxMs = std::max(s.pressPrepareMaxMs, outcome.ms);
+            s.pressLatencyMaxMs = std::max(s.pressLatencyMaxMs, latencyMs);
+            lastReach_ = outcome.reach;
+            emit reachUsed(describeReach(lastReach_));
+        }
+        return;
+    }
     const double solveMs = outcome.ms;
     const Eigen::Index K = document_->weights().size();
     const bool current = generation == generation_ && document_->hasResult() &&
@@ -437,6 +529,7 @@ void DragTool::finishGesture() {
 
 void DragTool::onResultChanged() {
     job_->cancel();  // detaches: a solve of the previous result is dropped
+    reachJob_->cancel();
     inFlight_ = false;
     pending_.reset();
     ++generation_;
@@ -448,6 +541,7 @@ void DragTool::onResultChanged() {
         solver_ = std::make_shared<Solver>();
         solver_->result = document_->result();
         if (active_) prepareSolver();
+        if (active_ && isAutoFalloff()) prepareReach();
     }
     updateMarkers();
 }
@@ -461,8 +555,10 @@ void DragTool::updateMarkers() {
     }
     const sdg::Positions& shown = scene_->shownPositions();
     sdg::Positions targets(static_cast<Eigen::Index>(handles.size()), 3), attached(static_cast<Eigen::Index>(handles.size()), 3);
+    std::vector<bool> pins(handles.size());
     for (size_t i = 0; i < handles.size(); ++i) {
         const Eigen::Index row = static_cast<Eigen::Index>(i);
+        pins[i] = handles[i].pin;
         targets.row(row) = handles[i].target.transpose();
         if (handles[i].vertex < shown.rows()) {
             attached.row(row) = shown.row(handles[i].vertex);
@@ -470,7 +566,7 @@ void DragTool::updateMarkers() {
             attached.row(row) = targets.row(row);
         }
     }
-    view->setHandleMarkers(targets, attached, held_);
+    view->setHandleMarkers(targets, attached, held_, pins);
 }
 
 }  // namespace studio

@@ -8,14 +8,18 @@
 // (stale ones are dropped). The release solves once more to convergence; the whole press-drag-
 // release is one undo step. The handles live in the Document.
 //
-// With a falloff (> 0, a share of the bounding-box diagonal; sdg::kDragFalloff by default) a
+// With a falloff (Auto by default: the reach sdg::DataReach gives at the pressed vertex, what the
+// components that move it move; or an override > 0, a share of the bounding-box diagonal) a
 // gesture is a local edit (sdg::LocalDrag, fit/local_drag.h): built at the press on the pool
 // from the edited pose then and every handle (pins included, as centres whose targets are their
 // handles'), updated with each move (the plain solve), settled at the release, and appended to
 // the edited pose's local edits: nothing beyond the falloff moves, and the handles land on their
 // targets. With falloff 0 ("weights only") the gesture changes the K weights alone
 // (sdg::WeightFit with sdg::handleFitOptions: bounded by the slider range, the mesh away from the
-// handles kept in shape, relaxed only as far as the handles need).
+// handles kept in shape, relaxed only as far as the handles need). The DataReach is made once per
+// result on the pool; until it is ready (or where no component moves the vertex) an Auto press
+// uses sdg::kDragFalloff. Every handle keeps its target until it is removed: a drag moves one,
+// the others hold theirs (pins and earlier drags' targets alike).
 #include <Eigen/Core>
 #include <QObject>
 #include <QPointF>
@@ -26,6 +30,10 @@
 
 #include "editing/pinned_handle.h"
 #include "sparsedg/core/edited_pose.h"
+
+namespace sdg {
+class DataReach;
+}
 
 class QMouseEvent;
 
@@ -46,6 +54,22 @@ struct DragStatistics {
     double latencyMaxMs = 0;
     int finalSolves = 0;       // at the releases: to convergence
     double finalMeanMs = 0;
+    // The presses of local drags: the GUI thread's share (the press handler) and the worker's
+    // preparation (the reach at the vertex, then sdg::LocalDrag's construction), and from the
+    // press to the prepared drag on the GUI thread.
+    int presses = 0;
+    double pressGuiMeanMs = 0, pressGuiMaxMs = 0;
+    double pressReachMeanMs = 0;       // of the worker's: DataReach::radius (Auto only)
+    double pressPrepareMeanMs = 0, pressPrepareMaxMs = 0;  // the worker's, reach included
+    double pressLatencyMeanMs = 0, pressLatencyMaxMs = 0;
+};
+
+// Which reach a local drag used, for the status bar.
+struct DragReach {
+    enum class Source { Override, Data, DefaultUntilReady, DefaultNoComponent };
+    Source source = Source::Override;
+    double radius = 0;  // share of the diagonal
+    int vertex = -1;
 };
 
 class DragTool : public QObject {
@@ -58,11 +82,18 @@ public:
     // view is shown (usable() says whether it acts now).
     void setActive(bool on);
     bool isActive() const { return active_; }
-    // How far a drag reaches: a share of the rest pose's bounding-box diagonal (> 0: a local
-    // edit; 0: the weights only). Takes effect at the next press.
+    // How far a drag reaches: kAutoFalloff (any negative value: from the data, DataReach), a
+    // share of the rest pose's bounding-box diagonal (> 0: a local edit of that radius) or 0 (the
+    // weights only). Takes effect at the next press.
     void setFalloff(double share);
     double falloff() const { return falloff_; }
+    bool isAutoFalloff() const { return falloff_ < 0; }
+    static constexpr double kAutoFalloff = -1.0;
     static constexpr double kMaxFalloff = 2.0;
+    // The result's DataReach is ready (Auto presses use it from then on).
+    bool hasDataReach() const;
+    // The reach of the last local drag's press (set once its preparation ran).
+    const DragReach& lastReach() const { return lastReach_; }
     // A handle is held, or a solve runs or waits.
     bool isBusy() const;
     // A solve runs or waits.
@@ -84,6 +115,8 @@ signals:
     void gestureStarted();   // a press grabbed a handle (or pinned a vertex)
     void gestureFinished();  // after a release: the last solve landed and the undo step exists
     void errorReported(const QString& title, const QString& message);
+    void reachUsed(const QString& description);  // which reach a local drag's press used
+    void dataReachReady();
 
 protected:
     bool eventFilter(QObject* watched, QEvent* event) override;
@@ -105,13 +138,16 @@ private:
         bool local = false;
         quint64 gesture = 0;
         sdg::EditedPose before;
-        double radius = 0;
+        double radius = 0;  // <= 0: Auto (from `reach`, else sdg::kDragFalloff)
+        std::shared_ptr<const sdg::DataReach> reach;
         int moving = -1;  // the held handle (index into `handles`): the edit's centre; -1: all are
+        qint64 pressGuiNs = 0;  // a press's preparation: the press handler's own time
     };
 
     bool usable() const;
     void updateCursor();  // the cross while the tool acts on the view
     void prepareSolver();
+    void prepareReach();  // the result's DataReach, on the pool, once
     bool onPress(QMouseEvent* event);
     bool onMove(QMouseEvent* event);
     bool onRelease(QMouseEvent* event);
@@ -130,7 +166,9 @@ private:
     SceneController* scene_;
     EditHistory* history_;
     BackgroundJob* job_;
+    BackgroundJob* reachJob_;
     std::shared_ptr<Solver> solver_;
+    DragReach lastReach_;
     bool active_ = false;
     double falloff_;
 
@@ -145,6 +183,7 @@ private:
     double gestureRadius_ = 0;
     int gestureMoving_ = -1;  // the handle the gesture drags (its local edit's centre; the others hold)
     quint64 gestureId_ = 0;          // counts presses: a local solve of an earlier gesture is dropped
+    qint64 pressStartedNs_ = 0;      // when the press handler began
     bool moved_ = false;
     bool awaitingFinal_ = false;
     bool swallowRightRelease_ = false;

@@ -148,6 +148,7 @@ void writeSessionFile(const SessionState& state) {
         QJsonObject handle;
         handle[QStringLiteral("vertex")] = h.vertex;
         handle[QStringLiteral("target")] = numbers(h.target.data(), 3);
+        if (h.pin) handle[QStringLiteral("pin")] = true;
         handles.append(handle);
     }
     root[QStringLiteral("handles")] = handles;
@@ -214,7 +215,8 @@ std::shared_ptr<const SessionState> parseSessionFile(const QByteArray& bytes, co
         const int vertex = handle.value(QStringLiteral("vertex")).toInt(-1);
         if (vertex < 0 || vertex >= state.vertexCount || !readNumbers(handle.value(QStringLiteral("target")), 3, target))
             return fail(QStringLiteral("%1: handle %2 is malformed").arg(path).arg(i));
-        state.handles.push_back({vertex, Eigen::Vector3d(target[0], target[1], target[2])});
+        state.handles.push_back({vertex, Eigen::Vector3d(target[0], target[1], target[2]),
+                                 handle.value(QStringLiteral("pin")).toBool(false)});
     }
     const QJsonValue poses = root.value(QStringLiteral("poses"));
     state.posesUnsaved = poses.isArray();

@@ -41,6 +41,7 @@ namespace {
 
 const unsigned char kHandleColour[3] = {245, 140, 20};        // orange
 const unsigned char kHighlightedHandleColour[3] = {215, 25, 60};  // red: the handle being dragged
+const unsigned char kPinColour[3] = {40, 110, 220};               // blue: a pin, held where it was
 
 }  // namespace
 
@@ -280,7 +281,8 @@ void VtkViewWidget::resetClippingRange() {
     }
 }
 
-void VtkViewWidget::setHandleMarkers(const sdg::Positions& targets, const sdg::Positions& attached, int highlighted) {
+void VtkViewWidget::setHandleMarkers(const sdg::Positions& targets, const sdg::Positions& attached, int highlighted,
+                                     const std::vector<bool>& pins) {
     const int n = static_cast<int>(targets.rows());
     const bool linked = attached.rows() == targets.rows();
     auto points = vtkSmartPointer<vtkPoints>::New();
@@ -296,7 +298,8 @@ void VtkViewWidget::setHandleMarkers(const sdg::Positions& targets, const sdg::P
         points->InsertNextPoint(targets(i, 0), targets(i, 1), targets(i, 2));
         verts->InsertNextCell(1);
         verts->InsertCellPoint(i);
-        colours->InsertNextTypedTuple(i == highlighted ? kHighlightedHandleColour : kHandleColour);
+        const bool pin = static_cast<size_t>(i) < pins.size() && pins[static_cast<size_t>(i)];
+        colours->InsertNextTypedTuple(i == highlighted ? kHighlightedHandleColour : pin ? kPinColour : kHandleColour);
         if (linked && (attached.row(i) - targets.row(i)).squaredNorm() > 0) {
             const vtkIdType a = linkPoints->InsertNextPoint(targets(i, 0), targets(i, 1), targets(i, 2));
             const vtkIdType b = linkPoints->InsertNextPoint(attached(i, 0), attached(i, 1), attached(i, 2));
@@ -315,6 +318,13 @@ void VtkViewWidget::setHandleMarkers(const sdg::Positions& targets, const sdg::P
     handleActor_->SetVisibility(n > 0);
     linkActor_->SetVisibility(lines->GetNumberOfCells() > 0);
     update();
+}
+
+std::array<unsigned char, 3> VtkViewWidget::handleMarkerColour(int i) const {
+    std::array<unsigned char, 3> rgb{0, 0, 0};
+    auto* colours = vtkUnsignedCharArray::SafeDownCast(handlePoints_->GetPointData()->GetScalars());
+    if (colours && i >= 0 && i < colours->GetNumberOfTuples()) colours->GetTypedTuple(i, rgb.data());
+    return rgb;
 }
 
 Eigen::Vector2d VtkViewWidget::toDisplay(const QPointF& position) const {

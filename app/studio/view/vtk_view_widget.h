@@ -14,7 +14,9 @@
 #include <QOpenGLWidget>
 #include <QRect>
 #include <QString>
+#include <array>
 #include <memory>
+#include <vector>
 #include <vtkSmartPointer.h>
 
 #include "sparsedg/core/mesh.h"
@@ -82,11 +84,15 @@ public:
     // A line of text in the top left corner ("" hides it).
     void setCaption(const QString& text);
 
-    // Handle markers: a sphere (constant size on screen) at each target, `highlighted` (-1: none)
-    // in another colour, and a line from each `attached` point (the pinned vertex in the pose) to
-    // its target. Empty targets hide them.
-    void setHandleMarkers(const sdg::Positions& targets, const sdg::Positions& attached, int highlighted);
+    // Handle markers: a sphere (constant size on screen) at each target, orange for a target a drag
+    // (or a markers file) set, blue for a pin (`pins[i]`: a vertex held where it was), red for
+    // `highlighted` (-1: none, the handle being dragged), and a line from each `attached` point
+    // (the pinned vertex in the pose) to its target. Empty targets hide them.
+    void setHandleMarkers(const sdg::Positions& targets, const sdg::Positions& attached, int highlighted,
+                          const std::vector<bool>& pins = {});
     int handleMarkerCount() const { return handleCount_; }
+    // The colour of marker i as drawn (RGB), for tests.
+    std::array<unsigned char, 3> handleMarkerColour(int i) const;
     static constexpr double kHandleMarkerPixels = 14;
 
     // Mapping between widget coordinates (logical pixels, origin top left, as QMouseEvent) and

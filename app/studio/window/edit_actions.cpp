@@ -18,6 +18,39 @@
 
 namespace studio {
 
+namespace {
+
+// The Falloff box: its minimum is "Auto" (the reach from the data, DragTool::kAutoFalloff), one
+// step up "weights only" (0), then the override radius.
+class FalloffSpinBox : public QDoubleSpinBox {
+public:
+    using QDoubleSpinBox::QDoubleSpinBox;
+    static constexpr double kAutoValue = -0.05;
+
+protected:
+    QString textFromValue(double value) const override {
+        if (value < 0) return EditActions::tr("Auto");
+        if (value == 0) return EditActions::tr("weights only");
+        return QDoubleSpinBox::textFromValue(value);
+    }
+    double valueFromText(const QString& text) const override {
+        const QString t = text.trimmed();
+        if (t.compare(EditActions::tr("Auto"), Qt::CaseInsensitive) == 0) return kAutoValue;
+        if (t.compare(EditActions::tr("weights only"), Qt::CaseInsensitive) == 0) return 0;
+        return QDoubleSpinBox::valueFromText(t);
+    }
+    QValidator::State validate(QString& text, int& pos) const override {
+        const QString t = text.trimmed();
+        for (const QString& word : {EditActions::tr("Auto"), EditActions::tr("weights only")}) {
+            if (word.compare(t, Qt::CaseInsensitive) == 0) return QValidator::Acceptable;
+            if (word.startsWith(t, Qt::CaseInsensitive)) return QValidator::Intermediate;
+        }
+        return QDoubleSpinBox::validate(text, pos);
+    }
+};
+
+}  // namespace
+
 EditActions::EditActions(Document* document, EditHistory* history, DragTool* dragTool, SceneController* scene, QWidget* parent)
     : QObject(parent), document_(document), history_(history), drag_(dragTool), scene_(scene) {
     resetPose_ = new QAction(tr("&Reset Pose"), parent);
@@ -69,25 +102,29 @@ EditActions::EditActions(Document* document, EditHistory* history, DragTool* dra
         const QSignalBlocker block(dragTool_);
         dragTool_->setChecked(on);
     });
-    falloffBox_ = new QDoubleSpinBox(parent);
+    falloffBox_ = new FalloffSpinBox(parent);
     falloffBox_->setObjectName(QStringLiteral("dragFalloffBox"));
-    falloffBox_->setRange(0.0, DragTool::kMaxFalloff);
+    falloffBox_->setRange(FalloffSpinBox::kAutoValue, DragTool::kMaxFalloff);
     falloffBox_->setDecimals(2);
     falloffBox_->setSingleStep(0.05);
-    falloffBox_->setSpecialValueText(tr("weights only"));  // at 0
     falloffBox_->setKeyboardTracking(false);
-    falloffBox_->setValue(drag_->falloff());
-    falloffBox_->setToolTip(tr("How far a drag reaches, as a share of the mesh's bounding-box diagonal: a drag is a local "
-                               "edit that fades out with the distance from the handles, nothing beyond it moves "
-                               "(default %1). 0: weights only, the drag changes the component weights (the whole mesh).")
+    const auto boxValue = [](double share) { return share < 0 ? FalloffSpinBox::kAutoValue : share; };
+    falloffBox_->setValue(boxValue(drag_->falloff()));
+    falloffBox_->setToolTip(tr("How far a drag reaches. Auto (the default): from the data, as far as the components that "
+                               "move the pressed vertex move it (the status bar says the reach a drag used; %1 of the "
+                               "diagonal until it is computed). A number overrides it, as a share of the mesh's "
+                               "bounding-box diagonal: a drag is a local edit that fades out with the distance from the "
+                               "handles, nothing beyond it moves. 0: weights only, the drag changes the component weights "
+                               "(the whole mesh).")
                                 .arg(sdg::kDragFalloff));
     connect(falloffBox_, &QDoubleSpinBox::valueChanged, drag_, &DragTool::setFalloff);
-    connect(drag_, &DragTool::falloffChanged, this, [this](double share) {
+    connect(drag_, &DragTool::falloffChanged, this, [this, boxValue](double share) {
         const QSignalBlocker block(falloffBox_);
-        falloffBox_->setValue(share);
-        QSettings().setValue(QStringLiteral("dragTool/falloff"), share);
+        falloffBox_->setValue(boxValue(share));
+        QSettings().setValue(QStringLiteral("dragTool/reach"), share);
     });
     clearHandles_ = new QAction(tr("Remove All &Handles"), parent);
+    clearHandles_->setToolTip(tr("Remove every handle: dragged targets and pins (one undo step)"));
     connect(clearHandles_, &QAction::triggered, this,
             [this]() { history_->perform(tr("remove all handles"), [this]() { document_->setHandles({}); }); });
     updateUndo();

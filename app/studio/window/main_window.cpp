@@ -155,6 +155,7 @@ void MainWindow::createActions() {
     editActions_ = new EditActions(document_, history_, dragTool_, scene_, this);
     connect(editActions_, &EditActions::editedPoseRequested, this, [this]() { setViewMode(ViewMode::EditedPose); });
     connect(dragTool_, &DragTool::errorReported, this, &MainWindow::reportError);
+    connect(dragTool_, &DragTool::reachUsed, this, [this](const QString& text) { statusBar()->showMessage(text, 8000); });
     frameControls_->setDragAction(editActions_->dragTool());
 
     compareAction_ = new QAction(tr("&Compare Methods..."), this);
@@ -367,7 +368,9 @@ void MainWindow::connectDocument() {
 void MainWindow::restoreSettings() {
     QSettings store;
     settingsDock_->restore(store);
-    dragTool_->setFalloff(store.value(QStringLiteral("dragTool/falloff"), sdg::kDragFalloff).toDouble());
+    // "dragTool/reach": Auto (negative) or the override; the older "dragTool/falloff" was always
+    // written, so it is not read (Auto is the default for everyone).
+    dragTool_->setFalloff(store.value(QStringLiteral("dragTool/reach"), DragTool::kAutoFalloff).toDouble());
     firstStart_ = restoreWindowLayout(*this, store.value(QStringLiteral("window/geometry")).toByteArray(),
                                       store.value(QStringLiteral("window/state")).toByteArray());
 }
@@ -375,7 +378,7 @@ void MainWindow::restoreSettings() {
 void MainWindow::saveSettings() const {
     QSettings store;
     settingsDock_->save(store);
-    store.setValue(QStringLiteral("dragTool/falloff"), dragTool_->falloff());
+    store.setValue(QStringLiteral("dragTool/reach"), dragTool_->falloff());
     store.setValue(QStringLiteral("window/geometry"), saveGeometry());
     store.setValue(QStringLiteral("window/state"), saveState());
 }

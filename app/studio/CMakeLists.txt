@@ -21,6 +21,7 @@ set(STUDIO_LIB_SOURCES
   document/result_bundle.cpp
   editing/drag_tool.cpp
   editing/edit_history.cpp
+  editing/marker_fit.cpp
   jobs/background_job.cpp
   jobs/decomposition_job.cpp
   jobs/job_progress_widget.cpp

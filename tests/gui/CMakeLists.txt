@@ -101,7 +101,8 @@ studio_gui_tests(test_editing
   clearLocalEditsIsUndoable
   sliderDragIsOneUndoStep
   secondDragKeepsTheFirstHandleAtItsTarget
-  autoReachComesFromTheData)
+  autoReachComesFromTheData
+  fitToMarkersLandsTheHandles)
 
 studio_gui_tests(test_session
   sessionKeepsLocalEdits

@@ -1,6 +1,9 @@
 // GUI tests of SparseDG Studio: Editing: the Drag tool, local edits, undo and redo (app/studio/editing).
 // They drive the real main window on an X display; run one with `test_editing <function>`.
 #include <QDoubleSpinBox>
+#include <QFile>
+#include <QTemporaryDir>
+#include <QTextStream>
 #include <QPushButton>
 #include <QSignalSpy>
 #include <QSlider>
@@ -21,6 +24,8 @@
 #include "document/weight_range.h"
 #include "editing/drag_tool.h"
 #include "editing/edit_history.h"
+#include "editing/marker_fit.h"
+#include "jobs/background_job.h"
 #include "sparsedg/fit/data_reach.h"
 #include "sparsedg/fit/handle_defaults.h"
 #include "sparsedg/fit/local_editor.h"
@@ -389,6 +394,109 @@ private slots:
         QCOMPARE(static_cast<int>(window->document()->localEdits().size()), 1);
         QCOMPARE(window->document()->localEdits().back().radius, 0.3);
         QVERIFY(window->dragTool()->lastReach().source == DragReach::Source::Override);
+    }
+
+    // File > Fit to Markers... with the dialog injected: a handles file made from a frame of the
+    // example (12 vertices where that frame's pose has them) is fitted on the pool by mesh IK; the
+    // handle vertices land within 1e-4 of the diagonal, the file's handles become handles with
+    // their targets, one undo step restores the pose before. A cancelled fit changes nothing; a
+    // file with a bad line reports the file and the line and changes nothing; the rigid choice
+    // fits the weights alone.
+    void fitToMarkersLandsTheHandles() {
+        auto window = decomposedExample(6, 3);
+        QVERIFY(window);
+        Document* document = window->document();
+        MarkerFit* markers = window->markerFit();
+        QUndoStack* stack = window->history()->stack();
+        QVERIFY(markers->action()->isEnabled());
+        const ResultBundle& result = *document->result();
+        const sdg::Positions frame = result.poses->pose(result.decomposition->solution.weights.row(7).transpose());
+        const double diagonal = diagonalOf(result.decomposition->reference);
+        const int V = static_cast<int>(frame.rows());
+        QTemporaryDir dir;
+        const QString good = dir.filePath(QStringLiteral("markers.txt"));
+        std::vector<int> vertices;
+        {
+            QFile file(good);
+            QVERIFY(file.open(QIODevice::WriteOnly | QIODevice::Text));
+            QTextStream out(&file);
+            out.setRealNumberPrecision(17);
+            out << "# 12 markers of frame 7\n";
+            for (int i = 0; i < 12; ++i) {
+                const int v = (i * V) / 12 + 3;
+                vertices.push_back(v);
+                out << v << ' ' << frame(v, 0) << ' ' << frame(v, 1) << ' ' << frame(v, 2) << '\n';
+            }
+        }
+        MarkerFitChoice choice{good, false};
+        markers->setChooser([&choice](QWidget*, const QString&) { return std::optional<MarkerFitChoice>(choice); });
+        const sdg::EditedPose before = document->editedPose();
+        const int steps = stack->count();
+
+        // Cancelled at once: the pose and the handles stay, no undo step.
+        QSignalSpy cancelled(markers->job(), &BackgroundJob::cancelled);
+        markers->action()->trigger();
+        QVERIFY(markers->job()->isRunning());
+        markers->job()->cancel();
+        QVERIFY(cancelled.count() == 1 || cancelled.wait(kLong));
+        QTRY_VERIFY_WITH_TIMEOUT(BackgroundJob::activeWorkers() == 0, kLong);
+        QVERIFY(sameBits(document->editedPose(), before));
+        QVERIFY(document->handles().empty());
+        QCOMPARE(stack->count(), steps);
+
+        // Mesh IK.
+        QSignalSpy fitted(markers, &MarkerFit::fitted);
+        markers->action()->trigger();
+        QVERIFY(fitted.wait(kLong));
+        QCOMPARE(stack->count(), steps + 1);
+        QCOMPARE(static_cast<int>(document->handles().size()), 12);
+        const sdg::Positions pose = result.editor->pose(document->editedPose());
+        double worst = 0;
+        for (int i = 0; i < 12; ++i) {
+            QCOMPARE(document->handles()[static_cast<size_t>(i)].vertex, vertices[static_cast<size_t>(i)]);
+            QVERIFY((document->handles()[static_cast<size_t>(i)].target - frame.row(vertices[static_cast<size_t>(i)]).transpose()).norm() < 1e-9 * diagonal);
+            worst = std::max(worst, (pose.row(vertices[static_cast<size_t>(i)]) - frame.row(vertices[static_cast<size_t>(i)])).norm() / diagonal);
+        }
+        const double rms = std::sqrt((pose - frame).rowwise().squaredNorm().mean()) / diagonal;
+        const double restRms = std::sqrt((result.poses->pose(Eigen::VectorXd::Zero(6)) - frame).rowwise().squaredNorm().mean()) / diagonal;
+        qInfo("mesh IK from 12 markers of frame 7: worst handle %.2e of the diagonal, rms to the frame %.4f%% (rest %.4f%%), "
+              "edited pose against mesh IK's own %.4f%%; status: %s", worst, 100 * rms, 100 * restRms,
+              100 * markers->lastOutcome().carryRms, qPrintable(window->statusBar()->currentMessage()));
+        QVERIFY(worst < 1e-4);
+        QVERIFY(rms < 0.5 * restRms);
+        QCOMPARE(static_cast<int>(document->localEdits().size()), 1);  // the carry
+        const sdg::EditedPose fittedPose = document->editedPose();
+        stack->undo();
+        QVERIFY(sameBits(document->editedPose(), before));
+        QVERIFY(document->handles().empty());
+        stack->redo();
+        QVERIFY(sameBits(document->editedPose(), fittedPose));
+
+        // A bad line: the file and the line named, nothing changed.
+        const QString bad = dir.filePath(QStringLiteral("bad.txt"));
+        {
+            QFile file(bad);
+            QVERIFY(file.open(QIODevice::WriteOnly | QIODevice::Text));
+            file.write("0 0 0 0\n1 0.1 0.2 0.3\n" + QByteArray::number(V + 5) + " 0 0 0\n");
+        }
+        choice = MarkerFitChoice{bad, false};
+        QSignalSpy errors(markers, &MarkerFit::errorReported);
+        markers->action()->trigger();
+        QVERIFY(errors.wait(kLong));
+        const QString message = errors.at(0).at(1).toString();
+        qInfo("bad file: %s", qPrintable(message));
+        QVERIFY(message.contains(bad + QStringLiteral(":3")));
+        QVERIFY(sameBits(document->editedPose(), fittedPose));
+        QCOMPARE(stack->count(), steps + 1);
+
+        // Rigid: the weights alone.
+        choice = MarkerFitChoice{good, true};
+        markers->action()->trigger();
+        QVERIFY(fitted.wait(kLong));
+        QCOMPARE(stack->count(), steps + 2);
+        QVERIFY(document->localEdits().empty());
+        QCOMPARE(static_cast<int>(document->handles().size()), 12);
+        QVERIFY(!sameBits(document->weights(), before.weights));
     }
 
     // Shift+click pins a vertex where it is (no drag, no weight change, one undo step); a drag of

@@ -34,6 +34,7 @@ public:
     QAction* exportPoseAction() const { return exportPose_; }
     QAction* exportGltfComponentsAction() const { return exportGltfComponents_; }
     QAction* newAction() const { return new_; }
+    QAction* quitAction() const { return quit_; }
     QMenu* recentMenu() const { return recentMenu_; }
     void addRecentFile(const QString& path);
 

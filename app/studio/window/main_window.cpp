@@ -29,6 +29,7 @@
 #include "document/document.h"
 #include "editing/drag_tool.h"
 #include "editing/edit_history.h"
+#include "editing/marker_fit.h"
 #include "window/edit_actions.h"
 #include "window/evaluation_window.h"
 #include "document/file_controller.h"
@@ -73,6 +74,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     setCentralWidget(createCentralArea());
     scene_ = new SceneController(view_, this);
     dragTool_ = new DragTool(document_, scene_, history_, this);
+    markerFit_ = new MarkerFit(document_, history_, dragTool_, this);
 
     settingsDock_ = new SettingsDock(this);
     componentDock_ = new ComponentDock(document_, componentModel_, this);
@@ -88,6 +90,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
 
     fileProgress_ = new JobProgressWidget(this);
     fileProgress_->follow(files_->job());
+    fileProgress_->follow(markerFit_->job());
     fileProgress_->setMaximumWidth(460);
     statusLabel_ = new QLabel(this);
     statusLabel_->setObjectName(QStringLiteral("statusLabel"));
@@ -155,6 +158,8 @@ void MainWindow::createActions() {
     editActions_ = new EditActions(document_, history_, dragTool_, scene_, this);
     connect(editActions_, &EditActions::editedPoseRequested, this, [this]() { setViewMode(ViewMode::EditedPose); });
     connect(dragTool_, &DragTool::errorReported, this, &MainWindow::reportError);
+    connect(markerFit_, &MarkerFit::errorReported, this, &MainWindow::reportError);
+    connect(markerFit_, &MarkerFit::fitted, this, [this](const QString& text) { statusBar()->showMessage(text, 8000); });
     connect(dragTool_, &DragTool::reachUsed, this, [this](const QString& text) { statusBar()->showMessage(text, 8000); });
     frameControls_->setDragAction(editActions_->dragTool());
 
@@ -185,7 +190,10 @@ void MainWindow::createActions() {
 }
 
 void MainWindow::createMenus() {
-    fileActions_->addTo(menuBar()->addMenu(tr("&File")));
+    QMenu* fileMenu = menuBar()->addMenu(tr("&File"));
+    fileActions_->addTo(fileMenu);
+    fileMenu->insertAction(fileActions_->quitAction(), markerFit_->action());  // File > Fit to Markers..., above Quit
+    fileMenu->insertSeparator(fileActions_->quitAction());
 
     editActions_->addTo(menuBar()->addMenu(tr("&Edit")));
 

@@ -36,6 +36,7 @@ class ComponentModel;
 class DecompositionJob;
 class Document;
 class DragTool;
+class MarkerFit;
 class EditActions;
 class EditHistory;
 class EvaluationWindow;
@@ -70,6 +71,7 @@ public:
     FileController* files() const { return files_; }
     EditHistory* history() const { return history_; }
     DragTool* dragTool() const { return dragTool_; }
+    MarkerFit* markerFit() const { return markerFit_; }
     EditActions* editActions() const { return editActions_; }
     QAction* dragToolAction() const;
     QDoubleSpinBox* dragFalloffBox() const;  // beside the Drag button of the toolbar
@@ -171,6 +173,7 @@ private:
     FileController* files_;
     EditHistory* history_;
     DragTool* dragTool_;
+    MarkerFit* markerFit_;
     JobProgressWidget* fileProgress_;
     FileActions* fileActions_;
     HelpMenu* helpMenu_ = nullptr;

@@ -102,7 +102,8 @@ studio_gui_tests(test_editing
   sliderDragIsOneUndoStep
   secondDragKeepsTheFirstHandleAtItsTarget
   autoReachComesFromTheData
-  fitToMarkersLandsTheHandles)
+  fitToMarkersLandsTheHandles
+  clickPinsWithoutPreparingADrag)
 
 studio_gui_tests(test_session
   sessionKeepsLocalEdits

@@ -1,6 +1,7 @@
 // GUI tests of SparseDG Studio: Editing: the Drag tool, local edits, undo and redo (app/studio/editing).
 // They drive the real main window on an X display; run one with `test_editing <function>`.
 #include <QDoubleSpinBox>
+#include <QElapsedTimer>
 #include <QFile>
 #include <QTemporaryDir>
 #include <QTextStream>
@@ -499,6 +500,28 @@ private slots:
         QVERIFY(!sameBits(document->weights(), before.weights));
     }
 
+    // A plain click pins a vertex (a pin, drawn as one) and prepares no local drag: only a press
+    // that outlasts a click, or moves, builds one (a click's would hold up the next press).
+    void clickPinsWithoutPreparingADrag() {
+        auto window = exampleReadyToDrag(4, 5, sdg::kDragFalloff);
+        QVERIFY(window);
+        const DragPlan plan = planDrag(*window, 5);
+        QVERIFY2(plan.vertex >= 0, "no vertex to drag");
+        window->dragTool()->resetStatistics();
+        QTest::mouseClick(window->view(), Qt::LeftButton, {}, plan.from);
+        QTest::qWait(3 * DragTool::kClickMs);
+        QTRY_VERIFY_WITH_TIMEOUT(!window->dragTool()->isBusy(), kLong);
+        QCOMPARE(static_cast<int>(window->document()->handles().size()), 1);
+        QVERIFY(window->document()->handles()[0].pin);
+        QCOMPARE(window->dragTool()->statistics().presses, 0);
+        // A press held still past a click prepares the drag before any move.
+        window->undoAction()->trigger();
+        QTest::mousePress(window->view(), Qt::LeftButton, {}, plan.from);
+        QTRY_VERIFY_WITH_TIMEOUT(window->dragTool()->statistics().presses == 1, kLong);
+        QTest::mouseRelease(window->view(), Qt::LeftButton, {}, plan.from);
+        QTRY_VERIFY_WITH_TIMEOUT(!window->dragTool()->isBusy(), kLong);
+    }
+
     // Shift+click pins a vertex where it is (no drag, no weight change, one undo step); a drag of
     // another vertex then leaves it within a pixel, changes a few weights, and undo restores the
     // weights bit for bit, then removes the pin.
@@ -827,6 +850,12 @@ private slots:
         QTRY_VERIFY_WITH_TIMEOUT(window->document()->hasResult(), kLong);
         window->dragToolAction()->trigger();
         QVERIFY(window->dragTool()->isActive());
+        // Auto (the default): the result's data reach first, so that it does not share the
+        // cores with the presses measured.
+        QElapsedTimer reachClock;
+        reachClock.start();
+        QTRY_VERIFY_WITH_TIMEOUT(!window->dragTool()->isAutoFalloff() || window->dragTool()->hasDataReach(), kLong);
+        qInfo("data reach ready after %lld ms", static_cast<long long>(reachClock.elapsed()));
         VtkViewWidget* view = window->view();
         viewImage(*window);
         const ResultBundle& result = *window->document()->result();
@@ -864,6 +893,10 @@ private slots:
                   "(max %.2f); release solve %.2f ms; vertex %.2f px from the cursor",
                   static_cast<int>(window->document()->handles().size()), s.solves, s.dropped, s.solveMeanMs, s.solveMaxMs,
                   s.latencyMeanMs, s.latencyMaxMs, s.finalMeanMs, pixelDistance(shownVertexPixel(*window, best), QPointF(b)));
+            qInfo("  press (%d): GUI handler mean %.2f ms (max %.2f), worker preparation %.2f ms (max %.2f; of which the "
+                  "reach %.2f), press to prepared %.2f ms (max %.2f), %d stale preparations left; reach: %s",
+                  s.presses, s.pressGuiMeanMs, s.pressGuiMaxMs, s.pressPrepareMeanMs, s.pressPrepareMaxMs, s.pressReachMeanMs,
+                  s.pressLatencyMeanMs, s.pressLatencyMaxMs, s.stalePreparations, qPrintable(window->statusBar()->currentMessage()));
             if (handles == 1) QVERIFY(pixelDistance(shownVertexPixel(*window, best), QPointF(b)) <= 3.0);
             window->undoAction()->trigger();  // the drag (the pins stay)
             from = shownVertexPixel(*window, best);

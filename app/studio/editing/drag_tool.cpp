@@ -1,9 +1,13 @@
 #include "editing/drag_tool.h"
 
 #include <QElapsedTimer>
+#include <QCoreApplication>
 #include <QMouseEvent>
+#include <QThreadPool>
+#include <QTimer>
 #include <algorithm>
 #include <cmath>
+#include <mutex>
 #include <omp.h>
 
 #include "jobs/background_job.h"
@@ -88,10 +92,18 @@ void addToMean(double& mean, int count, double value) { mean += (value - mean) /
 struct DragTool::Solver {
     std::shared_ptr<const ResultBundle> result;  // keeps the pose model and its editor alive
     std::unique_ptr<sdg::WeightFit> fit;         // built by the first solve, on the worker
-    std::unique_ptr<sdg::LocalDrag> drag;        // the local gesture's, built by its first solve
-    quint64 dragGesture = 0;                     // the gesture `drag` belongs to
-    DragReach dragReach;                         // the radius `drag` was made with, and why
     std::shared_ptr<const sdg::DataReach> reach;  // the result's, once made (GUI thread: set and read)
+    // DataReach::radius keeps its geodesic solve's result: one worker at a time (a detached
+    // preparation may still run beside the next press's).
+    std::mutex reachMutex;
+};
+
+// A local gesture's drag, built by its first solve: its own, so that the preparation of a
+// gesture that ended without a move (a click that pinned a vertex) can be left to finish on its
+// own beside the next press's instead of making it wait.
+struct DragTool::GestureDrag {
+    std::unique_ptr<sdg::LocalDrag> drag;
+    DragReach reach;  // the radius `drag` was made with, and why
 };
 
 struct DragTool::Outcome {
@@ -102,10 +114,29 @@ struct DragTool::Outcome {
     double ms = 0;
     DragReach reach;      // a local edit: the radius of its drag
     double reachMs = 0;   // of `ms`: DataReach::radius at the press
+    bool built = false;   // this request made the gesture's LocalDrag (the press's preparation)
+    double buildMs = 0;   // ... in that time (reachMs included)
 };
 
+namespace {
+
+// The drag's own pool: the solves run one at a time, but a click's preparation left detached
+// (it cannot be stopped) must not hold up the next press's in the global pool's queue. Two
+// threads more than that (the current solve and two detached preparations at once). The
+// application owns it: detached workers may outlive the tool, and the pool waits for them.
+QThreadPool* dragPool() {
+    static QThreadPool* pool = []() {
+        auto* p = new QThreadPool(QCoreApplication::instance());
+        p->setMaxThreadCount(3);
+        return p;
+    }();
+    return pool;
+}
+
+}  // namespace
+
 DragTool::DragTool(Document* document, SceneController* scene, EditHistory* history, QObject* parent)
-    : QObject(parent), document_(document), scene_(scene), history_(history), job_(new BackgroundJob(this)),
+    : QObject(parent), document_(document), scene_(scene), history_(history), job_(new BackgroundJob(dragPool(), this)),
       reachJob_(new BackgroundJob(this)), falloff_(kAutoFalloff) {
     scene_->view()->installEventFilter(this);
     connect(document_, &Document::resultChanged, this, &DragTool::onResultChanged);
@@ -273,6 +304,7 @@ bool DragTool::onPress(QMouseEvent* event) {
     gestureRadius_ = std::max(falloff_, 0.0);  // 0: Auto, resolved by the preparation
     gestureMoving_ = h;
     ++gestureId_;
+    gestureDrag_ = gestureLocal_ ? std::make_shared<GestureDrag>() : nullptr;
     emit gestureStarted();
     held_ = h;
     moved_ = false;
@@ -283,8 +315,18 @@ bool DragTool::onPress(QMouseEvent* event) {
     } else {
         updateMarkers();
     }
-    // While the user aims: a new handle set's adjoint solves, or the gesture's local drag.
-    if (pinnedNew_ || gestureLocal_) requestSolve(Kind::Prepare);
+    pressGuiNs_ = nowNs() - pressStartedNs_;
+    // While the user aims: the gesture's local drag, once the press outlasts a click (a click
+    // pins a vertex and needs no drag: its preparation would only hold up the next press), or
+    // the first move, whichever comes first; a new handle set's adjoint solves at once.
+    if (gestureLocal_) {
+        const quint64 gesture = gestureId_;
+        QTimer::singleShot(kClickMs, this, [this, gesture]() {
+            if (held_ >= 0 && gestureOpen_ && gesture == gestureId_ && !moved_) requestSolve(Kind::Prepare);
+        });
+    } else if (pinnedNew_) {
+        requestSolve(Kind::Prepare);
+    }
     return true;
 }
 
@@ -330,7 +372,10 @@ bool DragTool::onRelease(QMouseEvent* event) {
         awaitingFinal_ = true;
         requestSolve(Kind::Final);
     } else {
-        finishGesture();  // a pin (or a click on a handle) without a move: no solve
+        // A pin (or a click on a handle) without a move: no solve, and its local drag's
+        // preparation, if it still waits, is dropped.
+        if (pending_ && pending_->kind == Kind::Prepare && pending_->local && pending_->gesture == gestureId_) pending_.reset();
+        finishGesture();
     }
     return true;
 }
@@ -350,8 +395,14 @@ void DragTool::requestSolve(Kind kind) {
         request.before = gestureBefore_;
         request.radius = gestureRadius_;
         request.reach = solver_->reach;
+        request.drag = gestureDrag_;
         request.moving = gestureMoving_;
-        if (kind == Kind::Prepare) request.pressGuiNs = request.requestedNs - pressStartedNs_;
+    }
+    // The preparation of a gesture that ended without a move (a click) is of no use now: the
+    // request does not wait for it (it finishes detached; it touches only its own drag).
+    if (inFlight_ && running_.kind == Kind::Prepare && running_.local && (!gestureOpen_ || running_.gesture != gestureId_)) {
+        ++statistics_.stalePreparations;
+        inFlight_ = false;
     }
     if (inFlight_) {
         // Superseded: always solve the newest (a waiting preparation is no position).
@@ -364,6 +415,7 @@ void DragTool::requestSolve(Kind kind) {
 
 void DragTool::startSolve(const Request& request) {
     inFlight_ = true;
+    running_ = RunningSolve{request.kind, request.local, request.gesture};
     const std::shared_ptr<Solver> solver = solver_;
     const Eigen::VectorXd start = document_->weights();
     const quint64 generation = generation_;
@@ -391,9 +443,9 @@ void DragTool::startSolve(const Request& request) {
             sdg::Positions targets(static_cast<Eigen::Index>(order.size()), 3);
             for (size_t r = 0; r < order.size(); ++r) targets.row(static_cast<Eigen::Index>(r)) = request.handles[order[r]].target.transpose();
             // The gesture's drag: the pose before it, the centres and the holds are fixed at its press.
-            if (!solver->drag || solver->dragGesture != request.gesture || solver->drag->centres() != centres ||
-                solver->drag->holds() != holds) {
-                solver->drag.reset();
+            GestureDrag& gesture = *request.drag;
+            if (!gesture.drag || gesture.drag->centres() != centres || gesture.drag->holds() != holds) {
+                gesture.drag.reset();
                 // Auto: the data's reach at the dragged vertex (the default until it is ready,
                 // or where no component moves the vertex).
                 DragReach reach{DragReach::Source::Override, request.radius, centres.empty() ? -1 : centres.front()};
@@ -403,7 +455,11 @@ void DragTool::startSolve(const Request& request) {
                     if (request.reach && reach.vertex >= 0) {
                         QElapsedTimer reachTimer;
                         reachTimer.start();
-                        const double fromData = request.reach->radius(reach.vertex);
+                        double fromData = 0;
+                        {
+                            const std::lock_guard<std::mutex> lock(solver->reachMutex);
+                            fromData = request.reach->radius(reach.vertex);
+                        }
                         outcome.reachMs = static_cast<double>(reachTimer.nsecsElapsed()) * 1e-6;
                         if (std::isfinite(fromData) && fromData > 0) {
                             reach.radius = std::min(fromData, kMaxFalloff);
@@ -413,15 +469,16 @@ void DragTool::startSolve(const Request& request) {
                         }
                     }
                 }
-                solver->drag =
+                gesture.drag =
                     std::make_unique<sdg::LocalDrag>(*solver->result->editor, request.before, centres, reach.radius, holds);
-                solver->dragGesture = request.gesture;
-                solver->dragReach = reach;
+                gesture.reach = reach;
+                outcome.built = true;
+                outcome.buildMs = static_cast<double>(timer.nsecsElapsed()) * 1e-6;  // the reach included
             }
-            outcome.reach = solver->dragReach;
+            outcome.reach = gesture.reach;
             if (request.kind != Kind::Prepare) {
                 const bool final = request.kind == Kind::Final;
-                sdg::LocalEditFit fit = solver->drag->update(targets, localOptions(final, request.stillness), !final);
+                sdg::LocalEditFit fit = gesture.drag->update(targets, localOptions(final, request.stillness), !final);
                 outcome.pose = request.before;
                 outcome.pose.edits.push_back(std::move(fit.edit));
                 outcome.positions = std::move(fit.pose);
@@ -455,24 +512,24 @@ void DragTool::startSolve(const Request& request) {
 }
 
 void DragTool::onSolved(quint64 generation, const Outcome& outcome, const Request& request) {
-    if (request.kind == Kind::Prepare) {  // the pose stays as it is
-        if (request.local && request.gesture == gestureId_ && generation == generation_) {
-            DragStatistics& s = statistics_;
-            const int n = ++s.presses;
-            const double guiMs = static_cast<double>(request.pressGuiNs) * 1e-6;
-            const double latencyMs = static_cast<double>(nowNs() - request.requestedNs + request.pressGuiNs) * 1e-6;
-            addToMean(s.pressGuiMeanMs, n, guiMs);
-            addToMean(s.pressReachMeanMs, n, outcome.reachMs);
-            addToMean(s.pressPrepareMeanMs, n, outcome.ms);
-            addToMean(s.pressLatencyMeanMs, n, latencyMs);
-            s.pressGuiMaxMs = std::max(s.pressGuiMaxMs, guiMs);
-            s.pressPrepareMaxMs = std::max(s.pressPrepareMaxMs, outcome.ms);
-            s.pressLatencyMaxMs = std::max(s.pressLatencyMaxMs, latencyMs);
-            lastReach_ = outcome.reach;
-            emit reachUsed(describeReach(lastReach_));
-        }
-        return;
+    // The press's preparation (whichever request of the gesture made its LocalDrag: a Prepare,
+    // or the first move when the Prepare was superseded while an earlier solve ran).
+    if (outcome.built && request.local && request.gesture == gestureId_) {
+        DragStatistics& s = statistics_;
+        const int n = ++s.presses;
+        const double guiMs = static_cast<double>(pressGuiNs_) * 1e-6;
+        const double latencyMs = static_cast<double>(nowNs() - pressStartedNs_) * 1e-6;
+        addToMean(s.pressGuiMeanMs, n, guiMs);
+        addToMean(s.pressReachMeanMs, n, outcome.reachMs);
+        addToMean(s.pressPrepareMeanMs, n, outcome.buildMs);
+        addToMean(s.pressLatencyMeanMs, n, latencyMs);
+        s.pressGuiMaxMs = std::max(s.pressGuiMaxMs, guiMs);
+        s.pressPrepareMaxMs = std::max(s.pressPrepareMaxMs, outcome.buildMs);
+        s.pressLatencyMaxMs = std::max(s.pressLatencyMaxMs, latencyMs);
+        lastReach_ = outcome.reach;
+        emit reachUsed(describeReach(lastReach_));
     }
+    if (request.kind == Kind::Prepare) return;  // the pose stays as it is
     const double solveMs = outcome.ms;
     const Eigen::Index K = document_->weights().size();
     const bool current = generation == generation_ && document_->hasResult() &&

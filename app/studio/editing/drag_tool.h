@@ -62,6 +62,7 @@ struct DragStatistics {
     double pressReachMeanMs = 0;       // of the worker's: DataReach::radius (Auto only)
     double pressPrepareMeanMs = 0, pressPrepareMaxMs = 0;  // the worker's, reach included
     double pressLatencyMeanMs = 0, pressLatencyMaxMs = 0;
+    int stalePreparations = 0;  // clicks' preparations the next request did not wait for
 };
 
 // Which reach a local drag used, for the status bar.
@@ -105,6 +106,9 @@ public:
 
     // A press this close to a handle's marker (widget pixels) grabs it.
     static constexpr double kGrabPixels = 10;
+    // A press shorter than this is a click (it pins): a local drag is prepared only after it
+    // (or at the first move).
+    static constexpr int kClickMs = 120;
     // The pull towards the weights before each update (WeightFitOptions::mu; normalised units).
     static constexpr double kPull = 1e-8;
 
@@ -124,6 +128,7 @@ protected:
 private:
     struct Solver;  // the current result's WeightFit and the gesture's LocalDrag; one worker uses them at a time
     struct Outcome;  // what a solve gives
+    struct GestureDrag;  // a local gesture's LocalDrag
     // Prepare: at a press, the solver's per-handle work ahead of the first move (WeightFit::setTargets
     // and the Jacobian at the current weights; or the gesture's LocalDrag); the pose stays.
     // Update: a move. Final: the release.
@@ -140,8 +145,8 @@ private:
         sdg::EditedPose before;
         double radius = 0;  // <= 0: Auto (from `reach`, else sdg::kDragFalloff)
         std::shared_ptr<const sdg::DataReach> reach;
+        std::shared_ptr<GestureDrag> drag;  // the gesture's (a local edit)
         int moving = -1;  // the held handle (index into `handles`): the edit's centre; -1: all are
-        qint64 pressGuiNs = 0;  // a press's preparation: the press handler's own time
     };
 
     bool usable() const;
@@ -184,6 +189,7 @@ private:
     int gestureMoving_ = -1;  // the handle the gesture drags (its local edit's centre; the others hold)
     quint64 gestureId_ = 0;          // counts presses: a local solve of an earlier gesture is dropped
     qint64 pressStartedNs_ = 0;      // when the press handler began
+    qint64 pressGuiNs_ = 0;          // how long it took
     bool moved_ = false;
     bool awaitingFinal_ = false;
     bool swallowRightRelease_ = false;
@@ -192,6 +198,12 @@ private:
 
     // The solves.
     bool inFlight_ = false;
+    struct RunningSolve {
+        Kind kind = Kind::Update;
+        bool local = false;
+        quint64 gesture = 0;
+    } running_;  // what inFlight_ runs
+    std::shared_ptr<GestureDrag> gestureDrag_;
     std::optional<Request> pending_;
     quint64 generation_ = 0;  // bumped by edits from elsewhere: older solves are dropped
     bool applying_ = false;   // the Document changes come from this tool

@@ -47,6 +47,7 @@ void post(const SharedPtr& shared, Call call) {
 }  // namespace
 
 BackgroundJob::BackgroundJob(QObject* parent) : QObject(parent) {}
+BackgroundJob::BackgroundJob(QThreadPool* pool, QObject* parent) : QObject(parent), pool_(pool) {}
 
 BackgroundJob::~BackgroundJob() {
     if (shared_) {
@@ -100,7 +101,7 @@ void BackgroundJob::start(const QString& title, Work work) {
         emitOutcome(job);
         emit job.finished();
     };
-    QThreadPool::globalInstance()->start([shared, work = std::move(work), finish]() {
+    (pool_ ? pool_ : QThreadPool::globalInstance())->start([shared, work = std::move(work), finish]() {
         sdg::ProgressCallback callback = [shared](const sdg::ProgressInfo& info) {
             if (shared->cancel) return false;
             if (info.pollOnly) return true;

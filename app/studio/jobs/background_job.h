@@ -7,6 +7,8 @@
 // or failed job never touches what the application shows. Cancel does not wait for the core: the
 // job detaches at once and the worker ends at the core's next progress report.
 #include <QObject>
+
+class QThreadPool;
 #include <QString>
 #include <functional>
 #include <memory>
@@ -22,6 +24,9 @@ public:
     using Work = std::function<Continuation(const sdg::ProgressCallback& progress)>;
 
     explicit BackgroundJob(QObject* parent = nullptr);
+    // On `pool` instead of the global one (it must outlive the job's workers; a pool of its own
+    // keeps detached workers from queueing the next job behind them).
+    BackgroundJob(QThreadPool* pool, QObject* parent);
     // Cancels a running job and detaches from it: its results are dropped.
     ~BackgroundJob() override;
 
@@ -49,6 +54,7 @@ public:
 
 private:
     std::shared_ptr<Shared> shared_;
+    QThreadPool* pool_ = nullptr;  // null: QThreadPool::globalInstance()
     bool running_ = false;
     quint64 generation_ = 0;
     QString title_;

@@ -79,8 +79,10 @@ void MarkerFit::chooseAndFit() {
 void MarkerFit::fit(const MarkerFitChoice& choice) {
     if (!document_->hasResult()) return;
     const std::shared_ptr<const ResultBundle> result = document_->result();
-    // The carry's local edit: the drag's override radius when there is one, else the default.
-    const double radius = drag_ && drag_->falloff() > 0 ? drag_->falloff() : sdg::kDragFalloff;
+    // The carry's local edit: the default radius. Measured on the example (K = 6, 12 markers of
+    // frame 7, fitToMarkersLandsTheHandles): rms to mesh IK's own pose 0.10% of the diagonal at
+    // 0.2, 0.46% at 0.5 (the kernels' overlap bulges), 0.17% at 1.0; the fit itself is 1.0% off.
+    const double radius = sdg::kDragFalloff;
     const QString path = choice.path;
     const bool rigid = choice.rigid;
     job_->start(tr("Fit to markers"), [this, result, path, rigid, radius](const sdg::ProgressCallback& progress) -> BackgroundJob::Continuation {
@@ -132,6 +134,15 @@ void MarkerFit::fit(const MarkerFitChoice& choice) {
 }
 
 void MarkerFit::apply(const MarkerFitOutcome& outcome) {
+    // A drag under way finishes its own undo step first.
+    if (drag_ && drag_->isBusy()) {
+        auto connection = std::make_shared<QMetaObject::Connection>();
+        *connection = connect(drag_, &DragTool::gestureFinished, this, [this, outcome, connection]() {
+            disconnect(*connection);
+            apply(outcome);
+        });
+        return;
+    }
     last_ = outcome;
     history_->perform(tr("fit to markers"), [this, &outcome]() {
         document_->setEditedPose(outcome.pose);

@@ -11,7 +11,8 @@
 // of the components does not reach, spread over the surface; the handles land exactly). The
 // edited pose (sdg::EditedPose) gets the weights, and the carry becomes one local edit on top of
 // them with no weight change, its offsets solved so that every handle lands on its target
-// (sdg::LocalEditor::fit with the weights held: the local edit's own carry). The vertices
+// (sdg::LocalEditor::fit with the weights held, radius sdg::kDragFalloff: the local edit's own
+// carry). The vertices
 // match mesh IK's pose at the handles exactly and away from them within what the two ways of
 // spreading differ by (MarkerFitOutcome::carryRms reports it); the pose is stored wherever
 // edited poses are (result file, session, pose library) without a new format.

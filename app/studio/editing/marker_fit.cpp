@@ -17,7 +17,6 @@
 
 #include "document/document.h"
 #include "document/result_bundle.h"
-#include "editing/drag_tool.h"
 #include "editing/edit_history.h"
 #include "jobs/background_job.h"
 #include "sparsedg/core/errors.h"
@@ -47,8 +46,8 @@ bool reportStage(const sdg::ProgressCallback& progress, const char* stage, int s
 
 }  // namespace
 
-MarkerFit::MarkerFit(Document* document, EditHistory* history, DragTool* drag, QWidget* dialogParent)
-    : QObject(dialogParent), document_(document), history_(history), drag_(drag), parent_(dialogParent),
+MarkerFit::MarkerFit(Document* document, EditHistory* history, QWidget* dialogParent)
+    : QObject(dialogParent), document_(document), history_(history), parent_(dialogParent),
       action_(new QAction(tr("Fit to &Markers..."), this)), job_(new BackgroundJob(this)), chooser_(&MarkerFit::askWithDialog) {
     action_->setObjectName(QStringLiteral("fitToMarkersAction"));
     action_->setToolTip(tr("Pose from a handles file (lines 'vertex x y z', as sparsedg fit --handles): mesh IK, or the "
@@ -135,9 +134,10 @@ void MarkerFit::fit(const MarkerFitChoice& choice) {
 
 void MarkerFit::apply(const MarkerFitOutcome& outcome) {
     // A drag under way finishes its own undo step first.
-    if (drag_ && drag_->isBusy()) {
+    if (history_->inGesture()) {
         auto connection = std::make_shared<QMetaObject::Connection>();
-        *connection = connect(drag_, &DragTool::gestureFinished, this, [this, outcome, connection]() {
+        *connection = connect(history_, &EditHistory::gestureChanged, this, [this, outcome, connection](bool open) {
+            if (open) return;
             disconnect(*connection);
             apply(outcome);
         });

@@ -35,7 +35,6 @@ namespace studio {
 
 class BackgroundJob;
 class Document;
-class DragTool;
 class EditHistory;
 
 struct MarkerFitChoice {
@@ -58,7 +57,7 @@ public:
     // Asks for the file and the method; nullopt when the user cancels. `start`: a folder to begin in.
     using Chooser = std::function<std::optional<MarkerFitChoice>(QWidget* parent, const QString& start)>;
 
-    MarkerFit(Document* document, EditHistory* history, DragTool* drag, QWidget* dialogParent);
+    MarkerFit(Document* document, EditHistory* history, QWidget* dialogParent);
 
     QAction* action() const { return action_; }
     BackgroundJob* job() const { return job_; }
@@ -83,7 +82,6 @@ private:
 
     Document* document_;
     EditHistory* history_;
-    DragTool* drag_;
     QWidget* parent_;
     QAction* action_;
     BackgroundJob* job_;

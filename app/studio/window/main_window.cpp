@@ -74,7 +74,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     setCentralWidget(createCentralArea());
     scene_ = new SceneController(view_, this);
     dragTool_ = new DragTool(document_, scene_, history_, this);
-    markerFit_ = new MarkerFit(document_, history_, dragTool_, this);
+    markerFit_ = new MarkerFit(document_, history_, this);
 
     settingsDock_ = new SettingsDock(this);
     componentDock_ = new ComponentDock(document_, componentModel_, this);

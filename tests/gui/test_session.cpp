@@ -149,7 +149,7 @@ private slots:
         weights << -0.3, 0.7071067811865476, 1e-17;
         pose << 0.5, std::acos(-1.0) / 4.0, -1.25;
         const std::vector<PinnedHandle> handles = {{17, Eigen::Vector3d(0.1, -2.0 / 3.0, 1e-3)},
-                                                   {403, Eigen::Vector3d(std::sqrt(2.0), 0.0, -7.5)}};
+                                                   {403, Eigen::Vector3d(std::sqrt(2.0), 0.0, -7.5), true}};
         {
             auto crashed = newWindow();
             QVERIFY(openResult(*crashed, path));
@@ -172,6 +172,7 @@ private slots:
         for (size_t h = 0; h < handles.size(); ++h) {
             QCOMPARE(restoring->document()->handles()[h].vertex, handles[h].vertex);
             QVERIFY(restoring->document()->handles()[h].target == handles[h].target);
+            QCOMPARE(restoring->document()->handles()[h].pin, handles[h].pin);  // a pin stays a pin
         }
         QCOMPARE(restoring->document()->poseLibrary().size(), 1);
         QVERIFY(sameBits(restoring->document()->poseLibrary().at(0).weights, pose));

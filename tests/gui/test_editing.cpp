@@ -1,5 +1,6 @@
 // GUI tests of SparseDG Studio: Editing: the Drag tool, local edits, undo and redo (app/studio/editing).
 // They drive the real main window on an X display; run one with `test_editing <function>`.
+#include <QDir>
 #include <QDoubleSpinBox>
 #include <QElapsedTimer>
 #include <QFile>
@@ -95,6 +96,14 @@ DragPlan planDrag(MainWindow& window, int excludedFrame, int onlyFrame = -1, dou
         }
     }
     return {};
+}
+
+// With SPARSEDG_SCREENSHOT_DIR set, the window as shown now, to DIR/<name>.png (to look at).
+void saveScreenshot(MainWindow& window, const QString& name) {
+    const QString dir = qEnvironmentVariable("SPARSEDG_SCREENSHOT_DIR");
+    if (dir.isEmpty()) return;
+    viewImage(window);
+    window.grab().save(QDir(dir).filePath(name + QStringLiteral(".png")));
 }
 
 // Presses at `from`, moves to `to` in `steps` mouse moves (events processed in between, so that
@@ -326,7 +335,20 @@ private slots:
         viewImage(*window);
         const DragPlan second = planDrag(*window, -1, -1, 40, {view->project(firstHandle.target)});
         QVERIFY2(second.vertex >= 0 && second.vertex != first.vertex, "no second vertex to drag");
-        mouseDrag(view, second.from, second.to, 12);
+        if (qEnvironmentVariableIsEmpty("SPARSEDG_SCREENSHOT_DIR")) {
+            mouseDrag(view, second.from, second.to, 12);
+        } else {  // the same drag, with a look half way (the held handle in red)
+            QTest::mousePress(view, Qt::LeftButton, {}, second.from);
+            for (int i = 1; i <= 12; ++i) {
+                QTest::mouseMove(view, second.from + (second.to - second.from) * i / 12);
+                QTest::qWait(15);
+                if (i == 6) {
+                    QTRY_VERIFY_WITH_TIMEOUT(!window->dragTool()->isSolving(), kLong);
+                    saveScreenshot(*window, QStringLiteral("dragging-second-handle"));
+                }
+            }
+            QTest::mouseRelease(view, Qt::LeftButton, {}, second.to);
+        }
         QTRY_VERIFY_WITH_TIMEOUT(!window->dragTool()->isBusy(), kLong);
         QCOMPARE(stack->count(), steps + 1);
         QCOMPARE(static_cast<int>(document->handles().size()), 2);
@@ -341,6 +363,7 @@ private slots:
         QVERIFY(secondOff < 1e-4);
         QCOMPARE(view->handleMarkerCount(), 2);
         QVERIFY(view->handleMarkerColour(0) == view->handleMarkerColour(1));  // both dragged targets
+        saveScreenshot(*window, QStringLiteral("two-handles"));
 
         stack->undo();
         QVERIFY(sameBits(document->editedPose(), afterFirst));
@@ -358,6 +381,7 @@ private slots:
         QCOMPARE(static_cast<int>(document->handles().size()), 2);
         QVERIFY(document->handles()[1].pin);
         QVERIFY(view->handleMarkerColour(1) != view->handleMarkerColour(0));
+        saveScreenshot(*window, QStringLiteral("handle-and-pin"));
         window->editActions()->clearHandles()->trigger();
         QVERIFY(document->handles().empty());
         QCOMPARE(view->handleMarkerCount(), 0);
@@ -466,6 +490,8 @@ private slots:
         QVERIFY(worst < 1e-4);
         QVERIFY(rms < 0.5 * restRms);
         QCOMPARE(static_cast<int>(document->localEdits().size()), 1);  // the carry
+        if (!qEnvironmentVariableIsEmpty("SPARSEDG_SCREENSHOT_DIR")) window->setViewMode(ViewMode::EditedPose);
+        saveScreenshot(*window, QStringLiteral("fit-to-markers"));
         const sdg::EditedPose fittedPose = document->editedPose();
         stack->undo();
         QVERIFY(sameBits(document->editedPose(), before));

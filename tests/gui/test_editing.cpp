@@ -407,6 +407,7 @@ private slots:
         qInfo("vertex %d: Auto reach %.4f of the diagonal (the default falloff is %.2f); status: %s", plan.vertex, used,
               sdg::kDragFalloff, qPrintable(window->statusBar()->currentMessage()));
         QCOMPARE(used, std::min(expected, DragTool::kMaxFalloff));
+        saveScreenshot(*window, QStringLiteral("auto-reach-drag"));
         QVERIFY(window->dragTool()->lastReach().source == DragReach::Source::Data);
         QVERIFY(window->statusBar()->currentMessage().contains(QStringLiteral("Auto")));
         QVERIFY(window->dragTool()->statistics().presses >= 1);

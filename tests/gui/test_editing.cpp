@@ -864,7 +864,7 @@ private slots:
     }
 
     // Not a CTest test (it needs a result file): the drag update times on a real-size result,
-    // SPARSEDG_DRAG_RESULT=RESULT.h5 test_editing dragUpdateTimeOnResult. Drags the vertex
+    // SPARSEDG_DRAG_RESULT=RESULT.h5 [SPARSEDG_DRAG_FALLOFF=R] test_editing dragUpdateTimeOnResult. Drags the vertex
     // that the middle frame's pose moves most half way there with 1, then 3, then up to 10
     // handles (the others pinned by clicks), 30 mouse moves each, undoing each drag.
     void dragUpdateTimeOnResult() {
@@ -875,6 +875,9 @@ private slots:
         window->openResultFile(path);
         QVERIFY(opened.wait(kLong));
         QTRY_VERIFY_WITH_TIMEOUT(window->document()->hasResult(), kLong);
+        // SPARSEDG_DRAG_FALLOFF=R: an override (else Auto, the default).
+        if (qEnvironmentVariableIsSet("SPARSEDG_DRAG_FALLOFF"))
+            window->dragFalloffBox()->setValue(qEnvironmentVariable("SPARSEDG_DRAG_FALLOFF").toDouble());
         window->dragToolAction()->trigger();
         QVERIFY(window->dragTool()->isActive());
         // Auto (the default): the result's data reach first, so that it does not share the

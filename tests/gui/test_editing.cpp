@@ -1,6 +1,8 @@
 // GUI tests of SparseDG Studio: Editing: the Drag tool, local edits, undo and redo (app/studio/editing).
 // They drive the real main window on an X display; run one with `test_editing <function>`.
+#include <QApplication>
 #include <QDir>
+#include <QTimer>
 #include <QDoubleSpinBox>
 #include <QElapsedTimer>
 #include <QFile>
@@ -453,6 +455,15 @@ private slots:
                 vertices.push_back(v);
                 out << v << ' ' << frame(v, 0) << ' ' << frame(v, 1) << ' ' << frame(v, 2) << '\n';
             }
+        }
+        if (!qEnvironmentVariableIsEmpty("SPARSEDG_SCREENSHOT_DIR")) {  // the real dialog, looked at and cancelled
+            QTimer::singleShot(500, [dir = qEnvironmentVariable("SPARSEDG_SCREENSHOT_DIR")]() {
+                if (QWidget* dialog = QApplication::activeModalWidget()) {
+                    dialog->grab().save(QDir(dir).filePath(QStringLiteral("fit-to-markers-dialog.png")));
+                    dialog->close();
+                }
+            });
+            QVERIFY(!MarkerFit::askWithDialog(window.get(), dir.path()));
         }
         MarkerFitChoice choice{good, false};
         markers->setChooser([&choice](QWidget*, const QString&) { return std::optional<MarkerFitChoice>(choice); });

@@ -161,6 +161,7 @@ std::optional<MarkerFitChoice> MarkerFit::askWithDialog(QWidget* parent, const Q
     auto* layout = new QFormLayout(&dialog);
     auto* pathEdit = new QLineEdit(&dialog);
     pathEdit->setPlaceholderText(tr("lines 'vertex x y z' (0-based vertex, input units)"));
+    pathEdit->setMinimumWidth(pathEdit->fontMetrics().horizontalAdvance(pathEdit->placeholderText()) + 24);  // the hint whole
     auto* browse = new QPushButton(tr("Browse..."), &dialog);
     auto* row = new QHBoxLayout;
     row->addWidget(pathEdit, 1);

@@ -101,6 +101,7 @@ studio_gui_tests(test_editing
   clearLocalEditsIsUndoable
   sliderDragIsOneUndoStep
   secondDragKeepsTheFirstHandleAtItsTarget
+  secondDragKeepsTheFirstTargetWeightsOnly
   autoReachComesFromTheData
   fitToMarkersLandsTheHandles
   clickPinsWithoutPreparingADrag)

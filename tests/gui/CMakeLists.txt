@@ -99,7 +99,12 @@ studio_gui_tests(test_editing
   viewShortcutsKeepTheDragTool
   dragFalloffPersistsAndZeroIsWeightsOnly
   clearLocalEditsIsUndoable
-  sliderDragIsOneUndoStep)
+  sliderDragIsOneUndoStep
+  secondDragKeepsTheFirstHandleAtItsTarget
+  secondDragKeepsTheFirstTargetWeightsOnly
+  autoReachComesFromTheData
+  fitToMarkersLandsTheHandles
+  clickPinsWithoutPreparingADrag)
 
 studio_gui_tests(test_session
   sessionKeepsLocalEdits

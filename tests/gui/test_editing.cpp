@@ -1,9 +1,17 @@
 // GUI tests of SparseDG Studio: Editing: the Drag tool, local edits, undo and redo (app/studio/editing).
 // They drive the real main window on an X display; run one with `test_editing <function>`.
+#include <QApplication>
+#include <QDir>
+#include <QTimer>
 #include <QDoubleSpinBox>
+#include <QElapsedTimer>
+#include <QFile>
+#include <QTemporaryDir>
+#include <QTextStream>
 #include <QPushButton>
 #include <QSignalSpy>
 #include <QSlider>
+#include <QStatusBar>
 #include <QStyle>
 #include <QStyleOptionSlider>
 #include <QUndoStack>
@@ -20,9 +28,14 @@
 #include "document/weight_range.h"
 #include "editing/drag_tool.h"
 #include "editing/edit_history.h"
+#include "editing/marker_fit.h"
+#include "jobs/background_job.h"
+#include "sparsedg/fit/data_reach.h"
+#include "sparsedg/fit/handle_defaults.h"
 #include "sparsedg/fit/local_editor.h"
 #include "sparsedg/pose/pose_model.h"
 #include "view/vtk_view_widget.h"
+#include "window/edit_actions.h"
 #include "window/main_window.h"
 
 #include "gui_test_support.h"
@@ -45,7 +58,8 @@ struct DragPlan {
     QPoint from, to;
 };
 
-DragPlan planDrag(MainWindow& window, int excludedFrame, int onlyFrame = -1, double minimumPixels = 40) {
+DragPlan planDrag(MainWindow& window, int excludedFrame, int onlyFrame = -1, double minimumPixels = 40,
+                  const std::vector<QPointF>& avoid = {}) {
     VtkViewWidget* view = window.view();
     const ResultBundle& result = *window.document()->result();
     const sdg::Positions shown = window.scene()->shownPositions();
@@ -67,6 +81,10 @@ DragPlan planDrag(MainWindow& window, int excludedFrame, int onlyFrame = -1, dou
             const Eigen::Vector3d a = shown.row(v).transpose(), b = goal.row(v).transpose();
             const QPointF from = view->project(a), to = view->project(b);
             if (pixelDistance(from, to) < minimumPixels || !inside.contains(from) || !inside.contains(to)) continue;
+            // Far from what must stay clear (other handles): 80 px from both ends of the drag.
+            if (std::any_of(avoid.begin(), avoid.end(),
+                            [&](const QPointF& p) { return pixelDistance(p, from) < 80 || pixelDistance(p, to) < 80; }))
+                continue;
             candidates.push_back({std::abs(n.dot(b - a)) / (b - a).norm(), DragPlan{v, f, from.toPoint(), to.toPoint()}});
         }
     }
@@ -80,6 +98,14 @@ DragPlan planDrag(MainWindow& window, int excludedFrame, int onlyFrame = -1, dou
         }
     }
     return {};
+}
+
+// With SPARSEDG_SCREENSHOT_DIR set, the window as shown now, to DIR/<name>.png (to look at).
+void saveScreenshot(MainWindow& window, const QString& name) {
+    const QString dir = qEnvironmentVariable("SPARSEDG_SCREENSHOT_DIR");
+    if (dir.isEmpty()) return;
+    viewImage(window);
+    window.grab().save(QDir(dir).filePath(name + QStringLiteral(".png")));
 }
 
 // Presses at `from`, moves to `to` in `steps` mouse moves (events processed in between, so that
@@ -282,6 +308,270 @@ private slots:
         QVERIFY(draggedOff <= 3.0);
     }
 
+    // Several handles at once: a drag leaves its handle at its target, a second drag of another
+    // vertex moves that one while the first holds its target (read from the Document: the edited
+    // pose posed by the result's LocalEditor); the markers say which is a dragged target, which a
+    // pin and which is held; undo of the second drag restores the state after the first bit for bit.
+    void secondDragKeepsTheFirstHandleAtItsTarget() { checkTwoDrags(sdg::kDragFalloff); }
+
+    // The same with falloff 0 (the weights alone): both handles keep their targets and undo
+    // restores the first state; the weights reach both only as far as K weights can (printed).
+    void secondDragKeepsTheFirstTargetWeightsOnly() { checkTwoDrags(0.0); }
+
+private:
+    void checkTwoDrags(double falloff) {
+        const bool local = falloff > 0;
+        const int startFrame = 5;
+        auto window = exampleReadyToDrag(4, startFrame, falloff);
+        QVERIFY(window);
+        VtkViewWidget* view = window->view();
+        Document* document = window->document();
+        QUndoStack* stack = window->history()->stack();
+        const auto posed = [&]() { return document->result()->editor->pose(document->editedPose()); };
+        const double diagonal = diagonalOf(document->result()->decomposition->reference);
+        const DragPlan first = planDrag(*window, startFrame);
+        QVERIFY2(first.vertex >= 0, "no vertex to drag");
+        mouseDrag(view, first.from, first.to, 12);
+        QTRY_VERIFY_WITH_TIMEOUT(!window->dragTool()->isBusy(), kLong);
+        QCOMPARE(static_cast<int>(document->handles().size()), 1);
+        const PinnedHandle firstHandle = document->handles()[0];
+        QCOMPARE(firstHandle.vertex, first.vertex);
+        QVERIFY(!firstHandle.pin);  // a target a drag set
+        const double firstOff = (posed().row(first.vertex).transpose() - firstHandle.target).norm() / diagonal;
+        const sdg::EditedPose afterFirst = document->editedPose();
+        const int steps = stack->count();
+
+        // A Shift+click pin, drawn apart from the dragged target.
+        viewImage(*window);
+        const DragPlan second = planDrag(*window, -1, -1, 40, {view->project(firstHandle.target)});
+        QVERIFY2(second.vertex >= 0 && second.vertex != first.vertex, "no second vertex to drag");
+        if (qEnvironmentVariableIsEmpty("SPARSEDG_SCREENSHOT_DIR")) {
+            mouseDrag(view, second.from, second.to, 12);
+        } else {  // the same drag, with a look half way (the held handle in red)
+            QTest::mousePress(view, Qt::LeftButton, {}, second.from);
+            for (int i = 1; i <= 12; ++i) {
+                QTest::mouseMove(view, second.from + (second.to - second.from) * i / 12);
+                QTest::qWait(15);
+                if (i == 6) {
+                    QTRY_VERIFY_WITH_TIMEOUT(!window->dragTool()->isSolving(), kLong);
+                    if (local) saveScreenshot(*window, QStringLiteral("dragging-second-handle"));
+                }
+            }
+            QTest::mouseRelease(view, Qt::LeftButton, {}, second.to);
+        }
+        QTRY_VERIFY_WITH_TIMEOUT(!window->dragTool()->isBusy(), kLong);
+        QCOMPARE(stack->count(), steps + 1);
+        QCOMPARE(static_cast<int>(document->handles().size()), 2);
+        QVERIFY(document->handles()[0] == firstHandle);  // its target kept
+        const sdg::Positions pose = posed();
+        const double firstStays = (pose.row(first.vertex).transpose() - firstHandle.target).norm() / diagonal;
+        const double secondOff = (pose.row(second.vertex).transpose() - document->handles()[1].target).norm() / diagonal;
+        qInfo("first handle (vertex %d): %.2e of the diagonal from its target after its drag, %.2e after the second drag "
+              "(vertex %d, %.2e from its target)", first.vertex, firstOff, firstStays, second.vertex, secondOff);
+        if (local) {  // a local edit lands its handles and holds the others exactly
+            QVERIFY(firstOff < 1e-4);
+            QVERIFY(firstStays < 1e-4);
+            QVERIFY(secondOff < 1e-4);
+        }
+        QCOMPARE(view->handleMarkerCount(), 2);
+        QVERIFY(view->handleMarkerColour(0) == view->handleMarkerColour(1));  // both dragged targets
+        if (local) saveScreenshot(*window, QStringLiteral("two-handles"));
+
+        stack->undo();
+        QVERIFY(sameBits(document->editedPose(), afterFirst));
+        QCOMPARE(static_cast<int>(document->handles().size()), 1);
+        QVERIFY(document->handles()[0] == firstHandle);
+        QVERIFY((posed().row(first.vertex).transpose() - firstHandle.target).norm() / diagonal < (local ? 1e-4 : 1.0));
+        if (!local) return;
+
+        // A pin is drawn in its own colour; Edit > Remove All Handles clears both in one step.
+        viewImage(*window);
+        QPoint stillPixel;
+        const int still = vertexAwayFromDrag(*window, DragPlan{first.vertex, -1, view->project(firstHandle.target).toPoint(),
+                                                               view->project(firstHandle.target).toPoint()}, &stillPixel);
+        QVERIFY(still >= 0);
+        QTest::mouseClick(view, Qt::LeftButton, Qt::ShiftModifier, stillPixel);
+        QCOMPARE(static_cast<int>(document->handles().size()), 2);
+        QVERIFY(document->handles()[1].pin);
+        QVERIFY(view->handleMarkerColour(1) != view->handleMarkerColour(0));
+        saveScreenshot(*window, QStringLiteral("handle-and-pin"));
+        window->editActions()->clearHandles()->trigger();
+        QVERIFY(document->handles().empty());
+        QCOMPARE(view->handleMarkerCount(), 0);
+    }
+
+private slots:
+    // Auto reach (the default): once the result's DataReach is made on the pool, a drag's local
+    // edit has the radius DataReach gives at the pressed vertex, and the status bar says so; an
+    // override in the Falloff box is used as it is.
+    void autoReachComesFromTheData() {
+        auto window = exampleReadyToDrag(4, 5, DragTool::kAutoFalloff);
+        QVERIFY(window);
+        QVERIFY(window->dragTool()->isAutoFalloff());
+        QTRY_VERIFY_WITH_TIMEOUT(window->dragTool()->hasDataReach(), kLong);
+        const DragPlan plan = planDrag(*window, 5);
+        QVERIFY2(plan.vertex >= 0, "no vertex to drag");
+        const sdg::DataReach reach(*window->document()->result()->poses);
+        const double expected = reach.radius(plan.vertex);
+        QVERIFY(std::isfinite(expected) && expected > 0);
+        mouseDrag(window->view(), plan.from, plan.to, 8);
+        QTRY_VERIFY_WITH_TIMEOUT(!window->dragTool()->isBusy(), kLong);
+        QCOMPARE(static_cast<int>(window->document()->localEdits().size()), 1);
+        const double used = window->document()->localEdits().back().radius;
+        qInfo("vertex %d: Auto reach %.4f of the diagonal (the default falloff is %.2f); status: %s", plan.vertex, used,
+              sdg::kDragFalloff, qPrintable(window->statusBar()->currentMessage()));
+        QCOMPARE(used, std::min(expected, DragTool::kMaxFalloff));
+        saveScreenshot(*window, QStringLiteral("auto-reach-drag"));
+        QVERIFY(window->dragTool()->lastReach().source == DragReach::Source::Data);
+        QVERIFY(window->statusBar()->currentMessage().contains(QStringLiteral("Auto")));
+        QVERIFY(window->dragTool()->statistics().presses >= 1);
+
+        window->undoAction()->trigger();
+        window->dragFalloffBox()->setValue(0.3);
+        viewImage(*window);
+        mouseDrag(window->view(), plan.from, plan.to, 8);
+        QTRY_VERIFY_WITH_TIMEOUT(!window->dragTool()->isBusy(), kLong);
+        QCOMPARE(static_cast<int>(window->document()->localEdits().size()), 1);
+        QCOMPARE(window->document()->localEdits().back().radius, 0.3);
+        QVERIFY(window->dragTool()->lastReach().source == DragReach::Source::Override);
+    }
+
+    // File > Fit to Markers... with the dialog injected: a handles file made from a frame of the
+    // example (12 vertices where that frame's pose has them) is fitted on the pool by mesh IK; the
+    // handle vertices land within 1e-4 of the diagonal, the file's handles become handles with
+    // their targets, one undo step restores the pose before. A cancelled fit changes nothing; a
+    // file with a bad line reports the file and the line and changes nothing; the rigid choice
+    // fits the weights alone.
+    void fitToMarkersLandsTheHandles() {
+        auto window = decomposedExample(6, 3);
+        QVERIFY(window);
+        Document* document = window->document();
+        MarkerFit* markers = window->markerFit();
+        QUndoStack* stack = window->history()->stack();
+        QVERIFY(markers->action()->isEnabled());
+        const ResultBundle& result = *document->result();
+        const sdg::Positions frame = result.poses->pose(result.decomposition->solution.weights.row(7).transpose());
+        const double diagonal = diagonalOf(result.decomposition->reference);
+        const int V = static_cast<int>(frame.rows());
+        QTemporaryDir dir;
+        const QString good = dir.filePath(QStringLiteral("markers.txt"));
+        std::vector<int> vertices;
+        {
+            QFile file(good);
+            QVERIFY(file.open(QIODevice::WriteOnly | QIODevice::Text));
+            QTextStream out(&file);
+            out.setRealNumberPrecision(17);
+            out << "# 12 markers of frame 7\n";
+            for (int i = 0; i < 12; ++i) {
+                const int v = (i * V) / 12 + 3;
+                vertices.push_back(v);
+                out << v << ' ' << frame(v, 0) << ' ' << frame(v, 1) << ' ' << frame(v, 2) << '\n';
+            }
+        }
+        if (!qEnvironmentVariableIsEmpty("SPARSEDG_SCREENSHOT_DIR")) {  // the real dialog, looked at and cancelled
+            QTimer::singleShot(500, [dir = qEnvironmentVariable("SPARSEDG_SCREENSHOT_DIR")]() {
+                if (QWidget* dialog = QApplication::activeModalWidget()) {
+                    dialog->grab().save(QDir(dir).filePath(QStringLiteral("fit-to-markers-dialog.png")));
+                    dialog->close();
+                }
+            });
+            QVERIFY(!MarkerFit::askWithDialog(window.get(), dir.path()));
+        }
+        MarkerFitChoice choice{good, false};
+        markers->setChooser([&choice](QWidget*, const QString&) { return std::optional<MarkerFitChoice>(choice); });
+        const sdg::EditedPose before = document->editedPose();
+        const int steps = stack->count();
+
+        // Cancelled at once: the pose and the handles stay, no undo step.
+        QSignalSpy cancelled(markers->job(), &BackgroundJob::cancelled);
+        markers->action()->trigger();
+        QVERIFY(markers->job()->isRunning());
+        markers->job()->cancel();
+        QVERIFY(cancelled.count() == 1 || cancelled.wait(kLong));
+        QTRY_VERIFY_WITH_TIMEOUT(BackgroundJob::activeWorkers() == 0, kLong);
+        QVERIFY(sameBits(document->editedPose(), before));
+        QVERIFY(document->handles().empty());
+        QCOMPARE(stack->count(), steps);
+
+        // Mesh IK.
+        QSignalSpy fitted(markers, &MarkerFit::fitted);
+        markers->action()->trigger();
+        QVERIFY(fitted.wait(kLong));
+        QCOMPARE(stack->count(), steps + 1);
+        QCOMPARE(static_cast<int>(document->handles().size()), 12);
+        const sdg::Positions pose = result.editor->pose(document->editedPose());
+        double worst = 0;
+        for (int i = 0; i < 12; ++i) {
+            QCOMPARE(document->handles()[static_cast<size_t>(i)].vertex, vertices[static_cast<size_t>(i)]);
+            QVERIFY((document->handles()[static_cast<size_t>(i)].target - frame.row(vertices[static_cast<size_t>(i)]).transpose()).norm() < 1e-9 * diagonal);
+            worst = std::max(worst, (pose.row(vertices[static_cast<size_t>(i)]) - frame.row(vertices[static_cast<size_t>(i)])).norm() / diagonal);
+        }
+        const double rms = std::sqrt((pose - frame).rowwise().squaredNorm().mean()) / diagonal;
+        const double restRms = std::sqrt((result.poses->pose(Eigen::VectorXd::Zero(6)) - frame).rowwise().squaredNorm().mean()) / diagonal;
+        qInfo("mesh IK from 12 markers of frame 7: worst handle %.2e of the diagonal, rms to the frame %.4f%% (rest %.4f%%), "
+              "edited pose against mesh IK's own %.4f%%; status: %s", worst, 100 * rms, 100 * restRms,
+              100 * markers->lastOutcome().carryRms, qPrintable(window->statusBar()->currentMessage()));
+        QVERIFY(worst < 1e-4);
+        QVERIFY(rms < 0.5 * restRms);
+        QCOMPARE(static_cast<int>(document->localEdits().size()), 1);  // the carry
+        if (!qEnvironmentVariableIsEmpty("SPARSEDG_SCREENSHOT_DIR")) window->setViewMode(ViewMode::EditedPose);
+        saveScreenshot(*window, QStringLiteral("fit-to-markers"));
+        const sdg::EditedPose fittedPose = document->editedPose();
+        stack->undo();
+        QVERIFY(sameBits(document->editedPose(), before));
+        QVERIFY(document->handles().empty());
+        stack->redo();
+        QVERIFY(sameBits(document->editedPose(), fittedPose));
+
+        // A bad line: the file and the line named, nothing changed.
+        const QString bad = dir.filePath(QStringLiteral("bad.txt"));
+        {
+            QFile file(bad);
+            QVERIFY(file.open(QIODevice::WriteOnly | QIODevice::Text));
+            file.write("0 0 0 0\n1 0.1 0.2 0.3\n" + QByteArray::number(V + 5) + " 0 0 0\n");
+        }
+        choice = MarkerFitChoice{bad, false};
+        QSignalSpy errors(markers, &MarkerFit::errorReported);
+        markers->action()->trigger();
+        QVERIFY(errors.wait(kLong));
+        const QString message = errors.at(0).at(1).toString();
+        qInfo("bad file: %s", qPrintable(message));
+        QVERIFY(message.contains(bad + QStringLiteral(":3")));
+        QVERIFY(sameBits(document->editedPose(), fittedPose));
+        QCOMPARE(stack->count(), steps + 1);
+
+        // Rigid: the weights alone.
+        choice = MarkerFitChoice{good, true};
+        markers->action()->trigger();
+        QVERIFY(fitted.wait(kLong));
+        QCOMPARE(stack->count(), steps + 2);
+        QVERIFY(document->localEdits().empty());
+        QCOMPARE(static_cast<int>(document->handles().size()), 12);
+        QVERIFY(!sameBits(document->weights(), before.weights));
+    }
+
+    // A plain click pins a vertex (a pin, drawn as one) and prepares no local drag: only a press
+    // that outlasts a click, or moves, builds one (a click's would hold up the next press).
+    void clickPinsWithoutPreparingADrag() {
+        auto window = exampleReadyToDrag(4, 5, sdg::kDragFalloff);
+        QVERIFY(window);
+        const DragPlan plan = planDrag(*window, 5);
+        QVERIFY2(plan.vertex >= 0, "no vertex to drag");
+        window->dragTool()->resetStatistics();
+        QTest::mouseClick(window->view(), Qt::LeftButton, {}, plan.from);
+        QTest::qWait(3 * DragTool::kClickMs);
+        QTRY_VERIFY_WITH_TIMEOUT(!window->dragTool()->isBusy(), kLong);
+        QCOMPARE(static_cast<int>(window->document()->handles().size()), 1);
+        QVERIFY(window->document()->handles()[0].pin);
+        QCOMPARE(window->dragTool()->statistics().presses, 0);
+        // A press held still past a click prepares the drag before any move.
+        window->undoAction()->trigger();
+        QTest::mousePress(window->view(), Qt::LeftButton, {}, plan.from);
+        QTRY_VERIFY_WITH_TIMEOUT(window->dragTool()->statistics().presses == 1, kLong);
+        QTest::mouseRelease(window->view(), Qt::LeftButton, {}, plan.from);
+        QTRY_VERIFY_WITH_TIMEOUT(!window->dragTool()->isBusy(), kLong);
+    }
+
     // Shift+click pins a vertex where it is (no drag, no weight change, one undo step); a drag of
     // another vertex then leaves it within a pixel, changes a few weights, and undo restores the
     // weights bit for bit, then removes the pin.
@@ -450,8 +740,10 @@ private slots:
     void dragFalloffPersistsAndZeroIsWeightsOnly() {
         {
             auto window = newWindow();
-            QCOMPARE(window->dragTool()->falloff(), sdg::kDragFalloff);
-            QCOMPARE(window->dragFalloffBox()->value(), sdg::kDragFalloff);
+            QVERIFY(window->dragTool()->isAutoFalloff());  // the default: the reach from the data
+            QCOMPARE(window->dragFalloffBox()->text(), QStringLiteral("Auto"));
+            window->dragFalloffBox()->stepUp();  // one step up from Auto: weights only
+            QCOMPARE(window->dragTool()->falloff(), 0.0);
             window->dragFalloffBox()->setValue(0.35);
             QCOMPARE(window->dragTool()->falloff(), 0.35);
         }
@@ -595,7 +887,7 @@ private slots:
     }
 
     // Not a CTest test (it needs a result file): the drag update times on a real-size result,
-    // SPARSEDG_DRAG_RESULT=RESULT.h5 test_editing dragUpdateTimeOnResult. Drags the vertex
+    // SPARSEDG_DRAG_RESULT=RESULT.h5 [SPARSEDG_DRAG_FALLOFF=R] test_editing dragUpdateTimeOnResult. Drags the vertex
     // that the middle frame's pose moves most half way there with 1, then 3, then up to 10
     // handles (the others pinned by clicks), 30 mouse moves each, undoing each drag.
     void dragUpdateTimeOnResult() {
@@ -606,8 +898,17 @@ private slots:
         window->openResultFile(path);
         QVERIFY(opened.wait(kLong));
         QTRY_VERIFY_WITH_TIMEOUT(window->document()->hasResult(), kLong);
+        // SPARSEDG_DRAG_FALLOFF=R: an override (else Auto, the default).
+        if (qEnvironmentVariableIsSet("SPARSEDG_DRAG_FALLOFF"))
+            window->dragFalloffBox()->setValue(qEnvironmentVariable("SPARSEDG_DRAG_FALLOFF").toDouble());
         window->dragToolAction()->trigger();
         QVERIFY(window->dragTool()->isActive());
+        // Auto (the default): the result's data reach first, so that it does not share the
+        // cores with the presses measured.
+        QElapsedTimer reachClock;
+        reachClock.start();
+        QTRY_VERIFY_WITH_TIMEOUT(!window->dragTool()->isAutoFalloff() || window->dragTool()->hasDataReach(), kLong);
+        qInfo("data reach ready after %lld ms", static_cast<long long>(reachClock.elapsed()));
         VtkViewWidget* view = window->view();
         viewImage(*window);
         const ResultBundle& result = *window->document()->result();
@@ -645,6 +946,10 @@ private slots:
                   "(max %.2f); release solve %.2f ms; vertex %.2f px from the cursor",
                   static_cast<int>(window->document()->handles().size()), s.solves, s.dropped, s.solveMeanMs, s.solveMaxMs,
                   s.latencyMeanMs, s.latencyMaxMs, s.finalMeanMs, pixelDistance(shownVertexPixel(*window, best), QPointF(b)));
+            qInfo("  press (%d): GUI handler mean %.2f ms (max %.2f), worker preparation %.2f ms (max %.2f; of which the "
+                  "reach %.2f), press to prepared %.2f ms (max %.2f), %d stale preparations left; reach: %s",
+                  s.presses, s.pressGuiMeanMs, s.pressGuiMaxMs, s.pressPrepareMeanMs, s.pressPrepareMaxMs, s.pressReachMeanMs,
+                  s.pressLatencyMeanMs, s.pressLatencyMaxMs, s.stalePreparations, qPrintable(window->statusBar()->currentMessage()));
             if (handles == 1) QVERIFY(pixelDistance(shownVertexPixel(*window, best), QPointF(b)) <= 3.0);
             window->undoAction()->trigger();  // the drag (the pins stay)
             from = shownVertexPixel(*window, best);

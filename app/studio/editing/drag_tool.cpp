@@ -1,9 +1,13 @@
 #include "editing/drag_tool.h"
 
 #include <QElapsedTimer>
+#include <QCoreApplication>
 #include <QMouseEvent>
+#include <QThreadPool>
+#include <QTimer>
 #include <algorithm>
 #include <cmath>
+#include <mutex>
 #include <omp.h>
 
 #include "jobs/background_job.h"
@@ -11,6 +15,8 @@
 #include "document/document.h"
 #include "editing/edit_history.h"
 #include "view/scene_controller.h"
+#include "sparsedg/fit/data_reach.h"
+#include "sparsedg/fit/handle_defaults.h"
 #include "sparsedg/fit/local_drag.h"
 #include "sparsedg/fit/local_editor.h"
 #include "sparsedg/fit/weight_fit.h"
@@ -58,13 +64,46 @@ sdg::WeightFitOptions localOptions(bool final, double stillness) {
     return options;
 }
 
+QString describeReach(const DragReach& reach) {
+    const QString radius = QString::number(reach.radius, 'f', 2);
+    switch (reach.source) {
+        case DragReach::Source::Override:
+            return DragTool::tr("Drag reach %1 of the diagonal (the toolbar's falloff)").arg(radius);
+        case DragReach::Source::Data:
+            return DragTool::tr("Drag reach %1 of the diagonal (Auto: as far as the components that move vertex %2 move)")
+                .arg(radius)
+                .arg(reach.vertex);
+        case DragReach::Source::DefaultUntilReady:
+            return DragTool::tr("Drag reach %1 of the diagonal (Auto: the data reach is still being computed; the default until then)")
+                .arg(radius);
+        case DragReach::Source::DefaultNoComponent:
+            return DragTool::tr("Drag reach %1 of the diagonal (Auto: no component moves vertex %2; the default)")
+                .arg(radius)
+                .arg(reach.vertex);
+    }
+    return {};
+}
+
+// A running mean over `count` values (count includes `value`).
+void addToMean(double& mean, int count, double value) { mean += (value - mean) / count; }
+
 }  // namespace
 
 struct DragTool::Solver {
     std::shared_ptr<const ResultBundle> result;  // keeps the pose model and its editor alive
     std::unique_ptr<sdg::WeightFit> fit;         // built by the first solve, on the worker
-    std::unique_ptr<sdg::LocalDrag> drag;        // the local gesture's, built by its first solve
-    quint64 dragGesture = 0;                     // the gesture `drag` belongs to
+    std::shared_ptr<const sdg::DataReach> reach;  // the result's, once made (GUI thread: set and read)
+    // DataReach::radius keeps its geodesic solve's result: one worker at a time (a detached
+    // preparation may still run beside the next press's).
+    std::mutex reachMutex;
+};
+
+// A local gesture's drag, built by its first solve: its own, so that the preparation of a
+// gesture that ended without a move (a click that pinned a vertex) can be left to finish on its
+// own beside the next press's instead of making it wait.
+struct DragTool::GestureDrag {
+    std::unique_ptr<sdg::LocalDrag> drag;
+    DragReach reach;  // the radius `drag` was made with, and why
 };
 
 struct DragTool::Outcome {
@@ -73,11 +112,32 @@ struct DragTool::Outcome {
     sdg::Positions positions;  // ... and its positions (the preview for an update)
     double stillness = 0;
     double ms = 0;
+    DragReach reach;      // a local edit: the radius of its drag
+    double reachMs = 0;   // of `ms`: DataReach::radius at the press
+    bool built = false;   // this request made the gesture's LocalDrag (the press's preparation)
+    double buildMs = 0;   // ... in that time (reachMs included)
 };
 
+namespace {
+
+// The drag's own pool: the solves run one at a time, but a click's preparation left detached
+// (it cannot be stopped) must not hold up the next press's in the global pool's queue. Two
+// threads more than that (the current solve and two detached preparations at once). The
+// application owns it: detached workers may outlive the tool, and the pool waits for them.
+QThreadPool* dragPool() {
+    static QThreadPool* pool = []() {
+        auto* p = new QThreadPool(QCoreApplication::instance());
+        p->setMaxThreadCount(3);
+        return p;
+    }();
+    return pool;
+}
+
+}  // namespace
+
 DragTool::DragTool(Document* document, SceneController* scene, EditHistory* history, QObject* parent)
-    : QObject(parent), document_(document), scene_(scene), history_(history), job_(new BackgroundJob(this)),
-      falloff_(sdg::kDragFalloff) {
+    : QObject(parent), document_(document), scene_(scene), history_(history), job_(new BackgroundJob(dragPool(), this)),
+      reachJob_(new BackgroundJob(this)), falloff_(kAutoFalloff) {
     scene_->view()->installEventFilter(this);
     connect(document_, &Document::resultChanged, this, &DragTool::onResultChanged);
     const auto stale = [this]() {
@@ -112,10 +172,11 @@ DragTool::DragTool(Document* document, SceneController* scene, EditHistory* hist
 DragTool::~DragTool() = default;
 
 void DragTool::setFalloff(double share) {
-    share = std::isfinite(share) ? std::clamp(share, 0.0, kMaxFalloff) : sdg::kDragFalloff;
+    share = !std::isfinite(share) || share < 0 ? kAutoFalloff : std::min(share, kMaxFalloff);
     if (share == falloff_) return;
     falloff_ = share;
     if (active_ && falloff_ == 0) prepareSolver();
+    if (active_ && isAutoFalloff()) prepareReach();
     emit falloffChanged(falloff_);
 }
 
@@ -123,6 +184,7 @@ void DragTool::setActive(bool on) {
     if (on == active_) return;
     active_ = on;
     if (on && falloff_ == 0) prepareSolver();  // a local drag builds its own at the press
+    if (on && isAutoFalloff()) prepareReach();
     updateCursor();
     emit activeChanged(on);
 }
@@ -141,6 +203,23 @@ void DragTool::prepareSolver() {
     job_->start(tr("Drag"), [solver](const sdg::ProgressCallback&) -> BackgroundJob::Continuation {
         if (!solver->fit) solver->fit = std::make_unique<sdg::WeightFit>(*solver->result->poses);
         return {};
+    });
+}
+
+bool DragTool::hasDataReach() const { return solver_ && solver_->reach; }
+
+// The result's DataReach (a pose per component and the geodesic factorisation) on the pool, on
+// a job of its own so that drags go on meanwhile; the presses use it once it is there.
+void DragTool::prepareReach() {
+    if (!solver_ || solver_->reach || reachJob_->isRunning()) return;
+    const std::shared_ptr<Solver> solver = solver_;
+    reachJob_->start(tr("Data reach"), [this, solver](const sdg::ProgressCallback&) -> BackgroundJob::Continuation {
+        auto reach = std::make_shared<const sdg::DataReach>(*solver->result->poses);
+        return [this, solver, reach]() {
+            if (solver != solver_) return;  // another result by now
+            solver->reach = reach;
+            emit dataReachReady();
+        };
     });
 }
 
@@ -193,6 +272,7 @@ bool DragTool::onPress(QMouseEvent* event) {
         return true;
     }
     if (event->button() != Qt::LeftButton || held_ >= 0) return held_ >= 0;
+    pressStartedNs_ = nowNs();
     // A gesture still waiting for its last solve ends here: its step comes first.
     if (gestureOpen_) finishGesture();
     if (event->modifiers() & Qt::ShiftModifier) return pinAt(position);
@@ -209,7 +289,8 @@ bool DragTool::onPress(QMouseEvent* event) {
         } else {
             const sdg::Positions& shown = scene_->shownPositions();
             if (vertex >= shown.rows()) return false;
-            handles.push_back(PinnedHandle{vertex, shown.row(vertex).transpose()});
+            // A pin until it moves (a click without a drag leaves it one).
+            handles.push_back(PinnedHandle{vertex, shown.row(vertex).transpose(), true});
             h = static_cast<int>(handles.size()) - 1;
             pinnedNew_ = true;
         }
@@ -218,11 +299,12 @@ bool DragTool::onPress(QMouseEvent* event) {
     gestureOpen_ = true;
     gestureAnchor_ = document_->weights();
     gestureStillness_ = sdg::kHandleStillness;
-    gestureLocal_ = falloff_ > 0;
+    gestureLocal_ = falloff_ != 0;
     gestureBefore_ = document_->editedPose();
-    gestureRadius_ = falloff_;
+    gestureRadius_ = std::max(falloff_, 0.0);  // 0: Auto, resolved by the preparation
     gestureMoving_ = h;
     ++gestureId_;
+    gestureDrag_ = gestureLocal_ ? std::make_shared<GestureDrag>() : nullptr;
     emit gestureStarted();
     held_ = h;
     moved_ = false;
@@ -233,8 +315,18 @@ bool DragTool::onPress(QMouseEvent* event) {
     } else {
         updateMarkers();
     }
-    // While the user aims: a new handle set's adjoint solves, or the gesture's local drag.
-    if (pinnedNew_ || gestureLocal_) requestSolve(Kind::Prepare);
+    pressGuiNs_ = nowNs() - pressStartedNs_;
+    // While the user aims: the gesture's local drag, once the press outlasts a click (a click
+    // pins a vertex and needs no drag: its preparation would only hold up the next press), or
+    // the first move, whichever comes first; a new handle set's adjoint solves at once.
+    if (gestureLocal_) {
+        const quint64 gesture = gestureId_;
+        QTimer::singleShot(kClickMs, this, [this, gesture]() {
+            if (held_ >= 0 && gestureOpen_ && gesture == gestureId_ && !moved_) requestSolve(Kind::Prepare);
+        });
+    } else if (pinnedNew_) {
+        requestSolve(Kind::Prepare);
+    }
     return true;
 }
 
@@ -248,7 +340,7 @@ bool DragTool::pinAt(const QPointF& position) {
     std::vector<PinnedHandle> handles = document_->handles();
     if (vertex >= shown.rows()) return false;
     if (std::any_of(handles.begin(), handles.end(), [vertex](const PinnedHandle& p) { return p.vertex == vertex; })) return true;
-    handles.push_back(PinnedHandle{vertex, shown.row(vertex).transpose()});
+    handles.push_back(PinnedHandle{vertex, shown.row(vertex).transpose(), true});
     history_->perform(tr("pin a vertex"), [&]() { setOwnHandles(handles); });
     // The new handle set's adjoint solves, before the next drag (a local drag builds its own).
     if (falloff_ == 0) requestSolve(Kind::Prepare);
@@ -259,7 +351,9 @@ bool DragTool::onMove(QMouseEvent* event) {
     if (held_ < 0) return false;
     std::vector<PinnedHandle> handles = document_->handles();
     if (held_ >= static_cast<int>(handles.size())) return true;
-    handles[static_cast<size_t>(held_)].target = scene_->view()->pointInViewPlane(event->position() + grabOffset_, planePoint_);
+    PinnedHandle& moving = handles[static_cast<size_t>(held_)];
+    moving.target = scene_->view()->pointInViewPlane(event->position() + grabOffset_, planePoint_);
+    moving.pin = false;  // a target the drag sets; it holds there from now on
     setOwnHandles(handles);
     moved_ = true;
     requestSolve(Kind::Update);
@@ -278,7 +372,10 @@ bool DragTool::onRelease(QMouseEvent* event) {
         awaitingFinal_ = true;
         requestSolve(Kind::Final);
     } else {
-        finishGesture();  // a pin (or a click on a handle) without a move: no solve
+        // A pin (or a click on a handle) without a move: no solve, and its local drag's
+        // preparation, if it still waits, is dropped.
+        if (pending_ && pending_->kind == Kind::Prepare && pending_->local && pending_->gesture == gestureId_) pending_.reset();
+        finishGesture();
     }
     return true;
 }
@@ -297,7 +394,15 @@ void DragTool::requestSolve(Kind kind) {
         request.gesture = gestureId_;
         request.before = gestureBefore_;
         request.radius = gestureRadius_;
+        request.reach = solver_->reach;
+        request.drag = gestureDrag_;
         request.moving = gestureMoving_;
+    }
+    // The preparation of a gesture that ended without a move (a click) is of no use now: the
+    // request does not wait for it (it finishes detached; it touches only its own drag).
+    if (inFlight_ && running_.kind == Kind::Prepare && running_.local && (!gestureOpen_ || running_.gesture != gestureId_)) {
+        ++statistics_.stalePreparations;
+        inFlight_ = false;
     }
     if (inFlight_) {
         // Superseded: always solve the newest (a waiting preparation is no position).
@@ -310,6 +415,7 @@ void DragTool::requestSolve(Kind kind) {
 
 void DragTool::startSolve(const Request& request) {
     inFlight_ = true;
+    running_ = RunningSolve{request.kind, request.local, request.gesture};
     const std::shared_ptr<Solver> solver = solver_;
     const Eigen::VectorXd start = document_->weights();
     const quint64 generation = generation_;
@@ -337,16 +443,42 @@ void DragTool::startSolve(const Request& request) {
             sdg::Positions targets(static_cast<Eigen::Index>(order.size()), 3);
             for (size_t r = 0; r < order.size(); ++r) targets.row(static_cast<Eigen::Index>(r)) = request.handles[order[r]].target.transpose();
             // The gesture's drag: the pose before it, the centres and the holds are fixed at its press.
-            if (!solver->drag || solver->dragGesture != request.gesture || solver->drag->centres() != centres ||
-                solver->drag->holds() != holds) {
-                solver->drag.reset();
-                solver->drag =
-                    std::make_unique<sdg::LocalDrag>(*solver->result->editor, request.before, centres, request.radius, holds);
-                solver->dragGesture = request.gesture;
+            GestureDrag& gesture = *request.drag;
+            if (!gesture.drag || gesture.drag->centres() != centres || gesture.drag->holds() != holds) {
+                gesture.drag.reset();
+                // Auto: the data's reach at the dragged vertex (the default until it is ready,
+                // or where no component moves the vertex).
+                DragReach reach{DragReach::Source::Override, request.radius, centres.empty() ? -1 : centres.front()};
+                if (!(request.radius > 0)) {
+                    reach.radius = sdg::kDragFalloff;
+                    reach.source = DragReach::Source::DefaultUntilReady;
+                    if (request.reach && reach.vertex >= 0) {
+                        QElapsedTimer reachTimer;
+                        reachTimer.start();
+                        double fromData = 0;
+                        {
+                            const std::lock_guard<std::mutex> lock(solver->reachMutex);
+                            fromData = request.reach->radius(reach.vertex);
+                        }
+                        outcome.reachMs = static_cast<double>(reachTimer.nsecsElapsed()) * 1e-6;
+                        if (std::isfinite(fromData) && fromData > 0) {
+                            reach.radius = std::min(fromData, kMaxFalloff);
+                            reach.source = DragReach::Source::Data;
+                        } else {
+                            reach.source = DragReach::Source::DefaultNoComponent;
+                        }
+                    }
+                }
+                gesture.drag =
+                    std::make_unique<sdg::LocalDrag>(*solver->result->editor, request.before, centres, reach.radius, holds);
+                gesture.reach = reach;
+                outcome.built = true;
+                outcome.buildMs = static_cast<double>(timer.nsecsElapsed()) * 1e-6;  // the reach included
             }
+            outcome.reach = gesture.reach;
             if (request.kind != Kind::Prepare) {
                 const bool final = request.kind == Kind::Final;
-                sdg::LocalEditFit fit = solver->drag->update(targets, localOptions(final, request.stillness), !final);
+                sdg::LocalEditFit fit = gesture.drag->update(targets, localOptions(final, request.stillness), !final);
                 outcome.pose = request.before;
                 outcome.pose.edits.push_back(std::move(fit.edit));
                 outcome.positions = std::move(fit.pose);
@@ -380,6 +512,23 @@ void DragTool::startSolve(const Request& request) {
 }
 
 void DragTool::onSolved(quint64 generation, const Outcome& outcome, const Request& request) {
+    // The press's preparation (whichever request of the gesture made its LocalDrag: a Prepare,
+    // or the first move when the Prepare was superseded while an earlier solve ran).
+    if (outcome.built && request.local && request.gesture == gestureId_) {
+        DragStatistics& s = statistics_;
+        const int n = ++s.presses;
+        const double guiMs = static_cast<double>(pressGuiNs_) * 1e-6;
+        const double latencyMs = static_cast<double>(nowNs() - pressStartedNs_) * 1e-6;
+        addToMean(s.pressGuiMeanMs, n, guiMs);
+        addToMean(s.pressReachMeanMs, n, outcome.reachMs);
+        addToMean(s.pressPrepareMeanMs, n, outcome.buildMs);
+        addToMean(s.pressLatencyMeanMs, n, latencyMs);
+        s.pressGuiMaxMs = std::max(s.pressGuiMaxMs, guiMs);
+        s.pressPrepareMaxMs = std::max(s.pressPrepareMaxMs, outcome.buildMs);
+        s.pressLatencyMaxMs = std::max(s.pressLatencyMaxMs, latencyMs);
+        lastReach_ = outcome.reach;
+        emit reachUsed(describeReach(lastReach_));
+    }
     if (request.kind == Kind::Prepare) return;  // the pose stays as it is
     const double solveMs = outcome.ms;
     const Eigen::Index K = document_->weights().size();
@@ -437,6 +586,7 @@ void DragTool::finishGesture() {
 
 void DragTool::onResultChanged() {
     job_->cancel();  // detaches: a solve of the previous result is dropped
+    reachJob_->cancel();
     inFlight_ = false;
     pending_.reset();
     ++generation_;
@@ -448,6 +598,7 @@ void DragTool::onResultChanged() {
         solver_ = std::make_shared<Solver>();
         solver_->result = document_->result();
         if (active_) prepareSolver();
+        if (active_ && isAutoFalloff()) prepareReach();
     }
     updateMarkers();
 }
@@ -461,8 +612,10 @@ void DragTool::updateMarkers() {
     }
     const sdg::Positions& shown = scene_->shownPositions();
     sdg::Positions targets(static_cast<Eigen::Index>(handles.size()), 3), attached(static_cast<Eigen::Index>(handles.size()), 3);
+    std::vector<bool> pins(handles.size());
     for (size_t i = 0; i < handles.size(); ++i) {
         const Eigen::Index row = static_cast<Eigen::Index>(i);
+        pins[i] = handles[i].pin;
         targets.row(row) = handles[i].target.transpose();
         if (handles[i].vertex < shown.rows()) {
             attached.row(row) = shown.row(handles[i].vertex);
@@ -470,7 +623,7 @@ void DragTool::updateMarkers() {
             attached.row(row) = targets.row(row);
         }
     }
-    view->setHandleMarkers(targets, attached, held_);
+    view->setHandleMarkers(targets, attached, held_, pins);
 }
 
 }  // namespace studio

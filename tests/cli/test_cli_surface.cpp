@@ -33,6 +33,8 @@ std::string shortest(double v) {
 
 std::string quoted(const std::string& s) { return "'" + s + "'"; }
 
+// The texture's bytes (not an image: only copied, never decoded here).
+const std::string kSkin("\x89PNG\r\n\x1a\n\0skin", 12);
 const char* kMtl = "# two materials\nnewmtl Lower part\nKd 0.8 0.2 0.2\n\nnewmtl Upper\nKd 0.2 0.2 0.8\nmap_Kd skin.png\n";
 
 // The articulated tube's frames as OBJ files a modeller would write: quads, vt with a seam (one
@@ -75,6 +77,7 @@ void writeTexturedTube(const std::string& folder, int frames) {
     for (int f = 0; f < frames; ++f)
         test::writeText(folder + "/" + numberedObjName("frame", f, frames), texturedTubeFrame(tube.frames[static_cast<size_t>(f)], f));
     test::writeText(folder + "/tube.mtl", kMtl);
+    test::writeText(folder + "/skin.png", kSkin);
 }
 
 std::vector<std::string> lines(const std::string& text, const std::vector<std::string>& keys) {
@@ -159,6 +162,9 @@ TEST_CASE("cli surface: an OBJ sequence's vt, corners, materials and .mtl surviv
         CHECK(lines(text, kKept) == lines(input0, kKept));
         checkNormals(text, label);
         CHECK(test::readText((fs::path(path).parent_path() / "tube.mtl").string()) == kMtl);
+        // The texture the .mtl names beside it, and the o, g and s lines in their order.
+        CHECK(test::readText((fs::path(path).parent_path() / "skin.png").string()) == kSkin);
+        CHECK(lines(text, {"o", "g", "s"}) == std::vector<std::string>{"o Tube", "s 1", "g upper", "s off"});
         return text;
     };
 

@@ -36,7 +36,8 @@ Surface fullSurface() {
     s.cornerNormals << 0, 0, 0, 0, 0, 0, 1, 1, -1;
     s.materials = {"skin", "cloth"};
     s.triangleMaterials = {0, 0, 1};
-    s.materialLibraries = {{"a.mtl", "newmtl skin\n"}};
+    s.materialLibraries = {{"a.mtl", "newmtl skin\n", "/models"}};
+    s.groupLines = {{0, "o Model"}, {1, "g tail"}, {2, "s off"}};
     s.polygonSizes = {4, 3};
     s.sourceVertices = {0, 1, 2, 3, 4, -1};
     return s;
@@ -83,6 +84,11 @@ TEST_CASE("each inconsistency names the attribute as the result file does", "[su
     CHECK_THAT(problem([](Surface& s) { s.polygonSizes = {2, 3, 3}; }), Catch::Contains("a polygon of 2 corners"));
     CHECK_THAT(problem([](Surface& s) { s.polygonSizes = {3, 3}; }), Catch::Contains("make 2 triangles, the mesh has M = 3"));
     CHECK_THAT(problem([](Surface& s) { s.polygonSizes = {5, 3}; }), Catch::Contains("make more than 3 triangles"));
+    // Group lines: one o, g or s line each, between faces (2 polygons: positions 0 to 2), in order.
+    CHECK_THAT(problem([](Surface& s) { s.groupLines[1].line = "usemtl skin"; }), Catch::Contains("/surface/group_lines: line 1"));
+    CHECK_THAT(problem([](Surface& s) { s.groupLines[0].line = "o a\nv 0 0 0"; }), Catch::Contains("/surface/group_lines: line 0"));
+    CHECK_THAT(problem([](Surface& s) { s.groupLines[2].polygon = 3; }), Catch::Contains("before face 3 of 2"));
+    CHECK_THAT(problem([](Surface& s) { s.groupLines[0].polygon = 2; }), Catch::Contains("/surface/group_line_faces: line 1"));
     CHECK_THAT(problem([](Surface& s) { s.sourceVertices[2] = 5; }),
                Catch::Contains("/surface/source_vertices: file vertex 2 maps to vertex 5 of 5"));
 }

@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <filesystem>
 #include <sstream>
 
@@ -12,6 +13,7 @@
 #include "sparsedg/core/surface.h"
 #include "sparsedg/io/frame_folder_importer.h"
 #include "sparsedg/io/obj_file.h"
+#include "sparsedg/io/material_textures.h"
 #include "sparsedg/io/obj_surface.h"
 
 using namespace sdg;
@@ -68,11 +70,15 @@ TEST_CASE("OBJ surface: vt, vn slots, materials and polygons per triangle corner
     CHECK(surfaceInconsistency(s, mesh.vertices.rows(), faces).empty());
 }
 
-TEST_CASE("OBJ surface: a file without vt, vn, usemtl or mtllib has an empty surface, quads or not", "[io][obj_surface]") {
-    const char* plain = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\ng quad\ns off\nf 1 2 3 4\n";
+TEST_CASE("OBJ surface: a file without vt, vn, usemtl, mtllib, o, g or s has an empty surface, quads or not", "[io][obj_surface]") {
+    const char* plain = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n";
     CHECK(parseObjSurface(plain, "plain.obj").empty());
     // vt lines that no face uses are not kept either.
     CHECK(parseObjSurface(std::string(plain) + "vt 0 0\nvn 0 0 1\n", "unused.obj").empty());
+    // o, g and s lines are kept where they stand, and with them the quad.
+    const Surface grouped = parseObjSurface("v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\ng  quad  # the only one\ns off\nf 1 2 3 4\ng\n", "g.obj");
+    CHECK(grouped.groupLines == std::vector<GroupLine>{{0, "g  quad"}, {0, "s off"}, {1, "g"}});
+    CHECK(grouped.polygonSizes == std::vector<int>{4});
 }
 
 TEST_CASE("OBJ surface: bad indices and values name the file and line", "[io][obj_surface]") {
@@ -133,10 +139,82 @@ TEST_CASE("OBJ surface: written back with the input's vt lines, corners, materia
     CHECK(again.triangleMaterials == surface.triangleMaterials);
     CHECK(again.polygonSizes == surface.polygonSizes);
 
-    // An .mtl already next to the output is never overwritten.
+    // An .mtl already next to the output is never overwritten: the copy takes a free name, which
+    // the OBJ names; written again, the same copy serves.
     test::writeText(dir.file("out/two.mtl"), "newmtl Mine\n");
     writeObj(dir.file("out/pose2.obj"), pose, faces, surface);
     CHECK(test::readText(dir.file("out/two.mtl")) == "newmtl Mine\n");
+    CHECK(linesStartingWith(test::readText(dir.file("out/pose2.obj")), {"mtllib"}) == std::vector<std::string>{"mtllib two-2.mtl"});
+    CHECK(test::readText(dir.file("out/two-2.mtl")) == test::readText(dir.file("two.mtl")));
+    writeObj(dir.file("out/pose3.obj"), pose, faces, surface);
+    CHECK(linesStartingWith(test::readText(dir.file("out/pose3.obj")), {"mtllib"}) == std::vector<std::string>{"mtllib two-2.mtl"});
+    CHECK_FALSE(fs::exists(dir.file("out/two-3.mtl")));
+}
+
+TEST_CASE("OBJ surface: read, write, read keeps objects, groups, materials and textures that resolve", "[io][obj_surface]") {
+    test::TempDir dir;
+    // A texture in a subfolder, one beside the input, bytes that are not text.
+    const std::string checker("\x89PNG\r\n\x1a\n\0checker", 16), wood("\x89PNG\r\n\x1a\n\0wood", 13);
+    fs::create_directories(dir.file("in/textures"));
+    test::writeText(dir.file("in/textures/checker.png"), checker);
+    test::writeText(dir.file("in/wood.png"), wood);
+    const std::string mtl = "newmtl Skin tone\nKd 1 0.5 0.25\nmap_Kd -s 2 2 1 textures/checker.png\n"
+                            "newmtl Cloth\nmap_Kd wood.png\nmap_Bump missing.png\n";
+    test::writeText(dir.file("in/two.mtl"), mtl);
+    test::writeText(dir.file("in/two.obj"), kTwoGroups);
+    Surface surface;
+    const PolygonMesh mesh = readMeshFile(dir.file("in/two.obj"), &surface);
+    const Triangles faces = triangulate(mesh.polygons);
+    CHECK(surface.groupLines == std::vector<GroupLine>{{0, "o thing"}, {0, "s 1"}, {1, "g other"}});
+    CHECK(fs::equivalent(surface.materialLibraries.at(0).folder, dir.file("in")));
+
+    // Into another folder, which already holds a different wood.png: kept, the copy is wood-2.png.
+    fs::create_directories(dir.file("out"));
+    test::writeText(dir.file("out/wood.png"), "not the input's wood");
+    writeObj(dir.file("out/pose.obj"), mesh.vertices, faces, surface);
+    const std::string written = test::readText(dir.file("out/pose.obj"));
+    // The input's lines in the input's order (usemtl named again after g).
+    CHECK(linesStartingWith(written, {"mtllib", "o", "g", "s", "usemtl", "f"}) ==
+          std::vector<std::string>{"mtllib two.mtl", "o thing", "s 1", "usemtl Skin tone", "f 1/1/1 2/2/2 3/3/3 4/6/4", "g other",
+                                   "usemtl Cloth", "f 2/5/5 5/5/5 3/3/5"});
+    CHECK(test::readText(dir.file("out/wood.png")) == "not the input's wood");
+    CHECK(test::readText(dir.file("out/textures/checker.png")) == checker);
+    CHECK(test::readText(dir.file("out/wood-2.png")) == wood);
+    // The written .mtl is the input's but for the name that changed; the missing bump map stays as written.
+    std::string expectedMtl = mtl;
+    expectedMtl.replace(expectedMtl.find("wood.png"), 8, "wood-2.png");
+    CHECK(test::readText(dir.file("out/two.mtl")) == expectedMtl);
+
+    // Read back: the same groups and materials, and every map_Kd resolves to the input's bytes.
+    Surface again;
+    const PolygonMesh back = readMeshFile(dir.file("out/pose.obj"), &again);
+    CHECK(back.polygons == mesh.polygons);
+    CHECK(again.groupLines == surface.groupLines);
+    CHECK(again.materials == surface.materials);
+    CHECK(again.triangleMaterials == surface.triangleMaterials);
+    CHECK(again.polygonSizes == surface.polygonSizes);
+    CHECK(test::readText(diffuseTexturePath(again, "Skin tone")) == checker);
+    CHECK(test::readText(diffuseTexturePath(again, "Cloth")) == wood);
+
+    // Written again: the same files serve, nothing new appears.
+    const auto entries = [&] {
+        std::vector<std::string> names;
+        for (const auto& e : fs::recursive_directory_iterator(dir.file("out"))) names.push_back(e.path().string());
+        std::sort(names.begin(), names.end());
+        return names;
+    };
+    const std::vector<std::string> before = entries();
+    writeObj(dir.file("out/pose.obj"), mesh.vertices, faces, surface);
+    CHECK(entries() == before);
+    CHECK(test::readText(dir.file("out/pose.obj")) == written);
+
+    // Into the input's own folder: its .mtl and textures are the input's, left as they are.
+    test::writeText(dir.file("in/two.mtl"), mtl + "# edited since\n");
+    writeObj(dir.file("in/posed.obj"), mesh.vertices, faces, surface);
+    CHECK(linesStartingWith(test::readText(dir.file("in/posed.obj")), {"mtllib"}) == std::vector<std::string>{"mtllib two.mtl"});
+    CHECK(test::readText(dir.file("in/two.mtl")) == mtl + "# edited since\n");
+    CHECK_FALSE(fs::exists(dir.file("in/wood-2.png")));
+    CHECK_FALSE(fs::exists(dir.file("in/two-2.mtl")));
 }
 
 TEST_CASE("OBJ surface: an empty surface writes exactly the plain writer's bytes", "[io][obj_surface]") {

@@ -164,8 +164,10 @@ Surface handBuiltSurface() {
     s.normalCount = 10;  // one slot no corner uses: the input had an unused vn line
     s.materials = {"Skin", "Cloth \u00e9 with spaces"};
     s.triangleMaterials = {-1, -1, 0, 0, 0, 0, 1, 1, 1, 1, 0, 0};
-    s.materialLibraries = {{"grid.mtl", "newmtl Skin\nKd 1 0.5 0.25\n\nnewmtl Cloth \u00e9 with spaces\n"}, {"../elsewhere.mtl", ""}};
+    s.materialLibraries = {{"grid.mtl", "newmtl Skin\nKd 1 0.5 0.25\nmap_Kd skin.png\n\nnewmtl Cloth \u00e9 with spaces\n", "/data/grid \u00e9"},
+                           {"../elsewhere.mtl", "", ""}};
     s.polygonSizes = {4, 4, 4, 4, 4, 4};
+    s.groupLines = {{0, "o Grid"}, {0, "g lower"}, {2, "s 1"}, {4, "g upper part"}, {6, "s off"}};
     s.sourceVertices = {0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, -1, 3};
     return s;
 }
@@ -535,13 +537,14 @@ TEST_CASE("the input's surface is stored in /surface (version 3) and loads bit f
     requireEqual(d, loadDecomposition(path));
     // Each attribute alone (the others absent) loads as it was saved.
     const Surface full = d.surface;
-    for (int part = 0; part < 5; ++part) {
+    for (int part = 0; part < 6; ++part) {
         Surface one;
         if (part == 0) one.texcoords = full.texcoords, one.cornerTexcoords = full.cornerTexcoords;
         if (part == 1) one.cornerNormals = full.cornerNormals, one.normalCount = full.normalCount;
         if (part == 2) one.materials = full.materials, one.triangleMaterials = full.triangleMaterials;
         if (part == 3) one.materialLibraries = full.materialLibraries, one.polygonSizes = full.polygonSizes;
         if (part == 4) one.sourceVertices = full.sourceVertices;
+        if (part == 5) one.groupLines = full.groupLines;
         d.surface = one;
         saveDecomposition(path, d);
         INFO("part " << part);

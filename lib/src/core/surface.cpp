@@ -29,7 +29,8 @@ bool Surface::operator==(const Surface& o) const {
     return texcoords.rows() == o.texcoords.rows() && texcoords == o.texcoords && cornerTexcoords.rows() == o.cornerTexcoords.rows() &&
            cornerTexcoords == o.cornerTexcoords && cornerNormals.rows() == o.cornerNormals.rows() && cornerNormals == o.cornerNormals &&
            normalCount == o.normalCount && materials == o.materials && triangleMaterials == o.triangleMaterials &&
-           materialLibraries == o.materialLibraries && polygonSizes == o.polygonSizes && sourceVertices == o.sourceVertices;
+           materialLibraries == o.materialLibraries && polygonSizes == o.polygonSizes && sourceVertices == o.sourceVertices &&
+           groupLines == o.groupLines;
 }
 
 std::string surfaceInconsistency(const Surface& s, Eigen::Index vertexCount, const Triangles& faces) {
@@ -70,6 +71,18 @@ std::string surfaceInconsistency(const Surface& s, Eigen::Index vertexCount, con
         if (s.sourceVertices[i] < -1 || s.sourceVertices[i] >= vertexCount)
             return "/surface/source_vertices: file vertex " + std::to_string(i) + " maps to vertex " + std::to_string(s.sourceVertices[i]) +
                    " of " + std::to_string(vertexCount);
+    // Group lines stand between faces: at most the face count, in order, each one o, g or s line.
+    const Eigen::Index polygons = s.polygonSizes.empty() ? M : static_cast<Eigen::Index>(s.polygonSizes.size());
+    for (size_t i = 0; i < s.groupLines.size(); ++i) {
+        const GroupLine& g = s.groupLines[i];
+        const bool keyed = g.line.size() >= 1 && (g.line[0] == 'o' || g.line[0] == 'g' || g.line[0] == 's') &&
+                           (g.line.size() == 1 || g.line[1] == ' ' || g.line[1] == '\t');
+        if (!keyed || g.line.find('\n') != std::string::npos || g.line.find('\r') != std::string::npos)
+            return "/surface/group_lines: line " + std::to_string(i) + " is not one o, g or s line";
+        if (g.polygon < 0 || g.polygon > polygons || (i > 0 && g.polygon < s.groupLines[i - 1].polygon))
+            return "/surface/group_line_faces: line " + std::to_string(i) + " stands before face " + std::to_string(g.polygon) +
+                   " of " + std::to_string(polygons) + " (or out of order)";
+    }
     return {};
 }
 

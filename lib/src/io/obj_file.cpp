@@ -111,10 +111,12 @@ public:
                 materials_.emplace_back(material_name);
             }
             material_ = it->second;
+        } else if (key == "o" || key == "g" || key == "s") {
+            groupLines_.push_back({static_cast<int>(faces_.size()), std::string(trimmed(content))});
         } else if (key == "mtllib") {
             const std::string_view library = restOfLine(content);
             if (library.empty()) return fail(ln, "mtllib without a file name");
-            libraries_.push_back({std::string(library), {}});
+            libraries_.push_back({std::string(library), {}, {}});
         }
     }
 
@@ -190,7 +192,8 @@ public:
             }
         }
         surface.materialLibraries = libraries_;
-        if (anyPolygon_ && (anyTexcoord_ || anyNormal_ || anyMaterial || !libraries_.empty()))
+        surface.groupLines = groupLines_;
+        if (anyPolygon_ && (anyTexcoord_ || anyNormal_ || anyMaterial || !libraries_.empty() || !groupLines_.empty()))
             for (const PendingFace& f : faces_) surface.polygonSizes.push_back(static_cast<int>(f.end - f.begin));
     }
 
@@ -236,6 +239,14 @@ private:
         return content.substr(p, end - p);
     }
 
+    // `content` without surrounding blanks.
+    static std::string_view trimmed(std::string_view content) {
+        size_t p = 0, end = content.size();
+        while (p < end && isSpace(content[p])) ++p;
+        while (end > p && isSpace(content[end - 1])) --end;
+        return content.substr(p, end - p);
+    }
+
     void add(PendingFace face) {
         face.end = corners_.size();
         anyPolygon_ = anyPolygon_ || face.end - face.begin > 3;
@@ -256,6 +267,7 @@ private:
     std::vector<std::string> materials_;
     std::map<std::string, int, std::less<>> materialIndex_;
     std::vector<MaterialLibrary> libraries_;
+    std::vector<GroupLine> groupLines_;
     int material_ = -1;
     bool anyTexcoord_ = false, anyNormal_ = false, anyPolygon_ = false;
     bool failed_ = false;

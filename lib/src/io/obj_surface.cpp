@@ -10,6 +10,7 @@
 
 #include "sparsedg/core/errors.h"
 #include "sparsedg/io/atomic_file.h"
+#include "sparsedg/io/material_textures.h"
 #include "sparsedg/io/obj_file.h"
 
 namespace sdg {
@@ -44,6 +45,7 @@ void readMaterialLibraries(Surface& surface, const std::string& objPath) {
     const fs::path folder = fs::u8path(objPath).parent_path();
     for (MaterialLibrary& library : surface.materialLibraries) {
         library.text.clear();
+        library.folder.clear();
         const fs::path name = fs::u8path(library.name);
         if (name.has_parent_path() || name.is_absolute() || library.name == "." || library.name == "..") continue;  // not beside the input
         const fs::path path = folder / name;
@@ -54,22 +56,31 @@ void readMaterialLibraries(Surface& surface, const std::string& objPath) {
         std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
         if (text.find('\0') != std::string::npos) continue;  // not a text file
         library.text = std::move(text);
+        // Absolute: the textures it names are found from there wherever the result goes.
+        library.folder = fs::absolute(folder, ec).lexically_normal().u8string();
+        if (ec) library.folder.clear();
     }
 }
 
-std::vector<std::string> writeMaterialLibraries(const std::string& folder, const Surface& surface) {
-    std::vector<std::string> written;
+std::vector<std::string> writeMaterialLibraries(const std::string& folder, const Surface& surface,
+                                                std::vector<std::string>* written) {
+    std::vector<std::string> names;
     for (const MaterialLibrary& library : surface.materialLibraries) {
+        names.push_back(library.name);
         if (library.text.empty()) continue;
         const fs::path name = fs::u8path(library.name);
         if (name.has_parent_path() || name.is_absolute()) continue;
         const fs::path target = fs::u8path(folder) / name;
         std::error_code ec;
-        if (fs::exists(target, ec) || ec) continue;  // never overwrite: beside the input it is the input's own
-        writeFileAtomically(target.u8string(), library.text);
-        written.push_back(target.u8string());
+        // Exported into the input's own folder, the .mtl there is the input's (perhaps edited
+        // since): it stays, and so do the textures it names.
+        if (!library.folder.empty() && fs::exists(target, ec) && fs::equivalent(target, fs::u8path(library.folder) / name, ec)) continue;
+        const std::string text = copyTextures(library, folder, written);
+        bool wrote = false;
+        names.back() = placeFile(folder, library.name, text, &wrote);
+        if (wrote && written) written->push_back((fs::u8path(folder) / fs::u8path(names.back())).u8string());
     }
-    return written;
+    return names;
 }
 
 void writeObj(const std::string& path, const Positions& vertices, const Triangles& faces, const Surface& surface,
@@ -88,7 +99,10 @@ void writeObj(const std::string& path, const Positions& vertices, const Triangle
         std::string line;
         while (std::getline(lines, line)) out += "# " + line + "\n";
     }
-    for (const MaterialLibrary& library : surface.materialLibraries) out += "mtllib " + library.name + "\n";
+    // The libraries first (and the textures they name): a name taken means another mtllib name.
+    const fs::path folder = fs::u8path(path).parent_path();
+    for (const std::string& library : writeMaterialLibraries(folder.empty() ? std::string(".") : folder.u8string(), surface))
+        out += "mtllib " + library + "\n";
     for (Eigen::Index i = 0; i < vertices.rows(); ++i) {
         out += 'v';
         for (int k = 0; k < 3; ++k) {
@@ -120,9 +134,15 @@ void writeObj(const std::string& path, const Positions& vertices, const Triangle
     }
     const std::vector<int> first = polygonFirstTriangles(surface, faces.rows());
     int material = -1;
+    auto group = surface.groupLines.begin();
     for (size_t p = 0; p < first.size(); ++p) {
         const int t0 = first[p];
         const int size = surface.polygonSizes.empty() ? 3 : surface.polygonSizes[p];
+        for (; group != surface.groupLines.end() && group->polygon <= static_cast<int>(p); ++group) {
+            out += group->line + "\n";
+            // A new object or group names its material again (readers may start it without one).
+            if (group->line[0] != 's') material = -1;
+        }
         if (surface.hasMaterials()) {
             const int m = surface.triangleMaterials[static_cast<size_t>(t0)];
             // OBJ cannot go back to "no material": a triangle without one keeps the one before.
@@ -149,9 +169,8 @@ void writeObj(const std::string& path, const Positions& vertices, const Triangle
         }
         out += '\n';
     }
+    for (; group != surface.groupLines.end(); ++group) out += group->line + "\n";  // after the last face
     writeFileAtomically(path, out);
-    const fs::path folder = fs::u8path(path).parent_path();
-    writeMaterialLibraries(folder.empty() ? std::string(".") : folder.u8string(), surface);
 }
 
 }  // namespace sdg

@@ -80,6 +80,10 @@
 //   /surface/material_libraries  string   L          OBJ mtllib names as written
 //   /surface/material_library_texts string L         their texts when they were beside the input
 //                                                    (else empty), written next to exported OBJs
+//   /surface/material_library_folders string L       optional: the absolute folder each was read
+//                                                    from (else empty), where its textures are
+//   /surface/group_lines         string   N          the OBJ's o, g and s lines, in file order
+//   /surface/group_line_faces    int32    N          the faces before each (the face count: at the end)
 //   /surface/polygon_sizes       int32    P          the input's polygons (fan-triangulated, in order)
 //   /surface/source_vertices     int32    N          per vertex of the input file, its vertex (-1:
 //                                                    dropped); absent: the file's own order
@@ -287,7 +291,17 @@ Surface readSurface(const Reader& in, hsize_t M) {
         if (in.exists("/surface/material_library_texts")) texts = in.strings("/surface/material_library_texts", &dims);
         if (!texts.empty() && texts.size() != names.size())
             in.fail("/surface: " + std::to_string(names.size()) + " material libraries but " + std::to_string(texts.size()) + " texts");
-        for (size_t i = 0; i < names.size(); ++i) s.materialLibraries.push_back({names[i], texts.empty() ? std::string() : texts[i]});
+        std::vector<std::string> folders;
+        if (in.exists("/surface/material_library_folders")) folders = in.strings("/surface/material_library_folders", &dims);
+        if (!folders.empty() && folders.size() != names.size())
+            in.fail("/surface: " + std::to_string(names.size()) + " material libraries but " + std::to_string(folders.size()) + " folders");
+        for (size_t i = 0; i < names.size(); ++i)
+            s.materialLibraries.push_back({names[i], texts.empty() ? std::string() : texts[i], folders.empty() ? std::string() : folders[i]});
+    }
+    if (in.exists("/surface/group_lines")) {
+        const std::vector<std::string> lines = in.strings("/surface/group_lines", &dims);
+        const std::vector<int> faces = readInts(in, "/surface/group_line_faces", lines.size(), 0, 0, "one per group line");
+        for (size_t i = 0; i < lines.size(); ++i) s.groupLines.push_back({faces[i], lines[i]});
     }
     if (in.exists("/surface/polygon_sizes")) {
         const auto sizeDims = in.shape("/surface/polygon_sizes", H5T_INTEGER);
@@ -595,13 +609,25 @@ void saveDecomposition(const std::string& path, const Decomposition& d, const Po
                 out.int32s("/surface/triangle_materials", {M}, surface.triangleMaterials.data());
             }
             if (!surface.materialLibraries.empty()) {
-                std::vector<std::string> names, texts;
+                std::vector<std::string> names, texts, folders;
                 for (const MaterialLibrary& l : surface.materialLibraries) {
                     names.push_back(l.name);
                     texts.push_back(l.text);
+                    folders.push_back(l.folder);
                 }
                 out.strings("/surface/material_libraries", names);
                 out.strings("/surface/material_library_texts", texts);
+                out.strings("/surface/material_library_folders", folders);
+            }
+            if (!surface.groupLines.empty()) {
+                std::vector<std::string> lines;
+                std::vector<int32_t> faces;
+                for (const GroupLine& g : surface.groupLines) {
+                    lines.push_back(g.line);
+                    faces.push_back(g.polygon);
+                }
+                out.strings("/surface/group_lines", lines);
+                out.int32s("/surface/group_line_faces", {faces.size()}, faces.data());
             }
             if (surface.hasPolygons())
                 out.int32s("/surface/polygon_sizes", {surface.polygonSizes.size()}, surface.polygonSizes.data());

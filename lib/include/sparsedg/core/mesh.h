@@ -18,11 +18,22 @@ using ElementAdjacency = std::vector<std::vector<int>>;
 using Texcoords = Eigen::Matrix<double, Eigen::Dynamic, 2, Eigen::RowMajor>;
 
 // An OBJ mtllib file: its name as the OBJ wrote it and, when it was a readable file beside the
-// input, its text (copied next to exported OBJ files); empty text when it was not.
+// input, its text (copied next to exported OBJ files) and the absolute path of the folder it was
+// read from (where the texture images it names are found: io/material_textures.h); empty text
+// and folder when it was not.
 struct MaterialLibrary {
     std::string name;
     std::string text;
-    bool operator==(const MaterialLibrary& o) const { return name == o.name && text == o.text; }
+    std::string folder;
+    bool operator==(const MaterialLibrary& o) const { return name == o.name && text == o.text && folder == o.folder; }
+};
+
+// An OBJ grouping line (o, g or s) as the input wrote it, kept in place: before the face
+// `polygon` (the number of faces before it; the face count: after the last face).
+struct GroupLine {
+    int polygon = 0;
+    std::string line;  // "o Tube", "g upper", "s off", without comment and surrounding blanks
+    bool operator==(const GroupLine& o) const { return polygon == o.polygon && line == o.line; }
 };
 
 struct Surface {
@@ -49,6 +60,9 @@ struct Surface {
     // consecutive in the triangle list (fan: (c0, c1, c2), (c0, c2, c3), ...). Empty: triangles.
     std::vector<int> polygonSizes;
 
+    // An OBJ's o, g and s lines, in file order, each before the face it preceded.
+    std::vector<GroupLine> groupLines;
+
     // Per vertex of the input as the file numbers them (a scene's vertices as Assimp splits
     // them, pieces in order): the mesh vertex it became, -1 when it was dropped. Empty: the
     // mesh's vertices are the file's, in its order (OBJ, OFF, PLY).
@@ -60,7 +74,7 @@ struct Surface {
     bool hasPolygons() const { return !polygonSizes.empty(); }
     bool empty() const {
         return !hasTexcoords() && !hasNormals() && !hasMaterials() && materialLibraries.empty() && !hasPolygons() &&
-               sourceVertices.empty();
+               sourceVertices.empty() && groupLines.empty();
     }
     bool operator==(const Surface& o) const;
     bool operator!=(const Surface& o) const { return !(*this == o); }

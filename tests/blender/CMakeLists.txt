@@ -53,3 +53,12 @@ add_test(NAME "${cloth_test}"
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_cloth_figure.py ${BLENDER_PROGRAM}
                  $<TARGET_FILE:sparsedg_cli> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cloth-figure)
 set_tests_properties("${cloth_test}" PROPERTIES RESOURCE_LOCK blender TIMEOUT 300 LABELS blender)
+
+# An OBJ exported from a textured input (sparsedg convert) opens in Blender with its object name
+# and its image, copied beside it (check_obj_texture.py; a few seconds).
+set(obj_texture_test "blender: an exported textured OBJ opens with its object and image")
+add_test(NAME "${obj_texture_test}"
+         COMMAND ${BLENDER_PROGRAM} -b --factory-startup --python-exit-code 1
+                 --python ${CMAKE_CURRENT_SOURCE_DIR}/check_obj_texture.py --
+                 $<TARGET_FILE:sparsedg_cli> ${CMAKE_CURRENT_BINARY_DIR}/obj-texture)
+set_tests_properties("${obj_texture_test}" PROPERTIES RESOURCE_LOCK blender TIMEOUT 300 LABELS blender)

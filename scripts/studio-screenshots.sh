@@ -21,13 +21,8 @@ mkdir -p "$out"
 export QT_QPA_PLATFORM=xcb
 set -- "$binary" --screenshot-dir "$out" --components 8 --iterations 10
 if [ -n "$folder" ]; then set -- "$@" "$folder"; fi
-# A private X server (never nested): VTK needs OpenGL, which the offscreen platform lacks.
-xvfb-run -a -s "-screen 0 1600x1200x24" "$@"
-# Every image must hold more than a handful of colours (a blank or black grab is a failure).
-status=0
-for png in "$out"/*.png; do
-  colours=$(convert "$png" -format '%k' info: 2>/dev/null || echo 0)
-  echo "$png: $colours colours"
-  if [ "$colours" -lt 16 ]; then status=1; fi
-done
-exit $status
+# A private X server (never nested) of a small laptop's size: VTK needs OpenGL, which the
+# offscreen platform lacks. The main window is 1280 x 800 in every shot.
+# The application checks every image it writes: one with fewer than 16 colours (a blank or
+# black grab) makes it exit non-zero, and so this script.
+xvfb-run -a -s "-screen 0 1280x800x24" "$@"

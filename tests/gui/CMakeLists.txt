@@ -86,9 +86,11 @@ studio_gui_tests(test_view
   viewShowsMeshAndChangesWithWeight
   logColoursShowSmallMagnitudes
   legendAndCaptionBesideTheMesh
+  legendColumnKeepsTheMeshWhole
   playbackAdvancesFrames
   showWhatMovedColoursTheEditedPose
-  materialGroupsColourTheView)
+  materialGroupsColourTheView
+  textureShowsOnTheMesh)
 
 studio_gui_tests(test_editing
   dragHandleFollowsCursorAndUndoes

@@ -5,7 +5,13 @@
 #include <QFile>
 #include <QImage>
 #include <QRegularExpression>
+#include <QStatusBar>
 #include <QTemporaryDir>
+#include <QVector3D>
+#include <algorithm>
+#include <vector>
+#include <vtkCamera.h>
+#include <vtkRenderer.h>
 #include <cmath>
 
 #include "docks/component_dock.h"
@@ -175,6 +181,86 @@ private slots:
         }
     }
 
+    // The camera fitted on opening stays fitted when the legend takes its column (no Home needed),
+    // a camera the user moved stays where it is; the legend's title stands apart from its top label.
+    void legendColumnKeepsTheMeshWhole() {
+        auto window = decomposedExample(4, 2);
+        QVERIFY(window);
+        window->resize(1280, 800);
+        QTest::qWait(100);
+        VtkViewWidget* view = window->view();
+        window->setViewMode(ViewMode::Reconstruction);
+        viewImage(*window);
+        QVERIFY(!view->hasScalars());
+        QVERIFY(view->cameraFitted());
+        window->componentDock()->selectComponent(0);  // the component view: a legend at the right
+        QCOMPARE(window->scene()->mode(), ViewMode::Component);
+        QImage image = viewImage(*window);
+        const QRect legend = view->legendRect();
+        QVERIFY(!legend.isEmpty());
+        QRectF mesh;
+        const sdg::Positions shown = window->scene()->shownPositions();
+        for (Eigen::Index v = 0; v < shown.rows(); ++v) {
+            const QPointF p = view->project(shown.row(v).transpose());
+            mesh = mesh.isNull() ? QRectF(p, QSizeF(1, 1)) : mesh.united(QRectF(p, QSizeF(1, 1)));
+        }
+        qInfo("legend %d,%d %dx%d, mesh %.0f,%.0f %.0fx%.0f", legend.x(), legend.y(), legend.width(), legend.height(), mesh.x(), mesh.y(),
+              mesh.width(), mesh.height());
+        QVERIFY(mesh.right() < legend.left());
+        QVERIFY(mesh.left() >= 0);
+        QVERIFY(view->rect().contains(mesh.toAlignedRect()));
+        // The camera is the one Home gives for this narrower viewport (its distance depends on the
+        // viewport's aspect when it is taller than wide, as here).
+        double fitted[3], home[3];
+        view->renderer()->GetActiveCamera()->GetPosition(fitted);
+        view->resetCamera();
+        viewImage(*window);
+        view->renderer()->GetActiveCamera()->GetPosition(home);
+        for (int k = 0; k < 3; ++k) QVERIFY2(std::abs(fitted[k] - home[k]) <= 1e-9 * (1 + std::abs(home[k])), qPrintable(QString::number(fitted[k] - home[k])));
+
+        // The title's last line, a gap of at least 5 blank rows, then the top label (at the bar's top).
+        const QImage column = image.copy(QRect(legend.topLeft() * image.devicePixelRatio(), legend.size() * image.devicePixelRatio()));
+        int barTop = -1;
+        for (int y = 0; y < column.height() && barTop < 0; ++y) {
+            int blue = 0;
+            for (int x = 0; x < column.width(); ++x) {
+                const QColor c = column.pixelColor(x, y);
+                if (c.blue() - c.red() > 60) ++blue;
+            }
+            if (blue >= 5) barTop = y;
+        }
+        QVERIFY(barTop > 0);
+        std::vector<bool> text(static_cast<size_t>(barTop), false);
+        for (int y = 0; y < barTop; ++y)
+            for (int x = 0; x < column.width(); ++x)
+                if (std::max({column.pixelColor(x, y).red(), column.pixelColor(x, y).green(), column.pixelColor(x, y).blue()}) < 140) text[static_cast<size_t>(y)] = true;
+        // Blocks of text rows, bottom up: the label's (touching the bar's top), then the title's.
+        int y = barTop - 1;
+        while (y >= 0 && !text[static_cast<size_t>(y)]) --y;
+        while (y >= 0 && text[static_cast<size_t>(y)]) --y;  // the top label
+        const int labelTop = y + 1;
+        while (y >= 0 && !text[static_cast<size_t>(y)]) --y;
+        QVERIFY2(y >= 0, "no title above the top label");
+        qInfo("title ends at row %d, the top label starts at row %d, the bar at %d", y, labelTop, barTop);
+        QVERIFY(labelTop - y - 1 >= 5);
+
+        // The user's camera is kept: a drag in the view, then the legend goes away.
+        const QPoint centre = view->rect().center();
+        QTest::mousePress(view, Qt::LeftButton, Qt::NoModifier, centre);
+        QTest::mouseMove(view, centre + QPoint(60, 10));
+        QTest::mouseRelease(view, Qt::LeftButton, Qt::NoModifier, centre + QPoint(60, 10));
+        QVERIFY(!view->cameraFitted());
+        double before[3], after[3];
+        view->renderer()->GetActiveCamera()->GetPosition(before);
+        window->setViewMode(ViewMode::Reconstruction);
+        viewImage(*window);
+        QVERIFY(!view->hasScalars());
+        view->renderer()->GetActiveCamera()->GetPosition(after);
+        QCOMPARE(QVector3D(float(after[0]), float(after[1]), float(after[2])), QVector3D(float(before[0]), float(before[1]), float(before[2])));
+        view->resetCamera();
+        QVERIFY(view->cameraFitted());
+    }
+
     void playbackAdvancesFrames() {
         auto window = newWindow();
         QVERIFY(openFolder(*window, kExample));
@@ -274,6 +360,99 @@ private slots:
         QCOMPARE(window->scene()->colouring(), Colouring::Magnitude);
         QVERIFY(window->view()->caption().contains(QStringLiteral("| of component 1")));
         QCOMPARE(window->view()->caption().count(QStringLiteral("colour:")), 1);
+    }
+
+    // A textured quad made here: two frames of a square with vt corners, an .mtl whose map_Kd
+    // is a red and blue checker written with QImage. Shown textured, the view has both colours
+    // where the mesh is; Show Texture off, or any colouring, shows neither. A missing and an
+    // unreadable image: the status bar names the file, the mesh is shown untextured.
+    void textureShowsOnTheMesh() {
+        QTemporaryDir dir;
+        const QColor red(220, 30, 30), blue(30, 60, 220);
+        const auto writeQuad = [&](const QString& folder, const QString& image) {
+            QVERIFY(QDir().mkpath(folder));
+            for (int f = 0; f < 2; ++f) {
+                QFile obj(QDir(folder).filePath(QStringLiteral("frame_%1.obj").arg(f)));
+                QVERIFY(obj.open(QIODevice::WriteOnly));
+                const QByteArray lift = QByteArray::number(0.05 * f);
+                obj.write("mtllib quad.mtl\no Quad\nv -1 -1 0\nv 1 -1 0\nv 1 1 " + lift + "\nv -1 1 0\n"
+                          "vt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nusemtl checker\nf 1/1 2/2 3/3 4/4\n");
+            }
+            QFile mtl(QDir(folder).filePath(QStringLiteral("quad.mtl")));
+            QVERIFY(mtl.open(QIODevice::WriteOnly));
+            mtl.write("newmtl checker\nKd 1 1 1\nmap_Kd " + image.toUtf8() + "\n");
+        };
+        const QString textured = dir.filePath(QStringLiteral("textured"));
+        writeQuad(textured, QStringLiteral("checker.png"));
+        QImage checker(64, 64, QImage::Format_RGB32);
+        for (int y = 0; y < 64; ++y)
+            for (int x = 0; x < 64; ++x) checker.setPixelColor(x, y, ((x / 16) + (y / 16)) % 2 ? red : blue);
+        QVERIFY(checker.save(QDir(textured).filePath(QStringLiteral("checker.png"))));
+        // Pixels of one of the two colours, lit: its strong channel well above the others.
+        const auto count = [](const QImage& image, bool wantRed) {
+            int n = 0;
+            for (int y = 0; y < image.height(); ++y)
+                for (int x = 0; x < image.width(); ++x) {
+                    const QColor c = image.pixelColor(x, y);
+                    if (wantRed ? c.red() > 3 * c.blue() + 20 && c.red() > 3 * c.green() : c.blue() > 3 * c.red() + 20 && c.blue() > 2 * c.green())
+                        ++n;
+                }
+            return n;
+        };
+
+        auto window = newWindow();
+        QVERIFY(openFolder(*window, kExample));
+        QVERIFY(!window->textureAction()->isEnabled());  // the example has no texture
+        QVERIFY(openFolder(*window, textured));
+        QVERIFY(window->textureAction()->isEnabled());
+        QVERIFY(window->textureAction()->isChecked());  // on by default
+        QVERIFY(window->view()->textureShown());
+        QVERIFY(window->view()->caption().contains(QStringLiteral("colour: the texture image")));
+        QImage image = viewImage(*window);
+        const int mesh = meshPixels(image, window->view()->backgroundColor());
+        QVERIFY2(count(image, true) > mesh / 8, qPrintable(QStringLiteral("red %1 of %2").arg(count(image, true)).arg(mesh)));
+        QVERIFY2(count(image, false) > mesh / 8, qPrintable(QStringLiteral("blue %1 of %2").arg(count(image, false)).arg(mesh)));
+        // Both colours lie inside the mesh's screen box (the quad's projected corners).
+        const QPointF a = window->view()->project(Eigen::Vector3d(-1, -1, 0)), b = window->view()->project(Eigen::Vector3d(1, 1, 0));
+        const QRect quad = QRectF(a, b).normalized().toAlignedRect().adjusted(-2, -2, 2, 2);
+        const QRect inPixels(quad.topLeft() * image.devicePixelRatio(), quad.size() * image.devicePixelRatio());
+        QCOMPARE(count(image, true), count(image.copy(inPixels), true));
+        // The drag tool still picks the textured mesh.
+        QVERIFY(window->view()->pickVertex(window->view()->project(Eigen::Vector3d(0.9, 0.9, 0))) == 2);
+
+        window->textureAction()->trigger();
+        QVERIFY(!window->view()->textureShown());
+        image = viewImage(*window);
+        QCOMPARE(count(image, true), 0);
+        QCOMPARE(count(image, false), 0);
+        QVERIFY(meshPixels(image, window->view()->backgroundColor()) > mesh / 2);  // the grey mesh
+        window->textureAction()->trigger();
+        QVERIFY(window->view()->textureShown());
+        // A colouring takes precedence, and the caption says the texture is hidden.
+        window->materialsAction()->trigger();
+        QVERIFY(window->view()->hasScalars());
+        QVERIFY(!window->view()->textureShown());
+        QVERIFY(window->view()->caption().contains(QStringLiteral("(the texture hidden)")));
+        QCOMPARE(count(viewImage(*window), true), 0);
+        window->materialsAction()->trigger();
+        QVERIFY(window->view()->textureShown());
+
+        // A missing image and an unreadable one: named in the status bar, the mesh untextured.
+        for (const QString& name : {QStringLiteral("missing.png"), QStringLiteral("broken.png")}) {
+            const QString folder = dir.filePath(name.section(QLatin1Char('.'), 0, 0));
+            writeQuad(folder, name);
+            if (name == QStringLiteral("broken.png")) {
+                QFile broken(QDir(folder).filePath(name));
+                QVERIFY(broken.open(QIODevice::WriteOnly));
+                broken.write("\x89PNG not really");
+            }
+            QVERIFY(openFolder(*window, folder));
+            QVERIFY2(window->statusBar()->currentMessage().contains(name), qPrintable(window->statusBar()->currentMessage()));
+            QVERIFY(!window->textureAction()->isEnabled());
+            QVERIFY(!window->view()->textureShown());
+            QVERIFY(window->view()->hasMesh());
+            QVERIFY(meshPixels(viewImage(*window), window->view()->backgroundColor()) > mesh / 2);
+        }
     }
 };
 

@@ -123,6 +123,11 @@ void checkFirstStartFits() {
     };
     QVERIFY(onScreen(&window));
     QVERIFY(onScreen(window.statusBar()));
+    // The status bar is one line of text (and its frame), not two (it was 47 px: the file
+    // progress's two rows, text above the bar, had made it that high).
+    const int line = window.statusBar()->fontMetrics().height();
+    qInfo("status bar %d px high, a line of its font %d px", window.statusBar()->height(), line);
+    QVERIFY(window.statusBar()->height() < 2 * line);
     QVERIFY(onScreen(window.timelineDock()));
     QVERIFY(onScreen(window.componentDock()));
     QTableView* table = window.componentDock()->table();

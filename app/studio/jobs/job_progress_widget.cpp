@@ -38,23 +38,36 @@ QString describeProgress(const QString& stage, int step, int total, double objec
     return text;
 }
 
-JobProgressWidget::JobProgressWidget(QWidget* parent) : QWidget(parent) {
+JobProgressWidget::JobProgressWidget(QWidget* parent, Layout layout) : QWidget(parent) {
     label_ = new QLabel(this);
     label_->setObjectName(QStringLiteral("progressLabel"));
-    label_->setWordWrap(true);
+    label_->setWordWrap(layout == Layout::Rows);
     bar_ = new QProgressBar(this);
     bar_->setObjectName(QStringLiteral("progressBar"));
     bar_->setTextVisible(true);
     cancel_ = new QPushButton(tr("Cancel"), this);
     cancel_->setObjectName(QStringLiteral("cancelButton"));
-    auto* row = new QHBoxLayout;
-    row->setContentsMargins(0, 0, 0, 0);
-    row->addWidget(bar_, 1);
-    row->addWidget(cancel_);
-    auto* layout = new QVBoxLayout(this);
-    layout->setContentsMargins(0, 0, 0, 0);
-    layout->addWidget(label_);
-    layout->addLayout(row);
+    if (layout == Layout::Row) {
+        // The text takes what the bar leaves; nothing wraps.
+        label_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
+        label_->setMinimumWidth(120);
+        bar_->setMaximumHeight(label_->fontMetrics().height() + 6);
+        cancel_->setMaximumHeight(label_->fontMetrics().height() + 6);
+        auto* row = new QHBoxLayout(this);
+        row->setContentsMargins(0, 0, 0, 0);
+        row->addWidget(label_, 1);
+        row->addWidget(bar_, 1);
+        row->addWidget(cancel_);
+    } else {
+        auto* row = new QHBoxLayout;
+        row->setContentsMargins(0, 0, 0, 0);
+        row->addWidget(bar_, 1);
+        row->addWidget(cancel_);
+        auto* rows = new QVBoxLayout(this);
+        rows->setContentsMargins(0, 0, 0, 0);
+        rows->addWidget(label_);
+        rows->addLayout(row);
+    }
     connect(cancel_, &QPushButton::clicked, this, [this]() {
         if (current_) current_->cancel();
         label_->setText(tr("Cancelling..."));

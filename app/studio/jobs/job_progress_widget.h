@@ -14,7 +14,10 @@ class BackgroundJob;
 class JobProgressWidget : public QWidget {
     Q_OBJECT
 public:
-    explicit JobProgressWidget(QWidget* parent = nullptr);
+    // Rows: the text above the bar and Cancel (a dock's); Row: all three on one line, the text
+    // elided to its room (a status bar's, which stays one line high).
+    enum class Layout { Rows, Row };
+    explicit JobProgressWidget(QWidget* parent = nullptr, Layout layout = Layout::Rows);
     // Follows `job` (several jobs may be followed one after the other or together).
     void follow(BackgroundJob* job);
     QPushButton* cancelButton() const { return cancel_; }

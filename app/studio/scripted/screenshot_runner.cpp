@@ -58,7 +58,7 @@ void ScreenshotRunner::start(const QString& folder) {
     connect(window_, &MainWindow::sequenceOpened, this, &ScreenshotRunner::onSequenceOpened, Qt::QueuedConnection);
     // Safety net: a session that hangs fails instead of blocking a script forever.
     QTimer::singleShot(20 * 60 * 1000, this, [this]() { fail(QStringLiteral("timed out")); });
-    window_->resize(1440, 900);
+    window_->resize(1280, 800);  // a small laptop's screen: what must fit does
     window_->show();
     if (folder.isEmpty()) {
         window_->openExample();
@@ -214,7 +214,7 @@ void ScreenshotRunner::shootCompare() {
         fail(QStringLiteral("no compare window"));
         return;
     }
-    compare->resize(1440, 760);
+    compare->resize(1280, 760);
     connect(compare, &CompareWindow::resultsReady, this, [this, compare]() {
         // The component with the largest support on each side.
         for (int side = 0; side < 2; ++side) {

@@ -5,7 +5,11 @@
 #include <QElapsedTimer>
 #include <algorithm>
 
+#include <QDir>
+#include <QImageReader>
+
 #include "sparsedg/fit/local_editor.h"
+#include "sparsedg/io/material_textures.h"
 #include "view/colour_tables.h"
 #include "view/material_palette.h"
 #include "view/vtk_view_widget.h"
@@ -150,6 +154,54 @@ void SceneController::setShowMaterials(bool on) {
     refresh(false);
 }
 
+void SceneController::setShowTexture(bool on) {
+    if (on == showTexture_) return;
+    showTexture_ = on;
+    refresh(false);
+}
+
+void SceneController::loadTextures() {
+    const sdg::Surface* s = surface();
+    if (s == texturedSurface_) return;
+    texturedSurface_ = s;
+    texturesSent_ = false;
+    textureImages_.clear();
+    triangleImage_.resize(0);
+    if (!s || !s->hasTexcoords() || !s->hasMaterials()) return;
+    std::vector<int> imageOfMaterial(s->materials.size(), -1);
+    QHash<QString, int> indexOf;
+    QStringList unreadable;
+    for (size_t m = 0; m < s->materials.size(); ++m) {
+        const QString path = QString::fromStdString(sdg::diffuseTexturePath(*s, s->materials[m]));
+        if (path.isEmpty()) continue;
+        if (!indexOf.contains(path)) {
+            QImage image = imageCache_.value(path);
+            if (image.isNull()) {
+                QImageReader reader(path);
+                image = reader.read();
+                if (image.isNull()) {
+                    unreadable << tr("%1 (%2)").arg(QDir::toNativeSeparators(path), reader.errorString());
+                    indexOf.insert(path, -1);
+                    continue;
+                }
+                imageCache_.insert(path, image);
+            }
+            indexOf.insert(path, static_cast<int>(textureImages_.size()));
+            textureImages_ << image;
+        }
+        imageOfMaterial[m] = indexOf.value(path);
+    }
+    if (!textureImages_.isEmpty()) {
+        triangleImage_.resize(static_cast<Eigen::Index>(s->triangleMaterials.size()));
+        for (size_t t = 0; t < s->triangleMaterials.size(); ++t) {
+            const int m = s->triangleMaterials[t];
+            triangleImage_[static_cast<Eigen::Index>(t)] = m >= 0 ? imageOfMaterial[static_cast<size_t>(m)] : -1;
+        }
+    }
+    if (!unreadable.isEmpty())
+        emit textureProblem(tr("Cannot show the texture %1: the mesh is shown without it").arg(unreadable.join(QStringLiteral(", "))));
+}
+
 const sdg::Surface* SceneController::surface() const {
     if (result_) return &result_->decomposition->surface;
     return sequence_ ? &sequence_->surface : nullptr;
@@ -248,8 +300,14 @@ void SceneController::refresh(bool geometryOnly) {
         }
     }
     const bool wasShown = view_->hasMesh();
+    loadTextures();
+    if (!view_->hasTextures()) texturesSent_ = false;  // a new connectivity dropped them
     view_->setMesh(shown_, faces);
     if (!wasShown) view_->resetCamera();
+    if (!texturesSent_ && !textureImages_.isEmpty() && surface()->cornerTexcoords.rows() == faces.rows()) {
+        view_->setTextures(surface()->texcoords, surface()->cornerTexcoords, textureImages_, triangleImage_);
+        texturesSent_ = view_->hasTextures();
+    }
 
     // One colouring at a time, the caption naming it. Precedence: Show what moved (edited pose),
     // then Colour by Material, then the selected component's magnitude |q| (|d| for vertices) in
@@ -266,6 +324,11 @@ void SceneController::refresh(bool geometryOnly) {
     } else if (colouring == Colouring::Magnitude && mode_ == ViewMode::EditedPose) {
         caption += tr("\ncolour: %1 of component %2").arg(result_->perTriangle() ? QStringLiteral("|q|") : QStringLiteral("|d|")).arg(component_);
     }
+    // The texture shows under no colouring; a colouring hides it, and the caption says so.
+    const bool texture = showTexture_ && texturesSent_;
+    if (texture && colouring == Colouring::None) caption += tr("\ncolour: the texture image (map_Kd)");
+    else if (texture && (colouring != Colouring::Magnitude || mode_ == ViewMode::EditedPose)) caption += tr(" (the texture hidden)");
+    view_->showTexture(texture);
     view_->setCaption(caption);
     const bool recolour = !geometryOnly || !coloured_ || shownColouring_ != colouring;
     shownColouring_ = colouring;

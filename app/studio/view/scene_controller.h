@@ -5,6 +5,9 @@
 // frame; in the last two, coloured by the selected component's magnitude. Mesh positions are updated in
 // place; the pipeline is built once per connectivity.
 #include <Eigen/Core>
+#include <QHash>
+#include <QImage>
+#include <QList>
 #include <QObject>
 #include <QString>
 #include <memory>
@@ -53,6 +56,13 @@ public:
     void setShowMaterials(bool on);
     bool showMaterials() const { return showMaterials_; }
     bool hasMaterials() const;
+    // The input's texture images (each material's map_Kd, OBJ's vt) on the mesh, shown when no
+    // colouring is (the colourings take precedence); hasTexture(): some triangle has an image
+    // that could be read. An image that cannot be read is reported by textureProblem (naming
+    // the file) and its triangles stay untextured.
+    void setShowTexture(bool on);
+    bool showTexture() const { return showTexture_; }
+    bool hasTexture() const { return !textureImages_.isEmpty(); }
     // What the mesh's colours show: one colouring at a time, by precedence Motion (Show what
     // moved, in the edited pose) > Materials (Colour by Material) > Magnitude (the selected
     // component's, in the component view and the edited pose); the caption names it.
@@ -82,6 +92,7 @@ signals:
     void modeChanged(ViewMode mode);
     void frameChanged(int frame);
     void shownChanged();  // shownPositions() changed (or the view was cleared)
+    void textureProblem(const QString& message);
 
 private:
     void refresh(bool geometryOnly);
@@ -90,6 +101,7 @@ private:
     void showMotionColours();
     void showMaterialColours();
     Colouring currentColouring(Eigen::Index triangles) const;
+    void loadTextures();  // textureImages_ and triangleImage_ for the current surface
     const sdg::Surface* surface() const;
     // The pose as the view shows it: the preview while interacting, else settled.
     sdg::Positions editedPose(const sdg::EditedPose& pose) const;
@@ -113,6 +125,12 @@ private:
     bool logColours_ = false;
     bool showMotion_ = false;
     bool showMaterials_ = false;
+    bool showTexture_ = true;
+    QList<QImage> textureImages_;
+    Eigen::VectorXi triangleImage_;  // per triangle, its image in textureImages_, -1: none
+    bool texturesSent_ = false;      // the view has them for the current mesh
+    const sdg::Surface* texturedSurface_ = nullptr;
+    QHash<QString, QImage> imageCache_;  // by path: the same images serve a sequence and its result
     Colouring shownColouring_ = Colouring::None;
     double motionPeak_ = 0;
     sdg::Positions rest_;  // the edited pose at weights 0 without edits, for the motion colours

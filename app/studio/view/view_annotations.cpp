@@ -18,6 +18,7 @@ namespace {
 constexpr int kMargin = 8;         // pixels around the legend and the caption
 constexpr int kBarPixels = 22;     // the colour bar's thickness
 constexpr int kLegendHeightShare = 80;  // percent of the view's height
+constexpr int kTitleGap = 8;       // pixels between the legend's title and its top label
 
 // Width and height in pixels of `text` drawn with `property` (0 x 0 when it cannot be measured).
 QSize textSize(vtkTextProperty* property, const QString& text) {
@@ -67,6 +68,7 @@ ViewAnnotations::ViewAnnotations() {
     bar_->SetOrientationToVertical();
     bar_->UnconstrainedFontSizeOn();
     bar_->SetTextPositionToPrecedeScalarBar();  // labels left of the bar, inside the column
+    bar_->SetVerticalTitleSeparation(kTitleGap);
     // The log scale's below-range swatch: values under 1/1000 of the peak, shown grey.
     bar_->SetBelowRangeAnnotation("less");
     for (vtkTextProperty* text : {bar_->GetTitleTextProperty(), bar_->GetLabelTextProperty(), bar_->GetAnnotationTextProperty()})
@@ -140,7 +142,7 @@ std::array<double, 4> ViewAnnotations::layout(int width, int height) {
             column = std::max(column, textSize(bar_->GetTitleTextProperty(), word).width() + 4);
         const QString title = wrapped(bar_->GetTitleTextProperty(), title_, column);
         bar_->SetTitle(title.toUtf8().constData());
-        const int titleHeight = textSize(bar_->GetTitleTextProperty(), title).height();
+        const int titleHeight = textSize(bar_->GetTitleTextProperty(), title).height() + kTitleGap;
         const int top = height - captionHeight - kMargin;
         const int barHeight = std::max(60, height * kLegendHeightShare / 100 - captionHeight);
         const int x = width - kMargin - column;

@@ -18,6 +18,7 @@
 #include <vtkFloatArray.h>
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkGenericRenderWindowInteractor.h>
+#include <vtkImageData.h>
 #include <vtkIdTypeArray.h>
 #include <vtkInteractorStyleTrackballCamera.h>
 #include <vtkLightKit.h>
@@ -30,7 +31,9 @@
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
+#include <vtkTexture.h>
 #include <vtkUnsignedCharArray.h>
+#include <map>
 
 #include "view/colour_tables.h"
 #include "view/view_annotations.h"
@@ -187,6 +190,7 @@ void VtkViewWidget::onRenderWindowEvent(vtkObject*, unsigned long eventId, void*
 
 void VtkViewWidget::onStyleEvent(vtkObject*, unsigned long, void* clientData, void*) {
     auto* self = static_cast<VtkViewWidget*>(clientData);
+    self->cameraFitted_ = false;  // the user's camera from now on
     self->update();
     emit self->cameraInteracted();
 }
@@ -356,10 +360,14 @@ Eigen::Vector3d VtkViewWidget::pointInViewPlane(const QPointF& position, const E
 }
 
 int VtkViewWidget::pickVertex(const QPointF& position) const {
-    if (!hasMesh() || !actor_->GetVisibility()) return -1;
+    if (!hasMesh()) return -1;
     const Eigen::Vector2d d = toDisplay(position);
     if (!picker_->Pick(d.x(), d.y(), 0.0, renderer_)) return -1;
-    const vtkIdType cell = picker_->GetCellId();
+    vtkIdType cell = picker_->GetCellId();
+    // A textured part's cells are some of the triangles.
+    for (const TexturePart& part : textureParts_)
+        if (picker_->GetActor() == part.actor.Get())
+            cell = cell >= 0 && cell < static_cast<vtkIdType>(part.triangles.size()) ? part.triangles[static_cast<size_t>(cell)] : -1;
     if (cell < 0 || cell >= faces_.rows()) return -1;
     double picked[3];
     picker_->GetPickPosition(picked);
@@ -381,6 +389,7 @@ void VtkViewWidget::setMesh(const sdg::Positions& vertices, const sdg::Triangles
         setPositions(vertices);
         return;
     }
+    clearTextures();  // they were the other connectivity's
     faces_ = faces;
     vertexCount_ = static_cast<int>(vertices.rows());
     auto offsets = vtkSmartPointer<vtkIdTypeArray>::New();
@@ -404,6 +413,7 @@ void VtkViewWidget::setMesh(const sdg::Positions& vertices, const sdg::Triangles
 }
 
 void VtkViewWidget::clearMesh() {
+    clearTextures();
     faces_.resize(0, 3);
     vertexCount_ = 0;
     polyData_->SetPolys(vtkSmartPointer<vtkCellArray>::New());
@@ -429,7 +439,137 @@ void VtkViewWidget::setPositions(const sdg::Positions& vertices) {
     points_->GetData()->Modified();
     points_->Modified();
     updateNormals();
+    updateTexturePositions();
     update();
+}
+
+void VtkViewWidget::setTextures(const sdg::Texcoords& texcoords, const sdg::Triangles& cornerTexcoords, const QList<QImage>& images,
+                                const Eigen::VectorXi& triangleImage) {
+    clearTextures();
+    if (faces_.rows() == 0 || cornerTexcoords.rows() != faces_.rows() || triangleImage.size() != faces_.rows() || images.isEmpty()) return;
+    // One part per image that some triangle shows, one (index images.size()) for the others.
+    const int plain = static_cast<int>(images.size());
+    std::vector<std::vector<int>> trianglesOf(images.size() + 1);
+    for (Eigen::Index t = 0; t < faces_.rows(); ++t) {
+        const int image = triangleImage[t];
+        trianglesOf[static_cast<size_t>(image >= 0 && image < plain ? image : plain)].push_back(static_cast<int>(t));
+    }
+    for (int image = 0; image <= plain; ++image) {
+        const std::vector<int>& triangles = trianglesOf[static_cast<size_t>(image)];
+        if (triangles.empty()) continue;
+        TexturePart part;
+        part.triangles = triangles;
+        auto tcoords = vtkSmartPointer<vtkFloatArray>::New();
+        tcoords->SetNumberOfComponents(2);
+        tcoords->SetName("TCoords");
+        std::map<std::pair<int, int>, vtkIdType> pointOf;  // (vertex, texcoord row) -> point
+        auto connectivity = vtkSmartPointer<vtkIdTypeArray>::New();
+        auto offsets = vtkSmartPointer<vtkIdTypeArray>::New();
+        connectivity->SetNumberOfValues(static_cast<vtkIdType>(3 * triangles.size()));
+        offsets->SetNumberOfValues(static_cast<vtkIdType>(triangles.size() + 1));
+        for (size_t i = 0; i < triangles.size(); ++i) {
+            offsets->SetValue(static_cast<vtkIdType>(i), static_cast<vtkIdType>(3 * i));
+            for (int c = 0; c < 3; ++c) {
+                const int v = faces_(triangles[i], c);
+                const int uv = cornerTexcoords(triangles[i], c);
+                const auto [it, added] = pointOf.emplace(std::make_pair(v, uv), static_cast<vtkIdType>(part.vertexOf.size()));
+                if (added) {
+                    part.vertexOf.push_back(v);
+                    const bool has = uv >= 0 && uv < texcoords.rows();
+                    const float st[2] = {has ? static_cast<float>(texcoords(uv, 0)) : 0.0f, has ? static_cast<float>(texcoords(uv, 1)) : 0.0f};
+                    tcoords->InsertNextTypedTuple(st);
+                }
+                connectivity->SetValue(static_cast<vtkIdType>(3 * i + static_cast<size_t>(c)), it->second);
+            }
+        }
+        offsets->SetValue(static_cast<vtkIdType>(triangles.size()), static_cast<vtkIdType>(3 * triangles.size()));
+        auto cells = vtkSmartPointer<vtkCellArray>::New();
+        cells->SetData(offsets, connectivity);
+        auto points = vtkSmartPointer<vtkPoints>::New();
+        points->SetDataTypeToFloat();
+        points->SetNumberOfPoints(static_cast<vtkIdType>(part.vertexOf.size()));
+        auto normals = vtkSmartPointer<vtkFloatArray>::New();
+        normals->SetNumberOfComponents(3);
+        normals->SetNumberOfTuples(static_cast<vtkIdType>(part.vertexOf.size()));
+        part.polyData = vtkSmartPointer<vtkPolyData>::New();
+        part.polyData->SetPoints(points);
+        part.polyData->SetPolys(cells);
+        part.polyData->GetPointData()->SetNormals(normals);
+        part.polyData->GetPointData()->SetTCoords(tcoords);
+        auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+        mapper->SetInputData(part.polyData);
+        mapper->ScalarVisibilityOff();
+        part.actor = vtkSmartPointer<vtkActor>::New();
+        part.actor->SetMapper(mapper);
+        part.actor->GetProperty()->SetSpecular(0.15);
+        part.actor->GetProperty()->SetSpecularPower(20.0);
+        if (image < plain) {
+            // VTK's images start at the bottom row, as OBJ's v does; QImage's at the top.
+            const QImage rgba = images[image].convertToFormat(QImage::Format_RGBA8888).mirrored(false, true);
+            auto data = vtkSmartPointer<vtkImageData>::New();
+            data->SetDimensions(rgba.width(), rgba.height(), 1);
+            data->AllocateScalars(VTK_UNSIGNED_CHAR, 4);
+            auto* pixels = static_cast<unsigned char*>(data->GetScalarPointer());
+            for (int y = 0; y < rgba.height(); ++y)
+                std::copy_n(rgba.constScanLine(y), 4 * static_cast<size_t>(rgba.width()), pixels + 4 * static_cast<size_t>(y) * static_cast<size_t>(rgba.width()));
+            auto texture = vtkSmartPointer<vtkTexture>::New();
+            texture->SetInputData(data);
+            texture->InterpolateOn();
+            texture->RepeatOn();  // OBJ's texture coordinates wrap outside 0..1
+            part.actor->SetTexture(texture);
+            part.actor->GetProperty()->SetColor(1.0, 1.0, 1.0);  // the image's own colours, lit
+        } else {
+            part.actor->GetProperty()->SetColor(kMeshGrey, kMeshGrey, kMeshGrey);
+        }
+        part.actor->SetVisibility(false);
+        renderer_->AddActor(part.actor);
+        picker_->AddPickList(part.actor);
+        textureParts_.push_back(std::move(part));
+    }
+    updateTexturePositions();
+    updateTextureVisibility();
+}
+
+void VtkViewWidget::clearTextures() {
+    for (const TexturePart& part : textureParts_) {
+        renderer_->RemoveActor(part.actor);
+        picker_->DeletePickList(part.actor);
+    }
+    textureParts_.clear();
+    updateTextureVisibility();
+}
+
+void VtkViewWidget::showTexture(bool on) {
+    textureWanted_ = on;
+    updateTextureVisibility();
+}
+
+bool VtkViewWidget::textureShown() const { return !textureParts_.empty() && textureParts_.front().actor->GetVisibility(); }
+
+void VtkViewWidget::updateTextureVisibility() {
+    const bool textured = textureWanted_ && !textureParts_.empty() && !scalarsShown_ && vertexCount_ > 0;
+    for (const TexturePart& part : textureParts_) part.actor->SetVisibility(textured);
+    actor_->SetVisibility(vertexCount_ > 0 && !textured);
+    update();
+}
+
+void VtkViewWidget::updateTexturePositions() {
+    if (textureParts_.empty()) return;
+    const float* p = static_cast<vtkFloatArray*>(points_->GetData())->GetPointer(0);
+    const float* n = normals_->GetPointer(0);
+    for (const TexturePart& part : textureParts_) {
+        vtkPoints* points = part.polyData->GetPoints();
+        float* q = static_cast<vtkFloatArray*>(points->GetData())->GetPointer(0);
+        float* m = static_cast<vtkFloatArray*>(part.polyData->GetPointData()->GetNormals())->GetPointer(0);
+        for (size_t i = 0; i < part.vertexOf.size(); ++i) {
+            const size_t v = static_cast<size_t>(part.vertexOf[i]);
+            std::copy_n(p + 3 * v, 3, q + 3 * i);
+            std::copy_n(n + 3 * v, 3, m + 3 * i);  // smooth across the texture's seams, as the plain mesh
+        }
+        points->GetData()->Modified();
+        points->Modified();
+        part.polyData->GetPointData()->GetNormals()->Modified();
+    }
 }
 
 void VtkViewWidget::updateNormals() {
@@ -498,6 +638,7 @@ void VtkViewWidget::setScalars(const Eigen::VectorXd& values, ScalarLocation loc
         mapper_->SetScalarModeToUsePointData();
     }
     mapper_->ScalarVisibilityOn();
+    updateTextureVisibility();
     annotations_->showLegend(title, logarithmic ? kLogDecades + 1 : 5, logarithmic);  // log: one label per decade
     relayout();
     update();
@@ -524,6 +665,7 @@ void VtkViewWidget::setCategories(const Eigen::VectorXi& perTriangle, const QStr
     mapper_->SetScalarRange(0, std::max<qsizetype>(1, names.size() - 1));
     mapper_->SetScalarModeToUseCellData();
     mapper_->ScalarVisibilityOn();
+    updateTextureVisibility();
     annotations_->showCategories(title, names);
     relayout();
     update();
@@ -538,6 +680,7 @@ void VtkViewWidget::clearScalars() {
     categoryColours_.clear();
     annotations_->hideLegend();
     scalarsShown_ = false;
+    updateTextureVisibility();
     relayout();
     update();
 }
@@ -562,15 +705,27 @@ void VtkViewWidget::setCaption(const QString& text) {
 }
 
 // The legend and the caption take their room; the mesh (and the handles over it) get the rest.
+// A camera that is still the fitted one is fitted again to the mesh's new viewport, or a legend
+// that takes its column after the fit would leave the mesh cut at the right until Home.
 void VtkViewWidget::relayout() {
     const double dpr = devicePixelRatioF();
-    const std::array<double, 4> mesh =
-        annotations_->layout(static_cast<int>(width() * dpr), static_cast<int>(height() * dpr));
+    const QSize size(static_cast<int>(width() * dpr), static_cast<int>(height() * dpr));
+    const std::array<double, 4> mesh = annotations_->layout(size.width(), size.height());
     renderer_->SetViewport(mesh[0], mesh[1], mesh[2], mesh[3]);
     overlay_->SetViewport(mesh[0], mesh[1], mesh[2], mesh[3]);
+    if (mesh == fittedViewport_ && size == fittedSize_) return;
+    fittedViewport_ = mesh;
+    fittedSize_ = size;
+    if (cameraFitted_ && hasMesh()) fitCamera();
 }
 
 void VtkViewWidget::resetCamera() {
+    fitCamera();
+    cameraFitted_ = true;
+    emit cameraInteracted();
+}
+
+void VtkViewWidget::fitCamera() {
     vtkCamera* camera = renderer_->GetActiveCamera();
     // Look along the axis in which the mesh is thinnest (the view with the largest silhouette),
     // from its positive side, with y up unless y is that axis (then z).
@@ -589,14 +744,20 @@ void VtkViewWidget::resetCamera() {
     camera->SetViewUp(up);
     renderer_->ResetCamera();
     update();
-    emit cameraInteracted();
 }
 
 void VtkViewWidget::shareCameraWith(VtkViewWidget& other) {
     renderer_->SetActiveCamera(other.renderer_->GetActiveCamera());
     overlay_->SetActiveCamera(other.renderer_->GetActiveCamera());
-    connect(&other, &VtkViewWidget::cameraInteracted, this, [this]() { update(); });
-    connect(this, &VtkViewWidget::cameraInteracted, &other, [&other]() { other.update(); });
+    // One camera: fitted, or the user's, for both.
+    connect(&other, &VtkViewWidget::cameraInteracted, this, [this, &other]() {
+        cameraFitted_ = other.cameraFitted_;
+        update();
+    });
+    connect(this, &VtkViewWidget::cameraInteracted, &other, [this, &other]() {
+        other.cameraFitted_ = cameraFitted_;
+        other.update();
+    });
     update();
 }
 

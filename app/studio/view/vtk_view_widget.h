@@ -13,6 +13,8 @@
 #include <QStringList>
 #include <QOpenGLWidget>
 #include <QRect>
+#include <QSize>
+#include <array>
 #include <QString>
 #include <memory>
 #include <vtkSmartPointer.h>
@@ -82,6 +84,18 @@ public:
     // A line of text in the top left corner ("" hides it).
     void setCaption(const QString& text);
 
+    // Texture images on the mesh (the input's map_Kd): triangle t shows images[triangleImage[t]]
+    // through its corners' `cornerTexcoords` rows of `texcoords` (OBJ's (u, v), v up), -1: the
+    // mesh's grey. Kept for the current connectivity (setMesh with other faces drops them); shown
+    // only while showTexture(true) and no scalars are shown: colourings take precedence.
+    void setTextures(const sdg::Texcoords& texcoords, const sdg::Triangles& cornerTexcoords, const QList<QImage>& images,
+                     const Eigen::VectorXi& triangleImage);
+    void clearTextures();
+    bool hasTextures() const { return !textureParts_.empty(); }
+    void showTexture(bool on);
+    // True when the textured mesh is what is drawn.
+    bool textureShown() const;
+
     // Handle markers: a sphere (constant size on screen) at each target, `highlighted` (-1: none)
     // in another colour, and a line from each `attached` point (the pinned vertex in the pose) to
     // its target. Empty targets hide them.
@@ -98,7 +112,10 @@ public:
     // -1 when no triangle is there.
     int pickVertex(const QPointF& position) const;
 
+    // Looks at the whole mesh (along its thinnest axis); until the user moves the camera, the
+    // view keeps it fitted when the mesh's viewport changes (a legend or caption appears, a resize).
     void resetCamera();
+    bool cameraFitted() const { return cameraFitted_; }
     // Makes this view use `other`'s camera; both repaint when either is interacted with.
     void shareCameraWith(VtkViewWidget& other);
 
@@ -131,12 +148,15 @@ private slots:
 
 private:
     void relayout();
+    void fitCamera();
     QRect scaledRect(const QRect& pixels) const;
     static void onRenderWindowEvent(vtkObject* caller, unsigned long eventId, void* clientData, void* callData);
     static void onStyleEvent(vtkObject* caller, unsigned long eventId, void* clientData, void* callData);
     void finalizeVtk();
     void forwardMouse(QMouseEvent* event, unsigned long vtkEvent);
     void updateNormals();
+    void updateTexturePositions();
+    void updateTextureVisibility();  // the textured parts or the plain actor_
     void resetClippingRange();
     // Widget coordinates to VTK display coordinates (device pixels, origin bottom left) and back.
     Eigen::Vector2d toDisplay(const QPointF& position) const;
@@ -151,6 +171,16 @@ private:
     vtkSmartPointer<vtkPolyDataMapper> mapper_;
     vtkSmartPointer<vtkActor> actor_;
     vtkSmartPointer<vtkLookupTable> lookupTable_;
+    // The textured mesh: one part per image (and one for the triangles without), each with a
+    // point per distinct (vertex, texcoord) corner, following points_ and normals_.
+    struct TexturePart {
+        vtkSmartPointer<vtkPolyData> polyData;
+        vtkSmartPointer<vtkActor> actor;
+        std::vector<int> vertexOf;   // per point of the part, its mesh vertex
+        std::vector<int> triangles;  // per cell of the part, its triangle
+    };
+    std::vector<TexturePart> textureParts_;
+    bool textureWanted_ = false;
     std::unique_ptr<ViewAnnotations> annotations_;
     // The handle markers, in a renderer of the layer above the mesh's (same camera): never hidden.
     vtkSmartPointer<vtkRenderer> overlay_;
@@ -173,6 +203,9 @@ private:
     QList<QColor> categoryColours_;
     ColourScale colourScale_ = ColourScale::Linear;
     bool scalarsShown_ = false;
+    bool cameraFitted_ = true;  // the camera is resetCamera's, not moved by the user since
+    std::array<double, 4> fittedViewport_{};
+    QSize fittedSize_;
 };
 
 }  // namespace studio

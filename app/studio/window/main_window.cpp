@@ -86,7 +86,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     addDockWidget(Qt::BottomDockWidgetArea, timelineDock_);
     settingsDock_->progress()->follow(decompositionJob_);
 
-    fileProgress_ = new JobProgressWidget(this);
+    fileProgress_ = new JobProgressWidget(this, JobProgressWidget::Layout::Row);  // the status bar stays one line
     fileProgress_->follow(files_->job());
     fileProgress_->setMaximumWidth(460);
     statusLabel_ = new QLabel(this);
@@ -171,6 +171,12 @@ void MainWindow::createActions() {
     materialsAction_->setCheckable(true);
     materialsAction_->setToolTip(tr("Colour the mesh by the input's material groups (OBJ usemtl, a scene's materials)"));
     connect(materialsAction_, &QAction::toggled, scene_, &SceneController::setShowMaterials);
+    textureAction_ = new QAction(tr("Show &Texture"), this);
+    textureAction_->setCheckable(true);
+    textureAction_->setChecked(scene_->showTexture());
+    textureAction_->setToolTip(tr("Show the input's texture images (the .mtl's map_Kd) on the mesh when no colouring is shown"));
+    connect(textureAction_, &QAction::toggled, scene_, &SceneController::setShowTexture);
+    connect(scene_, &SceneController::textureProblem, this, [this](const QString& m) { statusBar()->showMessage(m, 15000); });
     playAction_ = new QAction(tr("&Play / Pause"), this);
     playAction_->setShortcut(QKeySequence(Qt::Key_Space));
     connect(playAction_, &QAction::triggered, this, [this]() { setPlaying(!isPlaying()); });
@@ -194,6 +200,7 @@ void MainWindow::createMenus() {
     viewMenu->addAction(playAction_);
     viewMenu->addAction(resetCameraAction_);
     viewMenu->addAction(materialsAction_);
+    viewMenu->addAction(textureAction_);
     viewMenu->addSeparator();
     viewMenu->addAction(settingsDock_->toggleViewAction());
     viewMenu->addAction(componentDock_->toggleViewAction());
@@ -507,6 +514,7 @@ void MainWindow::updateActions() {
     componentDock_->setClearLocalEditsEnabled(result && !document_->localEdits().empty());
     compareAction_->setEnabled(sequence);
     materialsAction_->setEnabled(scene_->hasMaterials());
+    textureAction_->setEnabled(scene_->hasTexture());
     evaluateAction_->setEnabled(sequence);
     const bool running = decompositionJob_->isRunning();
     const bool canDecompose = sequence && !running && !files_->job()->isRunning();

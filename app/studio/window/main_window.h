@@ -80,6 +80,7 @@ public:
     QAction* redoAction() const;
     QAction* decomposeAction() const { return decomposeAction_; }
     QAction* materialsAction() const { return materialsAction_; }
+    QAction* textureAction() const { return textureAction_; }
     QAction* cancelDecompositionAction() const { return cancelDecompositionAction_; }
     QToolBar* mainToolBar() const { return toolBar_; }
     FileActions* fileActions() const { return fileActions_; }
@@ -190,6 +191,7 @@ private:
     QAction* evaluateAction_ = nullptr;
     QAction* resetCameraAction_ = nullptr;
     QAction* materialsAction_ = nullptr;
+    QAction* textureAction_ = nullptr;
     QAction* playAction_ = nullptr;
     QAction* modeActions_[kViewModeCount] = {};
 

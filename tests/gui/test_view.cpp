@@ -217,6 +217,15 @@ private slots:
         viewImage(*window);
         view->renderer()->GetActiveCamera()->GetPosition(home);
         for (int k = 0; k < 3; ++k) QVERIFY2(std::abs(fitted[k] - home[k]) <= 1e-9 * (1 + std::abs(home[k])), qPrintable(QString::number(fitted[k] - home[k])));
+        // The fit holds every frame (the animation plays inside the view): each frame's
+        // vertices project left of the legend and inside the view.
+        const std::vector<sdg::Positions>& frames = window->document()->result()->reconstruction;
+        for (size_t f = 0; f < frames.size(); ++f)
+            for (Eigen::Index v = 0; v < frames[f].rows(); ++v) {
+                const QPointF p = view->project(frames[f].row(v).transpose());
+                if (p.x() < 0 || p.x() >= legend.left() || p.y() < 0 || p.y() >= view->height())
+                    QFAIL(qPrintable(QStringLiteral("frame %1, vertex %2 at %3, %4: outside the mesh's part of the view").arg(f).arg(v).arg(p.x()).arg(p.y())));
+            }
 
         // The title's last line, a gap of at least 5 blank rows, then the top label (at the bar's top).
         const QImage column = image.copy(QRect(legend.topLeft() * image.devicePixelRatio(), legend.size() * image.devicePixelRatio()));

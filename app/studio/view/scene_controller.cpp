@@ -67,8 +67,25 @@ void SceneController::chooseAvailableMode() {
     if (mode_ != previous) emit modeChanged(mode_);
 }
 
+void SceneController::updateFitBounds() {
+    Eigen::Vector3d lo = Eigen::Vector3d::Constant(1), hi = Eigen::Vector3d::Constant(0);
+    const auto add = [&](const std::vector<sdg::Positions>& frames) {
+        for (const sdg::Positions& x : frames) {
+            if (x.rows() == 0) continue;
+            const Eigen::Vector3d a = x.colwise().minCoeff().transpose(), b = x.colwise().maxCoeff().transpose();
+            const bool first = (lo.array() > hi.array()).any();
+            lo = first ? a : lo.cwiseMin(a);
+            hi = first ? b : hi.cwiseMax(b);
+        }
+    };
+    if (sequence_) add(sequence_->frames);
+    if (result_) add(result_->reconstruction);
+    view_->setFitBounds(lo, hi);
+}
+
 void SceneController::setSequence(std::shared_ptr<const sdg::MeshSequence> sequence) {
     sequence_ = std::move(sequence);
+    updateFitBounds();
     frame_ = std::clamp(frame_, 0, std::max(0, frameCount() - 1));
     emit availabilityChanged();
     chooseAvailableMode();
@@ -77,6 +94,7 @@ void SceneController::setSequence(std::shared_ptr<const sdg::MeshSequence> seque
 
 void SceneController::setResult(std::shared_ptr<const ResultBundle> result) {
     result_ = std::move(result);
+    updateFitBounds();
     interacting_ = false;
     rest_.resize(0, 3);
     pose_ = sdg::EditedPose{Eigen::VectorXd::Zero(result_ ? result_->componentCount() : 0), {}};

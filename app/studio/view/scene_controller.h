@@ -102,6 +102,7 @@ private:
     void showMaterialColours();
     Colouring currentColouring(Eigen::Index triangles) const;
     void loadTextures();  // textureImages_ and triangleImage_ for the current surface
+    void updateFitBounds();  // the view's camera fits every frame of the sequence and the result
     const sdg::Surface* surface() const;
     // The pose as the view shows it: the preview while interacting, else settled.
     sdg::Positions editedPose(const sdg::EditedPose& pose) const;

@@ -725,14 +725,24 @@ void VtkViewWidget::resetCamera() {
     emit cameraInteracted();
 }
 
+void VtkViewWidget::setFitBounds(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
+    fitLo_ = lo;
+    fitHi_ = hi;
+}
+
 void VtkViewWidget::fitCamera() {
     vtkCamera* camera = renderer_->GetActiveCamera();
     // Look along the axis in which the mesh is thinnest (the view with the largest silhouette),
     // from its positive side, with y up unless y is that axis (then z).
     int viewAxis = 2;
+    double bounds[6] = {0, -1, 0, -1, 0, -1};
     if (vertexCount_ > 0) {
-        double bounds[6];
         points_->GetBounds(bounds);
+        if ((fitLo_.array() <= fitHi_.array()).all())
+            for (int axis = 0; axis < 3; ++axis) {
+                bounds[2 * axis] = std::min(bounds[2 * axis], fitLo_[axis]);
+                bounds[2 * axis + 1] = std::max(bounds[2 * axis + 1], fitHi_[axis]);
+            }
         const double extent[3] = {bounds[1] - bounds[0], bounds[3] - bounds[2], bounds[5] - bounds[4]};
         viewAxis = extent[0] < extent[1] ? (extent[0] < extent[2] ? 0 : 2) : (extent[1] < extent[2] ? 1 : 2);
     }
@@ -742,7 +752,11 @@ void VtkViewWidget::fitCamera() {
     camera->SetFocalPoint(0, 0, 0);
     camera->SetPosition(position);
     camera->SetViewUp(up);
-    renderer_->ResetCamera();
+    if (vertexCount_ > 0) {
+        renderer_->ResetCamera(bounds);
+    } else {
+        renderer_->ResetCamera();
+    }
     update();
 }
 

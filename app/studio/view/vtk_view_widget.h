@@ -116,6 +116,9 @@ public:
     // view keeps it fitted when the mesh's viewport changes (a legend or caption appears, a resize).
     void resetCamera();
     bool cameraFitted() const { return cameraFitted_; }
+    // What the camera fits besides the mesh shown (the box of every frame of the animation, so
+    // that playing it keeps the mesh in view); empty (lo > hi): the mesh alone.
+    void setFitBounds(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi);
     // Makes this view use `other`'s camera; both repaint when either is interacted with.
     void shareCameraWith(VtkViewWidget& other);
 
@@ -203,6 +206,7 @@ private:
     QList<QColor> categoryColours_;
     ColourScale colourScale_ = ColourScale::Linear;
     bool scalarsShown_ = false;
+    Eigen::Vector3d fitLo_{1, 1, 1}, fitHi_{0, 0, 0};
     bool cameraFitted_ = true;  // the camera is resetCamera's, not moved by the user since
     std::array<double, 4> fittedViewport_{};
     QSize fittedSize_;

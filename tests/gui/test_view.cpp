@@ -413,7 +413,7 @@ private slots:
         QVERIFY(openFolder(*window, kExample));
         QVERIFY(!window->textureAction()->isEnabled());  // the example has no texture
         QVERIFY(openFolder(*window, textured));
-        QVERIFY(window->textureAction()->isEnabled());
+        QTRY_VERIFY(window->textureAction()->isEnabled());  // the images are read in a worker
         QVERIFY(window->textureAction()->isChecked());  // on by default
         QVERIFY(window->view()->textureShown());
         QVERIFY(window->view()->caption().contains(QStringLiteral("colour: the texture image")));
@@ -456,7 +456,7 @@ private slots:
                 broken.write("\x89PNG not really");
             }
             QVERIFY(openFolder(*window, folder));
-            QVERIFY2(window->statusBar()->currentMessage().contains(name), qPrintable(window->statusBar()->currentMessage()));
+            QTRY_VERIFY2(window->statusBar()->currentMessage().contains(name), qPrintable(window->statusBar()->currentMessage()));
             QVERIFY(!window->textureAction()->isEnabled());
             QVERIFY(!window->view()->textureShown());
             QVERIFY(window->view()->hasMesh());

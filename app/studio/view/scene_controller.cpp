@@ -7,6 +7,7 @@
 
 #include <QDir>
 #include <QImageReader>
+#include <QMetaObject>
 
 #include "sparsedg/fit/local_editor.h"
 #include "sparsedg/io/material_textures.h"
@@ -36,7 +37,11 @@ QString viewModeKey(ViewMode mode) {
     return {};
 }
 
-SceneController::SceneController(VtkViewWidget* view, QObject* parent) : QObject(parent), view_(view) {}
+SceneController::SceneController(VtkViewWidget* view, QObject* parent) : QObject(parent), view_(view) {
+    texturePool_.setMaxThreadCount(1);
+}
+
+SceneController::~SceneController() { texturePool_.waitForDone(); }
 
 int SceneController::frameCount() const {
     if (sequence_) return sequence_->frameCount();
@@ -185,39 +190,65 @@ void SceneController::loadTextures() {
     texturesSent_ = false;
     textureImages_.clear();
     triangleImage_.resize(0);
+    materialImages_.clear();
+    const int generation = ++textureGeneration_;
     if (!s || !s->hasTexcoords() || !s->hasMaterials()) return;
-    std::vector<int> imageOfMaterial(s->materials.size(), -1);
-    QHash<QString, int> indexOf;
-    QStringList unreadable;
-    for (size_t m = 0; m < s->materials.size(); ++m) {
-        const QString path = QString::fromStdString(sdg::diffuseTexturePath(*s, s->materials[m]));
-        if (path.isEmpty()) continue;
-        if (!indexOf.contains(path)) {
-            QImage image = imageCache_.value(path);
+    QStringList paths;
+    for (const std::string& material : s->materials) {
+        materialImages_ << QString::fromStdString(sdg::diffuseTexturePath(*s, material));
+        if (!materialImages_.back().isEmpty() && !paths.contains(materialImages_.back())) paths << materialImages_.back();
+    }
+    if (paths.isEmpty()) return;
+    // Read in a worker (images may be large): the view gets them when they are there. The pool
+    // is this object's, which waits for it when destroyed, so the call back finds it alive.
+    texturePool_.start([this, generation, paths, cache = imageCache_]() {
+        QHash<QString, QImage> images;
+        QStringList unreadable;
+        for (const QString& path : paths) {
+            QImage image = cache.value(path);
             if (image.isNull()) {
                 QImageReader reader(path);
                 image = reader.read();
                 if (image.isNull()) {
                     unreadable << tr("%1 (%2)").arg(QDir::toNativeSeparators(path), reader.errorString());
-                    indexOf.insert(path, -1);
                     continue;
                 }
-                imageCache_.insert(path, image);
             }
-            indexOf.insert(path, static_cast<int>(textureImages_.size()));
-            textureImages_ << image;
+            images.insert(path, image);
         }
-        imageOfMaterial[m] = indexOf.value(path);
+        QMetaObject::invokeMethod(this, [this, generation, images, unreadable]() { texturesRead(generation, images, unreadable); },
+                                  Qt::QueuedConnection);
+    });
+}
+
+void SceneController::texturesRead(int generation, const QHash<QString, QImage>& images, const QStringList& unreadable) {
+    if (generation != textureGeneration_ || surface() != texturedSurface_) return;  // another input since
+    for (auto it = images.begin(); it != images.end(); ++it) imageCache_.insert(it.key(), it.value());
+    QHash<QString, int> indexOf;
+    std::vector<int> imageOfMaterial;
+    for (const QString& path : materialImages_) {
+        if (!images.contains(path)) {
+            imageOfMaterial.push_back(-1);
+            continue;
+        }
+        if (!indexOf.contains(path)) {
+            indexOf.insert(path, static_cast<int>(textureImages_.size()));
+            textureImages_ << images.value(path);
+        }
+        imageOfMaterial.push_back(indexOf.value(path));
     }
+    const sdg::Surface& s = *texturedSurface_;
     if (!textureImages_.isEmpty()) {
-        triangleImage_.resize(static_cast<Eigen::Index>(s->triangleMaterials.size()));
-        for (size_t t = 0; t < s->triangleMaterials.size(); ++t) {
-            const int m = s->triangleMaterials[t];
+        triangleImage_.resize(static_cast<Eigen::Index>(s.triangleMaterials.size()));
+        for (size_t t = 0; t < s.triangleMaterials.size(); ++t) {
+            const int m = s.triangleMaterials[t];
             triangleImage_[static_cast<Eigen::Index>(t)] = m >= 0 ? imageOfMaterial[static_cast<size_t>(m)] : -1;
         }
     }
     if (!unreadable.isEmpty())
         emit textureProblem(tr("Cannot show the texture %1: the mesh is shown without it").arg(unreadable.join(QStringLiteral(", "))));
+    emit texturesChanged();
+    if (!textureImages_.isEmpty()) refresh(false);
 }
 
 const sdg::Surface* SceneController::surface() const {

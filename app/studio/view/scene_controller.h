@@ -10,6 +10,8 @@
 #include <QList>
 #include <QObject>
 #include <QString>
+#include <QStringList>
+#include <QThreadPool>
 #include <memory>
 
 #include "document/result_bundle.h"
@@ -29,6 +31,7 @@ class SceneController : public QObject {
     Q_OBJECT
 public:
     explicit SceneController(VtkViewWidget* view, QObject* parent = nullptr);
+    ~SceneController() override;
 
     void setSequence(std::shared_ptr<const sdg::MeshSequence> sequence);
     void setResult(std::shared_ptr<const ResultBundle> result);
@@ -58,8 +61,9 @@ public:
     bool hasMaterials() const;
     // The input's texture images (each material's map_Kd, OBJ's vt) on the mesh, shown when no
     // colouring is (the colourings take precedence); hasTexture(): some triangle has an image
-    // that could be read. An image that cannot be read is reported by textureProblem (naming
-    // the file) and its triangles stay untextured.
+    // that could be read. The images are read in a worker when the input changes (then
+    // texturesChanged); one that cannot be read is reported by textureProblem (naming the
+    // file) and its triangles stay untextured.
     void setShowTexture(bool on);
     bool showTexture() const { return showTexture_; }
     bool hasTexture() const { return !textureImages_.isEmpty(); }
@@ -93,6 +97,7 @@ signals:
     void frameChanged(int frame);
     void shownChanged();  // shownPositions() changed (or the view was cleared)
     void textureProblem(const QString& message);
+    void texturesChanged();  // hasTexture() may have changed
 
 private:
     void refresh(bool geometryOnly);
@@ -101,7 +106,8 @@ private:
     void showMotionColours();
     void showMaterialColours();
     Colouring currentColouring(Eigen::Index triangles) const;
-    void loadTextures();  // textureImages_ and triangleImage_ for the current surface
+    void loadTextures();  // starts reading the current surface's images (texturesRead takes them)
+    void texturesRead(int generation, const QHash<QString, QImage>& images, const QStringList& unreadable);
     void updateFitBounds();  // the view's camera fits every frame of the sequence and the result
     const sdg::Surface* surface() const;
     // The pose as the view shows it: the preview while interacting, else settled.
@@ -132,6 +138,9 @@ private:
     bool texturesSent_ = false;      // the view has them for the current mesh
     const sdg::Surface* texturedSurface_ = nullptr;
     QHash<QString, QImage> imageCache_;  // by path: the same images serve a sequence and its result
+    QStringList materialImages_;         // per material, its map_Kd's path ("" none)
+    int textureGeneration_ = 0;          // which loadTextures a worker's images answer
+    QThreadPool texturePool_;
     Colouring shownColouring_ = Colouring::None;
     double motionPeak_ = 0;
     sdg::Positions rest_;  // the edited pose at weights 0 without edits, for the motion colours

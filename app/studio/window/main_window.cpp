@@ -177,6 +177,7 @@ void MainWindow::createActions() {
     textureAction_->setToolTip(tr("Show the input's texture images (the .mtl's map_Kd) on the mesh when no colouring is shown"));
     connect(textureAction_, &QAction::toggled, scene_, &SceneController::setShowTexture);
     connect(scene_, &SceneController::textureProblem, this, [this](const QString& m) { statusBar()->showMessage(m, 15000); });
+    connect(scene_, &SceneController::texturesChanged, this, [this]() { updateActions(); });
     playAction_ = new QAction(tr("&Play / Pause"), this);
     playAction_->setShortcut(QKeySequence(Qt::Key_Space));
     connect(playAction_, &QAction::triggered, this, [this]() { setPlaying(!isPlaying()); });

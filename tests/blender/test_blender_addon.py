@@ -255,7 +255,7 @@ check(curve is not None and len(curve.keyframe_points) == 1, "docs/blender.md: t
 # Decompose Again button names the active pose object's source and passes the settings changed.
 class Layout:
     def __init__(self):
-        self.props, self.ops = [], []
+        self.props, self.ops, self.labels = [], [], []
 
     def column(self, **kw):
         return self
@@ -266,10 +266,12 @@ class Layout:
         return self
 
     def label(self, **kw):
-        pass
+        self.labels.append(kw.get("text"))
 
     def prop(self, data, name, **kw):
         self.props.append((data, name))
+        self.texts = getattr(self, "texts", {})
+        self.texts[name] = kw.get("text")
 
     def operator(self, idname, **kw):
         op = types.SimpleNamespace()
@@ -291,6 +293,11 @@ shown = [name for data, name in layout.props if data == settings and name != "sh
 check(closed == ["method", "components", "show_advanced"], "the panel, Advanced closed: %s" % ", ".join(closed))
 check(sorted(shown) == sorted(table) and len(shown) == len(table),
       "the panel, Advanced open: every setting of the table (%d)" % len(table))
+# Under Advanced a field's label stands on a line of its own (beside it the default sidebar cuts it).
+advanced = [n for n in shown if n not in ("method", "components")
+            and settings.bl_rna.properties[n].type != "BOOLEAN"]
+check(advanced and all(layout.texts[n] == "" and settings.bl_rna.properties[n].name in layout.labels for n in advanced),
+      "the panel, Advanced open: each field's label on its own line (%d fields)" % len(advanced))
 decompose = [(text, vars(op)) for idname, text, op in layout.ops if idname == "sparsedg.decompose"]
 check(decompose == [("Decompose Again", {"source": tube.name, "dmax": 0.45})],
       "the pose object's panel: %s" % decompose)

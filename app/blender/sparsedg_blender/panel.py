@@ -69,7 +69,12 @@ def draw_decompose(layout, context, source, again):
             if row["group"] != group:
                 group = row["group"]
                 box.label(text=group)
-            box.prop(settings, name)
+            prop = settings.bl_rna.properties[name]
+            if prop.type == "BOOLEAN":
+                box.prop(settings, name)
+            else:  # its label on a line of its own: beside the field the narrow sidebar cuts it
+                box.label(text=prop.name)
+                box.prop(settings, name, text="")
         box.operator("sparsedg.reset_settings", icon="LOOP_BACK")
     op = col.operator("sparsedg.decompose", text="Decompose Again" if again else "Decompose Animation", icon="MOD_ARMATURE")
     op.source = source.name

@@ -38,7 +38,9 @@ set(STUDIO_LIB_SOURCES
   view/material_palette.cpp
   view/scene_controller.cpp
   view/sequence_slider.cpp
+  view/textured_mesh.cpp
   view/view_annotations.cpp
+  view/vtk_view_events.cpp
   view/vtk_view_widget.cpp
   window/about_text.cpp
   window/compare_window.cpp

@@ -18,7 +18,6 @@
 #include <vtkFloatArray.h>
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkGenericRenderWindowInteractor.h>
-#include <vtkImageData.h>
 #include <vtkIdTypeArray.h>
 #include <vtkInteractorStyleTrackballCamera.h>
 #include <vtkLightKit.h>
@@ -31,11 +30,10 @@
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
-#include <vtkTexture.h>
 #include <vtkUnsignedCharArray.h>
-#include <map>
 
 #include "view/colour_tables.h"
+#include "view/textured_mesh.h"
 #include "view/view_annotations.h"
 
 namespace studio {
@@ -57,6 +55,7 @@ VtkViewWidget::VtkViewWidget(QWidget* parent) : QOpenGLWidget(parent) {
     renderWindow_->SetMultiSamples(0);
     renderWindow_->SetReadyForRendering(false);
 
+    textured_ = std::make_unique<TexturedMesh>();
     annotations_ = std::make_unique<ViewAnnotations>();  // first: it clears the window around the mesh
     annotations_->renderer()->SetBackground(background_.redF(), background_.greenF(), background_.blueF());
     renderWindow_->AddRenderer(annotations_->renderer());
@@ -364,10 +363,7 @@ int VtkViewWidget::pickVertex(const QPointF& position) const {
     const Eigen::Vector2d d = toDisplay(position);
     if (!picker_->Pick(d.x(), d.y(), 0.0, renderer_)) return -1;
     vtkIdType cell = picker_->GetCellId();
-    // A textured part's cells are some of the triangles.
-    for (const TexturePart& part : textureParts_)
-        if (picker_->GetActor() == part.actor.Get())
-            cell = cell >= 0 && cell < static_cast<vtkIdType>(part.triangles.size()) ? part.triangles[static_cast<size_t>(cell)] : -1;
+    textured_->triangleOf(picker_->GetActor(), cell, &cell);  // a textured part's cells are some of the triangles
     if (cell < 0 || cell >= faces_.rows()) return -1;
     double picked[3];
     picker_->GetPickPosition(picked);
@@ -445,131 +441,35 @@ void VtkViewWidget::setPositions(const sdg::Positions& vertices) {
 
 void VtkViewWidget::setTextures(const sdg::Texcoords& texcoords, const sdg::Triangles& cornerTexcoords, const QList<QImage>& images,
                                 const Eigen::VectorXi& triangleImage) {
-    clearTextures();
-    if (faces_.rows() == 0 || cornerTexcoords.rows() != faces_.rows() || triangleImage.size() != faces_.rows() || images.isEmpty()) return;
-    // One part per image that some triangle shows, one (index images.size()) for the others.
-    const int plain = static_cast<int>(images.size());
-    std::vector<std::vector<int>> trianglesOf(images.size() + 1);
-    for (Eigen::Index t = 0; t < faces_.rows(); ++t) {
-        const int image = triangleImage[t];
-        trianglesOf[static_cast<size_t>(image >= 0 && image < plain ? image : plain)].push_back(static_cast<int>(t));
-    }
-    for (int image = 0; image <= plain; ++image) {
-        const std::vector<int>& triangles = trianglesOf[static_cast<size_t>(image)];
-        if (triangles.empty()) continue;
-        TexturePart part;
-        part.triangles = triangles;
-        auto tcoords = vtkSmartPointer<vtkFloatArray>::New();
-        tcoords->SetNumberOfComponents(2);
-        tcoords->SetName("TCoords");
-        std::map<std::pair<int, int>, vtkIdType> pointOf;  // (vertex, texcoord row) -> point
-        auto connectivity = vtkSmartPointer<vtkIdTypeArray>::New();
-        auto offsets = vtkSmartPointer<vtkIdTypeArray>::New();
-        connectivity->SetNumberOfValues(static_cast<vtkIdType>(3 * triangles.size()));
-        offsets->SetNumberOfValues(static_cast<vtkIdType>(triangles.size() + 1));
-        for (size_t i = 0; i < triangles.size(); ++i) {
-            offsets->SetValue(static_cast<vtkIdType>(i), static_cast<vtkIdType>(3 * i));
-            for (int c = 0; c < 3; ++c) {
-                const int v = faces_(triangles[i], c);
-                const int uv = cornerTexcoords(triangles[i], c);
-                const auto [it, added] = pointOf.emplace(std::make_pair(v, uv), static_cast<vtkIdType>(part.vertexOf.size()));
-                if (added) {
-                    part.vertexOf.push_back(v);
-                    const bool has = uv >= 0 && uv < texcoords.rows();
-                    const float st[2] = {has ? static_cast<float>(texcoords(uv, 0)) : 0.0f, has ? static_cast<float>(texcoords(uv, 1)) : 0.0f};
-                    tcoords->InsertNextTypedTuple(st);
-                }
-                connectivity->SetValue(static_cast<vtkIdType>(3 * i + static_cast<size_t>(c)), it->second);
-            }
-        }
-        offsets->SetValue(static_cast<vtkIdType>(triangles.size()), static_cast<vtkIdType>(3 * triangles.size()));
-        auto cells = vtkSmartPointer<vtkCellArray>::New();
-        cells->SetData(offsets, connectivity);
-        auto points = vtkSmartPointer<vtkPoints>::New();
-        points->SetDataTypeToFloat();
-        points->SetNumberOfPoints(static_cast<vtkIdType>(part.vertexOf.size()));
-        auto normals = vtkSmartPointer<vtkFloatArray>::New();
-        normals->SetNumberOfComponents(3);
-        normals->SetNumberOfTuples(static_cast<vtkIdType>(part.vertexOf.size()));
-        part.polyData = vtkSmartPointer<vtkPolyData>::New();
-        part.polyData->SetPoints(points);
-        part.polyData->SetPolys(cells);
-        part.polyData->GetPointData()->SetNormals(normals);
-        part.polyData->GetPointData()->SetTCoords(tcoords);
-        auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
-        mapper->SetInputData(part.polyData);
-        mapper->ScalarVisibilityOff();
-        part.actor = vtkSmartPointer<vtkActor>::New();
-        part.actor->SetMapper(mapper);
-        part.actor->GetProperty()->SetSpecular(0.15);
-        part.actor->GetProperty()->SetSpecularPower(20.0);
-        if (image < plain) {
-            // VTK's images start at the bottom row, as OBJ's v does; QImage's at the top.
-            const QImage rgba = images[image].convertToFormat(QImage::Format_RGBA8888).mirrored(false, true);
-            auto data = vtkSmartPointer<vtkImageData>::New();
-            data->SetDimensions(rgba.width(), rgba.height(), 1);
-            data->AllocateScalars(VTK_UNSIGNED_CHAR, 4);
-            auto* pixels = static_cast<unsigned char*>(data->GetScalarPointer());
-            for (int y = 0; y < rgba.height(); ++y)
-                std::copy_n(rgba.constScanLine(y), 4 * static_cast<size_t>(rgba.width()), pixels + 4 * static_cast<size_t>(y) * static_cast<size_t>(rgba.width()));
-            auto texture = vtkSmartPointer<vtkTexture>::New();
-            texture->SetInputData(data);
-            texture->InterpolateOn();
-            texture->RepeatOn();  // OBJ's texture coordinates wrap outside 0..1
-            part.actor->SetTexture(texture);
-            part.actor->GetProperty()->SetColor(1.0, 1.0, 1.0);  // the image's own colours, lit
-        } else {
-            part.actor->GetProperty()->SetColor(kMeshGrey, kMeshGrey, kMeshGrey);
-        }
-        part.actor->SetVisibility(false);
-        renderer_->AddActor(part.actor);
-        picker_->AddPickList(part.actor);
-        textureParts_.push_back(std::move(part));
-    }
+    textured_->build(renderer_, picker_, faces_, texcoords, cornerTexcoords, images, triangleImage);
     updateTexturePositions();
     updateTextureVisibility();
 }
 
 void VtkViewWidget::clearTextures() {
-    for (const TexturePart& part : textureParts_) {
-        renderer_->RemoveActor(part.actor);
-        picker_->DeletePickList(part.actor);
-    }
-    textureParts_.clear();
+    textured_->clear();
     updateTextureVisibility();
 }
+
+bool VtkViewWidget::hasTextures() const { return !textured_->empty(); }
 
 void VtkViewWidget::showTexture(bool on) {
     textureWanted_ = on;
     updateTextureVisibility();
 }
 
-bool VtkViewWidget::textureShown() const { return !textureParts_.empty() && textureParts_.front().actor->GetVisibility(); }
+bool VtkViewWidget::textureShown() const { return textured_->visible(); }
 
 void VtkViewWidget::updateTextureVisibility() {
-    const bool textured = textureWanted_ && !textureParts_.empty() && !scalarsShown_ && vertexCount_ > 0;
-    for (const TexturePart& part : textureParts_) part.actor->SetVisibility(textured);
+    const bool textured = textureWanted_ && !textured_->empty() && !scalarsShown_ && vertexCount_ > 0;
+    textured_->setVisible(textured);
     actor_->SetVisibility(vertexCount_ > 0 && !textured);
     update();
 }
 
 void VtkViewWidget::updateTexturePositions() {
-    if (textureParts_.empty()) return;
-    const float* p = static_cast<vtkFloatArray*>(points_->GetData())->GetPointer(0);
-    const float* n = normals_->GetPointer(0);
-    for (const TexturePart& part : textureParts_) {
-        vtkPoints* points = part.polyData->GetPoints();
-        float* q = static_cast<vtkFloatArray*>(points->GetData())->GetPointer(0);
-        float* m = static_cast<vtkFloatArray*>(part.polyData->GetPointData()->GetNormals())->GetPointer(0);
-        for (size_t i = 0; i < part.vertexOf.size(); ++i) {
-            const size_t v = static_cast<size_t>(part.vertexOf[i]);
-            std::copy_n(p + 3 * v, 3, q + 3 * i);
-            std::copy_n(n + 3 * v, 3, m + 3 * i);  // smooth across the texture's seams, as the plain mesh
-        }
-        points->GetData()->Modified();
-        points->Modified();
-        part.polyData->GetPointData()->GetNormals()->Modified();
-    }
+    if (textured_->empty()) return;
+    textured_->follow(static_cast<vtkFloatArray*>(points_->GetData())->GetPointer(0), normals_->GetPointer(0));
 }
 
 void VtkViewWidget::updateNormals() {
@@ -773,73 +673,6 @@ void VtkViewWidget::shareCameraWith(VtkViewWidget& other) {
         other.update();
     });
     update();
-}
-
-void VtkViewWidget::forwardMouse(QMouseEvent* event, unsigned long vtkEvent) {
-    const double dpr = devicePixelRatioF();
-    const QPointF position = event->position();
-    interactor_->SetEventInformationFlipY(static_cast<int>(position.x() * dpr + 0.5),
-                                          static_cast<int>(position.y() * dpr + 0.5),
-                                          (event->modifiers() & Qt::ControlModifier) ? 1 : 0,
-                                          (event->modifiers() & Qt::ShiftModifier) ? 1 : 0, 0,
-                                          event->type() == QEvent::MouseButtonDblClick ? 1 : 0);
-    interactor_->InvokeEvent(vtkEvent, event);
-}
-
-void VtkViewWidget::mousePressEvent(QMouseEvent* event) {
-    switch (event->button()) {
-        case Qt::LeftButton: forwardMouse(event, vtkCommand::LeftButtonPressEvent); break;
-        case Qt::MiddleButton: forwardMouse(event, vtkCommand::MiddleButtonPressEvent); break;
-        case Qt::RightButton: forwardMouse(event, vtkCommand::RightButtonPressEvent); break;
-        default: break;
-    }
-}
-
-void VtkViewWidget::mouseReleaseEvent(QMouseEvent* event) {
-    switch (event->button()) {
-        case Qt::LeftButton: forwardMouse(event, vtkCommand::LeftButtonReleaseEvent); break;
-        case Qt::MiddleButton: forwardMouse(event, vtkCommand::MiddleButtonReleaseEvent); break;
-        case Qt::RightButton: forwardMouse(event, vtkCommand::RightButtonReleaseEvent); break;
-        default: break;
-    }
-}
-
-void VtkViewWidget::mouseMoveEvent(QMouseEvent* event) { forwardMouse(event, vtkCommand::MouseMoveEvent); }
-
-void VtkViewWidget::mouseDoubleClickEvent(QMouseEvent* event) {
-    if (event->button() == Qt::LeftButton) resetCamera();
-}
-
-void VtkViewWidget::wheelEvent(QWheelEvent* event) {
-    const double dpr = devicePixelRatioF();
-    const QPointF position = event->position();
-    interactor_->SetEventInformationFlipY(static_cast<int>(position.x() * dpr + 0.5),
-                                          static_cast<int>(position.y() * dpr + 0.5),
-                                          (event->modifiers() & Qt::ControlModifier) ? 1 : 0,
-                                          (event->modifiers() & Qt::ShiftModifier) ? 1 : 0);
-    const int delta = event->angleDelta().y();
-    if (delta > 0) interactor_->InvokeEvent(vtkCommand::MouseWheelForwardEvent, event);
-    if (delta < 0) interactor_->InvokeEvent(vtkCommand::MouseWheelBackwardEvent, event);
-    event->accept();
-}
-
-void VtkViewWidget::keyPressEvent(QKeyEvent* event) {
-    // VTK's character shortcuts (e/q quit, 3 stereo, w wireframe, ...) are not forwarded.
-    if (event->key() == Qt::Key_R && event->modifiers() == Qt::NoModifier) {
-        resetCamera();
-        return;
-    }
-    QOpenGLWidget::keyPressEvent(event);
-}
-
-void VtkViewWidget::enterEvent(QEnterEvent* event) {
-    interactor_->InvokeEvent(vtkCommand::EnterEvent, event);
-    QOpenGLWidget::enterEvent(event);
-}
-
-void VtkViewWidget::leaveEvent(QEvent* event) {
-    interactor_->InvokeEvent(vtkCommand::LeaveEvent, event);
-    QOpenGLWidget::leaveEvent(event);
 }
 
 }  // namespace studio

@@ -36,6 +36,7 @@ class vtkRenderer;
 
 namespace studio {
 
+class TexturedMesh;
 class ViewAnnotations;
 
 class VtkViewWidget : public QOpenGLWidget {
@@ -91,7 +92,7 @@ public:
     void setTextures(const sdg::Texcoords& texcoords, const sdg::Triangles& cornerTexcoords, const QList<QImage>& images,
                      const Eigen::VectorXi& triangleImage);
     void clearTextures();
-    bool hasTextures() const { return !textureParts_.empty(); }
+    bool hasTextures() const;
     void showTexture(bool on);
     // True when the textured mesh is what is drawn.
     bool textureShown() const;
@@ -174,15 +175,7 @@ private:
     vtkSmartPointer<vtkPolyDataMapper> mapper_;
     vtkSmartPointer<vtkActor> actor_;
     vtkSmartPointer<vtkLookupTable> lookupTable_;
-    // The textured mesh: one part per image (and one for the triangles without), each with a
-    // point per distinct (vertex, texcoord) corner, following points_ and normals_.
-    struct TexturePart {
-        vtkSmartPointer<vtkPolyData> polyData;
-        vtkSmartPointer<vtkActor> actor;
-        std::vector<int> vertexOf;   // per point of the part, its mesh vertex
-        std::vector<int> triangles;  // per cell of the part, its triangle
-    };
-    std::vector<TexturePart> textureParts_;
+    std::unique_ptr<TexturedMesh> textured_;  // the mesh with its texture images, when it has them
     bool textureWanted_ = false;
     std::unique_ptr<ViewAnnotations> annotations_;
     // The handle markers, in a renderer of the layer above the mesh's (same camera): never hidden.

@@ -5,7 +5,12 @@
 #include <QElapsedTimer>
 #include <algorithm>
 
+#include <QDir>
+#include <QImageReader>
+#include <QMetaObject>
+
 #include "sparsedg/fit/local_editor.h"
+#include "sparsedg/io/material_textures.h"
 #include "view/colour_tables.h"
 #include "view/material_palette.h"
 #include "view/vtk_view_widget.h"
@@ -32,7 +37,11 @@ QString viewModeKey(ViewMode mode) {
     return {};
 }
 
-SceneController::SceneController(VtkViewWidget* view, QObject* parent) : QObject(parent), view_(view) {}
+SceneController::SceneController(VtkViewWidget* view, QObject* parent) : QObject(parent), view_(view) {
+    texturePool_.setMaxThreadCount(1);
+}
+
+SceneController::~SceneController() { texturePool_.waitForDone(); }
 
 int SceneController::frameCount() const {
     if (sequence_) return sequence_->frameCount();
@@ -63,8 +72,25 @@ void SceneController::chooseAvailableMode() {
     if (mode_ != previous) emit modeChanged(mode_);
 }
 
+void SceneController::updateFitBounds() {
+    Eigen::Vector3d lo = Eigen::Vector3d::Constant(1), hi = Eigen::Vector3d::Constant(0);
+    const auto add = [&](const std::vector<sdg::Positions>& frames) {
+        for (const sdg::Positions& x : frames) {
+            if (x.rows() == 0) continue;
+            const Eigen::Vector3d a = x.colwise().minCoeff().transpose(), b = x.colwise().maxCoeff().transpose();
+            const bool first = (lo.array() > hi.array()).any();
+            lo = first ? a : lo.cwiseMin(a);
+            hi = first ? b : hi.cwiseMax(b);
+        }
+    };
+    if (sequence_) add(sequence_->frames);
+    if (result_) add(result_->reconstruction);
+    view_->setFitBounds(lo, hi);
+}
+
 void SceneController::setSequence(std::shared_ptr<const sdg::MeshSequence> sequence) {
     sequence_ = std::move(sequence);
+    updateFitBounds();
     frame_ = std::clamp(frame_, 0, std::max(0, frameCount() - 1));
     emit availabilityChanged();
     chooseAvailableMode();
@@ -73,6 +99,7 @@ void SceneController::setSequence(std::shared_ptr<const sdg::MeshSequence> seque
 
 void SceneController::setResult(std::shared_ptr<const ResultBundle> result) {
     result_ = std::move(result);
+    updateFitBounds();
     interacting_ = false;
     rest_.resize(0, 3);
     pose_ = sdg::EditedPose{Eigen::VectorXd::Zero(result_ ? result_->componentCount() : 0), {}};
@@ -148,6 +175,80 @@ void SceneController::setShowMaterials(bool on) {
     if (on == showMaterials_) return;
     showMaterials_ = on;
     refresh(false);
+}
+
+void SceneController::setShowTexture(bool on) {
+    if (on == showTexture_) return;
+    showTexture_ = on;
+    refresh(false);
+}
+
+void SceneController::loadTextures() {
+    const sdg::Surface* s = surface();
+    if (s == texturedSurface_) return;
+    texturedSurface_ = s;
+    texturesSent_ = false;
+    textureImages_.clear();
+    triangleImage_.resize(0);
+    materialImages_.clear();
+    const int generation = ++textureGeneration_;
+    if (!s || !s->hasTexcoords() || !s->hasMaterials()) return;
+    QStringList paths;
+    for (const std::string& material : s->materials) {
+        materialImages_ << QString::fromStdString(sdg::diffuseTexturePath(*s, material));
+        if (!materialImages_.back().isEmpty() && !paths.contains(materialImages_.back())) paths << materialImages_.back();
+    }
+    if (paths.isEmpty()) return;
+    // Read in a worker (images may be large): the view gets them when they are there. The pool
+    // is this object's, which waits for it when destroyed, so the call back finds it alive.
+    texturePool_.start([this, generation, paths, cache = imageCache_]() {
+        QHash<QString, QImage> images;
+        QStringList unreadable;
+        for (const QString& path : paths) {
+            QImage image = cache.value(path);
+            if (image.isNull()) {
+                QImageReader reader(path);
+                image = reader.read();
+                if (image.isNull()) {
+                    unreadable << tr("%1 (%2)").arg(QDir::toNativeSeparators(path), reader.errorString());
+                    continue;
+                }
+            }
+            images.insert(path, image);
+        }
+        QMetaObject::invokeMethod(this, [this, generation, images, unreadable]() { texturesRead(generation, images, unreadable); },
+                                  Qt::QueuedConnection);
+    });
+}
+
+void SceneController::texturesRead(int generation, const QHash<QString, QImage>& images, const QStringList& unreadable) {
+    if (generation != textureGeneration_ || surface() != texturedSurface_) return;  // another input since
+    for (auto it = images.begin(); it != images.end(); ++it) imageCache_.insert(it.key(), it.value());
+    QHash<QString, int> indexOf;
+    std::vector<int> imageOfMaterial;
+    for (const QString& path : materialImages_) {
+        if (!images.contains(path)) {
+            imageOfMaterial.push_back(-1);
+            continue;
+        }
+        if (!indexOf.contains(path)) {
+            indexOf.insert(path, static_cast<int>(textureImages_.size()));
+            textureImages_ << images.value(path);
+        }
+        imageOfMaterial.push_back(indexOf.value(path));
+    }
+    const sdg::Surface& s = *texturedSurface_;
+    if (!textureImages_.isEmpty()) {
+        triangleImage_.resize(static_cast<Eigen::Index>(s.triangleMaterials.size()));
+        for (size_t t = 0; t < s.triangleMaterials.size(); ++t) {
+            const int m = s.triangleMaterials[t];
+            triangleImage_[static_cast<Eigen::Index>(t)] = m >= 0 ? imageOfMaterial[static_cast<size_t>(m)] : -1;
+        }
+    }
+    if (!unreadable.isEmpty())
+        emit textureProblem(tr("Cannot show the texture %1: the mesh is shown without it").arg(unreadable.join(QStringLiteral(", "))));
+    emit texturesChanged();
+    if (!textureImages_.isEmpty()) refresh(false);
 }
 
 const sdg::Surface* SceneController::surface() const {
@@ -248,8 +349,14 @@ void SceneController::refresh(bool geometryOnly) {
         }
     }
     const bool wasShown = view_->hasMesh();
+    loadTextures();
+    if (!view_->hasTextures()) texturesSent_ = false;  // a new connectivity dropped them
     view_->setMesh(shown_, faces);
     if (!wasShown) view_->resetCamera();
+    if (!texturesSent_ && !textureImages_.isEmpty() && surface()->cornerTexcoords.rows() == faces.rows()) {
+        view_->setTextures(surface()->texcoords, surface()->cornerTexcoords, textureImages_, triangleImage_);
+        texturesSent_ = view_->hasTextures();
+    }
 
     // One colouring at a time, the caption naming it. Precedence: Show what moved (edited pose),
     // then Colour by Material, then the selected component's magnitude |q| (|d| for vertices) in
@@ -266,6 +373,11 @@ void SceneController::refresh(bool geometryOnly) {
     } else if (colouring == Colouring::Magnitude && mode_ == ViewMode::EditedPose) {
         caption += tr("\ncolour: %1 of component %2").arg(result_->perTriangle() ? QStringLiteral("|q|") : QStringLiteral("|d|")).arg(component_);
     }
+    // The texture shows under no colouring; a colouring hides it, and the caption says so.
+    const bool texture = showTexture_ && texturesSent_;
+    if (texture && colouring == Colouring::None) caption += tr("\ncolour: the texture image (map_Kd)");
+    else if (texture && (colouring != Colouring::Magnitude || mode_ == ViewMode::EditedPose)) caption += tr(" (the texture hidden)");
+    view_->showTexture(texture);
     view_->setCaption(caption);
     const bool recolour = !geometryOnly || !coloured_ || shownColouring_ != colouring;
     shownColouring_ = colouring;

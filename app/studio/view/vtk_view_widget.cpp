@@ -33,6 +33,7 @@
 #include <vtkUnsignedCharArray.h>
 
 #include "view/colour_tables.h"
+#include "view/textured_mesh.h"
 #include "view/view_annotations.h"
 
 namespace studio {
@@ -55,6 +56,7 @@ VtkViewWidget::VtkViewWidget(QWidget* parent) : QOpenGLWidget(parent) {
     renderWindow_->SetMultiSamples(0);
     renderWindow_->SetReadyForRendering(false);
 
+    textured_ = std::make_unique<TexturedMesh>();
     annotations_ = std::make_unique<ViewAnnotations>();  // first: it clears the window around the mesh
     annotations_->renderer()->SetBackground(background_.redF(), background_.greenF(), background_.blueF());
     renderWindow_->AddRenderer(annotations_->renderer());
@@ -188,6 +190,7 @@ void VtkViewWidget::onRenderWindowEvent(vtkObject*, unsigned long eventId, void*
 
 void VtkViewWidget::onStyleEvent(vtkObject*, unsigned long, void* clientData, void*) {
     auto* self = static_cast<VtkViewWidget*>(clientData);
+    self->cameraFitted_ = false;  // the user's camera from now on
     self->update();
     emit self->cameraInteracted();
 }
@@ -366,10 +369,11 @@ Eigen::Vector3d VtkViewWidget::pointInViewPlane(const QPointF& position, const E
 }
 
 int VtkViewWidget::pickVertex(const QPointF& position) const {
-    if (!hasMesh() || !actor_->GetVisibility()) return -1;
+    if (!hasMesh()) return -1;
     const Eigen::Vector2d d = toDisplay(position);
     if (!picker_->Pick(d.x(), d.y(), 0.0, renderer_)) return -1;
-    const vtkIdType cell = picker_->GetCellId();
+    vtkIdType cell = picker_->GetCellId();
+    textured_->triangleOf(picker_->GetActor(), cell, &cell);  // a textured part's cells are some of the triangles
     if (cell < 0 || cell >= faces_.rows()) return -1;
     double picked[3];
     picker_->GetPickPosition(picked);
@@ -391,6 +395,7 @@ void VtkViewWidget::setMesh(const sdg::Positions& vertices, const sdg::Triangles
         setPositions(vertices);
         return;
     }
+    clearTextures();  // they were the other connectivity's
     faces_ = faces;
     vertexCount_ = static_cast<int>(vertices.rows());
     auto offsets = vtkSmartPointer<vtkIdTypeArray>::New();
@@ -414,6 +419,7 @@ void VtkViewWidget::setMesh(const sdg::Positions& vertices, const sdg::Triangles
 }
 
 void VtkViewWidget::clearMesh() {
+    clearTextures();
     faces_.resize(0, 3);
     vertexCount_ = 0;
     polyData_->SetPolys(vtkSmartPointer<vtkCellArray>::New());
@@ -439,7 +445,41 @@ void VtkViewWidget::setPositions(const sdg::Positions& vertices) {
     points_->GetData()->Modified();
     points_->Modified();
     updateNormals();
+    updateTexturePositions();
     update();
+}
+
+void VtkViewWidget::setTextures(const sdg::Texcoords& texcoords, const sdg::Triangles& cornerTexcoords, const QList<QImage>& images,
+                                const Eigen::VectorXi& triangleImage) {
+    textured_->build(renderer_, picker_, faces_, texcoords, cornerTexcoords, images, triangleImage);
+    updateTexturePositions();
+    updateTextureVisibility();
+}
+
+void VtkViewWidget::clearTextures() {
+    textured_->clear();
+    updateTextureVisibility();
+}
+
+bool VtkViewWidget::hasTextures() const { return !textured_->empty(); }
+
+void VtkViewWidget::showTexture(bool on) {
+    textureWanted_ = on;
+    updateTextureVisibility();
+}
+
+bool VtkViewWidget::textureShown() const { return textured_->visible(); }
+
+void VtkViewWidget::updateTextureVisibility() {
+    const bool textured = textureWanted_ && !textured_->empty() && !scalarsShown_ && vertexCount_ > 0;
+    textured_->setVisible(textured);
+    actor_->SetVisibility(vertexCount_ > 0 && !textured);
+    update();
+}
+
+void VtkViewWidget::updateTexturePositions() {
+    if (textured_->empty()) return;
+    textured_->follow(static_cast<vtkFloatArray*>(points_->GetData())->GetPointer(0), normals_->GetPointer(0));
 }
 
 void VtkViewWidget::updateNormals() {
@@ -508,6 +548,7 @@ void VtkViewWidget::setScalars(const Eigen::VectorXd& values, ScalarLocation loc
         mapper_->SetScalarModeToUsePointData();
     }
     mapper_->ScalarVisibilityOn();
+    updateTextureVisibility();
     annotations_->showLegend(title, logarithmic ? kLogDecades + 1 : 5, logarithmic);  // log: one label per decade
     relayout();
     update();
@@ -534,6 +575,7 @@ void VtkViewWidget::setCategories(const Eigen::VectorXi& perTriangle, const QStr
     mapper_->SetScalarRange(0, std::max<qsizetype>(1, names.size() - 1));
     mapper_->SetScalarModeToUseCellData();
     mapper_->ScalarVisibilityOn();
+    updateTextureVisibility();
     annotations_->showCategories(title, names);
     relayout();
     update();
@@ -548,6 +590,7 @@ void VtkViewWidget::clearScalars() {
     categoryColours_.clear();
     annotations_->hideLegend();
     scalarsShown_ = false;
+    updateTextureVisibility();
     relayout();
     update();
 }
@@ -572,22 +615,44 @@ void VtkViewWidget::setCaption(const QString& text) {
 }
 
 // The legend and the caption take their room; the mesh (and the handles over it) get the rest.
+// A camera that is still the fitted one is fitted again to the mesh's new viewport, or a legend
+// that takes its column after the fit would leave the mesh cut at the right until Home.
 void VtkViewWidget::relayout() {
     const double dpr = devicePixelRatioF();
-    const std::array<double, 4> mesh =
-        annotations_->layout(static_cast<int>(width() * dpr), static_cast<int>(height() * dpr));
+    const QSize size(static_cast<int>(width() * dpr), static_cast<int>(height() * dpr));
+    const std::array<double, 4> mesh = annotations_->layout(size.width(), size.height());
     renderer_->SetViewport(mesh[0], mesh[1], mesh[2], mesh[3]);
     overlay_->SetViewport(mesh[0], mesh[1], mesh[2], mesh[3]);
+    if (mesh == fittedViewport_ && size == fittedSize_) return;
+    fittedViewport_ = mesh;
+    fittedSize_ = size;
+    if (cameraFitted_ && hasMesh()) fitCamera();
 }
 
 void VtkViewWidget::resetCamera() {
+    fitCamera();
+    cameraFitted_ = true;
+    emit cameraInteracted();
+}
+
+void VtkViewWidget::setFitBounds(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
+    fitLo_ = lo;
+    fitHi_ = hi;
+}
+
+void VtkViewWidget::fitCamera() {
     vtkCamera* camera = renderer_->GetActiveCamera();
     // Look along the axis in which the mesh is thinnest (the view with the largest silhouette),
     // from its positive side, with y up unless y is that axis (then z).
     int viewAxis = 2;
+    double bounds[6] = {0, -1, 0, -1, 0, -1};
     if (vertexCount_ > 0) {
-        double bounds[6];
         points_->GetBounds(bounds);
+        if ((fitLo_.array() <= fitHi_.array()).all())
+            for (int axis = 0; axis < 3; ++axis) {
+                bounds[2 * axis] = std::min(bounds[2 * axis], fitLo_[axis]);
+                bounds[2 * axis + 1] = std::max(bounds[2 * axis + 1], fitHi_[axis]);
+            }
         const double extent[3] = {bounds[1] - bounds[0], bounds[3] - bounds[2], bounds[5] - bounds[4]};
         viewAxis = extent[0] < extent[1] ? (extent[0] < extent[2] ? 0 : 2) : (extent[1] < extent[2] ? 1 : 2);
     }
@@ -597,84 +662,27 @@ void VtkViewWidget::resetCamera() {
     camera->SetFocalPoint(0, 0, 0);
     camera->SetPosition(position);
     camera->SetViewUp(up);
-    renderer_->ResetCamera();
+    if (vertexCount_ > 0) {
+        renderer_->ResetCamera(bounds);
+    } else {
+        renderer_->ResetCamera();
+    }
     update();
-    emit cameraInteracted();
 }
 
 void VtkViewWidget::shareCameraWith(VtkViewWidget& other) {
     renderer_->SetActiveCamera(other.renderer_->GetActiveCamera());
     overlay_->SetActiveCamera(other.renderer_->GetActiveCamera());
-    connect(&other, &VtkViewWidget::cameraInteracted, this, [this]() { update(); });
-    connect(this, &VtkViewWidget::cameraInteracted, &other, [&other]() { other.update(); });
+    // One camera: fitted, or the user's, for both.
+    connect(&other, &VtkViewWidget::cameraInteracted, this, [this, &other]() {
+        cameraFitted_ = other.cameraFitted_;
+        update();
+    });
+    connect(this, &VtkViewWidget::cameraInteracted, &other, [this, &other]() {
+        other.cameraFitted_ = cameraFitted_;
+        other.update();
+    });
     update();
-}
-
-void VtkViewWidget::forwardMouse(QMouseEvent* event, unsigned long vtkEvent) {
-    const double dpr = devicePixelRatioF();
-    const QPointF position = event->position();
-    interactor_->SetEventInformationFlipY(static_cast<int>(position.x() * dpr + 0.5),
-                                          static_cast<int>(position.y() * dpr + 0.5),
-                                          (event->modifiers() & Qt::ControlModifier) ? 1 : 0,
-                                          (event->modifiers() & Qt::ShiftModifier) ? 1 : 0, 0,
-                                          event->type() == QEvent::MouseButtonDblClick ? 1 : 0);
-    interactor_->InvokeEvent(vtkEvent, event);
-}
-
-void VtkViewWidget::mousePressEvent(QMouseEvent* event) {
-    switch (event->button()) {
-        case Qt::LeftButton: forwardMouse(event, vtkCommand::LeftButtonPressEvent); break;
-        case Qt::MiddleButton: forwardMouse(event, vtkCommand::MiddleButtonPressEvent); break;
-        case Qt::RightButton: forwardMouse(event, vtkCommand::RightButtonPressEvent); break;
-        default: break;
-    }
-}
-
-void VtkViewWidget::mouseReleaseEvent(QMouseEvent* event) {
-    switch (event->button()) {
-        case Qt::LeftButton: forwardMouse(event, vtkCommand::LeftButtonReleaseEvent); break;
-        case Qt::MiddleButton: forwardMouse(event, vtkCommand::MiddleButtonReleaseEvent); break;
-        case Qt::RightButton: forwardMouse(event, vtkCommand::RightButtonReleaseEvent); break;
-        default: break;
-    }
-}
-
-void VtkViewWidget::mouseMoveEvent(QMouseEvent* event) { forwardMouse(event, vtkCommand::MouseMoveEvent); }
-
-void VtkViewWidget::mouseDoubleClickEvent(QMouseEvent* event) {
-    if (event->button() == Qt::LeftButton) resetCamera();
-}
-
-void VtkViewWidget::wheelEvent(QWheelEvent* event) {
-    const double dpr = devicePixelRatioF();
-    const QPointF position = event->position();
-    interactor_->SetEventInformationFlipY(static_cast<int>(position.x() * dpr + 0.5),
-                                          static_cast<int>(position.y() * dpr + 0.5),
-                                          (event->modifiers() & Qt::ControlModifier) ? 1 : 0,
-                                          (event->modifiers() & Qt::ShiftModifier) ? 1 : 0);
-    const int delta = event->angleDelta().y();
-    if (delta > 0) interactor_->InvokeEvent(vtkCommand::MouseWheelForwardEvent, event);
-    if (delta < 0) interactor_->InvokeEvent(vtkCommand::MouseWheelBackwardEvent, event);
-    event->accept();
-}
-
-void VtkViewWidget::keyPressEvent(QKeyEvent* event) {
-    // VTK's character shortcuts (e/q quit, 3 stereo, w wireframe, ...) are not forwarded.
-    if (event->key() == Qt::Key_R && event->modifiers() == Qt::NoModifier) {
-        resetCamera();
-        return;
-    }
-    QOpenGLWidget::keyPressEvent(event);
-}
-
-void VtkViewWidget::enterEvent(QEnterEvent* event) {
-    interactor_->InvokeEvent(vtkCommand::EnterEvent, event);
-    QOpenGLWidget::enterEvent(event);
-}
-
-void VtkViewWidget::leaveEvent(QEvent* event) {
-    interactor_->InvokeEvent(vtkCommand::LeaveEvent, event);
-    QOpenGLWidget::leaveEvent(event);
 }
 
 }  // namespace studio

@@ -13,6 +13,7 @@
 #include <QStringList>
 #include <QOpenGLWidget>
 #include <QRect>
+#include <QSize>
 #include <QString>
 #include <array>
 #include <memory>
@@ -36,6 +37,7 @@ class vtkRenderer;
 
 namespace studio {
 
+class TexturedMesh;
 class ViewAnnotations;
 
 class VtkViewWidget : public QOpenGLWidget {
@@ -84,6 +86,18 @@ public:
     // A line of text in the top left corner ("" hides it).
     void setCaption(const QString& text);
 
+    // Texture images on the mesh (the input's map_Kd): triangle t shows images[triangleImage[t]]
+    // through its corners' `cornerTexcoords` rows of `texcoords` (OBJ's (u, v), v up), -1: the
+    // mesh's grey. Kept for the current connectivity (setMesh with other faces drops them); shown
+    // only while showTexture(true) and no scalars are shown: colourings take precedence.
+    void setTextures(const sdg::Texcoords& texcoords, const sdg::Triangles& cornerTexcoords, const QList<QImage>& images,
+                     const Eigen::VectorXi& triangleImage);
+    void clearTextures();
+    bool hasTextures() const;
+    void showTexture(bool on);
+    // True when the textured mesh is what is drawn.
+    bool textureShown() const;
+
     // Handle markers: a sphere (constant size on screen) at each target, orange for a target a drag
     // (or a markers file) set, blue for a pin (`pins[i]`: a vertex held where it was), red for
     // `highlighted` (-1: none, the handle being dragged), and a line from each `attached` point
@@ -104,7 +118,13 @@ public:
     // -1 when no triangle is there.
     int pickVertex(const QPointF& position) const;
 
+    // Looks at the whole mesh (along its thinnest axis); until the user moves the camera, the
+    // view keeps it fitted when the mesh's viewport changes (a legend or caption appears, a resize).
     void resetCamera();
+    bool cameraFitted() const { return cameraFitted_; }
+    // What the camera fits besides the mesh shown (the box of every frame of the animation, so
+    // that playing it keeps the mesh in view); empty (lo > hi): the mesh alone.
+    void setFitBounds(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi);
     // Makes this view use `other`'s camera; both repaint when either is interacted with.
     void shareCameraWith(VtkViewWidget& other);
 
@@ -137,12 +157,15 @@ private slots:
 
 private:
     void relayout();
+    void fitCamera();
     QRect scaledRect(const QRect& pixels) const;
     static void onRenderWindowEvent(vtkObject* caller, unsigned long eventId, void* clientData, void* callData);
     static void onStyleEvent(vtkObject* caller, unsigned long eventId, void* clientData, void* callData);
     void finalizeVtk();
     void forwardMouse(QMouseEvent* event, unsigned long vtkEvent);
     void updateNormals();
+    void updateTexturePositions();
+    void updateTextureVisibility();  // the textured parts or the plain actor_
     void resetClippingRange();
     // Widget coordinates to VTK display coordinates (device pixels, origin bottom left) and back.
     Eigen::Vector2d toDisplay(const QPointF& position) const;
@@ -157,6 +180,8 @@ private:
     vtkSmartPointer<vtkPolyDataMapper> mapper_;
     vtkSmartPointer<vtkActor> actor_;
     vtkSmartPointer<vtkLookupTable> lookupTable_;
+    std::unique_ptr<TexturedMesh> textured_;  // the mesh with its texture images, when it has them
+    bool textureWanted_ = false;
     std::unique_ptr<ViewAnnotations> annotations_;
     // The handle markers, in a renderer of the layer above the mesh's (same camera): never hidden.
     vtkSmartPointer<vtkRenderer> overlay_;
@@ -179,6 +204,10 @@ private:
     QList<QColor> categoryColours_;
     ColourScale colourScale_ = ColourScale::Linear;
     bool scalarsShown_ = false;
+    Eigen::Vector3d fitLo_{1, 1, 1}, fitHi_{0, 0, 0};
+    bool cameraFitted_ = true;  // the camera is resetCamera's, not moved by the user since
+    std::array<double, 4> fittedViewport_{};
+    QSize fittedSize_;
 };
 
 }  // namespace studio

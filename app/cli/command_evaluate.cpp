@@ -80,6 +80,11 @@ const char* kHelp =
     "  --noise-report           after each row, the noise floors and, per component, where its\n"
     "                           support_1pct lies: below the noise floor, on slivers (quality < 0.3),\n"
     "                           on elements the data barely moves (still), on elements that move\n"
+    "  --sted-report            after each row, where STED_s comes from: on the training frames as their\n"
+    "                           own weights reproduce them (and their E_rms), per test frame, per\n"
+    "                           component (the mean STED_s per vertex on the vertices it alone moves\n"
+    "                           by 1% of the diagonal, the share of the total there) and by how many\n"
+    "                           components move a vertex\n"
     "  --support-above-noise    experiment (issue 31): set each component to zero on the elements\n"
     "                           where it is below the data's noise floor before the held-out fit\n"
     "  -q, --quiet              no progress output\n";
@@ -102,6 +107,32 @@ void printNoiseReport(const EvaluationRow& r) {
                 100 * n.meanBelowNoise, 100 * n.meanOnSlivers, 100 * n.meanOnStill, 100 * n.meanOnMoving);
 }
 
+void printBreakdownLine(const char* name, const std::vector<int>& frames, const StedBreakdown& b) {
+    std::printf("  STED_s per %s frame:", name);
+    for (size_t i = 0; i < b.perFrame.size(); ++i)
+        std::printf("%s %d:%.4f", i % 8 == 0 ? "\n   " : "", frames[i], b.perFrame[i]);
+    std::printf("\n");
+}
+
+// Where a row's STED_s comes from: frames, components, overlaps (EvaluationSettings::stedReport).
+void printStedReport(const EvaluationRow& r) {
+    const StedBreakdown& t = r.stedTest;
+    std::printf("  STED_s: test frames %.6f, training frames %.6f (training E_rms %.4f)\n", r.stedSpatial,
+                r.stedTraining.perVertex.size() ? r.stedTraining.perVertex.mean() : 0.0, r.trainingErms);
+    printBreakdownLine("test", r.testFrames, t);
+    printBreakdownLine("training", r.trainFrames, r.stedTraining);
+    std::printf("  %4s %8s %9s %8s %9s %8s   per component: its moving vertices, mean STED_s there and share of the total (test, training)\n",
+                "k", "moving", "test", "share", "training", "share");
+    for (size_t k = 0; k < t.componentMean.size(); ++k)
+        std::printf("  %4zu %7.1f%% %9.5f %7.1f%% %9.5f %7.1f%%\n", k, 100 * t.componentMoving[k], t.componentMean[k],
+                    100 * t.componentShare[k], r.stedTraining.componentMean[k], 100 * r.stedTraining.componentShare[k]);
+    std::printf("  by the components moving a vertex:");
+    for (size_t c = 0; c < t.overlapVertices.size(); ++c)
+        std::printf(" %zu%s: %.1f%% of vertices, STED_s %.5f;", c, c + 1 == t.overlapVertices.size() ? "+" : "",
+                    100 * t.overlapVertices[c], t.overlapMean[c]);
+    std::printf("\n");
+}
+
 // K and the method are lists here; the command reads them itself.
 const std::set<std::string> kListOptions = {"--method", "--components"};
 
@@ -109,7 +140,7 @@ const std::set<std::string> kListOptions = {"--method", "--components"};
 
 int runEvaluate(int argc, char** argv) {
     auto flags = settingsFlags();
-    flags.insert({"--help", "--quiet", "--noise-report", "--support-above-noise"});
+    flags.insert({"--help", "--quiet", "--noise-report", "--support-above-noise", "--sted-report"});
     auto options = settingsOptions();
     options.insert({"--train-every", "--csv", "--fit", "--drags", "--drag-seed", "--drag-stillness", "--drag-falloff"});
     for (const std::string& o : importOptionNames()) options.insert(o);
@@ -138,6 +169,7 @@ int runEvaluate(int argc, char** argv) {
     if (args.has("--paper") || args.has("--compat")) settings.fit = HeldOutFit::Features;
     if (args.has("--fit")) settings.fit = parseHeldOutFit(args.text("--fit"));
     settings.supportAboveNoise = args.has("--support-above-noise");
+    settings.stedReport = args.has("--sted-report");
     settings.drags = args.integer("--drags", 0);
     if (settings.drags < 0) throw ParameterError("--drags must be 0 (none) or more");
     const int seed = args.integer("--drag-seed", 1);
@@ -205,6 +237,7 @@ int runEvaluate(int argc, char** argv) {
         std::printf("\n");
         if (!r.lambdaChoice.empty()) std::printf("  %s\n", lambdaChoiceText(r.lambdaChoice).c_str());
         if (args.has("--noise-report")) printNoiseReport(r);
+        if (settings.stedReport) printStedReport(r);
         std::fflush(stdout);
         char line[512];
         std::snprintf(line, sizeof line, "%s,%d,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%d,%.4f,%.10g,%.10g,%.10g\n",

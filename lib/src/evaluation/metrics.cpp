@@ -85,8 +85,10 @@ RingEdges ringEdges(const Triangles& faces, int vertices) {
     return r;
 }
 
-// Mean over vertices of the length-weighted standard deviation of ed in one frame.
-double spatialFrame(const Positions& original, const Positions& reconstructed, const RingEdges& rings) {
+// Mean over vertices of the length-weighted standard deviation of ed in one frame; each vertex's
+// added to `perVertex` when given.
+double spatialFrame(const Positions& original, const Positions& reconstructed, const RingEdges& rings,
+                    double* perVertex = nullptr) {
     const size_t edgeCount = rings.edges.size();
     std::vector<double> length(edgeCount), ed(edgeCount);
     for (size_t e = 0; e < edgeCount; ++e) {
@@ -97,7 +99,8 @@ double spatialFrame(const Positions& original, const Positions& reconstructed, c
         ed[e] = length[e] > 0 ? (length[e] - distorted) / length[e] : 0.0;
     }
     double total = 0;
-    for (const auto& ring : rings.ofVertex) {
+    for (size_t v = 0; v < rings.ofVertex.size(); ++v) {
+        const auto& ring = rings.ofVertex[v];
         double weight = 0, weightedSum = 0;
         for (int e : ring) {
             weight += length[e];
@@ -107,7 +110,9 @@ double spatialFrame(const Positions& original, const Positions& reconstructed, c
         const double mean = weightedSum / weight;
         double variance = 0;
         for (int e : ring) variance += length[e] * (ed[e] - mean) * (ed[e] - mean);
-        total += std::sqrt(variance / weight);
+        const double deviation = std::sqrt(variance / weight);
+        total += deviation;
+        if (perVertex) perVertex[v] += deviation;
     }
     return rings.ofVertex.empty() ? 0.0 : total / static_cast<double>(rings.ofVertex.size());
 }
@@ -206,6 +211,17 @@ double StedResult::combined(double c) const { return std::sqrt(spatial * spatial
 std::vector<double> stedSpatialPerFrame(const std::vector<Positions>& original,
                                         const std::vector<Positions>& reconstructed, const Triangles& faces) {
     return spatialPerFrame(original, reconstructed, faces);
+}
+
+Eigen::VectorXd stedSpatialPerVertex(const std::vector<Positions>& original, const std::vector<Positions>& reconstructed,
+                                     const Triangles& faces) {
+    checkShapes(original, reconstructed);
+    const int vertices = static_cast<int>(original[0].rows());
+    const RingEdges rings = ringEdges(faces, vertices);
+    Eigen::VectorXd perVertex = Eigen::VectorXd::Zero(vertices);
+    // Frames in order: the sums are the same at any thread count.
+    for (size_t f = 0; f < original.size(); ++f) spatialFrame(original[f], reconstructed[f], rings, perVertex.data());
+    return perVertex / static_cast<double>(original.size());
 }
 
 StedResult sted(const std::vector<Positions>& original, const std::vector<Positions>& reconstructed,

@@ -29,6 +29,20 @@ void zeroBelowNoise(Decomposition& d, const NoiseFloor& floor) {
             if (C.row(k).segment(b * i, b).norm() < floor.noise(i)) C.row(k).segment(b * i, b).setZero();
 }
 
+// Per component, the vertices it alone moves by more than 1% of the rest diagonal (the moving
+// share's test, evaluation/locality.h).
+std::vector<std::vector<bool>> movingVertices(const PoseModel& model) {
+    const double threshold = kLocalityFraction * restDiagonal(model);
+    std::vector<std::vector<bool>> moving;
+    for (int k = 0; k < model.decomposition().componentCount(); ++k) {
+        const Eigen::VectorXd displacement = componentDisplacement(model, k);
+        std::vector<bool> m(displacement.size());
+        for (Eigen::Index v = 0; v < displacement.size(); ++v) m[v] = displacement(v) > threshold;
+        moving.push_back(std::move(m));
+    }
+    return moving;
+}
+
 }  // namespace
 
 std::vector<EvaluationRow> evaluateHeldOut(const MeshSequence& sequence, const EvaluationSettings& settings,
@@ -133,6 +147,21 @@ std::vector<EvaluationRow> evaluateHeldOut(const MeshSequence& sequence, const E
                 row.dragHandleError = dl.medianHandleError;
                 row.dragWeightsChanged = dl.medianWeightsChanged;
                 row.dragByComponents = dl.medianComponentShare;
+            }
+            if (settings.stedReport) {
+                const std::vector<std::vector<bool>> moving = movingVertices(model);
+                row.testFrames = test;
+                row.trainFrames = train;
+                row.stedTest = stedBreakdown(originals, reconstructed, prepared.faces, moving);
+                std::vector<Positions> trainOriginals, trainReconstructed;
+                for (size_t i = 0; i < train.size(); ++i) {
+                    const int f = train[i];
+                    trainOriginals.push_back(prepared.toInputPlacement(f, prepared.frames[f]));
+                    const Eigen::VectorXd w = d.solution.weights.row(static_cast<Eigen::Index>(i)).transpose();
+                    trainReconstructed.push_back(prepared.toInputPlacement(f, model.poseNormalised(w, &prepared.frames[f])));
+                }
+                row.stedTraining = stedBreakdown(trainOriginals, trainReconstructed, prepared.faces, moving);
+                row.trainingErms = ermsError(trainOriginals, trainReconstructed);
             }
             if (settings.markers.enabled()) row.markers = measureHeldOutMarkers(model, sequence, test, settings.markers);
             rows.push_back(row);

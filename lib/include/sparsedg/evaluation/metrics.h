@@ -1,5 +1,6 @@
 #pragma once
 // Reconstruction error metrics (docs/method.md section 8).
+#include <Eigen/Core>
 #include <vector>
 
 #include "sparsedg/core/mesh.h"
@@ -38,6 +39,12 @@ StedResult stedOfSequences(const std::vector<Positions>& original, const std::ve
 // STED_s of every frame separately (for the per-frame timeline).
 std::vector<double> stedSpatialPerFrame(const std::vector<Positions>& original,
                                         const std::vector<Positions>& reconstructed, const Triangles& faces);
+// STED_s per vertex (mean over frames of the length-weighted standard deviation of the relative
+// edge length change on the edges touching its closed 1-ring, as sted() computes it); the mean of
+// the result is sted(...).spatial.
+Eigen::VectorXd stedSpatialPerVertex(const std::vector<Positions>& original, const std::vector<Positions>& reconstructed,
+                                     const Triangles& faces);
+
 // Per-frame E_rms contribution: 1000 ||A_f - A~_f|| / sqrt(3 V).
 std::vector<double> ermsPerFrame(const std::vector<Positions>& original, const std::vector<Positions>& reconstructed);
 

@@ -9,6 +9,7 @@
 #include "sparsedg/core/mesh.h"
 #include "sparsedg/evaluation/held_out_fit.h"  // HeldOutFit, heldOutSplit
 #include "sparsedg/evaluation/noise_locality.h"
+#include "sparsedg/evaluation/sted_breakdown.h"
 #include "sparsedg/fit/local_editor.h"
 #include "sparsedg/fit/weight_fit.h"
 #include "sparsedg/pipeline/held_out_markers.h"
@@ -31,6 +32,9 @@ struct EvaluationSettings {
     // decomposition, before the held-out fit and the measures. Off by default: see
     // docs/quality.md "Noise on captures" for what it did.
     bool supportAboveNoise = false;
+    // Where STED_s comes from (evaluate --sted-report, issue 31): each row's breakdown on the test
+    // frames and on the training frames as the decomposition's own weights reproduce them.
+    bool stedReport = false;
     double dragFalloff = kDragFalloff;  // > 0: the drags are local edits of this radius (fit/local_editor.h); 0: weights alone
     // Test frames posed from markers (pipeline/held_out_markers.h); none when not enabled().
     HeldOutMarkers markers;
@@ -71,6 +75,11 @@ struct EvaluationRow {
     std::vector<SequenceErrors> sequences;
     // EvaluationSettings::markers: one per marker set (each count in order, or the file's vertices).
     std::vector<MarkerFit> markers;
+    // EvaluationSettings::stedReport: the test frames' STED_s breakdown (perFrame in the order of
+    // testFrames) and the training frames' (trainFrames), reproduced by the training weights.
+    std::vector<int> testFrames, trainFrames;
+    StedBreakdown stedTest, stedTraining;
+    double trainingErms = 0;
 };
 
 // Calls `onRow` after each row (for progressive output); progress as in decompose().

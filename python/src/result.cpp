@@ -301,6 +301,17 @@ decompose() or load_result(). Its arrays are read-only views of the result, not 
             },
             "how lambda was chosen with lambda_=\"auto\" (chosen, candidates with their validation E_rms and "
             "moving share, the inner training and validation frame counts); None when it was given")
+        .def_property_readonly(
+            "noise_level",
+            [](const py::object& self) -> py::object {
+                const NoiseLevel& n = of(self).noiseLevel;
+                if (!n.measured()) return py::none();
+                return py::dict(py::arg("jitter") = n.medianNoise, py::arg("motion") = n.medianMotion,
+                                py::arg("ratio") = n.medianRatio, py::arg("noisy") = n.noisy);
+            },
+            "the training frames' vertex noise level: median jitter and motion (input units), their ratio "
+            "and whether that is noisy as captures can be (ratio above 1%, where the 1% locality measures "
+            "count noise); None when not measured (a file written before it was kept)")
         .def_property_readonly("centres", [](const py::object& self) { return of(self).solution.centres; },
                                "per component, its support centre (element index)")
         .def_property_readonly("data_scale", [](const py::object& self) { return of(self).solution.dataScale; },

@@ -1,6 +1,8 @@
 // The sparsedg command-line tool, run as a user would: exit codes, messages, files.
 #include <catch2/catch.hpp>
 
+#include <cstdio>
+
 #include <filesystem>
 #include <sstream>
 #include <string>
@@ -113,6 +115,14 @@ TEST_CASE("cli: decompose, info, reconstruct and export on a small sequence", "[
             CHECK_THAT(out, Catch::Contains("support_1pct"));
             CHECK_THAT(out, Catch::Contains("moving share"));
             CHECK_THAT(out, !Catch::Contains("/poses"));
+            // The training frames' noise level (issue 31), as the result keeps it. (The verdict is not
+            // checked: 12 frames of the example read 0.010, at the threshold.)
+            const NoiseLevel level = loadDecomposition(result).noiseLevel;
+            REQUIRE(level.measured());
+            char noiseLine[96];
+            std::snprintf(noiseLine, sizeof noiseLine, "noise level   training frames' vertex jitter %.3g, motion %.3g",
+                          level.medianNoise, level.medianMotion);
+            CHECK_THAT(out, Catch::Contains(noiseLine) && Catch::Contains("(/noise_level)"));
             // A result with a pose library (the studio's) lists its poses.
             Decomposition withPoses = loadDecomposition(result);
             withPoses.poses.add("smile", Eigen::VectorXd::Constant(4, 0.5));

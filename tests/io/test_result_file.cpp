@@ -146,6 +146,13 @@ void requireEqual(const Decomposition& a, const Decomposition& b) {
     CHECK(a.solution.iterationsRun == b.solution.iterationsRun);
     requireSamePoses(a.poses, b.poses);
     CHECK(a.surface == b.surface);
+    CHECK(a.noiseLevel.measured() == b.noiseLevel.measured());
+    if (a.noiseLevel.measured()) {
+        CHECK(a.noiseLevel.medianNoise == b.noiseLevel.medianNoise);
+        CHECK(a.noiseLevel.medianMotion == b.noiseLevel.medianMotion);
+        CHECK(a.noiseLevel.medianRatio == b.noiseLevel.medianRatio);
+        CHECK(a.noiseLevel.noisy == b.noiseLevel.noisy);
+    }
 }
 
 // A surface that uses every dataset of /surface, for handBuilt's grid (12 vertices, 12
@@ -628,6 +635,26 @@ TEST_CASE("a malformed /surface is an InputError naming the file and the dataset
     CHECK_THAT(damaged("/surface/source_vertices", {2}, {0, 12}), Catch::Contains("/surface/source_vertices"));
 }
 #endif
+
+TEST_CASE("the training frames' noise level is stored in /noise_level, and a file without it loads unmeasured",
+          "[result_file][noise]") {
+    test::TempDir dir;
+    const std::string path = dir.file("r.h5");
+    Decomposition d = handBuilt(Method::DeformationGradient, false);
+    REQUIRE_FALSE(d.noiseLevel.measured());
+    saveDecomposition(path, d);
+    CHECK_FALSE(loadDecomposition(path).noiseLevel.measured());
+    for (bool noisy : {false, true}) {
+        d.noiseLevel = NoiseLevel{1.0 / 3.0 * 1e-3, 0.07 + noisy, noisy ? 0.0625 : 1e-3 / 7, noisy};
+        saveDecomposition(path, d);
+        requireEqual(d, loadDecomposition(path));
+    }
+#ifdef SPARSEDG_TEST_HDF5
+    replaceWithDoubles(path, "/noise_level/vertex", 1, 2);
+    CHECK_THAT(inputErrorMessage([&] { loadDecomposition(path); }),
+               Catch::Contains(path) && Catch::Contains("/noise_level/vertex") && Catch::Contains("3 values"));
+#endif
+}
 
 TEST_CASE("a result file's bytes load from memory as from the file (HDF5's core driver)", "[result_file]") {
     test::TempDir dir;

@@ -3,6 +3,7 @@
 // the chosen lambda, bit for bit, with the choice recorded in the result.
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <random>
 #include <string>
 #include <vector>
@@ -76,4 +77,21 @@ TEST_CASE("lambda by validation: the result is solveDecomposition at the chosen 
     DecompositionSettings recorded = chosen.settings;
     recorded.lambdaChoice = LambdaChoice::Fixed;
     CHECK(sameResultParameters(recorded, fixed));
+}
+
+TEST_CASE("the result says how noisy its training frames are: the noisy tube at its planted level, the clean one clean",
+          "[pipeline][noise]") {
+    const DecompositionSettings settings = test::smallNoisyTubeSettings();
+    // noisyTube adds N(0, 0.002) to every coordinate: an RMS jitter length of 0.002 sqrt(3).
+    const Decomposition noisy = decompose(test::noisyTube(12, 3), settings);
+    REQUIRE(noisy.noiseLevel.measured());
+    const double planted = 0.002 * std::sqrt(3.0);
+    CHECK(noisy.noiseLevel.medianNoise > planted / 1.5);
+    CHECK(noisy.noiseLevel.medianNoise < planted * 1.5);
+    CHECK(noisy.noiseLevel.noisy);
+    const Decomposition clean = decompose(test::articulatedTube(12, 16, 20), settings);
+    REQUIRE(clean.noiseLevel.measured());
+    CHECK(clean.noiseLevel.medianNoise < planted / 5);  // 12 frames: the joints' bends read a little
+    CHECK_FALSE(clean.noiseLevel.noisy);
+    CHECK(clean.noiseLevel.medianMotion > 0);
 }

@@ -70,3 +70,16 @@ def test_lambda_auto_chooses_as_the_cli(tube_files):
     assert python.settings["lambda_choice"] == "validation"
     assert np.array_equal(python.weights, cli.weights)
     assert sparsedg.decompose(sparsedg.load_sequence(tube_files / "frames"), K=3).lambda_choice is None
+
+
+def test_noise_level_is_the_cli_result(tube_files):
+    """The training frames' noise level (issue 31) as the CLI's result file keeps it, and its verdict the
+    ratio's (the short bending tube reads above 1%: its bends' acceleration is not all smooth over the mesh)."""
+    cli = sparsedg.load_result(tube_files / "cli.h5")
+    python = sparsedg.decompose(sparsedg.load_sequence(tube_files / "frames"), K=4)
+    level = python.noise_level
+    assert level is not None and level == cli.noise_level
+    assert set(level) == {"jitter", "motion", "ratio", "noisy"}
+    print("noise level:", level)
+    assert level["noisy"] == (level["ratio"] > 0.01) and level["motion"] > 0
+    assert 0 <= level["jitter"] < level["motion"]

@@ -66,6 +66,10 @@
 //   /lambda_choice/moving_share  float64  C          one's validation E_rms (x1000) and mean moving
 //   /lambda_choice/chosen        int32    scalar     share; the index chosen; the inner training and
 //   /lambda_choice/frames        int32    2          validation frame counts (pipeline/lambda_choice.h)
+//   /noise_level/vertex          float64  3          optional (absent: not measured): the training
+//   /noise_level/noisy           int32    scalar     frames' median vertex jitter, motion (input
+//                                                    units) and jitter / motion; 1: noisy as
+//                                                    captures can be (decompose/noise_level.h)
 //   /surface/...                                     optional (version 3): what the input said about
 //                                                    the reference's surface (core/surface.h), for
 //                                                    the exports; absent = nothing (a file without
@@ -254,6 +258,22 @@ LambdaChoiceReport readLambdaChoice(const Reader& in) {
     return choice;
 }
 
+// The optional group /noise_level (absent: not measured).
+NoiseLevel readNoiseLevel(const Reader& in) {
+    NoiseLevel level;
+    if (!in.exists("/noise_level")) return level;
+    std::vector<hsize_t> dims;
+    const std::vector<double> vertex = in.doubles("/noise_level/vertex", &dims);
+    const std::vector<int64_t> noisy = in.integers("/noise_level/noisy", &dims);
+    if (vertex.size() != 3) in.fail("dataset /noise_level/vertex must hold 3 values (jitter, motion, their ratio)");
+    if (noisy.size() != 1 || (noisy[0] != 0 && noisy[0] != 1)) in.fail("dataset /noise_level/noisy must be one 0 or 1");
+    level.medianNoise = vertex[0];
+    level.medianMotion = vertex[1];
+    level.medianRatio = vertex[2];
+    level.noisy = noisy[0] == 1;
+    return level;
+}
+
 // The optional group /surface (absent: an empty surface). Shapes are checked against M (the
 // triangles) before anything is read; the values by surfaceInconsistency with the whole result.
 Surface readSurface(const Reader& in, hsize_t M) {
@@ -422,6 +442,7 @@ Decomposition readDecomposition(const Id& file, const std::string& path) {
     d.solution.objective = in.doubles("/objective", &dims);
     d.poses = readPoseLibrary(in, K, static_cast<hsize_t>(d.reference.rows()));
     d.lambdaChoice = readLambdaChoice(in);
+    d.noiseLevel = readNoiseLevel(in);
     d.surface = readSurface(in, M);
     const std::string problem = resultInconsistency(d);
     if (!problem.empty()) in.fail(problem);
@@ -563,6 +584,13 @@ void saveDecomposition(const std::string& path, const Decomposition& d, const Po
             out.int32s("/lambda_choice/chosen", {}, &chosen);
             const int32_t frames[2] = {choice.trainingFrames, choice.validationFrames};
             out.int32s("/lambda_choice/frames", {2}, frames);
+        }
+        if (d.noiseLevel.measured()) {
+            out.group("/noise_level");
+            const double vertex[3] = {d.noiseLevel.medianNoise, d.noiseLevel.medianMotion, d.noiseLevel.medianRatio};
+            out.doubles("/noise_level/vertex", {3}, vertex);
+            const int32_t noisy = d.noiseLevel.noisy ? 1 : 0;
+            out.int32s("/noise_level/noisy", {}, &noisy);
         }
 
         if (!poses.empty()) {

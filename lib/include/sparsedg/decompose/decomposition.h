@@ -10,6 +10,7 @@
 #include "sparsedg/geometry/triangle_quality.h"
 #include "sparsedg/core/pose_library.h"
 #include "sparsedg/decompose/lambda_choice_report.h"
+#include "sparsedg/decompose/noise_level.h"
 #include "sparsedg/core/progress.h"
 #include "sparsedg/representation/representation.h"
 #include "sparsedg/solver/splocs_solver.h"
@@ -111,6 +112,9 @@ struct Decomposition {
     // How lambda was chosen, when settings.lambdaChoice is Validation (empty otherwise; result
     // file group /lambda_choice).
     LambdaChoiceReport lambdaChoice;
+    // The training frames' vertex noise level (decompose() measures it; result file group
+    // /noise_level; not measured for a file without it).
+    NoiseLevel noiseLevel;
 
     Method method() const { return settings.method; }
     const Representation& representation() const { return representationOf(settings.method); }

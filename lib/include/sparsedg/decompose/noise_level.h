@@ -1,0 +1,21 @@
+#pragma once
+// The noise level of the frames a decomposition was trained on (issue 31): the median vertex
+// jitter and motion of the vertex noise floor (evaluation/noise_floor.h, vertexNoiseFloor) and
+// whether that looks like a capture (looksLikeCapture). A plain record, kept with the
+// decomposition and in its result file (group /noise_level), so that `sparsedg info` and Python
+// can say whether the data was noisy, where the 1% locality measures count noise.
+#include <cmath>
+
+namespace sdg {
+
+struct NoiseLevel {
+    double medianNoise = NAN;   // median vertex jitter, input units
+    double medianMotion = NAN;  // median vertex motion (RMS deviation from its mean), input units
+    double medianRatio = NAN;   // median over vertices of jitter / motion
+    bool noisy = false;         // looksLikeCapture: medianRatio above 1%
+
+    // False for a result written before the level was kept, or trained on fewer than 3 frames.
+    bool measured() const { return std::isfinite(medianRatio); }
+};
+
+}  // namespace sdg

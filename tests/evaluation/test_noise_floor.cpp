@@ -2,6 +2,7 @@
 // known come out at that level (within a factor of 1.5), clean ones far below their motion.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -9,6 +10,7 @@
 #include "../support.h"
 #include "sparsedg/decompose/decomposition.h"
 #include "sparsedg/evaluation/noise_floor.h"
+#include "sparsedg/solver/splocs_solver.h"
 
 using namespace sdg;
 
@@ -111,4 +113,58 @@ TEST_CASE("noise floor: a planted creature with capture-like vertex noise", "[no
     const NoiseFloor features = featureNoiseFloor(prepared, settings);
     REQUIRE(features.elementCount() == creature.sequence.triangleCount());
     CHECK(features.medianNoise > 0);
+}
+
+TEST_CASE("noise floor: a planted decomposition under noise comes out with the planted supports above the floor", "[noise]") {
+    // Three local components on elements [0, 100), [100, 200), [200, 300) of a chain of 360 (the
+    // last 60 still), with noise of deviation 0.02 on every number: an RMS length of 0.06, a
+    // twentieth of the components' magnitude.
+    const int n = 300, still = 60, elements = n + still, b = 9;
+    const double sigma = 0.02;
+    const Eigen::MatrixXd X = plantedFeatures(80, n, still, b, sigma, 11);
+    const NoiseFloor floor = estimateNoiseFloor(X, b);
+    const double truth = std::sqrt(static_cast<double>(b)) * sigma;
+    CHECK(floor.medianNoise <= 1.5 * truth);
+    CHECK(floor.medianNoise >= truth / 1.5);
+
+    // Distances along the chain, in units of its length.
+    std::vector<Eigen::VectorXd> fields(elements);
+    for (int i = 0; i < elements; ++i) {
+        fields[i].resize(elements);
+        for (int j = 0; j < elements; ++j) fields[i](j) = std::abs(i - j) / static_cast<double>(elements);
+    }
+    SplocsParams params;
+    params.components = 3;
+    params.dMin = 0.1;
+    params.dMax = 0.4;
+    params.iterations = 40;
+    params.tolerance = 1e-4;
+    params.constraint = WeightConstraint::Signed;
+    const SplocsResult r = solveSplocs(X, b, [&](int i) -> const Eigen::VectorXd& { return fields[i]; }, params);
+
+    // Each planted block is found by one component: of the elements where the component is at
+    // least 1% of its peak and above the element's noise floor, at least 95% lie in the block, and
+    // they cover at least 95% of it.
+    std::vector<bool> found(3, false);
+    for (int k = 0; k < 3; ++k) {
+        Eigen::VectorXd magnitude(elements);
+        for (int i = 0; i < elements; ++i) magnitude(i) = r.components.row(k).segment(b * i, b).norm();
+        const double peak = magnitude.maxCoeff();
+        REQUIRE(peak > 0);
+        // Elements above both thresholds, per planted block (3: the still elements).
+        std::vector<int> above(4, 0);
+        int at1pct = 0;
+        for (int i = 0; i < elements; ++i) {
+            at1pct += magnitude(i) >= 0.01 * peak;
+            if (magnitude(i) >= std::max(0.01 * peak, floor.noise(i))) ++above[i < n ? 3 * i / n : 3];
+        }
+        const int block = static_cast<int>(std::max_element(above.begin(), above.begin() + 3) - above.begin());
+        const int inside = above[block];
+        const int outside = above[0] + above[1] + above[2] + above[3] - inside;
+        CAPTURE(k, block, inside, outside, at1pct);
+        CHECK(inside >= 0.95 * (n / 3));
+        CHECK(outside <= 0.05 * (inside + outside));
+        found[static_cast<size_t>(block)] = true;
+    }
+    CHECK(found == std::vector<bool>{true, true, true});
 }

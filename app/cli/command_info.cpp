@@ -63,7 +63,8 @@ const char* kHelp =
     "usage: sparsedg info RESULT.h5\n"
     "       sparsedg info INPUT [--fps N] [--mesh NAME] [--animation NAME]\n"
     "\n"
-    "Prints the parameters and components of a saved decomposition; for any other input (a folder of\n"
+    "Prints the parameters and components of a saved decomposition (with its training frames' vertex\n"
+    "noise level, when the result keeps it); for any other input (a folder of\n"
     "frames, a reference SPLOCS .h5, an FBX/glTF/Collada scene: told apart by content) what the\n"
     "commands read from it: frames, vertices, triangles, frame rate and extent, and its noise floor\n"
     "(the robust frame-to-frame jitter of its vertices and deformation gradients against their\n"
@@ -127,6 +128,13 @@ int runInfo(int argc, char** argv) {
         std::printf("  objective     %.6f (first iteration %.6f)\n", d.solution.objective.back(), d.solution.objective.front());
     printSurface(d.surface, " (/surface)");
     if (!d.lambdaChoice.empty()) std::printf("  sparsity      %s\n", lambdaChoiceText(d.lambdaChoice).c_str());
+    if (d.noiseLevel.measured()) {
+        const NoiseLevel& n = d.noiseLevel;
+        std::printf("  noise level   training frames' vertex jitter %.3g, motion %.3g (medians, input units; noise/motion %.3f):"
+                    " %s (/noise_level)\n",
+                    n.medianNoise, n.medianMotion, n.medianRatio,
+                    n.noisy ? "noisy, as captures can be; the 1% locality measures count noise" : "clean");
+    }
     if (!d.poses.empty()) {
         std::string names;
         for (const NamedPose& pose : d.poses.poses()) names += (names.empty() ? "\"" : ", \"") + pose.name + "\"";

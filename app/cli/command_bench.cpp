@@ -36,6 +36,8 @@
 #include "sparsedg/solver/splocs_stages.h"
 #include "bench/bench_cases.h"
 #include "bench/bench_measurement.h"
+#include "bench/drag_rows.h"
+#include "sparsedg/io/result_file.h"
 
 namespace sdg::cli {
 
@@ -76,6 +78,9 @@ const char* kHelp =
     "  --threads N             threads (default: all cores)\n"
     "  --repeats R             repeats of every stage row (default 3; the median is printed)\n"
     "  --decompose-repeats R   repeats of whole decompositions (default 1)\n"
+    "  --result FILE.h5        a stored decomposition instead: only the drag tool's rows (drag press,\n"
+    "                          drag update: one handle at the default falloff) and the edited poses'\n"
+    "                          (1 and 5 local edits), on one thread\n"
     "  --no-stages             whole decompositions (and poses) only\n";
 
 // A folder of frames, an HDF5 animation file, or the name of a data set: DIR/NAME/NAME.h5 in
@@ -96,7 +101,7 @@ std::string resolveData(const std::string& name, const std::string& dataDirGiven
 int runBench(int argc, char** argv) {
     const Arguments args(argc, argv, 2, {"--help", "--compat", "--no-stages"},
                          {"--suite", "--data", "--synthetic", "--method", "--components", "--dmin", "--dmax", "--iterations",
-                          "--component-solver", "--data-dir", "--threads", "--repeats", "--decompose-repeats"},
+                          "--component-solver", "--data-dir", "--threads", "--repeats", "--decompose-repeats", "--result"},
                          {{"-K", "--components"}, {"-h", "--help"}});
     if (args.has("--help")) {
         std::fputs(kHelp, stdout);
@@ -120,6 +125,24 @@ int runBench(int argc, char** argv) {
         else if (v == "fast") chosen = {ComponentSolver::Fast};
         else if (v == "both") chosen = {ComponentSolver::Admm, ComponentSolver::Fast};
         else throw ParameterError("--component-solver expects admm, fast or both, got '" + v + "'");
+    }
+
+    if (args.has("--result")) {
+        // A stored decomposition: only the drag tool's rows and the edited poses', on one thread
+        // (the studio's solver thread).
+        omp_set_num_threads(1);
+        const std::string path = args.text("--result");
+        const Decomposition d = loadDecomposition(path);
+        const PoseModel model(d);
+        RowInfo info;
+        info.data = fs::path(path).stem().string();
+        info.n = d.faces.rows();
+        info.frames = d.frameCount();
+        info.k = d.componentCount();
+        std::printf("sparsedg bench --result %s: 1 thread, %d repeat(s) per row (median)\n\n", path.c_str(), repeats);
+        printHeader();
+        benchDragRows(info, d, model, d.solution.weights.row(d.frameCount() - 1).transpose(), repeats);
+        return 0;
     }
 
     std::vector<Case> cases;

@@ -1,5 +1,7 @@
 #include "bench/bench_cases.h"
 
+#include "bench/drag_rows.h"
+
 #include <omp.h>
 #include <sys/resource.h>
 #include <unistd.h>
@@ -314,6 +316,7 @@ void runCase(const Case& c, int repeats, int decomposeRepeats) {
         r.notes = "pose on one thread, as the studio's GUI thread";
         printRow(r, measure(repeats, [&](int) { model->pose(w); }, [&](int rep) { w(rep % w.size()) -= 0.05; }));
         benchWeightFit(info, *last, sequence, *model, w0, repeats);
+        benchDragRows(info, *last, *model, w0, repeats);
         omp_set_num_threads(threads);
     }
 }

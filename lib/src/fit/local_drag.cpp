@@ -21,7 +21,7 @@ struct LocalDrag::Impl {
     Positions alonePreview, aloneSettled;  // the weights' own pose (LocalEditor::Impl::aloneOf), made when first needed
     Positions correction;  // per fitted vertex: the held pose minus the fit's (global) one at the last update
     EditedPose beforeEdits;
-    Eigen::MatrixXd spread;  // V x points: how this edit's offsets spread (LocalEditor::Impl::spreads)
+    std::shared_ptr<const EditShape> shape;  // this edit's falloff, region and the carry of its offsets
     Eigen::VectorXd last;    // the local model's weights of the last update (row 0 fixed at 1)
     Positions beforePose;    // the pose before (plain solve), for componentShare
     int K = 0;
@@ -30,10 +30,8 @@ struct LocalDrag::Impl {
         : editor(e), centres(c), holds(h), radius(r), K(e.K()) {
         e.checkPose(before);
         const Decomposition& d = e.d;
-        for (int v : holds)
-            if (v < 0 || v >= static_cast<int>(d.reference.rows()))
-                throw ParameterError("the local edit's held vertex " + std::to_string(v) + " is out of range");
-        const Eigen::VectorXd f = e.falloff(centres, radius);
+        shape = e.shape(centres, holds, radius);  // checks the centres, the holds and the radius
+        const Eigen::VectorXd& f = shape->falloff;
         // Row 0: the pose before the edit (its weight fixed at 1); then every component that the
         // falloff leaves non-zero, masked.
         // C is column-major (an element's blocks of all K components together): one pass over the
@@ -61,13 +59,11 @@ struct LocalDrag::Impl {
         earlier = e.offsets(before);
         beforePose = e.pose(before, true);
         beforeEdits = before;
-        still = e.untouched(before.edits, &centres, radius);
-        spread = e.spreads(centres, holds, radius);
-        const Eigen::VectorXd edit = spread.leftCols(static_cast<Eigen::Index>(centres.size())).rowwise().maxCoeff();
+        still = e.untouched(before.edits, shape.get());
         for (size_t i = 0; i < centres.size(); ++i) fitted.push_back(centres[i]), fittedRow.push_back(static_cast<int>(i));
         // A hold outside the falloff cannot move: the fit need not aim it.
         for (size_t i = 0; i < holds.size(); ++i)
-            if (edit(holds[i]) > 0) fitted.push_back(holds[i]), fittedRow.push_back(static_cast<int>(centres.size() + i));
+            if (shape->region[static_cast<size_t>(holds[i])]) fitted.push_back(holds[i]), fittedRow.push_back(static_cast<int>(centres.size() + i));
         correction = Positions::Zero(static_cast<Eigen::Index>(fitted.size()), 3);
         points = centres;
         points.insert(points.end(), holds.begin(), holds.end());
@@ -112,18 +108,11 @@ struct LocalDrag::Impl {
         out.edit.change = Eigen::VectorXd::Zero(K);
         for (int i = 0; i < m; ++i) out.edit.change(reached[i]) = last(i + 1);
         out.fit.weights = out.edit.change;
-        // The rest of the way: offsets a with sum_j f_j(v_i) a_j = target_i - x(v_i) at every
-        // centre (least squares with a small ridge when centres share their falloffs closely).
-        Eigen::MatrixXd a(n, n);
-        Positions missing(n, 3);
-        for (int i = 0; i < n; ++i) {
-            a.row(i) = spread.row(points[i]);
-            missing.row(i) = targets.row(i) - out.pose.row(points[i]);
-        }
-        Eigen::MatrixXd normal = a.transpose() * a;
-        normal.diagonal().array() += 1e-9;
-        out.edit.offsets = normal.ldlt().solve(a.transpose() * missing);
-        const Positions added = spread * out.edit.offsets;
+        // The rest of the way: the offsets, what is missing at each centre and hold inside the
+        // region, carried over it (EditShape::field); a hold outside it cannot move (offset 0).
+        out.edit.offsets = Positions::Zero(n, 3);
+        for (const int row : shape->carriedRows) out.edit.offsets.row(row) = targets.row(row) - out.pose.row(points[static_cast<size_t>(row)]);
+        const Positions added = shape->field(out.edit.offsets);
         out.pose += added;
         double way = 0, offset = 0;
         for (int i = 0; i < n; ++i) {

@@ -8,13 +8,17 @@
 #include <Eigen/SparseCholesky>
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
+#include <memory>
 #include <mutex>
 #include <optional>
 #include <string>
 
 #include "sparsedg/core/errors.h"
+#include "sparsedg/geometry/cotangent_laplacian.h"
 #include "sparsedg/geometry/heat_geodesics.h"
+#include "sparsedg/geometry/region_carry.h"
 #include "sparsedg/decompose/decomposition.h"
 #include "sparsedg/pose/pose_model.h"
 #include "sparsedg/geometry/pose_reconstructor.h"
@@ -44,6 +48,26 @@ inline Decomposition withComponents(const Decomposition& d, Eigen::MatrixXd comp
 
 }  // namespace local_edit_detail
 
+// What an edit's centres, holds and radius make (LocalEditor::Impl::shape keeps the last few):
+// the falloff of its weight change, the region it reaches and the carry of its offsets.
+struct EditShape {
+    std::vector<int> centres, holds;
+    double radius = 0;
+    Eigen::VectorXd falloff;   // per element (vertices or triangles)
+    std::vector<char> region;  // per vertex: nearer the centres than the radius (falloff > 0)
+    // The offsets' rows (centres, then holds) the carry takes: those inside the region, each
+    // vertex once (a hold outside the region cannot move; its offset is 0).
+    std::vector<int> carriedRows;
+    std::unique_ptr<RegionCarry> carry;
+
+    // The offsets' field at every vertex (input units): the carried rows' values at their points.
+    Positions field(const Positions& offsets) const {
+        Positions values(static_cast<Eigen::Index>(carriedRows.size()), 3);
+        for (size_t i = 0; i < carriedRows.size(); ++i) values.row(static_cast<Eigen::Index>(i)) = offsets.row(carriedRows[i]);
+        return carry->carry(values);
+    }
+};
+
 using local_edit_detail::smoothstep;
 using local_edit_detail::withComponents;
 
@@ -58,9 +82,18 @@ struct LocalEditor::Impl {
     mutable std::vector<char> heldFor;
     mutable std::unique_ptr<Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>>> held;
     mutable std::vector<int> heldFaces;
+    // The offsets' carry: the clamped cotangent Laplacian at rest (built on first use) and the
+    // shapes of the last few edits (a pose is evaluated on every slider move).
+    static constexpr size_t kShapesKept = 32;
+    CarryOrder carryOrder = CarryOrder::Harmonic;
+    mutable std::mutex shapeMutex;
+    mutable std::optional<CotangentLaplacian> laplacian;
+    mutable std::vector<std::shared_ptr<const EditShape>> shapes;  // the most recent last
 
     explicit Impl(const PoseModel& m) : model(m), d(m.decomposition()) {
         if (d.reference.rows()) diagonal = (d.reference.colwise().maxCoeff() - d.reference.colwise().minCoeff()).norm();
+        if (const char* order = std::getenv("SPARSEDG_LOCAL_CARRY"); order && std::string(order) == "biharmonic")
+            carryOrder = CarryOrder::Biharmonic;  // TEMPORARY: for measuring both carries
     }
 
     int K() const { return d.componentCount(); }
@@ -92,10 +125,19 @@ struct LocalEditor::Impl {
         return distance.unaryExpr([r](double x) { return std::isfinite(x) ? smoothstep(1.0 - x / r) : 0.0; });
     }
 
-    Eigen::VectorXd falloff(const std::vector<int>& centres, double radius) const {
-        checkCentres(centres, radius);
+    Eigen::VectorXd nearestDistance(const std::vector<int>& centres) const {
         Eigen::VectorXd distance = Eigen::VectorXd::Constant(d.reference.rows(), std::numeric_limits<double>::infinity());
         for (int c : centres) distance = distance.cwiseMin(distancesFrom(c));
+        return distance;
+    }
+
+    Eigen::VectorXd falloff(const std::vector<int>& centres, double radius) const {
+        checkCentres(centres, radius);
+        return elementFalloff(nearestDistance(centres), radius);
+    }
+
+    // f per element from the vertices' distance to the nearest centre.
+    Eigen::VectorXd elementFalloff(const Eigen::VectorXd& distance, double radius) const {
         if (!d.representation().elementsAreTriangles()) return vertexFalloff(distance, radius);
         // A triangle's distance is the mean of its corners'.
         const Eigen::Index T = d.faces.rows();
@@ -121,18 +163,49 @@ struct LocalEditor::Impl {
         }
     }
 
-    // How an edit's offsets spread (V x (centres + holds)): a centre's own falloff; a hold's own
-    // falloff times the edit's (the nearest centre's), so that nothing outside the edit moves.
-    Eigen::MatrixXd spreads(const std::vector<int>& centres, const std::vector<int>& holds, double radius) const {
-        const Eigen::MatrixXd own = vertexFalloffs(centres, radius);
-        Eigen::MatrixXd out(own.rows(), own.cols() + static_cast<Eigen::Index>(holds.size()));
-        out.leftCols(own.cols()) = own;
-        if (!holds.empty()) {
-            const Eigen::VectorXd edit = own.rowwise().maxCoeff();
-            out.rightCols(static_cast<Eigen::Index>(holds.size())) = vertexFalloffs(holds, radius).array().colwise() * edit.array();
+    // The shape of an edit (see EditShape), made once per centres, holds and radius and kept for
+    // the last kShapesKept: its falloff, its region and the carry's factorisation.
+    std::shared_ptr<const EditShape> shape(const std::vector<int>& centres, const std::vector<int>& holds, double radius) const {
+        checkCentres(centres, radius);
+        const int V = static_cast<int>(d.reference.rows());
+        for (int h : holds)
+            if (h < 0 || h >= V)
+                throw ParameterError("the local edit's held vertex " + std::to_string(h) + " is out of range (0.." + std::to_string(V - 1) + ")");
+        {
+            std::lock_guard<std::mutex> lock(shapeMutex);
+            for (const auto& kept : shapes)
+                if (kept->centres == centres && kept->holds == holds && kept->radius == radius) return kept;
         }
-        return out;
+        auto made = std::make_shared<EditShape>();
+        made->centres = centres;
+        made->holds = holds;
+        made->radius = radius;
+        const Eigen::VectorXd distance = nearestDistance(centres);
+        made->falloff = elementFalloff(distance, radius);
+        const double r = radius * diagonal;
+        made->region.resize(static_cast<size_t>(V));
+        for (int v = 0; v < V; ++v) made->region[static_cast<size_t>(v)] = std::isfinite(distance(v)) && distance(v) < r;
+        std::vector<int> points;
+        std::vector<char> taken(static_cast<size_t>(V), 0);
+        const auto take = [&](int v, int row) {
+            if (!made->region[static_cast<size_t>(v)] || taken[static_cast<size_t>(v)]) return;
+            taken[static_cast<size_t>(v)] = 1;
+            points.push_back(v);
+            made->carriedRows.push_back(row);
+        };
+        for (size_t i = 0; i < centres.size(); ++i) take(centres[i], static_cast<int>(i));
+        for (size_t i = 0; i < holds.size(); ++i) take(holds[i], static_cast<int>(centres.size() + i));
+        {
+            std::lock_guard<std::mutex> lock(shapeMutex);
+            if (!laplacian) laplacian = clampedCotangentLaplacian(d.reference, d.faces);
+        }
+        made->carry = std::make_unique<RegionCarry>(*laplacian, made->region, std::move(points), carryOrder);
+        std::lock_guard<std::mutex> lock(shapeMutex);
+        shapes.push_back(made);
+        if (shapes.size() > kShapesKept) shapes.erase(shapes.begin());
+        return made;
     }
+    std::shared_ptr<const EditShape> shape(const LocalEdit& edit) const { return shape(edit.centres, edit.holds, edit.radius); }
 
     // Row = the features of change c masked by f (f per element, blockSize numbers each).
     Eigen::RowVectorXd masked(const Eigen::RowVectorXd& features, const Eigen::VectorXd& f) const {
@@ -146,15 +219,15 @@ struct LocalEditor::Impl {
         checkPose(p);
         const Eigen::MatrixXd& C = d.solution.components;
         Eigen::RowVectorXd q = p.weights.transpose() * C;
-        for (const LocalEdit& edit : p.edits) q += masked(edit.change.transpose() * C, falloff(edit.centres, edit.radius));
+        for (const LocalEdit& edit : p.edits) q += masked(edit.change.transpose() * C, shape(edit)->falloff);
         return q;
     }
 
-    // The edits' offsets at every vertex (input units).
+    // The edits' offsets at every vertex (input units): each edit's carried over its region.
     Positions offsets(const EditedPose& p) const {
         Positions out = Positions::Zero(d.reference.rows(), 3);
         for (const LocalEdit& edit : p.edits)
-            if (edit.offsets.rows()) out += spreads(edit.centres, edit.holds, edit.radius) * edit.offsets;
+            if (edit.offsets.rows()) out += shape(edit)->field(edit.offsets);
         return out;
     }
 
@@ -166,17 +239,15 @@ struct LocalEditor::Impl {
         return preview ? single.previewPose(unit) : single.pose(unit);
     }
 
-    // Vertices no edit reaches (every edit's falloff 0 there), plus `extra` (centres, radius) when given.
-    std::vector<char> untouched(const std::vector<LocalEdit>& edits, const std::vector<int>* extraCentres = nullptr,
-                                double extraRadius = 0) const {
+    // Vertices no edit reaches (outside every edit's region), nor `extra` when given.
+    std::vector<char> untouched(const std::vector<LocalEdit>& edits, const EditShape* extra = nullptr) const {
         std::vector<char> out(static_cast<size_t>(d.reference.rows()), 1);
-        auto mark = [&](const std::vector<int>& centres, double radius) {
-            const Eigen::MatrixXd f = vertexFalloffs(centres, radius);
-            for (Eigen::Index v = 0; v < f.rows(); ++v)
-                if (f.row(v).maxCoeff() > 0) out[static_cast<size_t>(v)] = 0;
+        auto mark = [&](const EditShape& shape) {
+            for (size_t v = 0; v < out.size(); ++v)
+                if (shape.region[v]) out[v] = 0;
         };
-        for (const LocalEdit& edit : edits) mark(edit.centres, edit.radius);
-        if (extraCentres) mark(*extraCentres, extraRadius);
+        for (const LocalEdit& edit : edits) mark(*shape(edit));
+        if (extra) mark(*extra);
         return out;
     }
 

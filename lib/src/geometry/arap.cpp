@@ -11,15 +11,13 @@
 #include <string>
 
 #include "sparsedg/core/errors.h"
+#include "sparsedg/geometry/cotangent_laplacian.h"
 
 namespace sdg {
 
 namespace {
 
-struct Neighbour {
-    int vertex;
-    double weight;
-};
+using Neighbour = CotangentNeighbour;
 
 int findRoot(std::vector<int>& parent, int v) {
     while (parent[static_cast<size_t>(v)] != v) {
@@ -111,38 +109,13 @@ ArapDeformer::ArapDeformer(const Positions& rest, const Triangles& faces, std::v
     m.rest = rest;
     m.handles = std::move(handles);
 
-    // Half the clamped cotangent of each angle, onto the edge opposite it; summed per edge in
-    // the order of the triangles.
-    std::vector<std::vector<Neighbour>> half(static_cast<size_t>(V));
-    for (Eigen::Index t = 0; t < faces.rows(); ++t) {
+    for (Eigen::Index t = 0; t < faces.rows(); ++t)
         for (int k = 0; k < 3; ++k) {
             const int v = faces(t, k);
             if (v < 0 || v >= V) throw ParameterError("ARAP: triangle " + std::to_string(t) + " has vertex " + std::to_string(v) + ", out of range");
         }
-        for (int k = 0; k < 3; ++k) {
-            const int a = faces(t, k), b = faces(t, (k + 1) % 3), c = faces(t, (k + 2) % 3);
-            const Eigen::RowVector3d u = rest.row(b) - rest.row(a), w = rest.row(c) - rest.row(a);
-            const double sine = u.cross(w).norm();
-            if (!(sine > 1e-14 * u.norm() * w.norm())) continue;  // no area: no angle to speak of
-            const double cot = std::clamp(u.dot(w) / sine, 0.0, kArapMaxCotangent);
-            if (cot == 0) continue;
-            half[static_cast<size_t>(b)].push_back({c, 0.5 * cot});
-            half[static_cast<size_t>(c)].push_back({b, 0.5 * cot});
-        }
-    }
-    m.neighbours.resize(static_cast<size_t>(V));
-    for (int i = 0; i < V; ++i) {
-        auto& h = half[static_cast<size_t>(i)];
-        std::stable_sort(h.begin(), h.end(), [](const Neighbour& x, const Neighbour& y) { return x.vertex < y.vertex; });
-        auto& out = m.neighbours[static_cast<size_t>(i)];
-        for (const Neighbour& n : h) {
-            if (n.vertex == i) continue;  // a triangle with a repeated vertex
-            if (!out.empty() && out.back().vertex == n.vertex)
-                out.back().weight += n.weight;
-            else
-                out.push_back(n);
-        }
-    }
+    // The clamped cotangent weights (geometry/cotangent_laplacian.h).
+    m.neighbours = clampedCotangentLaplacian(rest, faces).neighbours;
 
     // Parts by weighted edges; one pin for each part without a handle.
     std::vector<int> parent(static_cast<size_t>(V));

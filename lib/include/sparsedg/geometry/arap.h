@@ -24,10 +24,11 @@
 #include <vector>
 
 #include "sparsedg/core/mesh.h"
+#include "sparsedg/geometry/cotangent_laplacian.h"
 
 namespace sdg {
 
-inline constexpr double kArapMaxCotangent = 100.0;
+inline constexpr double kArapMaxCotangent = CotangentLaplacian::kMaxCotangent;  // geometry/cotangent_laplacian.h
 inline constexpr int kArapIterations = 50;
 
 class ArapDeformer {

@@ -1,0 +1,49 @@
+#pragma once
+// A displacement given at a few vertices, carried over a region of the surface like a membrane
+// (harmonic) or a thin plate (biharmonic), the rest of the mesh held still: the field u with
+// u = the given values at the points, u = 0 outside the region, and L u = 0 (harmonic) or
+// L M^-1 L u = 0 (biharmonic) at the region's other vertices, L the clamped cotangent Laplacian
+// and M its lumped masses (geometry/cotangent_laplacian.h). What a local edit's offsets do
+// (fit/local_editor.h): they land exactly at the points and fade to nothing at the region's border.
+//
+// The harmonic carry obeys the maximum principle: its weights are non-negative, so every vertex's
+// value is a blend of the points' with non-negative coefficients that sum to at most 1, and no
+// vertex moves farther than the farthest point does (overlapping points never bulge). It is
+// pointed at the points (a membrane pulled at one vertex forms a tent). The biharmonic carry is
+// smooth there but may overshoot a little between points. A part of the region without a
+// border (a whole mesh part within it) moves with its points (one point: a translation).
+//
+// The system over the region's free vertices is factored once (Eigen's SimplicialLDLT) in the
+// constructor; carry() is one back-substitution. Serial and in a fixed order: the same bits.
+#include <memory>
+#include <vector>
+
+#include "sparsedg/core/mesh.h"
+#include "sparsedg/geometry/cotangent_laplacian.h"
+
+namespace sdg {
+
+enum class CarryOrder { Harmonic, Biharmonic };
+
+class RegionCarry {
+public:
+    // `inRegion`: per vertex, non-zero where the field may be non-zero. `points`: distinct
+    // vertices inside the region, where the values are given. ParameterError for a size
+    // mismatch, or a point out of range, repeated or outside the region.
+    RegionCarry(const CotangentLaplacian& laplacian, const std::vector<char>& inRegion, std::vector<int> points,
+                CarryOrder order = CarryOrder::Harmonic);
+    ~RegionCarry();
+    RegionCarry(RegionCarry&&) noexcept;
+    RegionCarry& operator=(RegionCarry&&) noexcept;
+
+    // The field at every vertex (V x 3) for `values` (one row per point, in the constructor's order).
+    Positions carry(const Positions& values) const;
+    const std::vector<int>& points() const;
+    CarryOrder order() const;
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace sdg

@@ -72,7 +72,10 @@ const char* kHelp =
     "                           w_chg, the weights that changed by > 0.05 (default 0: none)\n"
     "  --drag-seed S            the drags' random seed (default 1)\n"
     "  --drag-stillness S       the drags' stillness weight (fit --stillness; default 10)\n"
-    "  --drag-falloff R         how far the drags reach (fit --falloff; default 0.2; 0: the weights alone)\n"
+    "  --drag-falloff R|auto    how far the drags reach (fit --falloff): auto (the default) each\n"
+    "                           dragged vertex's reach in the data (as far as what the components\n"
+    "                           that move it move; 0.2 where none does), R a share of the diagonal,\n"
+    "                           0 the weights alone; the reach of each drag is printed after its row\n"
     "  --csv FILE               also write the table as CSV (written atomically); with --drags the\n"
     "                           columns drag_far_deformed, drag_far_moved, drag_handle_error (share\n"
     "                           of the diagonal), drag_weights_changed and drag_by_components (the\n"
@@ -146,9 +149,9 @@ int runEvaluate(int argc, char** argv) {
     settings.dragStillness = args.number("--drag-stillness", kHandleStillness);
     if (!(settings.dragStillness >= 0) || !std::isfinite(settings.dragStillness))
         throw ParameterError("--drag-stillness must be finite and >= 0");
-    settings.dragFalloff = args.number("--drag-falloff", kDragFalloff);
-    if (!(settings.dragFalloff >= 0) || !std::isfinite(settings.dragFalloff))
-        throw ParameterError("--drag-falloff must be finite and >= 0");
+    settings.dragFalloff = args.text("--drag-falloff", "auto") == "auto" ? kDataFalloff : args.number("--drag-falloff", kDragFalloff);
+    if (!(settings.dragFalloff >= 0 || settings.dragFalloff == kDataFalloff) || !std::isfinite(settings.dragFalloff))
+        throw ParameterError("--drag-falloff must be auto or finite and >= 0");
     const bool drags = settings.drags > 0;
     settings.markers = parseMarkerOptions(args);
     const DecompositionSettings& base = settings.base;
@@ -203,6 +206,12 @@ int runEvaluate(int argc, char** argv) {
             std::printf(" %7.1f%% %7.1f%% %6.2f%% %5.1f %6.1f%%", 100 * r.dragFarDeformed, 100 * r.dragFarMoved,
                         100 * r.dragHandleError, r.dragWeightsChanged, 100 * r.dragByComponents);
         std::printf("\n");
+        if (drags) {
+            std::printf("  drags (vertex: reach, far_def, h_err):");
+            for (const DragOutcome& o : r.dragOutcomes)
+                std::printf(" %d: %.3g, %.1f%%, %.2f%%;", o.vertex, o.falloff, 100 * o.farDeformedShare, 100 * o.handleError);
+            std::printf("\n");
+        }
         if (!r.lambdaChoice.empty()) std::printf("  %s\n", lambdaChoiceText(r.lambdaChoice).c_str());
         if (args.has("--noise-report")) printNoiseReport(r);
         std::fflush(stdout);

@@ -59,10 +59,12 @@ const char* kHelp =
     "                       the handles count, the smallest change of weights)\n"
 
     "  --prior P            --handles, mesh IK: the weight of the prior (default 1e-4)\n"
-    "  --falloff R          --handles: instead a local edit of the weights (felt fully at the handles,\n"
+    "  --falloff R|auto     --handles: instead a local edit of the weights (felt fully at the handles,\n"
     "                       fading out to nothing at geodesic distance R, a share of the diagonal),\n"
-    "                       offsets spread the same way taking the handles the rest of the way\n"
-    "                       (printed); 0: the weights alone, as --rigid always fits\n"
+    "                       offsets carried over that region like a membrane taking the handles the\n"
+    "                       rest of the way (printed); auto: R from the data, the largest reach of\n"
+    "                       the moving handles (how far what the components that move them move;\n"
+    "                       0.2 where none does; printed); 0: the weights alone, as --rigid always fits\n"
     "  --weights-out FILE   also write the weights as CSV (component,weight; K rows; for a local edit\n"
     "                       a third column, local_change: the change felt at the handles; the pose\n"
     "                       also has the offsets, so the OBJ is the result)\n";
@@ -105,7 +107,8 @@ int runFit(int argc, char** argv) {
     }
 
     // Markers or a scan (--rigid) cover the whole body: the weights alone fit them.
-    const double falloff = args.number("--falloff", 0.0);
+    const bool falloffFromData = args.text("--falloff") == "auto";
+    const double falloff = falloffFromData ? kDataFalloff : args.number("--falloff", 0.0);
     // Neither --falloff nor --rigid: mesh IK (the default of --handles).
     const bool meshIk = args.has("--handles") && !args.has("--falloff") && !args.has("--rigid");
     if (meshIk && (args.has("--stillness") || args.has("--mu")))
@@ -116,9 +119,10 @@ int runFit(int argc, char** argv) {
         ikOptions.prior = args.number("--prior", ikOptions.prior);
         if (!(ikOptions.prior >= 0) || !std::isfinite(ikOptions.prior)) throw ParameterError("--prior must be finite and >= 0");
     }
-    if (!(falloff >= 0) || !std::isfinite(falloff)) throw ParameterError("--falloff must be finite and >= 0");
+    if (!falloffFromData && (!(falloff >= 0) || !std::isfinite(falloff))) throw ParameterError("--falloff must be auto or finite and >= 0");
     if (args.has("--falloff") && !args.has("--handles")) throw ParameterError("--falloff goes with --handles");
-    if (falloff > 0 && args.has("--rigid")) throw ParameterError("--rigid fits the weights alone: leave out --falloff");
+    const bool local = falloff > 0 || falloffFromData;
+    if (local && args.has("--rigid")) throw ParameterError("--rigid fits the weights alone: leave out --falloff");
 
     const Decomposition d = loadDecomposition(files.result);
     const int V = static_cast<int>(d.reference.rows());
@@ -151,7 +155,7 @@ int runFit(int argc, char** argv) {
         WeightFit fit(model);
         const bool rigid = args.has("--rigid");
         const HandleFit h = meshIk      ? fitHandlesMeshIk(model, handles, ikOptions, startGiven ? &w : nullptr)
-                            : falloff > 0 ? fitHandlesLocally(model, handles, w, falloff, options)
+                            : local     ? fitHandlesLocally(model, handles, w, falloff, options)
                             : rigid     ? fitHandlesRigidly(model, fit, handles, w, options)
                                         : fitHandles(model, fit, handles, w, options);
         localChange = h.localChange;
@@ -172,9 +176,9 @@ int runFit(int argc, char** argv) {
                           h.fit.objective, h.fit.iterations);
             report += buf;
         }
-        if (falloff > 0) {
-            std::snprintf(buf, sizeof buf, "local edit, falloff %.3g of the diagonal: the components took the handles %.1f%% of the way, offsets the rest\n",
-                          falloff, 100 * h.componentShare);
+        if (local) {
+            std::snprintf(buf, sizeof buf, "local edit, falloff %.3g of the diagonal%s: the components took the handles %.1f%% of the way, offsets the rest\n",
+                          h.falloff, falloffFromData ? " (from the data)" : "", 100 * h.componentShare);
             report += buf;
         }
     }

@@ -174,3 +174,91 @@ TEST_CASE("a held vertex inside the falloff stays, and does not widen what the e
         CHECK((editor.pose(stored) - fit.pose).cwiseAbs().maxCoeff() < 1e-9 * diag);
     }
 }
+
+namespace {
+
+// The tube's vertex model with every component 0: no component moves anything, so a local edit's
+// offsets do all the work (what the components cannot reach, alone).
+const Decomposition& stillTube() {
+    static const Decomposition d = [] {
+        Decomposition out = tubeDecomposition(Method::Vertex);
+        out.solution.components.setZero();
+        return out;
+    }();
+    return d;
+}
+
+// Three handles close to the tube's top (the top, the top ring's opposite side, three rings down),
+// pulled different ways, and a pin between them: their falloffs overlap from 0.1 on.
+VertexTargets overlappingHandles(const Positions& before, double diag, std::vector<int>& pins) {
+    // tube(): 16 vertices around each ring, ring r's vertex a at r * 16 + a.
+    const int around = 16, top = endVertex(before, true), ring = top / around, a = top % around;
+    const int opposite = ring * around + (a + around / 2) % around, below = (ring - 3) * around + a;
+    VertexTargets t;
+    t.vertices = {top, opposite, below, (ring - 2) * around + (a + 4) % around};
+    pins = {t.vertices[3]};
+    t.positions.resize(4, 3);
+    t.positions.row(0) = before.row(top) + diag * Eigen::RowVector3d(0.04, 0.01, 0.02);
+    t.positions.row(1) = before.row(opposite) + diag * Eigen::RowVector3d(-0.05, 0.0, 0.0);
+    t.positions.row(2) = before.row(below) + diag * Eigen::RowVector3d(0.0, 0.03, -0.01);
+    t.positions.row(3) = before.row(t.vertices[3]);
+    return t;
+}
+
+}  // namespace
+
+TEST_CASE("overlapping handles at falloffs 0.1-0.8 never move a vertex beyond its handle's target distance", "[localedit]") {
+    // A body no component deforms: everything the edit does is its offsets' carry.
+    const Decomposition& d = stillTube();
+    const PoseModel model(d);
+    const LocalEditor editor(model);
+    const EditedPose rest{Eigen::VectorXd::Zero(d.componentCount()), {}};
+    const Positions before = editor.pose(rest);
+    const double diag = diagonal(before);
+    std::vector<int> pins;
+    const VertexTargets targets = overlappingHandles(before, diag, pins);
+    double farthest = 0;
+    for (Eigen::Index h = 0; h < targets.positions.rows(); ++h)
+        farthest = std::max(farthest, (targets.positions.row(h) - before.row(targets.vertices[static_cast<size_t>(h)])).norm());
+    for (const double radius : {0.1, 0.2, 0.3, 0.5, 0.8}) {
+        const LocalEditFit fit = editor.fit(targets, rest, radius, handleFitOptions());
+        const double moved = (fit.pose - before).rowwise().norm().maxCoeff();
+        double handle = 0;
+        for (size_t h = 0; h < targets.vertices.size(); ++h)
+            handle = std::max(handle, (fit.pose.row(targets.vertices[h]) - targets.positions.row(static_cast<Eigen::Index>(h))).norm());
+        std::printf("falloff %.1f: the farthest vertex moved %.4f of the diagonal, the farthest handle target is %.4f away; "
+                    "worst handle %.1e\n", radius, moved / diag, farthest / diag, handle / diag);
+        INFO("falloff " << radius);
+        CHECK(moved <= farthest * (1 + 1e-9));
+        CHECK(handle < 1e-9 * diag);  // the handles land, the pin holds
+        CHECK((fit.pose.row(pins[0]) - before.row(pins[0])).norm() < 1e-9 * diag);
+    }
+}
+
+TEST_CASE("a local edit's offsets carry no vertex farther than the farthest handle's offset", "[localedit]") {
+    // With components (deformation gradients and vertex SPLOCS): the offsets' field (the pose
+    // minus the same edit without offsets) is never larger than what is missing at the handles.
+    for (Method method : {Method::DeformationGradient, Method::Vertex}) {
+        const Decomposition& d = tubeDecomposition(method);
+        const PoseModel model(d);
+        const LocalEditor editor(model);
+        const EditedPose rest{Eigen::VectorXd::Zero(d.componentCount()), {}};
+        const Positions before = editor.pose(rest);
+        const double diag = diagonal(before);
+        std::vector<int> pins;
+        const VertexTargets targets = overlappingHandles(before, diag, pins);
+        for (const double radius : {0.1, 0.3, 0.8}) {
+            const LocalEditFit fit = editor.fit(targets, rest, radius, handleFitOptions());
+            EditedPose bare = rest;
+            bare.edits.push_back(fit.edit);
+            bare.edits.back().offsets.resize(0, 3);
+            const Positions components = editor.pose(bare);
+            double missing = 0;
+            for (size_t h = 0; h < targets.vertices.size(); ++h)
+                missing = std::max(missing, (targets.positions.row(static_cast<Eigen::Index>(h)) - components.row(targets.vertices[h])).norm());
+            const double field = (fit.pose - components).rowwise().norm().maxCoeff();
+            INFO((method == Method::Vertex ? "vertex" : "dg") << ", falloff " << radius);
+            CHECK(field <= missing * (1 + 1e-9) + 1e-12 * diag);
+        }
+    }
+}

@@ -4,12 +4,14 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <random>
 #include <utility>
 
 #include "sparsedg/core/errors.h"
 #include "sparsedg/evaluation/locality.h"
 #include "sparsedg/geometry/element_adjacency.h"
+#include "sparsedg/fit/data_reach.h"
 #include "sparsedg/fit/local_editor.h"
 #include "sparsedg/pose/pose_model.h"
 
@@ -81,6 +83,8 @@ DragOutcome measureDragOutcome(const Positions& rest, const Positions& pose, con
 DragLocality measureDragLocality(const PoseModel& model, const DragLocalitySettings& s, const WeightFitOptions& fitOptions,
                                  double falloff) {
     if (s.drags < 1) throw ParameterError("the number of drags must be at least 1");
+    if (!(falloff >= 0 || falloff == kDataFalloff) || !std::isfinite(falloff))
+        throw ParameterError("the drags' falloff must be >= 0 or kDataFalloff, got " + std::to_string(falloff));
     const Decomposition& d = model.decomposition();
     const int K = d.componentCount();
     const Eigen::VectorXd rest = Eigen::VectorXd::Zero(K);
@@ -92,8 +96,10 @@ DragLocality measureDragLocality(const PoseModel& model, const DragLocalitySetti
     std::normal_distribution<double> gauss(0.0, 1.0);
     WeightFit fit(model);
     const LocalEditor editor(model);
+    std::unique_ptr<DataReach> reach;
+    if (falloff == kDataFalloff) reach = std::make_unique<DataReach>(model);
     DragLocality out;
-    std::vector<double> deformed, moved, error, changed, byComponents;
+    std::vector<double> deformed, moved, error, changed, byComponents, falloffs;
     for (int i = 0; i < s.drags; ++i) {
         const int vertex = vertexOf(rng);
         Eigen::RowVector3d direction;
@@ -107,8 +113,13 @@ DragLocality measureDragLocality(const PoseModel& model, const DragLocalitySetti
         Eigen::VectorXd change;
         Positions pose;
         double componentShare = kNaN;
-        if (falloff > 0) {
-            const LocalEditFit edit = editor.fit(targets, EditedPose{rest, {}}, falloff, fitOptions);
+        double radius = falloff;
+        if (reach) {
+            radius = reach->radius(vertex);
+            if (!std::isfinite(radius) || !(radius > 0)) radius = kDragFalloff;  // no component moves it
+        }
+        if (radius > 0) {
+            const LocalEditFit edit = editor.fit(targets, EditedPose{rest, {}}, radius, fitOptions);
             change = edit.edit.change;
             pose = edit.pose;
             componentShare = edit.componentShare;
@@ -120,7 +131,9 @@ DragLocality measureDragLocality(const PoseModel& model, const DragLocalitySetti
         DragOutcome o = measureDragOutcome(restPose, pose, d.faces, vertex, target, diagonal, s);
         o.weightsChanged = static_cast<int>((change.array().abs() > s.weightChange).count());
         o.componentShare = componentShare;
+        o.falloff = radius;
         out.drags.push_back(o);
+        falloffs.push_back(radius);
         deformed.push_back(o.farDeformedShare);
         moved.push_back(o.farMovedShare);
         error.push_back(o.handleError);
@@ -132,6 +145,7 @@ DragLocality measureDragLocality(const PoseModel& model, const DragLocalitySetti
     out.medianHandleError = median(error);
     out.medianWeightsChanged = median(changed);
     out.medianComponentShare = median(byComponents);
+    out.medianFalloff = median(falloffs);
     return out;
 }
 

@@ -2,6 +2,7 @@
 #include "sparsedg/fit/handle_fit.h"
 
 #include "sparsedg/core/errors.h"
+#include "sparsedg/fit/data_reach.h"
 #include "sparsedg/fit/local_editor.h"
 #include "sparsedg/pose/pose_model.h"
 
@@ -55,7 +56,28 @@ HandleFit fitHandles(const PoseModel& model, WeightFit& fit, const VertexTargets
 HandleFit fitHandlesLocally(const PoseModel& model, const VertexTargets& targets, const Eigen::VectorXd& start,
                             double falloff, const WeightFitOptions& options) {
     checkTargets(targets);
+    if (!(falloff > 0 || falloff == kDataFalloff) || !std::isfinite(falloff))
+        throw ParameterError("the falloff must be > 0 or kDataFalloff, got " + std::to_string(falloff));
     HandleFit out;
+    if (falloff == kDataFalloff) {
+        // The reach of the handles that move (all of them when none does), the largest.
+        const LocalEditor editor(model);
+        const Positions now = editor.pose(EditedPose{start, {}});
+        const double diagonal = (now.colwise().maxCoeff() - now.colwise().minCoeff()).norm();
+        std::vector<int> moving;
+        for (size_t i = 0; i < targets.vertices.size(); ++i)
+            if ((targets.positions.row(static_cast<Eigen::Index>(i)) - now.row(targets.vertices[i])).norm() > 1e-9 * diagonal)
+                moving.push_back(targets.vertices[i]);
+        if (moving.empty()) moving = targets.vertices;
+        const DataReach reach(model);
+        falloff = 0;
+        for (const int v : moving) {
+            const double r = reach.radius(v);
+            if (std::isfinite(r)) falloff = std::max(falloff, r);
+        }
+        if (!(falloff > 0)) falloff = kDragFalloff;  // no component moves them
+    }
+    out.falloff = falloff;
     const LocalEditFit edit = LocalEditor(model).fit(targets, EditedPose{start, {}}, falloff, options);
     out.fit = edit.fit;
     out.fit.weights = start;

@@ -97,7 +97,7 @@ RegionCarry::RegionCarry(const CotangentLaplacian& laplacian, const std::vector<
     // shrinks the field, so the maximum principle stays.
     double trace = 0;
     for (int r = 0; r < F; ++r) trace += system.coeff(r, r);
-    const double ridge = 1e-12 * (trace > 0 ? trace / F : 1.0);
+    const double ridge = 1e-14 * (trace > 0 ? trace / F : 1.0);
     for (int r = 0; r < F; ++r) system.coeffRef(r, r) += ridge;
     m.solver.compute(system);
     if (m.solver.info() != Eigen::Success) throw InputError("the carry's system over the region could not be factored");

@@ -133,6 +133,7 @@ std::vector<EvaluationRow> evaluateHeldOut(const MeshSequence& sequence, const E
                 row.dragHandleError = dl.medianHandleError;
                 row.dragWeightsChanged = dl.medianWeightsChanged;
                 row.dragByComponents = dl.medianComponentShare;
+                row.dragOutcomes = dl.drags;
             }
             if (settings.markers.enabled()) row.markers = measureHeldOutMarkers(model, sequence, test, settings.markers);
             rows.push_back(row);

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "sparsedg/core/mesh.h"
+#include "sparsedg/fit/handle_defaults.h"
 #include "sparsedg/fit/weight_fit.h"
 
 namespace sdg {
@@ -40,12 +41,14 @@ struct DragOutcome {
     double handleError = 0;       // share of the diagonal
     int weightsChanged = 0;
     double componentShare = 0;    // local edits: LocalEditFit::componentShare; NaN for the weights alone
+    double falloff = 0;           // the drag's reach (share of the diagonal; 0: the weights alone)
 };
 
 struct DragLocality {
     std::vector<DragOutcome> drags;
     double medianFarDeformedShare = 0, medianFarMovedShare = 0, medianHandleError = 0, medianWeightsChanged = 0;
     double medianComponentShare = 0;  // NaN for the weights alone
+    double medianFalloff = 0;         // of the drags' reaches
 };
 
 // The far measures of one pose against the rest: `rest` and `pose` in one placement and unit,
@@ -57,7 +60,9 @@ DragOutcome measureDragOutcome(const Positions& rest, const Positions& pose, con
 // `drags` drags of the model's rest pose, each fitted from weights 0 with `fit` options
 // (handleFitOptions() by default: what `sparsedg fit --handles` and the studio's drag use).
 // falloff > 0: each drag is a local edit of that radius (fit/local_editor.h, `fit --falloff`);
-// the weights changed are then the edit's changes.
+// kDataFalloff (fit/handle_defaults.h): a local edit whose radius is the data's reach of the
+// dragged vertex (fit/data_reach.h); the weights changed are then the edit's changes. 0: the
+// weights alone.
 DragLocality measureDragLocality(const PoseModel& model, const DragLocalitySettings& settings = {},
                                  const WeightFitOptions& fit = handleFitOptions(), double falloff = 0);
 

@@ -13,5 +13,9 @@ inline constexpr double kHandleReach = 1e-3;
 // bounding-box diagonal): a fifth of the diagonal, a limb's part on a figure (docs/quality.md,
 // "Local control"). 0: the weights alone.
 inline constexpr double kDragFalloff = 0.2;
+// A falloff that says "from the data": each drag's reach is DataReach::radius of its vertex
+// (fit/data_reach.h: as far as what the components that move the vertex move), kDragFalloff
+// where no component moves it. The default of `evaluate --drags` (`--drag-falloff auto`).
+inline constexpr double kDataFalloff = -1.0;
 
 }  // namespace sdg

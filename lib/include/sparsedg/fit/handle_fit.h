@@ -31,13 +31,15 @@ struct HandleFit {
     // unchanged); empty otherwise.
     Eigen::VectorXd localChange;
     double componentShare = 1;  // fitHandlesLocally: LocalEditFit::componentShare
+    double falloff = 0;         // fitHandlesLocally: the edit's radius (the data's with kDataFalloff)
 };
 
 // `targets` in input units (targets.normalised must be false); `fit` is the model's.
 HandleFit fitHandles(const PoseModel& model, WeightFit& fit, const VertexTargets& targets, const Eigen::VectorXd& start,
                      const WeightFitOptions& options);
 // A local edit around the handles (fit/local_editor.h) of radius `falloff` (share of the
-// diagonal) on top of the weights `start`.
+// diagonal) on top of the weights `start`; kDataFalloff (fit/handle_defaults.h): the largest reach
+// in the data (fit/data_reach.h) of the handles that move, kDragFalloff where no component moves them.
 HandleFit fitHandlesLocally(const PoseModel& model, const VertexTargets& targets, const Eigen::VectorXd& start,
                             double falloff, const WeightFitOptions& options);
 HandleFit fitHandlesRigidly(const PoseModel& model, WeightFit& fit, const VertexTargets& targets,

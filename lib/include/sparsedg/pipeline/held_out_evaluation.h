@@ -7,6 +7,7 @@
 
 #include "sparsedg/decompose/decomposition.h"
 #include "sparsedg/core/mesh.h"
+#include "sparsedg/evaluation/drag_locality.h"
 #include "sparsedg/evaluation/held_out_fit.h"  // HeldOutFit, heldOutSplit
 #include "sparsedg/evaluation/noise_locality.h"
 #include "sparsedg/fit/local_editor.h"
@@ -31,7 +32,9 @@ struct EvaluationSettings {
     // decomposition, before the held-out fit and the measures. Off by default: see
     // docs/quality.md "Noise on captures" for what it did.
     bool supportAboveNoise = false;
-    double dragFalloff = kDragFalloff;  // > 0: the drags are local edits of this radius (fit/local_editor.h); 0: weights alone
+    // > 0: the drags are local edits of this radius (fit/local_editor.h); kDataFalloff (the
+    // default): of each dragged vertex's reach in the data (fit/data_reach.h); 0: weights alone.
+    double dragFalloff = kDataFalloff;
     // Test frames posed from markers (pipeline/held_out_markers.h); none when not enabled().
     HeldOutMarkers markers;
 };
@@ -62,6 +65,7 @@ struct EvaluationRow {
     // moved shares, the handle's error (share of the diagonal), the weights that changed, the
     // share of the handle's way the components made (local edits; NaN for the weights alone).
     double dragFarDeformed, dragFarMoved, dragHandleError, dragWeightsChanged, dragByComponents;
+    std::vector<DragOutcome> dragOutcomes;  // each drag (its vertex and reach among them)
     double seconds = 0;   // decomposition time (with --lambda auto: the choice's included)
     // The lambda the decomposition used, and how it was chosen (empty when it was given).
     double lambda = 0;

@@ -35,7 +35,12 @@ void benchDragRows(const RowInfo& info, const Decomposition& d, const PoseModel&
     r.notes = format("LocalDrag construction at falloff %.2g (the studio's press): the falloff, the masked model, its "
                      "WeightFit and the offsets' carry",
                      kDragFalloff);
-    printRow(r, measure(repeats, [&](int) { drag = std::make_unique<LocalDrag>(editor, before, std::vector<int>{handle}, kDragFalloff); }));
+    // Each press at another vertex (a new press builds its edit's region and carry).
+    const int V = static_cast<int>(start.rows());
+    printRow(r, measure(repeats, [&](int rep) {
+        drag = std::make_unique<LocalDrag>(editor, before, std::vector<int>{static_cast<int>((handle + 7919LL * (rep + 1)) % V)}, kDragFalloff);
+    }));
+    drag = std::make_unique<LocalDrag>(editor, before, std::vector<int>{handle}, kDragFalloff);
     const int updates = std::max(repeats, 10);
     const Eigen::RowVector3d stepTo = (goal.row(handle) - start.row(handle)) / updates;
     Positions target = start.row(handle);

@@ -8,7 +8,6 @@
 #include <Eigen/SparseCholesky>
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 #include <limits>
 #include <memory>
 #include <mutex>
@@ -85,15 +84,16 @@ struct LocalEditor::Impl {
     // The offsets' carry: the clamped cotangent Laplacian at rest (built on first use) and the
     // shapes of the last few edits (a pose is evaluated on every slider move).
     static constexpr size_t kShapesKept = 32;
-    CarryOrder carryOrder = CarryOrder::Harmonic;
+    // Harmonic: no vertex moves farther than the farthest handle's offset (the maximum principle);
+    // the biharmonic carry measured about a tenth lower rms on the marker measure but overshoots
+    // (docs/quality.md, "Posing from markers").
+    static constexpr CarryOrder carryOrder = CarryOrder::Harmonic;
     mutable std::mutex shapeMutex;
     mutable std::optional<CotangentLaplacian> laplacian;
     mutable std::vector<std::shared_ptr<const EditShape>> shapes;  // the most recent last
 
     explicit Impl(const PoseModel& m) : model(m), d(m.decomposition()) {
         if (d.reference.rows()) diagonal = (d.reference.colwise().maxCoeff() - d.reference.colwise().minCoeff()).norm();
-        if (const char* order = std::getenv("SPARSEDG_LOCAL_CARRY"); order && std::string(order) == "biharmonic")
-            carryOrder = CarryOrder::Biharmonic;  // TEMPORARY: for measuring both carries
     }
 
     int K() const { return d.componentCount(); }
@@ -215,11 +215,24 @@ struct LocalEditor::Impl {
         return out;
     }
 
+    // The features of the last pose asked for, kept: a drag's press asks for the features of the
+    // pose on screen, which the editor has just computed (w^T C reads all of C).
+    mutable std::mutex featuresMutex;
+    mutable std::optional<EditedPose> featuresOf;
+    mutable Eigen::RowVectorXd lastFeatures;
+
     Eigen::RowVectorXd features(const EditedPose& p) const {
         checkPose(p);
-        const Eigen::MatrixXd& C = d.solution.components;
-        Eigen::RowVectorXd q = p.weights.transpose() * C;
-        for (const LocalEdit& edit : p.edits) q += masked(edit.change.transpose() * C, shape(edit)->falloff);
+        {
+            std::lock_guard<std::mutex> lock(featuresMutex);
+            if (featuresOf && *featuresOf == p) return lastFeatures;
+        }
+        // From the components' supports (a dense w^T C reads all of C: 160 MB at K = 100 on ict-facehead).
+        Eigen::RowVectorXd q = model.featuresFromZero(p.weights);
+        for (const LocalEdit& edit : p.edits) q += masked(model.featuresFromZero(edit.change), shape(edit)->falloff);
+        std::lock_guard<std::mutex> lock(featuresMutex);
+        featuresOf = p;
+        lastFeatures = q;
         return q;
     }
 

@@ -114,15 +114,19 @@ struct WeightFit::Impl {
         K = static_cast<int>(c.rows());
         alive.assign(K, 0);
         const int b = d.blockSize(), n = d.elementCount();
-        for (int e = 0; e < n; ++e)
-            for (int k = 0; k < K; ++k)
-                if (!(c.block(k, b * e, 1, b).array() == 0.0).all()) alive[k] = 1;
-        if (!reconstructor) return;
+        if (!reconstructor) {
+            for (int e = 0; e < n; ++e)
+                for (int k = 0; k < K; ++k)
+                    if (!alive[k] && !(c.block(k, b * e, 1, b).array() == 0.0).all()) alive[k] = 1;
+            return;
+        }
+        // One pass over C: each triangle's non-zero blocks, and which components have any.
         pairStart.assign(1, 0);
         for (int e = 0; e < n; ++e) {
             for (int k = 0; k < K; ++k) {
                 const auto block = c.block(k, 9 * e, 1, 9);
                 if ((block.array() == 0.0).all()) continue;
+                alive[k] = 1;
                 pairComponent.push_back(k);
                 for (int j = 0; j < 9; ++j) pairValue.push_back(block(0, j));
             }

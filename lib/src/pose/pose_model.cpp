@@ -175,6 +175,26 @@ const PoseReconstructor* PoseModel::reconstructor() const {
 
 Eigen::RowVectorXd PoseModel::features(const Eigen::VectorXd& weights) const { return impl_->features(weights); }
 
+Eigen::RowVectorXd PoseModel::featuresFromZero(const Eigen::VectorXd& weights) const {
+    const Impl& m = *impl_;
+    const Eigen::MatrixXd& C = m.d.solution.components;
+    if (weights.size() != C.rows())
+        throw ParameterError("expected " + std::to_string(C.rows()) + " weights, got " + std::to_string(weights.size()));
+    Eigen::RowVectorXd out = Eigen::RowVectorXd::Zero(C.cols());
+    const int b = m.d.blockSize();
+    for (int k = 0; k < weights.size(); ++k) {
+        const double w = weights(k);
+        if (w == 0) continue;
+        const Impl::SparseComponent& s = m.sparse[static_cast<size_t>(k)];
+        for (size_t i = 0; i < s.elements.size(); ++i) {
+            double* q = out.data() + static_cast<Eigen::Index>(b) * s.elements[i];
+            const double* v = s.values.data() + static_cast<size_t>(b) * i;
+            for (int j = 0; j < b; ++j) q[j] += w * v[j];
+        }
+    }
+    return out;
+}
+
 Positions PoseModel::poseNormalised(const Eigen::VectorXd& weights, const Positions* target) const {
     const Decomposition& d = impl_->d;
     if (d.representation().posesAreDisplacements()) {

@@ -42,6 +42,10 @@ public:
 
     // Per-element features (F = 1 row of X, unscaled) of a pose from weights.
     Eigen::RowVectorXd features(const Eigen::VectorXd& weights) const;
+    // The same summed from zero over the components' supports in component order: the same bits
+    // whatever was posed before (features() adds the changes to the last pose's), and reading only
+    // the supports, not all of C. ParameterError for a wrong weight count.
+    Eigen::RowVectorXd featuresFromZero(const Eigen::VectorXd& weights) const;
     // Features of a frame given in the decomposition's space (vertex displacement or q).
     Eigen::RowVectorXd featuresOfFrame(const Positions& frameNormalised) const;
     // Weights of an unseen frame (decomposition space): unconstrained ridge least squares in the

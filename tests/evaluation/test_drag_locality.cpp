@@ -11,6 +11,9 @@
 #include "sparsedg/decompose/decomposition.h"
 #include "sparsedg/pipeline/decompose.h"
 #include "sparsedg/pose/pose_model.h"
+#include "sparsedg/core/errors.h"
+#include "sparsedg/fit/data_reach.h"
+#include "sparsedg/pipeline/held_out_evaluation.h"
 
 using namespace sdg;
 
@@ -116,4 +119,30 @@ TEST_CASE("drags of dembones-bone deform less far away with the stillness term",
     // The same seed, the same drags.
     const DragLocality again = measureDragLocality(model, drags);
     for (size_t i = 0; i < with.drags.size(); ++i) CHECK(again.drags[i].vertex == with.drags[i].vertex);
+}
+
+TEST_CASE("drags reach as far as the data says by default: each dragged vertex's DataReach radius", "[drag]") {
+    DecompositionSettings settings;
+    settings.solver.components = 4;
+    settings.solver.iterations = 8;
+    const Decomposition d = decompose(test::articulatedTube(12, 16, 40), settings);
+    const PoseModel model(d);
+    DragLocalitySettings drags;
+    drags.drags = 3;
+    const DragLocality fromData = measureDragLocality(model, drags, handleFitOptions(), kDataFalloff);
+    const DataReach reach(model);
+    REQUIRE(fromData.drags.size() == 3);
+    for (const DragOutcome& o : fromData.drags) {
+        const double expected = std::isfinite(reach.radius(o.vertex)) ? reach.radius(o.vertex) : kDragFalloff;
+        std::printf("drag at vertex %d: reach %.3f of the diagonal, far deformed %.3f, handle error %.2e\n", o.vertex, o.falloff,
+                    o.farDeformedShare, o.handleError);
+        CHECK(o.falloff == expected);
+        CHECK(o.handleError < 1e-6);
+    }
+    // A fixed falloff overrides it, 0 is the weights alone; the held-out evaluation's default is the data's.
+    const DragLocality fixed = measureDragLocality(model, drags, handleFitOptions(), 0.2);
+    for (const DragOutcome& o : fixed.drags) CHECK(o.falloff == 0.2);
+    CHECK(std::isnan(measureDragLocality(model, drags, handleFitOptions(), 0.0).medianComponentShare));
+    CHECK(EvaluationSettings{}.dragFalloff == kDataFalloff);
+    CHECK_THROWS_AS(measureDragLocality(model, drags, handleFitOptions(), -0.5), ParameterError);
 }

@@ -1,6 +1,10 @@
 // A drag gesture (fit/local_drag.h): its updates end where one fit to the last target ends, and a
-// drag refuses targets that do not match its centres and holds.
+// drag refuses targets that do not match its centres and holds, and a drag gives the same bits at
+// 1 and 2 threads.
 #include <catch2/catch.hpp>
+#include <omp.h>
+
+#include <utility>
 
 #include "sparsedg/fit/local_drag.h"
 #include "sparsedg/fit/local_editor.h"
@@ -43,4 +47,31 @@ TEST_CASE("a local drag refuses targets that are not one per centre and hold", "
     CHECK_THROWS_WITH(drag.update(Positions::Zero(2, 3), handleFitOptions()), Catch::Contains("1 centres and 0 holds but 2 targets"));
     CHECK(drag.centres() == std::vector<int>{0});
     CHECK(drag.holds().empty());
+}
+
+TEST_CASE("a local edit and its carry give the same bits at 1 and 2 threads", "[localedit]") {
+    const Decomposition& d = tubeDecomposition(Method::DeformationGradient);
+    const PoseModel model(d);
+    const EditedPose rest{Eigen::VectorXd::Zero(d.componentCount()), {}};
+    auto run = [&](int threads) {
+        omp_set_num_threads(threads);
+        const LocalEditor editor(model);
+        const Positions before = editor.pose(rest);
+        const double diag = diagonal(before);
+        const int top = endVertex(before, true), bottom = endVertex(before, false);
+        VertexTargets targets;
+        targets.vertices = {top, bottom};
+        targets.positions.resize(2, 3);
+        targets.positions.row(0) = before.row(top) + Eigen::RowVector3d(0.03 * diag, 0.02 * diag, 0);
+        targets.positions.row(1) = before.row(bottom);
+        const LocalEditFit fit = editor.fit(targets, rest, 0.4, handleFitOptions());
+        EditedPose stored = rest;
+        stored.edits.push_back(fit.edit);
+        return std::make_pair(fit.pose, editor.pose(stored));
+    };
+    const int threads = omp_get_max_threads();
+    const auto one = run(1), two = run(2);
+    omp_set_num_threads(threads);
+    CHECK(one.first == two.first);
+    CHECK(one.second == two.second);
 }

@@ -72,10 +72,10 @@ const char* kHelp =
     "                           w_chg, the weights that changed by > 0.05 (default 0: none)\n"
     "  --drag-seed S            the drags' random seed (default 1)\n"
     "  --drag-stillness S       the drags' stillness weight (fit --stillness; default 10)\n"
-    "  --drag-falloff R|auto    how far the drags reach (fit --falloff): auto (the default) each\n"
-    "                           dragged vertex's reach in the data (as far as what the components\n"
-    "                           that move it move; 0.2 where none does), R a share of the diagonal,\n"
-    "                           0 the weights alone; the reach of each drag is printed after its row\n"
+    "  --drag-falloff R|auto    how far the drags reach (fit --falloff): R a share of the diagonal\n"
+    "                           (default 0.2), auto each dragged vertex's reach in the data (as far\n"
+    "                           as what the components that move it move; 0.2 where none does), 0\n"
+    "                           the weights alone; each drag's vertex and reach are printed after its row\n"
     "  --csv FILE               also write the table as CSV (written atomically); with --drags the\n"
     "                           columns drag_far_deformed, drag_far_moved, drag_handle_error (share\n"
     "                           of the diagonal), drag_weights_changed and drag_by_components (the\n"
@@ -149,7 +149,7 @@ int runEvaluate(int argc, char** argv) {
     settings.dragStillness = args.number("--drag-stillness", kHandleStillness);
     if (!(settings.dragStillness >= 0) || !std::isfinite(settings.dragStillness))
         throw ParameterError("--drag-stillness must be finite and >= 0");
-    settings.dragFalloff = args.text("--drag-falloff", "auto") == "auto" ? kDataFalloff : args.number("--drag-falloff", kDragFalloff);
+    settings.dragFalloff = args.text("--drag-falloff") == "auto" ? kDataFalloff : args.number("--drag-falloff", kDragFalloff);
     if (!(settings.dragFalloff >= 0 || settings.dragFalloff == kDataFalloff) || !std::isfinite(settings.dragFalloff))
         throw ParameterError("--drag-falloff must be auto or finite and >= 0");
     const bool drags = settings.drags > 0;

@@ -6,6 +6,7 @@
 #include <pybind11/stl.h>
 
 #include <map>
+#include <string>
 
 #include "arrays.h"
 #include "errors.h"
@@ -118,10 +119,14 @@ py::object fit(const py::object& self, const py::object& handles, const py::obje
     if (!falloffArgument.is_none() && handles.is_none()) throw py::value_error("falloff goes with handles=");
     // No falloff: mesh IK, as `fit --handles` without --falloff (fit/mesh_ik.h).
     const bool meshIk = !handles.is_none() && falloffArgument.is_none();
-    const double falloff = falloffArgument.is_none() ? 0.0 : falloffArgument.cast<double>();
+    // "auto": the data's reach (fit/data_reach.h), as `fit --falloff auto`.
+    const bool fromData = py::isinstance<py::str>(falloffArgument) && falloffArgument.cast<std::string>() == "auto";
+    if (py::isinstance<py::str>(falloffArgument) && !fromData) throw py::value_error("falloff must be a number or 'auto'");
+    const double falloff = falloffArgument.is_none() ? 0.0 : fromData ? kDataFalloff : falloffArgument.cast<double>();
     if (meshIk && (!stillness.is_none() || mu != 0))
         throw py::value_error("stillness and mu go with falloff= (mesh IK, the default for handles, has a prior of its own)");
-    if (!(falloff >= 0) || !std::isfinite(falloff)) throw py::value_error("falloff must be finite and >= 0");
+    if (!fromData && (!(falloff >= 0) || !std::isfinite(falloff))) throw py::value_error("falloff must be finite and >= 0, or 'auto'");
+    const bool local = falloff > 0 || fromData;
     WeightFitOptions options;
     options.mu = mu;
     const bool startGiven = !weights.is_none() || !frame.is_none();
@@ -157,7 +162,7 @@ py::object fit(const py::object& self, const py::object& handles, const py::obje
         py::gil_scoped_release release;
         h = r.withModel([&](const PoseModel& model) {
             if (meshIk) return fitHandlesMeshIk(model, t, MeshIkOptions{}, startGiven ? &w : nullptr);
-            if (falloff > 0) return fitHandlesLocally(model, t, w, falloff, options);
+            if (local) return fitHandlesLocally(model, t, w, falloff, options);
             WeightFit fit(model);
             return fitHandles(model, fit, t, w, options);
         });
@@ -170,8 +175,9 @@ py::object fit(const py::object& self, const py::object& handles, const py::obje
     out["worst_vertex"] = h.worstVertex;
     out["worst_share"] = h.worstShare;
     // A local edit (falloff > 0): the change felt at the handles and how far the components took them.
-    out["local_change"] = falloff > 0 ? py::object(vectorArray(h.localChange)) : py::object(py::none());
-    out["component_share"] = falloff > 0 ? h.componentShare : std::numeric_limits<double>::quiet_NaN();
+    out["local_change"] = local ? py::object(vectorArray(h.localChange)) : py::object(py::none());
+    out["component_share"] = local ? h.componentShare : std::numeric_limits<double>::quiet_NaN();
+    out["falloff"] = local ? h.falloff : 0.0;
     out["objective"] = h.fit.objective;
     out["start_objective"] = h.fit.startObjective;
     out["iterations"] = h.fit.iterations;
@@ -343,12 +349,13 @@ The start: weights / frame as for reconstruct(), else the feature-space fit (tar
 keeps the mesh away from the handles in shape (with falloff); handles without falloff are
 mesh IK as `fit --handles` (the handles met exactly, the weights from the components and a
 prior from the training weights, the rest carried smoothly); falloff (handles only, as
-`fit --falloff`: a share of the diagonal) makes the drag a local edit that nothing beyond that
-geodesic distance from the handles feels, 0 fits the weights alone. Returns a namespace: weights
+`fit --falloff`: a share of the diagonal, or 'auto' for the data's reach of the moving handles)
+makes the drag a local edit that nothing beyond that geodesic distance from the handles feels,
+0 fits the weights alone. Returns a namespace: weights
 (a local edit leaves them as they started), pose (V x 3, input units), start, objective,
 start_objective, iterations, and erms, start_erms (target: E_rms x1000 in normalised units,
 evaluate's measure) or worst_distance, worst_vertex, worst_share, local_change (the edit's
-weight changes, None for falloff 0), component_share (handles).)doc")
+weight changes, None for falloff 0), component_share and falloff (the edit's radius; handles).)doc")
         .def("blend_shapes", &blendShapes, py::arg("fps") = kDefaultFramesPerSecond,
              R"doc(
 The components as blend shapes, as `sparsedg export --components` writes them: rest (V x 3),

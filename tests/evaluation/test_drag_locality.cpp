@@ -121,7 +121,7 @@ TEST_CASE("drags of dembones-bone deform less far away with the stillness term",
     for (size_t i = 0; i < with.drags.size(); ++i) CHECK(again.drags[i].vertex == with.drags[i].vertex);
 }
 
-TEST_CASE("drags reach as far as the data says by default: each dragged vertex's DataReach radius", "[drag]") {
+TEST_CASE("drags with the data's reach take each dragged vertex's DataReach radius", "[drag]") {
     DecompositionSettings settings;
     settings.solver.components = 4;
     settings.solver.iterations = 8;
@@ -139,10 +139,10 @@ TEST_CASE("drags reach as far as the data says by default: each dragged vertex's
         CHECK(o.falloff == expected);
         CHECK(o.handleError < 1e-6);
     }
-    // A fixed falloff overrides it, 0 is the weights alone; the held-out evaluation's default is the data's.
+    // A fixed falloff is that falloff (the held-out evaluation's default: kDragFalloff), 0 the weights alone.
     const DragLocality fixed = measureDragLocality(model, drags, handleFitOptions(), 0.2);
     for (const DragOutcome& o : fixed.drags) CHECK(o.falloff == 0.2);
     CHECK(std::isnan(measureDragLocality(model, drags, handleFitOptions(), 0.0).medianComponentShare));
-    CHECK(EvaluationSettings{}.dragFalloff == kDataFalloff);
+    CHECK(EvaluationSettings{}.dragFalloff == kDragFalloff);
     CHECK_THROWS_AS(measureDragLocality(model, drags, handleFitOptions(), -0.5), ParameterError);
 }

@@ -76,6 +76,12 @@ def test_fit_handles_equals_the_cli(result, tube_files):
     assert np.abs(local.pose - read_obj_vertices(out2)).max() <= 1e-9 * diagonal(expected)
     assert np.array_equal(local.weights, np.zeros(result.K)) and local.local_change.shape == (result.K,)
     assert ("took the handles %.1f%% of the way" % (100 * local.component_share)) in printed2
+    # falloff="auto": the data's reach, as `--falloff auto` (the radius printed and returned).
+    out3 = tube_files / "fit-handles-auto.obj"
+    printed3 = run_cli("fit", tube_files / "cli.h5", "--handles", path, "--falloff", "auto", "-o", out3)
+    auto = result.fit(handles=handles, falloff="auto")
+    assert np.abs(auto.pose - read_obj_vertices(out3)).max() <= 1e-9 * diagonal(expected)
+    assert auto.falloff > 0 and ("falloff %.3g of the diagonal (from the data)" % auto.falloff) in printed3
     # falloff=0: the weights alone, as `--falloff 0`.
     out0 = tube_files / "fit-handles-weights.obj"
     printed0 = run_cli("fit", tube_files / "cli.h5", "--handles", path, "--falloff", "0", "-o", out0)

@@ -15,7 +15,9 @@ inline constexpr double kHandleReach = 1e-3;
 inline constexpr double kDragFalloff = 0.2;
 // A falloff that says "from the data": each drag's reach is DataReach::radius of its vertex
 // (fit/data_reach.h: as far as what the components that move the vertex move), kDragFalloff
-// where no component moves it. The default of `evaluate --drags` (`--drag-falloff auto`).
+// where no component moves it (`fit --falloff auto`, `evaluate --drag-falloff auto`). Not the
+// default: on the drag measure it reaches farther than the brush and the far mesh deforms with it
+// (docs/quality.md, "Local control").
 inline constexpr double kDataFalloff = -1.0;
 
 }  // namespace sdg

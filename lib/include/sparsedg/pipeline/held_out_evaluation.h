@@ -32,9 +32,9 @@ struct EvaluationSettings {
     // decomposition, before the held-out fit and the measures. Off by default: see
     // docs/quality.md "Noise on captures" for what it did.
     bool supportAboveNoise = false;
-    // > 0: the drags are local edits of this radius (fit/local_editor.h); kDataFalloff (the
-    // default): of each dragged vertex's reach in the data (fit/data_reach.h); 0: weights alone.
-    double dragFalloff = kDataFalloff;
+    // > 0: the drags are local edits of this radius (fit/local_editor.h); kDataFalloff: of each
+    // dragged vertex's reach in the data (fit/data_reach.h); 0: weights alone.
+    double dragFalloff = kDragFalloff;
     // Test frames posed from markers (pipeline/held_out_markers.h); none when not enabled().
     HeldOutMarkers markers;
 };

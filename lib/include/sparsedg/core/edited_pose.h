@@ -16,11 +16,13 @@ struct LocalEdit {
     double radius = 0;         // share of the rest pose's bounding-box diagonal, > 0
     Eigen::VectorXd change;    // K weight changes, felt fully at the centres
     // Vertices the edit held where they were (pinned handles): they do not widen the falloff, and
-    // their offsets spread only inside it.
+    // their offsets count only inside it.
     std::vector<int> holds;
     // What the components cannot do: one offset per centre, then per hold (input units; empty =
-    // none), added to the pose: vertex v moves by sum_j s_j(v) offsets_j, s_j = the centre's own
-    // falloff, or the hold's own falloff times the edit's (soft selection in vertex space).
+    // none), each the displacement at its vertex, carried harmonically over the region the edit
+    // reaches (its border held still) and added to the pose (fit/local_editor.h; a hold outside
+    // the region cannot move). Edits stored before issue 30 item 3 held kernel coefficients here:
+    // with one centre and no hold the handle lands where it did, the bump between differs.
     Positions offsets;
 
     bool operator==(const LocalEdit& o) const {

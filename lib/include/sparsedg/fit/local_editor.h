@@ -18,8 +18,14 @@
 // back-substitutions per centre), the handles' adjoint solves and the fit. A deformation-gradient
 // blend restricted to a patch cannot always translate it (a rotated patch in a still
 // surrounding mostly twists), and no component may move the handle at all (a body no component
-// deforms): the offsets then take the handles the rest of the way, solved so that every centre
-// lands on its target (centres closer than the radius share the work: a small linear system).
+// deforms): the offsets then take the handles the rest of the way. An offset is what is still
+// missing at its handle (centre or pin inside the region), and the offsets are carried over the
+// region the edit reaches (the vertices nearer the centres than the radius) as a harmonic field
+// with the region's border held still (geometry/region_carry.h, the clamped cotangent
+// Laplacian at rest): every handle lands exactly, and by the maximum principle no vertex moves
+// farther than the farthest handle's offset, however the handles' regions overlap. Each edit's
+// shape (falloff, region, the carry's factorisation) is kept for the last few edits, so a pose
+// is evaluated again with one back-substitution per edit.
 #include <Eigen/Core>
 #include <memory>
 #include <vector>
@@ -53,7 +59,7 @@ public:
     // f per element (vertices for vertex SPLOCS, triangles for deformation gradients), from the
     // nearest centre. ParameterError for no centre, a centre out of range or a radius that is not > 0.
     Eigen::VectorXd falloff(const std::vector<int>& centres, double radius) const;
-    // f_j per vertex for each centre j (V x centres): how the offsets spread.
+    // f_j per vertex for each centre j (V x centres): each centre's own falloff.
     Eigen::MatrixXd vertexFalloffs(const std::vector<int>& centres, double radius) const;
     // The pose's features (one row, the decomposition's feature units) and the pose itself
     // (input units, reference placement; previewPose: the plain solve, as PoseModel's).

@@ -122,13 +122,18 @@ struct WeightFit::Impl {
         }
         // One pass over C: each triangle's non-zero blocks, and which components have any.
         pairStart.assign(1, 0);
+        std::vector<char> nonZero(static_cast<size_t>(K));
         for (int e = 0; e < n; ++e) {
+            // Triangle e's blocks: 9 columns of K numbers, contiguous (C is column-major).
+            const double* block = c.data() + static_cast<Eigen::Index>(9) * e * K;
+            std::fill(nonZero.begin(), nonZero.end(), 0);
+            for (int j = 0; j < 9; ++j)
+                for (int k = 0; k < K; ++k) nonZero[static_cast<size_t>(k)] |= block[j * K + k] != 0.0;
             for (int k = 0; k < K; ++k) {
-                const auto block = c.block(k, 9 * e, 1, 9);
-                if ((block.array() == 0.0).all()) continue;
+                if (!nonZero[static_cast<size_t>(k)]) continue;
                 alive[k] = 1;
                 pairComponent.push_back(k);
-                for (int j = 0; j < 9; ++j) pairValue.push_back(block(0, j));
+                for (int j = 0; j < 9; ++j) pairValue.push_back(block[j * K + k]);
             }
             pairStart.push_back(static_cast<int>(pairComponent.size()));
         }

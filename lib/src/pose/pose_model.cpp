@@ -1,6 +1,7 @@
 #include "sparsedg/pose/pose_model.h"
 
 #include <Eigen/Cholesky>
+#include <algorithm>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -55,13 +56,18 @@ struct PoseModel::Impl {
         const Eigen::MatrixXd& C = d.solution.components;
         const int K = static_cast<int>(C.rows()), b = d.blockSize(), n = d.elementCount();
         sparse.assign(static_cast<size_t>(K), {});
+        // Element e's blocks are b columns of K numbers, contiguous: read them in memory order.
+        std::vector<char> nonZero(static_cast<size_t>(K));
         for (int e = 0; e < n; ++e) {
-            const auto block = C.middleCols(static_cast<Eigen::Index>(b) * e, b);
+            const double* block = C.data() + static_cast<Eigen::Index>(b) * e * K;
+            std::fill(nonZero.begin(), nonZero.end(), 0);
+            for (int j = 0; j < b; ++j)
+                for (int k = 0; k < K; ++k) nonZero[static_cast<size_t>(k)] |= block[j * K + k] != 0.0;
             for (int k = 0; k < K; ++k) {
-                if ((block.row(k).array() == 0.0).all()) continue;
+                if (!nonZero[static_cast<size_t>(k)]) continue;
                 SparseComponent& s = sparse[static_cast<size_t>(k)];
                 s.elements.push_back(e);
-                for (int j = 0; j < b; ++j) s.values.push_back(block(k, j));
+                for (int j = 0; j < b; ++j) s.values.push_back(block[j * K + k]);
             }
         }
     }

@@ -114,17 +114,26 @@ struct WeightFit::Impl {
         K = static_cast<int>(c.rows());
         alive.assign(K, 0);
         const int b = d.blockSize(), n = d.elementCount();
-        for (int e = 0; e < n; ++e)
-            for (int k = 0; k < K; ++k)
-                if (!(c.block(k, b * e, 1, b).array() == 0.0).all()) alive[k] = 1;
-        if (!reconstructor) return;
+        if (!reconstructor) {
+            for (int e = 0; e < n; ++e)
+                for (int k = 0; k < K; ++k)
+                    if (!alive[k] && !(c.block(k, b * e, 1, b).array() == 0.0).all()) alive[k] = 1;
+            return;
+        }
+        // One pass over C: each triangle's non-zero blocks, and which components have any.
         pairStart.assign(1, 0);
+        std::vector<char> nonZero(static_cast<size_t>(K));
         for (int e = 0; e < n; ++e) {
+            // Triangle e's blocks: 9 columns of K numbers, contiguous (C is column-major).
+            const double* block = c.data() + static_cast<Eigen::Index>(9) * e * K;
+            std::fill(nonZero.begin(), nonZero.end(), 0);
+            for (int j = 0; j < 9; ++j)
+                for (int k = 0; k < K; ++k) nonZero[static_cast<size_t>(k)] |= block[j * K + k] != 0.0;
             for (int k = 0; k < K; ++k) {
-                const auto block = c.block(k, 9 * e, 1, 9);
-                if ((block.array() == 0.0).all()) continue;
+                if (!nonZero[static_cast<size_t>(k)]) continue;
+                alive[k] = 1;
                 pairComponent.push_back(k);
-                for (int j = 0; j < 9; ++j) pairValue.push_back(block(0, j));
+                for (int j = 0; j < 9; ++j) pairValue.push_back(block[j * K + k]);
             }
             pairStart.push_back(static_cast<int>(pairComponent.size()));
         }

@@ -147,6 +147,7 @@ std::vector<EvaluationRow> evaluateHeldOut(const MeshSequence& sequence, const E
                 row.dragHandleError = dl.medianHandleError;
                 row.dragWeightsChanged = dl.medianWeightsChanged;
                 row.dragByComponents = dl.medianComponentShare;
+                row.dragOutcomes = dl.drags;
             }
             if (settings.stedReport) {
                 const std::vector<std::vector<bool>> moving = movingVertices(model);

@@ -1,6 +1,7 @@
 #include "sparsedg/pose/pose_model.h"
 
 #include <Eigen/Cholesky>
+#include <algorithm>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -55,13 +56,18 @@ struct PoseModel::Impl {
         const Eigen::MatrixXd& C = d.solution.components;
         const int K = static_cast<int>(C.rows()), b = d.blockSize(), n = d.elementCount();
         sparse.assign(static_cast<size_t>(K), {});
+        // Element e's blocks are b columns of K numbers, contiguous: read them in memory order.
+        std::vector<char> nonZero(static_cast<size_t>(K));
         for (int e = 0; e < n; ++e) {
-            const auto block = C.middleCols(static_cast<Eigen::Index>(b) * e, b);
+            const double* block = C.data() + static_cast<Eigen::Index>(b) * e * K;
+            std::fill(nonZero.begin(), nonZero.end(), 0);
+            for (int j = 0; j < b; ++j)
+                for (int k = 0; k < K; ++k) nonZero[static_cast<size_t>(k)] |= block[j * K + k] != 0.0;
             for (int k = 0; k < K; ++k) {
-                if ((block.row(k).array() == 0.0).all()) continue;
+                if (!nonZero[static_cast<size_t>(k)]) continue;
                 SparseComponent& s = sparse[static_cast<size_t>(k)];
                 s.elements.push_back(e);
-                for (int j = 0; j < b; ++j) s.values.push_back(block(k, j));
+                for (int j = 0; j < b; ++j) s.values.push_back(block[j * K + k]);
             }
         }
     }
@@ -174,6 +180,26 @@ const PoseReconstructor* PoseModel::reconstructor() const {
 }
 
 Eigen::RowVectorXd PoseModel::features(const Eigen::VectorXd& weights) const { return impl_->features(weights); }
+
+Eigen::RowVectorXd PoseModel::featuresFromZero(const Eigen::VectorXd& weights) const {
+    const Impl& m = *impl_;
+    const Eigen::MatrixXd& C = m.d.solution.components;
+    if (weights.size() != C.rows())
+        throw ParameterError("expected " + std::to_string(C.rows()) + " weights, got " + std::to_string(weights.size()));
+    Eigen::RowVectorXd out = Eigen::RowVectorXd::Zero(C.cols());
+    const int b = m.d.blockSize();
+    for (int k = 0; k < weights.size(); ++k) {
+        const double w = weights(k);
+        if (w == 0) continue;
+        const Impl::SparseComponent& s = m.sparse[static_cast<size_t>(k)];
+        for (size_t i = 0; i < s.elements.size(); ++i) {
+            double* q = out.data() + static_cast<Eigen::Index>(b) * s.elements[i];
+            const double* v = s.values.data() + static_cast<size_t>(b) * i;
+            for (int j = 0; j < b; ++j) q[j] += w * v[j];
+        }
+    }
+    return out;
+}
 
 Positions PoseModel::poseNormalised(const Eigen::VectorXd& weights, const Positions* target) const {
     const Decomposition& d = impl_->d;

@@ -7,6 +7,7 @@
 
 #include "sparsedg/decompose/decomposition.h"
 #include "sparsedg/core/mesh.h"
+#include "sparsedg/evaluation/drag_locality.h"
 #include "sparsedg/evaluation/held_out_fit.h"  // HeldOutFit, heldOutSplit
 #include "sparsedg/evaluation/noise_locality.h"
 #include "sparsedg/evaluation/sted_breakdown.h"
@@ -35,7 +36,9 @@ struct EvaluationSettings {
     // Where STED_s comes from (evaluate --sted-report, issue 31): each row's breakdown on the test
     // frames and on the training frames as the decomposition's own weights reproduce them.
     bool stedReport = false;
-    double dragFalloff = kDragFalloff;  // > 0: the drags are local edits of this radius (fit/local_editor.h); 0: weights alone
+    // > 0: the drags are local edits of this radius (fit/local_editor.h); kDataFalloff: of each
+    // dragged vertex's reach in the data (fit/data_reach.h); 0: weights alone.
+    double dragFalloff = kDragFalloff;
     // Test frames posed from markers (pipeline/held_out_markers.h); none when not enabled().
     HeldOutMarkers markers;
 };
@@ -66,6 +69,7 @@ struct EvaluationRow {
     // moved shares, the handle's error (share of the diagonal), the weights that changed, the
     // share of the handle's way the components made (local edits; NaN for the weights alone).
     double dragFarDeformed, dragFarMoved, dragHandleError, dragWeightsChanged, dragByComponents;
+    std::vector<DragOutcome> dragOutcomes;  // each drag (its vertex and reach among them)
     double seconds = 0;   // decomposition time (with --lambda auto: the choice's included)
     // The lambda the decomposition used, and how it was chosen (empty when it was given).
     double lambda = 0;

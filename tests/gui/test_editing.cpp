@@ -740,8 +740,12 @@ private slots:
     void dragFalloffPersistsAndZeroIsWeightsOnly() {
         {
             auto window = newWindow();
-            QVERIFY(window->dragTool()->isAutoFalloff());  // the default: the reach from the data
+            // The default: the fixed radius the CLI's drags use; Auto is the box's minimum.
+            QCOMPARE(window->dragTool()->falloff(), sdg::kDragFalloff);
+            QVERIFY(!window->dragTool()->isAutoFalloff());
+            window->dragFalloffBox()->setValue(window->dragFalloffBox()->minimum());
             QCOMPARE(window->dragFalloffBox()->text(), QStringLiteral("Auto"));
+            QVERIFY(window->dragTool()->isAutoFalloff());
             window->dragFalloffBox()->stepUp();  // one step up from Auto: weights only
             QCOMPARE(window->dragTool()->falloff(), 0.0);
             window->dragFalloffBox()->setValue(0.35);
@@ -898,12 +902,12 @@ private slots:
         window->openResultFile(path);
         QVERIFY(opened.wait(kLong));
         QTRY_VERIFY_WITH_TIMEOUT(window->document()->hasResult(), kLong);
-        // SPARSEDG_DRAG_FALLOFF=R: an override (else Auto, the default).
+        // SPARSEDG_DRAG_FALLOFF=R: the falloff (-1: Auto; else the default, sdg::kDragFalloff).
         if (qEnvironmentVariableIsSet("SPARSEDG_DRAG_FALLOFF"))
             window->dragFalloffBox()->setValue(qEnvironmentVariable("SPARSEDG_DRAG_FALLOFF").toDouble());
         window->dragToolAction()->trigger();
         QVERIFY(window->dragTool()->isActive());
-        // Auto (the default): the result's data reach first, so that it does not share the
+        // With Auto: the result's data reach first, so that it does not share the
         // cores with the presses measured.
         QElapsedTimer reachClock;
         reachClock.start();

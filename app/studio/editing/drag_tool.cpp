@@ -137,7 +137,7 @@ QThreadPool* dragPool() {
 
 DragTool::DragTool(Document* document, SceneController* scene, EditHistory* history, QObject* parent)
     : QObject(parent), document_(document), scene_(scene), history_(history), job_(new BackgroundJob(dragPool(), this)),
-      reachJob_(new BackgroundJob(this)), falloff_(kAutoFalloff) {
+      reachJob_(new BackgroundJob(this)), falloff_(sdg::kDragFalloff) {
     scene_->view()->installEventFilter(this);
     connect(document_, &Document::resultChanged, this, &DragTool::onResultChanged);
     const auto stale = [this]() {

@@ -8,8 +8,9 @@
 // (stale ones are dropped). The release solves once more to convergence; the whole press-drag-
 // release is one undo step. The handles live in the Document.
 //
-// With a falloff (Auto by default: the reach sdg::DataReach gives at the pressed vertex, what the
-// components that move it move; or an override > 0, a share of the bounding-box diagonal) a
+// With a falloff (sdg::kDragFalloff by default, a share of the bounding-box diagonal, as the CLI's
+// drags; or Auto: the reach sdg::DataReach gives at the pressed vertex, what the components that
+// move it move, which measured less local: docs/quality.md "Local control") a
 // gesture is a local edit (sdg::LocalDrag, fit/local_drag.h): built at the press on the pool
 // from the edited pose then and every handle (pins included, as centres whose targets are their
 // handles'), updated with each move (the plain solve), settled at the release, and appended to

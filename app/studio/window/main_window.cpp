@@ -45,6 +45,7 @@
 #include "session/session_keeper.h"
 #include "docks/settings_dock.h"
 #include "sparsedg/core/sequence_ranges.h"
+#include "sparsedg/fit/handle_defaults.h"
 #include "sparsedg/fit/local_editor.h"
 #include "docks/timeline_dock.h"
 #include "view/vtk_view_widget.h"
@@ -384,9 +385,9 @@ void MainWindow::connectDocument() {
 void MainWindow::restoreSettings() {
     QSettings store;
     settingsDock_->restore(store);
-    // "dragTool/reach": Auto (negative) or the override; the older "dragTool/falloff" was always
-    // written, so it is not read (Auto is the default for everyone).
-    dragTool_->setFalloff(store.value(QStringLiteral("dragTool/reach"), DragTool::kAutoFalloff).toDouble());
+    // "dragTool/reach": Auto (negative), 0 or a radius; without it sdg::kDragFalloff, the CLI's
+    // default too (the data reach measured less local on evaluate --drags: docs/quality.md).
+    dragTool_->setFalloff(store.value(QStringLiteral("dragTool/reach"), sdg::kDragFalloff).toDouble());
     firstStart_ = restoreWindowLayout(*this, store.value(QStringLiteral("window/geometry")).toByteArray(),
                                       store.value(QStringLiteral("window/state")).toByteArray());
 }

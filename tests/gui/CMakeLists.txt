@@ -6,7 +6,7 @@
 # (run_with_display.sh); QT_QPA_PLATFORM=xcb because the offscreen platform has no OpenGL for VTK.
 find_package(Qt6 6.2 REQUIRED COMPONENTS Test)
 
-add_library(studio_gui_test_support STATIC gui_test_support.cpp gui_test_support.h)
+add_library(studio_gui_test_support STATIC gui_test_support.cpp gui_test_support.h drag_test_support.cpp drag_test_support.h)
 set_target_properties(studio_gui_test_support PROPERTIES AUTOMOC ON)
 target_link_libraries(studio_gui_test_support PUBLIC sparsedg_studio_lib Qt6::Test PRIVATE sparsedg_warnings)
 target_include_directories(studio_gui_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -94,14 +94,16 @@ studio_gui_tests(test_view
 
 studio_gui_tests(test_editing
   dragHandleFollowsCursorAndUndoes
-  pinnedHandleHoldsWhileAnotherIsDragged
-  shiftClickPinHoldsWhileAnotherIsDragged
   localDragStaysWithinFalloffVertex
   localDragStaysWithinFalloffDeformationGradient
   viewShortcutsKeepTheDragTool
   dragFalloffPersistsAndZeroIsWeightsOnly
   clearLocalEditsIsUndoable
-  sliderDragIsOneUndoStep
+  sliderDragIsOneUndoStep)
+
+studio_gui_tests(test_handles
+  pinnedHandleHoldsWhileAnotherIsDragged
+  shiftClickPinHoldsWhileAnotherIsDragged
   secondDragKeepsTheFirstHandleAtItsTarget
   secondDragKeepsTheFirstTargetWeightsOnly
   autoReachComesFromTheData

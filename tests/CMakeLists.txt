@@ -76,7 +76,8 @@ endif()
 add_subdirectory(python)
 
 # The layout's own checks (issue 29): includes go down the layer order and form no circle, every
-# path named in a comment or a document exists, every lib source has its test file.
+# path named in a comment or a document exists, every lib source has its test file, no source
+# over 700 lines.
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 set(architecture_check ${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_architecture.py)
 add_test(NAME "architecture: includes follow the layer order, no include circle"
@@ -85,9 +86,12 @@ add_test(NAME "architecture: every path named in a comment or a document exists"
          COMMAND Python3::Interpreter ${architecture_check} paths ${PROJECT_SOURCE_DIR})
 add_test(NAME "architecture: every lib source has its test file"
          COMMAND Python3::Interpreter ${architecture_check} tests ${PROJECT_SOURCE_DIR})
+add_test(NAME "architecture: no source over 700 lines"
+         COMMAND Python3::Interpreter ${architecture_check} lengths ${PROJECT_SOURCE_DIR})
 set_tests_properties("architecture: includes follow the layer order, no include circle"
                      "architecture: every path named in a comment or a document exists"
-                     "architecture: every lib source has its test file" PROPERTIES LABELS fast)
+                     "architecture: every lib source has its test file"
+                     "architecture: no source over 700 lines" PROPERTIES LABELS fast)
 
 # Packaging: validators, install + find_package consumer, the .deb (scripts in tests/packaging).
 add_test(NAME "packaging: desktop file, metainfo and icons validate"

@@ -7,6 +7,8 @@
   paths ROOT             every source or doc path named in a comment or a document exists
   tests ROOT             every lib source has its test file tests/<layer>/test_<name>.cpp, or a
                          line in tests/architecture/untested_sources.txt saying why not
+  lengths ROOT           no source (C++ or Python, in lib/, app/, python/, tests/, scripts/) is
+                         longer than 700 lines: one concept per file
 
 Each prints what it found wrong, one line each, and exits 1 if anything was.
 """
@@ -201,6 +203,22 @@ def check_tests(root):
     return problems
 
 
+MAX_LINES = 700
+SOURCE = re.compile(r"^(lib|app|python|tests|scripts)/.+\.(h|cpp|inl|py)$")
+
+
+def check_lengths(root):
+    problems = []
+    for path in sorted(tracked_files(root)):
+        if not SOURCE.match(path):
+            continue
+        with open(os.path.join(root, path), encoding="utf-8", errors="replace") as f:
+            lines = sum(1 for _ in f)
+        if lines > MAX_LINES:
+            problems.append(f"{path}: {lines} lines, more than {MAX_LINES} (split it by concept)")
+    return problems
+
+
 def main(argv):
     if len(argv) < 3:
         print(__doc__)
@@ -212,6 +230,8 @@ def main(argv):
         problems = check_paths(root)
     elif command == "tests":
         problems = check_tests(root)
+    elif command == "lengths":
+        problems = check_lengths(root)
     else:
         print(__doc__)
         return 2

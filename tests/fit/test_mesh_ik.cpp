@@ -199,3 +199,34 @@ TEST_CASE("mesh IK on 12 markers of an unseen frame: the same bits at 1 and 2 th
          << ", worst vertex " << (one.pose - unseen).rowwise().norm().maxCoeff() << ", rotation " << one.motion.rotation);
     CHECK((one.pose - unseen).norm() < 0.5 * restRms);
 }
+
+TEST_CASE("mesh IK reports each linearisation, stops when asked and computes the same with or without a listener", "[meshik]") {
+    const MeshSequence example = loadSequenceFolder(test::sourcePath("resources/example"));
+    DecompositionSettings s;
+    s.solver.components = 6;
+    s.solver.iterations = 3;
+    s.globalMotion = Toggle::Off;
+    const Decomposition d = decompose(example, s);
+    const PoseModel model(d);
+    const VertexTargets targets = targetsOf(example.frames[25], farthestPoints(d.reference, 12));
+    const HandleFit quiet = fitHandlesMeshIk(model, targets);
+    int calls = 0, lastStep = 0;
+    bool ascending = true;
+    const HandleFit heard = fitHandlesMeshIk(model, targets, {}, nullptr, [&](const ProgressInfo& info) {
+        ascending = ascending && info.stage == "mesh IK" && info.step > lastStep;
+        lastStep = info.step;
+        ++calls;
+        return true;
+    });
+    CHECK(heard.fit.weights == quiet.fit.weights);
+    CHECK(heard.pose == quiet.pose);
+    CHECK(ascending);
+    // One report per linearisation that was made (the count the fit gives includes each start's
+    // first evaluation, which is not a linearisation).
+    CHECK(calls >= 1);
+    CHECK(calls <= quiet.fit.iterations);
+    // Cancelled at the third report: nothing is returned.
+    int seen = 0;
+    CHECK_THROWS_AS(fitHandlesMeshIk(model, targets, {}, nullptr, [&](const ProgressInfo&) { return ++seen < 3; }), Cancelled);
+    CHECK(seen == 3);
+}

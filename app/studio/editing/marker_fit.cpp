@@ -105,7 +105,8 @@ void MarkerFit::fit(const MarkerFitChoice& choice) {
             referenceTargets = h.motion.applyInverse(targets.positions);  // where the drags live
             outcome.method = tr("weights only, rigid (%1 rounds)").arg(h.rounds);
         } else {
-            const sdg::HandleFit h = sdg::fitHandlesMeshIk(model, targets);
+            // Each linearisation asks whether the user cancelled (the fit stops at once).
+            const sdg::HandleFit h = sdg::fitHandlesMeshIk(model, targets, {}, nullptr, progress);
             if (!reportStage(progress, "the carry as a local edit", 3, 3)) throw sdg::Cancelled();
             sdg::EditedPose weights;
             weights.weights = h.fit.weights;

@@ -12,6 +12,7 @@
 #include <utility>
 
 #include "sparsedg/core/errors.h"
+#include "sparsedg/core/progress.h"
 #include "sparsedg/geometry/rotation_derivatives.h"
 #include "sparsedg/geometry/pose_reconstructor.h"
 #include "sparsedg/geometry/preprocess.h"
@@ -490,7 +491,10 @@ struct MeshIk::Impl {
     }
 
     // Levenberg-Marquardt on (w, theta) with x eliminated, from (w, r).
-    Run run(const Positions& wanted, const Eigen::VectorXd& w0, const Eigen::Matrix3d& r0, const MeshIkOptions& o) const {
+    // `progress` hears of each linearisation (stage "mesh IK", step `done` + its number, total
+    // unknown) and may cancel (sdg::Cancelled); it does not change what is computed.
+    Run run(const Positions& wanted, const Eigen::VectorXd& w0, const Eigen::Matrix3d& r0, const MeshIkOptions& o,
+            const ProgressCallback& progress = {}, int done = 0) const {
         if (w0.size() != K) throw ParameterError("expected " + std::to_string(K) + " weights, got " + std::to_string(w0.size()));
         if (!(o.prior >= 0) || !std::isfinite(o.prior)) throw ParameterError("the prior's weight must be finite and >= 0");
         if (!(o.carryWeight >= 0) || !std::isfinite(o.carryWeight) || !(o.reachWeight >= 0) || !std::isfinite(o.reachWeight))
@@ -502,6 +506,13 @@ struct MeshIk::Impl {
         current.iterations = 1;
         double lambda = 0, nu = 2;
         for (int iteration = 0; iteration < o.maxIterations && P > 0 && current.objective > 0; ++iteration) {
+            if (progress) {
+                ProgressInfo info;
+                info.stage = "mesh IK";
+                info.step = done + iteration + 1;
+                info.objective = current.objective;
+                reportProgress(progress, info);
+            }
             Eigen::MatrixXd h;
             Eigen::VectorXd g;
             gaussNewton(b, current.y, current.gap, rotation, o, h, g);
@@ -616,7 +627,7 @@ MeshIk& MeshIk::operator=(MeshIk&&) noexcept = default;
 
 void MeshIk::setHandles(const std::vector<int>& vertices, MeshIkCarry carry) { impl_->setHandles(vertices, carry); }
 
-MeshIkResult MeshIk::solve(const Positions& targets, const MeshIkOptions& options) const {
+MeshIkResult MeshIk::solve(const Positions& targets, const MeshIkOptions& options, const ProgressCallback& progress) const {
     const Positions wanted = impl_->normalisedTargets(targets);
     int iterations = 0, start = -1;
     Impl::Run best;
@@ -625,7 +636,7 @@ MeshIkResult MeshIk::solve(const Positions& targets, const MeshIkOptions& option
     MeshIkOptions trial = options;
     trial.maxIterations = std::min(options.maxIterations, kTrialIterations);
     for (const Impl::Candidate& c : impl_->candidates(wanted, options)) {
-        Impl::Run r = impl_->run(wanted, c.w, c.r, trial);
+        Impl::Run r = impl_->run(wanted, c.w, c.r, trial, progress, iterations);
         iterations += r.iterations;
         if (!have || r.objective < best.objective) {  // ties: the earlier candidate
             best = std::move(r);
@@ -636,16 +647,16 @@ MeshIkResult MeshIk::solve(const Positions& targets, const MeshIkOptions& option
     if (options.maxIterations > trial.maxIterations) {
         MeshIkOptions rest = options;
         rest.maxIterations = options.maxIterations - trial.maxIterations;
-        best = impl_->run(wanted, best.w, best.r, rest);
+        best = impl_->run(wanted, best.w, best.r, rest, progress, iterations);
         iterations += best.iterations;
     }
     return impl_->result(best, start, iterations, targets, wanted);
 }
 
 MeshIkResult MeshIk::solveFrom(const Positions& targets, const Eigen::VectorXd& weights, const Eigen::Matrix3d& rotation,
-                               const MeshIkOptions& options) const {
+                               const MeshIkOptions& options, const ProgressCallback& progress) const {
     const Positions wanted = impl_->normalisedTargets(targets);
-    const Impl::Run r = impl_->run(wanted, weights, rotation, options);
+    const Impl::Run r = impl_->run(wanted, weights, rotation, options, progress);
     return impl_->result(r, -1, r.iterations, targets, wanted);
 }
 
@@ -661,7 +672,7 @@ const Eigen::VectorXd& MeshIk::priorMean() const { return impl_->mean; }
 const Eigen::MatrixXd& MeshIk::priorPrecision() const { return impl_->precision; }
 
 HandleFit fitHandlesMeshIk(const PoseModel& model, const VertexTargets& targets, const MeshIkOptions& options,
-                           const Eigen::VectorXd* start) {
+                           const Eigen::VectorXd* start, const ProgressCallback& progress) {
     if (targets.normalised) throw ParameterError("handle targets are in input units");
     if (targets.vertices.empty()) throw InputError("no handles");
     if (targets.positions.rows() != static_cast<Eigen::Index>(targets.vertices.size()))
@@ -672,9 +683,9 @@ HandleFit fitHandlesMeshIk(const PoseModel& model, const VertexTargets& targets,
     MeshIkResult r;
     if (start) {
         const Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
-        r = ik.solveFrom(targets.positions, *start, rotation, options);
+        r = ik.solveFrom(targets.positions, *start, rotation, options, progress);
     } else {
-        r = ik.solve(targets.positions, options);
+        r = ik.solve(targets.positions, options, progress);
     }
     HandleFit out;
     out.fit.weights = r.weights;

@@ -29,6 +29,7 @@
 #include <vector>
 
 #include "sparsedg/core/mesh.h"
+#include "sparsedg/core/progress.h"
 #include "sparsedg/fit/handle_fit.h"
 #include "sparsedg/fit/weight_fit.h"
 
@@ -95,10 +96,13 @@ public:
     // of range or repeated, or none.
     void setHandles(const std::vector<int>& vertices, MeshIkCarry carry = MeshIkCarry::Harmonic);
     // The handles' targets (one row per handle, input units): the candidates' starts, each fitted.
-    MeshIkResult solve(const Positions& targets, const MeshIkOptions& options = {}) const;
+    // `progress` hears of every linearisation (stage "mesh IK", step counting them over all starts,
+    // total 0: unknown) and cancels by returning false (sdg::Cancelled); the result does not
+    // depend on it.
+    MeshIkResult solve(const Positions& targets, const MeshIkOptions& options = {}, const ProgressCallback& progress = {}) const;
     // From one start (weights, rotation).
     MeshIkResult solveFrom(const Positions& targets, const Eigen::VectorXd& weights, const Eigen::Matrix3d& rotation,
-                           const MeshIkOptions& options = {}) const;
+                           const MeshIkOptions& options = {}, const ProgressCallback& progress = {}) const;
     // The objective at (w, R) with x solved, for the current handles.
     double objective(const Positions& targets, const Eigen::VectorXd& weights, const Eigen::Matrix3d& rotation,
                      const MeshIkOptions& options = {}) const;
@@ -112,8 +116,9 @@ private:
 };
 
 // `sparsedg fit --handles`' default: MeshIk with `options`; `start` (optional) replaces the
-// candidate starts. targets.normalised must be false; targets.weights are ignored.
+// candidate starts. targets.normalised must be false; targets.weights are ignored. `progress` as
+// MeshIk::solve's.
 HandleFit fitHandlesMeshIk(const PoseModel& model, const VertexTargets& targets, const MeshIkOptions& options = {},
-                           const Eigen::VectorXd* start = nullptr);
+                           const Eigen::VectorXd* start = nullptr, const ProgressCallback& progress = {});
 
 }  // namespace sdg

@@ -1,12 +1,9 @@
 #include "sparsedg/io/handles_file.h"
 
-#include <cmath>
-#include <fstream>
-#include <iterator>
 #include <vector>
 
 #include "sparsedg/core/errors.h"
-#include "text_tokens.h"
+#include "vertex_lines.h"
 
 namespace sdg {
 
@@ -25,7 +22,7 @@ double field(std::string_view token, const std::string& name, long line, const c
 VertexTargets parseHandles(std::string_view text, const std::string& name, int vertexCount) {
     std::vector<int> vertices;
     std::vector<Eigen::RowVector3d> positions;
-    std::vector<long> lineOf(static_cast<size_t>(std::max(vertexCount, 0)), 0);
+    VertexLines named(name, vertexCount);
     std::vector<std::string_view> tokens;
     LineReader lines(text);
     std::string_view line;
@@ -34,15 +31,7 @@ VertexTargets parseHandles(std::string_view text, const std::string& name, int v
         splitTokens(withoutComment(line), tokens);
         if (tokens.empty()) continue;
         if (tokens.size() != 4) throw InputError(name, ln, "expected 'vertex x y z', got " + std::to_string(tokens.size()) + " fields");
-        // The index is checked as a number before it becomes an integer: the cast of a huge or
-        // fractional value would be undefined or wrong.
-        const double index = field(tokens[0], name, ln, "a vertex index");
-        if (index != std::floor(index) || index < 0 || index >= vertexCount)
-            throw InputError(name, ln, "vertex " + quoted(tokens[0]) + " does not exist (0.." + std::to_string(vertexCount - 1) + ")");
-        const int v = static_cast<int>(index);
-        if (lineOf[static_cast<size_t>(v)])
-            throw InputError(name, ln, "vertex " + std::to_string(v) + " already has a handle (line " + std::to_string(lineOf[static_cast<size_t>(v)]) + ")");
-        lineOf[static_cast<size_t>(v)] = ln;
+        const int v = named.take(tokens[0], ln, "already has a handle");
         vertices.push_back(v);
         positions.emplace_back(field(tokens[1], name, ln, "a number (x)"), field(tokens[2], name, ln, "a number (y)"),
                                field(tokens[3], name, ln, "a number (z)"));
@@ -56,10 +45,7 @@ VertexTargets parseHandles(std::string_view text, const std::string& name, int v
 }
 
 VertexTargets readHandlesFile(const std::string& path, int vertexCount) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw InputError(path, 0, "cannot open the handles file");
-    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    if (in.bad()) throw InputError(path, 0, "read error");
+    const std::string text = readWholeFile(path, "handles file");
     return parseHandles(text, path, vertexCount);
 }
 

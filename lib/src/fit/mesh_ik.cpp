@@ -491,8 +491,7 @@ struct MeshIk::Impl {
     }
 
     // Levenberg-Marquardt on (w, theta) with x eliminated, from (w, r).
-    // `progress` hears of each linearisation (stage "mesh IK", step `done` + its number, total
-    // unknown) and may cancel (sdg::Cancelled); it does not change what is computed.
+    // `progress` hears of each linearisation (step `done` + its number) and may cancel; no effect on w.
     Run run(const Positions& wanted, const Eigen::VectorXd& w0, const Eigen::Matrix3d& r0, const MeshIkOptions& o,
             const ProgressCallback& progress = {}, int done = 0) const {
         if (w0.size() != K) throw ParameterError("expected " + std::to_string(K) + " weights, got " + std::to_string(w0.size()));
@@ -506,13 +505,7 @@ struct MeshIk::Impl {
         current.iterations = 1;
         double lambda = 0, nu = 2;
         for (int iteration = 0; iteration < o.maxIterations && P > 0 && current.objective > 0; ++iteration) {
-            if (progress) {
-                ProgressInfo info;
-                info.stage = "mesh IK";
-                info.step = done + iteration + 1;
-                info.objective = current.objective;
-                reportProgress(progress, info);
-            }
+            if (progress) reportProgress(progress, ProgressInfo{"mesh IK", done + iteration + 1, 0, current.objective, {}, false});
             Eigen::MatrixXd h;
             Eigen::VectorXd g;
             gaussNewton(b, current.y, current.gap, rotation, o, h, g);
@@ -682,8 +675,7 @@ HandleFit fitHandlesMeshIk(const PoseModel& model, const VertexTargets& targets,
     ik.setHandles(targets.vertices, options.carry);
     MeshIkResult r;
     if (start) {
-        const Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
-        r = ik.solveFrom(targets.positions, *start, rotation, options, progress);
+        r = ik.solveFrom(targets.positions, *start, Eigen::Matrix3d::Identity(), options, progress);
     } else {
         r = ik.solve(targets.positions, options, progress);
     }

@@ -20,6 +20,7 @@
 #include "sparsedg/fit/frame_fit.h"
 #include "sparsedg/geometry/arap.h"
 #include "sparsedg/fit/handle_fit.h"
+#include "sparsedg/evaluation/marker_fit.h"
 #include "sparsedg/fit/mesh_ik.h"
 #include "sparsedg/io/result_file.h"
 #include "sparsedg/pipeline/decompose.h"
@@ -33,18 +34,6 @@ namespace {
 std::string env(const char* name, const std::string& fallback) {
     const char* v = std::getenv(name);
     return v && *v ? std::string(v) : fallback;
-}
-
-std::vector<int> farthestPoints(const Positions& x, int count) {
-    std::vector<int> out{0};
-    Eigen::VectorXd nearest = (x.rowwise() - x.row(0)).rowwise().norm();
-    while (static_cast<int>(out.size()) < count) {
-        Eigen::Index next = 0;
-        nearest.maxCoeff(&next);
-        out.push_back(static_cast<int>(next));
-        nearest = nearest.cwiseMin((x.rowwise() - x.row(next)).rowwise().norm());
-    }
-    return out;
 }
 
 // rms of `pose` after its best rigid fit onto `frame`.
@@ -100,7 +89,7 @@ TEST_CASE("marker measure: unseen frames from N markers", "[.markers]") {
         const int tens = (all.frameCount() - 1) / 10;
         for (int i = 0; i < unseenCount; ++i) unseen.push_back(std::min(all.frameCount() - 1, 10 * ((2 * i + 1) * tens / (2 * unseenCount)) + 5));
         for (int markers : {4, 12}) {
-            const std::vector<int> vertices = farthestPoints(rest, markers);
+            const std::vector<int> vertices = farthestPointMarkers(rest, markers);
             struct Method {
                 std::string name;
                 std::vector<double> rms, seconds, cpu;

@@ -7,6 +7,7 @@
 
 #include "sparsedg/core/thread_scope.h"
 #include "sparsedg/decompose/decomposition.h"
+#include "sparsedg/evaluation/marker_fit.h"
 #include "sparsedg/fit/mesh_ik.h"
 #include "sparsedg/io/frame_folder_importer.h"
 #include "sparsedg/pipeline/decompose.h"
@@ -18,19 +19,6 @@ using namespace sdg;
 namespace {
 
 double diagonal(const Positions& x) { return (x.colwise().maxCoeff() - x.colwise().minCoeff()).norm(); }
-
-// Farthest-point samples from vertex 0 (Euclidean, at rest).
-std::vector<int> farthestPoints(const Positions& x, int count) {
-    std::vector<int> out{0};
-    Eigen::VectorXd nearest = (x.rowwise() - x.row(0)).rowwise().norm();
-    while (static_cast<int>(out.size()) < count) {
-        Eigen::Index next = 0;
-        nearest.maxCoeff(&next);
-        out.push_back(static_cast<int>(next));
-        nearest = nearest.cwiseMin((x.rowwise() - x.row(next)).rowwise().norm());
-    }
-    return out;
-}
 
 VertexTargets targetsOf(const Positions& pose, const std::vector<int>& vertices) {
     VertexTargets t;
@@ -76,7 +64,7 @@ TEST_CASE("markers of an integrable deformation-gradient blend give back its wei
     const Eigen::Matrix3d rotation = Eigen::AngleAxisd(0.4, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
     Positions truth = d.reference * (rotation * p).transpose();
     truth.rowwise() += Eigen::RowVector3d(0.5, -1.0, 2.0);
-    const VertexTargets targets = targetsOf(truth, farthestPoints(d.reference, 12));
+    const VertexTargets targets = targetsOf(truth, farthestPointMarkers(d.reference, 12));
     MeshIkOptions options;
     options.prior = 0;
     options.freeRotation = true;
@@ -101,7 +89,7 @@ TEST_CASE("markers of a vertex-SPLOCS training frame give back its weights", "[m
     const Eigen::VectorXd planted = d.solution.weights.row(frame).transpose();
     const Positions truth = model.pose(planted);  // reference + C w, input units
     // 12 markers: 36 coordinates for 6 weights and the rotation (the translation is the markers').
-    const VertexTargets targets = targetsOf(truth, farthestPoints(d.reference, 12));
+    const VertexTargets targets = targetsOf(truth, farthestPointMarkers(d.reference, 12));
     MeshIkOptions options;
     options.prior = 0;
     options.freeRotation = true;
@@ -175,7 +163,7 @@ TEST_CASE("mesh IK on 12 markers of an unseen frame: the same bits at 1 and 2 th
     for (int f = 1; f < example.frameCount(); f += 2)
         if ((example.frames[f] - example.frames[0]).norm() > (example.frames[farthest] - example.frames[0]).norm()) farthest = f;
     const Positions& unseen = example.frames[farthest];
-    const VertexTargets targets = targetsOf(unseen, farthestPoints(d.reference, 12));
+    const VertexTargets targets = targetsOf(unseen, farthestPointMarkers(d.reference, 12));
     HandleFit one, two;
     {
         ThreadScope threads(1);
@@ -208,7 +196,7 @@ TEST_CASE("mesh IK reports each linearisation, stops when asked and computes the
     s.globalMotion = Toggle::Off;
     const Decomposition d = decompose(example, s);
     const PoseModel model(d);
-    const VertexTargets targets = targetsOf(example.frames[25], farthestPoints(d.reference, 12));
+    const VertexTargets targets = targetsOf(example.frames[25], farthestPointMarkers(d.reference, 12));
     const HandleFit quiet = fitHandlesMeshIk(model, targets);
     int calls = 0, lastStep = 0;
     bool ascending = true;

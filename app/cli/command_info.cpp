@@ -128,13 +128,7 @@ int runInfo(int argc, char** argv) {
         std::printf("  objective     %.6f (first iteration %.6f)\n", d.solution.objective.back(), d.solution.objective.front());
     printSurface(d.surface, " (/surface)");
     if (!d.lambdaChoice.empty()) std::printf("  sparsity      %s\n", lambdaChoiceText(d.lambdaChoice).c_str());
-    if (d.noiseLevel.measured()) {
-        const NoiseLevel& n = d.noiseLevel;
-        std::printf("  noise level   training frames' vertex jitter %.3g, motion %.3g (medians, input units; noise/motion %.3f):"
-                    " %s (/noise_level)\n",
-                    n.medianNoise, n.medianMotion, n.medianRatio,
-                    n.noisy ? "noisy, as captures can be; the 1% locality measures count noise" : "clean");
-    }
+    if (d.noiseLevel.measured()) std::printf("  noise level   %s (/noise_level)\n", noiseLevelText(d.noiseLevel).c_str());
     if (!d.poses.empty()) {
         std::string names;
         for (const NamedPose& pose : d.poses.poses()) names += (names.empty() ? "\"" : ", \"") + pose.name + "\"";

@@ -10,6 +10,7 @@
 #include "docks/component_model.h"
 #include "docks/settings_dock.h"
 #include "document/document.h"
+#include "document/result_bundle.h"
 #include "jobs/background_job.h"
 #include "jobs/decomposition_job.h"
 #include "jobs/job_progress_widget.h"
@@ -94,6 +95,11 @@ private slots:
         QVERIFY(decompose(*window, 3, 2));
         qInfo("done: %s", qPrintable(settings->status()));
         QVERIFY(settings->status().startsWith(QStringLiteral("Decomposition finished: result up to date")));
+        // The result line says whether the training frames were clean or jittered like a capture (issue 31).
+        const sdg::NoiseLevel& level = window->document()->result()->decomposition->noiseLevel;
+        QVERIFY(level.measured());
+        QVERIFY(settings->status().contains(QString::fromStdString(sdg::noiseLevelText(level, true))));
+        QVERIFY(settings->status().contains(level.noisy ? QStringLiteral("noisy") : QStringLiteral("clean")));
         // A second run keeps the result and says so while it runs.
         settings->iterationsBox()->setValue(5000);
         QTest::mouseClick(settings->decomposeButton(), Qt::LeftButton);

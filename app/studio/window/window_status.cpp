@@ -79,6 +79,8 @@ WindowStatus describeWindowStatus(const Document& document, int frame, RunState 
                               .arg(d.solution.iterationsRun);
         if (!d.lambdaChoice.empty())
             summary += QStringLiteral("; ") + QString::fromStdString(sdg::lambdaChoiceText(d.lambdaChoice, false));
+        // Whether the training frames jitter like a capture (issue 31): the locality figures then count noise.
+        if (d.noiseLevel.measured()) summary += QStringLiteral("; ") + QString::fromStdString(sdg::noiseLevelText(d.noiseLevel, true));
         s.resultOutOfDate = document.isOutOfDate();
         s.resultLine = s.resultOutOfDate
             ? tr("Out of date: the parameters differ from those of the result (%1). Decompose again to update it.").arg(summary)

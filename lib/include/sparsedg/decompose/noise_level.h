@@ -5,6 +5,7 @@
 // decomposition and in its result file (group /noise_level), so that `sparsedg info` and Python
 // can say whether the data was noisy, where the 1% locality measures count noise.
 #include <cmath>
+#include <string>
 
 namespace sdg {
 
@@ -17,5 +18,9 @@ struct NoiseLevel {
     // False for a result written before the level was kept, or trained on fewer than 3 frames.
     bool measured() const { return std::isfinite(medianRatio); }
 };
+
+// What the level says, in words: the figures and the verdict (`sparsedg info`), or brief, the verdict
+// and the ratio (the studio's result line). Unmeasured levels say so.
+std::string noiseLevelText(const NoiseLevel& level, bool brief = false);
 
 }  // namespace sdg

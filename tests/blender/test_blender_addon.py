@@ -29,30 +29,12 @@ import numpy as np
 
 import bpy
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from blender_checks import check, diagonal, finish, mesh_positions  # noqa: E402
+
 addon_zip, fbx, cli, out = sys.argv[sys.argv.index("--") + 1:][:4]
 shutil.rmtree(out, ignore_errors=True)
 os.makedirs(out)
-failures = []
-
-
-def check(condition, message):
-    print(("ok    " if condition else "FAIL  ") + message, flush=True)
-    if not condition:
-        failures.append(message)
-
-
-def diagonal(x):
-    return float(np.linalg.norm(x.max(axis=0) - x.min(axis=0)))
-
-
-def mesh_positions(obj):
-    """The evaluated mesh of `obj`, object space, float64."""
-    evaluated = obj.evaluated_get(bpy.context.evaluated_depsgraph_get())
-    mesh = evaluated.to_mesh()
-    co = np.empty(3 * len(mesh.vertices), dtype=np.float32)
-    mesh.vertices.foreach_get("co", co)
-    evaluated.to_mesh_clear()
-    return co.reshape(-1, 3).astype(np.float64)
 
 
 def cli_pose(result_file, weights, name):
@@ -201,6 +183,62 @@ job.cancel()
 job.wait(60)
 check(job.done and job.cancelled, "Esc's cancel stops the worker thread (at iteration %d)" % job.step)
 
+# The modal loop both long operators share (job_operator.py), driven as Blender's window manager
+# would: a timer updates the progress and the status, Esc cancels, the end tidies up and finishes.
+class FakeJob:
+    def __init__(self):
+        self.done, self.cancels, self.steps = False, 0, 3
+
+    def cancel(self):
+        self.cancels += 1
+
+
+class FakeWindowManager:
+    def __init__(self):
+        self.calls = []
+
+    def progress_update(self, value):
+        self.calls.append(("progress", value))
+
+    def event_timer_remove(self, timer):
+        self.calls.append(("timer removed", timer))
+
+    def progress_end(self):
+        self.calls.append(("progress end",))
+
+
+class CountingOperator(sparsedg_blender.job_operator.BackgroundJobOperator):
+    def progress(self, job):
+        return job.steps
+
+    def status_text(self, job):
+        return "SparseDG: step %d" % job.steps
+
+    def ended(self, job):
+        self.ended_with = job
+
+    def finish(self, context, job):
+        return {"FINISHED"} if not job.cancels else {"CANCELLED"}
+
+
+statuses = []
+fake = types.SimpleNamespace(window_manager=FakeWindowManager(),
+                             workspace=types.SimpleNamespace(status_text_set=statuses.append))
+op = CountingOperator()
+op.job, op.timer = FakeJob(), "the timer"
+running = op.modal(fake, types.SimpleNamespace(type="TIMER", value="NOTHING"))
+check(running == {"PASS_THROUGH"} and fake.window_manager.calls == [("progress", 3)]
+      and statuses == ["SparseDG: step 3 (Esc to cancel)"],
+      "the modal loop: a timer tick shows the progress and the status while the job runs (%s, %s)" % (
+          fake.window_manager.calls, statuses))
+op.modal(fake, types.SimpleNamespace(type="ESC", value="PRESS"))
+check(op.job.cancels == 1, "the modal loop: Esc cancels the job")
+op.job.done = True
+ended = op.modal(fake, types.SimpleNamespace(type="TIMER", value="NOTHING"))
+check(ended == {"CANCELLED"} and op.ended_with is op.job and fake.window_manager.calls[-2:] == [
+      ("timer removed", "the timer"), ("progress end",)] and statuses[-1] is None,
+      "the modal loop: at the end the timer, progress and status are cleared and finish() answers (%s)" % ended)
+
 # Bad settings: refused with the Python module's message (sparsedg.decompose's, from the one
 # settings table), nothing sampled, saved or changed.
 with open(path, "rb") as f:
@@ -338,5 +376,4 @@ check(np.array_equal(sparsedg_blender.live_pose.read_weights(pose), old) and "co
       and curve.data_path == sparsedg_blender.weight_path(1) and len(pose.animation_data.action.fcurves) == 1,
       "an earlier add-on's custom properties became the weights, the keyed one's curve with them")
 
-print("test_blender_addon: %d failure(s)" % len(failures))
-sys.exit(1 if failures else 0)
+finish("test_blender_addon")

@@ -27,30 +27,12 @@ from mathutils import Matrix, Vector
 
 import bpy
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from blender_checks import check, diagonal, finish, mesh_positions  # noqa: E402
+
 addon_zip, fbx, out = sys.argv[sys.argv.index("--") + 1:][:3]
 shutil.rmtree(out, ignore_errors=True)
 os.makedirs(out)
-failures = []
-
-
-def check(condition, message):
-    print(("ok    " if condition else "FAIL  ") + message, flush=True)
-    if not condition:
-        failures.append(message)
-
-
-def diagonal(x):
-    return float(np.linalg.norm(x.max(axis=0) - x.min(axis=0)))
-
-
-def mesh_positions(obj):
-    """The evaluated mesh of `obj`, object space, float64."""
-    evaluated = obj.evaluated_get(bpy.context.evaluated_depsgraph_get())
-    mesh = evaluated.to_mesh()
-    co = np.empty(3 * len(mesh.vertices), dtype=np.float32)
-    mesh.vertices.foreach_get("co", co)
-    evaluated.to_mesh_clear()
-    return co.reshape(-1, 3).astype(np.float64)
 
 
 def farthest_points(x, n):
@@ -292,5 +274,4 @@ for i, item in enumerate(layout.items):
 check(not cut, "the Advanced section's labels stand above their fields, a check box's wrapped to the sidebar's "
       "width (not so: %s)" % cut)
 
-print("test_blender_markers: %d failure(s)" % len(failures))
-sys.exit(1 if failures else 0)
+finish("test_blender_markers")

@@ -18,6 +18,7 @@ import bpy
 
 from . import frame_sampling, live_pose, module_loader, settings_properties
 from .decomposition_job import DecompositionJob
+from .job_operator import BackgroundJobOperator
 
 
 _running = []  # the modal decompositions under way (DecompositionJob), oldest first
@@ -97,7 +98,7 @@ def make_pose_object(context, source, mesh, result, path, numbers):
     return pose, kept
 
 
-class DecomposeOperatorBase:
+class DecomposeOperatorBase(BackgroundJobOperator):
     """The operator without its settings properties (added from the table in make_operator)."""
 
     bl_idname = "sparsedg.decompose"
@@ -175,50 +176,26 @@ class DecomposeOperatorBase:
             "; the earlier keyed weights are kept in the action '%s'" % kept.name if kept else ""))
         return {"FINISHED"}
 
-    def execute(self, context):
-        try:
-            job = self.prepare(context)
-        except (ImportError, ValueError, frame_sampling.SamplingError) as error:
-            self.report({"ERROR"}, "SparseDG: %s" % error)
-            return {"CANCELLED"}
-        job.run()
-        return self.finish(context, job)
+    # BackgroundJobOperator's hooks: the progress in thousandths, the stage and objective.
+    prepare_errors = (ImportError, ValueError, frame_sampling.SamplingError)
 
-    def invoke(self, context, event):
-        if bpy.app.background or context.window is None:
-            return self.execute(context)
-        try:
-            self.job = self.prepare(context)
-        except (ImportError, ValueError, frame_sampling.SamplingError) as error:
-            self.report({"ERROR"}, "SparseDG: %s" % error)
-            return {"CANCELLED"}
-        wm = context.window_manager
-        wm.progress_begin(0, 1000)
-        self.timer = wm.event_timer_add(0.2, window=context.window)
-        wm.modal_handler_add(self)
-        self.job.start()
-        _running.append(self.job)
-        return {"RUNNING_MODAL"}
+    def progress_total(self):
+        return 1000
 
-    def modal(self, context, event):
-        job = self.job
-        if event.type == "ESC" and event.value == "PRESS":
-            job.cancel()
-        if event.type != "TIMER":
-            return {"PASS_THROUGH"}
-        wm = context.window_manager
-        wm.progress_update(int(1000 * job.fraction()))
+    def progress(self, job):
+        return int(1000 * job.fraction())
+
+    def status_text(self, job):
         text = "SparseDG: %s %d" % (job.stage, job.step)
         if job.stage == "iteration":
             text += ", objective %.3f" % job.objective
-        context.workspace.status_text_set(text + " (Esc to cancel)")
-        if not job.done:
-            return {"PASS_THROUGH"}
-        wm.event_timer_remove(self.timer)
-        wm.progress_end()
-        context.workspace.status_text_set(None)
+        return text
+
+    def started(self, job):
+        _running.append(job)
+
+    def ended(self, job):
         _running.remove(job)
-        return self.finish(context, job)
 
 
 def make_operator(sparsedg):

@@ -17,6 +17,7 @@ import numpy as np
 import bpy
 
 from . import live_pose, marker_rig
+from .job_operator import BackgroundJobOperator
 
 
 def diagonal(x):
@@ -105,7 +106,7 @@ def write_keys(pose, frames, fits):
         curve.update()
 
 
-class SPARSEDG_OT_bake_markers(bpy.types.Operator):
+class SPARSEDG_OT_bake_markers(BackgroundJobOperator, bpy.types.Operator):
     bl_idname = "sparsedg.bake_markers"
     bl_label = "Bake Marker Pose"
     bl_description = ("For each frame of the range, the pose fitted to the marker empties (they may be animated) "
@@ -156,46 +157,18 @@ class SPARSEDG_OT_bake_markers(bpy.types.Operator):
                         100 * worst, self.frame_numbers[at]))
         return {"FINISHED"}
 
-    def execute(self, context):
-        try:
-            job = self.prepare(context)
-        except (OSError, RuntimeError, ValueError) as error:
-            self.report({"ERROR"}, "SparseDG: %s" % error)
-            return {"CANCELLED"}
-        job.run()
-        return self.finish(context, job)
+    # BackgroundJobOperator's hooks: one step a frame.
+    prepare_errors = (OSError, RuntimeError, ValueError)
+    timer_seconds = 0.1
 
-    def invoke(self, context, event):
-        if bpy.app.background or context.window is None:
-            return self.execute(context)
-        try:
-            self.job = self.prepare(context)
-        except (OSError, RuntimeError, ValueError) as error:
-            self.report({"ERROR"}, "SparseDG: %s" % error)
-            return {"CANCELLED"}
-        wm = context.window_manager
-        wm.progress_begin(0, len(self.frame_numbers))
-        self.timer = wm.event_timer_add(0.1, window=context.window)
-        wm.modal_handler_add(self)
-        self.job.start()
-        return {"RUNNING_MODAL"}
+    def progress_total(self):
+        return len(self.frame_numbers)
 
-    def modal(self, context, event):
-        job = self.job
-        if event.type == "ESC" and event.value == "PRESS":
-            job.cancel()
-        if event.type != "TIMER":
-            return {"PASS_THROUGH"}
-        wm = context.window_manager
-        wm.progress_update(len(job.fits))
-        context.workspace.status_text_set("SparseDG: baking %s, frame %d of %d (Esc to cancel)" % (
-            self.pose.name, len(job.fits) + 1, len(self.frame_numbers)))
-        if not job.done:
-            return {"PASS_THROUGH"}
-        wm.event_timer_remove(self.timer)
-        wm.progress_end()
-        context.workspace.status_text_set(None)
-        return self.finish(context, job)
+    def progress(self, job):
+        return len(job.fits)
+
+    def status_text(self, job):
+        return "SparseDG: baking %s, frame %d of %d" % (self.pose.name, len(job.fits) + 1, len(self.frame_numbers))
 
 
 CLASSES = [SPARSEDG_OT_bake_markers]

@@ -178,6 +178,11 @@ private slots:
             const QImage image = viewImage(*window);
             QVERIFY(meshPixels(image.copy(legend), view->backgroundColor()) > legend.width() * legend.height() / 10);
             QVERIFY(meshPixels(image.copy(caption), view->backgroundColor()) > 0);
+            // The caption is measured as it is drawn: its text reaches the right quarter of its
+            // rectangle (measured at another DPI than the text actor's, it wrapped at three
+            // quarters of the view's width and left the rest empty).
+            const QRect rightQuarter(caption.x() + 3 * caption.width() / 4, caption.y(), caption.width() / 4, caption.height());
+            QVERIFY2(meshPixels(image.copy(rightQuarter), view->backgroundColor()) > 0, "the caption's right quarter is empty");
         }
     }
 

@@ -5,6 +5,7 @@
 #include <string>
 #include <vtkCoordinate.h>
 #include <vtkLookupTable.h>
+#include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 #include <vtkScalarBarActor.h>
 #include <vtkTextActor.h>
@@ -20,23 +21,25 @@ constexpr int kBarPixels = 22;     // the colour bar's thickness
 constexpr int kLegendHeightShare = 80;  // percent of the view's height
 constexpr int kTitleGap = 8;       // pixels between the legend's title and its top label
 
-// Width and height in pixels of `text` drawn with `property` (0 x 0 when it cannot be measured).
-QSize textSize(vtkTextProperty* property, const QString& text) {
+// Width and height in pixels of `text` drawn with `property` at `dpi` (0 x 0 when it cannot be
+// measured). A text actor draws at its render window's DPI (72 unless set), so the caption is
+// measured at that; the legend's column keeps 96, the room the scalar bar fits its labels into.
+QSize textSize(vtkTextProperty* property, const QString& text, int dpi = 96) {
     int box[4] = {0, 0, 0, 0};
     vtkTextRenderer* renderer = vtkTextRenderer::GetInstance();
-    if (!renderer || text.isEmpty() || !renderer->GetBoundingBox(property, text.toUtf8().toStdString(), box, 96)) return {};
+    if (!renderer || text.isEmpty() || !renderer->GetBoundingBox(property, text.toUtf8().toStdString(), box, dpi)) return {};
     return {box[1] - box[0] + 1, box[3] - box[2] + 1};
 }
 
 // `text` with its lines broken at spaces so that each fits `width` pixels (a word longer than that
-// keeps a line of its own).
-QString wrapped(vtkTextProperty* property, const QString& text, int width) {
+// keeps a line of its own), measured at `dpi`.
+QString wrapped(vtkTextProperty* property, const QString& text, int width, int dpi = 96) {
     QStringList out;
     for (const QString& paragraph : text.split(QLatin1Char('\n'))) {
         QString line;
         for (const QString& word : paragraph.split(QLatin1Char(' '), Qt::SkipEmptyParts)) {
             const QString longer = line.isEmpty() ? word : line + QLatin1Char(' ') + word;
-            if (!line.isEmpty() && textSize(property, longer).width() > width) {
+            if (!line.isEmpty() && textSize(property, longer, dpi).width() > width) {
                 out << line;
                 line = word;
             } else {
@@ -123,9 +126,11 @@ std::array<double, 4> ViewAnnotations::layout(int width, int height) {
 
     int captionHeight = 0;
     if (captionActor_->GetVisibility()) {
-        const QString text = wrapped(captionActor_->GetTextProperty(), caption_, width - 2 * kMargin);
+        vtkRenderWindow* window = renderer_->GetRenderWindow();
+        const int dpi = window ? window->GetDPI() : 72;
+        const QString text = wrapped(captionActor_->GetTextProperty(), caption_, width - 2 * kMargin, dpi);
         captionActor_->SetInput(text.toUtf8().constData());
-        const QSize size = textSize(captionActor_->GetTextProperty(), text);
+        const QSize size = textSize(captionActor_->GetTextProperty(), text, dpi);
         captionHeight = size.height() + 2 * kMargin;
         captionActor_->SetPosition(kMargin, height - kMargin);
         captionRect_ = QRect(kMargin, kMargin, size.width(), size.height());

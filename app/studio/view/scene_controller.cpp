@@ -213,6 +213,8 @@ void SceneController::loadTextures() {
                     unreadable << tr("%1 (%2)").arg(QDir::toNativeSeparators(path), reader.errorString());
                     continue;
                 }
+                // As the view's texture takes it (TexturedMesh::build), converted here, not on the GUI thread.
+                image = image.convertToFormat(QImage::Format_RGBA8888).mirrored(false, true);
             }
             images.insert(path, image);
         }

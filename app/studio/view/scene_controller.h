@@ -137,7 +137,7 @@ private:
     Eigen::VectorXi triangleImage_;  // per triangle, its image in textureImages_, -1: none
     bool texturesSent_ = false;      // the view has them for the current mesh
     const sdg::Surface* texturedSurface_ = nullptr;
-    QHash<QString, QImage> imageCache_;  // by path: the same images serve a sequence and its result
+    QHash<QString, QImage> imageCache_;  // by path: the same images serve a sequence and its result (as the view takes them)
     QStringList materialImages_;         // per material, its map_Kd's path ("" none)
     int textureGeneration_ = 0;          // which loadTextures a worker's images answer
     QThreadPool texturePool_;

@@ -83,8 +83,9 @@ void TexturedMesh::build(vtkRenderer* renderer, vtkCellPicker* picker, const sdg
         part.actor->GetProperty()->SetSpecular(0.15);
         part.actor->GetProperty()->SetSpecularPower(20.0);
         if (image < plain) {
-            // VTK's images start at the bottom row, as OBJ's v does; QImage's at the top.
-            const QImage rgba = images[image].convertToFormat(QImage::Format_RGBA8888).mirrored(false, true);
+            // Prepared by the caller (RGBA8888, bottom row first); another format is converted here.
+            const QImage& given = images[image];
+            const QImage rgba = given.format() == QImage::Format_RGBA8888 ? given : given.convertToFormat(QImage::Format_RGBA8888);
             auto data = vtkSmartPointer<vtkImageData>::New();
             data->SetDimensions(rgba.width(), rgba.height(), 1);
             data->AllocateScalars(VTK_UNSIGNED_CHAR, 4);

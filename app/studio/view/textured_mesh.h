@@ -28,7 +28,8 @@ public:
     TexturedMesh& operator=(const TexturedMesh&) = delete;
 
     // Triangle t of `faces` shows images[triangleImage[t]] through its corners' rows of
-    // `texcoords` (OBJ's (u, v), v up), -1: grey. The parts are added to `renderer` (hidden) and
+    // `texcoords` (OBJ's (u, v), v up), -1: grey. The images are as VTK's textures take them:
+    // bottom row first (as OBJ's v), RGBA8888 (SceneController converts them off the GUI thread). The parts are added to `renderer` (hidden) and
     // to `picker`'s list; nothing is built when the tables do not fit the faces.
     void build(vtkRenderer* renderer, vtkCellPicker* picker, const sdg::Triangles& faces, const sdg::Texcoords& texcoords,
                const sdg::Triangles& cornerTexcoords, const QList<QImage>& images, const Eigen::VectorXi& triangleImage);

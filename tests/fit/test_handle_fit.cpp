@@ -122,17 +122,19 @@ TEST_CASE("targets moved rigidly: the weights and the motion are both recovered"
     const Positions moved = motion.apply(pose);
     const VertexTargets handles = handlesOf(moved);
     WeightFit fit(model);
-    // The alternation converges linearly: from the rest weights, a turn of 34 degrees takes about
-    // 130 rounds here (after the default 30 the handles are still 1.5% of the diagonal off).
-    const HandleFit h = fitHandlesRigidly(model, fit, handles, Eigen::VectorXd::Zero(3), WeightFitOptions{}, 400);
-    CHECK(h.rounds < 400);  // stopped because the motion no longer changed
+    // From the rest weights, a turn of 34 degrees. Alternating the weights and the motion converged
+    // linearly here: about 130 rounds, and after the default 30 the handles were still 1.5% of the
+    // diagonal off. The joint step (the motion projected out) settles within the default rounds.
+    const HandleFit h = fitHandlesRigidly(model, fit, handles, Eigen::VectorXd::Zero(3), WeightFitOptions{});
+    INFO("rounds " << h.rounds);
+    CHECK(h.rounds < 30);  // stopped because the pose no longer moved, not at the limit
     CHECK((h.fit.weights - truth).norm() < 1e-4 * truth.norm());
     CHECK((h.motion.rotation - motion.rotation).norm() < 1e-5);
     CHECK(h.worstShare < 1e-5);
     CHECK((h.pose - moved).rowwise().norm().maxCoeff() < 1e-4 * diagonal(pose));
-    // Started at the answer: one round, which changes nothing.
+    // Started at the answer: the first round, and at most one joint step (round-off), change nothing.
     const HandleFit there = fitHandlesRigidly(model, fit, handles, truth, WeightFitOptions{});
-    CHECK(there.rounds == 1);
+    CHECK(there.rounds <= 2);
     CHECK((there.fit.weights - truth).norm() < 1e-12);
     CHECK(there.worstShare < 1e-12);
 }

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "commands.h"
+#include "sparsedg/evaluation/marker_fit.h"
 #include "sparsedg/io/importer.h"
 #include "sparsedg/decompose/decomposition.h"
 #include "sparsedg/geometry/deformation_gradient.h"
@@ -169,14 +170,7 @@ void benchWeightFit(const RowInfo& info, const Decomposition& d, const MeshSeque
         const Positions goal = model.pose(d.solution.weights.row(d.frameCount() / 2).transpose());
         const Positions rest = model.pose(Eigen::VectorXd::Zero(d.componentCount()));
         VertexTargets markers;
-        Eigen::VectorXd nearest = (rest.rowwise() - rest.row(0)).rowwise().norm();
-        markers.vertices.push_back(0);
-        while (static_cast<int>(markers.vertices.size()) < std::min(12, V)) {
-            Eigen::Index next = 0;
-            nearest.maxCoeff(&next);
-            markers.vertices.push_back(static_cast<int>(next));
-            nearest = nearest.cwiseMin((rest.rowwise() - rest.row(next)).rowwise().norm());
-        }
+        markers.vertices = farthestPointMarkers(rest, std::min(12, V));  // as evaluate --markers picks them
         markers.positions.resize(static_cast<Eigen::Index>(markers.vertices.size()), 3);
         for (size_t i = 0; i < markers.vertices.size(); ++i) markers.positions.row(static_cast<Eigen::Index>(i)) = goal.row(markers.vertices[i]);
         HandleFit ik;

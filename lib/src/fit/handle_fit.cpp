@@ -3,6 +3,7 @@
 
 #include "sparsedg/core/errors.h"
 #include "sparsedg/fit/data_reach.h"
+#include "sparsedg/fit/handle_defaults.h"
 #include "sparsedg/fit/local_editor.h"
 #include "sparsedg/pose/pose_model.h"
 
@@ -92,30 +93,112 @@ HandleFit fitHandlesRigidly(const PoseModel& model, WeightFit& fit, const Vertex
                             const Eigen::VectorXd& start, const WeightFitOptions& options, int maxRounds) {
     checkTargets(targets);
     if (maxRounds < 1) throw ParameterError("at least one round");
+    const Normalization& units = model.decomposition().normalization;
+    const Eigen::Index n = static_cast<Eigen::Index>(targets.vertices.size());
+    const Eigen::Index K = start.size();
+    const Eigen::VectorXd handleWeights = targets.weights.size() ? targets.weights : Eigen::VectorXd::Ones(n);
     HandleFit out;
-    out.fit.weights = start;
+
+    // Round 1: the motion of the start pose's handles onto the targets, then the weights fitted to
+    // the targets taken back by it (WeightFit, with its stillness relaxed as the handles need).
     Positions pose = model.pose(start);
     out.motion = motionOnto(rowsOf(pose, targets.vertices), targets.positions);
     const double diagonal = (pose.colwise().maxCoeff() - pose.colwise().minCoeff()).norm();
-    for (out.rounds = 1; out.rounds <= maxRounds; ++out.rounds) {
-        VertexTargets local = targets;
-        local.positions = out.motion.applyInverse(targets.positions);
-        fit.setTargets(local);
-        WeightFitOptions o = options;
-        o.anchor = start;  // every round measures the change from where the user started
-        const WeightFitResult round = fit.solve(out.fit.weights, o);
-        out.fit.weights = round.weights;
-        out.fit.objective = round.objective;
-        out.fit.iterations += round.iterations;
-        out.fit.rejectedSteps += round.rejectedSteps;
-        pose = model.pose(out.fit.weights);
-        const RigidMotion next = motionOnto(rowsOf(pose, targets.vertices), targets.positions);
-        const double change = (next.apply(pose) - out.motion.apply(pose)).rowwise().norm().maxCoeff();
-        out.motion = next;
-        if (change < 1e-9 * diagonal) break;
+    VertexTargets local = targets;
+    local.positions = out.motion.applyInverse(targets.positions);
+    fit.setTargets(local);
+    WeightFitOptions o = options;
+    o.anchor = start;  // the change is measured from where the user started
+    out.fit = fit.solve(start, o);
+    out.rounds = 1;
+
+    // Then the weights and the motion together, at the stillness round 1 ended with: Gauss-Newton
+    // on the weights with the motion projected out (for any weights the best motion is Kabsch's,
+    // so the step ignores what a motion can do and the motion follows each step). Alternating
+    // instead converges linearly and slowly where the weights can mimic part of a rotation.
+    // Normalised units (WeightFit's): x_h(w) + motion ~ targets / scale.
+    const Positions goal = targets.positions / units.scale;
+    const double S = out.fit.stillness;
+    const Eigen::MatrixXd penalty =
+        (S > 0 ? Eigen::MatrixXd(S * fit.stillnessMetric()) : Eigen::MatrixXd::Zero(K, K)) + options.mu * Eigen::MatrixXd::Identity(K, K);
+    const auto clamp = [&](Eigen::VectorXd w) {
+        if (options.lower.size()) w = w.cwiseMax(options.lower);
+        if (options.upper.size()) w = w.cwiseMin(options.upper);
+        return w;
+    };
+    const auto motionOf = [&](const Positions& x) {
+        if (n >= 3) return weightedKabsch(x, goal, handleWeights);
+        RigidMotion m;
+        m.translation = (handleWeights.transpose() * (goal - x)) / handleWeights.sum();
+        return m;
+    };
+    const auto objective = [&](const Eigen::VectorXd& w, const Positions& x, const RigidMotion& m) {
+        const Eigen::VectorXd change = w - start;
+        return (handleWeights.array() * (m.apply(x) - goal).rowwise().squaredNorm().array()).sum() + change.dot(penalty * change);
+    };
+    Eigen::VectorXd w = out.fit.weights;
+    Eigen::MatrixXd J;
+    Positions x = fit.targetPositions(w, &J);
+    RigidMotion m = motionOf(x);
+    double F = objective(w, x, m);
+    double damping = 1e-6;
+    // The motion's directions at the handles: translations, and rotations about the origin.
+    const Eigen::Index rigid = n >= 3 ? 6 : 3;
+    bool settled = false;
+    while (!settled && out.rounds < maxRounds) {
+        Eigen::MatrixXd B = Eigen::MatrixXd::Zero(3 * n, rigid);
+        Eigen::VectorXd W(3 * n), e(3 * n);
+        const Positions back = m.applyInverse(goal);  // the targets in the pose's frame
+        for (Eigen::Index h = 0; h < n; ++h) {
+            B.block<3, 3>(3 * h, 0).setIdentity();
+            if (rigid == 6) {
+                const Eigen::Vector3d p = x.row(h).transpose();
+                B.block<3, 3>(3 * h, 3) << 0, p.z(), -p.y(), -p.z(), 0, p.x(), p.y(), -p.x(), 0;  // -[p]x
+            }
+            W.segment<3>(3 * h).setConstant(handleWeights[h]);
+            e.segment<3>(3 * h) = (x.row(h) - back.row(h)).transpose();
+        }
+        const Eigen::MatrixXd WJ = W.asDiagonal() * J, WB = W.asDiagonal() * B;
+        const Eigen::MatrixXd BWJ = WB.transpose() * J;
+        // (A ridge keeps B^T W B invertible where the handles are collinear: a turn about their line.)
+        Eigen::MatrixXd BWB = B.transpose() * WB;
+        BWB.diagonal().array() += 1e-12 * BWB.trace();
+        const Eigen::MatrixXd H = J.transpose() * WJ - BWJ.transpose() * BWB.ldlt().solve(BWJ) + penalty;
+        const Eigen::VectorXd g = WJ.transpose() * e + penalty * (w - start);
+        bool accepted = false;
+        for (int attempt = 0; attempt < 8 && !accepted; ++attempt) {
+            Eigen::MatrixXd A = H;
+            A.diagonal() += damping * (H.diagonal().array() + 1e-12).matrix();
+            const Eigen::VectorXd trial = clamp(w - A.ldlt().solve(g));
+            const Positions xt = fit.targetPositions(trial);
+            const RigidMotion mt = motionOf(xt);
+            const double Ft = objective(trial, xt, mt);
+            if (Ft < F) {
+                accepted = true;
+                damping = std::max(damping / 3, 1e-12);
+                const double moved = (units.toInput(mt.apply(xt)) - units.toInput(m.apply(x))).rowwise().norm().maxCoeff();
+                const double relative = (F - Ft) / std::max(F, 1e-300);
+                w = trial;
+                F = Ft;
+                x = fit.targetPositions(w, &J);
+                m = mt;
+                ++out.fit.iterations;
+                // Stop below what the fit resolves (see the header) or when the objective no longer falls.
+                settled = moved < 1e-2 * kHandleReach * diagonal || relative < options.tolerance;
+            } else {
+                damping *= 4;
+                ++out.fit.rejectedSteps;
+            }
+        }
+        if (accepted) ++out.rounds;
+        settled = settled || !accepted;  // no step lowers it: a minimum (within round-off)
     }
-    out.rounds = std::min(out.rounds, maxRounds);
-    out.pose = out.motion.apply(pose);
+    out.fit.weights = w;
+    out.fit.objective = F;
+    // The motion in input units: targets ~ R (s x + o) + t with s (R x + t^) the normalised fit.
+    out.motion.rotation = m.rotation;
+    out.motion.translation = units.scale * m.translation - units.offset * m.rotation.transpose();
+    out.pose = out.motion.apply(fit.pose(w));
     measureHandles(model, targets, out);
     return out;
 }

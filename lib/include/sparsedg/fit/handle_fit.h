@@ -3,12 +3,16 @@
 // Result.fit(handles=)). fitHandles fits the weights in the reference placement; fitHandlesLocally
 // a local edit around the handles on top of them (`--falloff`); fitHandlesRigidly
 // is for targets that are not in the reference placement (motion-capture markers, points of a
-// scan): the weights and a rigid motion of the whole pose are fitted together, by alternation.
-// The motion starts as the one that takes the rest pose's handle vertices onto the targets
-// (Kabsch; a translation only for fewer than 3 handles, whose rotation is not determined); then,
-// in turn, the weights are fitted to the targets taken back by the motion (WeightFit, Reference
-// placement) and the motion is fitted again to the posed handles, until the motion changes by
-// less than 1e-9 of the diagonal or `maxRounds` rounds have run. Both report the worst handle.
+// scan): the weights and a rigid motion of the whole pose are fitted together. Round 1: the
+// motion that takes the start pose's handle vertices onto the targets (Kabsch; a translation only
+// for fewer than 3 handles, whose rotation is not determined), then the weights fitted to the
+// targets taken back by it (WeightFit, Reference placement, its stillness relaxed as the handles
+// need). Each further round is one Gauss-Newton step of the weights at that stillness with the
+// motion projected out of the handles' Jacobian (for any weights the best motion is Kabsch's), the
+// motion then fitted again; alternating the two instead converges linearly and slowly where the
+// weights can mimic part of a turn. It stops when a round moves the pose by less than 1e-5 of the
+// diagonal (1% of kHandleReach, the handle distance the weight fit itself settles for), when no
+// step lowers the objective, or after `maxRounds` rounds. Both report the worst handle.
 #include <Eigen/Core>
 
 #include "sparsedg/core/mesh.h"
@@ -23,7 +27,7 @@ struct HandleFit {
     WeightFitResult fit;        // the weights and the fit's counts (summed over the rounds)
     RigidMotion motion;         // pose (reference placement) -> the targets' placement; identity without
     Positions pose;             // the fitted pose (moved by `motion`), input units
-    int rounds = 0;             // rigid: alternations run
+    int rounds = 0;             // rigid: rounds run (the first, then each accepted joint step)
     double worstDistance = 0;   // the largest handle distance to its target, input units
     int worstVertex = -1;       // its vertex
     double worstShare = 0;      // worstDistance over the reference's bounding-box diagonal

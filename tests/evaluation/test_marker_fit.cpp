@@ -14,6 +14,7 @@
 #include "sparsedg/core/errors.h"
 #include "sparsedg/decompose/decomposition.h"
 #include "sparsedg/evaluation/marker_fit.h"
+#include "sparsedg/fit/handle_fit.h"
 #include "sparsedg/pipeline/decompose.h"
 #include "sparsedg/pose/pose_model.h"
 
@@ -124,6 +125,18 @@ TEST_CASE("markers that determine the weights reach a planted frame, rest and AR
         // The local edit lands its handles (offsets make up the rest) and stays nearer than the rest.
         CHECK(f.edit.handle < 1e-3);
         CHECK(f.edit.rms < f.rest.rms);
+        // It starts from the weights alone and reaches what they leave (issue 30's falloff
+        // criterion: the worst vertex within the weights alone's plus 1% of the diagonal) ...
+        CHECK(f.edit.worst <= f.weights.worst + 0.01);
+        CHECK(f.edit.handle <= f.weights.handle);
+        // ... and is fitHandlesLocally's (`fit --handles --falloff 0.2`), one rule.
+        VertexTargets targets;
+        targets.vertices = markers;
+        targets.positions.resize(static_cast<Eigen::Index>(markers.size()), 3);
+        for (size_t m = 0; m < markers.size(); ++m) targets.positions.row(static_cast<Eigen::Index>(m)) = planted.row(markers[m]);
+        const Positions local = fitHandlesLocally(model, targets, Eigen::VectorXd::Zero(3), kDragFalloff, handleFitOptions()).pose;
+        const double localRms = std::sqrt((kabsch(local, planted).apply(local) - planted).rowwise().squaredNorm().mean()) / diagonal;
+        CHECK(f.edit.rms == Approx(localRms).epsilon(1e-9));
         // Mesh IK (the default of fit --handles) puts the markers exactly and comes nearer
         // than the rest (its prior keeps it from the weights alone's exact recovery here).
         CHECK(f.ik.handle < 1e-9);

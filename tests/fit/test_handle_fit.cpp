@@ -1,6 +1,6 @@
 // Handle fits (fit/handle_fit.h): handles taken from a pose of known weights give those weights
-// back (--falloff 0), land on their targets, as a local edit on top of a start too, and with the
-// rigid motion of targets that are not in the reference placement; bad handles are refused.
+// back (--falloff 0), land on their targets, with a local edit on top of the weights alone too
+// (--falloff R: the weights alone's pose beyond its radius), and with the rigid motion of targets that are not in the reference placement; bad handles are refused.
 #include <catch2/catch.hpp>
 
 #include <Eigen/Geometry>
@@ -10,6 +10,7 @@
 #include "sparsedg/core/errors.h"
 #include "sparsedg/decompose/decomposition.h"
 #include "sparsedg/fit/handle_fit.h"
+#include "sparsedg/fit/local_editor.h"
 #include "sparsedg/pipeline/decompose.h"
 #include "sparsedg/pose/pose_model.h"
 #include "../support.h"
@@ -89,26 +90,81 @@ TEST_CASE("with the handle-fit options the handles land within the reach", "[han
     CHECK(h.worstShare < kHandleReach);
 }
 
-TEST_CASE("a local edit around the handles lands them and keeps the start's weights", "[handle_fit]") {
-    const Decomposition& d = tubeDecomposition(Method::DeformationGradient);
-    const PoseModel model(d);
-    const Eigen::VectorXd start = d.solution.weights.row(2).transpose();
-    // Two handles near the tube's free end moved to where frame 8 has them.
-    const Positions target = model.pose(d.solution.weights.row(8).transpose());
-    VertexTargets handles;
-    handles.vertices = {16 * 19 + 3, 16 * 18 + 11};
-    handles.positions.resize(2, 3);
-    for (int i = 0; i < 2; ++i) handles.positions.row(i) = target.row(handles.vertices[static_cast<size_t>(i)]);
-    const HandleFit h = fitHandlesLocally(model, handles, start, 0.5, handleFitOptions());
-    CHECK(h.fit.weights == start);
-    REQUIRE(h.localChange.size() == 3);
-    CHECK(h.localChange.norm() > 0);
-    CHECK(h.worstShare < 1e-3);
-    CHECK(h.componentShare >= 0);
-    CHECK(h.componentShare <= 1 + 1e-9);
-    // The tube's other end, far beyond the falloff, stays where the start has it.
-    const Positions startPose = model.pose(start);
-    CHECK((h.pose.topRows(16) - startPose.topRows(16)).rowwise().norm().maxCoeff() < 1e-9 * diagonal(startPose));
+TEST_CASE("weights first, then a local edit: beyond its radius the weights alone's pose, the handles on their targets", "[handle_fit]") {
+    for (Method method : {Method::Vertex, Method::DeformationGradient}) {
+        INFO(methodName(method));
+        const Decomposition& d = tubeDecomposition(method);
+        const PoseModel model(d);
+        const Eigen::VectorXd start = d.solution.weights.row(2).transpose();
+        // Two handles near the tube's free end moved to where frame 8 has them.
+        const Positions target = model.pose(d.solution.weights.row(8).transpose());
+        VertexTargets handles;
+        handles.vertices = {16 * 19 + 3, 16 * 18 + 11};
+        handles.positions.resize(2, 3);
+        for (int i = 0; i < 2; ++i) handles.positions.row(i) = target.row(handles.vertices[static_cast<size_t>(i)]);
+        WeightFit fit(model);
+        const HandleFit alone = fitHandles(model, fit, handles, start, handleFitOptions());
+        const Positions startPose = model.pose(start);
+        const double diag = diagonal(startPose);
+        const LocalEditor editor(model);
+        for (const double falloff : {0.1, 0.3, 0.5}) {
+            INFO("falloff " << falloff);
+            const HandleFit h = fitHandlesLocally(model, handles, start, falloff, handleFitOptions());
+            // The weights are the weights alone's, the edit's change on top of them.
+            CHECK(h.fit.weights == alone.fit.weights);
+            CHECK(h.weightsWorstShare == alone.worstShare);
+            CHECK(h.fit.iterations > alone.fit.iterations);
+            REQUIRE(h.localChange.size() == 3);
+            CHECK(h.falloff == falloff);
+            CHECK(h.worstShare < 1e-3);
+            CHECK(h.worstShare <= alone.worstShare);
+            CHECK(h.componentShare <= 1 + 1e-9);
+            // Beyond the radius of both handles: the weights alone's pose, not the start's.
+            const Eigen::MatrixXd f = editor.vertexFalloffs(handles.vertices, falloff);
+            int beyond = 0;
+            double fromAlone = 0, aloneFromStart = 0;
+            for (Eigen::Index v = 0; v < f.rows(); ++v) {
+                if (f.row(v).maxCoeff() > 0) continue;
+                ++beyond;
+                fromAlone = std::max(fromAlone, (h.pose.row(v) - alone.pose.row(v)).norm());
+                aloneFromStart = std::max(aloneFromStart, (alone.pose.row(v) - startPose.row(v)).norm());
+            }
+            CHECK(beyond > 0);
+            CHECK(fromAlone < 1e-9 * diag);
+            CHECK(aloneFromStart > 1e-3 * diag);  // so staying at the start would fail the check above
+        }
+        // The radius from the data goes the same way: the weights alone first.
+        const HandleFit data = fitHandlesLocally(model, handles, start, kDataFalloff, handleFitOptions());
+        CHECK(data.fit.weights == alone.fit.weights);
+        CHECK(data.falloff > 0);
+        CHECK(data.worstShare < 1e-3);
+    }
+}
+
+TEST_CASE("weights first: at every falloff the worst vertex stays within the weights alone's plus 1% of the diagonal", "[handle_fit]") {
+    // Issue 30's falloff criterion on a pose the weights can hold: handles on every ring from a
+    // training frame, fitted from the rest weights.
+    for (Method method : {Method::Vertex, Method::DeformationGradient}) {
+        INFO(methodName(method));
+        const Decomposition& d = tubeDecomposition(method);
+        const PoseModel model(d);
+        const Positions frame = model.pose(d.solution.weights.row(6).transpose());
+        const VertexTargets handles = handlesOf(frame);
+        const Eigen::VectorXd rest = Eigen::VectorXd::Zero(3);
+        const double diag = diagonal(frame);
+        WeightFit fit(model);
+        const HandleFit alone = fitHandles(model, fit, handles, rest, handleFitOptions());
+        const double aloneWorst = (alone.pose - frame).rowwise().norm().maxCoeff();
+        const double restWorst = (model.pose(rest) - frame).rowwise().norm().maxCoeff();
+        REQUIRE(restWorst > aloneWorst + 0.01 * diag);  // the rest pose misses it: the check can fail
+        for (const double falloff : {0.1, 0.2, 0.3, 0.5, 0.8}) {
+            INFO("falloff " << falloff);
+            const HandleFit h = fitHandlesLocally(model, handles, rest, falloff, handleFitOptions());
+            const double worst = (h.pose - frame).rowwise().norm().maxCoeff();
+            CHECK(worst <= aloneWorst + 0.01 * diag);
+            CHECK(h.worstShare <= alone.worstShare);
+        }
+    }
 }
 
 TEST_CASE("targets moved rigidly: the weights and the motion are both recovered", "[handle_fit]") {

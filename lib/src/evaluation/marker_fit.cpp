@@ -155,9 +155,12 @@ MarkerFit MarkerMeasure::measure(const std::vector<int>& markers) const {
         r.frame = m.ids[i];
         r.rest = poseError(m.rest, frame, markers, m.diagonal);
         r.arap = poseError(arap.deform(targets.positions, m.settings.arapIterations), frame, markers, m.diagonal);
-        r.weights = poseError(fitHandles(*m.model, fit, targets, zero, m.settings.handleOptions).pose, frame, markers, m.diagonal);
-        // fitHandlesLocally's solve, on one editor for every frame (its falloffs are cached).
-        const LocalEditFit edit = m.editor.fit(targets, EditedPose{zero, {}}, m.settings.falloff, m.settings.handleOptions);
+        const HandleFit weightsAlone = fitHandles(*m.model, fit, targets, zero, m.settings.handleOptions);
+        r.weights = poseError(weightsAlone.pose, frame, markers, m.diagonal);
+        // fitHandlesLocally: the weights alone, then the local edit from there, on one editor for
+        // every frame (its falloffs are cached).
+        const HandleFit edit =
+            editHandlesLocally(*m.model, m.editor, targets, zero, weightsAlone, m.settings.falloff, m.settings.handleOptions);
         r.edit = poseError(edit.pose, frame, markers, m.diagonal);
         r.ik = poseError(fitHandlesMeshIk(*m.model, targets).pose, frame, markers, m.diagonal);
         r.floor = poseError(m.floors[i], frame, markers, m.diagonal);

@@ -56,12 +56,23 @@ HandleFit fitHandles(const PoseModel& model, WeightFit& fit, const VertexTargets
 HandleFit fitHandlesLocally(const PoseModel& model, const VertexTargets& targets, const Eigen::VectorXd& start,
                             double falloff, const WeightFitOptions& options) {
     checkTargets(targets);
+    WeightFit fit(model);
+    const HandleFit weightsAlone = fitHandles(model, fit, targets, start, options);
+    return editHandlesLocally(model, LocalEditor(model), targets, start, weightsAlone, falloff, options);
+}
+
+HandleFit editHandlesLocally(const PoseModel& model, const LocalEditor& editor, const VertexTargets& targets,
+                             const Eigen::VectorXd& start, const HandleFit& weightsAlone, double falloff,
+                             const WeightFitOptions& options) {
+    checkTargets(targets);
     if (!(falloff > 0 || falloff == kDataFalloff) || !std::isfinite(falloff))
         throw ParameterError("the falloff must be > 0 or kDataFalloff, got " + std::to_string(falloff));
+    if (weightsAlone.fit.weights.size() != start.size() || weightsAlone.pose.rows() != model.decomposition().reference.rows())
+        throw ParameterError("the weights-alone fit is not of this model");
     HandleFit out;
     if (falloff == kDataFalloff) {
-        // The reach of the handles that move (all of them when none does), the largest.
-        const LocalEditor editor(model);
+        // The reach of the handles the user moves from the start (all of them when none does),
+        // the largest: the weights' fit moves every handle a little, pins too.
         const Positions now = editor.pose(EditedPose{start, {}});
         const double diagonal = (now.colwise().maxCoeff() - now.colwise().minCoeff()).norm();
         std::vector<int> moving;
@@ -78,9 +89,11 @@ HandleFit fitHandlesLocally(const PoseModel& model, const VertexTargets& targets
         if (!(falloff > 0)) falloff = kDragFalloff;  // no component moves them
     }
     out.falloff = falloff;
-    const LocalEditFit edit = LocalEditor(model).fit(targets, EditedPose{start, {}}, falloff, options);
-    out.fit = edit.fit;
-    out.fit.weights = start;
+    const LocalEditFit edit = editor.fit(targets, EditedPose{weightsAlone.fit.weights, {}}, falloff, options);
+    out.fit = weightsAlone.fit;  // the weights and the weights' fit; its counts with the edit's
+    out.fit.iterations += edit.fit.iterations;
+    out.fit.rejectedSteps += edit.fit.rejectedSteps;
+    out.weightsWorstShare = weightsAlone.worstShare;
     out.localChange = edit.edit.change;
     out.componentShare = edit.componentShare;
     out.pose = edit.pose;

@@ -1,7 +1,8 @@
 #pragma once
 // Handles: a few vertices with targets (`sparsedg fit --handles`, the Python module's
 // Result.fit(handles=)). fitHandles fits the weights in the reference placement; fitHandlesLocally
-// a local edit around the handles on top of them (`--falloff`); fitHandlesRigidly
+// fits them first the same way and then takes the handles the rest of the way with a local edit
+// around them (`--falloff R`); fitHandlesRigidly
 // is for targets that are not in the reference placement (motion-capture markers, points of a
 // scan): the weights and a rigid motion of the whole pose are fitted together, by alternation.
 // The motion starts as the one that takes the rest pose's handle vertices onto the targets
@@ -17,6 +18,7 @@
 
 namespace sdg {
 
+class LocalEditor;
 class PoseModel;
 
 struct HandleFit {
@@ -27,21 +29,34 @@ struct HandleFit {
     double worstDistance = 0;   // the largest handle distance to its target, input units
     int worstVertex = -1;       // its vertex
     double worstShare = 0;      // worstDistance over the reference's bounding-box diagonal
-    // fitHandlesLocally: the local edit's weight changes (fit.weights are then the start's,
-    // unchanged); empty otherwise.
+    // fitHandlesLocally: the local edit's weight changes on top of fit.weights (the weights
+    // alone's, fitHandles' from the start); empty otherwise.
     Eigen::VectorXd localChange;
-    double componentShare = 1;  // fitHandlesLocally: LocalEditFit::componentShare
+    double componentShare = 1;  // fitHandlesLocally: LocalEditFit::componentShare (of what the weights left)
     double falloff = 0;         // fitHandlesLocally: the edit's radius (the data's with kDataFalloff)
+    double weightsWorstShare = 0;  // fitHandlesLocally: worstShare of the weights alone, before the edit
 };
 
 // `targets` in input units (targets.normalised must be false); `fit` is the model's.
 HandleFit fitHandles(const PoseModel& model, WeightFit& fit, const VertexTargets& targets, const Eigen::VectorXd& start,
                      const WeightFitOptions& options);
-// A local edit around the handles (fit/local_editor.h) of radius `falloff` (share of the
-// diagonal) on top of the weights `start`; kDataFalloff (fit/handle_defaults.h): the largest reach
-// in the data (fit/data_reach.h) of the handles that move, kDragFalloff where no component moves them.
+// Weights first, then a local edit: the weights alone exactly as fitHandles fits them from
+// `start` (with the options' stillness), then a local edit (fit/local_editor.h) of radius
+// `falloff` (share of the diagonal) around the handles, from that pose, takes them the rest of
+// the way. Beyond the radius of every handle the pose is the weights alone's, so as the radius
+// goes to 0 the fit tends to the weights alone (`--falloff 0`). A handles file poses the whole
+// figure this way; a drag (fit/local_drag.h) is a local edit from the pose it starts on and
+// moves nothing beyond its radius. kDataFalloff (fit/handle_defaults.h): the radius is the
+// largest reach in the data (fit/data_reach.h) of the handles that move from `start`'s pose,
+// kDragFalloff where no component moves them.
 HandleFit fitHandlesLocally(const PoseModel& model, const VertexTargets& targets, const Eigen::VectorXd& start,
                             double falloff, const WeightFitOptions& options);
+// fitHandlesLocally's local edit on top of `weightsAlone`, fitHandles' result from `start` for
+// the same targets and options, with the caller's editor of `model` (kept across fits: its
+// falloffs are cached). fitHandlesLocally is fitHandles and then this.
+HandleFit editHandlesLocally(const PoseModel& model, const LocalEditor& editor, const VertexTargets& targets,
+                             const Eigen::VectorXd& start, const HandleFit& weightsAlone, double falloff,
+                             const WeightFitOptions& options);
 HandleFit fitHandlesRigidly(const PoseModel& model, WeightFit& fit, const VertexTargets& targets,
                             const Eigen::VectorXd& start, const WeightFitOptions& options, int maxRounds = 30);
 

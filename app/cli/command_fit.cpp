@@ -59,15 +59,20 @@ const char* kHelp =
     "                       the handles count, the smallest change of weights)\n"
 
     "  --prior P            --handles, mesh IK: the weight of the prior (default 1e-4)\n"
-    "  --falloff R|auto     --handles: instead a local edit of the weights (felt fully at the handles,\n"
-    "                       fading out to nothing at geodesic distance R, a share of the diagonal),\n"
-    "                       offsets carried over that region like a membrane taking the handles the\n"
-    "                       rest of the way (printed); auto: R from the data, the largest reach of\n"
-    "                       the moving handles (how far what the components that move them move;\n"
-    "                       0.2 where none does; printed); 0: the weights alone, as --rigid always fits\n"
-    "  --weights-out FILE   also write the weights as CSV (component,weight; K rows; for a local edit\n"
-    "                       a third column, local_change: the change felt at the handles; the pose\n"
-    "                       also has the offsets, so the OBJ is the result)\n";
+    "  --falloff R|auto     --handles: instead the weights alone (as --falloff 0), then a local edit\n"
+    "                       from that pose taking the handles the rest of the way: a change of the\n"
+    "                       weights felt fully at the handles, fading out to nothing at geodesic\n"
+    "                       distance R (a share of the diagonal), and offsets carried over that\n"
+    "                       region like a membrane (printed); beyond R the pose is the weights\n"
+    "                       alone's. A handles file poses the whole figure; the studio's drags are\n"
+    "                       local edits of the pose they start on and move nothing beyond R.\n"
+    "                       auto: R from the data, the largest reach of the moving handles (how\n"
+    "                       far what the components that move them move; 0.2 where none does;\n"
+    "                       printed); 0: the weights alone, as --rigid always fits\n"
+    "  --weights-out FILE   also write the weights as CSV (component,weight; K rows; with --falloff R\n"
+    "                       the weights alone's and a third column, local_change: the edit's change\n"
+    "                       felt at the handles; the pose also has the offsets, so the OBJ is the\n"
+    "                       result)\n";
 
 // local: the local edit's changes (empty: none, two columns).
 std::string weightsCsv(const Eigen::VectorXd& w, const Eigen::VectorXd& local) {
@@ -177,8 +182,10 @@ int runFit(int argc, char** argv) {
             report += buf;
         }
         if (local) {
-            std::snprintf(buf, sizeof buf, "local edit, falloff %.3g of the diagonal%s: the components took the handles %.1f%% of the way, offsets the rest\n",
-                          h.falloff, falloffFromData ? " (from the data)" : "", 100 * h.componentShare);
+            std::snprintf(buf, sizeof buf,
+                          "weights alone: worst handle %.4f%% of the diagonal; then a local edit, falloff %.3g of the diagonal%s: "
+                          "the components took the handles %.1f%% of the rest of the way, offsets the rest\n",
+                          100 * h.weightsWorstShare, h.falloff, falloffFromData ? " (from the data)" : "", 100 * h.componentShare);
             report += buf;
         }
     }

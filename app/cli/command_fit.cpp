@@ -59,31 +59,27 @@ const char* kHelp =
     "                       the handles count, the smallest change of weights)\n"
 
     "  --prior P            --handles, mesh IK: the weight of the prior (default 1e-4)\n"
-    "  --falloff R|auto     --handles: instead the weights alone (as --falloff 0), then a local edit\n"
-    "                       from that pose taking the handles the rest of the way: a change of the\n"
-    "                       weights felt fully at the handles, fading out to nothing at geodesic\n"
-    "                       distance R (a share of the diagonal), and offsets carried over that\n"
-    "                       region like a membrane (printed); beyond R the pose is the weights\n"
-    "                       alone's. A handles file poses the whole figure; the studio's drags are\n"
-    "                       local edits of the pose they start on and move nothing beyond R.\n"
+    "  --falloff R|auto     --handles: instead the weights alone (as --falloff 0), then what they\n"
+    "                       leave carried like a surface: offsets taking the handles the rest of\n"
+    "                       the way, spread like a membrane over the vertices within geodesic\n"
+    "                       distance R (a share of the diagonal) of them, the region's border held\n"
+    "                       (printed); beyond R the pose is the weights alone's. A handles file\n"
+    "                       poses the whole figure; the studio's drags are local edits of the pose\n"
+    "                       they start on (the weights changed near the handles only) and move\n"
+    "                       nothing beyond R.\n"
     "                       auto: R from the data, the largest reach of the moving handles (how\n"
     "                       far what the components that move them move; 0.2 where none does;\n"
     "                       printed); 0: the weights alone, as --rigid always fits\n"
     "  --weights-out FILE   also write the weights as CSV (component,weight; K rows; with --falloff R\n"
-    "                       the weights alone's and a third column, local_change: the edit's change\n"
-    "                       felt at the handles; the pose also has the offsets, so the OBJ is the\n"
+    "                       the weights alone's: the pose also has the offsets, so the OBJ is the\n"
     "                       result)\n";
 
-// local: the local edit's changes (empty: none, two columns).
-std::string weightsCsv(const Eigen::VectorXd& w, const Eigen::VectorXd& local) {
+std::string weightsCsv(const Eigen::VectorXd& w) {
     std::ostringstream out;
-    out << (local.size() ? "component,weight,local_change\n" : "component,weight\n");
-    char line[96];
+    out << "component,weight\n";
+    char line[64];
     for (int k = 0; k < w.size(); ++k) {
-        if (local.size())
-            std::snprintf(line, sizeof line, "%d,%.17g,%.17g\n", k, w(k), local(k));
-        else
-            std::snprintf(line, sizeof line, "%d,%.17g\n", k, w(k));
+        std::snprintf(line, sizeof line, "%d,%.17g\n", k, w(k));
         out << line;
     }
     return out.str();
@@ -136,7 +132,6 @@ int runFit(int argc, char** argv) {
     const PoseModel model(d);
     Positions output;
     WeightFitResult result;
-    Eigen::VectorXd localChange;
     std::string report, rigidReport;
     char buf[512];
     if (args.has("--rigid") && !args.has("--handles")) throw ParameterError("--rigid goes with --handles");
@@ -163,7 +158,6 @@ int runFit(int argc, char** argv) {
                             : local     ? fitHandlesLocally(model, handles, w, falloff, options)
                             : rigid     ? fitHandlesRigidly(model, fit, handles, w, options)
                                         : fitHandles(model, fit, handles, w, options);
-        localChange = h.localChange;
         result = h.fit;
         output = h.pose;
         if (rigid) {
@@ -183,14 +177,14 @@ int runFit(int argc, char** argv) {
         }
         if (local) {
             std::snprintf(buf, sizeof buf,
-                          "weights alone: worst handle %.4f%% of the diagonal; then a local edit, falloff %.3g of the diagonal%s: "
-                          "the components took the handles %.1f%% of the rest of the way, offsets the rest\n",
-                          100 * h.weightsWorstShare, h.falloff, falloffFromData ? " (from the data)" : "", 100 * h.componentShare);
+                          "weights alone: worst handle %.4f%% of the diagonal; then the rest carried over the surface, "
+                          "falloff %.3g of the diagonal%s\n",
+                          100 * h.weightsWorstShare, h.falloff, falloffFromData ? " (from the data)" : "");
             report += buf;
         }
     }
     writeObj(files.output, output, d.faces, d.surface, "pose fitted by sparsedg");
-    if (args.has("--weights-out")) writeFileAtomically(args.text("--weights-out"), weightsCsv(result.weights, localChange));
+    if (args.has("--weights-out")) writeFileAtomically(args.text("--weights-out"), weightsCsv(result.weights));
     std::fputs(report.c_str(), stdout);
     std::printf("wrote %s%s%s\n", files.output.c_str(), args.has("--weights-out") ? " and " : "",
                 args.has("--weights-out") ? args.text("--weights-out").c_str() : "");

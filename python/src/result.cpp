@@ -174,9 +174,7 @@ py::object fit(const py::object& self, const py::object& handles, const py::obje
     out["worst_distance"] = h.worstDistance;
     out["worst_vertex"] = h.worstVertex;
     out["worst_share"] = h.worstShare;
-    // A local edit (falloff > 0): the change felt at the handles and how far the components took them.
-    out["local_change"] = local ? py::object(vectorArray(h.localChange)) : py::object(py::none());
-    out["component_share"] = local ? h.componentShare : std::numeric_limits<double>::quiet_NaN();
+    // falloff > 0: the radius the rest was carried over (the data's with 'auto').
     out["falloff"] = local ? h.falloff : 0.0;
     out["objective"] = h.fit.objective;
     out["start_objective"] = h.fit.startObjective;
@@ -361,12 +359,11 @@ keeps the mesh away from the handles in shape (with falloff); handles without fa
 mesh IK as `fit --handles` (the handles met exactly, the weights from the components and a
 prior from the training weights, the rest carried smoothly); falloff (handles only, as
 `fit --falloff`: a share of the diagonal, or 'auto' for the data's reach of the moving handles)
-makes the drag a local edit that nothing beyond that geodesic distance from the handles feels,
-0 fits the weights alone. Returns a namespace: weights
-(a local edit leaves them as they started), pose (V x 3, input units), start, objective,
-start_objective, iterations, and erms, start_erms (target: E_rms x1000 in normalised units,
-evaluate's measure) or worst_distance, worst_vertex, worst_share, local_change (the edit's
-weight changes, None for falloff 0), component_share and falloff (the edit's radius; handles).)doc")
+fits the weights alone and then carries what they leave over the surface within that geodesic
+distance of the handles (beyond it the pose is the weights alone's); 0 fits the weights alone.
+Returns a namespace: weights, pose (V x 3, input units), start, objective, start_objective,
+iterations, and erms, start_erms (target: E_rms x1000 in normalised units, evaluate's measure)
+or worst_distance, worst_vertex, worst_share and falloff (the carry's radius, 0 without; handles).)doc")
         .def("blend_shapes", &blendShapes, py::arg("fps") = kDefaultFramesPerSecond,
              R"doc(
 The components as blend shapes, as `sparsedg export --components` writes them: rest (V x 3),

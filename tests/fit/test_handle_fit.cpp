@@ -76,7 +76,6 @@ TEST_CASE("handles from a training frame's pose give back that frame's weights",
         CHECK(h.worstShare == Approx(h.worstDistance / diagonal(model.pose(Eigen::VectorXd::Zero(3)))).epsilon(1e-9));
         if (method == Method::Vertex) CHECK(h.worstShare < 1e-6);
         CHECK(h.motion.rotation == Eigen::Matrix3d::Identity());
-        CHECK(h.localChange.size() == 0);
     }
 }
 
@@ -110,15 +109,14 @@ TEST_CASE("weights first, then a local edit: beyond its radius the weights alone
         for (const double falloff : {0.1, 0.3, 0.5}) {
             INFO("falloff " << falloff);
             const HandleFit h = fitHandlesLocally(model, handles, start, falloff, handleFitOptions());
-            // The weights are the weights alone's, the edit's change on top of them.
+            // The weights are the weights alone's and stay so: the carried offsets take the
+            // handles the rest of the way (exactly: the carry holds each handle's offset).
             CHECK(h.fit.weights == alone.fit.weights);
             CHECK(h.weightsWorstShare == alone.worstShare);
-            CHECK(h.fit.iterations > alone.fit.iterations);
-            REQUIRE(h.localChange.size() == 3);
+            CHECK(h.fit.iterations == alone.fit.iterations);
             CHECK(h.falloff == falloff);
-            CHECK(h.worstShare < 1e-3);
+            CHECK(h.worstShare < 1e-9);
             CHECK(h.worstShare <= alone.worstShare);
-            CHECK(h.componentShare <= 1 + 1e-9);
             // Beyond the radius of both handles: the weights alone's pose, not the start's.
             const Eigen::MatrixXd f = editor.vertexFalloffs(handles.vertices, falloff);
             int beyond = 0;

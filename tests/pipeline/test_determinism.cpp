@@ -117,7 +117,6 @@ void checkSame(const Fits& a, const Fits& b) {
     CHECK(sameBits(a.handles.pose, b.handles.pose));
     CHECK(a.handles.fit.iterations == b.handles.fit.iterations);
     INFO("local edit poses differ by " << maxDifference(a.local.pose, b.local.pose));
-    CHECK(sameBits(a.local.localChange, b.local.localChange));
     CHECK(sameBits(a.local.pose, b.local.pose));
     INFO("held-out weights differ by " << maxDifference(a.heldOut.fit.weights, b.heldOut.fit.weights));
     CHECK(sameBits(a.heldOut.fit.weights, b.heldOut.fit.weights));

@@ -27,13 +27,12 @@ def test_every_docs_example_runs(tmp_path, capsys, monkeypatch):
     assert "iteration 000, E=" in out and "<sparsedg.Result: dg, K = 3, 12 frames, 105 vertices>" in out
     assert (tmp_path / "strip.h5").exists()
     # The handles example: mesh IK (the default) changes the weights and lands the handle;
-    # falloff=0 changes the weights alone; the local edit has the weights alone's weights, its
-    # change is in local_change and takes the handle the rest of the way.
+    # falloff=0 changes the weights alone; falloff=0.2 keeps the weights alone's weights and
+    # carries the rest over the surface, so the handle lands.
     ik, edit, alone = namespace["ik"], namespace["edit"], namespace["alone"]
-    assert ik.worst_distance < 1e-6 and ik.local_change is None and np.abs(ik.weights - ik.start).max() > 0
-    assert np.array_equal(edit.weights, alone.weights) and np.abs(edit.local_change).max() > 0
-    assert edit.worst_distance <= alone.worst_distance
-    assert 0 < edit.component_share <= 1 and alone.local_change is None
+    assert ik.worst_distance < 1e-6 and np.abs(ik.weights - ik.start).max() > 0
+    assert np.array_equal(edit.weights, alone.weights) and np.abs(edit.pose - alone.pose).max() > 0
+    assert edit.worst_distance < 1e-6 < alone.worst_distance and edit.falloff == 0.2 and alone.falloff == 0
     assert np.abs(alone.weights - alone.start).max() > 0
     # The files example: the reference SPLOCS tool's trace.
     assert abs(namespace["cyl"].objectives[-1] - 2311.259752) < 1e-5

@@ -67,15 +67,14 @@ def test_fit_handles_equals_the_cli(result, tube_files):
     pair = result.fit(handles=(np.array(list(handles)), np.array(list(handles.values()))))
     assert np.array_equal(pair.weights, fit.weights)
     # The default is mesh IK (fit/mesh_ik.h): the handles met, no local edit.
-    assert fit.local_change is None and "mesh IK" in printed and fit.worst_share < 1e-9
-    # falloff=0.2, as `--falloff 0.2`: the weights alone first, then a local edit from them whose
-    # change is local_change; how far the components took the handles is printed alike.
+    assert fit.falloff == 0 and "mesh IK" in printed and fit.worst_share < 1e-9
+    # falloff=0.2, as `--falloff 0.2`: the weights alone first, then the rest carried over the
+    # surface within that radius; the radius is printed alike.
     out2 = tube_files / "fit-handles-local.obj"
     printed2 = run_cli("fit", tube_files / "cli.h5", "--handles", path, "--falloff", "0.2", "-o", out2)
     local = result.fit(handles=handles, falloff=0.2)
     assert np.abs(local.pose - read_obj_vertices(out2)).max() <= 1e-9 * diagonal(expected)
-    assert local.local_change.shape == (result.K,)
-    assert ("took the handles %.1f%% of the rest of the way" % (100 * local.component_share)) in printed2
+    assert local.falloff == 0.2 and "falloff 0.2 of the diagonal" in printed2 and local.worst_share < 1e-9
     # falloff="auto": the data's reach, as `--falloff auto` (the radius printed and returned).
     out3 = tube_files / "fit-handles-auto.obj"
     printed3 = run_cli("fit", tube_files / "cli.h5", "--handles", path, "--falloff", "auto", "-o", out3)
@@ -87,7 +86,7 @@ def test_fit_handles_equals_the_cli(result, tube_files):
     printed0 = run_cli("fit", tube_files / "cli.h5", "--handles", path, "--falloff", "0", "-o", out0)
     alone = result.fit(handles=handles, falloff=0)
     assert np.abs(alone.pose - read_obj_vertices(out0)).max() <= 1e-9 * diagonal(expected)
-    assert alone.local_change is None and "local edit" not in printed0
+    assert alone.falloff == 0 and "carried over the surface" not in printed0
     assert not np.array_equal(alone.weights, np.zeros(result.K))
     # The local edit's weights are the weights alone's, its handles no farther than theirs.
     assert np.array_equal(local.weights, alone.weights) and local.worst_share <= alone.worst_share

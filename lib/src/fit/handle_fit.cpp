@@ -90,13 +90,14 @@ HandleFit editHandlesLocally(const PoseModel& model, const LocalEditor& editor, 
         if (!(falloff > 0)) falloff = kDragFalloff;  // no component moves them
     }
     out.falloff = falloff;
-    const LocalEditFit edit = editor.fit(targets, EditedPose{weightsAlone.fit.weights, {}}, falloff, options);
-    out.fit = weightsAlone.fit;  // the weights and the weights' fit; its counts with the edit's
-    out.fit.iterations += edit.fit.iterations;
-    out.fit.rejectedSteps += edit.fit.rejectedSteps;
+    // The weights held: the edit's offsets alone take the handles the rest of the way. Refitting
+    // the masked components from the weights alone's pose traded the far mesh for the markers
+    // (docs/quality.md, the falloff range: worse at large radii on cloth-figure and the creature).
+    WeightFitOptions held = options;
+    held.maxIterations = 0;
+    const LocalEditFit edit = editor.fit(targets, EditedPose{weightsAlone.fit.weights, {}}, falloff, held);
+    out.fit = weightsAlone.fit;
     out.weightsWorstShare = weightsAlone.worstShare;
-    out.localChange = edit.edit.change;
-    out.componentShare = edit.componentShare;
     out.pose = edit.pose;
     measureHandles(model, targets, out);
     return out;

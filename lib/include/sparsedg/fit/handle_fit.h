@@ -33,10 +33,6 @@ struct HandleFit {
     double worstDistance = 0;   // the largest handle distance to its target, input units
     int worstVertex = -1;       // its vertex
     double worstShare = 0;      // worstDistance over the reference's bounding-box diagonal
-    // fitHandlesLocally: the local edit's weight changes on top of fit.weights (the weights
-    // alone's, fitHandles' from the start); empty otherwise.
-    Eigen::VectorXd localChange;
-    double componentShare = 1;  // fitHandlesLocally: LocalEditFit::componentShare (of what the weights left)
     double falloff = 0;         // fitHandlesLocally: the edit's radius (the data's with kDataFalloff)
     double weightsWorstShare = 0;  // fitHandlesLocally: worstShare of the weights alone, before the edit
 };
@@ -44,10 +40,11 @@ struct HandleFit {
 // `targets` in input units (targets.normalised must be false); `fit` is the model's.
 HandleFit fitHandles(const PoseModel& model, WeightFit& fit, const VertexTargets& targets, const Eigen::VectorXd& start,
                      const WeightFitOptions& options);
-// Weights first, then a local edit: the weights alone exactly as fitHandles fits them from
-// `start` (with the options' stillness), then a local edit (fit/local_editor.h) of radius
-// `falloff` (share of the diagonal) around the handles, from that pose, takes them the rest of
-// the way. Beyond the radius of every handle the pose is the weights alone's, so as the radius
+// Weights first, then what they leave carried like a surface: the weights alone exactly as
+// fitHandles fits them from `start` (with the options' stillness), then, the weights held, the
+// offsets of a local edit (fit/local_editor.h) of radius `falloff` (share of the diagonal)
+// around the handles take them the rest of the way (the offsets carried over the region the
+// edit reaches, its border held). Beyond the radius of every handle the pose is the weights alone's, so as the radius
 // goes to 0 the fit tends to the weights alone (`--falloff 0`). A handles file poses the whole
 // figure this way; a drag (fit/local_drag.h) is a local edit from the pose it starts on and
 // moves nothing beyond its radius. kDataFalloff (fit/handle_defaults.h): the radius is the

@@ -1,5 +1,6 @@
 #include "support.h"
 
+#include "sparsedg/geometry/cotangent_laplacian.h"
 #include "sparsedg/io/obj_file.h"
 #include "sparsedg/io/result_file.h"
 #include "sparsedg/io/splocs_files.h"
@@ -232,6 +233,27 @@ int runCli(const std::string& arguments, std::string* output) {
     int status = pclose(pipe);
     if (output) *output = text;
     return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+double creaseMeasure(const Positions& field, const Positions& rest, const Triangles& faces, double reach) {
+    const CotangentLaplacian l = clampedCotangentLaplacian(rest, faces);
+    const double largest = field.rowwise().norm().maxCoeff();
+    if (!(largest > 0)) return 0;
+    // An open border's vertices are left out: there L u is the flux across the border, not a bend.
+    std::map<std::pair<int, int>, int> edgeUses;
+    for (Eigen::Index f = 0; f < faces.rows(); ++f)
+        for (int c = 0; c < 3; ++c) ++edgeUses[std::minmax(faces(f, c), faces(f, (c + 1) % 3))];
+    std::vector<char> onBorder(static_cast<size_t>(field.rows()), 0);
+    for (const auto& [edge, uses] : edgeUses)
+        if (uses == 1) onBorder[static_cast<size_t>(edge.first)] = onBorder[static_cast<size_t>(edge.second)] = 1;
+    double sharpest = 0;
+    for (Eigen::Index v = 0; v < field.rows(); ++v) {
+        if (!(l.mass(v) > 0) || onBorder[static_cast<size_t>(v)]) continue;
+        Eigen::RowVector3d lu = Eigen::RowVector3d::Zero();
+        for (const CotangentNeighbour& n : l.neighbours[static_cast<size_t>(v)]) lu += n.weight * (field.row(v) - field.row(n.vertex));
+        sharpest = std::max(sharpest, lu.norm() / l.mass(v));
+    }
+    return sharpest * reach * reach / largest;
 }
 
 }  // namespace sdg::test

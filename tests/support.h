@@ -44,6 +44,12 @@ TriangleMesh grid(double sx, double sy, int nx, int ny);
 // z) with two smooth joints at a third and two thirds of its length that bend by different,
 // frame-dependent angles; frame 0 is straight. Stands in for a posed character limb.
 MeshSequence articulatedTube(int frames, int around = 64, int rings = 80);
+// How sharply a displacement field over a mesh bends: the largest |M^-1 L u| (the cotangent
+// Laplacian of geometry/cotangent_laplacian.h over the lumped mass, per vertex off the mesh's
+// open border, at rest) times reach^2 over the largest |u|. Scale-free: a smooth fade of the field over `reach` gives a few
+// units (a smoothstep bump 1 - 3 s^2 + 2 s^3, s = distance / reach, about 12 at its top); a tent
+// at a vertex or a crease along a line grows as the mesh is refined.
+double creaseMeasure(const Positions& field, const Positions& rest, const Triangles& faces, double reach);
 // Writes the frames as <folder>/frame_000.obj ... (folder created; full precision, exact round trip).
 void writeObjFrames(const MeshSequence& sequence, const std::string& folder);
 

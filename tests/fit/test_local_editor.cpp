@@ -1,6 +1,7 @@
 // Local edits (fit/local_editor.h): nothing beyond the falloff radius changes, the handles land on
 // their targets, a stored edit gives back its pose, a second edit keeps the first, and bad edits
-// are refused (the drag gesture: test_local_drag).
+// are refused, and the offsets' carry makes no tent or crease at the handles (the drag gesture:
+// test_local_drag).
 #include <catch2/catch.hpp>
 #include <cstdio>
 
@@ -259,6 +260,43 @@ TEST_CASE("a local edit's offsets carry no vertex farther than the farthest hand
             const double field = (fit.pose - components).rowwise().norm().maxCoeff();
             INFO((method == Method::Vertex ? "vertex" : "dg") << ", falloff " << radius);
             CHECK(field <= missing * (1 + 1e-9) + 1e-12 * diag);
+        }
+    }
+}
+
+TEST_CASE("a local edit's offsets bend the surface no more sharply than a smooth fade: no tent at the handles", "[localedit]") {
+    // The still tube (everything the edit does is its offsets' carry): a vertex three rings below
+    // the top pulled, then it and the opposite side of its ring pulled different ways (their
+    // falloffs overlap). The crease measure (tests/support.h) of the edit's displacement against
+    // that of a smoothstep fade over the same radius from the same centres (the harmonic carry's
+    // tent measured 59-304 here, against 11-34 for the fade; the bounded biharmonic one 15-48).
+    const Decomposition& d = stillTube();
+    const PoseModel model(d);
+    const LocalEditor editor(model);
+    const EditedPose rest{Eigen::VectorXd::Zero(d.componentCount()), {}};
+    const Positions before = editor.pose(rest);
+    const double diag = diagonal(before);
+    const int around = 16, below = endVertex(before, true) - 3 * around;  // tube(): ring r's vertex a at r * 16 + a
+    const int opposite = (below / around) * around + (below % around + around / 2) % around;
+    for (const int handles : {1, 2}) {
+        VertexTargets targets;
+        targets.vertices = {below, opposite};
+        targets.positions.resize(2, 3);
+        targets.positions.row(0) = before.row(below) + diag * Eigen::RowVector3d(0.0, 0.03, -0.01);
+        targets.positions.row(1) = before.row(opposite) + diag * Eigen::RowVector3d(-0.05, 0.0, 0.0);
+        targets.vertices.resize(static_cast<size_t>(handles));
+        targets.positions.conservativeResize(handles, 3);
+        for (const double radius : {0.2, 0.5}) {
+            const LocalEditFit fit = editor.fit(targets, rest, radius, handleFitOptions());
+            Positions fade = Positions::Zero(before.rows(), 3);
+            fade.col(0) = editor.falloff(targets.vertices, radius);  // per vertex (vertex SPLOCS)
+            const double reach = radius * diag;
+            const double edit = creaseMeasure(fit.pose - before, before, d.faces, reach);
+            const double smooth = creaseMeasure(fade, before, d.faces, reach);
+            std::printf("%d handle(s), falloff %.1f: crease measure of the edit %.1f, of a smoothstep fade %.1f\n", handles, radius,
+                        edit, smooth);
+            INFO(handles << " handle(s), falloff " << radius);
+            CHECK(edit < 3 * smooth);
         }
     }
 }

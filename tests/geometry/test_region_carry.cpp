@@ -1,7 +1,9 @@
 // The carry of values at a few vertices over a region (geometry/region_carry.h): a known harmonic
 // answer (a tent between a line of points and the region's border on a regular grid), the values
 // exact at the points and 0 outside, the maximum principle with overlapping points of opposite
-// values (harmonic), the biharmonic carry smooth where the harmonic one is pointed, and bad input.
+// values (harmonic and bounded biharmonic), the biharmonic carry smooth where the harmonic one is
+// pointed, the bounded biharmonic carry without the harmonic one's tent and crease (the crease
+// measure of tests/support.h against a smoothstep fade's), and bad input.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -64,6 +66,67 @@ TEST_CASE("overlapping points never carry a vertex beyond the largest value (har
                 if (!region[static_cast<size_t>(v)]) CHECK(u.row(v).norm() == 0.0);
             if (order == CarryOrder::Harmonic) CHECK(u.rowwise().norm().maxCoeff() <= largest * (1 + 1e-12));
         }
+        const Positions bounded = RegionCarry(l, region, points, CarryOrder::BoundedBiharmonic).carry(values);
+        for (size_t p = 0; p < points.size(); ++p) CHECK((bounded.row(points[p]) - values.row(static_cast<Eigen::Index>(p))).norm() == 0.0);
+        CHECK(bounded.rowwise().norm().maxCoeff() <= values.rowwise().norm().maxCoeff() * (1 + 1e-12));
+    }
+}
+
+TEST_CASE("the bounded biharmonic carry blends the values with coefficients >= 0 summing to at most 1, where the plain one overshoots", "[carry]") {
+    const TriangleMesh g = test::grid(1.0, 1.0, kN, kN);
+    const CotangentLaplacian l = clampedCotangentLaplacian(g.vertices, g.faces);
+    std::vector<char> region(g.vertices.rows(), 0);
+    for (Eigen::Index v = 0; v < g.vertices.rows(); ++v)
+        region[static_cast<size_t>(v)] = (g.vertices.row(v) - Eigen::RowVector3d(0.5, 0.5, 0)).norm() < 0.42;
+    // Two points two cells apart, one pulled up by 1 and one held: a plate overshoots past the
+    // pulled one (above 1) and dips below 0 past the held one.
+    const std::vector<int> points = {at(9, 10), at(11, 10)};
+    Positions values(2, 3);
+    values << 0, 0, 1, 0, 0, 0;
+    const Positions plain = RegionCarry(l, region, points, CarryOrder::Biharmonic).carry(values);
+    const Positions bounded = RegionCarry(l, region, points, CarryOrder::BoundedBiharmonic).carry(values);
+    std::printf("two points: the plain biharmonic carry spans %.3f .. %.3f, the bounded one %.3f .. %.3f\n", plain.col(2).minCoeff(),
+                plain.col(2).maxCoeff(), bounded.col(2).minCoeff(), bounded.col(2).maxCoeff());
+    CHECK(plain.col(2).maxCoeff() > 1.01);
+    CHECK(plain.col(2).minCoeff() < -0.01);
+    // Coefficients >= 0 summing to at most 1 on values (0, 0, 1) and (0, 0, 0): u_z in [0, 1], u_x = u_y = 0.
+    CHECK(bounded.col(2).minCoeff() >= 0.0);
+    CHECK(bounded.col(2).maxCoeff() <= 1.0);
+    CHECK(bounded.leftCols(2).cwiseAbs().maxCoeff() == 0.0);
+    CHECK(bounded(at(9, 10), 2) == 1.0);
+    CHECK(bounded(at(11, 10), 2) == 0.0);
+    // Where nothing is cut (far from the points' overshoot) it is the plain carry.
+    CHECK(std::abs(bounded(at(5, 10), 2) - plain(at(5, 10), 2)) < 1e-12);
+}
+
+TEST_CASE("the bounded biharmonic carry has no tent at its points and no crease at the border; the harmonic one has both", "[carry]") {
+    const TriangleMesh g = test::grid(1.0, 1.0, kN, kN);
+    const double reach = 0.42;
+    std::vector<char> region(g.vertices.rows(), 0);
+    Positions fade = Positions::Zero(g.vertices.rows(), 3);  // a smoothstep fade over the reach: the smooth reference
+    for (Eigen::Index v = 0; v < g.vertices.rows(); ++v) {
+        const double s = (g.vertices.row(v) - Eigen::RowVector3d(0.5, 0.5, 0)).norm() / reach;
+        region[static_cast<size_t>(v)] = s < 1;
+        if (s < 1) fade(v, 2) = 1 - s * s * (3 - 2 * s);
+    }
+    const CotangentLaplacian l = clampedCotangentLaplacian(g.vertices, g.faces);
+    const double smooth = test::creaseMeasure(fade, g.vertices, g.faces, reach);
+    // One point pulled; then two points three cells apart pulled different ways (overlapping handles).
+    const std::vector<std::vector<int>> pointSets = {{at(10, 10)}, {at(9, 10), at(12, 10)}};
+    Positions two(2, 3);
+    two << 0, 0, 1, 0.3, 0, 0.6;
+    for (size_t c = 0; c < pointSets.size(); ++c) {
+        const Positions values = c == 0 ? Positions(Eigen::RowVector3d(0, 0, 1)) : two;
+        const double harmonic = test::creaseMeasure(RegionCarry(l, region, pointSets[c]).carry(values), g.vertices, g.faces, reach);
+        const double bounded = test::creaseMeasure(RegionCarry(l, region, pointSets[c], CarryOrder::BoundedBiharmonic).carry(values),
+                                                   g.vertices, g.faces, reach);
+        std::printf("%zu point(s): crease measure harmonic %.1f, bounded biharmonic %.1f, a smoothstep fade %.1f\n", c + 1, harmonic,
+                    bounded, smooth);
+        INFO(c + 1 << " point(s)");
+        // At most three times a smoothstep fade's (the plate's point value has a mild log term in
+        // its Laplacian); the harmonic tent is ten times it on this grid and grows as it is refined.
+        CHECK(harmonic > 3 * smooth);
+        CHECK(bounded < 3 * smooth);
     }
 }
 

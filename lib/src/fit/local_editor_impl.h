@@ -84,10 +84,11 @@ struct LocalEditor::Impl {
     // The offsets' carry: the clamped cotangent Laplacian at rest (built on first use) and the
     // shapes of the last few edits (a pose is evaluated on every slider move).
     static constexpr size_t kShapesKept = 32;
-    // Harmonic: no vertex moves farther than the farthest handle's offset (the maximum principle);
-    // the biharmonic carry measured about a tenth lower rms on the marker measure but overshoots
-    // (docs/quality.md, "Posing from markers").
-    static constexpr CarryOrder carryOrder = CarryOrder::Harmonic;
+    // Bounded biharmonic: no vertex moves farther than the farthest handle's offset (the maximum
+    // principle, as the harmonic carry), without the harmonic carry's tent at each handle and
+    // crease at the border; the plain biharmonic carry overshoots (docs/quality.md, "Posing from
+    // markers").
+    static constexpr CarryOrder carryOrder = CarryOrder::BoundedBiharmonic;
     mutable std::mutex shapeMutex;
     mutable std::optional<CotangentLaplacian> laplacian;
     mutable std::vector<std::shared_ptr<const EditShape>> shapes;  // the most recent last

@@ -17,6 +17,9 @@ struct RegionCarry::Impl {
     // rhs = coupling * values: how the points' values drive the free vertices (F x P).
     Eigen::SparseMatrix<double> coupling;
     Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver;
+    // BoundedBiharmonic: each point's biharmonic coordinate at the free vertices (F x P), the
+    // field that is 1 at the point and 0 at the other points and outside the region.
+    Eigen::MatrixXd coordinates;
 };
 
 RegionCarry::RegionCarry(const CotangentLaplacian& laplacian, const std::vector<char>& inRegion, std::vector<int> points,
@@ -101,6 +104,7 @@ RegionCarry::RegionCarry(const CotangentLaplacian& laplacian, const std::vector<
     for (int r = 0; r < F; ++r) system.coeffRef(r, r) += ridge;
     m.solver.compute(system);
     if (m.solver.info() != Eigen::Success) throw InputError("the carry's system over the region could not be factored");
+    if (order == CarryOrder::BoundedBiharmonic && P > 0) m.coordinates = m.solver.solve(Eigen::MatrixXd(m.coupling));
 }
 
 RegionCarry::~RegionCarry() = default;
@@ -114,6 +118,17 @@ Positions RegionCarry::carry(const Positions& values) const {
     Positions out = Positions::Zero(m.vertices, 3);
     for (size_t p = 0; p < m.points.size(); ++p) out.row(m.points[p]) = values.row(static_cast<Eigen::Index>(p));
     if (m.freeVertices.empty() || m.points.empty()) return out;
+    if (m.order == CarryOrder::BoundedBiharmonic) {
+        // Coefficients >= 0 that sum to at most 1: the coordinates' small negative lobes cut
+        // off, and where they sum past 1 (an overshoot) scaled back to 1.
+        for (size_t r = 0; r < m.freeVertices.size(); ++r) {
+            Eigen::RowVectorXd w = m.coordinates.row(static_cast<Eigen::Index>(r)).cwiseMax(0.0);
+            const double sum = w.sum();
+            if (sum > 1) w /= sum;
+            out.row(m.freeVertices[r]) = w * values;
+        }
+        return out;
+    }
     const Eigen::MatrixXd rhs = m.coupling * values;
     const Eigen::MatrixXd solved = m.solver.solve(rhs);
     for (size_t r = 0; r < m.freeVertices.size(); ++r) out.row(m.freeVertices[r]) = solved.row(static_cast<Eigen::Index>(r));

@@ -20,10 +20,12 @@
 // surrounding mostly twists), and no component may move the handle at all (a body no component
 // deforms): the offsets then take the handles the rest of the way. An offset is what is still
 // missing at its handle (centre or pin inside the region), and the offsets are carried over the
-// region the edit reaches (the vertices nearer the centres than the radius) as a harmonic field
-// with the region's border held still (geometry/region_carry.h, the clamped cotangent
-// Laplacian at rest): every handle lands exactly, and by the maximum principle no vertex moves
-// farther than the farthest handle's offset, however the handles' regions overlap. Each edit's
+// region the edit reaches (the vertices nearer the centres than the radius) like a thin plate
+// with the region's border held still (geometry/region_carry.h, the bounded biharmonic carry on
+// the clamped cotangent Laplacian at rest): every handle lands exactly, the field is smooth at
+// the handles and fades out flat at the border (no tent, no crease), and its coefficients are
+// >= 0 and sum to at most 1, so no vertex moves farther than the farthest handle's offset,
+// however the handles' regions overlap. Each edit's
 // shape (falloff, region, the carry's factorisation) is kept for the last few edits, so a pose
 // is evaluated again with one back-substitution per edit.
 #include <Eigen/Core>

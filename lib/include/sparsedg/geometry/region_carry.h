@@ -8,13 +8,22 @@
 //
 // The harmonic carry obeys the maximum principle: its weights are non-negative, so every vertex's
 // value is a blend of the points' with non-negative coefficients that sum to at most 1, and no
-// vertex moves farther than the farthest point does (overlapping points never bulge). It is
-// pointed at the points (a membrane pulled at one vertex forms a tent). The biharmonic carry is
-// smooth there but may overshoot a little between points. A part of the region without a
-// border (a whole mesh part within it) moves with its points (one point: a translation).
+// vertex moves farther than the farthest point does (overlapping points never bulge). But it is
+// pointed at the points: a membrane pulled at one vertex forms a tent (in the continuum a log
+// singularity), and it meets the border at an angle, so a pose shows a crease at each handle. The
+// biharmonic carry is smooth at the points and fades out flat at the border, but may overshoot
+// between points. The bounded biharmonic carry keeps both: each point's biharmonic coordinate
+// (1 at it, 0 at the other points and outside the region), cut off below 0 and, where they sum
+// past 1, scaled back to a sum of 1, blends the points' values: coefficients >= 0 summing to at
+// most 1 again (the maximum principle by construction), exact at the points (there the
+// coordinates are 1 and 0), and smooth wherever no coordinate is cut (measured in
+// docs/quality.md, "Posing from markers"). A part of the region without a border (a whole mesh
+// part within it) moves with its points (one point: a translation).
 //
 // The system over the region's free vertices is factored once (Eigen's SimplicialLDLT) in the
-// constructor; carry() is one back-substitution. Serial and in a fixed order: the same bits.
+// constructor (the bounded carry also solves for its P coordinates there); carry() is one
+// back-substitution (bounded: a blend of P coordinates per vertex). Serial and in a fixed order:
+// the same bits.
 #include <memory>
 #include <vector>
 
@@ -23,7 +32,7 @@
 
 namespace sdg {
 
-enum class CarryOrder { Harmonic, Biharmonic };
+enum class CarryOrder { Harmonic, Biharmonic, BoundedBiharmonic };
 
 class RegionCarry {
 public:

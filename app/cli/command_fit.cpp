@@ -61,7 +61,7 @@ const char* kHelp =
     "  --prior P            --handles, mesh IK: the weight of the prior (default 1e-4)\n"
     "  --falloff R|auto     --handles: instead a local edit of the weights (felt fully at the handles,\n"
     "                       fading out to nothing at geodesic distance R, a share of the diagonal),\n"
-    "                       offsets carried over that region like a membrane taking the handles the\n"
+    "                       offsets carried over that region like a thin plate taking the handles the\n"
     "                       rest of the way (printed); auto: R from the data, the largest reach of\n"
     "                       the moving handles (how far what the components that move them move;\n"
     "                       0.2 where none does; printed); 0: the weights alone, as --rigid always fits\n"

@@ -99,7 +99,7 @@ TEST_CASE("the bounded biharmonic carry blends the values with coefficients >= 0
     CHECK(std::abs(bounded(at(5, 10), 2) - plain(at(5, 10), 2)) < 1e-12);
 }
 
-TEST_CASE("the bounded biharmonic carry has no tent at its points and no crease at the border; the harmonic one has both", "[carry]") {
+TEST_CASE("the bounded biharmonic carry has no tent at its points and no crease at the border, the harmonic one has both", "[carry]") {
     const TriangleMesh g = test::grid(1.0, 1.0, kN, kN);
     const double reach = 0.42;
     std::vector<char> region(g.vertices.rows(), 0);

@@ -27,7 +27,7 @@
 // >= 0 and sum to at most 1, so no vertex moves farther than the farthest handle's offset,
 // however the handles' regions overlap. Each edit's
 // shape (falloff, region, the carry's factorisation) is kept for the last few edits, so a pose
-// is evaluated again with one back-substitution per edit.
+// is evaluated again with one blend of its handles' coordinates per edit.
 #include <Eigen/Core>
 #include <memory>
 #include <vector>

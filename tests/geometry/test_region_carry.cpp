@@ -123,8 +123,10 @@ TEST_CASE("the bounded biharmonic carry has no tent at its points and no crease 
         std::printf("%zu point(s): crease measure harmonic %.1f, bounded biharmonic %.1f, a smoothstep fade %.1f\n", c + 1, harmonic,
                     bounded, smooth);
         INFO(c + 1 << " point(s)");
-        // At most three times a smoothstep fade's (the plate's point value has a mild log term in
-        // its Laplacian); the harmonic tent is ten times it on this grid and grows as it is refined.
+        // At most three times a smoothstep fade's on this grid (the plate's field near a point goes
+        // as r^2 log r: its measure grows slowly as the grid is refined, 15 / 22 / 29 / 36 at 10 /
+        // 20 / 40 / 80 cells a side); the harmonic tent is ten times the fade's here and grows
+        // with the square of the refinement (35 / 117 / 398 / 1380, docs/quality.md).
         CHECK(harmonic > 3 * smooth);
         CHECK(bounded < 3 * smooth);
     }

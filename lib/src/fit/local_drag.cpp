@@ -3,6 +3,8 @@
 
 #include "local_editor_impl.h"
 
+#include <algorithm>
+
 namespace sdg {
 
 struct LocalDrag::Impl {
@@ -33,28 +35,51 @@ struct LocalDrag::Impl {
         shape = e.shape(centres, holds, radius);  // checks the centres, the holds and the radius
         const Eigen::VectorXd& f = shape->falloff;
         // Row 0: the pose before the edit (its weight fixed at 1); then every component that the
-        // falloff leaves non-zero, masked.
-        // C is column-major (an element's blocks of all K components together): one pass over the
-        // elements the falloff reaches, in memory order, finds the components and fills their rows.
-        const Eigen::MatrixXd& C = d.solution.components;
+        // falloff leaves non-zero, masked. Made from the components' supports (their non-zero
+        // blocks), as sparse as they are: a dense (m + 1) x (b elements) matrix is hundreds of
+        // MB at K = 100 on ict-facehead, and filling and scanning it was most of a press.
+        const std::vector<ComponentSupport>& supports = e.model.supports();
         const int b = d.blockSize();
-        std::vector<int> inside;
-        for (Eigen::Index el = 0; el < f.size(); ++el)
-            if (f(el) > 0) inside.push_back(static_cast<int>(el));
-        std::vector<char> reaches(static_cast<size_t>(K), 0);
-        for (const int el : inside)
-            for (int k = 0; k < K; ++k)
-                if (!reaches[static_cast<size_t>(k)] && !(C.block(k, b * el, 1, b).array() == 0.0).all()) reaches[static_cast<size_t>(k)] = 1;
-        for (int k = 0; k < K; ++k)
-            if (reaches[static_cast<size_t>(k)]) reached.push_back(k);
+        const auto blockIsZero = [b](const double* block) { return std::all_of(block, block + b, [](double x) { return x == 0.0; }); };
+        for (int k = 0; k < K; ++k) {
+            const std::vector<int>& elements = supports[static_cast<size_t>(k)].elements;
+            if (std::any_of(elements.begin(), elements.end(), [&f](int el) { return f(el) > 0; })) reached.push_back(k);
+        }
         const int m = static_cast<int>(reached.size());
-        Eigen::MatrixXd rows = Eigen::MatrixXd::Zero(m + 1, C.cols());
-        rows.row(0) = e.features(before);
-        for (const int el : inside)
-            for (int i = 0; i < m; ++i)
-                rows.block(i + 1, b * el, 1, b) = f(el) * C.block(reached[static_cast<size_t>(i)], b * el, 1, b);
-        local = std::make_unique<Decomposition>(withComponents(d, std::move(rows)));
-        localModel = std::make_unique<PoseModel>(*local, e.model);
+        std::vector<ComponentSupport> masked(static_cast<size_t>(m) + 1);
+        const Eigen::RowVectorXd q = e.features(before);
+        for (int el = 0; el < d.elementCount(); ++el) {
+            const double* block = q.data() + static_cast<Eigen::Index>(b) * el;
+            if (blockIsZero(block)) continue;
+            masked[0].elements.push_back(el);
+            masked[0].values.insert(masked[0].values.end(), block, block + b);
+        }
+        std::vector<double> product(static_cast<size_t>(b));
+        for (int i = 0; i < m; ++i) {
+            const ComponentSupport& s = supports[static_cast<size_t>(reached[static_cast<size_t>(i)])];
+            ComponentSupport& out = masked[static_cast<size_t>(i) + 1];
+            for (size_t j = 0; j < s.elements.size(); ++j) {
+                const int el = s.elements[j];
+                if (!(f(el) > 0)) continue;
+                for (int c = 0; c < b; ++c) product[static_cast<size_t>(c)] = f(el) * s.values[static_cast<size_t>(b) * j + static_cast<size_t>(c)];
+                if (blockIsZero(product.data())) continue;  // an underflow: C's dense mask left no block either
+                out.elements.push_back(el);
+                out.values.insert(out.values.end(), product.begin(), product.end());
+            }
+        }
+        local = std::make_unique<Decomposition>(meshOf(d, m + 1));
+        if (d.representation().posesAreDisplacements()) {
+            // WeightFit's vertex SPLOCS path reads the components' columns: the dense matrix too
+            // (3 numbers per vertex, not 9 per triangle).
+            Eigen::MatrixXd& rows = local->solution.components;
+            rows = Eigen::MatrixXd::Zero(m + 1, static_cast<Eigen::Index>(b) * d.elementCount());
+            for (int i = 0; i <= m; ++i) {
+                const ComponentSupport& s = masked[static_cast<size_t>(i)];
+                for (size_t j = 0; j < s.elements.size(); ++j)
+                    for (int c = 0; c < b; ++c) rows(i, static_cast<Eigen::Index>(b) * s.elements[j] + c) = s.values[static_cast<size_t>(b) * j + static_cast<size_t>(c)];
+            }
+        }
+        localModel = std::make_unique<PoseModel>(*local, e.model, std::move(masked));
         weightFit = std::make_unique<WeightFit>(*localModel);
         earlier = e.offsets(before);
         beforePose = e.pose(before, true);

@@ -30,18 +30,25 @@ inline double smoothstep(double x) {
     return x * x * (3.0 - 2.0 * x);
 }
 
-// A decomposition of the same mesh whose components are `components` (rows): what a pose model
-// of masked or summed features is built on. Only what posing reads is copied.
-inline Decomposition withComponents(const Decomposition& d, Eigen::MatrixXd components) {
+// A decomposition of the same mesh with K components that it does not hold: what a pose model of
+// masked or summed features is built on (PoseModel's constructor from supports). Only what
+// posing reads is copied.
+inline Decomposition meshOf(const Decomposition& d, int K) {
     Decomposition out;
     out.settings = d.settings;
     out.settings.sliverGuard = 0;  // the guard acts on frames' features; these are poses'
     out.faces = d.faces;
     out.reference = d.reference;
     out.normalization = d.normalization;
-    out.solution.weights = Eigen::MatrixXd::Zero(1, components.rows());
-    out.solution.components = std::move(components);
+    out.solution.weights = Eigen::MatrixXd::Zero(1, K);
     out.solution.dataScale = d.solution.dataScale;
+    return out;
+}
+
+// The same holding `components` (rows).
+inline Decomposition withComponents(const Decomposition& d, Eigen::MatrixXd components) {
+    Decomposition out = meshOf(d, static_cast<int>(components.rows()));
+    out.solution.components = std::move(components);
     return out;
 }
 
@@ -68,6 +75,7 @@ struct EditShape {
 };
 
 using local_edit_detail::smoothstep;
+using local_edit_detail::meshOf;
 using local_edit_detail::withComponents;
 
 struct LocalEditor::Impl {

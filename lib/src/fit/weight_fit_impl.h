@@ -110,32 +110,29 @@ struct WeightFit::Impl {
     }
 
     explicit Impl(const PoseModel& m) : model(m), d(m.decomposition()), reconstructor(m.reconstructor()), placementRule(m.placement()) {
-        const Eigen::MatrixXd& c = d.solution.components;
-        K = static_cast<int>(c.rows());
+        // From the model's supports (its components' non-zero blocks): C is not read again.
+        const std::vector<ComponentSupport>& supports = m.supports();
+        K = static_cast<int>(supports.size());
         alive.assign(K, 0);
-        const int b = d.blockSize(), n = d.elementCount();
-        if (!reconstructor) {
-            for (int e = 0; e < n; ++e)
-                for (int k = 0; k < K; ++k)
-                    if (!alive[k] && !(c.block(k, b * e, 1, b).array() == 0.0).all()) alive[k] = 1;
-            return;
-        }
-        // One pass over C: each triangle's non-zero blocks, and which components have any.
-        pairStart.assign(1, 0);
-        std::vector<char> nonZero(static_cast<size_t>(K));
-        for (int e = 0; e < n; ++e) {
-            // Triangle e's blocks: 9 columns of K numbers, contiguous (C is column-major).
-            const double* block = c.data() + static_cast<Eigen::Index>(9) * e * K;
-            std::fill(nonZero.begin(), nonZero.end(), 0);
-            for (int j = 0; j < 9; ++j)
-                for (int k = 0; k < K; ++k) nonZero[static_cast<size_t>(k)] |= block[j * K + k] != 0.0;
-            for (int k = 0; k < K; ++k) {
-                if (!nonZero[static_cast<size_t>(k)]) continue;
-                alive[k] = 1;
-                pairComponent.push_back(k);
-                for (int j = 0; j < 9; ++j) pairValue.push_back(block[j * K + k]);
+        for (int k = 0; k < K; ++k) alive[k] = !supports[static_cast<size_t>(k)].elements.empty();
+        if (!reconstructor) return;
+        // Each triangle's blocks, in component order: counted per triangle, then each
+        // component's blocks put in their triangles' places.
+        const int n = d.elementCount();
+        pairStart.assign(static_cast<size_t>(n) + 1, 0);
+        for (const ComponentSupport& s : supports)
+            for (const int e : s.elements) ++pairStart[static_cast<size_t>(e) + 1];
+        for (int e = 0; e < n; ++e) pairStart[e + 1] += pairStart[e];
+        pairComponent.resize(static_cast<size_t>(pairStart[n]));
+        pairValue.resize(9 * static_cast<size_t>(pairStart[n]));
+        std::vector<int> filled(pairStart.begin(), pairStart.end() - 1);
+        for (int k = 0; k < K; ++k) {
+            const ComponentSupport& s = supports[static_cast<size_t>(k)];
+            for (size_t i = 0; i < s.elements.size(); ++i) {
+                const int p = filled[static_cast<size_t>(s.elements[i])]++;
+                pairComponent[static_cast<size_t>(p)] = k;
+                std::copy_n(s.values.begin() + static_cast<std::ptrdiff_t>(9 * i), 9, pairValue.begin() + 9 * static_cast<std::ptrdiff_t>(p));
             }
-            pairStart.push_back(static_cast<int>(pairComponent.size()));
         }
         const int V = static_cast<int>(d.reference.rows());
         incident = &reconstructor->vertexCorners();

@@ -5,6 +5,7 @@
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <string>
 
 #include "sparsedg/geometry/deformation_gradient.h"
 #include "sparsedg/core/errors.h"
@@ -28,11 +29,8 @@ struct PoseModel::Impl {
     // Each component's non-zero blocks, copied out of C once (C's rows are strided by K and mostly
     // zero): a slider move then touches only the component's support, and a pose from scratch
     // reads the supports instead of all of C.
-    struct SparseComponent {
-        std::vector<int> elements;
-        std::vector<double> values;  // blockSize per element
-    };
-    std::vector<SparseComponent> sparse;
+    std::vector<ComponentSupport> sparse;
+    Eigen::Index featureCount = 0;  // blockSize per element
 
     // Incremental evaluation: the last weights, their features and (gradients) their J per triangle.
     mutable std::mutex mutex;
@@ -42,14 +40,22 @@ struct PoseModel::Impl {
     mutable std::vector<int> changedElements;
     mutable std::vector<char> elementChanged;
 
-    Impl(const Decomposition& decomposition, std::shared_ptr<const PoseReconstructor> shared)
-        : d(decomposition), reconstructor(std::move(shared)), sliverGuard(decomposition.sliverGuard()) {
+    // Without `supports`, they are split out of the decomposition's components.
+    Impl(const Decomposition& decomposition, std::shared_ptr<const PoseReconstructor> shared,
+         std::optional<std::vector<ComponentSupport>> supports = std::nullopt)
+        : d(decomposition), reconstructor(std::move(shared)), sliverGuard(decomposition.sliverGuard()),
+          featureCount(static_cast<Eigen::Index>(decomposition.blockSize()) * decomposition.elementCount()) {
         if (!d.representation().posesAreDisplacements()) {
             if (!reconstructor) reconstructor = std::make_shared<const PoseReconstructor>(d.reference, d.faces);
             if (d.rotationsLifted) lifting.emplace(d.faces);
         }
-        splitComponents();
+        if (supports)
+            sparse = std::move(*supports);
+        else
+            splitComponents();
     }
+
+    int K() const { return static_cast<int>(sparse.size()); }
 
     // One pass over C in memory order (column-major: element blocks of all K components).
     void splitComponents() {
@@ -65,7 +71,7 @@ struct PoseModel::Impl {
                 for (int k = 0; k < K; ++k) nonZero[static_cast<size_t>(k)] |= block[j * K + k] != 0.0;
             for (int k = 0; k < K; ++k) {
                 if (!nonZero[static_cast<size_t>(k)]) continue;
-                SparseComponent& s = sparse[static_cast<size_t>(k)];
+                ComponentSupport& s = sparse[static_cast<size_t>(k)];
                 s.elements.push_back(e);
                 for (int j = 0; j < b; ++j) s.values.push_back(block[j * K + k]);
             }
@@ -74,7 +80,7 @@ struct PoseModel::Impl {
 
     // lastFeatures += scale * component k; marks the touched elements when `mark`.
     void addComponent(int k, double scale, bool mark) const {
-        const SparseComponent& s = sparse[static_cast<size_t>(k)];
+        const ComponentSupport& s = sparse[static_cast<size_t>(k)];
         const int b = d.blockSize();
         double* features = lastFeatures.data();
         for (size_t i = 0; i < s.elements.size(); ++i) {
@@ -91,9 +97,7 @@ struct PoseModel::Impl {
     // Brings lastFeatures to w (caller holds the mutex). Returns true when only the elements in
     // changedElements changed, false when all may have.
     bool updateFeatures(const Eigen::VectorXd& w) const {
-        const Eigen::MatrixXd& C = d.solution.components;
-        if (w.size() != C.rows())
-            throw ParameterError("expected " + std::to_string(C.rows()) + " weights, got " + std::to_string(w.size()));
+        checkWeights(w);
         changedElements.clear();
         if (lastWeights.size() == w.size()) {
             const Eigen::VectorXd delta = w - lastWeights;
@@ -106,11 +110,15 @@ struct PoseModel::Impl {
                 return true;
             }
         }
-        lastFeatures = Eigen::RowVectorXd::Zero(C.cols());
+        lastFeatures = Eigen::RowVectorXd::Zero(featureCount);
         for (int k = 0; k < w.size(); ++k)
             if (w(k) != 0) addComponent(k, w(k), false);
         lastWeights = w;
         return false;
+    }
+
+    void checkWeights(const Eigen::VectorXd& w) const {
+        if (w.size() != K()) throw ParameterError("expected " + std::to_string(K()) + " weights, got " + std::to_string(w.size()));
     }
 
     Eigen::RowVectorXd features(const Eigen::VectorXd& w) const {
@@ -162,18 +170,59 @@ struct PoseModel::Impl {
 
 PoseModel::PoseModel(const Decomposition& decomposition) : impl_(std::make_unique<Impl>(decomposition, nullptr)) {}
 
-PoseModel::PoseModel(const Decomposition& decomposition, const PoseModel& sameMesh)
-    : impl_(std::make_unique<Impl>(decomposition, sameMesh.impl_->reconstructor)) {
+namespace {
+
+void checkSameMesh(const Decomposition& decomposition, const PoseModel& sameMesh) {
     const Decomposition& other = sameMesh.decomposition();
     if (decomposition.method() != other.method() || decomposition.faces != other.faces ||
         decomposition.reference != other.reference)
         throw ParameterError("a pose model can share the reconstruction only of the same mesh and method");
+}
+
+// Supports as the header asks for them: K entries, ascending elements in range, blockSize
+// numbers each, no block all zero.
+void checkSupports(const Decomposition& mesh, const std::vector<ComponentSupport>& supports) {
+    if (static_cast<int>(supports.size()) != mesh.componentCount())
+        throw ParameterError("expected the supports of " + std::to_string(mesh.componentCount()) + " components, got " +
+                             std::to_string(supports.size()));
+    const int b = mesh.blockSize(), n = mesh.elementCount();
+    for (size_t k = 0; k < supports.size(); ++k) {
+        const ComponentSupport& s = supports[k];
+        const std::string which = "component " + std::to_string(k) + "'s support: ";
+        if (s.values.size() != static_cast<size_t>(b) * s.elements.size())
+            throw ParameterError(which + std::to_string(s.elements.size()) + " elements but " + std::to_string(s.values.size()) +
+                                 " numbers (" + std::to_string(b) + " each)");
+        for (size_t i = 0; i < s.elements.size(); ++i) {
+            const int e = s.elements[i];
+            if (e < 0 || e >= n || (i > 0 && e <= s.elements[i - 1]))
+                throw ParameterError(which + "element " + std::to_string(e) + " is out of range (0.." + std::to_string(n - 1) +
+                                     ") or not after the one before");
+            if (std::all_of(s.values.begin() + static_cast<std::ptrdiff_t>(b * i), s.values.begin() + static_cast<std::ptrdiff_t>(b * (i + 1)),
+                            [](double x) { return x == 0.0; }))
+                throw ParameterError(which + "the block of element " + std::to_string(e) + " is all zero");
+        }
+    }
+}
+
+}  // namespace
+
+PoseModel::PoseModel(const Decomposition& decomposition, const PoseModel& sameMesh)
+    : impl_(std::make_unique<Impl>(decomposition, sameMesh.impl_->reconstructor)) {
+    checkSameMesh(decomposition, sameMesh);
+}
+
+PoseModel::PoseModel(const Decomposition& mesh, const PoseModel& sameMesh, std::vector<ComponentSupport> supports) {
+    checkSameMesh(mesh, sameMesh);
+    checkSupports(mesh, supports);
+    impl_ = std::make_unique<Impl>(mesh, sameMesh.impl_->reconstructor, std::move(supports));
 }
 PoseModel::~PoseModel() = default;
 PoseModel::PoseModel(PoseModel&&) noexcept = default;
 PoseModel& PoseModel::operator=(PoseModel&&) noexcept = default;
 
 const Decomposition& PoseModel::decomposition() const { return impl_->d; }
+
+const std::vector<ComponentSupport>& PoseModel::supports() const { return impl_->sparse; }
 
 const PoseReconstructor* PoseModel::reconstructor() const {
     return impl_->reconstructor.get();
@@ -183,15 +232,13 @@ Eigen::RowVectorXd PoseModel::features(const Eigen::VectorXd& weights) const { r
 
 Eigen::RowVectorXd PoseModel::featuresFromZero(const Eigen::VectorXd& weights) const {
     const Impl& m = *impl_;
-    const Eigen::MatrixXd& C = m.d.solution.components;
-    if (weights.size() != C.rows())
-        throw ParameterError("expected " + std::to_string(C.rows()) + " weights, got " + std::to_string(weights.size()));
-    Eigen::RowVectorXd out = Eigen::RowVectorXd::Zero(C.cols());
+    m.checkWeights(weights);
+    Eigen::RowVectorXd out = Eigen::RowVectorXd::Zero(m.featureCount);
     const int b = m.d.blockSize();
     for (int k = 0; k < weights.size(); ++k) {
         const double w = weights(k);
         if (w == 0) continue;
-        const Impl::SparseComponent& s = m.sparse[static_cast<size_t>(k)];
+        const ComponentSupport& s = m.sparse[static_cast<size_t>(k)];
         for (size_t i = 0; i < s.elements.size(); ++i) {
             double* q = out.data() + static_cast<Eigen::Index>(b) * s.elements[i];
             const double* v = s.values.data() + static_cast<size_t>(b) * i;
@@ -252,6 +299,8 @@ Eigen::RowVectorXd PoseModel::featuresOfFrame(const Positions& frame) const {
 
 Eigen::VectorXd PoseModel::fitWeights(const Positions& frame, double ridge) const {
     const Decomposition& d = impl_->d;
+    if (d.solution.components.rows() != impl_->K())
+        throw ParameterError("fitting an unseen frame needs the decomposition's components (this model has only their supports)");
     const double s = d.solution.dataScale;
     const Eigen::MatrixXd Cs = d.solution.components * s;  // the solver's scaled space
     const Eigen::RowVectorXd x = featuresOfFrame(frame) * s;

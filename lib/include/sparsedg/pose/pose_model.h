@@ -3,6 +3,7 @@
 // change of a few weights costs only those components (the weight sliders of the studio).
 #include <Eigen/Core>
 #include <memory>
+#include <vector>
 
 #include "sparsedg/decompose/decomposition.h"
 #include "sparsedg/pose/pose_placement.h"
@@ -11,6 +12,13 @@ namespace sdg {
 
 class PoseReconstructor;
 
+// One component's non-zero blocks: the elements (ascending) where any of its blockSize numbers
+// is non-zero, and those numbers, blockSize per element in the order of `elements`.
+struct ComponentSupport {
+    std::vector<int> elements;
+    std::vector<double> values;
+};
+
 class PoseModel {
 public:
     explicit PoseModel(const Decomposition& decomposition);  // keeps a reference: keep it alive
@@ -18,6 +26,13 @@ public:
     // shares `sameMesh`'s factored reconstruction instead of factoring it again (local edits:
     // fit/local_editor.h). ParameterError when the mesh differs.
     PoseModel(const Decomposition& decomposition, const PoseModel& sameMesh);
+    // The same, with the K components given by their supports instead of
+    // `mesh.solution.components`, which is not read (it may be empty): a masked model (local
+    // edits) is made without a dense K x (blockSize * elements) matrix. `mesh` gives the
+    // reference, faces, settings and normalisation; K = mesh.componentCount(). ParameterError
+    // when the mesh differs, K does not match, or an element is out of range or order, or a
+    // block is missing or all zero.
+    PoseModel(const Decomposition& mesh, const PoseModel& sameMesh, std::vector<ComponentSupport> supports);
     ~PoseModel();
     PoseModel(PoseModel&&) noexcept;
     PoseModel& operator=(PoseModel&&) noexcept;
@@ -53,6 +68,8 @@ public:
     Eigen::VectorXd fitWeights(const Positions& frameNormalised, double ridge = 1e-5) const;
 
     const Decomposition& decomposition() const;
+    // The components' non-zero blocks (one entry per component, in order).
+    const std::vector<ComponentSupport>& supports() const;
     // The prefactored reconstruction (deformation gradients; null for vertex SPLOCS).
     const PoseReconstructor* reconstructor() const;
 

@@ -323,6 +323,48 @@ TEST_CASE("a dead component keeps its weight", "[weightfit]") {
     CHECK(r.objective < r.startObjective);
 }
 
+TEST_CASE("evaluations that keep the unchanged triangles' decode give a fresh fit's bits, and its features PoseModel's", "[weightfit]") {
+    // Make two components local (zero on half the triangles each) and another dead: a change of
+    // one of them leaves most triangles' features as they were, which the fit then does not decode again.
+    Decomposition d = exampleDecomposition(Method::DeformationGradient);
+    const int T = d.elementCount();
+    d.solution.components.row(0).tail(9 * (T - T / 2)).setZero();
+    d.solution.components.row(1).head(9 * (T / 2)).setZero();
+    d.solution.components.row(4).setZero();
+    const PoseModel model(d);
+    const std::vector<int> vertices = randomVertices(3, static_cast<int>(d.reference.rows()), 5);
+    const Eigen::VectorXd w0 = d.solution.weights.row(3).transpose();
+    const VertexTargets targets = targetsFrom(placed(model, d.solution.weights.row(7).transpose()), vertices);
+    WeightFit kept(model);
+    kept.setTargets(targets, FitPlacement::Reference, JacobianMode::Adjoint);
+    std::vector<Eigen::VectorXd> path{w0};
+    for (const int k : {0, 1, 0, 4, 2, 1}) {
+        path.push_back(path.back());
+        path.back()(k) += 0.125 * (k + 1);
+    }
+    for (size_t i = 0; i < path.size(); ++i) {
+        Eigen::MatrixXd jacobian;
+        const Positions x = i % 3 == 2 ? kept.targetPositions(path[i], &jacobian) : kept.targetPositions(path[i]);
+        WeightFit fresh(model);
+        fresh.setTargets(targets, FitPlacement::Reference, JacobianMode::Adjoint);
+        CHECK(x == fresh.targetPositions(path[i]));
+        CHECK(kept.features(path[i]) == model.featuresFromZero(path[i]));
+        CHECK(kept.features(path[0]) == model.featuresFromZero(path[0]));  // not the last evaluation's
+        CHECK(kept.pose(path[i]) == model.pose(path[i]));
+    }
+    // After a solve, at its result.
+    const WeightFitResult r = kept.solve(w0);
+    CHECK(r.weights != w0);
+    CHECK(kept.features(r.weights) == model.featuresFromZero(r.weights));
+    CHECK(kept.features(r.weights) == PoseModel(d).features(r.weights));
+    WeightFit fresh(model);
+    fresh.setTargets(targets, FitPlacement::Reference, JacobianMode::Adjoint);
+    const WeightFitResult again = fresh.solve(w0);
+    CHECK(again.weights == r.weights);
+    CHECK(again.objective == r.objective);
+    CHECK(kept.targetPositions(r.weights) == fresh.targetPositions(r.weights));
+}
+
 TEST_CASE("the whole-frame fit of held-out frames is never worse than the feature-space fit", "[weightfit][slow]") {
     // Train on every 4th example frame, fit the others as evaluate does, and measure the centred
     // per-frame error independently of the fit's own objective.

@@ -76,4 +76,15 @@ Positions WeightFit::previewPose(const Eigen::VectorXd& weights) const {
     return m.model.previewPose(weights);
 }
 
+Eigen::RowVectorXd WeightFit::features(const Eigen::VectorXd& weights) const {
+    const Impl& m = *impl_;
+    if (!m.reconstructor) return m.model.featuresFromZero(weights);
+    if (weights.size() != m.K) throw ParameterError("expected " + std::to_string(m.K) + " weights, got " + std::to_string(weights.size()));
+    // Summed as PoseModel sums them (component order, from zero): a zero weight's term adds
+    // nothing to a sum that starts at +0, so the numbers are the same.
+    const bool kept = m.lastFeaturesAt.size() == weights.size() && m.lastFeaturesAt == weights;
+    const Features q = kept ? m.lastFeatures : m.featuresAt(weights);
+    return Eigen::Map<const Eigen::RowVectorXd>(q.data(), q.size());
+}
+
 }  // namespace sdg

@@ -63,6 +63,12 @@ struct WeightFit::Impl {
     // Per-triangle features of the last evaluateCentred (written by its decode loop; the anchor
     // step reads them instead of forming them again). evaluate() runs on the caller's thread.
     mutable Features lastFeatures;
+    mutable Eigen::VectorXd lastFeaturesAt;  // their weights (empty: none)
+    // The adjoint evaluation's decoded gradient per triangle (at lastFeaturesAt; empty after a
+    // forward one): a triangle whose components all keep their weights keeps its features and
+    // gradient instead of decoding them again (the same numbers decoded the same way: the same
+    // bits). A drag's update changes only the components its falloff reaches.
+    mutable Matrix3dList decoded;
     // The last anchored pose (normalised) and its weights, for pose() after a solve.
     mutable Eigen::VectorXd anchoredWeights;
     mutable Positions anchoredPose;
@@ -329,6 +335,13 @@ struct WeightFit::Impl {
         j.resize(T);
         lastFeatures.resize(T, 9);
         if (adjoint) {
+            // The components whose weights moved since the kept decode (all of them when the
+            // Jacobian is asked for: it needs each triangle's derivative).
+            const bool keep = !jacobian && lastFeaturesAt.size() == K && static_cast<int>(decoded.size()) == T;
+            std::vector<char> moved(static_cast<size_t>(K), 1);
+            if (keep)
+                for (int k = 0; k < K; ++k) moved[static_cast<size_t>(k)] = !(lastFeaturesAt(k) == w(k));
+            decoded.resize(static_cast<size_t>(T));
             // Summed in fixed order (core/ordered_sum.h): the same bits for any thread count.
             struct Sums {
                 Eigen::VectorXd x;
@@ -349,8 +362,15 @@ struct WeightFit::Impl {
                     Eigen::MatrixXd g(3 * n, 9), product;
                     Matrix9d m;
                     for (int i = static_cast<int>(i0); i < static_cast<int>(i1); ++i) {
-                        lastFeatures.row(i) = featuresOf(i, w).transpose();
-                        decodeTriangleFeatures(lastFeatures.row(i).data(), stretch, j[i], jacobian ? &m : nullptr);
+                        bool same = keep;
+                        for (int p = pairStart[i]; same && p < pairStart[i + 1]; ++p) same = !moved[static_cast<size_t>(pairComponent[p])];
+                        if (same) {
+                            j[i] = decoded[i];
+                        } else {
+                            lastFeatures.row(i) = featuresOf(i, w).transpose();
+                            decodeTriangleFeatures(lastFeatures.row(i).data(), stretch, j[i], jacobian ? &m : nullptr);
+                            decoded[i] = j[i];
+                        }
                         const auto h = adjointWeights.col(i);
                         for (int t = 0; t < n; ++t) partial.x.segment<3>(3 * t) += j[i] * h.segment<3>(3 * t);
                         if (!jacobian || pairStart[i] == pairStart[i + 1]) continue;
@@ -365,6 +385,7 @@ struct WeightFit::Impl {
                         for (int p = 0; p < count; ++p) partial.jac.col(pairComponent[first + p]) += product.col(p);
                     }
                 });
+            lastFeaturesAt = w;
             const Eigen::VectorXd& sum = total.x;
             Eigen::MatrixXd& jac = total.jac;
             for (int t = 0; t < n; ++t) x.row(t) = sum.segment<3>(3 * t).transpose() + referenceCentroid.row(group[t]);
@@ -372,6 +393,8 @@ struct WeightFit::Impl {
             return x;
         }
         // Forward: the whole pose, and dJ of every (triangle, component) pair for the Jacobian.
+        lastFeaturesAt = w;  // lastFeatures is written anew below
+        decoded.clear();
         std::vector<double> dj(jacobian ? pairValue.size() : 0);
 #pragma omp parallel for schedule(static)
         for (int i = 0; i < T; ++i) {

@@ -128,6 +128,9 @@ public:
     // PoseModel::previewPose (shown while a handle is dragged); for deformation gradients it
     // reuses the gradients of the last solve's result when w is that result.
     Positions previewPose(const Eigen::VectorXd& weights) const;
+    // PoseModel::featuresFromZero, bit for bit; for deformation gradients a copy of the last
+    // evaluation's when it was at w (after a solve, usually its result).
+    Eigen::RowVectorXd features(const Eigen::VectorXd& weights) const;
 
 private:
     struct Impl;

@@ -48,12 +48,14 @@ void keepHeaviestUndeformedRegion(Eigen::VectorXd& a, const Triangles& faces, co
 
 }  // namespace
 
-Eigen::VectorXd anchorWeights(const Eigen::Ref<const Eigen::MatrixXd>& q, const Triangles& faces,
+Eigen::VectorXd anchorWeights(const Eigen::Ref<const Features>& q, const Triangles& faces,
                               const std::vector<int>& vertexComponent, int componentCount, const PosePlacement& placement) {
     const int vertexCount = static_cast<int>(vertexComponent.size());
     Eigen::VectorXd energy = Eigen::VectorXd::Zero(vertexCount), count = Eigen::VectorXd::Zero(vertexCount);
     for (Eigen::Index t = 0; t < faces.rows(); ++t) {
-        const double e = q.row(t).squaredNorm();
+        // |q_t|^2 summed in order (as the column-major copy this read before summed it: the same bits).
+        double e = q(t, 0) * q(t, 0);
+        for (int j = 1; j < 9; ++j) e += q(t, j) * q(t, j);
         for (int j = 0; j < 3; ++j) {
             energy(faces(t, j)) += e;
             count(faces(t, j)) += 1;

@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "sparsedg/core/mesh.h"
+#include "sparsedg/geometry/deformation_gradient.h"  // Features
 
 namespace sdg {
 
@@ -43,7 +44,7 @@ struct PosePlacement {
 // Per-vertex anchor weights a_v for per-triangle features q (M x 9, one row per triangle), zero
 // outside each connected component's heaviest undeformed region.
 // vertexComponent labels each vertex with its connected component (vertexComponents).
-Eigen::VectorXd anchorWeights(const Eigen::Ref<const Eigen::MatrixXd>& featuresPerTriangle, const Triangles& faces,
+Eigen::VectorXd anchorWeights(const Eigen::Ref<const Features>& featuresPerTriangle, const Triangles& faces,
                               const std::vector<int>& vertexComponent, int componentCount,
                               const PosePlacement& placement = {});
 

@@ -16,7 +16,8 @@ namespace sdg::cli::bench {
 void benchDragRows(const RowInfo& info, const Decomposition& d, const PoseModel& model, const Eigen::VectorXd& w0, int repeats) {
     const LocalEditor editor(model);
     const EditedPose before{w0, {}};
-    const Positions start = editor.pose(before);  // factors the geodesics too, untimed
+    // Untimed; a pose without edits needs no geodesics: the first press factors them (once per result).
+    const Positions start = editor.pose(before);
     const double diagonal = (start.colwise().maxCoeff() - start.colwise().minCoeff()).norm();
     const Positions goal = model.pose(d.solution.weights.row(d.frameCount() / 2).transpose());
     int handle = 0;

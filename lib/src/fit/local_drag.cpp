@@ -124,7 +124,9 @@ struct LocalDrag::Impl {
         const Positions global = preview ? weightFit->previewPose(last) : weightFit->pose(last);
         Positions& alone = preview ? alonePreview : aloneSettled;
         if (alone.rows() == 0) alone = editor.aloneOf(beforeEdits.weights, preview);
-        out.pose = editor.settle(weightFit->features(last), global, alone, still);
+        // Vertex SPLOCS' settle is the global pose: it reads no features.
+        const bool displacements = editor.d.representation().posesAreDisplacements();
+        out.pose = editor.settle(displacements ? Eigen::RowVectorXd() : weightFit->features(last), global, alone, still);
         for (int i = 0; i < nf; ++i) correction.row(i) = out.pose.row(fitted[i]) - global.row(fitted[i]);
         out.pose += earlier;
         out.edit.centres = centres;

@@ -63,6 +63,12 @@ struct WeightFit::Impl {
     // Per-triangle features of the last evaluateCentred (written by its decode loop; the anchor
     // step reads them instead of forming them again). evaluate() runs on the caller's thread.
     mutable Features lastFeatures;
+    mutable Eigen::VectorXd lastFeaturesAt;  // their weights (empty: none)
+    // The adjoint evaluation's decoded gradient per triangle (at lastFeaturesAt; empty after a
+    // forward one): a triangle whose components all keep their weights keeps its features and
+    // gradient instead of decoding them again (the same numbers decoded the same way: the same
+    // bits). A drag's update changes only the components its falloff reaches.
+    mutable Matrix3dList decoded;
     // The last anchored pose (normalised) and its weights, for pose() after a solve.
     mutable Eigen::VectorXd anchoredWeights;
     mutable Positions anchoredPose;
@@ -110,32 +116,29 @@ struct WeightFit::Impl {
     }
 
     explicit Impl(const PoseModel& m) : model(m), d(m.decomposition()), reconstructor(m.reconstructor()), placementRule(m.placement()) {
-        const Eigen::MatrixXd& c = d.solution.components;
-        K = static_cast<int>(c.rows());
+        // From the model's supports (its components' non-zero blocks): C is not read again.
+        const std::vector<ComponentSupport>& supports = m.supports();
+        K = static_cast<int>(supports.size());
         alive.assign(K, 0);
-        const int b = d.blockSize(), n = d.elementCount();
-        if (!reconstructor) {
-            for (int e = 0; e < n; ++e)
-                for (int k = 0; k < K; ++k)
-                    if (!alive[k] && !(c.block(k, b * e, 1, b).array() == 0.0).all()) alive[k] = 1;
-            return;
-        }
-        // One pass over C: each triangle's non-zero blocks, and which components have any.
-        pairStart.assign(1, 0);
-        std::vector<char> nonZero(static_cast<size_t>(K));
-        for (int e = 0; e < n; ++e) {
-            // Triangle e's blocks: 9 columns of K numbers, contiguous (C is column-major).
-            const double* block = c.data() + static_cast<Eigen::Index>(9) * e * K;
-            std::fill(nonZero.begin(), nonZero.end(), 0);
-            for (int j = 0; j < 9; ++j)
-                for (int k = 0; k < K; ++k) nonZero[static_cast<size_t>(k)] |= block[j * K + k] != 0.0;
-            for (int k = 0; k < K; ++k) {
-                if (!nonZero[static_cast<size_t>(k)]) continue;
-                alive[k] = 1;
-                pairComponent.push_back(k);
-                for (int j = 0; j < 9; ++j) pairValue.push_back(block[j * K + k]);
+        for (int k = 0; k < K; ++k) alive[k] = !supports[static_cast<size_t>(k)].elements.empty();
+        if (!reconstructor) return;
+        // Each triangle's blocks, in component order: counted per triangle, then each
+        // component's blocks put in their triangles' places.
+        const int n = d.elementCount();
+        pairStart.assign(static_cast<size_t>(n) + 1, 0);
+        for (const ComponentSupport& s : supports)
+            for (const int e : s.elements) ++pairStart[static_cast<size_t>(e) + 1];
+        for (int e = 0; e < n; ++e) pairStart[e + 1] += pairStart[e];
+        pairComponent.resize(static_cast<size_t>(pairStart[n]));
+        pairValue.resize(9 * static_cast<size_t>(pairStart[n]));
+        std::vector<int> filled(pairStart.begin(), pairStart.end() - 1);
+        for (int k = 0; k < K; ++k) {
+            const ComponentSupport& s = supports[static_cast<size_t>(k)];
+            for (size_t i = 0; i < s.elements.size(); ++i) {
+                const int p = filled[static_cast<size_t>(s.elements[i])]++;
+                pairComponent[static_cast<size_t>(p)] = k;
+                std::copy_n(s.values.begin() + static_cast<std::ptrdiff_t>(9 * i), 9, pairValue.begin() + 9 * static_cast<std::ptrdiff_t>(p));
             }
-            pairStart.push_back(static_cast<int>(pairComponent.size()));
         }
         const int V = static_cast<int>(d.reference.rows());
         incident = &reconstructor->vertexCorners();
@@ -332,6 +335,13 @@ struct WeightFit::Impl {
         j.resize(T);
         lastFeatures.resize(T, 9);
         if (adjoint) {
+            // The components whose weights moved since the kept decode (all of them when the
+            // Jacobian is asked for: it needs each triangle's derivative).
+            const bool keep = !jacobian && lastFeaturesAt.size() == K && static_cast<int>(decoded.size()) == T;
+            std::vector<char> moved(static_cast<size_t>(K), 1);
+            if (keep)
+                for (int k = 0; k < K; ++k) moved[static_cast<size_t>(k)] = !(lastFeaturesAt(k) == w(k));
+            decoded.resize(static_cast<size_t>(T));
             // Summed in fixed order (core/ordered_sum.h): the same bits for any thread count.
             struct Sums {
                 Eigen::VectorXd x;
@@ -352,8 +362,15 @@ struct WeightFit::Impl {
                     Eigen::MatrixXd g(3 * n, 9), product;
                     Matrix9d m;
                     for (int i = static_cast<int>(i0); i < static_cast<int>(i1); ++i) {
-                        lastFeatures.row(i) = featuresOf(i, w).transpose();
-                        decodeTriangleFeatures(lastFeatures.row(i).data(), stretch, j[i], jacobian ? &m : nullptr);
+                        bool same = keep;
+                        for (int p = pairStart[i]; same && p < pairStart[i + 1]; ++p) same = !moved[static_cast<size_t>(pairComponent[p])];
+                        if (same) {
+                            j[i] = decoded[i];
+                        } else {
+                            lastFeatures.row(i) = featuresOf(i, w).transpose();
+                            decodeTriangleFeatures(lastFeatures.row(i).data(), stretch, j[i], jacobian ? &m : nullptr);
+                            decoded[i] = j[i];
+                        }
                         const auto h = adjointWeights.col(i);
                         for (int t = 0; t < n; ++t) partial.x.segment<3>(3 * t) += j[i] * h.segment<3>(3 * t);
                         if (!jacobian || pairStart[i] == pairStart[i + 1]) continue;
@@ -368,6 +385,7 @@ struct WeightFit::Impl {
                         for (int p = 0; p < count; ++p) partial.jac.col(pairComponent[first + p]) += product.col(p);
                     }
                 });
+            lastFeaturesAt = w;
             const Eigen::VectorXd& sum = total.x;
             Eigen::MatrixXd& jac = total.jac;
             for (int t = 0; t < n; ++t) x.row(t) = sum.segment<3>(3 * t).transpose() + referenceCentroid.row(group[t]);
@@ -375,6 +393,8 @@ struct WeightFit::Impl {
             return x;
         }
         // Forward: the whole pose, and dJ of every (triangle, component) pair for the Jacobian.
+        lastFeaturesAt = w;  // lastFeatures is written anew below
+        decoded.clear();
         std::vector<double> dj(jacobian ? pairValue.size() : 0);
 #pragma omp parallel for schedule(static)
         for (int i = 0; i < T; ++i) {

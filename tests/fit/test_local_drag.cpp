@@ -39,6 +39,37 @@ TEST_CASE("a local drag's updates end where one fit to the last target ends", "[
     CHECK((settled.pose - once.pose).rowwise().norm().maxCoeff() < 0.01 * diag);
 }
 
+TEST_CASE("a drag's release settles to the same bits whatever path its updates took", "[localedit]") {
+    const Decomposition& d = tubeDecomposition(Method::DeformationGradient);
+    const PoseModel model(d);
+    const LocalEditor editor(model);
+    const EditedPose rest{Eigen::VectorXd::Zero(d.componentCount()), {}};
+    const Positions before = editor.pose(rest);
+    const double diag = diagonal(before);
+    const int handle = endVertex(before, true);
+    WeightFitOptions update = handleFitOptions();
+    update.rankOneUpdates = true;
+    update.reachStages = 1;
+    const Eigen::RowVector3d released(0.05 * diag, 0.02 * diag, 0);
+    // Two gestures to the same release: one by five small moves, one by a detour (as a busy
+    // machine drops some moves and the updates follow another path into another minimum).
+    LocalDrag steady(editor, rest, {handle}, 0.3), detour(editor, rest, {handle}, 0.3);
+    for (int step = 1; step <= 5; ++step) steady.update(before.row(handle) + released * (step / 5.0), update, true);
+    detour.update(before.row(handle) + Eigen::RowVector3d(-0.04 * diag, 0.06 * diag, 0.03 * diag), update, true);
+    const Positions target = before.row(handle) + released;
+    const LocalEditFit a = steady.settle(target, handleFitOptions()), b = detour.settle(target, handleFitOptions());
+    const LocalEditFit once = editor.fit(dragOf(before, handle, released), rest, 0.3, handleFitOptions());
+    CHECK(a.pose == b.pose);
+    CHECK(a.edit.change == b.edit.change);
+    CHECK(a.edit.offsets == b.edit.offsets);
+    CHECK(a.pose == once.pose);
+    CHECK((a.pose.row(handle) - target).norm() < 1e-9 * diag);
+    // A plain update from the last one's change lands elsewhere in the bits: the path shows.
+    const LocalEditFit path = detour.update(target, handleFitOptions());
+    INFO("the detour's plain update is " << (path.pose - a.pose).cwiseAbs().maxCoeff() / diag << " of the diagonal from the settle");
+    CHECK(!(path.pose == a.pose));
+}
+
 TEST_CASE("a local drag refuses targets that are not one per centre and hold", "[localedit]") {
     const Decomposition& d = tubeDecomposition(Method::DeformationGradient);
     const PoseModel model(d);

@@ -33,15 +33,16 @@ qint64 nowNs() {
 }
 
 // Updates during a drag: one Levenberg-Marquardt iteration from the previous weights with a
-// rank-one (Broyden) Jacobian update, the bench's drag update; the release: more of them, until
-// an accepted step gains less than 1e-9 (a failed step gets a secant correction from its trial,
-// the exact Jacobian when that fails too).
+// rank-one (Broyden) Jacobian update, the bench's drag update; the release: more of them from
+// the weights before the gesture (so that the same release gives the same pose, whichever moves
+// were solved on the way), until an accepted step gains less than 1e-9 (a failed step gets a
+// secant correction from its trial, the exact Jacobian when that fails too).
 sdg::WeightFitOptions solveOptions(int components, bool final, bool prepare) {
     sdg::WeightFitOptions options = sdg::handleFitOptions();
     options.mu = DragTool::kPull;
     options.lower = Eigen::VectorXd::Constant(components, kMinWeight);
     options.upper = Eigen::VectorXd::Constant(components, kMaxWeight);
-    options.maxIterations = prepare ? 0 : final ? 12 : 1;
+    options.maxIterations = prepare ? 0 : final ? 50 : 1;
     // An update relaxes the stillness once at most; the gesture carries it on to the next.
     if (!final) options.reachStages = 1;
     options.tolerance = 1e-9;
@@ -478,7 +479,10 @@ void DragTool::startSolve(const Request& request) {
             outcome.reach = gesture.reach;
             if (request.kind != Kind::Prepare) {
                 const bool final = request.kind == Kind::Final;
-                sdg::LocalEditFit fit = gesture.drag->update(targets, localOptions(final, request.stillness), !final);
+                // The release settles from the press, not from the last update solved: the same
+                // release gives the same pose however many moves a busy machine dropped.
+                sdg::LocalEditFit fit = final ? gesture.drag->settle(targets, localOptions(true, request.stillness))
+                                              : gesture.drag->update(targets, localOptions(false, request.stillness), true);
                 outcome.pose = request.before;
                 outcome.pose.edits.push_back(std::move(fit.edit));
                 outcome.positions = std::move(fit.pose);
@@ -496,9 +500,12 @@ void DragTool::startSolve(const Request& request) {
             solver->fit->setTargets(targets, sdg::FitPlacement::Reference);
             sdg::WeightFitOptions options =
                 solveOptions(static_cast<int>(start.size()), request.kind == Kind::Final, request.kind == Kind::Prepare);
-            if (request.anchor.size() == start.size()) options.anchor = request.anchor;
+            const bool fromAnchor = request.anchor.size() == start.size();
+            if (fromAnchor) options.anchor = request.anchor;
             options.stillness = request.stillness;
-            const sdg::WeightFitResult result = solver->fit->solve(start, options);
+            const bool release = request.kind == Kind::Final && fromAnchor;
+            if (release) options.stillness = sdg::handleFitOptions().stillness;  // not the gesture's path either
+            const sdg::WeightFitResult result = solver->fit->solve(release ? request.anchor : start, options);
             outcome.weights = result.weights;
             outcome.stillness = result.stillness;
         }

@@ -96,6 +96,13 @@ struct LocalDrag::Impl {
         last(0) = 1.0;
     }
 
+    // Back to the press: no change, no aim correction.
+    void restart() {
+        last.setZero();
+        last(0) = 1.0;
+        correction.setZero();
+    }
+
     LocalEditFit update(const Positions& targets, const WeightFitOptions& options, bool preview) {
         const int n = static_cast<int>(centres.size() + holds.size()), m = static_cast<int>(reached.size());
         if (targets.rows() != n)
@@ -161,6 +168,12 @@ LocalDrag& LocalDrag::operator=(LocalDrag&&) noexcept = default;
 LocalEditFit LocalDrag::update(const Positions& targets, const WeightFitOptions& options, bool preview) {
     return impl_->update(targets, options, preview);
 }
+LocalEditFit LocalDrag::settle(const Positions& targets, const WeightFitOptions& options) {
+    impl_->restart();
+    // The second update aims with the first one's difference between the held and the global pose.
+    impl_->update(targets, options, false);
+    return impl_->update(targets, options, false);
+}
 const std::vector<int>& LocalDrag::centres() const { return impl_->centres; }
 const std::vector<int>& LocalDrag::holds() const { return impl_->holds; }
 double LocalDrag::radius() const { return impl_->radius; }
@@ -192,9 +205,7 @@ LocalEditFit LocalEditor::fit(const VertexTargets& targets, const EditedPose& be
     for (Eigen::Index r : centreRows) ordered.row(row++) = targets.positions.row(r);
     for (Eigen::Index r : holdRows) ordered.row(row++) = targets.positions.row(r);
     LocalDrag drag(*this, before, centres, radius, holds);
-    // The second update aims with the first one's difference between the held and the global pose.
-    drag.update(ordered, options);
-    return drag.update(ordered, options);
+    return drag.settle(ordered, options);
 }
 
 }  // namespace sdg

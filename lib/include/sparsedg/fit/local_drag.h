@@ -30,6 +30,11 @@ public:
     // row count or a non-finite target). `preview`: the pose from the plain solve (PoseModel::previewPose), for
     // the updates while the handle moves; the settled pose otherwise.
     LocalEditFit update(const Positions& targets, const WeightFitOptions& options, bool preview = false);
+    // The release: the settled edit for these targets as if the gesture had gone there at once,
+    // from no change (LocalEditor::fit's two updates, the same bits), so that where the drag ends
+    // depends on where it was released, not on which of its moves were solved on the way (a busy
+    // machine drops some) nor on the minimum the updates' path fell into.
+    LocalEditFit settle(const Positions& targets, const WeightFitOptions& options);
     const std::vector<int>& centres() const;
     const std::vector<int>& holds() const;
     double radius() const;

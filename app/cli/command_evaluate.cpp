@@ -61,6 +61,11 @@ const char* kHelp =
     "                           solver's feature space (the paper's; the default with --paper), or\n"
     "                           that fit refined in vertex space, where the errors are measured\n"
     "                           (default: vertex)\n"
+    "  --fit-pull P             the vertex fit's pull towards the feature-space weights w_f: it\n"
+    "                           minimises |x(w) - frame|^2 + P (tr(J^T J) / K) |w - w_f|^2, J the\n"
+    "                           Jacobian of the centred positions at w_f, so P is a share of the\n"
+    "                           data term's mean curvature per weight, the same for any vertex\n"
+    "                           count, unit, component scale and K (0: no pull; default 0)\n"
     "  --drags N                also measure N one-vertex drags of each training decomposition's\n"
     "                           rest pose (seeded: random vertices and directions, 5% of the\n"
     "                           diagonal, fitted as `fit --handles` fits, the settled pose): the\n"
@@ -145,7 +150,7 @@ int runEvaluate(int argc, char** argv) {
     auto flags = settingsFlags();
     flags.insert({"--help", "--quiet", "--noise-report", "--support-above-noise", "--sted-report"});
     auto options = settingsOptions();
-    options.insert({"--train-every", "--csv", "--fit", "--drags", "--drag-seed", "--drag-stillness", "--drag-falloff"});
+    options.insert({"--train-every", "--csv", "--fit", "--fit-pull", "--drags", "--drag-seed", "--drag-stillness", "--drag-falloff"});
     for (const std::string& o : importOptionNames()) options.insert(o);
     for (const std::string& o : markerOptionNames()) options.insert(o);
     auto aliases = settingsAliases();
@@ -171,6 +176,8 @@ int runEvaluate(int argc, char** argv) {
     // The paper fits in feature space; an explicit --fit wins.
     if (args.has("--paper") || args.has("--compat")) settings.fit = HeldOutFit::Features;
     if (args.has("--fit")) settings.fit = parseHeldOutFit(args.text("--fit"));
+    settings.fitPull = args.number("--fit-pull", kDefaultFitPull);
+    checkFitPull(settings.fitPull);
     settings.supportAboveNoise = args.has("--support-above-noise");
     settings.stedReport = args.has("--sted-report");
     settings.drags = args.integer("--drags", 0);
@@ -210,9 +217,12 @@ int runEvaluate(int argc, char** argv) {
         std::printf("  %s: frames %d..%d (%d) from %s\n", r.name.c_str(), r.firstFrame, r.firstFrame + r.frameCount - 1,
                     r.frameCount, r.origin.c_str());
     // With every frame in training there is nothing held out: the errors are training errors.
-    std::printf("errors on the %s frames, normalised units (longest bounding-box side = 1); weights fitted in %s space\n",
+    std::printf("errors on the %s frames, normalised units (longest bounding-box side = 1); weights fitted in %s space%s\n",
                 trainCount == sequence.frameCount() ? "training" : "test",
-                settings.fit == HeldOutFit::Vertex ? "vertex" : "feature");
+                settings.fit == HeldOutFit::Vertex ? "vertex" : "feature",
+                settings.fit == HeldOutFit::Vertex && settings.fitPull > 0
+                    ? (", pulled towards the feature-space weights (--fit-pull " + std::to_string(settings.fitPull) + ")").c_str()
+                    : "");
     std::printf("%-7s %4s %9s %9s %9s %9s %9s %8s %8s %8s %4s %8s %6s %7s %7s", "method", "K", "E_rms", "KG", "STED", "STED_s",
                 "STED_t", "support", "sup_1pct", "moving", "dead", "seconds", "lambda", "sup_nf", "mov_nf");
     std::printf(drags ? " %8s %8s %7s %5s %7s\n" : "\n", "far_def", "far_mov", "h_err", "w_chg", "by_comp");

@@ -45,8 +45,11 @@ TEST_CASE("cli evaluate --fit: vertex or features, anything else refused", "[cli
     std::string out;
     CHECK(test::runCli("evaluate " + quoted(dir.path()) + " --fit nope", &out) == 2);
     CHECK_THAT(out, Catch::Contains("--fit expects vertex or features"));
+    CHECK(test::runCli("evaluate " + quoted(dir.path()) + " --fit-pull -1", &out) == 2);
+    CHECK_THAT(out, Catch::Contains("--fit-pull must be finite and >= 0"));
     REQUIRE(test::runCli("evaluate --help", &out) == 0);
     CHECK_THAT(out, Catch::Contains("--fit vertex|features"));
+    CHECK_THAT(out, Catch::Contains("--fit-pull P"));
 }
 
 TEST_CASE("cli fit: a held-out frame, handles, and bad input", "[cli][fit][slow]") {

@@ -40,3 +40,27 @@ TEST_CASE("held-out evaluation of two sequences: per-sequence errors and frame-w
     // One sequence: no per-sequence rows.
     CHECK(evaluateHeldOut(a, settings).at(0).sequences.empty());
 }
+
+TEST_CASE("held-out evaluation with a fit pull: E_rms between the vertex fit's and the feature fit's", "[evaluation]") {
+    const MeshSequence tube = test::articulatedTube(13, 16, 20);
+    EvaluationSettings settings;
+    settings.trainEvery = 3;
+    settings.componentCounts = {3};
+    settings.base.solver.iterations = 5;
+    for (Method method : {Method::DeformationGradient, Method::Vertex}) {
+        INFO(methodName(method));
+        settings.methods = {method};
+        settings.fit = HeldOutFit::Vertex;
+        settings.fitPull = 0;
+        const double plain = evaluateHeldOut(tube, settings).at(0).erms;
+        settings.fitPull = 1;
+        const double pulled = evaluateHeldOut(tube, settings).at(0).erms;
+        settings.fit = HeldOutFit::Features;
+        const double features = evaluateHeldOut(tube, settings).at(0).erms;
+        CHECK(plain <= pulled * (1 + 1e-9));
+        CHECK(pulled <= features * (1 + 1e-9));
+        if (method == Method::DeformationGradient) CHECK(pulled > plain * (1 + 1e-6));  // the pull acts
+    }
+    settings.fitPull = -0.5;
+    CHECK_THROWS_WITH(evaluateHeldOut(tube, settings), Catch::Contains("--fit-pull must be finite and >= 0"));
+}

@@ -72,6 +72,7 @@ std::vector<EvaluationRow> evaluateHeldOut(const MeshSequence& sequence, const E
                                            std::to_string(train.size()));
     if (test.empty()) throw InputError("no frames left to test on");
     if (settings.markers.enabled()) validate(settings.markers);
+    checkFitPull(settings.fitPull);
     std::vector<EvaluationRow> rows;
     for (Method method : settings.methods) {
         const PreparedSequence& prepared = wantsWholeFit(method) && !sameForWholeFit ? allWhole : all;
@@ -99,7 +100,7 @@ std::vector<EvaluationRow> evaluateHeldOut(const MeshSequence& sequence, const E
             row.lambda = d.settings.solver.lambda;
             row.lambdaChoice = d.lambdaChoice;
             const PoseModel model(d);
-            HeldOutFitter fitter(model, settings.fit);
+            HeldOutFitter fitter(model, settings.fit, settings.fitPull);
             std::vector<Positions> reconstructed;
             for (int f : test) reconstructed.push_back(prepared.toInputPlacement(f, fitter.reproduce(prepared.frames[f])));
             row.erms = ermsError(originals, reconstructed);

@@ -22,6 +22,18 @@ enum class HeldOutFit { Vertex, Features };
 const char* heldOutFitName(HeldOutFit fit);        // "vertex" / "features"
 HeldOutFit parseHeldOutFit(const std::string& name);  // throws ParameterError
 
+// The vertex fit's pull towards the feature-space weights w_f it starts from (evaluate
+// --fit-pull P, issue 31): the refinement minimises |x(w) - frame|^2 + mu |w - w_f|^2 with
+// mu = P tr(J^T J) / K, J the Jacobian of the centred positions at w_f. tr(J^T J) / K is the data
+// term's mean curvature per weight, so P is a share of it and scale-free: the same for any vertex
+// count (both terms sum over the vertices), length unit (both scale with its square), component
+// scale (w -> w / c, J -> c J) and K (a mean per weight). 0: no pull (the plain vertex fit);
+// large P: the feature-space weights.
+constexpr double kDefaultFitPull = 0;
+void checkFitPull(double pull);  // throws ParameterError naming --fit-pull unless finite and >= 0
+// mu for `pull` at w (the fit's targets set); exposed for its test.
+double fitPullStrength(const WeightFit& fit, const PoseModel& model, const Eigen::VectorXd& w, double pull);
+
 // The frames that train and those that are measured: frames 0, n, 2n, ... of each sequence train
 // (counted from its own first frame; `ranges` empty: one sequence), the others are the test
 // frames; with n = 1 every frame trains and is measured. Ascending frame indices of the set.
@@ -33,7 +45,9 @@ HeldOutSplit heldOutSplit(const std::vector<SequenceRange>& ranges, int frameCou
 // Fits unseen frames of one model, one after the other (the vertex fit's factorisation is kept).
 class HeldOutFitter {
 public:
-    HeldOutFitter(const PoseModel& model, HeldOutFit fit = HeldOutFit::Vertex);
+    // pull: the vertex fit's pull towards the feature-space weights (fitPullStrength; ignored by
+    // the features fit).
+    HeldOutFitter(const PoseModel& model, HeldOutFit fit = HeldOutFit::Vertex, double pull = kDefaultFitPull);
     ~HeldOutFitter();
     HeldOutFitter(const HeldOutFitter&) = delete;
     HeldOutFitter& operator=(const HeldOutFitter&) = delete;
@@ -47,6 +61,7 @@ public:
 private:
     const PoseModel& model_;
     HeldOutFit fit_;
+    double pull_;
     std::unique_ptr<WeightFit> vertexFit_;
 };
 

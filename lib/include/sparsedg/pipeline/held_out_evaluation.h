@@ -23,6 +23,7 @@ struct EvaluationSettings {
     std::vector<Method> methods = {Method::DeformationGradient, Method::Vertex};
     DecompositionSettings base;          // everything but method and K
     HeldOutFit fit = HeldOutFit::Vertex;
+    double fitPull = kDefaultFitPull;    // the vertex fit's pull towards the feature-space weights (held_out_fit.h)
     // One-vertex drags of each training decomposition's rest pose (evaluation/drag_locality.h);
     // 0: none, the drag columns are NaN.
     int drags = 0;

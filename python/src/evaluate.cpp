@@ -23,7 +23,7 @@ std::vector<T> listArgument(const py::object& value) {
 }
 
 py::list evaluateBinding(py::handle sequenceIn, int trainEvery, const py::object& components, const py::object& methods,
-                         const py::object& fit, const py::object& markers, const py::object& markerVertices,
+                         const py::object& fit, double fitPull, const py::object& markers, const py::object& markerVertices,
                          double markerFalloff, int markerFrames, const py::object& progress, const py::kwargs& keywords) {
     // As the CLI's evaluate: K and the method are lists here, the other settings are the base.
     EvaluationSettings settings;
@@ -39,6 +39,8 @@ py::list evaluateBinding(py::handle sequenceIn, int trainEvery, const py::object
     const auto given = [&](const char* name) { return keywords.contains(name) && PyObject_IsTrue(keywords[name].ptr()); };
     if (given("paper") || given("compat")) settings.fit = HeldOutFit::Features;
     if (!fit.is_none()) settings.fit = parseHeldOutFit(fit.cast<std::string>());
+    settings.fitPull = fitPull;
+    checkFitPull(fitPull);
     for (int K : settings.componentCounts) {
         DecompositionSettings check = settings.base;
         check.solver.components = K;
@@ -99,12 +101,13 @@ py::list evaluateBinding(py::handle sequenceIn, int trainEvery, const py::object
 void bindEvaluate(py::module_& m) {
     m.def("evaluate", &evaluateBinding, py::arg("sequence"), py::kw_only(), py::arg("train_every") = 10,
           py::arg("K") = std::vector<int>{5, 10, 20, 50}, py::arg("method") = std::vector<std::string>{"dg", "vertex"},
-          py::arg("fit") = py::none(), py::arg("markers") = py::none(), py::arg("marker_vertices") = py::none(),
+          py::arg("fit") = py::none(), py::arg("fit_pull") = kDefaultFitPull, py::arg("markers") = py::none(), py::arg("marker_vertices") = py::none(),
           py::arg("marker_falloff") = kDragFalloff, py::arg("marker_frames") = 10, py::arg("progress") = py::none(),
           R"doc(
 The paper's held-out experiment, as `sparsedg evaluate`: trains on frames 0, n, 2n, ... (n =
 train_every) of each sequence and fits the others, per method and K (each a value or a list).
-fit: "vertex" or "features" (default vertex; features with paper or compat). Other keywords
+fit: "vertex" or "features" (default vertex; features with paper or compat). fit_pull: the
+vertex fit's pull towards the feature-space weights (evaluate --fit-pull; default 0). Other keywords
 are the settings, as for decompose(). Returns one dict per row with the CLI's CSV columns
 (method, K, E_rms, KG, STED, STED_s, STED_t, support, support_1pct, moving_share, dead,
 seconds) and sequences (per sequence of a set: name, test_frames, E_rms, KG, STED, STED_s,

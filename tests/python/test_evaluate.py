@@ -20,6 +20,21 @@ def test_evaluate_equals_the_cli(tube_files):
         assert row["dead"] == int(cli["dead"]) and row["sequences"] == []
 
 
+def test_evaluate_fit_pull_equals_the_cli(tube_files):
+    rows = sparsedg.evaluate(sparsedg.load_sequence(tube_files / "frames"), train_every=3, K=2, method="vertex",
+                             fit_pull=1)
+    run_cli("evaluate", tube_files / "frames", "--train-every", 3, "-K", 2, "--method", "vertex", "-q",
+            "--fit-pull", 1, "--csv", tube_files / "pulled.csv")
+    with open(tube_files / "pulled.csv") as f:
+        expected = list(csv.DictReader(f))
+    assert rows[0]["E_rms"] == pytest.approx(float(expected[0]["E_rms"]), rel=1e-9)
+    plain = sparsedg.evaluate(sparsedg.load_sequence(tube_files / "frames"), train_every=3, K=2, method="vertex")
+    assert rows[0]["E_rms"] >= plain[0]["E_rms"] * (1 - 1e-9)
+    with pytest.raises(Exception, match="--fit-pull must be finite and >= 0"):
+        sparsedg.evaluate(sparsedg.load_sequence(tube_files / "frames"), train_every=3, K=2, method="vertex",
+                          fit_pull=-1)
+
+
 def test_settings_table_lists_every_keyword():
     table = sparsedg.settings_table()
     keywords = [row["keyword"] for row in table]

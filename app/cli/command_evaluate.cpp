@@ -93,6 +93,13 @@ const char* kHelp =
     "                           component (the mean STED_s per vertex on the vertices it alone moves\n"
     "                           by 1% of the diagonal, the share of the total there) and by how many\n"
     "                           components move a vertex\n"
+    "  --rigidity-report        after each row, per component, how much of its motion at weight 1\n"
+    "                           (the moving share's pose) is rigid: the share of the triangles it\n"
+    "                           moves within 5%% of rigid (stretch |s - 1|), the share of its moving\n"
+    "                           vertices' squared displacement one rigid motion per near-rigid part\n"
+    "                           explains and one rigid motion of all of them explains, the vertices\n"
+    "                           still moving beyond that one; its core (the fewest elements that\n"
+    "                           carry 90%% of its squared features) and its moving share cut to it\n"
     "  --support-above-noise    experiment (issue 31): set each component to zero on the elements\n"
     "                           where it is below the data's noise floor before the held-out fit\n"
     "  -q, --quiet              no progress output\n";
@@ -141,6 +148,24 @@ void printStedReport(const EvaluationRow& r) {
     std::printf("\n");
 }
 
+// Per component, how much of its motion is rigid (EvaluationSettings::rigidityReport).
+void printRigidityReport(const EvaluationRow& r) {
+    const ComponentRigidity& g = r.rigidity;
+    std::printf("  %4s %8s %8s %8s %8s %8s %8s %8s %8s   per component: moving, support_1pct; near-rigid triangles, squared "
+                "displacement explained by rigid parts / one rigid motion, moving beyond it; core elements, core moving\n",
+                "k", "moving", "sup_1pct", "n_rigid", "parts", "one", "beyond", "core", "core_mov");
+    const auto line = [](const char* k, double moving, double support, double nearRigid, double parts, double one,
+                         double beyond, double core, double coreMoving) {
+        std::printf("  %4s %7.1f%% %7.1f%% %7.1f%% %7.1f%% %7.1f%% %7.1f%% %7.1f%% %7.1f%%\n", k, 100 * moving, 100 * support,
+                    100 * nearRigid, 100 * parts, 100 * one, 100 * beyond, 100 * core, 100 * coreMoving);
+    };
+    for (size_t k = 0; k < g.coreMoving.size(); ++k)
+        line(std::to_string(k).c_str(), g.movingShare[k], g.support1pct[k], g.nearRigidTriangles[k],
+             g.partsExplained[k], g.oneRigidExplained[k], g.movingBeyondRigid[k], g.coreElements[k], g.coreMoving[k]);
+    line("mean", r.movingShare, r.support1pct, g.meanNearRigidTriangles, g.meanPartsExplained, g.meanOneRigidExplained,
+         g.meanMovingBeyondRigid, g.meanCoreElements, g.meanCoreMoving);
+}
+
 // K and the method are lists here; the command reads them itself.
 const std::set<std::string> kListOptions = {"--method", "--components"};
 
@@ -148,7 +173,7 @@ const std::set<std::string> kListOptions = {"--method", "--components"};
 
 int runEvaluate(int argc, char** argv) {
     auto flags = settingsFlags();
-    flags.insert({"--help", "--quiet", "--noise-report", "--support-above-noise", "--sted-report"});
+    flags.insert({"--help", "--quiet", "--noise-report", "--support-above-noise", "--sted-report", "--rigidity-report"});
     auto options = settingsOptions();
     options.insert({"--train-every", "--csv", "--fit", "--fit-pull", "--drags", "--drag-seed", "--drag-stillness", "--drag-falloff"});
     for (const std::string& o : importOptionNames()) options.insert(o);
@@ -180,6 +205,7 @@ int runEvaluate(int argc, char** argv) {
     checkFitPull(settings.fitPull);
     settings.supportAboveNoise = args.has("--support-above-noise");
     settings.stedReport = args.has("--sted-report");
+    settings.rigidityReport = args.has("--rigidity-report");
     settings.drags = args.integer("--drags", 0);
     if (settings.drags < 0) throw ParameterError("--drags must be 0 (none) or more");
     const int seed = args.integer("--drag-seed", 1);
@@ -257,6 +283,7 @@ int runEvaluate(int argc, char** argv) {
         if (!r.lambdaChoice.empty()) std::printf("  %s\n", lambdaChoiceText(r.lambdaChoice).c_str());
         if (args.has("--noise-report")) printNoiseReport(r);
         if (settings.stedReport) printStedReport(r);
+        if (settings.rigidityReport) printRigidityReport(r);
         std::fflush(stdout);
         char line[512];
         std::snprintf(line, sizeof line, "%s,%d,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%d,%.4f,%.10g,%.10g,%.10g\n",

@@ -229,6 +229,27 @@ TEST_CASE("cli: evaluate prints and writes the locality columns", "[cli][evaluat
     CHECK(rows == 2);
 }
 
+TEST_CASE("cli: evaluate --rigidity-report prints a line per component and the mean after each row", "[cli][evaluate]") {
+    test::TempDir dir;
+    fs::create_directory(dir.file("seq"));
+    copyExampleFrames(dir.file("seq"), 12);
+    std::string out;
+    REQUIRE(test::runCli("evaluate " + quoted(dir.file("seq")) + " --train-every 2 -K 3 --iterations 3 --method vertex -q "
+                         "--rigidity-report", &out) == 0);
+    CHECK_THAT(out, Catch::Contains("n_rigid") && Catch::Contains("core_mov"));
+    std::istringstream lines(out);
+    int components = 0, means = 0;
+    for (std::string line; std::getline(lines, line);) {
+        std::istringstream words(line);
+        std::string first;
+        words >> first;
+        if (first == "0" || first == "1" || first == "2") ++components;
+        if (first == "mean") ++means;
+    }
+    CHECK(components == 3);
+    CHECK(means == 1);
+}
+
 TEST_CASE("cli: input through the importer registry: animation files by content, a frame file for its folder", "[cli]") {
     test::TempDir dir;
     std::string out;

@@ -165,6 +165,7 @@ std::vector<EvaluationRow> evaluateHeldOut(const MeshSequence& sequence, const E
                 row.stedTraining = stedBreakdown(trainOriginals, trainReconstructed, prepared.faces, moving);
                 row.trainingErms = ermsError(trainOriginals, trainReconstructed);
             }
+            if (settings.rigidityReport) row.rigidity = measureComponentRigidity(model);
             if (settings.markers.enabled()) row.markers = measureHeldOutMarkers(model, sequence, test, settings.markers);
             rows.push_back(row);
             if (onRow) onRow(row);

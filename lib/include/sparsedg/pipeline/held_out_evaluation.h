@@ -7,6 +7,7 @@
 
 #include "sparsedg/decompose/decomposition.h"
 #include "sparsedg/core/mesh.h"
+#include "sparsedg/evaluation/component_rigidity.h"
 #include "sparsedg/evaluation/drag_locality.h"
 #include "sparsedg/evaluation/held_out_fit.h"  // HeldOutFit, heldOutSplit
 #include "sparsedg/evaluation/noise_locality.h"
@@ -37,6 +38,9 @@ struct EvaluationSettings {
     // Where STED_s comes from (evaluate --sted-report, issue 31): each row's breakdown on the test
     // frames and on the training frames as the decomposition's own weights reproduce them.
     bool stedReport = false;
+    // How much of each component's motion is rigid (evaluate --rigidity-report, issue 31;
+    // evaluation/component_rigidity.h).
+    bool rigidityReport = false;
     // > 0: the drags are local edits of this radius (fit/local_editor.h); kDataFalloff: of each
     // dragged vertex's reach in the data (fit/data_reach.h); 0: weights alone.
     double dragFalloff = kDragFalloff;
@@ -85,6 +89,7 @@ struct EvaluationRow {
     std::vector<int> testFrames, trainFrames;
     StedBreakdown stedTest, stedTraining;
     double trainingErms = 0;
+    ComponentRigidity rigidity;  // EvaluationSettings::rigidityReport; empty without
 };
 
 // Calls `onRow` after each row (for progressive output); progress as in decompose().

@@ -243,12 +243,12 @@ int runEvaluate(int argc, char** argv) {
         std::printf("  %s: frames %d..%d (%d) from %s\n", r.name.c_str(), r.firstFrame, r.firstFrame + r.frameCount - 1,
                     r.frameCount, r.origin.c_str());
     // With every frame in training there is nothing held out: the errors are training errors.
+    char pull[96] = "";
+    if (settings.fit == HeldOutFit::Vertex && settings.fitPull > 0)
+        std::snprintf(pull, sizeof pull, ", pulled towards the feature-space weights (--fit-pull %g)", settings.fitPull);
     std::printf("errors on the %s frames, normalised units (longest bounding-box side = 1); weights fitted in %s space%s\n",
                 trainCount == sequence.frameCount() ? "training" : "test",
-                settings.fit == HeldOutFit::Vertex ? "vertex" : "feature",
-                settings.fit == HeldOutFit::Vertex && settings.fitPull > 0
-                    ? (", pulled towards the feature-space weights (--fit-pull " + std::to_string(settings.fitPull) + ")").c_str()
-                    : "");
+                settings.fit == HeldOutFit::Vertex ? "vertex" : "feature", pull);
     std::printf("%-7s %4s %9s %9s %9s %9s %9s %8s %8s %8s %4s %8s %6s %7s %7s", "method", "K", "E_rms", "KG", "STED", "STED_s",
                 "STED_t", "support", "sup_1pct", "moving", "dead", "seconds", "lambda", "sup_nf", "mov_nf");
     std::printf(drags ? " %8s %8s %7s %5s %7s\n" : "\n", "far_def", "far_mov", "h_err", "w_chg", "by_comp");

@@ -61,6 +61,11 @@ const char* kHelp =
     "                           solver's feature space (the paper's; the default with --paper), or\n"
     "                           that fit refined in vertex space, where the errors are measured\n"
     "                           (default: vertex)\n"
+    "  --fit-pull P             the vertex fit's pull towards the feature-space weights w_f: it\n"
+    "                           minimises |x(w) - frame|^2 + P (tr(J^T J) / K) |w - w_f|^2, J the\n"
+    "                           Jacobian of the centred positions at w_f, so P is a share of the\n"
+    "                           data term's mean curvature per weight, the same for any vertex\n"
+    "                           count, unit, component scale and K (0: no pull; default 0)\n"
     "  --drags N                also measure N one-vertex drags of each training decomposition's\n"
     "                           rest pose (seeded: random vertices and directions, 5% of the\n"
     "                           diagonal, fitted as `fit --handles` fits, the settled pose): the\n"
@@ -88,6 +93,13 @@ const char* kHelp =
     "                           component (the mean STED_s per vertex on the vertices it alone moves\n"
     "                           by 1% of the diagonal, the share of the total there) and by how many\n"
     "                           components move a vertex\n"
+    "  --rigidity-report        after each row, per component, how much of its motion at weight 1\n"
+    "                           (the moving share's pose) is rigid: the share of the triangles it\n"
+    "                           moves within 5%% of rigid (stretch |s - 1|), the share of its moving\n"
+    "                           vertices' squared displacement one rigid motion per near-rigid part\n"
+    "                           explains and one rigid motion of all of them explains, the vertices\n"
+    "                           still moving beyond that one; its core (the fewest elements that\n"
+    "                           carry 90%% of its squared features) and its moving share cut to it\n"
     "  --support-above-noise    experiment (issue 31): set each component to zero on the elements\n"
     "                           where it is below the data's noise floor before the held-out fit\n"
     "  -q, --quiet              no progress output\n";
@@ -136,6 +148,24 @@ void printStedReport(const EvaluationRow& r) {
     std::printf("\n");
 }
 
+// Per component, how much of its motion is rigid (EvaluationSettings::rigidityReport).
+void printRigidityReport(const EvaluationRow& r) {
+    const ComponentRigidity& g = r.rigidity;
+    std::printf("  %4s %8s %8s %8s %8s %8s %8s %8s %8s   per component: moving, support_1pct; near-rigid triangles, squared "
+                "displacement explained by rigid parts / one rigid motion, moving beyond it; core elements, core moving\n",
+                "k", "moving", "sup_1pct", "n_rigid", "parts", "one", "beyond", "core", "core_mov");
+    const auto line = [](const char* k, double moving, double support, double nearRigid, double parts, double one,
+                         double beyond, double core, double coreMoving) {
+        std::printf("  %4s %7.1f%% %7.1f%% %7.1f%% %7.1f%% %7.1f%% %7.1f%% %7.1f%% %7.1f%%\n", k, 100 * moving, 100 * support,
+                    100 * nearRigid, 100 * parts, 100 * one, 100 * beyond, 100 * core, 100 * coreMoving);
+    };
+    for (size_t k = 0; k < g.coreMoving.size(); ++k)
+        line(std::to_string(k).c_str(), g.movingShare[k], g.support1pct[k], g.nearRigidTriangles[k],
+             g.partsExplained[k], g.oneRigidExplained[k], g.movingBeyondRigid[k], g.coreElements[k], g.coreMoving[k]);
+    line("mean", r.movingShare, r.support1pct, g.meanNearRigidTriangles, g.meanPartsExplained, g.meanOneRigidExplained,
+         g.meanMovingBeyondRigid, g.meanCoreElements, g.meanCoreMoving);
+}
+
 // K and the method are lists here; the command reads them itself.
 const std::set<std::string> kListOptions = {"--method", "--components"};
 
@@ -143,9 +173,9 @@ const std::set<std::string> kListOptions = {"--method", "--components"};
 
 int runEvaluate(int argc, char** argv) {
     auto flags = settingsFlags();
-    flags.insert({"--help", "--quiet", "--noise-report", "--support-above-noise", "--sted-report"});
+    flags.insert({"--help", "--quiet", "--noise-report", "--support-above-noise", "--sted-report", "--rigidity-report"});
     auto options = settingsOptions();
-    options.insert({"--train-every", "--csv", "--fit", "--drags", "--drag-seed", "--drag-stillness", "--drag-falloff"});
+    options.insert({"--train-every", "--csv", "--fit", "--fit-pull", "--drags", "--drag-seed", "--drag-stillness", "--drag-falloff"});
     for (const std::string& o : importOptionNames()) options.insert(o);
     for (const std::string& o : markerOptionNames()) options.insert(o);
     auto aliases = settingsAliases();
@@ -171,8 +201,11 @@ int runEvaluate(int argc, char** argv) {
     // The paper fits in feature space; an explicit --fit wins.
     if (args.has("--paper") || args.has("--compat")) settings.fit = HeldOutFit::Features;
     if (args.has("--fit")) settings.fit = parseHeldOutFit(args.text("--fit"));
+    settings.fitPull = args.number("--fit-pull", kDefaultFitPull);
+    checkFitPull(settings.fitPull);
     settings.supportAboveNoise = args.has("--support-above-noise");
     settings.stedReport = args.has("--sted-report");
+    settings.rigidityReport = args.has("--rigidity-report");
     settings.drags = args.integer("--drags", 0);
     if (settings.drags < 0) throw ParameterError("--drags must be 0 (none) or more");
     const int seed = args.integer("--drag-seed", 1);
@@ -210,9 +243,12 @@ int runEvaluate(int argc, char** argv) {
         std::printf("  %s: frames %d..%d (%d) from %s\n", r.name.c_str(), r.firstFrame, r.firstFrame + r.frameCount - 1,
                     r.frameCount, r.origin.c_str());
     // With every frame in training there is nothing held out: the errors are training errors.
-    std::printf("errors on the %s frames, normalised units (longest bounding-box side = 1); weights fitted in %s space\n",
+    char pull[96] = "";
+    if (settings.fit == HeldOutFit::Vertex && settings.fitPull > 0)
+        std::snprintf(pull, sizeof pull, ", pulled towards the feature-space weights (--fit-pull %g)", settings.fitPull);
+    std::printf("errors on the %s frames, normalised units (longest bounding-box side = 1); weights fitted in %s space%s\n",
                 trainCount == sequence.frameCount() ? "training" : "test",
-                settings.fit == HeldOutFit::Vertex ? "vertex" : "feature");
+                settings.fit == HeldOutFit::Vertex ? "vertex" : "feature", pull);
     std::printf("%-7s %4s %9s %9s %9s %9s %9s %8s %8s %8s %4s %8s %6s %7s %7s", "method", "K", "E_rms", "KG", "STED", "STED_s",
                 "STED_t", "support", "sup_1pct", "moving", "dead", "seconds", "lambda", "sup_nf", "mov_nf");
     std::printf(drags ? " %8s %8s %7s %5s %7s\n" : "\n", "far_def", "far_mov", "h_err", "w_chg", "by_comp");
@@ -247,6 +283,7 @@ int runEvaluate(int argc, char** argv) {
         if (!r.lambdaChoice.empty()) std::printf("  %s\n", lambdaChoiceText(r.lambdaChoice).c_str());
         if (args.has("--noise-report")) printNoiseReport(r);
         if (settings.stedReport) printStedReport(r);
+        if (settings.rigidityReport) printRigidityReport(r);
         std::fflush(stdout);
         char line[512];
         std::snprintf(line, sizeof line, "%s,%d,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%d,%.4f,%.10g,%.10g,%.10g\n",

@@ -87,6 +87,7 @@ studio_gui_tests(test_view
   logColoursShowSmallMagnitudes
   legendAndCaptionBesideTheMesh
   legendColumnKeepsTheMeshWhole
+  captionChangesKeepTheMeshViewport
   playbackAdvancesFrames
   showWhatMovedColoursTheEditedPose
   materialGroupsColourTheView

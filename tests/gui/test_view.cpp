@@ -17,6 +17,7 @@
 #include "docks/component_dock.h"
 #include "document/document.h"
 #include "view/scene_controller.h"
+#include "view/view_annotations.h"
 #include "view/vtk_view_widget.h"
 #include "window/main_window.h"
 
@@ -184,6 +185,20 @@ private slots:
             const QRect rightQuarter(caption.x() + 3 * caption.width() / 4, caption.y(), caption.width() / 4, caption.height());
             QVERIFY2(meshPixels(image.copy(rightQuarter), view->backgroundColor()) > 0, "the caption's right quarter is empty");
         }
+    }
+
+    // A caption that changes within its three lines leaves the mesh's viewport as it is (the mesh
+    // must not jump under a drag's cursor when the caption changes); a longer one takes more room.
+    void captionChangesKeepTheMeshViewport() {
+        ViewAnnotations annotations;
+        annotations.setCaption(QStringLiteral("Edited pose"));
+        const std::array<double, 4> one = annotations.layout(900, 700);
+        annotations.setCaption(QStringLiteral("Component 3 alone (support 40.0 %)\nat weight 1: moves 20.0 % of the vertices"));
+        const std::array<double, 4> two = annotations.layout(900, 700);
+        QCOMPARE(two, one);
+        QVERIFY(one[3] < 1.0);
+        annotations.setCaption(QStringLiteral("a\nb\nc\nd\ne\nf"));
+        QVERIFY(annotations.layout(900, 700)[3] < one[3]);
     }
 
     // The camera fitted on opening stays fitted when the legend takes its column (no Home needed),

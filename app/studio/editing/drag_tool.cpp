@@ -33,16 +33,17 @@ qint64 nowNs() {
 }
 
 // Updates during a drag: one Levenberg-Marquardt iteration from the previous weights with a
-// rank-one (Broyden) Jacobian update, the bench's drag update; the release: more of them from
-// the weights before the gesture (so that the same release gives the same pose, whichever moves
-// were solved on the way), until an accepted step gains less than 1e-9 (a failed step gets a
-// secant correction from its trial, the exact Jacobian when that fails too).
+// rank-one (Broyden) Jacobian update, the bench's drag update; the release: more of them, until
+// an accepted step gains less than 1e-9 (a failed step gets a secant correction from its trial,
+// the exact Jacobian when that fails too). (These continue from the last update: started again
+// from the weights before the gesture they ended 9 px from the cursor where the path reached
+// 0.5 px, on test_handles' pin case; so a weights-only release still depends on the moves solved.)
 sdg::WeightFitOptions solveOptions(int components, bool final, bool prepare) {
     sdg::WeightFitOptions options = sdg::handleFitOptions();
     options.mu = DragTool::kPull;
     options.lower = Eigen::VectorXd::Constant(components, kMinWeight);
     options.upper = Eigen::VectorXd::Constant(components, kMaxWeight);
-    options.maxIterations = prepare ? 0 : final ? 50 : 1;
+    options.maxIterations = prepare ? 0 : final ? 12 : 1;
     // An update relaxes the stillness once at most; the gesture carries it on to the next.
     if (!final) options.reachStages = 1;
     options.tolerance = 1e-9;
@@ -500,12 +501,9 @@ void DragTool::startSolve(const Request& request) {
             solver->fit->setTargets(targets, sdg::FitPlacement::Reference);
             sdg::WeightFitOptions options =
                 solveOptions(static_cast<int>(start.size()), request.kind == Kind::Final, request.kind == Kind::Prepare);
-            const bool fromAnchor = request.anchor.size() == start.size();
-            if (fromAnchor) options.anchor = request.anchor;
+            if (request.anchor.size() == start.size()) options.anchor = request.anchor;
             options.stillness = request.stillness;
-            const bool release = request.kind == Kind::Final && fromAnchor;
-            if (release) options.stillness = sdg::handleFitOptions().stillness;  // not the gesture's path either
-            const sdg::WeightFitResult result = solver->fit->solve(release ? request.anchor : start, options);
+            const sdg::WeightFitResult result = solver->fit->solve(start, options);
             outcome.weights = result.weights;
             outcome.stillness = result.stillness;
         }

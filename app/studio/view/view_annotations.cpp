@@ -20,6 +20,7 @@ constexpr int kMargin = 8;         // pixels around the legend and the caption
 constexpr int kBarPixels = 22;     // the colour bar's thickness
 constexpr int kLegendHeightShare = 80;  // percent of the view's height
 constexpr int kTitleGap = 8;       // pixels between the legend's title and its top label
+constexpr int kCaptionLines = 3;   // lines the caption band keeps room for
 
 // Width and height in pixels of `text` drawn with `property` at `dpi` (0 x 0 when it cannot be
 // measured). A text actor draws at its render window's DPI (72 unless set), so the caption is
@@ -131,7 +132,12 @@ std::array<double, 4> ViewAnnotations::layout(int width, int height) {
         const QString text = wrapped(captionActor_->GetTextProperty(), caption_, width - 2 * kMargin, dpi);
         captionActor_->SetInput(text.toUtf8().constData());
         const QSize size = textSize(captionActor_->GetTextProperty(), text, dpi);
-        captionHeight = size.height() + 2 * kMargin;
+        // The band keeps room for kCaptionLines lines whatever the text: a caption that changes
+        // (a drag's, a component's) must not resize the mesh's viewport, or the mesh jumps under
+        // the cursor. A longer caption widens it.
+        const int lineHeight = textSize(captionActor_->GetTextProperty(), QStringLiteral("Ag"), dpi).height();
+        const int band = std::max(size.height(), kCaptionLines * lineHeight);
+        captionHeight = band + 2 * kMargin;
         captionActor_->SetPosition(kMargin, height - kMargin);
         captionRect_ = QRect(kMargin, kMargin, size.width(), size.height());
         mesh[3] = std::max(0.2, 1.0 - static_cast<double>(captionHeight) / height);

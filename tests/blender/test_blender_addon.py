@@ -30,7 +30,7 @@ import numpy as np
 import bpy
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from blender_checks import check, diagonal, finish, mesh_positions  # noqa: E402
+from blender_checks import RecordingLayout, check, diagonal, finish, mesh_positions  # noqa: E402
 
 addon_zip, fbx, cli, out = sys.argv[sys.argv.index("--") + 1:][:4]
 shutil.rmtree(out, ignore_errors=True)
@@ -307,41 +307,15 @@ check(np.abs(mesh_positions(pose) - fit.keyed_pose()).max() <= 1e-4 * d,
 # The panel (drawn into a layout that records what it is given: background mode draws no panel):
 # the settings table's every row, the method and K on top and the others under Advanced; its
 # Decompose Again button names the active pose object's source and passes the settings changed.
-class Layout:
-    def __init__(self):
-        self.props, self.ops, self.labels = [], [], []
-
-    def column(self, **kw):
-        return self
-
-    row = column
-
-    def box(self):
-        return self
-
-    def label(self, **kw):
-        self.labels.append(kw.get("text"))
-
-    def prop(self, data, name, **kw):
-        self.props.append((data, name))
-        self.texts = getattr(self, "texts", {})
-        self.texts[name] = kw.get("text")
-
-    def operator(self, idname, **kw):
-        op = types.SimpleNamespace()
-        self.ops.append((idname, kw.get("text"), op))
-        return op
-
-
 table = [sparsedg_blender.settings_properties.property_name(row) for row in sparsedg.settings_table()]
 settings = scene.sparsedg
 settings.property_unset("show_advanced")
-layout = Layout()
+layout = RecordingLayout()
 sparsedg_blender.panel.VIEW3D_PT_sparsedg.draw(types.SimpleNamespace(layout=layout), bpy.context)
 closed = [name for data, name in layout.props if data == settings]
 settings.show_advanced = True
 settings.dmax = 0.45
-layout = Layout()
+layout = RecordingLayout()
 sparsedg_blender.panel.VIEW3D_PT_sparsedg.draw(types.SimpleNamespace(layout=layout), bpy.context)
 shown = [name for data, name in layout.props if data == settings and name != "show_advanced"]
 check(closed == ["method", "components", "show_advanced"], "the panel, Advanced closed: %s" % ", ".join(closed))

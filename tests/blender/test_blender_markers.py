@@ -28,7 +28,7 @@ from mathutils import Matrix, Vector
 import bpy
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from blender_checks import check, diagonal, finish, mesh_positions  # noqa: E402
+from blender_checks import RecordingLayout, check, diagonal, finish, mesh_positions  # noqa: E402
 
 addon_zip, fbx, out = sys.argv[sys.argv.index("--") + 1:][:3]
 shutil.rmtree(out, ignore_errors=True)
@@ -225,32 +225,9 @@ check(pose.sparsedg.components == 3 and list(pose.sparsedg.offset) == [0, 0, 0],
 
 
 # 5. The panel, drawn into a layout that records it (background mode draws no panel).
-class Layout:
-    def __init__(self):
-        self.items = []
-
-    def column(self, **kw):
-        return self
-
-    row = column
-
-    def box(self):
-        return self
-
-    def label(self, **kw):
-        self.items.append(("label", kw.get("text")))
-
-    def prop(self, data, name, **kw):
-        self.items.append(("prop", data, name, kw))
-
-    def operator(self, idname, **kw):
-        self.items.append(("operator", idname))
-        return types.SimpleNamespace()
-
-
 bpy.context.view_layer.objects.active = pose
 scene.sparsedg.show_advanced = True
-layout = Layout()
+layout = RecordingLayout()
 sparsedg_blender.panel.VIEW3D_PT_sparsedg.draw(types.SimpleNamespace(layout=layout), bpy.context)
 operators = [item[1] for item in layout.items if item[0] == "operator"]
 check("sparsedg.add_markers" in operators and "sparsedg.bake_markers" in operators,

@@ -278,14 +278,23 @@ HANDLERS = [
 ]
 
 
-def register():
-    for handlers, handler in HANDLERS:
+def add_handlers(pairs):
+    """Append each (bpy.app.handlers list, function) pair's function once (a reload does not double it)."""
+    for handlers, handler in pairs:
         if handler not in handlers:
             handlers.append(handler)
 
 
-def unregister():
-    for handlers, handler in HANDLERS:
+def remove_handlers(pairs):
+    for handlers, handler in pairs:
         if handler in handlers:
             handlers.remove(handler)
+
+
+def register():
+    add_handlers(HANDLERS)
+
+
+def unregister():
+    remove_handlers(HANDLERS)
     clear_cache()

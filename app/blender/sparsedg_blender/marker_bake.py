@@ -174,11 +174,5 @@ class SPARSEDG_OT_bake_markers(BackgroundJobOperator, bpy.types.Operator):
 CLASSES = [SPARSEDG_OT_bake_markers]
 
 
-def register():
-    for c in CLASSES:
-        bpy.utils.register_class(c)
-
-
-def unregister():
-    for c in reversed(CLASSES):
-        bpy.utils.unregister_class(c)
+# Blender's own pair: registers in order, unregisters in reverse.
+register, unregister = bpy.utils.register_classes_factory(CLASSES)

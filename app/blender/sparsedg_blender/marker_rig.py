@@ -336,20 +336,17 @@ HANDLERS = [
 ]
 
 
+_register_classes, _unregister_classes = bpy.utils.register_classes_factory(CLASSES)
+
+
 def register():
-    for c in CLASSES:
-        bpy.utils.register_class(c)
-    for handlers, handler in HANDLERS:
-        if handler not in handlers:
-            handlers.append(handler)
+    _register_classes()
+    live_pose.add_handlers(HANDLERS)
 
 
 def unregister():
-    for handlers, handler in HANDLERS:
-        if handler in handlers:
-            handlers.remove(handler)
+    live_pose.remove_handlers(HANDLERS)
     if bpy.app.timers.is_registered(tick):
         bpy.app.timers.unregister(tick)
     forget()
-    for c in reversed(CLASSES):
-        bpy.utils.unregister_class(c)
+    _unregister_classes()

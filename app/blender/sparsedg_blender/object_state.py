@@ -65,13 +65,14 @@ class SparseDGObject(bpy.types.PropertyGroup):
 CLASSES = [SparseDGWeight, SparseDGObject]
 
 
+_register_classes, _unregister_classes = bpy.utils.register_classes_factory(CLASSES)
+
+
 def register():
-    for c in CLASSES:
-        bpy.utils.register_class(c)
+    _register_classes()
     bpy.types.Object.sparsedg = bpy.props.PointerProperty(type=SparseDGObject)
 
 
 def unregister():
     del bpy.types.Object.sparsedg
-    for c in reversed(CLASSES):
-        bpy.utils.unregister_class(c)
+    _unregister_classes()

@@ -165,11 +165,5 @@ CLASSES = [SPARSEDG_OT_reset_weights, SPARSEDG_OT_weights_from_frame, SPARSEDG_O
            SPARSEDG_OT_toggle_source]
 
 
-def register():
-    for c in CLASSES:
-        bpy.utils.register_class(c)
-
-
-def unregister():
-    for c in reversed(CLASSES):
-        bpy.utils.unregister_class(c)
+# Blender's own pair: registers in order, unregisters in reverse.
+register, unregister = bpy.utils.register_classes_factory(CLASSES)

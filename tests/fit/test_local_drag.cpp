@@ -14,18 +14,38 @@
 using namespace sdg;
 using namespace sdg::test;
 
-TEST_CASE("a local drag's updates end where one fit to the last target ends", "[localedit]") {
+namespace {
+
+// The DG tube at rest with its top end's vertex to drag, and a gesture's update options (as the
+// studio's moves: one rank-one step, one relaxation).
+struct TubeAtRest {
     const Decomposition& d = tubeDecomposition(Method::DeformationGradient);
-    const PoseModel model(d);
-    const LocalEditor editor(model);
+    const PoseModel model{d};
+    const LocalEditor editor{model};
     const EditedPose rest{Eigen::VectorXd::Zero(d.componentCount()), {}};
     const Positions before = editor.pose(rest);
     const double diag = diagonal(before);
     const int handle = endVertex(before, true);
-    LocalDrag drag(editor, rest, {handle}, 0.3);
+};
+
+WeightFitOptions gestureUpdate() {
     WeightFitOptions update = handleFitOptions();
     update.rankOneUpdates = true;
     update.reachStages = 1;
+    return update;
+}
+
+}  // namespace
+
+TEST_CASE("a local drag's updates end where one fit to the last target ends", "[localedit]") {
+    const TubeAtRest tube;
+    const LocalEditor& editor = tube.editor;
+    const EditedPose& rest = tube.rest;
+    const Positions& before = tube.before;
+    const double diag = tube.diag;
+    const int handle = tube.handle;
+    LocalDrag drag(editor, rest, {handle}, 0.3);
+    const WeightFitOptions update = gestureUpdate();
     LocalEditFit last;
     for (int step = 1; step <= 5; ++step) {
         const Positions target = before.row(handle) + Eigen::RowVector3d(0.01 * step * diag, 0, 0);
@@ -40,16 +60,13 @@ TEST_CASE("a local drag's updates end where one fit to the last target ends", "[
 }
 
 TEST_CASE("a drag's release settles to the same bits whatever path its updates took", "[localedit]") {
-    const Decomposition& d = tubeDecomposition(Method::DeformationGradient);
-    const PoseModel model(d);
-    const LocalEditor editor(model);
-    const EditedPose rest{Eigen::VectorXd::Zero(d.componentCount()), {}};
-    const Positions before = editor.pose(rest);
-    const double diag = diagonal(before);
-    const int handle = endVertex(before, true);
-    WeightFitOptions update = handleFitOptions();
-    update.rankOneUpdates = true;
-    update.reachStages = 1;
+    const TubeAtRest tube;
+    const LocalEditor& editor = tube.editor;
+    const EditedPose& rest = tube.rest;
+    const Positions& before = tube.before;
+    const double diag = tube.diag;
+    const int handle = tube.handle;
+    const WeightFitOptions update = gestureUpdate();
     const Eigen::RowVector3d released(0.05 * diag, 0.02 * diag, 0);
     // Two gestures to the same release: one by five small moves, one by a detour (as a busy
     // machine drops some moves and the updates follow another path into another minimum).

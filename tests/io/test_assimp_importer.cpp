@@ -388,3 +388,49 @@ TEST_CASE("assimp importer: an FBX curve that travels absurdly far, or an array 
     // A curve that turns a few times is fine (Assimp's to read: not an FBX it can use here).
     CHECK_THAT(errorOf("; FBX 7.4.0 project file\nKeyValueFloat: *3 {\n\ta: 0,720,-1e3\n}\n"), !Catch::Contains("travel"));
 }
+
+namespace {
+
+// Where the KTime value of the stack's binary P record `name` ("LocalStart", "LocalStop") starts:
+// after its strings name, "KTime", "Time", "" comes the 'L' type code. The last such record: the
+// first is the stack template's in Definitions.
+size_t stackTimeOf(const std::string& fbx, const std::string& name) {
+    const size_t at = fbx.rfind(std::string(1, 'S') + std::string(1, static_cast<char>(name.size())) + std::string(3, '\0') + name);
+    REQUIRE(at != std::string::npos);
+    const size_t value = fbx.find(std::string("S\0\0\0\0L", 6), at);
+    REQUIRE(value != std::string::npos);
+    return value + 6;
+}
+
+}  // namespace
+
+TEST_CASE("assimp importer: FBX animation times that Assimp's converter cannot take are refused before it reads them", "[assimp]") {
+    // Fuzzing raised a stack's LocalStart past its LocalStop and cut the rotation curves from its
+    // layer: Assimp 5.2.5 kept no key of the node's curves and aborted on an assertion.
+    const std::string fuzzed = test::readText(test::sourcePath("tests/fuzz/corpus/scene_import/inverted-stack-fbx.seed")).substr(1);
+    CHECK_THAT(test::inputErrorOf([&] { loadAssimpAnimationFromMemory(fuzzed.data(), fuzzed.size(), "inverted.fbx"); }),
+               Catch::StartsWith("inverted.fbx: byte ") &&
+                   Catch::EndsWith("(AnimationStack): an animation stack whose LocalStart (47.65 s) is after its LocalStop (0.8333 s) "
+                                   "(a damaged file)"));
+    // Blender's skin: one stack, frames 1-20 at 24 per second, its keys within the range.
+    const std::string good = skinFbx();
+    const auto withTimes = [&](int64_t start, int64_t stop) {
+        std::string bytes = good;
+        std::memcpy(bytes.data() + stackTimeOf(good, "LocalStart"), &start, 8);
+        std::memcpy(bytes.data() + stackTimeOf(good, "LocalStop"), &stop, 8);
+        return bytes;
+    };
+    const auto errorOf = [](const std::string& bytes) {
+        return test::inputErrorOf([&] { loadAssimpAnimationFromMemory(bytes.data(), bytes.size(), "skin.fbx"); });
+    };
+    const int64_t second = 46186158000;
+    CHECK(loadAssimpAnimationFromMemory(good.data(), good.size(), "skin.fbx").frameCount() == 20);
+    CHECK_THAT(errorOf(withTimes(second, second / 2)), Catch::Contains("LocalStart (1 s) is after its LocalStop (0.5 s)"));
+    // A range before every key: each curve is named.
+    CHECK_THAT(errorOf(withTimes(1, 2)), Catch::Contains("(KeyTime): an animation curve whose 20 keys, from 0.04167 s to 0.8333 s, "
+                                                         "all lie outside the time range of every animation stack"));
+    CHECK_THAT(errorOf(withTimes(0, int64_t(1) << 62 | 1)), Catch::Contains("(AnimationStack): an animation stack whose time") &&
+                                                                Catch::Contains("is beyond any animation"));
+    // A range that holds some of the keys (the first half second) is Assimp's to read.
+    CHECK(loadAssimpAnimationFromMemory(withTimes(0, second / 2).data(), good.size(), "half.fbx").frameCount() >= 1);
+}

@@ -77,3 +77,26 @@ TEST_CASE("fbx check: a binary file's stored KeyValueFloat array is read and che
     CHECK_THAT(test::inputErrorOf([&] { checkFbx(build(1.0f, 4), "count.fbx"); }),
                Catch::StartsWith("count.fbx: byte 27 (KeyValueFloat): an array of 4 values in 12"));
 }
+
+TEST_CASE("fbx check: ASCII animation times that Assimp cannot take are refused with the line", "[fbx_check]") {
+    const auto file = [](const std::string& start, const std::string& stop, const std::string& keys) {
+        return kHead + "Objects:  {\n\tAnimationStack: 1, \"AnimStack::Take\", \"\" {\n\t\tProperties70:  {\n" +
+               "\t\t\tP: \"LocalStart\", \"KTime\", \"Time\", \"\"," + start + "\n" +
+               "\t\t\tP: \"LocalStop\", \"KTime\", \"Time\", \"\"," + stop + "\n\t\t}\n\t}\n" +
+               "\tAnimationCurve: 2, \"AnimCurve::\", \"\" {\n\t\tKeyTime: *2 {\n\t\t\ta: " + keys + "\n\t\t}\n\t}\n}\n";
+    };
+    CHECK_NOTHROW(checkFbx(file("0", "46186158000", "0,46186158000"), "good.fbx"));
+    CHECK_NOTHROW(checkFbx(file("0", "0", "-5,99999999999"), "no-range.fbx"));  // no range: every key counts
+    CHECK_NOTHROW(checkFbx(file("20000", "30000", "10000,10001"), "margin.fbx"));  // 10,000 ticks either side, as Assimp
+    CHECK(test::inputErrorOf([&] { checkFbx(file("46186158000", "0", "0,1"), "inverted.fbx"); }) ==
+          "inverted.fbx:3: AnimationStack: an animation stack whose LocalStart (1 s) is after its LocalStop (0 s) (a damaged file)");
+    CHECK_THAT(test::inputErrorOf([&] { checkFbx(file("0", "46186158000", "92372316000,138558474000"), "late.fbx"); }),
+               Catch::StartsWith("late.fbx:10: KeyTime: an animation curve whose 2 keys, from 2 s to 3 s, all lie outside the time "
+                                 "range of every animation stack (0 s to 1 s)"));
+    CHECK_THAT(test::inputErrorOf([&] { checkFbx(file("0", "0", ""), "empty.fbx"); }),
+               Catch::Contains("empty.fbx:10: KeyTime: an animation curve without keys"));
+    CHECK_THAT(test::inputErrorOf([&] { checkFbx(file("0", "0", "0,9223372036854775807"), "far.fbx"); }),
+               Catch::Contains("far.fbx:10: KeyTime: an animation key at time 9223372036854775807, beyond any animation"));
+    CHECK_THAT(test::inputErrorOf([&] { checkFbx(file("0", "99999999999999999999", "0,1"), "over.fbx"); }),
+               Catch::Contains("over.fbx:3: AnimationStack: an animation stack whose time"));
+}

@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <cstring>
 #include <limits>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -24,6 +25,8 @@ constexpr size_t kMaxDepth = 64;     // real files nest a few levels; deeper is 
 // Deflate turns at most 1032 bytes into one (zlib's technical details): a compressed array that
 // says it holds more than that is damaged.
 constexpr uint64_t kMaxInflation = 1032;
+constexpr double kTicksPerSecond = 46186158000.0;  // FBX time (KTime)
+constexpr int64_t kStackTimeMargin = 10000;        // Assimp's widening of a stack's time range
 
 template <typename T>
 T read(std::string_view bytes, size_t at) {
@@ -63,11 +66,68 @@ void checkTravel(const std::vector<double>& values, const std::string& path, lon
                                       " (a damaged file)");
 }
 
+// The animation's times: each stack's LocalStart and LocalStop, each curve's key times. `line`:
+// 0 in a binary file, where `where` names the byte.
+struct FbxTimes {
+    struct Stack {
+        long line;
+        std::string where;
+        int64_t start = 0, stop = 0;
+    };
+    struct Curve {
+        long line;
+        std::string where;
+        std::vector<int64_t> keys;
+    };
+    std::vector<Stack> stacks;
+    std::vector<Curve> curves;
+};
+
+std::string seconds(int64_t ticks) { return shortNumber(static_cast<double>(ticks) / kTicksPerSecond) + " s"; }
+
+// What Assimp 5.2's FBX converter cannot take (it aborts on a failed assertion, or overflows):
+// a curve without keys; a time beyond kMaxFbxTime; a stack whose LocalStart is after its
+// LocalStop; and, when every stack has a time range, a curve none of whose keys falls in any of
+// them (it keeps a curve's keys within 10,000 ticks of its stack's range, and a node whose keys
+// it all drops leaves it no key to interpolate: a fuzzed file whose stack started after it
+// stopped aborted `sparsedg info`).
+void checkTimes(const FbxTimes& times, const std::string& path) {
+    const auto beyond = [](int64_t t) { return t > kMaxFbxTime || t < -kMaxFbxTime; };
+    bool everyStackHasRange = !times.stacks.empty();
+    for (const FbxTimes::Stack& stack : times.stacks) {
+        for (const int64_t t : {stack.start, stack.stop})
+            if (beyond(t))
+                throw InputError(path, stack.line, stack.where + ": an animation stack whose time " + std::to_string(t) +
+                                                       " is beyond any animation (a damaged file)");
+        if (stack.start > stack.stop)
+            throw InputError(path, stack.line, stack.where + ": an animation stack whose LocalStart (" + seconds(stack.start) +
+                                                   ") is after its LocalStop (" + seconds(stack.stop) + ") (a damaged file)");
+        everyStackHasRange = everyStackHasRange && (stack.start != 0 || stack.stop != 0);
+    }
+    for (const FbxTimes::Curve& curve : times.curves) {
+        if (curve.keys.empty()) throw InputError(path, curve.line, curve.where + ": an animation curve without keys (a damaged file)");
+        bool inRange = !everyStackHasRange;
+        for (const int64_t t : curve.keys) {
+            if (beyond(t))
+                throw InputError(path, curve.line, curve.where + ": an animation key at time " + std::to_string(t) +
+                                                       ", beyond any animation (a damaged file)");
+            for (const FbxTimes::Stack& stack : times.stacks)
+                inRange = inRange || (t >= stack.start - kStackTimeMargin && t <= stack.stop + kStackTimeMargin);
+        }
+        if (!inRange)
+            throw InputError(path, curve.line, curve.where + ": an animation curve whose " + number(curve.keys.size()) +
+                                                   " keys, from " + seconds(curve.keys.front()) + " to " + seconds(curve.keys.back()) +
+                                                   ", all lie outside the time range of every animation stack (" +
+                                                   seconds(times.stacks.front().start) + " to " + seconds(times.stacks.front().stop) +
+                                                   (times.stacks.size() > 1 ? ", ..." : "") + ") (a damaged file)");
+    }
+}
+
 // One array property of a binary record (`at`: its type code). Returns the bytes it takes, 0 when
-// it runs past the properties (left to Assimp). Refuses a count its bytes cannot hold; with
-// `values`, inflates a KeyValueFloat array into it.
+// it runs past the properties (left to Assimp). Refuses a count its bytes cannot hold; with `raw`,
+// the array's values as stored (inflated when compressed), empty when they do not inflate.
 size_t arrayProperty(std::string_view props, size_t at, const std::string& path, const std::string& where,
-                     std::vector<double>* values) {
+                     std::string* raw) {
     if (props.size() - at < 13) return 0;
     const char type = props[at];
     const uint64_t stride = type == 'd' || type == 'l' ? 8 : type == 'b' ? 1 : 4;
@@ -78,60 +138,100 @@ size_t arrayProperty(std::string_view props, size_t at, const std::string& path,
     if ((encoding == 0 && stored != bytes) || (encoding == 1 && bytes > kMaxInflation * stored + 64))
         throw InputError(path, 0, where + ": an array of " + number(count) + " values in " + number(stored) +
                                       (encoding == 1 ? " compressed" : "") + " bytes (a damaged file)");
-    if (values && (type == 'f' || type == 'd') && (encoding == 0 || encoding == 1)) {
-        std::string raw(static_cast<size_t>(bytes), '\0');
+    if (raw && (encoding == 0 || encoding == 1)) {
+        raw->assign(static_cast<size_t>(bytes), '\0');
         const char* data = props.data() + at + 13;
         if (encoding == 1) {
             uLongf length = static_cast<uLongf>(bytes);
-            if (uncompress(reinterpret_cast<Bytef*>(raw.data()), &length, reinterpret_cast<const Bytef*>(data),
+            if (uncompress(reinterpret_cast<Bytef*>(raw->data()), &length, reinterpret_cast<const Bytef*>(data),
                            static_cast<uLong>(stored)) != Z_OK ||
                 length != bytes)
-                return 13 + stored;  // not a zlib stream of that size: Assimp refuses it
+                raw->clear();  // not a zlib stream of that size: Assimp refuses it
         } else {
-            std::memcpy(raw.data(), data, static_cast<size_t>(bytes));
+            std::memcpy(raw->data(), data, static_cast<size_t>(bytes));
         }
-        for (uint64_t i = 0; i < count; ++i)
-            values->push_back(type == 'f' ? read<float>(raw, i * 4) : read<double>(raw, i * 8));
     }
     return 13 + stored;
 }
 
-// The properties of one record: each array's count checked, a KeyValueFloat's travel too.
-void checkProperties(std::string_view props, uint64_t propertyCount, bool keyValues, const std::string& path,
-                     const std::string& where) {
+// What the check reads from a record's properties: a P record's name and KTime value, the first
+// array (KeyValueFloat's values, KeyTime's times) as stored.
+struct Properties {
+    std::string_view firstString;
+    bool lastIsInteger = false;
+    int64_t lastInteger = 0;
+    char arrayType = 0;
+    std::string array;
+};
+
+// The properties of one record, each array's count checked; with `wantArray` the first array's
+// values are kept.
+Properties readProperties(std::string_view props, uint64_t propertyCount, bool wantArray, const std::string& path,
+                          const std::string& where) {
+    Properties read_;
     size_t at = 0;
     for (uint64_t p = 0; p < propertyCount && at < props.size(); ++p) {
         size_t length = 0;
+        read_.lastIsInteger = false;
         switch (props[at]) {
             case 'Y': length = 3; break;
             case 'C': length = 2; break;
             case 'I': case 'F': length = 5; break;
-            case 'D': case 'L': length = 9; break;
+            case 'D': length = 9; break;
+            case 'L':
+                length = 9;
+                if (props.size() - at >= 9) {
+                    read_.lastIsInteger = true;
+                    read_.lastInteger = read<int64_t>(props, at + 1);
+                }
+                break;
             case 'S': case 'R':
-                if (props.size() - at < 5) return;
+                if (props.size() - at < 5) return read_;
                 length = 5 + static_cast<size_t>(read<uint32_t>(props, at + 1));
+                if (p == 0 && props[at] == 'S' && length <= props.size() - at) read_.firstString = props.substr(at + 5, length - 5);
                 break;
             case 'f': case 'd': case 'l': case 'i': case 'b': {
-                std::vector<double> values;
-                length = arrayProperty(props, at, path, where, keyValues && p == 0 ? &values : nullptr);
-                if (!values.empty()) checkTravel(values, path, 0, where);
+                const bool keep = wantArray && read_.arrayType == 0;
+                if (keep) read_.arrayType = props[at];
+                length = arrayProperty(props, at, path, where, keep ? &read_.array : nullptr);
                 break;
             }
-            default: return;  // not a property type: Assimp's to refuse
+            default: return read_;  // not a property type: Assimp's to refuse
         }
-        if (length == 0 || length > props.size() - at) return;
+        if (length == 0 || length > props.size() - at) return read_;
         at += length;
     }
+    return read_;
+}
+
+// The values of an array property as numbers (KeyValueFloat: float or double; KeyTime: int64).
+template <typename T>
+std::vector<T> arrayValues(const Properties& props) {
+    std::vector<T> values;
+    const std::string& raw = props.array;
+    const size_t stride = props.arrayType == 'f' ? 4 : 8;
+    for (size_t at = 0; at + stride <= raw.size(); at += stride) {
+        if (props.arrayType == 'f') values.push_back(static_cast<T>(read<float>(raw, at)));
+        else if (props.arrayType == 'd') values.push_back(static_cast<T>(read<double>(raw, at)));
+        else if (props.arrayType == 'l') values.push_back(static_cast<T>(read<int64_t>(raw, at)));
+    }
+    return values;
 }
 
 void checkBinary(std::string_view bytes, const std::string& path) {
     if (bytes.size() < kFirstRecord) return;
     const bool wide = read<uint32_t>(bytes, 23) >= 7500;  // FBX 7.5 has 64-bit record headers
     const size_t header = wide ? 25 : 13;
-    // The record lists being read, outermost first: where the next record starts, where they end.
-    std::vector<std::pair<size_t, size_t>> lists{{kFirstRecord, bytes.size()}};
+    // The record lists being read, outermost first: where the next record starts, where they end,
+    // and the name of the record they belong to.
+    struct List {
+        size_t at, end;
+        std::string_view owner;
+    };
+    std::vector<List> lists{{kFirstRecord, bytes.size(), {}}};
+    FbxTimes times;
     while (!lists.empty()) {
-        const auto [at, end] = lists.back();
+        const auto [at, end, owner] = lists.back();
         if (end - at < header) {
             lists.pop_back();
             continue;
@@ -150,18 +250,113 @@ void checkBinary(std::string_view bytes, const std::string& path) {
             return;  // a record that runs past its list: Assimp refuses the file
         const std::string_view name = bytes.substr(nameAt, nameLength);
         const size_t propsAt = nameAt + nameLength;
-        checkProperties(bytes.substr(propsAt, static_cast<size_t>(propertyLength)), propertyCount,
-                        name == "KeyValueFloat", path, "byte " + number(at) + " (" + std::string(name) + ")");
+        const std::string where = "byte " + number(at) + " (" + std::string(name) + ")";
+        const bool keyValues = name == "KeyValueFloat", keyTimes = name == "KeyTime";
+        const Properties props = readProperties(bytes.substr(propsAt, static_cast<size_t>(propertyLength)), propertyCount,
+                                                keyValues || keyTimes, path, where);
+        if (keyValues && !props.array.empty()) checkTravel(arrayValues<double>(props), path, 0, where);
+        if (keyTimes && props.arrayType == 'l') times.curves.push_back({0, where, arrayValues<int64_t>(props)});
+        if (name == "AnimationStack") times.stacks.push_back({0, where});
+        // A stack's times: P records in the Properties70 list of the stack read last.
+        const bool inStack = lists.size() >= 2 && lists[lists.size() - 2].owner == "AnimationStack" && owner == "Properties70";
+        if (inStack && name == "P" && props.lastIsInteger && !times.stacks.empty()) {
+            if (props.firstString == "LocalStart") times.stacks.back().start = props.lastInteger;
+            if (props.firstString == "LocalStop") times.stacks.back().stop = props.lastInteger;
+        }
         const size_t children = propsAt + static_cast<size_t>(propertyLength);
-        lists.back().first = static_cast<size_t>(recordEnd);
-        if (children < recordEnd && lists.size() < kMaxDepth) lists.emplace_back(children, static_cast<size_t>(recordEnd));
+        lists.back().at = static_cast<size_t>(recordEnd);
+        if (children < recordEnd && lists.size() < kMaxDepth) lists.push_back({children, static_cast<size_t>(recordEnd), name});
     }
+    checkTimes(times, path);
 }
 
 long lineAt(std::string_view text, size_t at) {
     long line = 1;
     for (size_t i = 0; i < at; ++i) line += text[i] == '\n';
     return line;
+}
+
+// Line numbers of increasing offsets, counted once (a file with many curves stays linear).
+class LineCounter {
+public:
+    explicit LineCounter(std::string_view text) : text_(text) {}
+    long lineOf(size_t at) {
+        for (; counted_ < at && counted_ < text_.size(); ++counted_) line_ += text_[counted_] == '\n';
+        return line_;
+    }
+
+private:
+    std::string_view text_;
+    size_t counted_ = 0;
+    long line_ = 1;
+};
+
+// The `a: ...` list of the ASCII array that starts at `at` ("Name: *N {"): its values as text, or
+// empty when there is none before the array's closing brace.
+std::string_view asciiList(std::string_view text, size_t at) {
+    const size_t open = text.find('{', at), close = text.find('}', at);
+    if (open == std::string_view::npos || close == std::string_view::npos || close < open) return {};
+    const size_t list = text.find("a:", open);
+    if (list == std::string_view::npos || list > close) return {};
+    return text.substr(list + 2, close - list - 2);
+}
+
+// The numbers of an ASCII list, up to the first that is not one (Assimp's to refuse). `T`: double
+// (a value beyond a double reads as infinite, Assimp's float; below one as 0) or int64_t.
+template <typename T>
+std::vector<T> asciiNumbers(std::string_view list) {
+    std::vector<T> values;
+    const char* p = list.data();
+    const char* const stop = list.data() + list.size();
+    while (p < stop) {
+        while (p < stop && (*p == ',' || *p == ' ' || *p == '\t' || *p == '\r' || *p == '\n')) ++p;
+        if (p >= stop) break;
+        T v = 0;
+        const auto [next, error] = std::from_chars(p, stop, v);
+        if (next == p) break;
+        if (error == std::errc::result_out_of_range) {
+            if constexpr (std::is_floating_point_v<T>) {
+                const std::string_view token(p, static_cast<size_t>(next - p));
+                const bool tiny = token.find("e-") != std::string_view::npos || token.find("E-") != std::string_view::npos;
+                v = tiny ? 0.0 : (*p == '-' ? -HUGE_VAL : HUGE_VAL);
+            } else {
+                v = *p == '-' ? std::numeric_limits<T>::min() : std::numeric_limits<T>::max();  // beyond kMaxFbxTime
+            }
+        }
+        values.push_back(v);
+        p = next;
+    }
+    return values;
+}
+
+// The integer that ends the ASCII line at `at` (a P line's value: `P: "LocalStart", ..., 1924423250`).
+bool lineEndInteger(std::string_view text, size_t at, int64_t* value) {
+    const size_t end = std::min(text.find('\n', at), text.size());
+    const size_t comma = text.rfind(',', end);
+    if (comma == std::string_view::npos || comma < at) return false;
+    const std::vector<int64_t> numbers = asciiNumbers<int64_t>(text.substr(comma + 1, end - comma - 1));
+    if (numbers.size() != 1) return false;
+    *value = numbers[0];
+    return true;
+}
+
+// Each stack's range: the LocalStart and LocalStop P lines inside its braces.
+void readAsciiStacks(std::string_view text, FbxTimes* times) {
+    const std::string_view key = "AnimationStack: ";
+    LineCounter lines(text);
+    for (size_t at = text.find(key); at != std::string_view::npos; at = text.find(key, at + 1)) {
+        const size_t open = text.find('{', at);
+        if (open == std::string_view::npos) break;
+        size_t close = open + 1;
+        for (int depth = 1; close < text.size() && depth > 0; ++close) depth += text[close] == '{' ? 1 : text[close] == '}' ? -1 : 0;
+        FbxTimes::Stack stack{lines.lineOf(at), "AnimationStack"};
+        const std::string_view body = text.substr(open, close - open);
+        for (const auto& [name, value] : {std::pair{"\"LocalStart\"", &stack.start}, std::pair{"\"LocalStop\"", &stack.stop}}) {
+            const size_t p = body.find(name);
+            if (p != std::string_view::npos) lineEndInteger(text, open + p, value);
+        }
+        times->stacks.push_back(std::move(stack));
+    }
 }
 
 void checkAscii(std::string_view text, const std::string& path) {
@@ -176,33 +371,21 @@ void checkAscii(std::string_view text, const std::string& path) {
                                                         " values, more than the file's " + number(text.size()) +
                                                         " bytes can hold (a damaged file)");
     }
-    const std::string_view key = "KeyValueFloat:";
-    for (size_t at = text.find(key); at != std::string_view::npos; at = text.find(key, at + 1)) {
-        const size_t open = text.find('{', at), close = text.find('}', at);
-        if (open == std::string_view::npos || close == std::string_view::npos || close < open) continue;
-        const size_t list = text.find("a:", open);
-        if (list == std::string_view::npos || list > close) continue;
-        std::vector<double> values;
-        const char* p = text.data() + list + 2;
-        const char* const stop = text.data() + close;
-        while (p < stop) {
-            while (p < stop && (*p == ',' || *p == ' ' || *p == '\t' || *p == '\r' || *p == '\n')) ++p;
-            if (p >= stop) break;
-            double v = 0;
-            const auto [next, error] = std::from_chars(p, stop, v);
-            if (next == p) break;  // not a number: Assimp's to refuse
-            if (error == std::errc::result_out_of_range) {
-                // Beyond a double: infinite (Assimp reads it as an infinite float), or 0 for a
-                // negative exponent.
-                const std::string_view token(p, static_cast<size_t>(next - p));
-                const bool tiny = token.find("e-") != std::string_view::npos || token.find("E-") != std::string_view::npos;
-                v = tiny ? 0.0 : (*p == '-' ? -HUGE_VAL : HUGE_VAL);
-            }
-            values.push_back(v);
-            p = next;
-        }
-        checkTravel(values, path, lineAt(text, at), "KeyValueFloat");
+    const std::string_view values = "KeyValueFloat:";
+    LineCounter valueLines(text);
+    for (size_t at = text.find(values); at != std::string_view::npos; at = text.find(values, at + 1)) {
+        const std::string_view list = asciiList(text, at);
+        if (list.data()) checkTravel(asciiNumbers<double>(list), path, valueLines.lineOf(at), "KeyValueFloat");
     }
+    FbxTimes times;
+    readAsciiStacks(text, &times);
+    const std::string_view keys = "KeyTime:";
+    LineCounter keyLines(text);
+    for (size_t at = text.find(keys); at != std::string_view::npos; at = text.find(keys, at + 1)) {
+        const std::string_view list = asciiList(text, at);
+        if (list.data()) times.curves.push_back({keyLines.lineOf(at), "KeyTime", asciiNumbers<int64_t>(list)});
+    }
+    checkTimes(times, path);
 }
 
 }  // namespace

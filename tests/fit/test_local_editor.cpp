@@ -300,3 +300,25 @@ TEST_CASE("a local edit's offsets bend the surface no more sharply than a smooth
         }
     }
 }
+
+TEST_CASE("an editor prepared before its first edit gives the same bits as one that prepares on the way", "[localedit]") {
+    // The studio prepares the editor when a result opens (LocalEditor::prepare): the geodesics and
+    // the Laplacian must be the ones the first edit would have made itself.
+    for (Method method : {Method::DeformationGradient, Method::Vertex}) {
+        const Decomposition& d = tubeDecomposition(method);
+        const PoseModel model(d);
+        const LocalEditor lazy(model), prepared(model);
+        prepared.prepare();
+        prepared.prepare();  // twice: nothing made again
+        const EditedPose rest{Eigen::VectorXd::Zero(d.componentCount()), {}};
+        const Positions before = lazy.pose(rest);
+        const int handle = endVertex(before, true);
+        const VertexTargets target = dragOf(before, handle, Eigen::RowVector3d(0, 0.05 * diagonal(before), 0));
+        const LocalEditFit a = lazy.fit(target, rest, 0.3, handleFitOptions());
+        const LocalEditFit b = prepared.fit(target, rest, 0.3, handleFitOptions());
+        CHECK(a.pose == b.pose);
+        CHECK(a.edit.change == b.edit.change);
+        CHECK(a.edit.offsets == b.edit.offsets);
+        CHECK(lazy.falloff({handle}, 0.3) == prepared.falloff({handle}, 0.3));
+    }
+}

@@ -16,8 +16,12 @@ namespace sdg::cli::bench {
 void benchDragRows(const RowInfo& info, const Decomposition& d, const PoseModel& model, const Eigen::VectorXd& w0, int repeats) {
     const LocalEditor editor(model);
     const EditedPose before{w0, {}};
-    // Untimed; a pose without edits needs no geodesics: the first press factors them (once per result).
-    const Positions start = editor.pose(before);
+    RowInfo r = info;
+    // What the studio makes when a result opens, on its worker (ResultBundle), before any press.
+    r.stage = "drag preparation";
+    r.notes = "LocalEditor::prepare, once per result: the geodesics' factorisation at rest and the cotangent Laplacian";
+    printRow(r, measure(1, [&](int) { editor.prepare(); }));
+    const Positions start = editor.pose(before);  // untimed
     const double diagonal = (start.colwise().maxCoeff() - start.colwise().minCoeff()).norm();
     const Positions goal = model.pose(d.solution.weights.row(d.frameCount() / 2).transpose());
     int handle = 0;
@@ -31,7 +35,6 @@ void benchDragRows(const RowInfo& info, const Decomposition& d, const PoseModel&
     options.tolerance = 1e-9;
     options.rankOneUpdates = true;
     std::unique_ptr<LocalDrag> drag;
-    RowInfo r = info;
     r.stage = "drag press, 1 handle";
     r.notes = format("LocalDrag construction at falloff %.2g (the studio's press): the falloff, the masked model, its "
                      "WeightFit and the offsets' carry",

@@ -20,6 +20,8 @@ std::shared_ptr<const ResultBundle> analyseResult(std::shared_ptr<const sdg::Dec
     bundle->decomposition = decomposition;
     bundle->poses = std::make_shared<const sdg::PoseModel>(*decomposition);
     bundle->editor = std::make_shared<const sdg::LocalEditor>(*bundle->poses);
+    // On this worker rather than at the first drag press (docs/performance.md).
+    bundle->editor->prepare();
     const sdg::Decomposition& d = *decomposition;
 
     const int components = d.componentCount();

@@ -10,6 +10,8 @@ LocalEditor::~LocalEditor() = default;
 LocalEditor::LocalEditor(LocalEditor&&) noexcept = default;
 LocalEditor& LocalEditor::operator=(LocalEditor&&) noexcept = default;
 
+void LocalEditor::prepare() const { impl_->prepare(); }
+
 Eigen::VectorXd LocalEditor::falloff(const std::vector<int>& centres, double radius) const {
     return impl_->falloff(centres, radius);
 }

@@ -118,12 +118,22 @@ struct LocalEditor::Impl {
                                      std::to_string(V - 1) + ")");
     }
 
+    void prepareGeodesics() const {
+        std::lock_guard<std::mutex> lock(mutex);
+        if (!geodesics) geodesics.emplace(d.reference, d.faces);
+    }
+    void prepareLaplacian() const {
+        std::lock_guard<std::mutex> lock(shapeMutex);
+        if (!laplacian) laplacian = clampedCotangentLaplacian(d.reference, d.faces);
+    }
+    void prepare() const {
+        prepareGeodesics();
+        prepareLaplacian();
+    }
+
     // Geodesic distance of every vertex from `centre` at rest (normalised units).
     Eigen::VectorXd distancesFrom(int centre) const {
-        {
-            std::lock_guard<std::mutex> lock(mutex);
-            if (!geodesics) geodesics.emplace(d.reference, d.faces);
-        }
+        prepareGeodesics();
         Eigen::VectorXd distance = geodesics->distancesFrom(centre);
         distance(centre) = 0;  // the heat method's distance at its source is not exactly 0
         return distance;
@@ -204,10 +214,7 @@ struct LocalEditor::Impl {
         };
         for (size_t i = 0; i < centres.size(); ++i) take(centres[i], static_cast<int>(i));
         for (size_t i = 0; i < holds.size(); ++i) take(holds[i], static_cast<int>(centres.size() + i));
-        {
-            std::lock_guard<std::mutex> lock(shapeMutex);
-            if (!laplacian) laplacian = clampedCotangentLaplacian(d.reference, d.faces);
-        }
+        prepareLaplacian();
         made->carry = std::make_unique<RegionCarry>(*laplacian, made->region, std::move(points), carryOrder);
         std::lock_guard<std::mutex> lock(shapeMutex);
         shapes.push_back(made);

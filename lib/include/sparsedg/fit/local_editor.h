@@ -58,6 +58,11 @@ public:
     LocalEditor(LocalEditor&&) noexcept;
     LocalEditor& operator=(LocalEditor&&) noexcept;
 
+    // Makes now what every edit's falloff and carry need and keeps it (the geodesic distances'
+    // factorisation at rest, the cotangent Laplacian), so that the first drag press does not wait
+    // for them (on ict-facehead, 22,288 vertices, some 70 ms of a press). Thread-safe; optional.
+    void prepare() const;
+
     // f per element (vertices for vertex SPLOCS, triangles for deformation gradients), from the
     // nearest centre. ParameterError for no centre, a centre out of range or a radius that is not > 0.
     Eigen::VectorXd falloff(const std::vector<int>& centres, double radius) const;

@@ -23,19 +23,13 @@ VertexTargets parseHandles(std::string_view text, const std::string& name, int v
     std::vector<int> vertices;
     std::vector<Eigen::RowVector3d> positions;
     VertexLines named(name, vertexCount);
-    std::vector<std::string_view> tokens;
-    LineReader lines(text);
-    std::string_view line;
-    while (lines.next(line)) {
-        const long ln = lines.number();
-        splitTokens(withoutComment(line), tokens);
-        if (tokens.empty()) continue;
+    forEachTokenLine(text, [&](const std::vector<std::string_view>& tokens, long ln) {
         if (tokens.size() != 4) throw InputError(name, ln, "expected 'vertex x y z', got " + std::to_string(tokens.size()) + " fields");
         const int v = named.take(tokens[0], ln, "already has a handle");
         vertices.push_back(v);
         positions.emplace_back(field(tokens[1], name, ln, "a number (x)"), field(tokens[2], name, ln, "a number (y)"),
                                field(tokens[3], name, ln, "a number (z)"));
-    }
+    });
     if (vertices.empty()) throw InputError(name, 0, "no handles (the file is empty)");
     VertexTargets t;
     t.vertices = vertices;

@@ -10,22 +10,15 @@ using namespace text;
 std::vector<int> parseMarkers(std::string_view text, const std::string& name, int vertexCount) {
     std::vector<int> markers;
     VertexLines vertices(name, vertexCount);
-    std::vector<std::string_view> tokens;
-    LineReader lines(text);
-    std::string_view line;
-    while (lines.next(line)) {
-        const long ln = lines.number();
-        splitTokens(withoutComment(line), tokens);
-        if (tokens.empty()) continue;
+    forEachTokenLine(text, [&](const std::vector<std::string_view>& tokens, long ln) {
         if (tokens.size() != 1 && tokens.size() != 4)
             throw InputError(name, ln, "expected 'vertex' or 'vertex x y z', got " + std::to_string(tokens.size()) + " fields");
         for (size_t i = 1; i < tokens.size(); ++i) {
             double c = 0;
             if (!parseDouble(tokens[i], c)) throw InputError(name, ln, "expected a number, got " + quoted(tokens[i]));
         }
-        const int v = vertices.take(tokens[0], ln, "is a marker already");
-        markers.push_back(v);
-    }
+        markers.push_back(vertices.take(tokens[0], ln, "is a marker already"));
+    });
     if (markers.empty()) throw InputError(name, 0, "no markers (the file is empty)");
     return markers;
 }

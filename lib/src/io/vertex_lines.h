@@ -1,7 +1,8 @@
 #pragma once
 // Internal to the io layer: what the files of one vertex per line share (the handles file,
-// io/handles_file.cpp, and the marker file, io/marker_file.cpp): the whole file read at once, and
-// a line's vertex index checked against the mesh and against the lines before it.
+// io/handles_file.cpp, and the marker file, io/marker_file.cpp): the whole file read at once, its
+// lines of tokens, and a line's vertex index checked against the mesh and against the lines
+// before it.
 #include <algorithm>
 #include <cmath>
 #include <fstream>
@@ -22,6 +23,19 @@ inline std::string readWholeFile(const std::string& path, const std::string& wha
     std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     if (in.bad()) throw InputError(path, 0, "read error");
     return text;
+}
+
+// Calls `onLine(tokens, line)` for each line of `text` that holds a token once its comment is
+// cut (blank and comment-only lines are skipped).
+template <typename OnLine>
+void forEachTokenLine(std::string_view text, OnLine onLine) {
+    std::vector<std::string_view> tokens;
+    LineReader lines(text);
+    std::string_view line;
+    while (lines.next(line)) {
+        splitTokens(withoutComment(line), tokens);
+        if (!tokens.empty()) onLine(tokens, lines.number());
+    }
 }
 
 // The vertices named so far in file `name` of a mesh of `vertexCount` vertices.

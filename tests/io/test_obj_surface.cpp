@@ -81,6 +81,16 @@ TEST_CASE("OBJ surface: a file without vt, vn, usemtl, mtllib, o, g or s has an 
     CHECK(grouped.polygonSizes == std::vector<int>{4});
 }
 
+TEST_CASE("OBJ surface: an o or g line split by a carriage return, form feed or vertical tab is kept on one line", "[io][obj_surface]") {
+    // Fuzzing: "o\r..." was kept as written, a line that an export would split in two, and the
+    // surface's own consistency check refused it. The tokens' whitespace is kept as spaces.
+    const std::string text = "v 0 0 0\nv 1 0 0\nv 1 1 0\no\rname\fwith\vspaces\ng\tkept\nf 1 2 3\n";
+    Surface surface;
+    const PolygonMesh mesh = parseObjWithSurface(text, "cr.obj", &surface);
+    CHECK(surface.groupLines == std::vector<GroupLine>{{0, "o name with spaces"}, {0, "g\tkept"}});
+    CHECK(surfaceInconsistency(surface, mesh.vertices.rows(), triangulate(mesh.polygons)).empty());
+}
+
 TEST_CASE("OBJ surface: bad indices and values name the file and line", "[io][obj_surface]") {
     const std::string head = "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvn 0 0 1\n";
     const auto error = [&](const std::string& tail) { return test::inputErrorOf([&] { parseObjSurface(head + tail, "bad.obj"); }); };

@@ -112,7 +112,13 @@ public:
             }
             material_ = it->second;
         } else if (key == "o" || key == "g" || key == "s") {
-            groupLines_.push_back({static_cast<int>(faces_.size()), std::string(trimmed(content))});
+            // Kept as written, but the whitespace the tokens are split at is written as spaces:
+            // a carriage return kept inside the line would split it in two on export (fuzzing:
+            // "o\r..."), which is what the surface's consistency check refuses.
+            std::string kept(trimmed(content));
+            for (char& c : kept)
+                if (c == '\r' || c == '\f' || c == '\v') c = ' ';
+            groupLines_.push_back({static_cast<int>(faces_.size()), std::move(kept)});
         } else if (key == "mtllib") {
             const std::string_view library = restOfLine(content);
             if (library.empty()) return fail(ln, "mtllib without a file name");

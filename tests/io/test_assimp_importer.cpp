@@ -412,6 +412,12 @@ TEST_CASE("assimp importer: FBX animation times that Assimp's converter cannot t
                Catch::StartsWith("inverted.fbx: byte ") &&
                    Catch::EndsWith("(AnimationStack): an animation stack whose LocalStart (47.65 s) is after its LocalStop (0.8333 s) "
                                    "(a damaged file)"));
+    // Fuzzing again: the type of the stack's LocalStop became "KThme", which Assimp does not read
+    // as a time; the template's LocalStop, 0, stood in for it.
+    const std::string retyped = test::readText(test::sourcePath("tests/fuzz/corpus/scene_import/retyped-stop-fbx.seed")).substr(1);
+    CHECK_THAT(test::inputErrorOf([&] { loadAssimpAnimationFromMemory(retyped.data(), retyped.size(), "retyped.fbx"); }),
+               Catch::Contains("(AnimationStack): an animation stack whose LocalStart (0.04167 s) is after its LocalStop (0 s) (its "
+                               "LocalStop is no KTime value: the template's, or 0)"));
     // Blender's skin: one stack, frames 1-20 at 24 per second, its keys within the range.
     const std::string good = skinFbx();
     const auto withTimes = [&](int64_t start, int64_t stop) {

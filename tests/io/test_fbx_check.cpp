@@ -99,4 +99,16 @@ TEST_CASE("fbx check: ASCII animation times that Assimp cannot take are refused 
                Catch::Contains("far.fbx:10: KeyTime: an animation key at time 9223372036854775807, beyond any animation"));
     CHECK_THAT(test::inputErrorOf([&] { checkFbx(file("0", "99999999999999999999", "0,1"), "over.fbx"); }),
                Catch::Contains("over.fbx:3: AnimationStack: an animation stack whose time"));
+    // Assimp reads a stack's time only from a KTime with its value; otherwise the template's
+    // (Definitions), else 0. Fuzzing changed the type of a LocalStop to "KThme": Assimp read it
+    // as 0, kept no key and aborted.
+    std::string retyped = file("46186158000", "92372316000", "46186158000,92372316000");
+    retyped.replace(retyped.find("\"LocalStop\", \"KTime\""), 22, "\"LocalStop\", \"KThme\"");
+    CHECK(test::inputErrorOf([&] { checkFbx(retyped, "retyped.fbx"); }) ==
+          "retyped.fbx:3: AnimationStack: an animation stack whose LocalStart (1 s) is after its LocalStop (0 s) (its LocalStop is "
+          "no KTime value: the template's, or 0) (a damaged file)");
+    const std::string templated = kHead + "Definitions:  {\n\tObjectType: \"AnimationStack\" {\n\t\tPropertyTemplate: \"FbxAnimStack\" {\n" +
+                                  "\t\t\tProperties70:  {\n\t\t\t\tP: \"LocalStop\", \"KTime\", \"Time\", \"\",92372316000\n\t\t\t}\n\t\t}\n\t}\n}\n" +
+                                  retyped.substr(kHead.size());
+    CHECK_NOTHROW(checkFbx(templated, "templated.fbx"));  // the template's LocalStop: 2 s
 }

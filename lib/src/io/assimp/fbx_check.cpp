@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <cstring>
 #include <limits>
+#include <optional>
 #include <type_traits>
 #include <utility>
 #include <vector>
@@ -69,10 +70,12 @@ void checkTravel(const std::vector<double>& values, const std::string& path, lon
 // The animation's times: each stack's LocalStart and LocalStop, each curve's key times. `line`:
 // 0 in a binary file, where `where` names the byte.
 struct FbxTimes {
+    // A time as Assimp reads it: from the stack's own P record when that is a KTime with its
+    // value, else from the stacks' template (Definitions), else 0.
     struct Stack {
         long line;
         std::string where;
-        int64_t start = 0, stop = 0;
+        std::optional<int64_t> start, stop;
     };
     struct Curve {
         long line;
@@ -80,7 +83,11 @@ struct FbxTimes {
         std::vector<int64_t> keys;
     };
     std::vector<Stack> stacks;
+    std::optional<int64_t> templateStart, templateStop;
     std::vector<Curve> curves;
+
+    int64_t startOf(const Stack& s) const { return s.start.value_or(templateStart.value_or(0)); }
+    int64_t stopOf(const Stack& s) const { return s.stop.value_or(templateStop.value_or(0)); }
 };
 
 std::string seconds(int64_t ticks) { return shortNumber(static_cast<double>(ticks) / kTicksPerSecond) + " s"; }
@@ -91,18 +98,29 @@ std::string seconds(int64_t ticks) { return shortNumber(static_cast<double>(tick
 // them (it keeps a curve's keys within 10,000 ticks of its stack's range, and a node whose keys
 // it all drops leaves it no key to interpolate: a fuzzed file whose stack started after it
 // stopped aborted `sparsedg info`).
+// For an error: the times a stack does not give as KTime values, which Assimp takes from the
+// stacks' template or as 0.
+std::string defaultedNote(const FbxTimes::Stack& stack) {
+    if (stack.start && stack.stop) return {};
+    const std::string which = !stack.start && !stack.stop ? "LocalStart and LocalStop are" : !stack.start ? "LocalStart is" : "LocalStop is";
+    return " (its " + which + " no KTime value: the template's, or 0)";
+}
+
 void checkTimes(const FbxTimes& times, const std::string& path) {
     const auto beyond = [](int64_t t) { return t > kMaxFbxTime || t < -kMaxFbxTime; };
     bool everyStackHasRange = !times.stacks.empty();
     for (const FbxTimes::Stack& stack : times.stacks) {
-        for (const int64_t t : {stack.start, stack.stop})
+        const int64_t start = times.startOf(stack), stop = times.stopOf(stack);
+        for (const int64_t t : {start, stop})
             if (beyond(t))
                 throw InputError(path, stack.line, stack.where + ": an animation stack whose time " + std::to_string(t) +
                                                        " is beyond any animation (a damaged file)");
-        if (stack.start > stack.stop)
-            throw InputError(path, stack.line, stack.where + ": an animation stack whose LocalStart (" + seconds(stack.start) +
-                                                   ") is after its LocalStop (" + seconds(stack.stop) + ") (a damaged file)");
-        everyStackHasRange = everyStackHasRange && (stack.start != 0 || stack.stop != 0);
+        if (start > stop)
+            throw InputError(path, stack.line, stack.where + ": an animation stack whose LocalStart (" + seconds(start) +
+                                                   ") is after its LocalStop (" + seconds(stop) + ")" +
+                                                   defaultedNote(stack) +
+                                                   " (a damaged file)");
+        everyStackHasRange = everyStackHasRange && (start != 0 || stop != 0);
     }
     for (const FbxTimes::Curve& curve : times.curves) {
         if (curve.keys.empty()) throw InputError(path, curve.line, curve.where + ": an animation curve without keys (a damaged file)");
@@ -112,13 +130,14 @@ void checkTimes(const FbxTimes& times, const std::string& path) {
                 throw InputError(path, curve.line, curve.where + ": an animation key at time " + std::to_string(t) +
                                                        ", beyond any animation (a damaged file)");
             for (const FbxTimes::Stack& stack : times.stacks)
-                inRange = inRange || (t >= stack.start - kStackTimeMargin && t <= stack.stop + kStackTimeMargin);
+                inRange = inRange || (t >= times.startOf(stack) - kStackTimeMargin && t <= times.stopOf(stack) + kStackTimeMargin);
         }
         if (!inRange)
             throw InputError(path, curve.line, curve.where + ": an animation curve whose " + number(curve.keys.size()) +
                                                    " keys, from " + seconds(curve.keys.front()) + " to " + seconds(curve.keys.back()) +
                                                    ", all lie outside the time range of every animation stack (" +
-                                                   seconds(times.stacks.front().start) + " to " + seconds(times.stacks.front().stop) +
+                                                   seconds(times.startOf(times.stacks.front())) + " to " +
+                                                   seconds(times.stopOf(times.stacks.front())) +
                                                    (times.stacks.size() > 1 ? ", ..." : "") + ") (a damaged file)");
     }
 }
@@ -157,12 +176,20 @@ size_t arrayProperty(std::string_view props, size_t at, const std::string& path,
 // What the check reads from a record's properties: a P record's name and KTime value, the first
 // array (KeyValueFloat's values, KeyTime's times) as stored.
 struct Properties {
-    std::string_view firstString;
-    bool lastIsInteger = false;
-    int64_t lastInteger = 0;
+    std::string_view firstString, secondString;
+    bool fifthIsInteger = false;  // a P record's value: its fifth property, an int64 ('L')
+    int64_t fifth = 0;
     char arrayType = 0;
     std::string array;
 };
+
+// The KTime value of P record `props` if it is the property `name` as Assimp reads it: type
+// "KTime" and an int64 value.
+bool stackTime(const Properties& props, std::string_view name, int64_t* value) {
+    if (props.firstString != name || props.secondString != "KTime" || !props.fifthIsInteger) return false;
+    *value = props.fifth;
+    return true;
+}
 
 // The properties of one record, each array's count checked; with `wantArray` the first array's
 // values are kept.
@@ -172,7 +199,6 @@ Properties readProperties(std::string_view props, uint64_t propertyCount, bool w
     size_t at = 0;
     for (uint64_t p = 0; p < propertyCount && at < props.size(); ++p) {
         size_t length = 0;
-        read_.lastIsInteger = false;
         switch (props[at]) {
             case 'Y': length = 3; break;
             case 'C': length = 2; break;
@@ -180,15 +206,16 @@ Properties readProperties(std::string_view props, uint64_t propertyCount, bool w
             case 'D': length = 9; break;
             case 'L':
                 length = 9;
-                if (props.size() - at >= 9) {
-                    read_.lastIsInteger = true;
-                    read_.lastInteger = read<int64_t>(props, at + 1);
+                if (p == 4 && props.size() - at >= 9) {
+                    read_.fifthIsInteger = true;
+                    read_.fifth = read<int64_t>(props, at + 1);
                 }
                 break;
             case 'S': case 'R':
                 if (props.size() - at < 5) return read_;
                 length = 5 + static_cast<size_t>(read<uint32_t>(props, at + 1));
-                if (p == 0 && props[at] == 'S' && length <= props.size() - at) read_.firstString = props.substr(at + 5, length - 5);
+                if (p < 2 && props[at] == 'S' && length <= props.size() - at)
+                    (p == 0 ? read_.firstString : read_.secondString) = props.substr(at + 5, length - 5);
                 break;
             case 'f': case 'd': case 'l': case 'i': case 'b': {
                 const bool keep = wantArray && read_.arrayType == 0;
@@ -223,15 +250,18 @@ void checkBinary(std::string_view bytes, const std::string& path) {
     const bool wide = read<uint32_t>(bytes, 23) >= 7500;  // FBX 7.5 has 64-bit record headers
     const size_t header = wide ? 25 : 13;
     // The record lists being read, outermost first: where the next record starts, where they end,
-    // and the name of the record they belong to.
+    // the name of the record they belong to, and whether they are inside an animation stack or
+    // the stacks' template (Definitions: ObjectType "AnimationStack").
+    enum class Inside { Other, Stack, StackTemplate };
     struct List {
         size_t at, end;
         std::string_view owner;
+        Inside inside;
     };
-    std::vector<List> lists{{kFirstRecord, bytes.size(), {}}};
+    std::vector<List> lists{{kFirstRecord, bytes.size(), {}, Inside::Other}};
     FbxTimes times;
     while (!lists.empty()) {
-        const auto [at, end, owner] = lists.back();
+        const auto [at, end, owner, inside] = lists.back();
         if (end - at < header) {
             lists.pop_back();
             continue;
@@ -256,16 +286,26 @@ void checkBinary(std::string_view bytes, const std::string& path) {
                                                 keyValues || keyTimes, path, where);
         if (keyValues && !props.array.empty()) checkTravel(arrayValues<double>(props), path, 0, where);
         if (keyTimes && props.arrayType == 'l') times.curves.push_back({0, where, arrayValues<int64_t>(props)});
-        if (name == "AnimationStack") times.stacks.push_back({0, where});
-        // A stack's times: P records in the Properties70 list of the stack read last.
-        const bool inStack = lists.size() >= 2 && lists[lists.size() - 2].owner == "AnimationStack" && owner == "Properties70";
-        if (inStack && name == "P" && props.lastIsInteger && !times.stacks.empty()) {
-            if (props.firstString == "LocalStart") times.stacks.back().start = props.lastInteger;
-            if (props.firstString == "LocalStop") times.stacks.back().stop = props.lastInteger;
+        if (name == "AnimationStack") times.stacks.push_back({0, where, std::nullopt, std::nullopt});
+        // A stack's times: P records in the Properties70 list of the stack read last, or of the
+        // template (the last of each counts, as in Assimp's property table).
+        if (name == "P" && owner == "Properties70") {
+            int64_t t = 0;
+            if (inside == Inside::Stack && !times.stacks.empty()) {
+                if (stackTime(props, "LocalStart", &t)) times.stacks.back().start = t;
+                if (stackTime(props, "LocalStop", &t)) times.stacks.back().stop = t;
+            } else if (inside == Inside::StackTemplate) {
+                if (stackTime(props, "LocalStart", &t)) times.templateStart = t;
+                if (stackTime(props, "LocalStop", &t)) times.templateStop = t;
+            }
         }
+        const Inside childInside = name == "AnimationStack" ? Inside::Stack
+                                   : name == "ObjectType" && props.firstString == "AnimationStack" ? Inside::StackTemplate
+                                                                                                  : inside;
         const size_t children = propsAt + static_cast<size_t>(propertyLength);
         lists.back().at = static_cast<size_t>(recordEnd);
-        if (children < recordEnd && lists.size() < kMaxDepth) lists.push_back({children, static_cast<size_t>(recordEnd), name});
+        if (children < recordEnd && lists.size() < kMaxDepth)
+            lists.push_back({children, static_cast<size_t>(recordEnd), name, childInside});
     }
     checkTimes(times, path);
 }
@@ -329,32 +369,55 @@ std::vector<T> asciiNumbers(std::string_view list) {
     return values;
 }
 
-// The integer that ends the ASCII line at `at` (a P line's value: `P: "LocalStart", ..., 1924423250`).
-bool lineEndInteger(std::string_view text, size_t at, int64_t* value) {
-    const size_t end = std::min(text.find('\n', at), text.size());
-    const size_t comma = text.rfind(',', end);
-    if (comma == std::string_view::npos || comma < at) return false;
-    const std::vector<int64_t> numbers = asciiNumbers<int64_t>(text.substr(comma + 1, end - comma - 1));
-    if (numbers.size() != 1) return false;
-    *value = numbers[0];
-    return true;
+// The KTime value of the ASCII P line for `name` in `body` (`P: "LocalStart", "KTime", "Time",
+// "",1924423250`), read as Assimp reads it: only with the type "KTime" and an integer fifth field.
+std::optional<int64_t> asciiStackTime(std::string_view body, std::string_view name) {
+    std::optional<int64_t> value;
+    const std::string key = "P: \"" + std::string(name) + "\"";
+    for (size_t at = body.find(key); at != std::string_view::npos; at = body.find(key, at + 1)) {  // the last counts
+        const size_t end = std::min(body.find('\n', at), body.size());
+        std::vector<std::string_view> fields;
+        for (size_t from = at + 3; from <= end;) {
+            const size_t comma = std::min(body.find(',', from), end);
+            std::string_view field = body.substr(from, comma - from);
+            while (!field.empty() && (field.front() == ' ' || field.front() == '\t')) field.remove_prefix(1);
+            while (!field.empty() && (field.back() == ' ' || field.back() == '\t' || field.back() == '\r')) field.remove_suffix(1);
+            fields.push_back(field);
+            from = comma + 1;
+        }
+        if (fields.size() < 5 || fields[1] != "\"KTime\"") continue;
+        const std::vector<int64_t> numbers = asciiNumbers<int64_t>(fields[4]);
+        if (numbers.size() == 1) value = numbers[0];
+    }
+    return value;
 }
 
-// Each stack's range: the LocalStart and LocalStop P lines inside its braces.
+// The braces' body of the block whose header starts at `at` ("Name: ... {"), empty when none.
+std::string_view asciiBlock(std::string_view text, size_t at) {
+    const size_t open = text.find('{', at);
+    if (open == std::string_view::npos) return {};
+    size_t close = open + 1;
+    for (int depth = 1; close < text.size() && depth > 0; ++close) depth += text[close] == '{' ? 1 : text[close] == '}' ? -1 : 0;
+    return text.substr(open, close - open);
+}
+
+// Each stack's range: the LocalStart and LocalStop P lines inside its braces, and the stacks'
+// template (ObjectType "AnimationStack" in Definitions).
 void readAsciiStacks(std::string_view text, FbxTimes* times) {
+    const size_t definition = text.find("ObjectType: \"AnimationStack\"");
+    if (definition != std::string_view::npos) {
+        const std::string_view body = asciiBlock(text, definition);
+        times->templateStart = asciiStackTime(body, "LocalStart");
+        times->templateStop = asciiStackTime(body, "LocalStop");
+    }
     const std::string_view key = "AnimationStack: ";
     LineCounter lines(text);
     for (size_t at = text.find(key); at != std::string_view::npos; at = text.find(key, at + 1)) {
-        const size_t open = text.find('{', at);
-        if (open == std::string_view::npos) break;
-        size_t close = open + 1;
-        for (int depth = 1; close < text.size() && depth > 0; ++close) depth += text[close] == '{' ? 1 : text[close] == '}' ? -1 : 0;
-        FbxTimes::Stack stack{lines.lineOf(at), "AnimationStack"};
-        const std::string_view body = text.substr(open, close - open);
-        for (const auto& [name, value] : {std::pair{"\"LocalStart\"", &stack.start}, std::pair{"\"LocalStop\"", &stack.stop}}) {
-            const size_t p = body.find(name);
-            if (p != std::string_view::npos) lineEndInteger(text, open + p, value);
-        }
+        const std::string_view body = asciiBlock(text, at);
+        if (body.empty()) break;
+        FbxTimes::Stack stack{lines.lineOf(at), "AnimationStack", std::nullopt, std::nullopt};
+        stack.start = asciiStackTime(body, "LocalStart");
+        stack.stop = asciiStackTime(body, "LocalStop");
         times->stacks.push_back(std::move(stack));
     }
 }

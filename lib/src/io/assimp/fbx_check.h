@@ -24,8 +24,9 @@ inline constexpr int64_t kMaxFbxTime = int64_t(1) << 62;
 // than deflate can), is refused with an InputError naming `path` and the byte. So are the times
 // Assimp's converter cannot take: a curve without keys, a time beyond kMaxFbxTime, an animation
 // stack whose LocalStart is after its LocalStop, and a curve whose keys all lie outside every
-// stack's range (fbx_check.cpp says why). ASCII FBX: the same, naming the line, for each
-// `KeyValueFloat: *N { a: ... }`, `KeyTime: *N { a: ... }` and `AnimationStack: ... { ... }`.
+// stack's range (fbx_check.cpp says why), a stack's times read as Assimp reads them (a KTime
+// P record with its value, else the stacks' template in Definitions, else 0). ASCII FBX: the
+// same, naming the line, for each `KeyValueFloat: *N { a: ... }`, `KeyTime: *N { a: ... }` and `AnimationStack: ... { ... }`.
 // Other formats, and structure that Assimp itself refuses (a record that runs past the file), are
 // left to Assimp.
 void checkFbx(std::string_view bytes, const std::string& path);

@@ -92,12 +92,6 @@ struct FbxTimes {
 
 std::string seconds(int64_t ticks) { return shortNumber(static_cast<double>(ticks) / kTicksPerSecond) + " s"; }
 
-// What Assimp 5.2's FBX converter cannot take (it aborts on a failed assertion, or overflows):
-// a curve without keys; a time beyond kMaxFbxTime; a stack whose LocalStart is after its
-// LocalStop; and, when every stack has a time range, a curve none of whose keys falls in any of
-// them (it keeps a curve's keys within 10,000 ticks of its stack's range, and a node whose keys
-// it all drops leaves it no key to interpolate: a fuzzed file whose stack started after it
-// stopped aborted `sparsedg info`).
 // For an error: the times a stack does not give as KTime values, which Assimp takes from the
 // stacks' template or as 0.
 std::string defaultedNote(const FbxTimes::Stack& stack) {
@@ -106,6 +100,12 @@ std::string defaultedNote(const FbxTimes::Stack& stack) {
     return " (its " + which + " no KTime value: the template's, or 0)";
 }
 
+// What Assimp 5.2's FBX converter cannot take (it aborts on a failed assertion, or overflows):
+// a curve without keys; a time beyond kMaxFbxTime; a stack whose LocalStart is after its
+// LocalStop; and, when every stack has a time range, a curve none of whose keys falls in any of
+// them (it keeps a curve's keys within 10,000 ticks of its stack's range, and a node whose keys
+// it all drops leaves it no key to interpolate: a fuzzed file whose stack started after it
+// stopped aborted `sparsedg info`).
 void checkTimes(const FbxTimes& times, const std::string& path) {
     const auto beyond = [](int64_t t) { return t > kMaxFbxTime || t < -kMaxFbxTime; };
     bool everyStackHasRange = !times.stacks.empty();
@@ -195,7 +195,7 @@ bool stackTime(const Properties& props, std::string_view name, int64_t* value) {
 // values are kept.
 Properties readProperties(std::string_view props, uint64_t propertyCount, bool wantArray, const std::string& path,
                           const std::string& where) {
-    Properties read_;
+    Properties out;
     size_t at = 0;
     for (uint64_t p = 0; p < propertyCount && at < props.size(); ++p) {
         size_t length = 0;
@@ -207,28 +207,28 @@ Properties readProperties(std::string_view props, uint64_t propertyCount, bool w
             case 'L':
                 length = 9;
                 if (p == 4 && props.size() - at >= 9) {
-                    read_.fifthIsInteger = true;
-                    read_.fifth = read<int64_t>(props, at + 1);
+                    out.fifthIsInteger = true;
+                    out.fifth = read<int64_t>(props, at + 1);
                 }
                 break;
             case 'S': case 'R':
-                if (props.size() - at < 5) return read_;
+                if (props.size() - at < 5) return out;
                 length = 5 + static_cast<size_t>(read<uint32_t>(props, at + 1));
                 if (p < 2 && props[at] == 'S' && length <= props.size() - at)
-                    (p == 0 ? read_.firstString : read_.secondString) = props.substr(at + 5, length - 5);
+                    (p == 0 ? out.firstString : out.secondString) = props.substr(at + 5, length - 5);
                 break;
             case 'f': case 'd': case 'l': case 'i': case 'b': {
-                const bool keep = wantArray && read_.arrayType == 0;
-                if (keep) read_.arrayType = props[at];
-                length = arrayProperty(props, at, path, where, keep ? &read_.array : nullptr);
+                const bool keep = wantArray && out.arrayType == 0;
+                if (keep) out.arrayType = props[at];
+                length = arrayProperty(props, at, path, where, keep ? &out.array : nullptr);
                 break;
             }
-            default: return read_;  // not a property type: Assimp's to refuse
+            default: return out;  // not a property type: Assimp's to refuse
         }
-        if (length == 0 || length > props.size() - at) return read_;
+        if (length == 0 || length > props.size() - at) return out;
         at += length;
     }
-    return read_;
+    return out;
 }
 
 // The values of an array property as numbers (KeyValueFloat: float or double; KeyTime: int64).

@@ -16,8 +16,8 @@ using namespace sdg::test;
 
 namespace {
 
-// The DG tube at rest with its top end's vertex to drag, and a gesture's update options (as the
-// studio's moves: one rank-one step, one relaxation).
+// The DG tube at rest with its top end's vertex to drag (the drag tests' fixture), and a gesture's
+// update options (as the studio's moves: one rank-one step, one relaxation).
 struct TubeAtRest {
     const Decomposition& d = tubeDecomposition(Method::DeformationGradient);
     const PoseModel model{d};
@@ -37,13 +37,7 @@ WeightFitOptions gestureUpdate() {
 
 }  // namespace
 
-TEST_CASE("a local drag's updates end where one fit to the last target ends", "[localedit]") {
-    const TubeAtRest tube;
-    const LocalEditor& editor = tube.editor;
-    const EditedPose& rest = tube.rest;
-    const Positions& before = tube.before;
-    const double diag = tube.diag;
-    const int handle = tube.handle;
+TEST_CASE_METHOD(TubeAtRest, "a local drag's updates end where one fit to the last target ends", "[localedit]") {
     LocalDrag drag(editor, rest, {handle}, 0.3);
     const WeightFitOptions update = gestureUpdate();
     LocalEditFit last;
@@ -59,13 +53,7 @@ TEST_CASE("a local drag's updates end where one fit to the last target ends", "[
     CHECK((settled.pose - once.pose).rowwise().norm().maxCoeff() < 0.01 * diag);
 }
 
-TEST_CASE("a drag's release settles to the same bits whatever path its updates took", "[localedit]") {
-    const TubeAtRest tube;
-    const LocalEditor& editor = tube.editor;
-    const EditedPose& rest = tube.rest;
-    const Positions& before = tube.before;
-    const double diag = tube.diag;
-    const int handle = tube.handle;
+TEST_CASE_METHOD(TubeAtRest, "a drag's release settles to the same bits whatever path its updates took", "[localedit]") {
     const WeightFitOptions update = gestureUpdate();
     const Eigen::RowVector3d released(0.05 * diag, 0.02 * diag, 0);
     // Two gestures to the same release: one by five small moves, one by a detour (as a busy

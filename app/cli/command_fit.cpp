@@ -18,6 +18,7 @@
 #include "sparsedg/io/result_file.h"
 #include "sparsedg/fit/frame_fit.h"
 #include "sparsedg/pose/pose_model.h"
+#include "sparsedg/fit/handle_edit.h"
 #include "sparsedg/fit/handle_fit.h"
 #include "sparsedg/fit/local_editor.h"
 #include "sparsedg/fit/mesh_ik.h"
@@ -46,32 +47,35 @@ const char* kHelp =
     "  --frame F            start from the weights of frame F (0-based); default: the feature-space\n"
     "                       least-squares fit for --target, all 0 for --handles\n"
     "  --weights LIST       set start weights, e.g. 0=0.8,3=-0.5 (onto --frame's or all 0)\n"
-    "  --mu M               pull towards the start weights, mu |w - w0|^2 (default 0)\n"
+    "  --mu M               --target, or --handles with --falloff 0 or --rigid: pull towards the\n"
+    "                       start weights, mu |w - w0|^2 (default 0)\n"
     "  --rigid              --handles: the targets are in a placement of their own (motion-capture\n"
     "                       markers, a scan): also fit a rigid motion of the whole pose (together\n"
     "                       with the weights; a translation only for fewer than 3 handles), print\n"
     "                       it and the rounds, and write the pose in the targets' placement\n"
-    "  --stillness S        --handles with --falloff or --rigid: how strongly the mesh away from the\n"
+    "  --stillness S        --handles with --falloff 0 or --rigid: how strongly the mesh away from the\n"
     "                       handles keeps its shape:\n"
     "                       S (w - w0)^T M (w - w0), M the deformation per weight change weighted by\n"
     "                       the fourth power of the distance from the handles (default 10, relaxed\n"
     "                       by quarters until the handles are within 0.1% of the longest side; 0: only\n"
     "                       the handles count, the smallest change of weights)\n"
 
-    "  --prior P            --handles, mesh IK: the weight of the prior (default 1e-4)\n"
-    "  --falloff R|auto     --handles: instead the weights alone (as --falloff 0), then what they\n"
-    "                       leave carried like a surface: offsets taking the handles the rest of\n"
-    "                       the way, spread like a thin plate over the vertices within\n"
-    "                       geodesic distance R (a share of the diagonal) of them, the region's border held\n"
-    "                       (printed); beyond R the pose is the weights alone's. A handles file\n"
+    "  --prior P            --handles, mesh IK (also --falloff R > 0's weights): the weight of the\n"
+    "                       prior (default 1e-4)\n"
+    "  --falloff R|auto     --handles: mesh IK's weights, then what their blend leaves carried like a\n"
+    "                       surface instead of by the gradient-domain solve: offsets taking the\n"
+    "                       handles the rest of the way, spread like a thin plate over the vertices\n"
+    "                       within geodesic distance R (a share of the diagonal) of them, the region's\n"
+    "                       border held (printed); beyond R the pose is the blend's. A handles file\n"
     "                       poses the whole figure; the studio's drags are local edits of the pose\n"
     "                       they start on (the weights changed near the handles only) and move\n"
     "                       nothing beyond R.\n"
     "                       auto: R from the data, the largest reach of the moving handles (how\n"
     "                       far what the components that move them move; 0.2 where none does;\n"
-    "                       printed); 0: the weights alone, as --rigid always fits\n"
+    "                       printed); 0: the weights alone (no mesh IK: the weights fitted to the\n"
+    "                       handles with --stillness), as --rigid always fits\n"
     "  --weights-out FILE   also write the weights as CSV (component,weight; K rows; with --falloff R\n"
-    "                       the weights alone's: the pose also has the offsets, so the OBJ is the\n"
+    "                       mesh IK's: the pose also has the offsets, so the OBJ is the\n"
     "                       result)\n";
 
 std::string weightsCsv(const Eigen::VectorXd& w) {
@@ -110,20 +114,22 @@ int runFit(int argc, char** argv) {
     // Markers or a scan (--rigid) cover the whole body: the weights alone fit them.
     const bool falloffFromData = args.text("--falloff") == "auto";
     const double falloff = falloffFromData ? kDataFalloff : args.number("--falloff", 0.0);
-    // Neither --falloff nor --rigid: mesh IK (the default of --handles).
-    const bool meshIk = args.has("--handles") && !args.has("--falloff") && !args.has("--rigid");
-    if (meshIk && (args.has("--stillness") || args.has("--mu")))
-        throw ParameterError("--stillness and --mu go with --falloff or --rigid (mesh IK, the default of --handles, has a prior: --prior)");
-    MeshIkOptions ikOptions;
-    if (args.has("--prior")) {
-        if (!meshIk) throw ParameterError("--prior goes with --handles (mesh IK: without --falloff or --rigid)");
-        ikOptions.prior = args.number("--prior", ikOptions.prior);
-        if (!(ikOptions.prior >= 0) || !std::isfinite(ikOptions.prior)) throw ParameterError("--prior must be finite and >= 0");
-    }
     if (!falloffFromData && (!(falloff >= 0) || !std::isfinite(falloff))) throw ParameterError("--falloff must be auto or finite and >= 0");
     if (args.has("--falloff") && !args.has("--handles")) throw ParameterError("--falloff goes with --handles");
     const bool local = falloff > 0 || falloffFromData;
     if (local && args.has("--rigid")) throw ParameterError("--rigid fits the weights alone: leave out --falloff");
+    // Neither --falloff nor --rigid: mesh IK (the default of --handles); --falloff R > 0 starts
+    // from mesh IK's weights too. Only the weights alone (--falloff 0, --rigid) use --stillness and --mu.
+    const bool meshIk = args.has("--handles") && !args.has("--falloff") && !args.has("--rigid");
+    if ((meshIk || local) && (args.has("--stillness") || args.has("--mu")))
+        throw ParameterError("--stillness and --mu go with --falloff 0 or --rigid (the weights alone); mesh IK, the default of "
+                             "--handles and the start of --falloff R, has a prior: --prior");
+    MeshIkOptions ikOptions;
+    if (args.has("--prior")) {
+        if (!meshIk && !local) throw ParameterError("--prior goes with mesh IK: --handles without --rigid, with --falloff R > 0 or none");
+        ikOptions.prior = args.number("--prior", ikOptions.prior);
+        if (!(ikOptions.prior >= 0) || !std::isfinite(ikOptions.prior)) throw ParameterError("--prior must be finite and >= 0");
+    }
 
     const Decomposition d = loadDecomposition(files.result);
     const int V = static_cast<int>(d.reference.rows());
@@ -155,7 +161,7 @@ int runFit(int argc, char** argv) {
         WeightFit fit(model);
         const bool rigid = args.has("--rigid");
         const HandleFit h = meshIk      ? fitHandlesMeshIk(model, handles, ikOptions, startGiven ? &w : nullptr)
-                            : local     ? fitHandlesLocally(model, handles, w, falloff, options)
+                            : local     ? fitHandlesLocally(model, handles, falloff, ikOptions, startGiven ? &w : nullptr)
                             : rigid     ? fitHandlesRigidly(model, fit, handles, w, options)
                                         : fitHandles(model, fit, handles, w, options);
         result = h.fit;
@@ -177,7 +183,7 @@ int runFit(int argc, char** argv) {
         }
         if (local) {
             std::snprintf(buf, sizeof buf,
-                          "weights alone: worst handle %.4f%% of the diagonal; then the rest carried over the surface, "
+                          "mesh IK's weights alone: worst handle %.4f%% of the diagonal; then the rest carried over the surface, "
                           "falloff %.3g of the diagonal%s\n",
                           100 * h.weightsWorstShare, h.falloff, falloffFromData ? " (from the data)" : "");
             report += buf;

@@ -43,7 +43,7 @@ const char* markerOptionsHelp() {
            "                           worst vertex and the worst marker's distance, in % of the rest\n"
            "                           diagonal, for: rest (the rest pose), arap (as-rigid-as-possible from\n"
            "                           the rest, the markers as handles, 50 iterations: no data), weights\n"
-           "                           (`fit --handles --falloff 0`), edit (the weights, then the local edit of\n"
+           "                           (`fit --handles --falloff 0`), edit (mesh IK's weights, then the local edit of\n"
            "                           --marker-falloff: `fit --handles --falloff R`), fit (`fit --handles`:\n"
            "                           mesh IK) and floor\n"
            "                           (`fit --target`: every vertex given)\n"

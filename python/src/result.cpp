@@ -18,6 +18,7 @@
 #include "sparsedg/io/blend_shape_animation.h"
 #include "sparsedg/fit/frame_fit.h"
 #include "sparsedg/pose/frame_reproduction.h"
+#include "sparsedg/fit/handle_edit.h"
 #include "sparsedg/fit/handle_fit.h"
 #include "sparsedg/fit/local_editor.h"
 #include "sparsedg/fit/mesh_ik.h"
@@ -123,10 +124,12 @@ py::object fit(const py::object& self, const py::object& handles, const py::obje
     const bool fromData = py::isinstance<py::str>(falloffArgument) && falloffArgument.cast<std::string>() == "auto";
     if (py::isinstance<py::str>(falloffArgument) && !fromData) throw py::value_error("falloff must be a number or 'auto'");
     const double falloff = falloffArgument.is_none() ? 0.0 : fromData ? kDataFalloff : falloffArgument.cast<double>();
-    if (meshIk && (!stillness.is_none() || mu != 0))
-        throw py::value_error("stillness and mu go with falloff= (mesh IK, the default for handles, has a prior of its own)");
     if (!fromData && (!(falloff >= 0) || !std::isfinite(falloff))) throw py::value_error("falloff must be finite and >= 0, or 'auto'");
     const bool local = falloff > 0 || fromData;
+    // falloff > 0 starts from mesh IK's weights: only the weights alone (falloff=0) use these.
+    if ((meshIk || local) && (!stillness.is_none() || mu != 0))
+        throw py::value_error("stillness and mu go with falloff=0, the weights alone (mesh IK, the default for handles and the "
+                              "start of falloff > 0, has a prior of its own)");
     WeightFitOptions options;
     options.mu = mu;
     const bool startGiven = !weights.is_none() || !frame.is_none();
@@ -162,7 +165,7 @@ py::object fit(const py::object& self, const py::object& handles, const py::obje
         py::gil_scoped_release release;
         h = r.withModel([&](const PoseModel& model) {
             if (meshIk) return fitHandlesMeshIk(model, t, MeshIkOptions{}, startGiven ? &w : nullptr);
-            if (local) return fitHandlesLocally(model, t, w, falloff, options);
+            if (local) return fitHandlesLocally(model, t, falloff, MeshIkOptions{}, startGiven ? &w : nullptr);
             WeightFit fit(model);
             return fitHandles(model, fit, t, w, options);
         });
@@ -354,13 +357,14 @@ The weights whose pose best matches vertex targets, fitted in vertex space, as `
 target=V x 3 (an unseen frame, input units; its rigid motion removed as decompose removed it)
 or handles={vertex: (x, y, z)} / (vertices, positions) (input units, reference placement).
 The start: weights / frame as for reconstruct(), else the feature-space fit (target) or all 0
-(handles); mu pulls towards it; stillness (handles only, default 10 as `fit --stillness`)
-keeps the mesh away from the handles in shape (with falloff); handles without falloff are
-mesh IK as `fit --handles` (the handles met exactly, the weights from the components and a
-prior from the training weights, the rest carried smoothly); falloff (handles only, as
-`fit --falloff`: a share of the diagonal, or 'auto' for the data's reach of the moving handles)
-fits the weights alone and then carries what they leave over the surface within that geodesic
-distance of the handles (beyond it the pose is the weights alone's); 0 fits the weights alone.
+(handles); mu pulls towards it (target, or handles with falloff=0); stillness (handles with
+falloff=0, default 10 as `fit --stillness`) keeps the mesh away from the handles in shape;
+handles without falloff are mesh IK as `fit --handles` (the handles met exactly, the weights
+from the components and a prior from the training weights, the rest carried smoothly); falloff
+(handles only, as `fit --falloff`: a share of the diagonal, or 'auto' for the data's reach of the
+moving handles) takes mesh IK's weights and then carries what their blend leaves over the
+surface within that geodesic distance of the handles (beyond it the pose is the blend's); 0 fits
+the weights alone (no mesh IK).
 Returns a namespace: weights, pose (V x 3, input units), start, objective, start_objective,
 iterations, and erms, start_erms (target: E_rms x1000 in normalised units, evaluate's measure)
 or worst_distance, worst_vertex, worst_share and falloff (the carry's radius, 0 without; handles).)doc")

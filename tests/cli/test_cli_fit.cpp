@@ -97,6 +97,17 @@ TEST_CASE("cli fit: a held-out frame, handles, and bad input", "[cli][fit][slow]
         const PolygonMesh written = readMeshFile(pose);
         const double diagonal = (goal.colwise().maxCoeff() - goal.colwise().minCoeff()).norm();
         for (int v : {10, 300, 600}) CHECK((written.vertices.row(v) - goal.row(v)).norm() < 1e-3 * diagonal);
+        // --falloff R starts from mesh IK's weights: its prior applies, the weights alone's
+        // --stillness and --mu would do nothing and are refused; with --falloff 0 they apply.
+        const std::string base = "fit " + quoted(result) + " --handles " + quoted(dir.file("handles.txt")) + " -o " + quoted(pose);
+        REQUIRE(test::runCli(base + " --falloff 0.2 --prior 1e-3", &out) == 0);
+        CHECK_THAT(out, Catch::Contains("mesh IK's weights alone: worst handle") && Catch::Contains("falloff 0.2 of the diagonal"));
+        CHECK(test::runCli(base + " --falloff 0.2 --stillness 5", &out) == 2);
+        CHECK_THAT(out, Catch::Contains("--stillness and --mu go with --falloff 0 or --rigid"));
+        CHECK(test::runCli(base + " --falloff auto --mu 1", &out) == 2);
+        CHECK(test::runCli(base + " --falloff 0 --prior 1e-3", &out) == 2);
+        CHECK_THAT(out, Catch::Contains("--prior goes with mesh IK"));
+        CHECK(test::runCli(base + " --falloff 0 --stillness 5", &out) == 0);
     }
 
     SECTION("--rigid: frame 5's pose moved rigidly is found, pose and motion") {

@@ -14,6 +14,7 @@
 #include "sparsedg/core/errors.h"
 #include "sparsedg/decompose/decomposition.h"
 #include "sparsedg/evaluation/marker_fit.h"
+#include "sparsedg/fit/handle_edit.h"
 #include "sparsedg/fit/handle_fit.h"
 #include "sparsedg/pipeline/decompose.h"
 #include "sparsedg/pose/pose_model.h"
@@ -125,16 +126,21 @@ TEST_CASE("markers that determine the weights reach a planted frame, rest and AR
         // The local edit lands its handles (offsets make up the rest) and stays nearer than the rest.
         CHECK(f.edit.handle < 1e-3);
         CHECK(f.edit.rms < f.rest.rms);
-        // It starts from the weights alone and reaches what they leave (issue 30's falloff
-        // criterion: the worst vertex within the weights alone's plus 1% of the diagonal) ...
-        CHECK(f.edit.worst <= f.weights.worst + 0.01);
+        // It starts from mesh IK's weights and carries what their blend leaves: no farther than
+        // mesh IK's own pose plus 1% of the diagonal anywhere, its handles no farther than the
+        // weights alone's. (Here, where 12 markers determine 3 weights, the weights alone are
+        // exact and mesh IK's prior keeps it 0.1-0.2% off in rms and up to 1.7% at the worst
+        // vertex, so issue 30's falloff rule against the weights alone misses on this planted
+        // case; on every set in data/ the edit's worst vertex is below the weights alone's:
+        // docs/quality.md, the falloff range.)
+        CHECK(f.edit.worst <= f.ik.worst + 0.01);
         CHECK(f.edit.handle <= f.weights.handle);
         // ... and is fitHandlesLocally's (`fit --handles --falloff 0.2`), one rule.
         VertexTargets targets;
         targets.vertices = markers;
         targets.positions.resize(static_cast<Eigen::Index>(markers.size()), 3);
         for (size_t m = 0; m < markers.size(); ++m) targets.positions.row(static_cast<Eigen::Index>(m)) = planted.row(markers[m]);
-        const Positions local = fitHandlesLocally(model, targets, Eigen::VectorXd::Zero(3), kDragFalloff, handleFitOptions()).pose;
+        const Positions local = fitHandlesLocally(model, targets, kDragFalloff, MeshIkOptions{}).pose;
         const double localRms = std::sqrt((kabsch(local, planted).apply(local) - planted).rowwise().squaredNorm().mean()) / diagonal;
         CHECK(f.edit.rms == Approx(localRms).epsilon(1e-9));
         // Mesh IK (the default of fit --handles) puts the markers exactly and comes nearer

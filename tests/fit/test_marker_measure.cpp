@@ -19,6 +19,7 @@
 #include "sparsedg/decompose/decomposition.h"
 #include "sparsedg/fit/frame_fit.h"
 #include "sparsedg/geometry/arap.h"
+#include "sparsedg/fit/handle_edit.h"
 #include "sparsedg/fit/handle_fit.h"
 #include "sparsedg/evaluation/marker_fit.h"
 #include "sparsedg/fit/mesh_ik.h"
@@ -124,7 +125,7 @@ TEST_CASE("marker measure: unseen frames from N markers", "[.markers]") {
                             std::fprintf(stderr, "%s frame %d, %d markers: %d linearisations, objective %.6g\n", name.c_str(), f, markers,
                                          h.fit.iterations, h.fit.objective);
                     } else if (m.name == "local-0.2") {
-                        pose = fitHandlesLocally(model, targets, zero, 0.2, handleFitOptions()).pose;
+                        pose = fitHandlesLocally(model, targets, 0.2, MeshIkOptions{}).pose;
                     } else if (m.name == "weights-alone") {
                         WeightFit fit(model);
                         pose = fitHandles(model, fit, targets, zero, handleFitOptions()).pose;

@@ -14,6 +14,7 @@
 #include "sparsedg/core/thread_scope.h"
 #include "sparsedg/decompose/decomposition.h"
 #include "sparsedg/fit/frame_fit.h"
+#include "sparsedg/fit/handle_edit.h"
 #include "sparsedg/fit/handle_fit.h"
 #include "sparsedg/fit/weight_fit.h"
 #include "sparsedg/io/frame_folder_importer.h"
@@ -106,7 +107,7 @@ Fits fitsWith(const Decomposition& d, int threads) {
     WeightFit fit(model);
     const Eigen::VectorXd zero = Eigen::VectorXd::Zero(d.componentCount());
     out.handles = fitHandles(model, fit, targets, zero, handleFitOptions());
-    out.local = fitHandlesLocally(model, targets, zero, 0.2, handleFitOptions());
+    out.local = fitHandlesLocally(model, targets, 0.2, MeshIkOptions{});
     out.heldOut = fitFrame(model, example().frames[13], nullptr, wholeFrameFitOptions());
     return out;
 }

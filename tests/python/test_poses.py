@@ -68,7 +68,7 @@ def test_fit_handles_equals_the_cli(result, tube_files):
     assert np.array_equal(pair.weights, fit.weights)
     # The default is mesh IK (fit/mesh_ik.h): the handles met, no local edit.
     assert fit.falloff == 0 and "mesh IK" in printed and fit.worst_share < 1e-9
-    # falloff=0.2, as `--falloff 0.2`: the weights alone first, then the rest carried over the
+    # falloff=0.2, as `--falloff 0.2`: mesh IK's weights first, then the rest carried over the
     # surface within that radius; the radius is printed alike.
     out2 = tube_files / "fit-handles-local.obj"
     printed2 = run_cli("fit", tube_files / "cli.h5", "--handles", path, "--falloff", "0.2", "-o", out2)
@@ -88,5 +88,9 @@ def test_fit_handles_equals_the_cli(result, tube_files):
     assert np.abs(alone.pose - read_obj_vertices(out0)).max() <= 1e-9 * diagonal(expected)
     assert alone.falloff == 0 and "carried over the surface" not in printed0
     assert not np.array_equal(alone.weights, np.zeros(result.K))
-    # The local edit's weights are the weights alone's, its handles no farther than theirs.
-    assert np.array_equal(local.weights, alone.weights) and local.worst_share <= alone.worst_share
+    # The local edit's weights are mesh IK's (the default fit's), its handles on their targets;
+    # stillness and mu belong to the weights alone (falloff=0) and are refused with a falloff.
+    assert np.array_equal(local.weights, fit.weights) and local.worst_share <= alone.worst_share
+    with pytest.raises(ValueError, match="stillness and mu go with falloff=0"):
+        result.fit(handles=handles, falloff=0.2, stillness=5)
+    assert result.fit(handles=handles, falloff=0, stillness=5).falloff == 0

@@ -157,12 +157,13 @@ MarkerFit MarkerMeasure::measure(const std::vector<int>& markers) const {
         r.arap = poseError(arap.deform(targets.positions, m.settings.arapIterations), frame, markers, m.diagonal);
         const HandleFit weightsAlone = fitHandles(*m.model, fit, targets, zero, m.settings.handleOptions);
         r.weights = poseError(weightsAlone.pose, frame, markers, m.diagonal);
-        // fitHandlesLocally: the weights alone, then the local edit from there, on one editor for
-        // every frame (its falloffs are cached).
-        const HandleFit edit =
-            editHandlesLocally(*m.model, m.editor, targets, zero, weightsAlone, m.settings.falloff, m.settings.handleOptions);
+        const HandleFit ik = fitHandlesMeshIk(*m.model, targets);
+        r.ik = poseError(ik.pose, frame, markers, m.diagonal);
+        // fitHandlesLocally: mesh IK's weights, then the local edit from their blend, on one
+        // editor for every frame (its falloffs are cached).
+        const HandleFit edit = editHandlesLocally(*m.model, m.editor, targets, zero, blendOfFit(*m.model, targets, ik),
+                                                  m.settings.falloff, m.settings.handleOptions);
         r.edit = poseError(edit.pose, frame, markers, m.diagonal);
-        r.ik = poseError(fitHandlesMeshIk(*m.model, targets).pose, frame, markers, m.diagonal);
         r.floor = poseError(m.floors[i], frame, markers, m.diagonal);
         out.frames.push_back(r);
     }

@@ -54,22 +54,23 @@ HandleFit fitHandles(const PoseModel& model, WeightFit& fit, const VertexTargets
     return out;
 }
 
-HandleFit fitHandlesLocally(const PoseModel& model, const VertexTargets& targets, const Eigen::VectorXd& start,
-                            double falloff, const WeightFitOptions& options) {
+HandleFit blendOfFit(const PoseModel& model, const VertexTargets& targets, const HandleFit& fit) {
     checkTargets(targets);
-    WeightFit fit(model);
-    const HandleFit weightsAlone = fitHandles(model, fit, targets, start, options);
-    return editHandlesLocally(model, LocalEditor(model), targets, start, weightsAlone, falloff, options);
+    HandleFit out;
+    out.fit = fit.fit;
+    out.pose = model.pose(fit.fit.weights);
+    measureHandles(model, targets, out);
+    return out;
 }
 
 HandleFit editHandlesLocally(const PoseModel& model, const LocalEditor& editor, const VertexTargets& targets,
-                             const Eigen::VectorXd& start, const HandleFit& weightsAlone, double falloff,
+                             const Eigen::VectorXd& start, const HandleFit& weights, double falloff,
                              const WeightFitOptions& options) {
     checkTargets(targets);
     if (!(falloff > 0 || falloff == kDataFalloff) || !std::isfinite(falloff))
         throw ParameterError("the falloff must be > 0 or kDataFalloff, got " + std::to_string(falloff));
-    if (weightsAlone.fit.weights.size() != start.size() || weightsAlone.pose.rows() != model.decomposition().reference.rows())
-        throw ParameterError("the weights-alone fit is not of this model");
+    if (weights.fit.weights.size() != start.size() || weights.pose.rows() != model.decomposition().reference.rows())
+        throw ParameterError("the weights' fit is not of this model");
     HandleFit out;
     if (falloff == kDataFalloff) {
         // The reach of the handles the user moves from the start (all of them when none does),
@@ -91,13 +92,13 @@ HandleFit editHandlesLocally(const PoseModel& model, const LocalEditor& editor, 
     }
     out.falloff = falloff;
     // The weights held: the edit's offsets alone take the handles the rest of the way. Refitting
-    // the masked components from the weights alone's pose traded the far mesh for the markers
+    // the masked components from the weights' pose traded the far mesh for the markers
     // (docs/quality.md, the falloff range: worse at large radii on cloth-figure and the creature).
     WeightFitOptions held = options;
     held.maxIterations = 0;
-    const LocalEditFit edit = editor.fit(targets, EditedPose{weightsAlone.fit.weights, {}}, falloff, held);
-    out.fit = weightsAlone.fit;
-    out.weightsWorstShare = weightsAlone.worstShare;
+    const LocalEditFit edit = editor.fit(targets, EditedPose{weights.fit.weights, {}}, falloff, held);
+    out.fit = weights.fit;
+    out.weightsWorstShare = weights.worstShare;
     out.pose = edit.pose;
     measureHandles(model, targets, out);
     return out;

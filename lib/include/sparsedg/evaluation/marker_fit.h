@@ -11,8 +11,8 @@
 //            (geometry/arap.h; no data);
 //   weights  the handle fit of the weights alone (fitHandles from weights 0: `fit --handles
 //            --falloff 0`);
-//   edit     the weights alone and then a local edit of radius `falloff` from that pose
-//            (fitHandlesLocally from weights 0: `fit --handles --falloff R`);
+//   edit     mesh IK's weights and then a local edit of radius `falloff` from their blend
+//            (fitHandlesLocally: `fit --handles --falloff R`);
 //   ik       the default handle fit, mesh IK (fit/mesh_ik.h, fitHandlesMeshIk: `fit --handles`);
 //   floor    the fit to the whole frame, every vertex given (fitFrame: `fit --target`): what the
 //            components can hold at best.
@@ -43,7 +43,7 @@ std::vector<int> farthestPointMarkers(const Positions& rest, int count);
 
 struct MarkerFitSettings {
     double falloff = kDragFalloff;                       // the edit pose's radius (> 0)
-    WeightFitOptions handleOptions = handleFitOptions();  // weights and edit: `fit --handles`'s
+    WeightFitOptions handleOptions = handleFitOptions();  // weights and edit: `fit --handles --falloff`'s
     WeightFitOptions frameOptions = WeightFitOptions{};    // floor: `fit --target`'s
     int arapIterations = kArapIterations;
 };

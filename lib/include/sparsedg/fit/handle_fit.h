@@ -1,8 +1,8 @@
 #pragma once
 // Handles: a few vertices with targets (`sparsedg fit --handles`, the Python module's
 // Result.fit(handles=)). fitHandles fits the weights in the reference placement; fitHandlesLocally
-// fits them first the same way and then takes the handles the rest of the way with a local edit
-// around them (`--falloff R`); fitHandlesRigidly
+// (fit/handle_edit.h) takes mesh IK's weights and then the handles the rest of the way with a
+// local edit around them (`--falloff R`, editHandlesLocally below); fitHandlesRigidly
 // is for targets that are not in the reference placement (motion-capture markers, points of a
 // scan): the weights and a rigid motion of the whole pose are fitted together. Round 1: the
 // motion that takes the start pose's handle vertices onto the targets (Kabsch; a translation only
@@ -34,29 +34,21 @@ struct HandleFit {
     int worstVertex = -1;       // its vertex
     double worstShare = 0;      // worstDistance over the reference's bounding-box diagonal
     double falloff = 0;         // fitHandlesLocally: the edit's radius (the data's with kDataFalloff)
-    double weightsWorstShare = 0;  // fitHandlesLocally: worstShare of the weights alone, before the edit
+    double weightsWorstShare = 0;  // fitHandlesLocally: worstShare of the blend of its weights, before the edit
 };
 
 // `targets` in input units (targets.normalised must be false); `fit` is the model's.
 HandleFit fitHandles(const PoseModel& model, WeightFit& fit, const VertexTargets& targets, const Eigen::VectorXd& start,
                      const WeightFitOptions& options);
-// Weights first, then what they leave carried like a surface: the weights alone exactly as
-// fitHandles fits them from `start` (with the options' stillness), then, the weights held, the
-// offsets of a local edit (fit/local_editor.h) of radius `falloff` (share of the diagonal)
-// around the handles take them the rest of the way (the offsets carried over the region the
-// edit reaches, its border held). Beyond the radius of every handle the pose is the weights alone's, so as the radius
-// goes to 0 the fit tends to the weights alone (`--falloff 0`). A handles file poses the whole
-// figure this way; a drag (fit/local_drag.h) is a local edit from the pose it starts on and
-// moves nothing beyond its radius. kDataFalloff (fit/handle_defaults.h): the radius is the
-// largest reach in the data (fit/data_reach.h) of the handles that move from `start`'s pose,
-// kDragFalloff where no component moves them.
-HandleFit fitHandlesLocally(const PoseModel& model, const VertexTargets& targets, const Eigen::VectorXd& start,
-                            double falloff, const WeightFitOptions& options);
-// fitHandlesLocally's local edit on top of `weightsAlone`, fitHandles' result from `start` for
-// the same targets and options, with the caller's editor of `model` (kept across fits: its
-// falloffs are cached). fitHandlesLocally is fitHandles and then this.
+// The pose of `fit`'s weights alone (PoseModel::pose, reference placement) with its handle
+// measures: what editHandlesLocally starts from when the weights come from another fit.
+HandleFit blendOfFit(const PoseModel& model, const VertexTargets& targets, const HandleFit& fit);
+// fitHandlesLocally's (fit/handle_edit.h) local edit on top of `weights` (a fit's weights and their blend: blendOfFit,
+// or fitHandles' result), with the caller's editor of `model` (kept across fits: its falloffs are
+// cached); `start` as fitHandlesLocally's (the data's radius). fitHandlesLocally is
+// fitHandlesMeshIk, blendOfFit and then this.
 HandleFit editHandlesLocally(const PoseModel& model, const LocalEditor& editor, const VertexTargets& targets,
-                             const Eigen::VectorXd& start, const HandleFit& weightsAlone, double falloff,
+                             const Eigen::VectorXd& start, const HandleFit& weights, double falloff,
                              const WeightFitOptions& options);
 HandleFit fitHandlesRigidly(const PoseModel& model, WeightFit& fit, const VertexTargets& targets,
                             const Eigen::VectorXd& start, const WeightFitOptions& options, int maxRounds = 30);

@@ -1,0 +1,23 @@
+// Mesh IK's weights, then a local edit (see the header).
+#include "sparsedg/fit/handle_edit.h"
+
+#include <string>
+
+#include "sparsedg/core/errors.h"
+#include "sparsedg/decompose/decomposition.h"
+#include "sparsedg/fit/local_editor.h"
+#include "sparsedg/pose/pose_model.h"
+
+namespace sdg {
+
+HandleFit fitHandlesLocally(const PoseModel& model, const VertexTargets& targets, double falloff, const MeshIkOptions& ik,
+                            const Eigen::VectorXd* start) {
+    if (targets.normalised) throw ParameterError("handle targets are in input units");
+    const int K = model.decomposition().componentCount();
+    const Eigen::VectorXd from = start ? *start : Eigen::VectorXd::Zero(K);
+    if (from.size() != K) throw ParameterError("expected " + std::to_string(K) + " start weights, got " + std::to_string(from.size()));
+    const HandleFit blend = blendOfFit(model, targets, fitHandlesMeshIk(model, targets, ik, start));
+    return editHandlesLocally(model, LocalEditor(model), targets, from, blend, falloff, handleFitOptions());
+}
+
+}  // namespace sdg

@@ -3,6 +3,7 @@
 #include <QApplication>
 #include <QCheckBox>
 #include <QComboBox>
+#include <QDoubleSpinBox>
 #include <QDir>
 #include <QImage>
 #include <QLineEdit>
@@ -18,6 +19,7 @@
 
 #include "jobs/background_job.h"
 #include "window/compare_window.h"
+#include "window/edit_actions.h"
 #include "docks/component_dock.h"
 #include "jobs/decomposition_job.h"
 #include "document/document.h"
@@ -149,7 +151,8 @@ void ScreenshotRunner::whenReady(const std::function<bool()>& condition, const s
 
 // The Drag tool with real mouse events on the view: a click pins the vertex that moves least
 // towards a quarter of the sequence's pose, then the vertex that moves most on screen is pressed
-// and dragged a good part of the way to its place in that pose. Shot while held and after.
+// and dragged a good part of the way to its place in that pose. Shot while held and after, at
+// the toolbar's falloff (the default), then the same gesture from the same pose at falloff 0.5.
 void ScreenshotRunner::shootDrag() {
     window_->setViewMode(ViewMode::EditedPose);
     window_->dragToolAction()->setChecked(true);
@@ -181,28 +184,48 @@ void ScreenshotRunner::shootDrag() {
             fail(QStringLiteral("no vertex to drag in the edited pose"));
             return;
         }
-        sendMouse(QEvent::MouseButtonPress, Qt::LeftButton, pin.toPoint());
-        sendMouse(QEvent::MouseButtonRelease, Qt::LeftButton, pin.toPoint());
+        const sdg::EditedPose before = window_->document()->editedPose();
         const QPoint start = from.toPoint(), end = (from + 0.8 * (to - from)).toPoint();
-        sendMouse(QEvent::MouseButtonPress, Qt::LeftButton, start);
-        for (int i = 1; i <= 10; ++i) {
-            sendMouse(QEvent::MouseMove, Qt::LeftButton, start + (end - start) * i / 10);
+        dragGesture(pin.toPoint(), start, end, QStringLiteral("drag-tool"), [this, before, pin, start, end]() {
+            // The same pose coloured by how far each vertex moved from the rest.
+            window_->componentDock()->showMotionBox()->setChecked(true);
             QCoreApplication::processEvents();
-        }
-        DragTool* tool = window_->dragTool();
-        whenReady([tool]() { return !tool->isSolving(); }, [this, end, tool]() {
-            if (!save(window_, QStringLiteral("drag-tool"))) return;
-            sendMouse(QEvent::MouseButtonRelease, Qt::LeftButton, end);
-            whenReady([tool]() { return !tool->isBusy(); }, [this]() {
-                if (!save(window_, QStringLiteral("drag-tool-released"))) return;
-                // The same pose coloured by how far each vertex moved from the rest.
-                window_->componentDock()->showMotionBox()->setChecked(true);
-                QCoreApplication::processEvents();
-                if (!save(window_, QStringLiteral("show-what-moved"))) return;
-                window_->componentDock()->showMotionBox()->setChecked(false);
-                window_->dragToolAction()->setChecked(false);
-                shootCompare();
+            if (!save(window_, QStringLiteral("show-what-moved"))) return;
+            window_->componentDock()->showMotionBox()->setChecked(false);
+            // Again from the pose before, with a wide falloff: where the issue saw a bulge.
+            window_->editActions()->clearHandles()->trigger();
+            window_->document()->setEditedPose(before);
+            QDoubleSpinBox* falloff = window_->editActions()->falloffBox();
+            const double shown = falloff->value();
+            falloff->setValue(0.5);
+            QTimer::singleShot(kSettleMs, this, [this, pin, start, end, falloff, shown]() {
+                dragGesture(pin.toPoint(), start, end, QStringLiteral("drag-falloff-0.5"), [this, falloff, shown]() {
+                    falloff->setValue(shown);
+                    window_->dragToolAction()->setChecked(false);
+                    shootCompare();
+                });
             });
+        });
+    });
+}
+
+// A click that pins `pin`, then a press at `start` dragged to `end` in ten moves: NAME.png while
+// held, NAME-released.png after the release, then `then`.
+void ScreenshotRunner::dragGesture(QPoint pin, QPoint start, QPoint end, const QString& name, const std::function<void()>& then) {
+    sendMouse(QEvent::MouseButtonPress, Qt::LeftButton, pin);
+    sendMouse(QEvent::MouseButtonRelease, Qt::LeftButton, pin);
+    sendMouse(QEvent::MouseButtonPress, Qt::LeftButton, start);
+    for (int i = 1; i <= 10; ++i) {
+        sendMouse(QEvent::MouseMove, Qt::LeftButton, start + (end - start) * i / 10);
+        QCoreApplication::processEvents();
+    }
+    DragTool* tool = window_->dragTool();
+    whenReady([tool]() { return !tool->isSolving(); }, [this, end, tool, name, then]() {
+        if (!save(window_, name)) return;
+        sendMouse(QEvent::MouseButtonRelease, Qt::LeftButton, end);
+        whenReady([tool]() { return !tool->isBusy(); }, [this, name, then]() {
+            if (!save(window_, name + QStringLiteral("-released"))) return;
+            then();
         });
     });
 }

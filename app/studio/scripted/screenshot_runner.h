@@ -4,8 +4,9 @@
 // largest support, sets a few weights, renders every view mode and grabs the main window to
 // DIR/<mode>.png, the component view with log colours (DIR/component-log.png), the Drag tool in
 // the edited pose with a pinned handle and one being dragged by mouse events (DIR/drag-tool.png,
-// DIR/drag-tool-released.png); then the compare window (DIR/compare.png) and the evaluation
-// (DIR/evaluate.png).
+// DIR/drag-tool-released.png, DIR/show-what-moved.png), the same gesture from the same pose at
+// falloff 0.5 (DIR/drag-falloff-0.5.png, DIR/drag-falloff-0.5-released.png); then the compare
+// window (DIR/compare.png) and the evaluation (DIR/evaluate.png).
 #include <QObject>
 #include <QPoint>
 #include <functional>
@@ -32,6 +33,7 @@ private:
     void shootModes(int index);
     void shootLogColours();
     void shootDrag();
+    void dragGesture(QPoint pin, QPoint start, QPoint end, const QString& name, const std::function<void()>& then);
     void sendMouse(int type, Qt::MouseButton button, QPoint position);
     // Calls `then` once `condition` holds (polled), or fails after a minute.
     void whenReady(const std::function<bool()>& condition, const std::function<void()>& then, int polls = 0);

@@ -101,6 +101,11 @@ TEST_CASE("OBJ surface: bad indices and values name the file and line", "[io][ob
     CHECK_THAT(error("vt nan 0\nf 1/1 2/1 3/1\n"), Catch::Contains("bad.obj:6") && Catch::Contains("non-finite texture coordinate"));
     CHECK_THAT(error("vn 0 1\nf 1/1 2/1 3/1\n"), Catch::Contains("bad.obj:6") && Catch::Contains("normal line"));
     CHECK_THAT(error("usemtl   \nf 1/1 2/1 3/1\n"), Catch::Contains("bad.obj:6") && Catch::Contains("usemtl without"));
+    // A name another reader would split in two (a carriage return kept inside it) is refused;
+    // one at the end of the line is the line's own (CRLF) and read as usual.
+    CHECK_THAT(error("usemtl skin\rtone\nf 1/1 2/1 3/1\n"), Catch::Contains("bad.obj:6") && Catch::Contains("carriage return"));
+    CHECK_THAT(error("mtllib a\vb.mtl\nf 1/1 2/1 3/1\n"), Catch::Contains("bad.obj:6") && Catch::Contains("mtllib: the file name"));
+    CHECK(parseObjSurface(head + "usemtl skin tone\r\nf 1/1 2/1 3/1\n", "crlf.obj").materials.at(0) == "skin tone");
     // A vt defined after the face that uses it is fine, as for v (indices are checked at the end).
     CHECK_NOTHROW(parseObjSurface(head + "f 1/2 2/1 3/1\nvt 1 1\n", "later.obj"));
 }

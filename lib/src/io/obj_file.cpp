@@ -105,6 +105,7 @@ public:
         } else if (key == "usemtl") {
             const std::string_view material_name = restOfLine(content);
             if (material_name.empty()) return fail(ln, "usemtl without a material name");
+            if (holdsLineBreak(material_name)) return fail(ln, "usemtl: the material name holds a carriage return, form feed or vertical tab");
             auto it = materialIndex_.find(material_name);
             if (it == materialIndex_.end()) {
                 it = materialIndex_.emplace(std::string(material_name), static_cast<int>(materials_.size())).first;
@@ -122,6 +123,7 @@ public:
         } else if (key == "mtllib") {
             const std::string_view library = restOfLine(content);
             if (library.empty()) return fail(ln, "mtllib without a file name");
+            if (holdsLineBreak(library)) return fail(ln, "mtllib: the file name holds a carriage return, form feed or vertical tab");
             libraries_.push_back({std::string(library), {}, {}});
         }
     }
@@ -243,6 +245,13 @@ private:
         size_t end = content.size();
         while (end > p && isSpace(content[end - 1])) --end;
         return content.substr(p, end - p);
+    }
+
+    // A name kept as written must not hold what another reader splits lines at: written back,
+    // "usemtl a\rb" would be two lines there (and a name that matches no newmtl). Group lines
+    // are normalised instead; a material's name must match its .mtl's, so it is refused.
+    static bool holdsLineBreak(std::string_view name) {
+        return name.find_first_of("\r\f\v") != std::string_view::npos;
     }
 
     // `content` without surrounding blanks.

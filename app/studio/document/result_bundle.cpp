@@ -15,13 +15,13 @@ bool matchesSequence(const sdg::Decomposition& decomposition, const sdg::MeshSeq
 
 std::shared_ptr<const ResultBundle> analyseResult(std::shared_ptr<const sdg::Decomposition> decomposition,
                                                   const sdg::MeshSequence* sequence,
-                                                  const sdg::ProgressCallback& progress) {
+                                                  const sdg::ProgressCallback& progress, bool forEditing) {
     auto bundle = std::make_shared<ResultBundle>();
     bundle->decomposition = decomposition;
     bundle->poses = std::make_shared<const sdg::PoseModel>(*decomposition);
     bundle->editor = std::make_shared<const sdg::LocalEditor>(*bundle->poses);
     // On this worker rather than at the first drag press (docs/performance.md).
-    bundle->editor->prepare();
+    if (forEditing) bundle->editor->prepare();
     const sdg::Decomposition& d = *decomposition;
 
     const int components = d.componentCount();

@@ -47,9 +47,12 @@ struct ResultBundle {
 // True when `sequence` has the decomposition's connectivity and frame count.
 bool matchesSequence(const sdg::Decomposition& decomposition, const sdg::MeshSequence& sequence);
 
-// Builds the bundle (stage "analysis", one step per frame). `sequence` may be null.
+// Builds the bundle (stage "analysis", one step per frame). `sequence` may be null. With
+// `forEditing` the local editor is also prepared (LocalEditor::prepare, the geodesics' factorisation
+// and the Laplacian: 70-110 ms on ict-facehead) on this worker, not at the first drag press; the
+// compare window's sides, which are never dragged, leave it out (it is built if ever asked for).
 std::shared_ptr<const ResultBundle> analyseResult(std::shared_ptr<const sdg::Decomposition> decomposition,
                                                   const sdg::MeshSequence* sequence,
-                                                  const sdg::ProgressCallback& progress = {});
+                                                  const sdg::ProgressCallback& progress = {}, bool forEditing = true);
 
 }  // namespace studio

@@ -130,7 +130,7 @@ void CompareWindow::start(std::shared_ptr<const sdg::MeshSequence> sequence, con
                             return progress(copy);
                         };
                         auto decomposition = std::make_shared<const sdg::Decomposition>(sdg::decompose(*input, s, labelled));
-                        out[side] = analyseResult(decomposition, input.get(), labelled);
+                        out[side] = analyseResult(decomposition, input.get(), labelled, /*forEditing=*/false);
                     }
                     return [this, dg = out[0], vertex = out[1]]() {
                         results_[0] = dg;

@@ -6,8 +6,12 @@
 
 #include <utility>
 
+#include "sparsedg/decompose/decomposition.h"
+#include "sparsedg/fit/handle_defaults.h"
 #include "sparsedg/fit/local_drag.h"
 #include "sparsedg/fit/local_editor.h"
+#include "sparsedg/io/frame_folder_importer.h"
+#include "sparsedg/pipeline/decompose.h"
 #include "sparsedg/pose/pose_model.h"
 #include "tube_edits.h"
 
@@ -110,4 +114,43 @@ TEST_CASE("a local edit and its carry give the same bits at 1 and 2 threads", "[
     omp_set_num_threads(threads);
     CHECK(one.first == two.first);
     CHECK(one.second == two.second);
+}
+
+TEST_CASE("a drag among alike masked components does not run their weights off", "[localedit]") {
+    // The screenshot runner's drag (scripts/studio-screenshots.sh): the example at K = 8 and 10
+    // iterations, three broad components at weights 1, 0.8 and 0.8, a vertex near the bar's end
+    // pulled 80% of the way to frame 10's place (a quarter of the diagonal), the far end pinned.
+    // Without the pull on the change (kLocalEditPull) the fit ran to changes of -710 and +61
+    // that cancel at the handle and stretched edges beside it 5.9 times.
+    DecompositionSettings settings;
+    settings.solver.components = 8;
+    settings.solver.iterations = 10;
+    const Decomposition d = decompose(loadSequenceFolder(test::sourcePath("resources/example")), settings);
+    const PoseModel model(d);
+    const LocalEditor editor(model);
+    Eigen::VectorXd w0 = Eigen::VectorXd::Zero(8);
+    w0(2) = 0.8, w0(6) = 0.8, w0(7) = 1.0;
+    const EditedPose before{w0, {}};
+    const Positions now = editor.pose(before);
+    const Positions goal = model.pose(d.solution.weights.row(10).transpose());
+    VertexTargets targets;
+    targets.vertices = {325, 543};
+    targets.positions.resize(2, 3);
+    targets.positions.row(0) = now.row(325) + 0.8 * (goal.row(325) - now.row(325));
+    targets.positions.row(1) = now.row(543);
+    double stretchedMost = 0;
+    for (const double falloff : {0.2, 0.5}) {
+        INFO("falloff " << falloff);
+        const LocalEditFit fit = editor.fit(targets, before, falloff, handleFitOptions());
+        CHECK((fit.pose.row(325) - targets.positions.row(0)).norm() < 1e-9);
+        CHECK(fit.edit.change.cwiseAbs().maxCoeff() < 20);  // the training weights lie within [-1, 1]
+        double stretch = 0;
+        for (Eigen::Index f = 0; f < d.faces.rows(); ++f)
+            for (int e = 0; e < 3; ++e) {
+                const int i = d.faces(f, e), j = d.faces(f, (e + 1) % 3);
+                stretch = std::max(stretch, (fit.pose.row(i) - fit.pose.row(j)).norm() / (now.row(i) - now.row(j)).norm());
+            }
+        stretchedMost = std::max(stretchedMost, stretch);
+    }
+    CHECK(stretchedMost < 3);
 }

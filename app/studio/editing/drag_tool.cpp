@@ -53,7 +53,8 @@ sdg::WeightFitOptions solveOptions(int components, bool final, bool prepare) {
 
 // A local edit's updates: one iteration from the last update's change, the rank-one Jacobian,
 // one relaxation of the stillness at most (the gesture carries it on); the release: the full
-// handleFitOptions(). The change is unbounded (LocalDrag ignores the bounds and the anchor).
+// handleFitOptions(). The change is unbounded (LocalDrag ignores the bounds and the anchor) and
+// pulled towards none by at least sdg::kLocalEditPull.
 sdg::WeightFitOptions localOptions(bool final, double stillness) {
     sdg::WeightFitOptions options = sdg::handleFitOptions();
     if (final) return options;

@@ -3,6 +3,8 @@
 
 #include "local_editor_impl.h"
 
+#include "sparsedg/fit/handle_defaults.h"
+
 #include <algorithm>
 
 namespace sdg {
@@ -123,6 +125,7 @@ struct LocalDrag::Impl {
         o.lower = Eigen::VectorXd::Constant(m + 1, -inf);
         o.upper = Eigen::VectorXd::Constant(m + 1, inf);
         o.lower(0) = o.upper(0) = 1.0;
+        o.mu = std::max(o.mu, kLocalEditPull);     // no cancelling runaway of alike masked components
         o.anchor = Eigen::VectorXd::Zero(m + 1);  // the change is measured from none
         o.anchor(0) = 1.0;
         LocalEditFit out;

@@ -9,6 +9,15 @@ namespace sdg {
 inline constexpr double kHandleStillness = 10.0;
 inline constexpr double kHandleReach = 1e-3;
 
+// A local edit's pull of its weight change towards none (WeightFitOptions::mu, at least this, in
+// the fit's units: squared handle distances over the longest side, weights in their training
+// range, within [-1, 1]): a change of a whole training range costs what a handle 0.3% of the size
+// off costs. Inside a falloff the masked components are nearly alike; without it a drag on the
+// studio's example bought the last few percent of the handle's way with changes of -710 and +61
+// that cancel at the handle and stretch its neighbours' edges 5.9 times; with it the change stays
+// within 15 and the offsets carry the rest (docs/quality.md, "Local control").
+inline constexpr double kLocalEditPull = 1e-5;
+
 // How far a drag reaches by default (a local edit's falloff, a share of the rest pose's
 // bounding-box diagonal): a fifth of the diagonal, a limb's part on a figure (docs/quality.md,
 // "Local control"). 0: the weights alone.

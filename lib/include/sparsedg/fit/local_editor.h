@@ -76,7 +76,8 @@ public:
 
     // The edit around the targets' vertices with `radius` that brings them to their targets
     // (input units, reference placement) from `before`, fitted with `options`
-    // (handleFitOptions() for a drag; its anchor and bounds are ignored: the change starts at 0).
+    // (handleFitOptions() for a drag; its anchor and bounds are ignored: the change starts at 0;
+    // its mu is at least kLocalEditPull, fit/handle_defaults.h).
     // A target where its vertex already is (within 1e-9 of the diagonal) is a hold (a pin); the
     // others are the centres. The same as LocalDrag updates (fit/local_drag.h, which defines it).
     LocalEditFit fit(const VertexTargets& targets, const EditedPose& before, double radius,

@@ -12,7 +12,7 @@ namespace sdg {
 
 HandleFit fitHandlesLocally(const PoseModel& model, const VertexTargets& targets, double falloff, const MeshIkOptions& ik,
                             const Eigen::VectorXd* start) {
-    if (targets.normalised) throw ParameterError("handle targets are in input units");
+    // (The targets are checked by fitHandlesMeshIk and editHandlesLocally.)
     const int K = model.decomposition().componentCount();
     const Eigen::VectorXd from = start ? *start : Eigen::VectorXd::Zero(K);
     if (from.size() != K) throw ParameterError("expected " + std::to_string(K) + " start weights, got " + std::to_string(from.size()));

@@ -18,8 +18,9 @@ namespace sdg {
 // Beyond the radius of every handle the pose is the blend's (PoseModel::pose of the weights), so
 // as the radius goes to 0 the fit tends to it. Mesh IK's own pose carries what the blend leaves
 // over the whole surface harmonically; starting the edit from its weights instead of the weights
-// alone (fitHandles, `--falloff 0`) lowered the marker measure's rms 1.2-3 times at every falloff
-// (docs/quality.md, the falloff range). A handles file poses the whole figure this way; a drag
+// alone (fitHandles, `--falloff 0`) brought the marker measure's rms 1.2-3.1 times nearer at
+// falloffs 0.2-0.8 in five of its six rows, and within 0.01 in the sixth (docs/quality.md, the
+// falloff range). A handles file poses the whole figure this way; a drag
 // (fit/local_drag.h) is a local edit from the pose it starts on and moves nothing beyond its
 // radius. kDataFalloff (fit/handle_defaults.h): the radius is the largest reach in the data
 // (fit/data_reach.h) of the handles that move from `start`'s pose (the rest's without one),

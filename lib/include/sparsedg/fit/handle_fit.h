@@ -43,10 +43,10 @@ HandleFit fitHandles(const PoseModel& model, WeightFit& fit, const VertexTargets
 // The pose of `fit`'s weights alone (PoseModel::pose, reference placement) with its handle
 // measures: what editHandlesLocally starts from when the weights come from another fit.
 HandleFit blendOfFit(const PoseModel& model, const VertexTargets& targets, const HandleFit& fit);
-// fitHandlesLocally's (fit/handle_edit.h) local edit on top of `weights` (a fit's weights and their blend: blendOfFit,
-// or fitHandles' result), with the caller's editor of `model` (kept across fits: its falloffs are
-// cached); `start` as fitHandlesLocally's (the data's radius). fitHandlesLocally is
-// fitHandlesMeshIk, blendOfFit and then this.
+// fitHandlesLocally's (fit/handle_edit.h) local edit on top of `weights` (a fit's weights and
+// their blend: blendOfFit, or fitHandles' result), with the caller's editor of `model` (kept
+// across fits: its falloffs are cached); `start` as fitHandlesLocally's (the data's radius).
+// fitHandlesLocally is fitHandlesMeshIk, blendOfFit and then this.
 HandleFit editHandlesLocally(const PoseModel& model, const LocalEditor& editor, const VertexTargets& targets,
                              const Eigen::VectorXd& start, const HandleFit& weights, double falloff,
                              const WeightFitOptions& options);

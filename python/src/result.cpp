@@ -362,8 +362,9 @@ falloff=0, default 10 as `fit --stillness`) keeps the mesh away from the handles
 handles without falloff are mesh IK as `fit --handles` (the handles met exactly, the weights
 from the components and a prior from the training weights, the rest carried smoothly); falloff
 (handles only, as `fit --falloff`: a share of the diagonal, or 'auto' for the data's reach of the
-moving handles) takes mesh IK's weights and then carries what their blend leaves over the
-surface within that geodesic distance of the handles (beyond it the pose is the blend's); 0 fits
+moving handles) takes mesh IK's fit and carries what its blend leaves like a thin plate over the
+surface within that geodesic distance of the handles, fading into mesh IK's pose (beyond it the
+pose is mesh IK's); 0 fits
 the weights alone (no mesh IK).
 Returns a namespace: weights, pose (V x 3, input units), start, objective, start_objective,
 iterations, and erms, start_erms (target: E_rms x1000 in normalised units, evaluate's measure)

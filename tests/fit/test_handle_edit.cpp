@@ -1,9 +1,10 @@
 // fitHandlesLocally (fit/handle_edit.h, `fit --handles --falloff R`): mesh IK's weights, then a
-// local edit that takes the handles the rest of the way; beyond its radius the blend's pose, at
-// every falloff no vertex beyond the weights alone's worst plus 1% of the diagonal.
+// local edit that takes the handles the rest of the way from their blend; beyond its radius mesh
+// IK's pose, at every falloff no vertex beyond the weights alone's worst plus 1% of the diagonal.
 #include <catch2/catch.hpp>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <vector>
 
@@ -14,6 +15,7 @@
 #include "sparsedg/fit/handle_fit.h"
 #include "sparsedg/fit/local_editor.h"
 #include "sparsedg/fit/mesh_ik.h"
+#include "sparsedg/geometry/preprocess.h"
 #include "sparsedg/pose/pose_model.h"
 #include "../support.h"
 #include "tube_handles.h"
@@ -21,13 +23,14 @@
 using namespace sdg;
 using namespace sdg::test_tube;
 
-TEST_CASE("mesh IK's weights, then a local edit: beyond its radius their blend's pose, the handles on their targets", "[handle_fit]") {
+TEST_CASE("mesh IK's weights, then a local edit: the handles on their targets, beyond its radius mesh IK's pose", "[handle_fit]") {
     for (Method method : {Method::Vertex, Method::DeformationGradient}) {
         INFO(methodName(method));
         const Decomposition& d = tubeDecomposition(method);
         const PoseModel model(d);
         const Eigen::VectorXd start = d.solution.weights.row(2).transpose();
-        // Two handles near the tube's free end moved to where frame 8 has them.
+        // Two handles near the tube's free end moved to where frame 8 has them (two: the blend is
+        // not laid on them by a rigid motion, which needs three).
         const Positions target = model.pose(d.solution.weights.row(8).transpose());
         VertexTargets handles;
         handles.vertices = {16 * 19 + 3, 16 * 18 + 11};
@@ -37,8 +40,11 @@ TEST_CASE("mesh IK's weights, then a local edit: beyond its radius their blend's
         const HandleFit blend = blendOfFit(model, handles, ik);
         CHECK(blend.fit.weights == ik.fit.weights);
         CHECK(blend.pose == model.pose(ik.fit.weights));
-        const Positions startPose = model.pose(start);
-        const double diag = diagonal(startPose);
+        const double diag = diagonal(model.pose(start));
+        double handleOffset = 0;  // the farthest handle from the blend
+        for (size_t i = 0; i < handles.vertices.size(); ++i)
+            handleOffset = std::max(handleOffset, (handles.positions.row(static_cast<Eigen::Index>(i)) -
+                                                   blend.pose.row(handles.vertices[i])).norm());
         const LocalEditor editor(model);
         for (const double falloff : {0.1, 0.3, 0.5}) {
             INFO("falloff " << falloff);
@@ -50,19 +56,24 @@ TEST_CASE("mesh IK's weights, then a local edit: beyond its radius their blend's
             CHECK(h.falloff == falloff);
             CHECK(h.worstShare < 1e-9);
             CHECK(h.worstShare <= blend.worstShare);
-            // Beyond the radius of both handles: the blend's pose, not the start's.
+            // Beyond the radius of both handles mesh IK's pose, not its blend's; and every vertex's
+            // correction of the blend a blend of the handles' offsets and mesh IK's own correction
+            // there, so no larger than the larger of the two.
             const Eigen::MatrixXd f = editor.vertexFalloffs(handles.vertices, falloff);
             int beyond = 0;
-            double fromBlend = 0, blendFromStart = 0;
+            double fromIk = 0, ikFromBlend = 0, overshoot = 0;
             for (Eigen::Index v = 0; v < f.rows(); ++v) {
+                const double ikCorrection = (ik.pose.row(v) - blend.pose.row(v)).norm();
+                overshoot = std::max(overshoot, (h.pose.row(v) - blend.pose.row(v)).norm() - std::max(handleOffset, ikCorrection));
                 if (f.row(v).maxCoeff() > 0) continue;
                 ++beyond;
-                fromBlend = std::max(fromBlend, (h.pose.row(v) - blend.pose.row(v)).norm());
-                blendFromStart = std::max(blendFromStart, (blend.pose.row(v) - startPose.row(v)).norm());
+                fromIk = std::max(fromIk, (h.pose.row(v) - ik.pose.row(v)).norm());
+                ikFromBlend = std::max(ikFromBlend, ikCorrection);
             }
             CHECK(beyond > 0);
-            CHECK(fromBlend < 1e-9 * diag);
-            CHECK(blendFromStart > 1e-3 * diag);  // so staying at the start would fail the check above
+            CHECK(fromIk < 1e-9 * diag);
+            CHECK(ikFromBlend > 1e-3 * diag);  // so staying at the blend would fail the check above
+            CHECK(overshoot < 1e-9 * diag);
         }
         // The radius from the data goes the same way: mesh IK's weights first.
         const HandleFit data = fitHandlesLocally(model, handles, kDataFalloff, MeshIkOptions{}, &start);
@@ -72,6 +83,37 @@ TEST_CASE("mesh IK's weights, then a local edit: beyond its radius their blend's
         // Without a start mesh IK chooses its own (the prior's mean, the best training frames).
         const HandleFit own = fitHandlesLocally(model, handles, 0.3, MeshIkOptions{});
         CHECK(own.fit.weights == fitHandlesMeshIk(model, handles).fit.weights);
+    }
+}
+
+TEST_CASE("a local edit lays the blend on three or more handles first: a blend off by a rigid motion is not bent", "[handle_fit]") {
+    // A fit whose pose is its blend turned and moved, and handles on that pose: a rigid motion of
+    // the blend takes every handle onto its target, so there is nothing to carry and the edit is
+    // that pose at every falloff. Carried from the blend where it lies, the offsets (the motion at
+    // each handle) would bend the pose between the handles.
+    const Decomposition& d = tubeDecomposition(Method::DeformationGradient);
+    const PoseModel model(d);
+    const Eigen::VectorXd w = d.solution.weights.row(5).transpose();
+    RigidMotion motion;
+    motion.rotation = Eigen::AngleAxisd(0.3, Eigen::Vector3d(0.2, 1.0, 0.4).normalized()).toRotationMatrix();
+    motion.translation = Eigen::RowVector3d(0.05, -0.02, 0.1);
+    HandleFit moved;
+    moved.fit.weights = w;
+    moved.pose = motion.apply(model.pose(w));
+    const double diag = diagonal(moved.pose);
+    const LocalEditor editor(model);
+    for (const int count : {3, 20}) {
+        VertexTargets handles = handlesOf(moved.pose);
+        handles.vertices.resize(static_cast<size_t>(count));
+        handles.positions.conservativeResize(count, 3);
+        for (const double falloff : {0.1, 0.5}) {
+            INFO(count << " handles, falloff " << falloff);
+            const HandleFit h = editHandlesLocally(model, editor, handles, w, moved, falloff, handleFitOptions());
+            // Within 1e-3 of the diagonal: inside the region the edit's pose is the reconstruction
+            // with the vertices beyond held (local_editor.h), which differs from the blend's
+            // global solve by up to 2e-4 here; carried from where the blend lies, 0.015-0.03.
+            CHECK((h.pose - moved.pose).rowwise().norm().maxCoeff() < 1e-3 * diag);
+        }
     }
 }
 

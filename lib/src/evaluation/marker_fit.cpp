@@ -159,9 +159,9 @@ MarkerFit MarkerMeasure::measure(const std::vector<int>& markers) const {
         r.weights = poseError(weightsAlone.pose, frame, markers, m.diagonal);
         const HandleFit ik = fitHandlesMeshIk(*m.model, targets);
         r.ik = poseError(ik.pose, frame, markers, m.diagonal);
-        // fitHandlesLocally: mesh IK's weights, then the local edit from their blend, on one
-        // editor for every frame (its falloffs are cached).
-        const HandleFit edit = editHandlesLocally(*m.model, m.editor, targets, zero, blendOfFit(*m.model, targets, ik),
+        // fitHandlesLocally: mesh IK's fit, then the local edit from its blend, on one editor for
+        // every frame (its falloffs are cached).
+        const HandleFit edit = editHandlesLocally(*m.model, m.editor, targets, zero, ik,
                                                   m.settings.falloff, m.settings.handleOptions);
         r.edit = poseError(edit.pose, frame, markers, m.diagonal);
         r.floor = poseError(m.floors[i], frame, markers, m.diagonal);

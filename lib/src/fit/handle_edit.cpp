@@ -16,8 +16,8 @@ HandleFit fitHandlesLocally(const PoseModel& model, const VertexTargets& targets
     const int K = model.decomposition().componentCount();
     const Eigen::VectorXd from = start ? *start : Eigen::VectorXd::Zero(K);
     if (from.size() != K) throw ParameterError("expected " + std::to_string(K) + " start weights, got " + std::to_string(from.size()));
-    const HandleFit blend = blendOfFit(model, targets, fitHandlesMeshIk(model, targets, ik, start));
-    return editHandlesLocally(model, LocalEditor(model), targets, from, blend, falloff, handleFitOptions());
+    return editHandlesLocally(model, LocalEditor(model), targets, from, fitHandlesMeshIk(model, targets, ik, start), falloff,
+                              handleFitOptions());
 }
 
 }  // namespace sdg

@@ -64,12 +64,12 @@ HandleFit blendOfFit(const PoseModel& model, const VertexTargets& targets, const
 }
 
 HandleFit editHandlesLocally(const PoseModel& model, const LocalEditor& editor, const VertexTargets& targets,
-                             const Eigen::VectorXd& start, const HandleFit& weights, double falloff,
+                             const Eigen::VectorXd& start, const HandleFit& fit, double falloff,
                              const WeightFitOptions& options) {
     checkTargets(targets);
     if (!(falloff > 0 || falloff == kDataFalloff) || !std::isfinite(falloff))
         throw ParameterError("the falloff must be > 0 or kDataFalloff, got " + std::to_string(falloff));
-    if (weights.fit.weights.size() != start.size() || weights.pose.rows() != model.decomposition().reference.rows())
+    if (fit.fit.weights.size() != start.size() || fit.pose.rows() != model.decomposition().reference.rows())
         throw ParameterError("the weights' fit is not of this model");
     HandleFit out;
     if (falloff == kDataFalloff) {
@@ -91,15 +91,29 @@ HandleFit editHandlesLocally(const PoseModel& model, const LocalEditor& editor, 
         if (!(falloff > 0)) falloff = kDragFalloff;  // no component moves them
     }
     out.falloff = falloff;
+    const HandleFit blend = blendOfFit(model, targets, fit);
+    // The blend laid on the handles by their best rigid motion (three or more; fewer do not fix
+    // a rotation), so that the carry takes only what no motion of the blend does: the blend's own
+    // placement keeps its undeformed region where the reference has it, where the targets (a
+    // frame laid onto the reference as a whole) need not. The pose beyond the carry is `fit`'s,
+    // whose placement the handles fix, so the motion moves nothing there.
+    const RigidMotion motion = targets.vertices.size() >= 3 ? kabsch(rowsOf(blend.pose, targets.vertices), targets.positions)
+                                                            : RigidMotion{};
+    VertexTargets onBlend = targets;
+    onBlend.positions = motion.applyInverse(targets.positions);
     // The weights held: the edit's offsets alone take the handles the rest of the way. Refitting
     // the masked components from the weights' pose traded the far mesh for the markers
     // (docs/quality.md, the falloff range: worse at large radii on cloth-figure and the creature).
     WeightFitOptions held = options;
     held.maxIterations = 0;
-    const LocalEditFit edit = editor.fit(targets, EditedPose{weights.fit.weights, {}}, falloff, held);
-    out.fit = weights.fit;
-    out.weightsWorstShare = weights.worstShare;
-    out.pose = edit.pose;
+    const LocalEditFit edit = editor.fit(onBlend, EditedPose{fit.fit.weights, {}}, falloff, held);
+    // Where the carry reaches only in part (share s < 1), the rest of `fit`'s own correction of
+    // the blend: s = 1 at the handles (the carry's pose), 0 beyond the radius (`fit`'s pose), and
+    // each vertex a blend of the two corrections, so no vertex moves farther than they do.
+    const Eigen::ArrayXd share = editor.carriedShare(edit.edit).array();
+    out.fit = fit.fit;
+    out.weightsWorstShare = blend.worstShare;
+    out.pose = motion.apply(edit.pose) + (1.0 - share).matrix().asDiagonal() * (fit.pose - motion.apply(blend.pose));
     measureHandles(model, targets, out);
     return out;
 }

@@ -21,5 +21,11 @@ Eigen::MatrixXd LocalEditor::vertexFalloffs(const std::vector<int>& centres, dou
 Eigen::RowVectorXd LocalEditor::features(const EditedPose& pose) const { return impl_->features(pose); }
 Positions LocalEditor::pose(const EditedPose& pose) const { return impl_->pose(pose, false); }
 Positions LocalEditor::previewPose(const EditedPose& pose) const { return impl_->pose(pose, true); }
+Eigen::VectorXd LocalEditor::carriedShare(const LocalEdit& edit) const {
+    const auto shape = impl_->shape(edit);
+    Positions unit = Positions::Zero(static_cast<Eigen::Index>(edit.centres.size() + edit.holds.size()), 3);
+    unit.col(0).setOnes();  // the carry is linear: a unit offset at every handle gives the coefficients' sums
+    return shape->field(unit).col(0);
+}
 
 }  // namespace sdg

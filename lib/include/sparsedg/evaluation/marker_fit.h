@@ -11,8 +11,8 @@
 //            (geometry/arap.h; no data);
 //   weights  the handle fit of the weights alone (fitHandles from weights 0: `fit --handles
 //            --falloff 0`);
-//   edit     mesh IK's weights and then a local edit of radius `falloff` from their blend
-//            (fitHandlesLocally: `fit --handles --falloff R`);
+//   edit     mesh IK's fit and then a local edit of radius `falloff` from its blend, mesh IK's
+//            pose beyond it (fitHandlesLocally: `fit --handles --falloff R`);
 //   ik       the default handle fit, mesh IK (fit/mesh_ik.h, fitHandlesMeshIk: `fit --handles`);
 //   floor    the fit to the whole frame, every vertex given (fitFrame: `fit --target`): what the
 //            components can hold at best.

@@ -2,8 +2,8 @@
 // Handles: a few vertices with targets (`sparsedg fit --handles`, the Python module's
 // Result.fit(handles=)). fitHandles fits the weights in the reference placement; fitHandlesLocally
 // (fit/handle_edit.h) takes mesh IK's weights and then the handles the rest of the way with a
-// local edit around them (`--falloff R`, editHandlesLocally below); fitHandlesRigidly
-// is for targets that are not in the reference placement (motion-capture markers, points of a
+// local edit around them, mesh IK's pose beyond it (`--falloff R`, editHandlesLocally below);
+// fitHandlesRigidly is for targets that are not in the reference placement (motion-capture markers, points of a
 // scan): the weights and a rigid motion of the whole pose are fitted together. Round 1: the
 // motion that takes the start pose's handle vertices onto the targets (Kabsch; a translation only
 // for fewer than 3 handles, whose rotation is not determined), then the weights fitted to the
@@ -41,14 +41,20 @@ struct HandleFit {
 HandleFit fitHandles(const PoseModel& model, WeightFit& fit, const VertexTargets& targets, const Eigen::VectorXd& start,
                      const WeightFitOptions& options);
 // The pose of `fit`'s weights alone (PoseModel::pose, reference placement) with its handle
-// measures: what editHandlesLocally starts from when the weights come from another fit.
+// measures: what editHandlesLocally carries from.
 HandleFit blendOfFit(const PoseModel& model, const VertexTargets& targets, const HandleFit& fit);
-// fitHandlesLocally's (fit/handle_edit.h) local edit on top of `weights` (a fit's weights and
-// their blend: blendOfFit, or fitHandles' result), with the caller's editor of `model` (kept
-// across fits: its falloffs are cached); `start` as fitHandlesLocally's (the data's radius).
-// fitHandlesLocally is fitHandlesMeshIk, blendOfFit and then this.
+// fitHandlesLocally's (fit/handle_edit.h) local edit of `fit` (mesh IK's, or any handle fit's:
+// its weights are held, its pose is kept where the edit does not reach), with the caller's
+// editor of `model` (kept across fits: its falloffs are cached); `start` as fitHandlesLocally's
+// (the data's radius). The blend of the weights (blendOfFit), laid on three or more handles by
+// their best rigid motion, takes them the rest of the way by the edit's carried offsets; each
+// vertex then gets the carry's pose where the carry's share s reaches it and `fit`'s own
+// correction of the blend by the rest: pose = carried + (1 - s) (fit.pose - blend), s = 1 at the
+// handles, 0 beyond the radius (LocalEditor::carriedShare). fitHandlesLocally is
+// fitHandlesMeshIk and then this; with fitHandles' result (whose pose is its blend) the pose
+// beyond the radius is the blend's.
 HandleFit editHandlesLocally(const PoseModel& model, const LocalEditor& editor, const VertexTargets& targets,
-                             const Eigen::VectorXd& start, const HandleFit& weights, double falloff,
+                             const Eigen::VectorXd& start, const HandleFit& fit, double falloff,
                              const WeightFitOptions& options);
 HandleFit fitHandlesRigidly(const PoseModel& model, WeightFit& fit, const VertexTargets& targets,
                             const Eigen::VectorXd& start, const WeightFitOptions& options, int maxRounds = 30);

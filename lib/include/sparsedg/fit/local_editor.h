@@ -73,6 +73,9 @@ public:
     Eigen::RowVectorXd features(const EditedPose& pose) const;
     Positions pose(const EditedPose& pose) const;
     Positions previewPose(const EditedPose& pose) const;
+    // Per vertex, how much of the edit's offsets reaches it: the sum of its carry's coefficients
+    // (1 at a carried handle, 0 beyond the region, in [0, 1] between). ParameterError as falloff().
+    Eigen::VectorXd carriedShare(const LocalEdit& edit) const;
 
     // The edit around the targets' vertices with `radius` that brings them to their targets
     // (input units, reference placement) from `before`, fitted with `options`

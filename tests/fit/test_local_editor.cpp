@@ -1,7 +1,7 @@
 // Local edits (fit/local_editor.h): nothing beyond the falloff radius changes, the handles land on
 // their targets, a stored edit gives back its pose, a second edit keeps the first, and bad edits
-// are refused, and the offsets' carry makes no tent or crease at the handles (the drag gesture:
-// test_local_drag).
+// are refused, and the offsets' carry makes no tent or crease at the handles and reaches each
+// vertex by its carried share (the drag gesture: test_local_drag).
 #include <catch2/catch.hpp>
 #include <cstdio>
 
@@ -261,6 +261,46 @@ TEST_CASE("a local edit's offsets carry no vertex farther than the farthest hand
             INFO((method == Method::Vertex ? "vertex" : "dg") << ", falloff " << radius);
             CHECK(field <= missing * (1 + 1e-9) + 1e-12 * diag);
         }
+    }
+}
+
+TEST_CASE("a local edit's carried share is 1 at its handles, 0 beyond its radius, and what one offset at all of them moves", "[localedit]") {
+    // LocalEditor::carriedShare, which `fit --handles --falloff R` fades into mesh IK's pose by.
+    const Decomposition& d = tubeDecomposition(Method::DeformationGradient);
+    const PoseModel model(d);
+    const LocalEditor editor(model);
+    const EditedPose rest{Eigen::VectorXd::Zero(d.componentCount()), {}};
+    const Positions before = editor.pose(rest);
+    const double diag = diagonal(before);
+    std::vector<int> pins;
+    const VertexTargets targets = overlappingHandles(before, diag, pins);
+    for (const double radius : {0.1, 0.3, 0.8}) {
+        INFO("falloff " << radius);
+        const LocalEditFit fit = editor.fit(targets, rest, radius, handleFitOptions());
+        const Eigen::VectorXd share = editor.carriedShare(fit.edit);
+        REQUIRE(share.size() == before.rows());
+        CHECK(share.minCoeff() >= 0);
+        CHECK(share.maxCoeff() <= 1 + 1e-12);
+        const Eigen::MatrixXd f = editor.vertexFalloffs(fit.edit.centres, radius);
+        // A carried handle: the centres, and a hold inside the region (one outside cannot move).
+        for (const int v : fit.edit.centres) CHECK(share(v) == Approx(1).margin(1e-9));
+        for (const int v : fit.edit.holds) CHECK(share(v) == Approx(f.row(v).maxCoeff() > 0 ? 1 : 0).margin(1e-9));
+        int beyond = 0;
+        for (Eigen::Index v = 0; v < f.rows(); ++v)
+            if (f.row(v).maxCoeff() == 0) {
+                ++beyond;
+                CHECK(share(v) == 0);
+            }
+        if (radius < 0.5) CHECK(beyond > 0);  // at 0.8 the region holds the whole tube
+        // The same offset at every handle moves each vertex by its share of it.
+        EditedPose bare = rest, same = rest;
+        bare.edits.push_back(fit.edit);
+        bare.edits.back().offsets.setZero();
+        same.edits.push_back(fit.edit);
+        same.edits.back().offsets.rowwise() = Eigen::RowVector3d(0.01, -0.02, 0.03) * diag;
+        const Positions moved = editor.pose(same) - editor.pose(bare);
+        const Positions expected = share * (Eigen::RowVector3d(0.01, -0.02, 0.03) * diag);
+        CHECK((moved - expected).cwiseAbs().maxCoeff() < 1e-12 * diag);
     }
 }
 

@@ -1,6 +1,8 @@
 // Handle fits, in the reference placement or with a rigid motion (see the header).
 #include "sparsedg/fit/handle_fit.h"
 
+#include <Eigen/SVD>
+
 #include "sparsedg/core/errors.h"
 #include "sparsedg/fit/data_reach.h"
 #include "sparsedg/fit/handle_defaults.h"
@@ -23,6 +25,15 @@ RigidMotion motionOnto(const Positions& from, const Positions& to) {
     RigidMotion m;
     m.translation = to.colwise().mean() - from.colwise().mean();
     return m;
+}
+
+// Three or more points off one line (the second singular value of their spread above 1e-6 of
+// the first): a spin about the line they lie on would be arbitrary.
+bool fixesRotation(const Positions& points) {
+    if (points.rows() < 3) return false;
+    const Eigen::MatrixXd centred = points.rowwise() - points.colwise().mean();
+    const Eigen::Vector3d s = Eigen::JacobiSVD<Eigen::MatrixXd>(centred).singularValues();
+    return s(1) > 1e-6 * s(0);
 }
 
 void checkTargets(const VertexTargets& targets) {
@@ -92,13 +103,13 @@ HandleFit editHandlesLocally(const PoseModel& model, const LocalEditor& editor, 
     }
     out.falloff = falloff;
     const HandleFit blend = blendOfFit(model, targets, fit);
-    // The blend laid on the handles by their best rigid motion (three or more; fewer do not fix
-    // a rotation), so that the carry takes only what no motion of the blend does: the blend's own
-    // placement keeps its undeformed region where the reference has it, where the targets (a
-    // frame laid onto the reference as a whole) need not. The pose beyond the carry is `fit`'s,
-    // whose placement the handles fix, so the motion moves nothing there.
-    const RigidMotion motion = targets.vertices.size() >= 3 ? kabsch(rowsOf(blend.pose, targets.vertices), targets.positions)
-                                                            : RigidMotion{};
+    // The blend laid on the handles by their best rigid motion, so that the carry takes only what
+    // no motion of the blend does: the blend's own placement keeps its undeformed region where the
+    // reference has it, where the targets (a frame laid onto the reference as a whole) need not.
+    // The pose beyond the carry is `fit`'s, whose placement the handles fix, so the motion moves
+    // nothing there. Only for handles that fix a rotation: three or more, not on one line.
+    const Positions onPose = rowsOf(blend.pose, targets.vertices);
+    const RigidMotion motion = fixesRotation(onPose) ? kabsch(onPose, targets.positions) : RigidMotion{};
     VertexTargets onBlend = targets;
     onBlend.positions = motion.applyInverse(targets.positions);
     // The weights held: the edit's offsets alone take the handles the rest of the way. Refitting

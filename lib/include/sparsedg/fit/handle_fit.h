@@ -46,13 +46,13 @@ HandleFit blendOfFit(const PoseModel& model, const VertexTargets& targets, const
 // fitHandlesLocally's (fit/handle_edit.h) local edit of `fit` (mesh IK's, or any handle fit's:
 // its weights are held, its pose is kept where the edit does not reach), with the caller's
 // editor of `model` (kept across fits: its falloffs are cached); `start` as fitHandlesLocally's
-// (the data's radius). The blend of the weights (blendOfFit), laid on three or more handles by
-// their best rigid motion, takes them the rest of the way by the edit's carried offsets; each
-// vertex then gets the carry's pose where the carry's share s reaches it and `fit`'s own
-// correction of the blend by the rest: pose = carried + (1 - s) (fit.pose - blend), s = 1 at the
-// handles, 0 beyond the radius (LocalEditor::carriedShare). fitHandlesLocally is
-// fitHandlesMeshIk and then this; with fitHandles' result (whose pose is its blend) the pose
-// beyond the radius is the blend's.
+// (the data's radius). The blend of the weights (blendOfFit), laid on the handles by their best
+// rigid motion (three or more, not on one line), takes them the rest of the way by the edit's
+// carried offsets; each vertex then gets the carry's pose where the carry's share s reaches it
+// and `fit`'s own correction of the blend by the rest: pose = carried + (1 - s) (fit.pose -
+// blend), s = 1 at the handles, 0 beyond the radius (LocalEditor::carriedShare).
+// fitHandlesLocally is fitHandlesMeshIk and then this; with fitHandles' result (whose pose is its
+// blend) the pose beyond the radius is the blend's.
 HandleFit editHandlesLocally(const PoseModel& model, const LocalEditor& editor, const VertexTargets& targets,
                              const Eigen::VectorXd& start, const HandleFit& fit, double falloff,
                              const WeightFitOptions& options);

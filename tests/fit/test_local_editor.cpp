@@ -206,6 +206,21 @@ VertexTargets overlappingHandles(const Positions& before, double diag, std::vect
     return t;
 }
 
+// The tube of one method at rest in an editor, with overlappingHandles on it.
+struct OverlappingTube {
+    explicit OverlappingTube(Method method)
+        : d(tubeDecomposition(method)), model(d), editor(model), rest{Eigen::VectorXd::Zero(d.componentCount()), {}},
+          before(editor.pose(rest)), diag(diagonal(before)), targets(overlappingHandles(before, diag, pins)) {}
+    const Decomposition& d;
+    const PoseModel model;
+    const LocalEditor editor;
+    const EditedPose rest;
+    const Positions before;
+    const double diag;
+    std::vector<int> pins;
+    const VertexTargets targets;
+};
+
 }  // namespace
 
 TEST_CASE("overlapping handles at falloffs 0.1-0.8 never move a vertex beyond its handle's target distance", "[localedit]") {
@@ -240,14 +255,11 @@ TEST_CASE("a local edit's offsets carry no vertex farther than the farthest hand
     // With components (deformation gradients and vertex SPLOCS): the offsets' field (the pose
     // minus the same edit without offsets) is never larger than what is missing at the handles.
     for (Method method : {Method::DeformationGradient, Method::Vertex}) {
-        const Decomposition& d = tubeDecomposition(method);
-        const PoseModel model(d);
-        const LocalEditor editor(model);
-        const EditedPose rest{Eigen::VectorXd::Zero(d.componentCount()), {}};
-        const Positions before = editor.pose(rest);
-        const double diag = diagonal(before);
-        std::vector<int> pins;
-        const VertexTargets targets = overlappingHandles(before, diag, pins);
+        const OverlappingTube tube(method);
+        const LocalEditor& editor = tube.editor;
+        const EditedPose& rest = tube.rest;
+        const VertexTargets& targets = tube.targets;
+        const double diag = tube.diag;
         for (const double radius : {0.1, 0.3, 0.8}) {
             const LocalEditFit fit = editor.fit(targets, rest, radius, handleFitOptions());
             EditedPose bare = rest;
@@ -266,19 +278,15 @@ TEST_CASE("a local edit's offsets carry no vertex farther than the farthest hand
 
 TEST_CASE("a local edit's carried share is 1 at its handles, 0 beyond its radius, and what one offset at all of them moves", "[localedit]") {
     // LocalEditor::carriedShare, which `fit --handles --falloff R` fades into mesh IK's pose by.
-    const Decomposition& d = tubeDecomposition(Method::DeformationGradient);
-    const PoseModel model(d);
-    const LocalEditor editor(model);
-    const EditedPose rest{Eigen::VectorXd::Zero(d.componentCount()), {}};
-    const Positions before = editor.pose(rest);
-    const double diag = diagonal(before);
-    std::vector<int> pins;
-    const VertexTargets targets = overlappingHandles(before, diag, pins);
+    const OverlappingTube tube(Method::DeformationGradient);
+    const LocalEditor& editor = tube.editor;
+    const EditedPose& rest = tube.rest;
+    const double diag = tube.diag;
     for (const double radius : {0.1, 0.3, 0.8}) {
         INFO("falloff " << radius);
-        const LocalEditFit fit = editor.fit(targets, rest, radius, handleFitOptions());
+        const LocalEditFit fit = editor.fit(tube.targets, rest, radius, handleFitOptions());
         const Eigen::VectorXd share = editor.carriedShare(fit.edit);
-        REQUIRE(share.size() == before.rows());
+        REQUIRE(share.size() == tube.before.rows());
         CHECK(share.minCoeff() >= 0);
         CHECK(share.maxCoeff() <= 1 + 1e-12);
         const Eigen::MatrixXd f = editor.vertexFalloffs(fit.edit.centres, radius);

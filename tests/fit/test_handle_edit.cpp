@@ -111,7 +111,7 @@ TEST_CASE("a local edit lays the blend on three or more handles first: a blend o
             const HandleFit h = editHandlesLocally(model, editor, handles, w, moved, falloff, handleFitOptions());
             // Within 1e-3 of the diagonal: inside the region the edit's pose is the reconstruction
             // with the vertices beyond held (local_editor.h), which differs from the blend's
-            // global solve by up to 2e-4 here; carried from where the blend lies, 0.015-0.03.
+            // global solve by up to 2e-4 here; carried from where the blend lies, 0.015-0.032.
             CHECK((h.pose - moved.pose).rowwise().norm().maxCoeff() < 1e-3 * diag);
         }
     }

@@ -1,12 +1,12 @@
 #pragma once
 // Handles: a few vertices with targets (`sparsedg fit --handles`, the Python module's
 // Result.fit(handles=)). fitHandles fits the weights in the reference placement; fitHandlesLocally
-// (fit/handle_edit.h) takes mesh IK's weights and then the handles the rest of the way with a
-// local edit around them, mesh IK's pose beyond it (`--falloff R`, editHandlesLocally below);
-// fitHandlesRigidly is for targets that are not in the reference placement (motion-capture markers, points of a
-// scan): the weights and a rigid motion of the whole pose are fitted together. Round 1: the
-// motion that takes the start pose's handle vertices onto the targets (Kabsch; a translation only
-// for fewer than 3 handles, whose rotation is not determined), then the weights fitted to the
+// (fit/handle_edit.h) takes mesh IK's weights and then the handles the rest of the way with a local
+// edit around them, mesh IK's pose beyond it (`--falloff R`, editHandlesLocally below);
+// fitHandlesRigidly is for targets that are not in the reference placement (motion-capture markers,
+// points of a scan): the weights and a rigid motion of the whole pose are fitted together. Round 1:
+// the motion that takes the start pose's handle vertices onto the targets (Kabsch; a translation
+// only for fewer than 3 handles, whose rotation is not determined), then the weights fitted to the
 // targets taken back by it (WeightFit, Reference placement, its stillness relaxed as the handles
 // need). Each further round is one Gauss-Newton step of the weights at that stillness with the
 // motion projected out of the handles' Jacobian (for any weights the best motion is Kabsch's), the

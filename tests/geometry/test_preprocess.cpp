@@ -54,3 +54,32 @@ TEST_CASE("the dominant rigid motion is the motion of the largest rigid part", "
     const Positions rigid = truth.applyInverse(bar.vertices);
     CHECK(rotationError(dominantRigidMotion(rigid, bar.vertices), truth) < 1e-9);
 }
+
+TEST_CASE("Kabsch on points of one line turns it the shortest way, with no spin about it", "[preprocess]") {
+    // Points on one line fix every rotation but a spin about it: of all the motions that map
+    // them exactly, the one returned turns the line by the angle between the two directions.
+    const Eigen::Vector3d along = Eigen::Vector3d(1, 0.3, -0.2).normalized();
+    Positions line(5, 3);
+    for (int i = 0; i < 5; ++i) line.row(i) = (0.4 * i - 0.7) * along.transpose() + Eigen::RowVector3d(0.1, 0.5, -0.3);
+    for (const double angle : {0.0, 0.4, 1.3, 2.5, M_PI}) {
+        // Turned about an axis across the line by `angle`, then spun about the turned line.
+        const Eigen::Vector3d across = along.cross(Eigen::Vector3d::UnitZ()).normalized();
+        const Eigen::Matrix3d turn = Eigen::AngleAxisd(angle, across).toRotationMatrix();
+        RigidMotion truth;
+        truth.rotation = Eigen::AngleAxisd(0.9, turn * along).toRotationMatrix() * turn;
+        truth.translation = Eigen::RowVector3d(0.2, -1.0, 0.6);
+        const Positions moved = truth.apply(line);
+        for (const bool weighted : {false, true}) {
+            const RigidMotion m = weighted ? weightedKabsch(line, moved, Eigen::VectorXd::LinSpaced(5, 1.0, 3.0)) : kabsch(line, moved);
+            INFO("angle " << angle << (weighted ? ", weighted" : ""));
+            CHECK((m.apply(line) - moved).cwiseAbs().maxCoeff() < 1e-12);
+            CHECK(std::abs(m.rotation.determinant() - 1.0) < 1e-12);
+            CHECK(std::abs(Eigen::AngleAxisd(m.rotation).angle() - angle) < 1e-9);
+        }
+    }
+    // One point, or all at one place: the translation alone.
+    const Positions point = line.topRows(1), moved = point.rowwise() + Eigen::RowVector3d(1, 2, 3);
+    const RigidMotion m = kabsch(point, moved);
+    CHECK((m.rotation - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() == 0.0);
+    CHECK((m.apply(point) - moved).cwiseAbs().maxCoeff() < 1e-12);
+}

@@ -25,6 +25,27 @@ Positions RigidMotion::applyInverse(const Positions& x) const {
     return ((x.rowwise() - translation) * rotation).eval();
 }
 
+namespace {
+
+// The rotation of least angle that takes unit vector a onto unit vector b (Rodrigues' formula
+// about a x b; half a turn about an axis across a when they are opposite).
+Eigen::Matrix3d shortestTurn(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+    const Eigen::Vector3d k = a.cross(b);
+    const double c = a.dot(b), sine = k.norm();
+    if (sine <= 1e-12) {
+        if (c > 0) return Eigen::Matrix3d::Identity();
+        Eigen::Index least = 0;
+        a.cwiseAbs().minCoeff(&least);
+        const Eigen::Vector3d p = a.cross(Eigen::Vector3d::Unit(least)).normalized();
+        return 2.0 * p * p.transpose() - Eigen::Matrix3d::Identity();
+    }
+    Eigen::Matrix3d cross;
+    cross << 0, -k(2), k(1), k(2), 0, -k(0), -k(1), k(0), 0;
+    return Eigen::Matrix3d::Identity() + cross + cross * cross * ((1.0 - c) / (sine * sine));
+}
+
+}  // namespace
+
 RigidMotion kabsch(const Positions& from, const Positions& to) {
     return weightedKabsch(from, to, Eigen::VectorXd::Ones(from.rows()));
 }
@@ -34,11 +55,20 @@ RigidMotion weightedKabsch(const Positions& from, const Positions& to, const Eig
     const Eigen::RowVector3d cf = (weights.transpose() * from) / total, ct = (weights.transpose() * to) / total;
     const Eigen::Matrix3d H = (from.rowwise() - cf).transpose() * weights.asDiagonal() * (to.rowwise() - ct);
     Eigen::JacobiSVD<Eigen::Matrix3d> svd(H, Eigen::ComputeFullU | Eigen::ComputeFullV);
-    Eigen::Matrix3d V = svd.matrixV();
-    // A reflection is fixed by flipping the singular vector of the smallest singular value only.
-    if ((V * svd.matrixU().transpose()).determinant() < 0) V.col(2) *= -1.0;
+    const Eigen::Vector3d s = svd.singularValues();
     RigidMotion motion;
-    motion.rotation = V * svd.matrixU().transpose();
+    if (!(s(0) > 0)) {
+        // One point, or all at one place: no rotation to fit.
+    } else if (s(1) <= 1e-6 * s(0)) {
+        // Points on one line (either set): the SVD's other singular vectors, and so a spin about
+        // the line, would be arbitrary. Turn the line the shortest way instead.
+        motion.rotation = shortestTurn(svd.matrixU().col(0), svd.matrixV().col(0));
+    } else {
+        Eigen::Matrix3d V = svd.matrixV();
+        // A reflection is fixed by flipping the singular vector of the smallest singular value only.
+        if ((V * svd.matrixU().transpose()).determinant() < 0) V.col(2) *= -1.0;
+        motion.rotation = V * svd.matrixU().transpose();
+    }
     motion.translation = ct - cf * motion.rotation.transpose();
     return motion;
 }

@@ -24,7 +24,9 @@ struct RigidMotion {
     Positions applyInverse(const Positions& x) const;
 };
 
-// Kabsch with the reflection fix on the smallest singular value.
+// Kabsch with the reflection fix on the smallest singular value. Points on one line (the second
+// singular value of their covariance at most 1e-6 of the first) fix no spin about it: the line is
+// turned the shortest way. One point, or all at one place: the translation alone.
 RigidMotion kabsch(const Positions& from, const Positions& to);
 // The same with a weight per vertex (weights >= 0, not all 0).
 RigidMotion weightedKabsch(const Positions& from, const Positions& to, const Eigen::VectorXd& weights);

@@ -93,6 +93,19 @@ report_steps() {
   if [ ${#failed_steps[@]} -gt 0 ]; then echo "setup: FAILED: ${failed_steps[*]}" >&2; exit 1; fi
 }
 
+# Warns when the disk under the build folders has less room than a run needs (a full disk shows
+# up much later, as a linker's "No space left on device" in the middle of the build).
+warn_if_disk_short() {
+  local need_gib="$1" dir="$build"
+  while [ ! -d "$dir" ]; do dir="$(dirname "$dir")"; done
+  local free_kib
+  free_kib="$(df -Pk "$dir" | awk 'NR == 2 { print $4 }')"
+  if [ -n "$free_kib" ] && [ "$free_kib" -lt $((need_gib * 1024 * 1024)) ]; then
+    echo "setup: warning: $((free_kib / 1024)) MiB free under $dir; this needs about $need_gib GiB" \
+         "(build/ about 0.4 GiB, build-sanitize/ about 4.2 GiB)" >&2
+  fi
+}
+
 run_tests() { (cd "$build" && with_display ctest --output-on-failure -j"$jobs"); }
 run_sanitized_tests() {
   (cd "$sanitize_build" &&
@@ -111,6 +124,7 @@ case "$action" in
     install_missing; configure_and_build ;;
   test)
     install_missing; install_gltf_validator
+    warn_if_disk_short 5
     # A failed build stops the run; failed tests do not stop the other steps.
     timed_step "build (Release, studio)" configure_and_build || report_steps
     timed_step "tests (ctest -j$jobs)" run_tests || true

@@ -281,6 +281,50 @@ TEST_CASE("a rank-one drag follows the exact-Jacobian drag and its release reach
     CHECK(rankOne.result.stillness <= kHandleStillness);
 }
 
+// A drag of many small moves, as a slow hand makes: where an update's relaxation of the stillness
+// does not bring the handle closer and is dropped, the fit's caches must be the kept weights' (the
+// next update starts from their linearisation, pose() and features() read their gradients), not
+// the dropped stage's: else every later update forms an exact Jacobian.
+TEST_CASE("a drag update that drops its relaxation leaves the next update the kept linearisation", "[weightfit]") {
+    const Decomposition d = exampleDecomposition(Method::DeformationGradient);
+    const PoseModel model(d);
+    const Eigen::VectorXd w0 = d.solution.weights.row(d.frameCount() - 1).transpose();
+    const Positions start = placed(model, w0);
+    const Positions goal = placed(model, d.solution.weights.row(d.frameCount() / 2).transpose());
+    int handle = 0;
+    (goal - start).rowwise().norm().maxCoeff(&handle);
+    WeightFit fit(model);
+    VertexTargets targets = targetsFrom(start, {handle});
+    fit.setTargets(targets, FitPlacement::Reference, JacobianMode::Adjoint);
+    WeightFitOptions options = handleFitOptions();
+    options.mu = 1e-3;  // a pull the handle cannot overcome: relaxing stops helping on the way
+    options.maxIterations = 1;
+    options.reachStages = 1;
+    options.rankOneUpdates = true;
+    options.anchor = w0;
+    const int updates = 60;
+    const Eigen::RowVector3d step = (goal.row(handle) - start.row(handle)) / updates;
+    WeightFitResult r;
+    r.weights = w0;
+    r.stillness = options.stillness;
+    int exact = 0, dropped = 0;
+    for (int u = 0; u < updates; ++u) {
+        targets.positions.row(0) += step;
+        fit.setTargets(targets, FitPlacement::Reference, JacobianMode::Adjoint);
+        options.stillness = r.stillness;
+        r = fit.solve(r.weights, options);
+        exact += r.iterations;
+        // Tried (the handle beyond the reach) and not kept (the stillness it came with).
+        if (r.worstTargetDistance > options.reach && r.stillness == options.stillness) ++dropped;
+        // What the caches give at the kept weights is what the model computes afresh.
+        CHECK((fit.previewPose(r.weights) - model.previewPose(r.weights)).cwiseAbs().maxCoeff() < 1e-9 * d.normalization.scale);
+        CHECK((fit.features(r.weights) - model.featuresFromZero(r.weights)).cwiseAbs().maxCoeff() < 1e-12);
+    }
+    INFO(dropped << " updates dropped their relaxation; " << exact << " exact Jacobians in " << updates << " updates");
+    CHECK(dropped >= 10);  // else this checks nothing
+    CHECK(exact <= updates / 10);  // the press's, and where a step's model drifted (55 before)
+}
+
 TEST_CASE("a whole vertex-SPLOCS frame is fitted in one step: least squares with the translation free", "[weightfit]") {
     const Decomposition d = exampleDecomposition(Method::Vertex);
     const PoseModel model(d);

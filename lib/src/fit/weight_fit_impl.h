@@ -11,6 +11,7 @@
 #include <limits>
 #include <mutex>
 #include <string>
+#include <utility>
 
 #include "sparsedg/core/errors.h"
 #include "sparsedg/core/ordered_sum.h"
@@ -96,13 +97,47 @@ struct WeightFit::Impl {
     mutable bool linearExact = true;  // not a rank-one update
     mutable double linearDamping = 0;  // the Levenberg-Marquardt damping the last solve ended with
 
-    void remember(const Eigen::VectorXd& w, const Positions& x, const Eigen::MatrixXd& jacobian, bool exact) const {
+    void remember(const Eigen::VectorXd& w, const Positions& x, const Eigen::MatrixXd& jacobian, bool exact, bool valid = true) const {
         std::lock_guard<std::mutex> lock(cacheMutex);
-        linearValid = true;
+        linearValid = valid;
         linearWeights = w;
         linearPositions = x;
         linearJacobian = jacobian;
         linearExact = exact;
+    }
+
+    // What a solve leaves for the next one and for pose() (the linearisation above, the damping,
+    // the result's gradients, anchored pose and features with their decode): taken before a stage
+    // of the stillness's relaxation and put back when the stage is not kept. Otherwise they would
+    // be the dropped stage's, and a drag's next update would start with an exact Jacobian (about
+    // 35 ms on ict-facehead K = 100) and its pose with a solve.
+    struct SolveCache {
+        bool valid = false, exact = true;
+        Eigen::VectorXd weights, gradientsAt, anchoredAt, featuresAt;
+        Positions positions, anchored;
+        Eigen::MatrixXd jacobian;
+        double damping = 0;
+        Matrix3dList gradients, decoded;
+        Features features;
+    };
+    SolveCache takeCache() const {
+        std::lock_guard<std::mutex> lock(cacheMutex);
+        SolveCache c;
+        c.valid = linearValid, c.exact = linearExact, c.weights = linearWeights, c.positions = linearPositions;
+        c.jacobian = linearJacobian, c.damping = linearDamping;  // copied: the stage starts from them
+        c.gradientsAt = std::exchange(cachedWeights, {}), c.gradients = std::exchange(cachedGradients, {});
+        c.anchoredAt = std::exchange(anchoredWeights, {}), c.anchored = std::exchange(anchoredPose, {});
+        // Copied: the stage's first evaluation then decodes only the triangles its weights change.
+        c.featuresAt = lastFeaturesAt, c.features = lastFeatures, c.decoded = decoded;
+        return c;
+    }
+    void restoreCache(SolveCache&& c) const {
+        std::lock_guard<std::mutex> lock(cacheMutex);
+        linearValid = c.valid, linearExact = c.exact, linearWeights = std::move(c.weights);
+        linearPositions = std::move(c.positions), linearJacobian = std::move(c.jacobian), linearDamping = c.damping;
+        cachedWeights = std::move(c.gradientsAt), cachedGradients = std::move(c.gradients);
+        anchoredWeights = std::move(c.anchoredAt), anchoredPose = std::move(c.anchored);
+        lastFeaturesAt = std::move(c.featuresAt), lastFeatures = std::move(c.features), decoded = std::move(c.decoded);
     }
 
     bool recall(const Eigen::VectorXd& w, Positions& x, Eigen::MatrixXd& jacobian, bool& exact, double& damping) const {
@@ -539,7 +574,10 @@ struct WeightFit::Impl {
     // (weight_fit_solve.cpp).
     WeightFitResult solve(const Eigen::VectorXd& initial, const WeightFitOptions& o) const;
     // One damped Gauss-Newton solve from `initial`, the penalty measured from `start`.
-    WeightFitResult solveFrom(const Eigen::VectorXd& start, const Eigen::VectorXd& initial, const WeightFitOptions& o) const;
+    // `relaxationStage`: a drag update's relaxation of the stillness, kept only if it brings the
+    // targets closer by a tenth; it forms no exact Jacobian (35 ms on ict-facehead K = 100).
+    WeightFitResult solveFrom(const Eigen::VectorXd& start, const Eigen::VectorXd& initial, const WeightFitOptions& o,
+                              bool relaxationStage = false) const;
 };
 
 }  // namespace sdg

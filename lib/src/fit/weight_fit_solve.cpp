@@ -22,12 +22,17 @@ WeightFitResult WeightFit::Impl::solve(const Eigen::VectorXd& initial, const Wei
     const double startObjective = result.startObjective;
     for (int stage = 0; stage < o.reachStages && result.worstTargetDistance > o.reach; ++stage) {
         relaxed.stillness *= 0.25;
-        const WeightFitResult next = solveFrom(start, result.weights, relaxed);
+        SolveCache kept = takeCache();
+        // A drag update's stage (one rank-one iteration) is a try: no exact Jacobian for it.
+        const WeightFitResult next = solveFrom(start, result.weights, relaxed, o.rankOneUpdates && o.maxIterations == 1);
         result.iterations += next.iterations;
         result.rejectedSteps += next.rejectedSteps;
         // A handle that relaxing does not bring closer (by a tenth) is out of the components'
         // reach: the stiffer pose stays, rather than deforming the mesh for nothing.
-        if (!(next.worstTargetDistance < 0.9 * result.worstTargetDistance)) break;
+        if (!(next.worstTargetDistance < 0.9 * result.worstTargetDistance)) {
+            restoreCache(std::move(kept));
+            break;
+        }
         result.weights = next.weights;
         result.objective = next.objective;
         result.worstTargetDistance = next.worstTargetDistance;
@@ -38,7 +43,7 @@ WeightFitResult WeightFit::Impl::solve(const Eigen::VectorXd& initial, const Wei
 }
 
 WeightFitResult WeightFit::Impl::solveFrom(const Eigen::VectorXd& start, const Eigen::VectorXd& initial,
-                                           const WeightFitOptions& o) const {
+                                           const WeightFitOptions& o, bool relaxationStage) const {
     if (initial.size() != K) throw ParameterError("expected " + std::to_string(K) + " weights, got " + std::to_string(initial.size()));
     if (start.size() != K) throw ParameterError("expected " + std::to_string(K) + " weights, got " + std::to_string(start.size()));
     if ((o.lower.size() && o.lower.size() != K) || (o.upper.size() && o.upper.size() != K))
@@ -143,7 +148,9 @@ WeightFitResult WeightFit::Impl::solveFrom(const Eigen::VectorXd& start, const E
                     secant(trial, trialX);
                     x = trialX;
                     exact = false;
-                    if (adjoint) remember(trial, x, raw, false);
+                    // A step its model predicted badly (less than a quarter of the decrease)
+                    // leaves the next solve the exact Jacobian: the rank-one one has drifted.
+                    if (adjoint) remember(trial, x, raw, false, rho >= 0.25);
                     e = place(trial);
                 } else {
                     x = trialX;
@@ -164,6 +171,8 @@ WeightFitResult WeightFit::Impl::solveFrom(const Eigen::VectorXd& start, const E
                 e = place(w);
                 corrected = true;
                 relinearised = true;
+            } else if (!exact && relaxationStage) {
+                break;  // the corrected Jacobian failed too: the stage ends at w
             } else if (!exact) {
                 // The corrected Jacobian failed too: the exact one at w, and try again.
                 e = linearise(w);

@@ -71,8 +71,11 @@ struct WeightFitOptions {
     // Interactive drags: after a step the Jacobian gets a rank-one (Broyden) update instead of a
     // new evaluation. When a step fails, the failed trial's positions give the Jacobian one more
     // rank-one (secant) correction and the step is formed again; the exact Jacobian is computed
-    // only when that one fails too (once per solve). Each step then costs the decode of the trial
-    // pose only. (Not for whole frames: those use the exact Jacobian.)
+    // only when that one fails too (once per solve; in a one-iteration solve's relaxation stage,
+    // a drag update's, not at all: the stage ends there and is dropped), and at the start of the
+    // next solve when the last accepted step lowered the objective by less than a quarter of
+    // what its model predicted. Each step then costs the decode of the trial pose only. (Not for
+    // whole frames: those use the exact Jacobian.)
     bool rankOneUpdates = false;
 };
 

@@ -45,7 +45,9 @@ void benchDragRows(const RowInfo& info, const Decomposition& d, const PoseModel&
         drag = std::make_unique<LocalDrag>(editor, before, std::vector<int>{static_cast<int>((handle + 7919LL * (rep + 1)) % V)}, kDragFalloff);
     }));
     drag = std::make_unique<LocalDrag>(editor, before, std::vector<int>{handle}, kDragFalloff);
-    const int updates = std::max(repeats, 10);
+    // A slow hand: 100 moves along the path (the studio solves one per mouse move it gets to).
+    // Ten long moves hid that an update after a dropped relaxation formed an exact Jacobian.
+    const int updates = std::max(repeats, 100);
     const Eigen::RowVector3d stepTo = (goal.row(handle) - start.row(handle)) / updates;
     Positions target = start.row(handle);
     LocalEditFit edit;

@@ -84,6 +84,35 @@ TEST_CASE("targets moved rigidly: the weights and the motion are both recovered"
     CHECK(there.worstShare < 1e-12);
 }
 
+TEST_CASE("two targets moved rigidly: the turn of their line goes to the motion, not the weights", "[handle_fit]") {
+    const Decomposition& d = tubeDecomposition(Method::Vertex);
+    const PoseModel model(d);
+    const Eigen::VectorXd truth = d.solution.weights.row(6).transpose();
+    const Positions pose = model.pose(truth);
+    VertexTargets handles;
+    handles.vertices = {16 * 2, 16 * 17 + 8};
+    const Eigen::Vector3d line = (pose.row(handles.vertices[1]) - pose.row(handles.vertices[0])).transpose();
+    // A turn about an axis across the line: the shortest turn of the line, which two points fix.
+    RigidMotion motion;
+    motion.rotation = Eigen::AngleAxisd(0.5, line.cross(Eigen::Vector3d(0.3, 1, -0.2)).normalized()).toRotationMatrix();
+    motion.translation = Eigen::RowVector3d(0.4, -0.3, 1.0);
+    const Positions moved = motion.apply(pose);
+    handles.positions.resize(2, 3);
+    for (Eigen::Index i = 0; i < 2; ++i) handles.positions.row(i) = moved.row(handles.vertices[static_cast<size_t>(i)]);
+    WeightFit fit(model);
+    // Started at the weights: the motion alone meets the targets. (A translation alone, the rule
+    // for fewer than three handles before, left the weights to bend the tube through the turn.)
+    const HandleFit there = fitHandlesRigidly(model, fit, handles, truth, WeightFitOptions{});
+    INFO("rounds " << there.rounds << ", weights off by " << (there.fit.weights - truth).norm());
+    CHECK((there.motion.rotation - motion.rotation).norm() < 1e-6);
+    CHECK((there.fit.weights - truth).norm() < 1e-6 * truth.norm());
+    CHECK((there.pose - moved).rowwise().norm().maxCoeff() < 1e-6 * diagonal(pose));
+    // From the rest weights the handles still land, and the motion carries the turn.
+    const HandleFit rest = fitHandlesRigidly(model, fit, handles, Eigen::VectorXd::Zero(3), WeightFitOptions{});
+    CHECK(rest.worstShare < 1e-5);
+    CHECK(Eigen::AngleAxisd(rest.motion.rotation).angle() > 0.25);
+}
+
 TEST_CASE("handles in normalised units, no handles, or no round are refused", "[handle_fit]") {
     const Decomposition& d = tubeDecomposition(Method::Vertex);
     const PoseModel model(d);

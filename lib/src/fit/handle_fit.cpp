@@ -19,14 +19,6 @@ Positions rowsOf(const Positions& x, const std::vector<int>& vertices) {
     return out;
 }
 
-// Kabsch for three or more points; the mean offset alone for fewer.
-RigidMotion motionOnto(const Positions& from, const Positions& to) {
-    if (from.rows() >= 3) return kabsch(from, to);
-    RigidMotion m;
-    m.translation = to.colwise().mean() - from.colwise().mean();
-    return m;
-}
-
 // Three or more points off one line (the second singular value of their spread above 1e-6 of
 // the first): a spin about the line they lie on would be arbitrary.
 bool fixesRotation(const Positions& points) {
@@ -142,7 +134,7 @@ HandleFit fitHandlesRigidly(const PoseModel& model, WeightFit& fit, const Vertex
     // Round 1: the motion of the start pose's handles onto the targets, then the weights fitted to
     // the targets taken back by it (WeightFit, with its stillness relaxed as the handles need).
     Positions pose = model.pose(start);
-    out.motion = motionOnto(rowsOf(pose, targets.vertices), targets.positions);
+    out.motion = kabsch(rowsOf(pose, targets.vertices), targets.positions);
     const double diagonal = (pose.colwise().maxCoeff() - pose.colwise().minCoeff()).norm();
     VertexTargets local = targets;
     local.positions = out.motion.applyInverse(targets.positions);
@@ -166,12 +158,7 @@ HandleFit fitHandlesRigidly(const PoseModel& model, WeightFit& fit, const Vertex
         if (options.upper.size()) w = w.cwiseMin(options.upper);
         return w;
     };
-    const auto motionOf = [&](const Positions& x) {
-        if (n >= 3) return weightedKabsch(x, goal, handleWeights);
-        RigidMotion m;
-        m.translation = (handleWeights.transpose() * (goal - x)) / handleWeights.sum();
-        return m;
-    };
+    const auto motionOf = [&](const Positions& x) { return weightedKabsch(x, goal, handleWeights); };
     const auto objective = [&](const Eigen::VectorXd& w, const Positions& x, const RigidMotion& m) {
         const Eigen::VectorXd change = w - start;
         return (handleWeights.array() * (m.apply(x) - goal).rowwise().squaredNorm().array()).sum() + change.dot(penalty * change);
@@ -183,7 +170,7 @@ HandleFit fitHandlesRigidly(const PoseModel& model, WeightFit& fit, const Vertex
     double F = objective(w, x, m);
     double damping = 1e-6;
     // The motion's directions at the handles: translations, and rotations about the origin.
-    const Eigen::Index rigid = n >= 3 ? 6 : 3;
+    const Eigen::Index rigid = n >= 2 ? 6 : 3;
     bool settled = false;
     while (!settled && out.rounds < maxRounds) {
         Eigen::MatrixXd B = Eigen::MatrixXd::Zero(3 * n, rigid);

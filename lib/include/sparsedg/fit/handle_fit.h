@@ -5,15 +5,16 @@
 // edit around them, mesh IK's pose beyond it (`--falloff R`, editHandlesLocally below);
 // fitHandlesRigidly is for targets that are not in the reference placement (motion-capture markers,
 // points of a scan): the weights and a rigid motion of the whole pose are fitted together. Round 1:
-// the motion that takes the start pose's handle vertices onto the targets (Kabsch; a translation
-// only for fewer than 3 handles, whose rotation is not determined), then the weights fitted to the
-// targets taken back by it (WeightFit, Reference placement, its stillness relaxed as the handles
-// need). Each further round is one Gauss-Newton step of the weights at that stillness with the
-// motion projected out of the handles' Jacobian (for any weights the best motion is Kabsch's), the
-// motion then fitted again; alternating the two instead converges linearly and slowly where the
-// weights can mimic part of a turn. It stops when a round moves the pose by less than 1e-5 of the
-// diagonal (1% of kHandleReach, the handle distance the weight fit itself settles for), when no
-// step lowers the objective, or after `maxRounds` rounds. Both report the worst handle.
+// the motion that takes the start pose's handle vertices onto the targets (Kabsch; two handles, or
+// any on one line, fix no spin about their line, which is turned the shortest way; one handle, a
+// translation), then the weights fitted to the targets taken back by it (WeightFit, Reference
+// placement, its stillness relaxed as the handles need). Each further round is one Gauss-Newton
+// step of the weights at that stillness with the motion projected out of the handles' Jacobian (for
+// any weights the best motion is Kabsch's), the motion then fitted again; alternating the two
+// instead converges linearly and slowly where the weights can mimic part of a turn. It stops when a
+// round moves the pose by less than 1e-5 of the diagonal (1% of kHandleReach, the handle distance
+// the weight fit itself settles for), when no step lowers the objective, or after `maxRounds`
+// rounds. Both report the worst handle.
 #include <Eigen/Core>
 
 #include "sparsedg/core/mesh.h"

@@ -207,22 +207,37 @@ TEST_CASE("bounds are respected and the fit never raises the objective from its 
     }
 }
 
+// The drag of the drag tests: from the last frame's weights, the vertex that moves most on the way
+// to the middle frame's pose, dragged there.
+namespace {
+struct DragPath {
+    Eigen::VectorXd w0;
+    Positions start, goal;
+    int handle = 0;
+};
+DragPath dragPath(const PoseModel& model) {
+    const Decomposition& d = model.decomposition();
+    DragPath path;
+    path.w0 = d.solution.weights.row(d.frameCount() - 1).transpose();
+    path.start = placed(model, path.w0);
+    path.goal = placed(model, d.solution.weights.row(d.frameCount() / 2).transpose());
+    (path.goal - path.start).rowwise().norm().maxCoeff(&path.handle);
+    return path;
+}
+}  // namespace
+
 // A drag as the studio's (handleFitOptions, one rank-one iteration per update, the stillness
 // carried on) against the same drag on exact Jacobians, then the release: more iterations on the
 // objective the drag ended with, rank-one against exact, which must reach the same minimum.
 TEST_CASE("a rank-one drag follows the exact-Jacobian drag and its release reaches the same minimum", "[weightfit]") {
     const Decomposition d = exampleDecomposition(Method::DeformationGradient);
     const PoseModel model(d);
-    const Eigen::VectorXd w0 = d.solution.weights.row(d.frameCount() - 1).transpose();
-    const Positions start = placed(model, w0);
-    const Positions goal = placed(model, d.solution.weights.row(d.frameCount() / 2).transpose());
-    int handle = 0;
-    (goal - start).rowwise().norm().maxCoeff(&handle);
+    const DragPath path = dragPath(model);
     std::vector<int> vertices = randomVertices(2, static_cast<int>(d.reference.rows()), 9);
-    vertices.erase(std::remove(vertices.begin(), vertices.end(), handle), vertices.end());
-    vertices.insert(vertices.begin(), handle);
+    vertices.erase(std::remove(vertices.begin(), vertices.end(), path.handle), vertices.end());
+    vertices.insert(vertices.begin(), path.handle);
     const int updates = 8;
-    const Eigen::RowVector3d step = (goal.row(handle) - start.row(handle)) / updates;
+    const Eigen::RowVector3d step = (path.goal.row(path.handle) - path.start.row(path.handle)) / updates;
     struct Drag {
         WeightFitResult result;
         int exactJacobians = 0;
@@ -230,14 +245,14 @@ TEST_CASE("a rank-one drag follows the exact-Jacobian drag and its release reach
     };
     const auto drag = [&](bool rankOne) {
         WeightFit fit(model);
-        VertexTargets targets = targetsFrom(start, vertices);
+        VertexTargets targets = targetsFrom(path.start, vertices);
         WeightFitOptions options = handleFitOptions();
         options.maxIterations = 1;
         options.reachStages = 1;
         options.rankOneUpdates = rankOne;
-        options.anchor = w0;
+        options.anchor = path.w0;
         Drag out;
-        out.result.weights = w0;
+        out.result.weights = path.w0;
         out.result.stillness = options.stillness;
         for (int u = 0; u < updates; ++u) {
             targets.positions.row(0) += step;
@@ -262,7 +277,7 @@ TEST_CASE("a rank-one drag follows the exact-Jacobian drag and its release reach
                                  << broyden.iterations << " exact Jacobians) vs " << exact.objective);
         CHECK(broyden.objective <= exact.objective * (1 + 1e-5));
         CHECK((fit.targetPositions(broyden.weights) - fit.targetPositions(exact.weights)).rowwise().norm().maxCoeff() <
-              1e-5 * diagonal(start));
+              1e-5 * diagonal(path.start));
         return out;
     };
     const Drag exact = drag(false), rankOne = drag(true);
@@ -272,7 +287,7 @@ TEST_CASE("a rank-one drag follows the exact-Jacobian drag and its release reach
     // On fewer exact Jacobians than updates the dragged handle follows. (One iteration per update
     // lags behind the exact drag here, which relaxes the stillness further: the release above
     // catches up with the stillness the drag ended with.)
-    const double dragged = (goal.row(handle) - start.row(handle)).norm();
+    const double dragged = (path.goal.row(path.handle) - path.start.row(path.handle)).norm();
     INFO("dragged " << dragged);
     CHECK(rankOne.exactJacobians < updates);
     CHECK(rankOne.worst < 0.2 * dragged);
@@ -288,24 +303,20 @@ TEST_CASE("a rank-one drag follows the exact-Jacobian drag and its release reach
 TEST_CASE("a drag update that drops its relaxation leaves the next update the kept linearisation", "[weightfit]") {
     const Decomposition d = exampleDecomposition(Method::DeformationGradient);
     const PoseModel model(d);
-    const Eigen::VectorXd w0 = d.solution.weights.row(d.frameCount() - 1).transpose();
-    const Positions start = placed(model, w0);
-    const Positions goal = placed(model, d.solution.weights.row(d.frameCount() / 2).transpose());
-    int handle = 0;
-    (goal - start).rowwise().norm().maxCoeff(&handle);
+    const DragPath path = dragPath(model);
     WeightFit fit(model);
-    VertexTargets targets = targetsFrom(start, {handle});
+    VertexTargets targets = targetsFrom(path.start, {path.handle});
     fit.setTargets(targets, FitPlacement::Reference, JacobianMode::Adjoint);
     WeightFitOptions options = handleFitOptions();
     options.mu = 1e-3;  // a pull the handle cannot overcome: relaxing stops helping on the way
     options.maxIterations = 1;
     options.reachStages = 1;
     options.rankOneUpdates = true;
-    options.anchor = w0;
+    options.anchor = path.w0;
     const int updates = 60;
-    const Eigen::RowVector3d step = (goal.row(handle) - start.row(handle)) / updates;
+    const Eigen::RowVector3d step = (path.goal.row(path.handle) - path.start.row(path.handle)) / updates;
     WeightFitResult r;
-    r.weights = w0;
+    r.weights = path.w0;
     r.stillness = options.stillness;
     int exact = 0, dropped = 0;
     for (int u = 0; u < updates; ++u) {

@@ -19,13 +19,13 @@ Positions rowsOf(const Positions& x, const std::vector<int>& vertices) {
     return out;
 }
 
-// Three or more points off one line (the second singular value of their spread above 1e-6 of
-// the first): a spin about the line they lie on would be arbitrary.
+// Three or more points off one line (kOneLineRatio, as kabsch decides it): a spin about the line
+// they lie on would be arbitrary.
 bool fixesRotation(const Positions& points) {
     if (points.rows() < 3) return false;
     const Eigen::MatrixXd centred = points.rowwise() - points.colwise().mean();
     const Eigen::Vector3d s = Eigen::JacobiSVD<Eigen::MatrixXd>(centred).singularValues();
-    return s(1) > 1e-6 * s(0);
+    return s(1) > kOneLineRatio * s(0);
 }
 
 void checkTargets(const VertexTargets& targets) {

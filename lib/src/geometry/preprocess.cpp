@@ -59,7 +59,7 @@ RigidMotion weightedKabsch(const Positions& from, const Positions& to, const Eig
     RigidMotion motion;
     if (!(s(0) > 0)) {
         // One point, or all at one place: no rotation to fit.
-    } else if (s(1) <= 1e-6 * s(0)) {
+    } else if (s(1) <= kOneLineRatio * s(0)) {
         // Points on one line (either set): the SVD's other singular vectors, and so a spin about
         // the line, would be arbitrary. Turn the line the shortest way instead.
         motion.rotation = shortestTurn(svd.matrixU().col(0), svd.matrixV().col(0));

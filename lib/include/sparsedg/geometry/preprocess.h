@@ -24,9 +24,13 @@ struct RigidMotion {
     Positions applyInverse(const Positions& x) const;
 };
 
+// Points lie on one line when the second singular value of their spread is at most this share
+// of the first: a spin about that line is then not determined (kabsch, handle fits).
+constexpr double kOneLineRatio = 1e-6;
+
 // Kabsch with the reflection fix on the smallest singular value. Points on one line (the second
-// singular value of their covariance at most 1e-6 of the first) fix no spin about it: the line is
-// turned the shortest way. One point, or all at one place: the translation alone.
+// singular value of their covariance at most kOneLineRatio of the first) fix no spin about it: the
+// line is turned the shortest way. One point, or all at one place: the translation alone.
 RigidMotion kabsch(const Positions& from, const Positions& to);
 // The same with a weight per vertex (weights >= 0, not all 0).
 RigidMotion weightedKabsch(const Positions& from, const Positions& to, const Eigen::VectorXd& weights);

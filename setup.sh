@@ -68,11 +68,15 @@ configure_and_build() {
 # -O1 -g1 without NDEBUG: assertions (Eigen's index checks too) stay on, stacks have lines (-g1: line tables, a faster compile than -g). GCC 12 warns of a
 # maybe-uninitialized std::function inside std::regex at -O1 with the sanitizers (a false
 # positive of its analysis); that one warning stays a warning there.
+# -fdebug-prefix-map: with debug info ccache keys each object by the folder it was compiled in,
+# so a clone elsewhere (every CI run) missed the cache on every file; with the checkout's path
+# mapped to "." (and CCACHE_BASEDIR) the key and the object no longer name the folder.
 configure_and_build_sanitized() {
   export CCACHE_DIR="${CCACHE_DIR:-$HOME/.cache/ccache}"
   export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$here}"
-  cmake -S "$here" -B "$sanitize_build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -Wno-error=maybe-uninitialized" \
-    -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g1" -DSPARSEDG_WERROR=ON -DSPARSEDG_SANITIZE=ON -DSPARSEDG_BUILD_STUDIO=OFF &&
+  local debug="-O1 -g1 -fdebug-prefix-map=$here=."
+  cmake -S "$here" -B "$sanitize_build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="$debug -Wno-error=maybe-uninitialized" \
+    -DCMAKE_C_FLAGS_RELWITHDEBINFO="$debug" -DSPARSEDG_WERROR=ON -DSPARSEDG_SANITIZE=ON -DSPARSEDG_BUILD_STUDIO=OFF &&
   cmake --build "$sanitize_build" -j"$jobs"
 }
 

@@ -47,7 +47,6 @@ foreach(src ${TEST_SOURCES})
   # Tests of a layer's internal headers (the HDF5 wrapper, the Assimp pre-checks) name them by
   # their path under lib/src: "io/hdf5/hdf5_file.h".
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/lib/src)
-  target_compile_definitions(${name} PRIVATE SPARSEDG_CLI_PATH="$<TARGET_FILE:sparsedg_cli>")
   catch_discover_tests(${name} TEST_SPEC "~[slow]~[.]" TEST_PREFIX "${name}: " EXTRA_ARGS ${catch_args} PROPERTIES TIMEOUT 600 LABELS fast)
   file(STRINGS ${src} slow_cases REGEX "\\[slow\\]")
   if(slow_cases)

@@ -222,6 +222,8 @@ TriangleMesh box(double sx, double sy, double sz, int nx, int ny, int nz) {
     return mesh;
 }
 
+const char* cliPath() { return SPARSEDG_CLI; }
+
 int runCli(const std::string& arguments, std::string* output) {
     std::string command = std::string("\"") + SPARSEDG_CLI + "\" " + arguments + " 2>&1";
     FILE* pipe = popen(command.c_str(), "r");

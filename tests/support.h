@@ -68,5 +68,8 @@ std::string inputErrorOf(F&& f) {
 // Runs the built CLI with arguments (shell-quoted by the caller); returns the exit code and
 // fills `output` with stdout+stderr.
 int runCli(const std::string& arguments, std::string* output = nullptr);
+// The build's command-line tool (kept out of the tests' compile lines: a path of the checkout
+// there makes ccache miss from a clone elsewhere).
+const char* cliPath();
 
 }  // namespace sdg::test

@@ -67,14 +67,18 @@ target_link_libraries(sparsedg_studio_lib
   PRIVATE sparsedg_warnings)
 # The bundled example is found in the source tree when running from the build tree and in
 # ${CMAKE_INSTALL_DATADIR}/sparsedg/example once installed.
-target_compile_definitions(sparsedg_studio_lib PRIVATE
+# The paths are defined for the three files that look for them: a path of the checkout on every
+# file's compile line makes ccache miss from a clone elsewhere.
+target_compile_definitions(sparsedg_studio_lib PRIVATE SPARSEDG_VERSION="${PROJECT_VERSION}")
+set(studio_paths
   SPARSEDG_EXAMPLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}/resources/example"
   SPARSEDG_EXAMPLE_INSTALL_DIR="${CMAKE_INSTALL_FULL_DATADIR}/sparsedg/example"
   SPARSEDG_BUILD_BIN_DIR="${CMAKE_BINARY_DIR}/bin"
   SPARSEDG_INSTALL_BIN_TO_DATA="../${CMAKE_INSTALL_DATADIR}/sparsedg/example"
-  SPARSEDG_VERSION="${PROJECT_VERSION}"
   SPARSEDG_DOCS_SOURCE_DIR="${PROJECT_SOURCE_DIR}/docs"
   SPARSEDG_DOCS_INSTALL_DIR="${CMAKE_INSTALL_FULL_DOCDIR}")
+set_source_files_properties(startup/example_locator.cpp document/file_controller.cpp window/help_menu.cpp
+  PROPERTIES COMPILE_DEFINITIONS "${studio_paths}")
 # Without this the OpenGL factory overrides are missing and nothing renders.
 vtk_module_autoinit(TARGETS sparsedg_studio_lib MODULES ${VTK_LIBRARIES})
 

@@ -52,6 +52,7 @@ TEST_CASE("Ctrl-C stops a decomposition, writes nothing and keeps the previous r
     test::writeObjFrames(test::articulatedTube(19, 32, 40), dir.file("frames"));  // 2,496 triangles
     const std::string result = dir.file("result.h5");
     test::writeText(result, "the previous result");
+    const char* cli = test::cliPath();
     int pipeFds[2];
     REQUIRE(pipe(pipeFds) == 0);
     const pid_t child = fork();
@@ -61,7 +62,7 @@ TEST_CASE("Ctrl-C stops a decomposition, writes nothing and keeps the previous r
         dup2(pipeFds[1], STDERR_FILENO);
         close(pipeFds[0]);
         close(pipeFds[1]);
-        execl(SPARSEDG_CLI_PATH, "sparsedg", "decompose", dir.file("frames").c_str(), "-o", result.c_str(), "-K", "200",
+        execl(cli, "sparsedg", "decompose", dir.file("frames").c_str(), "-o", result.c_str(), "-K", "200",
               "--iterations", "1000", "--tolerance", "0", static_cast<char*>(nullptr));
         _exit(127);
     }

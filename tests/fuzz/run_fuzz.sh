@@ -20,8 +20,10 @@ mkdir -p "$out"
 
 export CCACHE_DIR="${CCACHE_DIR:-$HOME/.cache/ccache}"
 export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$root}"
+# The checkout's path mapped to "." so that ccache hits from a clone elsewhere (setup.sh says why).
+debug="-O1 -g1 -fdebug-prefix-map=$root=."
 cmake -S "$root" -B "$out/build" -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
-  -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g1" \
+  -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="$debug" -DCMAKE_C_FLAGS_RELWITHDEBINFO="$debug" \
   -DSPARSEDG_FUZZ=ON >"$out/configure.log"
 cmake --build "$out/build" -j"$jobs" >"$out/build.log"
 bin="$out/build/tests/fuzz"

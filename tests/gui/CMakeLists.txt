@@ -10,7 +10,7 @@ add_library(studio_gui_test_support STATIC gui_test_support.cpp gui_test_support
 set_target_properties(studio_gui_test_support PROPERTIES AUTOMOC ON)
 target_link_libraries(studio_gui_test_support PUBLIC sparsedg_studio_lib Qt6::Test PRIVATE sparsedg_warnings)
 target_include_directories(studio_gui_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_definitions(studio_gui_test_support PUBLIC
+target_compile_definitions(studio_gui_test_support PRIVATE
   SPARSEDG_EXAMPLE_DIR="${PROJECT_SOURCE_DIR}/resources/example"
   SPARSEDG_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
   SPARSEDG_DOCS_DIR_FOR_TESTS="${PROJECT_SOURCE_DIR}/docs"

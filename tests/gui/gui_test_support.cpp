@@ -31,6 +31,13 @@ using namespace studio;
 
 namespace guitest {
 
+QString exampleDir() { return QStringLiteral(SPARSEDG_EXAMPLE_DIR); }
+QString dataDir() { return QStringLiteral(SPARSEDG_DATA_DIR); }
+QString docsDir() { return QStringLiteral(SPARSEDG_DOCS_DIR_FOR_TESTS); }
+QString cliProgram() { return QStringLiteral(SPARSEDG_CLI); }
+QString studioProgram() { return QStringLiteral(SPARSEDG_STUDIO); }
+QString projectVersion() { return QStringLiteral(SPARSEDG_PROJECT_VERSION); }
+
 // Pixels that differ from the view's background colour.
 int meshPixels(const QImage& image, const QColor& background) {
     const QRgb bg = background.rgb() & 0xffffff;

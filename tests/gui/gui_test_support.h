@@ -30,7 +30,15 @@ using studio::EvaluationWindow;
 using studio::MainWindow;
 using studio::ResultBundle;
 
-const QString kExample = QStringLiteral(SPARSEDG_EXAMPLE_DIR);
+// The checkout's and the build's paths (defined for gui_test_support.cpp alone: a path of the
+// checkout on every test's compile line makes ccache miss from a clone elsewhere).
+QString exampleDir();     // resources/example
+QString dataDir();        // data/
+QString docsDir();        // docs/
+QString cliProgram();     // the build's sparsedg
+QString studioProgram();  // the build's sparsedg-studio
+QString projectVersion();
+const QString kExample = exampleDir();
 constexpr int kLong = 300000;  // ms: generous limits for a shared, loaded machine
 
 // A shown main window (1200 x 800) that reports errors without dialogs and answers the

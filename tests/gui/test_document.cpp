@@ -149,7 +149,7 @@ private slots:
             QVERIFY(exported.wait(kLong));
 
             QProcess cli;
-            cli.start(QStringLiteral(SPARSEDG_CLI), {QStringLiteral("export"), result, QStringLiteral("-o"),
+            cli.start(cliProgram(), {QStringLiteral("export"), result, QStringLiteral("-o"),
                                                      dir.filePath(QStringLiteral("cli")), QStringLiteral("--animation")});
             QVERIFY(cli.waitForFinished(kLong));
             QVERIFY2(cli.exitCode() == 0, cli.readAllStandardError().constData());
@@ -209,7 +209,7 @@ private slots:
         const QString result = dir.filePath(QStringLiteral("result.h5"));
         const auto runCli = [](const QStringList& arguments) {
             QProcess cli;
-            cli.start(QStringLiteral(SPARSEDG_CLI), arguments);
+            cli.start(cliProgram(), arguments);
             return cli.waitForFinished(kLong) && cli.exitCode() == 0;
         };
         QVERIFY(runCli({QStringLiteral("decompose"), frames, QStringLiteral("-o"), result, QStringLiteral("-K"), QStringLiteral("2"),
@@ -290,7 +290,7 @@ private slots:
             QCOMPARE(exported.last().value(1).toInt(), c.content == GltfContent::Components ? 4 + negative : 40);
             QCOMPARE(exported.last().value(2).toBool(), c.content == GltfContent::Animation);
             QProcess cli;
-            cli.start(QStringLiteral(SPARSEDG_CLI), {QStringLiteral("export"), result, QStringLiteral("-o"),
+            cli.start(cliProgram(), {QStringLiteral("export"), result, QStringLiteral("-o"),
                                                      dir.filePath(QStringLiteral("cli-") + QLatin1String(c.name)),
                                                      QLatin1String(c.option)});
             QVERIFY(cli.waitForFinished(kLong));
@@ -312,7 +312,7 @@ private slots:
     // The reference SPLOCS tool's animation .h5 opens as a sequence (File > Open's path, the
     // open-sequence path and drag and drop), not as a result.
     void openReferenceToolAnimation() {
-        const QString file = QStringLiteral(SPARSEDG_DATA_DIR "/splocs-cyl5k/reference-tool-files/animation_input.h5");
+        const QString file = dataDir() + QStringLiteral("/splocs-cyl5k/reference-tool-files/animation_input.h5");
         QVERIFY2(QFileInfo::exists(file), qPrintable(file));
         QVERIFY(FileController::openFileFilter().contains(QStringLiteral("*.h5")));
         QVERIFY(FileController::openFileFilter().contains(QStringLiteral("*.ply")));

@@ -55,7 +55,7 @@ private slots:
         QTemporaryDir dir;
         QVERIFY(dir.isValid());
         const QString folder = dir.path();
-        const sdg::MeshSequence face = sdg::loadSplocsAnimation(SPARSEDG_DATA_DIR "/ict-facehead/ict-facehead.h5");
+        const sdg::MeshSequence face = sdg::loadSplocsAnimation((dataDir() + QStringLiteral("/ict-facehead/ict-facehead.h5")).toStdString());
         for (int f = 0; f < face.frameCount(); ++f)
             sdg::writeObj(QDir(folder).filePath(QString::fromStdString(sdg::numberedObjName("frame", f, face.frameCount()))).toStdString(),
                           face.frames[f], face.faces);

@@ -114,7 +114,7 @@ private slots:
         env.insert(QStringLiteral("XDG_DATA_HOME"), dir.filePath(QStringLiteral("data")));
         studioProcess.setProcessEnvironment(env);
         studioProcess.setProcessChannelMode(QProcess::ForwardedChannels);
-        studioProcess.start(QStringLiteral(SPARSEDG_STUDIO), {path, QStringLiteral("--set-weights"), list.join(QLatin1Char(','))});
+        studioProcess.start(studioProgram(), {path, QStringLiteral("--set-weights"), list.join(QLatin1Char(','))});
         QVERIFY(studioProcess.waitForStarted(kLong));
         // The session write (within SessionKeeper::kWriteDelayMs of the edit) holds the weights.
         QTRY_VERIFY_WITH_TIMEOUT(keptSession(path) && sameBits(keptSession(path)->weights, expected), kLong);

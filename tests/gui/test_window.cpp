@@ -611,7 +611,7 @@ private slots:
     void shortcutTableInDocsIsCurrent() {
         auto window = newWindow();
         const QString markdown = shortcutMarkdown(shortcutRows(window->menuBar()));
-        QFile doc(QStringLiteral(SPARSEDG_DOCS_DIR_FOR_TESTS "/studio.md"));
+        QFile doc(docsDir() + QStringLiteral("/studio.md"));
         QVERIFY(doc.open(QIODevice::ReadOnly));
         const QString text = QString::fromUtf8(doc.readAll());
         if (!text.contains(markdown)) {  // the table to paste, whole (a failure message is cut short)
@@ -634,7 +634,7 @@ private slots:
         window->helpMenu()->guideAction()->trigger();
         window->helpMenu()->docsFolderAction()->trigger();
         QCOMPARE(opened.size(), 2);
-        const QString docs = QFileInfo(QStringLiteral(SPARSEDG_DOCS_DIR_FOR_TESTS)).canonicalFilePath();
+        const QString docs = QFileInfo(docsDir()).canonicalFilePath();
         QCOMPARE(QFileInfo(opened[0].toLocalFile()).canonicalFilePath(), QDir(docs).filePath(QStringLiteral("studio.md")));
         QCOMPARE(QFileInfo(opened[1].toLocalFile()).canonicalFilePath(), docs);
 
@@ -642,11 +642,11 @@ private slots:
         QDialog* about = window->helpMenu()->aboutDialog();
         QVERIFY(about && about->isVisible() && !about->isModal());
         const QString text = about->findChild<QTextBrowser*>(QStringLiteral("aboutText"))->toPlainText();
-        QVERIFY(text.contains(QStringLiteral("SparseDG Studio " SPARSEDG_PROJECT_VERSION)));
+        QVERIFY(text.contains(QStringLiteral("SparseDG Studio ") + projectVersion()));
         for (const char* library : {"Qt ", "VTK ", "Eigen ", "OpenMesh", "HDF5", "Assimp", "tinygltf"})
             QVERIFY2(text.contains(QLatin1String(library)), library);
         QVERIFY(text.contains(QStringLiteral("resources/example")));
-        const QDir data(QStringLiteral(SPARSEDG_DATA_DIR));
+        const QDir data(dataDir());
         int sets = 0;
         for (const QString& folder : data.entryList(QDir::Dirs | QDir::NoDotAndDotDot)) {
             if (!QFileInfo(data.filePath(folder + QStringLiteral("/SOURCE.md"))).isFile()) continue;

@@ -4,7 +4,9 @@
 #include <catch2/catch.hpp>
 #include <omp.h>
 
+#include <algorithm>
 #include <utility>
+#include <vector>
 
 #include "sparsedg/decompose/decomposition.h"
 #include "sparsedg/fit/handle_defaults.h"
@@ -116,12 +118,14 @@ TEST_CASE("a local edit and its carry give the same bits at 1 and 2 threads", "[
     CHECK(one.second == two.second);
 }
 
-TEST_CASE("a drag among alike masked components does not run their weights off", "[localedit]") {
+TEST_CASE("a drag among alike masked components does not run their weights off, and moves the mesh the way the data does", "[localedit]") {
     // The screenshot runner's drag (scripts/studio-screenshots.sh): the example at K = 8 and 10
     // iterations, three broad components at weights 1, 0.8 and 0.8, a vertex near the bar's end
     // pulled 80% of the way to frame 10's place (a quarter of the diagonal), the far end pinned.
     // Without the pull on the change (kLocalEditPull) the fit ran to changes of -710 and +61
-    // that cancel at the handle and stretched edges beside it 5.9 times.
+    // that cancel at the handle and stretched edges beside it 5.9 times. Frame 10 (the source's
+    // frame_100.obj) grows a branch at that end, so the edit raises one: what it moves must move
+    // towards the frame (a bulge or a spike of the fit's own would not).
     DecompositionSettings settings;
     settings.solver.components = 8;
     settings.solver.iterations = 10;
@@ -151,6 +155,21 @@ TEST_CASE("a drag among alike masked components does not run their weights off",
                 stretch = std::max(stretch, (fit.pose.row(i) - fit.pose.row(j)).norm() / (now.row(i) - now.row(j)).norm());
             }
         stretchedMost = std::max(stretchedMost, stretch);
+        // The vertices the edit moves by more than 5% of the diagonal: the direction of their
+        // motion against the way to the frame (median cosine), and how many end nearer to it.
+        const double diag = (now.colwise().maxCoeff() - now.colwise().minCoeff()).norm();
+        std::vector<double> cosines;
+        int nearer = 0;
+        for (Eigen::Index v = 0; v < now.rows(); ++v) {
+            const Eigen::RowVector3d moved = fit.pose.row(v) - now.row(v), way = goal.row(v) - now.row(v);
+            if (moved.norm() <= 0.05 * diag) continue;
+            cosines.push_back(moved.dot(way) / (moved.norm() * way.norm() + 1e-300));
+            nearer += (fit.pose.row(v) - goal.row(v)).norm() < way.norm();
+        }
+        REQUIRE(cosines.size() >= 10);
+        std::nth_element(cosines.begin(), cosines.begin() + static_cast<std::ptrdiff_t>(cosines.size() / 2), cosines.end());
+        CHECK(cosines[cosines.size() / 2] > 0.9);
+        CHECK(nearer >= 0.9 * static_cast<double>(cosines.size()));
     }
     CHECK(stretchedMost < 3);
 }

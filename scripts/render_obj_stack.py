@@ -21,7 +21,7 @@ for path in files:
     objects.append(bpy.context.selected_objects[0])
 bpy.context.view_layer.update()
 
-# The same vertical room for each, the tallest one's height and a third more.
+# The same vertical room for each: the tallest one's height and 35% more.
 def bounds(obj):
     return [obj.matrix_world @ mathutils.Vector(c) for c in obj.bound_box]
 height = max(max(v.z for v in bounds(o)) - min(v.z for v in bounds(o)) for o in objects)

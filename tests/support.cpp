@@ -225,7 +225,7 @@ TriangleMesh box(double sx, double sy, double sz, int nx, int ny, int nz) {
 const char* cliPath() { return SPARSEDG_CLI; }
 
 int runCli(const std::string& arguments, std::string* output) {
-    std::string command = std::string("\"") + SPARSEDG_CLI + "\" " + arguments + " 2>&1";
+    std::string command = std::string("\"") + cliPath() + "\" " + arguments + " 2>&1";
     FILE* pipe = popen(command.c_str(), "r");
     if (!pipe) throw std::runtime_error("cannot run " + command);
     std::string text;

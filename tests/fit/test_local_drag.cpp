@@ -142,6 +142,7 @@ TEST_CASE("a drag among alike masked components does not run their weights off, 
     targets.positions.resize(2, 3);
     targets.positions.row(0) = now.row(325) + 0.8 * (goal.row(325) - now.row(325));
     targets.positions.row(1) = now.row(543);
+    const double diag = diagonal(now);
     double stretchedMost = 0;
     for (const double falloff : {0.2, 0.5}) {
         INFO("falloff " << falloff);
@@ -157,7 +158,6 @@ TEST_CASE("a drag among alike masked components does not run their weights off, 
         stretchedMost = std::max(stretchedMost, stretch);
         // The vertices the edit moves by more than 5% of the diagonal: the direction of their
         // motion against the way to the frame (median cosine), and how many end nearer to it.
-        const double diag = (now.colwise().maxCoeff() - now.colwise().minCoeff()).norm();
         std::vector<double> cosines;
         int nearer = 0;
         for (Eigen::Index v = 0; v < now.rows(); ++v) {

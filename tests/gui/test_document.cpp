@@ -150,7 +150,7 @@ private slots:
 
             QProcess cli;
             cli.start(cliProgram(), {QStringLiteral("export"), result, QStringLiteral("-o"),
-                                                     dir.filePath(QStringLiteral("cli")), QStringLiteral("--animation")});
+                                     dir.filePath(QStringLiteral("cli")), QStringLiteral("--animation")});
             QVERIFY(cli.waitForFinished(kLong));
             QVERIFY2(cli.exitCode() == 0, cli.readAllStandardError().constData());
 
@@ -291,8 +291,8 @@ private slots:
             QCOMPARE(exported.last().value(2).toBool(), c.content == GltfContent::Animation);
             QProcess cli;
             cli.start(cliProgram(), {QStringLiteral("export"), result, QStringLiteral("-o"),
-                                                     dir.filePath(QStringLiteral("cli-") + QLatin1String(c.name)),
-                                                     QLatin1String(c.option)});
+                                     dir.filePath(QStringLiteral("cli-") + QLatin1String(c.name)),
+                                     QLatin1String(c.option)});
             QVERIFY(cli.waitForFinished(kLong));
             QVERIFY2(cli.exitCode() == 0, cli.readAllStandardError().constData());
             if (c.content == GltfContent::Components) {

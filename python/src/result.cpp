@@ -301,13 +301,14 @@ decompose() or load_result(). Its arrays are read-only views of the result, not 
                 py::list candidates;
                 for (const LambdaCandidate& k : c.candidates)
                     candidates.append(py::dict(py::arg("lambda") = k.lambda, py::arg("validation_erms") = k.validationErms,
-                                               py::arg("moving_share") = k.movingShare));
+                                               py::arg("moving_share") = k.movingShare,
+                                               py::arg("dead_components") = k.deadComponents));
                 return py::dict(py::arg("chosen") = c.chosenLambda(), py::arg("candidates") = candidates,
                                 py::arg("training_frames") = c.trainingFrames,
                                 py::arg("validation_frames") = c.validationFrames);
             },
-            "how lambda was chosen with lambda_=\"auto\" (chosen, candidates with their validation E_rms and "
-            "moving share, the inner training and validation frame counts); None when it was given")
+            "how lambda was chosen with lambda_=\"auto\" (chosen, candidates with their validation E_rms, "
+            "moving share and dead components, the inner training and validation frame counts); None when it was given")
         .def_property_readonly(
             "noise_level",
             [](const py::object& self) -> py::object {

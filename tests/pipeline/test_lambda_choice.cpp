@@ -14,6 +14,7 @@
 #include "sparsedg/pose/pose_model.h"
 #include "sparsedg/decompose/settings_schema.h"
 #include "sparsedg/pipeline/lambda_choice.h"
+#include "sparsedg/evaluation/locality.h"
 #include "../support.h"
 #include "noisy_tube.h"
 
@@ -101,6 +102,7 @@ TEST_CASE("a lambda chosen by validation: the report matches a recomputation and
     const LambdaCandidate& candidate4 = report.candidates[2];
     REQUIRE(candidate4.lambda == 4);
     CHECK(candidate4.validationErms == Approx(erms).epsilon(1e-9));
+    CHECK(candidate4.deadComponents == measureLocality(model).deadCount);
 
     // The result file keeps the report; `info` says what was chosen.
     test::TempDir dir;
@@ -113,6 +115,7 @@ TEST_CASE("a lambda chosen by validation: the report matches a recomputation and
         CHECK(loaded.lambdaChoice.candidates[i].lambda == report.candidates[i].lambda);
         CHECK(loaded.lambdaChoice.candidates[i].validationErms == report.candidates[i].validationErms);
         CHECK(loaded.lambdaChoice.candidates[i].movingShare == report.candidates[i].movingShare);
+        CHECK(loaded.lambdaChoice.candidates[i].deadComponents == report.candidates[i].deadComponents);
     }
     CHECK(loaded.settings.lambdaChoice == LambdaChoice::Validation);
     std::string output;

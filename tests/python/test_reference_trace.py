@@ -66,6 +66,8 @@ def test_lambda_auto_chooses_as_the_cli(tube_files):
     choice = python.lambda_choice
     assert choice is not None and choice == cli.lambda_choice
     assert [c["lambda"] for c in choice["candidates"]] == [1, 2, 4, 8, 16]
+    # Each candidate's dead components: the count `evaluate` makes of a decomposition's (<= K).
+    assert all(isinstance(c["dead_components"], int) and 0 <= c["dead_components"] <= 3 for c in choice["candidates"])
     assert choice["chosen"] == python.settings["lambda"]
     assert python.settings["lambda_choice"] == "validation"
     assert np.array_equal(python.weights, cli.weights)

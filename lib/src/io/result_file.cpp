@@ -66,6 +66,7 @@
 //   /lambda_choice/moving_share  float64  C          one's validation E_rms (x1000) and mean moving
 //   /lambda_choice/chosen        int32    scalar     share; the index chosen; the inner training and
 //   /lambda_choice/frames        int32    2          validation frame counts (pipeline/lambda_choice.h)
+//   /lambda_choice/dead_components int32 C          optional (absent: 0 each): each one's dead components
 //   /noise_level/vertex          float64  3          optional (absent: not measured): the training
 //   /noise_level/noisy           int32    scalar     frames' median vertex jitter, motion (input
 //                                                    units) and jitter / motion; 1: noisy as
@@ -171,7 +172,15 @@ LambdaChoiceReport readLambdaChoice(const Reader& in) {
     if (chosen.size() != 1 || chosen[0] < 0 || chosen[0] >= static_cast<int64_t>(lambdas.size()))
         in.fail("dataset /lambda_choice/chosen must be one index of the " + std::to_string(lambdas.size()) + " candidates");
     if (frames.size() != 2) in.fail("dataset /lambda_choice/frames must hold 2 frame counts");
-    for (size_t i = 0; i < lambdas.size(); ++i) choice.candidates.push_back({lambdas[i], erms[i], moving[i]});
+    std::vector<int64_t> dead(lambdas.size(), 0);  // files from before the count: none counted
+    if (in.exists("/lambda_choice/dead_components")) {
+        dead = in.integers("/lambda_choice/dead_components", &dims);
+        if (dead.size() != lambdas.size())
+            in.fail("dataset /lambda_choice/dead_components has " + std::to_string(dead.size()) + " counts for " +
+                    std::to_string(lambdas.size()) + " candidates");
+    }
+    for (size_t i = 0; i < lambdas.size(); ++i)
+        choice.candidates.push_back({lambdas[i], erms[i], moving[i], static_cast<int>(dead[i])});
     choice.chosen = static_cast<int>(chosen[0]);
     choice.trainingFrames = static_cast<int>(frames[0]);
     choice.validationFrames = static_cast<int>(frames[1]);
@@ -469,15 +478,18 @@ void saveDecomposition(const std::string& path, const Decomposition& d, const Po
         if (!choice.empty()) {
             out.group("/lambda_choice");
             std::vector<double> lambdas, erms, moving;
+            std::vector<int32_t> dead;
             for (const LambdaCandidate& c : choice.candidates) {
                 lambdas.push_back(c.lambda);
                 erms.push_back(c.validationErms);
                 moving.push_back(c.movingShare);
+                dead.push_back(c.deadComponents);
             }
             const hsize_t C = choice.candidates.size();
             out.doubles("/lambda_choice/lambda", {C}, lambdas.data());
             out.doubles("/lambda_choice/validation_erms", {C}, erms.data());
             out.doubles("/lambda_choice/moving_share", {C}, moving.data());
+            out.int32s("/lambda_choice/dead_components", {C}, dead.data());
             const int32_t chosen = choice.chosen;
             out.int32s("/lambda_choice/chosen", {}, &chosen);
             const int32_t frames[2] = {choice.trainingFrames, choice.validationFrames};

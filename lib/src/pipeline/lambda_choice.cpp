@@ -32,9 +32,8 @@ double validationErms(const PoseModel& model, const std::vector<Positions>& fram
 // The mean moving share of the live components (evaluation/locality.h); 0 when every component
 // is dead (nothing moves: as local as it gets, and the E_rms says the rest), where the measure
 // itself says NaN.
-double meanMovingShare(const PoseModel& model) {
-    const double share = measureLocality(model).meanMovingShare;
-    return std::isnan(share) ? 0.0 : share;
+double meanMovingShare(const LocalityMeasures& locality) {
+    return std::isnan(locality.meanMovingShare) ? 0.0 : locality.meanMovingShare;
 }
 
 std::string lambdaText(double lambda) {
@@ -113,7 +112,8 @@ LambdaChoiceReport chooseLambda(const PreparedSequence& prepared, const Decompos
             };
         const Decomposition d = solveDecomposition(inner, candidate, tagged);
         const PoseModel model(d);
-        report.candidates.push_back({lambdas[i], validationErms(model, heldBack), meanMovingShare(model)});
+        const LocalityMeasures locality = measureLocality(model);
+        report.candidates.push_back({lambdas[i], validationErms(model, heldBack), meanMovingShare(locality), locality.deadCount});
     }
     report.chosen = pickLambda(report.candidates);
     return report;
@@ -125,12 +125,12 @@ std::string lambdaChoiceText(const LambdaChoiceReport& report, bool table) {
                        std::to_string(report.validationFrames) + " of " +
                        std::to_string(report.trainingFrames + report.validationFrames) + " training frames";
     if (!table) return text;
-    text += "\n      lambda  E_rms (validation)  moving";
+    text += "\n      lambda  E_rms (validation)  moving  dead";
     for (size_t i = 0; i < report.candidates.size(); ++i) {
         const LambdaCandidate& c = report.candidates[i];
         char line[128];
-        std::snprintf(line, sizeof line, "\n    %8s  %18.4f  %5.1f%%%s", lambdaText(c.lambda).c_str(), c.validationErms,
-                      100 * c.movingShare, static_cast<int>(i) == report.chosen ? "  <- chosen" : "");
+        std::snprintf(line, sizeof line, "\n    %8s  %18.4f  %5.1f%%  %4d%s", lambdaText(c.lambda).c_str(), c.validationErms,
+                      100 * c.movingShare, c.deadComponents, static_cast<int>(i) == report.chosen ? "  <- chosen" : "");
         text += line;
     }
     return text;

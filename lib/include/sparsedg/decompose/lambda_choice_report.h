@@ -10,6 +10,7 @@ struct LambdaCandidate {
     double lambda = 0;
     double validationErms = 0;  // E_rms (x1000, normalised units) on the validation frames
     double movingShare = 0;     // mean share of vertices a live component moves by > 1% of the diagonal
+    int deadComponents = 0;     // components that move no vertex by 1% of the diagonal (evaluation/locality.h)
 };
 
 struct LambdaChoiceReport {

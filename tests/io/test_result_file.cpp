@@ -659,6 +659,45 @@ TEST_CASE("the training frames' noise level is stored in /noise_level, and a fil
 #endif
 }
 
+TEST_CASE("a lambda chosen by validation is stored in /lambda_choice with each candidate's dead components",
+          "[result_file][lambda-choice]") {
+    test::TempDir dir;
+    const std::string path = dir.file("r.h5");
+    Decomposition d = handBuilt(Method::DeformationGradient, false);
+    d.lambdaChoice.candidates = {{1, value(1), 0.25, 0}, {2, value(2), 1.0 / 3.0, 2}, {4, value(3), 0.125, 3}};
+    d.lambdaChoice.chosen = 1;
+    d.lambdaChoice.trainingFrames = 9;
+    d.lambdaChoice.validationFrames = 3;
+    saveDecomposition(path, d);
+    const LambdaChoiceReport loaded = loadDecomposition(path).lambdaChoice;
+    REQUIRE(loaded.candidates.size() == 3);
+    for (size_t i = 0; i < 3; ++i) {
+        CHECK(loaded.candidates[i].lambda == d.lambdaChoice.candidates[i].lambda);
+        CHECK(loaded.candidates[i].validationErms == d.lambdaChoice.candidates[i].validationErms);
+        CHECK(loaded.candidates[i].movingShare == d.lambdaChoice.candidates[i].movingShare);
+        CHECK(loaded.candidates[i].deadComponents == d.lambdaChoice.candidates[i].deadComponents);
+    }
+    CHECK(loaded.chosen == 1);
+    CHECK(loaded.trainingFrames == 9);
+    CHECK(loaded.validationFrames == 3);
+#ifdef SPARSEDG_TEST_HDF5
+    // A file from before the count (no /lambda_choice/dead_components) loads with none counted.
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+    const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    REQUIRE(file >= 0);
+    REQUIRE(H5Ldelete(file, "/lambda_choice/dead_components", H5P_DEFAULT) >= 0);
+    H5Fclose(file);
+    const LambdaChoiceReport older = loadDecomposition(path).lambdaChoice;
+    REQUIRE(older.candidates.size() == 3);
+    for (const LambdaCandidate& c : older.candidates) CHECK(c.deadComponents == 0);
+    CHECK(older.candidates[1].validationErms == d.lambdaChoice.candidates[1].validationErms);
+    saveDecomposition(path, d);
+    replaceWithDoubles(path, "/lambda_choice/dead_components", 2, 1);  // 2 counts for 3 candidates
+    CHECK_THAT(inputErrorMessage([&] { loadDecomposition(path); }),
+               Catch::Contains(path) && Catch::Contains("/lambda_choice/dead_components"));
+#endif
+}
+
 TEST_CASE("a result file's bytes load from memory as from the file (HDF5's core driver)", "[result_file]") {
     test::TempDir dir;
     Decomposition d = handBuilt(Method::DeformationGradient, true);

@@ -3,11 +3,11 @@
 // are split once more, every candidate lambda decomposes the inner training frames, and the one
 // whose components reproduce the held-back frames best in vertex space (E_rms, as evaluate
 // measures it) wins; candidates within kLambdaErmsTolerance of the best count as equally accurate
-// and the most local of them (lowest moving share) wins. Each candidate's dead components are
-// counted and shown, not used by the rule (a rule on them measured worse: docs/quality.md). Clean skinned data then keeps a small
+// and the most local of them (lowest moving share) wins. Clean skinned data then keeps a small
 // lambda (a larger one costs error); noisy or cloth-like captures, where a small lambda lets
 // components take up noise everywhere, get a larger one. Costs one decomposition per candidate
-// on three quarters of the frames, then the final one.
+// on three quarters of the frames, then the final one. Each candidate's dead components are
+// counted and shown; the rule does not use them (a rule on them measured worse: docs/quality.md).
 #include <string>
 #include <vector>
 

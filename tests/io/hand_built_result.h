@@ -138,8 +138,10 @@ inline void requireEqual(const Decomposition& a, const Decomposition& b) {
     REQUIRE(a.lambdaChoice.candidates.size() == b.lambdaChoice.candidates.size());
     for (size_t i = 0; i < a.lambdaChoice.candidates.size(); ++i) {
         const LambdaCandidate &x = a.lambdaChoice.candidates[i], &y = b.lambdaChoice.candidates[i];
-        CHECK((x.lambda == y.lambda && x.validationErms == y.validationErms && x.movingShare == y.movingShare &&
-               x.deadComponents == y.deadComponents));
+        CHECK(x.lambda == y.lambda);
+        CHECK(x.validationErms == y.validationErms);
+        CHECK(x.movingShare == y.movingShare);
+        CHECK(x.deadComponents == y.deadComponents);
     }
     CHECK(a.lambdaChoice.chosen == b.lambdaChoice.chosen);
     CHECK(a.lambdaChoice.trainingFrames == b.lambdaChoice.trainingFrames);

@@ -541,9 +541,10 @@ TEST_CASE("a lambda chosen by validation is stored in /lambda_choice with each c
     for (const LambdaCandidate& c : older.candidates) CHECK(c.deadComponents == 0);
     CHECK(older.candidates[1].validationErms == d.lambdaChoice.candidates[1].validationErms);
     saveDecomposition(path, d);
-    replaceWithDoubles(path, "/lambda_choice/dead_components", 2, 1);  // 2 counts for 3 candidates
+    replaceWithInts(path, "/lambda_choice/dead_components", {2}, {1, 1});
     CHECK_THAT(inputErrorMessage([&] { loadDecomposition(path); }),
-               Catch::Contains(path) && Catch::Contains("/lambda_choice/dead_components"));
+               Catch::Contains(path) && Catch::Contains("/lambda_choice/dead_components") &&
+                   Catch::Contains("2 counts for 3 candidates"));
 #endif
 }
 

@@ -33,7 +33,8 @@ void checkTargets(const VertexTargets& targets) {
     if (targets.vertices.empty()) throw InputError("no handles");
 }
 
-// The worst handle of out.pose, in input units and as a share of the reference's diagonal.
+}  // namespace
+
 void measureHandles(const PoseModel& model, const VertexTargets& targets, HandleFit& out) {
     const Eigen::VectorXd distance = (rowsOf(out.pose, targets.vertices) - targets.positions).rowwise().norm();
     Eigen::Index worst = 0;
@@ -43,8 +44,6 @@ void measureHandles(const PoseModel& model, const VertexTargets& targets, Handle
     const Positions reference = d.normalization.toInput(d.reference);
     out.worstShare = out.worstDistance / (reference.colwise().maxCoeff() - reference.colwise().minCoeff()).norm();
 }
-
-}  // namespace
 
 HandleFit fitHandles(const PoseModel& model, WeightFit& fit, const VertexTargets& targets, const Eigen::VectorXd& start,
                      const WeightFitOptions& options) {
@@ -94,14 +93,9 @@ HandleFit editHandlesLocally(const PoseModel& model, const LocalEditor& editor, 
         if (!(falloff > 0)) falloff = kDragFalloff;  // no component moves them
     }
     out.falloff = falloff;
-    const HandleFit blend = blendOfFit(model, targets, fit);
-    // The blend laid on the handles by their best rigid motion, so that the carry takes only what
-    // no motion of the blend does: the blend's own placement keeps its undeformed region where the
-    // reference has it, where the targets (a frame laid onto the reference as a whole) need not.
-    // The pose beyond the carry is `fit`'s, whose placement the handles fix, so the motion moves
-    // nothing there. Only for handles that fix a rotation: three or more, not on one line.
-    const Positions onPose = rowsOf(blend.pose, targets.vertices);
-    const RigidMotion motion = fixesRotation(onPose) ? kabsch(onPose, targets.positions) : RigidMotion{};
+    const LaidBlend laid = layBlendOnHandles(model, targets, fit);
+    const HandleFit& blend = laid.blend;
+    const RigidMotion& motion = laid.motion;
     VertexTargets onBlend = targets;
     onBlend.positions = motion.applyInverse(targets.positions);
     // The weights held: the edit's offsets alone take the handles the rest of the way. Refitting
@@ -118,6 +112,17 @@ HandleFit editHandlesLocally(const PoseModel& model, const LocalEditor& editor, 
     out.weightsWorstShare = blend.worstShare;
     out.pose = motion.apply(edit.pose) + (1.0 - share).matrix().asDiagonal() * (fit.pose - motion.apply(blend.pose));
     measureHandles(model, targets, out);
+    return out;
+}
+
+LaidBlend layBlendOnHandles(const PoseModel& model, const VertexTargets& targets, const HandleFit& fit) {
+    LaidBlend out;
+    out.blend = blendOfFit(model, targets, fit);
+    // The blend's own placement keeps its undeformed region where the reference has it, where the
+    // targets (a frame laid onto the reference as a whole) need not: laid on them, a carry takes
+    // only what no motion of the blend does. Only for handles that fix a rotation.
+    const Positions onPose = rowsOf(out.blend.pose, targets.vertices);
+    if (fixesRotation(onPose)) out.motion = kabsch(onPose, targets.positions);
     return out;
 }
 

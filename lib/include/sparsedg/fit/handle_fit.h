@@ -41,9 +41,18 @@ struct HandleFit {
 // `targets` in input units (targets.normalised must be false); `fit` is the model's.
 HandleFit fitHandles(const PoseModel& model, WeightFit& fit, const VertexTargets& targets, const Eigen::VectorXd& start,
                      const WeightFitOptions& options);
+// Sets out.worstDistance, worstVertex and worstShare from out.pose.
+void measureHandles(const PoseModel& model, const VertexTargets& targets, HandleFit& out);
 // The pose of `fit`'s weights alone (PoseModel::pose, reference placement) with its handle
 // measures: what editHandlesLocally carries from.
 HandleFit blendOfFit(const PoseModel& model, const VertexTargets& targets, const HandleFit& fit);
+// That blend and the rigid motion that lays it on the handles (the identity unless they fix a
+// rotation: three or more, not on one line; then Kabsch's of the blend's handles onto the targets).
+struct LaidBlend {
+    HandleFit blend;
+    RigidMotion motion;
+};
+LaidBlend layBlendOnHandles(const PoseModel& model, const VertexTargets& targets, const HandleFit& fit);
 // fitHandlesLocally's (fit/handle_edit.h) local edit of `fit` (mesh IK's, or any handle fit's:
 // its weights are held, its pose is kept where the edit does not reach), with the caller's
 // editor of `model` (kept across fits: its falloffs are cached); `start` as fitHandlesLocally's

@@ -1,0 +1,66 @@
+// Mesh IK's weights, then a thin plate over the surface (see the header).
+#include "sparsedg/fit/handle_plate.h"
+
+#include <string>
+
+#include "sparsedg/core/errors.h"
+#include "sparsedg/decompose/decomposition.h"
+#include "sparsedg/geometry/cotangent_laplacian.h"
+#include "sparsedg/geometry/element_adjacency.h"
+#include "sparsedg/geometry/region_carry.h"
+#include "sparsedg/pose/pose_model.h"
+
+namespace sdg {
+
+namespace {
+
+// Per vertex: on a mesh piece (faces' connectivity) that holds one of `vertices`.
+std::vector<char> piecesHolding(const Triangles& faces, int vertexCount, const std::vector<int>& vertices) {
+    const ElementAdjacency adjacency = vertexAdjacency(faces, vertexCount);
+    std::vector<char> reached(static_cast<size_t>(vertexCount), 0);
+    std::vector<int> queue;
+    for (int v : vertices)
+        if (!reached[static_cast<size_t>(v)]) reached[static_cast<size_t>(v)] = 1, queue.push_back(v);
+    for (size_t head = 0; head < queue.size(); ++head)
+        for (int n : adjacency[static_cast<size_t>(queue[head])])
+            if (!reached[static_cast<size_t>(n)]) reached[static_cast<size_t>(n)] = 1, queue.push_back(n);
+    return reached;
+}
+
+}  // namespace
+
+HandleFit carryHandlesThinPlate(const PoseModel& model, const VertexTargets& targets, const HandleFit& fit) {
+    const Decomposition& d = model.decomposition();
+    const int V = static_cast<int>(d.reference.rows());
+    if (fit.fit.weights.size() != d.componentCount() || fit.pose.rows() != V) throw ParameterError("the weights' fit is not of this model");
+    if (targets.positions.rows() != static_cast<Eigen::Index>(targets.vertices.size()))
+        throw InputError(std::to_string(targets.vertices.size()) + " handles but " + std::to_string(targets.positions.rows()) +
+                         " target positions");
+    for (int v : targets.vertices)
+        if (v < 0 || v >= V) throw InputError("the handle vertex " + std::to_string(v) + " is out of range (0.." + std::to_string(V - 1) + ")");
+    const LaidBlend laid = layBlendOnHandles(model, targets, fit);  // checks the rest of the targets
+    const Positions blend = laid.motion.apply(laid.blend.pose);
+    Positions offsets(targets.positions.rows(), 3);
+    for (size_t i = 0; i < targets.vertices.size(); ++i)
+        offsets.row(static_cast<Eigen::Index>(i)) = targets.positions.row(static_cast<Eigen::Index>(i)) - blend.row(targets.vertices[i]);
+    // No border: on each piece with a handle the coordinates sum to 1 (one handle: a translation).
+    const std::vector<char> region = piecesHolding(d.faces, V, targets.vertices);
+    const RegionCarry carry(clampedCotangentLaplacian(d.reference, d.faces), region, targets.vertices, CarryOrder::BoundedBiharmonic);
+    const Positions field = carry.carry(offsets);
+    HandleFit out;
+    out.fit = fit.fit;
+    out.motion = fit.motion;  // mesh IK's rotation of its blend (the pose is in the targets' placement)
+    out.weightsWorstShare = laid.blend.worstShare;
+    out.pose = fit.pose;
+    for (int v = 0; v < V; ++v)
+        if (region[static_cast<size_t>(v)]) out.pose.row(v) = blend.row(v) + field.row(v);
+    measureHandles(model, targets, out);
+    return out;
+}
+
+HandleFit fitHandlesThinPlate(const PoseModel& model, const VertexTargets& targets, const MeshIkOptions& ik,
+                              const Eigen::VectorXd* start, const ProgressCallback& progress) {
+    return carryHandlesThinPlate(model, targets, fitHandlesMeshIk(model, targets, ik, start, progress));
+}
+
+}  // namespace sdg

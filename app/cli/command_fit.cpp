@@ -20,6 +20,7 @@
 #include "sparsedg/pose/pose_model.h"
 #include "sparsedg/fit/handle_edit.h"
 #include "sparsedg/fit/handle_fit.h"
+#include "sparsedg/fit/handle_plate.h"
 #include "sparsedg/fit/local_editor.h"
 #include "sparsedg/fit/mesh_ik.h"
 #include "sparsedg/fit/weight_fit.h"
@@ -42,8 +43,11 @@ const char* kHelp =
     "                       whose deformation gradients come closest to a blend of the components,\n"
     "                       the handles exactly on their targets, the weights under a prior from the\n"
     "                       training frames' weights, started from their mean and the training\n"
-    "                       frames whose handles fit best; what the components cannot reach is\n"
-    "                       carried over the surface by the gradient-domain solve (no falloff)\n"
+    "                       frames whose handles fit best; then mesh IK's weights held, their\n"
+    "                       blend laid on the handles by a rigid motion, and what it leaves at the\n"
+    "                       handles carried like a thin plate over the whole surface (no falloff;\n"
+    "                       smooth at the handles, where mesh IK's own gradient-domain carry is\n"
+    "                       pointed)\n"
     "  --frame F            start from the weights of frame F (0-based); default: the feature-space\n"
     "                       least-squares fit for --target, all 0 for --handles\n"
     "  --weights LIST       set start weights, e.g. 0=0.8,3=-0.5 (onto --frame's or all 0)\n"
@@ -162,7 +166,7 @@ int runFit(int argc, char** argv) {
         const VertexTargets handles = readHandlesFile(path, V);
         WeightFit fit(model);
         const bool rigid = args.has("--rigid");
-        const HandleFit h = meshIk      ? fitHandlesMeshIk(model, handles, ikOptions, startGiven ? &w : nullptr)
+        const HandleFit h = meshIk      ? fitHandlesThinPlate(model, handles, ikOptions, startGiven ? &w : nullptr)
                             : local     ? fitHandlesLocally(model, handles, falloff, ikOptions, startGiven ? &w : nullptr)
                             : rigid     ? fitHandlesRigidly(model, fit, handles, w, options)
                                         : fitHandles(model, fit, handles, w, options);
@@ -181,6 +185,11 @@ int runFit(int argc, char** argv) {
             const double angle = std::acos(std::clamp((h.motion.rotation.trace() - 1.0) / 2.0, -1.0, 1.0)) * 180.0 / M_PI;
             std::snprintf(buf, sizeof buf, "mesh IK: the pose rotated %.4g degrees, objective %.6g, %d linearisations\n", angle,
                           h.fit.objective, h.fit.iterations);
+            report += buf;
+            std::snprintf(buf, sizeof buf,
+                          "mesh IK's weights alone: worst handle %.4f%% of the diagonal; then the rest carried like a thin plate "
+                          "over the surface\n",
+                          100 * h.weightsWorstShare);
             report += buf;
         }
         if (local) {

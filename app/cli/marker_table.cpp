@@ -20,7 +20,8 @@ const Column kColumns[] = {{"rest", &MarkerFit::rest},
                            {"arap", &MarkerFit::arap},
                            {"weights", &MarkerFit::weights},
                            {"edit", &MarkerFit::edit},
-                           {"fit", &MarkerFit::ik},
+                           {"fit", &MarkerFit::fit},
+                           {"ik", &MarkerFit::ik},
                            {"floor", &MarkerFit::floor}};
 
 std::string percent(double share) {
@@ -45,14 +46,14 @@ const char* markerOptionsHelp() {
            "                           the rest, the markers as handles, 50 iterations: no data), weights\n"
            "                           (`fit --handles --falloff 0`), edit (mesh IK's weights, then the local edit of\n"
            "                           --marker-falloff: `fit --handles --falloff R`), fit (`fit --handles`:\n"
-           "                           mesh IK) and floor\n"
-           "                           (`fit --target`: every vertex given)\n"
+           "                           mesh IK's weights, a thin plate over the surface), ik (mesh IK's own\n"
+           "                           pose) and floor (`fit --target`: every vertex given)\n"
            "  --marker-file FILE       the markers' vertices instead: one 0-based vertex per line (a\n"
            "                           handles file works too: its coordinates are not used)\n"
            "  --marker-falloff R       the edit column's falloff (default 0.2)\n"
            "  --marker-frames N        test frames posed, spread evenly (default 10; 0: all)\n"
            "                           The CSV gets columns markers, marker_frames and, for each of rest,\n"
-           "                           arap, weights, edit, fit, floor, NAME_rms, NAME_vertex, NAME_handle (medians)\n"
+           "                           arap, weights, edit, fit, ik, floor, NAME_rms, NAME_vertex, NAME_handle (medians)\n"
            "                           and the same with _worst (shares of the diagonal), in rows of their\n"
            "                           own after the row they belong to (the other columns empty)\n";
 }
@@ -92,7 +93,8 @@ std::string markerLegend(const HeldOutMarkers& markers) {
                        std::string(markers.vertices.empty() ? "farthest-point samples" : "the marker file's vertices") +
                        ", test frames laid rigidly onto frame 0): median (worst) over the frames, % of the rest diagonal,\n"
                        "  of the rms vertex error after the best rigid fit for rest, arap, weights (falloff 0), edit (falloff " +
-                       falloff + "), fit (mesh IK, fit --handles) and floor (every vertex given);\n"
+                       falloff + "), fit (fit --handles: mesh IK's weights, a thin plate over the surface),\n"
+                       "  ik (mesh IK's own pose) and floor (every vertex given);\n"
                        "  then the medians of the worst vertex and of the worst marker's distance\n";
     return text;
 }

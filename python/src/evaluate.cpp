@@ -115,7 +115,7 @@ STED_t).
 markers (a count or a list of counts; or marker_vertices, a list of vertex ids) also poses
 marker_frames test frames (spread evenly; 0: all) from markers, as `evaluate --markers`: each row
 then has markers, one dict per marker set with the CLI's CSV columns (markers, marker_frames,
-rest_rms, arap_rms, weights_rms, edit_rms, fit_rms, floor_rms, ..._vertex, ..._handle and the same
+rest_rms, arap_rms, weights_rms, edit_rms, fit_rms, ik_rms, floor_rms, ..._vertex, ..._handle and the same
 with _worst) and marker_vertices; marker_falloff is the edit column's falloff (mesh IK's weights, then
 a local edit: `fit --handles --falloff R`; default 0.2).)doc");
 }

@@ -19,6 +19,7 @@
 #include "sparsedg/fit/frame_fit.h"
 #include "sparsedg/pose/frame_reproduction.h"
 #include "sparsedg/fit/handle_edit.h"
+#include "sparsedg/fit/handle_plate.h"
 #include "sparsedg/fit/handle_fit.h"
 #include "sparsedg/fit/local_editor.h"
 #include "sparsedg/fit/mesh_ik.h"
@@ -118,7 +119,8 @@ py::object fit(const py::object& self, const py::object& handles, const py::obje
     if (!(mu >= 0) || !std::isfinite(mu)) throw py::value_error("mu must be >= 0");
     if (!stillness.is_none() && handles.is_none()) throw py::value_error("stillness goes with handles=");
     if (!falloffArgument.is_none() && handles.is_none()) throw py::value_error("falloff goes with handles=");
-    // No falloff: mesh IK, as `fit --handles` without --falloff (fit/mesh_ik.h).
+    // No falloff: mesh IK's weights and a thin plate over the surface, as `fit --handles` without
+    // --falloff (fit/handle_plate.h).
     const bool meshIk = !handles.is_none() && falloffArgument.is_none();
     // "auto": the data's reach (fit/data_reach.h), as `fit --falloff auto`.
     const bool fromData = py::isinstance<py::str>(falloffArgument) && falloffArgument.cast<std::string>() == "auto";
@@ -164,7 +166,7 @@ py::object fit(const py::object& self, const py::object& handles, const py::obje
     {
         py::gil_scoped_release release;
         h = r.withModel([&](const PoseModel& model) {
-            if (meshIk) return fitHandlesMeshIk(model, t, MeshIkOptions{}, startGiven ? &w : nullptr);
+            if (meshIk) return fitHandlesThinPlate(model, t, MeshIkOptions{}, startGiven ? &w : nullptr);
             if (local) return fitHandlesLocally(model, t, falloff, MeshIkOptions{}, startGiven ? &w : nullptr);
             WeightFit fit(model);
             return fitHandles(model, fit, t, w, options);
@@ -360,8 +362,9 @@ or handles={vertex: (x, y, z)} / (vertices, positions) (input units, reference p
 The start: weights / frame as for reconstruct(), else the feature-space fit (target) or all 0
 (handles); mu pulls towards it (target, or handles with falloff=0); stillness (handles with
 falloff=0, default 10 as `fit --stillness`) keeps the mesh away from the handles in shape;
-handles without falloff are mesh IK as `fit --handles` (the handles met exactly, the weights
-from the components and a prior from the training weights, the rest carried smoothly); falloff
+handles without falloff are as `fit --handles`: mesh IK's weights (from the components and a
+prior from the training weights), the rest carried like a thin plate over the whole surface (the
+handles met exactly); falloff
 (handles only, as `fit --falloff`: a share of the diagonal, or 'auto' for the data's reach of the
 moving handles) takes mesh IK's fit and carries what its blend leaves like a thin plate over the
 surface within that geodesic distance of the handles, fading into mesh IK's pose (beyond it the

@@ -15,6 +15,7 @@
 #include "sparsedg/decompose/decomposition.h"
 #include "sparsedg/evaluation/marker_fit.h"
 #include "sparsedg/fit/handle_edit.h"
+#include "sparsedg/fit/handle_plate.h"
 #include "sparsedg/fit/handle_fit.h"
 #include "sparsedg/pipeline/decompose.h"
 #include "sparsedg/pose/pose_model.h"
@@ -143,10 +144,17 @@ TEST_CASE("markers that determine the weights reach a planted frame, rest and AR
         const Positions local = fitHandlesLocally(model, targets, kDragFalloff, MeshIkOptions{}).pose;
         const double localRms = std::sqrt((kabsch(local, planted).apply(local) - planted).rowwise().squaredNorm().mean()) / diagonal;
         CHECK(f.edit.rms == Approx(localRms).epsilon(1e-9));
-        // Mesh IK (the default of fit --handles) puts the markers exactly and comes nearer
-        // than the rest (its prior keeps it from the weights alone's exact recovery here).
+        // Mesh IK puts the markers exactly and comes nearer than the rest (its prior keeps it
+        // from the weights alone's exact recovery here).
         CHECK(f.ik.handle < 1e-9);
         CHECK(f.ik.rms < 0.5 * f.rest.rms);
+        // The default of fit --handles, its weights with the thin plate, too; and it is
+        // fitHandlesThinPlate's, one rule.
+        CHECK(f.fit.handle < 1e-9);
+        CHECK(f.fit.rms < 0.5 * f.rest.rms);
+        const Positions plate = fitHandlesThinPlate(model, targets).pose;
+        const double plateRms = std::sqrt((kabsch(plate, planted).apply(plate) - planted).rowwise().squaredNorm().mean()) / diagonal;
+        CHECK(f.fit.rms == Approx(plateRms).epsilon(1e-9));
         CHECK(f.rest.worst >= f.rest.rms);
         CHECK(f.arap.worst >= f.arap.rms);
     }
@@ -175,6 +183,7 @@ TEST_CASE("a rigid motion of the unseen frame changes nothing: it is laid onto f
     CHECK(a.weights.rms == Approx(b.weights.rms).epsilon(1e-6).margin(1e-12));
     CHECK(a.edit.rms == Approx(b.edit.rms).epsilon(1e-6).margin(1e-12));
     CHECK(a.ik.rms == Approx(b.ik.rms).epsilon(1e-6).margin(1e-12));
+    CHECK(a.fit.rms == Approx(b.fit.rms).epsilon(1e-6).margin(1e-12));
 }
 
 TEST_CASE("marker measure: bad markers and frames are clear errors", "[markers]") {

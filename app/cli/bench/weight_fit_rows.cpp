@@ -27,6 +27,7 @@
 #include "sparsedg/geometry/heat_geodesics.h"
 #include "sparsedg/fit/local_drag.h"
 #include "sparsedg/fit/local_editor.h"
+#include "sparsedg/fit/handle_plate.h"
 #include "sparsedg/fit/mesh_ik.h"
 #include "sparsedg/pose/pose_model.h"
 #include "sparsedg/io/frame_folder_importer.h"
@@ -164,7 +165,7 @@ void benchWeightFit(const RowInfo& info, const Decomposition& d, const MeshSeque
                          updates, double(jacobians) / updates, double(rejected) / updates, 100 * edit.componentShare);
         printRow(r, local);
     }
-    // Mesh IK from 12 markers (fit --handles' default): farthest-point samples from vertex 0 at
+    // Mesh IK from 12 markers (the weights of fit --handles' default): farthest-point samples
     // rest, placed where the middle training frame's pose has them.
     {
         const Positions goal = model.pose(d.solution.weights.row(d.frameCount() / 2).transpose());
@@ -177,9 +178,17 @@ void benchWeightFit(const RowInfo& info, const Decomposition& d, const MeshSeque
         RowInfo r = info;
         r.stage = "mesh IK, 12 markers";
         const Timing t = measure(repeats, [&](int) { ik = fitHandlesMeshIk(model, markers); });
-        r.notes = format("fitHandlesMeshIk (fit --handles' default): %.0f linearisations over the starts; worst handle %.1e of the diagonal",
+        r.notes = format("fitHandlesMeshIk (the weights of fit --handles' default): %.0f linearisations over the starts; worst handle %.1e of the diagonal",
                          double(ik.fit.iterations), ik.worstShare);
         printRow(r, t);
+        // The default of fit --handles: the same, then the thin plate over the surface.
+        HandleFit plate;
+        RowInfo p = info;
+        p.stage = "thin plate from mesh IK, 12 markers";
+        const Timing pt = measure(repeats, [&](int) { plate = fitHandlesThinPlate(model, markers); });
+        p.notes = format("fitHandlesThinPlate (fit --handles' default): mesh IK, then its blend's misfit carried over the "
+                         "surface; worst handle %.1e of the diagonal", plate.worstShare);
+        printRow(p, pt);
     }
     // A whole frame: the middle input frame, its rigid motion removed as decompose removed it.
     const int f = sequence.frameCount() / 2;

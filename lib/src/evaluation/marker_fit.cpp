@@ -10,6 +10,7 @@
 #include "sparsedg/core/errors.h"
 #include "sparsedg/fit/frame_fit.h"
 #include "sparsedg/fit/handle_fit.h"
+#include "sparsedg/fit/handle_plate.h"
 #include "sparsedg/geometry/preprocess.h"
 #include "sparsedg/pose/pose_model.h"
 
@@ -159,6 +160,7 @@ MarkerFit MarkerMeasure::measure(const std::vector<int>& markers) const {
         r.weights = poseError(weightsAlone.pose, frame, markers, m.diagonal);
         const HandleFit ik = fitHandlesMeshIk(*m.model, targets);
         r.ik = poseError(ik.pose, frame, markers, m.diagonal);
+        r.fit = poseError(carryHandlesThinPlate(*m.model, targets, ik).pose, frame, markers, m.diagonal);
         // fitHandlesLocally: mesh IK's fit, then the local edit from its blend, on one editor for
         // every frame (its falloffs are cached).
         const HandleFit edit = editHandlesLocally(*m.model, m.editor, targets, zero, ik,
@@ -171,6 +173,7 @@ MarkerFit MarkerMeasure::measure(const std::vector<int>& markers) const {
     out.arap = summarise(out.frames, &MarkerFrameFit::arap);
     out.weights = summarise(out.frames, &MarkerFrameFit::weights);
     out.edit = summarise(out.frames, &MarkerFrameFit::edit);
+    out.fit = summarise(out.frames, &MarkerFrameFit::fit);
     out.ik = summarise(out.frames, &MarkerFrameFit::ik);
     out.floor = summarise(out.frames, &MarkerFrameFit::floor);
     return out;

@@ -45,7 +45,7 @@ std::vector<std::pair<std::string, double>> markerColumns(const MarkerFit& fit) 
     std::vector<std::pair<std::string, double>> out = {{"markers", static_cast<double>(fit.markers.size())},
                                                        {"marker_frames", static_cast<double>(fit.frames.size())}};
     const std::pair<const char*, const MarkerSummary*> poses[] = {
-        {"rest", &fit.rest}, {"arap", &fit.arap}, {"weights", &fit.weights}, {"edit", &fit.edit}, {"fit", &fit.ik},
+        {"rest", &fit.rest}, {"arap", &fit.arap}, {"weights", &fit.weights}, {"edit", &fit.edit}, {"fit", &fit.fit}, {"ik", &fit.ik},
         {"floor", &fit.floor}};
     for (const bool worst : {false, true})
         for (const auto& [name, summary] : poses) {

@@ -5,7 +5,7 @@
 // Each unseen frame (input units, the decomposition's vertex order) is first laid onto frame 0
 // by its best rigid fit (Kabsch of the whole frame onto the reference in input units): the
 // reference placement, where `fit --handles` takes its targets. The markers' targets are that
-// frame's marker vertices. Six poses are then measured against the laid frame:
+// frame's marker vertices. Seven poses are then measured against the laid frame:
 //   rest     the rest pose (the reference, input units): the error of doing nothing;
 //   arap     as-rigid-as-possible deformation of the rest with the markers as handles
 //            (geometry/arap.h; no data);
@@ -13,7 +13,9 @@
 //            --falloff 0`);
 //   edit     mesh IK's fit and then a local edit of radius `falloff` from its blend, mesh IK's
 //            pose beyond it (fitHandlesLocally: `fit --handles --falloff R`);
-//   ik       the default handle fit, mesh IK (fit/mesh_ik.h, fitHandlesMeshIk: `fit --handles`);
+//   fit      the default handle fit: mesh IK's weights, the rest carried like a thin plate over
+//            the surface (fit/handle_plate.h, fitHandlesThinPlate: `fit --handles`);
+//   ik       mesh IK's own pose (fit/mesh_ik.h, fitHandlesMeshIk: its gradient-domain carry);
 //   floor    the fit to the whole frame, every vertex given (fitFrame: `fit --target`): what the
 //            components can hold at best.
 // Per pose and frame: rms, the root mean square vertex distance after the pose's best rigid fit
@@ -56,7 +58,7 @@ struct PoseError {
 
 struct MarkerFrameFit {
     int frame = -1;  // the caller's frame index
-    PoseError rest, arap, weights, edit, ik, floor;
+    PoseError rest, arap, weights, edit, fit, ik, floor;
 };
 
 // Median and worst over the frames, per measure.
@@ -67,7 +69,7 @@ struct MarkerSummary {
 struct MarkerFit {
     std::vector<int> markers;
     std::vector<MarkerFrameFit> frames;
-    MarkerSummary rest, arap, weights, edit, ik, floor;
+    MarkerSummary rest, arap, weights, edit, fit, ik, floor;
 };
 
 // The frames are laid onto frame 0 and fitted whole (the floor, which needs no markers) once;

@@ -128,13 +128,13 @@ TEST_CASE("markers that determine the weights reach a planted frame, rest and AR
         CHECK(f.edit.handle < 1e-3);
         CHECK(f.edit.rms < f.rest.rms);
         // It starts from mesh IK's weights and carries what their blend leaves: no farther than
-        // mesh IK's own pose plus 1% of the diagonal anywhere, its handles no farther than the
+        // the default fit's pose plus 1% of the diagonal anywhere, its handles no farther than the
         // weights alone's. (Here, where 12 markers determine 3 weights, the weights alone are
         // exact and mesh IK's prior keeps it 0.1-0.2% off in rms and up to 1.7% at the worst
         // vertex, so issue 30's falloff rule against the weights alone misses on this planted
         // case; on every set in data/ the edit's worst vertex is below the weights alone's:
         // docs/quality.md, the falloff range.)
-        CHECK(f.edit.worst <= f.ik.worst + 0.01);
+        CHECK(f.edit.worst <= f.fit.worst + 0.01);
         CHECK(f.edit.handle <= f.weights.handle);
         // ... and is fitHandlesLocally's (`fit --handles --falloff 0.2`), one rule.
         VertexTargets targets;

@@ -1,6 +1,7 @@
 // fitHandlesLocally (fit/handle_edit.h, `fit --handles --falloff R`): mesh IK's weights, then a
-// local edit that takes the handles the rest of the way from their blend; beyond its radius mesh
-// IK's pose, at every falloff no vertex beyond the weights alone's worst plus 1% of the diagonal.
+// local edit that takes the handles the rest of the way from their blend; beyond its radius the
+// default fit's pose (fit/handle_plate.h), at every falloff no vertex beyond the weights alone's
+// worst plus 1% of the diagonal.
 #include <catch2/catch.hpp>
 
 #include <Eigen/Core>
@@ -13,6 +14,7 @@
 #include "sparsedg/fit/handle_defaults.h"
 #include "sparsedg/fit/handle_edit.h"
 #include "sparsedg/fit/handle_fit.h"
+#include "sparsedg/fit/handle_plate.h"
 #include "sparsedg/fit/local_editor.h"
 #include "sparsedg/fit/mesh_ik.h"
 #include "sparsedg/geometry/preprocess.h"
@@ -23,7 +25,7 @@
 using namespace sdg;
 using namespace sdg::test_tube;
 
-TEST_CASE("mesh IK's weights, then a local edit: the handles on their targets, beyond its radius mesh IK's pose", "[handle_fit]") {
+TEST_CASE("mesh IK's weights, then a local edit: the handles on their targets, beyond its radius the default fit's pose", "[handle_fit]") {
     for (Method method : {Method::Vertex, Method::DeformationGradient}) {
         INFO(methodName(method));
         const Decomposition& d = tubeDecomposition(method);
@@ -37,6 +39,7 @@ TEST_CASE("mesh IK's weights, then a local edit: the handles on their targets, b
         handles.positions.resize(2, 3);
         for (int i = 0; i < 2; ++i) handles.positions.row(i) = target.row(handles.vertices[static_cast<size_t>(i)]);
         const HandleFit ik = fitHandlesMeshIk(model, handles, MeshIkOptions{}, &start);
+        const HandleFit plate = fitHandlesThinPlate(model, handles, MeshIkOptions{}, &start);
         const HandleFit blend = blendOfFit(model, handles, ik);
         CHECK(blend.fit.weights == ik.fit.weights);
         CHECK(blend.pose == model.pose(ik.fit.weights));
@@ -56,23 +59,27 @@ TEST_CASE("mesh IK's weights, then a local edit: the handles on their targets, b
             CHECK(h.falloff == falloff);
             CHECK(h.worstShare < 1e-9);
             CHECK(h.worstShare <= blend.worstShare);
-            // Beyond the radius of both handles mesh IK's pose, not its blend's; and every vertex's
-            // correction of the blend a blend of the handles' offsets and mesh IK's own correction
-            // there, so no larger than the larger of the two.
+            // Beyond the radius of both handles the default fit's pose (the thin plate's), not the
+            // blend's or mesh IK's; and every vertex's correction of the blend a blend of the
+            // handles' offsets and the default fit's own correction there, so no larger than the
+            // larger of the two.
             const Eigen::MatrixXd f = editor.vertexFalloffs(handles.vertices, falloff);
             int beyond = 0;
-            double fromIk = 0, ikFromBlend = 0, overshoot = 0;
+            double fromPlate = 0, plateFromBlend = 0, plateFromIk = 0, overshoot = 0;
             for (Eigen::Index v = 0; v < f.rows(); ++v) {
-                const double ikCorrection = (ik.pose.row(v) - blend.pose.row(v)).norm();
-                overshoot = std::max(overshoot, (h.pose.row(v) - blend.pose.row(v)).norm() - std::max(handleOffset, ikCorrection));
+                const double plateCorrection = (plate.pose.row(v) - blend.pose.row(v)).norm();
+                overshoot = std::max(overshoot, (h.pose.row(v) - blend.pose.row(v)).norm() - std::max(handleOffset, plateCorrection));
                 if (f.row(v).maxCoeff() > 0) continue;
                 ++beyond;
-                fromIk = std::max(fromIk, (h.pose.row(v) - ik.pose.row(v)).norm());
-                ikFromBlend = std::max(ikFromBlend, ikCorrection);
+                fromPlate = std::max(fromPlate, (h.pose.row(v) - plate.pose.row(v)).norm());
+                plateFromBlend = std::max(plateFromBlend, plateCorrection);
+                plateFromIk = std::max(plateFromIk, (plate.pose.row(v) - ik.pose.row(v)).norm());
             }
             CHECK(beyond > 0);
-            CHECK(fromIk < 1e-9 * diag);
-            CHECK(ikFromBlend > 1e-3 * diag);  // so staying at the blend would fail the check above
+            CHECK(fromPlate < 1e-9 * diag);
+            // So staying at the blend or at mesh IK's pose would fail the check above.
+            CHECK(plateFromBlend > 1e-3 * diag);
+            CHECK(plateFromIk > 1e-5 * diag);  // 6.2e-5 for vertex SPLOCS at 0.5
             CHECK(overshoot < 1e-9 * diag);
         }
         // The radius from the data goes the same way: mesh IK's weights first.

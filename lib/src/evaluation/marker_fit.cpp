@@ -160,10 +160,11 @@ MarkerFit MarkerMeasure::measure(const std::vector<int>& markers) const {
         r.weights = poseError(weightsAlone.pose, frame, markers, m.diagonal);
         const HandleFit ik = fitHandlesMeshIk(*m.model, targets);
         r.ik = poseError(ik.pose, frame, markers, m.diagonal);
-        r.fit = poseError(carryHandlesThinPlate(*m.model, targets, ik).pose, frame, markers, m.diagonal);
-        // fitHandlesLocally: mesh IK's fit, then the local edit from its blend, on one editor for
-        // every frame (its falloffs are cached).
-        const HandleFit edit = editHandlesLocally(*m.model, m.editor, targets, zero, ik,
+        const HandleFit plate = carryHandlesThinPlate(*m.model, targets, ik);
+        r.fit = poseError(plate.pose, frame, markers, m.diagonal);
+        // fitHandlesLocally: the default fit, then the local edit from its blend, on one editor
+        // for every frame (its falloffs are cached).
+        const HandleFit edit = editHandlesLocally(*m.model, m.editor, targets, zero, plate,
                                                   m.settings.falloff, m.settings.handleOptions);
         r.edit = poseError(edit.pose, frame, markers, m.diagonal);
         r.floor = poseError(m.floors[i], frame, markers, m.diagonal);

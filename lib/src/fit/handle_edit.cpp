@@ -5,6 +5,7 @@
 
 #include "sparsedg/core/errors.h"
 #include "sparsedg/decompose/decomposition.h"
+#include "sparsedg/fit/handle_plate.h"
 #include "sparsedg/fit/local_editor.h"
 #include "sparsedg/pose/pose_model.h"
 
@@ -16,7 +17,9 @@ HandleFit fitHandlesLocally(const PoseModel& model, const VertexTargets& targets
     const int K = model.decomposition().componentCount();
     const Eigen::VectorXd from = start ? *start : Eigen::VectorXd::Zero(K);
     if (from.size() != K) throw ParameterError("expected " + std::to_string(K) + " start weights, got " + std::to_string(from.size()));
-    return editHandlesLocally(model, LocalEditor(model), targets, from, fitHandlesMeshIk(model, targets, ik, start), falloff,
+    // Beyond the radius the default fit's pose (mesh IK's weights and the thin plate).
+    return editHandlesLocally(model, LocalEditor(model), targets, from,
+                              carryHandlesThinPlate(model, targets, fitHandlesMeshIk(model, targets, ik, start)), falloff,
                               handleFitOptions());
 }
 

@@ -10,18 +10,20 @@
 
 namespace sdg {
 
-// Mesh IK's fit, then near the handles what its blend leaves carried like a surface: the weights
-// of fitHandlesMeshIk(model, targets, ik, start) (the blend that reaches the handles as far as the
-// components allow, with the training frames' prior), held; their blend laid on the handles by
-// their best rigid motion (three or more handles, not on one line); the offsets of a local edit
-// (fit/local_editor.h) of radius `falloff` (share of the diagonal) take them the rest of the way,
-// carried like a thin plate over the region the edit reaches; and where the carry reaches only
-// in part, the rest of mesh IK's own correction of the blend (editHandlesLocally,
-// fit/handle_fit.h). So beyond the radius of every handle the pose is mesh IK's, and as the
-// radius goes to 0 the fit tends to it; near the handles mesh IK's harmonic carry (pointed at
-// each handle) gives way to the plate.
-// Before (issue 30's sixth session) the pose beyond the radius was the blend's: at falloff 0.1 up
-// to 4.3 times farther from unseen frames than at 0.3 (docs/quality.md, the falloff range).
+// The default handle fit (fit/handle_plate.h), then near the handles what its blend leaves carried
+// like a surface within a radius: the weights of fitHandlesMeshIk(model, targets, ik, start) (the
+// blend that reaches the handles as far as the components allow, with the training frames'
+// prior), held; their blend laid on the handles by their best rigid motion (three or more
+// handles, not on one line); the offsets of a local edit (fit/local_editor.h) of radius `falloff`
+// (share of the diagonal) take them the rest of the way, carried like a thin plate over the
+// region the edit reaches, its border held; and where the carry reaches only in part, the rest of
+// the default fit's own correction of the blend (editHandlesLocally, fit/handle_fit.h). So beyond
+// the radius of every handle the pose is the default fit's (fitHandlesThinPlate), and as the
+// radius goes to 0 the fit tends to it.
+// Before, the pose beyond the radius was the blend's (until issue 30's sixth session: at falloff
+// 0.1 up to 4.3 times farther from unseen frames than at 0.3), then mesh IK's own (until its
+// eleventh: the bundled example at 0.1 1.7 times farther than at 0.2; docs/quality.md, the
+// falloff range).
 // A handles file poses the whole figure this way; a drag (fit/local_drag.h) is a local edit from
 // the pose it starts on and moves nothing beyond its radius. kDataFalloff
 // (fit/handle_defaults.h): the radius is the largest reach in the data (fit/data_reach.h) of the

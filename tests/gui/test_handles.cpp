@@ -225,9 +225,10 @@ private slots:
     }
 
     // File > Fit to Markers... with the dialog injected: a handles file made from a frame of the
-    // example (12 vertices where that frame's pose has them) is fitted on the pool by mesh IK; the
-    // handle vertices land within 1e-4 of the diagonal, the file's handles become handles with
-    // their targets, one undo step restores the pose before. A cancelled fit changes nothing; a
+    // example (12 vertices where that frame's pose has them) is fitted on the pool by mesh IK and a
+    // thin plate (the default of sparsedg fit --handles); the handle vertices land within 1e-4 of
+    // the diagonal, the file's handles become handles with their targets, one undo step restores
+    // the pose before. A cancelled fit changes nothing; a
     // file with a bad line reports the file and the line and changes nothing; the rigid choice
     // fits the weights alone.
     void fitToMarkersLandsTheHandles() {
@@ -296,11 +297,15 @@ private slots:
         }
         const double rms = std::sqrt((pose - frame).rowwise().squaredNorm().mean()) / diagonal;
         const double restRms = std::sqrt((result.poses->pose(Eigen::VectorXd::Zero(6)) - frame).rowwise().squaredNorm().mean()) / diagonal;
-        qInfo("mesh IK from 12 markers of frame 7: worst handle %.2e of the diagonal, rms to the frame %.4f%% (rest %.4f%%), "
-              "edited pose against mesh IK's own %.4f%%; status: %s", worst, 100 * rms, 100 * restRms,
+        qInfo("mesh IK and a thin plate from 12 markers of frame 7: worst handle %.2e of the diagonal, rms to the frame %.4f%% "
+              "(rest %.4f%%), edited pose against the default fit's own %.4f%%; status: %s", worst, 100 * rms, 100 * restRms,
               100 * markers->lastOutcome().carryRms, qPrintable(window->statusBar()->currentMessage()));
         QVERIFY(worst < 1e-4);
         QVERIFY(rms < 0.5 * restRms);
+        // The edited pose stands for `sparsedg fit --handles`' pose: 0.031% of the diagonal from it
+        // here (its rigid lay of the blend is what an edited pose cannot hold; with the local edit
+        // of radius 0.2 it stood for before, 0.10% from mesh IK's own pose).
+        QVERIFY(markers->lastOutcome().carryRms < 1e-3);
         QCOMPARE(static_cast<int>(document->localEdits().size()), 1);  // the carry
         if (!qEnvironmentVariableIsEmpty("SPARSEDG_SCREENSHOT_DIR")) window->setViewMode(ViewMode::EditedPose);
         saveScreenshot(*window, QStringLiteral("fit-to-markers"));

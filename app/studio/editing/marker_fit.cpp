@@ -22,6 +22,7 @@
 #include "sparsedg/core/errors.h"
 #include "sparsedg/fit/handle_defaults.h"
 #include "sparsedg/fit/handle_fit.h"
+#include "sparsedg/fit/handle_plate.h"
 #include "sparsedg/fit/local_editor.h"
 #include "sparsedg/fit/mesh_ik.h"
 #include "sparsedg/fit/weight_fit.h"
@@ -50,8 +51,9 @@ MarkerFit::MarkerFit(Document* document, EditHistory* history, QWidget* dialogPa
     : QObject(dialogParent), document_(document), history_(history), parent_(dialogParent),
       action_(new QAction(tr("Fit to &Markers..."), this)), job_(new BackgroundJob(this)), chooser_(&MarkerFit::askWithDialog) {
     action_->setObjectName(QStringLiteral("fitToMarkersAction"));
-    action_->setToolTip(tr("Pose from a handles file (lines 'vertex x y z', as sparsedg fit --handles): mesh IK, or the "
-                           "weights and a rigid motion for markers in their own placement; the file's vertices become handles"));
+    action_->setToolTip(tr("Pose from a handles file (lines 'vertex x y z', as sparsedg fit --handles): mesh IK's weights "
+                           "and a thin plate, or the weights and a rigid motion for markers in their own placement; the "
+                           "file's vertices become handles"));
     connect(action_, &QAction::triggered, this, &MarkerFit::chooseAndFit);
     connect(job_, &BackgroundJob::failed, this, [this](const QString& message) {
         emit errorReported(tr("Fit to markers failed"), tr("%1\n\nThe pose is unchanged.").arg(message));
@@ -78,10 +80,9 @@ void MarkerFit::chooseAndFit() {
 void MarkerFit::fit(const MarkerFitChoice& choice) {
     if (!document_->hasResult()) return;
     const std::shared_ptr<const ResultBundle> result = document_->result();
-    // The carry's local edit: the default radius. Measured on the example (K = 6, 12 markers of
-    // frame 7, fitToMarkersLandsTheHandles): rms to mesh IK's own pose 0.10% of the diagonal at
-    // 0.2, 0.46% at 0.5 (the kernels' overlap bulges), 0.17% at 1.0; the fit itself is 1.0% off.
-    const double radius = sdg::kDragFalloff;
+    // The carry's local edit covers the surface, as the default fit's thin plate does
+    // (fit/handle_plate.h; docs/studio.md has how near the two poses are).
+    const double radius = sdg::kWholeSurfaceFalloff;
     const QString path = choice.path;
     const bool rigid = choice.rigid;
     job_->start(tr("Fit to markers"), [this, result, path, rigid, radius](const sdg::ProgressCallback& progress) -> BackgroundJob::Continuation {
@@ -121,9 +122,12 @@ void MarkerFit::fit(const MarkerFitChoice& choice) {
             for (size_t i = 0; i < targets.vertices.size(); ++i)
                 worst = std::max(worst, (carry.pose.row(targets.vertices[i]) - targets.positions.row(static_cast<Eigen::Index>(i))).norm());
             outcome.worstHandleShare = diagonal > 0 ? worst / diagonal : 0;
-            const double rms = std::sqrt((carry.pose - h.pose).rowwise().squaredNorm().mean());
+            // Against the default fit's own pose (`sparsedg fit --handles`), which lays the blend
+            // on the handles by a rigid motion first: an edited pose holds no such motion.
+            const sdg::Positions plate = sdg::carryHandlesThinPlate(model, targets, h).pose;
+            const double rms = std::sqrt((carry.pose - plate).rowwise().squaredNorm().mean());
             outcome.carryRms = diagonal > 0 ? rms / diagonal : 0;
-            outcome.method = tr("mesh IK");
+            outcome.method = tr("mesh IK and a thin plate");
         }
         for (size_t i = 0; i < targets.vertices.size(); ++i)
             handles.push_back(PinnedHandle{targets.vertices[i], referenceTargets.row(static_cast<Eigen::Index>(i)).transpose(), false});
@@ -169,10 +173,10 @@ std::optional<MarkerFitChoice> MarkerFit::askWithDialog(QWidget* parent, const Q
     row->addWidget(browse);
     layout->addRow(tr("Handles file:"), row);
     auto* method = new QComboBox(&dialog);
-    method->addItem(tr("Mesh IK (default)"));
+    method->addItem(tr("Mesh IK and a thin plate (default)"));
     method->addItem(tr("Weights only, rigid (--rigid)"));
-    method->setToolTip(tr("Mesh IK: the handles land exactly, what the components cannot reach is carried over the surface "
-                          "(targets in the reference placement). Weights only, rigid: the weights and a rigid motion of the whole "
+    method->setToolTip(tr("Mesh IK and a thin plate: mesh IK's weights, the handles land exactly, what the components cannot "
+                          "reach is carried like a thin plate over the surface (targets in the reference placement). Weights only, rigid: the weights and a rigid motion of the whole "
                           "pose, for markers in a placement of their own (motion capture, a scan)"));
     layout->addRow(tr("Method:"), method);
     auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, &dialog);

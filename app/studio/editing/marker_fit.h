@@ -1,20 +1,20 @@
 #pragma once
 // File > Fit to Markers...: the edited pose from a handles file (the `sparsedg fit --handles`
-// format, io/handles_file.h), as `sparsedg fit --handles FILE` fits it: mesh IK by default
-// (fit/mesh_ik.h), or the weights alone with a rigid motion of the whole pose (`--rigid`, for
-// markers in a placement of their own). The file is read and fitted on the thread pool
-// (a BackgroundJob: progress, cancel); a cancelled or failed fit changes nothing. The result
-// becomes the edited pose in one undo step, and the file's vertices become the Drag tool's
-// handles with their targets, so that further drags keep them.
+// format, io/handles_file.h), as `sparsedg fit --handles FILE` fits it: mesh IK's weights and a
+// thin plate by default (fit/handle_plate.h), or the weights alone with a rigid motion of the
+// whole pose (`--rigid`, for markers in a placement of their own). The file is read and fitted on
+// the thread pool (a BackgroundJob: progress, cancel); a cancelled or failed fit changes nothing.
+// The result becomes the edited pose in one undo step, and the file's vertices become the Drag
+// tool's handles with their targets, so that further drags keep them.
 //
-// How the edited pose holds mesh IK's pose: mesh IK gives weights and a carry (what the blend
-// of the components does not reach, spread over the surface; the handles land exactly). The
-// edited pose (sdg::EditedPose) gets the weights, and the carry becomes one local edit on top of
-// them with no weight change, its offsets solved so that every handle lands on its target
-// (sdg::LocalEditor::fit with the weights held, radius sdg::kDragFalloff: the local edit's own
-// carry). The vertices
-// match mesh IK's pose at the handles exactly and away from them within what the two ways of
-// spreading differ by (MarkerFitOutcome::carryRms reports it); the pose is stored wherever
+// How the edited pose holds the default fit's pose: mesh IK gives the weights, and what their
+// blend does not reach is carried over the surface (the handles land exactly). The edited pose
+// (sdg::EditedPose) gets the weights, and the carry becomes one local edit on top of them with no
+// weight change, its offsets solved so that every handle lands on its target
+// (sdg::LocalEditor::fit with the weights held, radius sdg::kWholeSurfaceFalloff: the local
+// edit's own bounded thin plate over the whole surface, as the default fit's). The vertices
+// match that pose at the handles exactly and away from them within what the default fit's rigid
+// lay of the blend moves them (MarkerFitOutcome::carryRms reports it); the pose is stored wherever
 // edited poses are (result file, session, pose library) without a new format.
 // With `--rigid` the pose is the weights; the handles' targets are taken back by the fitted
 // motion into the reference placement (where the edited pose and the drags live).
@@ -47,7 +47,7 @@ struct MarkerFitOutcome {
     sdg::EditedPose pose;
     std::vector<PinnedHandle> handles;  // the file's, targets in the reference placement
     double worstHandleShare = 0;        // the fit's worst handle distance / the rest diagonal
-    double carryRms = 0;  // mesh IK: rms distance of the edited pose to mesh IK's own, / the diagonal
+    double carryRms = 0;  // rms distance of the edited pose to the default fit's (fitHandlesThinPlate), / the diagonal
     QString method;
 };
 

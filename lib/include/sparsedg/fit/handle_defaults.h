@@ -28,5 +28,9 @@ inline constexpr double kDragFalloff = 0.2;
 // default: on the drag measure it reaches farther than the brush and the far mesh deforms with it
 // (docs/quality.md, "Local control").
 inline constexpr double kDataFalloff = -1.0;
+// A local edit's radius past every geodesic distance on a mesh (a hundred diagonals): its carry
+// covers each mesh piece that holds a handle, with no border, as the default handle fit's thin
+// plate does (fit/handle_plate.h); the studio's Fit to Markers stores that plate as such an edit.
+inline constexpr double kWholeSurfaceFalloff = 100.0;
 
 }  // namespace sdg

@@ -165,8 +165,8 @@ py::object fit(const py::object& self, const py::object& handles, const py::obje
     HandleFit h;
     {
         py::gil_scoped_release release;
-        h = r.withModel([&](const PoseModel& model) {
-            if (meshIk) return fitHandlesThinPlate(model, t, MeshIkOptions{}, startGiven ? &w : nullptr);
+        h = r.withPlate([&](const PoseModel& model, const HandlePlate& plate) {
+            if (meshIk) return fitHandlesThinPlate(model, t, MeshIkOptions{}, startGiven ? &w : nullptr, {}, &plate);
             if (local) return fitHandlesLocally(model, t, falloff, MeshIkOptions{}, startGiven ? &w : nullptr);
             WeightFit fit(model);
             return fitHandles(model, fit, t, w, options);

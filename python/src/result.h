@@ -9,6 +9,7 @@
 #include <mutex>
 
 #include "sparsedg/decompose/decomposition.h"
+#include "sparsedg/fit/handle_plate.h"
 #include "sparsedg/pose/pose_model.h"
 
 namespace sdg::python {
@@ -28,10 +29,20 @@ public:
         if (!model_) model_ = std::make_unique<PoseModel>(*decomposition_);
         return use(*model_);
     }
+    // The same with the result's kept thin-plate carry too (fit/handle_plate.h: its factorisation
+    // is kept while the handles stay on the same vertices).
+    template <typename Use>
+    auto withPlate(Use&& use) const -> decltype(use(std::declval<const PoseModel&>(), std::declval<const HandlePlate&>())) {
+        std::lock_guard<std::mutex> lock(*mutex_);
+        if (!model_) model_ = std::make_unique<PoseModel>(*decomposition_);
+        if (!plate_) plate_ = std::make_unique<HandlePlate>(*model_);
+        return use(*model_, *plate_);
+    }
 
 private:
     std::unique_ptr<Decomposition> decomposition_;  // PoseModel refers to it: its address stays
     mutable std::unique_ptr<PoseModel> model_;
+    mutable std::unique_ptr<HandlePlate> plate_;  // refers to model_: declared after it, destroyed first
     std::unique_ptr<std::mutex> mutex_ = std::make_unique<std::mutex>();
 };
 

@@ -129,3 +129,24 @@ TEST_CASE("the thin plate: a mesh piece without a handle keeps the fit's pose, b
     bad.positions.conservativeResize(2, 3);
     CHECK_THROWS_AS(carryHandlesThinPlate(model, bad, fit), InputError);
 }
+
+TEST_CASE("a kept plate gives the bits of a new one, as its handles move and change", "[handle_fit]") {
+    const Decomposition& d = tubeDecomposition(Method::DeformationGradient);
+    const PoseModel model(d);
+    const HandlePlate kept(model);
+    const Positions target = model.pose(d.solution.weights.row(8).transpose());
+    const std::vector<int> four = {16 * 19 + 3, 16 * 18 + 11, 16 * 12 + 6, 16 * 15 + 1};
+    // Three fits on the same vertices with the targets moving (a drag), then other vertices, then
+    // the first ones again: each the same bits as a plate made for it alone.
+    int step = 0;
+    for (const std::vector<int>& vertices : {four, four, four, std::vector<int>{16 * 19 + 3, 16 * 5 + 9}, four}) {
+        VertexTargets handles = targetsOn(target, vertices);
+        handles.positions.col(1).array() += 0.01 * ++step;
+        const HandleFit ik = fitHandlesMeshIk(model, handles);
+        const HandleFit reused = kept.carry(handles, ik);
+        const HandleFit fresh = carryHandlesThinPlate(model, handles, ik);
+        CHECK(reused.pose == fresh.pose);
+        CHECK(reused.worstShare < 1e-9);
+        CHECK(fitHandlesThinPlate(model, handles, MeshIkOptions{}, nullptr, {}, &kept).pose == fresh.pose);
+    }
+}

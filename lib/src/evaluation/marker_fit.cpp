@@ -145,6 +145,7 @@ MarkerFit MarkerMeasure::measure(const std::vector<int>& markers) const {
     const int K = m.model->decomposition().componentCount();
     const Eigen::VectorXd zero = Eigen::VectorXd::Zero(K);
     WeightFit fit(*m.model);
+    const HandlePlate plate(*m.model);  // the same markers in every frame: one factorisation
     MarkerFit out;
     out.markers = markers;
     for (size_t i = 0; i < m.laid.size(); ++i) {
@@ -160,11 +161,11 @@ MarkerFit MarkerMeasure::measure(const std::vector<int>& markers) const {
         r.weights = poseError(weightsAlone.pose, frame, markers, m.diagonal);
         const HandleFit ik = fitHandlesMeshIk(*m.model, targets);
         r.ik = poseError(ik.pose, frame, markers, m.diagonal);
-        const HandleFit plate = carryHandlesThinPlate(*m.model, targets, ik);
-        r.fit = poseError(plate.pose, frame, markers, m.diagonal);
+        const HandleFit platePose = plate.carry(targets, ik);
+        r.fit = poseError(platePose.pose, frame, markers, m.diagonal);
         // fitHandlesLocally: the default fit, then the local edit from its blend, on one editor
         // for every frame (its falloffs are cached).
-        const HandleFit edit = editHandlesLocally(*m.model, m.editor, targets, zero, plate,
+        const HandleFit edit = editHandlesLocally(*m.model, m.editor, targets, zero, platePose,
                                                   m.settings.falloff, m.settings.handleOptions);
         r.edit = poseError(edit.pose, frame, markers, m.diagonal);
         r.floor = poseError(m.floors[i], frame, markers, m.diagonal);

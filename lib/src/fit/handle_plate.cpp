@@ -1,6 +1,8 @@
 // Mesh IK's weights, then a thin plate over the surface (see the header).
 #include "sparsedg/fit/handle_plate.h"
 
+#include <mutex>
+#include <optional>
 #include <string>
 
 #include "sparsedg/core/errors.h"
@@ -29,7 +31,23 @@ std::vector<char> piecesHolding(const Triangles& faces, int vertexCount, const s
 
 }  // namespace
 
-HandleFit carryHandlesThinPlate(const PoseModel& model, const VertexTargets& targets, const HandleFit& fit) {
+struct HandlePlate::Impl {
+    const PoseModel& model;
+    std::mutex mutex;
+    std::optional<CotangentLaplacian> laplacian;  // the clamped cotangent Laplacian at rest, on first use
+    std::vector<int> vertices;                    // the handle set `carry` is for
+    std::shared_ptr<const std::vector<char>> region;
+    std::shared_ptr<const RegionCarry> carry;
+    explicit Impl(const PoseModel& m) : model(m) {}
+};
+
+HandlePlate::HandlePlate(const PoseModel& model) : impl_(std::make_unique<Impl>(model)) {}
+HandlePlate::~HandlePlate() = default;
+HandlePlate::HandlePlate(HandlePlate&&) noexcept = default;
+HandlePlate& HandlePlate::operator=(HandlePlate&&) noexcept = default;
+
+HandleFit HandlePlate::carry(const VertexTargets& targets, const HandleFit& fit) const {
+    const PoseModel& model = impl_->model;
     const Decomposition& d = model.decomposition();
     const int V = static_cast<int>(d.reference.rows());
     if (fit.fit.weights.size() != d.componentCount() || fit.pose.rows() != V) throw ParameterError("the weights' fit is not of this model");
@@ -43,24 +61,42 @@ HandleFit carryHandlesThinPlate(const PoseModel& model, const VertexTargets& tar
     Positions offsets(targets.positions.rows(), 3);
     for (size_t i = 0; i < targets.vertices.size(); ++i)
         offsets.row(static_cast<Eigen::Index>(i)) = targets.positions.row(static_cast<Eigen::Index>(i)) - blend.row(targets.vertices[i]);
-    // No border: on each piece with a handle the coordinates sum to 1 (one handle: a translation).
-    const std::vector<char> region = piecesHolding(d.faces, V, targets.vertices);
-    const RegionCarry carry(clampedCotangentLaplacian(d.reference, d.faces), region, targets.vertices, CarryOrder::BoundedBiharmonic);
-    const Positions field = carry.carry(offsets);
+    std::shared_ptr<const RegionCarry> carry;
+    std::shared_ptr<const std::vector<char>> region;
+    {
+        std::lock_guard<std::mutex> lock(impl_->mutex);
+        Impl& m = *impl_;
+        if (!m.carry || m.vertices != targets.vertices) {
+            // No border: on each piece with a handle the coordinates sum to 1 (one handle: a translation).
+            if (!m.laplacian) m.laplacian = clampedCotangentLaplacian(d.reference, d.faces);
+            auto reached = std::make_shared<const std::vector<char>>(piecesHolding(d.faces, V, targets.vertices));
+            m.carry = std::make_shared<const RegionCarry>(*m.laplacian, *reached, targets.vertices, CarryOrder::BoundedBiharmonic);
+            m.region = std::move(reached);
+            m.vertices = targets.vertices;
+        }
+        carry = m.carry;
+        region = m.region;
+    }
+    const Positions field = carry->carry(offsets);  // a back-substitution, outside the lock
     HandleFit out;
     out.fit = fit.fit;
     out.motion = fit.motion;  // mesh IK's rotation of its blend (the pose is in the targets' placement)
     out.weightsWorstShare = laid.blend.worstShare;
     out.pose = fit.pose;
     for (int v = 0; v < V; ++v)
-        if (region[static_cast<size_t>(v)]) out.pose.row(v) = blend.row(v) + field.row(v);
+        if ((*region)[static_cast<size_t>(v)]) out.pose.row(v) = blend.row(v) + field.row(v);
     measureHandles(model, targets, out);
     return out;
 }
 
+HandleFit carryHandlesThinPlate(const PoseModel& model, const VertexTargets& targets, const HandleFit& fit) {
+    return HandlePlate(model).carry(targets, fit);
+}
+
 HandleFit fitHandlesThinPlate(const PoseModel& model, const VertexTargets& targets, const MeshIkOptions& ik,
-                              const Eigen::VectorXd* start, const ProgressCallback& progress) {
-    return carryHandlesThinPlate(model, targets, fitHandlesMeshIk(model, targets, ik, start, progress));
+                              const Eigen::VectorXd* start, const ProgressCallback& progress, const HandlePlate* plate) {
+    const HandleFit fit = fitHandlesMeshIk(model, targets, ik, start, progress);
+    return plate ? plate->carry(targets, fit) : carryHandlesThinPlate(model, targets, fit);
 }
 
 }  // namespace sdg

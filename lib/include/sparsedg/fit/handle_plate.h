@@ -14,6 +14,7 @@
 // same on ict-facehead, 1.04 times on cloth-figure; with 4 markers 0.79 times on the bundled
 // example and within 2% of it on the other five.
 #include <Eigen/Core>
+#include <memory>
 
 #include "sparsedg/core/progress.h"
 #include "sparsedg/fit/handle_fit.h"
@@ -21,14 +22,32 @@
 
 namespace sdg {
 
-// targets.normalised must be false. `start` (optional) is mesh IK's one start; `progress` as
-// MeshIk::solve's. The result's weights are mesh IK's; weightsWorstShare is their blend's worst
-// handle (before the carry).
-HandleFit fitHandlesThinPlate(const PoseModel& model, const VertexTargets& targets, const MeshIkOptions& ik = {},
-                              const Eigen::VectorXd* start = nullptr, const ProgressCallback& progress = {});
+// The carry of one handle set, kept: its factorisation over the surface depends on the mesh and
+// the handle vertices only, so fits whose handles move but stay on the same vertices (the Blender
+// add-on's empties while one is dragged, Python's Result.fit) pay one back-substitution each.
+class HandlePlate {
+public:
+    explicit HandlePlate(const PoseModel& model);  // keeps a reference: keep the model alive
+    ~HandlePlate();
+    HandlePlate(HandlePlate&&) noexcept;
+    HandlePlate& operator=(HandlePlate&&) noexcept;
+    // `fit`'s weights held (mesh IK's, or any handle fit's), their blend laid on the handles and
+    // the rest carried as above; the pose of pieces without a handle is `fit`'s. Thread-safe.
+    HandleFit carry(const VertexTargets& targets, const HandleFit& fit) const;
 
-// The carry alone: `fit`'s weights held (mesh IK's, or any handle fit's), their blend laid on the
-// handles and the rest carried as above; the pose of pieces without a handle is `fit`'s.
+private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+// targets.normalised must be false. `start` (optional) is mesh IK's one start; `progress` as
+// MeshIk::solve's; `plate` (optional) a kept carry of `model` (a new one without). The result's
+// weights are mesh IK's; weightsWorstShare is their blend's worst handle (before the carry).
+HandleFit fitHandlesThinPlate(const PoseModel& model, const VertexTargets& targets, const MeshIkOptions& ik = {},
+                              const Eigen::VectorXd* start = nullptr, const ProgressCallback& progress = {},
+                              const HandlePlate* plate = nullptr);
+
+// HandlePlate(model).carry(targets, fit).
 HandleFit carryHandlesThinPlate(const PoseModel& model, const VertexTargets& targets, const HandleFit& fit);
 
 }  // namespace sdg

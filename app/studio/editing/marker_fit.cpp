@@ -175,9 +175,10 @@ std::optional<MarkerFitChoice> MarkerFit::askWithDialog(QWidget* parent, const Q
     auto* method = new QComboBox(&dialog);
     method->addItem(tr("Mesh IK and a thin plate (default)"));
     method->addItem(tr("Weights only, rigid (--rigid)"));
-    method->setToolTip(tr("Mesh IK and a thin plate: mesh IK's weights, the handles land exactly, what the components cannot "
-                          "reach is carried like a thin plate over the surface (targets in the reference placement). Weights only, rigid: the weights and a rigid motion of the whole "
-                          "pose, for markers in a placement of their own (motion capture, a scan)"));
+    method->setToolTip(tr("Mesh IK and a thin plate: mesh IK's weights, the handles land exactly, what the components "
+                          "cannot reach is carried like a thin plate over the surface (targets in the reference placement). "
+                          "Weights only, rigid: the weights and a rigid motion of the whole pose, for markers in a placement "
+                          "of their own (motion capture, a scan)"));
     layout->addRow(tr("Method:"), method);
     auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, &dialog);
     layout->addRow(buttons);

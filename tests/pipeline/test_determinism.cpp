@@ -16,6 +16,7 @@
 #include "sparsedg/fit/frame_fit.h"
 #include "sparsedg/fit/handle_edit.h"
 #include "sparsedg/fit/handle_fit.h"
+#include "sparsedg/fit/handle_plate.h"
 #include "sparsedg/fit/weight_fit.h"
 #include "sparsedg/io/frame_folder_importer.h"
 #include "sparsedg/pipeline/decompose.h"
@@ -95,7 +96,7 @@ VertexTargets handlesOf(const PoseModel& model, const Decomposition& d) {
 }
 
 struct Fits {
-    HandleFit handles, local;
+    HandleFit handles, local, plate;
     FrameFit heldOut;
 };
 
@@ -108,6 +109,7 @@ Fits fitsWith(const Decomposition& d, int threads) {
     const Eigen::VectorXd zero = Eigen::VectorXd::Zero(d.componentCount());
     out.handles = fitHandles(model, fit, targets, zero, handleFitOptions());
     out.local = fitHandlesLocally(model, targets, 0.2, MeshIkOptions{});
+    out.plate = fitHandlesThinPlate(model, targets);  // fit --handles' default
     out.heldOut = fitFrame(model, example().frames[13], nullptr, wholeFrameFitOptions());
     return out;
 }
@@ -119,6 +121,9 @@ void checkSame(const Fits& a, const Fits& b) {
     CHECK(a.handles.fit.iterations == b.handles.fit.iterations);
     INFO("local edit poses differ by " << maxDifference(a.local.pose, b.local.pose));
     CHECK(sameBits(a.local.pose, b.local.pose));
+    INFO("default handle fit poses differ by " << maxDifference(a.plate.pose, b.plate.pose));
+    CHECK(sameBits(a.plate.fit.weights, b.plate.fit.weights));
+    CHECK(sameBits(a.plate.pose, b.plate.pose));
     INFO("held-out weights differ by " << maxDifference(a.heldOut.fit.weights, b.heldOut.fit.weights));
     CHECK(sameBits(a.heldOut.fit.weights, b.heldOut.fit.weights));
     CHECK(sameBits(a.heldOut.pose, b.heldOut.pose));

@@ -125,8 +125,8 @@ int runFit(int argc, char** argv) {
     if (args.has("--falloff") && !args.has("--handles")) throw ParameterError("--falloff goes with --handles");
     const bool local = falloff > 0 || falloffFromData;
     if (local && args.has("--rigid")) throw ParameterError("--rigid fits the weights alone: leave out --falloff");
-    // Neither --falloff nor --rigid: mesh IK (the default of --handles); --falloff R > 0 starts
-    // from mesh IK's weights too. Only the weights alone (--falloff 0, --rigid) use --stillness and --mu.
+    // Neither --falloff nor --rigid: mesh IK's weights and the thin plate (the default of
+    // --handles); --falloff R > 0 starts from mesh IK's weights too. Only the weights alone (--falloff 0, --rigid) use --stillness and --mu.
     const bool meshIk = args.has("--handles") && !args.has("--falloff") && !args.has("--rigid");
     if ((meshIk || local) && (args.has("--stillness") || args.has("--mu")))
         throw ParameterError("--stillness and --mu go with --falloff 0 or --rigid (the weights alone); mesh IK, the default of "

@@ -26,9 +26,9 @@ def test_every_docs_example_runs(tmp_path, capsys, monkeypatch):
     print(out)
     assert "iteration 000, E=" in out and "<sparsedg.Result: dg, K = 3, 12 frames, 105 vertices>" in out
     assert (tmp_path / "strip.h5").exists()
-    # The handles example: mesh IK (the default) changes the weights and lands the handle;
-    # falloff=0 changes the weights alone; falloff=0.2 keeps mesh IK's weights and carries
-    # what their blend leaves over the surface, so the handle lands.
+    # The handles example: the default (mesh IK's weights, a thin plate) changes the weights and
+    # lands the handle; falloff=0 changes the weights alone; falloff=0.2 keeps mesh IK's weights
+    # and carries what their blend leaves over the surface, so the handle lands.
     ik, edit, alone = namespace["ik"], namespace["edit"], namespace["alone"]
     assert ik.worst_distance < 1e-6 and np.abs(ik.weights - ik.start).max() > 0
     assert np.array_equal(edit.weights, ik.weights) and np.abs(edit.pose - alone.pose).max() > 0

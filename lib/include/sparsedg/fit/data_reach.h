@@ -6,8 +6,8 @@
 // `share` of its own largest displacement; the reach is the largest geodesic distance (heat
 // method, at rest) from the vertex to any vertex one of those components displaces by that much,
 // as a share of the rest diagonal. A hoof then reaches the hip its leg swings from, not a brush
-// radius. For the local edit's radius (`fit --falloff`, the studio's drag); mesh IK (the default
-// of `fit --handles`, fit/mesh_ik.h) needs none: its carry spreads over the whole surface.
+// radius. For the local edit's radius (`fit --falloff`, the studio's drag); the default of `fit
+// --handles` (fit/handle_plate.h) needs none: its carry spreads over the whole surface.
 #include <Eigen/Core>
 #include <memory>
 #include <vector>

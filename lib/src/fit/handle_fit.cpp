@@ -35,6 +35,13 @@ void checkTargets(const VertexTargets& targets) {
 
 }  // namespace
 
+void checkHandleTargets(const VertexTargets& targets) {
+    checkTargets(targets);
+    if (targets.positions.rows() != static_cast<Eigen::Index>(targets.vertices.size()))
+        throw InputError(std::to_string(targets.vertices.size()) + " handles but " + std::to_string(targets.positions.rows()) +
+                         " target positions");
+}
+
 void measureHandles(const PoseModel& model, const VertexTargets& targets, HandleFit& out) {
     const Eigen::VectorXd distance = (rowsOf(out.pose, targets.vertices) - targets.positions).rowwise().norm();
     Eigen::Index worst = 0;

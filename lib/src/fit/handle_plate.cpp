@@ -8,7 +8,7 @@
 #include "sparsedg/core/errors.h"
 #include "sparsedg/decompose/decomposition.h"
 #include "sparsedg/geometry/cotangent_laplacian.h"
-#include "sparsedg/geometry/element_adjacency.h"
+#include "sparsedg/geometry/mesh_validation.h"
 #include "sparsedg/geometry/region_carry.h"
 #include "sparsedg/pose/pose_model.h"
 
@@ -16,16 +16,15 @@ namespace sdg {
 
 namespace {
 
-// Per vertex: on a mesh piece (faces' connectivity) that holds one of `vertices`.
+// Per vertex: on a mesh piece (connected component, geometry/mesh_validation.h) that holds one
+// of `vertices`.
 std::vector<char> piecesHolding(const Triangles& faces, int vertexCount, const std::vector<int>& vertices) {
-    const ElementAdjacency adjacency = vertexAdjacency(faces, vertexCount);
-    std::vector<char> reached(static_cast<size_t>(vertexCount), 0);
-    std::vector<int> queue;
-    for (int v : vertices)
-        if (!reached[static_cast<size_t>(v)]) reached[static_cast<size_t>(v)] = 1, queue.push_back(v);
-    for (size_t head = 0; head < queue.size(); ++head)
-        for (int n : adjacency[static_cast<size_t>(queue[head])])
-            if (!reached[static_cast<size_t>(n)]) reached[static_cast<size_t>(n)] = 1, queue.push_back(n);
+    int count = 0;
+    const std::vector<int> piece = vertexComponents(faces, vertexCount, &count);
+    std::vector<char> held(static_cast<size_t>(count), 0);
+    for (int v : vertices) held[static_cast<size_t>(piece[static_cast<size_t>(v)])] = 1;
+    std::vector<char> reached(static_cast<size_t>(vertexCount));
+    for (int v = 0; v < vertexCount; ++v) reached[static_cast<size_t>(v)] = held[static_cast<size_t>(piece[static_cast<size_t>(v)])];
     return reached;
 }
 
@@ -51,12 +50,10 @@ HandleFit HandlePlate::carry(const VertexTargets& targets, const HandleFit& fit)
     const Decomposition& d = model.decomposition();
     const int V = static_cast<int>(d.reference.rows());
     if (fit.fit.weights.size() != d.componentCount() || fit.pose.rows() != V) throw ParameterError("the weights' fit is not of this model");
-    if (targets.positions.rows() != static_cast<Eigen::Index>(targets.vertices.size()))
-        throw InputError(std::to_string(targets.vertices.size()) + " handles but " + std::to_string(targets.positions.rows()) +
-                         " target positions");
+    checkHandleTargets(targets);
     for (int v : targets.vertices)
         if (v < 0 || v >= V) throw InputError("the handle vertex " + std::to_string(v) + " is out of range (0.." + std::to_string(V - 1) + ")");
-    const LaidBlend laid = layBlendOnHandles(model, targets, fit);  // checks the rest of the targets
+    const LaidBlend laid = layBlendOnHandles(model, targets, fit);
     const Positions blend = laid.motion.apply(laid.blend.pose);
     Positions offsets(targets.positions.rows(), 3);
     for (size_t i = 0; i < targets.vertices.size(); ++i)

@@ -666,11 +666,7 @@ const Eigen::MatrixXd& MeshIk::priorPrecision() const { return impl_->precision;
 
 HandleFit fitHandlesMeshIk(const PoseModel& model, const VertexTargets& targets, const MeshIkOptions& options,
                            const Eigen::VectorXd* start, const ProgressCallback& progress) {
-    if (targets.normalised) throw ParameterError("handle targets are in input units");
-    if (targets.vertices.empty()) throw InputError("no handles");
-    if (targets.positions.rows() != static_cast<Eigen::Index>(targets.vertices.size()))
-        throw InputError(std::to_string(targets.vertices.size()) + " handles but " + std::to_string(targets.positions.rows()) +
-                         " target positions");
+    checkHandleTargets(targets);
     MeshIk ik(model);
     ik.setHandles(targets.vertices, options.carry);
     MeshIkResult r;
@@ -685,15 +681,7 @@ HandleFit fitHandlesMeshIk(const PoseModel& model, const VertexTargets& targets,
     out.fit.iterations = r.iterations;
     out.pose = r.pose;
     out.motion.rotation = r.rotation;
-    Eigen::Index worst = 0;
-    Eigen::VectorXd distance(static_cast<Eigen::Index>(targets.vertices.size()));
-    for (size_t t = 0; t < targets.vertices.size(); ++t)
-        distance(static_cast<Eigen::Index>(t)) = (r.pose.row(targets.vertices[t]) - targets.positions.row(static_cast<Eigen::Index>(t))).norm();
-    out.worstDistance = distance.maxCoeff(&worst);
-    out.worstVertex = targets.vertices[static_cast<size_t>(worst)];
-    const Decomposition& d = model.decomposition();
-    const Positions reference = d.normalization.toInput(d.reference);
-    out.worstShare = out.worstDistance / (reference.colwise().maxCoeff() - reference.colwise().minCoeff()).norm();
+    measureHandles(model, targets, out);
     return out;
 }
 

@@ -41,6 +41,9 @@ struct HandleFit {
 // `targets` in input units (targets.normalised must be false); `fit` is the model's.
 HandleFit fitHandles(const PoseModel& model, WeightFit& fit, const VertexTargets& targets, const Eigen::VectorXd& start,
                      const WeightFitOptions& options);
+// ParameterError for targets in normalised units; InputError for no handle or a position count
+// that is not the vertex count.
+void checkHandleTargets(const VertexTargets& targets);
 // Sets out.worstDistance, worstVertex and worstShare from out.pose.
 void measureHandles(const PoseModel& model, const VertexTargets& targets, HandleFit& out);
 // The pose of `fit`'s weights alone (PoseModel::pose, reference placement) with its handle

@@ -31,6 +31,7 @@
 #include "editing/edit_history.h"
 #include "editing/marker_fit.h"
 #include "jobs/background_job.h"
+#include "sparsedg/fit/handle_plate.h"
 #include "sparsedg/fit/data_reach.h"
 #include "sparsedg/fit/handle_defaults.h"
 #include "sparsedg/fit/local_editor.h"
@@ -297,15 +298,25 @@ private slots:
         }
         const double rms = std::sqrt((pose - frame).rowwise().squaredNorm().mean()) / diagonal;
         const double restRms = std::sqrt((result.poses->pose(Eigen::VectorXd::Zero(6)) - frame).rowwise().squaredNorm().mean()) / diagonal;
+        // The pose `sparsedg fit --handles` gives for the same file.
+        sdg::VertexTargets targets;
+        targets.vertices = vertices;
+        targets.positions.resize(12, 3);
+        for (int i = 0; i < 12; ++i) targets.positions.row(i) = frame.row(vertices[static_cast<size_t>(i)]);
+        const sdg::Positions cliPose = sdg::fitHandlesThinPlate(*result.poses, targets).pose;
+        // Over the rest pose's diagonal in input units, as the status line's shares (the
+        // `diagonal` above is the normalised reference's).
+        const double inputDiagonal = diagonalOf(result.poses->pose(Eigen::VectorXd::Zero(6)));
+        const double fromCli = std::sqrt((pose - cliPose).rowwise().squaredNorm().mean()) / inputDiagonal;
         qInfo("mesh IK and a thin plate from 12 markers of frame 7: worst handle %.2e of the diagonal, rms to the frame %.4f%% "
               "(rest %.4f%%), edited pose against the default fit's own %.4f%%; status: %s", worst, 100 * rms, 100 * restRms,
-              100 * markers->lastOutcome().carryRms, qPrintable(window->statusBar()->currentMessage()));
+              100 * fromCli, qPrintable(window->statusBar()->currentMessage()));
         QVERIFY(worst < 1e-4);
         QVERIFY(rms < 0.5 * restRms);
         // The edited pose stands for `sparsedg fit --handles`' pose: 0.031% of the diagonal from it
         // here (its rigid lay of the blend is what an edited pose cannot hold; with the local edit
         // of radius 0.2 it stood for before, 0.10% from mesh IK's own pose).
-        QVERIFY(markers->lastOutcome().carryRms < 1e-3);
+        QVERIFY(fromCli < 1e-3);
         QCOMPARE(static_cast<int>(document->localEdits().size()), 1);  // the carry
         if (!qEnvironmentVariableIsEmpty("SPARSEDG_SCREENSHOT_DIR")) window->setViewMode(ViewMode::EditedPose);
         saveScreenshot(*window, QStringLiteral("fit-to-markers"));

@@ -22,7 +22,6 @@
 #include "sparsedg/core/errors.h"
 #include "sparsedg/fit/handle_defaults.h"
 #include "sparsedg/fit/handle_fit.h"
-#include "sparsedg/fit/handle_plate.h"
 #include "sparsedg/fit/local_editor.h"
 #include "sparsedg/fit/mesh_ik.h"
 #include "sparsedg/fit/weight_fit.h"
@@ -122,11 +121,6 @@ void MarkerFit::fit(const MarkerFitChoice& choice) {
             for (size_t i = 0; i < targets.vertices.size(); ++i)
                 worst = std::max(worst, (carry.pose.row(targets.vertices[i]) - targets.positions.row(static_cast<Eigen::Index>(i))).norm());
             outcome.worstHandleShare = diagonal > 0 ? worst / diagonal : 0;
-            // Against the default fit's own pose (`sparsedg fit --handles`), which lays the blend
-            // on the handles by a rigid motion first: an edited pose holds no such motion.
-            const sdg::Positions plate = sdg::carryHandlesThinPlate(model, targets, h).pose;
-            const double rms = std::sqrt((carry.pose - plate).rowwise().squaredNorm().mean());
-            outcome.carryRms = diagonal > 0 ? rms / diagonal : 0;
             outcome.method = tr("mesh IK and a thin plate");
         }
         for (size_t i = 0; i < targets.vertices.size(); ++i)

@@ -14,7 +14,7 @@
 // (sdg::LocalEditor::fit with the weights held, radius sdg::kWholeSurfaceFalloff: the local
 // edit's own bounded thin plate over the whole surface, as the default fit's). The vertices
 // match that pose at the handles exactly and away from them within what the default fit's rigid
-// lay of the blend moves them (MarkerFitOutcome::carryRms reports it); the pose is stored wherever
+// lay of the blend moves them (fitToMarkersLandsTheHandles measures it); the pose is stored wherever
 // edited poses are (result file, session, pose library) without a new format.
 // With `--rigid` the pose is the weights; the handles' targets are taken back by the fitted
 // motion into the reference placement (where the edited pose and the drags live).
@@ -47,7 +47,6 @@ struct MarkerFitOutcome {
     sdg::EditedPose pose;
     std::vector<PinnedHandle> handles;  // the file's, targets in the reference placement
     double worstHandleShare = 0;        // the fit's worst handle distance / the rest diagonal
-    double carryRms = 0;  // rms distance of the edited pose to the default fit's (fitHandlesThinPlate), / the diagonal
     QString method;
 };
 

@@ -21,18 +21,6 @@
 using namespace sdg;
 using namespace sdg::test_tube;
 
-namespace {
-
-VertexTargets targetsOn(const Positions& pose, const std::vector<int>& vertices) {
-    VertexTargets t;
-    t.vertices = vertices;
-    t.positions.resize(static_cast<Eigen::Index>(vertices.size()), 3);
-    for (size_t i = 0; i < vertices.size(); ++i) t.positions.row(static_cast<Eigen::Index>(i)) = pose.row(vertices[i]);
-    return t;
-}
-
-}  // namespace
-
 TEST_CASE("the thin plate: mesh IK's weights, the handles exactly on their targets, no vertex beyond the farthest offset",
           "[handle_fit]") {
     for (Method method : {Method::Vertex, Method::DeformationGradient}) {
@@ -44,7 +32,7 @@ TEST_CASE("the thin plate: mesh IK's weights, the handles exactly on their targe
         for (const std::vector<int>& vertices : {std::vector<int>{16 * 19 + 3, 16 * 18 + 11},
                                                  std::vector<int>{16 * 19 + 3, 16 * 18 + 11, 16 * 12 + 6, 16 * 15 + 1}}) {
             INFO(methodName(method) << ", " << vertices.size() << " handles");
-            VertexTargets handles = targetsOn(target, vertices);
+            VertexTargets handles = targetsOf(target, vertices);
             handles.positions.col(0).array() += 0.03;  // beyond what the components hold
             const HandleFit ik = fitHandlesMeshIk(model, handles, MeshIkOptions{}, &start);
             const HandleFit h = fitHandlesThinPlate(model, handles, MeshIkOptions{}, &start);
@@ -80,7 +68,7 @@ TEST_CASE("the thin plate: one handle translates the blend, a blend off by a rig
     fit.pose = model.pose(w);
     const double diag = diagonal(fit.pose);
     // One handle: the field is the handle's offset everywhere (the coordinates sum to 1).
-    VertexTargets one = targetsOn(fit.pose, {16 * 19 + 3});
+    VertexTargets one = targetsOf(fit.pose, {16 * 19 + 3});
     const Eigen::RowVector3d shift(0.02, -0.01, 0.05);
     one.positions.row(0) += shift;
     const HandleFit h1 = carryHandlesThinPlate(model, one, fit);
@@ -116,7 +104,7 @@ TEST_CASE("the thin plate: a mesh piece without a handle keeps the fit's pose, b
     fit.fit.weights = d.solution.weights.row(7).transpose();
     fit.pose = model.pose(fit.fit.weights);
     fit.pose.bottomRows(S).col(2).array() += 0.1;  // the fit's own pose of the sheet, wherever it is
-    VertexTargets handles = targetsOn(model.pose(d.solution.weights.row(3).transpose()), {16 * 19 + 3, 16 * 10 + 7, 16 * 2 + 12});
+    VertexTargets handles = targetsOf(model.pose(d.solution.weights.row(3).transpose()), {16 * 19 + 3, 16 * 10 + 7, 16 * 2 + 12});
     const HandleFit h = carryHandlesThinPlate(model, handles, fit);
     CHECK(h.worstShare < 1e-9);
     CHECK(h.pose.bottomRows(S) == fit.pose.bottomRows(S));
@@ -140,7 +128,7 @@ TEST_CASE("a kept plate gives the bits of a new one, as its handles move and cha
     // the first ones again: each the same bits as a plate made for it alone.
     int step = 0;
     for (const std::vector<int>& vertices : {four, four, four, std::vector<int>{16 * 19 + 3, 16 * 5 + 9}, four}) {
-        VertexTargets handles = targetsOn(target, vertices);
+        VertexTargets handles = targetsOf(target, vertices);
         handles.positions.col(1).array() += 0.01 * ++step;
         const HandleFit ik = fitHandlesMeshIk(model, handles);
         const HandleFit reused = kept.carry(handles, ik);

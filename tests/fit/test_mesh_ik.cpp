@@ -13,20 +13,14 @@
 #include "sparsedg/pipeline/decompose.h"
 #include "sparsedg/pose/pose_model.h"
 #include "../support.h"
+#include "tube_handles.h"  // targetsOf
 
 using namespace sdg;
+using sdg::test_tube::targetsOf;
 
 namespace {
 
 double diagonal(const Positions& x) { return (x.colwise().maxCoeff() - x.colwise().minCoeff()).norm(); }
-
-VertexTargets targetsOf(const Positions& pose, const std::vector<int>& vertices) {
-    VertexTargets t;
-    t.vertices = vertices;
-    t.positions.resize(static_cast<Eigen::Index>(vertices.size()), 3);
-    for (size_t i = 0; i < vertices.size(); ++i) t.positions.row(static_cast<Eigen::Index>(i)) = pose.row(vertices[i]);
-    return t;
-}
 
 // A hand-made deformation-gradient decomposition of an icosphere whose components are constant
 // stretches of the whole surface (xx, yy and yz): every blend is a linear map of the sphere, so it

@@ -1,6 +1,7 @@
 #pragma once
 // The articulated tube and its handles, shared by the handle-fit tests (test_handle_fit,
-// test_handle_edit): one decomposition per method for a whole test program.
+// test_handle_edit, test_handle_plate; test_mesh_ik takes targetsOf): one decomposition per
+// method for a whole test program.
 #include <Eigen/Core>
 #include <algorithm>
 #include <vector>
@@ -30,13 +31,20 @@ inline const Decomposition& tubeDecomposition(Method method) {
     return dg;
 }
 
+// `vertices` at their places in `pose` (input units).
+inline VertexTargets targetsOf(const Positions& pose, const std::vector<int>& vertices) {
+    VertexTargets t;
+    t.vertices = vertices;
+    t.positions.resize(static_cast<Eigen::Index>(vertices.size()), 3);
+    for (size_t i = 0; i < vertices.size(); ++i) t.positions.row(static_cast<Eigen::Index>(i)) = pose.row(vertices[i]);
+    return t;
+}
+
 // Every 16th vertex (one per ring of the tube, turning around it) at its place in `pose`.
 inline VertexTargets handlesOf(const Positions& pose) {
-    VertexTargets t;
-    for (int ring = 0; ring < 20; ++ring) t.vertices.push_back(16 * ring + (5 * ring) % 16);
-    t.positions.resize(static_cast<Eigen::Index>(t.vertices.size()), 3);
-    for (size_t i = 0; i < t.vertices.size(); ++i) t.positions.row(static_cast<Eigen::Index>(i)) = pose.row(t.vertices[i]);
-    return t;
+    std::vector<int> vertices;
+    for (int ring = 0; ring < 20; ++ring) vertices.push_back(16 * ring + (5 * ring) % 16);
+    return targetsOf(pose, vertices);
 }
 
 inline double diagonal(const Positions& x) { return (x.colwise().maxCoeff() - x.colwise().minCoeff()).norm(); }

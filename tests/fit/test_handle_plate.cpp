@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <cmath>
 #include <vector>
 
 #include "sparsedg/core/errors.h"
@@ -36,6 +37,10 @@ TEST_CASE("the thin plate: mesh IK's weights, the handles exactly on their targe
             handles.positions.col(0).array() += 0.03;  // beyond what the components hold
             const HandleFit ik = fitHandlesMeshIk(model, handles, MeshIkOptions{}, &start);
             const HandleFit h = fitHandlesThinPlate(model, handles, MeshIkOptions{}, &start);
+            // The bound below is the plate's before its one-rings are turned (0 rounds).
+            const HandleFit plain = carryHandlesThinPlate(model, handles, ik, 0);
+            CHECK(plain.worstShare < 1e-9);
+            CHECK((h.pose - plain.pose).rowwise().norm().maxCoeff() > 0);
             CHECK(h.fit.weights == ik.fit.weights);
             const LaidBlend laid = layBlendOnHandles(model, handles, ik);
             CHECK(h.weightsWorstShare == laid.blend.worstShare);
@@ -47,14 +52,15 @@ TEST_CASE("the thin plate: mesh IK's weights, the handles exactly on their targe
             double offset = 0;
             for (size_t i = 0; i < vertices.size(); ++i)
                 offset = std::max(offset, (handles.positions.row(static_cast<Eigen::Index>(i)) - blend.row(vertices[i])).norm());
-            const Eigen::VectorXd moved = (h.pose - blend).rowwise().norm();
+            const Eigen::VectorXd moved = (plain.pose - blend).rowwise().norm();
             CHECK(moved.maxCoeff() <= offset + 1e-12 * diag);
             // Not mesh IK's pose: its harmonic carry is pointed at each handle, the plate is not.
             CHECK((h.pose - ik.pose).rowwise().norm().maxCoeff() > 1e-4 * diag);
             // The field over the surface is smoother than mesh IK's correction of the same blend.
             const Positions rest = d.normalization.toInput(d.reference);
-            CHECK(test::creaseMeasure(h.pose - blend, rest, d.faces, 0.5 * diag) <
-                  test::creaseMeasure(ik.pose - blend, rest, d.faces, 0.5 * diag));
+            const double ikCrease = test::creaseMeasure(ik.pose - blend, rest, d.faces, 0.5 * diag);
+            CHECK(test::creaseMeasure(plain.pose - blend, rest, d.faces, 0.5 * diag) < ikCrease);
+            CHECK(test::creaseMeasure(h.pose - blend, rest, d.faces, 0.5 * diag) < ikCrease);
         }
     }
 }
@@ -137,4 +143,43 @@ TEST_CASE("a kept plate gives the bits of a new one, as its handles move and cha
         CHECK(reused.worstShare < 1e-9);
         CHECK(fitHandlesThinPlate(model, handles, MeshIkOptions{}, nullptr, {}, &kept).pose == fresh.pose);
     }
+}
+
+TEST_CASE("the turned plate: a limb the handles swing keeps the blend's shape, where the plate alone shears it", "[handle_fit]") {
+    const Decomposition& d = tubeDecomposition(Method::DeformationGradient);
+    const PoseModel model(d);
+    HandleFit fit;  // the weights 0: the blend is the straight rest tube
+    fit.fit.weights = Eigen::VectorXd::Zero(d.componentCount());
+    fit.pose = model.pose(fit.fit.weights);
+    const Positions& rest = fit.pose;
+    const double diag = diagonal(rest);
+    // The truth: the rings past the middle swung rigidly by 40 degrees about the middle ring's
+    // centre, across the tube.
+    auto centre = [&](int ring) { return Eigen::RowVector3d(rest.middleRows(16 * ring, 16).colwise().mean()); };
+    const Eigen::Vector3d along = (centre(19) - centre(0)).normalized().transpose();
+    const Eigen::Vector3d across = along.unitOrthogonal();
+    const Eigen::Matrix3d swing = Eigen::AngleAxisd(40.0 * EIGEN_PI / 180.0, across).toRotationMatrix();
+    Positions truth = rest;
+    const Eigen::RowVector3d joint = centre(10);
+    for (int v = 16 * 11; v < 16 * 20; ++v) truth.row(v) = joint + (rest.row(v) - joint) * swing.transpose();
+    // Handles: three on the first ring, two on ring 15, three on the last.
+    const VertexTargets handles = targetsOf(truth, {0, 5, 10, 16 * 15 + 2, 16 * 15 + 10, 16 * 19, 16 * 19 + 5, 16 * 19 + 10});
+    auto rms = [&](const Positions& x) { return std::sqrt((x - truth).rowwise().squaredNorm().mean()) / diag; };
+    const HandleFit plain = carryHandlesThinPlate(model, handles, fit, 0);
+    const HandleFit turned = carryHandlesThinPlate(model, handles, fit);
+    const HandleFit longer = carryHandlesThinPlate(model, handles, fit, 10);
+    INFO("rms to the swung tube: plate " << rms(plain.pose) << ", turned " << rms(turned.pose) << ", 10 rounds " << rms(longer.pose));
+    CHECK(turned.worstShare < 1e-9);
+    CHECK(longer.worstShare < 1e-9);
+    // The swung half's one-rings turn with it: the pose comes closer to the truth with each
+    // round of rotations, which a plate that only translates cannot do.
+    CHECK(rms(turned.pose) < 0.75 * rms(plain.pose));  // measured 0.61 times, and 0.39 times with 10 rounds
+    CHECK(rms(longer.pose) < rms(turned.pose));
+    // Rigid handles give a rigid pose: the lay takes them there, the rounds leave it.
+    RigidMotion motion;
+    motion.rotation = Eigen::AngleAxisd(0.5, Eigen::Vector3d(0.3, 1.0, -0.2).normalized()).toRotationMatrix();
+    motion.translation = Eigen::RowVector3d(0.1, 0.0, -0.05);
+    const HandleFit rigid = carryHandlesThinPlate(model, targetsOf(motion.apply(rest), handles.vertices), fit);
+    CHECK((rigid.pose - motion.apply(rest)).rowwise().norm().maxCoeff() < 1e-9 * diag);
+    CHECK_THROWS_AS(carryHandlesThinPlate(model, handles, fit, -1), ParameterError);
 }

@@ -313,9 +313,10 @@ private slots:
               100 * fromCli, qPrintable(window->statusBar()->currentMessage()));
         QVERIFY(worst < 1e-4);
         QVERIFY(rms < 0.5 * restRms);
-        // The edited pose stands for `sparsedg fit --handles`' pose: 0.031% of the diagonal from it
-        // here (its rigid lay of the blend is what an edited pose cannot hold; with the local edit
-        // of radius 0.2 it stood for before, 0.10% from mesh IK's own pose).
+        // The edited pose stands for `sparsedg fit --handles`' pose: 0.061% of the diagonal from it
+        // here (its rigid lay of the blend and its turned one-rings are what an edited pose cannot
+        // hold: 0.031% before the turns; with the local edit of radius 0.2 it stood for before,
+        // 0.10% from mesh IK's own pose).
         QVERIFY(fromCli < 1e-3);
         QCOMPARE(static_cast<int>(document->localEdits().size()), 1);  // the carry
         if (!qEnvironmentVariableIsEmpty("SPARSEDG_SCREENSHOT_DIR")) window->setViewMode(ViewMode::EditedPose);

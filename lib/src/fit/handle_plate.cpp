@@ -7,6 +7,7 @@
 
 #include "sparsedg/core/errors.h"
 #include "sparsedg/decompose/decomposition.h"
+#include "sparsedg/geometry/cell_rotations.h"
 #include "sparsedg/geometry/cotangent_laplacian.h"
 #include "sparsedg/geometry/mesh_validation.h"
 #include "sparsedg/geometry/region_carry.h"
@@ -45,10 +46,11 @@ HandlePlate::~HandlePlate() = default;
 HandlePlate::HandlePlate(HandlePlate&&) noexcept = default;
 HandlePlate& HandlePlate::operator=(HandlePlate&&) noexcept = default;
 
-HandleFit HandlePlate::carry(const VertexTargets& targets, const HandleFit& fit) const {
+HandleFit HandlePlate::carry(const VertexTargets& targets, const HandleFit& fit, int rotationRounds) const {
     const PoseModel& model = impl_->model;
     const Decomposition& d = model.decomposition();
     const int V = static_cast<int>(d.reference.rows());
+    if (rotationRounds < 0) throw ParameterError("the plate's rotation rounds must be >= 0, got " + std::to_string(rotationRounds));
     if (fit.fit.weights.size() != d.componentCount() || fit.pose.rows() != V) throw ParameterError("the weights' fit is not of this model");
     checkHandleTargets(targets);
     for (int v : targets.vertices)
@@ -60,6 +62,7 @@ HandleFit HandlePlate::carry(const VertexTargets& targets, const HandleFit& fit)
         offsets.row(static_cast<Eigen::Index>(i)) = targets.positions.row(static_cast<Eigen::Index>(i)) - blend.row(targets.vertices[i]);
     std::shared_ptr<const RegionCarry> carry;
     std::shared_ptr<const std::vector<char>> region;
+    const CotangentLaplacian* laplacian = nullptr;  // set once, never reset: safe to read outside the lock
     {
         std::lock_guard<std::mutex> lock(impl_->mutex);
         Impl& m = *impl_;
@@ -73,6 +76,7 @@ HandleFit HandlePlate::carry(const VertexTargets& targets, const HandleFit& fit)
         }
         carry = m.carry;
         region = m.region;
+        laplacian = &*m.laplacian;
     }
     const Positions field = carry->carry(offsets);  // a back-substitution, outside the lock
     HandleFit out;
@@ -82,12 +86,21 @@ HandleFit HandlePlate::carry(const VertexTargets& targets, const HandleFit& fit)
     out.pose = fit.pose;
     for (int v = 0; v < V; ++v)
         if ((*region)[static_cast<size_t>(v)]) out.pose.row(v) = blend.row(v) + field.row(v);
+    // The rotations: each vertex's one-ring of the blend turned the way the pose turned it (ARAP's
+    // local step), and the plate solved again for those turned one-rings, so that where the
+    // handles swing a limb the blend's local shape swings with it.
+    for (int round = 0; round < rotationRounds; ++round) {
+        const std::vector<Eigen::Matrix3d> turns = cellRotations(*laplacian, blend, out.pose);
+        const Positions turned = carry->fitLaplacian(turnedLaplacianChange(*laplacian, turns, blend), offsets);
+        for (int v = 0; v < V; ++v)
+            if ((*region)[static_cast<size_t>(v)]) out.pose.row(v) = blend.row(v) + turned.row(v);
+    }
     measureHandles(model, targets, out);
     return out;
 }
 
-HandleFit carryHandlesThinPlate(const PoseModel& model, const VertexTargets& targets, const HandleFit& fit) {
-    return HandlePlate(model).carry(targets, fit);
+HandleFit carryHandlesThinPlate(const PoseModel& model, const VertexTargets& targets, const HandleFit& fit, int rotationRounds) {
+    return HandlePlate(model).carry(targets, fit, rotationRounds);
 }
 
 HandleFit fitHandlesThinPlate(const PoseModel& model, const VertexTargets& targets, const MeshIkOptions& ik,

@@ -3,7 +3,6 @@
 
 #include <Eigen/Geometry>
 #include <Eigen/LU>
-#include <Eigen/SVD>
 #include <Eigen/SparseCholesky>
 #include <algorithm>
 #include <cmath>
@@ -11,6 +10,7 @@
 #include <string>
 
 #include "sparsedg/core/errors.h"
+#include "sparsedg/geometry/cell_rotations.h"
 #include "sparsedg/geometry/cotangent_laplacian.h"
 
 namespace sdg {
@@ -50,14 +50,7 @@ struct ArapDeformer::Impl {
                 const Eigen::Vector3d d = (x.row(i) - x.row(n.vertex)).transpose();
                 S += n.weight * e * d.transpose();
             }
-            Eigen::JacobiSVD<Eigen::Matrix3d> svd(S, Eigen::ComputeFullU | Eigen::ComputeFullV);
-            Eigen::Matrix3d U = svd.matrixU();
-            Eigen::Matrix3d r = svd.matrixV() * U.transpose();
-            if (r.determinant() < 0) {  // a reflection: flip the axis of the smallest singular value
-                U.col(2) *= -1;
-                r = svd.matrixV() * U.transpose();
-            }
-            R[static_cast<size_t>(i)] = r;
+            R[static_cast<size_t>(i)] = cellRotation(S);
         }
         return R;
     }

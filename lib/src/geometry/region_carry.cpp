@@ -20,6 +20,11 @@ struct RegionCarry::Impl {
     // BoundedBiharmonic: each point's biharmonic coordinate at the free vertices (F x P), the
     // field that is 1 at the point and 0 at the other points and outside the region.
     Eigen::MatrixXd coordinates;
+    // Biharmonic orders: A^T (F x rows) with A = M^-1/2 L over the rows that touch a free vertex,
+    // and each row's vertex and scale 1 / sqrt(mass): for fitLaplacian's right-hand side.
+    Eigen::SparseMatrix<double> rowsToFree;
+    std::vector<int> rowVertices;
+    std::vector<double> rowScales;
 };
 
 RegionCarry::RegionCarry(const CotangentLaplacian& laplacian, const std::vector<char>& inRegion, std::vector<int> points,
@@ -87,7 +92,9 @@ RegionCarry::RegionCarry(const CotangentLaplacian& laplacian, const std::vector<
         for (int k = 0; k < V; ++k)
             if (touches[static_cast<size_t>(k)]) {
                 const double mass = laplacian.mass(k) > 0 ? laplacian.mass(k) : meanMass;
-                lapRow(k, 1.0 / std::sqrt(mass), rows++, free, fixed);
+                m.rowVertices.push_back(k);
+                m.rowScales.push_back(1.0 / std::sqrt(mass));
+                lapRow(k, m.rowScales.back(), rows++, free, fixed);
             }
         Eigen::SparseMatrix<double> a(rows, F), b(rows, P);
         a.setFromTriplets(free.begin(), free.end());
@@ -95,6 +102,7 @@ RegionCarry::RegionCarry(const CotangentLaplacian& laplacian, const std::vector<
         const Eigen::SparseMatrix<double> at = a.transpose();
         system = at * a;
         m.coupling = -(at * b);
+        m.rowsToFree = at;
     }
     // A tiny screening keeps a free part without weights solvable (its field is then 0); it only
     // shrinks the field, so the maximum principle stays.
@@ -130,6 +138,27 @@ Positions RegionCarry::carry(const Positions& values) const {
         return out;
     }
     const Eigen::MatrixXd rhs = m.coupling * values;
+    const Eigen::MatrixXd solved = m.solver.solve(rhs);
+    for (size_t r = 0; r < m.freeVertices.size(); ++r) out.row(m.freeVertices[r]) = solved.row(static_cast<Eigen::Index>(r));
+    return out;
+}
+
+Positions RegionCarry::fitLaplacian(const Positions& target, const Positions& values) const {
+    const Impl& m = *impl_;
+    if (m.order == CarryOrder::Harmonic) throw ParameterError("a harmonic carry has no Laplacian to fit (biharmonic orders only)");
+    if (values.rows() != static_cast<Eigen::Index>(m.points.size()) || values.cols() != 3)
+        throw ParameterError("the carry has " + std::to_string(m.points.size()) + " points but " + std::to_string(values.rows()) + " values");
+    if (target.rows() != m.vertices || target.cols() != 3)
+        throw ParameterError("a Laplacian target of " + std::to_string(target.rows()) + " rows for a mesh of " + std::to_string(m.vertices) +
+                             " vertices");
+    Positions out = Positions::Zero(m.vertices, 3);
+    for (size_t p = 0; p < m.points.size(); ++p) out.row(m.points[p]) = values.row(static_cast<Eigen::Index>(p));
+    if (m.freeVertices.empty()) return out;
+    // min |M^-1/2 (L u - target)|^2 over the free vertices: A^T A u_F = A^T M^-1/2 target + coupling values.
+    Eigen::MatrixXd scaled(static_cast<Eigen::Index>(m.rowVertices.size()), 3);
+    for (size_t r = 0; r < m.rowVertices.size(); ++r) scaled.row(static_cast<Eigen::Index>(r)) = m.rowScales[r] * target.row(m.rowVertices[r]);
+    Eigen::MatrixXd rhs = m.rowsToFree * scaled;
+    if (!m.points.empty()) rhs += m.coupling * values;
     const Eigen::MatrixXd solved = m.solver.solve(rhs);
     for (size_t r = 0; r < m.freeVertices.size(); ++r) out.row(m.freeVertices[r]) = solved.row(static_cast<Eigen::Index>(r));
     return out;

@@ -9,6 +9,13 @@
 // carries the same misfit harmonically, a membrane pointed at each handle) and its coefficients
 // are >= 0 and sum to 1, so no vertex moves off the blend farther than the farthest handle's
 // offset. Pieces without a handle keep mesh IK's pose.
+// Then kPlateRotationRounds rounds turn the blend's one-rings (geometry/cell_rotations.h): each
+// vertex's best rotation of its one-ring from the blend to the pose, and the plate solved again
+// for a pose whose Laplacian is the turned blend's (Sorkine et al.'s Laplacian editing with
+// ARAP's rotations), the handles still exact. A carry that only translates shears a limb the
+// handles swing; the turned one-rings swing with it. The rounds give up the bound above (a
+// swung limb moves farther than its handle's offset). Measured in docs/quality.md ("The turned
+// plate").
 // Measured on the marker measure (docs/quality.md, "Posing from markers": the thin plate over the
 // surface): with 12 markers 0.59-0.89 times mesh IK's rms on four of the six sets in data/, the
 // same on ict-facehead, 1.04 times on cloth-figure; with 4 markers 0.79 times on the bundled
@@ -22,6 +29,9 @@
 
 namespace sdg {
 
+// The default rounds of one-ring rotations after the plate (0: the bounded plate alone).
+inline constexpr int kPlateRotationRounds = 3;
+
 // The carry of one handle set, kept: its factorisation over the surface depends on the mesh and
 // the handle vertices only, so fits whose handles move but stay on the same vertices (the Blender
 // add-on's empties while one is dragged, Python's Result.fit) pay one back-substitution each.
@@ -33,7 +43,8 @@ public:
     HandlePlate& operator=(HandlePlate&&) noexcept;
     // `fit`'s weights held (mesh IK's, or any handle fit's), their blend laid on the handles and
     // the rest carried as above; the pose of pieces without a handle is `fit`'s. Thread-safe.
-    HandleFit carry(const VertexTargets& targets, const HandleFit& fit) const;
+    // `rotationRounds` >= 0 (ParameterError otherwise).
+    HandleFit carry(const VertexTargets& targets, const HandleFit& fit, int rotationRounds = kPlateRotationRounds) const;
 
 private:
     struct Impl;
@@ -48,6 +59,7 @@ HandleFit fitHandlesThinPlate(const PoseModel& model, const VertexTargets& targe
                               const HandlePlate* plate = nullptr);
 
 // HandlePlate(model).carry(targets, fit).
-HandleFit carryHandlesThinPlate(const PoseModel& model, const VertexTargets& targets, const HandleFit& fit);
+HandleFit carryHandlesThinPlate(const PoseModel& model, const VertexTargets& targets, const HandleFit& fit,
+                                 int rotationRounds = kPlateRotationRounds);
 
 }  // namespace sdg

@@ -47,6 +47,12 @@ public:
 
     // The field at every vertex (V x 3) for `values` (one row per point, in the constructor's order).
     Positions carry(const Positions& values) const;
+    // Biharmonic orders (ParameterError for the harmonic one): the field u with u = `values` at
+    // the points and 0 outside the region whose Laplacian comes closest to `target` (V x 3, in
+    // L's form) in the lumped masses' inverse norm, |M^-1/2 (L u - target)|^2: L M^-1 L u =
+    // L M^-1 target at the free vertices. A target of 0 gives the plain biharmonic field
+    // (carry() of the Biharmonic order). One back-substitution.
+    Positions fitLaplacian(const Positions& target, const Positions& values) const;
     const std::vector<int>& points() const;
     CarryOrder order() const;
 

@@ -1,7 +1,7 @@
 // fitHandlesLocally (fit/handle_edit.h, `fit --handles --falloff R`): mesh IK's weights, then a
 // local edit that takes the handles the rest of the way from their blend; beyond its radius the
-// default fit's pose (fit/handle_plate.h), at every falloff no vertex beyond the weights alone's
-// worst plus 1% of the diagonal.
+// default fit's plate before its rotation rounds (fit/handle_plate.h), at every falloff no vertex
+// beyond the weights alone's worst plus 1% of the diagonal.
 #include <catch2/catch.hpp>
 
 #include <Eigen/Core>
@@ -39,7 +39,8 @@ TEST_CASE("mesh IK's weights, then a local edit: the handles on their targets, b
         handles.positions.resize(2, 3);
         for (int i = 0; i < 2; ++i) handles.positions.row(i) = target.row(handles.vertices[static_cast<size_t>(i)]);
         const HandleFit ik = fitHandlesMeshIk(model, handles, MeshIkOptions{}, &start);
-        const HandleFit plate = fitHandlesThinPlate(model, handles, MeshIkOptions{}, &start);
+        // The default fit's plate before its rotation rounds: what the edit keeps beyond its radius.
+        const HandleFit plate = carryHandlesThinPlate(model, handles, ik, 0);
         const HandleFit blend = blendOfFit(model, handles, ik);
         CHECK(blend.fit.weights == ik.fit.weights);
         CHECK(blend.pose == model.pose(ik.fit.weights));
@@ -59,7 +60,7 @@ TEST_CASE("mesh IK's weights, then a local edit: the handles on their targets, b
             CHECK(h.falloff == falloff);
             CHECK(h.worstShare < 1e-9);
             CHECK(h.worstShare <= blend.worstShare);
-            // Beyond the radius of both handles the default fit's pose (the thin plate's), not the
+            // Beyond the radius of both handles the default fit's plate (before its rounds), not the
             // blend's or mesh IK's; and every vertex's correction of the blend a blend of the
             // handles' offsets and the default fit's own correction there, so no larger than the
             // larger of the two.

@@ -163,9 +163,9 @@ MarkerFit MarkerMeasure::measure(const std::vector<int>& markers) const {
         r.ik = poseError(ik.pose, frame, markers, m.diagonal);
         const HandleFit platePose = plate.carry(targets, ik);
         r.fit = poseError(platePose.pose, frame, markers, m.diagonal);
-        // fitHandlesLocally: the default fit, then the local edit from its blend, on one editor
-        // for every frame (its falloffs are cached).
-        const HandleFit edit = editHandlesLocally(*m.model, m.editor, targets, zero, platePose,
+        // fitHandlesLocally: the default fit's plate before its rotation rounds, then the local
+        // edit from its blend, on one editor for every frame (its falloffs are cached).
+        const HandleFit edit = editHandlesLocally(*m.model, m.editor, targets, zero, plate.carry(targets, ik, 0),
                                                   m.settings.falloff, m.settings.handleOptions);
         r.edit = poseError(edit.pose, frame, markers, m.diagonal);
         r.floor = poseError(m.floors[i], frame, markers, m.diagonal);

@@ -17,9 +17,9 @@ HandleFit fitHandlesLocally(const PoseModel& model, const VertexTargets& targets
     const int K = model.decomposition().componentCount();
     const Eigen::VectorXd from = start ? *start : Eigen::VectorXd::Zero(K);
     if (from.size() != K) throw ParameterError("expected " + std::to_string(K) + " start weights, got " + std::to_string(from.size()));
-    // Beyond the radius the default fit's pose (mesh IK's weights and the thin plate).
+    // Beyond the radius the default fit's plate, before its rotation rounds (see the header).
     return editHandlesLocally(model, LocalEditor(model), targets, from,
-                              carryHandlesThinPlate(model, targets, fitHandlesMeshIk(model, targets, ik, start)), falloff,
+                              carryHandlesThinPlate(model, targets, fitHandlesMeshIk(model, targets, ik, start), 0), falloff,
                               handleFitOptions());
 }
 

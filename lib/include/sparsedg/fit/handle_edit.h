@@ -18,8 +18,12 @@ namespace sdg {
 // (share of the diagonal) take them the rest of the way, carried like a thin plate over the
 // region the edit reaches, its border held; and where the carry reaches only in part, the rest of
 // the default fit's own correction of the blend (editHandlesLocally, fit/handle_fit.h). So beyond
-// the radius of every handle the pose is the default fit's (fitHandlesThinPlate), and as the
-// radius goes to 0 the fit tends to it.
+// the radius of every handle the pose is the default fit's plate before its rotation rounds
+// (carryHandlesThinPlate with 0 rounds), and as the radius goes to 0 the fit tends to it. Not
+// the turned plate: the local edit's own carry does not turn the blend's one-rings, and with the
+// turned plate beyond the radius the pose changed with the radius by more than the rounds gain
+// (dembones-bone trained on five frames, 12 markers: 0.50 at 0.1, 0.65 at 0.2-0.8; with the
+// plate alone beyond it, 0.65 at every radius; docs/quality.md, "The turned plate").
 // Before, the pose beyond the radius was the blend's (until issue 30's sixth session: at falloff
 // 0.1 up to 4.3 times farther from unseen frames than at 0.3), then mesh IK's own (until its
 // eleventh: the bundled example at 0.1 1.7 times farther than at 0.2; docs/quality.md, the

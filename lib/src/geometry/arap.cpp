@@ -32,33 +32,18 @@ int findRoot(std::vector<int>& parent, int v) {
 struct ArapDeformer::Impl {
     Positions rest;
     std::vector<int> handles, pinned;
-    std::vector<std::vector<Neighbour>> neighbours;  // per vertex, ascending vertex, weight > 0
+    CotangentLaplacian laplacian;  // the clamped cotangent weights at rest: per vertex, ascending, > 0
     std::vector<int> freeIndex;                      // per vertex: row in the free system, -1 when held
     std::vector<int> freeVertices;
     Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver;
 
     // The best rotation of each cell for positions x (column-vector convention: R (p_i - p_j)).
-    std::vector<Eigen::Matrix3d> rotations(const Positions& x) const {
-        const int V = static_cast<int>(rest.rows());
-        std::vector<Eigen::Matrix3d> R(static_cast<size_t>(V), Eigen::Matrix3d::Identity());
-        for (int i = 0; i < V; ++i) {
-            const auto& ns = neighbours[static_cast<size_t>(i)];
-            if (ns.empty()) continue;
-            Eigen::Matrix3d S = Eigen::Matrix3d::Zero();
-            for (const Neighbour& n : ns) {
-                const Eigen::Vector3d e = (rest.row(i) - rest.row(n.vertex)).transpose();
-                const Eigen::Vector3d d = (x.row(i) - x.row(n.vertex)).transpose();
-                S += n.weight * e * d.transpose();
-            }
-            R[static_cast<size_t>(i)] = cellRotation(S);
-        }
-        return R;
-    }
+    std::vector<Eigen::Matrix3d> rotations(const Positions& x) const { return cellRotations(laplacian, rest, x); }
 
     double energyWith(const Positions& x, const std::vector<Eigen::Matrix3d>& R) const {
         double e = 0;
-        for (size_t i = 0; i < neighbours.size(); ++i)
-            for (const Neighbour& n : neighbours[i]) {
+        for (size_t i = 0; i < laplacian.neighbours.size(); ++i)
+            for (const Neighbour& n : laplacian.neighbours[i]) {
                 const Eigen::Vector3d pe = (rest.row(static_cast<Eigen::Index>(i)) - rest.row(n.vertex)).transpose();
                 const Eigen::Vector3d xe = (x.row(static_cast<Eigen::Index>(i)) - x.row(n.vertex)).transpose();
                 e += n.weight * (xe - R[i] * pe).squaredNorm();
@@ -74,7 +59,7 @@ struct ArapDeformer::Impl {
         for (Eigen::Index r = 0; r < n; ++r) {
             const int i = freeVertices[static_cast<size_t>(r)];
             Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-            for (const Neighbour& nb : neighbours[static_cast<size_t>(i)]) {
+            for (const Neighbour& nb : laplacian.neighbours[static_cast<size_t>(i)]) {
                 const Eigen::Vector3d pe = (rest.row(i) - rest.row(nb.vertex)).transpose();
                 sum += 0.5 * nb.weight * (R[static_cast<size_t>(i)] + R[static_cast<size_t>(nb.vertex)]) * pe;
                 if (freeIndex[static_cast<size_t>(nb.vertex)] < 0) sum += nb.weight * x.row(nb.vertex).transpose();
@@ -108,13 +93,13 @@ ArapDeformer::ArapDeformer(const Positions& rest, const Triangles& faces, std::v
             if (v < 0 || v >= V) throw ParameterError("ARAP: triangle " + std::to_string(t) + " has vertex " + std::to_string(v) + ", out of range");
         }
     // The clamped cotangent weights (geometry/cotangent_laplacian.h).
-    m.neighbours = clampedCotangentLaplacian(rest, faces).neighbours;
+    m.laplacian = clampedCotangentLaplacian(rest, faces);
 
     // Parts by weighted edges; one pin for each part without a handle.
     std::vector<int> parent(static_cast<size_t>(V));
     std::iota(parent.begin(), parent.end(), 0);
     for (int i = 0; i < V; ++i)
-        for (const Neighbour& n : m.neighbours[static_cast<size_t>(i)]) {
+        for (const Neighbour& n : m.laplacian.neighbours[static_cast<size_t>(i)]) {
             const int a = findRoot(parent, i), b = findRoot(parent, n.vertex);
             if (a != b) parent[static_cast<size_t>(std::max(a, b))] = std::min(a, b);  // the root is the part's lowest vertex
         }
@@ -139,7 +124,7 @@ ArapDeformer::ArapDeformer(const Positions& rest, const Triangles& faces, std::v
     for (Eigen::Index r = 0; r < n; ++r) {
         const int i = m.freeVertices[static_cast<size_t>(r)];
         double diagonal = 0;
-        for (const Neighbour& nb : m.neighbours[static_cast<size_t>(i)]) {
+        for (const Neighbour& nb : m.laplacian.neighbours[static_cast<size_t>(i)]) {
             diagonal += nb.weight;
             const int c = m.freeIndex[static_cast<size_t>(nb.vertex)];
             if (c >= 0) entries.emplace_back(static_cast<int>(r), c, -nb.weight);
@@ -188,8 +173,8 @@ const std::vector<int>& ArapDeformer::pinned() const { return impl_->pinned; }
 
 double ArapDeformer::weight(int i, int j) const {
     const Impl& m = *impl_;
-    if (i < 0 || i >= static_cast<int>(m.neighbours.size())) return 0;
-    for (const Neighbour& n : m.neighbours[static_cast<size_t>(i)])
+    if (i < 0 || i >= static_cast<int>(m.laplacian.neighbours.size())) return 0;
+    for (const Neighbour& n : m.laplacian.neighbours[static_cast<size_t>(i)])
         if (n.vertex == j) return n.weight;
     return 0;
 }

@@ -367,8 +367,9 @@ prior from the training weights), the rest carried like a thin plate over the wh
 handles met exactly); falloff
 (handles only, as `fit --falloff`: a share of the diagonal, or 'auto' for the data's reach of the
 moving handles) takes mesh IK's fit and carries what its blend leaves like a thin plate over the
-surface within that geodesic distance of the handles, fading into the default's pose (beyond it
-the pose is the default's); 0 fits the weights alone (no mesh IK).
+surface within that geodesic distance of the handles, fading into the default's thin plate
+(beyond it the pose is that plate before its rotation rounds); 0 fits the weights alone (no mesh
+IK).
 Returns a namespace: weights, pose (V x 3, input units), start, objective, start_objective,
 iterations, and erms, start_erms (target: E_rms x1000 in normalised units, evaluate's measure)
 or worst_distance, worst_vertex, worst_share and falloff (the carry's radius, 0 without; handles).)doc")

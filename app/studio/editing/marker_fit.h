@@ -14,8 +14,9 @@
 // (sdg::LocalEditor::fit with the weights held, radius sdg::kWholeSurfaceFalloff: the local
 // edit's own bounded thin plate over the whole surface, as the default fit's). The vertices
 // match that pose at the handles exactly and away from them within what the default fit's rigid
-// lay of the blend moves them (fitToMarkersLandsTheHandles measures it); the pose is stored wherever
-// edited poses are (result file, session, pose library) without a new format.
+// lay of the blend and its rotation rounds move them (fitToMarkersLandsTheHandles measures it);
+// the pose is stored wherever edited poses are (result file, session, pose library) without a
+// new format.
 // With `--rigid` the pose is the weights; the handles' targets are taken back by the fitted
 // motion into the reference placement (where the edited pose and the drags live).
 #include <Eigen/Core>

@@ -11,8 +11,9 @@
 //            (geometry/arap.h; no data);
 //   weights  the handle fit of the weights alone (fitHandles from weights 0: `fit --handles
 //            --falloff 0`);
-//   edit     the default fit (below) and then a local edit of radius `falloff` from its blend,
-//            the default fit's pose beyond it (fitHandlesLocally: `fit --handles --falloff R`);
+//   edit     the default fit's plate before its rotation rounds (below) and then a local edit of
+//            radius `falloff` from its blend, that plate beyond it (fitHandlesLocally: `fit
+//            --handles --falloff R`);
 //   fit      the default handle fit: mesh IK's weights, the rest carried like a thin plate over
 //            the surface (fit/handle_plate.h, fitHandlesThinPlate: `fit --handles`);
 //   ik       mesh IK's own pose (fit/mesh_ik.h, fitHandlesMeshIk: its gradient-domain carry);

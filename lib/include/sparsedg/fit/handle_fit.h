@@ -2,7 +2,7 @@
 // Handles: a few vertices with targets (`sparsedg fit --handles`, the Python module's
 // Result.fit(handles=)). fitHandles fits the weights in the reference placement; fitHandlesLocally
 // (fit/handle_edit.h) takes mesh IK's weights and then the handles the rest of the way with a local
-// edit around them, the default fit's pose beyond it (`--falloff R`, editHandlesLocally below);
+// edit around them, the default fit's plate beyond it (`--falloff R`, editHandlesLocally below);
 // fitHandlesRigidly is for targets that are not in the reference placement (motion-capture markers,
 // points of a scan): the weights and a rigid motion of the whole pose are fitted together. Round 1:
 // the motion that takes the start pose's handle vertices onto the targets (Kabsch; two handles, or

@@ -16,10 +16,10 @@
 // handles swing; the turned one-rings swing with it. The rounds give up the bound above (a
 // swung limb moves farther than its handle's offset). Measured in docs/quality.md ("The turned
 // plate").
-// Measured on the marker measure (docs/quality.md, "Posing from markers": the thin plate over the
-// surface): with 12 markers 0.59-0.89 times mesh IK's rms on four of the six sets in data/, the
-// same on ict-facehead, 1.04 times on cloth-figure; with 4 markers 0.79 times on the bundled
-// example and within 2% of it on the other five.
+// The plate alone, before the rounds, measured on the marker measure (docs/quality.md, "Posing
+// from markers": the thin plate over the surface): with 12 markers 0.59-0.89 times mesh IK's rms
+// on four of the six sets in data/, the same on ict-facehead, 1.04 times on cloth-figure; with 4
+// markers 0.79 times on the bundled example and within 2% of it on the other five.
 #include <Eigen/Core>
 #include <memory>
 
@@ -58,7 +58,7 @@ HandleFit fitHandlesThinPlate(const PoseModel& model, const VertexTargets& targe
                               const Eigen::VectorXd* start = nullptr, const ProgressCallback& progress = {},
                               const HandlePlate* plate = nullptr);
 
-// HandlePlate(model).carry(targets, fit).
+// HandlePlate(model).carry(targets, fit, rotationRounds).
 HandleFit carryHandlesThinPlate(const PoseModel& model, const VertexTargets& targets, const HandleFit& fit,
                                  int rotationRounds = kPlateRotationRounds);
 
